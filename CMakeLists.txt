@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(tmbs VERSION 0.1.0 DESCRIPTION "Kinematics and dynamics of the Turret Motion Base Simulator"
+        LANGUAGES CXX)
+
+option(TMBS_BUILD_TESTS "Build the GoogleTest suite and the golden transcript tests" ON)
+option(TMBS_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
+option(TMBS_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(cmake/TmbsWarnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(src/core)
+add_subdirectory(src/config)
+add_subdirectory(src/menu)
+add_subdirectory(src/cli)
+
+if(TMBS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TMBS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,71 @@
+#pragma once
+/// \file
+/// Pose from six actuator lengths by Newton-Raphson (report section 5.8, Eq 45-76; TMATRIX,
+/// INVERSE_MATRIX).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tmbs/geometry.hpp"
+#include "tmbs/notation.hpp"
+#include "tmbs/pose.hpp"
+#include "tmbs/status.hpp"
+
+namespace tmbs {
+
+/// The Newton-Raphson unknowns w = (EUx, EUy, EUz, X, Y, VERT) with VERT = HGT + Z.
+Vector6d unknowns_from_pose(const Geometry& geometry, const Pose& pose);
+/// The pose of the unknowns w (Z = VERT - HGT).
+Pose pose_from_unknowns(const Geometry& geometry, const Vector6d& w);
+
+/// Residuals F_i = |L_i(w)|^2 - L_i^2 (report Eq 46, 52) [in^2].
+Vector6d length_residuals(const Geometry& geometry, const Vector6d& w, const Vector6d& length);
+
+/// T = dF/dw (report Eq 53-76), row i = 2 [L_i . (dR/dEU Pp_i) ..., L_i^T].
+Matrix6d residual_jacobian(const Geometry& geometry, const Vector6d& w);
+
+/// How the iterations are governed (the menu's "1) Number of Iterations, 2) An Epsilon").
+enum class IterationMode {
+  kFixedCount,  ///< perform exactly `iteration_count` updates
+  kTolerance,   ///< iterate until |w_new - w_old| < epsilon_k for every k, or the cap
+};
+
+/// Options of the Newton-Raphson solve.
+struct ForwardKinematicsOptions {
+  IterationMode mode = IterationMode::kTolerance;
+  int iteration_count = 10;           // updates in kFixedCount mode (>= 0)
+  Vector6d epsilon = Vector6d::Constant(1e-12);  // per unknown, in kTolerance mode (> 0)
+  int max_iterations = 100;           // cap in kTolerance mode (>= 1)
+  bool record_iterates = false;       // keep every iterate (allocates)
+};
+
+/// The original program's initial guess: w = (0, 0, 0, 0, 0, mean of the six lengths).
+Vector6d original_initial_guess(const Vector6d& length);
+
+/// Result of the Newton-Raphson solve.
+struct ForwardKinematicsResult {
+  Status status = Status::kOk;  // kOk, kSingularMatrix, kNonFinite, kNotConverged,
+                                // kInvalidArgument
+  Vector6d w;                   // the last valid iterate (EUx, EUy, EUz, X, Y, VERT)
+  Pose pose;                    // the pose of w
+  int iterations = 0;           // updates performed
+  Vector6d residual;            // F at w [in^2]
+  Vector6d last_step;           // w_new - w_old of the last update (zero when none)
+  std::vector<Vector6d> iterates;  // w_0 (the guess), w_1, ... when record_iterates
+};
+
+/// Pose from actuator lengths by Newton-Raphson, w <- w - T^-1 F (report Eq 50), from a given
+/// initial guess of the unknowns. Never loops forever; a singular T or a non-finite iterate
+/// stops the solve with the last valid iterate.
+ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry,
+                                                 const Vector6d& length,
+                                                 const Vector6d& initial_w,
+                                                 const ForwardKinematicsOptions& options);
+
+/// The same from the original program's initial guess.
+ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry,
+                                                 const Vector6d& length,
+                                                 const ForwardKinematicsOptions& options);
+
+}  // namespace tmbs

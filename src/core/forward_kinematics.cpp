@@ -1,0 +1,134 @@
+#include "tmbs/forward_kinematics.hpp"
+
+#include <limits>
+
+#include <Eigen/LU>
+
+namespace tmbs {
+namespace {
+
+/// Reciprocal condition estimate of T below which an update is refused. The angular columns
+/// of T are of order 2 |L| |Pp| ~ 3e4 in^2 and the linear ones 2 |L| ~ 3e2 in, so a regular T
+/// has rcond well above 1e-6; 1e-14 is a few hundred eps, where the update is round-off.
+constexpr double kMinResidualJacobianRcond = 1e-14;
+
+/// The actuator vectors L_i(w) in the base frame.
+Matrix36d actuator_vectors(const Geometry& geometry, const Eigen::Matrix3d& R_BP,
+                           const Eigen::Vector3d& p_BoPo_B) {
+  return ((R_BP * geometry.p_PoPi_P).colwise() + p_BoPo_B) - geometry.p_BoBi_B;
+}
+
+}  // namespace
+
+Vector6d unknowns_from_pose(const Geometry& geometry, const Pose& pose) {
+  Vector6d w = pose.to_vector();
+  w(5) += geometry.hgt;
+  return w;
+}
+
+Pose pose_from_unknowns(const Geometry& geometry, const Vector6d& w) {
+  Vector6d dof = w;
+  dof(5) -= geometry.hgt;
+  return Pose::from_vector(dof);
+}
+
+Vector6d length_residuals(const Geometry& geometry, const Vector6d& w, const Vector6d& length) {
+  const Matrix36d l_BiPi_B =
+      actuator_vectors(geometry, rotation_BP(w.head<3>()), w.tail<3>());  // Eq 46
+  return l_BiPi_B.colwise().squaredNorm().transpose() - length.cwiseAbs2();  // Eq 52
+}
+
+Matrix6d residual_jacobian(const Geometry& geometry, const Vector6d& w) {
+  const Eigen::Vector3d euler = w.head<3>();
+  const RotationDerivatives dR = rotation_BP_derivatives(euler);
+  const Matrix36d l_BiPi_B = actuator_vectors(geometry, rotation_BP(euler), w.tail<3>());
+  Matrix6d T;
+  T.block<6, 1>(0, 0) = 2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUx * geometry.p_PoPi_P))
+                                  .colwise()
+                                  .sum()
+                                  .transpose();
+  T.block<6, 1>(0, 1) = 2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUy * geometry.p_PoPi_P))
+                                  .colwise()
+                                  .sum()
+                                  .transpose();
+  T.block<6, 1>(0, 2) = 2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUz * geometry.p_PoPi_P))
+                                  .colwise()
+                                  .sum()
+                                  .transpose();
+  T.block<6, 3>(0, 3) = 2.0 * l_BiPi_B.transpose();
+  return T;
+}
+
+Vector6d original_initial_guess(const Vector6d& length) {
+  Vector6d w = Vector6d::Zero();
+  w(5) = length.mean();
+  return w;
+}
+
+ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry,
+                                                 const Vector6d& length,
+                                                 const Vector6d& initial_w,
+                                                 const ForwardKinematicsOptions& options) {
+  ForwardKinematicsResult result;
+  result.w = initial_w;
+  result.last_step.setZero();
+  const bool tolerance_mode = options.mode == IterationMode::kTolerance;
+  if (!length.allFinite() || !initial_w.allFinite() ||
+      (tolerance_mode && !options.epsilon.allFinite())) {
+    result.status = Status::kNonFinite;
+    result.pose = pose_from_unknowns(geometry, result.w);
+    result.residual.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return result;
+  }
+  if ((!tolerance_mode && options.iteration_count < 0) ||
+      (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.array() > 0.0).all()))) {
+    result.status = Status::kInvalidArgument;
+    result.pose = pose_from_unknowns(geometry, result.w);
+    result.residual = length_residuals(geometry, result.w, length);
+    return result;
+  }
+  if (options.record_iterates) {
+    result.iterates.reserve(static_cast<std::size_t>(
+        (tolerance_mode ? options.max_iterations : options.iteration_count) + 1));
+    result.iterates.push_back(result.w);
+  }
+
+  const int limit = tolerance_mode ? options.max_iterations : options.iteration_count;
+  result.status = tolerance_mode ? Status::kNotConverged : Status::kOk;
+  Vector6d residual = length_residuals(geometry, result.w, length);
+  while (result.iterations < limit) {
+    const Eigen::PartialPivLU<Matrix6d> lu(residual_jacobian(geometry, result.w));
+    if (!(lu.rcond() >= kMinResidualJacobianRcond)) {
+      result.status = Status::kSingularMatrix;
+      break;
+    }
+    const Vector6d step = -lu.solve(residual);  // Eq 50: w <- w - T^-1 F
+    const Vector6d next_w = result.w + step;
+    if (!next_w.allFinite()) {
+      result.status = Status::kNonFinite;
+      break;
+    }
+    result.w = next_w;
+    result.last_step = step;
+    ++result.iterations;
+    residual = length_residuals(geometry, result.w, length);
+    if (options.record_iterates) {
+      result.iterates.push_back(result.w);
+    }
+    if (tolerance_mode && (step.array().abs() < options.epsilon.array()).all()) {
+      result.status = Status::kOk;
+      break;
+    }
+  }
+  result.pose = pose_from_unknowns(geometry, result.w);
+  result.residual = residual;
+  return result;
+}
+
+ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry,
+                                                 const Vector6d& length,
+                                                 const ForwardKinematicsOptions& options) {
+  return solve_forward_kinematics(geometry, length, original_initial_guess(length), options);
+}
+
+}  // namespace tmbs
