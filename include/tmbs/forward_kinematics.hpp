@@ -34,10 +34,10 @@ enum class IterationMode {
 /// Options of the Newton-Raphson solve.
 struct ForwardKinematicsOptions {
   IterationMode mode = IterationMode::kTolerance;
-  int iteration_count = 10;           // updates in kFixedCount mode (>= 0)
+  int iteration_count = 10;                      // updates in kFixedCount mode (>= 0)
   Vector6d epsilon = Vector6d::Constant(1e-12);  // per unknown, in kTolerance mode (> 0)
-  int max_iterations = 100;           // cap in kTolerance mode (>= 1)
-  bool record_iterates = false;       // keep every iterate (allocates)
+  int max_iterations = 100;                      // cap in kTolerance mode (>= 1)
+  bool record_iterates = false;                  // keep every iterate (allocates)
 };
 
 /// The original program's initial guess: w = (0, 0, 0, 0, 0, mean of the six lengths).
@@ -45,27 +45,25 @@ Vector6d original_initial_guess(const Vector6d& length);
 
 /// Result of the Newton-Raphson solve.
 struct ForwardKinematicsResult {
-  Status status = Status::kOk;  // kOk, kSingularMatrix, kNonFinite, kNotConverged,
-                                // kInvalidArgument
-  Vector6d w;                   // the last valid iterate (EUx, EUy, EUz, X, Y, VERT)
-  Pose pose;                    // the pose of w
-  int iterations = 0;           // updates performed
-  Vector6d residual;            // F at w [in^2]
-  Vector6d last_step;           // w_new - w_old of the last update (zero when none)
+  Status status = Status::kOk;     // kOk, kSingularMatrix, kNonFinite, kNotConverged,
+                                   // kInvalidArgument
+  Vector6d w;                      // the last valid iterate (EUx, EUy, EUz, X, Y, VERT)
+  Pose pose;                       // the pose of w
+  int iterations = 0;              // updates performed
+  Vector6d residual;               // F at w [in^2]
+  Vector6d last_step;              // w_new - w_old of the last update (zero when none)
   std::vector<Vector6d> iterates;  // w_0 (the guess), w_1, ... when record_iterates
 };
 
 /// Pose from actuator lengths by Newton-Raphson, w <- w - T^-1 F (report Eq 50), from a given
 /// initial guess of the unknowns. Never loops forever; a singular T or a non-finite iterate
 /// stops the solve with the last valid iterate.
-ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry,
-                                                 const Vector6d& length,
+ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const Vector6d& length,
                                                  const Vector6d& initial_w,
                                                  const ForwardKinematicsOptions& options);
 
 /// The same from the original program's initial guess.
-ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry,
-                                                 const Vector6d& length,
+ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const Vector6d& length,
                                                  const ForwardKinematicsOptions& options);
 
 }  // namespace tmbs

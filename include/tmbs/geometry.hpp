@@ -35,14 +35,14 @@ struct MassProperties {
 
 /// CONFIG's parameters: joints on two circles, in pairs spaced symmetrically about start angles.
 struct ConfigParameters {
-  double base_radius;              // RB [in]
-  double platform_radius;          // RP [in]
-  double base_half_spacing;        // half the distance between a pair of base joints [in]
-  double platform_half_spacing;    // half the distance between a pair of platform joints [in]
-  double base_start_angle_deg;     // ANGLE of the first base pair [deg]
-  double platform_start_angle_deg; // ANGLE of the first platform pair [deg]
-  double hgt;                      // [in]
-  double dneutral;                 // [in]
+  double base_radius;               // RB [in]
+  double platform_radius;           // RP [in]
+  double base_half_spacing;         // half the distance between a pair of base joints [in]
+  double platform_half_spacing;     // half the distance between a pair of platform joints [in]
+  double base_start_angle_deg;      // ANGLE of the first base pair [deg]
+  double platform_start_angle_deg;  // ANGLE of the first platform pair [deg]
+  double hgt;                       // [in]
+  double dneutral;                  // [in]
 };
 
 /// CONFIG's parameters of the report's TMBS (RB 125, RP 100, 9 in half spacing).

@@ -23,10 +23,10 @@ Matrix6d rate_matrix(const Geometry& geometry, const ActuatorState& state);
 
 /// S, S^-1, D and how well S is conditioned.
 struct RateMatrices {
-  Status status;            // kOk, or kSingularMatrix (then S_inv and D are not valid)
-  Matrix6d S;               // (Eq 35-38)
-  Matrix6d S_inv;           // the Jacobian [w_BP_P; v_BPo_B] = S^-1 L' (Eq 39)
-  Matrix6d D;               // S^-T diag(Ix, Iy, Iz, m, m, m) S^-1 (Eq 40-43)
+  Status status;                // kOk, or kSingularMatrix (then S_inv and D are not valid)
+  Matrix6d S;                   // (Eq 35-38)
+  Matrix6d S_inv;               // the Jacobian [w_BP_P; v_BPo_B] = S^-1 L' (Eq 39)
+  Matrix6d D;                   // S^-T diag(Ix, Iy, Iz, m, m, m) S^-1 (Eq 40-43)
   double reciprocal_condition;  // LU estimate of 1 / cond_1(S); small means nearly singular
 };
 

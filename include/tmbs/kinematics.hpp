@@ -13,13 +13,13 @@ namespace tmbs {
 
 /// Everything subroutine ACTUATOR computes at a pose.
 struct ActuatorState {
-  Eigen::Matrix3d R_BP;       // platform to base rotation (Eq 4)
-  Eigen::Vector3d p_BoPo_B;   // platform origin (X, Y, HGT + Z) [in]
-  Matrix36d p_BoPi_B;         // swivel points BS_i (Eq 6) [in]
-  Matrix36d l_BiPi_B;         // actuator vectors L_i (Eq 7, 8) [in]
-  Vector6d length;            // |L_i| (Eq 9) [in]
-  Matrix36d u_BiPi_B;         // unit vectors UL_i (Eq 10)
-  Vector6d leg_command;       // |L_i| - DNEUTRAL [in]
+  Eigen::Matrix3d R_BP;      // platform to base rotation (Eq 4)
+  Eigen::Vector3d p_BoPo_B;  // platform origin (X, Y, HGT + Z) [in]
+  Matrix36d p_BoPi_B;        // swivel points BS_i (Eq 6) [in]
+  Matrix36d l_BiPi_B;        // actuator vectors L_i (Eq 7, 8) [in]
+  Vector6d length;           // |L_i| (Eq 9) [in]
+  Matrix36d u_BiPi_B;        // unit vectors UL_i (Eq 10)
+  Vector6d leg_command;      // |L_i| - DNEUTRAL [in]
 };
 
 /// The platform origin in the base frame, (X, Y, HGT + Z) [in].
@@ -33,8 +33,8 @@ Vector6d actuator_lengths(const Geometry& geometry, const Pose& pose);
 
 /// Swivel point velocities and actuator rates at a pose.
 struct ActuatorRates {
-  Matrix36d v_BPi_B;    // swivel point velocities BS'_i in B (Eq 19) [in/s]
-  Vector6d length_rate; // actuator rates LV_i = BS'_i . UL_i (Eq 20) [in/s]
+  Matrix36d v_BPi_B;     // swivel point velocities BS'_i in B (Eq 19) [in/s]
+  Vector6d length_rate;  // actuator rates LV_i = BS'_i . UL_i (Eq 20) [in/s]
 };
 
 /// Actuator rates from the platform's angular velocity (P frame) and linear velocity (B frame)

@@ -8,14 +8,14 @@ namespace tmbs {
 
 /// Outcome of a core computation that can fail.
 enum class Status {
-  kOk,                 ///< the result is valid
-  kSingularMatrix,     ///< a matrix to be inverted is singular or too ill-conditioned
-  kNonFinite,          ///< an input or an iterate is not a finite number
-  kNotConverged,       ///< the iteration cap was reached before the tolerance was met
-  kEulerSingularity,   ///< EUy at +/-90 deg: the Euler-angle rates are undefined
-  kBelowBase,          ///< the platform origin is at or below the base plane
-  kOutsideStroke,      ///< an actuator length is outside its stroke limits
-  kInvalidArgument,    ///< an argument is out of its domain (e.g. a negative count)
+  kOk,                ///< the result is valid
+  kSingularMatrix,    ///< a matrix to be inverted is singular or too ill-conditioned
+  kNonFinite,         ///< an input or an iterate is not a finite number
+  kNotConverged,      ///< the iteration cap was reached before the tolerance was met
+  kEulerSingularity,  ///< EUy at +/-90 deg: the Euler-angle rates are undefined
+  kBelowBase,         ///< the platform origin is at or below the base plane
+  kOutsideStroke,     ///< an actuator length is outside its stroke limits
+  kInvalidArgument,   ///< an argument is out of its domain (e.g. a negative count)
 };
 
 /// A short English description of a status, for messages.

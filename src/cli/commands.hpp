@@ -21,8 +21,8 @@ inline constexpr int kExitUsage = 2;
 
 /// Shared state of one tmbs invocation.
 struct CommandContext {
-  std::string config_path;           // --config FILE; empty for the embedded TMBS
-  config::Config config;             // loaded before `run` is called
+  std::string config_path;                        // --config FILE; empty for the embedded TMBS
+  config::Config config;                          // loaded before `run` is called
   std::function<int(const CommandContext&)> run;  // set by the chosen subcommand
 };
 

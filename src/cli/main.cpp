@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <variant>
 
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
 #include "cli/version.hpp"

@@ -34,7 +34,7 @@ Pose pose_from_unknowns(const Geometry& geometry, const Vector6d& w) {
 
 Vector6d length_residuals(const Geometry& geometry, const Vector6d& w, const Vector6d& length) {
   const Matrix36d l_BiPi_B =
-      actuator_vectors(geometry, rotation_BP(w.head<3>()), w.tail<3>());  // Eq 46
+      actuator_vectors(geometry, rotation_BP(w.head<3>()), w.tail<3>());     // Eq 46
   return l_BiPi_B.colwise().squaredNorm().transpose() - length.cwiseAbs2();  // Eq 52
 }
 
@@ -43,18 +43,12 @@ Matrix6d residual_jacobian(const Geometry& geometry, const Vector6d& w) {
   const RotationDerivatives dR = rotation_BP_derivatives(euler);
   const Matrix36d l_BiPi_B = actuator_vectors(geometry, rotation_BP(euler), w.tail<3>());
   Matrix6d T;
-  T.block<6, 1>(0, 0) = 2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUx * geometry.p_PoPi_P))
-                                  .colwise()
-                                  .sum()
-                                  .transpose();
-  T.block<6, 1>(0, 1) = 2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUy * geometry.p_PoPi_P))
-                                  .colwise()
-                                  .sum()
-                                  .transpose();
-  T.block<6, 1>(0, 2) = 2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUz * geometry.p_PoPi_P))
-                                  .colwise()
-                                  .sum()
-                                  .transpose();
+  T.block<6, 1>(0, 0) =
+      2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUx * geometry.p_PoPi_P)).colwise().sum().transpose();
+  T.block<6, 1>(0, 1) =
+      2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUy * geometry.p_PoPi_P)).colwise().sum().transpose();
+  T.block<6, 1>(0, 2) =
+      2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUz * geometry.p_PoPi_P)).colwise().sum().transpose();
   T.block<6, 3>(0, 3) = 2.0 * l_BiPi_B.transpose();
   return T;
 }
@@ -65,8 +59,7 @@ Vector6d original_initial_guess(const Vector6d& length) {
   return w;
 }
 
-ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry,
-                                                 const Vector6d& length,
+ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const Vector6d& length,
                                                  const Vector6d& initial_w,
                                                  const ForwardKinematicsOptions& options) {
   ForwardKinematicsResult result;
@@ -125,8 +118,7 @@ ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry,
   return result;
 }
 
-ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry,
-                                                 const Vector6d& length,
+ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const Vector6d& length,
                                                  const ForwardKinematicsOptions& options) {
   return solve_forward_kinematics(geometry, length, original_initial_guess(length), options);
 }

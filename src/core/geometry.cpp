@@ -43,8 +43,7 @@ Geometry make_geometry(const ConfigParameters& parameters) {
     const double platform_second_rad = platform_angle_rad - delta_platform_rad;
     geometry.p_PoPi_P.col(2 * k) << parameters.platform_radius * std::cos(platform_first_rad),
         parameters.platform_radius * std::sin(platform_first_rad), 0.0;
-    geometry.p_PoPi_P.col(2 * k + 1)
-        << parameters.platform_radius * std::cos(platform_second_rad),
+    geometry.p_PoPi_P.col(2 * k + 1) << parameters.platform_radius * std::cos(platform_second_rad),
         parameters.platform_radius * std::sin(platform_second_rad), 0.0;
   }
   geometry.hgt = parameters.hgt;

@@ -12,9 +12,9 @@ ActuatorState actuator_state(const Geometry& geometry, const Pose& pose) {
   ActuatorState state;
   state.R_BP = rotation_BP(pose.euler);
   state.p_BoPo_B = platform_origin_B(geometry, pose);
-  state.p_BoPi_B = (state.R_BP * geometry.p_PoPi_P).colwise() + state.p_BoPo_B;  // Eq 6
-  state.l_BiPi_B = state.p_BoPi_B - geometry.p_BoBi_B;                            // Eq 7, 8
-  state.length = state.l_BiPi_B.colwise().norm().transpose();                     // Eq 9
+  state.p_BoPi_B = (state.R_BP * geometry.p_PoPi_P).colwise() + state.p_BoPo_B;          // Eq 6
+  state.l_BiPi_B = state.p_BoPi_B - geometry.p_BoBi_B;                                   // Eq 7, 8
+  state.length = state.l_BiPi_B.colwise().norm().transpose();                            // Eq 9
   state.u_BiPi_B = state.l_BiPi_B.array().rowwise() / state.length.transpose().array();  // Eq 10
   state.leg_command = state.length.array() - geometry.dneutral;
   return state;

@@ -19,8 +19,7 @@ PlatformWrench platform_wrench(const Geometry& geometry, const ActuatorState& st
   return wrench;
 }
 
-Eigen::Vector3d net_force_with_weight_B(const PlatformWrench& wrench, double mass,
-                                        double gravity) {
+Eigen::Vector3d net_force_with_weight_B(const PlatformWrench& wrench, double mass, double gravity) {
   Eigen::Vector3d force_B = wrench.net_force_B;
   force_B.z() -= mass * gravity;  // Eq 12
   return force_B;

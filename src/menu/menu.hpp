@@ -10,9 +10,9 @@ namespace tmbs::menu {
 
 /// How the menu runs.
 struct MenuOptions {
-  config::Config config;      // the platform
-  bool pauses = true;         // "HIT RETURN TO CONTINUE" pauses (false: --no-pause)
-  bool interactive = false;   // input is a terminal: bad answers are asked again
+  config::Config config;     // the platform
+  bool pauses = true;        // "HIT RETURN TO CONTINUE" pauses (false: --no-pause)
+  bool interactive = false;  // input is a terminal: bad answers are asked again
 };
 
 /// Runs the menu on the given streams; returns the process exit status (0, or 2 for bad or

@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
-#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 namespace tmbs::testing {
 
@@ -22,8 +22,8 @@ template <typename A, typename B>
   }
   const Eigen::IOFormat format(Eigen::FullPrecision, 0, ", ", "\n", "  [", "]");
   std::ostringstream message;
-  message << "max |" << a_expr << " - " << b_expr << "| = " << max_difference << " > "
-          << tolerance << "\n"
+  message << "max |" << a_expr << " - " << b_expr << "| = " << max_difference << " > " << tolerance
+          << "\n"
           << a_expr << " =\n"
           << a.format(format) << "\n"
           << b_expr << " =\n"

@@ -35,9 +35,8 @@ TEST(Geometry, JointsLieOnTheirCirclesAndPairsAreEighteenInchesApart) {
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR((geometry.p_PoPi_P.col(2 * k) - geometry.p_PoPi_P.col(2 * k + 1)).norm(), 18.0,
                 1e-12);
-    EXPECT_NEAR(
-        (geometry.p_BoBi_B.col(2 * k) - geometry.p_BoBi_B.col((2 * k + 5) % 6)).norm(), 18.0,
-        1e-12);
+    EXPECT_NEAR((geometry.p_BoBi_B.col(2 * k) - geometry.p_BoBi_B.col((2 * k + 5) % 6)).norm(),
+                18.0, 1e-12);
   }
 }
 
