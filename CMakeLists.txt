@@ -22,6 +22,7 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(src/core)
 add_subdirectory(src/config)
+add_subdirectory(src/sim)
 add_subdirectory(src/menu)
 add_subdirectory(src/cli)
 

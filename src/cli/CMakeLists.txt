@@ -5,7 +5,7 @@ list(FILTER TMBS_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(tmbs_cli STATIC ${TMBS_CLI_SOURCES})
 target_include_directories(tmbs_cli PUBLIC ${PROJECT_SOURCE_DIR}/src
                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(tmbs_cli PUBLIC tmbs::core tmbs::config tmbs::menu CLI11::CLI11 fmt::fmt
+target_link_libraries(tmbs_cli PUBLIC tmbs::core tmbs::config tmbs::sim tmbs::menu CLI11::CLI11 fmt::fmt
                                PRIVATE tmbs_warnings)
 add_executable(tmbs main.cpp)
 target_link_libraries(tmbs PRIVATE tmbs_cli tmbs_warnings)

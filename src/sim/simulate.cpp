@@ -1,0 +1,369 @@
+#include "sim/simulate.hpp"
+
+#include <array>
+#include <cmath>
+#include <exception>
+#include <limits>
+
+#include <fmt/format.h>
+#include <boost/numeric/odeint.hpp>
+
+namespace tmbs::sim {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+/// The integrator's state: (EUx, EUy, EUz, X, Y, Z, wx, wy, wz, VX, VY, VZ). A std::array
+/// with odeint's default range algebra needs no allocation.
+using State = std::array<double, kStateSize>;
+
+Vector12d to_eigen(const State& x) { return Eigen::Map<const Vector12d>(x.data()); }
+
+State to_array(const Vector12d& x) {
+  State a;
+  Eigen::Map<Vector12d>(a.data()) = x;
+  return a;
+}
+
+PlatformState platform_state(const State& x) { return state_from_vector(to_eigen(x)); }
+
+/// The equations of motion in odeint's form dxdt = f(x, t).
+class EquationsOfMotion {
+ public:
+  EquationsOfMotion(const config::Config& config, const SimulationOptions& options)
+      : config_(config), options_(options) {}
+  void operator()(const State& x, State& dxdt, double /*t*/) const {
+    Eigen::Map<Vector12d>(dxdt.data()) =
+        state_derivative_vector(config_.geometry, config_.mass, options_.model, options_.force_lb,
+                                Eigen::Map<const Vector12d>(x.data()));
+  }
+
+ private:
+  const config::Config& config_;
+  const SimulationOptions& options_;
+};
+
+/// The report instants 0, CINT, 2 CINT, ..., and the end time when it is not one of them.
+class ReportInstants {
+ public:
+  explicit ReportInstants(const SimulationOptions& options)
+      : interval_(options.communication_interval_s), end_(options.end_time_s) {
+    // An end time within 1e-9 CINT of a multiple of CINT is that multiple (0.05 * 100 is not
+    // exactly 5 in binary, and a report 1e-15 s before the end would be noise).
+    const double ratio = end_ / interval_;
+    const double nearest = std::round(ratio);
+    const bool on_grid = std::abs(ratio - nearest) <= 1e-9 * std::max(1.0, ratio);
+    count_ = on_grid ? static_cast<long long>(nearest) + 1
+                     : static_cast<long long>(std::floor(ratio)) + 2;
+    // For CINT = 1/N (0.05, 0.01, ...) instant k is k / N, the double nearest the decimal
+    // k CINT, so that 3 x 0.05 reads as 0.15 rather than 0.15000000000000002.
+    const double reports_per_second = std::round(1.0 / interval_);
+    if (reports_per_second >= 1.0 &&
+        std::abs(1.0 / interval_ - reports_per_second) <= 1e-12 * reports_per_second) {
+      reports_per_second_ = reports_per_second;
+    }
+  }
+  long long count() const { return count_; }
+  /// Instant k of 0 .. count() - 1; the last is the end time itself.
+  double at(long long k) const {
+    if (k == count_ - 1) {
+      return end_;
+    }
+    return reports_per_second_ > 0.0 ? static_cast<double>(k) / reports_per_second_
+                                     : static_cast<double>(k) * interval_;
+  }
+
+ private:
+  double interval_;
+  double reports_per_second_ = 0.0;
+  double end_;
+  long long count_ = 1;
+};
+
+/// Bisection for the first instant outside the model in (t_valid, t_invalid], given the
+/// state at any instant of the bracket. Stops when the bracket is a few ulps wide.
+template <typename StateAt>
+void locate_exit(const config::Config& config, const SimulationOptions& options, double t_valid,
+                 double t_invalid, Status invalid_status, const StateAt& state_at,
+                 SimulationResult& result) {
+  Status status = invalid_status;
+  result.last_valid_state = state_at(t_valid);
+  for (int i = 0; i < 200; ++i) {
+    const double width = t_invalid - t_valid;
+    if (!(width > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, t_invalid))) {
+      break;
+    }
+    const double t_mid = t_valid + 0.5 * width;
+    const PlatformState mid = state_at(t_mid);
+    const Status mid_status = check_state(config.geometry, options.limits, mid);
+    if (mid_status == Status::kOk) {
+      t_valid = t_mid;
+      result.last_valid_state = mid;
+    } else {
+      t_invalid = t_mid;
+      status = mid_status;
+    }
+  }
+  result.status = status;
+  result.stop_time_s = t_invalid;
+  result.last_valid_time_s = t_valid;
+}
+
+class Reporter {
+ public:
+  Reporter(const config::Config& config, const SimulationOptions& options,
+           const ReportObserver& observer, SimulationResult& result)
+      : config_(config), options_(options), observer_(observer), result_(result) {}
+
+  void report(double t, const PlatformState& state) {
+    sample_.time_s = t;
+    sample_.state = state;
+    sample_.report = dynamics_report(config_.geometry, config_.mass, options_.model,
+                                     options_.force_lb, state, options_.with_decoupling);
+    ++result_.report_count;
+    result_.last_report_time_s = t;
+    result_.last_valid_time_s = t;
+    result_.last_valid_state = state;
+    if (observer_) {
+      observer_(sample_);
+    }
+  }
+
+ private:
+  const config::Config& config_;
+  const SimulationOptions& options_;
+  const ReportObserver& observer_;
+  SimulationResult& result_;
+  Sample sample_{};
+};
+
+void run_dormand_prince(const config::Config& config, const SimulationOptions& options,
+                        const ReportInstants& instants, Reporter& reporter,
+                        SimulationResult& result) {
+  using Stepper = odeint::runge_kutta_dopri5<State>;
+  // The largest step is one communication interval, so no stop check is ever further apart.
+  auto stepper = odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
+                                           options.communication_interval_s, Stepper());
+  const EquationsOfMotion system(config, options);
+  const double first_step = std::min(options.communication_interval_s, 1e-3);
+  stepper.initialize(to_array(to_vector(options.initial)), 0.0, first_step);
+  const auto state_at = [&stepper](double t) {
+    State x;
+    stepper.calc_state(t, x);
+    return platform_state(x);
+  };
+  long long next = 1;  // the report at t = 0 is made by the caller
+  while (next < instants.count()) {
+    if (result.step_count >= options.max_steps) {
+      result.status = Status::kNotConverged;
+      result.stop_time_s = stepper.current_time();
+      return;
+    }
+    try {
+      stepper.do_step(system);
+    } catch (const std::exception&) {  // odeint's step_adjustment_error: no step size found
+      result.status = Status::kNotConverged;
+      result.stop_time_s = stepper.current_time();
+      return;
+    }
+    ++result.step_count;
+    const double t_previous = stepper.previous_time();
+    const double t_current = stepper.current_time();
+    double t_valid = t_previous;
+    for (; next < instants.count() && instants.at(next) <= t_current; ++next) {
+      const double t = instants.at(next);
+      const PlatformState state = state_at(t);
+      const Status status = check_state(config.geometry, options.limits, state);
+      if (status != Status::kOk) {
+        locate_exit(config, options, t_valid, t, status, state_at, result);
+        return;
+      }
+      reporter.report(t, state);
+      t_valid = t;
+    }
+    if (next >= instants.count()) {
+      break;  // the step may end past the end time; only the instants up to it count
+    }
+    const PlatformState current = platform_state(stepper.current_state());
+    const Status status = check_state(config.geometry, options.limits, current);
+    if (status != Status::kOk) {
+      locate_exit(config, options, t_valid, t_current, status, state_at, result);
+      return;
+    }
+  }
+  result.status = Status::kOk;
+  result.stop_time_s = options.end_time_s;
+}
+
+void run_runge_kutta4(const config::Config& config, const SimulationOptions& options,
+                      const ReportInstants& instants, Reporter& reporter,
+                      SimulationResult& result) {
+  odeint::runge_kutta4<State> stepper;
+  const EquationsOfMotion system(config, options);
+  // n equal steps per communication interval, each no longer than the largest step allowed.
+  const double steps_per_interval =
+      std::ceil(options.communication_interval_s / options.rk4_max_step_s * (1.0 - 1e-12));
+  result.step_s = options.communication_interval_s / std::max(1.0, steps_per_interval);
+  State x = to_array(to_vector(options.initial));
+  for (long long next = 1; next < instants.count(); ++next) {
+    const double t_start = instants.at(next - 1);
+    const double t_end = instants.at(next);
+    const double n = std::max(1.0, std::ceil((t_end - t_start) / result.step_s * (1.0 - 1e-9)));
+    const double h = (t_end - t_start) / n;
+    const auto step_count = static_cast<long long>(n);
+    for (long long k = 0; k < step_count; ++k) {
+      if (result.step_count >= options.max_steps) {
+        result.status = Status::kNotConverged;
+        result.stop_time_s = t_start + static_cast<double>(k) * h;
+        return;
+      }
+      const double t = t_start + static_cast<double>(k) * h;
+      const State x_start = x;
+      stepper.do_step(system, x, t, h);
+      ++result.step_count;
+      const Status status = check_state(config.geometry, options.limits, platform_state(x));
+      if (status != Status::kOk) {
+        // A shortened step from the last valid state is the Runge-Kutta 4 state at t + tau.
+        const auto state_at = [&](double t_at) {
+          State y;
+          stepper.do_step(system, x_start, t, y, t_at - t);
+          return platform_state(y);
+        };
+        locate_exit(config, options, t, t + h, status, state_at, result);
+        return;
+      }
+    }
+    reporter.report(t_end, platform_state(x));
+  }
+  result.status = Status::kOk;
+  result.stop_time_s = options.end_time_s;
+}
+
+std::string check_finite_positive(double value, const char* name) {
+  if (!std::isfinite(value) || !(value > 0.0)) {
+    return fmt::format("{} must be a positive finite number (got {})", name, value);
+  }
+  return {};
+}
+
+}  // namespace
+
+Vector6d report_forces_lb() {
+  Vector6d force_lb;
+  force_lb << 16735.55, 16735.55, 16735.55, 16735.55, 16735.55, 14735.55;
+  return force_lb;
+}
+
+std::string validate(const config::Config& config, const SimulationOptions& options) {
+  if (!options.force_lb.allFinite()) {
+    return "the actuator forces must be finite numbers";
+  }
+  if (!std::isfinite(options.end_time_s) || options.end_time_s < 0.0) {
+    return fmt::format("the end time must be a finite number >= 0 s (got {})", options.end_time_s);
+  }
+  if (auto error =
+          check_finite_positive(options.communication_interval_s, "the communication interval [s]");
+      !error.empty()) {
+    return error;
+  }
+  if (options.end_time_s / options.communication_interval_s > kMaxReports) {
+    return fmt::format("end time / communication interval = {} reports; at most {} are allowed",
+                       options.end_time_s / options.communication_interval_s, kMaxReports);
+  }
+  if (options.integrator == Integrator::kDormandPrince) {
+    if (auto error = check_finite_positive(options.relative_tolerance, "the relative tolerance");
+        !error.empty()) {
+      return error;
+    }
+    if (auto error = check_finite_positive(options.absolute_tolerance, "the absolute tolerance");
+        !error.empty()) {
+      return error;
+    }
+    // Below a few ulps no step can meet the tolerance.
+    if (options.relative_tolerance < 1e-15 && options.absolute_tolerance < 1e-15) {
+      return "the relative or the absolute tolerance must be at least 1e-15";
+    }
+  } else {
+    if (auto error = check_finite_positive(options.rk4_max_step_s, "the Runge-Kutta step [s]");
+        !error.empty()) {
+      return error;
+    }
+    if (options.end_time_s / options.rk4_max_step_s > kMaxRk4Steps) {
+      return fmt::format("end time / step = {} steps; at most {} are allowed",
+                         options.end_time_s / options.rk4_max_step_s, kMaxRk4Steps);
+    }
+  }
+  if (!to_vector(options.initial).allFinite()) {
+    return "the initial pose and rates must be finite numbers";
+  }
+  if (!std::isfinite(options.limits.max_abs_euler_y_rad) ||
+      !(options.limits.max_abs_euler_y_rad > 0.0) ||
+      !(options.limits.max_abs_euler_y_rad < 0.5 * 3.14159265358979323846)) {
+    return "the limit on |EUy| must lie strictly between 0 and 90 deg";
+  }
+  if (options.max_steps < 1) {
+    return "the step cap must be at least 1";
+  }
+  const MassProperties& mass = config.mass;
+  if (!std::isfinite(mass.mass_dynamics) || !(mass.mass_dynamics > 0.0) ||
+      !mass.inertia_P.allFinite() || !(mass.inertia_P.array() > 0.0).all() ||
+      !std::isfinite(mass.gravity)) {
+    return "the mass properties must be finite, with positive mass and inertias";
+  }
+  return {};
+}
+
+SimulationResult simulate(const config::Config& config, const SimulationOptions& options,
+                          const ReportObserver& observer) {
+  SimulationResult result;
+  result.last_valid_state = options.initial;
+  if (!validate(config, options).empty()) {
+    result.status = Status::kInvalidArgument;
+    return result;
+  }
+  const Status initial_status = check_state(config.geometry, options.limits, options.initial);
+  if (initial_status != Status::kOk) {
+    result.status = initial_status;
+    result.stop_time_s = 0.0;
+    result.last_valid_time_s = std::numeric_limits<double>::quiet_NaN();
+    result.last_report_time_s = std::numeric_limits<double>::quiet_NaN();
+    return result;
+  }
+  const ReportInstants instants(options);
+  Reporter reporter(config, options, observer, result);
+  reporter.report(0.0, options.initial);
+  if (options.integrator == Integrator::kDormandPrince) {
+    run_dormand_prince(config, options, instants, reporter, result);
+  } else {
+    run_runge_kutta4(config, options, instants, reporter, result);
+  }
+  return result;
+}
+
+std::string describe_stop(const SimulationResult& result, const SimulationOptions& options) {
+  if (result.status == Status::kOk) {
+    return fmt::format("reached t = {} s", options.end_time_s);
+  }
+  if (result.status == Status::kInvalidArgument) {
+    return "invalid simulation options";
+  }
+  std::string reason(describe(result.status));
+  if (result.status == Status::kEulerSingularity) {
+    reason = fmt::format("|EUy| reached {:.6g} deg (the Euler-rate singularity is at 90 deg)",
+                         options.limits.max_abs_euler_y_rad * 180.0 / 3.14159265358979323846);
+  } else if (result.status == Status::kNotConverged) {
+    reason = result.step_count >= options.max_steps
+                 ? fmt::format("the cap of {} integration steps was reached", options.max_steps)
+                 : std::string(
+                       "the integrator could not find a step size that meets the "
+                       "tolerances");
+  }
+  if (result.report_count == 0) {
+    return fmt::format("stopped at t = {} s: {}; the initial state is outside the model",
+                       result.stop_time_s, reason);
+  }
+  return fmt::format("stopped at t = {:.9g} s, before the end time {} s: {}", result.stop_time_s,
+                     options.end_time_s, reason);
+}
+
+}  // namespace tmbs::sim
