@@ -64,6 +64,33 @@ TEST(Hold, HoldingForcesLeaveTheStateDerivativeZeroAtRandomPoses) {
   }
 }
 
+TEST(Hold, VerticalStiffnessOfConstantForcesIsThatOfTheLegGeometry) {
+  // Lifting the platform by dZ tilts each leg toward the vertical: the lift 6 Q h / L grows by
+  // 6 Q (L^2 - h^2) / L^3 dZ (h = HGT + Z, L^2 = r^2 + h^2 with r fixed). Constant forces
+  // therefore push the platform away from rest: Z'' = k Z / m with this k > 0.
+  const Geometry geometry = tmbs_geometry();
+  const MassProperties mass = tmbs_mass_properties();
+  const HoldForces hold = hold_forces(geometry, mass, Pose::neutral());
+  const double q = hold.force_lb(0);
+  const double length = hold.actuators.length(0);
+  const double h = geometry.hgt;
+  const double stiffness = 6.0 * q * (length * length - h * h) / std::pow(length, 3);
+  const double dz = 1e-4;
+  Pose up = Pose::neutral();
+  Pose down = Pose::neutral();
+  up.offset.z() = dz;
+  down.offset.z() = -dz;
+  const auto az = [&](const Pose& pose) {
+    return state_derivative(geometry, mass, DynamicsModel{}, hold.force_lb,
+                            PlatformState::at_rest(pose))
+        .a_BPo_B.z();
+  };
+  const double slope = (az(up) - az(down)) / (2.0 * dz);
+  // Central difference: error dz^2 / 6 times the third derivative (~1e-9 relative), plus
+  // round-off 1e-13 in/s^2 / 1e-4 in; 1e-6 relative covers both.
+  EXPECT_NEAR(slope, stiffness / mass.mass_dynamics, 1e-6 * stiffness / mass.mass_dynamics);
+}
+
 TEST(Hold, SingularOrNonFiniteInputIsAStatusNotGarbage) {
   Geometry geometry = tmbs_geometry();
   const MassProperties mass = tmbs_mass_properties();
