@@ -197,7 +197,7 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
       const std::string title =
           result.status == Status::kOk
               ? fmt::format("tmbs simulate: Q = {} lb", fmt::join(options.force_lb, ", "))
-              : fmt::format("tmbs simulate: Q = {} lb; {}", fmt::join(options.force_lb, ", "),
+              : fmt::format("tmbs simulate: Q = {} lb\n{}", fmt::join(options.force_lb, ", "),
                             sim::describe_stop(result, options));
       error = render_plot(plot_data, arguments.plot, *plot_format, title);
     }

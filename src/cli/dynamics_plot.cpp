@@ -51,6 +51,24 @@ std::string gnuplot_quoted(std::string_view text) {
   return quoted;
 }
 
+/// A gnuplot double-quoted string (\\ and \" escaped), where a line break becomes \n.
+std::string gnuplot_double_quoted(std::string_view text) {
+  std::string quoted;
+  quoted.push_back('"');
+  for (const char c : text) {
+    if (c == '\\' || c == '"') {
+      quoted.push_back('\\');
+      quoted.push_back(c);
+    } else if (c == '\n') {
+      quoted += "\\n";
+    } else if (c != '\r') {
+      quoted.push_back(c);
+    }
+  }
+  quoted.push_back('"');
+  return quoted;
+}
+
 std::string gnuplot_script(const std::string& data_path, const std::string& output_path,
                            PlotFormat format, const std::string& title) {
   std::string script;
@@ -74,7 +92,8 @@ std::string gnuplot_script(const std::string& data_path, const std::string& outp
       "set linetype 4 lc rgb '#d62728' lw 2\n"
       "set linetype 5 lc rgb '#9467bd' lw 2\n"
       "set linetype 6 lc rgb '#8c564b' lw 2\n";
-  fmt::format_to(out, "set multiplot layout 2,2 title {} font ',13'\n", gnuplot_quoted(title));
+  fmt::format_to(out, "set multiplot layout 2,2 title {} font ',12'\n",
+                 gnuplot_double_quoted(title));
   script +=
       "set title 'Actuator lengths'\n"
       "set ylabel 'length L_i [in]'\n"
