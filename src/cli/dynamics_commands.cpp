@@ -186,9 +186,9 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
     if (result.report_count == 0) {
       fmt::print(stderr, "tmbs: simulate: {}\n", sim::describe_stop(result, options));
     } else {
-      fmt::print(stderr, "tmbs: simulate: {}; {} reports written, the last at t = {} s\n",
+      fmt::print(stderr, "tmbs: simulate: {}; {} {} written, the last at t = {} s\n",
                  sim::describe_stop(result, options), result.report_count,
-                 result.last_report_time_s);
+                 result.report_count == 1 ? "report" : "reports", result.last_report_time_s);
     }
   }
   if (plot_format) {
