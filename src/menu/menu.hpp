@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The ported TMBS_KINEMATICS menu.
+/// The ported TMBS_KINEMATICS menu (report Appendix B; spec section 3).
 
 #include <iosfwd>
 
@@ -8,15 +8,23 @@
 
 namespace tmbs::menu {
 
+/// Most Newton-Raphson iterations option 5 performs in tolerance mode ("2) An Epsilon cost
+/// error limit"); the original looped forever when the limit was never met.
+inline constexpr int kToleranceIterationCap = 100;
+/// Largest iteration limit option 5 accepts in count mode ("1) Number of Iterations"); every
+/// iterate is printed, so this bounds the transcript.
+inline constexpr int kMaxIterationLimit = 1000;
+
 /// How the menu runs.
 struct MenuOptions {
   config::Config config;     // the platform
   bool pauses = true;        // "HIT RETURN TO CONTINUE" pauses (false: --no-pause)
   bool interactive = false;  // input is a terminal: bad answers are asked again
+  int tolerance_iteration_cap = kToleranceIterationCap;  // option 5, tolerance mode (>= 1)
 };
 
 /// Runs the menu on the given streams; returns the process exit status (0, or 2 for bad or
-/// truncated input from a pipe).
+/// truncated input from a pipe). Never throws; whatever the input bytes, it ends.
 int run_menu(std::istream& in, std::ostream& out, std::ostream& err, const MenuOptions& options);
 
 }  // namespace tmbs::menu
