@@ -334,7 +334,8 @@ void iterate(std::ostream& out, int iteration, const Vector6d& w) {
   }
   std::string text = fmt::format(" Iter {} w=", format_i(iteration, 3));
   for (int k = 0; k < 6; ++k) {
-    text += format_f(w(k), 11, 6);
+    text += ' ';  // 1X: a value that widens its field never runs into its neighbour
+    text += format_f(w(k), 10, 6);
   }
   out << text << '\n';
 }
@@ -359,19 +360,22 @@ void forward_kinematics_result(std::ostream& out, const Geometry& geometry, cons
   fmt::print(out, "\n ITERATION = {}\n\n", format_i(result.iterations, 5));
   std::string lengths = " L=  ";
   for (int i = 0; i < 6; ++i) {
-    lengths += format_f(length(i), 12, 4);
+    lengths += ' ';
+    lengths += format_f(length(i), 11, 4);
   }
   out << lengths << "\n\n";
   out << "              EUx         EUy         EUz          fa          ss    vert-hgt\n";
   const Vector6d dof = pose_from_unknowns(geometry, result.w).to_vector();
   std::string w_line = " w=  ";
   for (int k = 0; k < 6; ++k) {
-    w_line += format_f(dof(k), 12, 6);
+    w_line += ' ';
+    w_line += format_f(dof(k), 11, 6);
   }
   out << w_line << "\n\n";
   std::string residuals = " Fi= ";
   for (int i = 0; i < 6; ++i) {
-    residuals += format_e(result.residual(i), 12, 4);
+    residuals += ' ';
+    residuals += format_e(result.residual(i), 11, 4);
   }
   out << residuals << '\n';
 }
