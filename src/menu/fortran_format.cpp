@@ -45,6 +45,9 @@ std::string format_f(double value, int width, int decimals) {
     return right_justify(non_finite(value), width);
   }
   std::string text = fmt::format("{:.{}f}", value, decimals);
+  if (decimals == 0) {
+    text += '.';  // Fw.0 still writes the point: F9.0 of 2.5 is "       2."
+  }
   if (std::signbit(value) && !text.starts_with('-')) {
     text.insert(0, 1, '-');  // fmt keeps the sign of -0.0 already; this is belt and braces
   }
