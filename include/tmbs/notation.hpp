@@ -22,6 +22,8 @@
 /// Units: inches [in], seconds [s], pounds force [lb], radians [rad].
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products and rotations: without it, cross() does not link
+#include <Eigen/LU>        // inverse(), determinant(), PartialPivLU
 
 namespace tmbs {
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <cmath>
 #include <limits>
 
 namespace tmbs {
@@ -32,8 +33,10 @@ RateMatrices rate_matrices(const Geometry& geometry, const ActuatorState& state,
   RateMatrices matrices;
   matrices.S = rate_matrix(geometry, state);
   const Eigen::PartialPivLU<Matrix6d> lu(matrices.S);
-  matrices.reciprocal_condition = lu.rcond();
-  if (!(matrices.reciprocal_condition >= kMinReciprocalCondition)) {  // also catches NaN
+  const double reciprocal_condition = lu.rcond();
+  // A zero pivot makes the estimate NaN: report it as 0, exactly singular.
+  matrices.reciprocal_condition = std::isfinite(reciprocal_condition) ? reciprocal_condition : 0.0;
+  if (!(matrices.reciprocal_condition >= kMinReciprocalCondition)) {
     matrices.status = Status::kSingularMatrix;
     matrices.S_inv.setConstant(std::numeric_limits<double>::quiet_NaN());
     matrices.D.setConstant(std::numeric_limits<double>::quiet_NaN());
