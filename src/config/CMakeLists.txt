@@ -1,6 +1,8 @@
-# Configuration: the embedded TMBS and the TOML configuration file.
+# Configuration: the embedded TMBS and the TOML configuration file (toml++, Debian's
+# libtomlplusplus-dev: a compiled library with a CMake package, target tomlplusplus::tomlplusplus).
+find_package(tomlplusplus 3 REQUIRED)
 file(GLOB TMBS_CONFIG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tmbs_config STATIC ${TMBS_CONFIG_SOURCES})
 add_library(tmbs::config ALIAS tmbs_config)
 target_include_directories(tmbs_config PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tmbs_config PUBLIC tmbs::core PRIVATE tmbs_warnings)
+target_link_libraries(tmbs_config PUBLIC tmbs::core PRIVATE tomlplusplus::tomlplusplus tmbs_warnings)

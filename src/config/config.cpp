@@ -1,12 +1,402 @@
 #include "config/config.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <initializer_list>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include <Eigen/SVD>
+#include <toml++/toml.h>
+
+#include "tmbs/jacobian.hpp"
+#include "tmbs/kinematics.hpp"
+
 namespace tmbs::config {
+namespace {
+
+/// Joints closer than this fraction of the largest joint radius count as coincident, and a
+/// joint set whose second singular value (after centring) is below this fraction of its first
+/// counts as collinear. 1e-9 is far above round-off (1e-16 relative) and far below any
+/// buildable spacing (the TMBS pairs are 18 in apart on 100 in circles).
+constexpr double kCoincidentFraction = 1e-9;
+
+/// An error raised while reading the TOML tree, caught in parse_config.
+struct ReadError {
+  std::string message;
+};
+
+const char* type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a floating-point number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    case toml::node_type::none:
+      break;
+  }
+  return "nothing";
+}
+
+/// Reads the TOML tree, prefixing each message with the source and line.
+class TreeReader {
+ public:
+  explicit TreeReader(std::string_view source_name) : source_name_(source_name) {}
+
+  [[noreturn]] void fail(const toml::node* node, const std::string& key,
+                         const std::string& problem) const {
+    std::string message(source_name_);
+    if (node != nullptr && node->source().begin.line > 0) {
+      message += ":" + std::to_string(node->source().begin.line);
+    }
+    message += ": ";
+    if (!key.empty()) {
+      message += "key '" + key + "': ";
+    }
+    message += problem;
+    throw ReadError{message};
+  }
+
+  /// Refuses keys of `table` not in `allowed`.
+  void check_keys(const toml::table& table, const std::string& path,
+                  std::initializer_list<std::string_view> allowed) const {
+    for (const auto& [key, node] : table) {
+      bool known = false;
+      for (const std::string_view name : allowed) {
+        known = known || key.str() == name;
+      }
+      if (!known) {
+        std::string list;
+        for (const std::string_view name : allowed) {
+          list += (list.empty() ? "" : ", ") + std::string(name);
+        }
+        fail(&node, join(path, std::string(key.str())), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  const toml::table* optional_table(const toml::table& parent, const std::string& path,
+                                    std::string_view key) const {
+    const toml::node* node = parent.get(key);
+    if (node == nullptr) {
+      return nullptr;
+    }
+    if (!node->is_table()) {
+      fail(node, join(path, std::string(key)),
+           std::string("expected a table, found ") + type_name(*node));
+    }
+    return node->as_table();
+  }
+
+  const toml::table& table(const toml::table& parent, const std::string& path,
+                           std::string_view key, const toml::node* where) const {
+    const toml::table* found = optional_table(parent, path, key);
+    if (found == nullptr) {
+      fail(where, join(path, std::string(key)), "missing table");
+    }
+    return *found;
+  }
+
+  double number_of(const toml::node& node, const std::string& key) const {
+    double value = 0.0;
+    if (node.is_floating_point() || node.is_integer()) {
+      // value<double>() converts an integer exactly where it can, else gives nothing.
+      value = node.value<double>().value_or(std::numeric_limits<double>::quiet_NaN());
+    } else {
+      fail(&node, key, std::string("expected a number, found ") + type_name(node));
+    }
+    if (!std::isfinite(value)) {
+      fail(&node, key, "the number must be finite");
+    }
+    return value;
+  }
+
+  double number(const toml::table& parent, const std::string& path, std::string_view key) const {
+    const toml::node* node = parent.get(key);
+    const std::string full_key = join(path, std::string(key));
+    if (node == nullptr) {
+      fail(&parent, full_key, "missing");
+    }
+    return number_of(*node, full_key);
+  }
+
+  const toml::array& array_of_size(const toml::node& node, const std::string& key,
+                                   std::size_t size) const {
+    const toml::array* array = node.as_array();
+    if (array == nullptr) {
+      fail(&node, key, std::string("expected an array, found ") + type_name(node));
+    }
+    if (array->size() != size) {
+      fail(&node, key,
+           "expected an array of " + std::to_string(size) + " elements, found " +
+               std::to_string(array->size()));
+    }
+    return *array;
+  }
+
+  Eigen::Vector3d vector3(const toml::node& node, const std::string& key) const {
+    const toml::array& array = array_of_size(node, key, 3);
+    Eigen::Vector3d vector;
+    for (int k = 0; k < 3; ++k) {
+      vector(k) = number_of(array[static_cast<std::size_t>(k)],
+                            key + "[" + std::to_string(k) + "]");
+    }
+    return vector;
+  }
+
+  Matrix36d joints(const toml::table& parent, const std::string& path,
+                   std::string_view key) const {
+    const toml::node* node = parent.get(key);
+    const std::string full_key = join(path, std::string(key));
+    if (node == nullptr) {
+      fail(&parent, full_key, "missing");
+    }
+    const toml::array& array = array_of_size(*node, full_key, kActuatorCount);
+    Matrix36d joints;
+    for (int i = 0; i < kActuatorCount; ++i) {
+      joints.col(i) = vector3(array[static_cast<std::size_t>(i)],
+                              full_key + "[" + std::to_string(i) + "]");
+    }
+    return joints;
+  }
+
+ private:
+  std::string_view source_name_;
+};
+
+/// Which keys described the joints, for the messages of validate_config.
+struct JointKeys {
+  std::string base;
+  std::string platform;
+};
+
+Config read_config(const toml::table& root, const TreeReader& reader, JointKeys& keys) {
+  reader.check_keys(root, "", {"geometry", "mass"});
+  Config config{};
+  const toml::table& geometry = reader.table(root, "", "geometry", nullptr);
+  reader.check_keys(geometry, "geometry", {"hgt", "dneutral", "circles", "joints", "stroke"});
+  const double hgt = reader.number(geometry, "geometry", "hgt");
+  const double dneutral = reader.number(geometry, "geometry", "dneutral");
+  const toml::table* circles = reader.optional_table(geometry, "geometry", "circles");
+  const toml::table* joints = reader.optional_table(geometry, "geometry", "joints");
+  if ((circles == nullptr) == (joints == nullptr)) {
+    reader.fail(&geometry, "geometry",
+                circles == nullptr
+                    ? "give the joints: a table [geometry.circles] (CONFIG's parameters) or "
+                      "[geometry.joints] (coordinates)"
+                    : "give either [geometry.circles] or [geometry.joints], not both");
+  }
+  if (circles != nullptr) {
+    const std::string path = "geometry.circles";
+    reader.check_keys(*circles, path,
+                      {"base_radius", "platform_radius", "base_half_spacing",
+                       "platform_half_spacing", "base_start_angle_deg",
+                       "platform_start_angle_deg"});
+    ConfigParameters parameters{};
+    parameters.base_radius = reader.number(*circles, path, "base_radius");
+    parameters.platform_radius = reader.number(*circles, path, "platform_radius");
+    parameters.base_half_spacing = reader.number(*circles, path, "base_half_spacing");
+    parameters.platform_half_spacing = reader.number(*circles, path, "platform_half_spacing");
+    parameters.base_start_angle_deg = reader.number(*circles, path, "base_start_angle_deg");
+    parameters.platform_start_angle_deg =
+        reader.number(*circles, path, "platform_start_angle_deg");
+    parameters.hgt = hgt;
+    parameters.dneutral = dneutral;
+    const auto check_circle = [&](double radius, double half_spacing, const std::string& which) {
+      if (!(radius > 0.0)) {
+        reader.fail(circles->get(which + "_radius"), path + "." + which + "_radius",
+                    "must be positive");
+      }
+      if (!(half_spacing >= 0.0 && half_spacing < radius)) {
+        reader.fail(circles->get(which + "_half_spacing"), path + "." + which + "_half_spacing",
+                    "must be at least 0 and less than " + which + "_radius");
+      }
+    };
+    check_circle(parameters.base_radius, parameters.base_half_spacing, "base");
+    check_circle(parameters.platform_radius, parameters.platform_half_spacing, "platform");
+    config.geometry = make_geometry(parameters);
+    keys = {path + " (base joints)", path + " (platform joints)"};
+  } else {
+    const std::string path = "geometry.joints";
+    reader.check_keys(*joints, path, {"base", "platform"});
+    config.geometry.p_BoBi_B = reader.joints(*joints, path, "base");
+    config.geometry.p_PoPi_P = reader.joints(*joints, path, "platform");
+    config.geometry.hgt = hgt;
+    config.geometry.dneutral = dneutral;
+    keys = {path + ".base", path + ".platform"};
+  }
+  if (const toml::table* stroke = reader.optional_table(geometry, "geometry", "stroke")) {
+    const std::string path = "geometry.stroke";
+    reader.check_keys(*stroke, path, {"min_length", "max_length"});
+    config.geometry.stroke = StrokeLimits{reader.number(*stroke, path, "min_length"),
+                                          reader.number(*stroke, path, "max_length")};
+  }
+
+  const toml::table& mass = reader.table(root, "", "mass", nullptr);
+  reader.check_keys(mass, "mass", {"inertia", "mass_menu", "mass_dynamics", "gravity"});
+  const toml::node* inertia = mass.get("inertia");
+  if (inertia == nullptr) {
+    reader.fail(&mass, "mass.inertia", "missing");
+  }
+  config.mass.inertia_P = reader.vector3(*inertia, "mass.inertia");
+  config.mass.mass_menu = reader.number(mass, "mass", "mass_menu");
+  config.mass.mass_dynamics = reader.number(mass, "mass", "mass_dynamics");
+  config.mass.gravity = reader.number(mass, "mass", "gravity");
+  return config;
+}
+
+std::optional<ConfigError> check_joint_set(const Matrix36d& joints, const std::string& key) {
+  if (!joints.allFinite()) {
+    return ConfigError{"key '" + key + "': the coordinates must be finite"};
+  }
+  const double scale = std::max(joints.colwise().norm().maxCoeff(), 1.0);
+  for (int i = 0; i < kActuatorCount; ++i) {
+    for (int j = i + 1; j < kActuatorCount; ++j) {
+      if ((joints.col(i) - joints.col(j)).norm() <= kCoincidentFraction * scale) {
+        return ConfigError{"key '" + key + "': joints " + std::to_string(i + 1) + " and " +
+                           std::to_string(j + 1) + " coincide"};
+      }
+    }
+  }
+  const Eigen::Vector3d centroid = joints.rowwise().mean();
+  const Matrix36d centred = joints.colwise() - centroid;
+  const Eigen::JacobiSVD<Matrix36d> svd(centred);
+  if (svd.singularValues()(1) <= kCoincidentFraction * svd.singularValues()(0)) {
+    return ConfigError{"key '" + key + "': the six joints are collinear"};
+  }
+  return std::nullopt;
+}
+
+std::optional<ConfigError> validate(const Config& config, const JointKeys& keys) {
+  const Geometry& geometry = config.geometry;
+  if (auto error = check_joint_set(geometry.p_BoBi_B, keys.base)) {
+    return error;
+  }
+  if (auto error = check_joint_set(geometry.p_PoPi_P, keys.platform)) {
+    return error;
+  }
+  const auto positive = [](double value, const std::string& key) -> std::optional<ConfigError> {
+    if (!std::isfinite(value)) {
+      return ConfigError{"key '" + key + "': the number must be finite"};
+    }
+    if (!(value > 0.0)) {
+      return ConfigError{"key '" + key + "': must be positive"};
+    }
+    return std::nullopt;
+  };
+  for (const auto& [value, key] :
+       {std::pair{geometry.hgt, "geometry.hgt"}, std::pair{geometry.dneutral, "geometry.dneutral"},
+        std::pair{config.mass.inertia_P.x(), "mass.inertia[0]"},
+        std::pair{config.mass.inertia_P.y(), "mass.inertia[1]"},
+        std::pair{config.mass.inertia_P.z(), "mass.inertia[2]"},
+        std::pair{config.mass.mass_menu, "mass.mass_menu"},
+        std::pair{config.mass.mass_dynamics, "mass.mass_dynamics"}}) {
+    if (auto error = positive(value, key)) {
+      return error;
+    }
+  }
+  if (!std::isfinite(config.mass.gravity)) {
+    return ConfigError{"key 'mass.gravity': the number must be finite"};
+  }
+  if (geometry.stroke) {
+    if (auto error = positive(geometry.stroke->min_length, "geometry.stroke.min_length")) {
+      return error;
+    }
+    if (auto error = positive(geometry.stroke->max_length, "geometry.stroke.max_length")) {
+      return error;
+    }
+    if (!(geometry.stroke->min_length < geometry.stroke->max_length)) {
+      return ConfigError{
+          "key 'geometry.stroke': min_length must be less than max_length"};
+    }
+  }
+  const ActuatorState neutral = actuator_state(geometry, Pose::neutral());
+  if (!(neutral.length.minCoeff() > 0.0)) {
+    return ConfigError{"key 'geometry': an actuator has zero length at the neutral pose"};
+  }
+  const RateMatrices matrices =
+      rate_matrices(geometry, neutral, config.mass.inertia_P, config.mass.mass_menu);
+  if (matrices.status != Status::kOk) {
+    return ConfigError{
+        "key 'geometry': the rate matrix S is singular at the neutral pose (no six actuators "
+        "can hold the platform there)"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 Config default_config() { return Config{tmbs_geometry(), tmbs_mass_properties()}; }
 
+std::optional<ConfigError> validate_config(const Config& config) {
+  return validate(config, JointKeys{"geometry (base joints)", "geometry (platform joints)"});
+}
+
+std::variant<Config, ConfigError> parse_config(std::string_view toml_text,
+                                               std::string_view source_name) {
+  const TreeReader reader(source_name);
+  try {
+    const toml::table root = toml::parse(toml_text, source_name);
+    JointKeys keys;
+    Config config = read_config(root, reader, keys);
+    if (auto error = validate(config, keys)) {
+      error->message = std::string(source_name) + ": " + error->message;
+      return *error;
+    }
+    return config;
+  } catch (const toml::parse_error& error) {
+    return ConfigError{std::string(source_name) + ":" +
+                       std::to_string(error.source().begin.line) +
+                       ": not valid TOML: " + std::string(error.description())};
+  } catch (const ReadError& error) {
+    return ConfigError{error.message};
+  } catch (const std::exception& error) {
+    return ConfigError{std::string(source_name) + ": " + error.what()};
+  }
+}
+
 std::variant<Config, ConfigError> load_config_file(const std::string& path) {
-  return ConfigError{"cannot read configuration file \"" + path +
-                     "\": configuration files are not supported yet"};
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                       &std::fclose);
+  if (!file) {
+    return ConfigError{"cannot read configuration file \"" + path + "\": " +
+                       std::strerror(errno)};
+  }
+  std::string text;
+  char chunk[4096];
+  std::size_t count = 0;
+  while ((count = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
+    text.append(chunk, count);
+    if (text.size() > kMaxConfigFileBytes) {
+      return ConfigError{"configuration file \"" + path + "\" is larger than " +
+                         std::to_string(kMaxConfigFileBytes) + " bytes"};
+    }
+  }
+  if (std::ferror(file.get()) != 0) {
+    return ConfigError{"cannot read configuration file \"" + path + "\": read error"};
+  }
+  return parse_config(text, path);
 }
 
 }  // namespace tmbs::config

@@ -1,0 +1,215 @@
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <string>
+#include <variant>
+
+#include "config/config.hpp"
+#include "eigen_testing.hpp"
+#include "tmbs/kinematics.hpp"
+
+namespace tmbs::config {
+namespace {
+
+const std::string kTmbsFile = std::string(TMBS_SOURCE_DIR) + "/data/tmbs.toml";
+
+Config load_or_fail(const std::string& path) {
+  auto loaded = load_config_file(path);
+  if (const auto* error = std::get_if<ConfigError>(&loaded)) {
+    ADD_FAILURE() << error->message;
+    return default_config();
+  }
+  return std::get<Config>(loaded);
+}
+
+/// The message of a configuration that must be refused ("" if it was accepted).
+std::string error_of(const std::string& text) {
+  auto parsed = parse_config(text, "test.toml");
+  if (const auto* error = std::get_if<ConfigError>(&parsed)) {
+    return error->message;
+  }
+  return "";
+}
+
+void expect_same(const Config& a, const Config& b) {
+  // Bit for bit: the file holds the shortest round-trip decimals of the embedded values.
+  EXPECT_EQ(a.geometry.p_BoBi_B, b.geometry.p_BoBi_B);
+  EXPECT_EQ(a.geometry.p_PoPi_P, b.geometry.p_PoPi_P);
+  EXPECT_EQ(a.geometry.hgt, b.geometry.hgt);
+  EXPECT_EQ(a.geometry.dneutral, b.geometry.dneutral);
+  EXPECT_EQ(a.geometry.stroke.has_value(), b.geometry.stroke.has_value());
+  EXPECT_EQ(a.mass.inertia_P, b.mass.inertia_P);
+  EXPECT_EQ(a.mass.mass_menu, b.mass.mass_menu);
+  EXPECT_EQ(a.mass.mass_dynamics, b.mass.mass_dynamics);
+  EXPECT_EQ(a.mass.gravity, b.mass.gravity);
+}
+
+/// The geometry and mass tables of data/tmbs.toml with `geometry_tables` in place of
+/// [geometry.circles].
+std::string with_geometry(const std::string& geometry_tables, const std::string& extra = "") {
+  return "[geometry]\nhgt = 125.73\ndneutral = 160.0033\n" + extra + geometry_tables +
+         "\n[mass]\ninertia = [59000.0, 59000.0, 118000.0]\nmass_menu = 468.75\n"
+         "mass_dynamics = 192.0\ngravity = 386.4\n";
+}
+
+const std::string kCircles =
+    "[geometry.circles]\nbase_radius = 125.0\nplatform_radius = 100.0\n"
+    "base_half_spacing = 9.0\nplatform_half_spacing = 9.0\nbase_start_angle_deg = 0.0\n"
+    "platform_start_angle_deg = -60.0\n";
+
+std::string joints_table(const Matrix36d& base, const Matrix36d& platform) {
+  const auto rows = [](const Matrix36d& joints) {
+    std::string text = "[";
+    for (int i = 0; i < kActuatorCount; ++i) {
+      text += fmt::format("{}[{}, {}, {}]", i == 0 ? "" : ", ", joints(0, i), joints(1, i),
+                          joints(2, i));
+    }
+    return text + "]";
+  };
+  return "[geometry.joints]\nbase = " + rows(base) + "\nplatform = " + rows(platform) + "\n";
+}
+
+TEST(ConfigFile, DataTmbsTomlIsTheEmbeddedDefault) {
+  expect_same(load_or_fail(kTmbsFile), default_config());
+}
+
+TEST(ConfigFile, TheEmbeddedDefaultIsValid) {
+  const auto error = validate_config(default_config());
+  EXPECT_FALSE(error.has_value()) << error->message;
+}
+
+TEST(ConfigFile, JointCoordinatesGivenDirectlyAreReadExactly) {
+  const Geometry tmbs = tmbs_geometry();
+  // fmt "{}" writes each coordinate in shortest round-trip form, so it reads back exactly.
+  auto parsed = parse_config(with_geometry(joints_table(tmbs.p_BoBi_B, tmbs.p_PoPi_P)), "j");
+  ASSERT_TRUE(std::holds_alternative<Config>(parsed)) << std::get<ConfigError>(parsed).message;
+  const Config& config = std::get<Config>(parsed);
+  EXPECT_EQ(config.geometry.p_BoBi_B, tmbs.p_BoBi_B);
+  EXPECT_EQ(config.geometry.p_PoPi_P, tmbs.p_PoPi_P);
+  EXPECT_EQ(config.geometry.hgt, 125.73);
+}
+
+TEST(ConfigFile, IntegersAreAcceptedAsNumbers) {
+  std::string text = with_geometry(kCircles);
+  text.replace(text.find("125.0"), 5, "125");
+  auto parsed = parse_config(text, "i");
+  ASSERT_TRUE(std::holds_alternative<Config>(parsed)) << std::get<ConfigError>(parsed).message;
+  EXPECT_EQ(std::get<Config>(parsed).geometry.p_BoBi_B, tmbs_geometry().p_BoBi_B);
+}
+
+TEST(ConfigFile, ATmbsScaledByTwoHasExactlyTwiceTheLengths) {
+  const std::string text =
+      "[geometry]\nhgt = 251.45999999999998\ndneutral = 320.0066\n"
+      "[geometry.circles]\nbase_radius = 250.0\nplatform_radius = 200.0\n"
+      "base_half_spacing = 18.0\nplatform_half_spacing = 18.0\nbase_start_angle_deg = 0.0\n"
+      "platform_start_angle_deg = -60.0\n"
+      "[mass]\ninertia = [59000.0, 59000.0, 118000.0]\nmass_menu = 468.75\n"
+      "mass_dynamics = 192.0\ngravity = 386.4\n";
+  auto parsed = parse_config(text, "scaled");
+  ASSERT_TRUE(std::holds_alternative<Config>(parsed)) << std::get<ConfigError>(parsed).message;
+  const Geometry& scaled = std::get<Config>(parsed).geometry;
+  const Geometry tmbs = tmbs_geometry();
+  ASSERT_EQ(scaled.hgt, 2.0 * tmbs.hgt);
+  // Scaling by a power of two is exact in binary floating point: every product, sum and
+  // square root of the length computation scales exactly, so the lengths are exactly twice.
+  Pose pose{Eigen::Vector3d(0.1, -0.05, 0.2), Eigen::Vector3d(3.0, -4.0, 5.0)};
+  const Vector6d tmbs_length = actuator_lengths(tmbs, pose);
+  pose.offset *= 2.0;
+  EXPECT_EQ(actuator_lengths(scaled, pose), 2.0 * tmbs_length);
+}
+
+TEST(ConfigFile, StrokeLimitsAreRead) {
+  auto parsed = parse_config(
+      with_geometry(kCircles, "[geometry.stroke]\nmin_length = 130\nmax_length = 190.5\n"), "s");
+  ASSERT_TRUE(std::holds_alternative<Config>(parsed)) << std::get<ConfigError>(parsed).message;
+  const auto& stroke = std::get<Config>(parsed).geometry.stroke;
+  ASSERT_TRUE(stroke.has_value());
+  EXPECT_EQ(stroke->min_length, 130.0);
+  EXPECT_EQ(stroke->max_length, 190.5);
+}
+
+TEST(ConfigFile, AMissingFileIsNamed) {
+  auto loaded = load_config_file("/nonexistent/tmbs.toml");
+  ASSERT_TRUE(std::holds_alternative<ConfigError>(loaded));
+  EXPECT_NE(std::get<ConfigError>(loaded).message.find("/nonexistent/tmbs.toml"),
+            std::string::npos);
+}
+
+struct InvalidCase {
+  const char* what;
+  std::string text;
+  const char* message;  // a part of the expected message
+};
+
+TEST(ConfigFile, InvalidFilesAreRefusedWithTheKeyAndTheProblem) {
+  std::string unknown = with_geometry(kCircles);
+  unknown.insert(unknown.find("mass_menu"), "masss = 1\n");
+  std::string string_value = with_geometry(kCircles);
+  string_value.replace(string_value.find("125.73"), 6, "\"tall\"");
+  std::string infinite = with_geometry(kCircles);
+  infinite.replace(infinite.find("160.0033"), 8, "inf");
+  std::string nan_value = with_geometry(kCircles);
+  nan_value.replace(nan_value.find("192.0"), 5, "nan");
+  std::string missing = with_geometry(kCircles);
+  missing.erase(missing.find("dneutral = 160.0033\n"), 20);
+  std::string zero_mass = with_geometry(kCircles);
+  zero_mass.replace(zero_mass.find("468.75"), 6, "0.0");
+  std::string negative_inertia = with_geometry(kCircles);
+  negative_inertia.replace(negative_inertia.find("118000.0"), 8, "-1.0");
+  std::string short_inertia = with_geometry(kCircles);
+  short_inertia.replace(short_inertia.find("[59000.0, 59000.0, 118000.0]"), 28, "[1.0, 2.0]");
+  std::string wide_spacing = with_geometry(kCircles);
+  wide_spacing.replace(wide_spacing.find("base_half_spacing = 9.0"), 23,
+                       "base_half_spacing = 130.0");
+  std::string zero_spacing = with_geometry(kCircles);
+  zero_spacing.replace(zero_spacing.find("platform_half_spacing = 9.0"), 27,
+                       "platform_half_spacing = 0.0");
+
+  const Geometry tmbs = tmbs_geometry();
+  Matrix36d coincident = tmbs.p_BoBi_B;
+  coincident.col(4) = coincident.col(1);
+  Matrix36d collinear;
+  collinear << -50, -30, -10, 10, 30, 50, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0;
+  Matrix36d radial = tmbs.p_PoPi_P;  // platform joints above their base joints: legs vertical
+  radial.topRows<2>() = tmbs.p_BoBi_B.topRows<2>();
+
+  const InvalidCase cases[] = {
+      {"not TOML", "[geometry\nhgt = 1", "not valid TOML"},
+      {"unknown key", unknown, "key 'mass.masss': unknown key"},
+      {"unknown table", with_geometry(kCircles) + "[extra]\n", "key 'extra': unknown key"},
+      {"wrong type", string_value, "key 'geometry.hgt': expected a number, found a string"},
+      {"infinite", infinite, "key 'geometry.dneutral': the number must be finite"},
+      {"NaN", nan_value, "key 'mass.mass_dynamics': the number must be finite"},
+      {"missing key", missing, "key 'geometry.dneutral': missing"},
+      {"missing table", "[mass]\nmass_menu = 1.0\n", "key 'geometry': missing table"},
+      {"no joints", with_geometry(""), "give the joints"},
+      {"both joint tables", with_geometry(kCircles + joints_table(tmbs.p_BoBi_B, tmbs.p_PoPi_P)),
+       "not both"},
+      {"zero mass", zero_mass, "key 'mass.mass_menu': must be positive"},
+      {"negative inertia", negative_inertia, "key 'mass.inertia[2]': must be positive"},
+      {"short inertia", short_inertia, "key 'mass.inertia': expected an array of 3 elements"},
+      {"spacing beyond radius", wide_spacing,
+       "key 'geometry.circles.base_half_spacing': must be at least 0 and less than base_radius"},
+      {"zero spacing", zero_spacing, "geometry.circles (platform joints)': joints 1 and 2 coincide"},
+      {"coincident joints", with_geometry(joints_table(coincident, tmbs.p_PoPi_P)),
+       "key 'geometry.joints.base': joints 2 and 5 coincide"},
+      {"collinear joints", with_geometry(joints_table(tmbs.p_BoBi_B, collinear)),
+       "key 'geometry.joints.platform': the six joints are collinear"},
+      {"five joints", with_geometry("[geometry.joints]\nbase = [[1,0,0]]\nplatform = []\n"),
+       "key 'geometry.joints.base': expected an array of 6 elements, found 1"},
+      {"singular S", with_geometry(joints_table(tmbs.p_BoBi_B, radial)),
+       "rate matrix S is singular at the neutral pose"},
+      {"stroke reversed",
+       with_geometry(kCircles, "[geometry.stroke]\nmin_length = 190\nmax_length = 130\n"),
+       "min_length must be less than max_length"},
+  };
+  for (const InvalidCase& test : cases) {
+    const std::string message = error_of(test.text);
+    EXPECT_NE(message.find(test.message), std::string::npos)
+        << test.what << ": expected \"" << test.message << "\" in \"" << message << "\"";
+    EXPECT_EQ(message.rfind("test.toml", 0), 0u) << test.what << ": " << message;
+  }
+}
+
+}  // namespace
+}  // namespace tmbs::config
