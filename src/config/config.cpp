@@ -9,8 +9,8 @@
 #include <memory>
 #include <sstream>
 
-#include <Eigen/SVD>
 #include <toml++/toml.h>
+#include <Eigen/SVD>
 
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
@@ -87,7 +87,8 @@ class TreeReader {
         for (const std::string_view name : allowed) {
           list += (list.empty() ? "" : ", ") + std::string(name);
         }
-        fail(&node, join(path, std::string(key.str())), "unknown key (expected one of: " + list + ")");
+        fail(&node, join(path, std::string(key.str())),
+             "unknown key (expected one of: " + list + ")");
       }
     }
   }
@@ -109,8 +110,8 @@ class TreeReader {
     return node->as_table();
   }
 
-  const toml::table& table(const toml::table& parent, const std::string& path,
-                           std::string_view key, const toml::node* where) const {
+  const toml::table& table(const toml::table& parent, const std::string& path, std::string_view key,
+                           const toml::node* where) const {
     const toml::table* found = optional_table(parent, path, key);
     if (found == nullptr) {
       fail(where, join(path, std::string(key)), "missing table");
@@ -159,14 +160,13 @@ class TreeReader {
     const toml::array& array = array_of_size(node, key, 3);
     Eigen::Vector3d vector;
     for (int k = 0; k < 3; ++k) {
-      vector(k) = number_of(array[static_cast<std::size_t>(k)],
-                            key + "[" + std::to_string(k) + "]");
+      vector(k) =
+          number_of(array[static_cast<std::size_t>(k)], key + "[" + std::to_string(k) + "]");
     }
     return vector;
   }
 
-  Matrix36d joints(const toml::table& parent, const std::string& path,
-                   std::string_view key) const {
+  Matrix36d joints(const toml::table& parent, const std::string& path, std::string_view key) const {
     const toml::node* node = parent.get(key);
     const std::string full_key = join(path, std::string(key));
     if (node == nullptr) {
@@ -175,8 +175,8 @@ class TreeReader {
     const toml::array& array = array_of_size(*node, full_key, kActuatorCount);
     Matrix36d joints;
     for (int i = 0; i < kActuatorCount; ++i) {
-      joints.col(i) = vector3(array[static_cast<std::size_t>(i)],
-                              full_key + "[" + std::to_string(i) + "]");
+      joints.col(i) =
+          vector3(array[static_cast<std::size_t>(i)], full_key + "[" + std::to_string(i) + "]");
     }
     return joints;
   }
@@ -209,18 +209,17 @@ Config read_config(const toml::table& root, const TreeReader& reader, JointKeys&
   }
   if (circles != nullptr) {
     const std::string path = "geometry.circles";
-    reader.check_keys(*circles, path,
-                      {"base_radius", "platform_radius", "base_half_spacing",
-                       "platform_half_spacing", "base_start_angle_deg",
-                       "platform_start_angle_deg"});
+    reader.check_keys(
+        *circles, path,
+        {"base_radius", "platform_radius", "base_half_spacing", "platform_half_spacing",
+         "base_start_angle_deg", "platform_start_angle_deg"});
     ConfigParameters parameters{};
     parameters.base_radius = reader.number(*circles, path, "base_radius");
     parameters.platform_radius = reader.number(*circles, path, "platform_radius");
     parameters.base_half_spacing = reader.number(*circles, path, "base_half_spacing");
     parameters.platform_half_spacing = reader.number(*circles, path, "platform_half_spacing");
     parameters.base_start_angle_deg = reader.number(*circles, path, "base_start_angle_deg");
-    parameters.platform_start_angle_deg =
-        reader.number(*circles, path, "platform_start_angle_deg");
+    parameters.platform_start_angle_deg = reader.number(*circles, path, "platform_start_angle_deg");
     parameters.hgt = hgt;
     parameters.dneutral = dneutral;
     const auto check_circle = [&](double radius, double half_spacing, const std::string& which) {
@@ -327,8 +326,7 @@ std::optional<ConfigError> validate(const Config& config, const JointKeys& keys)
       return error;
     }
     if (!(geometry.stroke->min_length < geometry.stroke->max_length)) {
-      return ConfigError{
-          "key 'geometry.stroke': min_length must be less than max_length"};
+      return ConfigError{"key 'geometry.stroke': min_length must be less than max_length"};
     }
   }
   const ActuatorState neutral = actuator_state(geometry, Pose::neutral());
@@ -366,8 +364,7 @@ std::variant<Config, ConfigError> parse_config(std::string_view toml_text,
     }
     return config;
   } catch (const toml::parse_error& error) {
-    return ConfigError{std::string(source_name) + ":" +
-                       std::to_string(error.source().begin.line) +
+    return ConfigError{std::string(source_name) + ":" + std::to_string(error.source().begin.line) +
                        ": not valid TOML: " + std::string(error.description())};
   } catch (const ReadError& error) {
     return ConfigError{error.message};
@@ -380,8 +377,7 @@ std::variant<Config, ConfigError> load_config_file(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                        &std::fclose);
   if (!file) {
-    return ConfigError{"cannot read configuration file \"" + path + "\": " +
-                       std::strerror(errno)};
+    return ConfigError{"cannot read configuration file \"" + path + "\": " + std::strerror(errno)};
   }
   std::string text;
   char chunk[4096];

@@ -1,0 +1,290 @@
+#include "cli/csv_reader.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+namespace tmbs::cli {
+namespace {
+
+/// Bytes read from a file at a time [bytes].
+constexpr std::size_t kReadChunkBytes = std::size_t{1} << 20;
+
+bool is_space(char c) { return c == ' ' || c == '\t'; }
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && (is_space(text.front()) || text.front() == '\r')) {
+    text.remove_prefix(1);
+  }
+  while (!text.empty() && (is_space(text.back()) || text.back() == '\r')) {
+    text.remove_suffix(1);
+  }
+  return text;
+}
+
+}  // namespace
+
+CsvReader::CsvReader(std::string_view bytes, std::size_t max_record_bytes)
+    : max_record_bytes_(max_record_bytes), data_(bytes.data()), end_(bytes.size()), eof_(true) {}
+
+CsvReader::CsvReader(std::FILE* file, std::size_t max_record_bytes)
+    : file_(file), max_record_bytes_(max_record_bytes) {
+  buffer_.resize(max_record_bytes_ + 2 + kReadChunkBytes);
+  data_ = buffer_.data();
+}
+
+CsvReadStatus CsvReader::fail(std::string message) {
+  failed_ = true;
+  error_ = std::move(message);
+  return CsvReadStatus::kError;
+}
+
+bool CsvReader::refill() {
+  if (eof_ || file_ == nullptr) {
+    eof_ = true;
+    return true;
+  }
+  if (begin_ > 0) {
+    std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
+    end_ -= begin_;
+    begin_ = 0;
+  }
+  const std::size_t count = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_);
+  end_ += count;
+  if (count == 0) {
+    if (std::ferror(file_) != 0) {
+      error_ = std::string("read error: ") + std::strerror(errno);
+      return false;
+    }
+    eof_ = true;
+  }
+  return true;
+}
+
+CsvReadStatus CsvReader::next() {
+  if (failed_) {
+    return CsvReadStatus::kError;
+  }
+  for (;;) {
+    // Find the end of the record at begin_: the first line break outside quotes (any line
+    // break, for a comment).
+    std::size_t scan = begin_;
+    std::size_t line_breaks = 0;
+    bool in_quotes = false;
+    bool decided = false;  // whether the first non-blank character has been seen
+    bool comment = false;
+    bool blank = true;
+    std::size_t record_end = 0;
+    for (;;) {
+      const void* found = scan < end_ ? std::memchr(data_ + scan, '\n', end_ - scan) : nullptr;
+      const std::size_t stop =
+          found != nullptr ? static_cast<std::size_t>(static_cast<const char*>(found) - data_)
+                           : end_;
+      if (!decided) {
+        for (std::size_t p = scan; p < stop; ++p) {
+          if (!is_space(data_[p]) && data_[p] != '\r') {
+            decided = true;
+            blank = false;
+            comment = data_[p] == '#';
+            break;
+          }
+        }
+      }
+      if (!comment) {
+        const char* quote = data_ + scan;
+        const char* const segment_end = data_ + stop;
+        while (quote < segment_end &&
+               (quote = static_cast<const char*>(std::memchr(
+                    quote, '"', static_cast<std::size_t>(segment_end - quote)))) != nullptr) {
+          in_quotes = !in_quotes;
+          ++quote;
+        }
+      }
+      if (stop - begin_ > max_record_bytes_) {
+        record_line_ = next_line_;
+        return fail("line " + std::to_string(next_line_) + " is longer than " +
+                    std::to_string(max_record_bytes_) + " bytes");
+      }
+      if (found != nullptr) {
+        decided = true;
+        if (!in_quotes) {
+          record_end = stop;
+          break;
+        }
+        ++line_breaks;
+        scan = stop + 1;
+        continue;
+      }
+      if (eof_) {
+        if (begin_ == end_) {
+          return CsvReadStatus::kEnd;
+        }
+        if (in_quotes) {
+          record_line_ = next_line_;
+          return fail("line " + std::to_string(next_line_) + ": a quoted field is not closed");
+        }
+        record_end = end_;
+        break;
+      }
+      const std::size_t offset = begin_;
+      if (!refill()) {
+        record_line_ = next_line_;
+        return fail(error_);
+      }
+      scan = stop - offset;
+    }
+
+    const std::string_view record(data_ + begin_, record_end - begin_);
+    record_line_ = next_line_;
+    next_line_ += line_breaks + 1;
+    begin_ = record_end < end_ ? record_end + 1 : end_;
+    if (blank || comment) {
+      continue;
+    }
+    if (!split(record)) {
+      return CsvReadStatus::kError;
+    }
+    return CsvReadStatus::kRecord;
+  }
+}
+
+bool CsvReader::split(std::string_view record) {
+  if (!record.empty() && record.back() == '\r') {
+    record.remove_suffix(1);
+  }
+  fields_.clear();
+  unquoted_.clear();
+  unquoted_.reserve(record.size());  // unescaped text is never longer: views stay valid
+  const std::size_t n = record.size();
+  std::size_t i = 0;
+  for (;;) {
+    std::size_t lead = i;
+    while (lead < n && is_space(record[lead])) {
+      ++lead;
+    }
+    if (lead < n && record[lead] == '"') {
+      i = lead + 1;
+      const std::size_t start = unquoted_.size();
+      for (;;) {
+        if (i >= n) {
+          fail("line " + std::to_string(record_line_) + ": a quoted field is not closed");
+          return false;
+        }
+        const char c = record[i];
+        if (c == '"') {
+          if (i + 1 < n && record[i + 1] == '"') {
+            unquoted_.push_back('"');
+            i += 2;
+            continue;
+          }
+          ++i;
+          break;
+        }
+        unquoted_.push_back(c);
+        ++i;
+      }
+      fields_.emplace_back(unquoted_.data() + start, unquoted_.size() - start);
+      while (i < n && is_space(record[i])) {
+        ++i;
+      }
+      if (i == n) {
+        return true;
+      }
+      if (record[i] != ',') {
+        fail("line " + std::to_string(record_line_) + ", field " + std::to_string(fields_.size()) +
+             ": text after the closing quote");
+        return false;
+      }
+      ++i;
+      if (i == n) {
+        fields_.emplace_back();
+        return true;
+      }
+      continue;
+    }
+    const std::size_t comma = record.find(',', i);
+    if (comma == std::string_view::npos) {
+      fields_.push_back(record.substr(i));
+      return true;
+    }
+    fields_.push_back(record.substr(i, comma - i));
+    i = comma + 1;
+  }
+}
+
+NumberParse parse_number(std::string_view field, double& value) {
+  field = trim(field);
+  if (field.empty()) {
+    return NumberParse::kEmpty;
+  }
+  if (field.front() == '+') {
+    field.remove_prefix(1);
+    if (field.empty() || field.front() == '-' || field.front() == '+') {
+      return NumberParse::kNotANumber;
+    }
+  }
+  const char* const last = field.data() + field.size();
+  const auto [end, error] = std::from_chars(field.data(), last, value);
+  if (error == std::errc::result_out_of_range) {
+    return NumberParse::kNonFinite;  // beyond the range of a double
+  }
+  if (error != std::errc() || end != last) {
+    return NumberParse::kNotANumber;
+  }
+  if (!std::isfinite(value)) {
+    return NumberParse::kNonFinite;
+  }
+  return NumberParse::kOk;
+}
+
+std::string_view column_name(std::string_view title) {
+  title = trim(title);
+  if (!title.empty() && title.back() == ']') {
+    const std::size_t open = title.rfind('[');
+    if (open != std::string_view::npos) {
+      return trim(title.substr(0, open));
+    }
+  }
+  return title;
+}
+
+std::string_view column_unit(std::string_view title) {
+  title = trim(title);
+  if (!title.empty() && title.back() == ']') {
+    const std::size_t open = title.rfind('[');
+    if (open != std::string_view::npos) {
+      return trim(title.substr(open + 1, title.size() - open - 2));
+    }
+  }
+  return {};
+}
+
+CsvHeader::CsvHeader(std::span<const std::string_view> titles) {
+  titles_.reserve(titles.size());
+  names_.reserve(titles.size());
+  for (const std::string_view title : titles) {
+    titles_.emplace_back(trim(title));
+    names_.emplace_back(column_name(title));
+  }
+}
+
+std::optional<std::size_t> CsvHeader::find(std::string_view name) const {
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    if (names_[i] == name) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+std::size_t CsvHeader::count(std::string_view name) const {
+  std::size_t found = 0;
+  for (const std::string& column : names_) {
+    found += column == name ? std::size_t{1} : std::size_t{0};
+  }
+  return found;
+}
+
+}  // namespace tmbs::cli
