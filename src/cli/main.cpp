@@ -21,6 +21,11 @@ int main(int argc, char** argv) {
                  "(default: the report's TMBS)");
   app.require_subcommand(0, 1);
   tmbs::cli::add_menu_command(app, context);
+  for (CLI::App* menu :  // `tmbs menu --config F` as well as `tmbs --config F menu`
+       app.get_subcommands([](const CLI::App* command) { return command->get_name() == "menu"; })) {
+    menu->add_option("--config", context.config_path,
+                     "TOML file with the platform's geometry and mass properties");
+  }
   tmbs::cli::add_batch_commands(app, context);
   tmbs::cli::add_dynamics_commands(app, context);
 

@@ -110,8 +110,13 @@ void TableWriter::write_header() {
 void TableWriter::write_cell_text(const Cell& cell, std::size_t column) {
   const std::size_t width = text_widths_[column];
   if (const auto* value = std::get_if<double>(&cell)) {
-    fmt::format_to(std::back_inserter(buffer_), "{:>{}.{}f}", *value, width,
-                   columns_[column].text_decimals);
+    if (columns_[column].text_exponent) {
+      fmt::format_to(std::back_inserter(buffer_), "{:>{}.{}e}", *value, width,
+                     columns_[column].text_decimals);
+    } else {
+      fmt::format_to(std::back_inserter(buffer_), "{:>{}.{}f}", *value, width,
+                     columns_[column].text_decimals);
+    }
   } else if (const auto* integer = std::get_if<long long>(&cell)) {
     fmt::format_to(std::back_inserter(buffer_), "{:>{}}", *integer, width);
   } else if (const auto* flag = std::get_if<bool>(&cell)) {

@@ -20,12 +20,14 @@ enum class OutputFormat { kText, kCsv, kJson };
 /// Parses "text", "csv" or "json".
 bool parse_output_format(std::string_view name, OutputFormat& format);
 
-/// A column: its name (the report's, e.g. "L1"), its unit ("in", "rad/s", "" for none) and
-/// the decimals it shows in text output.
+/// A column: its name (the report's, e.g. "L1"), its unit ("in", "rad/s", "" for none), the
+/// decimals it shows in text output, and whether text shows it in exponent form (for values
+/// such as residuals that span many orders of magnitude).
 struct Column {
   std::string name;
   std::string unit;
   int text_decimals = 6;
+  bool text_exponent = false;
 };
 
 /// One value of a row. Strings are passed-through fields and words such as a status.

@@ -1,0 +1,77 @@
+#pragma once
+/// \file
+/// The input rows of a batch command: groups of six numbers (a pose, six lengths, six forces,
+/// six rates) from options (`--pose 0.349,0,0,0,0,0`) or from the named columns of a CSV file
+/// or standard input (`--input poses.csv`, `--input -`), with the other columns passed through.
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cli/csv_reader.hpp"
+#include "tmbs/notation.hpp"
+
+namespace tmbs::cli {
+
+/// Six values that a command reads: their column names and, when given, the option's value.
+struct InputGroup {
+  std::array<std::string_view, 6> columns;  // e.g. EUx, EUy, EUz, X, Y, Z
+  std::string_view option;                  // e.g. "--pose", for messages
+  std::optional<Vector6d> value;            // the option's value, if given
+};
+
+/// Parses "a,b,c,d,e,f" (exactly `count` finite numbers); the message names the option.
+bool parse_values(std::string_view text, std::string_view option, std::span<double> values,
+                  std::string& error);
+/// The same into a Vector6d.
+bool parse_vector6(std::string_view text, std::string_view option, Vector6d& values,
+                   std::string& error);
+
+/// Rows of input: one from the options alone, or one per data row of a CSV source.
+class BatchInput {
+ public:
+  /// Opens `path` ("-" is standard input; "" means the options alone) and reads its header.
+  /// Returns nothing, with `error` set, if the file cannot be opened or the header lacks a
+  /// column that no option supplies.
+  static std::unique_ptr<BatchInput> open(const std::string& path,
+                                          std::span<const InputGroup> groups, std::string& error);
+  ~BatchInput();
+  BatchInput(const BatchInput&) = delete;
+  BatchInput& operator=(const BatchInput&) = delete;
+
+  /// Titles of the passed-through columns, in input order.
+  const std::vector<std::string>& passthrough_titles() const { return passthrough_titles_; }
+
+  /// What next() found.
+  enum class Status { kRow, kEnd, kError };
+  /// Reads the next row: `values[g]` for group g and the passed-through fields (valid until the
+  /// next call). On kError, error() names the line and the column.
+  Status next(std::span<Vector6d> values);
+  std::span<const std::string_view> passthrough() const { return passthrough_; }
+  const std::string& error() const { return error_; }
+  /// The line of the current row (0 for the options alone).
+  std::size_t line() const { return reader_ ? reader_->line() : 0; }
+
+ private:
+  BatchInput() = default;
+
+  std::FILE* file_ = nullptr;
+  bool owns_file_ = false;
+  std::unique_ptr<CsvReader> reader_;  // none: one row from the options
+  bool options_row_done_ = false;
+  CsvHeader header_;
+  std::vector<InputGroup> groups_;
+  std::vector<std::array<std::size_t, 6>> group_columns_;  // per group; empty -> option value
+  std::vector<bool> group_from_file_;
+  std::vector<std::size_t> passthrough_columns_;
+  std::vector<std::string> passthrough_titles_;
+  std::vector<std::string_view> passthrough_;
+  std::string error_;
+};
+
+}  // namespace tmbs::cli
