@@ -32,7 +32,7 @@ constexpr std::array<std::string_view, 6> kRateColumns = {"WX", "WY", "WZ", "VX"
 
 /// Options every batch command has.
 struct CommonOptions {
-  std::string input;          // --input FILE or -
+  std::string input;            // --input FILE or -
   std::string format = "auto";  // --format
 };
 
@@ -161,7 +161,8 @@ int run_rows(std::string_view command, const CommonOptions& options,
     if (input->line() == 0) {
       fmt::print(stderr, "tmbs {}: {}\n", command, message);
     } else {
-      fmt::print(stderr, "tmbs {}: {} of {} rows failed (the first on line {}); see the status "
+      fmt::print(stderr,
+                 "tmbs {}: {} of {} rows failed (the first on line {}); see the status "
                  "column\n",
                  command, failed_rows, rows, first_failed_line);
     }
@@ -354,8 +355,7 @@ int run_jacobian(const CommandContext& context, const PoseOptions& options) {
           return false;
         }
         // D is symmetric positive definite where S is regular; eigenvalues ascending.
-        const Eigen::SelfAdjointEigenSolver<Matrix6d> solver(matrices.D,
-                                                             Eigen::EigenvaluesOnly);
+        const Eigen::SelfAdjointEigenSolver<Matrix6d> solver(matrices.D, Eigen::EigenvaluesOnly);
         put_vector(cells, solver.eigenvalues());
         return true;
       });
@@ -423,36 +423,35 @@ int run_pose(const CommandContext& context, const PoseFromLengthsOptions& option
   // simulation), unless --cold or the previous row failed.
   std::optional<Vector6d> previous_w;
   const bool warm = !options.cold;
-  return run_rows(
-      "pose", options.common, groups, std::move(columns),
-      [&](std::span<const Vector6d> in, Cell* cells, std::string& message) {
-        const Vector6d& length = in[0];
-        const Vector6d start = warm && previous_w ? *previous_w
-                               : initial_w        ? *initial_w
-                                                  : original_initial_guess(length);
-        const ForwardKinematicsResult result =
-            solve_forward_kinematics(geometry, length, start, solve);
-        const bool converged =
-            result.status == Status::kOk &&
-            (result.last_step.array().abs() < solve.epsilon.array()).all();
-        put_vector(cells, length);
-        put_vector(cells, result.pose.to_vector());
-        *cells++ = static_cast<long long>(result.iterations);
-        *cells++ = result.residual.cwiseAbs().maxCoeff();
-        *cells++ = converged;
-        put_stroke(cells, geometry, length);
-        if (result.status != Status::kOk) {
-          message = fmt::format("no pose: {} after {} iterations", describe(result.status),
-                                result.iterations);
-          return false;
-        }
-        if (!(result.w(5) > 0.0)) {
-          message = "no pose: the solution has the platform at or below the base plane";
-          return false;
-        }
-        previous_w = result.w;
-        return true;
-      });
+  return run_rows("pose", options.common, groups, std::move(columns),
+                  [&](std::span<const Vector6d> in, Cell* cells, std::string& message) {
+                    const Vector6d& length = in[0];
+                    const Vector6d start = warm && previous_w ? *previous_w
+                                           : initial_w        ? *initial_w
+                                                              : original_initial_guess(length);
+                    const ForwardKinematicsResult result =
+                        solve_forward_kinematics(geometry, length, start, solve);
+                    const bool converged =
+                        result.status == Status::kOk &&
+                        (result.last_step.array().abs() < solve.epsilon.array()).all();
+                    put_vector(cells, length);
+                    put_vector(cells, result.pose.to_vector());
+                    *cells++ = static_cast<long long>(result.iterations);
+                    *cells++ = result.residual.cwiseAbs().maxCoeff();
+                    *cells++ = converged;
+                    put_stroke(cells, geometry, length);
+                    if (result.status != Status::kOk) {
+                      message = fmt::format("no pose: {} after {} iterations",
+                                            describe(result.status), result.iterations);
+                      return false;
+                    }
+                    if (!(result.w(5) > 0.0)) {
+                      message = "no pose: the solution has the platform at or below the base plane";
+                      return false;
+                    }
+                    previous_w = result.w;
+                    return true;
+                  });
 }
 
 constexpr const char* kLengthsExample = R"(
@@ -544,17 +543,15 @@ void add_batch_commands(CLI::App& app, CommandContext& context) {
   }
   {
     auto options = std::make_shared<PoseFromLengthsOptions>();
-    auto* command =
-        app.add_subcommand("pose", "Actuator lengths to the pose by Newton-Raphson");
+    auto* command = app.add_subcommand("pose", "Actuator lengths to the pose by Newton-Raphson");
     command->add_option("-l,--lengths", options->lengths, "L1..L6 [in]");
     command->add_option("--tolerance", options->tolerance,
                         "Stop when every update is below this: one value or six "
                         "(EUx,EUy,EUz,X,Y,Z) (default 1e-12)");
-    auto* max_iterations =
-        command
-            ->add_option("--max-iterations", options->max_iterations,
-                         "Iteration cap in tolerance mode (default 100)")
-            ->check(CLI::Range(1, 1000000));
+    auto* max_iterations = command
+                               ->add_option("--max-iterations", options->max_iterations,
+                                            "Iteration cap in tolerance mode (default 100)")
+                               ->check(CLI::Range(1, 1000000));
     command
         ->add_option("--iterations", options->iterations,
                      "Perform exactly this many updates (the menu's mode 1)")

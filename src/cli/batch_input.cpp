@@ -41,9 +41,8 @@ bool parse_values(std::string_view text, std::string_view option, std::span<doub
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = text.find(',', start);
-    const std::string_view field =
-        text.substr(start, comma == std::string_view::npos ? std::string_view::npos
-                                                           : comma - start);
+    const std::string_view field = text.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     if (count < values.size()) {
       const NumberParse result = parse_number(field, values[count]);
       if (result != NumberParse::kOk) {
@@ -58,8 +57,8 @@ bool parse_values(std::string_view text, std::string_view option, std::span<doub
     start = comma + 1;
   }
   if (count != values.size()) {
-    error = fmt::format("{}: expected {} comma-separated numbers, found {}", option,
-                        values.size(), count);
+    error = fmt::format("{}: expected {} comma-separated numbers, found {}", option, values.size(),
+                        count);
     return false;
   }
   return true;
@@ -120,8 +119,8 @@ std::unique_ptr<BatchInput> BatchInput::open(const std::string& path,
       if (!group.value) {
         error = fmt::format(
             "input {}: the header has no column {} (columns {} are needed, or {}); found: {}",
-            source_name(path), group.columns.front(), fmt::join(group.columns, ","),
-            group.option, titles_of(header));
+            source_name(path), group.columns.front(), fmt::join(group.columns, ","), group.option,
+            titles_of(header));
         return nullptr;
       }
       continue;
