@@ -1,9 +1,7 @@
-#Configuration : the embedded TMBS and the TOML configuration file(toml++, Debian's
-#libtomlplusplus - dev : a compiled library with a CMake package, \
-    target tomlplusplus::tomlplusplus).
+# Configuration: the embedded TMBS and the TOML configuration file (toml++, Debian's
+# libtomlplusplus-dev: a compiled library with a CMake package, target tomlplusplus::tomlplusplus).
 find_package(tomlplusplus 3 REQUIRED)
-file(GLOB TMBS_CONFIG_SOURCES CONFIGURE_DEPENDS ${
-  CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB TMBS_CONFIG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tmbs_config STATIC ${TMBS_CONFIG_SOURCES})
 add_library(tmbs::config ALIAS tmbs_config)
 target_include_directories(tmbs_config PUBLIC ${PROJECT_SOURCE_DIR}/src)
