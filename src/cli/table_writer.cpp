@@ -140,7 +140,10 @@ void TableWriter::write_cell_csv(const Cell& cell) {
 
 void TableWriter::write_cell_json(const Cell& cell) {
   if (const auto* value = std::get_if<double>(&cell)) {
-    if (std::isfinite(*value)) {
+    if (*value == 0.0 && std::signbit(*value)) {
+      // "-0" is an integer to JSON readers (nlohmann-json reads it as 0): keep the sign.
+      buffer_.append(std::string_view("-0.0"));
+    } else if (std::isfinite(*value)) {
       append_shortest(buffer_, *value);
     } else {
       buffer_.append(std::string_view("null"));  // JSON has no NaN or infinity

@@ -1,0 +1,166 @@
+#include "cli/table_writer.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <bit>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cli/csv_reader.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+/// Writes rows with a TableWriter into a string.
+std::string write_table(OutputFormat format, std::vector<Column> columns,
+                        const std::vector<std::vector<Cell>>& rows) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::tmpfile(), &std::fclose);
+  {
+    TableWriter writer(file.get(), format, std::move(columns));
+    for (const auto& row : rows) {
+      writer.write_row(row);
+    }
+  }
+  std::rewind(file.get());
+  std::string text;
+  char chunk[4096];
+  std::size_t count = 0;
+  while ((count = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
+    text.append(chunk, count);
+  }
+  return text;
+}
+
+/// Doubles of every kind: random bit patterns (all exponents), subnormals, extremes, -0.
+std::vector<double> awkward_doubles() {
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                0.1,
+                                1.0 / 3.0,
+                                160.0033,
+                                153.73 - 28.0,
+                                1e300,
+                                -1e-300,
+                                std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::max(),
+                                -std::numeric_limits<double>::max(),
+                                9007199254740993.0};
+  std::mt19937_64 random(5);  // fixed seed
+  while (values.size() < 3000) {
+    const double value = std::bit_cast<double>(random());
+    if (std::isfinite(value)) {
+      values.push_back(value);
+    }
+  }
+  return values;
+}
+
+TEST(TableWriter, JsonParsesBackBitForBit) {
+  const std::vector<double> values = awkward_doubles();
+  std::vector<std::vector<Cell>> rows;
+  for (std::size_t i = 0; i + 1 < values.size(); i += 2) {
+    rows.push_back({values[i], values[i + 1], static_cast<long long>(i), std::string_view("ok")});
+  }
+  const std::string text = write_table(
+      OutputFormat::kJson, {{"a", "in"}, {"b", "rad"}, {"n", ""}, {"status", ""}}, rows);
+  const nlohmann::json json = nlohmann::json::parse(text);
+  ASSERT_EQ(json.size(), rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const double a = json[r].at("a").get<double>();
+    const double b = json[r].at("b").get<double>();
+    // Bit for bit, which also tells -0 from 0.
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(values[2 * r]))
+        << values[2 * r];
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(b), std::bit_cast<std::uint64_t>(values[2 * r + 1]));
+    EXPECT_EQ(json[r].at("n").get<long long>(), static_cast<long long>(2 * r));
+  }
+}
+
+TEST(TableWriter, CsvParsesBackBitForBit) {
+  const std::vector<double> values = awkward_doubles();
+  std::vector<std::vector<Cell>> rows;
+  for (const double value : values) {
+    rows.push_back({value});
+  }
+  const std::string text = write_table(OutputFormat::kCsv, {{"L1", "in"}}, rows);
+  CsvReader reader(text);
+  ASSERT_EQ(reader.next(), CsvReadStatus::kRecord);
+  EXPECT_EQ(reader.fields()[0], "L1 [in]");
+  for (const double value : values) {
+    ASSERT_EQ(reader.next(), CsvReadStatus::kRecord);
+    double parsed = 0.0;
+    ASSERT_EQ(parse_number(reader.fields()[0], parsed), NumberParse::kOk) << reader.fields()[0];
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(parsed), std::bit_cast<std::uint64_t>(value));
+  }
+  EXPECT_EQ(reader.next(), CsvReadStatus::kEnd);
+}
+
+TEST(TableWriter, JsonEscapesStringsAndWritesNullForNonFinite) {
+  const std::string awkward = std::string("quote \" backslash \\ tab \t newline \n nul ") + '\0' +
+                              " bell \a utf-8 \xc2\xb0";
+  const std::string text =
+      write_table(OutputFormat::kJson, {{"text", ""}, {"x", ""}, {"flag", ""}},
+                  {{std::string_view(awkward), std::numeric_limits<double>::quiet_NaN(), true},
+                   {std::string_view(""), -std::numeric_limits<double>::infinity(), false}});
+  const nlohmann::json json = nlohmann::json::parse(text);
+  ASSERT_EQ(json.size(), 2u);
+  EXPECT_EQ(json[0].at("text").get<std::string>(), awkward);
+  EXPECT_TRUE(json[0].at("x").is_null());
+  EXPECT_TRUE(json[1].at("x").is_null());
+  EXPECT_EQ(json[0].at("flag"), true);
+  EXPECT_EQ(json[1].at("flag"), false);
+}
+
+TEST(TableWriter, AnEmptyTableIsAValidDocument) {
+  EXPECT_EQ(nlohmann::json::parse(write_table(OutputFormat::kJson, {{"a", ""}}, {})).size(), 0u);
+  EXPECT_EQ(write_table(OutputFormat::kCsv, {{"a", "in"}, {"b", ""}}, {}), "a [in],b\n");
+}
+
+TEST(TableWriter, CsvWritesNonFiniteAsWordsAndQuotesTextThatNeedsIt) {
+  const std::string text =
+      write_table(OutputFormat::kCsv, {{"x", ""}, {"note", ""}},
+                  {{std::numeric_limits<double>::quiet_NaN(), std::string_view("a, \"b\"")},
+                   {-std::numeric_limits<double>::infinity(), std::string_view("plain")}});
+  EXPECT_EQ(text, "x,note\nnan,\"a, \"\"b\"\"\"\n-inf,plain\n");
+}
+
+TEST(TableWriter, TextIsAlignedInColumns) {
+  const std::string text =
+      write_table(OutputFormat::kText, {{"L1", "in", 4}, {"residual", "in^2", 3, true}, {"n", ""}},
+                  {{136.60191148148144, 3.6e-12, 6LL}, {-2.5, 0.0, 12LL}});
+  EXPECT_EQ(text,
+            "     L1 [in] residual [in^2]            n\n"
+            "    136.6019       3.600e-12            6\n"
+            "     -2.5000       0.000e+00           12\n");
+}
+
+TEST(TableWriter, ManyRowsStreamThroughTheBuffer) {
+  // More than the 64 KiB flush threshold, so the output is written in several pieces.
+  std::vector<std::vector<Cell>> rows;
+  for (int i = 0; i < 20000; ++i) {
+    rows.push_back({static_cast<double>(i) * 0.1});
+  }
+  const nlohmann::json json =
+      nlohmann::json::parse(write_table(OutputFormat::kJson, {{"t", "s"}}, rows));
+  ASSERT_EQ(json.size(), rows.size());
+  EXPECT_EQ(json[19999].at("t").get<double>(), 19999 * 0.1);
+}
+
+TEST(TableWriter, ParsesFormatNames) {
+  OutputFormat format = OutputFormat::kText;
+  EXPECT_TRUE(parse_output_format("json", format));
+  EXPECT_EQ(format, OutputFormat::kJson);
+  EXPECT_TRUE(parse_output_format("csv", format));
+  EXPECT_EQ(format, OutputFormat::kCsv);
+  EXPECT_FALSE(parse_output_format("xml", format));
+}
+
+}  // namespace
+}  // namespace tmbs::cli
