@@ -1,6 +1,7 @@
 #include "cli/table_writer.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iterator>
 
@@ -67,8 +68,11 @@ void append_shortest(fmt::memory_buffer& buffer, double value) {
   } else if (std::isinf(value)) {
     buffer.append(value > 0 ? std::string_view("inf") : std::string_view("-inf"));
   } else {
-    // fmt's "{}" is the shortest decimal that reads back to the same double.
-    fmt::format_to(std::back_inserter(buffer), "{}", value);
+    // std::to_chars without a precision writes the shortest decimal that reads back to the
+    // same double (as fmt's "{}" does, at a fraction of the cost per number).
+    char digits[32];
+    const auto result = std::to_chars(digits, digits + sizeof digits, value);
+    buffer.append(digits, result.ptr);
   }
 }
 
