@@ -41,6 +41,11 @@ struct CommonOptions {
 using RowFunction =
     std::function<bool(std::span<const Vector6d> inputs, Cell* cells, std::string& message)>;
 
+/// A command's own text layout of one row (all columns, passed-through ones first), for
+/// results that read better as blocks than as one wide line.
+using TextBlockFunction = std::function<void(fmt::memory_buffer& out,
+                                             std::span<const Column> columns, const Cell* cells)>;
+
 void add_common_options(CLI::App* command, CommonOptions& options, CommandContext& context) {
   command->add_option("-i,--input", options.input,
                       "CSV file of input rows (a header row names the columns), - for standard "
@@ -90,7 +95,7 @@ void put_stroke(Cell*& cells, const Geometry& geometry, const Vector6d& length) 
 /// Reads the rows, runs `row` on each and writes the table. Returns the exit status.
 int run_rows(std::string_view command, const CommonOptions& options,
              std::span<const InputGroup> groups, std::vector<Column> result_columns,
-             const RowFunction& row) {
+             const RowFunction& row, const TextBlockFunction& text_block = nullptr) {
   OutputFormat format = OutputFormat::kCsv;
   if (options.format == "auto") {
     format = ::isatty(STDOUT_FILENO) == 1 ? OutputFormat::kText : OutputFormat::kCsv;
@@ -127,14 +132,21 @@ int run_rows(std::string_view command, const CommonOptions& options,
   std::size_t rows = 0;
   std::size_t failed_rows = 0;
   std::size_t first_failed_line = 0;
-  TableWriter writer(stdout, format, std::move(columns));
+  const bool blocks = format == OutputFormat::kText && text_block;
+  const std::vector<Column> block_columns = blocks ? columns : std::vector<Column>();
+  fmt::memory_buffer block;
+  TableWriter writer(stdout, blocks ? OutputFormat::kCsv : format,
+                     blocks ? std::vector<Column>() : std::move(columns));
   for (;;) {
     const BatchInput::Status status = input->next(values);
     if (status == BatchInput::Status::kEnd) {
       break;
     }
     if (status == BatchInput::Status::kError) {
-      writer.finish();
+      if (!blocks) {
+        writer.finish();
+      }
+      std::fflush(stdout);
       fmt::print(stderr, "tmbs {}: input {}: {} ({} rows written before it)\n", command,
                  options.input == "-" ? std::string("standard input") : options.input,
                  input->error(), rows);
@@ -154,9 +166,18 @@ int run_rows(std::string_view command, const CommonOptions& options,
       }
       ++failed_rows;
     }
-    writer.write_row(cells.data());
+    if (blocks) {
+      block.clear();
+      text_block(block, block_columns, cells.data());
+      std::fwrite(block.data(), 1, block.size(), stdout);
+    } else {
+      writer.write_row(cells.data());
+    }
   }
-  writer.finish();
+  if (!blocks) {
+    writer.finish();
+  }
+  std::fflush(stdout);
   if (failed_rows > 0) {
     if (input->line() == 0) {
       fmt::print(stderr, "tmbs {}: {}\n", command, message);
@@ -332,6 +353,37 @@ int run_jacobian(const CommandContext& context, const PoseOptions& options) {
   columns.push_back({"cond_S", "", 4});
   add_six(columns, std::array<std::string_view, 6>{"DE1", "DE2", "DE3", "DE4", "DE5", "DE6"}, "",
           4);
+  const std::size_t result_count = columns.size() + 1;  // and the status
+  const TextBlockFunction text_block =
+      [result_count](fmt::memory_buffer& out, std::span<const Column> all, const Cell* cells) {
+        const std::size_t first = all.size() - result_count;  // after the passed-through columns
+        const auto number = [&](std::size_t k) { return std::get<double>(cells[first + k]); };
+        for (std::size_t p = 0; p < first; ++p) {
+          fmt::format_to(std::back_inserter(out), "{} = {}  ", all[p].name,
+                         std::get<std::string_view>(cells[p]));
+        }
+        fmt::format_to(std::back_inserter(out),
+                       "EUx = {:.6f}  EUy = {:.6f}  EUz = {:.6f} [rad]  X = {:.4f}  Y = {:.4f}  "
+                       "Z = {:.4f} [in]\n",
+                       number(0), number(1), number(2), number(3), number(4), number(5));
+        const char* titles[] = {"S MATRIX (Eq 35-38)", "S INVERSE MATRIX (Jacobian, Eq 39)",
+                                "D MATRIX (Eq 40-43)"};
+        for (std::size_t m = 0; m < 3; ++m) {
+          fmt::format_to(std::back_inserter(out), "{}\n", titles[m]);
+          for (std::size_t i = 0; i < 6; ++i) {
+            for (std::size_t j = 0; j < 6; ++j) {
+              fmt::format_to(std::back_inserter(out), " {:>14.6g}", number(6 + 36 * m + 6 * i + j));
+            }
+            out.push_back('\n');
+          }
+        }
+        fmt::format_to(std::back_inserter(out), "cond(S) = {:.6g}\neigenvalues of D:", number(114));
+        for (std::size_t k = 0; k < 6; ++k) {
+          fmt::format_to(std::back_inserter(out), " {:.6g}", number(115 + k));
+        }
+        fmt::format_to(std::back_inserter(out), "\nstatus: {}\n\n",
+                       std::get<std::string_view>(cells[all.size() - 1]));
+      };
   return run_rows(
       "jacobian", options.common, groups, std::move(columns),
       [&geometry, &mass](std::span<const Vector6d> in, Cell* cells, std::string& message) {
@@ -347,18 +399,19 @@ int run_jacobian(const CommandContext& context, const PoseOptions& options) {
         put_matrix(matrices.S);
         put_matrix(matrices.S_inv);
         put_matrix(matrices.D);
-        *cells++ = condition_number(matrices.S);
+        const double cond_S = condition_number(matrices.S);
+        *cells++ = cond_S;
         if (matrices.status != Status::kOk) {
           put_vector(cells, Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
-          message = fmt::format("S is singular (reciprocal condition {:.3g}): no S^-1 or D",
-                                matrices.reciprocal_condition);
+          message = fmt::format("S is singular (condition number {:.3g}): no S^-1 or D", cond_S);
           return false;
         }
         // D is symmetric positive definite where S is regular; eigenvalues ascending.
         const Eigen::SelfAdjointEigenSolver<Matrix6d> solver(matrices.D, Eigen::EigenvaluesOnly);
         put_vector(cells, solver.eigenvalues());
         return true;
-      });
+      },
+      text_block);
 }
 
 // ---------------------------------------------------------------------------------------------

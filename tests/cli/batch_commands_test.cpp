@@ -310,6 +310,21 @@ TEST(Jacobian, ASingularRowFailsWithItsMessageAndSIsStillPrinted) {
   EXPECT_TRUE(std::isnan(table.number(1, "DE1")));
 }
 
+TEST(Jacobian, TextShowsTheMatricesAsBlocks) {
+  const RunResult text = run_tmbs("jacobian -f text --pose 0.349,0,0,0,0,0");
+  ASSERT_EQ(text.status, 0) << text.err;
+  const RunResult json = run_tmbs("jacobian -f json --pose 0.349,0,0,0,0,0");
+  const nlohmann::json row = nlohmann::json::parse(json.out).at(0);
+  for (const char* title : {"S MATRIX", "S INVERSE MATRIX", "D MATRIX", "eigenvalues of D"}) {
+    EXPECT_NE(text.out.find(title), std::string::npos) << title;
+  }
+  // Six significant digits of the same numbers.
+  EXPECT_NE(text.out.find(fmt::format("{:.6g}", row.at("S11").get<double>())), std::string::npos);
+  EXPECT_NE(text.out.find(fmt::format("{:.6g}", row.at("D66").get<double>())), std::string::npos);
+  EXPECT_NE(text.out.find(fmt::format("cond(S) = {:.6g}", row.at("cond_S").get<double>())),
+            std::string::npos);
+}
+
 // --- tmbs pose -------------------------------------------------------------------------------
 
 TEST(PoseFromLengths, Table52LengthsGiveTheirPoses) {
