@@ -36,10 +36,30 @@ struct CommonOptions {
   std::string format = "auto";  // --format
 };
 
+/// Where a command writes the cells of a row: bounded, so that a command writing more or fewer
+/// cells than it has columns is caught, not written past the row.
+class CellCursor {
+ public:
+  CellCursor(Cell* begin, Cell* end) : next_(begin), end_(end) {}
+  void put(Cell cell) {
+    if (next_ == end_) {
+      overflow_ = true;
+      return;
+    }
+    *next_++ = cell;
+  }
+  bool complete() const { return next_ == end_ && !overflow_; }
+
+ private:
+  Cell* next_;
+  Cell* end_;
+  bool overflow_ = false;
+};
+
 /// A command's work on one row: fills the result cells (all but the status) from the input
 /// groups; returns false, with `message` set, when the row failed.
 using RowFunction =
-    std::function<bool(std::span<const Vector6d> inputs, Cell* cells, std::string& message)>;
+    std::function<bool(std::span<const Vector6d> inputs, CellCursor& cells, std::string& message)>;
 
 /// A command's own text layout of one row (all columns, passed-through ones first), for
 /// results that read better as blocks than as one wide line.
@@ -74,9 +94,9 @@ std::vector<Column> pose_columns() {
   return columns;
 }
 
-void put_vector(Cell*& cells, const auto& vector) {
+void put_vector(CellCursor& cells, const auto& vector) {
   for (Eigen::Index k = 0; k < vector.size(); ++k) {
-    *cells++ = vector(k);
+    cells.put(vector(k));
   }
 }
 
@@ -86,9 +106,9 @@ void add_stroke_column(std::vector<Column>& columns, const Geometry& geometry) {
     columns.push_back({"in_stroke", "", 0});
   }
 }
-void put_stroke(Cell*& cells, const Geometry& geometry, const Vector6d& length) {
+void put_stroke(CellCursor& cells, const Geometry& geometry, const Vector6d& length) {
   if (geometry.stroke) {
-    *cells++ = within_stroke(geometry, length);
+    cells.put(within_stroke(geometry, length));
   }
 }
 
@@ -158,7 +178,12 @@ int run_rows(std::string_view command, const CommonOptions& options,
       cells[p] = passthrough[p];
     }
     message.clear();
-    const bool ok = row(values, cells.data() + passthrough_count, message);
+    CellCursor cursor(cells.data() + passthrough_count, cells.data() + cells.size() - 1);
+    const bool ok = row(values, cursor, message);
+    if (!cursor.complete()) {
+      fmt::print(stderr, "tmbs {}: internal error: a row does not match the columns\n", command);
+      return kExitUsage;
+    }
     cells.back() = ok ? std::string_view("ok") : std::string_view(message);
     if (!ok) {
       if (failed_rows == 0) {
@@ -234,19 +259,20 @@ int run_lengths(const CommandContext& context, const PoseOptions& options) {
   add_six(columns, std::array<std::string_view, 6>{"CMD1", "CMD2", "CMD3", "CMD4", "CMD5", "CMD6"},
           "in", 4);
   add_stroke_column(columns, geometry);
-  return run_rows("lengths", options.common, groups, std::move(columns),
-                  [&geometry](std::span<const Vector6d> in, Cell* cells, std::string& message) {
-                    const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
-                    put_vector(cells, in[0]);
-                    put_vector(cells, state.length);
-                    put_vector(cells, state.leg_command);
-                    put_stroke(cells, geometry, state.length);
-                    if (!state.length.allFinite()) {
-                      message = "the lengths are not finite numbers";
-                      return false;
-                    }
-                    return true;
-                  });
+  return run_rows(
+      "lengths", options.common, groups, std::move(columns),
+      [&geometry](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+        const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
+        put_vector(cells, in[0]);
+        put_vector(cells, state.length);
+        put_vector(cells, state.leg_command);
+        put_stroke(cells, geometry, state.length);
+        if (!state.length.allFinite()) {
+          message = "the lengths are not finite numbers";
+          return false;
+        }
+        return true;
+      });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -267,27 +293,30 @@ int run_wrench(const CommandContext& context, const PoseOptions& options) {
   add_six(columns, std::array<std::string_view, 3>{"FX", "FY", "FZ"}, "lb", 6);
   add_six(columns, std::array<std::string_view, 3>{"TX", "TY", "TZ"}, "in lb", 6);
   add_six(columns, std::array<std::string_view, 3>{"ANGACX", "ANGACY", "ANGACZ"}, "rad/s^2", 8);
+  add_stroke_column(columns, geometry);
   const bool weight = options.weight;
-  return run_rows(
-      "wrench", options.common, groups, std::move(columns),
-      [&geometry, &mass, weight](std::span<const Vector6d> in, Cell* cells, std::string& message) {
-        const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
-        const PlatformWrench wrench = platform_wrench(geometry, state, in[1]);
-        const Eigen::Vector3d force_B =
-            weight ? net_force_with_weight_B(wrench, mass.mass_dynamics, mass.gravity)
-                   : wrench.net_force_B;
-        const Eigen::Vector3d angular_acceleration_P = tmbs::angular_acceleration_P(wrench, mass);
-        put_vector(cells, in[0]);
-        put_vector(cells, in[1]);
-        put_vector(cells, force_B);
-        put_vector(cells, wrench.net_torque_P);
-        put_vector(cells, angular_acceleration_P);
-        if (!force_B.allFinite() || !wrench.net_torque_P.allFinite()) {
-          message = "the force or torque is not a finite number";
-          return false;
-        }
-        return true;
-      });
+  return run_rows("wrench", options.common, groups, std::move(columns),
+                  [&geometry, &mass, weight](std::span<const Vector6d> in, CellCursor& cells,
+                                             std::string& message) {
+                    const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
+                    const PlatformWrench wrench = platform_wrench(geometry, state, in[1]);
+                    const Eigen::Vector3d force_B =
+                        weight ? net_force_with_weight_B(wrench, mass.mass_dynamics, mass.gravity)
+                               : wrench.net_force_B;
+                    const Eigen::Vector3d angular_acceleration_P =
+                        tmbs::angular_acceleration_P(wrench, mass);
+                    put_vector(cells, in[0]);
+                    put_vector(cells, in[1]);
+                    put_vector(cells, force_B);
+                    put_vector(cells, wrench.net_torque_P);
+                    put_vector(cells, angular_acceleration_P);
+                    put_stroke(cells, geometry, state.length);
+                    if (!force_B.allFinite() || !wrench.net_torque_P.allFinite()) {
+                      message = "the force or torque is not a finite number";
+                      return false;
+                    }
+                    return true;
+                  });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -312,23 +341,26 @@ int run_rates(const CommandContext& context, const PoseOptions& options) {
   }
   add_six(columns, std::array<std::string_view, 6>{"LD1", "LD2", "LD3", "LD4", "LD5", "LD6"},
           "in/s", 4);
-  return run_rows("rates", options.common, groups, std::move(columns),
-                  [&geometry](std::span<const Vector6d> in, Cell* cells, std::string& message) {
-                    const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
-                    const ActuatorRates rates =
-                        actuator_rates(geometry, state, in[1].head<3>(), in[1].tail<3>());
-                    put_vector(cells, in[0]);
-                    put_vector(cells, in[1]);
-                    for (int i = 0; i < kActuatorCount; ++i) {
-                      put_vector(cells, rates.v_BPi_B.col(i));
-                    }
-                    put_vector(cells, rates.length_rate);
-                    if (!rates.length_rate.allFinite()) {
-                      message = "the actuator rates are not finite numbers";
-                      return false;
-                    }
-                    return true;
-                  });
+  add_stroke_column(columns, geometry);
+  return run_rows(
+      "rates", options.common, groups, std::move(columns),
+      [&geometry](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+        const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
+        const ActuatorRates rates =
+            actuator_rates(geometry, state, in[1].head<3>(), in[1].tail<3>());
+        put_vector(cells, in[0]);
+        put_vector(cells, in[1]);
+        for (int i = 0; i < kActuatorCount; ++i) {
+          put_vector(cells, rates.v_BPi_B.col(i));
+        }
+        put_vector(cells, rates.length_rate);
+        put_stroke(cells, geometry, state.length);
+        if (!rates.length_rate.allFinite()) {
+          message = "the actuator rates are not finite numbers";
+          return false;
+        }
+        return true;
+      });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -353,6 +385,7 @@ int run_jacobian(const CommandContext& context, const PoseOptions& options) {
   columns.push_back({"cond_S", "", 4});
   add_six(columns, std::array<std::string_view, 6>{"DE1", "DE2", "DE3", "DE4", "DE5", "DE6"}, "",
           4);
+  add_stroke_column(columns, geometry);
   const std::size_t result_count = columns.size() + 1;  // and the status
   const TextBlockFunction text_block =
       [result_count](fmt::memory_buffer& out, std::span<const Column> all, const Cell* cells) {
@@ -386,7 +419,7 @@ int run_jacobian(const CommandContext& context, const PoseOptions& options) {
       };
   return run_rows(
       "jacobian", options.common, groups, std::move(columns),
-      [&geometry, &mass](std::span<const Vector6d> in, Cell* cells, std::string& message) {
+      [&geometry, &mass](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
         const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
         const RateMatrices matrices =
             rate_matrices(geometry, state, mass.inertia_P, mass.mass_menu);
@@ -400,15 +433,17 @@ int run_jacobian(const CommandContext& context, const PoseOptions& options) {
         put_matrix(matrices.S_inv);
         put_matrix(matrices.D);
         const double cond_S = condition_number(matrices.S);
-        *cells++ = cond_S;
+        cells.put(cond_S);
         if (matrices.status != Status::kOk) {
           put_vector(cells, Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
+          put_stroke(cells, geometry, state.length);
           message = fmt::format("S is singular (condition number {:.3g}): no S^-1 or D", cond_S);
           return false;
         }
         // D is symmetric positive definite where S is regular; eigenvalues ascending.
         const Eigen::SelfAdjointEigenSolver<Matrix6d> solver(matrices.D, Eigen::EigenvaluesOnly);
         put_vector(cells, solver.eigenvalues());
+        put_stroke(cells, geometry, state.length);
         return true;
       },
       text_block);
@@ -477,7 +512,7 @@ int run_pose(const CommandContext& context, const PoseFromLengthsOptions& option
   std::optional<Vector6d> previous_w;
   const bool warm = !options.cold;
   return run_rows("pose", options.common, groups, std::move(columns),
-                  [&](std::span<const Vector6d> in, Cell* cells, std::string& message) {
+                  [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
                     const Vector6d& length = in[0];
                     const Vector6d start = warm && previous_w ? *previous_w
                                            : initial_w        ? *initial_w
@@ -489,9 +524,9 @@ int run_pose(const CommandContext& context, const PoseFromLengthsOptions& option
                         (result.last_step.array().abs() < solve.epsilon.array()).all();
                     put_vector(cells, length);
                     put_vector(cells, result.pose.to_vector());
-                    *cells++ = static_cast<long long>(result.iterations);
-                    *cells++ = result.residual.cwiseAbs().maxCoeff();
-                    *cells++ = converged;
+                    cells.put(static_cast<long long>(result.iterations));
+                    cells.put(result.residual.cwiseAbs().maxCoeff());
+                    cells.put(converged);
                     put_stroke(cells, geometry, length);
                     if (result.status != Status::kOk) {
                       message = fmt::format("no pose: {} after {} iterations",

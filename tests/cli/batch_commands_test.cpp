@@ -632,6 +632,15 @@ TEST(ConfigOption, PosesOutsideTheStrokeLimitsAreFlaggedPerRow) {
   EXPECT_EQ(table.text(0, "in_stroke"), "true");   // 160.0 x 6
   EXPECT_EQ(table.text(1, "in_stroke"), "false");  // 136.6 < 140 and 186.1 > 182
   EXPECT_EQ(table.text(2, "in_stroke"), "false");  // 184.5 > 182
+  // Every command that takes a pose flags it; pose flags the given lengths.
+  for (const char* command :
+       {"wrench --forces 1,1,1,1,1,1 --pose 0.349,0,0,0,0,0",
+        "rates --rates 0,0,0,0,0,1 --pose 0.349,0,0,0,0,0", "jacobian --pose 0.349,0,0,0,0,0",
+        "pose --lengths 136.6,137.9,157.9,162.7,186.1,180.9"}) {
+    const RunResult flagged = run_tmbs(fmt::format("{} -f csv --config {}", command, config));
+    EXPECT_EQ(flagged.status, 0) << command << ": " << flagged.err;
+    EXPECT_EQ(parse_csv(flagged.out).text(0, "in_stroke"), "false") << command;
+  }
 }
 
 }  // namespace
