@@ -262,12 +262,13 @@ int run_lengths(const CommandContext& context, const PoseOptions& options) {
   return run_rows(
       "lengths", options.common, groups, std::move(columns),
       [&geometry](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
-        const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
+        // The fast path of Eq 6-9; the leg commands as ACTUATOR computes them.
+        const Vector6d length = actuator_lengths(geometry, Pose::from_vector(in[0]));
         put_vector(cells, in[0]);
-        put_vector(cells, state.length);
-        put_vector(cells, state.leg_command);
-        put_stroke(cells, geometry, state.length);
-        if (!state.length.allFinite()) {
+        put_vector(cells, length);
+        put_vector(cells, (length.array() - geometry.dneutral).matrix());
+        put_stroke(cells, geometry, length);
+        if (!length.allFinite()) {
           message = "the lengths are not finite numbers";
           return false;
         }
