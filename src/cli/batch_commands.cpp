@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <span>
@@ -202,7 +204,10 @@ int run_rows(std::string_view command, const CommonOptions& options,
   if (!blocks) {
     writer.finish();
   }
-  std::fflush(stdout);
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+    fmt::print(stderr, "tmbs {}: cannot write the output: {}\n", command, std::strerror(errno));
+    return kExitUsage;
+  }
   if (failed_rows > 0) {
     if (input->line() == 0) {
       fmt::print(stderr, "tmbs {}: {}\n", command, message);

@@ -645,3 +645,20 @@ TEST(ConfigOption, PosesOutsideTheStrokeLimitsAreFlaggedPerRow) {
 
 }  // namespace
 }  // namespace tmbs::cli::testing
+
+namespace tmbs::cli::testing {
+namespace {
+
+TEST(BadOutput, AFullDiskIsAnErrorNotSilentLoss) {
+  const std::string command = std::string("'") + TMBS_EXECUTABLE +
+                              "' lengths --pose 0,0,0,0,0,0 -f csv > /dev/full 2> '" +
+                              scratch_dir() + "/full.txt'";
+  const int raw = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  EXPECT_NE(read_file(scratch_dir() + "/full.txt").find("cannot write the output"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace tmbs::cli::testing
