@@ -1,6 +1,7 @@
 #include "cli/table_writer.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iterator>
 
@@ -67,8 +68,11 @@ void append_shortest(fmt::memory_buffer& buffer, double value) {
   } else if (std::isinf(value)) {
     buffer.append(value > 0 ? std::string_view("inf") : std::string_view("-inf"));
   } else {
-    // fmt's "{}" is the shortest decimal that reads back to the same double.
-    fmt::format_to(std::back_inserter(buffer), "{}", value);
+    // std::to_chars without a precision writes the shortest decimal that reads back to the
+    // same double (as fmt's "{}" does, at a fraction of the cost per number).
+    char digits[32];
+    const auto result = std::to_chars(digits, digits + sizeof digits, value);
+    buffer.append(digits, result.ptr);
   }
 }
 
@@ -110,8 +114,13 @@ void TableWriter::write_header() {
 void TableWriter::write_cell_text(const Cell& cell, std::size_t column) {
   const std::size_t width = text_widths_[column];
   if (const auto* value = std::get_if<double>(&cell)) {
-    fmt::format_to(std::back_inserter(buffer_), "{:>{}.{}f}", *value, width,
-                   columns_[column].text_decimals);
+    if (columns_[column].text_exponent) {
+      fmt::format_to(std::back_inserter(buffer_), "{:>{}.{}e}", *value, width,
+                     columns_[column].text_decimals);
+    } else {
+      fmt::format_to(std::back_inserter(buffer_), "{:>{}.{}f}", *value, width,
+                     columns_[column].text_decimals);
+    }
   } else if (const auto* integer = std::get_if<long long>(&cell)) {
     fmt::format_to(std::back_inserter(buffer_), "{:>{}}", *integer, width);
   } else if (const auto* flag = std::get_if<bool>(&cell)) {
@@ -135,7 +144,10 @@ void TableWriter::write_cell_csv(const Cell& cell) {
 
 void TableWriter::write_cell_json(const Cell& cell) {
   if (const auto* value = std::get_if<double>(&cell)) {
-    if (std::isfinite(*value)) {
+    if (*value == 0.0 && std::signbit(*value)) {
+      // "-0" is an integer to JSON readers (nlohmann-json reads it as 0): keep the sign.
+      buffer_.append(std::string_view("-0.0"));
+    } else if (std::isfinite(*value)) {
       append_shortest(buffer_, *value);
     } else {
       buffer_.append(std::string_view("null"));  // JSON has no NaN or infinity
