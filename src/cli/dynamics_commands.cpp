@@ -1,16 +1,19 @@
 // `tmbs simulate` and `tmbs hold`: the report's dynamics program (section 5.9) and the
 // forces that hold the platform at rest.
 
+#include <unistd.h>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "cli/batch_input.hpp"
 #include "cli/commands.hpp"
 #include "cli/dynamics_output.hpp"
 #include "cli/dynamics_plot.hpp"
@@ -23,32 +26,13 @@ namespace {
 
 constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
-/// Parses `count` comma-separated finite numbers; an empty string, or what is wrong.
-std::string parse_numbers(const std::string& text, const char* option, int count, double* values) {
-  const std::string usage =
-      fmt::format("{} takes {} comma-separated numbers (got \"{}\")", option, count, text);
-  std::size_t start = 0;
-  for (int i = 0; i < count; ++i) {
-    const std::size_t end = text.find(',', start);
-    if ((end == std::string::npos) != (i == count - 1)) {
-      return usage;
-    }
-    const std::string field =
-        text.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    const char* begin = field.c_str();
-    char* stop = nullptr;
-    errno = 0;
-    const double value = std::strtod(begin, &stop);
-    while (stop != nullptr && (*stop == ' ' || *stop == '\t')) {
-      ++stop;
-    }
-    if (stop == begin || stop == nullptr || *stop != '\0' || errno == ERANGE ||
-        !std::isfinite(value)) {
-      return fmt::format("{}: \"{}\" is not a finite number (value {} of {})", option, field, i + 1,
-                         count);
-    }
-    values[i] = value;
-    start = end + 1;
+/// Parses `count` comma-separated finite numbers (the batch commands' rules); an empty
+/// string, or the message naming the option.
+std::string parse_numbers(const std::string& text, const char* option, std::size_t count,
+                          double* values) {
+  std::string error;
+  if (!parse_values(text, option, std::span<double>(values, count), error)) {
+    return error;
   }
   return {};
 }
@@ -59,7 +43,7 @@ struct SimulateArguments {
   std::string rates;
   std::string stroke;
   std::string integrator = "dopri5";
-  std::string format = "text";
+  std::string format = "auto";
   std::string plot;
   double end_time_s = 5.0;
   double interval_s = 0.05;
@@ -73,12 +57,21 @@ struct SimulateArguments {
 
 struct HoldArguments {
   std::string pose;
-  std::string format = "text";
+  std::string format = "auto";
 };
 
-int usage_error(const std::string& message) {
-  fmt::print(stderr, "tmbs: {}\n", message);
+int usage_error(std::string_view command, const std::string& message) {
+  fmt::print(stderr, "tmbs {}: {}\n", command, message);
   return kExitUsage;
+}
+
+/// --format: "auto" is text on a terminal and CSV otherwise, as for the batch commands.
+bool output_format(const std::string& name, OutputFormat& format) {
+  if (name == "auto") {
+    format = ::isatty(STDOUT_FILENO) == 1 ? OutputFormat::kText : OutputFormat::kCsv;
+    return true;
+  }
+  return parse_output_format(name, format);
 }
 
 /// The forces, initial state, integrator ... of the arguments; an empty string or the error.
@@ -143,28 +136,30 @@ std::string simulation_options(const SimulateArguments& arguments, config::Confi
 
 int run_simulate(const CommandContext& context, const SimulateArguments& arguments) {
   OutputFormat format = OutputFormat::kText;
-  if (!parse_output_format(arguments.format, format)) {
-    return usage_error(
-        fmt::format("--format must be text, csv or json (got \"{}\")", arguments.format));
+  if (!output_format(arguments.format, format)) {
+    return usage_error("simulate", fmt::format("--format must be auto, text, csv or json (got "
+                                               "\"{}\")",
+                                               arguments.format));
   }
   std::optional<PlotFormat> plot_format;
   if (!arguments.plot.empty()) {
     plot_format = plot_format_of(arguments.plot);
     if (!plot_format) {
-      return usage_error(fmt::format("--plot needs a file name ending in .png or .svg (got \"{}\")",
+      return usage_error("simulate",
+                         fmt::format("--plot needs a file name ending in .png or .svg (got \"{}\")",
                                      arguments.plot));
     }
   }
   config::Config config = context.config;
   sim::SimulationOptions options;
   if (auto error = simulation_options(arguments, config, options); !error.empty()) {
-    return usage_error(error);
+    return usage_error("simulate", error);
   }
 
   PlotData plot_data;
   if (plot_format) {
     if (auto error = plot_data.open(); !error.empty()) {
-      return usage_error("--plot: " + error);
+      return usage_error("simulate", "--plot: " + error);
     }
   }
   int status = kExitOk;
@@ -184,9 +179,9 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   if (result.status != Status::kOk) {
     status = kExitSomeRowsFailed;
     if (result.report_count == 0) {
-      fmt::print(stderr, "tmbs: simulate: {}\n", sim::describe_stop(result, options));
+      fmt::print(stderr, "tmbs simulate: {}\n", sim::describe_stop(result, options));
     } else {
-      fmt::print(stderr, "tmbs: simulate: {}; {} {} written, the last at t = {} s\n",
+      fmt::print(stderr, "tmbs simulate: {}; {} {} written, the last at t = {} s\n",
                  sim::describe_stop(result, options), result.report_count,
                  result.report_count == 1 ? "report" : "reports", result.last_report_time_s);
     }
@@ -202,7 +197,7 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
       error = render_plot(plot_data, arguments.plot, *plot_format, title);
     }
     if (!error.empty()) {
-      fmt::print(stderr, "tmbs: simulate: no plot written to {}: {}; the table was written\n",
+      fmt::print(stderr, "tmbs simulate: no plot written to {}: {}; the table was written\n",
                  arguments.plot, error);
       status = kExitSomeRowsFailed;
     }
@@ -212,28 +207,30 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
 
 int run_hold(const CommandContext& context, const HoldArguments& arguments) {
   OutputFormat format = OutputFormat::kText;
-  if (!parse_output_format(arguments.format, format)) {
-    return usage_error(
-        fmt::format("--format must be text, csv or json (got \"{}\")", arguments.format));
+  if (!output_format(arguments.format, format)) {
+    return usage_error("hold", fmt::format("--format must be auto, text, csv or json (got \"{}\")",
+                                           arguments.format));
   }
   Vector6d pose_vector = Vector6d::Zero();
   if (!arguments.pose.empty()) {
     if (auto error = parse_numbers(arguments.pose, "--pose", 6, pose_vector.data());
         !error.empty()) {
-      return usage_error(error);
+      return usage_error("hold", error);
     }
   }
   const config::Config& config = context.config;
   const Pose pose = Pose::from_vector(pose_vector);
   if (config.geometry.hgt + pose.offset.z() <= 0.0) {
-    return usage_error(fmt::format(
-        "hold: the pose puts the platform origin at or below the base plane (HGT + Z = {} in)",
-        config.geometry.hgt + pose.offset.z()));
+    return usage_error(
+        "hold",
+        fmt::format(
+            "the pose puts the platform origin at or below the base plane (HGT + Z = {} in)",
+            config.geometry.hgt + pose.offset.z()));
   }
   const HoldForces hold = hold_forces(config.geometry, config.mass, pose);
   if (hold.status != Status::kOk) {
     fmt::print(stderr,
-               "tmbs: hold: the actuators cannot hold the platform at this pose: {} (the "
+               "tmbs hold: the actuators cannot hold the platform at this pose: {} (the "
                "wrench matrix W of Eq 12-15 has reciprocal condition {:.3g})\n",
                describe(hold.status), hold.reciprocal_condition);
     return kExitSomeRowsFailed;
@@ -301,8 +298,12 @@ void add_dynamics_commands(CLI::App& app, CommandContext& context) {
                        "Stop when an actuator length leaves MIN,MAX [in] (default: the "
                        "configuration's limits, if any)");
   simulate->add_flag("--d-matrix", s.with_d, "Add the decoupling matrix D (Eq 40-43)");
-  simulate->add_option("--format", s.format, "Output format: text, csv or json")
-      ->capture_default_str();
+  simulate->add_option("-f,--format", s.format,
+                       "Output format: text, csv or json (default: text on a terminal, csv "
+                       "otherwise)");
+  simulate->add_option("--config", context.config_path,
+                       "TOML file with the platform's geometry and mass properties (default: "
+                       "the report's TMBS)");
   simulate->add_option("--plot", s.plot,
                        "Also draw lengths, rates, position and angles with gnuplot into "
                        "FILE.png or FILE.svg");
@@ -322,8 +323,12 @@ void add_dynamics_commands(CLI::App& app, CommandContext& context) {
       "the wrench matrix is singular at the pose, 2 for a usage error.");
   hold->add_option("--pose", hold_arguments->pose,
                    "Pose EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
-  hold->add_option("--format", hold_arguments->format, "Output format: text, csv or json")
-      ->capture_default_str();
+  hold->add_option("-f,--format", hold_arguments->format,
+                   "Output format: text, csv or json (default: text on a terminal, csv "
+                   "otherwise)");
+  hold->add_option("--config", context.config_path,
+                   "TOML file with the platform's geometry and mass properties (default: the "
+                   "report's TMBS)");
   hold->callback([&context, hold_arguments] {
     context.run = [hold_arguments](const CommandContext& ctx) {
       return run_hold(ctx, *hold_arguments);

@@ -126,7 +126,7 @@ TEST(SimulateCommand, CsvAndJsonCarryEveryNumberExactly) {
 }
 
 TEST(SimulateCommand, TheReportsRunStopsWithTheTimeAndTheReasonAndKeepsItsReports) {
-  const CommandRun run = run_tmbs("simulate");
+  const CommandRun run = run_tmbs("simulate --format text");
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("stopped at t = 2.378"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("base plane"), std::string::npos) << run.err;
@@ -138,26 +138,35 @@ TEST(SimulateCommand, TheReportsRunStopsWithTheTimeAndTheReasonAndKeepsItsReport
   EXPECT_NE(lines[48].find("2.3500"), std::string::npos) << lines[48];
 }
 
+TEST(SimulateCommand, OutputToAPipeIsCsvUnlessAFormatIsGiven) {
+  const CommandRun run = run_tmbs("simulate --end-time 0.1");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.rfind("T [s],L1 [in],L2 [in]", 0), 0u) << run.out;
+  const CommandRun hold = run_tmbs("hold");
+  EXPECT_EQ(hold.out.rfind("Q1 [lb],Q2 [lb]", 0), 0u) << hold.out;
+}
+
 TEST(SimulateCommand, BadArgumentsAreUsageErrorsNamingTheArgument) {
   struct Case {
     const char* arguments;
     const char* message;
   };
   for (const Case& c :
-       {Case{"--forces 1,2,3", "--forces takes 6"},
-        Case{"--forces 1,2,3,4,5,x", "\"x\" is not a finite number"},
-        Case{"--pose 0,0,0,0,0,nan", "--pose"}, Case{"--rates 1,2,3,4,5,6,7", "--rates takes 6"},
+       {Case{"--forces 1,2,3", "--forces: expected 6 comma-separated numbers, found 3"},
+        Case{"--forces 1,2,3,4,5,x", "--forces: value 6 \"x\" is not a number"},
+        Case{"--pose 0,0,0,0,0,nan", "--pose: value 6 \"nan\" is not a finite number"},
+        Case{"--rates 1,2,3,4,5,6,7", "--rates: expected 6 comma-separated numbers, found 7"},
         Case{"--interval 0", "communication interval"}, Case{"--end-time -1", "end time"},
         Case{"--integrator euler", "--integrator must be dopri5 or rk4"},
         Case{"--rtol 0", "relative tolerance"},
         Case{"--integrator rk4 --step 0", "Runge-Kutta step"}, Case{"--max-euy 90", "--max-euy"},
         Case{"--stroke 170,150", "--stroke"},
-        Case{"--format xml", "--format must be text, csv or json"},
+        Case{"--format xml", "--format must be auto, text, csv or json"},
         Case{"--plot out.pdf", ".png or .svg"}}) {
     const CommandRun run = run_tmbs(std::string("simulate ") + c.arguments);
     EXPECT_EQ(run.status, 2) << c.arguments;
     EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << ": " << run.err;
-    EXPECT_EQ(run.err.rfind("tmbs: ", 0), 0u) << run.err;
+    EXPECT_EQ(run.err.rfind("tmbs simulate: ", 0), 0u) << run.err;
     EXPECT_TRUE(run.out.empty()) << c.arguments;
   }
 }
@@ -196,10 +205,41 @@ TEST(HoldCommand, NeutralPoseGivesSixEqualForcesThatHoldThePlatform) {
   }
   const CommandRun bad = run_tmbs("hold --pose 0,0,0,1,2");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("--pose takes 6"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--pose: expected 6 comma-separated numbers, found 5"), std::string::npos)
+      << bad.err;
   const CommandRun below = run_tmbs("hold --pose 0,0,0,0,0,-200");
   EXPECT_EQ(below.status, 2);
   EXPECT_NE(below.err.find("base plane"), std::string::npos) << below.err;
+}
+
+TEST(HoldCommand, MassAndGravityComeFromTheConfigurationFile) {
+  // The shipped configuration with half the dynamics mass: the holding forces halve.
+  std::string toml = read_file(std::string(TMBS_SOURCE_DIR) + "/data/tmbs.toml");
+  const std::string key = "mass_dynamics = 192.0";
+  const std::size_t at = toml.find(key);
+  ASSERT_NE(at, std::string::npos);
+  toml.replace(at, key.size(), "mass_dynamics = 96.0");
+  const std::string path = temp_path("half-mass.toml");
+  std::ofstream(path) << toml;
+  const CommandRun full = run_tmbs("hold --format csv");
+  const CommandRun half = run_tmbs("hold --format csv --config '" + path + "'");
+  ASSERT_EQ(half.status, 0) << half.err;
+  const auto full_rows = csv_rows(full.out);
+  const auto half_rows = csv_rows(half.out);
+  for (std::size_t i = 0; i < 6; ++i) {
+    // Q is linear in m g; the solve's round-off is ~1e-12 of 15735 lb.
+    EXPECT_NEAR(std::stod(half_rows[1][i]), 0.5 * std::stod(full_rows[1][i]), 1e-8);
+  }
+  // simulate reads the same file: with half the mass the report's forces lift it faster.
+  const CommandRun light = run_tmbs("simulate --format csv --end-time 0.1 --config '" + path + "'");
+  ASSERT_EQ(light.status, 0) << light.err;
+  const CommandRun heavy = run_tmbs("simulate --format csv --end-time 0.1");
+  const auto light_rows = csv_rows(light.out);
+  const auto heavy_rows = csv_rows(heavy.out);
+  const std::size_t z_column = 1 + 18 + 6 + 2;  // T, L, DL, LD, EU, EUD, X, Y, Z
+  EXPECT_EQ(light_rows[0][z_column], "Z [in]");
+  EXPECT_GT(std::stod(light_rows.back()[z_column]), 2.0 * std::stod(heavy_rows.back()[z_column]));
+  std::remove(path.c_str());
 }
 
 TEST(SimulateCommand, PlotsArePicturesWithContent) {
