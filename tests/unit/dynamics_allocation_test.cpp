@@ -16,6 +16,12 @@ std::atomic<long long> allocation_count{0};
 }  // namespace
 
 // Counting replacements of the global allocation functions, for this test executable only.
+// They pair malloc with free; GCC, seeing operator new inlined next to free, takes that for a
+// mismatch, so the warning is off for these definitions alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t size) {
   ++allocation_count;
   if (void* p = std::malloc(size == 0 ? 1 : size)) {
@@ -28,6 +34,9 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 namespace tmbs {
 namespace {
