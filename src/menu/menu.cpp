@@ -216,23 +216,41 @@ class Menu {
     return Pose::from_vector(answers_.pose);
   }
 
-  ActuatorState actuator(const Pose& pose) {
-    const ActuatorState state = actuator_state(geometry(), pose);
+  /// ACTUATOR at a pose; nullopt (after saying so) when its numbers overflow.
+  std::optional<ActuatorState> actuator(const Pose& pose) {
+    ActuatorState state = actuator_state(geometry(), pose);
+    if (!state.length.allFinite() || !state.l_BiPi_B.allFinite()) {
+      screens::overflow(out_);
+      pause();
+      return std::nullopt;
+    }
     screens::actuator_vectors(out_, state);
     return state;
   }
 
   void option_lengths() {
-    const ActuatorState state = actuator(ask_orient());
-    screens::actuator_lengths(out_, state);
+    const std::optional<ActuatorState> state = actuator(ask_orient());
+    if (!state) {
+      return;
+    }
+    screens::actuator_lengths(out_, *state);
     pause();
   }
 
   void option_wrench() {
     const Pose pose = ask_orient();
     ask_vector<6>(screens::ask_forces, answers_.force, kForceFields, "the six actuator forces");
-    const ActuatorState state = actuator(pose);
-    const PlatformWrench result = platform_wrench(geometry(), state, answers_.force);
+    const std::optional<ActuatorState> state = actuator(pose);
+    if (!state) {
+      return;
+    }
+    const PlatformWrench result = platform_wrench(geometry(), *state, answers_.force);
+    if (!result.torque_P.allFinite() || !result.net_torque_P.allFinite() ||
+        !result.net_force_B.allFinite()) {
+      screens::overflow(out_);
+      pause();
+      return;
+    }
     screens::wrench(out_, result);  // the menu program does not subtract the weight
     pause();
     screens::angular_accelerations(out_, angular_acceleration_P(result, mass()));
@@ -244,19 +262,30 @@ class Menu {
                   "the angular velocities");
     ask_vector<3>(screens::ask_linear_velocity, answers_.v_BPo_B, kLinearVelocityFields,
                   "the linear velocities");
-    const ActuatorState state = actuator(pose);
+    const std::optional<ActuatorState> state = actuator(pose);
+    if (!state) {
+      return;
+    }
     const ActuatorRates rates =
-        actuator_rates(geometry(), state, answers_.w_BP_P, answers_.v_BPo_B);
-    screens::actuator_unit_vectors(out_, state);
+        actuator_rates(geometry(), *state, answers_.w_BP_P, answers_.v_BPo_B);
+    if (!rates.v_BPi_B.allFinite() || !rates.length_rate.allFinite()) {
+      screens::overflow(out_);
+      pause();
+      return;
+    }
+    screens::actuator_unit_vectors(out_, *state);
     pause();
     screens::point_velocities(out_, rates);
     pause();
   }
 
   void option_contraves() {
-    const ActuatorState state = actuator(ask_orient());
+    const std::optional<ActuatorState> state = actuator(ask_orient());
+    if (!state) {
+      return;
+    }
     const RateMatrices matrices =
-        rate_matrices(geometry(), state, mass().inertia_P, mass().mass_menu);
+        rate_matrices(geometry(), *state, mass().inertia_P, mass().mass_menu);
     screens::s_matrix(out_, matrices.S);
     pause();
     if (matrices.status != Status::kOk) {
@@ -278,8 +307,13 @@ class Menu {
       if (choice == 1) {
         ask_vector<6>(screens::ask_actuator_rates, answers_.length_rate, kActuatorRateFields,
                       "the six actuator rates");
-        screens::degree_rates(
-            out_, platform_rates_from_actuator_rates(matrices.S_inv, answers_.length_rate));
+        const Vector6d platform_rates =
+            platform_rates_from_actuator_rates(matrices.S_inv, answers_.length_rate);
+        if (platform_rates.allFinite()) {
+          screens::degree_rates(out_, platform_rates);
+        } else {
+          screens::overflow(out_);
+        }
         pause();
       } else if (choice == 2) {
         ask_vector<3>(screens::ask_contraves_angular_rates, answers_.contraves_w_BP_P,
@@ -288,8 +322,12 @@ class Menu {
                       kLinearVelocityFields, "the translational rates");
         Vector6d platform_rates;
         platform_rates << answers_.contraves_w_BP_P, answers_.contraves_v_BPo_B;
-        screens::contraves_actuator_rates(
-            out_, actuator_rates_from_platform_rates(matrices.S, platform_rates));
+        const Vector6d length_rate = actuator_rates_from_platform_rates(matrices.S, platform_rates);
+        if (length_rate.allFinite()) {
+          screens::contraves_actuator_rates(out_, length_rate);
+        } else {
+          screens::overflow(out_);
+        }
         pause();
       }
     }
@@ -321,6 +359,12 @@ class Menu {
       ask_vector<6>(screens::ask_epsilon, answers_.epsilon, kEpsilonFields, "the six epsilons");
       solve_options.epsilon = answers_.epsilon;
       solve_options.max_iterations = options_.tolerance_iteration_cap;
+    }
+    if (!length_residuals(geometry(), original_initial_guess(answers_.length), answers_.length)
+             .allFinite()) {
+      screens::overflow(out_);  // |L|^2 beyond double precision: no Newton-Raphson at all
+      pause();
+      return;
     }
     const ForwardKinematicsResult result =
         solve_forward_kinematics(geometry(), answers_.length, solve_options);

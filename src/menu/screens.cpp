@@ -180,6 +180,11 @@ void actuator_vectors(std::ostream& out, const ActuatorState& state) {
   }
 }
 
+void overflow(std::ostream& out) {
+  out << "\n THE NUMBERS OVERFLOW AT THIS INPUT: an answer is too large for double\n"
+         " precision arithmetic, so there is nothing to print for it.\n";
+}
+
 void actuator_lengths(std::ostream& out, const ActuatorState& state) {
   out << "\n ***** ACTUATOR LENGTHS *****\n\n";
   for (int i = 0; i < kActuatorCount; ++i) {

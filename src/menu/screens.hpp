@@ -46,6 +46,9 @@ void ask_orient_offsets(std::ostream& out);
 /// ACTUATOR: SWIVEL POINT VECTORS and ACTUATOR VECTORS - BASE CORDINATES (report Eq 6-8).
 void actuator_vectors(std::ostream& out, const ActuatorState& state);
 
+/// Options 1-5: the numbers overflow double precision at this input: nothing is printed.
+void overflow(std::ostream& out);
+
 /// Option 1: ACTUATOR LENGTHS, leg command and length (F12.4).
 void actuator_lengths(std::ostream& out, const ActuatorState& state);
 
