@@ -315,6 +315,7 @@ struct Option5Case {
 TEST(MenuTranscript, Option5RecoversThePoseOfTheLengths) {
   const Geometry geometry = tmbs_geometry();
   const std::vector<Option5Case> cases = {
+      {"option5_neutral", Pose::neutral(), true},
       {"option5_count_converging", pose_of(0.349, 0, 0, 0, 0, 0), true},
       {"option5_tolerance_roll", pose_of(0.349, 0, 0, 0, 0, 0), true},
       {"option5_tolerance_cap", pose_of(0.349, 0, 0, 0, 0, 0), true},
