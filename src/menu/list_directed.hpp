@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// FORTRAN list-directed input, READ(5,*) (the menu's answers; /work/shared/spec/input.md).
+/// FORTRAN list-directed input, READ(5,*), as the original program read the menu's answers.
 ///
 /// Each read starts on a fresh line and takes as many lines as it needs; what is left on the
 /// last line it used is thrown away. Values are separated by commas and/or blanks; the end of

@@ -132,7 +132,7 @@ TEST(MenuTranscript, Option1LengthsAgreeWithTheCoreAndTheActuatorVectors) {
   check_option1("option1_roll", {pose_of(0.349, 0, 0, 0, 0, 0)});
   check_option1("option1_heave", {pose_of(0, 0, 0, 0, 0, 30)});
   check_option1("no_pause_option1", {pose_of(0.349, 0, 0, 0, 0, 0)});
-  // The input forms of spec/input.md, each with the pose it must have produced.
+  // The list-directed input forms, each with the pose it must have produced.
   check_option1("input_split_lines", {pose_of(0.349, 0, 0, 0, 0, 0)});
   check_option1("input_repeat", {pose_of(0, 0, 0, 0, 0, 30)});
   check_option1("input_null_values",
