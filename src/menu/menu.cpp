@@ -75,6 +75,7 @@ class Menu {
   Menu(std::istream& in, std::ostream& out, std::ostream& err, const MenuOptions& options)
       : reader_(in), out_(out), err_(err), options_(options) {}
 
+  /// The PLAY MENU until option 6 or the end of input.
   int run() {
     startup();
     for (;;) {
@@ -127,6 +128,7 @@ class Menu {
     throw MenuStop{kExitBadInput};
   }
 
+  /// "HIT RETURN TO CONTINUE": one line, unless --no-pause.
   void pause() {
     if (!options_.pauses) {
       return;
@@ -195,6 +197,7 @@ class Menu {
     }
   }
 
+  /// CONFIG: the top views and joint vectors of the base and the platform (section 5.1).
   void startup() {
     screens::base_top_view(out_, geometry());
     pause();
@@ -228,6 +231,7 @@ class Menu {
     return state;
   }
 
+  /// Option 1: actuator lengths at a pose (report section 5.3, Eq 6-9).
   void option_lengths() {
     const std::optional<ActuatorState> state = actuator(ask_orient());
     if (!state) {
@@ -237,6 +241,7 @@ class Menu {
     pause();
   }
 
+  /// Option 2: net torque and force of six actuator forces (report section 5.4, Eq 11-15).
   void option_wrench() {
     const Pose pose = ask_orient();
     ask_vector<6>(screens::ask_forces, answers_.force, kForceFields, "the six actuator forces");
@@ -256,6 +261,7 @@ class Menu {
     screens::angular_accelerations(out_, angular_acceleration_P(result, mass()));
   }
 
+  /// Option 3: actuator rates from the platform rates (report section 5.5, Eq 16-20).
   void option_rates() {
     const Pose pose = ask_orient();
     ask_vector<3>(screens::ask_angular_velocity, answers_.w_BP_P, kAngularVelocityFields,
@@ -279,6 +285,7 @@ class Menu {
     pause();
   }
 
+  /// Option 4: S, S inverse, D and the CONTRAVES MENU (report sections 5.6, 5.7, Eq 21-43).
   void option_contraves() {
     const std::optional<ActuatorState> state = actuator(ask_orient());
     if (!state) {
@@ -333,6 +340,7 @@ class Menu {
     }
   }
 
+  /// Option 5: pose from actuator lengths by Newton-Raphson (report section 5.8, Eq 45-76).
   void option_forward_kinematics() {
     ask_vector<6>(screens::ask_lengths, answers_.length, kLengthFields, "the six actuator lengths");
     int mode = 0;
