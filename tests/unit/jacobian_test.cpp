@@ -7,24 +7,13 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
+#include "reference_kinematics.hpp"
 #include "tmbs/statics.hpp"
 
 namespace tmbs {
 namespace {
 
-/// Lengths after moving the platform for a time t at constant [w_BP_P; v_BPo_B] from a state.
-Vector6d lengths_after(const Geometry& geometry, const ActuatorState& state,
-                       const Vector6d& platform_rates, double t) {
-  const Eigen::Vector3d w_BP_P = platform_rates.head<3>();
-  const Eigen::Matrix3d R_BP =
-      state.R_BP * Eigen::AngleAxisd(w_BP_P.norm() * t, w_BP_P.normalized()).matrix();
-  const Eigen::Vector3d p_BoPo_B = state.p_BoPo_B + platform_rates.tail<3>() * t;
-  Vector6d length;
-  for (int i = 0; i < kActuatorCount; ++i) {
-    length(i) = (p_BoPo_B + R_BP * geometry.p_PoPi_P.col(i) - geometry.p_BoBi_B.col(i)).norm();
-  }
-  return length;
-}
+using testing::lengths_after_motion;
 
 TEST(RateMatrix, EveryColumnIsTheDerivativeOfTheLengthsAlongItsDirection) {
   const Geometry geometry = tmbs_geometry();
@@ -34,8 +23,8 @@ TEST(RateMatrix, EveryColumnIsTheDerivativeOfTheLengthsAlongItsDirection) {
     for (int k = 0; k < 6; ++k) {
       const Vector6d direction = Vector6d::Unit(k);
       constexpr double kStep = 1e-5;
-      const Vector6d numeric = (lengths_after(geometry, state, direction, kStep) -
-                                lengths_after(geometry, state, direction, -kStep)) /
+      const Vector6d numeric = (lengths_after_motion(geometry, state, direction, kStep) -
+                                lengths_after_motion(geometry, state, direction, -kStep)) /
                                (2 * kStep);
       // h^2/6 |L'''| <= 1e-10 * 200 in and round-off 200 in * eps / h ~ 4e-9: 5e-8 bounds
       // both for unit rates (the angular columns are of order 100 in/rad).

@@ -7,6 +7,7 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
+#include "reference_kinematics.hpp"
 
 namespace tmbs {
 namespace {
@@ -44,15 +45,7 @@ Pose pose_of(const std::array<double, 6>& values) {
   return Pose::from_vector(Vector6d(Eigen::Map<const Vector6d>(values.data())));
 }
 
-/// Lengths from a rotation and an origin, written out independently of the library.
-Vector6d lengths_at(const Geometry& geometry, const Eigen::Matrix3d& R_BP,
-                    const Eigen::Vector3d& p_BoPo_B) {
-  Vector6d length;
-  for (int i = 0; i < kActuatorCount; ++i) {
-    length(i) = (p_BoPo_B + R_BP * geometry.p_PoPi_P.col(i) - geometry.p_BoBi_B.col(i)).norm();
-  }
-  return length;
-}
+using testing::lengths_at;
 
 TEST(ActuatorLengths, ReproduceTable52ToItsPrintedDigit) {
   const Geometry geometry = tmbs_geometry();
@@ -126,12 +119,12 @@ TEST(ActuatorRates, EqualTheTimeDerivativeOfTheLengths) {
     const ActuatorRates rates = actuator_rates(geometry, state, w_BP_P, v_BPo_B);
     // Move the platform along R(t) = R exp([w_P] t), p(t) = p + v t and difference the lengths.
     constexpr double kStep = 1e-5;  // [s]
-    const auto lengths_after = [&](double t) {
-      const Eigen::Matrix3d R =
-          state.R_BP * Eigen::AngleAxisd(w_BP_P.norm() * t, w_BP_P.normalized()).matrix();
-      return lengths_at(geometry, R, state.p_BoPo_B + v_BPo_B * t);
-    };
-    const Vector6d numeric = (lengths_after(kStep) - lengths_after(-kStep)) / (2 * kStep);
+    Vector6d platform_rates;
+    platform_rates << w_BP_P, v_BPo_B;
+    const Vector6d numeric =
+        (testing::lengths_after_motion(geometry, state, platform_rates, kStep) -
+         testing::lengths_after_motion(geometry, state, platform_rates, -kStep)) /
+        (2 * kStep);
     // Truncation h^2/6 |L'''| with |L'''| of order |w|^3 |P| + ... ~ 1e3 gives ~2e-8;
     // round-off 200 in * eps / h ~ 4e-9. 1e-7 [in/s] bounds both.
     EXPECT_EIGEN_NEAR(rates.length_rate, numeric, 1e-7);
