@@ -1,6 +1,8 @@
 # Set-up helpers: `make run` starts the menu, `make test` runs every test. Both install what
 # is missing from Debian's packages first (as root) and build with the CMake presets.
-.PHONY: deps build run test format clean
+# `make bench` builds the benchmark suite in Release (build/bench) and runs it; BENCH_ARGS
+# passes further Google Benchmark options, e.g. BENCH_ARGS=--benchmark_filter=Lengths.
+.PHONY: deps build run test bench format clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -14,6 +16,13 @@ run: build
 
 test: deps
 	cmake --workflow --preset default
+
+BENCH_ARGS ?=
+bench: deps
+	cmake --preset bench
+	cmake --build --preset bench -j2
+	./build/bench/bench/tmbs_bench --benchmark_repetitions=5 \
+	  --benchmark_report_aggregates_only=true $(BENCH_ARGS)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -14,6 +14,11 @@
 
 namespace tmbs {
 
+/// Reciprocal condition estimate of T below which an update is refused. The angular columns
+/// of T are of order 2 |L| |Pp| ~ 3e4 in^2 and the linear ones 2 |L| ~ 3e2 in, so a regular T
+/// has rcond well above 1e-6; 1e-14 is a few hundred eps, where the update is round-off.
+inline constexpr double kMinResidualJacobianRcond = 1e-14;
+
 /// The Newton-Raphson unknowns w = (EUx, EUy, EUz, X, Y, VERT) with VERT = HGT + Z.
 Vector6d unknowns_from_pose(const Geometry& geometry, const Pose& pose);
 /// The pose of the unknowns w (Z = VERT - HGT).

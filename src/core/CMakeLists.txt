@@ -5,3 +5,9 @@ add_library(tmbs::core ALIAS tmbs_core)
 target_include_directories(tmbs_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_core PUBLIC Eigen3::Eigen PRIVATE tmbs_warnings)
 target_compile_features(tmbs_core PUBLIC cxx_std_20)
+# No floating-point contraction: the batched paths run in function clones for several
+# instruction sets (with and without FMA), and every clone must give the same bits.
+target_compile_options(tmbs_core PRIVATE -ffp-contract=off)
+# The batched paths read no errno, so their sqrt may vectorise.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/batch.cpp PROPERTIES COMPILE_OPTIONS
+  -fno-math-errno)

@@ -7,11 +7,6 @@
 namespace tmbs {
 namespace {
 
-/// Reciprocal condition estimate of T below which an update is refused. The angular columns
-/// of T are of order 2 |L| |Pp| ~ 3e4 in^2 and the linear ones 2 |L| ~ 3e2 in, so a regular T
-/// has rcond well above 1e-6; 1e-14 is a few hundred eps, where the update is round-off.
-constexpr double kMinResidualJacobianRcond = 1e-14;
-
 /// The actuator vectors L_i(w) in the base frame.
 Matrix36d actuator_vectors(const Geometry& geometry, const Eigen::Matrix3d& R_BP,
                            const Eigen::Vector3d& p_BoPo_B) {

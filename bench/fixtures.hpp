@@ -1,0 +1,55 @@
+#pragma once
+/// \file
+/// Fixed-seed inputs shared by the benchmarks: the report's TMBS geometry and random poses
+/// within +/-0.35 rad and +/-30 in of neutral, with their actuator lengths.
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "tmbs/forward_kinematics.hpp"
+#include "tmbs/geometry.hpp"
+#include "tmbs/kinematics.hpp"
+#include "tmbs/pose.hpp"
+
+namespace tmbs::bench {
+
+inline constexpr std::uint64_t kPoseSeed = 20261212;
+inline constexpr double kMaxAngleRad = 0.35;
+inline constexpr double kMaxOffsetIn = 30.0;
+inline constexpr std::size_t kPoseCount = 10000;
+
+/// `count` poses, uniform within +/-kMaxAngleRad and +/-kMaxOffsetIn on each axis.
+inline std::vector<Pose> random_poses(std::size_t count, std::uint64_t seed = kPoseSeed) {
+  std::mt19937_64 generator(seed);
+  std::uniform_real_distribution<double> angle_rad(-kMaxAngleRad, kMaxAngleRad);
+  std::uniform_real_distribution<double> offset_in(-kMaxOffsetIn, kMaxOffsetIn);
+  std::vector<Pose> poses(count);
+  for (Pose& pose : poses) {
+    pose.euler = Eigen::Vector3d(angle_rad(generator), angle_rad(generator), angle_rad(generator));
+    pose.offset = Eigen::Vector3d(offset_in(generator), offset_in(generator), offset_in(generator));
+  }
+  return poses;
+}
+
+/// The geometry, the random poses and their lengths.
+struct PoseSet {
+  Geometry geometry = tmbs_geometry();
+  std::vector<Pose> poses = random_poses(kPoseCount);
+  std::vector<Vector6d> lengths = [this] {
+    std::vector<Vector6d> result;
+    result.reserve(poses.size());
+    for (const Pose& pose : poses) {
+      result.push_back(actuator_lengths(geometry, pose));
+    }
+    return result;
+  }();
+};
+
+/// The shared set (built on first use, outside any timed loop).
+inline const PoseSet& pose_set() {
+  static const PoseSet set;
+  return set;
+}
+
+}  // namespace tmbs::bench

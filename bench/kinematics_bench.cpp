@@ -1,0 +1,167 @@
+// Pose to lengths, S, S^-1 and D, and lengths to pose over the fixed-seed random poses.
+
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "fixtures.hpp"
+#include "tmbs/batch.hpp"
+#include "tmbs/fast_forward_kinematics.hpp"
+#include "tmbs/forward_kinematics.hpp"
+#include "tmbs/jacobian.hpp"
+#include "tmbs/kinematics.hpp"
+
+namespace tmbs::bench {
+namespace {
+
+/// Reports the allocations of the timed loop per iteration (must be 0 on the hot paths).
+class AllocationReport {
+ public:
+  explicit AllocationReport(benchmark::State& state) : state_(state), start_(allocation_count()) {}
+  AllocationReport(const AllocationReport&) = delete;
+  AllocationReport& operator=(const AllocationReport&) = delete;
+  ~AllocationReport() {
+    state_.counters["allocs_per_iter"] = benchmark::Counter(
+        static_cast<double>(allocation_count() - start_), benchmark::Counter::kAvgIterations);
+  }
+
+ private:
+  benchmark::State& state_;
+  std::uint64_t start_;
+};
+
+/// Time per item as a counter, printed in seconds with an SI prefix (e.g. 8.4ns).
+void report_time_per_item(benchmark::State& state, std::size_t items_per_iteration,
+                          const char* name) {
+  state.counters[name] = benchmark::Counter(
+      static_cast<double>(items_per_iteration),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_PoseToLengths_Single(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  std::size_t n = 0;
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(actuator_lengths(set.geometry, set.poses[n]));
+      n = n + 1 == set.poses.size() ? 0 : n + 1;
+    }
+  }
+  report_time_per_item(state, 1, "per_pose");
+}
+BENCHMARK(BM_PoseToLengths_Single);
+
+void BM_PoseToLengths_ScalarLoop10000(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  std::vector<Vector6d> lengths(set.poses.size());
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      for (std::size_t n = 0; n < set.poses.size(); ++n) {
+        lengths[n] = actuator_lengths(set.geometry, set.poses[n]);
+      }
+      benchmark::DoNotOptimize(lengths.data());
+      benchmark::ClobberMemory();
+    }
+  }
+  report_time_per_item(state, set.poses.size(), "per_pose");
+}
+BENCHMARK(BM_PoseToLengths_ScalarLoop10000);
+
+void BM_PoseToLengths_Batch10000(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  std::vector<Vector6d> lengths(set.poses.size());
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(actuator_lengths_batch(set.geometry, set.poses, lengths));
+      benchmark::ClobberMemory();
+    }
+  }
+  report_time_per_item(state, set.poses.size(), "per_pose");
+}
+BENCHMARK(BM_PoseToLengths_Batch10000);
+
+void BM_ActuatorState(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  std::size_t n = 0;
+  const AllocationReport allocations(state);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(actuator_state(set.geometry, set.poses[n]));
+    n = n + 1 == set.poses.size() ? 0 : n + 1;
+  }
+}
+BENCHMARK(BM_ActuatorState);
+
+void BM_RateMatrices(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  const MassProperties mass = tmbs_mass_properties();
+  std::vector<ActuatorState> states;
+  for (const Pose& pose : set.poses) {
+    states.push_back(actuator_state(set.geometry, pose));
+  }
+  std::size_t n = 0;
+  const AllocationReport allocations(state);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        rate_matrices(set.geometry, states[n], mass.inertia_P, mass.mass_menu));
+    n = n + 1 == states.size() ? 0 : n + 1;
+  }
+}
+BENCHMARK(BM_RateMatrices);
+
+/// Which solver and which start a lengths-to-pose benchmark uses.
+enum class Solver { kFaithful, kFast };
+enum class Start { kCold, kWarm };
+
+/// A start 1 mm (0.03937 in) and 1 mrad away from the pose on every axis.
+Vector6d warm_start(const Geometry& geometry, const Pose& pose) {
+  Vector6d w = unknowns_from_pose(geometry, pose);
+  w.head<3>().array() += 1e-3;
+  w.tail<3>().array() += 1.0 / 25.4;
+  return w;
+}
+
+void BM_LengthsToPose(benchmark::State& state, Solver solver, Start start) {
+  const PoseSet& set = pose_set();
+  std::vector<Vector6d> initial_w;
+  for (std::size_t n = 0; n < set.poses.size(); ++n) {
+    initial_w.push_back(start == Start::kCold ? original_initial_guess(set.lengths[n])
+                                              : warm_start(set.geometry, set.poses[n]));
+  }
+  const ForwardKinematicsOptions options;  // the menu's default: epsilon 1e-12, cap 100
+  const auto solve = [&](std::size_t n) {
+    return solver == Solver::kFaithful
+               ? solve_forward_kinematics(set.geometry, set.lengths[n], initial_w[n], options)
+               : solve_forward_kinematics_fast(set.geometry, set.lengths[n], initial_w[n], options);
+  };
+  // Once over the whole random set, untimed: the mean iterations and the failures.
+  std::int64_t iterations = 0;
+  std::int64_t failures = 0;
+  for (std::size_t n = 0; n < set.poses.size(); ++n) {
+    const ForwardKinematicsResult result = solve(n);
+    iterations += result.iterations;
+    failures += result.status == Status::kOk ? 0 : 1;
+  }
+  std::size_t n = 0;
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(solve(n).w.data());
+      n = n + 1 == set.poses.size() ? 0 : n + 1;
+    }
+  }
+  state.counters["mean_iterations"] =
+      static_cast<double>(iterations) / static_cast<double>(set.poses.size());
+  state.counters["failures"] = static_cast<double>(failures);
+}
+BENCHMARK_CAPTURE(BM_LengthsToPose, FaithfulCold, Solver::kFaithful, Start::kCold);
+BENCHMARK_CAPTURE(BM_LengthsToPose, FaithfulWarm, Solver::kFaithful, Start::kWarm);
+BENCHMARK_CAPTURE(BM_LengthsToPose, FastCold, Solver::kFast, Start::kCold);
+BENCHMARK_CAPTURE(BM_LengthsToPose, FastWarm, Solver::kFast, Start::kWarm);
+
+}  // namespace
+}  // namespace tmbs::bench

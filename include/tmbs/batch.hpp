@@ -1,0 +1,28 @@
+#pragma once
+/// \file
+/// Batched fast paths of the core: sines and cosines of many angles, and actuator lengths at
+/// many poses (report Eq 6-9) with the poses' sines and cosines computed a block at a time in
+/// SIMD registers. They agree with the scalar functions to round-off (see the tests).
+
+#include <span>
+
+#include "tmbs/geometry.hpp"
+#include "tmbs/notation.hpp"
+#include "tmbs/pose.hpp"
+#include "tmbs/status.hpp"
+
+namespace tmbs {
+
+/// sin and cos of every angle, each within about 1 ulp of the exact value (a Cody-Waite
+/// reduction and the fdlibm kernels; |angle| > 1e5 rad and non-finite angles use std::sin and
+/// std::cos). kInvalidArgument, and nothing written, when the three spans differ in size.
+Status sin_cos_batch(std::span<const double> angle_rad, std::span<double> sin_angle,
+                     std::span<double> cos_angle);
+
+/// Actuator lengths |L_i| at every pose (report Eq 4, 6-9), lengths[n] for poses[n]; the
+/// batched fast path of actuator_lengths. Allocates nothing. kInvalidArgument, and nothing
+/// written, when the spans differ in size.
+Status actuator_lengths_batch(const Geometry& geometry, std::span<const Pose> poses,
+                              std::span<Vector6d> lengths);
+
+}  // namespace tmbs

@@ -1,0 +1,160 @@
+#include "tmbs/batch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "sin_cos_kernel.hpp"
+
+// Function clones for wider vector units, chosen at load time by the CPU (GCC and clang on
+// x86-64 with ifunc); each clone gives the same bits since the core is built without
+// floating-point contraction.
+#if defined(__x86_64__) && defined(__has_attribute) && !defined(__clang__)
+#if __has_attribute(target_clones)
+#define TMBS_VECTOR_CLONES __attribute__((target_clones("default", "avx2", "avx512f")))
+#endif
+#endif
+#ifndef TMBS_VECTOR_CLONES
+#define TMBS_VECTOR_CLONES
+#endif
+
+namespace tmbs {
+namespace {
+
+/// Poses per block: the loops over a block run in SIMD registers.
+constexpr int kBlock = 16;
+
+/// The joint coordinates as plain arrays, component-major, for the block loops.
+struct JointTable {
+  double platform[3][kActuatorCount];  // p_PoPi_P [in]
+  double base[3][kActuatorCount];      // p_BoBi_B [in]
+  double hgt;                          // [in]
+};
+
+JointTable make_joint_table(const Geometry& geometry) {
+  JointTable table{};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int i = 0; i < kActuatorCount; ++i) {
+      table.platform[axis][i] = geometry.p_PoPi_P(axis, i);
+      table.base[axis][i] = geometry.p_BoBi_B(axis, i);
+    }
+  }
+  table.hgt = geometry.hgt;
+  return table;
+}
+
+/// sin and cos of `count` angles, with the out-of-range ones fixed afterwards (inlined into
+/// the clones so that it vectorises for each).
+[[gnu::always_inline]] inline void sin_cos_array(const double* angle_rad, double* sin_angle,
+                                                 double* cos_angle, int count) {
+  for (int j = 0; j < count; ++j) {
+    detail::sin_cos_reduced(angle_rad[j], sin_angle[j], cos_angle[j]);
+  }
+  int out_of_range = 0;
+  for (int j = 0; j < count; ++j) {
+    out_of_range |= static_cast<int>(!(std::abs(angle_rad[j]) <= detail::kSinCosReducedLimit));
+  }
+  if (out_of_range != 0) {
+    for (int j = 0; j < count; ++j) {
+      if (!(std::abs(angle_rad[j]) <= detail::kSinCosReducedLimit)) {
+        sin_angle[j] = std::sin(angle_rad[j]);
+        cos_angle[j] = std::cos(angle_rad[j]);
+      }
+    }
+  }
+}
+
+/// Lengths at kBlock poses (the unused lanes of a short last block hold the neutral pose).
+TMBS_VECTOR_CLONES
+void lengths_block(const JointTable& joints, const Pose* poses, int count, Vector6d* lengths) {
+  double angle[3 * kBlock];
+  double offset[3][kBlock];
+  for (int j = 0; j < kBlock; ++j) {
+    const bool used = j < count;
+    for (int axis = 0; axis < 3; ++axis) {
+      angle[axis * kBlock + j] = used ? poses[j].euler(axis) : 0.0;
+      offset[axis][j] = used ? poses[j].offset(axis) : 0.0;
+    }
+  }
+  double sin_angle[3 * kBlock];
+  double cos_angle[3 * kBlock];
+  sin_cos_array(angle, sin_angle, cos_angle, 3 * kBlock);
+
+  // R_BP = Rz Ry Rx (Eq 4), the closed form of rotation_BP, and the origin (X, Y, HGT + Z).
+  double R[3][3][kBlock];
+  double origin[3][kBlock];
+  for (int j = 0; j < kBlock; ++j) {
+    const double sx = sin_angle[j];
+    const double cx = cos_angle[j];
+    const double sy = sin_angle[kBlock + j];
+    const double cy = cos_angle[kBlock + j];
+    const double sz = sin_angle[2 * kBlock + j];
+    const double cz = cos_angle[2 * kBlock + j];
+    R[0][0][j] = cz * cy;
+    R[0][1][j] = -sz * cx + sy * cz * sx;
+    R[0][2][j] = sz * sx + sy * cz * cx;
+    R[1][0][j] = cy * sz;
+    R[1][1][j] = cz * cx + sz * sy * sx;
+    R[1][2][j] = -cz * sx + sz * sy * cx;
+    R[2][0][j] = -sy;
+    R[2][1][j] = cy * sx;
+    R[2][2][j] = cy * cx;
+    origin[0][j] = offset[0][j];
+    origin[1][j] = offset[1][j];
+    origin[2][j] = joints.hgt + offset[2][j];
+  }
+
+  // Eq 6-9: L_i = R Pp_i + P_b - Bb_i and |L_i|.
+  double length[kActuatorCount][kBlock];
+  for (int i = 0; i < kActuatorCount; ++i) {
+    const double px = joints.platform[0][i];
+    const double py = joints.platform[1][i];
+    const double pz = joints.platform[2][i];
+    for (int j = 0; j < kBlock; ++j) {
+      const double lx =
+          R[0][0][j] * px + R[0][1][j] * py + R[0][2][j] * pz + origin[0][j] - joints.base[0][i];
+      const double ly =
+          R[1][0][j] * px + R[1][1][j] * py + R[1][2][j] * pz + origin[1][j] - joints.base[1][i];
+      const double lz =
+          R[2][0][j] * px + R[2][1][j] * py + R[2][2][j] * pz + origin[2][j] - joints.base[2][i];
+      length[i][j] = std::sqrt(lx * lx + ly * ly + lz * lz);
+    }
+  }
+  for (int j = 0; j < count; ++j) {
+    for (int i = 0; i < kActuatorCount; ++i) {
+      lengths[j](i) = length[i][j];
+    }
+  }
+}
+
+}  // namespace
+
+Status sin_cos_batch(std::span<const double> angle_rad, std::span<double> sin_angle,
+                     std::span<double> cos_angle) {
+  if (sin_angle.size() != angle_rad.size() || cos_angle.size() != angle_rad.size()) {
+    return Status::kInvalidArgument;
+  }
+  constexpr std::size_t kChunk = 3 * kBlock;
+  for (std::size_t start = 0; start < angle_rad.size(); start += kChunk) {
+    const int count = static_cast<int>(std::min(kChunk, angle_rad.size() - start));
+    sin_cos_array(angle_rad.data() + start, sin_angle.data() + start, cos_angle.data() + start,
+                  count);
+  }
+  return Status::kOk;
+}
+
+Status actuator_lengths_batch(const Geometry& geometry, std::span<const Pose> poses,
+                              std::span<Vector6d> lengths) {
+  if (lengths.size() != poses.size()) {
+    return Status::kInvalidArgument;
+  }
+  const JointTable joints = make_joint_table(geometry);
+  constexpr auto kBlockSize = static_cast<std::size_t>(kBlock);
+  for (std::size_t start = 0; start < poses.size(); start += kBlockSize) {
+    const int count = static_cast<int>(std::min(kBlockSize, poses.size() - start));
+    lengths_block(joints, poses.data() + start, count, lengths.data() + start);
+  }
+  return Status::kOk;
+}
+
+}  // namespace tmbs

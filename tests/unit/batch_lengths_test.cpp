@@ -1,0 +1,187 @@
+// The batched fast paths against the scalar core: sin_cos_batch against std::sin and std::cos,
+// actuator_lengths_batch against actuator_lengths, over fixed-seed random inputs.
+
+#include "tmbs/batch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "eigen_testing.hpp"
+#include "tmbs/kinematics.hpp"
+
+namespace tmbs {
+namespace {
+
+constexpr std::uint64_t kSeed = 20261212;
+
+/// Poses uniform within +/-0.35 rad and +/-30 in of neutral (the benchmark's set).
+std::vector<Pose> random_poses(std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 generator(seed);
+  std::uniform_real_distribution<double> angle_rad(-0.35, 0.35);
+  std::uniform_real_distribution<double> offset_in(-30.0, 30.0);
+  std::vector<Pose> poses(count);
+  for (Pose& pose : poses) {
+    pose.euler = Eigen::Vector3d(angle_rad(generator), angle_rad(generator), angle_rad(generator));
+    pose.offset = Eigen::Vector3d(offset_in(generator), offset_in(generator), offset_in(generator));
+  }
+  return poses;
+}
+
+std::vector<double> random_angles(std::size_t count, double max_abs_rad, std::uint64_t seed) {
+  std::mt19937_64 generator(seed);
+  std::uniform_real_distribution<double> angle_rad(-max_abs_rad, max_abs_rad);
+  std::vector<double> angles(count);
+  for (double& angle : angles) {
+    angle = angle_rad(generator);
+  }
+  return angles;
+}
+
+// Both functions are within about 1 ulp of the exact value, |value| <= 1 (ulp <= 1.1e-16),
+// and the reduction adds at most ulp(pi/4) / 2 = 5.6e-17: 3e-16 bounds the difference.
+constexpr double kSinCosTolerance = 3e-16;
+
+void expect_sin_cos_match(const std::vector<double>& angles) {
+  std::vector<double> sin_angle(angles.size());
+  std::vector<double> cos_angle(angles.size());
+  ASSERT_EQ(sin_cos_batch(angles, sin_angle, cos_angle), Status::kOk);
+  double max_difference = 0.0;
+  for (std::size_t n = 0; n < angles.size(); ++n) {
+    EXPECT_NEAR(sin_angle[n], std::sin(angles[n]), kSinCosTolerance) << "angle " << angles[n];
+    EXPECT_NEAR(cos_angle[n], std::cos(angles[n]), kSinCosTolerance) << "angle " << angles[n];
+    max_difference = std::max({max_difference, std::abs(sin_angle[n] - std::sin(angles[n])),
+                               std::abs(cos_angle[n] - std::cos(angles[n]))});
+  }
+  ::testing::Test::RecordProperty("max_difference", std::to_string(max_difference));
+}
+
+TEST(SinCosBatch, MatchesTheLibraryWithinTheMotionRange) {
+  expect_sin_cos_match(random_angles(100000, 0.35, kSeed));
+}
+
+TEST(SinCosBatch, MatchesTheLibraryOverEveryQuadrantAndLargeAngles) {
+  expect_sin_cos_match(random_angles(100000, 10.0, kSeed + 1));
+  expect_sin_cos_match(random_angles(20000, 1e5, kSeed + 2));
+}
+
+TEST(SinCosBatch, QuadrantBoundariesAndSpecialValues) {
+  constexpr double kPi = 3.141592653589793;
+  std::vector<double> angles = {0.0, -0.0, 1e-300, -1e-300, 5e-324, 1e-8, -1e-8};
+  for (int k = -8; k <= 8; ++k) {
+    for (const double delta : {-1e-12, 0.0, 1e-12}) {
+      angles.push_back(k * kPi / 4.0 + delta);
+    }
+  }
+  expect_sin_cos_match(angles);
+
+  // Beyond the reduction's range and non-finite angles go to the library.
+  const std::vector<double> wide = {2e5,
+                                    -3.5e7,
+                                    1e300,
+                                    std::numeric_limits<double>::infinity(),
+                                    -std::numeric_limits<double>::infinity(),
+                                    std::numeric_limits<double>::quiet_NaN()};
+  std::vector<double> sin_angle(wide.size());
+  std::vector<double> cos_angle(wide.size());
+  ASSERT_EQ(sin_cos_batch(wide, sin_angle, cos_angle), Status::kOk);
+  for (std::size_t n = 0; n < wide.size(); ++n) {
+    if (std::isfinite(wide[n])) {
+      EXPECT_EQ(sin_angle[n], std::sin(wide[n]));
+      EXPECT_EQ(cos_angle[n], std::cos(wide[n]));
+    } else {
+      EXPECT_TRUE(std::isnan(sin_angle[n]));
+      EXPECT_TRUE(std::isnan(cos_angle[n]));
+    }
+  }
+  // Signed zero is kept, as sin(-0) = -0.
+  std::vector<double> zero = {-0.0};
+  std::vector<double> sin_zero(1);
+  std::vector<double> cos_zero(1);
+  ASSERT_EQ(sin_cos_batch(zero, sin_zero, cos_zero), Status::kOk);
+  EXPECT_TRUE(std::signbit(sin_zero[0]));
+  EXPECT_EQ(cos_zero[0], 1.0);
+}
+
+TEST(SinCosBatch, RefusesSpansOfDifferentSizes) {
+  const std::vector<double> angles(5, 0.1);
+  std::vector<double> sin_angle(4, -7.0);
+  std::vector<double> cos_angle(5, -7.0);
+  EXPECT_EQ(sin_cos_batch(angles, sin_angle, cos_angle), Status::kInvalidArgument);
+  EXPECT_EQ(sin_angle, std::vector<double>(4, -7.0));  // nothing written
+  EXPECT_EQ(cos_angle, std::vector<double>(5, -7.0));
+}
+
+// The bound. Rounding alone: sin/cos within 3e-16 move a joint at 100 in by 3e-14 in,
+// and some ten roundings of numbers up to ~250 in add ~10 * 2.8e-14 = 3e-13 in at worst.
+constexpr double kLengthToleranceIn = 1e-12;
+
+TEST(ActuatorLengthsBatch, MatchesTheScalarPathOverTheRandomSet) {
+  const Geometry geometry = tmbs_geometry();
+  const std::vector<Pose> poses = random_poses(10000, kSeed);
+  std::vector<Vector6d> lengths(poses.size());
+  ASSERT_EQ(actuator_lengths_batch(geometry, poses, lengths), Status::kOk);
+  double max_difference = 0.0;
+  for (std::size_t n = 0; n < poses.size(); ++n) {
+    const Vector6d expected = actuator_lengths(geometry, poses[n]);
+    ASSERT_EIGEN_NEAR(lengths[n], expected, kLengthToleranceIn) << "pose " << n;
+    max_difference = std::max(max_difference, (lengths[n] - expected).cwiseAbs().maxCoeff());
+  }
+  ::testing::Test::RecordProperty("max_difference_in", std::to_string(max_difference));
+}
+
+TEST(ActuatorLengthsBatch, EveryBatchSizeAndAGeneralGeometry) {
+  // A platform with joints out of its plane exercises the third column of R_BP.
+  Geometry geometry = tmbs_geometry();
+  for (int i = 0; i < kActuatorCount; ++i) {
+    geometry.p_PoPi_P(2, i) = -4.0 + 1.5 * i;
+    geometry.p_BoBi_B(2, i) = 2.0 - 0.5 * i;
+  }
+  const std::vector<Pose> all = random_poses(70, kSeed + 3);
+  for (const std::size_t count : {0U, 1U, 15U, 16U, 17U, 33U, 70U}) {
+    const std::vector<Pose> poses(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(count));
+    std::vector<Vector6d> lengths(count, Vector6d::Constant(-1.0));
+    ASSERT_EQ(actuator_lengths_batch(geometry, poses, lengths), Status::kOk);
+    for (std::size_t n = 0; n < count; ++n) {
+      EXPECT_EIGEN_NEAR(lengths[n], actuator_lengths(geometry, poses[n]), kLengthToleranceIn);
+    }
+  }
+}
+
+TEST(ActuatorLengthsBatch, WideAndNonFiniteAnglesFollowTheScalarPath) {
+  const Geometry geometry = tmbs_geometry();
+  std::vector<Pose> poses = random_poses(20, kSeed + 4);
+  poses[3].euler.x() = 123456.7;                                  // beyond the reduction
+  poses[7].euler.z() = std::numeric_limits<double>::quiet_NaN();  // non-finite
+  poses[9].offset.y() = std::numeric_limits<double>::infinity();
+  std::vector<Vector6d> lengths(poses.size());
+  ASSERT_EQ(actuator_lengths_batch(geometry, poses, lengths), Status::kOk);
+  for (std::size_t n = 0; n < poses.size(); ++n) {
+    const Vector6d expected = actuator_lengths(geometry, poses[n]);
+    for (int i = 0; i < kActuatorCount; ++i) {
+      if (std::isfinite(expected(i))) {
+        EXPECT_NEAR(lengths[n](i), expected(i), kLengthToleranceIn) << "pose " << n;
+      } else {
+        EXPECT_EQ(std::isnan(lengths[n](i)), std::isnan(expected(i))) << "pose " << n;
+        EXPECT_EQ(std::isinf(lengths[n](i)), std::isinf(expected(i))) << "pose " << n;
+      }
+    }
+  }
+}
+
+TEST(ActuatorLengthsBatch, RefusesSpansOfDifferentSizes) {
+  const Geometry geometry = tmbs_geometry();
+  const std::vector<Pose> poses = random_poses(3, kSeed);
+  std::vector<Vector6d> lengths(2, Vector6d::Constant(-1.0));
+  EXPECT_EQ(actuator_lengths_batch(geometry, poses, lengths), Status::kInvalidArgument);
+  for (const Vector6d& length : lengths) {
+    EXPECT_EQ(length, Vector6d::Constant(-1.0));  // nothing written
+  }
+}
+
+}  // namespace
+}  // namespace tmbs
