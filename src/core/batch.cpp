@@ -5,18 +5,7 @@
 #include <cstddef>
 
 #include "sin_cos_kernel.hpp"
-
-// Function clones for wider vector units, chosen at load time by the CPU (GCC and clang on
-// x86-64 with ifunc); each clone gives the same bits since the core is built without
-// floating-point contraction.
-#if defined(__x86_64__) && defined(__has_attribute) && !defined(__clang__)
-#if __has_attribute(target_clones)
-#define TMBS_VECTOR_CLONES __attribute__((target_clones("default", "avx2", "avx512f")))
-#endif
-#endif
-#ifndef TMBS_VECTOR_CLONES
-#define TMBS_VECTOR_CLONES
-#endif
+#include "vector_clones.hpp"
 
 namespace tmbs {
 namespace {

@@ -1,25 +1,70 @@
 #include "tmbs/fast_forward_kinematics.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <Eigen/LU>
 
 #include "sin_cos_kernel.hpp"
+#include "vector_clones.hpp"
+
+// The lane vectors are passed only to functions that are always inlined, so no call ever uses
+// the ABI that GCC warns about.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
 
 namespace tmbs {
 namespace {
 
 constexpr int kN = kActuatorCount;
 
-/// The Newton system at w: residuals F (Eq 52) and T = dF/dw (Eq 53-76), from one evaluation
-/// of the sines and cosines, the rotation and the actuator vectors.
-struct NewtonSystem {
-  double T[kN][kN];  // row i = 2 [L_i . dR/dEU Pp_i, L_i^T]
-  double F[kN];      // |L_i|^2 - L_i^2 [in^2]
+// Eight doubles of which lanes 0-5 are the six actuators (rows of T) and lanes 6, 7 are kept
+// exactly zero; one AVX-512 register, two AVX or four SSE2 registers.
+using Lanes = double __attribute__((vector_size(64)));
+using LaneBits = std::int64_t __attribute__((vector_size(64)));
+
+constexpr LaneBits kActuatorLanes = {-1, -1, -1, -1, -1, -1, 0, 0};
+constexpr std::int64_t kAbsMask = 0x7fffffffffffffff;
+
+[[gnu::always_inline]] inline Lanes actuator_lanes_only(Lanes value) {
+  return std::bit_cast<Lanes>(std::bit_cast<LaneBits>(value) & kActuatorLanes);
+}
+[[gnu::always_inline]] inline Lanes lane_abs(Lanes value) {
+  return std::bit_cast<Lanes>(std::bit_cast<LaneBits>(value) & kAbsMask);
+}
+[[gnu::always_inline]] inline double actuator_sum(Lanes value) {
+  return ((value[0] + value[1]) + (value[2] + value[3])) + (value[4] + value[5]);
+}
+
+/// The joints, one actuator per lane.
+struct JointLanes {
+  Lanes platform[3];  // p_PoPi_P [in]
+  Lanes base[3];      // p_BoBi_B [in]
 };
 
-void sin_cos(double angle_rad, double& sin_angle, double& cos_angle) {
+JointLanes make_joint_lanes(const Geometry& geometry) {
+  JointLanes joints{};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int i = 0; i < kN; ++i) {
+      joints.platform[axis][i] = geometry.p_PoPi_P(axis, i);
+      joints.base[axis][i] = geometry.p_BoBi_B(axis, i);
+    }
+  }
+  return joints;
+}
+
+/// The Newton system at w: residuals F (Eq 52) and the columns of T = dF/dw (Eq 53-76), from
+/// one evaluation of the sines and cosines, the rotation and the actuator vectors.
+struct NewtonSystem {
+  Lanes T[kN];  // column j of T: lane i = dF_i/dw_j
+  Lanes F;      // |L_i|^2 - L_i^2 [in^2]
+};
+
+[[gnu::always_inline]] inline void sin_cos(double angle_rad, double& sin_angle, double& cos_angle) {
   if (std::abs(angle_rad) <= detail::kSinCosReducedLimit) {
     detail::sin_cos_reduced(angle_rad, sin_angle, cos_angle);
   } else {
@@ -29,8 +74,9 @@ void sin_cos(double angle_rad, double& sin_angle, double& cos_angle) {
 }
 
 /// Fills F, and T when `with_jacobian`, at w = (EUx, EUy, EUz, X, Y, VERT).
-void evaluate(const Geometry& geometry, const Vector6d& w, const Vector6d& length,
-              bool with_jacobian, NewtonSystem& system) {
+[[gnu::always_inline]] inline void evaluate(const JointLanes& joints, const Vector6d& w,
+                                            Lanes length_squared, bool with_jacobian,
+                                            NewtonSystem& system) {
   double sx = 0.0;
   double cx = 0.0;
   double sy = 0.0;
@@ -50,176 +96,161 @@ void evaluate(const Geometry& geometry, const Vector6d& w, const Vector6d& lengt
   const double r20 = -sy;
   const double r21 = cy * sx;
   const double r22 = cy * cx;
-  for (int i = 0; i < kN; ++i) {
-    const double px = geometry.p_PoPi_P(0, i);
-    const double py = geometry.p_PoPi_P(1, i);
-    const double pz = geometry.p_PoPi_P(2, i);
-    // q_i = R Pp_i, L_i = q_i + P_b - Bb_i (Eq 46).
-    const double qx = r00 * px + r01 * py + r02 * pz;
-    const double qy = r10 * px + r11 * py + r12 * pz;
-    const double qz = r20 * px + r21 * py + r22 * pz;
-    const double lx = qx + w(3) - geometry.p_BoBi_B(0, i);
-    const double ly = qy + w(4) - geometry.p_BoBi_B(1, i);
-    const double lz = qz + w(5) - geometry.p_BoBi_B(2, i);
-    system.F[i] = (lx * lx + ly * ly + lz * lz) - length(i) * length(i);
-    if (!with_jacobian) {
-      continue;
-    }
-    // dR/dEUx Pp = R Mx Pp = R (0, -pz, py); dR/dEUy Pp = (Rz My Rz^T) q = (cz qz, sz qz,
-    // -(sz qy + cz qx)); dR/dEUz Pp = Mz q = (-qy, qx, 0) (Eq 62-69).
-    const double ax = r02 * py - r01 * pz;
-    const double ay = r12 * py - r11 * pz;
-    const double az = r22 * py - r21 * pz;
-    system.T[i][0] = 2.0 * (lx * ax + ly * ay + lz * az);
-    system.T[i][1] = 2.0 * (lx * (cz * qz) + ly * (sz * qz) - lz * (sz * qy + cz * qx));
-    system.T[i][2] = 2.0 * (ly * qx - lx * qy);
-    system.T[i][3] = 2.0 * lx;
-    system.T[i][4] = 2.0 * ly;
-    system.T[i][5] = 2.0 * lz;
+  const Lanes& px = joints.platform[0];
+  const Lanes& py = joints.platform[1];
+  const Lanes& pz = joints.platform[2];
+  // q_i = R Pp_i, L_i = q_i + P_b - Bb_i (Eq 46).
+  const Lanes qx = r00 * px + r01 * py + r02 * pz;
+  const Lanes qy = r10 * px + r11 * py + r12 * pz;
+  const Lanes qz = r20 * px + r21 * py + r22 * pz;
+  const Lanes lx = qx + w(3) - joints.base[0];
+  const Lanes ly = qy + w(4) - joints.base[1];
+  const Lanes lz = qz + w(5) - joints.base[2];
+  system.F = actuator_lanes_only((lx * lx + ly * ly + lz * lz) - length_squared);
+  if (!with_jacobian) {
+    return;
   }
+  // dR/dEUx Pp = R Mx Pp = R (0, -pz, py); dR/dEUy Pp = (Rz My Rz^T) q = (cz qz, sz qz,
+  // -(sz qy + cz qx)); dR/dEUz Pp = Mz q = (-qy, qx, 0) (Eq 62-69).
+  const Lanes ax = r02 * py - r01 * pz;
+  const Lanes ay = r12 * py - r11 * pz;
+  const Lanes az = r22 * py - r21 * pz;
+  system.T[0] = actuator_lanes_only(2.0 * (lx * ax + ly * ay + lz * az));
+  system.T[1] =
+      actuator_lanes_only(2.0 * (lx * (cz * qz) + ly * (sz * qz) - lz * (sz * qy + cz * qx)));
+  system.T[2] = actuator_lanes_only(2.0 * (ly * qx - lx * qy));
+  system.T[3] = actuator_lanes_only(2.0 * lx);
+  system.T[4] = actuator_lanes_only(2.0 * ly);
+  system.T[5] = actuator_lanes_only(2.0 * lz);
 }
 
-/// LU of T with partial pivoting (the pivot rule of Eigen's PartialPivLU), in place.
-struct Lu6 {
-  double a[kN][kN];  // L below the diagonal (unit diagonal implied), U on and above
-  int row[kN];       // row[k] = the row of T in position k
+/// Gauss-Jordan elimination of T with partial pivoting (the pivots of Eigen's PartialPivLU),
+/// carrying the identity along: E T = the pivots placed by the pivot lanes, so that
+/// T^-1 = (row k of E at lane pivot_lane[k]) / pivot[k].
+struct Elimination {
+  int pivot_lane[kN];           // the actuator lane whose row is eliminated at stage k
+  double pivot[kN];             // its pivot
+  Lanes E[kN];                  // column j of E
+  double reciprocal_condition;  // 1 / (|T|_1 |T^-1|_1), exact up to round-off; NaN or 0
+                                // when a pivot is zero or not finite
 };
 
-void factor(const double (&T)[kN][kN], Lu6& lu) {
-  for (int i = 0; i < kN; ++i) {
-    lu.row[i] = i;
-    for (int j = 0; j < kN; ++j) {
-      lu.a[i][j] = T[i][j];
-    }
-  }
-  for (int k = 0; k < kN; ++k) {
-    int pivot = k;
-    double pivot_abs = std::abs(lu.a[k][k]);
-    for (int i = k + 1; i < kN; ++i) {
-      if (std::abs(lu.a[i][k]) > pivot_abs) {
-        pivot = i;
-        pivot_abs = std::abs(lu.a[i][k]);
-      }
-    }
-    if (pivot != k) {
-      for (int j = 0; j < kN; ++j) {
-        const double swapped = lu.a[k][j];
-        lu.a[k][j] = lu.a[pivot][j];
-        lu.a[pivot][j] = swapped;
-      }
-      const int swapped_row = lu.row[k];
-      lu.row[k] = lu.row[pivot];
-      lu.row[pivot] = swapped_row;
-    }
-    for (int i = k + 1; i < kN; ++i) {
-      lu.a[i][k] /= lu.a[k][k];
-      for (int j = k + 1; j < kN; ++j) {
-        lu.a[i][j] -= lu.a[i][k] * lu.a[k][j];
-      }
-    }
-  }
-}
-
-/// x = T^-1 b from the LU.
-void solve(const Lu6& lu, const double (&b)[kN], double (&x)[kN]) {
-  double y[kN];
-  for (int i = 0; i < kN; ++i) {
-    double sum = b[lu.row[i]];
-    for (int k = 0; k < i; ++k) {
-      sum -= lu.a[i][k] * y[k];
-    }
-    y[i] = sum;
-  }
-  for (int i = kN - 1; i >= 0; --i) {
-    double sum = y[i];
-    for (int k = i + 1; k < kN; ++k) {
-      sum -= lu.a[i][k] * x[k];
-    }
-    x[i] = sum / lu.a[i][i];
-  }
-}
-
-/// A lower bound of the reciprocal 1-norm condition number of T = P^T L U:
-/// 1 / (|T|_1 |U^-1|_1 |L^-1|_1) <= 1 / (|T|_1 |T^-1|_1) (NaN or 0 when a pivot is 0).
-double reciprocal_condition_lower_bound(const double (&T)[kN][kN], const Lu6& lu) {
+/// Gauss-Jordan elimination of T with partial pivoting: at stage k the pivot is the largest
+/// |T(i, k)| of the lanes not yet used (the first of equals), as in Eigen's PartialPivLU.
+/// `order` predicts the pivot lanes (those of the last T, which Newton's small steps rarely
+/// change): a predicted pivot is verified with vector compares off the critical path, and only
+/// a wrong prediction pays for the search. False when a column has no nonzero pivot left.
+[[gnu::always_inline]] inline bool eliminate(const NewtonSystem& system, int (&order)[kN],
+                                             Elimination& e) {
+  constexpr LaneBits kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
+  Lanes T[kN];
   double T_norm = 0.0;
   for (int j = 0; j < kN; ++j) {
-    double column_sum = 0.0;
+    T[j] = system.T[j];
+    T_norm = std::max(T_norm, actuator_sum(lane_abs(T[j])));
+    e.E[j] = Lanes{};
+    e.E[j][j] = 1.0;
+  }
+  LaneBits unused = kActuatorLanes;  // all ones on the lanes not yet used as pivots
+  for (int k = 0; k < kN; ++k) {
+    int pivot_lane = order[k];
+    const Lanes column_abs = lane_abs(T[k]);
+    const double predicted_abs = column_abs[pivot_lane];
+    const LaneBits better = unused & ((column_abs > predicted_abs) |
+                                      ((column_abs == predicted_abs) & (kLaneIndex < pivot_lane)));
+    std::int64_t mispredicted =
+        ~unused[pivot_lane] | static_cast<std::int64_t>(!(predicted_abs > 0.0));
     for (int i = 0; i < kN; ++i) {
-      column_sum += std::abs(T[i][j]);
+      mispredicted |= better[i];
     }
-    T_norm = column_sum > T_norm ? column_sum : T_norm;
+    if (mispredicted != 0) {
+      pivot_lane = -1;
+      double pivot_abs = 0.0;
+      for (int i = 0; i < kN; ++i) {
+        if (unused[i] != 0 && column_abs[i] > pivot_abs) {
+          pivot_lane = i;
+          pivot_abs = column_abs[i];
+        }
+      }
+      if (pivot_lane < 0) {  // a zero (or NaN) column left: singular
+        return false;
+      }
+      order[k] = pivot_lane;
+    }
+    unused[pivot_lane] = 0;
+    const double pivot = T[k][pivot_lane];
+    Lanes multiplier = T[k] * (1.0 / pivot);
+    multiplier[pivot_lane] = 0.0;
+    for (int j = k + 1; j < kN; ++j) {
+      T[j] -= multiplier * T[j][pivot_lane];
+    }
+    for (int j = 0; j < kN; ++j) {
+      e.E[j] -= multiplier * e.E[j][pivot_lane];
+    }
+    e.pivot_lane[k] = pivot_lane;
+    e.pivot[k] = pivot;
   }
-  // Column j of L^-1 and of U^-1 by substitution on e_j.
-  double L_inv_norm = 0.0;
-  double U_inv_norm = 0.0;
+  Lanes inverse_pivot_abs{};
+  for (int k = 0; k < kN; ++k) {
+    inverse_pivot_abs[e.pivot_lane[k]] = 1.0 / std::abs(e.pivot[k]);
+  }
+  double inverse_norm = 0.0;
   for (int j = 0; j < kN; ++j) {
-    double x[kN] = {};
-    x[j] = 1.0;
-    double column_sum = 1.0;
-    for (int i = j + 1; i < kN; ++i) {
-      double sum = 0.0;
-      for (int k = j; k < i; ++k) {
-        sum -= lu.a[i][k] * x[k];
-      }
-      x[i] = sum;
-      column_sum += std::abs(sum);
-    }
-    L_inv_norm = column_sum > L_inv_norm ? column_sum : L_inv_norm;
-
-    double u[kN] = {};
-    u[j] = 1.0 / lu.a[j][j];
-    column_sum = std::abs(u[j]);
-    for (int i = j - 1; i >= 0; --i) {
-      double sum = 0.0;
-      for (int k = i + 1; k <= j; ++k) {
-        sum -= lu.a[i][k] * u[k];
-      }
-      u[i] = sum / lu.a[i][i];
-      column_sum += std::abs(u[i]);
-    }
-    U_inv_norm = column_sum > U_inv_norm ? column_sum : U_inv_norm;
+    inverse_norm = std::max(inverse_norm, actuator_sum(lane_abs(e.E[j]) * inverse_pivot_abs));
   }
-  return 1.0 / (T_norm * U_inv_norm * L_inv_norm);
+  e.reciprocal_condition = 1.0 / (T_norm * inverse_norm);
+  return true;
 }
 
-/// One Newton step -T^-1 F; false when T is refused as singular (as the faithful solver would).
-bool newton_step(const NewtonSystem& system, Vector6d& step) {
-  Lu6 lu;
-  factor(system.T, lu);
-  // The bound is below the faithful solver's LU estimate; a factor of 2 covers the round-off
-  // of both, so above it the faithful solver accepts T too.
-  if (reciprocal_condition_lower_bound(system.T, lu) >= 2.0 * kMinResidualJacobianRcond) {
-    double x[kN];
-    solve(lu, system.F, x);
-    for (int i = 0; i < kN; ++i) {
-      step(i) = -x[i];
-    }
-    return true;
+/// x = T^-1 b from the elimination.
+[[gnu::always_inline]] inline Vector6d apply_inverse(const Elimination& e, Lanes b) {
+  Lanes eb = e.E[0] * b[0];
+  for (int j = 1; j < kN; ++j) {
+    eb += e.E[j] * b[j];
   }
-  // Near singular (or not finite): decide, and step, exactly as the faithful solver does.
+  Vector6d x;
+  for (int k = 0; k < kN; ++k) {
+    x(k) = eb[e.pivot_lane[k]] / e.pivot[k];
+  }
+  return x;
+}
+
+/// The faithful solver's decision and step, for a T the exact bound cannot clear.
+bool eigen_step(const NewtonSystem& system, Vector6d& step) {
   Matrix6d T;
   Vector6d F;
   for (int i = 0; i < kN; ++i) {
     F(i) = system.F[i];
     for (int j = 0; j < kN; ++j) {
-      T(i, j) = system.T[i][j];
+      T(i, j) = system.T[j][i];
     }
   }
-  const Eigen::PartialPivLU<Matrix6d> eigen_lu(T);
-  if (!(eigen_lu.rcond() >= kMinResidualJacobianRcond)) {
+  const Eigen::PartialPivLU<Matrix6d> lu(T);
+  if (!(lu.rcond() >= kMinResidualJacobianRcond)) {
     return false;
   }
-  step = -eigen_lu.solve(F);
+  step = -lu.solve(F);
   return true;
 }
 
 Vector6d residual_vector(const NewtonSystem& system) {
-  return Eigen::Map<const Vector6d>(system.F);
+  Vector6d F;
+  for (int i = 0; i < kN; ++i) {
+    F(i) = system.F[i];
+  }
+  return F;
 }
+
+// A simplified (chord) update reuses the last T^-1 when the last update was below this in
+// every unknown [rad, in] and that T was well conditioned: T then moves by ~1e-6 of its norm,
+// the chord contracts by that factor per update, and the conditioning cannot drop to the
+// refusal threshold. In the tolerance mode only; a fixed count performs Newton updates.
+constexpr double kChordStepLimit = 1e-6;
+constexpr double kChordMinReciprocalCondition = 1e-4;
 
 }  // namespace
 
+TMBS_VECTOR_CLONES
 ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
                                                       const Vector6d& length,
                                                       const Vector6d& initial_w,
@@ -235,12 +266,17 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
     result.residual.setConstant(std::numeric_limits<double>::quiet_NaN());
     return result;
   }
+  const JointLanes joints = make_joint_lanes(geometry);
+  Lanes length_squared{};
+  for (int i = 0; i < kN; ++i) {
+    length_squared[i] = length(i) * length(i);
+  }
   NewtonSystem system;
   if ((!tolerance_mode && options.iteration_count < 0) ||
       (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.array() > 0.0).all()))) {
     result.status = Status::kInvalidArgument;
     result.pose = pose_from_unknowns(geometry, result.w);
-    evaluate(geometry, result.w, length, false, system);
+    evaluate(joints, result.w, length_squared, false, system);
     result.residual = residual_vector(system);
     return result;
   }
@@ -252,18 +288,35 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
 
   const int limit = tolerance_mode ? options.max_iterations : options.iteration_count;
   result.status = tolerance_mode ? Status::kNotConverged : Status::kOk;
-  evaluate(geometry, result.w, length, limit > 0, system);
+  Elimination elimination;
+  int order[kN] = {0, 1, 2, 3, 4, 5};  // pivot lanes, tried first, then searched
+  bool chord = false;                  // whether the next update reuses `elimination`
+  evaluate(joints, result.w, length_squared, limit > 0, system);
   while (result.iterations < limit) {
     Vector6d step;
-    if (!newton_step(system, step)) {
-      result.status = Status::kSingularMatrix;
-      break;
+    if (chord) {
+      step = -apply_inverse(elimination, system.F);
+    } else {
+      // The exact reciprocal condition is below the faithful solver's LU estimate; a factor
+      // of 2 covers the round-off of both, so above it the faithful solver accepts T too.
+      if (eliminate(system, order, elimination) &&
+          elimination.reciprocal_condition >= 2.0 * kMinResidualJacobianRcond) {
+        step = -apply_inverse(elimination, system.F);
+      } else {
+        elimination.reciprocal_condition = 0.0;  // no chord update after this one
+        if (!eigen_step(system, step)) {
+          result.status = Status::kSingularMatrix;
+          break;
+        }
+      }
     }
     const Vector6d next_w = result.w + step;  // Eq 50: w <- w - T^-1 F
     if (!next_w.allFinite()) {
       result.status = Status::kNonFinite;
       break;
     }
+    const double step_size = step.cwiseAbs().maxCoeff();
+    const double last_step_size = result.last_step.cwiseAbs().maxCoeff();
     result.w = next_w;
     result.last_step = step;
     ++result.iterations;
@@ -272,7 +325,12 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
     }
     const bool converged = tolerance_mode && (step.array().abs() < options.epsilon.array()).all();
     const bool last = converged || result.iterations == limit;
-    evaluate(geometry, result.w, length, !last, system);
+    // A chord update must shrink the update tenfold, else Newton updates resume.
+    const bool chord_contracts = !chord || step_size <= 0.1 * last_step_size;
+    const bool next_chord = tolerance_mode && step_size <= kChordStepLimit && chord_contracts &&
+                            elimination.reciprocal_condition >= kChordMinReciprocalCondition;
+    chord = next_chord;
+    evaluate(joints, result.w, length_squared, !last && !chord, system);
     if (converged) {
       result.status = Status::kOk;
     }
