@@ -2,7 +2,7 @@
 # is missing from Debian's packages first (as root) and build with the CMake presets.
 # `make bench` builds the benchmark suite in Release (build/bench) and runs it; BENCH_ARGS
 # passes further Google Benchmark options, e.g. BENCH_ARGS=--benchmark_filter=Lengths.
-.PHONY: deps build run test bench format clean
+.PHONY: deps build run test test-sanitize bench format clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -16,6 +16,10 @@ run: build
 
 test: deps
 	cmake --workflow --preset default
+
+# The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer (CI runs it).
+test-sanitize: deps
+	cmake --workflow --preset asan
 
 BENCH_ARGS ?=
 bench: deps
