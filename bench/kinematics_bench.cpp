@@ -113,6 +113,39 @@ void BM_RateMatrices(benchmark::State& state) {
 }
 BENCHMARK(BM_RateMatrices);
 
+void BM_RateMatricesAtPose(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  const MassProperties mass = tmbs_mass_properties();
+  std::size_t n = 0;
+  const AllocationReport allocations(state);
+  for (auto _ : state) {
+    const ActuatorState actuators = actuator_state(set.geometry, set.poses[n]);
+    benchmark::DoNotOptimize(
+        rate_matrices(set.geometry, actuators, mass.inertia_P, mass.mass_menu));
+    n = n + 1 == set.poses.size() ? 0 : n + 1;
+  }
+}
+BENCHMARK(BM_RateMatricesAtPose);
+
+void BM_SinCosBatch30000(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  std::vector<double> angles;
+  for (const Pose& pose : set.poses) {
+    angles.insert(angles.end(), {pose.euler.x(), pose.euler.y(), pose.euler.z()});
+  }
+  std::vector<double> sines(angles.size());
+  std::vector<double> cosines(angles.size());
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(sin_cos_batch(angles, sines, cosines));
+      benchmark::ClobberMemory();
+    }
+  }
+  report_time_per_item(state, angles.size(), "per_angle");
+}
+BENCHMARK(BM_SinCosBatch30000);
+
 /// Which solver and which start a lengths-to-pose benchmark uses.
 enum class Solver { kFaithful, kFast };
 enum class Start { kCold, kWarm };

@@ -30,13 +30,13 @@ using LaneBits = std::int64_t __attribute__((vector_size(64)));
 constexpr LaneBits kActuatorLanes = {-1, -1, -1, -1, -1, -1, 0, 0};
 constexpr std::int64_t kAbsMask = 0x7fffffffffffffff;
 
-[[gnu::always_inline]] inline Lanes actuator_lanes_only(Lanes value) {
+[[gnu::always_inline]] inline Lanes actuator_lanes_only(const Lanes& value) {
   return std::bit_cast<Lanes>(std::bit_cast<LaneBits>(value) & kActuatorLanes);
 }
-[[gnu::always_inline]] inline Lanes lane_abs(Lanes value) {
+[[gnu::always_inline]] inline Lanes lane_abs(const Lanes& value) {
   return std::bit_cast<Lanes>(std::bit_cast<LaneBits>(value) & kAbsMask);
 }
-[[gnu::always_inline]] inline double actuator_sum(Lanes value) {
+[[gnu::always_inline]] inline double actuator_sum(const Lanes& value) {
   return ((value[0] + value[1]) + (value[2] + value[3])) + (value[4] + value[5]);
 }
 
@@ -75,7 +75,7 @@ struct NewtonSystem {
 
 /// Fills F, and T when `with_jacobian`, at w = (EUx, EUy, EUz, X, Y, VERT).
 [[gnu::always_inline]] inline void evaluate(const JointLanes& joints, const Vector6d& w,
-                                            Lanes length_squared, bool with_jacobian,
+                                            const Lanes& length_squared, bool with_jacobian,
                                             NewtonSystem& system) {
   double sx = 0.0;
   double cx = 0.0;
@@ -203,7 +203,7 @@ struct Elimination {
 }
 
 /// x = T^-1 b from the elimination.
-[[gnu::always_inline]] inline Vector6d apply_inverse(const Elimination& e, Lanes b) {
+[[gnu::always_inline]] inline Vector6d apply_inverse(const Elimination& e, const Lanes& b) {
   Lanes eb = e.E[0] * b[0];
   for (int j = 1; j < kN; ++j) {
     eb += e.E[j] * b[j];
