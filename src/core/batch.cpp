@@ -53,6 +53,20 @@ JointTable make_joint_table(const Geometry& geometry) {
   }
 }
 
+/// sin and cos of `count` angles, a chunk at a time.
+TMBS_VECTOR_CLONES
+void sin_cos_chunks(const double* angle_rad, double* sin_angle, double* cos_angle,
+                    std::size_t count) {
+  constexpr std::size_t kChunk = 3 * kBlock;
+  std::size_t start = 0;
+  for (; start + kChunk <= count; start += kChunk) {
+    sin_cos_array(angle_rad + start, sin_angle + start, cos_angle + start,
+                  static_cast<int>(kChunk));
+  }
+  sin_cos_array(angle_rad + start, sin_angle + start, cos_angle + start,
+                static_cast<int>(count - start));
+}
+
 /// Lengths at kBlock poses (the unused lanes of a short last block hold the neutral pose).
 TMBS_VECTOR_CLONES
 void lengths_block(const JointTable& joints, const Pose* poses, int count, Vector6d* lengths) {
@@ -123,12 +137,7 @@ Status sin_cos_batch(std::span<const double> angle_rad, std::span<double> sin_an
   if (sin_angle.size() != angle_rad.size() || cos_angle.size() != angle_rad.size()) {
     return Status::kInvalidArgument;
   }
-  constexpr std::size_t kChunk = 3 * kBlock;
-  for (std::size_t start = 0; start < angle_rad.size(); start += kChunk) {
-    const int count = static_cast<int>(std::min(kChunk, angle_rad.size() - start));
-    sin_cos_array(angle_rad.data() + start, sin_angle.data() + start, cos_angle.data() + start,
-                  count);
-  }
+  sin_cos_chunks(angle_rad.data(), sin_angle.data(), cos_angle.data(), angle_rad.size());
   return Status::kOk;
 }
 

@@ -128,58 +128,44 @@ struct NewtonSystem {
 /// carrying the identity along: E T = the pivots placed by the pivot lanes, so that
 /// T^-1 = (row k of E at lane pivot_lane[k]) / pivot[k].
 struct Elimination {
-  int pivot_lane[kN];           // the actuator lane whose row is eliminated at stage k
-  double pivot[kN];             // its pivot
-  Lanes E[kN];                  // column j of E
-  double reciprocal_condition;  // 1 / (|T|_1 |T^-1|_1), exact up to round-off; NaN or 0
-                                // when a pivot is zero or not finite
+  int pivot_lane[kN];   // the actuator lane whose row is eliminated at stage k
+  double pivot[kN];     // its pivot
+  Lanes E[kN];          // column j of E
+  Lanes T[kN];          // the columns of the T eliminated
+  double T_norm;        // |T|_1
+  double inverse_norm;  // |T^-1|_1, exact up to round-off
+  bool valid = false;   // whether the above describe a regular T
 };
 
-/// Gauss-Jordan elimination of T with partial pivoting: at stage k the pivot is the largest
-/// |T(i, k)| of the lanes not yet used (the first of equals), as in Eigen's PartialPivLU.
-/// `order` predicts the pivot lanes (those of the last T, which Newton's small steps rarely
-/// change): a predicted pivot is verified with vector compares off the critical path, and only
-/// a wrong prediction pays for the search. False when a column has no nonzero pivot left.
-[[gnu::always_inline]] inline bool eliminate(const NewtonSystem& system, int (&order)[kN],
-                                             Elimination& e) {
-  constexpr LaneBits kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
+/// The elimination, with partial pivoting: at stage k the pivot is the largest |T(i, k)| of
+/// the lanes not yet used (the first of equals). False when a column has no nonzero pivot.
+[[gnu::always_inline]] inline bool eliminate(const NewtonSystem& system, Elimination& e) {
+  e.valid = false;
   Lanes T[kN];
-  double T_norm = 0.0;
+  e.T_norm = 0.0;
   for (int j = 0; j < kN; ++j) {
     T[j] = system.T[j];
-    T_norm = std::max(T_norm, actuator_sum(lane_abs(T[j])));
+    e.T[j] = system.T[j];
+    e.T_norm = std::max(e.T_norm, actuator_sum(lane_abs(T[j])));
     e.E[j] = Lanes{};
     e.E[j][j] = 1.0;
   }
-  LaneBits unused = kActuatorLanes;  // all ones on the lanes not yet used as pivots
+  unsigned used = 0;  // bit i: lane i has been a pivot
   for (int k = 0; k < kN; ++k) {
-    int pivot_lane = order[k];
-    const Lanes column_abs = lane_abs(T[k]);
-    const double predicted_abs = column_abs[pivot_lane];
-    const LaneBits better = unused & ((column_abs > predicted_abs) |
-                                      ((column_abs == predicted_abs) & (kLaneIndex < pivot_lane)));
-    std::int64_t mispredicted =
-        ~unused[pivot_lane] | static_cast<std::int64_t>(!(predicted_abs > 0.0));
+    int pivot_lane = -1;
+    double pivot_abs = 0.0;
     for (int i = 0; i < kN; ++i) {
-      mispredicted |= better[i];
-    }
-    if (mispredicted != 0) {
-      pivot_lane = -1;
-      double pivot_abs = 0.0;
-      for (int i = 0; i < kN; ++i) {
-        if (unused[i] != 0 && column_abs[i] > pivot_abs) {
-          pivot_lane = i;
-          pivot_abs = column_abs[i];
-        }
+      if (((used >> i) & 1U) == 0U && std::abs(T[k][i]) > pivot_abs) {
+        pivot_lane = i;
+        pivot_abs = std::abs(T[k][i]);
       }
-      if (pivot_lane < 0) {  // a zero (or NaN) column left: singular
-        return false;
-      }
-      order[k] = pivot_lane;
     }
-    unused[pivot_lane] = 0;
+    if (pivot_lane < 0) {  // a zero (or NaN) column left: singular
+      return false;
+    }
+    used |= 1U << pivot_lane;
     const double pivot = T[k][pivot_lane];
-    Lanes multiplier = T[k] * (1.0 / pivot);
+    Lanes multiplier = T[k] / pivot;
     multiplier[pivot_lane] = 0.0;
     for (int j = k + 1; j < kN; ++j) {
       T[j] -= multiplier * T[j][pivot_lane];
@@ -194,12 +180,30 @@ struct Elimination {
   for (int k = 0; k < kN; ++k) {
     inverse_pivot_abs[e.pivot_lane[k]] = 1.0 / std::abs(e.pivot[k]);
   }
-  double inverse_norm = 0.0;
+  e.inverse_norm = 0.0;
   for (int j = 0; j < kN; ++j) {
-    inverse_norm = std::max(inverse_norm, actuator_sum(lane_abs(e.E[j]) * inverse_pivot_abs));
+    e.inverse_norm = std::max(e.inverse_norm, actuator_sum(lane_abs(e.E[j]) * inverse_pivot_abs));
   }
-  e.reciprocal_condition = 1.0 / (T_norm * inverse_norm);
+  e.valid = std::isfinite(e.inverse_norm) && std::isfinite(e.T_norm);
   return true;
+}
+
+/// |T_now - T_e|_1 between the T of `system` and the T eliminated.
+[[gnu::always_inline]] inline double change_norm(const NewtonSystem& system, const Elimination& e) {
+  double norm = 0.0;
+  for (int j = 0; j < kN; ++j) {
+    norm = std::max(norm, actuator_sum(lane_abs(system.T[j] - e.T[j])));
+  }
+  return norm;
+}
+
+/// |T|_1 of the T of `system`.
+[[gnu::always_inline]] inline double jacobian_norm(const NewtonSystem& system) {
+  double norm = 0.0;
+  for (int j = 0; j < kN; ++j) {
+    norm = std::max(norm, actuator_sum(lane_abs(system.T[j])));
+  }
+  return norm;
 }
 
 /// x = T^-1 b from the elimination.
@@ -241,12 +245,13 @@ Vector6d residual_vector(const NewtonSystem& system) {
   return F;
 }
 
-// A simplified (chord) update reuses the last T^-1 when the last update was below this in
-// every unknown [rad, in] and that T was well conditioned: T then moves by ~1e-6 of its norm,
-// the chord contracts by that factor per update, and the conditioning cannot drop to the
-// refusal threshold. In the tolerance mode only; a fixed count performs Newton updates.
-constexpr double kChordStepLimit = 1e-6;
-constexpr double kChordMinReciprocalCondition = 1e-4;
+// A simplified (chord) update w <- w - T_e^-1 F(w) reuses the last elimination while the
+// Jacobian T(w) stays close to T_e: with rho = |T_e^-1|_1 |T(w) - T_e|_1 < 1, T(w) is regular
+// and |T(w)^-1|_1 <= |T_e^-1|_1 / (1 - rho) (the perturbation lemma), so its reciprocal
+// condition is at least (1 - rho) / (|T(w)|_1 |T_e^-1|_1) -- when that clears the faithful
+// solver's threshold the faithful solver accepts T(w) too -- and each update contracts the
+// error by about rho. Above kChordMaxContraction a Newton update (a new elimination) is made.
+constexpr double kChordMaxContraction = 0.02;
 
 }  // namespace
 
@@ -289,25 +294,32 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
   const int limit = tolerance_mode ? options.max_iterations : options.iteration_count;
   result.status = tolerance_mode ? Status::kNotConverged : Status::kOk;
   Elimination elimination;
-  int order[kN] = {0, 1, 2, 3, 4, 5};  // pivot lanes, tried first, then searched
-  bool chord = false;                  // whether the next update reuses `elimination`
   evaluate(joints, result.w, length_squared, limit > 0, system);
   while (result.iterations < limit) {
     Vector6d step;
+    // In the tolerance mode, a chord update where it provably contracts and T(w) is provably
+    // regular; a fixed count performs Newton updates, as the menu's iterates are shown.
+    bool chord = false;
+    if (tolerance_mode && elimination.valid) {
+      const double contraction = elimination.inverse_norm * change_norm(system, elimination);
+      chord = contraction <= kChordMaxContraction &&
+              (1.0 - contraction) / (jacobian_norm(system) * elimination.inverse_norm) >=
+                  2.0 * kMinResidualJacobianRcond;
+    }
     if (chord) {
       step = -apply_inverse(elimination, system.F);
-    } else {
+    } else if (eliminate(system, elimination) && elimination.valid &&
+               1.0 / (elimination.T_norm * elimination.inverse_norm) >=
+                   2.0 * kMinResidualJacobianRcond) {
       // The exact reciprocal condition is below the faithful solver's LU estimate; a factor
       // of 2 covers the round-off of both, so above it the faithful solver accepts T too.
-      if (eliminate(system, order, elimination) &&
-          elimination.reciprocal_condition >= 2.0 * kMinResidualJacobianRcond) {
-        step = -apply_inverse(elimination, system.F);
-      } else {
-        elimination.reciprocal_condition = 0.0;  // no chord update after this one
-        if (!eigen_step(system, step)) {
-          result.status = Status::kSingularMatrix;
-          break;
-        }
+      step = -apply_inverse(elimination, system.F);
+    } else {
+      // Near singular (or not finite): decide, and step, as the faithful solver does.
+      elimination.valid = false;
+      if (!eigen_step(system, step)) {
+        result.status = Status::kSingularMatrix;
+        break;
       }
     }
     const Vector6d next_w = result.w + step;  // Eq 50: w <- w - T^-1 F
@@ -315,8 +327,6 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
       result.status = Status::kNonFinite;
       break;
     }
-    const double step_size = step.cwiseAbs().maxCoeff();
-    const double last_step_size = result.last_step.cwiseAbs().maxCoeff();
     result.w = next_w;
     result.last_step = step;
     ++result.iterations;
@@ -325,12 +335,7 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
     }
     const bool converged = tolerance_mode && (step.array().abs() < options.epsilon.array()).all();
     const bool last = converged || result.iterations == limit;
-    // A chord update must shrink the update tenfold, else Newton updates resume.
-    const bool chord_contracts = !chord || step_size <= 0.1 * last_step_size;
-    const bool next_chord = tolerance_mode && step_size <= kChordStepLimit && chord_contracts &&
-                            elimination.reciprocal_condition >= kChordMinReciprocalCondition;
-    chord = next_chord;
-    evaluate(joints, result.w, length_squared, !last && !chord, system);
+    evaluate(joints, result.w, length_squared, !last, system);
     if (converged) {
       result.status = Status::kOk;
     }
