@@ -6,16 +6,22 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <string_view>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "fixtures.hpp"
 #include "tmbs/batch.hpp"
+#include "tmbs/kinematics.hpp"
 
 namespace tmbs::bench {
 namespace {
@@ -45,6 +51,24 @@ class CsvFiles {
     }
     write(poses_path(), pose_csv);
     write(lengths_path(), length_csv);
+
+    // A trajectory sampled at 1 kHz: each axis a sinusoid of 0.3 rad or 25 in at 0.1 to 0.6 Hz,
+    // the case `tmbs pose` starts each row from the previous row's pose for.
+    const Geometry geometry = tmbs_geometry();
+    fmt::memory_buffer trajectory_csv;
+    fmt::format_to(std::back_inserter(trajectory_csv), "L1,L2,L3,L4,L5,L6\n");
+    for (std::size_t n = 0; n < kCsvRows; ++n) {
+      const double t_s = 1e-3 * static_cast<double>(n);
+      Vector6d dof;
+      for (int k = 0; k < 6; ++k) {
+        const double amplitude = k < 3 ? 0.3 : 25.0;
+        dof(k) = amplitude * std::sin(2.0 * 3.141592653589793 * (0.1 + 0.1 * k) * t_s + k);
+      }
+      const Vector6d length = actuator_lengths(geometry, Pose::from_vector(dof));
+      fmt::format_to(std::back_inserter(trajectory_csv), "{},{},{},{},{},{}\n", length(0),
+                     length(1), length(2), length(3), length(4), length(5));
+    }
+    write(trajectory_path(), trajectory_csv);
   }
   CsvFiles(const CsvFiles&) = delete;
   CsvFiles& operator=(const CsvFiles&) = delete;
@@ -55,6 +79,7 @@ class CsvFiles {
 
   std::filesystem::path poses_path() const { return directory_ / "poses.csv"; }
   std::filesystem::path lengths_path() const { return directory_ / "lengths.csv"; }
+  std::filesystem::path trajectory_path() const { return directory_ / "trajectory.csv"; }
   std::filesystem::path output_path() const { return directory_ / "output.csv"; }
 
  private:
@@ -70,6 +95,39 @@ class CsvFiles {
   std::filesystem::path directory_;
 };
 
+/// User and system CPU time of the terminated children so far [s].
+double children_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  const auto seconds = [](const timeval& time) {
+    return static_cast<double>(time.tv_sec) + 1e-6 * static_cast<double>(time.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+/// Rows of a CSV output whose last field (the status) is not "ok".
+long count_failed_rows(const std::filesystem::path& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    return -1;
+  }
+  long failed = 0;
+  bool header = true;
+  char line[1 << 16];
+  while (std::fgets(line, sizeof line, file) != nullptr) {
+    const std::string_view text(line);
+    if (header) {
+      header = false;
+      continue;
+    }
+    const std::size_t comma = text.rfind(',');
+    const std::string_view status = text.substr(comma == std::string_view::npos ? 0 : comma + 1);
+    failed += status.starts_with("ok") ? 0 : 1;
+  }
+  std::fclose(file);
+  return failed;
+}
+
 const CsvFiles& csv_files() {
   static const CsvFiles files;
   return files;
@@ -83,16 +141,24 @@ void run_command(benchmark::State& state, const std::string& arguments,
   const std::string command =
       fmt::format("'{}' {} --input '{}' --format csv > '{}'", TMBS_EXECUTABLE, arguments,
                   input.string(), files.output_path().string());
+  double child_cpu_s = 0.0;
   for (auto _ : state) {
+    const double cpu_before = children_cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
     const int status = std::system(command.c_str());
     const auto stop = std::chrono::steady_clock::now();
-    if (status != 0) {
+    // Exit status 1: some rows failed, each marked in its status column; the run is complete.
+    if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 1)) {
       state.SkipWithError(("command failed: " + command).c_str());
       break;
     }
+    child_cpu_s += children_cpu_seconds() - cpu_before;
     state.SetIterationTime(std::chrono::duration<double>(stop - start).count());
   }
+  // The command's own CPU time (user + system): on a shared machine, what one core costs.
+  state.counters["child_cpu_s"] =
+      benchmark::Counter(child_cpu_s, benchmark::Counter::kAvgIterations);
+  state.counters["failed_rows"] = static_cast<double>(count_failed_rows(files.output_path()));
   state.counters["rows"] = static_cast<double>(kCsvRows);
   std::error_code error;
   const auto size = std::filesystem::file_size(files.output_path(), error);
@@ -111,6 +177,11 @@ void BM_Cli_Pose_1M(benchmark::State& state) {
   run_command(state, "pose", csv_files().lengths_path());
 }
 BENCHMARK(BM_Cli_Pose_1M)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Cli_PoseTrajectory_1M(benchmark::State& state) {
+  run_command(state, "pose", csv_files().trajectory_path());
+}
+BENCHMARK(BM_Cli_PoseTrajectory_1M)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_Cli_PoseCold_1M(benchmark::State& state) {
   run_command(state, "pose --cold", csv_files().lengths_path());
