@@ -1,8 +1,10 @@
 #pragma once
 /// \file
-/// The fast path of lengths to pose: the same Newton-Raphson iteration as
-/// solve_forward_kinematics (report Eq 45-76), with the residuals and T built together from
-/// one set of sines and cosines and a specialised 6x6 solve.
+/// The fast path of lengths to pose: the Newton-Raphson iteration of solve_forward_kinematics
+/// (report Eq 45-76) with the residuals and T built together from one set of sines and
+/// cosines, a vectorised 6x6 Gauss-Jordan elimination with an exact condition number, and,
+/// near the root in the tolerance mode, chord updates that reuse T^-1 where they provably
+/// contract.
 
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/geometry.hpp"
@@ -11,9 +13,11 @@
 namespace tmbs {
 
 /// Pose from actuator lengths by Newton-Raphson, w <- w - T^-1 F (report Eq 50), as
-/// solve_forward_kinematics: the same options, statuses and iteration count, iterates equal to
-/// round-off. An update is refused as singular exactly when the faithful solver's LU estimate
-/// refuses it: a cheap bound proves T regular, and only where it cannot is the estimate made.
+/// solve_forward_kinematics: the same options, statuses and stopping rule, and the same pose to
+/// 1e-12. In the kFixedCount mode every update is a Newton update (iterates equal the faithful
+/// ones to round-off); in the kTolerance mode chord updates near the root may change the count
+/// by one or two. An update is refused as singular when the faithful solver would refuse it:
+/// where the exact condition number does not clear the threshold, Eigen's LU decides.
 ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
                                                       const Vector6d& length,
                                                       const Vector6d& initial_w,
