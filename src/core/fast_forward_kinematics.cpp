@@ -1,0 +1,357 @@
+#include "tmbs/fast_forward_kinematics.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include <Eigen/LU>
+
+#include "sin_cos_kernel.hpp"
+#include "vector_clones.hpp"
+
+// The lane vectors are passed only to functions that are always inlined, so no call ever uses
+// the ABI that GCC warns about.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
+namespace tmbs {
+namespace {
+
+constexpr int kN = kActuatorCount;
+
+// Eight doubles of which lanes 0-5 are the six actuators (rows of T) and lanes 6, 7 are kept
+// exactly zero; one AVX-512 register, two AVX or four SSE2 registers.
+using Lanes = double __attribute__((vector_size(64)));
+using LaneBits = std::int64_t __attribute__((vector_size(64)));
+
+constexpr LaneBits kActuatorLanes = {-1, -1, -1, -1, -1, -1, 0, 0};
+constexpr std::int64_t kAbsMask = 0x7fffffffffffffff;
+
+[[gnu::always_inline]] inline Lanes actuator_lanes_only(const Lanes& value) {
+  return std::bit_cast<Lanes>(std::bit_cast<LaneBits>(value) & kActuatorLanes);
+}
+[[gnu::always_inline]] inline Lanes lane_abs(const Lanes& value) {
+  return std::bit_cast<Lanes>(std::bit_cast<LaneBits>(value) & kAbsMask);
+}
+[[gnu::always_inline]] inline double actuator_sum(const Lanes& value) {
+  return ((value[0] + value[1]) + (value[2] + value[3])) + (value[4] + value[5]);
+}
+
+/// The joints, one actuator per lane.
+struct JointLanes {
+  Lanes platform[3];  // p_PoPi_P [in]
+  Lanes base[3];      // p_BoBi_B [in]
+};
+
+JointLanes make_joint_lanes(const Geometry& geometry) {
+  JointLanes joints{};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int i = 0; i < kN; ++i) {
+      joints.platform[axis][i] = geometry.p_PoPi_P(axis, i);
+      joints.base[axis][i] = geometry.p_BoBi_B(axis, i);
+    }
+  }
+  return joints;
+}
+
+/// The Newton system at w: residuals F (Eq 52) and the columns of T = dF/dw (Eq 53-76), from
+/// one evaluation of the sines and cosines, the rotation and the actuator vectors.
+struct NewtonSystem {
+  Lanes T[kN];  // column j of T: lane i = dF_i/dw_j
+  Lanes F;      // |L_i|^2 - L_i^2 [in^2]
+};
+
+[[gnu::always_inline]] inline void sin_cos(double angle_rad, double& sin_angle, double& cos_angle) {
+  if (std::abs(angle_rad) <= detail::kSinCosReducedLimit) {
+    detail::sin_cos_reduced(angle_rad, sin_angle, cos_angle);
+  } else {
+    sin_angle = std::sin(angle_rad);
+    cos_angle = std::cos(angle_rad);
+  }
+}
+
+/// Fills F, and T when `with_jacobian`, at w = (EUx, EUy, EUz, X, Y, VERT).
+[[gnu::always_inline]] inline void evaluate(const JointLanes& joints, const Vector6d& w,
+                                            const Lanes& length_squared, bool with_jacobian,
+                                            NewtonSystem& system) {
+  double sx = 0.0;
+  double cx = 0.0;
+  double sy = 0.0;
+  double cy = 0.0;
+  double sz = 0.0;
+  double cz = 0.0;
+  sin_cos(w(0), sx, cx);
+  sin_cos(w(1), sy, cy);
+  sin_cos(w(2), sz, cz);
+  // R_BP = Rz Ry Rx (Eq 4), as rotation_BP.
+  const double r00 = cz * cy;
+  const double r01 = -sz * cx + sy * cz * sx;
+  const double r02 = sz * sx + sy * cz * cx;
+  const double r10 = cy * sz;
+  const double r11 = cz * cx + sz * sy * sx;
+  const double r12 = -cz * sx + sz * sy * cx;
+  const double r20 = -sy;
+  const double r21 = cy * sx;
+  const double r22 = cy * cx;
+  const Lanes& px = joints.platform[0];
+  const Lanes& py = joints.platform[1];
+  const Lanes& pz = joints.platform[2];
+  // q_i = R Pp_i, L_i = q_i + P_b - Bb_i (Eq 46).
+  const Lanes qx = r00 * px + r01 * py + r02 * pz;
+  const Lanes qy = r10 * px + r11 * py + r12 * pz;
+  const Lanes qz = r20 * px + r21 * py + r22 * pz;
+  const Lanes lx = qx + w(3) - joints.base[0];
+  const Lanes ly = qy + w(4) - joints.base[1];
+  const Lanes lz = qz + w(5) - joints.base[2];
+  system.F = actuator_lanes_only((lx * lx + ly * ly + lz * lz) - length_squared);
+  if (!with_jacobian) {
+    return;
+  }
+  // dR/dEUx Pp = R Mx Pp = R (0, -pz, py); dR/dEUy Pp = (Rz My Rz^T) q = (cz qz, sz qz,
+  // -(sz qy + cz qx)); dR/dEUz Pp = Mz q = (-qy, qx, 0) (Eq 62-69).
+  const Lanes ax = r02 * py - r01 * pz;
+  const Lanes ay = r12 * py - r11 * pz;
+  const Lanes az = r22 * py - r21 * pz;
+  system.T[0] = actuator_lanes_only(2.0 * (lx * ax + ly * ay + lz * az));
+  system.T[1] =
+      actuator_lanes_only(2.0 * (lx * (cz * qz) + ly * (sz * qz) - lz * (sz * qy + cz * qx)));
+  system.T[2] = actuator_lanes_only(2.0 * (ly * qx - lx * qy));
+  system.T[3] = actuator_lanes_only(2.0 * lx);
+  system.T[4] = actuator_lanes_only(2.0 * ly);
+  system.T[5] = actuator_lanes_only(2.0 * lz);
+}
+
+/// Gauss-Jordan elimination of T with partial pivoting (the pivots of Eigen's PartialPivLU),
+/// carrying the identity along: E T = the pivots placed by the pivot lanes, so that
+/// T^-1 = (row k of E at lane pivot_lane[k]) / pivot[k].
+struct Elimination {
+  int pivot_lane[kN];   // the actuator lane whose row is eliminated at stage k
+  double pivot[kN];     // its pivot
+  Lanes E[kN];          // column j of E
+  Lanes T[kN];          // the columns of the T eliminated
+  double T_norm;        // |T|_1
+  double inverse_norm;  // |T^-1|_1, exact up to round-off
+  bool valid = false;   // whether the above describe a regular T
+};
+
+/// The elimination, with partial pivoting: at stage k the pivot is the largest |T(i, k)| of
+/// the lanes not yet used (the first of equals). False when a column has no nonzero pivot.
+[[gnu::always_inline]] inline bool eliminate(const NewtonSystem& system, Elimination& e) {
+  e.valid = false;
+  Lanes T[kN];
+  e.T_norm = 0.0;
+  for (int j = 0; j < kN; ++j) {
+    T[j] = system.T[j];
+    e.T[j] = system.T[j];
+    e.T_norm = std::max(e.T_norm, actuator_sum(lane_abs(T[j])));
+    e.E[j] = Lanes{};
+    e.E[j][j] = 1.0;
+  }
+  unsigned used = 0;  // bit i: lane i has been a pivot
+  for (int k = 0; k < kN; ++k) {
+    int pivot_lane = -1;
+    double pivot_abs = 0.0;
+    for (int i = 0; i < kN; ++i) {
+      if (((used >> i) & 1U) == 0U && std::abs(T[k][i]) > pivot_abs) {
+        pivot_lane = i;
+        pivot_abs = std::abs(T[k][i]);
+      }
+    }
+    if (pivot_lane < 0) {  // a zero (or NaN) column left: singular
+      return false;
+    }
+    used |= 1U << pivot_lane;
+    const double pivot = T[k][pivot_lane];
+    Lanes multiplier = T[k] / pivot;
+    multiplier[pivot_lane] = 0.0;
+    for (int j = k + 1; j < kN; ++j) {
+      T[j] -= multiplier * T[j][pivot_lane];
+    }
+    for (int j = 0; j < kN; ++j) {
+      e.E[j] -= multiplier * e.E[j][pivot_lane];
+    }
+    e.pivot_lane[k] = pivot_lane;
+    e.pivot[k] = pivot;
+  }
+  Lanes inverse_pivot_abs{};
+  for (int k = 0; k < kN; ++k) {
+    inverse_pivot_abs[e.pivot_lane[k]] = 1.0 / std::abs(e.pivot[k]);
+  }
+  e.inverse_norm = 0.0;
+  for (int j = 0; j < kN; ++j) {
+    e.inverse_norm = std::max(e.inverse_norm, actuator_sum(lane_abs(e.E[j]) * inverse_pivot_abs));
+  }
+  e.valid = std::isfinite(e.inverse_norm) && std::isfinite(e.T_norm);
+  return true;
+}
+
+/// |T_now - T_e|_1 between the T of `system` and the T eliminated.
+[[gnu::always_inline]] inline double change_norm(const NewtonSystem& system, const Elimination& e) {
+  double norm = 0.0;
+  for (int j = 0; j < kN; ++j) {
+    norm = std::max(norm, actuator_sum(lane_abs(system.T[j] - e.T[j])));
+  }
+  return norm;
+}
+
+/// |T|_1 of the T of `system`.
+[[gnu::always_inline]] inline double jacobian_norm(const NewtonSystem& system) {
+  double norm = 0.0;
+  for (int j = 0; j < kN; ++j) {
+    norm = std::max(norm, actuator_sum(lane_abs(system.T[j])));
+  }
+  return norm;
+}
+
+/// x = T^-1 b from the elimination.
+[[gnu::always_inline]] inline Vector6d apply_inverse(const Elimination& e, const Lanes& b) {
+  Lanes eb = e.E[0] * b[0];
+  for (int j = 1; j < kN; ++j) {
+    eb += e.E[j] * b[j];
+  }
+  Vector6d x;
+  for (int k = 0; k < kN; ++k) {
+    x(k) = eb[e.pivot_lane[k]] / e.pivot[k];
+  }
+  return x;
+}
+
+/// The faithful solver's decision and step, for a T the exact bound cannot clear.
+bool eigen_step(const NewtonSystem& system, Vector6d& step) {
+  Matrix6d T;
+  Vector6d F;
+  for (int i = 0; i < kN; ++i) {
+    F(i) = system.F[i];
+    for (int j = 0; j < kN; ++j) {
+      T(i, j) = system.T[j][i];
+    }
+  }
+  const Eigen::PartialPivLU<Matrix6d> lu(T);
+  if (!(lu.rcond() >= kMinResidualJacobianRcond)) {
+    return false;
+  }
+  step = -lu.solve(F);
+  return true;
+}
+
+Vector6d residual_vector(const NewtonSystem& system) {
+  Vector6d F;
+  for (int i = 0; i < kN; ++i) {
+    F(i) = system.F[i];
+  }
+  return F;
+}
+
+// A simplified (chord) update w <- w - T_e^-1 F(w) reuses the last elimination while the
+// Jacobian T(w) stays close to T_e: with rho = |T_e^-1|_1 |T(w) - T_e|_1 < 1, T(w) is regular
+// and |T(w)^-1|_1 <= |T_e^-1|_1 / (1 - rho) (the perturbation lemma), so its reciprocal
+// condition is at least (1 - rho) / (|T(w)|_1 |T_e^-1|_1) -- when that clears the faithful
+// solver's threshold the faithful solver accepts T(w) too -- and each update contracts the
+// error by about rho. Above kChordMaxContraction a Newton update (a new elimination) is made.
+constexpr double kChordMaxContraction = 0.02;
+
+}  // namespace
+
+TMBS_VECTOR_CLONES
+ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
+                                                      const Vector6d& length,
+                                                      const Vector6d& initial_w,
+                                                      const ForwardKinematicsOptions& options) {
+  ForwardKinematicsResult result;
+  result.w = initial_w;
+  result.last_step.setZero();
+  const bool tolerance_mode = options.mode == IterationMode::kTolerance;
+  if (!length.allFinite() || !initial_w.allFinite() ||
+      (tolerance_mode && !options.epsilon.allFinite())) {
+    result.status = Status::kNonFinite;
+    result.pose = pose_from_unknowns(geometry, result.w);
+    result.residual.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return result;
+  }
+  const JointLanes joints = make_joint_lanes(geometry);
+  Lanes length_squared{};
+  for (int i = 0; i < kN; ++i) {
+    length_squared[i] = length(i) * length(i);
+  }
+  NewtonSystem system;
+  if ((!tolerance_mode && options.iteration_count < 0) ||
+      (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.array() > 0.0).all()))) {
+    result.status = Status::kInvalidArgument;
+    result.pose = pose_from_unknowns(geometry, result.w);
+    evaluate(joints, result.w, length_squared, false, system);
+    result.residual = residual_vector(system);
+    return result;
+  }
+  if (options.record_iterates) {
+    result.iterates.reserve(static_cast<std::size_t>(
+        (tolerance_mode ? options.max_iterations : options.iteration_count) + 1));
+    result.iterates.push_back(result.w);
+  }
+
+  const int limit = tolerance_mode ? options.max_iterations : options.iteration_count;
+  result.status = tolerance_mode ? Status::kNotConverged : Status::kOk;
+  Elimination elimination;
+  evaluate(joints, result.w, length_squared, limit > 0, system);
+  while (result.iterations < limit) {
+    Vector6d step;
+    // In the tolerance mode, a chord update where it provably contracts and T(w) is provably
+    // regular; a fixed count performs Newton updates, as the menu's iterates are shown.
+    bool chord = false;
+    if (tolerance_mode && elimination.valid) {
+      const double contraction = elimination.inverse_norm * change_norm(system, elimination);
+      chord = contraction <= kChordMaxContraction &&
+              (1.0 - contraction) / (jacobian_norm(system) * elimination.inverse_norm) >=
+                  2.0 * kMinResidualJacobianRcond;
+    }
+    if (chord) {
+      step = -apply_inverse(elimination, system.F);
+    } else if (eliminate(system, elimination) && elimination.valid &&
+               1.0 / (elimination.T_norm * elimination.inverse_norm) >=
+                   2.0 * kMinResidualJacobianRcond) {
+      // The exact reciprocal condition is below the faithful solver's LU estimate; a factor
+      // of 2 covers the round-off of both, so above it the faithful solver accepts T too.
+      step = -apply_inverse(elimination, system.F);
+    } else {
+      // Near singular (or not finite): decide, and step, as the faithful solver does.
+      elimination.valid = false;
+      if (!eigen_step(system, step)) {
+        result.status = Status::kSingularMatrix;
+        break;
+      }
+    }
+    const Vector6d next_w = result.w + step;  // Eq 50: w <- w - T^-1 F
+    if (!next_w.allFinite()) {
+      result.status = Status::kNonFinite;
+      break;
+    }
+    result.w = next_w;
+    result.last_step = step;
+    ++result.iterations;
+    if (options.record_iterates) {
+      result.iterates.push_back(result.w);
+    }
+    const bool converged = tolerance_mode && (step.array().abs() < options.epsilon.array()).all();
+    const bool last = converged || result.iterations == limit;
+    evaluate(joints, result.w, length_squared, !last, system);
+    if (converged) {
+      result.status = Status::kOk;
+    }
+    if (last) {
+      break;
+    }
+  }
+  result.pose = pose_from_unknowns(geometry, result.w);
+  result.residual = residual_vector(system);
+  return result;
+}
+
+ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
+                                                      const Vector6d& length,
+                                                      const ForwardKinematicsOptions& options) {
+  return solve_forward_kinematics_fast(geometry, length, original_initial_guess(length), options);
+}
+
+}  // namespace tmbs
