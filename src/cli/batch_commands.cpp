@@ -517,35 +517,47 @@ int run_pose(const CommandContext& context, const PoseFromLengthsOptions& option
   // simulation), unless --cold or the previous row failed.
   std::optional<Vector6d> previous_w;
   const bool warm = !options.cold;
-  return run_rows("pose", options.common, groups, std::move(columns),
-                  [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
-                    const Vector6d& length = in[0];
-                    const Vector6d start = warm && previous_w ? *previous_w
-                                           : initial_w        ? *initial_w
-                                                              : original_initial_guess(length);
-                    const ForwardKinematicsResult result =
-                        solve_forward_kinematics(geometry, length, start, solve);
-                    const bool converged =
-                        result.status == Status::kOk &&
-                        (result.last_step.array().abs() < solve.epsilon.array()).all();
-                    put_vector(cells, length);
-                    put_vector(cells, result.pose.to_vector());
-                    cells.put(static_cast<long long>(result.iterations));
-                    cells.put(result.residual.cwiseAbs().maxCoeff());
-                    cells.put(converged);
-                    put_stroke(cells, geometry, length);
-                    if (result.status != Status::kOk) {
-                      message = fmt::format("no pose: {} after {} iterations",
-                                            describe(result.status), result.iterations);
-                      return false;
-                    }
-                    if (!(result.w(5) > 0.0)) {
-                      message = "no pose: the solution has the platform at or below the base plane";
-                      return false;
-                    }
-                    previous_w = result.w;
-                    return true;
-                  });
+  return run_rows(
+      "pose", options.common, groups, std::move(columns),
+      [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+        const Vector6d& length = in[0];
+        const Vector6d cold_start = initial_w ? *initial_w : original_initial_guess(length);
+        const auto usable = [](const ForwardKinematicsResult& r) {
+          return r.status == Status::kOk && r.w(5) > 0.0;
+        };
+        ForwardKinematicsResult result = solve_forward_kinematics(
+            geometry, length, warm && previous_w ? *previous_w : cold_start, solve);
+        if (warm && previous_w && !usable(result)) {
+          // A jump in the trajectory: solve again from the initial guess, and count
+          // the updates of both solves.
+          const int warm_iterations = result.iterations;
+          result = solve_forward_kinematics(geometry, length, cold_start, solve);
+          result.iterations += warm_iterations;
+        }
+        const bool converged = result.status == Status::kOk &&
+                               (result.last_step.array().abs() < solve.epsilon.array()).all();
+        put_vector(cells, length);
+        // No pose for a failed row (nan in CSV, null in JSON): its last iterate is not a
+        // solution and must not be read as one.
+        put_vector(cells, usable(result)
+                              ? result.pose.to_vector()
+                              : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
+        cells.put(static_cast<long long>(result.iterations));
+        cells.put(result.residual.cwiseAbs().maxCoeff());
+        cells.put(converged);
+        put_stroke(cells, geometry, length);
+        if (result.status != Status::kOk) {
+          message = fmt::format("no pose: {} after {} iterations", describe(result.status),
+                                result.iterations);
+          return false;
+        }
+        if (!(result.w(5) > 0.0)) {
+          message = "no pose: the solution has the platform at or below the base plane";
+          return false;
+        }
+        previous_w = result.w;
+        return true;
+      });
 }
 
 constexpr const char* kLengthsExample = R"(

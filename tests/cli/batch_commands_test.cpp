@@ -386,6 +386,8 @@ TEST(PoseFromLengths, AnUnreachableRowFailsAndTheOtherRowsAreStillRight) {
   ASSERT_EQ(table.rows.size(), 3u);
   EXPECT_EQ(table.text(1, "converged"), "false");
   EXPECT_NE(table.text(1, "status").find("no pose"), std::string::npos);
+  EXPECT_TRUE(std::isnan(table.number(1, "EUx")));  // a failed row has no pose
+  EXPECT_GT(table.number(1, "residual"), 1e3);      // |1000^2 - L^2| stays large
   // Exact lengths: the poses come back to Newton-Raphson's round-off (1e-12 steps; 1e-10 rad
   // and in allows for the conditioning of T, rcond ~ 1e-3).
   EXPECT_EIGEN_NEAR(row_pose(table, 0), roll, 1e-10);
