@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 #include <variant>
 
@@ -209,6 +210,31 @@ TEST(ConfigFile, InvalidFilesAreRefusedWithTheKeyAndTheProblem) {
     EXPECT_NE(message.find(test.message), std::string::npos)
         << test.what << ": expected \"" << test.message << "\" in \"" << message << "\"";
     EXPECT_EQ(message.rfind("test.toml", 0), 0u) << test.what << ": " << message;
+  }
+}
+
+}  // namespace
+}  // namespace tmbs::config
+
+namespace tmbs::config {
+namespace {
+
+TEST(ConfigFile, AnyBytesGiveAConfigOrAMessage) {
+  // Random mutations of a valid file (fixed seed): never a throw or a crash, and a message
+  // that starts with the source name whenever the text is refused.
+  std::mt19937 random(11);
+  const std::string valid = with_geometry(kCircles);
+  std::uniform_int_distribution<std::size_t> position(0, valid.size() - 1);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (int trial = 0; trial < 500; ++trial) {
+    std::string text = valid;
+    for (int k = 0; k < 3; ++k) {
+      text[position(random)] = static_cast<char>(byte(random));
+    }
+    auto parsed = parse_config(text, "fuzz.toml");
+    if (const auto* error = std::get_if<ConfigError>(&parsed)) {
+      EXPECT_EQ(error->message.rfind("fuzz.toml", 0), 0u) << error->message;
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -181,6 +182,40 @@ TEST(ParseNumber, ParsesWholeFieldsOnly) {
   EXPECT_EQ(parse_number("nan", value), NumberParse::kNonFinite);
   EXPECT_EQ(parse_number("-inf", value), NumberParse::kNonFinite);
   EXPECT_EQ(parse_number("1e999", value), NumberParse::kNonFinite);
+}
+
+}  // namespace
+}  // namespace tmbs::cli
+
+namespace tmbs::cli {
+namespace {
+
+TEST(CsvReader, AnyBytesGiveRecordsOrAnErrorAndAnEnd) {
+  // Random strings over the characters that matter to the reader (fixed seed): every one is
+  // read to its end or to an error, with lines that never go back.
+  std::mt19937 random(7);
+  const std::string alphabet = std::string(",\"\n\r# a1.") + '\0';
+  std::uniform_int_distribution<std::size_t> pick(0, alphabet.size() - 1);
+  std::uniform_int_distribution<std::size_t> length(0, 300);
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text(length(random), ' ');
+    for (char& c : text) {
+      c = alphabet[pick(random)];
+    }
+    CsvReader reader(text, 64);
+    std::size_t last_line = 0;
+    std::size_t records = 0;
+    CsvReadStatus status;
+    while ((status = reader.next()) == CsvReadStatus::kRecord) {
+      ASSERT_GT(reader.line(), last_line);
+      last_line = reader.line();
+      ASSERT_LE(++records, text.size() + 1);
+    }
+    if (status == CsvReadStatus::kError) {
+      EXPECT_FALSE(reader.error().empty());
+      EXPECT_EQ(reader.next(), CsvReadStatus::kError);
+    }
+  }
 }
 
 }  // namespace
