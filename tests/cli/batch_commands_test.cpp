@@ -25,8 +25,9 @@ namespace {
 const struct ScratchCleanup {
   ~ScratchCleanup() {
     std::error_code ignored;
-    if (scratch_dir() != "/tmp") {
-      std::filesystem::remove_all(scratch_dir(), ignored);
+    const std::string dir = scratch_dir_path();
+    if (dir != "/tmp") {
+      std::filesystem::remove_all(dir, ignored);
     }
   }
 } kScratchCleanup;

@@ -26,17 +26,14 @@ struct RunResult {
   std::string err;
 };
 
-/// A scratch folder for the files of one test process.
-inline const std::string& scratch_dir() {
-  static const std::string dir = [] {
-    std::string pattern = "/tmp/tmbs-cli-test-XXXXXX";
-    if (::mkdtemp(pattern.data()) == nullptr) {
-      return std::string("/tmp");
-    }
-    return pattern;
-  }();
-  return dir;
+/// A scratch folder for the files of one test process (in static storage without a
+/// destructor, so that it outlives every other static object).
+inline const char* scratch_dir_path() {
+  static char dir[] = "/tmp/tmbs-cli-test-XXXXXX";
+  static const bool made = ::mkdtemp(dir) != nullptr;
+  return made ? dir : "/tmp";
 }
+inline std::string scratch_dir() { return scratch_dir_path(); }
 
 inline std::string write_file(const std::string& name, const std::string& text) {
   const std::string path = scratch_dir() + "/" + name;

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,39 +14,38 @@
 namespace tmbs::cli::testing {
 namespace {
 
-/// The captures of every match of `pattern` in `text`.
-std::vector<std::vector<std::string>> matches(const std::string& text, const std::string& pattern) {
+/// For every occurrence of `marker` in `text`, the `count` whitespace-separated tokens that
+/// follow it.
+std::vector<std::vector<std::string>> tokens_after(const std::string& text,
+                                                   const std::string& marker, std::size_t count) {
   std::vector<std::vector<std::string>> found;
-  const std::regex regex(pattern);
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), regex);
-       it != std::sregex_iterator(); ++it) {
-    std::vector<std::string> groups;
-    for (std::size_t g = 1; g < it->size(); ++g) {
-      groups.push_back((*it)[g].str());
+  for (std::size_t at = text.find(marker); at != std::string::npos;
+       at = text.find(marker, at + marker.size())) {
+    std::istringstream in(text.substr(at + marker.size()));
+    std::vector<std::string> tokens(count);
+    for (std::string& token : tokens) {
+      in >> token;
     }
-    found.push_back(std::move(groups));
+    found.push_back(std::move(tokens));
   }
   return found;
 }
 
-/// The numbers of the lines after `title` that hold six numbers: a printed 6x6 matrix.
+/// The first 36 numbers after the line of `title`: a printed 6x6 matrix.
 std::vector<std::string> matrix_after(const std::string& text, const std::string& title) {
   std::vector<std::string> numbers;
-  std::size_t at = text.find(title);
+  const std::size_t at = text.find(title);
   if (at == std::string::npos) {
     ADD_FAILURE() << "no " << title;
     return numbers;
   }
-  at = text.find('\n', at);
-  const std::regex number(R"(-?\d+\.\d+)");
-  while (numbers.size() < 36 && at != std::string::npos) {
-    const std::size_t end = text.find('\n', at + 1);
-    const std::string line = text.substr(at + 1, end == std::string::npos ? end : end - at - 1);
-    for (auto it = std::sregex_iterator(line.begin(), line.end(), number);
-         it != std::sregex_iterator(); ++it) {
-      numbers.push_back(it->str());
+  std::istringstream in(text.substr(text.find('\n', at)));
+  std::string token;
+  double value = 0.0;
+  while (numbers.size() < 36 && in >> token) {
+    if (parse_number(token, value) == NumberParse::kOk) {
+      numbers.push_back(token);
     }
-    at = end;
   }
   return numbers;
 }
@@ -57,11 +56,12 @@ TEST(MenuAgreement, Option1AndLengths) {
   const RunResult menu = run_tmbs("menu --no-pause", "1\n0.349,0,0\n0,0,0\n6\n");
   ASSERT_EQ(menu.status, 0) << menu.err;
   const CsvTable lengths = parse_csv(run_tmbs("lengths -f csv --pose 0.349,0,0,0,0,0").out);
-  const auto rows = matches(menu.out, R"(LEG COMMAND L(\d) =\s+(\S+)\s+LENGTH=\s+(\S+))");
+  // " ACTUATOR LEG COMMAND L1 =     -23.4014    LENGTH=     136.6019"
+  const auto rows = tokens_after(menu.out, "LEG COMMAND L", 5);
   ASSERT_EQ(rows.size(), 6u) << menu.out;
   for (const auto& row : rows) {
-    EXPECT_EQ(row[1], fixed(lengths.number(0, "CMD" + row[0]), 4)) << "L" << row[0];  // F12.4
-    EXPECT_EQ(row[2], fixed(lengths.number(0, "L" + row[0]), 4)) << "L" << row[0];
+    EXPECT_EQ(row[2], fixed(lengths.number(0, "CMD" + row[0]), 4)) << "L" << row[0];  // F12.4
+    EXPECT_EQ(row[4], fixed(lengths.number(0, "L" + row[0]), 4)) << "L" << row[0];
   }
 }
 
@@ -82,7 +82,7 @@ TEST(MenuAgreement, Option1AndLengthsOnAnotherPlatform) {
   for (const std::string& arguments : invocations) {
     const RunResult menu = run_tmbs(arguments, "1\n0.349,0,0\n0,0,0\n6\n");
     ASSERT_EQ(menu.status, 0) << menu.err;
-    const auto rows = matches(menu.out, R"(LENGTH=\s+(\S+))");
+    const auto rows = tokens_after(menu.out, "LENGTH=", 1);
     ASSERT_EQ(rows.size(), 6u) << menu.out;
     const char* names[] = {"L1", "L2", "L3", "L4", "L5", "L6"};
     for (std::size_t i = 0; i < 6; ++i) {
@@ -98,20 +98,20 @@ TEST(MenuAgreement, Option2AndWrench) {
   ASSERT_EQ(menu.status, 0) << menu.err;
   const CsvTable wrench =
       parse_csv(run_tmbs("wrench -f csv --pose 0.349,0,0,0,0,0 --forces " + forces).out);
-  const std::string xyz = R"(\s*X=\s*(\S+)\s+Y=\s*(\S+)\s+Z=\s*(\S+))";
-  const auto torque = matches(menu.out, R"(INSTANTANEOUS TORQUE\s+\(PLATFORM CORDS\))" + xyz);
-  const auto force = matches(menu.out, R"(INSTANTANEOUS FORCE\s+\(BASE CORDS\))" + xyz);
+  // " (PLATFORM CORDS)\n X=   118651.837279 Y= ... Z= ..."
+  const auto torque = tokens_after(menu.out, "(PLATFORM CORDS)", 6);
+  const auto force = tokens_after(menu.out, "(BASE CORDS)", 6);
   ASSERT_EQ(torque.size(), 1u) << menu.out;
   ASSERT_EQ(force.size(), 1u) << menu.out;
   for (std::size_t k = 0; k < 3; ++k) {
     const std::string axis(1, "XYZ"[k]);
-    EXPECT_EQ(torque[0][k], fixed(wrench.number(0, "T" + axis), 6)) << axis;  // F15.6
-    EXPECT_EQ(force[0][k], fixed(wrench.number(0, "F" + axis), 6)) << axis;
+    EXPECT_EQ(torque[0][2 * k + 1], fixed(wrench.number(0, "T" + axis), 6)) << axis;  // F15.6
+    EXPECT_EQ(force[0][2 * k + 1], fixed(wrench.number(0, "F" + axis), 6)) << axis;
   }
-  const auto angular = matches(menu.out, R"(ANGACp\(1,(\d)\)\s+(\S+))");
+  const auto angular = tokens_after(menu.out, "ANGACp(1,", 2);  // "1)      2.01104809"
   ASSERT_EQ(angular.size(), 3u);
   for (const auto& row : angular) {
-    const std::string axis(1, "XYZ"[std::stoi(row[0]) - 1]);
+    const std::string axis(1, "XYZ"[static_cast<std::size_t>(row[0][0] - '1')]);
     EXPECT_EQ(row[1], fixed(wrench.number(0, "ANGAC" + axis), 8)) << axis;  // F12.8
   }
 }
@@ -124,11 +124,12 @@ TEST(MenuAgreement, Option3AndRates) {
       parse_csv(run_tmbs("rates -f csv --pose 0.349,0,0,0,0,0 --rates 0.01,0.02,0.03,1,2,3").out);
   const std::size_t table = menu.out.find("LINEAR POINT VELOCITIES ON PLATFORM");
   ASSERT_NE(table, std::string::npos) << menu.out;
-  const auto rows = matches(menu.out.substr(table, menu.out.find("HIT RETURN", table) - table),
-                            R"(ACTUATOR\((\d)\)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+))");
+  // " ACTUATOR(1)      3.4525         4.2970         1.7402             -2.5834"
+  const auto rows = tokens_after(menu.out.substr(table, menu.out.find("HIT RETURN", table) - table),
+                                 "ACTUATOR(", 5);
   ASSERT_EQ(rows.size(), 6u) << menu.out;
   for (const auto& row : rows) {
-    const std::string i = row[0];
+    const std::string i = row[0].substr(0, 1);
     EXPECT_EQ(row[1], fixed(rates.number(0, "SV" + i + "X"), 4)) << i;  // F12.4
     EXPECT_EQ(row[2], fixed(rates.number(0, "SV" + i + "Y"), 4)) << i;
     EXPECT_EQ(row[3], fixed(rates.number(0, "SV" + i + "Z"), 4)) << i;
@@ -161,15 +162,14 @@ TEST(MenuAgreement, Option5AndPose) {
   ASSERT_EQ(menu.status, 0) << menu.err;
   const CsvTable pose =
       parse_csv(run_tmbs("pose -f csv --tolerance 1e-9 --lengths " + lengths).out);
-  const auto iteration = matches(menu.out, R"(ITERATION =\s+(\d+))");
+  const auto iteration = tokens_after(menu.out, "ITERATION =", 1);
   ASSERT_EQ(iteration.size(), 1u) << menu.out;
   EXPECT_EQ(std::stod(iteration[0][0]), pose.number(0, "iterations"));
-  const std::string six = R"(\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+))";
-  const auto w = matches(menu.out, R"(vert-hgt\s+w=)" + six);
+  const auto w = tokens_after(menu.out, "vert-hgt", 7);  // "w=" and the six values
   ASSERT_EQ(w.size(), 1u) << menu.out;
   const char* names[] = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
   for (std::size_t k = 0; k < 6; ++k) {
-    EXPECT_EQ(w[0][k], fixed(pose.number(0, names[k]), 6)) << names[k];  // F12.6
+    EXPECT_EQ(w[0][k + 1], fixed(pose.number(0, names[k]), 6)) << names[k];  // F12.6
   }
 }
 
