@@ -21,6 +21,7 @@
 #include "cli/batch_input.hpp"
 #include "cli/commands.hpp"
 #include "cli/table_writer.hpp"
+#include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
@@ -468,6 +469,7 @@ struct PoseFromLengthsOptions {
   int iterations = -1;  // fixed-count mode when >= 0
   std::string initial_guess;
   bool cold = false;
+  std::string solver = "fast";  // "fast" or "faithful"
 };
 
 int run_pose(const CommandContext& context, const PoseFromLengthsOptions& options) {
@@ -496,6 +498,13 @@ int run_pose(const CommandContext& context, const PoseFromLengthsOptions& option
       return usage_error("pose", "--tolerance: every value must be positive");
     }
   }
+  // Both solvers give the same pose to 1e-12 (tests/unit/batch_forward_kinematics_test.cpp);
+  // the faithful one is the menu's, update for update.
+  using Solver = ForwardKinematicsResult (*)(const Geometry&, const Vector6d&, const Vector6d&,
+                                             const ForwardKinematicsOptions&);
+  const Solver solve_lengths = options.solver == "faithful"
+                                   ? Solver{&solve_forward_kinematics}
+                                   : Solver{&solve_forward_kinematics_fast};
   const Geometry& geometry = context.config.geometry;
   std::optional<Vector6d> initial_w;
   if (!options.initial_guess.empty()) {
@@ -527,13 +536,13 @@ int run_pose(const CommandContext& context, const PoseFromLengthsOptions& option
         const auto usable = [](const ForwardKinematicsResult& r) {
           return r.status == Status::kOk && r.w(5) > 0.0;
         };
-        ForwardKinematicsResult result = solve_forward_kinematics(
-            geometry, length, warm && previous_w ? *previous_w : cold_start, solve);
+        ForwardKinematicsResult result =
+            solve_lengths(geometry, length, warm && previous_w ? *previous_w : cold_start, solve);
         if (warm && previous_w && !usable(result)) {
           // A jump in the trajectory: solve again from the initial guess, and count
           // the updates of both solves.
           const int warm_iterations = result.iterations;
-          result = solve_forward_kinematics(geometry, length, cold_start, solve);
+          result = solve_lengths(geometry, length, cold_start, solve);
           result.iterations += warm_iterations;
         }
         const bool converged = result.status == Status::kOk &&
@@ -670,6 +679,11 @@ void add_batch_commands(CLI::App& app, CommandContext& context) {
                         "with VERT the mean length)");
     command->add_flag("--cold", options->cold,
                       "Start every row from the initial guess, not from the previous row's pose");
+    command
+        ->add_option("--solver", options->solver,
+                     "fast (default): the vectorised Newton-Raphson; faithful: the menu's, "
+                     "update for update (the same pose to 1e-12)")
+        ->check(CLI::IsMember({"fast", "faithful"}));
     add_common_options(command, options->common, context);
     command->footer(kPoseExample);
     command->callback([&context, options] {
