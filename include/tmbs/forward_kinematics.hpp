@@ -46,7 +46,7 @@ Vector6d original_initial_guess(const Vector6d& length);
 /// Result of the Newton-Raphson solve.
 struct ForwardKinematicsResult {
   Status status = Status::kOk;     // kOk, kSingularMatrix, kNonFinite, kNotConverged,
-                                   // kInvalidArgument
+                                   // kInvalidArgument, or kBelowBase (VERT = w(5) <= 0)
   Vector6d w;                      // the last valid iterate (EUx, EUy, EUz, X, Y, VERT)
   Pose pose;                       // the pose of w
   int iterations = 0;              // updates performed
@@ -57,7 +57,8 @@ struct ForwardKinematicsResult {
 
 /// Pose from actuator lengths by Newton-Raphson, w <- w - T^-1 F (report Eq 50), from a given
 /// initial guess of the unknowns. Never loops forever; a singular T or a non-finite iterate
-/// stops the solve with the last valid iterate.
+/// stops the solve with the last valid iterate. A solution with VERT <= 0 (the mirror image of
+/// a pose across the base plane) has status kBelowBase.
 ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const Vector6d& length,
                                                  const Vector6d& initial_w,
                                                  const ForwardKinematicsOptions& options);

@@ -443,7 +443,10 @@ int run_jacobian(const CommandContext& context, const PoseOptions& options) {
         if (matrices.status != Status::kOk) {
           put_vector(cells, Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
           put_stroke(cells, geometry, state.length);
-          message = fmt::format("S is singular (condition number {:.3g}): no S^-1 or D", cond_S);
+          message =
+              state.length.allFinite()
+                  ? fmt::format("S is singular (condition number {:.3g}): no S^-1 or D", cond_S)
+                  : std::string("the lengths are not finite numbers: no S, S^-1 or D");
           return false;
         }
         // D is symmetric positive definite where S is regular; eigenvalues ascending.
@@ -534,13 +537,13 @@ int run_pose(const CommandContext& context, const PoseFromLengthsOptions& option
                     cells.put(result.residual.cwiseAbs().maxCoeff());
                     cells.put(converged);
                     put_stroke(cells, geometry, length);
+                    if (result.status == Status::kBelowBase) {
+                      message = "no pose: the solution has the platform at or below the base plane";
+                      return false;
+                    }
                     if (result.status != Status::kOk) {
                       message = fmt::format("no pose: {} after {} iterations",
                                             describe(result.status), result.iterations);
-                      return false;
-                    }
-                    if (!(result.w(5) > 0.0)) {
-                      message = "no pose: the solution has the platform at or below the base plane";
                       return false;
                     }
                     previous_w = result.w;

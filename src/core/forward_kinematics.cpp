@@ -113,6 +113,11 @@ ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const
       break;
     }
   }
+  // The lengths are those of the mirror image of a pose across the base plane too: a solution
+  // with the platform origin at or below the base plane is not a pose of the TMBS.
+  if (result.status == Status::kOk && !(result.w(5) > 0.0)) {
+    result.status = Status::kBelowBase;
+  }
   result.pose = pose_from_unknowns(geometry, result.w);
   result.residual = residual;
   return result;

@@ -117,6 +117,11 @@ class Menu {
     if (!options_.interactive) {
       throw MenuStop{kExitBadInput};
     }
+    if (++bad_answers_in_a_row_ >= kMaxBadAnswersInARow) {
+      fmt::print(err_, "tmbs: {} bad answers in a row: giving up\n", bad_answers_in_a_row_);
+      err_.flush();
+      throw MenuStop{kExitBadInput};
+    }
   }
 
   [[noreturn]] void input_ended(std::string_view waiting_for) {
@@ -150,6 +155,7 @@ class Menu {
       out_.flush();
       const ReadResult result = reader_.read_reals(values, fields);
       if (result.ok()) {
+        bad_answers_in_a_row_ = 0;
         return;
       }
       if (result.kind == ReadResult::Kind::kEndOfInput) {
@@ -188,6 +194,7 @@ class Menu {
         }
       }
       if (result.ok()) {
+        bad_answers_in_a_row_ = 0;
         value = answer;
         return answer;
       }
@@ -207,13 +214,23 @@ class Menu {
   }
 
   /// ASK_ORIENT, then ACTUATOR (which prints the swivel point and actuator vectors).
+  /// A pose whose actuator lengths overflow (offsets beyond about 1e154 in) is bad input.
   Pose ask_orient() {
-    Eigen::Vector3d euler = answers_.pose.head<3>();
-    Eigen::Vector3d offset = answers_.pose.tail<3>();
-    ask_vector<3>(screens::ask_orient_angles, euler, kEulerFields, "the Euler angles");
-    ask_vector<3>(screens::ask_orient_offsets, offset, kOffsetFields, "the offsets");
-    answers_.pose << euler, offset;
-    return Pose::from_vector(answers_.pose);
+    for (;;) {
+      Eigen::Vector3d euler = answers_.pose.head<3>();
+      Eigen::Vector3d offset = answers_.pose.tail<3>();
+      ask_vector<3>(screens::ask_orient_angles, euler, kEulerFields, "the Euler angles");
+      ask_vector<3>(screens::ask_orient_offsets, offset, kOffsetFields, "the offsets");
+      Vector6d dof;
+      dof << euler, offset;
+      const Pose pose = Pose::from_vector(dof);
+      if (actuator_lengths(geometry(), pose).allFinite()) {
+        answers_.pose = dof;
+        return pose;
+      }
+      bad_input({ReadResult::Kind::kBadInput, reader_.line_number(),
+                 "the pose is out of range: its actuator lengths are not finite numbers"});
+    }
   }
 
   ActuatorState actuator(const Pose& pose) {
@@ -260,7 +277,7 @@ class Menu {
     screens::s_matrix(out_, matrices.S);
     pause();
     if (matrices.status != Status::kOk) {
-      screens::s_singular(out_, matrices.reciprocal_condition);
+      screens::s_singular(out_, condition_number(matrices.S), matrices.reciprocal_condition);
       pause();
       return;
     }
@@ -343,6 +360,7 @@ class Menu {
   std::ostream& err_;
   const MenuOptions& options_;
   Answers answers_;
+  int bad_answers_in_a_row_ = 0;
 };
 
 }  // namespace

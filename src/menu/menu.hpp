@@ -15,6 +15,10 @@ inline constexpr int kToleranceIterationCap = 100;
 /// iterate is printed, so this bounds the transcript.
 inline constexpr int kMaxIterationLimit = 1000;
 
+/// Most bad answers in a row the menu takes at a terminal before it gives up (status 2), so
+/// that no endless stream of bad bytes keeps it asking forever.
+inline constexpr int kMaxBadAnswersInARow = 100;
+
 /// How the menu runs.
 struct MenuOptions {
   config::Config config;     // the platform

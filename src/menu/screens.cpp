@@ -8,6 +8,7 @@
 #include <fmt/ostream.h>
 
 #include "menu/fortran_format.hpp"
+#include "tmbs/jacobian.hpp"
 
 namespace tmbs::menu::screens {
 namespace {
@@ -246,12 +247,14 @@ void s_matrix(std::ostream& out, const Matrix6d& S) {
   matrix_rows(out, S);
 }
 
-void s_singular(std::ostream& out, double reciprocal_condition) {
+void s_singular(std::ostream& out, double condition, double reciprocal_condition) {
   fmt::print(out,
-             "\n THE S MATRIX IS SINGULAR AT THIS POSE (reciprocal condition number {}):\n"
+             "\n THE S MATRIX IS SINGULAR AT THIS POSE (condition number {}, reciprocal\n"
+             " condition estimate {} below the limit {}):\n"
              " the platform cannot be held or moved in every direction here, so there is\n"
              " no S inverse, no D matrix and no rates. Back to the main menu.\n",
-             format_e(reciprocal_condition, 10, 3));
+             format_e(condition, 10, 3), format_e(reciprocal_condition, 10, 3),
+             format_e(kMinReciprocalCondition, 10, 3));
 }
 
 void s_inverse_matrix(std::ostream& out, const Matrix6d& S_inv) {
@@ -398,6 +401,13 @@ void forward_kinematics_failure(std::ostream& out, const ForwardKinematicsResult
                  " finite number). These lengths may not belong to any pose; the last finite\n"
                  " iterate follows.\n",
                  result.iterations);
+      return;
+    case Status::kBelowBase:
+      fmt::print(out,
+                 "\n THE SOLUTION HAS THE PLATFORM BELOW THE BASE (VERT = {:.4f} in) after {}\n"
+                 " iteration(s): it is the mirror image of a pose across the base plane, not a\n"
+                 " pose of the TMBS. The last iterate follows.\n",
+                 result.w(5), result.iterations);
       return;
     case Status::kNotConverged:
       fmt::print(out,

@@ -67,7 +67,7 @@ void point_velocities(std::ostream& out, const ActuatorRates& rates);
 /// Option 4: the S matrix (F9.4).
 void s_matrix(std::ostream& out, const Matrix6d& S);
 /// Option 4: S is singular: no S inverse, D or rates.
-void s_singular(std::ostream& out, double reciprocal_condition);
+void s_singular(std::ostream& out, double condition, double reciprocal_condition);
 /// Option 4: the S inverse matrix (F9.4).
 void s_inverse_matrix(std::ostream& out, const Matrix6d& S_inv);
 /// Option 4: the D matrix (F9.4, widening where D's entries need it).

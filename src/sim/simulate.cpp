@@ -349,8 +349,10 @@ std::string describe_stop(const SimulationResult& result, const SimulationOption
   }
   std::string reason(describe(result.status));
   if (result.status == Status::kEulerSingularity) {
-    reason = fmt::format("|EUy| reached {:.6g} deg (the Euler-rate singularity is at 90 deg)",
-                         options.limits.max_abs_euler_y_rad * 180.0 / 3.14159265358979323846);
+    reason = fmt::format(
+        "|EUy| reached the limit of {:.6g} deg (the Euler-rate singularity is "
+        "at 90 deg)",
+        options.limits.max_abs_euler_y_rad * 180.0 / 3.14159265358979323846);
   } else if (result.status == Status::kNotConverged) {
     reason = result.step_count >= options.max_steps
                  ? fmt::format("the cap of {} integration steps was reached", options.max_steps)
