@@ -1,6 +1,6 @@
 # Set-up helpers: `make run` starts the menu, `make test` runs every test. Both install what
 # is missing from Debian's packages first (as root) and build with the CMake presets.
-.PHONY: deps build run test test-sanitize format clean
+.PHONY: deps build run test test-sanitize fuzz format clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -18,6 +18,14 @@ test: deps
 # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer (CI runs it).
 test-sanitize: deps
 	cmake --workflow --preset asan
+
+# The libFuzzer targets (clang, ASan + UBSan), each run for a bounded time (CI runs it).
+fuzz: deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz
+	./fuzz/run.sh $(FUZZ_SECONDS)
+
+FUZZ_SECONDS ?= 30
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
