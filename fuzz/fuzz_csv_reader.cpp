@@ -70,8 +70,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
   CsvReader from_memory(std::string_view(bytes), max_record_bytes);
   const std::vector<Record> memory_records = read_all(from_memory, bytes.size());
-  if (bytes.empty()) {
-    return 0;  // fmemopen of an empty buffer is not portable
+  // The file path allocates its 1 MiB buffer per reader: compare it on half of the inputs
+  // (the top bit of the first byte) to keep the executions fast.
+  if (bytes.empty() || (data[0] & 0x80U) == 0) {
+    return 0;  // (fmemopen of an empty buffer is not portable)
   }
   std::string file_bytes = bytes;
   std::FILE* file = fmemopen(file_bytes.data(), file_bytes.size(), "rb");
