@@ -75,6 +75,7 @@ class Menu {
   Menu(std::istream& in, std::ostream& out, std::ostream& err, const MenuOptions& options)
       : reader_(in), out_(out), err_(err), options_(options) {}
 
+  /// The PLAY MENU until option 6 or the end of input.
   int run() {
     startup();
     for (;;) {
@@ -132,6 +133,7 @@ class Menu {
     throw MenuStop{kExitBadInput};
   }
 
+  /// "HIT RETURN TO CONTINUE": one line, unless --no-pause.
   void pause() {
     if (!options_.pauses) {
       return;
@@ -202,6 +204,7 @@ class Menu {
     }
   }
 
+  /// CONFIG: the top views and joint vectors of the base and the platform (section 5.1).
   void startup() {
     screens::base_top_view(out_, geometry());
     pause();
@@ -214,66 +217,89 @@ class Menu {
   }
 
   /// ASK_ORIENT, then ACTUATOR (which prints the swivel point and actuator vectors).
-  /// A pose whose actuator lengths overflow (offsets beyond about 1e154 in) is bad input.
   Pose ask_orient() {
-    for (;;) {
-      Eigen::Vector3d euler = answers_.pose.head<3>();
-      Eigen::Vector3d offset = answers_.pose.tail<3>();
-      ask_vector<3>(screens::ask_orient_angles, euler, kEulerFields, "the Euler angles");
-      ask_vector<3>(screens::ask_orient_offsets, offset, kOffsetFields, "the offsets");
-      Vector6d dof;
-      dof << euler, offset;
-      const Pose pose = Pose::from_vector(dof);
-      if (actuator_lengths(geometry(), pose).allFinite()) {
-        answers_.pose = dof;
-        return pose;
-      }
-      bad_input({ReadResult::Kind::kBadInput, reader_.line_number(),
-                 "the pose is out of range: its actuator lengths are not finite numbers"});
-    }
+    Eigen::Vector3d euler = answers_.pose.head<3>();
+    Eigen::Vector3d offset = answers_.pose.tail<3>();
+    ask_vector<3>(screens::ask_orient_angles, euler, kEulerFields, "the Euler angles");
+    ask_vector<3>(screens::ask_orient_offsets, offset, kOffsetFields, "the offsets");
+    answers_.pose << euler, offset;
+    return Pose::from_vector(answers_.pose);
   }
 
-  ActuatorState actuator(const Pose& pose) {
-    const ActuatorState state = actuator_state(geometry(), pose);
+  /// ACTUATOR at a pose; nullopt (after saying so) when its numbers overflow.
+  std::optional<ActuatorState> actuator(const Pose& pose) {
+    ActuatorState state = actuator_state(geometry(), pose);
+    if (!state.length.allFinite() || !state.l_BiPi_B.allFinite()) {
+      screens::overflow(out_);
+      pause();
+      return std::nullopt;
+    }
     screens::actuator_vectors(out_, state);
     return state;
   }
 
+  /// Option 1: actuator lengths at a pose (report section 5.3, Eq 6-9).
   void option_lengths() {
-    const ActuatorState state = actuator(ask_orient());
-    screens::actuator_lengths(out_, state);
+    const std::optional<ActuatorState> state = actuator(ask_orient());
+    if (!state) {
+      return;
+    }
+    screens::actuator_lengths(out_, *state);
     pause();
   }
 
+  /// Option 2: net torque and force of six actuator forces (report section 5.4, Eq 11-15).
   void option_wrench() {
     const Pose pose = ask_orient();
     ask_vector<6>(screens::ask_forces, answers_.force, kForceFields, "the six actuator forces");
-    const ActuatorState state = actuator(pose);
-    const PlatformWrench result = platform_wrench(geometry(), state, answers_.force);
+    const std::optional<ActuatorState> state = actuator(pose);
+    if (!state) {
+      return;
+    }
+    const PlatformWrench result = platform_wrench(geometry(), *state, answers_.force);
+    if (!result.torque_P.allFinite() || !result.net_torque_P.allFinite() ||
+        !result.net_force_B.allFinite()) {
+      screens::overflow(out_);
+      pause();
+      return;
+    }
     screens::wrench(out_, result);  // the menu program does not subtract the weight
     pause();
     screens::angular_accelerations(out_, angular_acceleration_P(result, mass()));
   }
 
+  /// Option 3: actuator rates from the platform rates (report section 5.5, Eq 16-20).
   void option_rates() {
     const Pose pose = ask_orient();
     ask_vector<3>(screens::ask_angular_velocity, answers_.w_BP_P, kAngularVelocityFields,
                   "the angular velocities");
     ask_vector<3>(screens::ask_linear_velocity, answers_.v_BPo_B, kLinearVelocityFields,
                   "the linear velocities");
-    const ActuatorState state = actuator(pose);
+    const std::optional<ActuatorState> state = actuator(pose);
+    if (!state) {
+      return;
+    }
     const ActuatorRates rates =
-        actuator_rates(geometry(), state, answers_.w_BP_P, answers_.v_BPo_B);
-    screens::actuator_unit_vectors(out_, state);
+        actuator_rates(geometry(), *state, answers_.w_BP_P, answers_.v_BPo_B);
+    if (!rates.v_BPi_B.allFinite() || !rates.length_rate.allFinite()) {
+      screens::overflow(out_);
+      pause();
+      return;
+    }
+    screens::actuator_unit_vectors(out_, *state);
     pause();
     screens::point_velocities(out_, rates);
     pause();
   }
 
+  /// Option 4: S, S inverse, D and the CONTRAVES MENU (report sections 5.6, 5.7, Eq 21-43).
   void option_contraves() {
-    const ActuatorState state = actuator(ask_orient());
+    const std::optional<ActuatorState> state = actuator(ask_orient());
+    if (!state) {
+      return;
+    }
     const RateMatrices matrices =
-        rate_matrices(geometry(), state, mass().inertia_P, mass().mass_menu);
+        rate_matrices(geometry(), *state, mass().inertia_P, mass().mass_menu);
     screens::s_matrix(out_, matrices.S);
     pause();
     if (matrices.status != Status::kOk) {
@@ -295,8 +321,13 @@ class Menu {
       if (choice == 1) {
         ask_vector<6>(screens::ask_actuator_rates, answers_.length_rate, kActuatorRateFields,
                       "the six actuator rates");
-        screens::degree_rates(
-            out_, platform_rates_from_actuator_rates(matrices.S_inv, answers_.length_rate));
+        const Vector6d platform_rates =
+            platform_rates_from_actuator_rates(matrices.S_inv, answers_.length_rate);
+        if (platform_rates.allFinite()) {
+          screens::degree_rates(out_, platform_rates);
+        } else {
+          screens::overflow(out_);
+        }
         pause();
       } else if (choice == 2) {
         ask_vector<3>(screens::ask_contraves_angular_rates, answers_.contraves_w_BP_P,
@@ -305,13 +336,18 @@ class Menu {
                       kLinearVelocityFields, "the translational rates");
         Vector6d platform_rates;
         platform_rates << answers_.contraves_w_BP_P, answers_.contraves_v_BPo_B;
-        screens::contraves_actuator_rates(
-            out_, actuator_rates_from_platform_rates(matrices.S, platform_rates));
+        const Vector6d length_rate = actuator_rates_from_platform_rates(matrices.S, platform_rates);
+        if (length_rate.allFinite()) {
+          screens::contraves_actuator_rates(out_, length_rate);
+        } else {
+          screens::overflow(out_);
+        }
         pause();
       }
     }
   }
 
+  /// Option 5: pose from actuator lengths by Newton-Raphson (report section 5.8, Eq 45-76).
   void option_forward_kinematics() {
     ask_vector<6>(screens::ask_lengths, answers_.length, kLengthFields, "the six actuator lengths");
     int mode = 0;
@@ -338,6 +374,12 @@ class Menu {
       ask_vector<6>(screens::ask_epsilon, answers_.epsilon, kEpsilonFields, "the six epsilons");
       solve_options.epsilon = answers_.epsilon;
       solve_options.max_iterations = options_.tolerance_iteration_cap;
+    }
+    if (!length_residuals(geometry(), original_initial_guess(answers_.length), answers_.length)
+             .allFinite()) {
+      screens::overflow(out_);  // |L|^2 beyond double precision: no Newton-Raphson at all
+      pause();
+      return;
     }
     const ForwardKinematicsResult result =
         solve_forward_kinematics(geometry(), answers_.length, solve_options);

@@ -149,10 +149,10 @@ TEST(EdgesCli, MenuAtTheSingularityAndWithAnOverflowingPose) {
             std::string::npos);
   EXPECT_EQ(r.out.find("S INVERSE MATRIX"), std::string::npos);
   r = run_tmbs("menu --no-pause", "1\n0,0,0\n1e308,0,0\n6\n");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(
-      r.err,
-      "tmbs: line 3: the pose is out of range: its actuator lengths are not finite numbers\n");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("THE NUMBERS OVERFLOW AT THIS INPUT"), std::string::npos);
+  EXPECT_EQ(r.out.find("Infinity"), std::string::npos);
 }
 
 // --- resource bounds

@@ -82,22 +82,16 @@ TEST(EdgeMenu, OptionFourNearButOutsideTheThresholdShowsSInverse) {
   EXPECT_NE(s.out.find("S INVERSE MATRIX"), std::string::npos);
 }
 
-TEST(EdgeMenu, APoseWhoseLengthsOverflowIsBadInputNotInfinity) {
-  const Session s = run("1\n0,0,0\n1e308,0,0\n6\n");
-  EXPECT_EQ(s.status, 2);
-  EXPECT_EQ(
-      s.err,
-      "tmbs: line 3: the pose is out of range: its actuator lengths are not finite numbers\n");
-  EXPECT_EQ(s.out.find("Infinity"), std::string::npos);
-  EXPECT_EQ(s.out.find("ACTUATOR LEG COMMAND"), std::string::npos);
-}
-
-TEST(EdgeMenu, AtATerminalAnOverflowingPoseIsAskedAgain) {
-  const Session s = run("2\n0,0,0\n0,0,1e200\n0,0,0\n0,0,0\n6*1000\n6\n", /*interactive=*/true);
-  EXPECT_EQ(s.status, 0);
-  EXPECT_NE(s.err.find("the pose is out of range"), std::string::npos);
-  EXPECT_EQ(s.out.find("Infinity"), std::string::npos);
-  EXPECT_NE(s.out.find("TORQUE"), std::string::npos) << s.out;
+TEST(EdgeMenu, APoseWhoseLengthsOverflowIsReportedInWordsNotAsInfinity) {
+  // |L|^2 overflows beyond offsets of about 1e154 in.
+  for (const std::string input : {"1\n0,0,0\n1e308,0,0\n6\n", "2\n0,0,0\n0,0,1e200\n6*1000\n6\n"}) {
+    const Session s = run(input);
+    EXPECT_EQ(s.status, 0) << input;
+    EXPECT_EQ(s.err, "") << input;
+    EXPECT_NE(s.out.find("THE NUMBERS OVERFLOW AT THIS INPUT"), std::string::npos) << input;
+    EXPECT_EQ(s.out.find("Infinity"), std::string::npos) << input;
+    EXPECT_EQ(s.out.find("ACTUATOR LEG COMMAND"), std::string::npos) << input;
+  }
 }
 
 TEST(EdgeMenu, ExtremeButFiniteAnswersAreAccepted) {
