@@ -135,7 +135,7 @@ TEST(EdgesCli, SimulateFromBeyondTheEulerLimitStopsAtOnceSayingWhy) {
   const RunResult r = run_tmbs("simulate --pose 0,1.75,0,0,0,0 --end-time 0.1");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err,
-            "tmbs: simulate: stopped at t = 0 s: |EUy| reached the limit of 89.9 deg (the "
+            "tmbs simulate: stopped at t = 0 s: |EUy| reached the limit of 89.9 deg (the "
             "Euler-rate singularity is at 90 deg); the initial state is outside the model\n");
   EXPECT_EQ(parse_csv(r.out).rows.size(), 0U);  // only the header: no state outside the model
 }
