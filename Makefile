@@ -2,7 +2,7 @@
 # is missing from Debian's packages first (as root) and build with the CMake presets.
 # `make bench` builds the benchmark suite in Release (build/bench) and runs it; BENCH_ARGS
 # passes further Google Benchmark options, e.g. BENCH_ARGS=--benchmark_filter=Lengths.
-.PHONY: deps build run test test-sanitize bench format clean
+.PHONY: deps build run test test-sanitize bench fuzz format clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -27,6 +27,14 @@ bench: deps
 	cmake --build --preset bench -j2
 	./build/bench/bench/tmbs_bench --benchmark_repetitions=5 \
 	  --benchmark_report_aggregates_only=true $(BENCH_ARGS)
+
+# The libFuzzer targets (clang, ASan + UBSan), each run for a bounded time (CI runs it).
+fuzz: deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz
+	./fuzz/run.sh $(FUZZ_SECONDS)
+
+FUZZ_SECONDS ?= 30
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -343,6 +343,10 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
       break;
     }
   }
+  // As solve_forward_kinematics: the mirror image across the base plane is not a TMBS pose.
+  if (result.status == Status::kOk && !(result.w(5) > 0.0)) {
+    result.status = Status::kBelowBase;
+  }
   result.pose = pose_from_unknowns(geometry, result.w);
   result.residual = residual_vector(system);
   return result;

@@ -118,6 +118,11 @@ class Menu {
     if (!options_.interactive) {
       throw MenuStop{kExitBadInput};
     }
+    if (++bad_answers_in_a_row_ >= kMaxBadAnswersInARow) {
+      fmt::print(err_, "tmbs: {} bad answers in a row: giving up\n", bad_answers_in_a_row_);
+      err_.flush();
+      throw MenuStop{kExitBadInput};
+    }
   }
 
   [[noreturn]] void input_ended(std::string_view waiting_for) {
@@ -152,6 +157,7 @@ class Menu {
       out_.flush();
       const ReadResult result = reader_.read_reals(values, fields);
       if (result.ok()) {
+        bad_answers_in_a_row_ = 0;
         return;
       }
       if (result.kind == ReadResult::Kind::kEndOfInput) {
@@ -190,6 +196,7 @@ class Menu {
         }
       }
       if (result.ok()) {
+        bad_answers_in_a_row_ = 0;
         value = answer;
         return answer;
       }
@@ -296,7 +303,7 @@ class Menu {
     screens::s_matrix(out_, matrices.S);
     pause();
     if (matrices.status != Status::kOk) {
-      screens::s_singular(out_, matrices.reciprocal_condition);
+      screens::s_singular(out_, condition_number(matrices.S), matrices.reciprocal_condition);
       pause();
       return;
     }
@@ -395,6 +402,7 @@ class Menu {
   std::ostream& err_;
   const MenuOptions& options_;
   Answers answers_;
+  int bad_answers_in_a_row_ = 0;
 };
 
 }  // namespace
