@@ -11,3 +11,10 @@ target_compile_options(tmbs_core PRIVATE -ffp-contract=off)
 # The batched paths read no errno, so their sqrt may vectorise.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/batch.cpp PROPERTIES COMPILE_OPTIONS
   -fno-math-errno)
+# The fast solver passes 8-lane vectors between functions of its own anonymous namespace;
+# clang warns that their ABI differs with AVX-512 off, which cannot matter for functions no
+# other translation unit calls.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fast_forward_kinematics.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+endif()
