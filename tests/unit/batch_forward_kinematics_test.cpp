@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "eigen_testing.hpp"
+#include "random_poses.hpp"
 #include "tmbs/batch.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/kinematics.hpp"
@@ -21,17 +22,7 @@ namespace {
 constexpr std::uint64_t kSeed = 20261212;
 
 /// Poses uniform within +/-0.35 rad and +/-30 in of neutral (the benchmark's set).
-std::vector<Pose> random_poses(std::size_t count, std::uint64_t seed) {
-  std::mt19937_64 generator(seed);
-  std::uniform_real_distribution<double> angle_rad(-0.35, 0.35);
-  std::uniform_real_distribution<double> offset_in(-30.0, 30.0);
-  std::vector<Pose> poses(count);
-  for (Pose& pose : poses) {
-    pose.euler = Eigen::Vector3d(angle_rad(generator), angle_rad(generator), angle_rad(generator));
-    pose.offset = Eigen::Vector3d(offset_in(generator), offset_in(generator), offset_in(generator));
-  }
-  return poses;
-}
+using testing::random_poses;
 
 // The bound between the two solvers: both stop when every update is below 1e-12, and
 // Newton's quadratic convergence leaves each within round-off of the same root.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "eigen_testing.hpp"
+#include "random_poses.hpp"
 #include "tmbs/kinematics.hpp"
 
 namespace tmbs {
@@ -20,17 +21,7 @@ namespace {
 constexpr std::uint64_t kSeed = 20261212;
 
 /// Poses uniform within +/-0.35 rad and +/-30 in of neutral (the benchmark's set).
-std::vector<Pose> random_poses(std::size_t count, std::uint64_t seed) {
-  std::mt19937_64 generator(seed);
-  std::uniform_real_distribution<double> angle_rad(-0.35, 0.35);
-  std::uniform_real_distribution<double> offset_in(-30.0, 30.0);
-  std::vector<Pose> poses(count);
-  for (Pose& pose : poses) {
-    pose.euler = Eigen::Vector3d(angle_rad(generator), angle_rad(generator), angle_rad(generator));
-    pose.offset = Eigen::Vector3d(offset_in(generator), offset_in(generator), offset_in(generator));
-  }
-  return poses;
-}
+using testing::random_poses;
 
 std::vector<double> random_angles(std::size_t count, double max_abs_rad, std::uint64_t seed) {
   std::mt19937_64 generator(seed);
