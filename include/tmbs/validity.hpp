@@ -19,7 +19,7 @@ namespace tmbs {
 inline constexpr double kMaxPlatformCondition = 1e7;
 
 /// What makes a platform unusable.
-enum class PlatformDefect {
+enum class RangeDefect {
   kNone,
   kInertiaNotNormal,   ///< a principal moment is not a positive normal double
   kMassNotNormal,      ///< mass_menu or mass_dynamics is not a positive normal double
@@ -31,19 +31,19 @@ enum class PlatformDefect {
 
 /// The first defect found, which entry (0-2 for the moments; 0 mass_menu, 1 mass_dynamics)
 /// and the offending value (the ratio or the condition number for those defects).
-struct PlatformCheck {
-  PlatformDefect defect = PlatformDefect::kNone;
+struct RangeCheck {
+  RangeDefect defect = RangeDefect::kNone;
   int index = 0;
   double value = 0.0;
 };
 
 /// Mass properties within the physical range: positive normal doubles whose ratio, with the
 /// masses as m r^2 at the platform's joint radius, is at most kMaxPlatformCondition (Eq 40-43).
-PlatformCheck check_mass_properties(const Geometry& geometry, const MassProperties& mass);
+RangeCheck check_mass_properties(const Geometry& geometry, const MassProperties& mass);
 
 /// Nonzero finite lengths and cond_2(S) at most kMaxPlatformCondition at the neutral pose
 /// (report Eq 9, 35-38).
-PlatformCheck check_neutral_pose(const Geometry& geometry);
+RangeCheck check_neutral_pose(const Geometry& geometry);
 
 /// kNonFinite unless the rotation, swivel points, lengths, unit vectors and leg commands of
 /// the state are finite and every length is nonzero (report Eq 4, 6-10); kOk otherwise. Every
@@ -51,22 +51,22 @@ PlatformCheck check_neutral_pose(const Geometry& geometry);
 Status actuator_state_status(const ActuatorState& state);
 
 /// A short English description of a defect, for messages.
-constexpr std::string_view describe(PlatformDefect defect) {
+constexpr std::string_view describe(RangeDefect defect) {
   switch (defect) {
-    case PlatformDefect::kNone:
+    case RangeDefect::kNone:
       return "ok";
-    case PlatformDefect::kInertiaNotNormal:
+    case RangeDefect::kInertiaNotNormal:
       return "a principal moment of inertia must be a positive normal number";
-    case PlatformDefect::kMassNotNormal:
+    case RangeDefect::kMassNotNormal:
       return "the mass must be a positive normal number";
-    case PlatformDefect::kGravityNotFinite:
+    case RangeDefect::kGravityNotFinite:
       return "gravity must be a finite number";
-    case PlatformDefect::kMassRatio:
+    case RangeDefect::kMassRatio:
       return "the moments of inertia and the masses (as m r^2) differ by more than the factor "
              "1e7 that double precision can carry through D";
-    case PlatformDefect::kZeroNeutralLength:
+    case RangeDefect::kZeroNeutralLength:
       return "an actuator has zero length at the neutral pose";
-    case PlatformDefect::kNeutralCondition:
+    case RangeDefect::kNeutralCondition:
       return "the rate matrix S at the neutral pose has a condition number above 1e7 (the "
              "geometry is nearly singular)";
   }

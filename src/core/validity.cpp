@@ -14,20 +14,20 @@ bool positive_normal(double value) { return value > 0.0 && std::isnormal(value);
 
 }  // namespace
 
-PlatformCheck check_mass_properties(const Geometry& geometry, const MassProperties& mass) {
+RangeCheck check_mass_properties(const Geometry& geometry, const MassProperties& mass) {
   for (int k = 0; k < 3; ++k) {
     if (!positive_normal(mass.inertia_P(k))) {
-      return {PlatformDefect::kInertiaNotNormal, k, mass.inertia_P(k)};
+      return {RangeDefect::kInertiaNotNormal, k, mass.inertia_P(k)};
     }
   }
   const std::array<double, 2> masses = {mass.mass_menu, mass.mass_dynamics};
   for (int k = 0; k < 2; ++k) {
     if (!positive_normal(masses[static_cast<std::size_t>(k)])) {
-      return {PlatformDefect::kMassNotNormal, k, masses[static_cast<std::size_t>(k)]};
+      return {RangeDefect::kMassNotNormal, k, masses[static_cast<std::size_t>(k)]};
     }
   }
   if (!std::isfinite(mass.gravity)) {
-    return {PlatformDefect::kGravityNotFinite, 0, mass.gravity};
+    return {RangeDefect::kGravityNotFinite, 0, mass.gravity};
   }
   // Eq 40-43: A = diag(Ix, Iy, Iz, m, m, m) meets S^-1, whose angular and linear columns
   // differ by the joint radius r; in the same units the entries are I_k and m r^2.
@@ -42,19 +42,19 @@ PlatformCheck check_mass_properties(const Geometry& geometry, const MassProperti
   }
   const double ratio = largest / smallest;
   if (!(ratio <= kMaxPlatformCondition)) {
-    return {PlatformDefect::kMassRatio, 0, ratio};
+    return {RangeDefect::kMassRatio, 0, ratio};
   }
   return {};
 }
 
-PlatformCheck check_neutral_pose(const Geometry& geometry) {
+RangeCheck check_neutral_pose(const Geometry& geometry) {
   const ActuatorState neutral = actuator_state(geometry, Pose::neutral());
   if (actuator_state_status(neutral) != Status::kOk) {
-    return {PlatformDefect::kZeroNeutralLength, 0, 0.0};
+    return {RangeDefect::kZeroNeutralLength, 0, 0.0};
   }
   const double condition = condition_number(rate_matrix(geometry, neutral));
   if (!(condition <= kMaxPlatformCondition)) {
-    return {PlatformDefect::kNeutralCondition, 0, condition};
+    return {RangeDefect::kNeutralCondition, 0, condition};
   }
   return {};
 }
