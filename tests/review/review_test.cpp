@@ -248,16 +248,20 @@ TEST(ReviewNumbers, DISABLED_TinyMassOrInertiaIsRefused) {
   }
 }
 
-// An interval longer than the run still reports the end (or stop) instant, or is refused.
+// An interval longer than the run still reports the end instant (or is refused).
 TEST(ReviewNumbers, DISABLED_IntervalLongerThanTheRun) {
-  const RunResult run = tmbs("simulate -f csv --interval 5e9");
-  if (run.status == 2) {
-    EXPECT_TRUE(contains(run.err, "--interval")) << run.err;
-    return;
+  for (const char* interval : {"5e9", "1e300", "1.5", "1.0000000001"}) {
+    const RunResult run = tmbs(std::string("simulate -f csv --end-time 1 --interval ") + interval);
+    if (run.status == 2) {
+      EXPECT_TRUE(contains(run.err, "--interval")) << run.err;
+      continue;
+    }
+    EXPECT_EQ(run.status, 0) << interval << ": " << run.err;
+    const Table table = parse_table(run.out);
+    ASSERT_EQ(table.rows.size(), 2U) << interval << ": " << run.out;
+    EXPECT_EQ(table.rows[0][0], "0");
+    EXPECT_EQ(table.rows[1][0], "1") << interval;
   }
-  const Table table = parse_table(run.out);
-  ASSERT_GE(table.rows.size(), 2U) << run.out;
-  EXPECT_GT(std::stod(table.rows.back()[0]), 2.0) << "the stop instant, near 2.378 s";
 }
 
 // A unit in a CSV header is either converted exactly or refused, naming the column.
