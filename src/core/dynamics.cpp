@@ -8,6 +8,7 @@
 
 #include "tmbs/euler.hpp"
 #include "tmbs/statics.hpp"
+#include "tmbs/validity.hpp"
 
 namespace tmbs {
 
@@ -71,13 +72,16 @@ HoldForces hold_forces(const Geometry& geometry, const MassProperties& mass, con
   hold.actuators = actuator_state(geometry, pose);
   hold.force_lb.setConstant(std::numeric_limits<double>::quiet_NaN());
   hold.reciprocal_condition = 0.0;
-  if (!pose.to_vector().allFinite()) {
+  // A pose whose lengths or unit vectors overflow (Eq 6-10) has no wrench matrix.
+  if (actuator_state_status(hold.actuators) != Status::kOk) {
     hold.status = Status::kNonFinite;
     return hold;
   }
   const Matrix6d W = wrench_matrix(geometry, hold.actuators);
   const Eigen::PartialPivLU<Matrix6d> lu(W);
-  hold.reciprocal_condition = lu.rcond();
+  // A zero pivot makes the estimate NaN: report it as 0, exactly singular (as rate_matrices).
+  const double reciprocal_condition = lu.rcond();
+  hold.reciprocal_condition = std::isfinite(reciprocal_condition) ? reciprocal_condition : 0.0;
   // W has the scale of S (unit-vector rows and moment arms of order the joint radius), so
   // the threshold of rate_matrices applies.
   if (!(hold.reciprocal_condition >= kMinReciprocalCondition)) {
@@ -87,7 +91,8 @@ HoldForces hold_forces(const Geometry& geometry, const MassProperties& mass, con
   Vector6d weight_balance;  // [force_B; torque_P] the actuators must supply (Eq 12, 15)
   weight_balance << 0.0, 0.0, mass.mass_dynamics * mass.gravity, 0.0, 0.0, 0.0;
   hold.force_lb = lu.solve(weight_balance);
-  hold.status = Status::kOk;
+  // A weight beyond double's range (mass g overflowing) gives no forces either.
+  hold.status = hold.force_lb.allFinite() ? Status::kOk : Status::kNonFinite;
   return hold;
 }
 

@@ -472,7 +472,7 @@ TEST(ReviewMessages, DISABLED_OneRowIsSingular) {
   EXPECT_FALSE(contains(run.err, "1 rows")) << run.err;
 }
 
-TEST(ReviewMessages, DISABLED_HoldAtAnOverflowingPoseHasNoNan) {
+TEST(ReviewMessages, HoldAtAnOverflowingPoseHasNoNan) {
   const RunResult run = tmbs("hold --pose 0,0,0,1e100,0,0");
   EXPECT_NE(run.status, 0);
   EXPECT_FALSE(contains(run.err, "nan")) << run.err;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "tmbs/dynamics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
 #include "tmbs/pose.hpp"
@@ -109,6 +110,24 @@ TEST(Validity, ActuatorStateStatusCatchesEveryNonFiniteIntermediate) {
   touching.p_PoPi_P.col(3) = geometry.p_BoBi_B.col(3) - Eigen::Vector3d(0.0, 0.0, geometry.hgt);
   EXPECT_EQ(actuator_state_status(actuator_state(touching, Pose::neutral())), Status::kNonFinite);
   EXPECT_EQ(check_neutral_pose(touching).defect, RangeDefect::kZeroNeutralLength);
+}
+
+TEST(Validity, HoldForcesAtAnOverflowingPoseOrWeightAreAStatus) {
+  const Geometry geometry = tmbs_geometry();
+  Pose pose = Pose::neutral();
+  pose.offset.x() = 1e155;  // |L|^2 overflows: no unit vectors, no wrench matrix
+  const HoldForces far = hold_forces(geometry, tmbs_mass_properties(), pose);
+  EXPECT_EQ(far.status, Status::kNonFinite);
+  EXPECT_EQ(far.reciprocal_condition, 0.0);  // a number for the message, not NaN
+  // 1e100 in away every actuator points along X: W is singular, and its estimate a number.
+  pose.offset.x() = 1e100;
+  const HoldForces distant = hold_forces(geometry, tmbs_mass_properties(), pose);
+  EXPECT_EQ(distant.status, Status::kSingularMatrix);
+  EXPECT_FALSE(std::isnan(distant.reciprocal_condition));
+  EXPECT_LT(distant.reciprocal_condition, kMinReciprocalCondition);
+  MassProperties heavy = tmbs_mass_properties();
+  heavy.mass_dynamics = 1e307;  // m g = 3.9e309 overflows
+  EXPECT_EQ(hold_forces(geometry, heavy, Pose::neutral()).status, Status::kNonFinite);
 }
 
 }  // namespace
