@@ -15,6 +15,8 @@
 namespace tmbs::menu {
 namespace {
 
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -83,9 +85,16 @@ bool is_fortran_real_syntax(std::string_view token) {
   if (mantissa_digits == 0) {
     return false;
   }
-  if (i < n && (token[i] == 'e' || token[i] == 'E' || token[i] == 'd' || token[i] == 'D')) {
-    ++i;
-    if (i < n && (token[i] == '+' || token[i] == '-')) {
+  // The exponent: a letter E or D with an optional sign, or (as gfortran and VAX FORTRAN read
+  // list-directed input) a sign alone: `1.0+1` is 10.0, `1.0-1` is 0.1.
+  const auto is_sign = [&](std::size_t k) { return k < n && (token[k] == '+' || token[k] == '-'); };
+  const bool letter =
+      i < n && (token[i] == 'e' || token[i] == 'E' || token[i] == 'd' || token[i] == 'D');
+  if (letter || is_sign(i)) {
+    if (letter) {
+      ++i;
+    }
+    if (is_sign(i)) {
       ++i;
     }
     std::size_t exponent_digits = 0;
@@ -104,10 +113,24 @@ bool parse_fortran_real(std::string_view token, double& value) {
   if (!is_fortran_real_syntax(token)) {
     return false;
   }
-  // std::from_chars takes neither a '+' nor a D exponent: hand it the C spelling.
-  std::string text(token.starts_with('+') ? token.substr(1) : token);
-  std::replace_if(
-      text.begin(), text.end(), [](char c) { return c == 'd' || c == 'D'; }, 'e');
+  // std::from_chars takes neither a '+', a D exponent nor an exponent without its letter:
+  // hand it the C spelling.
+  const std::string_view unsigned_token = token.starts_with('+') ? token.substr(1) : token;
+  std::string text;
+  text.reserve(unsigned_token.size() + 1);
+  for (std::size_t k = 0; k < unsigned_token.size(); ++k) {
+    const char c = unsigned_token[k];
+    if (c == 'd' || c == 'D') {
+      text += 'e';
+    } else if ((c == '+' || c == '-') && k > 0 && unsigned_token[k - 1] != 'e' &&
+               unsigned_token[k - 1] != 'E' && unsigned_token[k - 1] != 'd' &&
+               unsigned_token[k - 1] != 'D') {
+      text += 'e';  // a sign after the mantissa starts the exponent
+      text += c;
+    } else {
+      text += c;
+    }
+  }
   double parsed = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), parsed);
   if (error != std::errc{} || end != text.data() + text.size() || !std::isfinite(parsed)) {
@@ -169,6 +192,11 @@ ListDirectedReader::LineStatus ListDirectedReader::next_line() {
     line_ += c;
   }
   ++line_number_;
+  // A UTF-8 byte order mark at the start of the input (editors and spreadsheets write one) is
+  // not part of the first answer.
+  if (line_number_ == 1 && line_.starts_with(kUtf8ByteOrderMark)) {
+    line_.erase(0, kUtf8ByteOrderMark.size());
+  }
   return LineStatus::kOk;
 }
 

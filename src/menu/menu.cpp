@@ -1,6 +1,8 @@
 #include "menu/menu.hpp"
 
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <istream>
@@ -28,6 +30,11 @@ struct MenuStop {
   int status;
 };
 
+/// Thrown when standard output fails (a full disk, a closed stdout, a broken pipe).
+struct OutputFailed {
+  int error_number;  // errno of the failed write, 0 when unknown
+};
+
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 
@@ -53,21 +60,24 @@ constexpr std::array<RealField, 6> kEpsilonFields{{{"the epsilon of EUx", RealDo
                                                    {"the epsilon of Y", RealDomain::kPositive},
                                                    {"the epsilon of Z", RealDomain::kPositive}}};
 
-/// The previous answer to each question: a null value keeps it (zero before any answer).
+/// The original's variables behind the answers: a null answer keeps a variable's value (zero
+/// before any), and several questions share a variable, so a null answer to one keeps what
+/// another question or a computation left there (report Appendix B).
 struct Answers {
-  Vector6d pose = Vector6d::Zero();  // EUx, EUy, EUz, X, Y, Z (ASK_ORIENT)
-  Vector6d force = Vector6d::Zero();
-  Eigen::Vector3d w_BP_P = Eigen::Vector3d::Zero();             // option 3
-  Eigen::Vector3d v_BPo_B = Eigen::Vector3d::Zero();            // option 3
-  Vector6d length_rate = Vector6d::Zero();                      // CONTRAVES (1)
-  Eigen::Vector3d contraves_w_BP_P = Eigen::Vector3d::Zero();   // CONTRAVES (2)
-  Eigen::Vector3d contraves_v_BPo_B = Eigen::Vector3d::Zero();  // CONTRAVES (2)
-  Vector6d length = Vector6d::Zero();                           // option 5
-  Vector6d epsilon = Vector6d::Zero();                          // option 5
-  int iteration_limit = 0;
-  int menu_choice = 0;
-  int contraves_choice = 0;
-  int iteration_mode = 0;
+  Vector6d pose = Vector6d::Zero();   // EUy,EUx,EUz,Y,X,Z of ASK_ORIENT, shared by options 1-4
+  Vector6d force = Vector6d::Zero();  // Q1..Q6, option 2
+  Eigen::Vector3d agvlp = Eigen::Vector3d::Zero();    // AGVLpx..z, read by option 3 only
+  Eigen::Vector3d angvlp = Eigen::Vector3d::Zero();   // ANGVLp(1,1..3): option 3 copies AGVLp
+                                                      // in, CONTRAVES (1) its angular RATE,
+                                                      // CONTRAVES (2) reads it
+  Eigen::Vector3d v_BPo_B = Eigen::Vector3d::Zero();  // XVLb,YVLb,ZVLb: option 3, CONTRAVES (2)
+  Vector6d ld = Vector6d::Zero();       // LD(1..6): CONTRAVES (1) reads it, RATES (2) overwrites it
+  Vector6d length = Vector6d::Zero();   // L(1..6), option 5
+  Vector6d epsilon = Vector6d::Zero();  // wEPS(1..6), option 5
+  int iteration_limit = 0;              // ITERLM
+  int menu_choice = 0;                  // IMENU
+  int contraves_choice = 0;             // ICHOICE
+  int iteration_mode = 0;               // IGOV
 };
 
 class Menu {
@@ -98,10 +108,13 @@ class Menu {
           option_forward_kinematics();
           break;
         case 6:
-          out_.flush();
+          flush_output();
           return kExitOk;
         default:
-          break;  // any other answer shows the menu again
+          // The original shows the menu again (GOTO 2000); from a pipe or a file that would
+          // shift every later answer of the script, so there it is a bad answer.
+          out_of_range(choice, "1, 2, 3, 4, 5 or 6", "the menu choice");
+          break;
       }
     }
   }
@@ -110,9 +123,31 @@ class Menu {
   const Geometry& geometry() const { return options_.config.geometry; }
   const MassProperties& mass() const { return options_.config.mass; }
 
+  /// Flushes standard output; a failed write ends the menu (status 2, see run_menu).
+  void flush_output() {
+    if (!out_) {
+      throw OutputFailed{errno};  // a write of the last screen failed
+    }
+    errno = 0;
+    out_.flush();
+    if (!out_) {
+      throw OutputFailed{errno};
+    }
+  }
+
+  /// An integer answer outside the choices: from a pipe or a file a bad answer (status 2); at a
+  /// terminal nothing is said, and the caller does what the original did.
+  void out_of_range(int answer, std::string_view choices, std::string_view name) {
+    if (options_.interactive) {
+      return;
+    }
+    bad_input({ReadResult::Kind::kBadInput, reader_.line_number(),
+               fmt::format("expected {} for {}, got \"{}\"", choices, name, answer)});
+  }
+
   /// Reports bad input: at a terminal the question is asked again, from a pipe the menu ends.
   void bad_input(const ReadResult& result) {
-    out_.flush();
+    flush_output();
     fmt::print(err_, "tmbs: line {}: {}\n", result.line, result.message);
     err_.flush();
     if (!options_.interactive) {
@@ -126,7 +161,7 @@ class Menu {
   }
 
   [[noreturn]] void input_ended(std::string_view waiting_for) {
-    out_.flush();
+    flush_output();
     fmt::print(err_, "tmbs: input ended after line {}, in the middle of a task (waiting for {})\n",
                reader_.line_number(), waiting_for);
     err_.flush();
@@ -139,9 +174,12 @@ class Menu {
       return;
     }
     screens::pause_prompt(out_);
-    out_.flush();
+    flush_output();
     const ReadResult result = reader_.read_pause();
     if (result.kind == ReadResult::Kind::kEndOfInput) {
+      if (in_startup_) {
+        throw MenuStop{kExitOk};  // before any task: nothing was left unfinished
+      }
       input_ended("a return at HIT RETURN TO CONTINUE");
     }
     if (!result.ok()) {
@@ -154,7 +192,7 @@ class Menu {
                  std::string_view waiting_for) {
     for (;;) {
       prompt(out_);
-      out_.flush();
+      flush_output();
       const ReadResult result = reader_.read_reals(values, fields);
       if (result.ok()) {
         bad_answers_in_a_row_ = 0;
@@ -181,7 +219,7 @@ class Menu {
                   bool at_main_menu = false) {
     for (;;) {
       prompt(out_);
-      out_.flush();
+      flush_output();
       int answer = value;
       ReadResult result = reader_.read_integer(answer, name);
       if (result.kind == ReadResult::Kind::kEndOfInput) {
@@ -214,6 +252,7 @@ class Menu {
     pause();
     screens::platform_vectors(out_, geometry());
     pause();
+    in_startup_ = false;
   }
 
   /// ASK_ORIENT, then ACTUATOR (which prints the swivel point and actuator vectors).
@@ -271,8 +310,9 @@ class Menu {
   /// Option 3: actuator rates from the platform rates (report section 5.5, Eq 16-20).
   void option_rates() {
     const Pose pose = ask_orient();
-    ask_vector<3>(screens::ask_angular_velocity, answers_.w_BP_P, kAngularVelocityFields,
+    ask_vector<3>(screens::ask_angular_velocity, answers_.agvlp, kAngularVelocityFields,
                   "the angular velocities");
+    answers_.angvlp = answers_.agvlp;  // ANGVLp(IACT,k) = AGVLp k for every actuator
     ask_vector<3>(screens::ask_linear_velocity, answers_.v_BPo_B, kLinearVelocityFields,
                   "the linear velocities");
     const std::optional<ActuatorState> state = actuator(pose);
@@ -280,7 +320,7 @@ class Menu {
       return;
     }
     const ActuatorRates rates =
-        actuator_rates(geometry(), *state, answers_.w_BP_P, answers_.v_BPo_B);
+        actuator_rates(geometry(), *state, answers_.angvlp, answers_.v_BPo_B);
     if (!rates.v_BPi_B.allFinite() || !rates.length_rate.allFinite()) {
       screens::overflow(out_);
       pause();
@@ -319,10 +359,11 @@ class Menu {
         return;
       }
       if (choice == 1) {
-        ask_vector<6>(screens::ask_actuator_rates, answers_.length_rate, kActuatorRateFields,
+        ask_vector<6>(screens::ask_actuator_rates, answers_.ld, kActuatorRateFields,
                       "the six actuator rates");
         const Vector6d platform_rates =
-            platform_rates_from_actuator_rates(matrices.S_inv, answers_.length_rate);
+            platform_rates_from_actuator_rates(matrices.S_inv, answers_.ld);
+        answers_.angvlp = platform_rates.head<3>();  // ANGVLp(IACT,k) = RATE(k)
         if (platform_rates.allFinite()) {
           screens::degree_rates(out_, platform_rates);
         } else {
@@ -330,19 +371,25 @@ class Menu {
         }
         pause();
       } else if (choice == 2) {
-        ask_vector<3>(screens::ask_contraves_angular_rates, answers_.contraves_w_BP_P,
-                      kAngularVelocityFields, "the angular rates");
-        ask_vector<3>(screens::ask_contraves_translational_rates, answers_.contraves_v_BPo_B,
+        ask_vector<3>(screens::ask_contraves_angular_rates, answers_.angvlp, kAngularVelocityFields,
+                      "the angular rates");
+        ask_vector<3>(screens::ask_contraves_translational_rates, answers_.v_BPo_B,
                       kLinearVelocityFields, "the translational rates");
         Vector6d platform_rates;
-        platform_rates << answers_.contraves_w_BP_P, answers_.contraves_v_BPo_B;
-        const Vector6d length_rate = actuator_rates_from_platform_rates(matrices.S, platform_rates);
-        if (length_rate.allFinite()) {
-          screens::contraves_actuator_rates(out_, length_rate);
+        platform_rates << answers_.angvlp, answers_.v_BPo_B;
+        answers_.ld = actuator_rates_from_platform_rates(matrices.S, platform_rates);  // RATES
+        if (answers_.ld.allFinite()) {
+          screens::contraves_actuator_rates(out_, answers_.ld);
         } else {
           screens::overflow(out_);
         }
         pause();
+      } else {
+        out_of_range(choice, "1, 2 or 3", "the CONTRAVES menu choice");
+        // At a terminal, as in the original: no GOTO follows the two IF blocks, so any other
+        // answer falls through to label 3000, option 5.
+        option_forward_kinematics();
+        return;
       }
     }
   }
@@ -351,24 +398,29 @@ class Menu {
   void option_forward_kinematics() {
     ask_vector<6>(screens::ask_lengths, answers_.length, kLengthFields, "the six actuator lengths");
     int mode = 0;
-    while (mode != 1 && mode != 2) {  // anything else asks again
+    while (mode != 1 && mode != 2) {  // a terminal asks again, as the original (GOTO 3067)
       mode = ask_integer(screens::ask_iteration_mode, answers_.iteration_mode,
                          "how the iterations are governed", "1 or 2", nullptr);
+      if (mode != 1 && mode != 2) {
+        out_of_range(mode, "1 or 2", "how the iterations are governed");
+      }
     }
     ForwardKinematicsOptions solve_options;
     solve_options.record_iterates = true;
     if (mode == 1) {
-      solve_options.mode = IterationMode::kFixedCount;
-      solve_options.iteration_count = ask_integer(
-          [](std::ostream& out) { screens::ask_iteration_limit(out, kMaxIterationLimit); },
-          answers_.iteration_limit, "the limit on iterations", "the limit on iterations",
-          [](int limit) -> std::optional<std::string> {
-            if (limit < 0 || limit > kMaxIterationLimit) {
+      const int limit = ask_integer(
+          screens::ask_iteration_limit, answers_.iteration_limit, "the limit on iterations",
+          "the limit on iterations", [](int answer) -> std::optional<std::string> {
+            if (answer < 0 || answer > kMaxIterationLimit) {
               return fmt::format("expected a limit on iterations from 0 to {}, got \"{}\"",
-                                 kMaxIterationLimit, limit);
+                                 kMaxIterationLimit, answer);
             }
             return std::nullopt;
           });
+      // ITERATION starts at 1 and is compared with ITERLM (.LE.) after each update: a limit of
+      // N makes N + 1 updates, a limit of 0 one.
+      solve_options.mode = IterationMode::kFixedCount;
+      solve_options.iteration_count = limit + 1;
     } else {
       solve_options.mode = IterationMode::kTolerance;
       ask_vector<6>(screens::ask_epsilon, answers_.epsilon, kEpsilonFields, "the six epsilons");
@@ -383,17 +435,31 @@ class Menu {
     }
     const ForwardKinematicsResult result =
         solve_forward_kinematics(geometry(), answers_.length, solve_options);
-    out_ << '\n';
-    for (std::size_t n = 0; n < result.iterates.size(); ++n) {
-      const int iteration = static_cast<int>(n);
-      screens::iterate(out_, iteration, result.iterates[n]);
-      if (mode == 2 && n > 0) {
-        screens::exceeded_elements(out_, iteration, result.iterates[n] - result.iterates[n - 1],
+    // The trace as the listing prints it: after update n (n = 1, 2, ...) in mode 2 one line
+    // per element of w that moved by its epsilon or more, then, unless the iteration ends
+    // there, the new w. The last iterate is the result's.
+    const int updates = result.iterations;
+    for (int n = 1; n <= updates; ++n) {
+      const auto k = static_cast<std::size_t>(n);
+      if (mode == 2) {
+        screens::exceeded_elements(out_, result.iterates[k] - result.iterates[k - 1],
                                    solve_options.epsilon);
       }
+      if (n < updates) {
+        screens::iterate(out_, result.iterates[k]);
+      }
     }
+    // Fi comes from TMATRIX at the iterate the last update started from (the listing does not
+    // recompute it before the results); a solve that stopped without updating (a singular T,
+    // a non-finite step) last called TMATRIX at the printed w.
+    const bool stopped_before_update =
+        result.status == Status::kSingularMatrix || result.status == Status::kNonFinite;
+    const Vector6d& tmatrix_w = stopped_before_update || updates == 0
+                                    ? result.w
+                                    : result.iterates[static_cast<std::size_t>(updates - 1)];
+    screens::forward_kinematics_result(out_, geometry(), answers_.length, updates, result.w,
+                                       length_residuals(geometry(), tmatrix_w, answers_.length));
     screens::forward_kinematics_failure(out_, result, solve_options.max_iterations);
-    screens::forward_kinematics_result(out_, geometry(), answers_.length, result);
     pause();
   }
 
@@ -403,7 +469,16 @@ class Menu {
   const MenuOptions& options_;
   Answers answers_;
   int bad_answers_in_a_row_ = 0;
+  bool in_startup_ = true;  // CONFIG's screens, before the first menu
 };
+
+/// Reports a failed write to standard output; a failed report to stderr is ignored.
+int output_failed(std::ostream& err, int error_number) {
+  fmt::print(err, "tmbs menu: cannot write the output: {}\n",
+             error_number != 0 ? std::strerror(error_number) : "write error");
+  err.flush();
+  return kExitBadInput;
+}
 
 }  // namespace
 
@@ -416,8 +491,14 @@ int run_menu(std::istream& in, std::ostream& out, std::ostream& err, const MenuO
     Menu menu(in, out, err, checked);
     return menu.run();
   } catch (const MenuStop& stop) {
+    errno = 0;
     out.flush();
+    if (!out) {
+      return output_failed(err, errno);
+    }
     return stop.status;
+  } catch (const OutputFailed& failure) {
+    return output_failed(err, failure.error_number);
   } catch (const std::exception& error) {
     out.flush();
     fmt::print(err, "tmbs: internal error in the menu: {}\n", error.what());

@@ -323,24 +323,15 @@ void ask_iteration_mode(std::ostream& out) {
          " Enter 1 or 2\n";
 }
 
-void ask_iteration_limit(std::ostream& out, int max_limit) {
-  fmt::print(out, "\n Enter limit on iterations (0 to {})\n", max_limit);
-}
+void ask_iteration_limit(std::ostream& out) { out << " Enter limit on iterations\n"; }
 
 void ask_epsilon(std::ostream& out) {
   out << "\n Enter Epsilon for each degree of freedom separated by commas\n"
          " (EUx,EUy,EUz,X,Y,Z)\n";
 }
 
-void iterate(std::ostream& out, int iteration, const Vector6d& w) {
-  if (iteration == 0) {
-    std::string header(12, ' ');
-    for (const char* name : {"EUx", "EUy", "EUz", "X", "Y", "VERT"}) {
-      header += fmt::format("{:>11}", name);
-    }
-    out << header << '\n';
-  }
-  std::string text = fmt::format(" Iter {} w=", format_i(iteration, 3));
+void iterate(std::ostream& out, const Vector6d& w) {
+  std::string text = " w=";
   for (int k = 0; k < 6; ++k) {
     text += ' ';  // 1X: a value that widens its field never runs into its neighbour
     text += format_f(w(k), 10, 6);
@@ -348,24 +339,17 @@ void iterate(std::ostream& out, int iteration, const Vector6d& w) {
   out << text << '\n';
 }
 
-void exceeded_elements(std::ostream& out, int iteration, const Vector6d& step,
-                       const Vector6d& epsilon) {
-  std::string elements;
+void exceeded_elements(std::ostream& out, const Vector6d& step, const Vector6d& epsilon) {
   for (int k = 0; k < 6; ++k) {
-    if (!(std::abs(step(k)) < epsilon(k))) {
-      elements += fmt::format(" {}", k + 1);
+    if (!(std::abs(step(k)) < epsilon(k))) {  // IF(ABS(NEXTw(I)-w(I)) .GE. wEPS(I))
+      fmt::print(out, " Iteration {} element of w exceeded\n", format_i(k + 1, 1));
     }
-  }
-  if (elements.empty()) {
-    fmt::print(out, " Iter {} every element of w within its epsilon\n", format_i(iteration, 3));
-  } else {
-    fmt::print(out, " Iter {} element(s) of w exceeded:{}\n", format_i(iteration, 3), elements);
   }
 }
 
 void forward_kinematics_result(std::ostream& out, const Geometry& geometry, const Vector6d& length,
-                               const ForwardKinematicsResult& result) {
-  fmt::print(out, "\n ITERATION = {}\n\n", format_i(result.iterations, 5));
+                               int iterations, const Vector6d& w, const Vector6d& residual) {
+  fmt::print(out, "\n ITERATION = {}\n\n", format_i(iterations, 5));
   std::string lengths = " L=  ";
   for (int i = 0; i < 6; ++i) {
     lengths += ' ';
@@ -373,7 +357,7 @@ void forward_kinematics_result(std::ostream& out, const Geometry& geometry, cons
   }
   out << lengths << "\n\n";
   out << "              EUx         EUy         EUz          fa          ss    vert-hgt\n";
-  const Vector6d dof = pose_from_unknowns(geometry, result.w).to_vector();
+  const Vector6d dof = pose_from_unknowns(geometry, w).to_vector();
   std::string w_line = " w=  ";
   for (int k = 0; k < 6; ++k) {
     w_line += ' ';
@@ -383,7 +367,7 @@ void forward_kinematics_result(std::ostream& out, const Geometry& geometry, cons
   std::string residuals = " Fi= ";
   for (int i = 0; i < 6; ++i) {
     residuals += ' ';
-    residuals += format_e(result.residual(i), 11, 4);
+    residuals += format_e(residual(i), 11, 4);
   }
   out << residuals << '\n';
 }
@@ -397,31 +381,31 @@ void forward_kinematics_failure(std::ostream& out, const ForwardKinematicsResult
       fmt::print(out,
                  "\n THE T MATRIX IS SINGULAR after {} iteration(s): no Newton-Raphson step\n"
                  " can be taken from there. These lengths may not belong to any pose; the\n"
-                 " last iterate follows.\n",
+                 " result above is the last iterate.\n",
                  result.iterations);
       return;
     case Status::kNonFinite:
       fmt::print(out,
                  "\n THE ITERATION DIVERGED after {} iteration(s) (the next iterate is not a\n"
-                 " finite number). These lengths may not belong to any pose; the last finite\n"
-                 " iterate follows.\n",
+                 " finite number). These lengths may not belong to any pose; the result\n"
+                 " above is the last finite iterate.\n",
                  result.iterations);
       return;
     case Status::kBelowBase:
       fmt::print(out,
                  "\n THE SOLUTION HAS THE PLATFORM BELOW THE BASE (VERT = {:.4f} in) after {}\n"
                  " iteration(s): it is the mirror image of a pose across the base plane, not a\n"
-                 " pose of the TMBS. The last iterate follows.\n",
+                 " pose of the TMBS.\n",
                  result.w(5), result.iterations);
       return;
     case Status::kNotConverged:
       fmt::print(out,
                  "\n THE EPSILON LIMIT WAS NOT MET IN {} ITERATIONS (the most this program\n"
-                 " performs). The last iterate follows; it is not converged.\n",
+                 " performs). The result above is the last iterate; it is not converged.\n",
                  max_iterations);
       return;
     default:
-      fmt::print(out, "\n THE ITERATION STOPPED: {}. The last iterate follows.\n",
+      fmt::print(out, "\n THE ITERATION STOPPED: {}. The result above is the last iterate.\n",
                  describe(result.status));
       return;
   }

@@ -92,18 +92,18 @@ void ask_lengths(std::ostream& out);
 /// Option 5: how the iterations are governed.
 void ask_iteration_mode(std::ostream& out);
 /// Option 5: the prompt for the iteration limit (mode 1).
-void ask_iteration_limit(std::ostream& out, int max_limit);
+void ask_iteration_limit(std::ostream& out);
 /// Option 5: the prompt for the six epsilons (mode 2).
 void ask_epsilon(std::ostream& out);
-/// Option 5: one iterate w of the Newton-Raphson.
-void iterate(std::ostream& out, int iteration, const Vector6d& w);
-/// Option 5, mode 2: which elements of w still exceed their epsilon after an iteration.
-void exceeded_elements(std::ostream& out, int iteration, const Vector6d& step,
-                       const Vector6d& epsilon);
-/// Option 5: the result (ITERATION, lengths, w with VERT - HGT, residuals F_i).
+/// Option 5: an intermediate iterate w of the Newton-Raphson (VERT, not VERT - HGT).
+void iterate(std::ostream& out, const Vector6d& w);
+/// Option 5, mode 2: one line per element of w whose last step is not below its epsilon.
+void exceeded_elements(std::ostream& out, const Vector6d& step, const Vector6d& epsilon);
+/// Option 5: the result (ITERATION, lengths, w with VERT - HGT, the residuals F_i given).
 void forward_kinematics_result(std::ostream& out, const Geometry& geometry, const Vector6d& length,
-                               const ForwardKinematicsResult& result);
-/// Option 5: a solve that did not end well, in words (singular T, divergence, the cap).
+                               int iterations, const Vector6d& w, const Vector6d& residual);
+/// Option 5: a solve that did not end well, in words (singular T, divergence, the cap), after
+/// the result.
 void forward_kinematics_failure(std::ostream& out, const ForwardKinematicsResult& result,
                                 int max_iterations);
 

@@ -113,6 +113,28 @@ TEST(ListDirectedReader, FortranRealForms) {
   EXPECT_EQ(read_six(reader), V({1500, 0.0015, 1, 0, 7, 10}));
 }
 
+TEST(ListDirectedReader, AnExponentWithoutItsLetterAsGfortranReadsIt) {
+  // gfortran (and VAX FORTRAN) read a sign after the mantissa as the start of the exponent:
+  // `1.0+1` is 10.0 (checked against gfortran 12's READ(5,*)).
+  std::istringstream in("1.0+1 1.0-1 1+2 -2.5-3 +.5+0 1.0d+1\n");
+  ListDirectedReader reader(in);
+  EXPECT_EQ(read_six(reader), V({10, 0.1, 100, -0.0025, 0.5, 10}));
+}
+
+TEST(ListDirectedReader, AUtf8ByteOrderMarkAtTheStartIsSkipped) {
+  std::istringstream in(
+      "\xEF\xBB\xBF"
+      "1,2,3,4,5,6\n\xEF\xBB\xBF"
+      "1\n");
+  ListDirectedReader reader(in);
+  EXPECT_EQ(read_six(reader), V({1, 2, 3, 4, 5, 6}));
+  // Only at the start of the input: later it is an answer's bytes, and refused.
+  ReadResult result;
+  read_six(reader, &result);
+  EXPECT_EQ(result.kind, ReadResult::Kind::kBadInput);
+  EXPECT_EQ(result.message, "expected a number for A1, got \"\\xef\\xbb\\xbf1\"");
+}
+
 TEST(ListDirectedReader, CarriageReturnsAndTabsAreBlanks) {
   std::istringstream in("1,2,3\r\n4\t5\t6\r\n");
   ListDirectedReader reader(in);
@@ -133,7 +155,9 @@ TEST(ListDirectedReader, RejectsGarbageNamingTheFieldAndQuotingTheToken) {
       {"1.5.3 0 0\n", "expected a number for EUx, got \"1.5.3\""},
       {"1e 0 0\n", "expected a number for EUx, got \"1e\""},
       {". 0 0\n", "expected a number for EUx, got \".\""},
-      {"1.5+3 0 0\n", "expected a number for EUx, got \"1.5+3\""},
+      {"1.5++3 0 0\n", "expected a number for EUx, got \"1.5++3\""},
+      {"1.5+ 0 0\n", "expected a number for EUx, got \"1.5+\""},
+      {"1.5e+3+1 0 0\n", "expected a number for EUx, got \"1.5e+3+1\""},
       {"0 0 'x'\n", "expected a number for EUz, got \"'x'\""},
       {"0*5 0 0\n", "expected a repeat count (a positive integer) before '*', got \"0*5\""},
       {"x*5 0 0\n", "expected a repeat count (a positive integer) before '*', got \"x*5\""},
@@ -273,8 +297,9 @@ TEST(FortranRealSyntax, ParsesExactlyWhatFortranWrites) {
   EXPECT_EQ(value, 50.0);
   EXPECT_TRUE(parse_fortran_real("-7", value));
   EXPECT_EQ(value, -7.0);
-  for (const char* bad : {"", "+", "-", "e5", "1e", "1e+", "0x10", "1,0", " 1", "1 ", "nan", "inf",
-                          "1.5E3.0", "--1", "1d5d"}) {
+  for (const char* bad :
+       {"",    "+",   "-",       "e5",  "1e",   "1e+", "0x10", "1,0",   " 1",  "1 ",
+        "nan", "inf", "1.5E3.0", "--1", "1d5d", "1+",  "1-+2", "1e1+1", "+1+", "1.5+-3"}) {
     EXPECT_FALSE(parse_fortran_real(bad, value)) << bad;
   }
   int integer = 0;

@@ -4,6 +4,7 @@
 
 #include "menu/menu.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -73,7 +74,117 @@ TEST(MenuSession, OutOfRangeAnswersAreBadInput) {
   const Session terminal = run("5\n6*160\n1\n-1\n3\n6\n", true);
   EXPECT_EQ(terminal.status, 0);
   EXPECT_EQ(count(terminal.out, "Enter limit on iterations"), 2);
-  EXPECT_EQ(count(terminal.out, "ITERATION =     3"), 1);
+  EXPECT_EQ(count(terminal.out, "ITERATION =     4"), 1);  // a limit of 3: four updates
+}
+
+TEST(MenuSession, AnOutOfRangeChoiceRedrawsAtATerminalAndIsABadAnswerFromAPipe) {
+  // The main menu (GOTO 2000), "Enter 1 or 2" (GOTO 3067): the original asks again.
+  const Session terminal = run("7\n0\n-1\n5\n6*160\n3\n1\n0\n6\n", true);
+  EXPECT_EQ(terminal.status, 0);
+  EXPECT_EQ(terminal.err, "");
+  EXPECT_EQ(count(terminal.out, "ENTER 1,2,3,4,5 or 6"), 5);
+  EXPECT_EQ(count(terminal.out, "Enter 1 or 2"), 2);
+  struct PipeCase {
+    std::string input;
+    std::string err;
+  };
+  for (const PipeCase& c : std::vector<PipeCase>{
+           {"7\n6\n", "tmbs: line 1: expected 1, 2, 3, 4, 5 or 6 for the menu choice, got \"7\"\n"},
+           {"-1\n6\n",
+            "tmbs: line 1: expected 1, 2, 3, 4, 5 or 6 for the menu choice, got \"-1\"\n"},
+           {"5\n6*160\n3\n1\n0\n6\n",
+            "tmbs: line 3: expected 1 or 2 for how the iterations are governed, got \"3\"\n"},
+           {"4\n0,0,0\n0,0,0\n0\n3\n6\n",
+            "tmbs: line 4: expected 1, 2 or 3 for the CONTRAVES menu choice, got \"0\"\n"},
+       }) {
+    SCOPED_TRACE(c.input);
+    const Session pipe = run(c.input, false);
+    EXPECT_EQ(pipe.status, 2);
+    EXPECT_EQ(pipe.err, c.err);
+  }
+}
+
+TEST(MenuSession, AtATerminalAnotherContravesChoiceFallsIntoOption5) {
+  // No GOTO follows CONTRAVES's two IF blocks: control runs on into label 3000, option 5,
+  // and from there back to the main menu.
+  const Session s = run("4\n0,0,0\n0,0,0\n7\n6*160\n1\n0\n6\n", true);
+  EXPECT_EQ(s.status, 0);
+  EXPECT_EQ(s.err, "");
+  EXPECT_EQ(count(s.out, "** CONTRAVES MENU **"), 1);
+  const std::size_t contraves = s.out.find("(3) Return to main menu");
+  const std::size_t lengths = s.out.find("Enter the actuator lengths separated by commas");
+  ASSERT_NE(lengths, std::string::npos);
+  EXPECT_LT(contraves, lengths);
+  EXPECT_EQ(count(s.out, "ITERATION =     1"), 1);
+  EXPECT_EQ(count(s.out, "ENTER 1,2,3,4,5 or 6"), 2);
+}
+
+TEST(MenuSession, EndOfInputBeforeAnyTaskIsANormalEnd) {
+  for (const std::string input : {"", "\n", "\n\n", "\n\n\n"}) {
+    for (const bool interactive : {false, true}) {
+      const Session s = run(input, interactive, /*pauses=*/true);
+      EXPECT_EQ(s.status, 0) << input.size();
+      EXPECT_EQ(s.err, "");
+    }
+  }
+}
+
+TEST(MenuSession, NullAnswersKeepWhatAnotherQuestionLeftInTheSharedVariable) {
+  // Option 3 reads XVLb,YVLb,ZVLb, which CONTRAVES (2) reads too; CONTRAVES (2)'s angular
+  // rates are ANGVLp(1,.), which option 3 fills from its own answer.
+  const std::string input = "3\n0,0,0\n0,0,0\n0.1,0,0\n0,0,1\n4\n,,,\n,,,\n2\n,,,\n,,,\n3\n6\n";
+  const Session shared = run(input, false);
+  const Session explicit_answers =
+      run("3\n0,0,0\n0,0,0\n0.1,0,0\n0,0,1\n4\n0,0,0\n0,0,0\n2\n0.1,0,0\n0,0,1\n3\n6\n", false);
+  ASSERT_EQ(shared.status, 0) << shared.err;
+  const std::string rates = shared.out.substr(shared.out.rfind("ACTUATOR RATES:"));
+  EXPECT_EQ(rates.substr(0, 200),
+            explicit_answers.out.substr(explicit_answers.out.rfind("ACTUATOR RATES:"), 200));
+  // CONTRAVES (1) leaves its angular RATE in ANGVLp, and CONTRAVES (2) overwrites LD.
+  const Session chained =
+      run("4\n0,0,0\n0,0,0\n2\n0.01,0.02,0.03\n1,2,3\n1\n,,,,,,\n2\n,,,\n,,,\n3\n6\n", false);
+  ASSERT_EQ(chained.status, 0) << chained.err;
+  EXPECT_EQ(count(chained.out, " X     0.010 RAD/SEC"), 1) << "LD kept CONTRAVES (2)'s rates";
+  EXPECT_EQ(count(chained.out, " L (1) ="), 2);
+  const std::size_t first = chained.out.find(" L (1) =");
+  const std::size_t second = chained.out.rfind(" L (1) =");
+  EXPECT_EQ(chained.out.substr(first, 60), chained.out.substr(second, 60));
+}
+
+/// An output buffer that fails every write after the first `room` bytes, as a full disk does.
+class FailingOut : public std::streambuf {
+ public:
+  explicit FailingOut(std::size_t room) : room_(room) {}
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) {
+      return traits_type::not_eof(c);
+    }
+    if (written_ >= room_) {
+      errno = ENOSPC;
+      return traits_type::eof();
+    }
+    ++written_;
+    return c;
+  }
+
+ private:
+  std::size_t room_;
+  std::size_t written_ = 0;
+};
+
+TEST(MenuSession, AFailedWriteStopsTheMenuWithStatus2AndTheReason) {
+  for (const std::size_t room : {std::size_t{0}, std::size_t{100}, std::size_t{2000}}) {
+    SCOPED_TRACE(room);
+    FailingOut out_buffer(room);
+    std::ostream out(&out_buffer);
+    std::istringstream in("1\n0,0,0\n0,0,0\n6\n");
+    std::ostringstream err;
+    MenuOptions options{.config = config::default_config(), .pauses = false, .interactive = false};
+    EXPECT_EQ(run_menu(in, out, err, options), 2);
+    EXPECT_EQ(err.str(), "tmbs menu: cannot write the output: No space left on device\n");
+  }
 }
 
 TEST(MenuSession, EndOfInputAtTheMenuIsANormalStop) {
@@ -197,7 +308,12 @@ TEST(MenuSession, TheToleranceCapIsReported) {
   options.tolerance_iteration_cap = 3;
   EXPECT_EQ(run_menu(in, out, err, options), 0);
   EXPECT_NE(out.str().find("NOT MET IN 3 ITERATIONS"), std::string::npos);
-  EXPECT_EQ(count(out.str(), " Iter "), 4 + 3);  // the guess and 3 iterates, 3 exceed lines
+  // Lengths no pose has: every update moves all six elements by more than 1e-300, six lines
+  // each; the first two iterates are the trace, the third the result.
+  EXPECT_EQ(count(out.str(), " Iteration "), 3 * 6);
+  EXPECT_EQ(count(out.str(), "\n w="), 2 + 1);
+  EXPECT_LT(out.str().find("ITERATION ="), out.str().find("NOT MET IN 3 ITERATIONS"))
+      << "the message follows the original's output";
 }
 
 /// The first `count_wanted` numbers of lines starting with `line_prefix` after the last

@@ -91,6 +91,34 @@ std::vector<std::vector<double>> lines_starting(const std::vector<std::string>& 
   return rows;
 }
 
+/// The lines after the first line containing `marker`.
+std::vector<std::string> lines_after(const std::vector<std::string>& lines,
+                                     const std::string& marker) {
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].find(marker) != std::string::npos) {
+      return {lines.begin() + static_cast<std::ptrdiff_t>(i) + 1, lines.end()};
+    }
+  }
+  ADD_FAILURE() << "no line with " << marker;
+  return {};
+}
+
+/// Option 5's result rows ` w=` (the pose, VERT - HGT): the first after each ` ITERATION =`
+/// (the trace's intermediate iterates print ` w=` too, with VERT).
+std::vector<std::vector<double>> result_w_rows(const std::vector<std::string>& lines) {
+  std::vector<std::vector<double>> rows;
+  bool after_iteration = false;
+  for (const std::string& line : lines) {
+    if (line.rfind(" ITERATION =", 0) == 0) {
+      after_iteration = true;
+    } else if (after_iteration && line.rfind(" w= ", 0) == 0) {
+      rows.push_back(numbers_in(line.substr(4)));
+      after_iteration = false;
+    }
+  }
+  return rows;
+}
+
 Pose pose_of(double eux, double euy, double euz, double x, double y, double z) {
   Vector6d dof;
   dof << eux, euy, euz, x, y, z;
@@ -140,6 +168,8 @@ TEST(MenuTranscript, Option1LengthsAgreeWithTheCoreAndTheActuatorVectors) {
                  pose_of(0.349, 0.1, 0.2, 0, 0, 30)});
   check_option1("input_slash", {pose_of(0.2, 0, 0, 0, 0, 10), pose_of(0.2, 0, 0, 5, 0, 10)});
   check_option1("input_exponents", {pose_of(0.349, 0, 0, 5, -5, 15)});
+  check_option1("input_exponent_without_letter", {pose_of(0.349, 0, 0, 5, -5, 15)});
+  check_option1("input_byte_order_mark", {pose_of(0.349, 0, 0, 0, 0, 0)});
 }
 
 TEST(MenuTranscript, Option1MatchesTable5_2) {
@@ -258,6 +288,22 @@ TEST(MenuTranscript, Option4MatricesAgreeWithTheCoreAndInvertEachOther) {
   check_option4("option4_heave", pose_of(0, 0, 0, 0, 0, 30));
 }
 
+TEST(MenuTranscript, ContravesNullAnswersKeepOption3sSharedVariables) {
+  // Option 3 answered w = 0, v = (0, 0, 1); CONTRAVES (2) answered only null values, so its
+  // ANGVLp(1,.) and XVLb,YVLb,ZVLb are option 3's: L' = S [0; 0; 0; 0; 0; 1] at the neutral
+  // pose, each element the z component of the actuator's unit vector.
+  const auto rates = lines_starting(read_transcript("null_answers_shared_variables"), " L (");
+  ASSERT_EQ(rates.size(), 6U);
+  const Geometry geometry = tmbs_geometry();
+  const ActuatorState state = actuator_state(geometry, Pose::neutral());
+  for (int i = 0; i < 6; ++i) {
+    ASSERT_EQ(rates[static_cast<std::size_t>(i)].size(), 1U);
+    EXPECT_NEAR(rates[static_cast<std::size_t>(i)][0], state.u_BiPi_B(2, i),
+                kHalfUlpF9_2 + kParseSlack);
+    EXPECT_GT(rates[static_cast<std::size_t>(i)][0], 0.5) << "not the zeros of unanswered rates";
+  }
+}
+
 TEST(MenuTranscript, ContravesActuatorRatesEqualOption3ForTheSameInput) {
   // The report: "different method but produces same results". Option 3 prints F12.4 and
   // CONTRAVES (2) F9.2: the two roundings differ by at most the sum of their half ulps.
@@ -328,7 +374,7 @@ TEST(MenuTranscript, Option5RecoversThePoseOfTheLengths) {
     SCOPED_TRACE(c.case_name);
     const std::vector<std::string> lines = read_transcript(c.case_name);
     const auto length_rows = lines_starting(lines, " L= ");
-    const auto w_rows = lines_starting(lines, " w= ");
+    const auto w_rows = result_w_rows(lines);
     ASSERT_EQ(length_rows.size(), 1U);
     ASSERT_EQ(w_rows.size(), 1U);
     ASSERT_EQ(length_rows[0].size(), 6U);
@@ -349,10 +395,11 @@ TEST(MenuTranscript, Option5RecoversThePoseOfTheLengths) {
       const Vector6d length_back = actuator_lengths(geometry, Pose::from_vector(printed_pose));
       EXPECT_EIGEN_NEAR(length_back, true_length, 3 * (100.0 + 1.0) * kHalfUlpF_6);
     } else {
-      // Two updates from the original guess are not there yet: at least a hundredth of an
-      // inch of length is still wrong (the transcript must show an unconverged result).
+      // Three updates (a limit of 2) from the original guess are not there yet: at least a
+      // thousandth of an inch of length is still wrong (the transcript must show an
+      // unconverged result; the printing moves a length by under 1e-4 in).
       const Vector6d length_back = actuator_lengths(geometry, Pose::from_vector(printed_pose));
-      EXPECT_GT((length_back - true_length).cwiseAbs().maxCoeff(), 0.01);
+      EXPECT_GT((length_back - true_length).cwiseAbs().maxCoeff(), 1e-3);
     }
   }
 }
@@ -370,8 +417,93 @@ TEST(MenuTranscript, Option5ReportsWhatDidNotConverge) {
   };
   EXPECT_TRUE(contains(cap, "NOT MET IN 100 ITERATIONS"));
   EXPECT_TRUE(contains(no_pose, "NOT MET IN 100 ITERATIONS"));
-  EXPECT_TRUE(contains(no_pose, "element(s) of w exceeded: 1 2 3 4 5 6"));
+  // The 100th update of lengths no pose has still moves every element by its epsilon or
+  // more: the six lines of the listing's FORMAT, one per element, just before the result.
+  const std::vector<std::string> before_result = [&] {
+    std::vector<std::string> block;
+    for (const std::string& line : no_pose) {
+      if (line.rfind(" ITERATION =", 0) == 0) {
+        break;
+      }
+      if (line.rfind(" w=", 0) == 0) {
+        block.clear();
+      } else if (line.rfind(" Iteration ", 0) == 0) {
+        block.push_back(line);
+      }
+    }
+    return block;
+  }();
+  ASSERT_EQ(before_result.size(), 6U);
+  for (int k = 1; k <= 6; ++k) {
+    EXPECT_EQ(before_result[static_cast<std::size_t>(k - 1)],
+              " Iteration " + std::to_string(k) + " element of w exceeded");
+  }
   EXPECT_FALSE(contains(read_transcript("option5_tolerance_roll"), "NOT MET"));
+}
+
+/// Option 5, mode 1, as the listing counts: ITERATION starts at 1 and is compared (.LE.) with
+/// the limit after each update, so a limit of N makes N + 1 updates; the printed Fi is TMATRIX's
+/// at the iterate the last update started from. Checked against the core's Newton-Raphson.
+TEST(MenuTranscript, Option5CountModeMakesLimitPlusOneUpdatesAndPrintsTheResidualBefore) {
+  const Geometry geometry = tmbs_geometry();
+  struct CountCase {
+    std::string case_name;
+    Vector6d length;  // what the script answers
+    int limit;
+  };
+  const std::vector<CountCase> cases = {
+      {"option5_count_short", actuator_lengths(geometry, pose_of(0.349, 0, 0, 0, 0, 0)), 2},
+      {"option5_count_zero", Vector6d::Constant(160.0), 0},
+  };
+  for (const auto& [case_name, length, limit] : cases) {
+    SCOPED_TRACE(case_name);
+    const std::vector<std::string> lines = read_transcript(case_name);
+    ForwardKinematicsOptions options;
+    options.mode = IterationMode::kFixedCount;
+    options.iteration_count = limit + 1;
+    options.record_iterates = true;
+    const ForwardKinematicsResult core = solve_forward_kinematics(geometry, length, options);
+    ASSERT_EQ(core.iterations, limit + 1);
+    const auto iteration_rows = lines_starting(lines, " ITERATION =");
+    ASSERT_EQ(iteration_rows.size(), 1U);
+    EXPECT_EQ(iteration_rows[0], std::vector<double>{static_cast<double>(limit + 1)});
+    // The trace: the N intermediate iterates w_1 .. w_N (VERT itself), F10.6.
+    std::vector<std::vector<double>> trace;
+    for (const std::string& line : lines_after(lines, "Enter limit on iterations")) {
+      if (line.rfind(" ITERATION =", 0) == 0) {
+        break;
+      }
+      if (line.rfind(" w=", 0) == 0) {
+        trace.push_back(numbers_in(line.substr(3)));
+      }
+    }
+    ASSERT_EQ(trace.size(), static_cast<std::size_t>(limit));
+    for (std::size_t n = 0; n < trace.size(); ++n) {
+      for (int k = 0; k < 6; ++k) {
+        EXPECT_NEAR(trace[n][static_cast<std::size_t>(k)], core.iterates[n + 1](k),
+                    kHalfUlpF_6 + kParseSlack);
+      }
+    }
+    const auto w_rows = result_w_rows(lines);
+    ASSERT_EQ(w_rows.size(), 1U);
+    const Vector6d dof = core.pose.to_vector();
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_NEAR(w_rows[0][static_cast<std::size_t>(k)], dof(k), kHalfUlpF_6 + kParseSlack);
+    }
+    const auto fi_rows = lines_starting(lines, " Fi= ");
+    ASSERT_EQ(fi_rows.size(), 1U);
+    ASSERT_EQ(fi_rows[0].size(), 6U);
+    const Vector6d before =
+        length_residuals(geometry, core.iterates[static_cast<std::size_t>(limit)], length);
+    const Vector6d at_result = length_residuals(geometry, core.w, length);
+    for (int i = 0; i < 6; ++i) {
+      const double printed = fi_rows[0][static_cast<std::size_t>(i)];
+      // E11.4 keeps four significant digits: half a unit of the fourth, relative 5e-4.
+      EXPECT_NEAR(printed, before(i), 5e-4 * std::abs(before(i)) + kParseSlack);
+    }
+    // And not the residual at the printed w (these differ by far more than the rounding).
+    EXPECT_GT((before - at_result).cwiseAbs().maxCoeff(), 1.0);
+  }
 }
 
 }  // namespace
