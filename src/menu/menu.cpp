@@ -39,6 +39,10 @@ constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 
 using Prompt = std::function<void(std::ostream&)>;
+using screens::PauseSpelling;
+
+/// The pause after tmbs's own messages (overflow, a singular S), as option 1's FORMAT 892.
+constexpr screens::PausePrompt kOverflowPause{PauseSpelling::kCapitals, 1, 0};
 
 constexpr std::array<RealField, 3> kEulerFields{{{"EUx"}, {"EUy"}, {"EUz"}}};
 constexpr std::array<RealField, 3> kOffsetFields{{{"X (F/A)"}, {"Y (S/S)"}, {"Z (VERT)"}}};
@@ -169,11 +173,11 @@ class Menu {
   }
 
   /// "HIT RETURN TO CONTINUE": one line, unless --no-pause.
-  void pause() {
+  void pause(const screens::PausePrompt& prompt) {
     if (!options_.pauses) {
       return;
     }
-    screens::pause_prompt(out_);
+    screens::pause_prompt(out_, prompt);
     flush_output();
     const ReadResult result = reader_.read_pause();
     if (result.kind == ReadResult::Kind::kEndOfInput) {
@@ -245,13 +249,13 @@ class Menu {
   /// CONFIG: the top views and joint vectors of the base and the platform (section 5.1).
   void startup() {
     screens::base_top_view(out_, geometry());
-    pause();
+    pause({PauseSpelling::kTitle, 1, 0});  // FORMAT 669
     screens::base_vectors(out_, geometry());
-    pause();
+    pause({PauseSpelling::kCapitals, 0, 0});  // FORMAT 3004
     screens::platform_top_view(out_, geometry());
-    pause();
+    pause({PauseSpelling::kTitle, 1, 1});  // FORMAT 667
     screens::platform_vectors(out_, geometry());
-    pause();
+    pause({PauseSpelling::kCapitals, 0, 0});  // FORMAT 663
     in_startup_ = false;
   }
 
@@ -270,7 +274,7 @@ class Menu {
     ActuatorState state = actuator_state(geometry(), pose);
     if (!state.length.allFinite() || !state.l_BiPi_B.allFinite()) {
       screens::overflow(out_);
-      pause();
+      pause(kOverflowPause);
       return std::nullopt;
     }
     screens::actuator_vectors(out_, state);
@@ -283,8 +287,8 @@ class Menu {
     if (!state) {
       return;
     }
-    screens::actuator_lengths(out_, *state);
-    pause();
+    screens::actuator_lengths(out_, *state, geometry().stroke);
+    pause({PauseSpelling::kCapitals, 1, 0});  // FORMAT 892
   }
 
   /// Option 2: net torque and force of six actuator forces (report section 5.4, Eq 11-15).
@@ -299,11 +303,11 @@ class Menu {
     if (!result.torque_P.allFinite() || !result.net_torque_P.allFinite() ||
         !result.net_force_B.allFinite()) {
       screens::overflow(out_);
-      pause();
+      pause(kOverflowPause);
       return;
     }
-    screens::wrench(out_, result);  // the menu program does not subtract the weight
-    pause();
+    screens::wrench(out_, result);            // the menu program does not subtract the weight
+    pause({PauseSpelling::kCapitals, 2, 0});  // FORMAT 444
     screens::angular_accelerations(out_, angular_acceleration_P(result, mass()));
   }
 
@@ -315,21 +319,24 @@ class Menu {
     answers_.angvlp = answers_.agvlp;  // ANGVLp(IACT,k) = AGVLp k for every actuator
     ask_vector<3>(screens::ask_linear_velocity, answers_.v_BPo_B, kLinearVelocityFields,
                   "the linear velocities");
+    // At an overflow both of the option's pauses are kept, so that a script stays aligned.
     const std::optional<ActuatorState> state = actuator(pose);
     if (!state) {
+      pause(kOverflowPause);
       return;
     }
     const ActuatorRates rates =
         actuator_rates(geometry(), *state, answers_.angvlp, answers_.v_BPo_B);
     if (!rates.v_BPi_B.allFinite() || !rates.length_rate.allFinite()) {
       screens::overflow(out_);
-      pause();
+      pause(kOverflowPause);
+      pause(kOverflowPause);
       return;
     }
-    screens::actuator_unit_vectors(out_, *state);
-    pause();
+    screens::actuator_unit_vectors(out_, *state, geometry().stroke);
+    pause({PauseSpelling::kTitle, 2, 0});  // FORMAT 404
     screens::point_velocities(out_, rates);
-    pause();
+    pause({PauseSpelling::kCapitals, 0, 0});  // FORMAT 4507
   }
 
   /// Option 4: S, S inverse, D and the CONTRAVES MENU (report sections 5.6, 5.7, Eq 21-43).
@@ -341,16 +348,16 @@ class Menu {
     const RateMatrices matrices =
         rate_matrices(geometry(), *state, mass().inertia_P, mass().mass_menu);
     screens::s_matrix(out_, matrices.S);
-    pause();
+    pause({PauseSpelling::kSentence, 2, 0});  // FORMAT 21
     if (matrices.status != Status::kOk) {
       screens::s_singular(out_, condition_number(matrices.S), matrices.reciprocal_condition);
-      pause();
+      pause(kOverflowPause);
       return;
     }
     screens::s_inverse_matrix(out_, matrices.S_inv);
-    pause();
+    pause({PauseSpelling::kCapitals, 2, 0});  // FORMAT 669 of SMATRIX
     screens::d_matrix(out_, matrices.D);
-    pause();
+    pause({PauseSpelling::kSentence, 2, 0});  // FORMAT 700
     for (;;) {
       const int choice =
           ask_integer(screens::contraves_menu, answers_.contraves_choice,
@@ -369,7 +376,7 @@ class Menu {
         } else {
           screens::overflow(out_);
         }
-        pause();
+        pause({PauseSpelling::kSentence, 1, 0});  // FORMAT 40
       } else if (choice == 2) {
         ask_vector<3>(screens::ask_contraves_angular_rates, answers_.angvlp, kAngularVelocityFields,
                       "the angular rates");
@@ -383,7 +390,7 @@ class Menu {
         } else {
           screens::overflow(out_);
         }
-        pause();
+        pause({PauseSpelling::kTitle, 2, 0});  // FORMAT 778
       } else {
         out_of_range(choice, "1, 2 or 3", "the CONTRAVES menu choice");
         // At a terminal, as in the original: no GOTO follows the two IF blocks, so any other
@@ -430,7 +437,7 @@ class Menu {
     if (!length_residuals(geometry(), original_initial_guess(answers_.length), answers_.length)
              .allFinite()) {
       screens::overflow(out_);  // |L|^2 beyond double precision: no Newton-Raphson at all
-      pause();
+      pause(kOverflowPause);
       return;
     }
     const ForwardKinematicsResult result =
@@ -460,7 +467,7 @@ class Menu {
     screens::forward_kinematics_result(out_, geometry(), answers_.length, updates, result.w,
                                        length_residuals(geometry(), tmatrix_w, answers_.length));
     screens::forward_kinematics_failure(out_, result, solve_options.max_iterations);
-    pause();
+    pause({PauseSpelling::kCapitals, 0, 0});  // FORMAT 3047
   }
 
   ListDirectedReader reader_;
@@ -470,6 +477,38 @@ class Menu {
   Answers answers_;
   int bad_answers_in_a_row_ = 0;
   bool in_startup_ = true;  // CONFIG's screens, before the first menu
+};
+
+/// Passes text on to another stream, showing each run of blank lines as one (--compact): the
+/// listing clears the screen with runs of up to 35 empty records.
+class BlankLineCollapser : public std::streambuf {
+ public:
+  explicit BlankLineCollapser(std::ostream& target) : target_(target) {}
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) {
+      return traits_type::not_eof(c);
+    }
+    const char ch = traits_type::to_char_type(c);
+    if (ch == '\n') {
+      if (++newlines_in_a_row_ > 2) {
+        return c;  // a second blank line in a row
+      }
+    } else {
+      newlines_in_a_row_ = 0;
+    }
+    target_.put(ch);
+    return target_ ? c : traits_type::eof();
+  }
+  int sync() override {
+    target_.flush();
+    return target_ ? 0 : -1;
+  }
+
+ private:
+  std::ostream& target_;
+  int newlines_in_a_row_ = 1;  // the start counts as the start of a line
 };
 
 /// Reports a failed write to standard output; a failed report to stderr is ignored.
@@ -487,20 +526,23 @@ int run_menu(std::istream& in, std::ostream& out, std::ostream& err, const MenuO
   if (checked.tolerance_iteration_cap < 1) {
     checked.tolerance_iteration_cap = kToleranceIterationCap;
   }
+  BlankLineCollapser collapser(out);
+  std::ostream compact_out(&collapser);
+  std::ostream& screen = checked.compact ? compact_out : out;
   try {
-    Menu menu(in, out, err, checked);
+    Menu menu(in, screen, err, checked);
     return menu.run();
   } catch (const MenuStop& stop) {
     errno = 0;
-    out.flush();
-    if (!out) {
+    screen.flush();
+    if (!screen) {
       return output_failed(err, errno);
     }
     return stop.status;
   } catch (const OutputFailed& failure) {
     return output_failed(err, failure.error_number);
   } catch (const std::exception& error) {
-    out.flush();
+    screen.flush();
     fmt::print(err, "tmbs: internal error in the menu: {}\n", error.what());
     return kExitBadInput;
   }

@@ -24,6 +24,7 @@ struct MenuOptions {
   config::Config config;     // the platform
   bool pauses = true;        // "HIT RETURN TO CONTINUE" pauses (false: --no-pause)
   bool interactive = false;  // input is a terminal: bad answers are asked again
+  bool compact = false;      // --compact: each run of blank lines is shown as one
   int tolerance_iteration_cap = kToleranceIterationCap;  // option 5, tolerance mode (>= 1)
 };
 

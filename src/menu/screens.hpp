@@ -4,6 +4,7 @@
 /// function prints one screen or prompt, with the original's labels (OCR damage repaired) and
 /// FORTRAN-style fixed formats. No computation happens here beyond formatting.
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -33,8 +34,20 @@ void platform_top_view(std::ostream& out, const Geometry& geometry);
 /// CONFIG: PLATFORM UNIVERSAL VECTORS (FORMAT 3014: 6X,I1,12X,F15.5,8X,F15.5,8X,F12.5).
 void platform_vectors(std::ostream& out, const Geometry& geometry);
 
+/// The pause prompt's spellings in the listing.
+enum class PauseSpelling {
+  kCapitals,  ///< HIT RETURN TO CONTINUE
+  kTitle,     ///< Hit Return To Continue
+  kSentence,  ///< Hit Return to Continue
+};
+/// One pause prompt of the listing: its spelling and the blank lines its FORMAT gives it.
+struct PausePrompt {
+  PauseSpelling spelling = PauseSpelling::kCapitals;
+  int blank_lines_before = 0;
+  int blank_lines_after = 0;
+};
 /// The pause prompt.
-void pause_prompt(std::ostream& out);
+void pause_prompt(std::ostream& out, const PausePrompt& prompt);
 /// The PLAY MENU and its prompt "ENTER 1,2,3,4,5 or 6".
 void main_menu(std::ostream& out);
 
@@ -50,7 +63,8 @@ void actuator_vectors(std::ostream& out, const ActuatorState& state);
 void overflow(std::ostream& out);
 
 /// Option 1: ACTUATOR LENGTHS, leg command and length (F12.4).
-void actuator_lengths(std::ostream& out, const ActuatorState& state);
+void actuator_lengths(std::ostream& out, const ActuatorState& state,
+                      const std::optional<StrokeLimits>& stroke);
 
 /// Option 2: the prompt for the six forces.
 void ask_forces(std::ostream& out);
@@ -63,7 +77,8 @@ void angular_accelerations(std::ostream& out, const Eigen::Vector3d& angular_acc
 void ask_angular_velocity(std::ostream& out);
 void ask_linear_velocity(std::ostream& out);
 /// Option 3: ACTUATOR VECTOR, magnitude and unit vector of each actuator (Eq 9, 10).
-void actuator_unit_vectors(std::ostream& out, const ActuatorState& state);
+void actuator_unit_vectors(std::ostream& out, const ActuatorState& state,
+                           const std::optional<StrokeLimits>& stroke);
 /// Option 3: LINEAR POINT VELOCITIES ON PLATFORM and the actuator velocities (Eq 19, 20).
 void point_velocities(std::ostream& out, const ActuatorRates& rates);
 

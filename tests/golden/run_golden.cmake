@@ -10,6 +10,8 @@ endforeach()
 set(args "")
 if(EXISTS ${CASE_DIR}/${CASE}.args)
   file(STRINGS ${CASE_DIR}/${CASE}.args args)
+  # @CASE_DIR@ names a file beside the case (e.g. a configuration for --config).
+  string(REPLACE "@CASE_DIR@" "${CASE_DIR}" args "${args}")
   separate_arguments(args UNIX_COMMAND "${args}")
 endif()
 file(MAKE_DIRECTORY ${WORK_DIR})

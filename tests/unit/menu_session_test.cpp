@@ -187,6 +187,32 @@ TEST(MenuSession, AFailedWriteStopsTheMenuWithStatus2AndTheReason) {
   }
 }
 
+TEST(MenuSession, CompactShowsEachRunOfBlankLinesAsOne) {
+  const std::string input = "\n\n\n\n1\n0.349,0,0\n0,0,0\n\n4\n0,0,0\n0,0,0\n\n\n\n3\n6\n";
+  const Session listing = run(input, false, /*pauses=*/true);
+  std::istringstream in(input);
+  std::ostringstream out;
+  std::ostringstream err;
+  MenuOptions options{.config = config::default_config(), .pauses = true, .compact = true};
+  ASSERT_EQ(run_menu(in, out, err, options), 0);
+  const std::string compact = out.str();
+  EXPECT_EQ(compact.find("\n\n\n"), std::string::npos);
+  EXPECT_NE(compact.find("\n\n"), std::string::npos);
+  EXPECT_GT(count(listing.out, "\n\n\n"), 10);
+  // The same text, line for line, once the blank lines are dropped.
+  auto without_blank_lines = [](const std::string& text) {
+    std::string kept;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      if (!line.empty()) {
+        kept += line + '\n';
+      }
+    }
+    return kept;
+  };
+  EXPECT_EQ(without_blank_lines(compact), without_blank_lines(listing.out));
+}
+
 TEST(MenuSession, EndOfInputAtTheMenuIsANormalStop) {
   EXPECT_EQ(run("", false).status, 0);
   EXPECT_EQ(run("1\n0,0,0\n0,0,0\n", false).status, 0);  // no pause with pauses off
@@ -263,10 +289,11 @@ TEST(MenuSession, PromptsAreFlushedBeforeEveryRead) {
   MenuOptions options{.config = config::default_config(), .pauses = true, .interactive = true};
   EXPECT_EQ(run_menu(in, out, err, options), 0);
   EXPECT_EQ(in_buffer.unflushed_reads, 0);
+  // The pause prompts as the listing spells them (FORMATs 669, 3004, 667, 663, ..., 3047).
   const std::vector<std::string> expected = {
-      " HIT RETURN TO CONTINUE", " HIT RETURN TO CONTINUE",
-      " HIT RETURN TO CONTINUE", " HIT RETURN TO CONTINUE",
-      " ENTER 1,2,3,4,5 or 6",   " X, Y, Z rotations respectively",
+      " Hit Return To Continue", " HIT RETURN TO CONTINUE",
+      " Hit Return To Continue", " HIT RETURN TO CONTINUE",
+      " ENTER 1,2,3,4,5 or 6",   " X, Y, Z rotations repectively",
       " X, Y, Z respectively",   " HIT RETURN TO CONTINUE",
       " ENTER 1,2,3,4,5 or 6",   " ie 160.,160.,160.,160.,160.,160.",
       " Enter 1 or 2",           " (EUx,EUy,EUz,X,Y,Z)",
@@ -419,7 +446,7 @@ TEST(MenuCommandLine, HelpVersionAndTheDefaultMenu) {
   // `tmbs` alone is the menu, with its pauses.
   const auto [plain_status, plain] = shell("", "\n\n\n\n6\n");
   EXPECT_EQ(plain_status, 0);
-  EXPECT_EQ(count(plain, "HIT RETURN TO CONTINUE"), 4);
+  EXPECT_EQ(count(plain, "HIT RETURN TO CONTINUE") + count(plain, "Hit Return To Continue"), 4);
   EXPECT_EQ(count(plain, "PLAY MENU"), 1);
   const auto [bad_status, bad] = shell("menu", "\n\n\n\nseven\n");
   EXPECT_EQ(bad_status, 2);

@@ -2,6 +2,7 @@
 // library, against mathematics independent of the code that printed them, and against the
 // report's Table 5-2, so that a transcript recorded wrong cannot pass the golden tests.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -286,6 +287,35 @@ TEST(MenuTranscript, Option4MatricesAgreeWithTheCoreAndInvertEachOther) {
   check_option4("option4_neutral", Pose::neutral());
   check_option4("option4_roll", pose_of(0.349, 0, 0, 0, 0, 0));
   check_option4("option4_heave", pose_of(0, 0, 0, 0, 0, 30));
+}
+
+TEST(MenuTranscript, LengthsOutsideTheStrokeAreFlagged) {
+  // stroke_flag runs with [geometry.stroke] 140..185 in: options 1 and 3 at the roll pose of
+  // Table 5-2 (L1 136.6, L2 137.9, L5 186.1 outside), then option 1 at neutral (none).
+  const std::vector<std::string> lines = read_transcript("stroke_flag");
+  const Geometry geometry = tmbs_geometry();
+  const Vector6d roll = actuator_lengths(geometry, pose_of(0.349, 0, 0, 0, 0, 0));
+  const Vector6d neutral = actuator_lengths(geometry, Pose::neutral());
+  std::vector<bool> flags_option1;
+  std::vector<bool> flags_option3;
+  for (const std::string& line : lines) {
+    const bool flagged = line.find("OUTSIDE THE STROKE 140.00 TO 185.00 IN") != std::string::npos;
+    if (line.rfind(" ACTUATOR LEG COMMAND", 0) == 0) {
+      flags_option1.push_back(flagged);
+    } else if (line.rfind(" ACT ", 0) == 0) {
+      flags_option3.push_back(flagged);
+    }
+  }
+  ASSERT_EQ(flags_option1.size(), 12U);
+  ASSERT_EQ(flags_option3.size(), 6U);
+  for (int i = 0; i < 6; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const bool outside = roll(i) < 140.0 || roll(i) > 185.0;
+    EXPECT_EQ(flags_option1[k], outside) << "L" << i + 1;
+    EXPECT_EQ(flags_option3[k], outside) << "L" << i + 1;
+    EXPECT_FALSE(flags_option1[6 + k]) << "neutral L" << i + 1 << " = " << neutral(i);
+  }
+  EXPECT_EQ(std::count(flags_option1.begin(), flags_option1.end(), true), 3);
 }
 
 TEST(MenuTranscript, ContravesNullAnswersKeepOption3sSharedVariables) {
