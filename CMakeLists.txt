@@ -20,7 +20,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# Libraries, each with its own include root (src/<lib>/include/tmbs/<lib>/; the core's is
+# include/tmbs/) and an ALIAS tmbs::<lib>. Dependencies point down: cli -> config, io, sim,
+# menu -> core (and common, the Result<T> error type).
 add_subdirectory(src/core)
+add_subdirectory(src/common)
+add_subdirectory(src/io)
 add_subdirectory(src/config)
 add_subdirectory(src/sim)
 add_subdirectory(src/menu)

@@ -6,9 +6,9 @@
 #include <benchmark/benchmark.h>
 
 #include "allocation_counter.hpp"
-#include "config/config.hpp"
-#include "sim/simulate.hpp"
 #include "tmbs/dynamics.hpp"
+#include "tmbs/platform.hpp"
+#include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::bench {
 namespace {
@@ -33,7 +33,7 @@ void BM_DynamicsDerivative(benchmark::State& state) {
 BENCHMARK(BM_DynamicsDerivative);
 
 void report_run(benchmark::State& state, sim::Integrator integrator) {
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   sim::SimulationOptions options;  // the report's run (Q, CINT 0.05 s), to 0.4 s
   options.end_time_s = 0.4;
   options.integrator = integrator;

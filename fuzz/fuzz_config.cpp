@@ -1,23 +1,22 @@
-// libFuzzer target: the configuration parser over arbitrary bytes. Any text gives a Config or
-// a ConfigError with a message; an accepted Config passes validation again.
+// libFuzzer target: the configuration parser over arbitrary bytes. Any text gives a Platform
+// or an Error with a message; an accepted Platform passes validation again.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
-#include <variant>
 
-#include "config/config.hpp"
+#include "tmbs/config/config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const auto result = tmbs::config::parse_config(text, "fuzz.toml");
-  if (const auto* error = std::get_if<tmbs::config::ConfigError>(&result)) {
-    if (error->message.empty()) {
+  if (!result.ok()) {
+    if (result.message().empty()) {
       std::abort();
     }
     return 0;
   }
-  if (tmbs::config::validate_config(std::get<tmbs::config::Config>(result)).has_value()) {
+  if (!tmbs::config::validate_platform(result.value()).ok()) {
     std::abort();
   }
   return 0;

@@ -9,12 +9,12 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/csv_reader.hpp"
+#include "tmbs/io/csv_reader.hpp"
 
 namespace {
 
-using tmbs::cli::CsvReader;
-using tmbs::cli::CsvReadStatus;
+using tmbs::io::CsvReader;
+using tmbs::io::CsvReadStatus;
 
 void check(bool condition) {
   if (!condition) {
@@ -38,12 +38,12 @@ std::vector<Record> read_all(CsvReader& reader, std::size_t limit) {
       for (const std::string_view field : reader.fields()) {
         record.fields.emplace_back(field);
         double value = 0.0;
-        (void)tmbs::cli::parse_number(field, value);
-        (void)tmbs::cli::column_name(field);
-        (void)tmbs::cli::column_unit(field);
+        (void)tmbs::io::parse_number(field, value);
+        (void)tmbs::io::column_name(field);
+        (void)tmbs::io::column_unit(field);
       }
       if (records.empty()) {
-        const tmbs::cli::CsvHeader header(reader.fields());
+        const tmbs::io::CsvHeader header(reader.fields());
         check(header.size() == reader.fields().size());
       }
     } else {

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "menu/list_directed.hpp"
+#include "tmbs/menu/list_directed.hpp"
 
 namespace {
 

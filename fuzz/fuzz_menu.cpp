@@ -7,14 +7,14 @@
 #include <sstream>
 #include <string>
 
-#include "config/config.hpp"
-#include "menu/menu.hpp"
+#include "tmbs/menu/menu.hpp"
+#include "tmbs/platform.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) {
     return 0;
   }
-  static const tmbs::config::Config config = tmbs::config::default_config();
+  static const tmbs::Platform config = tmbs::default_platform();
   tmbs::menu::MenuOptions options;
   options.config = config;
   options.pauses = (data[0] & 1U) != 0;

@@ -1,4 +1,4 @@
-#include "cli/dynamics_output.hpp"
+#include "tmbs/cli/dynamics_output.hpp"
 
 #include <string>
 
@@ -7,14 +7,14 @@
 namespace tmbs::cli {
 namespace {
 
-void add_numbered(std::vector<Column>& columns, const char* prefix, int count, const char* unit,
+void add_numbered(std::vector<io::Column>& columns, const char* prefix, int count, const char* unit,
                   int decimals) {
   for (int i = 1; i <= count; ++i) {
     columns.push_back({fmt::format("{}{}", prefix, i), unit, decimals});
   }
 }
 
-void add_named(std::vector<Column>& columns, std::initializer_list<const char*> names,
+void add_named(std::vector<io::Column>& columns, std::initializer_list<const char*> names,
                const char* unit, int decimals) {
   for (const char* name : names) {
     columns.push_back({name, unit, decimals});
@@ -22,7 +22,7 @@ void add_named(std::vector<Column>& columns, std::initializer_list<const char*> 
 }
 
 template <typename Vector>
-void push(std::vector<Cell>& cells, std::size_t& k, const Vector& values) {
+void push(std::vector<io::Cell>& cells, std::size_t& k, const Vector& values) {
   for (Eigen::Index i = 0; i < values.size(); ++i) {
     cells[k++] = values(i);
   }
@@ -30,8 +30,8 @@ void push(std::vector<Cell>& cells, std::size_t& k, const Vector& values) {
 
 }  // namespace
 
-std::vector<Column> simulate_columns(bool with_decoupling) {
-  std::vector<Column> columns;
+std::vector<io::Column> simulate_columns(bool with_decoupling) {
+  std::vector<io::Column> columns;
   columns.push_back({"T", "s", 4});
   add_numbered(columns, "L", 6, "in", 4);
   add_numbered(columns, "DL", 6, "in", 4);
@@ -58,7 +58,7 @@ std::vector<Column> simulate_columns(bool with_decoupling) {
   return columns;
 }
 
-void simulate_cells(const sim::Sample& sample, bool with_decoupling, std::vector<Cell>& cells) {
+void simulate_cells(const sim::Sample& sample, bool with_decoupling, std::vector<io::Cell>& cells) {
   const std::size_t count = 1 + 18 + 6 + 12 + 12 + 8 + (with_decoupling ? 37 : 0);
   if (cells.size() != count) {
     cells.resize(count);
@@ -92,16 +92,16 @@ void simulate_cells(const sim::Sample& sample, bool with_decoupling, std::vector
   }
 }
 
-std::vector<Column> hold_columns() {
-  std::vector<Column> columns;
+std::vector<io::Column> hold_columns() {
+  std::vector<io::Column> columns;
   add_numbered(columns, "Q", 6, "lb", 4);
   add_numbered(columns, "L", 6, "in", 4);
   add_numbered(columns, "DL", 6, "in", 4);
   return columns;
 }
 
-std::vector<Cell> hold_cells(const HoldForces& hold) {
-  std::vector<Cell> cells(18);
+std::vector<io::Cell> hold_cells(const HoldForces& hold) {
+  std::vector<io::Cell> cells(18);
   std::size_t k = 0;
   push(cells, k, hold.force_lb);
   push(cells, k, hold.actuators.length);

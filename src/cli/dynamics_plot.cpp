@@ -1,4 +1,4 @@
-#include "cli/dynamics_plot.hpp"
+#include "tmbs/cli/dynamics_plot.hpp"
 
 #include <spawn.h>
 #include <sys/stat.h>
@@ -13,7 +13,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/table_writer.hpp"
+#include "tmbs/io/numbers.hpp"
 
 extern char** environ;
 
@@ -196,10 +196,10 @@ void PlotData::add(const sim::Sample& sample) {
     return;
   }
   fmt::memory_buffer line;
-  append_shortest(line, sample.time_s);
+  io::append_shortest(line, sample.time_s);
   const auto add_value = [&line](double value) {
     line.push_back(' ');
-    append_shortest(line, value);
+    io::append_shortest(line, value);
   };
   const DynamicsReport& report = sample.report;
   for (int i = 0; i < kActuatorCount; ++i) {

@@ -1,8 +1,10 @@
-# Configuration: the embedded TMBS and the TOML configuration file (toml++, Debian's
-# libtomlplusplus-dev: a compiled library with a CMake package, target tomlplusplus::tomlplusplus).
+# The configuration file: TOML text to a tmbs::Platform (toml++, Debian's libtomlplusplus-dev:
+# a compiled library with a CMake package, target tomlplusplus::tomlplusplus). The only
+# library that links toml++.
 find_package(tomlplusplus 3 REQUIRED)
 file(GLOB TMBS_CONFIG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tmbs_config STATIC ${TMBS_CONFIG_SOURCES})
 add_library(tmbs::config ALIAS tmbs_config)
-target_include_directories(tmbs_config PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tmbs_config PUBLIC tmbs::core PRIVATE tomlplusplus::tomlplusplus tmbs_warnings)
+target_include_directories(tmbs_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tmbs_config PUBLIC tmbs::core tmbs::common
+                                  PRIVATE tomlplusplus::tomlplusplus tmbs_warnings)

@@ -1,4 +1,4 @@
-#include "config/config.hpp"
+#include "tmbs/config/config.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -10,19 +10,9 @@
 #include <sstream>
 
 #include <toml++/toml.h>
-#include <Eigen/SVD>
-
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
 
 namespace tmbs::config {
 namespace {
-
-/// Joints closer than this fraction of the largest joint radius count as coincident, and a
-/// joint set whose second singular value (after centring) is below this fraction of its first
-/// counts as collinear. 1e-9 is far above round-off (1e-16 relative) and far below any
-/// buildable spacing (the TMBS pairs are 18 in apart on 100 in circles).
-constexpr double kCoincidentFraction = 1e-9;
 
 /// An error raised while reading the TOML tree, caught in parse_config.
 struct ReadError {
@@ -191,9 +181,9 @@ struct JointKeys {
   std::string platform;
 };
 
-Config read_config(const toml::table& root, const TreeReader& reader, JointKeys& keys) {
+Platform read_config(const toml::table& root, const TreeReader& reader, JointKeys& keys) {
   reader.check_keys(root, "", {"geometry", "mass"});
-  Config config{};
+  Platform config{Geometry{}, MassProperties{}};  // every field is read below
   const toml::table& geometry = reader.table(root, "", "geometry", nullptr);
   reader.check_keys(geometry, "geometry", {"hgt", "dneutral", "circles", "joints", "stroke"});
   const double hgt = reader.number(geometry, "geometry", "hgt");
@@ -265,119 +255,103 @@ Config read_config(const toml::table& root, const TreeReader& reader, JointKeys&
   return config;
 }
 
-std::optional<ConfigError> check_joint_set(const Matrix36d& joints, const std::string& key) {
-  if (!joints.allFinite()) {
-    return ConfigError{"key '" + key + "': the coordinates must be finite"};
+/// The configuration key of a field of the platform.
+std::string key_of(PlatformField field, const JointKeys& keys) {
+  switch (field) {
+    case PlatformField::kBaseJoints:
+      return keys.base;
+    case PlatformField::kPlatformJoints:
+      return keys.platform;
+    case PlatformField::kHgt:
+      return "geometry.hgt";
+    case PlatformField::kDneutral:
+      return "geometry.dneutral";
+    case PlatformField::kInertiaX:
+      return "mass.inertia[0]";
+    case PlatformField::kInertiaY:
+      return "mass.inertia[1]";
+    case PlatformField::kInertiaZ:
+      return "mass.inertia[2]";
+    case PlatformField::kMassMenu:
+      return "mass.mass_menu";
+    case PlatformField::kMassDynamics:
+      return "mass.mass_dynamics";
+    case PlatformField::kGravity:
+      return "mass.gravity";
+    case PlatformField::kStrokeMin:
+      return "geometry.stroke.min_length";
+    case PlatformField::kStrokeMax:
+      return "geometry.stroke.max_length";
+    case PlatformField::kStroke:
+      return "geometry.stroke";
+    case PlatformField::kGeometry:
+    case PlatformField::kNone:
+      break;
   }
-  const double scale = std::max(joints.colwise().norm().maxCoeff(), 1.0);
-  for (int i = 0; i < kActuatorCount; ++i) {
-    for (int j = i + 1; j < kActuatorCount; ++j) {
-      if ((joints.col(i) - joints.col(j)).norm() <= kCoincidentFraction * scale) {
-        return ConfigError{"key '" + key + "': joints " + std::to_string(i + 1) + " and " +
-                           std::to_string(j + 1) + " coincide"};
-      }
-    }
-  }
-  const Eigen::Vector3d centroid = joints.rowwise().mean();
-  const Matrix36d centred = joints.colwise() - centroid;
-  const Eigen::JacobiSVD<Matrix36d> svd(centred);
-  if (svd.singularValues()(1) <= kCoincidentFraction * svd.singularValues()(0)) {
-    return ConfigError{"key '" + key + "': the six joints are collinear"};
-  }
-  return std::nullopt;
+  return "geometry";
 }
 
-std::optional<ConfigError> validate(const Config& config, const JointKeys& keys) {
-  const Geometry& geometry = config.geometry;
-  if (auto error = check_joint_set(geometry.p_BoBi_B, keys.base)) {
-    return error;
+/// The core's check of the platform, in words naming the key.
+Result<void> validate(const Platform& platform, const JointKeys& keys) {
+  const PlatformCheck check = check_platform(platform);
+  const bool joints =
+      check.field == PlatformField::kBaseJoints || check.field == PlatformField::kPlatformJoints;
+  const std::string key = "key '" + key_of(check.field, keys) + "': ";
+  switch (check.fault) {
+    case PlatformFault::kNone:
+      return success();
+    case PlatformFault::kNonFinite:
+      return Error{key + (joints ? "the coordinates must be finite" : "the number must be finite")};
+    case PlatformFault::kNotPositive:
+      return Error{key + "must be positive"};
+    case PlatformFault::kJointsCoincide:
+      return Error{key + "joints " + std::to_string(check.joint_a) + " and " +
+                   std::to_string(check.joint_b) + " coincide"};
+    case PlatformFault::kJointsCollinear:
+      return Error{key + "the six joints are collinear"};
+    case PlatformFault::kStrokeOrder:
+      return Error{key + "min_length must be less than max_length"};
+    case PlatformFault::kZeroLengthAtNeutral:
+      return Error{key + "an actuator has zero length at the neutral pose"};
+    case PlatformFault::kSingularAtNeutral:
+      return Error{key +
+                   "the rate matrix S is singular at the neutral pose (no six actuators can hold "
+                   "the platform there)"};
   }
-  if (auto error = check_joint_set(geometry.p_PoPi_P, keys.platform)) {
-    return error;
-  }
-  const auto positive = [](double value, const std::string& key) -> std::optional<ConfigError> {
-    if (!std::isfinite(value)) {
-      return ConfigError{"key '" + key + "': the number must be finite"};
-    }
-    if (!(value > 0.0)) {
-      return ConfigError{"key '" + key + "': must be positive"};
-    }
-    return std::nullopt;
-  };
-  for (const auto& [value, key] :
-       {std::pair{geometry.hgt, "geometry.hgt"}, std::pair{geometry.dneutral, "geometry.dneutral"},
-        std::pair{config.mass.inertia_P.x(), "mass.inertia[0]"},
-        std::pair{config.mass.inertia_P.y(), "mass.inertia[1]"},
-        std::pair{config.mass.inertia_P.z(), "mass.inertia[2]"},
-        std::pair{config.mass.mass_menu, "mass.mass_menu"},
-        std::pair{config.mass.mass_dynamics, "mass.mass_dynamics"}}) {
-    if (auto error = positive(value, key)) {
-      return error;
-    }
-  }
-  if (!std::isfinite(config.mass.gravity)) {
-    return ConfigError{"key 'mass.gravity': the number must be finite"};
-  }
-  if (geometry.stroke) {
-    if (auto error = positive(geometry.stroke->min_length, "geometry.stroke.min_length")) {
-      return error;
-    }
-    if (auto error = positive(geometry.stroke->max_length, "geometry.stroke.max_length")) {
-      return error;
-    }
-    if (!(geometry.stroke->min_length < geometry.stroke->max_length)) {
-      return ConfigError{"key 'geometry.stroke': min_length must be less than max_length"};
-    }
-  }
-  const ActuatorState neutral = actuator_state(geometry, Pose::neutral());
-  if (!(neutral.length.minCoeff() > 0.0)) {
-    return ConfigError{"key 'geometry': an actuator has zero length at the neutral pose"};
-  }
-  const RateMatrices matrices =
-      rate_matrices(geometry, neutral, config.mass.inertia_P, config.mass.mass_menu);
-  if (matrices.status != Status::kOk) {
-    return ConfigError{
-        "key 'geometry': the rate matrix S is singular at the neutral pose (no six actuators "
-        "can hold the platform there)"};
-  }
-  return std::nullopt;
+  return Error{key + "invalid"};
 }
 
 }  // namespace
 
-Config default_config() { return Config{tmbs_geometry(), tmbs_mass_properties()}; }
-
-std::optional<ConfigError> validate_config(const Config& config) {
-  return validate(config, JointKeys{"geometry (base joints)", "geometry (platform joints)"});
+Result<void> validate_platform(const Platform& platform) {
+  return validate(platform, JointKeys{"geometry (base joints)", "geometry (platform joints)"});
 }
 
-std::variant<Config, ConfigError> parse_config(std::string_view toml_text,
-                                               std::string_view source_name) {
+Result<Platform> parse_config(std::string_view toml_text, std::string_view source_name) {
   const TreeReader reader(source_name);
   try {
     const toml::table root = toml::parse(toml_text, source_name);
     JointKeys keys;
-    Config config = read_config(root, reader, keys);
-    if (auto error = validate(config, keys)) {
-      error->message = std::string(source_name) + ": " + error->message;
-      return *error;
+    Platform config = read_config(root, reader, keys);
+    if (auto valid = validate(config, keys); !valid) {
+      return Error{std::string(source_name) + ": " + valid.message()};
     }
     return config;
   } catch (const toml::parse_error& error) {
-    return ConfigError{std::string(source_name) + ":" + std::to_string(error.source().begin.line) +
-                       ": not valid TOML: " + std::string(error.description())};
+    return Error{std::string(source_name) + ":" + std::to_string(error.source().begin.line) +
+                 ": not valid TOML: " + std::string(error.description())};
   } catch (const ReadError& error) {
-    return ConfigError{error.message};
+    return Error{error.message};
   } catch (const std::exception& error) {
-    return ConfigError{std::string(source_name) + ": " + error.what()};
+    return Error{std::string(source_name) + ": " + error.what()};
   }
 }
 
-std::variant<Config, ConfigError> load_config_file(const std::string& path) {
+Result<Platform> load_config_file(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                        &std::fclose);
   if (!file) {
-    return ConfigError{"cannot read configuration file \"" + path + "\": " + std::strerror(errno)};
+    return Error{"cannot read configuration file \"" + path + "\": " + std::strerror(errno)};
   }
   std::string text;
   char chunk[4096];
@@ -385,12 +359,12 @@ std::variant<Config, ConfigError> load_config_file(const std::string& path) {
   while ((count = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
     text.append(chunk, count);
     if (text.size() > kMaxConfigFileBytes) {
-      return ConfigError{"configuration file \"" + path + "\" is larger than " +
-                         std::to_string(kMaxConfigFileBytes) + " bytes"};
+      return Error{"configuration file \"" + path + "\" is larger than " +
+                   std::to_string(kMaxConfigFileBytes) + " bytes"};
     }
   }
   if (std::ferror(file.get()) != 0) {
-    return ConfigError{"cannot read configuration file \"" + path + "\": read error"};
+    return Error{"cannot read configuration file \"" + path + "\": read error"};
   }
   return parse_config(text, path);
 }

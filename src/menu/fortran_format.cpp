@@ -1,4 +1,4 @@
-#include "menu/fortran_format.hpp"
+#include "tmbs/menu/fortran_format.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "menu/list_directed.hpp"
+#include "tmbs/menu/list_directed.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "menu/menu.hpp"
+#include "tmbs/menu/menu.hpp"
 
 #include <array>
 #include <exception>
@@ -12,11 +12,11 @@
 #include <fmt/core.h>
 #include <fmt/ostream.h>
 
-#include "menu/list_directed.hpp"
-#include "menu/screens.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
+#include "tmbs/menu/list_directed.hpp"
+#include "tmbs/menu/screens.hpp"
 #include "tmbs/pose.hpp"
 #include "tmbs/statics.hpp"
 

@@ -1,4 +1,4 @@
-#include "menu/screens.hpp"
+#include "tmbs/menu/screens.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <fmt/core.h>
 #include <fmt/ostream.h>
 
-#include "menu/fortran_format.hpp"
 #include "tmbs/jacobian.hpp"
+#include "tmbs/menu/fortran_format.hpp"
 
 namespace tmbs::menu::screens {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/simulate.hpp"
+#include "tmbs/sim/simulate.hpp"
 
 #include <array>
 #include <cmath>
@@ -30,7 +30,7 @@ PlatformState platform_state(const State& x) { return state_from_vector(to_eigen
 /// The equations of motion in odeint's form dxdt = f(x, t).
 class EquationsOfMotion {
  public:
-  EquationsOfMotion(const config::Config& config, const SimulationOptions& options)
+  EquationsOfMotion(const Platform& config, const SimulationOptions& options)
       : config_(config), options_(options) {}
   void operator()(const State& x, State& dxdt, double /*t*/) const {
     Eigen::Map<Vector12d>(dxdt.data()) =
@@ -39,7 +39,7 @@ class EquationsOfMotion {
   }
 
  private:
-  const config::Config& config_;
+  const Platform& config_;
   const SimulationOptions& options_;
 };
 
@@ -83,7 +83,7 @@ class ReportInstants {
 /// Bisection for the first instant outside the model in (t_valid, t_invalid], given the
 /// state at any instant of the bracket. Stops when the bracket is a few ulps wide.
 template <typename StateAt>
-void locate_exit(const config::Config& config, const SimulationOptions& options, double t_valid,
+void locate_exit(const Platform& config, const SimulationOptions& options, double t_valid,
                  double t_invalid, Status invalid_status, const StateAt& state_at,
                  SimulationResult& result) {
   Status status = invalid_status;
@@ -111,8 +111,8 @@ void locate_exit(const config::Config& config, const SimulationOptions& options,
 
 class Reporter {
  public:
-  Reporter(const config::Config& config, const SimulationOptions& options,
-           const ReportObserver& observer, SimulationResult& result)
+  Reporter(const Platform& config, const SimulationOptions& options, const ReportObserver& observer,
+           SimulationResult& result)
       : config_(config), options_(options), observer_(observer), result_(result) {}
 
   void report(double t, const PlatformState& state) {
@@ -130,14 +130,14 @@ class Reporter {
   }
 
  private:
-  const config::Config& config_;
+  const Platform& config_;
   const SimulationOptions& options_;
   const ReportObserver& observer_;
   SimulationResult& result_;
   Sample sample_{};
 };
 
-void run_dormand_prince(const config::Config& config, const SimulationOptions& options,
+void run_dormand_prince(const Platform& config, const SimulationOptions& options,
                         const ReportInstants& instants, Reporter& reporter,
                         SimulationResult& result) {
   using Stepper = odeint::runge_kutta_dopri5<State>;
@@ -195,7 +195,7 @@ void run_dormand_prince(const config::Config& config, const SimulationOptions& o
   result.stop_time_s = options.end_time_s;
 }
 
-void run_runge_kutta4(const config::Config& config, const SimulationOptions& options,
+void run_runge_kutta4(const Platform& config, const SimulationOptions& options,
                       const ReportInstants& instants, Reporter& reporter,
                       SimulationResult& result) {
   odeint::runge_kutta4<State> stepper;
@@ -254,7 +254,7 @@ Vector6d report_forces_lb() {
   return force_lb;
 }
 
-std::string validate(const config::Config& config, const SimulationOptions& options) {
+std::string validate(const Platform& config, const SimulationOptions& options) {
   if (!options.force_lb.allFinite()) {
     return "the actuator forces must be finite numbers";
   }
@@ -313,7 +313,7 @@ std::string validate(const config::Config& config, const SimulationOptions& opti
   return {};
 }
 
-SimulationResult simulate(const config::Config& config, const SimulationOptions& options,
+SimulationResult simulate(const Platform& config, const SimulationOptions& options,
                           const ReportObserver& observer) {
   SimulationResult result;
   result.last_valid_state = options.initial;

@@ -11,8 +11,8 @@
 #include <Eigen/Eigenvalues>
 
 #include "cli_support.hpp"
-#include "config/config.hpp"
 #include "eigen_testing.hpp"
+#include "tmbs/config/config.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"

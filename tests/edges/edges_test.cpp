@@ -26,25 +26,6 @@
 namespace tmbs::cli::testing {
 namespace {
 
-/// Runs a shell command line (with `{tmbs}` standing for the built tmbs), capturing its
-/// standard output and error; `status` is that of the last command of a pipeline.
-RunResult run_shell(std::string command) {
-  const std::string tmbs = std::string("'") + TMBS_EXECUTABLE + "'";
-  for (std::size_t at = command.find("{tmbs}"); at != std::string::npos;
-       at = command.find("{tmbs}", at + tmbs.size())) {
-    command.replace(at, 6, tmbs);
-  }
-  const std::string out = scratch_dir() + "/edge-stdout.txt";
-  const std::string err = scratch_dir() + "/edge-stderr.txt";
-  const std::string line = "( " + command + " ) > '" + out + "' 2> '" + err + "'";
-  const int raw = std::system(line.c_str());
-  RunResult result;
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  result.out = read_file(out);
-  result.err = read_file(err);
-  return result;
-}
-
 /// The largest resident set of any finished child process of this test so far [MiB].
 double peak_child_rss_mib() {
   rusage usage{};

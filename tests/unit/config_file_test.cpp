@@ -5,8 +5,8 @@
 #include <string>
 #include <variant>
 
-#include "config/config.hpp"
 #include "eigen_testing.hpp"
+#include "tmbs/config/config.hpp"
 #include "tmbs/kinematics.hpp"
 
 namespace tmbs::config {
@@ -14,25 +14,27 @@ namespace {
 
 const std::string kTmbsFile = std::string(TMBS_SOURCE_DIR) + "/data/tmbs.toml";
 
-Config load_or_fail(const std::string& path) {
+Platform load_or_fail(const std::string& path) {
   auto loaded = load_config_file(path);
-  if (const auto* error = std::get_if<ConfigError>(&loaded)) {
+  if (!loaded.ok()) {
+    const Error* error = &loaded.error();
     ADD_FAILURE() << error->message;
-    return default_config();
+    return default_platform();
   }
-  return std::get<Config>(loaded);
+  return loaded.value();
 }
 
 /// The message of a configuration that must be refused ("" if it was accepted).
 std::string error_of(const std::string& text) {
   auto parsed = parse_config(text, "test.toml");
-  if (const auto* error = std::get_if<ConfigError>(&parsed)) {
+  if (!parsed.ok()) {
+    const Error* error = &parsed.error();
     return error->message;
   }
   return "";
 }
 
-void expect_same(const Config& a, const Config& b) {
+void expect_same(const Platform& a, const Platform& b) {
   // Bit for bit: the file holds the shortest round-trip decimals of the embedded values.
   EXPECT_EQ(a.geometry.p_BoBi_B, b.geometry.p_BoBi_B);
   EXPECT_EQ(a.geometry.p_PoPi_P, b.geometry.p_PoPi_P);
@@ -71,20 +73,20 @@ std::string joints_table(const Matrix36d& base, const Matrix36d& platform) {
 }
 
 TEST(ConfigFile, DataTmbsTomlIsTheEmbeddedDefault) {
-  expect_same(load_or_fail(kTmbsFile), default_config());
+  expect_same(load_or_fail(kTmbsFile), default_platform());
 }
 
 TEST(ConfigFile, TheEmbeddedDefaultIsValid) {
-  const auto error = validate_config(default_config());
-  EXPECT_FALSE(error.has_value()) << error->message;
+  const auto valid = validate_platform(default_platform());
+  EXPECT_TRUE(valid.ok()) << valid.message();
 }
 
 TEST(ConfigFile, JointCoordinatesGivenDirectlyAreReadExactly) {
   const Geometry tmbs = tmbs_geometry();
   // fmt "{}" writes each coordinate in shortest round-trip form, so it reads back exactly.
   auto parsed = parse_config(with_geometry(joints_table(tmbs.p_BoBi_B, tmbs.p_PoPi_P)), "j");
-  ASSERT_TRUE(std::holds_alternative<Config>(parsed)) << std::get<ConfigError>(parsed).message;
-  const Config& config = std::get<Config>(parsed);
+  ASSERT_TRUE(parsed.ok()) << parsed.message();
+  const Platform& config = parsed.value();
   EXPECT_EQ(config.geometry.p_BoBi_B, tmbs.p_BoBi_B);
   EXPECT_EQ(config.geometry.p_PoPi_P, tmbs.p_PoPi_P);
   EXPECT_EQ(config.geometry.hgt, 125.73);
@@ -94,8 +96,8 @@ TEST(ConfigFile, IntegersAreAcceptedAsNumbers) {
   std::string text = with_geometry(kCircles);
   text.replace(text.find("125.0"), 5, "125");
   auto parsed = parse_config(text, "i");
-  ASSERT_TRUE(std::holds_alternative<Config>(parsed)) << std::get<ConfigError>(parsed).message;
-  EXPECT_EQ(std::get<Config>(parsed).geometry.p_BoBi_B, tmbs_geometry().p_BoBi_B);
+  ASSERT_TRUE(parsed.ok()) << parsed.message();
+  EXPECT_EQ(parsed.value().geometry.p_BoBi_B, tmbs_geometry().p_BoBi_B);
 }
 
 TEST(ConfigFile, ATmbsScaledByTwoHasExactlyTwiceTheLengths) {
@@ -107,8 +109,8 @@ TEST(ConfigFile, ATmbsScaledByTwoHasExactlyTwiceTheLengths) {
       "[mass]\ninertia = [59000.0, 59000.0, 118000.0]\nmass_menu = 468.75\n"
       "mass_dynamics = 192.0\ngravity = 386.4\n";
   auto parsed = parse_config(text, "scaled");
-  ASSERT_TRUE(std::holds_alternative<Config>(parsed)) << std::get<ConfigError>(parsed).message;
-  const Geometry& scaled = std::get<Config>(parsed).geometry;
+  ASSERT_TRUE(parsed.ok()) << parsed.message();
+  const Geometry& scaled = parsed.value().geometry;
   const Geometry tmbs = tmbs_geometry();
   ASSERT_EQ(scaled.hgt, 2.0 * tmbs.hgt);
   // Scaling by a power of two is exact in binary floating point: every product, sum and
@@ -122,8 +124,8 @@ TEST(ConfigFile, ATmbsScaledByTwoHasExactlyTwiceTheLengths) {
 TEST(ConfigFile, StrokeLimitsAreRead) {
   auto parsed = parse_config(
       with_geometry(kCircles, "[geometry.stroke]\nmin_length = 130\nmax_length = 190.5\n"), "s");
-  ASSERT_TRUE(std::holds_alternative<Config>(parsed)) << std::get<ConfigError>(parsed).message;
-  const auto& stroke = std::get<Config>(parsed).geometry.stroke;
+  ASSERT_TRUE(parsed.ok()) << parsed.message();
+  const auto& stroke = parsed.value().geometry.stroke;
   ASSERT_TRUE(stroke.has_value());
   EXPECT_EQ(stroke->min_length, 130.0);
   EXPECT_EQ(stroke->max_length, 190.5);
@@ -131,9 +133,8 @@ TEST(ConfigFile, StrokeLimitsAreRead) {
 
 TEST(ConfigFile, AMissingFileIsNamed) {
   auto loaded = load_config_file("/nonexistent/tmbs.toml");
-  ASSERT_TRUE(std::holds_alternative<ConfigError>(loaded));
-  EXPECT_NE(std::get<ConfigError>(loaded).message.find("/nonexistent/tmbs.toml"),
-            std::string::npos);
+  ASSERT_TRUE(!loaded.ok());
+  EXPECT_NE(loaded.message().find("/nonexistent/tmbs.toml"), std::string::npos);
 }
 
 struct InvalidCase {
@@ -232,7 +233,8 @@ TEST(ConfigFile, AnyBytesGiveAConfigOrAMessage) {
       text[position(random)] = static_cast<char>(byte(random));
     }
     auto parsed = parse_config(text, "fuzz.toml");
-    if (const auto* error = std::get_if<ConfigError>(&parsed)) {
+    if (!parsed.ok()) {
+      const Error* error = &parsed.error();
       EXPECT_EQ(error->message.rfind("fuzz.toml", 0), 0u) << error->message;
     }
   }

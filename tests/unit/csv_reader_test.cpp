@@ -1,4 +1,4 @@
-#include "cli/csv_reader.hpp"
+#include "tmbs/io/csv_reader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/table_writer.hpp"
+#include "tmbs/io/table_writer.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::io {
 namespace {
 
 using Records = std::vector<std::vector<std::string>>;
@@ -185,9 +185,9 @@ TEST(ParseNumber, ParsesWholeFieldsOnly) {
 }
 
 }  // namespace
-}  // namespace tmbs::cli
+}  // namespace tmbs::io
 
-namespace tmbs::cli {
+namespace tmbs::io {
 namespace {
 
 TEST(CsvReader, AnyBytesGiveRecordsOrAnErrorAndAnEnd) {
@@ -219,4 +219,4 @@ TEST(CsvReader, AnyBytesGiveRecordsOrAnErrorAndAnEnd) {
 }
 
 }  // namespace
-}  // namespace tmbs::cli
+}  // namespace tmbs::io

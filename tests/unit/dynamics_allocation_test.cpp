@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "config/config.hpp"
-#include "sim/simulate.hpp"
 #include "tmbs/dynamics.hpp"
+#include "tmbs/platform.hpp"
+#include "tmbs/sim/simulate.hpp"
 
 namespace {
 std::atomic<long long> allocation_count{0};
@@ -42,7 +42,7 @@ namespace tmbs {
 namespace {
 
 TEST(DynamicsAllocation, StateDerivativeAndReportDoNotAllocate) {
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   const Vector6d force_lb = sim::report_forces_lb();
   const PlatformState state{Pose{Eigen::Vector3d(0.01, 0.02, 0.03), Eigen::Vector3d(1, 2, 3)},
                             Eigen::Vector3d(0.1, 0.2, 0.3), Eigen::Vector3d(1, 2, 3)};
@@ -59,7 +59,7 @@ TEST(DynamicsAllocation, StateDerivativeAndReportDoNotAllocate) {
 }
 
 TEST(DynamicsAllocation, ASimulationDoesNotAllocate) {
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   for (const sim::Integrator integrator :
        {sim::Integrator::kDormandPrince, sim::Integrator::kRungeKutta4}) {
     sim::SimulationOptions options;

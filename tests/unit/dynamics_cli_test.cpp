@@ -15,42 +15,22 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/dynamics_output.hpp"
-#include "cli/dynamics_plot.hpp"
-#include "config/config.hpp"
-#include "sim/simulate.hpp"
+#include "run_tmbs.hpp"
+#include "tmbs/cli/dynamics_output.hpp"
+#include "tmbs/cli/dynamics_plot.hpp"
+#include "tmbs/platform.hpp"
+#include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::cli {
 namespace {
 
-struct CommandRun {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+using tmbs::testing::read_file;
+using tmbs::testing::run_shell;
+using tmbs::testing::run_tmbs;
+using tmbs::testing::RunResult;
 
 std::string temp_path(const std::string& name) {
   return ::testing::TempDir() + "tmbs-dynamics-cli-" + std::to_string(::getpid()) + "-" + name;
-}
-
-/// Runs `prefix tmbs arguments` through the shell, capturing stdout and stderr.
-CommandRun run_tmbs(const std::string& arguments, const std::string& prefix = "") {
-  const std::string out_path = temp_path("stdout");
-  const std::string err_path = temp_path("stderr");
-  const std::string command = prefix + " '" + std::string(TMBS_EXECUTABLE) + "' " + arguments +
-                              " > '" + out_path + "' 2> '" + err_path + "'";
-  const int raw = std::system(command.c_str());
-  CommandRun run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out_path), read_file(err_path)};
-  std::remove(out_path.c_str());
-  std::remove(err_path.c_str());
-  return run;
 }
 
 std::vector<std::string> split(const std::string& text, char separator) {
@@ -75,10 +55,10 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
 bool same_number(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
 TEST(SimulateCommand, CsvAndJsonCarryEveryNumberExactly) {
-  const CommandRun csv = run_tmbs("simulate --format csv --end-time 0.5 --d-matrix");
+  const RunResult csv = run_tmbs("simulate --format csv --end-time 0.5 --d-matrix");
   ASSERT_EQ(csv.status, 0) << csv.err;
   const auto rows = csv_rows(csv.out);
-  const std::vector<Column> columns = simulate_columns(true);
+  const std::vector<io::Column> columns = simulate_columns(true);
   ASSERT_EQ(rows.size(), 11u + 1u);  // header and t = 0, 0.05, ..., 0.5
   ASSERT_EQ(rows[0].size(), columns.size());
   EXPECT_EQ(rows[0][0], "T [s]");
@@ -89,9 +69,9 @@ TEST(SimulateCommand, CsvAndJsonCarryEveryNumberExactly) {
   sim::SimulationOptions options;
   options.end_time_s = 0.5;
   options.with_decoupling = true;
-  std::vector<std::vector<Cell>> expected;
-  sim::simulate(config::default_config(), options, [&](const sim::Sample& sample) {
-    std::vector<Cell> cells;
+  std::vector<std::vector<io::Cell>> expected;
+  sim::simulate(default_platform(), options, [&](const sim::Sample& sample) {
+    std::vector<io::Cell> cells;
     simulate_cells(sample, true, cells);
     expected.push_back(cells);
   });
@@ -111,7 +91,7 @@ TEST(SimulateCommand, CsvAndJsonCarryEveryNumberExactly) {
     }
   }
 
-  const CommandRun json = run_tmbs("simulate --format json --end-time 0.5 --d-matrix");
+  const RunResult json = run_tmbs("simulate --format json --end-time 0.5 --d-matrix");
   ASSERT_EQ(json.status, 0) << json.err;
   const nlohmann::json parsed = nlohmann::json::parse(json.out);
   ASSERT_EQ(parsed.size(), expected.size());
@@ -126,7 +106,7 @@ TEST(SimulateCommand, CsvAndJsonCarryEveryNumberExactly) {
 }
 
 TEST(SimulateCommand, TheReportsRunStopsWithTheTimeAndTheReasonAndKeepsItsReports) {
-  const CommandRun run = run_tmbs("simulate --format text");
+  const RunResult run = run_tmbs("simulate --format text");
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("stopped at t = 2.378"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("base plane"), std::string::npos) << run.err;
@@ -139,10 +119,10 @@ TEST(SimulateCommand, TheReportsRunStopsWithTheTimeAndTheReasonAndKeepsItsReport
 }
 
 TEST(SimulateCommand, OutputToAPipeIsCsvUnlessAFormatIsGiven) {
-  const CommandRun run = run_tmbs("simulate --end-time 0.1");
+  const RunResult run = run_tmbs("simulate --end-time 0.1");
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out.rfind("T [s],L1 [in],L2 [in]", 0), 0u) << run.out;
-  const CommandRun hold = run_tmbs("hold");
+  const RunResult hold = run_tmbs("hold");
   EXPECT_EQ(hold.out.rfind("Q1 [lb],Q2 [lb]", 0), 0u) << hold.out;
 }
 
@@ -163,7 +143,7 @@ TEST(SimulateCommand, BadArgumentsAreUsageErrorsNamingTheArgument) {
         Case{"--stroke 170,150", "--stroke"},
         Case{"--format xml", "--format must be auto, text, csv or json"},
         Case{"--plot out.pdf", ".png or .svg"}}) {
-    const CommandRun run = run_tmbs(std::string("simulate ") + c.arguments);
+    const RunResult run = run_tmbs(std::string("simulate ") + c.arguments);
     EXPECT_EQ(run.status, 2) << c.arguments;
     EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << ": " << run.err;
     EXPECT_EQ(run.err.rfind("tmbs simulate: ", 0), 0u) << run.err;
@@ -172,14 +152,14 @@ TEST(SimulateCommand, BadArgumentsAreUsageErrorsNamingTheArgument) {
 }
 
 TEST(SimulateCommand, AnInitialStateOutsideTheModelIsReportedWithNoRows) {
-  const CommandRun run = run_tmbs("simulate --format csv --pose 0,0,0,0,0,-130");
+  const RunResult run = run_tmbs("simulate --format csv --pose 0,0,0,0,0,-130");
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("initial state is outside the model"), std::string::npos) << run.err;
   EXPECT_EQ(split(run.out, '\n').size(), 1u);  // the header only
 }
 
 TEST(HoldCommand, NeutralPoseGivesSixEqualForcesThatHoldThePlatform) {
-  const CommandRun run = run_tmbs("hold --format csv");
+  const RunResult run = run_tmbs("hold --format csv");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto rows = csv_rows(run.out);
   ASSERT_EQ(rows.size(), 2u);
@@ -195,7 +175,7 @@ TEST(HoldCommand, NeutralPoseGivesSixEqualForcesThatHoldThePlatform) {
   }
   // Those forces, given back to simulate, keep the platform at rest for a second (the drift
   // bound of the instability for 1 s is ~1e-13; 1e-9 in the shortest round-trip text).
-  const CommandRun rest = run_tmbs("simulate --format csv --end-time 1 --forces " + forces);
+  const RunResult rest = run_tmbs("simulate --format csv --end-time 1 --forces " + forces);
   ASSERT_EQ(rest.status, 0) << rest.err;
   const auto rest_rows = csv_rows(rest.out);
   for (std::size_t r = 1; r < rest_rows.size(); ++r) {
@@ -203,11 +183,11 @@ TEST(HoldCommand, NeutralPoseGivesSixEqualForcesThatHoldThePlatform) {
       EXPECT_NEAR(std::stod(rest_rows[r][c]), 160.00328676, 1e-8);
     }
   }
-  const CommandRun bad = run_tmbs("hold --pose 0,0,0,1,2");
+  const RunResult bad = run_tmbs("hold --pose 0,0,0,1,2");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--pose: expected 6 comma-separated numbers, found 5"), std::string::npos)
       << bad.err;
-  const CommandRun below = run_tmbs("hold --pose 0,0,0,0,0,-200");
+  const RunResult below = run_tmbs("hold --pose 0,0,0,0,0,-200");
   EXPECT_EQ(below.status, 2);
   EXPECT_NE(below.err.find("base plane"), std::string::npos) << below.err;
 }
@@ -221,8 +201,8 @@ TEST(HoldCommand, MassAndGravityComeFromTheConfigurationFile) {
   toml.replace(at, key.size(), "mass_dynamics = 96.0");
   const std::string path = temp_path("half-mass.toml");
   std::ofstream(path) << toml;
-  const CommandRun full = run_tmbs("hold --format csv");
-  const CommandRun half = run_tmbs("hold --format csv --config '" + path + "'");
+  const RunResult full = run_tmbs("hold --format csv");
+  const RunResult half = run_tmbs("hold --format csv --config '" + path + "'");
   ASSERT_EQ(half.status, 0) << half.err;
   const auto full_rows = csv_rows(full.out);
   const auto half_rows = csv_rows(half.out);
@@ -231,9 +211,9 @@ TEST(HoldCommand, MassAndGravityComeFromTheConfigurationFile) {
     EXPECT_NEAR(std::stod(half_rows[1][i]), 0.5 * std::stod(full_rows[1][i]), 1e-8);
   }
   // simulate reads the same file: with half the mass the report's forces lift it faster.
-  const CommandRun light = run_tmbs("simulate --format csv --end-time 0.1 --config '" + path + "'");
+  const RunResult light = run_tmbs("simulate --format csv --end-time 0.1 --config '" + path + "'");
   ASSERT_EQ(light.status, 0) << light.err;
-  const CommandRun heavy = run_tmbs("simulate --format csv --end-time 0.1");
+  const RunResult heavy = run_tmbs("simulate --format csv --end-time 0.1");
   const auto light_rows = csv_rows(light.out);
   const auto heavy_rows = csv_rows(heavy.out);
   const std::size_t z_column = 1 + 18 + 6 + 2;  // T, L, DL, LD, EU, EUD, X, Y, Z
@@ -247,7 +227,7 @@ TEST(SimulateCommand, PlotsArePicturesWithContent) {
     GTEST_SKIP() << "gnuplot is not installed";
   }
   const std::string png = temp_path("plot.png");
-  const CommandRun run_png = run_tmbs("simulate --end-time 1 --format csv --plot '" + png + "'");
+  const RunResult run_png = run_tmbs("simulate --end-time 1 --format csv --plot '" + png + "'");
   EXPECT_EQ(run_png.status, 0) << run_png.err;
   const std::string png_bytes = read_file(png);
   ASSERT_GT(png_bytes.size(), 20000u);  // four panels of curves, axes and labels
@@ -256,7 +236,7 @@ TEST(SimulateCommand, PlotsArePicturesWithContent) {
   std::remove(png.c_str());
 
   const std::string svg = temp_path("plot.svg");
-  const CommandRun run_svg = run_tmbs("simulate --end-time 1 --format csv --plot '" + svg + "'");
+  const RunResult run_svg = run_tmbs("simulate --end-time 1 --format csv --plot '" + svg + "'");
   EXPECT_EQ(run_svg.status, 0) << run_svg.err;
   const std::string svg_text = read_file(svg);
   EXPECT_NE(svg_text.find("<svg"), std::string::npos);
@@ -267,8 +247,10 @@ TEST(SimulateCommand, PlotsArePicturesWithContent) {
 
 TEST(SimulateCommand, WithoutGnuplotTheDataAreStillWrittenAndTheMessageSaysWhy) {
   const std::string png = temp_path("no-gnuplot.png");
-  const CommandRun run = run_tmbs("simulate --end-time 1 --format csv --plot '" + png + "'",
-                                  "/usr/bin/env PATH=/nonexistent-tmbs-directory");
+  const RunResult run = run_shell(
+      "/usr/bin/env PATH=/nonexistent-tmbs-directory {tmbs} simulate --end-time 1 "
+      "--format csv --plot '" +
+      png + "'");
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("gnuplot was not found on PATH"), std::string::npos) << run.err;
   EXPECT_EQ(split(run.out, '\n').size(), 22u);  // header and 21 reports, all there

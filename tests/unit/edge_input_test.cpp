@@ -14,9 +14,9 @@
 #include <string>
 #include <variant>
 
-#include "config/config.hpp"
-#include "menu/list_directed.hpp"
-#include "menu/menu.hpp"
+#include "tmbs/config/config.hpp"
+#include "tmbs/menu/list_directed.hpp"
+#include "tmbs/menu/menu.hpp"
 
 namespace tmbs::menu {
 namespace {
@@ -30,8 +30,7 @@ struct Session {
 Session run(std::istream& in, bool interactive) {
   std::ostringstream out;
   std::ostringstream err;
-  MenuOptions options{
-      .config = config::default_config(), .pauses = false, .interactive = interactive};
+  MenuOptions options{.config = default_platform(), .pauses = false, .interactive = interactive};
   const int status = run_menu(in, out, err, options);
   return {status, out.str(), err.str()};
 }
@@ -182,9 +181,8 @@ TEST(EdgeConfig, ATenMegabyteConfigurationFileIsRefusedAfterItsFirstMegabyte) {
   }
   const auto result = config::load_config_file(path);
   std::remove(path.c_str());
-  ASSERT_TRUE(std::holds_alternative<config::ConfigError>(result));
-  EXPECT_EQ(std::get<config::ConfigError>(result).message,
-            "configuration file \"" + path + "\" is larger than 1048576 bytes");
+  ASSERT_TRUE(!result.ok());
+  EXPECT_EQ(result.message(), "configuration file \"" + path + "\" is larger than 1048576 bytes");
 }
 
 TEST(EdgeConfig, AnAbsurdValueInAConfigurationIsRefusedByKey) {
@@ -205,8 +203,8 @@ TEST(EdgeConfig, AnAbsurdValueInAConfigurationIsRefusedByKey) {
     const auto line =
         1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
     const auto result = config::parse_config(changed, "edge.toml");
-    ASSERT_TRUE(std::holds_alternative<config::ConfigError>(result));
-    const std::string& message = std::get<config::ConfigError>(result).message;
+    ASSERT_TRUE(!result.ok());
+    const std::string& message = result.message();
     EXPECT_EQ(message.rfind("edge.toml:" + std::to_string(line) + ": not valid TOML", 0), 0U)
         << message;
     EXPECT_NE(message.find("1e309"), std::string::npos) << message;
@@ -216,9 +214,8 @@ TEST(EdgeConfig, AnAbsurdValueInAConfigurationIsRefusedByKey) {
     std::string changed = text;
     changed.replace(changed.find(key), key.size(), "hgt = " + value);
     const auto result = config::parse_config(changed, "edge.toml");
-    ASSERT_TRUE(std::holds_alternative<config::ConfigError>(result)) << value;
-    EXPECT_NE(std::get<config::ConfigError>(result).message.find("hgt"), std::string::npos)
-        << value << ": " << std::get<config::ConfigError>(result).message;
+    ASSERT_TRUE(!result.ok()) << value;
+    EXPECT_NE(result.message().find("hgt"), std::string::npos) << value << ": " << result.message();
   }
 }
 

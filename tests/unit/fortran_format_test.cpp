@@ -1,7 +1,7 @@
 // Fw.d, Ew.d and Iw against gfortran 12's output for the same values (PRINT '(F12.4)', ...),
 // and the port's one departure: a field widens instead of filling with asterisks.
 
-#include "menu/fortran_format.hpp"
+#include "tmbs/menu/fortran_format.hpp"
 
 #include <cmath>
 #include <limits>

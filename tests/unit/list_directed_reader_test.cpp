@@ -1,7 +1,7 @@
 // The list-directed reader: the input rules of the original program, with the cases whose
 // answers were checked against gfortran 12 (`READ(*,*) A(1:6)` with A preset to -1).
 
-#include "menu/list_directed.hpp"
+#include "tmbs/menu/list_directed.hpp"
 
 #include <array>
 #include <limits>

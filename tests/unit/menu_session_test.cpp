@@ -2,7 +2,7 @@
 // stopping from a pipe, end of input, prompts flushed before every read, singular matrices
 // reported in words, CONTRAVES (1) inverting CONTRAVES (2), and arbitrary bytes.
 
-#include "menu/menu.hpp"
+#include "tmbs/menu/menu.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -15,9 +15,9 @@
 
 #include <gtest/gtest.h>
 
-#include "config/config.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
+#include "tmbs/platform.hpp"
 
 namespace tmbs::menu {
 namespace {
@@ -29,7 +29,7 @@ struct Session {
 };
 
 Session run(const std::string& input, bool interactive, bool pauses = false,
-            const config::Config& config = config::default_config()) {
+            const Platform& config = default_platform()) {
   std::istringstream in(input);
   std::ostringstream out;
   std::ostringstream err;
@@ -149,7 +149,7 @@ TEST(MenuSession, PromptsAreFlushedBeforeEveryRead) {
   std::istream in(&in_buffer);
   std::ostream out(&out_buffer);
   std::ostringstream err;
-  MenuOptions options{.config = config::default_config(), .pauses = true, .interactive = true};
+  MenuOptions options{.config = default_platform(), .pauses = true, .interactive = true};
   EXPECT_EQ(run_menu(in, out, err, options), 0);
   EXPECT_EQ(in_buffer.unflushed_reads, 0);
   const std::vector<std::string> expected = {
@@ -165,8 +165,8 @@ TEST(MenuSession, PromptsAreFlushedBeforeEveryRead) {
 
 /// A platform whose six platform joints are all at its origin: S has no angular part and T
 /// no angular columns, so both are singular everywhere.
-config::Config collapsed_platform() {
-  config::Config config = config::default_config();
+Platform collapsed_platform() {
+  Platform config = default_platform();
   config.geometry.p_PoPi_P.setZero();
   return config;
 }
@@ -193,7 +193,7 @@ TEST(MenuSession, TheToleranceCapIsReported) {
   std::istringstream in("5\n6*170\n2\n6*1e-300\n6\n");
   std::ostringstream out;
   std::ostringstream err;
-  MenuOptions options{.config = config::default_config(), .pauses = false, .interactive = false};
+  MenuOptions options{.config = default_platform(), .pauses = false, .interactive = false};
   options.tolerance_iteration_cap = 3;
   EXPECT_EQ(run_menu(in, out, err, options), 0);
   EXPECT_NE(out.str().find("NOT MET IN 3 ITERATIONS"), std::string::npos);
@@ -240,7 +240,7 @@ TEST(MenuSession, ContravesOneInvertsContravesTwo) {
   const double given[6] = {0.01, -0.02, 0.03, 1.5, -2, 2.5};
   // The actuator rates went through F9.2 (half a unit 0.005 each), so a degree rate may be
   // off by 0.005 times the absolute row sum of S^-1, plus half a unit of F9.3.
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   Vector6d dof;
   dof << 0.1, -0.05, 0.2, 5, -3, 10;
   const RateMatrices m =

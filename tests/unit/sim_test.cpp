@@ -1,4 +1,4 @@
-#include "sim/simulate.hpp"
+#include "tmbs/sim/simulate.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -7,16 +7,16 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "config/config.hpp"
 #include "eigen_testing.hpp"
 #include "tmbs/dynamics.hpp"
+#include "tmbs/platform.hpp"
 
 namespace tmbs::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::vector<Sample> run(const config::Config& config, const SimulationOptions& options,
+std::vector<Sample> run(const Platform& config, const SimulationOptions& options,
                         SimulationResult* result_out = nullptr) {
   std::vector<Sample> samples;
   const SimulationResult result =
@@ -28,8 +28,8 @@ std::vector<Sample> run(const config::Config& config, const SimulationOptions& o
 }
 
 /// The platform with gravity off (a free body).
-config::Config free_body(const Eigen::Vector3d& inertia_P) {
-  config::Config config = config::default_config();
+Platform free_body(const Eigen::Vector3d& inertia_P) {
+  Platform config = default_platform();
   config.mass.gravity = 0.0;
   config.mass.inertia_P = inertia_P;
   return config;
@@ -37,7 +37,7 @@ config::Config free_body(const Eigen::Vector3d& inertia_P) {
 
 /// The largest real eigenvalue of the linearised equations of motion at rest at a pose
 /// (central differences of the core's state derivative), the growth rate of the fastest mode.
-double fastest_growth_rate(const config::Config& config, const Vector6d& force_lb) {
+double fastest_growth_rate(const Platform& config, const Vector6d& force_lb) {
   Eigen::Matrix<double, kStateSize, kStateSize> J;
   const auto f = [&](const Vector12d& x) {
     return state_derivative_vector(config.geometry, config.mass, DynamicsModel{}, force_lb, x);
@@ -53,7 +53,7 @@ double fastest_growth_rate(const config::Config& config, const Vector6d& force_l
 }
 
 TEST(Simulate, HoldingForcesKeepThePlatformAtRest) {
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   const HoldForces hold = hold_forces(config.geometry, config.mass, Pose::neutral());
   ASSERT_EQ(hold.status, Status::kOk);
   // Constant forces make the rest pose unstable (legs that push harder as they lean): the
@@ -99,7 +99,7 @@ TEST(Simulate, FreeSpinConservesEnergyAndAngularMomentum) {
   // angular momentum R I w (base frame, a vector) are constants of the motion.
   for (const Eigen::Vector3d& inertia_P :
        {Eigen::Vector3d(59000.0, 59000.0, 118000.0), Eigen::Vector3d(50000.0, 70000.0, 118000.0)}) {
-    const config::Config config = free_body(inertia_P);
+    const Platform config = free_body(inertia_P);
     SimulationOptions options;
     options.force_lb.setZero();
     options.end_time_s = 3.0;
@@ -134,7 +134,7 @@ TEST(Simulate, FreeSpinConservesEnergyAndAngularMomentum) {
 }
 
 TEST(Simulate, SpinAboutAPrincipalAxisStaysAboutThatAxis) {
-  const config::Config config = free_body(Eigen::Vector3d(50000.0, 70000.0, 118000.0));
+  const Platform config = free_body(Eigen::Vector3d(50000.0, 70000.0, 118000.0));
   struct Case {
     Eigen::Vector3d w_BP_P;
     int axis;
@@ -174,7 +174,7 @@ auto five_point(const std::vector<Sample>& s, std::size_t k, std::size_t stride,
 }
 
 TEST(Simulate, ReportedRatesAreTheDerivativesOfTheReportedValues) {
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   SimulationOptions options;
   options.end_time_s = 0.6;  // the report's run, through its fastest tipping
   options.communication_interval_s = 1e-3;
@@ -238,7 +238,7 @@ struct Probe {
 
 std::vector<Probe> report_run_at(const SimulationOptions& options) {
   std::vector<Probe> probes;
-  simulate(config::default_config(), options, [&probes](const Sample& sample) {
+  simulate(default_platform(), options, [&probes](const Sample& sample) {
     for (const double t : {0.1, 0.2, 0.4}) {
       if (sample.time_s == t) {
         probes.push_back({t, to_vector(sample.state)});
@@ -289,7 +289,7 @@ TEST(Simulate, ReportRunConvergesAcrossIntegratorsAndTolerances) {
 }
 
 TEST(Simulate, ReportRunRisesTipsAndStopsCleanlyWhenTheOriginReachesTheBase) {
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   const SimulationOptions options;  // the report's run: 5 s, reports every 0.05 s
   SimulationResult result;
   const std::vector<Sample> samples = run(config, options, &result);
@@ -339,7 +339,7 @@ TEST(Simulate, ReportRunRisesTipsAndStopsCleanlyWhenTheOriginReachesTheBase) {
 }
 
 TEST(Simulate, StopsAtStrokeLimitsAndAtTheEulerLimit) {
-  config::Config config = config::default_config();
+  Platform config = default_platform();
   config.geometry.stroke = StrokeLimits{150.0, 175.0};
   SimulationOptions options;
   SimulationResult result;
@@ -353,7 +353,7 @@ TEST(Simulate, StopsAtStrokeLimitsAndAtTheEulerLimit) {
   EXPECT_LT(margin, 1e-9);
   EXPECT_GT(result.report_count, 1);
 
-  config = config::default_config();
+  config = default_platform();
   options.limits.max_abs_euler_y_rad = 2.0 * kPi / 180.0;
   samples = run(config, options, &result);
   ASSERT_EQ(result.status, Status::kEulerSingularity);
@@ -364,7 +364,7 @@ TEST(Simulate, StopsAtStrokeLimitsAndAtTheEulerLimit) {
 }
 
 TEST(Simulate, InvalidOptionsAndStatesAreRefusedWithAMessage) {
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   SimulationOptions options;
   options.communication_interval_s = 0.0;
   EXPECT_NE(validate(config, options).find("communication interval"), std::string::npos);
@@ -401,7 +401,7 @@ TEST(Simulate, StepCapEndsARunThatWouldTakeTooLong) {
   SimulationOptions options;
   options.max_steps = 10;
   SimulationResult result;
-  run(config::default_config(), options, &result);
+  run(default_platform(), options, &result);
   EXPECT_EQ(result.status, Status::kNotConverged);
   EXPECT_EQ(result.step_count, 10);
   EXPECT_NE(describe_stop(result, options).find("cap"), std::string::npos);
@@ -413,7 +413,7 @@ TEST(Simulate, EndTimeOffTheGridIsReportedToo) {
   options.communication_interval_s = 0.1;
   for (const Integrator integrator : {Integrator::kDormandPrince, Integrator::kRungeKutta4}) {
     options.integrator = integrator;
-    const std::vector<Sample> samples = run(config::default_config(), options);
+    const std::vector<Sample> samples = run(default_platform(), options);
     ASSERT_EQ(samples.size(), 5u);
     EXPECT_EQ(samples[3].time_s, 0.3);
     EXPECT_EQ(samples[4].time_s, 0.33);

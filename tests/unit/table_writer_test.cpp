@@ -1,4 +1,4 @@
-#include "cli/table_writer.hpp"
+#include "tmbs/io/table_writer.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/csv_reader.hpp"
+#include "tmbs/io/csv_reader.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::io {
 namespace {
 
 /// Writes rows with a TableWriter into a string.
@@ -163,4 +163,4 @@ TEST(TableWriter, ParsesFormatNames) {
 }
 
 }  // namespace
-}  // namespace tmbs::cli
+}  // namespace tmbs::io

@@ -1,17 +1,19 @@
+// tmbs menu (and tmbs alone): the ported TMBS_KINEMATICS menu on standard input and output.
+
 #include <unistd.h>
 
 #include <iostream>
 #include <memory>
 
-#include "cli/commands.hpp"
-#include "menu/menu.hpp"
+#include "tmbs/cli/commands.hpp"
+#include "tmbs/menu/menu.hpp"
 
 namespace tmbs::cli {
 namespace {
 
 int run_menu_with(const CommandContext& context, bool pauses) {
   menu::MenuOptions options{
-      .config = context.config,
+      .config = context.platform,
       .pauses = pauses,
       .interactive = ::isatty(STDIN_FILENO) == 1,
   };
@@ -24,6 +26,9 @@ void add_menu_command(CLI::App& app, CommandContext& context) {
   auto* menu = app.add_subcommand("menu", "The TMBS_KINEMATICS menu (the default)");
   auto no_pause = std::make_shared<bool>(false);
   menu->add_flag("--no-pause", *no_pause, "Skip the HIT RETURN TO CONTINUE pauses");
+  // `tmbs menu --config F` as well as `tmbs --config F menu`
+  menu->add_option("--config", context.config_path,
+                   "TOML file with the platform's geometry and mass properties");
   menu->callback([&context, no_pause] {
     const bool pauses = !*no_pause;
     context.run = [pauses](const CommandContext& ctx) { return run_menu_with(ctx, pauses); };

@@ -8,9 +8,9 @@
 #include <functional>
 #include <string>
 
-#include "config/config.hpp"
 #include "tmbs/dynamics.hpp"
 #include "tmbs/notation.hpp"
+#include "tmbs/platform.hpp"
 #include "tmbs/status.hpp"
 
 namespace tmbs::sim {
@@ -45,7 +45,7 @@ inline constexpr double kMaxReports = 1e7;
 inline constexpr double kMaxRk4Steps = 1e8;
 
 /// An empty string if the options are valid, else a message naming what is wrong.
-std::string validate(const config::Config& config, const SimulationOptions& options);
+std::string validate(const Platform& config, const SimulationOptions& options);
 
 /// One report: the instant, the state and the quantities of Figure 5-5.
 struct Sample {
@@ -78,7 +78,7 @@ struct SimulationResult {
 /// leaving is bracketed by bisection on the integrator's own interpolant (Dormand-Prince) or
 /// on shortened steps (Runge-Kutta 4) to within a few ulps of the time, and the run stops with
 /// the reports so far. Reports are only made of states inside the model.
-SimulationResult simulate(const config::Config& config, const SimulationOptions& options,
+SimulationResult simulate(const Platform& config, const SimulationOptions& options,
                           const ReportObserver& observer);
 
 /// A message for a run that did not reach its end time, e.g. "stopped at t = 0.91 s: ...".

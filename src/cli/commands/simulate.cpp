@@ -1,41 +1,29 @@
-// `tmbs simulate` and `tmbs hold`: the report's dynamics program (section 5.9) and the
-// forces that hold the platform at rest.
+// tmbs simulate: the report's dynamics program (section 5.9), the platform driven by six
+// constant actuator forces, reported at the communication instants.
 
-#include <unistd.h>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
+#include <numbers>
 #include <span>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "cli/batch_input.hpp"
-#include "cli/commands.hpp"
-#include "cli/dynamics_output.hpp"
-#include "cli/dynamics_plot.hpp"
-#include "cli/table_writer.hpp"
-#include "sim/simulate.hpp"
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/commands.hpp"
+#include "tmbs/cli/dynamics_output.hpp"
+#include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/dynamics.hpp"
+#include "tmbs/io/numbers.hpp"
+#include "tmbs/io/table_writer.hpp"
+#include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::cli {
 namespace {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
-
-/// Parses `count` comma-separated finite numbers (the batch commands' rules); an empty
-/// string, or the message naming the option.
-std::string parse_numbers(const std::string& text, const char* option, std::size_t count,
-                          double* values) {
-  std::string error;
-  if (!parse_values(text, option, std::span<double>(values, count), error)) {
-    return error;
-  }
-  return {};
-}
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 struct SimulateArguments {
   std::string forces;
@@ -55,56 +43,43 @@ struct SimulateArguments {
   bool with_d = false;
 };
 
-struct HoldArguments {
-  std::string pose;
-  std::string format = "auto";
-};
-
-int usage_error(std::string_view command, const std::string& message) {
-  fmt::print(stderr, "tmbs {}: {}\n", command, message);
-  return kExitUsage;
-}
-
-/// --format: "auto" is text on a terminal and CSV otherwise, as for the batch commands.
-bool output_format(const std::string& name, OutputFormat& format) {
-  if (name == "auto") {
-    format = ::isatty(STDOUT_FILENO) == 1 ? OutputFormat::kText : OutputFormat::kCsv;
-    return true;
-  }
-  return parse_output_format(name, format);
-}
-
-/// The forces, initial state, integrator ... of the arguments; an empty string or the error.
-std::string simulation_options(const SimulateArguments& arguments, config::Config& config,
-                               sim::SimulationOptions& options) {
+/// The forces, initial state, integrator ... of the arguments, or what is wrong with them.
+Result<void> simulation_options(const SimulateArguments& arguments, Platform& config,
+                                sim::SimulationOptions& options) {
   if (!arguments.forces.empty()) {
-    if (auto error = parse_numbers(arguments.forces, "--forces", 6, options.force_lb.data());
-        !error.empty()) {
-      return error;
+    if (auto parsed = io::parse_values(arguments.forces, "--forces",
+                                       std::span<double>(options.force_lb.data(), 6));
+        !parsed) {
+      return parsed.error();
     }
   }
   if (!arguments.pose.empty()) {
     Vector6d pose;
-    if (auto error = parse_numbers(arguments.pose, "--pose", 6, pose.data()); !error.empty()) {
-      return error;
+    if (auto parsed = io::parse_values(arguments.pose, "--pose", std::span<double>(pose.data(), 6));
+        !parsed) {
+      return parsed.error();
     }
     options.initial.pose = Pose::from_vector(pose);
   }
   if (!arguments.rates.empty()) {
     Vector6d rates;
-    if (auto error = parse_numbers(arguments.rates, "--rates", 6, rates.data()); !error.empty()) {
-      return error;
+    if (auto parsed =
+            io::parse_values(arguments.rates, "--rates", std::span<double>(rates.data(), 6));
+        !parsed) {
+      return parsed.error();
     }
     options.initial.w_BP_P = rates.head<3>();
     options.initial.v_BPo_B = rates.tail<3>();
   }
   if (!arguments.stroke.empty()) {
     double limits[2];
-    if (auto error = parse_numbers(arguments.stroke, "--stroke", 2, limits); !error.empty()) {
-      return error;
+    if (auto parsed = io::parse_values(arguments.stroke, "--stroke", std::span<double>(limits, 2));
+        !parsed) {
+      return parsed.error();
     }
     if (!(limits[0] > 0.0 && limits[0] < limits[1])) {
-      return fmt::format("--stroke MIN,MAX needs 0 < MIN < MAX (got {},{})", limits[0], limits[1]);
+      return Error{
+          fmt::format("--stroke MIN,MAX needs 0 < MIN < MAX (got {},{})", limits[0], limits[1])};
     }
     config.geometry.stroke = StrokeLimits{limits[0], limits[1]};
   }
@@ -113,7 +88,8 @@ std::string simulation_options(const SimulateArguments& arguments, config::Confi
   } else if (arguments.integrator == "rk4") {
     options.integrator = sim::Integrator::kRungeKutta4;
   } else {
-    return fmt::format("--integrator must be dopri5 or rk4 (got \"{}\")", arguments.integrator);
+    return Error{
+        fmt::format("--integrator must be dopri5 or rk4 (got \"{}\")", arguments.integrator)};
   }
   options.end_time_s = arguments.end_time_s;
   options.communication_interval_s = arguments.interval_s;
@@ -122,24 +98,22 @@ std::string simulation_options(const SimulateArguments& arguments, config::Confi
   options.rk4_max_step_s = arguments.step_s;
   if (!std::isfinite(arguments.max_euy_deg) || !(arguments.max_euy_deg > 0.0) ||
       !(arguments.max_euy_deg < 90.0)) {
-    return fmt::format("--max-euy must lie strictly between 0 and 90 deg (got {})",
-                       arguments.max_euy_deg);
+    return Error{fmt::format("--max-euy must lie strictly between 0 and 90 deg (got {})",
+                             arguments.max_euy_deg)};
   }
   options.limits.max_abs_euler_y_rad = arguments.max_euy_deg * kRadPerDeg;
   options.model.gyroscopic = !arguments.no_gyroscopic;
   options.with_decoupling = arguments.with_d;
   if (auto error = sim::validate(config, options); !error.empty()) {
-    return error;
+    return Error{error};
   }
-  return {};
+  return success();
 }
 
 int run_simulate(const CommandContext& context, const SimulateArguments& arguments) {
-  OutputFormat format = OutputFormat::kText;
-  if (!output_format(arguments.format, format)) {
-    return usage_error("simulate", fmt::format("--format must be auto, text, csv or json (got "
-                                               "\"{}\")",
-                                               arguments.format));
+  const Result<io::OutputFormat> format = choose_format(arguments.format);
+  if (!format) {
+    return usage_error("simulate", format.message());
   }
   std::optional<PlotFormat> plot_format;
   if (!arguments.plot.empty()) {
@@ -150,10 +124,10 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
                                      arguments.plot));
     }
   }
-  config::Config config = context.config;
+  Platform config = context.platform;
   sim::SimulationOptions options;
-  if (auto error = simulation_options(arguments, config, options); !error.empty()) {
-    return usage_error("simulate", error);
+  if (auto valid = simulation_options(arguments, config, options); !valid) {
+    return usage_error("simulate", valid.message());
   }
 
   PlotData plot_data;
@@ -165,8 +139,8 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   int status = kExitOk;
   sim::SimulationResult result;
   {
-    TableWriter writer(stdout, format, simulate_columns(options.with_decoupling));
-    std::vector<Cell> cells;
+    io::TableWriter writer(stdout, *format, simulate_columns(options.with_decoupling));
+    std::vector<io::Cell> cells;
     result = sim::simulate(config, options, [&](const sim::Sample& sample) {
       simulate_cells(sample, options.with_decoupling, cells);
       writer.write_row(cells);
@@ -205,42 +179,6 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   return status;
 }
 
-int run_hold(const CommandContext& context, const HoldArguments& arguments) {
-  OutputFormat format = OutputFormat::kText;
-  if (!output_format(arguments.format, format)) {
-    return usage_error("hold", fmt::format("--format must be auto, text, csv or json (got \"{}\")",
-                                           arguments.format));
-  }
-  Vector6d pose_vector = Vector6d::Zero();
-  if (!arguments.pose.empty()) {
-    if (auto error = parse_numbers(arguments.pose, "--pose", 6, pose_vector.data());
-        !error.empty()) {
-      return usage_error("hold", error);
-    }
-  }
-  const config::Config& config = context.config;
-  const Pose pose = Pose::from_vector(pose_vector);
-  if (config.geometry.hgt + pose.offset.z() <= 0.0) {
-    return usage_error(
-        "hold",
-        fmt::format(
-            "the pose puts the platform origin at or below the base plane (HGT + Z = {} in)",
-            config.geometry.hgt + pose.offset.z()));
-  }
-  const HoldForces hold = hold_forces(config.geometry, config.mass, pose);
-  if (hold.status != Status::kOk) {
-    fmt::print(stderr,
-               "tmbs hold: the actuators cannot hold the platform at this pose: {} (the "
-               "wrench matrix W of Eq 12-15 has reciprocal condition {:.3g})\n",
-               describe(hold.status), hold.reciprocal_condition);
-    return kExitSomeRowsFailed;
-  }
-  TableWriter writer(stdout, format, hold_columns());
-  writer.write_row(hold_cells(hold));
-  writer.finish();
-  return kExitOk;
-}
-
 constexpr const char* kSimulateColumnsHelp =
     "Columns: T [s]; L1..L6 actuator lengths [in]; DL1..DL6 = L - DNEUTRAL [in]; LD1..LD6 "
     "actuator rates S [w; v] [in/s]; EUx EUy EUz Euler angles [rad]; EUxD EUyD EUzD their "
@@ -256,7 +194,7 @@ constexpr const char* kSimulateColumnsHelp =
 
 }  // namespace
 
-void add_dynamics_commands(CLI::App& app, CommandContext& context) {
+void add_simulate_command(CLI::App& app, CommandContext& context) {
   auto simulate_arguments = std::make_shared<SimulateArguments>();
   auto* simulate = app.add_subcommand(
       "simulate",
@@ -298,40 +236,14 @@ void add_dynamics_commands(CLI::App& app, CommandContext& context) {
                        "Stop when an actuator length leaves MIN,MAX [in] (default: the "
                        "configuration's limits, if any)");
   simulate->add_flag("--d-matrix", s.with_d, "Add the decoupling matrix D (Eq 40-43)");
-  simulate->add_option("-f,--format", s.format,
-                       "Output format: text, csv or json (default: text on a terminal, csv "
-                       "otherwise)");
-  simulate->add_option("--config", context.config_path,
-                       "TOML file with the platform's geometry and mass properties (default: "
-                       "the report's TMBS)");
+  add_format_option(simulate, s.format);
+  add_config_option(simulate, context);
   simulate->add_option("--plot", s.plot,
                        "Also draw lengths, rates, position and angles with gnuplot into "
                        "FILE.png or FILE.svg");
   simulate->callback([&context, simulate_arguments] {
     context.run = [simulate_arguments](const CommandContext& ctx) {
       return run_simulate(ctx, *simulate_arguments);
-    };
-  });
-
-  auto hold_arguments = std::make_shared<HoldArguments>();
-  auto* hold = app.add_subcommand(
-      "hold",
-      "The six actuator forces that hold the platform at rest at a pose against its weight "
-      "(Eq 12-15 solved for Q), with the pose's actuator lengths");
-  hold->footer(
-      "Columns: Q1..Q6 [lb], L1..L6 [in], DL1..DL6 = L - DNEUTRAL [in]. Exit status 0, 1 when "
-      "the wrench matrix is singular at the pose, 2 for a usage error.");
-  hold->add_option("--pose", hold_arguments->pose,
-                   "Pose EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
-  hold->add_option("-f,--format", hold_arguments->format,
-                   "Output format: text, csv or json (default: text on a terminal, csv "
-                   "otherwise)");
-  hold->add_option("--config", context.config_path,
-                   "TOML file with the platform's geometry and mass properties (default: the "
-                   "report's TMBS)");
-  hold->callback([&context, hold_arguments] {
-    context.run = [hold_arguments](const CommandContext& ctx) {
-      return run_hold(ctx, *hold_arguments);
     };
   });
 }

@@ -1,25 +1,12 @@
-#include "cli/batch_input.hpp"
+#include "tmbs/io/batch_input.hpp"
 
 #include <cerrno>
 #include <cstring>
 
 #include <fmt/format.h>
 
-namespace tmbs::cli {
+namespace tmbs::io {
 namespace {
-
-std::string describe_failure(NumberParse result, std::string_view field) {
-  switch (result) {
-    case NumberParse::kEmpty:
-      return "is empty";
-    case NumberParse::kNonFinite:
-      return fmt::format("\"{}\" is not a finite number", field);
-    case NumberParse::kNotANumber:
-    case NumberParse::kOk:
-      break;
-  }
-  return fmt::format("\"{}\" is not a number", field);
-}
 
 std::string source_name(const std::string& path) {
   return path == "-" ? std::string("standard input") : "\"" + path + "\"";
@@ -35,43 +22,8 @@ std::string titles_of(const CsvHeader& header) {
 
 }  // namespace
 
-bool parse_values(std::string_view text, std::string_view option, std::span<double> values,
-                  std::string& error) {
-  std::size_t count = 0;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    const std::string_view field = text.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-    if (count < values.size()) {
-      const NumberParse result = parse_number(field, values[count]);
-      if (result != NumberParse::kOk) {
-        error = fmt::format("{}: value {} {}", option, count + 1, describe_failure(result, field));
-        return false;
-      }
-    }
-    ++count;
-    if (comma == std::string_view::npos) {
-      break;
-    }
-    start = comma + 1;
-  }
-  if (count != values.size()) {
-    error = fmt::format("{}: expected {} comma-separated numbers, found {}", option, values.size(),
-                        count);
-    return false;
-  }
-  return true;
-}
-
-bool parse_vector6(std::string_view text, std::string_view option, Vector6d& values,
-                   std::string& error) {
-  return parse_values(text, option, std::span<double>(values.data(), 6), error);
-}
-
-std::unique_ptr<BatchInput> BatchInput::open(const std::string& path,
-                                             std::span<const InputGroup> groups,
-                                             std::string& error) {
+Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
+                                                     std::span<const InputGroup> groups) {
   std::unique_ptr<BatchInput> input(new BatchInput());
   input->groups_.assign(groups.begin(), groups.end());
   input->group_columns_.resize(groups.size());
@@ -79,8 +31,7 @@ std::unique_ptr<BatchInput> BatchInput::open(const std::string& path,
   if (path.empty()) {
     for (const InputGroup& group : groups) {
       if (!group.value) {
-        error = fmt::format("give {} or --input FILE", group.option);
-        return nullptr;
+        return Error{fmt::format("give {} or --input FILE", group.option)};
       }
     }
     return input;
@@ -90,21 +41,18 @@ std::unique_ptr<BatchInput> BatchInput::open(const std::string& path,
   } else {
     input->file_ = std::fopen(path.c_str(), "rb");
     if (input->file_ == nullptr) {
-      error = fmt::format("cannot open input \"{}\": {}", path, std::strerror(errno));
-      return nullptr;
+      return Error{fmt::format("cannot open input \"{}\": {}", path, std::strerror(errno))};
     }
     input->owns_file_ = true;
   }
   input->reader_ = std::make_unique<CsvReader>(input->file_);
   const CsvReadStatus status = input->reader_->next();
   if (status == CsvReadStatus::kError) {
-    error = fmt::format("input {}: {}", source_name(path), input->reader_->error());
-    return nullptr;
+    return Error{fmt::format("input {}: {}", source_name(path), input->reader_->error())};
   }
   if (status == CsvReadStatus::kEnd) {
-    error = fmt::format("input {}: no header row (the first row names the columns, e.g. {})",
-                        source_name(path), fmt::join(groups.front().columns, ","));
-    return nullptr;
+    return Error{fmt::format("input {}: no header row (the first row names the columns, e.g. {})",
+                             source_name(path), fmt::join(groups.front().columns, ","))};
   }
   input->header_ = CsvHeader(input->reader_->fields());
   const CsvHeader& header = input->header_;
@@ -117,29 +65,26 @@ std::unique_ptr<BatchInput> BatchInput::open(const std::string& path,
     }
     if (found == 0) {
       if (!group.value) {
-        error = fmt::format(
+        return Error{fmt::format(
             "input {}: the header has no column {} (columns {} are needed, or {}); found: {}",
             source_name(path), group.columns.front(), fmt::join(group.columns, ","), group.option,
-            titles_of(header));
-        return nullptr;
+            titles_of(header))};
       }
       continue;
     }
     if (group.value) {
-      error = fmt::format("input {} has columns {} and {} is given too: give one or the other",
-                          source_name(path), fmt::join(group.columns, ","), group.option);
-      return nullptr;
+      return Error{fmt::format("input {} has columns {} and {} is given too: give one or the other",
+                               source_name(path), fmt::join(group.columns, ","), group.option)};
     }
     for (std::size_t k = 0; k < 6; ++k) {
       const std::string_view name = group.columns[k];
       const auto column = header.find(name);
       if (!column) {
-        error = fmt::format("input {}: the header has no column {}", source_name(path), name);
-        return nullptr;
+        return Error{fmt::format("input {}: the header has no column {}", source_name(path), name)};
       }
       if (header.count(name) > 1) {
-        error = fmt::format("input {}: column {} appears more than once", source_name(path), name);
-        return nullptr;
+        return Error{
+            fmt::format("input {}: column {} appears more than once", source_name(path), name)};
       }
       input->group_columns_[g][k] = *column;
       used[*column] = true;
@@ -198,7 +143,7 @@ BatchInput::Status BatchInput::next(std::span<Vector6d> values) {
       const NumberParse result = parse_number(field, values[g](static_cast<Eigen::Index>(k)));
       if (result != NumberParse::kOk) {
         error_ = fmt::format("line {}, column {}: {}", reader_->line(), groups_[g].columns[k],
-                             describe_failure(result, field));
+                             describe_number_failure(result, field));
         return Status::kError;
       }
     }
@@ -209,4 +154,4 @@ BatchInput::Status BatchInput::next(std::span<Vector6d> values) {
   return Status::kRow;
 }
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::io

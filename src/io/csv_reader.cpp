@@ -1,28 +1,17 @@
-#include "cli/csv_reader.hpp"
+#include "tmbs/io/csv_reader.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <utility>
 
-namespace tmbs::cli {
+namespace tmbs::io {
 namespace {
 
 /// Bytes read from a file at a time [bytes].
 constexpr std::size_t kReadChunkBytes = std::size_t{1} << 20;
 
 bool is_space(char c) { return c == ' ' || c == '\t'; }
-
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && (is_space(text.front()) || text.front() == '\r')) {
-    text.remove_prefix(1);
-  }
-  while (!text.empty() && (is_space(text.back()) || text.back() == '\r')) {
-    text.remove_suffix(1);
-  }
-  return text;
-}
 
 }  // namespace
 
@@ -214,48 +203,23 @@ bool CsvReader::split(std::string_view record) {
   }
 }
 
-NumberParse parse_number(std::string_view field, double& value) {
-  field = trim(field);
-  if (field.empty()) {
-    return NumberParse::kEmpty;
-  }
-  if (field.front() == '+') {
-    field.remove_prefix(1);
-    if (field.empty() || field.front() == '-' || field.front() == '+') {
-      return NumberParse::kNotANumber;
-    }
-  }
-  const char* const last = field.data() + field.size();
-  const auto [end, error] = std::from_chars(field.data(), last, value);
-  if (error == std::errc::result_out_of_range) {
-    return NumberParse::kNonFinite;  // beyond the range of a double
-  }
-  if (error != std::errc() || end != last) {
-    return NumberParse::kNotANumber;
-  }
-  if (!std::isfinite(value)) {
-    return NumberParse::kNonFinite;
-  }
-  return NumberParse::kOk;
-}
-
 std::string_view column_name(std::string_view title) {
-  title = trim(title);
+  title = trim_field(title);
   if (!title.empty() && title.back() == ']') {
     const std::size_t open = title.rfind('[');
     if (open != std::string_view::npos) {
-      return trim(title.substr(0, open));
+      return trim_field(title.substr(0, open));
     }
   }
   return title;
 }
 
 std::string_view column_unit(std::string_view title) {
-  title = trim(title);
+  title = trim_field(title);
   if (!title.empty() && title.back() == ']') {
     const std::size_t open = title.rfind('[');
     if (open != std::string_view::npos) {
-      return trim(title.substr(open + 1, title.size() - open - 2));
+      return trim_field(title.substr(open + 1, title.size() - open - 2));
     }
   }
   return {};
@@ -265,7 +229,7 @@ CsvHeader::CsvHeader(std::span<const std::string_view> titles) {
   titles_.reserve(titles.size());
   names_.reserve(titles.size());
   for (const std::string_view title : titles) {
-    titles_.emplace_back(trim(title));
+    titles_.emplace_back(trim_field(title));
     names_.emplace_back(column_name(title));
   }
 }
@@ -287,4 +251,4 @@ std::size_t CsvHeader::count(std::string_view name) const {
   return found;
 }
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::io

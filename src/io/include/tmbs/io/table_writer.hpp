@@ -12,7 +12,9 @@
 
 #include <fmt/format.h>
 
-namespace tmbs::cli {
+#include "tmbs/io/numbers.hpp"  // append_shortest, for the numbers written
+
+namespace tmbs::io {
 
 /// --format text|csv|json.
 enum class OutputFormat { kText, kCsv, kJson };
@@ -68,7 +70,4 @@ class TableWriter {
   bool any_row_ = false;
 };
 
-/// Appends a double in shortest round-trip form; NaN and infinities as "nan", "inf", "-inf".
-void append_shortest(fmt::memory_buffer& buffer, double value);
-
-}  // namespace tmbs::cli
+}  // namespace tmbs::io

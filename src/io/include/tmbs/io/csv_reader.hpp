@@ -14,7 +14,9 @@
 #include <string_view>
 #include <vector>
 
-namespace tmbs::cli {
+#include "tmbs/io/numbers.hpp"  // parse_number, for the fields read
+
+namespace tmbs::io {
 
 /// Longest record accepted [bytes].
 inline constexpr std::size_t kMaxCsvRecordBytes = std::size_t{1} << 20;
@@ -63,13 +65,6 @@ class CsvReader {
   std::string error_;
 };
 
-/// Result of parsing a number field.
-enum class NumberParse { kOk, kEmpty, kNotANumber, kNonFinite };
-
-/// Parses a whole field as a double with std::from_chars (surrounding spaces and a leading '+'
-/// allowed). Non-finite values ("nan", "inf") give kNonFinite.
-NumberParse parse_number(std::string_view field, double& value);
-
 /// The name of a header title without a trailing unit: "L1 [in]" -> "L1"; spaces trimmed.
 std::string_view column_name(std::string_view title);
 /// The unit of a header title: "L1 [in]" -> "in", "L1" -> "".
@@ -94,4 +89,4 @@ class CsvHeader {
   std::vector<std::string> names_;
 };
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::io

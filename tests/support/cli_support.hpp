@@ -1,5 +1,5 @@
 #pragma once
-// Running the built tmbs from a test: arguments, standard input, output, messages, status.
+// Command-line tests: running tmbs (run_tmbs.hpp) and reading its CSV output back.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,55 +15,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/csv_reader.hpp"
+#include "run_tmbs.hpp"
+#include "tmbs/io/csv_reader.hpp"
 
 namespace tmbs::cli::testing {
 
-/// What a run of tmbs gave.
-struct RunResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-/// A scratch folder for the files of one test process (in static storage without a
-/// destructor, so that it outlives every other static object).
-inline const char* scratch_dir_path() {
-  static char dir[] = "/tmp/tmbs-cli-test-XXXXXX";
-  static const bool made = ::mkdtemp(dir) != nullptr;
-  return made ? dir : "/tmp";
-}
-inline std::string scratch_dir() { return scratch_dir_path(); }
-
-inline std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = scratch_dir() + "/" + name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
-
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// Runs `tmbs <arguments>` through the shell (arguments are shell words), with `input` as
-/// standard input.
-inline RunResult run_tmbs(const std::string& arguments, const std::string& input = "") {
-  const std::string in = write_file("stdin.txt", input);
-  const std::string out = scratch_dir() + "/stdout.txt";
-  const std::string err = scratch_dir() + "/stderr.txt";
-  // A subshell, so that `arguments` may pipe into a second tmbs.
-  const std::string command = std::string("( '") + TMBS_EXECUTABLE + "' " + arguments + " ) < '" +
-                              in + "' > '" + out + "' 2> '" + err + "'";
-  const int raw = std::system(command.c_str());
-  RunResult result;
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  result.out = read_file(out);
-  result.err = read_file(err);
-  return result;
-}
+using namespace tmbs::io;       // NOLINT: the tests read CSV with the io library
+using namespace tmbs::testing;  // NOLINT: run_tmbs, scratch files
 
 /// A CSV table parsed back: the header titles and each row's fields.
 struct CsvTable {

@@ -4,7 +4,7 @@
 
 #include <iosfwd>
 
-#include "config/config.hpp"
+#include "tmbs/platform.hpp"
 
 namespace tmbs::menu {
 
@@ -21,7 +21,7 @@ inline constexpr int kMaxBadAnswersInARow = 100;
 
 /// How the menu runs.
 struct MenuOptions {
-  config::Config config;     // the platform
+  Platform config;           // the platform
   bool pauses = true;        // "HIT RETURN TO CONTINUE" pauses (false: --no-pause)
   bool interactive = false;  // input is a terminal: bad answers are asked again
   int tolerance_iteration_cap = kToleranceIterationCap;  // option 5, tolerance mode (>= 1)

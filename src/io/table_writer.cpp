@@ -1,11 +1,11 @@
-#include "cli/table_writer.hpp"
+#include "tmbs/io/table_writer.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iterator>
 
-namespace tmbs::cli {
+namespace tmbs::io {
 namespace {
 
 constexpr std::size_t kFlushBytes = 1 << 16;
@@ -60,20 +60,6 @@ bool parse_output_format(std::string_view name, OutputFormat& format) {
     return false;
   }
   return true;
-}
-
-void append_shortest(fmt::memory_buffer& buffer, double value) {
-  if (std::isnan(value)) {
-    buffer.append(std::string_view("nan"));
-  } else if (std::isinf(value)) {
-    buffer.append(value > 0 ? std::string_view("inf") : std::string_view("-inf"));
-  } else {
-    // std::to_chars without a precision writes the shortest decimal that reads back to the
-    // same double (as fmt's "{}" does, at a fraction of the cost per number).
-    char digits[32];
-    const auto result = std::to_chars(digits, digits + sizeof digits, value);
-    buffer.append(digits, result.ptr);
-  }
 }
 
 TableWriter::TableWriter(std::FILE* out, OutputFormat format, std::vector<Column> columns)
@@ -226,4 +212,4 @@ void TableWriter::finish() {
   std::fflush(out_);
 }
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::io

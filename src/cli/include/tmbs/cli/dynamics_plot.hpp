@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "sim/simulate.hpp"
+#include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::cli {
 

@@ -13,10 +13,12 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/csv_reader.hpp"
+#include "tmbs/common/result.hpp"
+#include "tmbs/io/csv_reader.hpp"
+#include "tmbs/io/numbers.hpp"
 #include "tmbs/notation.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::io {
 
 /// Six values that a command reads: their column names and, when given, the option's value.
 struct InputGroup {
@@ -25,21 +27,14 @@ struct InputGroup {
   std::optional<Vector6d> value;            // the option's value, if given
 };
 
-/// Parses "a,b,c,d,e,f" (exactly `count` finite numbers); the message names the option.
-bool parse_values(std::string_view text, std::string_view option, std::span<double> values,
-                  std::string& error);
-/// The same into a Vector6d.
-bool parse_vector6(std::string_view text, std::string_view option, Vector6d& values,
-                   std::string& error);
-
 /// Rows of input: one from the options alone, or one per data row of a CSV source.
 class BatchInput {
  public:
   /// Opens `path` ("-" is standard input; "" means the options alone) and reads its header.
-  /// Returns nothing, with `error` set, if the file cannot be opened or the header lacks a
-  /// column that no option supplies.
-  static std::unique_ptr<BatchInput> open(const std::string& path,
-                                          std::span<const InputGroup> groups, std::string& error);
+  /// An Error if the file cannot be opened or the header lacks a column that no option
+  /// supplies.
+  static Result<std::unique_ptr<BatchInput>> open(const std::string& path,
+                                                  std::span<const InputGroup> groups);
   ~BatchInput();
   BatchInput(const BatchInput&) = delete;
   BatchInput& operator=(const BatchInput&) = delete;
@@ -74,4 +69,4 @@ class BatchInput {
   std::string error_;
 };
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::io

@@ -1,0 +1,68 @@
+// tmbs lengths: pose to actuator lengths and leg commands (the menu's option 1), over one pose
+// or the rows of a CSV file.
+
+#include <memory>
+
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/row_engine.hpp"
+#include "tmbs/kinematics.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+struct LengthsOptions {
+  CommonOptions common;
+  std::string pose;
+};
+
+int run_lengths(const CommandContext& context, const LengthsOptions& options) {
+  auto pose = parse_optional_six(options.pose, "--pose");
+  if (!pose) {
+    return usage_error("lengths", pose.message());
+  }
+  const std::array<InputGroup, 1> groups = {InputGroup{kPoseColumns, "--pose", *pose}};
+  const Geometry& geometry = context.platform.geometry;
+  std::vector<Column> columns = pose_columns();
+  add_columns(columns, kLengthColumns, "in", 4);
+  add_columns(columns,
+              std::array<std::string_view, 6>{"CMD1", "CMD2", "CMD3", "CMD4", "CMD5", "CMD6"}, "in",
+              4);
+  add_stroke_column(columns, geometry);
+  return run_rows(
+      "lengths", options.common, groups, std::move(columns),
+      [&geometry](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+        // The fast path of Eq 6-9; the leg commands as ACTUATOR computes them.
+        const Vector6d length = actuator_lengths(geometry, Pose::from_vector(in[0]));
+        cells.put_vector(in[0]);
+        cells.put_vector(length);
+        cells.put_vector((length.array() - geometry.dneutral).matrix());
+        put_stroke(cells, geometry, length);
+        if (!length.allFinite()) {
+          message = "the lengths are not finite numbers";
+          return false;
+        }
+        return true;
+      });
+}
+
+constexpr const char* kLengthsExample = R"(
+Example (report Table 5-2, EUx = 0.349 rad):
+  tmbs lengths --pose 0.349,0,0,0,0,0
+  tmbs lengths --input poses.csv --format json
+where poses.csv has a header row EUx,EUy,EUz,X,Y,Z; other columns are passed through.
+Output: the pose, lengths L1..L6 and leg commands CMD1..CMD6 = L - DNEUTRAL [in].)";
+
+}  // namespace
+
+void add_lengths_command(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<LengthsOptions>();
+  auto* command = app.add_subcommand("lengths", "Pose to actuator lengths and leg commands");
+  command->add_option("-p,--pose", options->pose, "EUx,EUy,EUz [rad],X,Y,Z [in]");
+  add_common_options(command, options->common, context);
+  command->footer(kLengthsExample);
+  command->callback([&context, options] {
+    context.run = [options](const CommandContext& ctx) { return run_lengths(ctx, *options); };
+  });
+}
+
+}  // namespace tmbs::cli

@@ -1,0 +1,174 @@
+// tmbs pose: actuator lengths to the pose by Newton-Raphson (the menu's option 5), over one set
+// of lengths or the rows of a CSV file (a trajectory: each solve warm-started by the core's
+// solve_pose_warm_start).
+
+#include <limits>
+#include <memory>
+
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/row_engine.hpp"
+#include "tmbs/fast_forward_kinematics.hpp"
+#include "tmbs/forward_kinematics.hpp"
+#include "tmbs/io/numbers.hpp"
+#include "tmbs/warm_start.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+struct PoseOptions {
+  CommonOptions common;
+  std::string lengths;
+  std::string tolerance;
+  int max_iterations = 100;
+  int iterations = -1;  // fixed-count mode when >= 0
+  std::string initial_guess;
+  bool cold = false;
+  std::string solver = "fast";  // "fast" or "faithful"
+};
+
+/// --tolerance: one value for every unknown, or six.
+Result<Vector6d> parse_tolerance(const std::string& text) {
+  Vector6d epsilon;
+  if (text.find(',') != std::string::npos) {
+    auto six = io::parse_vector6(text, "--tolerance");
+    if (!six) {
+      return six.error();
+    }
+    epsilon = *six;
+  } else {
+    double one = 0.0;
+    if (auto parsed = io::parse_values(text, "--tolerance", std::span<double>(&one, 1)); !parsed) {
+      return parsed.error();
+    }
+    epsilon.setConstant(one);
+  }
+  if (!(epsilon.array() > 0.0).all()) {
+    return Error{"--tolerance: every value must be positive"};
+  }
+  return epsilon;
+}
+
+int run_pose(const CommandContext& context, const PoseOptions& options) {
+  auto lengths = parse_optional_six(options.lengths, "--lengths");
+  if (!lengths) {
+    return usage_error("pose", lengths.message());
+  }
+  const std::array<InputGroup, 1> groups = {InputGroup{kLengthColumns, "--lengths", *lengths}};
+  ForwardKinematicsOptions solve;
+  solve.max_iterations = options.max_iterations;
+  if (options.iterations >= 0) {
+    solve.mode = IterationMode::kFixedCount;
+    solve.iteration_count = options.iterations;
+  }
+  if (!options.tolerance.empty()) {
+    auto epsilon = parse_tolerance(options.tolerance);
+    if (!epsilon) {
+      return usage_error("pose", epsilon.message());
+    }
+    solve.epsilon = *epsilon;
+  }
+  // Both solvers give the same pose to 1e-12 (tests/unit/batch_forward_kinematics_test.cpp);
+  // the faithful one is the menu's, update for update.
+  const LengthsSolver solver = options.solver == "faithful"
+                                   ? LengthsSolver{&solve_forward_kinematics}
+                                   : LengthsSolver{&solve_forward_kinematics_fast};
+  const Geometry& geometry = context.platform.geometry;
+  std::optional<Vector6d> initial_w;
+  if (!options.initial_guess.empty()) {
+    auto guess = io::parse_vector6(options.initial_guess, "--initial-guess");
+    if (!guess) {
+      return usage_error("pose", guess.message());
+    }
+    initial_w = unknowns_from_pose(geometry, Pose::from_vector(*guess));
+  }
+
+  std::vector<Column> columns;
+  add_columns(columns, kLengthColumns, "in", 4);
+  std::vector<Column> pose = pose_columns();
+  columns.insert(columns.end(), pose.begin(), pose.end());
+  columns.push_back({"iterations", "", 0});
+  columns.push_back({"residual", "in^2", 3, true});
+  columns.push_back({"converged", "", 0});
+  add_stroke_column(columns, geometry);
+
+  // A trajectory: each solve starts from the previous row's pose (the report's plan for its
+  // simulation), unless --cold or the previous row failed.
+  std::optional<Vector6d> previous_w;
+  const bool warm = !options.cold;
+  return run_rows(
+      "pose", options.common, groups, std::move(columns),
+      [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+        const Vector6d& length = in[0];
+        const Vector6d cold_start = initial_w ? *initial_w : original_initial_guess(length);
+        const ForwardKinematicsResult result = solve_pose_warm_start(
+            solver, geometry, length, warm ? previous_w : std::nullopt, cold_start, solve);
+        const bool converged = result.status == Status::kOk &&
+                               (result.last_step.array().abs() < solve.epsilon.array()).all();
+        cells.put_vector(length);
+        // No pose for a failed row (nan in CSV, null in JSON): its last iterate is not a
+        // solution and must not be read as one.
+        cells.put_vector(result.status == Status::kOk
+                             ? result.pose.to_vector()
+                             : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
+        cells.put(static_cast<long long>(result.iterations));
+        cells.put(result.residual.cwiseAbs().maxCoeff());
+        cells.put(converged);
+        put_stroke(cells, geometry, length);
+        if (result.status == Status::kBelowBase) {
+          message = "no pose: the solution has the platform at or below the base plane";
+          return false;
+        }
+        if (result.status != Status::kOk) {
+          message = fmt::format("no pose: {} after {} iterations", describe(result.status),
+                                result.iterations);
+          return false;
+        }
+        previous_w = result.w;
+        return true;
+      });
+}
+
+constexpr const char* kPoseExample = R"(
+Example (report Table 5-2):
+  tmbs pose --lengths 136.6,137.9,157.9,162.7,186.1,180.9
+  tmbs lengths --input poses.csv | tmbs pose --input -
+Over rows (a trajectory) each solve starts from the previous row's pose, unless --cold.
+Output: the pose, the iterations, the residual max |F_i| [in^2] and whether it converged;
+a row without a pose is marked in the status column and the exit status is 1.)";
+
+}  // namespace
+
+void add_pose_command(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<PoseOptions>();
+  auto* command = app.add_subcommand("pose", "Actuator lengths to the pose by Newton-Raphson");
+  command->add_option("-l,--lengths", options->lengths, "L1..L6 [in]");
+  command->add_option("--tolerance", options->tolerance,
+                      "Stop when every update is below this: one value or six "
+                      "(EUx,EUy,EUz,X,Y,Z) (default 1e-12)");
+  auto* max_iterations = command
+                             ->add_option("--max-iterations", options->max_iterations,
+                                          "Iteration cap in tolerance mode (default 100)")
+                             ->check(CLI::Range(1, 1000000));
+  command
+      ->add_option("--iterations", options->iterations,
+                   "Perform exactly this many updates (the menu's mode 1)")
+      ->check(CLI::Range(0, 1000000))
+      ->excludes(max_iterations);
+  command->add_option("--initial-guess", options->initial_guess,
+                      "EUx,EUy,EUz,X,Y,Z of the first solve (default: zero angles and offsets "
+                      "with VERT the mean length)");
+  command->add_flag("--cold", options->cold,
+                    "Start every row from the initial guess, not from the previous row's pose");
+  command
+      ->add_option("--solver", options->solver,
+                   "fast (default): the vectorised Newton-Raphson; faithful: the menu's, "
+                   "update for update (the same pose to 1e-12)")
+      ->check(CLI::IsMember({"fast", "faithful"}));
+  add_common_options(command, options->common, context);
+  command->footer(kPoseExample);
+  command->callback([&context, options] {
+    context.run = [options](const CommandContext& ctx) { return run_pose(ctx, *options); };
+  });
+}
+
+}  // namespace tmbs::cli

@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// How the subcommands plug into the tmbs executable. Each command lives in a file of its own,
+/// src/cli/commands/<name>.cpp, defining `void add_<name>_command(CLI::App&, CommandContext&)`,
+/// which registers its CLI11 subcommand; the subcommand's callback stores in `context.run` the
+/// work to do, which main() runs after parsing, once the platform is loaded. The commands are
+/// listed, in the order of `tmbs --help`, in src/cli/registry.cpp (one line per command).
+
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "tmbs/platform.hpp"
+
+namespace tmbs::cli {
+
+/// Shared state of one tmbs invocation.
+struct CommandContext {
+  std::string config_path;                        // --config FILE; empty for the embedded TMBS
+  Platform platform;                              // loaded before `run` is called
+  std::function<int(const CommandContext&)> run;  // set by the chosen subcommand
+};
+
+/// Registers every subcommand of tmbs on `app` (src/cli/registry.cpp).
+void add_commands(CLI::App& app, CommandContext& context);
+
+/// The interactive menu with default options, for `tmbs` without a subcommand.
+int run_default_menu(const CommandContext& context);
+
+}  // namespace tmbs::cli
