@@ -18,3 +18,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fast_forward_kinematics.cpp
                               PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 endif()
+# The homotopy of the assembly modes multiplies complex numbers in its inner loop; their
+# magnitudes are O(1) to O(1e8), so the textbook formula needs none of the C99 Annex G
+# recovery of infinities and NaNs (a library call per product without this flag).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/assemblies.cpp PROPERTIES
+                              COMPILE_OPTIONS -fcx-fortran-rules)
+endif()

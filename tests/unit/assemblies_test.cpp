@@ -1,0 +1,349 @@
+#include "tmbs/assemblies.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "config/config.hpp"
+#include "eigen_testing.hpp"
+#include "random_poses.hpp"
+#include "tmbs/forward_kinematics.hpp"
+#include "tmbs/kinematics.hpp"
+
+namespace tmbs {
+namespace {
+
+/// Dietmaier's (1998) geometry with 40 real assembly modes: base X_i and platform x_i as
+/// columns, with tmbs's p_BoBi_B = X_i and p_PoPi_P = x_i, so that his leg R x_i + t - X_i is
+/// tmbs's l_BiPi_B with p_BoPo_B = t = (X, Y, HGT + Z).
+Geometry dietmaier_geometry() {
+  Geometry geometry;
+  geometry.p_BoBi_B << 0, 1.107915, 0.549094, 0.735077, 0.514188, 0.590473,  //
+      0, 0, 0.756063, -0.223935, -0.526063, 0.094733,                        //
+      0, 0, 0, 0.525991, -0.368418, -0.205018;
+  geometry.p_PoPi_P << 0, 0.542805, 0.956919, 0.665885, 0.478359, -0.137087,  //
+      0, 0, -0.528915, -0.353482, 1.158742, -0.235121,                        //
+      0, 0, 0, 1.402538, 0.107672, 0.353913;
+  geometry.hgt = 1.0;
+  geometry.dneutral = 1.0;
+  return geometry;
+}
+
+Vector6d dietmaier_lengths() {
+  Vector6d length;
+  length << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
+  return length;
+}
+
+/// Whether a pose is among the modes: rotation and origin within the tolerances.
+bool among_modes(const Geometry& geometry, const AssemblyModes& modes, const Eigen::Matrix3d& R,
+                 const Eigen::Vector3d& p, double rotation_tolerance, double offset_tolerance) {
+  for (int k = 0; k < modes.count; ++k) {
+    const Pose& pose = modes.modes[static_cast<std::size_t>(k)].pose;
+    if ((rotation_BP(pose.euler) - R).cwiseAbs().maxCoeff() <= rotation_tolerance &&
+        (platform_origin_B(geometry, pose) - p).cwiseAbs().maxCoeff() <= offset_tolerance) {
+      return true;
+    }
+  }
+  return false;
+}
+
+TEST(CanonicalEulerAngles, RoundTripsAndRanges) {
+  std::mt19937_64 generator(testing::test_seed());
+  std::uniform_real_distribution<double> angle(-10.0, 10.0);
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d euler(angle(generator), angle(generator), angle(generator));
+    const Eigen::Matrix3d R = rotation_BP(euler);
+    const Eigen::Vector3d canonical = canonical_euler_angles(R);
+    EXPECT_GT(canonical(0), -std::numbers::pi);
+    EXPECT_LE(canonical(0), std::numbers::pi);
+    EXPECT_GE(canonical(1), -std::numbers::pi / 2);
+    EXPECT_LE(canonical(1), std::numbers::pi / 2);
+    EXPECT_GT(canonical(2), -std::numbers::pi);
+    EXPECT_LE(canonical(2), std::numbers::pi);
+    // atan2/asin of entries of a rotation: a few eps per entry.
+    EXPECT_EIGEN_NEAR(rotation_BP(canonical), R, 1e-14);
+  }
+  // Gimbal lock: EUx = 0 by choice, and R kept.
+  for (const double b : {std::numbers::pi / 2, -std::numbers::pi / 2}) {
+    const Eigen::Matrix3d R = rotation_BP(Eigen::Vector3d(0.3, b, -1.2));
+    const Eigen::Vector3d canonical = canonical_euler_angles(R);
+    EXPECT_EQ(canonical(0), 0.0);
+    EXPECT_EIGEN_NEAR(rotation_BP(canonical), R, 1e-14);
+  }
+  // -pi maps to pi.
+  const Eigen::Vector3d canonical =
+      canonical_euler_angles(rotation_BP(Eigen::Vector3d(-std::numbers::pi, 0.0, 0.0)));
+  EXPECT_GT(canonical(0), 0.0);
+}
+
+TEST(Assemblies, DietmaierHasFortyRealModes) {
+  const Geometry geometry = dietmaier_geometry();
+  const AssemblySolver solver(geometry);
+  ASSERT_TRUE(solver.ready());
+  EXPECT_EQ(solver.root_count(), 40);
+  const Vector6d length = dietmaier_lengths();
+  const AssemblyModes modes = solver.solve(length);
+  std::cout << "paths " << modes.paths << ", real modes " << modes.count << ", complex "
+            << modes.complex_roots << ", path failures " << modes.path_failures << "\n";
+  EXPECT_EQ(modes.status, AssemblyStatus::kComplete);
+  EXPECT_EQ(modes.count, 40);
+  for (int k = 0; k < modes.count; ++k) {
+    const AssemblyMode& mode = modes.modes[static_cast<std::size_t>(k)];
+    // The published lengths have 6 decimals, and the modes are exact roots of them: the
+    // residual is round-off of lengths ~1 (a few eps), independently recomputed here.
+    const Vector6d recomputed = actuator_lengths(geometry, mode.pose);
+    EXPECT_LE((recomputed - length).cwiseAbs().maxCoeff(), 1e-13) << "mode " << k + 1;
+    EXPECT_LE(mode.residual, 1e-13);
+    if (k > 0) {
+      EXPECT_LE(modes.modes[static_cast<std::size_t>(k - 1)].distance, mode.distance);
+    }
+  }
+  // The published mode, given to 15 digits; its lengths are rounded to 6, so it agrees with
+  // the exact root of the rounded lengths to ~1e-6 / cond: 1e-9 is what the issue asks and
+  // what the 15-digit data supports.
+  const Eigen::Vector3d t(0.955868038233880, -0.046995628998516, -0.290013283037649);
+  Eigen::Matrix3d R;
+  R << -0.040450357031281, -0.932229494397471, 0.359599691867884,  //
+      0.983337493748685, 0.026695523074364, 0.179818582009314,     //
+      -0.177231887661606, 0.360881585597300, 0.915616371179918;
+  EXPECT_TRUE(among_modes(geometry, modes, R, t, 1e-9, 1e-9));
+}
+
+TEST(Assemblies, DietmaierFileIsTheGeometryOfThePaper) {
+  const auto loaded = config::load_config_file(TMBS_SOURCE_DIR "/data/dietmaier.toml");
+  ASSERT_TRUE(std::holds_alternative<config::Config>(loaded))
+      << std::get<config::ConfigError>(loaded).message;
+  const Geometry& geometry = std::get<config::Config>(loaded).geometry;
+  const Geometry expected = dietmaier_geometry();
+  EXPECT_EQ(geometry.p_BoBi_B, expected.p_BoBi_B);
+  EXPECT_EQ(geometry.p_PoPi_P, expected.p_PoPi_P);
+  EXPECT_EQ(geometry.hgt, 1.0);
+  // Dietmaier's leg R x_i + t - X_i with the published mode (R, t) is tmbs's leg at the pose
+  // (Euler angles of R, t - (0, 0, HGT)): its lengths are the published ones (6 decimals).
+  Eigen::Matrix3d R;
+  R << -0.040450357031281, -0.932229494397471, 0.359599691867884,  //
+      0.983337493748685, 0.026695523074364, 0.179818582009314,     //
+      -0.177231887661606, 0.360881585597300, 0.915616371179918;
+  Pose pose;
+  pose.euler = canonical_euler_angles(R);
+  pose.offset = Eigen::Vector3d(0.955868038233880, -0.046995628998516, -0.290013283037649) -
+                Eigen::Vector3d(0.0, 0.0, geometry.hgt);
+  // Lengths published to 6 decimals: half a unit of the 6th.
+  EXPECT_EIGEN_NEAR(actuator_lengths(geometry, pose), dietmaier_lengths(), 5e-7);
+}
+
+/// A random rotation (uniform unit quaternion).
+Eigen::Matrix3d random_rotation(std::mt19937_64& generator) {
+  std::normal_distribution<double> normal;
+  Eigen::Quaterniond q(normal(generator), normal(generator), normal(generator), normal(generator));
+  return q.normalized().toRotationMatrix();
+}
+
+/// Independent multistart: Newton-Raphson on |l_i|^2 - L_i^2 in a Cayley parametrisation
+/// R = Cay(c) R_0, from random rotations and origins; returns the converged poses.
+std::vector<std::pair<Eigen::Matrix3d, Eigen::Vector3d>> multistart(const Geometry& geometry,
+                                                                    const Vector6d& length,
+                                                                    int starts, double box,
+                                                                    std::mt19937_64& generator) {
+  std::uniform_real_distribution<double> offset(-box, box);
+  std::vector<std::pair<Eigen::Matrix3d, Eigen::Vector3d>> found;
+  for (int start = 0; start < starts; ++start) {
+    Eigen::Matrix3d R = random_rotation(generator);
+    Eigen::Vector3d p(offset(generator), offset(generator), offset(generator));
+    bool converged = false;
+    for (int iteration = 0; iteration < 60 && !converged; ++iteration) {
+      Vector6d F;
+      Matrix6d J;
+      for (int i = 0; i < 6; ++i) {
+        const Eigen::Vector3d r = R * geometry.p_PoPi_P.col(i);
+        const Eigen::Vector3d l = r + p - geometry.p_BoBi_B.col(i);
+        F(i) = l.squaredNorm() - length(i) * length(i);
+        // d(R x) = c x (R x) * 2 / (1 + |c|^2) ~ 2 c x r at c = 0 for the Cayley map.
+        J.block<1, 3>(i, 0) = 4.0 * r.cross(l).transpose();
+        J.block<1, 3>(i, 3) = 2.0 * l.transpose();
+      }
+      const Vector6d delta = J.fullPivLu().solve(-F);
+      if (!delta.allFinite() || delta.norm() > 10.0 * (box + 1.0)) {
+        break;
+      }
+      const Eigen::Vector3d c = delta.head<3>();
+      Eigen::Matrix3d C;
+      C << 0, -c(2), c(1), c(2), 0, -c(0), -c(1), c(0), 0;
+      const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+      R = (I - C).inverse() * (I + C) * R;  // Cayley: orthogonal for every c
+      p += delta.tail<3>();
+      // Converged: the update at round-off of the coordinates (~1e-12 relative).
+      converged = delta.norm() <= 1e-12 * (1.0 + p.norm());
+    }
+    if (!converged) {
+      continue;
+    }
+    const Matrix36d l = ((R * geometry.p_PoPi_P).colwise() + p) - geometry.p_BoBi_B;
+    // A root: every length within 1e-9 relative (a converged Newton-Raphson gets ~1e-14).
+    if ((l.colwise().norm().transpose() - length).cwiseAbs().maxCoeff() <=
+        1e-9 * length.maxCoeff()) {
+      found.emplace_back(R, p);
+    }
+  }
+  return found;
+}
+
+/// Checks a solve: complete, every mode a root (recomputed here), modes distinct, and every
+/// root a multistart Newton finds among them. Returns how many distinct roots it found.
+int check_modes(const Geometry& geometry, const Vector6d& length, const AssemblyModes& modes,
+                int starts, double box, std::mt19937_64& generator) {
+  EXPECT_EQ(modes.status, AssemblyStatus::kComplete) << describe(modes.status);
+  const double scale = length.maxCoeff();
+  for (int k = 0; k < modes.count; ++k) {
+    const AssemblyMode& mode = modes.modes[static_cast<std::size_t>(k)];
+    // Round-off of lengths polished by Newton-Raphson: 1e-12 relative (~50 eps).
+    EXPECT_LE((actuator_lengths(geometry, mode.pose) - length).cwiseAbs().maxCoeff(), 1e-12 * scale)
+        << "mode " << k + 1;
+    for (int j = 0; j < k; ++j) {
+      const AssemblyMode& other = modes.modes[static_cast<std::size_t>(j)];
+      // Distinct modes: far apart compared with their 1e-12 accuracy.
+      EXPECT_GT((rotation_BP(mode.pose.euler) - rotation_BP(other.pose.euler)).norm() +
+                    (mode.pose.offset - other.pose.offset).norm() / scale,
+                1e-6)
+          << "modes " << j + 1 << " and " << k + 1;
+    }
+  }
+  const auto found = multistart(geometry, length, starts, box, generator);
+  int distinct = 0;
+  std::vector<bool> seen(static_cast<std::size_t>(modes.count), false);
+  for (const auto& [R, p] : found) {
+    bool matched = false;
+    for (int k = 0; k < modes.count; ++k) {
+      const Pose& pose = modes.modes[static_cast<std::size_t>(k)].pose;
+      // Both are roots to round-off; 1e-7 allows conditioning up to 1e5.
+      if ((rotation_BP(pose.euler) - R).cwiseAbs().maxCoeff() <= 1e-7 &&
+          (platform_origin_B(geometry, pose) - p).cwiseAbs().maxCoeff() <= 1e-7 * scale) {
+        matched = true;
+        if (!seen[static_cast<std::size_t>(k)]) {
+          seen[static_cast<std::size_t>(k)] = true;
+          ++distinct;
+        }
+      }
+    }
+    EXPECT_TRUE(matched) << "multistart found a mode the solver missed: R =\n"
+                         << R << "\np = " << p.transpose();
+  }
+  return distinct;
+}
+
+TEST(Assemblies, MultistartFindsNoDietmaierModeTheSolverMisses) {
+  const Geometry geometry = dietmaier_geometry();
+  const Vector6d length = dietmaier_lengths();
+  const AssemblyModes modes = solve_assemblies(geometry, length);
+  std::mt19937_64 generator(testing::test_seed());
+  const int distinct = check_modes(geometry, length, modes, 3000, 2.0, generator);
+  std::cout << "multistart found " << distinct << " of the " << modes.count << " modes\n";
+  EXPECT_GT(distinct, 0);
+}
+
+/// A random general (non-planar) geometry: joints in a ball of radius 1.
+Geometry random_geometry(std::mt19937_64& generator) {
+  Geometry geometry;
+  geometry.p_BoBi_B = testing::random_vector<18>(generator, 1.0).reshaped(3, 6);
+  geometry.p_PoPi_P = testing::random_vector<18>(generator, 0.7).reshaped(3, 6);
+  geometry.hgt = 1.0;
+  geometry.dneutral = 1.0;
+  return geometry;
+}
+
+TEST(Assemblies, RandomGeometriesHaveFortyRootsAndTheGeneratingPose) {
+  const std::uint64_t seed = testing::test_seed();
+  std::mt19937_64 generator(seed);
+  std::uniform_real_distribution<double> offset(-0.5, 0.5);
+  int total_modes = 0;
+  for (int g = 0; g < 3; ++g) {
+    const Geometry geometry = random_geometry(generator);
+    const AssemblySolver solver(geometry, seed + static_cast<std::uint64_t>(g));
+    ASSERT_TRUE(solver.ready());
+    // A general 6-6 geometry has 40 finite roots (Husty 1996, Raghavan 1993).
+    EXPECT_EQ(solver.root_count(), 40) << "geometry " << g;
+    for (int k = 0; k < 8; ++k) {
+      Pose pose;
+      pose.euler = canonical_euler_angles(random_rotation(generator));
+      pose.offset = Eigen::Vector3d(offset(generator), offset(generator), offset(generator));
+      const Vector6d length = actuator_lengths(geometry, pose);
+      const AssemblyModes modes = solver.solve(length);
+      // The generating pose is a root: among the modes to the modes' accuracy.
+      EXPECT_TRUE(among_modes(geometry, modes, rotation_BP(pose.euler),
+                              platform_origin_B(geometry, pose), 1e-8, 1e-8))
+          << "geometry " << g << ", pose " << pose.to_vector().transpose();
+      check_modes(geometry, length, modes, k == 0 ? 1500 : 200, 2.0, generator);
+      EXPECT_EQ(modes.count % 2, 0) << "real roots come with an even number of complex ones";
+      total_modes += modes.count;
+    }
+  }
+  std::cout << "modes over 24 random cases: " << total_modes << "\n";
+}
+
+TEST(Assemblies, TmbsModesComeInMirrorPairsAcrossTheBasePlane) {
+  const Geometry geometry = tmbs_geometry();
+  const AssemblySolver solver(geometry);
+  ASSERT_TRUE(solver.ready());
+  std::cout << "TMBS finite roots: " << solver.root_count() << "\n";
+  const std::uint64_t seed = testing::test_seed();
+  std::mt19937_64 generator(seed + 1);
+  const Eigen::Matrix3d M = Eigen::Vector3d(1.0, 1.0, -1.0).asDiagonal();
+  for (const Pose& pose : testing::random_poses(12, seed, 0.5, 30.0)) {
+    const Vector6d length = actuator_lengths(geometry, pose);
+    const AssemblyModes modes = solver.solve(length);
+    EXPECT_TRUE(among_modes(geometry, modes, rotation_BP(pose.euler),
+                            platform_origin_B(geometry, pose), 1e-9, 1e-7))
+        << "pose " << pose.to_vector().transpose();
+    int above = 0;
+    int nearest = 0;
+    for (int k = 0; k < modes.count; ++k) {
+      const AssemblyMode& mode = modes.modes[static_cast<std::size_t>(k)];
+      above += mode.above_base ? 1 : 0;
+      nearest += mode.nearest ? 1 : 0;
+      // Both joint sets lie in z = 0, so the reflection z -> -z maps a pose (R, p) to
+      // (M R M, M p) with the same lengths: its mirror mode.
+      EXPECT_TRUE(among_modes(geometry, modes, M * rotation_BP(mode.pose.euler) * M,
+                              M * platform_origin_B(geometry, mode.pose), 1e-9, 1e-7))
+          << "mode " << k + 1 << " has no mirror";
+      EXPECT_EQ(mode.above_base, platform_origin_B(geometry, mode.pose).z() > 0.0);
+      EXPECT_GE(mode.cond_S, 1.0);
+    }
+    EXPECT_EQ(2 * above, modes.count);
+    // tmbs pose converges from its initial guess for these poses (forward_kinematics_test):
+    // that pose is exactly one of the modes.
+    const ForwardKinematicsResult newton =
+        solve_forward_kinematics(geometry, length, ForwardKinematicsOptions{});
+    EXPECT_EQ(nearest, newton.status == Status::kOk ? 1 : 0);
+    check_modes(geometry, length, modes, 300, 150.0, generator);
+  }
+}
+
+TEST(Assemblies, BadAndUnreachableLengths) {
+  const Geometry geometry = tmbs_geometry();
+  Vector6d length = Vector6d::Constant(160.0);
+  length(2) = -160.0;
+  EXPECT_EQ(solve_assemblies(geometry, length).status, AssemblyStatus::kInvalidLengths);
+  length(2) = 0.0;
+  EXPECT_EQ(solve_assemblies(geometry, length).status, AssemblyStatus::kInvalidLengths);
+  length(2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(solve_assemblies(geometry, length).status, AssemblyStatus::kInvalidLengths);
+  length(2) = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(solve_assemblies(geometry, length).status, AssemblyStatus::kInvalidLengths);
+  // 100 and 300 alternating: no pose has them (the menu's option 5 never converges).
+  length << 100, 300, 100, 300, 100, 300;
+  const AssemblyModes modes = solve_assemblies(geometry, length);
+  EXPECT_EQ(modes.status, AssemblyStatus::kComplete);
+  EXPECT_EQ(modes.count, 0);
+  EXPECT_EQ(modes.complex_roots, modes.paths);
+}
+
+}  // namespace
+}  // namespace tmbs
