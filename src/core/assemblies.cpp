@@ -125,17 +125,58 @@ void evaluate(const AssemblySolver::StartSystem& system, const Vector6c& lambda,
   }
 }
 
+/// Solves A x = b in place (b becomes x) by Gaussian elimination with partial pivoting on
+/// |re|^2 + |im|^2 (Eigen's PartialPivLU pivots on |.|, a hypot call per entry: half the
+/// time of the homotopy). False when a pivot is zero or the result is not finite.
+bool solve_in_place(Matrix7c A, Vector7c& b) {
+  for (int k = 0; k < 7; ++k) {
+    int pivot = k;
+    double largest = std::norm(A(k, k));
+    for (int i = k + 1; i < 7; ++i) {
+      const double size = std::norm(A(i, k));
+      if (size > largest) {
+        largest = size;
+        pivot = i;
+      }
+    }
+    if (!(largest > 0.0)) {
+      return false;
+    }
+    if (pivot != k) {
+      A.row(k).swap(A.row(pivot));
+      std::swap(b(k), b(pivot));
+    }
+    const Complex inverse = 1.0 / A(k, k);
+    for (int i = k + 1; i < 7; ++i) {
+      const Complex factor = A(i, k) * inverse;
+      for (int j = k + 1; j < 7; ++j) {
+        A(i, j) -= factor * A(k, j);
+      }
+      b(i) -= factor * b(k);
+    }
+  }
+  for (int k = 6; k >= 0; --k) {
+    Complex sum = b(k);
+    for (int j = k + 1; j < 7; ++j) {
+      sum -= A(k, j) * b(j);
+    }
+    b(k) = sum / A(k, k);
+  }
+  return b.allFinite();
+}
+
 /// Settings of the path tracker.
 struct TrackSettings {
-  double initial_step = 0.02;
-  double max_step = 0.2;
+  double initial_step = 0.1;
+  double max_step = 0.5;
+  int successes_to_grow = 1;  // accepted steps in a row before the step is doubled
   double min_step = 1e-12;
   int max_steps = 4000;
   // Largest first Newton correction accepted, relative to 1 + |y|: the predictor must land
   // this close to the path, which keeps the corrector near its own path. Loose by default:
   // a jump to another path leaves two paths on one endpoint, which check_endpoints detects
   // (a set of jumps that only permutes the endpoints gives the same roots).
-  double max_first_correction = 1e-2;
+  double max_first_correction = 3e-2;
   // Corrector convergence, relative to 1 + |y|: tight enough to stay on the path (distinct
   // paths are O(1e-3) apart or the step would shrink), loose enough to be met at round-off
   // when dF/dy has a condition number up to 1e6 (1e6 * eps = 2e-10); every endpoint is
@@ -146,8 +187,8 @@ struct TrackSettings {
 enum class PathOutcome { kReached, kFailed };
 
 /// Tracks y from t = 0 to t = 1 along H(y, t) = 0: RK4 on the Davidenko equation
-/// dy/dt = -H_y^-1 H_t, a Newton corrector, the step doubled after three successes in a row
-/// and halved on a failure. `homotopy(y, t, H, H_y, H_t)` evaluates the homotopy.
+/// dy/dt = -H_y^-1 H_t, a Newton corrector, the step doubled after successes in a row and
+/// halved on a failure. `homotopy(y, t, H, H_y, H_t)` evaluates the homotopy.
 template <typename Homotopy>
 PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& settings,
                   int& steps_taken) {
@@ -156,9 +197,8 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
   Matrix7c H_y;
   const auto tangent = [&](const Vector7c& at, double t, Vector7c& dy) {
     homotopy(at, t, H, H_y, H_t);
-    const Eigen::PartialPivLU<Matrix7c> lu(H_y);
-    dy = lu.solve(-H_t);
-    return dy.allFinite();
+    dy = -H_t;
+    return solve_in_place(H_y, dy);
   };
   double t = 0.0;
   double step = settings.initial_step;
@@ -178,9 +218,9 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
       double previous = std::numeric_limits<double>::infinity();
       for (int iteration = 0; iteration < 4; ++iteration) {
         homotopy(candidate, t_next, H, H_y, H_t);
-        const Eigen::PartialPivLU<Matrix7c> lu(H_y);
-        const Vector7c delta = lu.solve(-H);
-        const double size = delta.norm();
+        Vector7c delta = -H;
+        const double size =
+            solve_in_place(H_y, delta) ? delta.norm() : std::numeric_limits<double>::quiet_NaN();
         const double unit = 1.0 + candidate.norm();
         if (!std::isfinite(size) ||
             (iteration == 0 && size > settings.max_first_correction * unit)) {
@@ -200,7 +240,7 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
     if (ok) {
       y = candidate;
       t = t_next;
-      if (++successes >= 3) {
+      if (++successes >= settings.successes_to_grow) {
         step = std::min(2.0 * step, settings.max_step);
         successes = 0;
       }
@@ -230,26 +270,23 @@ PathOutcome track_parameters(const AssemblySolver::StartSystem& system, const Ve
   return track(homotopy, y, settings, steps);
 }
 
-/// A few Newton iterations on F(y; lambda) = 0; the reciprocal condition of dF/dy at the end.
-double polish(const AssemblySolver::StartSystem& system, const Vector6c& lambda, Vector7c& y) {
+/// A few Newton iterations on F(y; lambda) = 0 (to round-off); false when an update fails.
+bool polish(const AssemblySolver::StartSystem& system, const Vector6c& lambda, Vector7c& y) {
   Vector7c F;
   Matrix7c J;
   Complex ee;
-  double rcond = 0.0;
   for (int iteration = 0; iteration < 6; ++iteration) {
     evaluate(system, lambda, y, F, J, ee);
-    const Eigen::PartialPivLU<Matrix7c> lu(J);
-    rcond = lu.rcond();
-    const Vector7c delta = lu.solve(-F);
-    if (!delta.allFinite()) {
-      return 0.0;
+    Vector7c delta = -F;
+    if (!solve_in_place(J, delta)) {
+      return false;
     }
     y += delta;
     if (delta.norm() <= 1e-15 * (1.0 + y.norm())) {
       break;
     }
   }
-  return rcond;
+  return true;
 }
 
 /// z = z_p + N y divided by its largest coordinate: the same point of P^7 for every chart.
@@ -273,12 +310,15 @@ bool contains(const std::array<Vector7c, kMaxAssemblyModes>& roots, int count, c
 
 /// Whether a root at the start parameters is finite and nonsingular (not on e = 0).
 bool regular_root(const AssemblySolver::StartSystem& system, Vector7c& y) {
-  const double rcond = polish(system, system.lambda0, y);
+  if (!polish(system, system.lambda0, y)) {
+    return false;
+  }
   const Vector8c z = system.z_p + system.N * y;
   Vector7c F;
   Matrix7c J;
   Complex ee;
   evaluate(system, system.lambda0, y, F, J, ee);
+  const double rcond = Eigen::PartialPivLU<Matrix7c>(J).rcond();
   // rcond 1e-9: far above the ~1e-16 of the singular endpoints on e = 0, far below the
   // ~1e-3 of generic roots; |e| / |z| 1e-5 separates e = 0 from poses the same way.
   return y.allFinite() && rcond > 1e-9 && z.head<4>().norm() > 1e-5 * z.norm() &&
@@ -341,6 +381,9 @@ void build_start_system(AssemblySolver::StartSystem& system, std::uint64_t seed)
     H_t = F - gamma * G;
   };
   TrackSettings settings;  // careful: a root lost here is lost for every set of lengths
+  settings.initial_step = 0.02;
+  settings.max_step = 0.1;
+  settings.successes_to_grow = 3;
   settings.max_first_correction = 1e-4;
   settings.min_step = 1e-9;  // the 88 paths to e = 0 end singular: give up on them early
   system.count = 0;
@@ -375,6 +418,9 @@ void build_start_system(AssemblySolver::StartSystem& system, std::uint64_t seed)
     for (int k = 0; k < known; ++k) {
       Vector7c y = system.roots[static_cast<std::size_t>(k)];
       TrackSettings loop_settings;
+      loop_settings.initial_step = 0.02;
+      loop_settings.max_step = 0.1;
+      loop_settings.successes_to_grow = 3;
       loop_settings.max_first_correction = 1e-4;
       if (track_parameters(system, system.lambda0, a, y, loop_settings) != PathOutcome::kReached ||
           track_parameters(system, a, b, y, loop_settings) != PathOutcome::kReached ||
@@ -564,6 +610,7 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
   careful.initial_step = 0.002;
   careful.max_step = 0.01;
   careful.max_first_correction = 1e-6;
+  careful.successes_to_grow = 3;
   careful.max_steps = 40000;
   if (bad > 0) {
     for (int k = 0; k < count; ++k) {

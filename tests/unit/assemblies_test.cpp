@@ -326,6 +326,28 @@ TEST(Assemblies, TmbsModesComeInMirrorPairsAcrossTheBasePlane) {
   }
 }
 
+TEST(Assemblies, EveryRandomTmbsPoseIsAmongItsModes) {
+  const Geometry geometry = tmbs_geometry();
+  const AssemblySolver solver(geometry);
+  const std::uint64_t seed = testing::test_seed();
+  int failures = 0;
+  int modes_found = 0;
+  const auto poses = testing::random_poses(400, seed, 0.5, 30.0);
+  for (const Pose& pose : poses) {
+    const Vector6d length = actuator_lengths(geometry, pose);
+    const AssemblyModes modes = solver.solve(length);
+    ASSERT_EQ(modes.status, AssemblyStatus::kComplete) << pose.to_vector().transpose();
+    // The generating pose: the modes are polished to round-off, the pose's lengths to ~1e-14.
+    EXPECT_TRUE(among_modes(geometry, modes, rotation_BP(pose.euler),
+                            platform_origin_B(geometry, pose), 1e-9, 1e-7))
+        << "pose " << pose.to_vector().transpose();
+    failures += modes.path_failures;
+    modes_found += modes.count;
+  }
+  std::cout << poses.size() << " poses: " << modes_found << " modes, " << failures
+            << " path failures (all retried)\n";
+}
+
 TEST(Assemblies, BadAndUnreachableLengths) {
   const Geometry geometry = tmbs_geometry();
   Vector6d length = Vector6d::Constant(160.0);
