@@ -11,9 +11,9 @@
 #include <variant>
 #include <vector>
 
-#include "config/config.hpp"
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
+#include "tmbs/config/config.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/kinematics.hpp"
 
@@ -119,9 +119,8 @@ TEST(Assemblies, DietmaierHasFortyRealModes) {
 
 TEST(Assemblies, DietmaierFileIsTheGeometryOfThePaper) {
   const auto loaded = config::load_config_file(TMBS_SOURCE_DIR "/data/dietmaier.toml");
-  ASSERT_TRUE(std::holds_alternative<config::Config>(loaded))
-      << std::get<config::ConfigError>(loaded).message;
-  const Geometry& geometry = std::get<config::Config>(loaded).geometry;
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  const Geometry& geometry = loaded.value().geometry;
   const Geometry expected = dietmaier_geometry();
   EXPECT_EQ(geometry.p_BoBi_B, expected.p_BoBi_B);
   EXPECT_EQ(geometry.p_PoPi_P, expected.p_PoPi_P);

@@ -181,7 +181,7 @@ TEST(MenuSession, AFailedWriteStopsTheMenuWithStatus2AndTheReason) {
     std::ostream out(&out_buffer);
     std::istringstream in("1\n0,0,0\n0,0,0\n6\n");
     std::ostringstream err;
-    MenuOptions options{.config = config::default_config(), .pauses = false, .interactive = false};
+    MenuOptions options{.config = default_platform(), .pauses = false, .interactive = false};
     EXPECT_EQ(run_menu(in, out, err, options), 2);
     EXPECT_EQ(err.str(), "tmbs menu: cannot write the output: No space left on device\n");
   }
@@ -193,7 +193,7 @@ TEST(MenuSession, CompactShowsEachRunOfBlankLinesAsOne) {
   std::istringstream in(input);
   std::ostringstream out;
   std::ostringstream err;
-  MenuOptions options{.config = config::default_config(), .pauses = true, .compact = true};
+  MenuOptions options{.config = default_platform(), .pauses = true, .compact = true};
   ASSERT_EQ(run_menu(in, out, err, options), 0);
   const std::string compact = out.str();
   EXPECT_EQ(compact.find("\n\n\n"), std::string::npos);
