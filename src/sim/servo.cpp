@@ -1,0 +1,520 @@
+#include "sim/servo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <exception>
+#include <limits>
+
+#include <fmt/format.h>
+#include <boost/numeric/odeint.hpp>
+
+namespace tmbs::sim {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+using State = std::array<double, kServoStateSize>;
+
+ServoVector to_eigen(const State& x) { return Eigen::Map<const ServoVector>(x.data()); }
+
+State to_array(const ServoVector& x) {
+  State a;
+  Eigen::Map<ServoVector>(a.data()) = x;
+  return a;
+}
+
+PlatformState platform_of(const State& x) {
+  return state_from_vector(Eigen::Map<const Vector12d>(x.data()));
+}
+
+/// Sets one degree of freedom of a motion: value, rate and acceleration.
+void set_dof(CommandedMotion& motion, int dof, double value, double rate, double accel) {
+  if (dof < 3) {
+    motion.pose.euler(dof) = value;
+    motion.euler_rate(dof) = rate;
+    motion.euler_accel(dof) = accel;
+  } else {
+    motion.pose.offset(dof - 3) = value;
+    motion.offset_rate(dof - 3) = rate;
+    motion.offset_accel(dof - 3) = accel;
+  }
+}
+
+/// The closed loop in odeint's form; the command of a step or a hold is computed once.
+class ClosedLoop {
+ public:
+  ClosedLoop(const config::Config& config, const ServoOptions& options,
+             const ServoController& controller)
+      : config_(config),
+        options_(options),
+        controller_(controller),
+        constant_(options.command.kind == ServoCommand::Kind::kHold ||
+                  options.command.kind == ServoCommand::Kind::kStep),
+        constant_command_(length_command(config.geometry, config.mass, options.servo,
+                                         commanded_motion(options.command, 0.0))) {}
+  LengthCommand command_at(double t) const {
+    if (constant_ && t >= 0.0) {
+      return constant_command_;
+    }
+    return length_command(config_.geometry, config_.mass, options_.servo,
+                          commanded_motion(options_.command, t));
+  }
+  ServoEvaluation evaluate(const State& x, double t) const {
+    return servo_evaluate(config_.geometry, config_.mass, controller_, command_at(t), to_eigen(x));
+  }
+  void operator()(const State& x, State& dxdt, double t) const {
+    Eigen::Map<ServoVector>(dxdt.data()) = evaluate(x, t).derivative;
+  }
+
+ private:
+  const config::Config& config_;
+  const ServoOptions& options_;
+  const ServoController& controller_;
+  bool constant_;
+  LengthCommand constant_command_;
+};
+
+/// The report instants 0, CINT, 2 CINT, ..., and the end time when it is not one of them
+/// (as simulate: an end time within 1e-9 CINT of a multiple is that multiple; for CINT = 1/N
+/// instant k is k / N).
+class Instants {
+ public:
+  Instants(double interval, double end) : interval_(interval), end_(end) {
+    const double ratio = end_ / interval_;
+    const double nearest = std::round(ratio);
+    const bool on_grid = std::abs(ratio - nearest) <= 1e-9 * std::max(1.0, ratio);
+    count_ = on_grid ? static_cast<long long>(nearest) + 1
+                     : static_cast<long long>(std::floor(ratio)) + 2;
+    const double per_second = std::round(1.0 / interval_);
+    if (per_second >= 1.0 && std::abs(1.0 / interval_ - per_second) <= 1e-12 * per_second) {
+      per_second_ = per_second;
+    }
+  }
+  long long count() const { return count_; }
+  double at(long long k) const {
+    if (k == count_ - 1) {
+      return end_;
+    }
+    return per_second_ > 0.0 ? static_cast<double>(k) / per_second_
+                             : static_cast<double>(k) * interval_;
+  }
+
+ private:
+  double interval_;
+  double end_;
+  double per_second_ = 0.0;
+  long long count_ = 1;
+};
+
+std::string check_positive(double value, const char* name) {
+  if (!std::isfinite(value) || !(value > 0.0)) {
+    return fmt::format("{} must be a positive finite number (got {})", name, value);
+  }
+  return {};
+}
+
+}  // namespace
+
+int dof_index(const std::string& name) {
+  for (int i = 0; i < 6; ++i) {
+    if (name == kDofNames[static_cast<std::size_t>(i)]) {
+      return i;
+    }
+  }
+  return -1;
+}
+
+CommandedMotion commanded_motion(const ServoCommand& command, double t) {
+  CommandedMotion motion = CommandedMotion::at_rest(Pose::neutral());
+  switch (command.kind) {
+    case ServoCommand::Kind::kHold:
+      break;
+    case ServoCommand::Kind::kStep:
+      set_dof(motion, command.dof, command.amplitude, 0.0, 0.0);
+      break;
+    case ServoCommand::Kind::kSine: {
+      const double w = 2.0 * kPi * command.frequency_hz;
+      const double a = command.amplitude;
+      set_dof(motion, command.dof, a * std::sin(w * t), a * w * std::cos(w * t),
+              -a * w * w * std::sin(w * t));
+      break;
+    }
+    case ServoCommand::Kind::kTrajectory: {
+      const std::vector<double>& ts = command.time_s;
+      const std::vector<Vector6d>& ps = command.pose;
+      const std::size_t n = ts.size();
+      if (n == 0) {
+        break;
+      }
+      if (n == 1 || t <= ts.front() || t >= ts.back()) {
+        motion.pose = Pose::from_vector(t <= ts.front() ? ps.front() : ps.back());
+        break;
+      }
+      const auto upper = std::upper_bound(ts.begin(), ts.end(), t);
+      const std::size_t k = static_cast<std::size_t>(upper - ts.begin()) - 1;  // ts[k] <= t
+      const double h = ts[k + 1] - ts[k];
+      // Catmull-Rom slopes (one-sided at the ends, zero outside: the trajectory starts and
+      // ends at rest only if its data do).
+      const auto slope = [&](std::size_t i) -> Vector6d {
+        if (i == 0) {
+          return (ps[1] - ps[0]) / (ts[1] - ts[0]);
+        }
+        if (i == n - 1) {
+          return (ps[n - 1] - ps[n - 2]) / (ts[n - 1] - ts[n - 2]);
+        }
+        return (ps[i + 1] - ps[i - 1]) / (ts[i + 1] - ts[i - 1]);
+      };
+      const Vector6d m0 = slope(k) * h;
+      const Vector6d m1 = slope(k + 1) * h;
+      const double s = (t - ts[k]) / h;
+      const double s2 = s * s;
+      const double s3 = s2 * s;
+      const Vector6d value = (2 * s3 - 3 * s2 + 1) * ps[k] + (s3 - 2 * s2 + s) * m0 +
+                             (-2 * s3 + 3 * s2) * ps[k + 1] + (s3 - s2) * m1;
+      const Vector6d rate = ((6 * s2 - 6 * s) * ps[k] + (3 * s2 - 4 * s + 1) * m0 +
+                             (-6 * s2 + 6 * s) * ps[k + 1] + (3 * s2 - 2 * s) * m1) /
+                            h;
+      const Vector6d accel =
+          ((12 * s - 6) * ps[k] + (6 * s - 4) * m0 + (-12 * s + 6) * ps[k + 1] + (6 * s - 2) * m1) /
+          (h * h);
+      for (int i = 0; i < 6; ++i) {
+        set_dof(motion, i, value(i), rate(i), accel(i));
+      }
+      break;
+    }
+  }
+  return motion;
+}
+
+std::string validate_servo(const config::Config& config, const ServoOptions& options) {
+  if (const std::string error = servo_parameters_error(options.servo); !error.empty()) {
+    return error;
+  }
+  if (!std::isfinite(options.end_time_s) || options.end_time_s < 0.0) {
+    return fmt::format("the end time must be a finite number >= 0 s (got {})", options.end_time_s);
+  }
+  if (auto error =
+          check_positive(options.communication_interval_s, "the communication interval [s]");
+      !error.empty()) {
+    return error;
+  }
+  if (options.end_time_s / options.communication_interval_s > kMaxReports) {
+    return fmt::format("end time / communication interval = {} reports; at most {} are allowed",
+                       options.end_time_s / options.communication_interval_s, kMaxReports);
+  }
+  if (auto error = check_positive(options.relative_tolerance, "the relative tolerance");
+      !error.empty()) {
+    return error;
+  }
+  if (auto error = check_positive(options.absolute_tolerance, "the absolute tolerance");
+      !error.empty()) {
+    return error;
+  }
+  const ServoCommand& c = options.command;
+  if (c.kind == ServoCommand::Kind::kStep || c.kind == ServoCommand::Kind::kSine) {
+    if (c.dof < 0 || c.dof > 5) {
+      return "the degree of freedom must be one of EUx, EUy, EUz, X, Y, Z";
+    }
+    if (!std::isfinite(c.amplitude)) {
+      return "the amplitude must be a finite number";
+    }
+  }
+  if (c.kind == ServoCommand::Kind::kSine &&
+      !(std::isfinite(c.frequency_hz) && c.frequency_hz > 0.0)) {
+    return fmt::format("the sine frequency must be a positive finite number [Hz] (got {})",
+                       c.frequency_hz);
+  }
+  if (c.kind == ServoCommand::Kind::kTrajectory) {
+    if (c.time_s.empty() || c.time_s.size() != c.pose.size()) {
+      return "the command trajectory has no rows";
+    }
+    for (std::size_t i = 0; i < c.time_s.size(); ++i) {
+      if (!std::isfinite(c.time_s[i]) || !c.pose[i].allFinite()) {
+        return fmt::format("command row {}: the time and the pose must be finite numbers", i + 1);
+      }
+      if (i > 0 && !(c.time_s[i] > c.time_s[i - 1])) {
+        return fmt::format("command row {}: the times must increase strictly (T = {} after {})",
+                           i + 1, c.time_s[i], c.time_s[i - 1]);
+      }
+    }
+  }
+  // The commanded poses the loops will see must have lengths and a regular S.
+  std::vector<Pose> probes;
+  if (c.kind == ServoCommand::Kind::kTrajectory) {
+    for (const Vector6d& pose : c.pose) {
+      probes.push_back(Pose::from_vector(pose));
+    }
+  } else {
+    CommandedMotion m = CommandedMotion::at_rest(Pose::neutral());
+    set_dof(m, std::clamp(c.dof, 0, 5), c.amplitude, 0.0, 0.0);
+    probes.push_back(m.pose);
+    set_dof(m, std::clamp(c.dof, 0, 5), -c.amplitude, 0.0, 0.0);
+    probes.push_back(m.pose);
+  }
+  for (const Pose& pose : probes) {
+    const LengthCommand command =
+        length_command(config.geometry, config.mass, options.servo, CommandedMotion::at_rest(pose));
+    const PlatformState rest = PlatformState::at_rest(pose);
+    if (command.status != Status::kOk ||
+        check_state(config.geometry, options.limits, rest) != Status::kOk) {
+      return fmt::format("the commanded pose ({}, {}, {}, {}, {}, {}) is outside the model: {}",
+                         pose.euler.x(), pose.euler.y(), pose.euler.z(), pose.offset.x(),
+                         pose.offset.y(), pose.offset.z(),
+                         command.status != Status::kOk
+                             ? describe(command.status)
+                             : describe(check_state(config.geometry, options.limits, rest)));
+    }
+  }
+  return {};
+}
+
+SimulationResult run_servo(const config::Config& config, const ServoOptions& options,
+                           const ServoObserver& observer) {
+  SimulationResult result;
+  result.last_valid_state = PlatformState::at_rest(Pose::neutral());
+  if (!validate_servo(config, options).empty()) {
+    result.status = Status::kInvalidArgument;
+    return result;
+  }
+  const ServoController controller =
+      make_servo_controller(config.geometry, config.mass, options.servo);
+  if (controller.status != Status::kOk) {
+    result.status = controller.status;
+    return result;
+  }
+  ServoVector x0;
+  const Status equilibrium =
+      servo_equilibrium(config.geometry, config.mass, controller, Pose::neutral(), x0);
+  if (equilibrium != Status::kOk) {
+    result.status = equilibrium;
+    return result;
+  }
+  const ClosedLoop loop(config, options, controller);
+  const Instants instants(options.communication_interval_s, options.end_time_s);
+
+  ServoSample sample{};
+  const auto report = [&](double t, const State& x) {
+    sample.time_s = t;
+    sample.state = platform_of(x);
+    sample.x = to_eigen(x);
+    sample.command = loop.command_at(t);
+    sample.loop =
+        servo_evaluate(config.geometry, config.mass, controller, sample.command, sample.x);
+    if (options.full_report) {
+      sample.report = dynamics_report(config.geometry, config.mass, options.servo.model,
+                                      sample.loop.force_lb, sample.state, false);
+    }
+    ++result.report_count;
+    result.last_report_time_s = t;
+    result.last_valid_time_s = t;
+    result.last_valid_state = sample.state;
+    if (observer) {
+      observer(sample);
+    }
+  };
+
+  using Stepper = odeint::runge_kutta_dopri5<State>;
+  auto stepper = odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
+                                           options.communication_interval_s, Stepper());
+  stepper.initialize(to_array(x0), 0.0, std::min(options.communication_interval_s, 1e-3));
+  const auto state_at = [&stepper](double t) {
+    State x;
+    stepper.calc_state(t, x);
+    return x;
+  };
+  const auto check = [&](const State& x) {
+    return check_state(config.geometry, options.limits, platform_of(x));
+  };
+  // Bisection for the first instant outside the model on the dense output (as simulate).
+  const auto locate_exit = [&](double t_valid, double t_invalid, Status status) {
+    result.last_valid_state = platform_of(state_at(t_valid));
+    for (int i = 0; i < 200; ++i) {
+      const double width = t_invalid - t_valid;
+      if (!(width > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, t_invalid))) {
+        break;
+      }
+      const double t_mid = t_valid + 0.5 * width;
+      const State mid = state_at(t_mid);
+      const Status mid_status = check(mid);
+      if (mid_status == Status::kOk) {
+        t_valid = t_mid;
+        result.last_valid_state = platform_of(mid);
+      } else {
+        t_invalid = t_mid;
+        status = mid_status;
+      }
+    }
+    result.status = status;
+    result.stop_time_s = t_invalid;
+    result.last_valid_time_s = t_valid;
+  };
+
+  report(0.0, to_array(x0));
+  long long next = 1;
+  while (next < instants.count()) {
+    if (result.step_count >= options.max_steps) {
+      result.status = Status::kNotConverged;
+      result.stop_time_s = stepper.current_time();
+      return result;
+    }
+    try {
+      stepper.do_step(loop);
+    } catch (const std::exception&) {  // odeint: no step size meets the tolerances
+      result.status = Status::kNotConverged;
+      result.stop_time_s = stepper.current_time();
+      return result;
+    }
+    ++result.step_count;
+    const double t_current = stepper.current_time();
+    double t_valid = stepper.previous_time();
+    for (; next < instants.count() && instants.at(next) <= t_current; ++next) {
+      const double t = instants.at(next);
+      const State x = state_at(t);
+      if (const Status status = check(x); status != Status::kOk) {
+        locate_exit(t_valid, t, status);
+        return result;
+      }
+      report(t, x);
+      t_valid = t;
+    }
+    if (next >= instants.count()) {
+      break;
+    }
+    if (const Status status = check(stepper.current_state()); status != Status::kOk) {
+      locate_exit(t_valid, t_current, status);
+      return result;
+    }
+  }
+  result.status = Status::kOk;
+  result.stop_time_s = options.end_time_s;
+  return result;
+}
+
+std::string validate_sweep(const SweepOptions& sweep) {
+  if (sweep.dof < 0 || sweep.dof > 5) {
+    return "the swept degree of freedom must be one of EUx, EUy, EUz, X, Y, Z";
+  }
+  if (!std::isfinite(sweep.from_hz) || !std::isfinite(sweep.to_hz) || !(sweep.from_hz > 0.0) ||
+      !(sweep.to_hz >= sweep.from_hz)) {
+    return fmt::format("the sweep needs 0 < --from <= --to, finite [Hz] (got {} and {})",
+                       sweep.from_hz, sweep.to_hz);
+  }
+  if (sweep.points < 1 || sweep.points > 1000) {
+    return fmt::format("the number of sweep points must be 1..1000 (got {})", sweep.points);
+  }
+  if (!std::isfinite(sweep.amplitude) || !(sweep.amplitude > 0.0)) {
+    return fmt::format("the sweep amplitude must be a positive finite number (got {})",
+                       sweep.amplitude);
+  }
+  if (sweep.fit_cycles < 1 || sweep.samples_per_cycle < 8) {
+    return "the sweep needs at least one fitted cycle and 8 samples per cycle";
+  }
+  return {};
+}
+
+SweepResult sweep(const config::Config& config, const ServoOptions& base,
+                  const SweepOptions& sweep) {
+  SweepResult out;
+  out.bandwidth_hz = kNaN;
+  if (!validate_sweep(sweep).empty()) {
+    out.status = Status::kInvalidArgument;
+    return out;
+  }
+  const ServoController controller =
+      make_servo_controller(config.geometry, config.mass, base.servo);
+  const ServoLinearization lin =
+      linearize_servo(config.geometry, config.mass, controller, Pose::neutral());
+  if (controller.status != Status::kOk || lin.status != Status::kOk) {
+    out.status = controller.status != Status::kOk ? controller.status : lin.status;
+    return out;
+  }
+  double slowest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < lin.size; ++i) {
+    slowest = std::min(slowest, -lin.poles(i).real());
+  }
+  if (!(slowest > 0.0)) {
+    out.status = Status::kNotConverged;  // the linearised loop is not stable: nothing settles
+    return out;
+  }
+  out.settle_time_s = 9.2 / slowest;
+  double previous_phase = 0.0;
+  for (int k = 0; k < sweep.points; ++k) {
+    const double fraction =
+        sweep.points == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(sweep.points - 1);
+    const double f = sweep.from_hz * std::pow(sweep.to_hz / sweep.from_hz, fraction);
+    const double period = 1.0 / f;
+    const double settle_cycles = std::max(2.0, std::ceil(out.settle_time_s / period));
+    ServoOptions options = base;
+    options.full_report = false;
+    options.command.kind = ServoCommand::Kind::kSine;
+    options.command.dof = sweep.dof;
+    options.command.amplitude = sweep.amplitude;
+    options.command.frequency_hz = f;
+    options.communication_interval_s = period / sweep.samples_per_cycle;
+    options.end_time_s = (settle_cycles + sweep.fit_cycles) * period;
+    const long long first = static_cast<long long>(settle_cycles) * sweep.samples_per_cycle;
+    const long long count = static_cast<long long>(sweep.fit_cycles) * sweep.samples_per_cycle;
+    std::array<std::complex<double>, 6> sums{};
+    long long index = 0;
+    long long used = 0;
+    const SimulationResult run = run_servo(config, options, [&](const ServoSample& s) {
+      if (index >= first && index < first + count) {
+        const Vector6d pose = s.state.pose.to_vector();
+        const std::complex<double> phasor =
+            std::exp(std::complex<double>(0.0, -2.0 * kPi * f * s.time_s));
+        for (std::size_t j = 0; j < 6; ++j) {
+          sums[j] += pose(static_cast<int>(j)) * phasor;
+        }
+        ++used;
+      }
+      ++index;
+    });
+    SweepPoint point;
+    point.frequency_hz = f;
+    if (run.status != Status::kOk || used != count) {
+      point.status = run.status != Status::kOk ? run.status : Status::kNotConverged;
+      point.gain_db = point.phase_deg = kNaN;
+      point.response_db.fill(kNaN);
+      out.points.push_back(point);
+      continue;
+    }
+    // The complex amplitude of A sin(w t) is -i A; H = c / (-i A).
+    const std::complex<double> command_amplitude(0.0, -sweep.amplitude);
+    for (std::size_t j = 0; j < 6; ++j) {
+      const std::complex<double> c = 2.0 * sums[j] / static_cast<double>(count);
+      point.response_db[j] = 20.0 * std::log10(std::abs(c) / sweep.amplitude);
+      if (static_cast<int>(j) == sweep.dof) {
+        const std::complex<double> H = c / command_amplitude;
+        point.gain_db = 20.0 * std::log10(std::abs(H));
+        double phase = std::arg(H) * 180.0 / kPi;
+        phase -= 360.0 * std::round((phase - previous_phase) / 360.0);  // unwrap
+        point.phase_deg = phase;
+        previous_phase = phase;
+      }
+    }
+    out.points.push_back(point);
+  }
+  for (std::size_t k = 0; k < out.points.size(); ++k) {
+    const SweepPoint& p = out.points[k];
+    if (p.status != Status::kOk) {
+      out.status = p.status;
+      break;
+    }
+    if (p.gain_db < -3.0) {
+      if (k == 0) {
+        break;  // below -3 dB from the first frequency: the bandwidth is below the sweep
+      }
+      const SweepPoint& q = out.points[k - 1];
+      const double s = (-3.0 - q.gain_db) / (p.gain_db - q.gain_db);
+      out.bandwidth_hz = q.frequency_hz * std::pow(p.frequency_hz / q.frequency_hz, s);
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace tmbs::sim

@@ -1,0 +1,111 @@
+#pragma once
+/// \file
+/// The platform under closed-loop actuator control (tmbs servo): the core's closed-loop vector
+/// field (tmbs/servo.hpp) integrated with Dormand-Prince 5(4) and dense output, reported at
+/// the communication instants, stopped where the motion leaves the model (as simulate), and
+/// the closed-loop frequency response by simulation of small sines.
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "sim/simulate.hpp"
+#include "tmbs/dynamics.hpp"
+#include "tmbs/servo.hpp"
+
+namespace tmbs::sim {
+
+/// The degrees of freedom in pose order: EUx, EUy, EUz [rad], X, Y, Z [in].
+inline constexpr std::array<const char*, 6> kDofNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
+
+/// The index 0..5 of a degree of freedom's name (EUx ... Z), or -1.
+int dof_index(const std::string& name);
+
+/// What the loops are asked to follow.
+struct ServoCommand {
+  enum class Kind { kHold, kStep, kSine, kTrajectory };
+  Kind kind = Kind::kHold;
+  int dof = 5;                 // kStep, kSine: 0..5 (EUx ... Z)
+  double amplitude = 0.0;      // [rad or in]
+  double frequency_hz = 0;     // kSine [Hz]
+  std::vector<double> time_s;  // kTrajectory: strictly increasing instants [s]
+  std::vector<Vector6d> pose;  // kTrajectory: the pose at each instant
+};
+
+/// The commanded motion at an instant: a step from neutral at t = 0, A sin(2 pi f t), or the
+/// trajectory by cubic Hermite interpolation (Catmull-Rom slopes; held before and after).
+CommandedMotion commanded_motion(const ServoCommand& command, double t);
+
+/// A closed-loop run.
+struct ServoOptions {
+  ServoParameters servo;
+  ServoCommand command;
+  double end_time_s = 2.0;
+  double communication_interval_s = 0.005;
+  double relative_tolerance = 1e-10;
+  double absolute_tolerance = 1e-10;
+  ValidityLimits limits;
+  long long max_steps = 50'000'000;
+  bool full_report = true;  // compute the DynamicsReport of every sample
+};
+
+/// An empty string if the run is well defined, else a message naming what is wrong.
+std::string validate_servo(const config::Config& config, const ServoOptions& options);
+
+/// One report of a closed-loop run.
+struct ServoSample {
+  double time_s;
+  PlatformState state;
+  DynamicsReport report;  // with the applied forces (only with full_report)
+  LengthCommand command;  // L_cmd, L'_cmd, Q_ff
+  ServoEvaluation loop;   // L, e, Q_cmd, Q
+  ServoVector x;          // the whole closed-loop state
+};
+
+using ServoObserver = std::function<void(const ServoSample&)>;
+
+/// Integrates the closed loop from its equilibrium at neutral over [0, end time], calling
+/// `observer` at each communication instant; the stop rules of simulate apply.
+SimulationResult run_servo(const config::Config& config, const ServoOptions& options,
+                           const ServoObserver& observer);
+
+/// One frequency of a sweep.
+struct SweepPoint {
+  double frequency_hz = 0.0;
+  double gain_db = 0.0;                 // the swept degree of freedom, 20 log10 |H|
+  double phase_deg = 0.0;               // arg H, unwrapped along the sweep
+  std::array<double, 6> response_db{};  // |response of each dof| / amplitude [dB]
+  Status status = Status::kOk;
+};
+
+/// A frequency sweep.
+struct SweepOptions {
+  int dof = 5;
+  double from_hz = 0.1;
+  double to_hz = 20.0;
+  int points = 20;
+  double amplitude = 0.01;  // [rad or in]
+  int fit_cycles = 4;       // whole cycles fitted after settling
+  int samples_per_cycle = 64;
+};
+
+/// The result of a sweep: the points and the -3 dB bandwidth.
+struct SweepResult {
+  std::vector<SweepPoint> points;
+  double bandwidth_hz = 0.0;   // first -3 dB crossing (log interpolation); NaN if none
+  double settle_time_s = 0.0;  // the transient time skipped at every frequency [s]
+  Status status = Status::kOk;
+};
+
+/// An empty string if the sweep is well defined, else what is wrong.
+std::string validate_sweep(const SweepOptions& sweep);
+
+/// The closed-loop frequency response in one dof: at each log-spaced frequency a sine of the
+/// given amplitude from the equilibrium, the transient skipped (9.2 / the slowest decay rate of
+/// the linearised loop: e^-9.2 = 1e-4), then gain and phase fitted over whole cycles.
+SweepResult sweep(const config::Config& config, const ServoOptions& base,
+                  const SweepOptions& sweep);
+
+}  // namespace tmbs::sim
