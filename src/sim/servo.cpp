@@ -486,7 +486,9 @@ SweepResult sweep(const config::Config& config, const ServoOptions& base,
     const std::complex<double> command_amplitude(0.0, -sweep.amplitude);
     for (std::size_t j = 0; j < 6; ++j) {
       const std::complex<double> c = 2.0 * sums[j] / static_cast<double>(count);
-      point.response_db[j] = 20.0 * std::log10(std::abs(c) / sweep.amplitude);
+      // Below 1e-12 of the amplitude the response is round-off: reported as the floor.
+      const double ratio = std::abs(c) / sweep.amplitude;
+      point.response_db[j] = ratio > 1e-12 ? 20.0 * std::log10(ratio) : kResponseFloorDb;
       if (static_cast<int>(j) == sweep.dof) {
         const std::complex<double> H = c / command_amplitude;
         point.gain_db = 20.0 * std::log10(std::abs(H));

@@ -71,6 +71,10 @@ using ServoObserver = std::function<void(const ServoSample&)>;
 SimulationResult run_servo(const config::Config& config, const ServoOptions& options,
                            const ServoObserver& observer);
 
+/// The response reported for a degree of freedom that moves by round-off only (below 1e-12
+/// of the amplitude) [dB].
+inline constexpr double kResponseFloorDb = -240.0;
+
 /// One frequency of a sweep.
 struct SweepPoint {
   double frequency_hz = 0.0;
