@@ -13,6 +13,7 @@
 
 #include "tmbs/dynamics.hpp"
 #include "tmbs/geometry.hpp"
+#include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/notation.hpp"
 #include "tmbs/pose.hpp"
 #include "tmbs/status.hpp"
@@ -95,19 +96,6 @@ struct CommandedMotion {
   }
 };
 
-/// Forces of a prescribed platform motion.
-struct InverseDynamics {
-  Status status = Status::kOk;  // kSingularMatrix where S is singular; kNonFinite
-  Vector6d force_lb;            // Q_1..Q_6 [lb] (NaN unless kOk)
-};
-
-/// The actuator forces that produce a platform motion: S^T Q = [I w' + w x I w; m a + m g z]
-/// (Eq 12, 15, 77, 78 solved for Q; the gyroscopic product only with model.gyroscopic).
-InverseDynamics inverse_dynamics(const Geometry& geometry, const MassProperties& mass,
-                                 const DynamicsModel& model, const Pose& pose,
-                                 const Eigen::Vector3d& w_BP_P, const Eigen::Vector3d& v_BPo_B,
-                                 const Eigen::Vector3d& wd_BP_P, const Eigen::Vector3d& a_BPo_B);
-
 /// Body angular velocity and acceleration of a commanded motion (the inverse of Eq 84 and its
 /// time derivative).
 void commanded_angular_motion(const CommandedMotion& motion, Eigen::Vector3d& w_BP_P,
@@ -121,8 +109,8 @@ struct LengthCommand {
   Vector6d force_ff_lb;         // Q_ff of the decoupled law [lb]
 };
 
-/// L_cmd, L'_cmd and Q_ff of a commanded motion (Eq 6-9, 23; inverse_dynamics, or the hold
-/// forces with Feedforward::kWeight).
+/// L_cmd, L'_cmd and Q_ff of a commanded motion (Eq 6-9, 23; inverse_dynamics of
+/// inverse_dynamics.hpp, or at rest, the hold forces, with Feedforward::kWeight).
 LengthCommand length_command(const Geometry& geometry, const MassProperties& mass,
                              const ServoParameters& parameters, const CommandedMotion& motion);
 

@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 
 #include "tmbs/euler.hpp"
+#include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
 #include "tmbs/statics.hpp"
@@ -130,38 +131,6 @@ ServoGains servo_gains(const ServoParameters& parameters) {
   return {wn * wn, 2.0 * parameters.damping * wn, parameters.integral ? 0.1 * wn * wn * wn : 0.0};
 }
 
-InverseDynamics inverse_dynamics(const Geometry& geometry, const MassProperties& mass,
-                                 const DynamicsModel& model, const Pose& pose,
-                                 const Eigen::Vector3d& w_BP_P, const Eigen::Vector3d& v_BPo_B,
-                                 const Eigen::Vector3d& wd_BP_P, const Eigen::Vector3d& a_BPo_B) {
-  InverseDynamics result;
-  result.force_lb.setConstant(kNaN);
-  if (!pose.to_vector().allFinite() || !w_BP_P.allFinite() || !v_BPo_B.allFinite() ||
-      !wd_BP_P.allFinite() || !a_BPo_B.allFinite()) {
-    result.status = Status::kNonFinite;
-    return result;
-  }
-  (void)v_BPo_B;  // the translational equation has no velocity term (Eq 77)
-  const ActuatorState actuators = actuator_state(geometry, pose);
-  const Matrix6d S = rate_matrix(geometry, actuators);
-  const Eigen::PartialPivLU<Matrix6d> lu(S);
-  if (!(lu.rcond() >= kMinReciprocalCondition)) {
-    result.status = Status::kSingularMatrix;
-    return result;
-  }
-  // [T_P; F_B] = S^T Q by virtual work (Q . L' = T . w + F . v, Eq 23).
-  Vector6d wrench;
-  wrench.head<3>() = mass.inertia_P.cwiseProduct(wd_BP_P);  // Eq 78 solved for T
-  if (model.gyroscopic) {
-    wrench.head<3>() += w_BP_P.cross(mass.inertia_P.cwiseProduct(w_BP_P));
-  }
-  wrench.tail<3>() = mass.mass_dynamics * a_BPo_B;  // Eq 77 with the weight of Eq 12
-  wrench(5) += mass.mass_dynamics * mass.gravity;
-  result.force_lb = lu.transpose().solve(wrench);
-  result.status = Status::kOk;
-  return result;
-}
-
 void commanded_angular_motion(const CommandedMotion& motion, Eigen::Vector3d& w_BP_P,
                               Eigen::Vector3d& wd_BP_P) {
   const Eigen::Vector3d& eu = motion.pose.euler;
@@ -192,13 +161,11 @@ LengthCommand length_command(const Geometry& geometry, const MassProperties& mas
   platform_rates << w_BP_P, motion.offset_rate;
   command.length = actuators.length;
   command.length_rate = S * platform_rates;  // Eq 23
-  const bool motion_ff = parameters.feedforward == Feedforward::kMotion;
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  const InverseDynamics ff =
-      motion_ff
-          ? inverse_dynamics(geometry, mass, parameters.model, motion.pose, w_BP_P,
-                             motion.offset_rate, wd_BP_P, motion.offset_accel)
-          : inverse_dynamics(geometry, mass, parameters.model, motion.pose, zero, zero, zero, zero);
+  const PlatformMotion platform =
+      parameters.feedforward == Feedforward::kMotion
+          ? PlatformMotion{motion.pose, w_BP_P, motion.offset_rate, wd_BP_P, motion.offset_accel}
+          : PlatformMotion::at_rest(motion.pose);
+  const InverseDynamicsResult ff = inverse_dynamics(geometry, mass, parameters.model, platform);
   command.force_ff_lb = ff.force_lb;
   command.status = ff.status;
   if (command.status == Status::kOk &&
@@ -218,9 +185,8 @@ ServoController make_servo_controller(const Geometry& geometry, const MassProper
       rate_matrices(geometry, neutral, mass.inertia_P, mass.mass_dynamics);
   controller.status = matrices.status;
   controller.effective_mass = matrices.D.diagonal();
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  const InverseDynamics hold =
-      inverse_dynamics(geometry, mass, parameters.model, Pose::neutral(), zero, zero, zero, zero);
+  const InverseDynamicsResult hold =
+      inverse_dynamics(geometry, mass, parameters.model, PlatformMotion::at_rest(Pose::neutral()));
   controller.hold_neutral_lb = hold.force_lb;
   if (controller.status == Status::kOk) {
     controller.status = hold.status;
@@ -353,9 +319,8 @@ ServoVector servo_rest_state(const Geometry& geometry, const MassProperties& mas
   const ServoParameters& p = controller.parameters;
   ServoVector x = ServoVector::Zero();
   x.head<kStateSize>() = to_vector(PlatformState::at_rest(pose));
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   const Vector6d hold =
-      inverse_dynamics(geometry, mass, p.model, pose, zero, zero, zero, zero).force_lb;
+      inverse_dynamics(geometry, mass, p.model, PlatformMotion::at_rest(pose)).force_lb;
   if (p.actuator == ActuatorType::kLag) {
     x.segment<6>(kServoActuatorOffset) = hold;
   } else if (p.actuator == ActuatorType::kHydraulic) {

@@ -29,60 +29,6 @@ Eigen::Vector3d random_vector(std::mt19937& rng, double scale) {
   return Eigen::Vector3d(u(rng), u(rng), u(rng));
 }
 
-TEST(InverseDynamics, AtRestGivesTheHoldForces) {
-  const Geometry geometry = tmbs_geometry();
-  const MassProperties mass = tmbs_mass_properties();
-  std::mt19937 rng(16);  // fixed seed
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  for (int trial = 0; trial < 50; ++trial) {
-    const Pose pose = random_pose(rng);
-    const InverseDynamics id =
-        inverse_dynamics(geometry, mass, DynamicsModel{}, pose, zero, zero, zero, zero);
-    const HoldForces hold = hold_forces(geometry, mass, pose);
-    ASSERT_EQ(id.status, Status::kOk);
-    // Two LU solves of matrices with cond ~ 1e2 on forces of ~2e4 lb: 1e-8 lb is ~1e4 eps.
-    EXPECT_EIGEN_NEAR(id.force_lb, hold.force_lb, 1e-8) << "trial " << trial;
-  }
-}
-
-TEST(InverseDynamics, InvertsTheEquationsOfMotion) {
-  const Geometry geometry = tmbs_geometry();
-  const MassProperties mass = tmbs_mass_properties();
-  std::mt19937 rng(1616);  // fixed seed
-  std::uniform_real_distribution<double> force(5000.0, 30000.0);
-  for (const bool gyroscopic : {true, false}) {
-    const DynamicsModel model{gyroscopic};
-    for (int trial = 0; trial < 50; ++trial) {
-      const PlatformState state{random_pose(rng), random_vector(rng, 1.0),
-                                random_vector(rng, 20.0)};
-      Vector6d q;
-      for (int i = 0; i < 6; ++i) {
-        q(i) = force(rng);
-      }
-      const StateDerivative d = state_derivative(geometry, mass, model, q, state);
-      const InverseDynamics id = inverse_dynamics(geometry, mass, model, state.pose, state.w_BP_P,
-                                                  state.v_BPo_B, d.wd_BP_P, d.a_BPo_B);
-      ASSERT_EQ(id.status, Status::kOk);
-      // Round trip through cond(S) ~ 1e2: 1e-7 lb on 3e4 lb is ~1e4 eps relative.
-      EXPECT_EIGEN_NEAR(id.force_lb, q, 1e-7) << "trial " << trial << " gyro " << gyroscopic;
-    }
-  }
-}
-
-TEST(InverseDynamics, SingularAndNonFiniteAreReported) {
-  const Geometry geometry = tmbs_geometry();
-  const MassProperties mass = tmbs_mass_properties();
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  Pose singular = Pose::neutral();
-  singular.euler.z() = kPi / 2;  // EUz = 90 deg: S is singular for the TMBS
-  EXPECT_EQ(inverse_dynamics(geometry, mass, {}, singular, zero, zero, zero, zero).status,
-            Status::kSingularMatrix);
-  Pose nan_pose = Pose::neutral();
-  nan_pose.offset.x() = std::nan("");
-  EXPECT_EQ(inverse_dynamics(geometry, mass, {}, nan_pose, zero, zero, zero, zero).status,
-            Status::kNonFinite);
-}
-
 TEST(CommandedMotion, AngularAccelerationIsTheDerivativeOfTheAngularVelocity) {
   std::mt19937 rng(7);  // fixed seed
   for (int trial = 0; trial < 20; ++trial) {
