@@ -1,4 +1,4 @@
-#include "sim/servo.hpp"
+#include "tmbs/sim/servo.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -47,8 +47,7 @@ void set_dof(CommandedMotion& motion, int dof, double value, double rate, double
 /// The closed loop in odeint's form; the command of a step or a hold is computed once.
 class ClosedLoop {
  public:
-  ClosedLoop(const config::Config& config, const ServoOptions& options,
-             const ServoController& controller)
+  ClosedLoop(const Platform& config, const ServoOptions& options, const ServoController& controller)
       : config_(config),
         options_(options),
         controller_(controller),
@@ -71,7 +70,7 @@ class ClosedLoop {
   }
 
  private:
-  const config::Config& config_;
+  const Platform& config_;
   const ServoOptions& options_;
   const ServoController& controller_;
   bool constant_;
@@ -190,7 +189,7 @@ CommandedMotion commanded_motion(const ServoCommand& command, double t) {
   return motion;
 }
 
-std::string validate_servo(const config::Config& config, const ServoOptions& options) {
+std::string validate_servo(const Platform& config, const ServoOptions& options) {
   if (const std::string error = servo_parameters_error(options.servo); !error.empty()) {
     return error;
   }
@@ -272,7 +271,7 @@ std::string validate_servo(const config::Config& config, const ServoOptions& opt
   return {};
 }
 
-SimulationResult run_servo(const config::Config& config, const ServoOptions& options,
+SimulationResult run_servo(const Platform& config, const ServoOptions& options,
                            const ServoObserver& observer) {
   SimulationResult result;
   result.last_valid_state = PlatformState::at_rest(Pose::neutral());
@@ -416,8 +415,7 @@ std::string validate_sweep(const SweepOptions& sweep) {
   return {};
 }
 
-SweepResult sweep(const config::Config& config, const ServoOptions& base,
-                  const SweepOptions& sweep) {
+SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep) {
   SweepResult out;
   out.bandwidth_hz = kNaN;
   if (!validate_sweep(sweep).empty()) {

@@ -1,4 +1,4 @@
-#include "sim/servo.hpp"
+#include "tmbs/sim/servo.hpp"
 
 #include <cmath>
 #include <complex>
@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
-#include "config/config.hpp"
 #include "eigen_testing.hpp"
 #include "tmbs/dynamics.hpp"
+#include "tmbs/platform.hpp"
 #include "tmbs/servo.hpp"
 
 namespace tmbs::sim {
@@ -20,8 +20,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::vector<ServoSample> run(const ServoOptions& options, SimulationResult* result = nullptr) {
   std::vector<ServoSample> samples;
-  const SimulationResult r = run_servo(config::default_config(), options,
-                                       [&](const ServoSample& s) { samples.push_back(s); });
+  const SimulationResult r =
+      run_servo(default_platform(), options, [&](const ServoSample& s) { samples.push_back(s); });
   if (result != nullptr) {
     *result = r;
   }
@@ -120,7 +120,7 @@ TEST(ServoHeaveStep, DecoupledOvershootAndSettlingAreTheSecondOrderDesign) {
   // zeta mu / (2 Kp); the overshoot moves by |dOS/dzeta| times that. (2) The terms quadratic in
   // the velocity (S' [w; v], of order v^2 / L) that the feedforward of a step leaves: relative
   // to the loop's acceleration Kp dL they change the response by at most v_max^2 / (L Kp dL).
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   const HoldForces hold = hold_forces(config.geometry, config.mass, Pose::neutral());
   const double l = hold.actuators.length(0);
   const double h = config.geometry.hgt;
@@ -220,7 +220,7 @@ TEST(ServoPoles, LinearisedPolesAreThoseOfASimulatedSmallStep) {
     for (std::size_t k = 1; k < samples.size(); ++k) {
       y.push_back(samples[k].loop.error(0) - samples[k - 1].loop.error(0));
     }
-    const config::Config config = config::default_config();
+    const Platform config = default_platform();
     const ServoController controller =
         make_servo_controller(config.geometry, config.mass, options.servo);
     const ServoLinearization lin =
@@ -293,7 +293,7 @@ TEST(ServoSweep, IdealLoopIsTheSecondOrderDesign) {
   SweepOptions low;
   low.from_hz = low.to_hz = 0.1;
   low.points = 1;
-  const SweepResult at_low = sweep(config::default_config(), base, low);
+  const SweepResult at_low = sweep(default_platform(), base, low);
   ASSERT_EQ(at_low.status, Status::kOk);
   std::printf("0.1 Hz: gain %.5f dB, phase %.4f deg\n", at_low.points[0].gain_db,
               at_low.points[0].phase_deg);
@@ -303,7 +303,7 @@ TEST(ServoSweep, IdealLoopIsTheSecondOrderDesign) {
   high.from_hz = 50.0;
   high.to_hz = 100.0;
   high.points = 2;
-  const SweepResult rolloff = sweep(config::default_config(), base, high);
+  const SweepResult rolloff = sweep(default_platform(), base, high);
   ASSERT_EQ(rolloff.status, Status::kOk);
   const double slope =
       (rolloff.points[1].gain_db - rolloff.points[0].gain_db) / std::log10(100.0 / 50.0);
@@ -320,7 +320,7 @@ TEST(ServoSweep, IdealLoopIsTheSecondOrderDesign) {
   around.from_hz = 4.0;
   around.to_hz = 6.5;
   around.points = 11;
-  const SweepResult bw = sweep(config::default_config(), base, around);
+  const SweepResult bw = sweep(default_platform(), base, around);
   ASSERT_EQ(bw.status, Status::kOk);
   const double a = 1 - 2 * zeta * zeta;
   const double design_bw = base.servo.natural_frequency_hz * std::sqrt(a + std::sqrt(a * a + 1));
@@ -338,7 +338,7 @@ TEST(ServoHydraulic, DecentralizedLoopsDivergeFromIdenticalLengths) {
   // The report's section 5.10.1: equal commands, equal responses at first, then the actuators
   // part and the run goes unstable. With the example hydraulics the decentralized loops have
   // poles in the right half plane that a symmetric step excites only through round-off.
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   ServoOptions options = step(5, 1.0, ControlScheme::kDecentralized);
   options.servo = hydraulic_example();
   options.servo.scheme = ControlScheme::kDecentralized;

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
-#include "sim/simulate.hpp"
 #include "tmbs/dynamics.hpp"
+#include "tmbs/platform.hpp"
 #include "tmbs/servo.hpp"
+#include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::sim {
 
@@ -52,7 +52,7 @@ struct ServoOptions {
 };
 
 /// An empty string if the run is well defined, else a message naming what is wrong.
-std::string validate_servo(const config::Config& config, const ServoOptions& options);
+std::string validate_servo(const Platform& config, const ServoOptions& options);
 
 /// One report of a closed-loop run.
 struct ServoSample {
@@ -68,7 +68,7 @@ using ServoObserver = std::function<void(const ServoSample&)>;
 
 /// Integrates the closed loop from its equilibrium at neutral over [0, end time], calling
 /// `observer` at each communication instant; the stop rules of simulate apply.
-SimulationResult run_servo(const config::Config& config, const ServoOptions& options,
+SimulationResult run_servo(const Platform& config, const ServoOptions& options,
                            const ServoObserver& observer);
 
 /// The response reported for a degree of freedom that moves by round-off only (below 1e-12
@@ -109,7 +109,6 @@ std::string validate_sweep(const SweepOptions& sweep);
 /// The closed-loop frequency response in one dof: at each log-spaced frequency a sine of the
 /// given amplitude from the equilibrium, the transient skipped (9.2 / the slowest decay rate of
 /// the linearised loop: e^-9.2 = 1e-4), then gain and phase fitted over whole cycles.
-SweepResult sweep(const config::Config& config, const ServoOptions& base,
-                  const SweepOptions& sweep);
+SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep);
 
 }  // namespace tmbs::sim
