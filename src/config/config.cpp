@@ -175,7 +175,7 @@ class TreeReader {
   std::string_view source_name_;
 };
 
-/// Which keys described the joints, for the messages of validate_config.
+/// Which keys described the joints, for the messages of validate_platform.
 struct JointKeys {
   std::string base;
   std::string platform;
