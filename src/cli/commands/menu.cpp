@@ -11,11 +11,12 @@
 namespace tmbs::cli {
 namespace {
 
-int run_menu_with(const CommandContext& context, bool pauses) {
+int run_menu_with(const CommandContext& context, bool pauses, bool compact) {
   menu::MenuOptions options{
       .config = context.platform,
       .pauses = pauses,
       .interactive = ::isatty(STDIN_FILENO) == 1,
+      .compact = compact,
   };
   return menu::run_menu(std::cin, std::cout, std::cerr, options);
 }
@@ -26,15 +27,22 @@ void add_menu_command(CLI::App& app, CommandContext& context) {
   auto* menu = app.add_subcommand("menu", "The TMBS_KINEMATICS menu (the default)");
   auto no_pause = std::make_shared<bool>(false);
   menu->add_flag("--no-pause", *no_pause, "Skip the HIT RETURN TO CONTINUE pauses");
+  auto compact = std::make_shared<bool>(false);
+  menu->add_flag("--compact", *compact,
+                 "Show each run of blank lines as one (the listing clears the screen with up to "
+                 "35)");
   // `tmbs menu --config F` as well as `tmbs --config F menu`
   menu->add_option("--config", context.config_path,
                    "TOML file with the platform's geometry and mass properties");
-  menu->callback([&context, no_pause] {
+  menu->callback([&context, no_pause, compact] {
     const bool pauses = !*no_pause;
-    context.run = [pauses](const CommandContext& ctx) { return run_menu_with(ctx, pauses); };
+    const bool collapse = *compact;
+    context.run = [pauses, collapse](const CommandContext& ctx) {
+      return run_menu_with(ctx, pauses, collapse);
+    };
   });
 }
 
-int run_default_menu(const CommandContext& context) { return run_menu_with(context, true); }
+int run_default_menu(const CommandContext& context) { return run_menu_with(context, true, false); }
 
 }  // namespace tmbs::cli
