@@ -11,9 +11,9 @@
 #include <variant>
 #include <vector>
 
-#include "config/config.hpp"
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
+#include "tmbs/config/config.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/kinematics.hpp"
 
@@ -119,9 +119,8 @@ TEST(Assemblies, DietmaierHasFortyRealModes) {
 
 TEST(Assemblies, DietmaierFileIsTheGeometryOfThePaper) {
   const auto loaded = config::load_config_file(TMBS_SOURCE_DIR "/data/dietmaier.toml");
-  ASSERT_TRUE(std::holds_alternative<config::Config>(loaded))
-      << std::get<config::ConfigError>(loaded).message;
-  const Geometry& geometry = std::get<config::Config>(loaded).geometry;
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  const Geometry& geometry = loaded.value().geometry;
   const Geometry expected = dietmaier_geometry();
   EXPECT_EQ(geometry.p_BoBi_B, expected.p_BoBi_B);
   EXPECT_EQ(geometry.p_PoPi_P, expected.p_PoPi_P);
@@ -324,6 +323,28 @@ TEST(Assemblies, TmbsModesComeInMirrorPairsAcrossTheBasePlane) {
     EXPECT_EQ(nearest, newton.status == Status::kOk ? 1 : 0);
     check_modes(geometry, length, modes, 300, 150.0, generator);
   }
+}
+
+TEST(Assemblies, EveryRandomTmbsPoseIsAmongItsModes) {
+  const Geometry geometry = tmbs_geometry();
+  const AssemblySolver solver(geometry);
+  const std::uint64_t seed = testing::test_seed();
+  int failures = 0;
+  int modes_found = 0;
+  const auto poses = testing::random_poses(400, seed, 0.5, 30.0);
+  for (const Pose& pose : poses) {
+    const Vector6d length = actuator_lengths(geometry, pose);
+    const AssemblyModes modes = solver.solve(length);
+    ASSERT_EQ(modes.status, AssemblyStatus::kComplete) << pose.to_vector().transpose();
+    // The generating pose: the modes are polished to round-off, the pose's lengths to ~1e-14.
+    EXPECT_TRUE(among_modes(geometry, modes, rotation_BP(pose.euler),
+                            platform_origin_B(geometry, pose), 1e-9, 1e-7))
+        << "pose " << pose.to_vector().transpose();
+    failures += modes.path_failures;
+    modes_found += modes.count;
+  }
+  std::cout << poses.size() << " poses: " << modes_found << " modes, " << failures
+            << " path failures (all retried)\n";
 }
 
 TEST(Assemblies, BadAndUnreachableLengths) {
