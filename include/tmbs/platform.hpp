@@ -29,6 +29,9 @@ enum class PlatformFault {
   kStrokeOrder,          ///< the stroke limits have min_length >= max_length
   kZeroLengthAtNeutral,  ///< an actuator has zero length at the neutral pose (Eq 6-9)
   kSingularAtNeutral,    ///< the rate matrix S is singular at the neutral pose (Eq 35-38)
+  kNotNormal,            ///< a mass or inertia is below the normal doubles (denormal)
+  kMassRatio,            ///< the inertias and masses (as m r^2) span more than 1e7 (validity.hpp)
+  kIllConditionedAtNeutral,  ///< cond_2(S) at the neutral pose beyond kMaxPlatformCondition
 };
 
 /// Which part of the platform the fault is in.
@@ -68,7 +71,9 @@ inline constexpr double kCoincidentJointFraction = 1e-9;
 /// Checks a platform, in this order: each joint set finite, no two joints coincident, not
 /// collinear; HGT, DNEUTRAL, the inertias and both masses finite and positive; gravity finite;
 /// stroke limits positive with min < max; every actuator of non-zero length and S (Eq 35-38)
-/// regular at the neutral pose.
+/// regular at the neutral pose; the masses and inertias normal doubles within the ratio of
+/// kMaxPlatformCondition, and cond_2(S) at neutral at most kMaxPlatformCondition
+/// (tmbs/validity.hpp).
 PlatformCheck check_platform(const Platform& platform);
 
 }  // namespace tmbs

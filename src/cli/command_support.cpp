@@ -1,4 +1,5 @@
 #include "tmbs/cli/command_support.hpp"
+#include "tmbs/io/messages.hpp"
 
 #include <unistd.h>
 
@@ -9,7 +10,7 @@
 namespace tmbs::cli {
 
 int usage_error(std::string_view command, std::string_view message) {
-  fmt::print(stderr, "tmbs {}: {}\n", command, message);
+  tmbs::io::message("tmbs {}: {}", command, message);
   return kExitUsage;
 }
 

@@ -9,6 +9,7 @@
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/version.hpp"
 #include "tmbs/config/config.hpp"
+#include "tmbs/io/messages.hpp"
 
 int main(int argc, char** argv) {
   using tmbs::cli::CommandContext;
@@ -22,6 +23,19 @@ int main(int argc, char** argv) {
                  "(default: the report's TMBS)");
   app.require_subcommand(0, 1);
   tmbs::cli::add_commands(app, context);
+  // An option given an empty value (`--tolerance ''`) is an error, never its default.
+  const CLI::Validator non_empty(
+      [](std::string& value) {
+        return value.empty() ? std::string("an empty value is not allowed") : std::string();
+      },
+      "", "NON_EMPTY");
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    for (CLI::Option* option : command->get_options([](CLI::Option*) { return true; })) {
+      if (option->get_expected_min() > 0) {
+        option->check(non_empty);
+      }
+    }
+  }
 
   try {
     app.parse(argc, argv);
@@ -35,7 +49,7 @@ int main(int argc, char** argv) {
   } else {
     auto loaded = tmbs::config::load_config_file(context.config_path);
     if (!loaded) {
-      fmt::print(stderr, "tmbs: {}\n", loaded.message());
+      tmbs::io::message("tmbs: {}", loaded.message());
       return tmbs::cli::kExitUsage;
     }
     context.platform = std::move(*loaded);

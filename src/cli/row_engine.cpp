@@ -1,9 +1,16 @@
 #include "tmbs/cli/row_engine.hpp"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <memory>
+#include <set>
+#include <string>
 
 #include "tmbs/cli/command_support.hpp"
+#include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/kinematics.hpp"
@@ -34,7 +41,7 @@ std::vector<Column> pose_columns() {
 
 void add_stroke_column(std::vector<Column>& columns, const Geometry& geometry) {
   if (geometry.stroke) {
-    columns.push_back({"in_stroke", "", 0});
+    columns.push_back({"within_stroke", "", 0});
   }
 }
 
@@ -71,16 +78,21 @@ int run_rows(std::string_view command, const CommonOptions& options,
   const std::unique_ptr<io::BatchInput> input = std::move(*opened);
 
   result_columns.push_back({"status", "", 0});
+  // No header repeats a name: a passed-through column named as a result (or as an earlier
+  // passed-through one) becomes in_<name>, then in2_<name>, in3_<name>, ...
+  std::set<std::string> used;
+  for (const Column& result : result_columns) {
+    used.insert(result.name);
+  }
   std::vector<Column> columns;
   for (const std::string& title : input->passthrough_titles()) {
-    std::string name(io::column_name(title));
-    for (const Column& result : result_columns) {
-      if (result.name == name) {
-        name = "in_" + name;  // keep both: the input's column and the result's
-        break;
-      }
+    const std::string name(io::column_name(title));
+    std::string unique = name;
+    for (int copy = 1; used.count(unique) > 0; ++copy) {
+      unique = (copy == 1 ? std::string("in_") : "in" + std::to_string(copy) + "_") + name;
     }
-    columns.push_back({name, std::string(io::column_unit(title)), 0});
+    used.insert(unique);
+    columns.push_back({unique, std::string(io::column_unit(title)), 0});
   }
   const std::size_t passthrough_count = columns.size();
   columns.insert(columns.end(), result_columns.begin(), result_columns.end());
@@ -96,6 +108,10 @@ int run_rows(std::string_view command, const CommonOptions& options,
   fmt::memory_buffer block;
   io::TableWriter writer(stdout, blocks ? io::OutputFormat::kCsv : format,
                          blocks ? std::vector<Column>() : std::move(columns));
+  const auto write_failure = [&](int error_number) {
+    return usage_error(command,
+                       fmt::format("cannot write the output: {}", std::strerror(error_number)));
+  };
   for (;;) {
     const io::BatchInput::Status status = input->next(values);
     if (status == io::BatchInput::Status::kEnd) {
@@ -106,9 +122,9 @@ int run_rows(std::string_view command, const CommonOptions& options,
         writer.finish();
       }
       std::fflush(stdout);
-      fmt::print(stderr, "tmbs {}: input {}: {} ({} rows written before it)\n", command,
-                 options.input == "-" ? std::string("standard input") : options.input,
-                 input->error(), rows);
+      tmbs::io::message("tmbs {}: input {}: {} ({} {} written before it)", command,
+                        options.input == "-" ? std::string("standard input") : options.input,
+                        input->error(), rows, rows == 1 ? "row" : "rows");
       return kExitUsage;
     }
     ++rows;
@@ -117,11 +133,28 @@ int run_rows(std::string_view command, const CommonOptions& options,
       cells[p] = passthrough[p];
     }
     message.clear();
-    CellCursor cursor(cells.data() + passthrough_count, cells.data() + cells.size() - 1);
-    const bool ok = row(values, cursor, message);
-    if (!cursor.complete()) {
-      fmt::print(stderr, "tmbs {}: internal error: a row does not match the columns\n", command);
-      return kExitUsage;
+    bool ok = false;
+    if (status == io::BatchInput::Status::kFailedRow) {
+      // A row that failed upstream: passed on as failed, with no results.
+      for (std::size_t c = passthrough_count; c + 1 < cells.size(); ++c) {
+        cells[c] = std::numeric_limits<double>::quiet_NaN();
+      }
+      message = input->error();
+    } else {
+      CellCursor cursor(cells.data() + passthrough_count, cells.data() + cells.size() - 1);
+      ok = row(values, cursor, message);
+      if (!cursor.complete()) {
+        tmbs::io::message("tmbs {}: internal error: a row does not match the columns", command);
+        return kExitUsage;
+      }
+      // A row is ok only when every number in it is finite.
+      for (std::size_t c = passthrough_count; ok && c + 1 < cells.size(); ++c) {
+        if (const double* value = std::get_if<double>(&cells[c]); value && !std::isfinite(*value)) {
+          ok = false;
+          message =
+              fmt::format("{} is not a finite number", result_columns[c - passthrough_count].name);
+        }
+      }
     }
     cells.back() = ok ? std::string_view("ok") : std::string_view(message);
     if (!ok) {
@@ -135,25 +168,31 @@ int run_rows(std::string_view command, const CommonOptions& options,
       const std::span<const Cell> all(cells);
       text_block(block, RowView{std::span(block_columns).first(passthrough_count),
                                 all.first(passthrough_count), all.subspan(passthrough_count)});
-      std::fwrite(block.data(), 1, block.size(), stdout);
+      if (!io::write_whole(stdout, std::string_view(block.data(), block.size()))) {
+        return write_failure(errno);
+      }
     } else {
       writer.write_row(cells.data());
+      if (writer.failed()) {  // a broken pipe or a full disk stops the work
+        return write_failure(writer.error_number());
+      }
     }
   }
   if (!blocks) {
     writer.finish();
+    if (writer.failed()) {
+      return write_failure(writer.error_number());
+    }
   }
   if (auto written = io::finish_output(stdout); !written) {
     return usage_error(command, written.message());
   }
   if (failed_rows > 0) {
     if (input->line() == 0) {
-      fmt::print(stderr, "tmbs {}: {}\n", command, message);
+      tmbs::io::message("tmbs {}: {}", command, message);
     } else {
-      fmt::print(stderr,
-                 "tmbs {}: {} of {} rows failed (the first on line {}); see the status "
-                 "column\n",
-                 command, failed_rows, rows, first_failed_line);
+      tmbs::io::message("tmbs {}: {} of {} {} failed (the first on line {}); see the status column",
+                        command, failed_rows, rows, rows == 1 ? "row" : "rows", first_failed_line);
     }
     return kExitSomeRowsFailed;
   }

@@ -11,6 +11,9 @@
 
 #include <toml++/toml.h>
 
+#include "tmbs/config/toml_depth.hpp"
+#include "tmbs/validity.hpp"
+
 namespace tmbs::config {
 namespace {
 
@@ -313,6 +316,13 @@ Result<void> validate(const Platform& platform, const JointKeys& keys) {
       return Error{key + "min_length must be less than max_length"};
     case PlatformFault::kZeroLengthAtNeutral:
       return Error{key + "an actuator has zero length at the neutral pose"};
+    case PlatformFault::kNotNormal:
+      return Error{key + "must be a normal double (at least 2.2e-308)"};
+    case PlatformFault::kMassRatio:
+      return Error{"keys 'mass.inertia', 'mass.mass_menu', 'mass.mass_dynamics': " +
+                   std::string(describe(RangeDefect::kMassRatio))};
+    case PlatformFault::kIllConditionedAtNeutral:
+      return Error{key + std::string(describe(RangeDefect::kNeutralCondition))};
     case PlatformFault::kSingularAtNeutral:
       return Error{key +
                    "the rate matrix S is singular at the neutral pose (no six actuators can hold "
@@ -329,6 +339,12 @@ Result<void> validate_platform(const Platform& platform) {
 
 Result<Platform> parse_config(std::string_view toml_text, std::string_view source_name) {
   const TreeReader reader(source_name);
+  // toml++ recurses once per part of a dotted key: refuse a deep one before parsing.
+  if (const auto line = find_too_deep_key(toml_text)) {
+    return Error{std::string(source_name) + ":" + std::to_string(*line) +
+                 ": a key or table header is too deep (more than " + std::to_string(kMaxKeyParts) +
+                 " dotted parts)"};
+  }
   try {
     const toml::table root = toml::parse(toml_text, source_name);
     JointKeys keys;

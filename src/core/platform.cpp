@@ -8,6 +8,7 @@
 
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
+#include "tmbs/validity.hpp"
 
 namespace tmbs {
 namespace {
@@ -92,6 +93,25 @@ PlatformCheck check_platform(const Platform& platform) {
   const RateMatrices matrices = rate_matrices(geometry, neutral, mass.inertia_P, mass.mass_menu);
   if (matrices.status != Status::kOk) {
     return {PlatformFault::kSingularAtNeutral, PlatformField::kGeometry};
+  }
+  // The physical range (validity.hpp): normal doubles, a bounded ratio, a well-conditioned S.
+  const RangeCheck range = check_mass_properties(geometry, mass);
+  switch (range.defect) {
+    case RangeDefect::kInertiaNotNormal: {
+      constexpr PlatformField kFields[] = {PlatformField::kInertiaX, PlatformField::kInertiaY,
+                                           PlatformField::kInertiaZ};
+      return {PlatformFault::kNotNormal, kFields[static_cast<std::size_t>(range.index)]};
+    }
+    case RangeDefect::kMassNotNormal:
+      return {PlatformFault::kNotNormal,
+              range.index == 0 ? PlatformField::kMassMenu : PlatformField::kMassDynamics};
+    case RangeDefect::kMassRatio:
+      return {PlatformFault::kMassRatio, PlatformField::kNone};
+    default:
+      break;
+  }
+  if (check_neutral_pose(geometry).defect == RangeDefect::kNeutralCondition) {
+    return {PlatformFault::kIllConditionedAtNeutral, PlatformField::kGeometry};
   }
   return {};
 }

@@ -20,6 +20,27 @@ std::string titles_of(const CsvHeader& header) {
   return titles;
 }
 
+/// The unit of an input column, as tmbs writes it: [rad] for EUx..EUz, [in] for X, Y, Z and
+/// L1..L6, [lb] for Q1..Q6, [rad/s] for WX..WZ, [in/s] for VX..VZ.
+std::string_view unit_of(std::string_view name) {
+  if (name.rfind("EU", 0) == 0) {
+    return "rad";
+  }
+  if (name == "X" || name == "Y" || name == "Z" || name.front() == 'L') {
+    return "in";
+  }
+  if (name.front() == 'Q') {
+    return "lb";
+  }
+  if (name.front() == 'W') {
+    return "rad/s";
+  }
+  if (name.front() == 'V') {
+    return "in/s";
+  }
+  return "";
+}
+
 }  // namespace
 
 Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
@@ -73,8 +94,15 @@ Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
       continue;
     }
     if (group.value) {
-      return Error{fmt::format("input {} has columns {} and {} is given too: give one or the other",
-                               source_name(path), fmt::join(group.columns, ","), group.option)};
+      std::vector<std::string_view> present;
+      for (const std::string_view name : group.columns) {
+        if (header.find(name)) {
+          present.push_back(name);
+        }
+      }
+      return Error{fmt::format("input {} has {} {} and {} is given too: give one or the other",
+                               source_name(path), present.size() == 1 ? "column" : "columns",
+                               fmt::join(present, ","), group.option)};
     }
     for (std::size_t k = 0; k < 6; ++k) {
       const std::string_view name = group.columns[k];
@@ -85,6 +113,15 @@ Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
       if (header.count(name) > 1) {
         return Error{
             fmt::format("input {}: column {} appears more than once", source_name(path), name)};
+      }
+      // A unit other than the column's own is refused: tmbs converts no units.
+      const std::string_view unit = column_unit(header.title(*column));
+      const std::string_view own = unit_of(name);
+      if (!unit.empty() && unit != own) {
+        return Error{fmt::format(
+            "input {}: column \"{}\": the unit must be the column's own, [{}] (tmbs converts no "
+            "units)",
+            source_name(path), header.title(*column), own)};
       }
       input->group_columns_[g][k] = *column;
       used[*column] = true;
@@ -98,6 +135,9 @@ Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
     }
   }
   input->passthrough_.resize(input->passthrough_columns_.size());
+  if (const auto status_column = header.find("status"); status_column && !used[*status_column]) {
+    input->status_column_ = *status_column;
+  }
   return input;
 }
 
@@ -133,6 +173,15 @@ BatchInput::Status BatchInput::next(std::span<Vector6d> values) {
                          fields.size(), header_.size());
     return Status::kError;
   }
+  for (std::size_t p = 0; p < passthrough_columns_.size(); ++p) {
+    passthrough_[p] = fields[passthrough_columns_[p]];
+  }
+  if (status_column_) {
+    if (const std::string_view status = trim_field(fields[*status_column_]); status != "ok") {
+      error_ = fmt::format("the input row failed: {}", status);
+      return Status::kFailedRow;
+    }
+  }
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     if (!group_from_file_[g]) {
       values[g] = *groups_[g].value;
@@ -141,15 +190,17 @@ BatchInput::Status BatchInput::next(std::span<Vector6d> values) {
     for (std::size_t k = 0; k < 6; ++k) {
       const std::string_view field = fields[group_columns_[g][k]];
       const NumberParse result = parse_number(field, values[g](static_cast<Eigen::Index>(k)));
+      if (result == NumberParse::kNonFinite) {
+        // nan or inf, as tmbs writes a failed row's numbers: the row failed upstream.
+        error_ = fmt::format("the input's {} is {}", groups_[g].columns[k], trim_field(field));
+        return Status::kFailedRow;
+      }
       if (result != NumberParse::kOk) {
         error_ = fmt::format("line {}, column {}: {}", reader_->line(), groups_[g].columns[k],
                              describe_number_failure(result, field));
         return Status::kError;
       }
     }
-  }
-  for (std::size_t p = 0; p < passthrough_columns_.size(); ++p) {
-    passthrough_[p] = fields[passthrough_columns_[p]];
   }
   return Status::kRow;
 }

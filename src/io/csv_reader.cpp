@@ -71,6 +71,13 @@ CsvReadStatus CsvReader::next() {
       const std::size_t stop =
           found != nullptr ? static_cast<std::size_t>(static_cast<const char*>(found) - data_)
                            : end_;
+      if (at_stream_start_ && (end_ - begin_ >= 3 || eof_)) {
+        at_stream_start_ = false;
+        if (end_ - begin_ >= 3 && std::string_view(data_ + begin_, 3) == "\xEF\xBB\xBF") {
+          begin_ += 3;  // Excel's "CSV UTF-8" starts with a byte order mark: skip it
+          scan = begin_;
+        }
+      }
       if (!decided) {
         for (std::size_t p = scan; p < stop; ++p) {
           if (!is_space(data_[p]) && data_[p] != '\r') {
@@ -93,6 +100,11 @@ CsvReadStatus CsvReader::next() {
       }
       if (stop - begin_ > max_record_bytes_) {
         record_line_ = next_line_;
+        if (in_quotes && line_breaks > 0) {  // the record runs on because a quote is open
+          return fail("line " + std::to_string(next_line_) +
+                      ": a quoted field is not closed within " + std::to_string(max_record_bytes_) +
+                      " bytes");
+        }
         return fail("line " + std::to_string(next_line_) + " is longer than " +
                     std::to_string(max_record_bytes_) + " bytes");
       }

@@ -1,6 +1,11 @@
 #include "tmbs/io/table_writer.hpp"
 
+#include "tmbs/io/messages.hpp"
+
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <iterator>
@@ -33,16 +38,25 @@ void append_csv_field(fmt::memory_buffer& buffer, std::string_view text) {
 
 void append_json_string(fmt::memory_buffer& buffer, std::string_view text) {
   buffer.push_back('"');
-  for (const char c : text) {
+  while (!text.empty()) {
+    const char c = text.front();
     const auto byte = static_cast<unsigned char>(c);
+    const std::size_t length = utf8_sequence_length(text);
+    if (length == 0) {
+      // Not UTF-8 (JSON must be): the byte becomes U+FFFD, the replacement character.
+      buffer.append(std::string_view("\\ufffd"));
+      text.remove_prefix(1);
+      continue;
+    }
     if (c == '"' || c == '\\') {
       buffer.push_back('\\');
       buffer.push_back(c);
-    } else if (byte < 0x20) {
+    } else if (byte < 0x20 || byte == 0x7F) {
       fmt::format_to(std::back_inserter(buffer), "\\u{:04x}", static_cast<unsigned>(byte));
     } else {
-      buffer.push_back(c);
+      buffer.append(text.substr(0, length));
     }
+    text.remove_prefix(length);
   }
   buffer.push_back('"');
 }
@@ -191,9 +205,20 @@ void TableWriter::write_row(const Cell* cells) {
 
 void TableWriter::flush_if_full() {
   if (buffer_.size() >= kFlushBytes) {
-    std::fwrite(buffer_.data(), 1, buffer_.size(), out_);
-    buffer_.clear();
+    flush();
   }
+}
+
+void TableWriter::flush() {
+  if (failed_) {
+    buffer_.clear();  // after a failed write nothing more is written
+    return;
+  }
+  if (!write_whole(out_, std::string_view(buffer_.data(), buffer_.size()))) {
+    failed_ = true;
+    error_number_ = errno;
+  }
+  buffer_.clear();
 }
 
 void TableWriter::finish() {
@@ -207,9 +232,30 @@ void TableWriter::finish() {
   if (format_ == OutputFormat::kJson) {
     buffer_.append(std::string_view(any_row_ ? "\n]\n" : "]\n"));
   }
-  std::fwrite(buffer_.data(), 1, buffer_.size(), out_);
-  buffer_.clear();
-  std::fflush(out_);
+  flush();
+}
+
+bool write_whole(std::FILE* out, std::string_view text) {
+  // Whatever stdio holds goes first, so that the order of the output is kept.
+  if (std::fflush(out) != 0 || std::ferror(out) != 0) {
+    return false;
+  }
+  const int fd = ::fileno(out);
+  if (fd < 0) {  // a stream without a descriptor (fmemopen, fopencookie): through stdio
+    return std::fwrite(text.data(), 1, text.size(), out) == text.size() && std::fflush(out) == 0 &&
+           std::ferror(out) == 0;
+  }
+  while (!text.empty()) {
+    const ::ssize_t written = ::write(fd, text.data(), text.size());
+    if (written < 0) {
+      if (errno == EINTR) {
+        continue;
+      }
+      return false;
+    }
+    text.remove_prefix(static_cast<std::size_t>(written));
+  }
+  return true;
 }
 
 }  // namespace tmbs::io

@@ -52,7 +52,8 @@ class ReportInstants {
     // exactly 5 in binary, and a report 1e-15 s before the end would be noise).
     const double ratio = end_ / interval_;
     const double nearest = std::round(ratio);
-    const bool on_grid = std::abs(ratio - nearest) <= 1e-9 * std::max(1.0, ratio);
+    // (An interval longer than the run has no multiple in it but 0: the end is reported.)
+    const bool on_grid = nearest >= 1.0 && std::abs(ratio - nearest) <= 1e-9 * std::max(1.0, ratio);
     count_ = on_grid ? static_cast<long long>(nearest) + 1
                      : static_cast<long long>(std::floor(ratio)) + 2;
     // For CINT = 1/N (0.05, 0.01, ...) instant k is k / N, the double nearest the decimal
@@ -167,6 +168,11 @@ void run_dormand_prince(const Platform& config, const SimulationOptions& options
       return;
     }
     ++result.step_count;
+    if (options.progress && !options.progress(stepper.current_time(), result.step_count)) {
+      result.cancelled = true;
+      result.stop_time_s = stepper.current_time();
+      return;
+    }
     const double t_previous = stepper.previous_time();
     const double t_current = stepper.current_time();
     double t_valid = t_previous;
@@ -221,6 +227,11 @@ void run_runge_kutta4(const Platform& config, const SimulationOptions& options,
       const State x_start = x;
       stepper.do_step(system, x, t, h);
       ++result.step_count;
+      if (options.progress && !options.progress(t + h, result.step_count)) {
+        result.cancelled = true;
+        result.stop_time_s = t + h;
+        return;
+      }
       const Status status = check_state(config.geometry, options.limits, platform_state(x));
       if (status != Status::kOk) {
         // A shortened step from the last valid state is the Runge-Kutta 4 state at t + tau.
@@ -288,10 +299,6 @@ std::string validate(const Platform& config, const SimulationOptions& options) {
         !error.empty()) {
       return error;
     }
-    if (options.end_time_s / options.rk4_max_step_s > kMaxRk4Steps) {
-      return fmt::format("end time / step = {} steps; at most {} are allowed",
-                         options.end_time_s / options.rk4_max_step_s, kMaxRk4Steps);
-    }
   }
   if (!to_vector(options.initial).allFinite()) {
     return "the initial pose and rates must be finite numbers";
@@ -304,6 +311,16 @@ std::string validate(const Platform& config, const SimulationOptions& options) {
   if (options.max_steps < 1) {
     return "the step cap must be at least 1";
   }
+  if (const double steps = estimated_steps(config, options);
+      !(steps <= static_cast<double>(options.max_steps))) {
+    return fmt::format(
+        "the run needs at least {:.3g} integration steps ({}); at most {} are allowed", steps,
+        options.integrator == Integrator::kRungeKutta4 &&
+                steps <= options.end_time_s / options.rk4_max_step_s * 1.000001
+            ? "end time / step"
+            : "end time x initial rotation rate / 0.1 rad",
+        options.max_steps);
+  }
   const MassProperties& mass = config.mass;
   if (!std::isfinite(mass.mass_dynamics) || !(mass.mass_dynamics > 0.0) ||
       !mass.inertia_P.allFinite() || !(mass.inertia_P.array() > 0.0).all() ||
@@ -311,6 +328,18 @@ std::string validate(const Platform& config, const SimulationOptions& options) {
     return "the mass properties must be finite, with positive mass and inertias";
   }
   return {};
+}
+
+double estimated_steps(const Platform& config, const SimulationOptions& options) {
+  // The linear rate turns into a rotation rate at the platform's joint radius (Eq 19).
+  const double radius_in = std::sqrt(config.geometry.p_PoPi_P.colwise().squaredNorm().mean());
+  const double rotation_rate = options.initial.w_BP_P.norm() +
+                               (radius_in > 0.0 ? options.initial.v_BPo_B.norm() / radius_in : 0.0);
+  double steps = options.end_time_s * rotation_rate / kMaxRotationPerStepRad;
+  if (options.integrator == Integrator::kRungeKutta4) {
+    steps = std::max(steps, options.end_time_s / options.rk4_max_step_s);
+  }
+  return std::isnan(steps) ? std::numeric_limits<double>::infinity() : steps;
 }
 
 SimulationResult simulate(const Platform& config, const SimulationOptions& options,

@@ -483,8 +483,6 @@ TEST(BadInput, BadRowsGiveStatusTwoWithTheLineAndKeepTheRowsBefore) {
       {"not a number", "0,abc,0,0,0,0", "line 4, column EUy: \"abc\" is not a number"},
       {"too few fields", "0,0,0,0,0", "line 4: 5 fields, but the header has 6 columns"},
       {"too many fields", "0,0,0,0,0,0,0", "line 4: 7 fields, but the header has 6 columns"},
-      {"NaN", "0,0,nan,0,0,0", "line 4, column EUz: \"nan\" is not a finite number"},
-      {"infinity", "0,0,0,inf,0,0", "line 4, column X: \"inf\" is not a finite number"},
       {"empty field", "0,0,0,0,,0", "line 4, column Y: is empty"},
   };
   for (const Case& test : cases) {
@@ -494,6 +492,17 @@ TEST(BadInput, BadRowsGiveStatusTwoWithTheLineAndKeepTheRowsBefore) {
     EXPECT_EQ(result.status, 2) << test.what;
     EXPECT_NE(result.err.find(test.message), std::string::npos) << test.what << ": " << result.err;
     EXPECT_EQ(parse_csv(result.out).rows.size(), 1u) << test.what;
+  }
+  // nan and inf, as tmbs writes a failed row's numbers, make a failed row: the rest still runs.
+  for (const char* bad_row : {"0,0,nan,0,0,0", "0,0,0,inf,0,0"}) {
+    const RunResult result =
+        run_tmbs("lengths -f csv -i -",
+                 std::string("EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n") + bad_row + "\n0,0,0,0,0,0\n");
+    EXPECT_EQ(result.status, 1) << bad_row;
+    const CsvTable table = parse_csv(result.out);
+    ASSERT_EQ(table.rows.size(), 3u) << bad_row;
+    EXPECT_NE(table.text(1, "status"), "ok");
+    EXPECT_EQ(table.text(2, "status"), "ok");
   }
   // JSON stays a valid document when a bad row stops the run.
   const RunResult json = run_tmbs("lengths -f json -i -", "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\nx\n");
@@ -632,9 +641,9 @@ TEST(ConfigOption, PosesOutsideTheStrokeLimitsAreFlaggedPerRow) {
   EXPECT_EQ(result.status, 0) << result.err;  // a flag, not a failure
   const CsvTable table = parse_csv(result.out);
   ASSERT_EQ(table.rows.size(), 3u);
-  EXPECT_EQ(table.text(0, "in_stroke"), "true");   // 160.0 x 6
-  EXPECT_EQ(table.text(1, "in_stroke"), "false");  // 136.6 < 140 and 186.1 > 182
-  EXPECT_EQ(table.text(2, "in_stroke"), "false");  // 184.5 > 182
+  EXPECT_EQ(table.text(0, "within_stroke"), "true");   // 160.0 x 6
+  EXPECT_EQ(table.text(1, "within_stroke"), "false");  // 136.6 < 140 and 186.1 > 182
+  EXPECT_EQ(table.text(2, "within_stroke"), "false");  // 184.5 > 182
   // Every command that takes a pose flags it; pose flags the given lengths.
   for (const char* command :
        {"wrench --forces 1,1,1,1,1,1 --pose 0.349,0,0,0,0,0",
@@ -642,7 +651,7 @@ TEST(ConfigOption, PosesOutsideTheStrokeLimitsAreFlaggedPerRow) {
         "pose --lengths 136.6,137.9,157.9,162.7,186.1,180.9"}) {
     const RunResult flagged = run_tmbs(fmt::format("{} -f csv --config {}", command, config));
     EXPECT_EQ(flagged.status, 0) << command << ": " << flagged.err;
-    EXPECT_EQ(parse_csv(flagged.out).text(0, "in_stroke"), "false") << command;
+    EXPECT_EQ(parse_csv(flagged.out).text(0, "within_stroke"), "false") << command;
   }
 }
 

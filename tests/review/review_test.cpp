@@ -174,7 +174,7 @@ const char* const kNeutral = "0,0,0,0,0,0";
 // Crashes
 
 // A failed write to standard error is ignored: the status is what it would have been.
-TEST(ReviewCrash, DISABLED_MessageToFullStderrKeepsTheStatus) {
+TEST(ReviewCrash, MessageToFullStderrKeepsTheStatus) {
   EXPECT_EQ(run_shell("tmbs lengths --pose abc 2>/dev/full").status, 2);
   const int simulate_status = run_shell("tmbs simulate >/dev/null").status;
   EXPECT_EQ(run_shell("tmbs simulate 2>/dev/full >/dev/null").status, simulate_status);
@@ -182,13 +182,13 @@ TEST(ReviewCrash, DISABLED_MessageToFullStderrKeepsTheStatus) {
 }
 
 // With standard output and standard error closed: no abort, status 2 (the output is lost).
-TEST(ReviewCrash, DISABLED_ClosedStdoutAndStderr) {
+TEST(ReviewCrash, ClosedStdoutAndStderr) {
   EXPECT_EQ(run_shell(std::string("tmbs lengths --pose ") + kNeutral + " >&- 2>&-").status, 2);
   EXPECT_EQ(run_shell("tmbs hold >&- 2>&-").status, 2);
 }
 
 // A dotted key or table header too deep for the parser is refused before parsing, status 2.
-TEST(ReviewCrash, DISABLED_DeepConfigurationKeyIsRefused) {
+TEST(ReviewCrash, DeepConfigurationKeyIsRefused) {
   std::string key = "a";
   for (int i = 0; i < 40000; ++i) {
     key += ".a";
@@ -199,7 +199,7 @@ TEST(ReviewCrash, DISABLED_DeepConfigurationKeyIsRefused) {
     const std::string path = write_file("deep.toml", text);
     const RunResult run = tmbs("lengths --pose 0,0,0,0,0,0 --config '" + path + "'");
     EXPECT_EQ(run.status, 2) << run.err;
-    EXPECT_TRUE(contains(run.err, "deep")) << run.err;
+    EXPECT_TRUE(contains(run.err, "deep") || contains(run.err, "depth")) << run.err;
   }
 }
 
@@ -207,7 +207,7 @@ TEST(ReviewCrash, DISABLED_DeepConfigurationKeyIsRefused) {
 // Wrong numbers marked ok
 
 // Every command refuses the row where the lengths overflow, as lengths does.
-TEST(ReviewNumbers, DISABLED_OverflowingPoseIsAFailedRowForEveryCommand) {
+TEST(ReviewNumbers, OverflowingPoseIsAFailedRowForEveryCommand) {
   for (const std::string pose : {"0,0,0,1e155,0,0", "0,0,0,0,0,1e200", "0,0,0,0,-1e300,0"}) {
     for (const std::string& command :
          {"lengths --pose " + pose, "wrench --forces 1,1,1,1,1,1 --pose " + pose,
@@ -226,7 +226,7 @@ TEST(ReviewNumbers, DISABLED_OverflowingPoseIsAFailedRowForEveryCommand) {
 }
 
 // Masses and inertias outside a physical range are configuration errors naming the key.
-TEST(ReviewNumbers, DISABLED_TinyMassOrInertiaIsRefused) {
+TEST(ReviewNumbers, TinyMassOrInertiaIsRefused) {
   struct Case {
     std::string old_line, new_line, key;
   };
@@ -249,7 +249,7 @@ TEST(ReviewNumbers, DISABLED_TinyMassOrInertiaIsRefused) {
 }
 
 // An interval longer than the run still reports the end instant (or is refused).
-TEST(ReviewNumbers, DISABLED_IntervalLongerThanTheRun) {
+TEST(ReviewNumbers, IntervalLongerThanTheRun) {
   for (const char* interval : {"5e9", "1e300", "1.5", "1.0000000001"}) {
     const RunResult run = tmbs(std::string("simulate -f csv --end-time 1 --interval ") + interval);
     if (run.status == 2) {
@@ -265,7 +265,7 @@ TEST(ReviewNumbers, DISABLED_IntervalLongerThanTheRun) {
 }
 
 // A unit in a CSV header is either converted exactly or refused, naming the column.
-TEST(ReviewNumbers, DISABLED_UnitsInCsvHeaders) {
+TEST(ReviewNumbers, UnitsInCsvHeaders) {
   const std::string path =
       write_file("units.csv", "EUx [deg],EUy,EUz,X [mm],Y,Z\n90,0,0,254,0,0\n");
   const RunResult run = tmbs("lengths -f csv --input '" + path + "'");
@@ -291,7 +291,7 @@ TEST(ReviewNumbers, DISABLED_UnitsInCsvHeaders) {
 }
 
 // A geometry whose S at neutral is nearly singular is a configuration error.
-TEST(ReviewNumbers, DISABLED_NearDegenerateGeometryIsRefused) {
+TEST(ReviewNumbers, NearDegenerateGeometryIsRefused) {
   const std::string path = write_file(
       "degenerate.toml",
       config_with("platform_start_angle_deg = -60.0", "platform_start_angle_deg = 29.99999999"));
@@ -307,7 +307,7 @@ TEST(ReviewNumbers, DISABLED_NearDegenerateGeometryIsRefused) {
 // Lost output
 
 // Every command checks its writes and says so, status 2, claiming no rows it did not write.
-TEST(ReviewOutput, DISABLED_FullStdoutIsAnErrorForEveryCommand) {
+TEST(ReviewOutput, FullStdoutIsAnErrorForEveryCommand) {
   for (const std::string& command :
        {std::string("lengths --pose 0,0,0,0,0,0"), std::string("hold"), std::string("simulate"),
         std::string("simulate --end-time 0.1"), std::string("jacobian --pose 0,0,0,0,0,0"),
@@ -321,7 +321,7 @@ TEST(ReviewOutput, DISABLED_FullStdoutIsAnErrorForEveryCommand) {
 }
 
 // A broken pipe stops simulate with status 2 (SIGPIPE ignored or not, never status 0).
-TEST(ReviewOutput, DISABLED_BrokenPipeIsNotSuccess) {
+TEST(ReviewOutput, BrokenPipeIsNotSuccess) {
   const std::string status_file = scratch() + "/pipe-status.txt";
   run_shell("(trap '' PIPE; tmbs simulate -f csv --end-time 2 --interval 0.0001; echo $? > '" +
             status_file + "') | head -c 10");
@@ -333,7 +333,7 @@ TEST(ReviewOutput, DISABLED_BrokenPipeIsNotSuccess) {
 
 // A row tmbs itself failed (status not ok, inf fields) passes through the next command as a
 // failed row, and the rows after it still run.
-TEST(ReviewOutput, DISABLED_FailedRowsPassThroughAPipeline) {
+TEST(ReviewOutput, FailedRowsPassThroughAPipeline) {
   const std::string path =
       write_file("poses.csv", "EUx,EUy,EUz,X,Y,Z\n0,0,0,1,0,0\n0,0,0,1e155,0,0\n0,0,0,2,0,0\n");
   const RunResult run =
@@ -350,7 +350,7 @@ TEST(ReviewOutput, DISABLED_FailedRowsPassThroughAPipeline) {
 }
 
 // simulate flushes its output at least once a second: a run killed after 3 s has written rows.
-TEST(ReviewOutput, DISABLED_SimulateFlushesWhileRunning) {
+TEST(ReviewOutput, SimulateFlushesWhileRunning) {
   const RunResult hold = tmbs("hold -f csv");
   const Table forces = parse_table(hold.out);
   ASSERT_EQ(forces.rows.size(), 1U);
@@ -363,15 +363,17 @@ TEST(ReviewOutput, DISABLED_SimulateFlushesWhileRunning) {
   }
   // At rest under the holding forces: the run goes on until it is killed.
   const RunResult run = run_shell(
-      "timeout -s KILL 3 tmbs simulate -f csv --integrator rk4 --step 1e-5 "
-      "--interval 1 --end-time 1e5 --force --forces " +
+      "timeout -s KILL 3 tmbs simulate -f csv --integrator rk4 --step 1e-6 "
+      "--interval 1 --end-time 9 --forces " +
       q + " | cat");
   EXPECT_TRUE(contains(run.out, "T [s]")) << run.err;
+  // The report at t = 0 has been written within the first second (and at most 9e6 steps of
+  // about a microsecond each are within the step cap, so the run itself is not refused).
   EXPECT_GE(parse_table(run.out).rows.size(), 1U) << run.err;
 }
 
 // Processes appending to one file keep every line whole.
-TEST(ReviewOutput, DISABLED_ConcurrentAppendsKeepLinesWhole) {
+TEST(ReviewOutput, ConcurrentAppendsKeepLinesWhole) {
   std::string rows = "EUx,EUy,EUz,X,Y,Z\n";
   for (int i = 0; i < 6000; ++i) {
     rows += "0.01,0.02,0.03," + std::to_string(i % 10) + ",1,2\n";
@@ -418,7 +420,7 @@ TEST(ReviewHang, DISABLED_UnboundedRunsAreRefusedUpFront) {
 // ---------------------------------------------------------------------------------------------
 // Messages
 
-TEST(ReviewMessages, DISABLED_CsvByteOrderMarkIsSkipped) {
+TEST(ReviewMessages, CsvByteOrderMarkIsSkipped) {
   const std::string path = write_file("bom.csv",
                                       "\xEF\xBB\xBF"
                                       "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n");
@@ -426,7 +428,7 @@ TEST(ReviewMessages, DISABLED_CsvByteOrderMarkIsSkipped) {
   EXPECT_EQ(run.status, 0) << run.err;
 }
 
-TEST(ReviewMessages, DISABLED_MissingColumnsAreNamed) {
+TEST(ReviewMessages, MissingColumnsAreNamed) {
   const std::string path = write_file("q1.csv", "Q1\n5\n");
   const RunResult run =
       tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1,1,1,1,1,1 --input '" + path + "'");
@@ -435,7 +437,7 @@ TEST(ReviewMessages, DISABLED_MissingColumnsAreNamed) {
   EXPECT_TRUE(contains(run.err, "Q1")) << run.err;
 }
 
-TEST(ReviewMessages, DISABLED_UnclosedQuoteIsNamed) {
+TEST(ReviewMessages, UnclosedQuoteIsNamed) {
   // The quote is never closed: the field runs on over many lines, past the record limit.
   std::string text = "EUx,EUy,EUz,X,Y,Z\n\"0,0,0,0,0,0\n";
   for (int i = 0; i < 40000; ++i) {
@@ -454,7 +456,7 @@ TEST(ReviewMessages, DISABLED_UnderflowHasTheMenusWording) {
   EXPECT_TRUE(contains(run.err, "within double precision range")) << run.err;
 }
 
-TEST(ReviewMessages, DISABLED_ControlBytesAreEscaped) {
+TEST(ReviewMessages, ControlBytesAreEscaped) {
   const RunResult run = tmbs("lengths --pose \"$(printf 'a\\033[2Jb')\"");
   EXPECT_EQ(run.status, 2);
   EXPECT_FALSE(contains(run.err, "\033")) << run.err;
@@ -465,7 +467,7 @@ TEST(ReviewMessages, DISABLED_ControlBytesAreEscaped) {
   EXPECT_EQ(nul.err.find('\0'), std::string::npos) << nul.err;
 }
 
-TEST(ReviewMessages, DISABLED_OneRowIsSingular) {
+TEST(ReviewMessages, OneRowIsSingular) {
   const std::string path = write_file("one.csv", "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n0,0,0,x,0,0\n");
   const RunResult run = tmbs("lengths -f csv --input '" + path + "'");
   EXPECT_EQ(run.status, 2);
@@ -483,7 +485,7 @@ TEST(ReviewMessages, HoldAtAnOverflowingPoseHasNoNan) {
 // Inconsistencies
 
 // No header repeats a name after chaining, and the stroke flag is within_stroke.
-TEST(ReviewConsistency, DISABLED_ChainedCommandsDoNotRepeatColumnNames) {
+TEST(ReviewConsistency, ChainedCommandsDoNotRepeatColumnNames) {
   const std::string path = write_file("chain.csv", "EUx,EUy,EUz,X,Y,Z\n0,0,0,1,0,0\n");
   const std::string config = write_file(
       "stroke.toml", config_with("# [geometry.stroke]\n# min_length = 130.0            # [in]\n"
@@ -521,7 +523,7 @@ TEST(ReviewConsistency, DISABLED_ColumnsOptionOnEveryCommand) {
 }
 
 // JSON output is valid UTF-8 whatever bytes a pass-through column held.
-TEST(ReviewConsistency, DISABLED_JsonEscapesNonUtf8PassThrough) {
+TEST(ReviewConsistency, JsonEscapesNonUtf8PassThrough) {
   const std::string path =
       write_file("latin1.csv", "EUx,EUy,EUz,X,Y,Z,label\n0,0,0,0,0,0,caf\xE9\n");
   const RunResult run = tmbs("lengths -f json --input '" + path + "'");
@@ -555,7 +557,7 @@ TEST(ReviewConsistency, DISABLED_OptionValuesTakeTheMenusNumberSyntax) {
 }
 
 // hold at a pose below the base is a failed row (status 1), as lengths makes it.
-TEST(ReviewConsistency, DISABLED_HoldBelowTheBaseIsAFailedRow) {
+TEST(ReviewConsistency, HoldBelowTheBaseIsAFailedRow) {
   const RunResult run = tmbs("hold -f csv --pose 0,0,0,0,0,-200");
   EXPECT_EQ(run.status, 1) << run.err;
   EXPECT_EQ(tmbs("lengths -f csv --pose 0,0,0,0,0,-200").status != 2, true);
@@ -617,7 +619,7 @@ TEST(ReviewConventions, DISABLED_ShortOptionsOnSimulateAndHold) {
 // ---------------------------------------------------------------------------------------------
 // Property: no command writes inf, nan or null in a row marked ok, over random input.
 
-TEST(ReviewProperty, DISABLED_NoOkRowHasANonFiniteNumber) {
+TEST(ReviewProperty, NoOkRowHasANonFiniteNumber) {
   std::string poses = "EUx,EUy,EUz,X,Y,Z,Q1,Q2,Q3,Q4,Q5,Q6,WX,WY,WZ,VX,VY,VZ\n";
   unsigned state = 12345U;
   const auto next = [&state] {

@@ -2,6 +2,7 @@
 // weight (Eq 12-15 solved for Q).
 
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <span>
 #include <string>
@@ -12,7 +13,9 @@
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/dynamics.hpp"
+#include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
 
 namespace tmbs::cli {
@@ -39,23 +42,31 @@ int run_hold(const CommandContext& context, const HoldArguments& arguments) {
   const Platform& config = context.platform;
   const Pose pose = Pose::from_vector(pose_vector);
   if (config.geometry.hgt + pose.offset.z() <= 0.0) {
-    return usage_error(
-        "hold",
-        fmt::format(
-            "the pose puts the platform origin at or below the base plane (HGT + Z = {} in)",
-            config.geometry.hgt + pose.offset.z()));
+    // A pose like any other that has no answer (as lengths marks it): a failed result.
+    tmbs::io::message(
+        "tmbs hold: the pose puts the platform origin at or below the base plane (HGT + Z = {} "
+        "in): no forces hold it there",
+        config.geometry.hgt + pose.offset.z());
+    return kExitSomeRowsFailed;
   }
   const HoldForces hold = hold_forces(config.geometry, config.mass, pose);
   if (hold.status != Status::kOk) {
-    fmt::print(stderr,
-               "tmbs hold: the actuators cannot hold the platform at this pose: {} (the "
-               "wrench matrix W of Eq 12-15 has reciprocal condition {:.3g})\n",
-               describe(hold.status), hold.reciprocal_condition);
+    tmbs::io::message(
+        "tmbs hold: the actuators cannot hold the platform at this pose: {} (the "
+        "wrench matrix W of Eq 12-15 has reciprocal condition {:.3g})",
+        describe(hold.status), hold.reciprocal_condition);
     return kExitSomeRowsFailed;
   }
   io::TableWriter writer(stdout, *format, hold_columns());
   writer.write_row(hold_cells(hold));
   writer.finish();
+  if (writer.failed()) {
+    return usage_error(
+        "hold", fmt::format("cannot write the output: {}", std::strerror(writer.error_number())));
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error("hold", written.message());
+  }
   return kExitOk;
 }
 
@@ -69,8 +80,10 @@ void add_hold_command(CLI::App& app, CommandContext& context) {
       "(Eq 12-15 solved for Q), with the pose's actuator lengths");
   hold->footer(
       "Columns: Q1..Q6 [lb], L1..L6 [in], DL1..DL6 = L - DNEUTRAL [in]. Exit status 0, 1 when "
-      "the wrench matrix is singular at the pose, 2 for a usage error.");
-  hold->add_option("--pose", hold_arguments->pose,
+      "the wrench matrix is singular at the pose or the pose is below the base, 2 for a usage "
+      "error or an output that cannot be written.\n\nExample:\n  tmbs hold --pose "
+      "0,0,0,0,0,10 --format csv");
+  hold->add_option("-p,--pose", hold_arguments->pose,
                    "Pose EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
   add_format_option(hold, hold_arguments->format);
   add_config_option(hold, context);

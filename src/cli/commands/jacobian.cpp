@@ -20,7 +20,7 @@ struct JacobianOptions {
 };
 
 /// The result cells of a row, in order: the pose, S, S^-1 and D row-major, cond(S), the
-/// eigenvalues of D, then the optional in_stroke flag and the status.
+/// eigenvalues of D, then the optional within_stroke flag and the status.
 constexpr std::size_t kPoseCell = 0;
 constexpr std::size_t kMatrixCells = 36;
 constexpr std::size_t kMatrixCount = 3;  // S, S^-1, D

@@ -38,7 +38,7 @@ int run_lengths(const CommandContext& context, const LengthsOptions& options) {
         cells.put_vector((length.array() - geometry.dneutral).matrix());
         put_stroke(cells, geometry, length);
         if (!length.allFinite()) {
-          message = "the lengths are not finite numbers";
+          message = kLengthsNotFinite;
           return false;
         }
         return true;

@@ -6,6 +6,7 @@
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/kinematics.hpp"
+#include "tmbs/validity.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -54,6 +55,10 @@ int run_rates(const CommandContext& context, const RatesOptions& options) {
         }
         cells.put_vector(rates.length_rate);
         put_stroke(cells, geometry, state.length);
+        if (actuator_state_status(state) != Status::kOk) {
+          message = kLengthsNotFinite;
+          return false;
+        }
         if (!rates.length_rate.allFinite()) {
           message = "the actuator rates are not finite numbers";
           return false;

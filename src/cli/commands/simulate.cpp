@@ -1,8 +1,12 @@
 // tmbs simulate: the report's dynamics program (section 5.9), the platform driven by six
 // constant actuator forces, reported at the communication instants.
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <numbers>
 #include <span>
@@ -16,7 +20,9 @@
 #include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/dynamics.hpp"
+#include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/sim/simulate.hpp"
 
@@ -138,26 +144,59 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   }
   int status = kExitOk;
   sim::SimulationResult result;
+  bool write_failed = false;
+  int write_error = 0;
   {
     io::TableWriter writer(stdout, *format, simulate_columns(options.with_decoupling));
     std::vector<io::Cell> cells;
+    // Rows reach the output at least once a second of run time, and each row at once on a
+    // terminal; a failed write stops the run.
+    const bool terminal = ::isatty(::fileno(stdout)) == 1;
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point last_flush = Clock::now();
+    const auto flush_due = [&] {
+      const Clock::time_point now = Clock::now();
+      if (now - last_flush >= std::chrono::seconds(1)) {
+        last_flush = now;
+        return true;
+      }
+      return false;
+    };
+    options.progress = [&](double, long long step_count) {
+      if ((step_count & 1023) == 0 && flush_due()) {
+        writer.flush();
+      }
+      return !writer.failed();
+    };
     result = sim::simulate(config, options, [&](const sim::Sample& sample) {
       simulate_cells(sample, options.with_decoupling, cells);
       writer.write_row(cells);
+      if (terminal || flush_due()) {
+        writer.flush();
+      }
       if (plot_format) {
         plot_data.add(sample);
       }
     });
     writer.finish();
+    write_failed = writer.failed();
+    write_error = writer.error_number();
+  }
+  if (write_failed) {
+    return usage_error("simulate",
+                       fmt::format("cannot write the output: {}", std::strerror(write_error)));
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error("simulate", written.message());
   }
   if (result.status != Status::kOk) {
     status = kExitSomeRowsFailed;
     if (result.report_count == 0) {
-      fmt::print(stderr, "tmbs simulate: {}\n", sim::describe_stop(result, options));
+      tmbs::io::message("tmbs simulate: {}", sim::describe_stop(result, options));
     } else {
-      fmt::print(stderr, "tmbs simulate: {}; {} {} written, the last at t = {} s\n",
-                 sim::describe_stop(result, options), result.report_count,
-                 result.report_count == 1 ? "report" : "reports", result.last_report_time_s);
+      tmbs::io::message("tmbs simulate: {}; {} {} written, the last at t = {} s",
+                        sim::describe_stop(result, options), result.report_count,
+                        result.report_count == 1 ? "report" : "reports", result.last_report_time_s);
     }
   }
   if (plot_format) {
@@ -171,8 +210,8 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
       error = render_plot(plot_data, arguments.plot, *plot_format, title);
     }
     if (!error.empty()) {
-      fmt::print(stderr, "tmbs simulate: no plot written to {}: {}; the table was written\n",
-                 arguments.plot, error);
+      tmbs::io::message("tmbs simulate: no plot written to {}: {}; the table was written",
+                        arguments.plot, error);
       status = kExitSomeRowsFailed;
     }
   }
@@ -202,12 +241,12 @@ void add_simulate_command(CLI::App& app, CommandContext& context) {
       "defaults reproduce the report's run");
   simulate->footer(kSimulateColumnsHelp);
   SimulateArguments& s = *simulate_arguments;
-  simulate->add_option("--forces", s.forces,
+  simulate->add_option("-q,--forces", s.forces,
                        "Actuator forces Q1,...,Q6 [lb] (default 16735.55 x 5, 14735.55)");
   simulate->add_option("--end-time", s.end_time_s, "End time [s]")->capture_default_str();
   simulate->add_option("--interval", s.interval_s, "Communication interval [s]")
       ->capture_default_str();
-  simulate->add_option("--pose", s.pose,
+  simulate->add_option("-p,--pose", s.pose,
                        "Initial pose EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
   simulate->add_option("--rates", s.rates,
                        "Initial rates WX,WY,WZ [rad/s, platform frame],VX,VY,VZ [in/s, base "

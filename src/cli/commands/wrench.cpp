@@ -7,6 +7,7 @@
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/kinematics.hpp"
 #include "tmbs/statics.hpp"
+#include "tmbs/validity.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -56,6 +57,10 @@ int run_wrench(const CommandContext& context, const WrenchOptions& options) {
                     cells.put_vector(wrench.net_torque_P);
                     cells.put_vector(angular_acceleration_P);
                     put_stroke(cells, geometry, state.length);
+                    if (actuator_state_status(state) != Status::kOk) {
+                      message = kLengthsNotFinite;
+                      return false;
+                    }
                     if (!force_B.allFinite() || !wrench.net_torque_P.allFinite()) {
                       message = "the force or torque is not a finite number";
                       return false;

@@ -34,6 +34,10 @@ inline constexpr std::array<std::string_view, 6> kPoseColumns = {"EUx", "EUy", "
 inline constexpr std::array<std::string_view, 6> kLengthColumns = {"L1", "L2", "L3",
                                                                    "L4", "L5", "L6"};
 
+/// The status of a row whose pose overflows the lengths (offsets beyond about 1e154 in): the
+/// same words for every command (the core's check, tmbs/validity.hpp).
+inline constexpr std::string_view kLengthsNotFinite = "the lengths are not finite numbers";
+
 /// Options every batch command has.
 struct CommonOptions {
   std::string input;            // --input FILE or -
@@ -90,7 +94,7 @@ void add_columns(std::vector<Column>& columns, std::span<const std::string_view>
 /// EUx, EUy, EUz [rad], X, Y, Z [in].
 std::vector<Column> pose_columns();
 
-/// Where the geometry has stroke limits, the per-row flag `in_stroke`.
+/// Where the geometry has stroke limits, the per-row flag `within_stroke`.
 void add_stroke_column(std::vector<Column>& columns, const Geometry& geometry);
 void put_stroke(CellCursor& cells, const Geometry& geometry, const Vector6d& length);
 

@@ -43,7 +43,10 @@ class BatchInput {
   const std::vector<std::string>& passthrough_titles() const { return passthrough_titles_; }
 
   /// What next() found.
-  enum class Status { kRow, kEnd, kError };
+  /// kFailedRow: a row that failed where it was made (its `status` column is not ok, or a
+  /// number is nan or inf as tmbs writes them); error() says why, and the passed-through
+  /// fields are valid, but not the values.
+  enum class Status { kRow, kEnd, kError, kFailedRow };
   /// Reads the next row: `values[g]` for group g and the passed-through fields (valid until the
   /// next call). On kError, error() names the line and the column.
   Status next(std::span<Vector6d> values);
@@ -66,6 +69,7 @@ class BatchInput {
   std::vector<std::size_t> passthrough_columns_;
   std::vector<std::string> passthrough_titles_;
   std::vector<std::string_view> passthrough_;
+  std::optional<std::size_t> status_column_;  // an upstream command's `status` column
   std::string error_;
 };
 

@@ -57,6 +57,7 @@ class CsvReader {
   std::size_t begin_ = 0;
   std::size_t end_ = 0;
   bool eof_ = false;
+  bool at_stream_start_ = true;  // a UTF-8 byte order mark there is skipped
   bool failed_ = false;
   std::size_t next_line_ = 1;
   std::size_t record_line_ = 0;

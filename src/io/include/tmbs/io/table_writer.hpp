@@ -52,6 +52,12 @@ class TableWriter {
   void write_row(const Cell* cells);
   /// Ends the table (closes the JSON array) and flushes. Called by the destructor if needed.
   void finish();
+  /// Writes out the rows so far (whole rows, in one write call where the stream has a file
+  /// descriptor, so that appends from several processes keep lines whole).
+  void flush();
+  /// Whether a write failed (then nothing more is written), and its errno.
+  bool failed() const { return failed_; }
+  int error_number() const { return error_number_; }
 
  private:
   void write_header();
@@ -68,6 +74,12 @@ class TableWriter {
   bool header_written_ = false;
   bool finished_ = false;
   bool any_row_ = false;
+  bool failed_ = false;
+  int error_number_ = 0;
 };
+
+/// Writes all of `text` to `out` (after what stdio holds for it) with as few write calls as
+/// the system allows; false, with errno set, on a failed write.
+bool write_whole(std::FILE* out, std::string_view text);
 
 }  // namespace tmbs::io

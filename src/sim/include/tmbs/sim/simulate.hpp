@@ -37,12 +37,26 @@ struct SimulationOptions {
   double rk4_max_step_s = 1e-3;       // Runge-Kutta 4: the largest step allowed [s]
   ValidityLimits limits;              // |EUy| limit (the Euler-rate singularity)
   bool with_decoupling = false;       // compute the D matrix at each report
-  long long max_steps = 50'000'000;   // cap on integration steps, so a run always ends
+  long long max_steps = 10'000'000;   // cap on integration steps, so a run always ends
+  /// Called after every accepted step with the time reached and the steps so far; a run
+  /// stops (SimulationResult::cancelled) when it returns false. May be empty.
+  std::function<bool(double t_s, long long step_count)> progress;
 };
 
-/// Upper bounds that keep every run finite in time and memory.
+/// Upper bounds that keep every run finite in time and memory: at most kMaxReports reports,
+/// and the same step cap (SimulationOptions::max_steps) for the estimate before a run and for
+/// the count during it.
 inline constexpr double kMaxReports = 1e7;
-inline constexpr double kMaxRk4Steps = 1e8;
+
+/// Rotation per step below which no explicit step of a run resolves the motion: Dormand-Prince
+/// at the default tolerance 1e-10 takes steps of about 0.01 rad of rotation, so a run whose
+/// initial rate needs more than max_steps steps of 0.1 rad over its end time cannot finish.
+inline constexpr double kMaxRotationPerStepRad = 0.1;
+
+/// The fewest steps a run can take: end time / step for Runge-Kutta 4, and for both
+/// integrators the end time times the initial rotation rate (and the linear rate over the
+/// platform's joint radius) over kMaxRotationPerStepRad.
+double estimated_steps(const Platform& config, const SimulationOptions& options);
 
 /// An empty string if the options are valid, else a message naming what is wrong.
 std::string validate(const Platform& config, const SimulationOptions& options);
@@ -70,6 +84,7 @@ struct SimulationResult {
   double last_report_time_s = 0.0;  // the instant of the last report (NaN when none)
   long long step_count = 0;         // accepted integration steps
   double step_s = 0.0;              // Runge-Kutta 4: the step used (CINT / n); else 0
+  bool cancelled = false;           // the progress callback stopped the run at stop_time_s
 };
 
 /// Integrates from the initial state over [0, end time], calling `observer` at every
