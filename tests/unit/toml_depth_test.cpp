@@ -50,7 +50,7 @@ TEST(TomlDepth, DotsInValuesStringsAndCommentsDoNotCount) {
   // The line count goes on through multi-line strings and arrays.
   EXPECT_EQ(find_too_deep_key("x = \"\"\"\n\n\"\"\"\ny = [\n1,\n2]\n" + dotted(kMaxKeyParts + 1) +
                               " = 1\n"),
-            6U);
+            7U);
 }
 
 TEST(TomlDepth, TheDefaultConfigurationPasses) {
