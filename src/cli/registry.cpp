@@ -17,6 +17,7 @@
   TMBS_COMMAND(rates)               \
   TMBS_COMMAND(jacobian)            \
   TMBS_COMMAND(pose)                \
+  TMBS_COMMAND(assemblies)          \
   TMBS_COMMAND(simulate)            \
   TMBS_COMMAND(hold)
 

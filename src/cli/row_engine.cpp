@@ -1,5 +1,6 @@
 #include "tmbs/cli/row_engine.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -58,7 +59,8 @@ Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
 
 int run_rows(std::string_view command, const CommonOptions& options,
              std::span<const InputGroup> groups, std::vector<Column> result_columns,
-             const RowFunction& row, const TextBlockFunction& text_block) {
+             const RowFunction& row, const TextBlockFunction& text_block,
+             const RowCountFunction& count) {
   const Result<io::OutputFormat> chosen = choose_format(options.format);
   if (!chosen) {
     return usage_error(command, chosen.message());
@@ -112,32 +114,35 @@ int run_rows(std::string_view command, const CommonOptions& options,
       return kExitUsage;
     }
     ++rows;
-    const auto passthrough = input->passthrough();
-    for (std::size_t p = 0; p < passthrough_count; ++p) {
-      cells[p] = passthrough[p];
-    }
-    message.clear();
-    CellCursor cursor(cells.data() + passthrough_count, cells.data() + cells.size() - 1);
-    const bool ok = row(values, cursor, message);
-    if (!cursor.complete()) {
-      fmt::print(stderr, "tmbs {}: internal error: a row does not match the columns\n", command);
-      return kExitUsage;
-    }
-    cells.back() = ok ? std::string_view("ok") : std::string_view(message);
-    if (!ok) {
-      if (failed_rows == 0) {
-        first_failed_line = input->line();
+    const std::size_t repeats = count ? std::max<std::size_t>(count(values), 1) : 1;
+    for (std::size_t repeat = 0; repeat < repeats; ++repeat) {
+      const auto passthrough = input->passthrough();
+      for (std::size_t p = 0; p < passthrough_count; ++p) {
+        cells[p] = passthrough[p];
       }
-      ++failed_rows;
-    }
-    if (blocks) {
-      block.clear();
-      const std::span<const Cell> all(cells);
-      text_block(block, RowView{std::span(block_columns).first(passthrough_count),
-                                all.first(passthrough_count), all.subspan(passthrough_count)});
-      std::fwrite(block.data(), 1, block.size(), stdout);
-    } else {
-      writer.write_row(cells.data());
+      message.clear();
+      CellCursor cursor(cells.data() + passthrough_count, cells.data() + cells.size() - 1);
+      const bool ok = row(values, cursor, message);
+      if (!cursor.complete()) {
+        fmt::print(stderr, "tmbs {}: internal error: a row does not match the columns\n", command);
+        return kExitUsage;
+      }
+      cells.back() = ok ? std::string_view("ok") : std::string_view(message);
+      if (!ok) {
+        if (failed_rows == 0) {
+          first_failed_line = input->line();
+        }
+        ++failed_rows;
+      }
+      if (blocks) {
+        block.clear();
+        const std::span<const Cell> all(cells);
+        text_block(block, RowView{std::span(block_columns).first(passthrough_count),
+                                  all.first(passthrough_count), all.subspan(passthrough_count)});
+        std::fwrite(block.data(), 1, block.size(), stdout);
+      } else {
+        writer.write_row(cells.data());
+      }
     }
   }
   if (!blocks) {

@@ -98,9 +98,15 @@ void put_stroke(CellCursor& cells, const Geometry& geometry, const Vector6d& len
 Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
                                                    std::string_view option);
 
-/// Reads the rows, runs `row` on each and writes the table. Returns the exit status.
+/// For a command that writes several result rows per input row (one per assembly mode): the
+/// number of result rows of an input row (at least 1); `row` is then called that many times.
+using RowCountFunction = std::function<std::size_t(std::span<const Vector6d> inputs)>;
+
+/// Reads the rows, runs `row` on each (`count` times when given) and writes the table. Returns
+/// the exit status.
 int run_rows(std::string_view command, const CommonOptions& options,
              std::span<const InputGroup> groups, std::vector<Column> result_columns,
-             const RowFunction& row, const TextBlockFunction& text_block = nullptr);
+             const RowFunction& row, const TextBlockFunction& text_block = nullptr,
+             const RowCountFunction& count = nullptr);
 
 }  // namespace tmbs::cli

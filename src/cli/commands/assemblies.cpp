@@ -1,0 +1,105 @@
+// tmbs assemblies: every real assembly mode (pose) for six actuator lengths, over one set of
+// lengths or the rows of a CSV file, one output row per mode.
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+
+#include "tmbs/assemblies.hpp"
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/row_engine.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+struct AssembliesOptions {
+  CommonOptions common;
+  std::string lengths;
+};
+
+/// The modes of the current input row and the next one to write.
+struct ModeRows {
+  AssemblyModes modes;
+  int next = 0;
+};
+
+int run_assemblies(const CommandContext& context, const AssembliesOptions& options) {
+  auto lengths = parse_optional_six(options.lengths, "--lengths");
+  if (!lengths) {
+    return usage_error("assemblies", lengths.message());
+  }
+  const std::array<InputGroup, 1> groups = {InputGroup{kLengthColumns, "--lengths", *lengths}};
+  const auto solver = std::make_shared<const AssemblySolver>(context.platform.geometry);
+  std::vector<Column> columns;
+  add_columns(columns, kLengthColumns, "in", 4);
+  columns.push_back({"mode", "", 0});
+  const std::vector<Column> pose = pose_columns();
+  columns.insert(columns.end(), pose.begin(), pose.end());
+  columns.push_back({"residual", "in", 3});
+  columns.push_back({"cond_S", "", 2});
+  columns.push_back({"above_base", "", 0});
+  columns.push_back({"nearest", "", 0});
+  const auto state = std::make_shared<ModeRows>();
+  const RowCountFunction count = [solver, state](std::span<const Vector6d> in) {
+    state->modes = solver->solve(in[0]);
+    state->next = 0;
+    return static_cast<std::size_t>(std::max(state->modes.count, 1));
+  };
+  return run_rows(
+      "assemblies", options.common, groups, std::move(columns),
+      [state](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+        const AssemblyModes& modes = state->modes;
+        cells.put_vector(in[0]);
+        if (modes.count == 0) {
+          cells.put(0LL);
+          cells.put_vector(Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
+          cells.put(std::numeric_limits<double>::quiet_NaN());
+          cells.put(std::numeric_limits<double>::quiet_NaN());
+          cells.put(false);
+          cells.put(false);
+          message = modes.status == AssemblyStatus::kComplete
+                        ? std::string("no real assembly mode has these lengths")
+                        : std::string(describe(modes.status));
+          return false;
+        }
+        const AssemblyMode& mode = modes.modes[static_cast<std::size_t>(state->next++)];
+        cells.put(static_cast<long long>(state->next));
+        cells.put_vector(mode.pose.to_vector());
+        cells.put(mode.residual);
+        cells.put(mode.cond_S);
+        cells.put(mode.above_base);
+        cells.put(mode.nearest);
+        if (modes.status != AssemblyStatus::kComplete) {
+          message = std::string(describe(modes.status));
+          return false;
+        }
+        return true;
+      },
+      nullptr, count);
+}
+
+constexpr const char* kAssembliesExample = R"(
+Example (Dietmaier's platform with 40 real modes):
+  tmbs assemblies --config data/dietmaier.toml --lengths 1,0.645275,1.086284,1.503439,1.281933,0.771071
+  tmbs lengths --pose 0.1,0,0,0,0,10 | tmbs assemblies --input - --format json
+Output: one row per real mode (the input row's columns repeated): mode 1..n sorted by the
+distance from the neutral pose, |(X, Y, Z)| + r_P * rotation angle [in] (r_P the mean platform
+joint radius); the pose (EUx, EUz in (-pi, pi], EUy in [-pi/2, pi/2]); residual = max |L_i - L|
+[in]; cond_S; above_base (HGT + Z > 0); nearest (the mode tmbs pose returns from its default
+initial guess). Lengths without a real mode give one failed row (exit status 1).)";
+
+}  // namespace
+
+void add_assemblies_command(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<AssembliesOptions>();
+  auto* command =
+      app.add_subcommand("assemblies", "Every real assembly mode (pose) for six actuator lengths");
+  command->add_option("-l,--lengths", options->lengths, "L1,...,L6 [in]");
+  add_common_options(command, options->common, context);
+  command->footer(kAssembliesExample);
+  command->callback([&context, options] {
+    context.run = [options](const CommandContext& ctx) { return run_assemblies(ctx, *options); };
+  });
+}
+
+}  // namespace tmbs::cli
