@@ -1,14 +1,14 @@
 // The closed loop: one evaluation of its vector field, and a 3 s heave step of 1 in with the
 // decoupled law and ideal actuators reported at 1 kHz (3001 reports) end to end.
 
-#if __has_include("tmbs/servo.hpp") && __has_include("sim/servo.hpp")
+#if __has_include("tmbs/servo.hpp") && __has_include("tmbs/sim/servo.hpp")
 
 #include <benchmark/benchmark.h>
 
 #include "allocation_counter.hpp"
-#include "config/config.hpp"
-#include "sim/servo.hpp"
+#include "tmbs/platform.hpp"
 #include "tmbs/servo.hpp"
+#include "tmbs/sim/servo.hpp"
 
 namespace tmbs::bench {
 namespace {
@@ -35,7 +35,7 @@ void BM_ServoFieldDecoupled(benchmark::State& state) {
 BENCHMARK(BM_ServoFieldDecoupled);
 
 void servo_run(benchmark::State& state, bool full_report) {
-  const config::Config config = config::default_config();
+  const Platform config = default_platform();
   sim::ServoOptions options;
   options.command.kind = sim::ServoCommand::Kind::kStep;
   options.command.dof = 5;

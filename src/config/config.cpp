@@ -182,7 +182,8 @@ struct JointKeys {
 };
 
 Platform read_config(const toml::table& root, const TreeReader& reader, JointKeys& keys) {
-  reader.check_keys(root, "", {"geometry", "mass"});
+  // [actuator] is read by `tmbs servo --actuator hydraulic`, which checks its keys.
+  reader.check_keys(root, "", {"geometry", "mass", "actuator"});
   Platform config{Geometry{}, MassProperties{}};  // every field is read below
   const toml::table& geometry = reader.table(root, "", "geometry", nullptr);
   reader.check_keys(geometry, "geometry", {"hgt", "dneutral", "circles", "joints", "stroke"});

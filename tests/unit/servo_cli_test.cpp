@@ -1,0 +1,156 @@
+// `tmbs servo` run as a user runs it: command forms, columns, messages, exit statuses.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct CommandRun {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + "tmbs-servo-cli-" + std::to_string(::getpid()) + "-" + name;
+}
+
+CommandRun run_tmbs(const std::string& arguments) {
+  const std::string out_path = temp_path("stdout");
+  const std::string err_path = temp_path("stderr");
+  const std::string command = "'" + std::string(TMBS_EXECUTABLE) + "' " + arguments + " > '" +
+                              out_path + "' 2> '" + err_path + "'";
+  const int raw = std::system(command.c_str());
+  CommandRun run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out_path), read_file(err_path)};
+  std::remove(out_path.c_str());
+  std::remove(err_path.c_str());
+  return run;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream stream(text);
+  while (std::getline(stream, field, separator)) {
+    fields.push_back(field);
+  }
+  return fields;
+}
+
+/// The column index of a header name (with or without its unit), or -1.
+int column(const std::vector<std::string>& header, const std::string& name) {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name || header[i].rfind(name + " [", 0) == 0) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+TEST(ServoCli, HeaveStepWritesTheSimulateColumnsAndTheLoops) {
+  const CommandRun run = run_tmbs("servo --step Z,1 --end-time 1 --interval 0.01 --format csv");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::vector<std::string> lines = split(run.out, '\n');
+  ASSERT_EQ(lines.size(), 102u);  // header and t = 0, 0.01, ..., 1
+  const std::vector<std::string> header = split(lines[0], ',');
+  for (const char* name : {"T", "L1", "LD6", "Z", "CMD_L1", "CMD_L6", "ERR1", "ERR6", "Q1", "Q6"}) {
+    EXPECT_GE(column(header, name), 0) << name;
+  }
+  const std::vector<std::string> last = split(lines.back(), ',');
+  // The decoupled loop settles the 1 in step within 1 s (its 2 % settling time is 0.19 s; the
+  // error decays as e^(-22 t)): Z within 1e-6 in.
+  EXPECT_NEAR(std::stod(last[static_cast<std::size_t>(column(header, "Z"))]), 1.0, 1e-6);
+  const double l1 = std::stod(last[static_cast<std::size_t>(column(header, "L1"))]);
+  const double cmd = std::stod(last[static_cast<std::size_t>(column(header, "CMD_L1"))]);
+  EXPECT_NEAR(l1, cmd, 1e-6);
+}
+
+TEST(ServoCli, SineAndTrajectoryCommandsRun) {
+  const CommandRun sine =
+      run_tmbs("servo --sine EUx,0.01,1 --end-time 0.5 --interval 0.05 --format csv");
+  ASSERT_EQ(sine.status, 0) << sine.err;
+  const std::string path = temp_path("trajectory.csv");
+  {
+    std::ofstream file(path);
+    file << "T,EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0,0\n0.5,0,0,0,0,0,0.5\n1,0,0,0,0,0,0.5\n";
+  }
+  const CommandRun trajectory =
+      run_tmbs("servo --command '" + path + "' --end-time 2 --interval 0.5 --format csv");
+  std::remove(path.c_str());
+  ASSERT_EQ(trajectory.status, 0) << trajectory.err;
+  const std::vector<std::string> lines = split(trajectory.out, '\n');
+  const std::vector<std::string> header = split(lines[0], ',');
+  const std::vector<std::string> last = split(lines.back(), ',');
+  // Held at the last pose from 1 s: 1 s later the loop has settled to e^-22 of its error.
+  EXPECT_NEAR(std::stod(last[static_cast<std::size_t>(column(header, "Z"))]), 0.5, 1e-6);
+}
+
+TEST(ServoCli, BadInputIsNamed) {
+  CommandRun run = run_tmbs("servo --step Q,1");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("degree of freedom"), std::string::npos) << run.err;
+  run = run_tmbs("servo --step Z,abc");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("--step"), std::string::npos) << run.err;
+  run = run_tmbs("servo --actuator hydraulic --step Z,1");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("[actuator]"), std::string::npos) << run.err;
+  run = run_tmbs("servo --control plain");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("--control"), std::string::npos) << run.err;
+  run = run_tmbs("servo --force 100,10 --step Z,1");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("--force"), std::string::npos) << run.err;
+  run = run_tmbs("servo --step Z,-200");  // below the base plane
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("outside the model"), std::string::npos) << run.err;
+}
+
+TEST(ServoCli, HydraulicExampleNeedsItsTableAndRuns) {
+  const CommandRun run = run_tmbs(std::string("servo --config '") + TMBS_SOURCE_DIR +
+                                  "/data/hydraulic-example.toml' --actuator hydraulic --step Z,1 "
+                                  "--end-time 0.5 --interval 0.01 --format csv");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::vector<std::string> lines = split(run.out, '\n');
+  ASSERT_EQ(lines.size(), 52u);
+  const std::vector<std::string> header = split(lines[0], ',');
+  const std::vector<std::string> last = split(lines.back(), ',');
+  // The decoupled loop with the example hydraulics: the 2 % settling time is 0.28 s.
+  EXPECT_NEAR(std::stod(last[static_cast<std::size_t>(column(header, "Z"))]), 1.0, 0.05);
+}
+
+TEST(ServoCli, SweepWritesGainPhaseAndTheBandwidth) {
+  const CommandRun run =
+      run_tmbs("servo --sweep Z --from 4 --to 6.5 --points 5 --amplitude 0.01 --format csv");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::vector<std::string> lines = split(run.out, '\n');
+  ASSERT_EQ(lines.size(), 6u);
+  const std::vector<std::string> header = split(lines[0], ',');
+  for (const char* name : {"frequency", "gain", "phase", "to_EUx", "to_Y", "status"}) {
+    EXPECT_GE(column(header, name), 0) << name;
+  }
+  EXPECT_EQ(column(header, "to_Z"), -1);
+  const std::size_t at = run.err.find("-3 dB bandwidth ");
+  ASSERT_NE(at, std::string::npos) << run.err;
+  // The design's 5.05 Hz (zeta = 0.7, 5 Hz); log interpolation between points 13 % apart
+  // where the gain curves: 2 %.
+  EXPECT_NEAR(std::stod(run.err.substr(at + 16)), 5.05, 0.1) << run.err;
+}
+
+}  // namespace
