@@ -68,6 +68,27 @@ bool inside_workspace(const Geometry& geometry, const StrokeLimits& stroke, cons
 PathLimit first_limit_along(const Geometry& geometry, const StrokeLimits& stroke,
                             const Vector6d& start, const Vector6d& direction, double t_max);
 
+/// Most inside intervals a path search reports (a straight path crosses each of the six
+/// length bounds' spheres at most twice, and the base plane once).
+inline constexpr int kMaxPathIntervals = 16;
+
+/// Every stretch of a straight path from an inside start that lies inside: [enter_k, leave_k],
+/// enter_0 = 0, each end within kWorkspaceTolerance of its crossing and inside.
+struct PathIntervals {
+  Status status = Status::kOk;  // as PathLimit
+  int count = 0;
+  std::array<double, kMaxPathIntervals> enter{};
+  std::array<double, kMaxPathIntervals> leave{};
+  std::array<LimitHit, kMaxPathIntervals> leave_limit{};
+  bool truncated = false;  // more than kMaxPathIntervals stretches (not expected)
+};
+
+/// The inside stretches of pose(t) = start + t direction, 0 <= t <= t_max, each crossing
+/// bracketed and bisected as in first_limit_along (lengths by Eq 6-9).
+PathIntervals inside_intervals_along(const Geometry& geometry, const StrokeLimits& stroke,
+                                     const Vector6d& start, const Vector6d& direction,
+                                     double t_max);
+
 /// Excursion of one degree of freedom alone from a pose: [min, max] and what stops each side.
 struct Excursion {
   double min = 0.0;  // most negative value of the degree of freedom reached [rad or in]
@@ -131,12 +152,14 @@ struct Slice {
   std::vector<double> radius;             // boundary distance along each ray [in]
   std::vector<LimitHit> limit;            // what stops each ray
   std::vector<Eigen::Vector2d> boundary;  // boundary points in the plane's two coordinates [in]
-  double area = 0.0;                      // (1/2) sum r^2 dtheta over the traced boundary [in^2]
-  double area_error = 0.0;                // |area - area with every other ray| [in^2]
+  double area = 0.0;  // (1/2) sum (r_leave^2 - r_enter^2) dtheta over the inside stretches [in^2]
+  double area_error = 0.0;  // |area - area with every other ray| [in^2]
+  int hidden_rays = 0;      // rays that leave the workspace and enter it again
 };
 
 /// The slice through `center` (offsets) at an orientation with `rays` rays (a multiple of 2)
-/// (lengths by Eq 6-9). The area is that of the part of the slice seen from its centre.
+/// (lengths by Eq 6-9). The boundary is each ray's first exit; the area counts every inside
+/// stretch of each ray, so parts hidden from the centre behind an exit count too.
 Slice trace_slice(const Geometry& geometry, const StrokeLimits& stroke,
                   const Eigen::Vector3d& euler, const Eigen::Vector3d& center, SlicePlane plane,
                   int rays);
@@ -156,8 +179,9 @@ struct SliceGrid {
 SliceGrid slice_grid(const Geometry& geometry, const StrokeLimits& stroke,
                      const Eigen::Vector3d& euler, const Slice& slice, int nodes);
 
-/// The constant-orientation workspace's volume seen from a centre: (1/3) of the integral of
-/// r^3 over the directions, r traced by bisection along each ray.
+/// The constant-orientation workspace's volume: (1/3) of the integral over the directions from
+/// a centre of r_leave^3 - r_enter^3 summed over each ray's inside stretches, every crossing
+/// traced by bisection.
 struct WorkspaceVolume {
   Status status = Status::kOk;       // kOutsideStroke when the centre is outside
   double volume = 0.0;               // [in^3]
@@ -166,15 +190,16 @@ struct WorkspaceVolume {
   Eigen::Vector3d min_condition_at;  // where (offsets) [in]
   double max_condition = 0.0;        // largest cond S at the sampled points inside
   int rays = 0;
+  int hidden_rays = 0;  // rays that leave the workspace and enter it again
 };
 
-/// The volume with `polar` (even) bands of equal solid angle and 2 polar azimuths each (the
-/// midpoint rule in cos(polar angle) and in azimuth), averaged over two frames of directions
-/// (polar axis along Z and along X); its error is the change from half as many bands plus the
-/// difference between the frames. cond S at 1/4, 1/2, 3/4 and the end of each ray of the first
-/// frame (report Eq 6-9, 35-38).
+/// The volume from rays through the cells of a cube around the centre (`cells` x `cells`, even,
+/// per face: 6 cells^2 rays, each weighted by its cell's exact solid angle), averaged over two
+/// orientations of the cube; its error is the change from half as many cells plus the
+/// difference between the orientations. cond S at the centre and at 1/4, 1/2, 3/4 and the end
+/// of each ray of the first orientation (report Eq 6-9, 35-38).
 WorkspaceVolume workspace_volume(const Geometry& geometry, const StrokeLimits& stroke,
                                  const Eigen::Vector3d& euler, const Eigen::Vector3d& center,
-                                 int polar);
+                                 int cells);
 
 }  // namespace tmbs

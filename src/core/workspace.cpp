@@ -104,20 +104,93 @@ bool inside_workspace(const Geometry& geometry, const StrokeLimits& stroke, cons
   return is_inside(margin_at(geometry, stroke, pose.to_vector()));
 }
 
+namespace {
+
+/// Where a path changes between inside and outside.
+struct Crossing {
+  Status status = Status::kOk;  // kOk; kNonFinite; kNotConverged (the step cap)
+  bool found = false;           // false: no change up to t_max
+  double before = 0.0;          // the last t in the starting state (within the tolerance)
+  double after = 0.0;           // the first t in the other state
+  Margin margin_after{};        // the margin at `after` (its limit, when leaving)
+};
+
+/// Brackets and bisects the next change of state along start + t direction after t_from.
+/// Inside, no limit is reached within margin / lipschitz; outside, the most violated limit
+/// needs |margin| / lipschitz to be met again: stepping by that (never less than
+/// kMinBracketStep) steps over no change.
+Crossing next_crossing(const Geometry& geometry, const StrokeLimits& stroke, const Vector6d& start,
+                       const Vector6d& direction, double lipschitz, double t_from, Margin margin,
+                       double t_max) {
+  Crossing crossing;
+  const bool inside = is_inside(margin);
+  double t_same = t_from;
+  double t_other = kNaN;
+  for (long step = 0; step < kMaxBracketSteps; ++step) {
+    if (t_same >= t_max) {
+      crossing.before = t_max;
+      return crossing;
+    }
+    const double t_next =
+        std::min(t_same + std::max(std::abs(margin.value) / lipschitz, kMinBracketStep), t_max);
+    const Margin next = margin_at(geometry, stroke, start + t_next * direction);
+    if (!std::isfinite(next.value)) {
+      crossing.status = Status::kNonFinite;
+      return crossing;
+    }
+    if (is_inside(next) != inside) {
+      t_other = t_next;
+      crossing.margin_after = next;
+      break;
+    }
+    t_same = t_next;
+    margin = next;
+  }
+  if (std::isnan(t_other)) {
+    crossing.status = Status::kNotConverged;
+    crossing.before = t_same;
+    return crossing;
+  }
+  while (t_other - t_same > kWorkspaceTolerance) {
+    const double t_mid = 0.5 * (t_same + t_other);
+    if (t_mid <= t_same || t_mid >= t_other) {
+      break;  // the bracket is down to adjacent doubles
+    }
+    const Margin mid = margin_at(geometry, stroke, start + t_mid * direction);
+    if (is_inside(mid) == inside) {
+      t_same = t_mid;
+    } else {
+      t_other = t_mid;
+      crossing.margin_after = mid;
+    }
+  }
+  crossing.found = true;
+  crossing.before = t_same;
+  crossing.after = t_other;
+  return crossing;
+}
+
+/// The checks every path search starts with: finite arguments and a start inside.
+Status check_path(const Geometry& geometry, const StrokeLimits& stroke, const Vector6d& start,
+                  const Vector6d& direction, double t_max, Margin& margin) {
+  if (!start.allFinite() || !direction.allFinite() || !std::isfinite(t_max) || !(t_max > 0.0)) {
+    return Status::kNonFinite;
+  }
+  margin = margin_at(geometry, stroke, start);
+  if (!std::isfinite(margin.value)) {
+    return Status::kNonFinite;
+  }
+  return is_inside(margin) ? Status::kOk : Status::kOutsideStroke;
+}
+
+}  // namespace
+
 PathLimit first_limit_along(const Geometry& geometry, const StrokeLimits& stroke,
                             const Vector6d& start, const Vector6d& direction, double t_max) {
   PathLimit result;
-  if (!start.allFinite() || !direction.allFinite() || !std::isfinite(t_max) || !(t_max > 0.0)) {
-    result.status = Status::kNonFinite;
-    return result;
-  }
-  Margin margin = margin_at(geometry, stroke, start);
-  if (!std::isfinite(margin.value)) {
-    result.status = Status::kNonFinite;
-    return result;
-  }
-  if (!is_inside(margin)) {
-    result.status = Status::kOutsideStroke;
+  Margin margin{};
+  result.status = check_path(geometry, stroke, start, direction, t_max, margin);
+  if (result.status != Status::kOk) {
     result.hit = margin.hit;
     return result;
   }
@@ -127,54 +200,66 @@ PathLimit first_limit_along(const Geometry& geometry, const StrokeLimits& stroke
     result.hit = {WorkspaceBound::kSearchRange, -1};
     return result;
   }
-  // Bracket: within margin / lipschitz of t no limit can be reached, so stepping by it never
-  // steps over a violation (down to kMinBracketStep near the boundary).
-  double t_in = 0.0;
-  double t_out = kNaN;
-  Margin outside_margin = margin;
-  for (long step = 0; step < kMaxBracketSteps; ++step) {
-    const double t_next =
-        std::min(t_in + std::max(margin.value / lipschitz, kMinBracketStep), t_max);
-    const Margin next = margin_at(geometry, stroke, start + t_next * direction);
-    if (!std::isfinite(next.value)) {
-      result.status = Status::kNonFinite;
-      return result;
-    }
-    if (!is_inside(next)) {
-      t_out = t_next;
-      outside_margin = next;
-      break;
-    }
-    t_in = t_next;
-    margin = next;
-    if (t_in >= t_max) {
-      result.t = t_max;
-      result.hit = {WorkspaceBound::kSearchRange, -1};
-      return result;
-    }
-  }
-  if (std::isnan(t_out)) {
-    result.status = Status::kNotConverged;
-    result.t = t_in;
+  const Crossing exit =
+      next_crossing(geometry, stroke, start, direction, lipschitz, 0.0, margin, t_max);
+  result.status = exit.status;
+  result.t = exit.before;
+  result.hit = exit.found ? exit.margin_after.hit : LimitHit{WorkspaceBound::kSearchRange, -1};
+  return result;
+}
+
+PathIntervals inside_intervals_along(const Geometry& geometry, const StrokeLimits& stroke,
+                                     const Vector6d& start, const Vector6d& direction,
+                                     double t_max) {
+  PathIntervals result;
+  Margin margin{};
+  result.status = check_path(geometry, stroke, start, direction, t_max, margin);
+  if (result.status != Status::kOk) {
     return result;
   }
-  // Bisect the bracket [t_in, t_out] to the tolerance; the limit is the one violated at t_out.
-  while (t_out - t_in > kWorkspaceTolerance) {
-    const double t_mid = 0.5 * (t_in + t_out);
-    if (t_mid <= t_in || t_mid >= t_out) {
-      break;  // the bracket is down to adjacent doubles
-    }
-    const Margin mid = margin_at(geometry, stroke, start + t_mid * direction);
-    if (is_inside(mid)) {
-      t_in = t_mid;
-    } else {
-      t_out = t_mid;
-      outside_margin = mid;
-    }
+  const double lipschitz = lipschitz_bound(geometry, direction);
+  result.count = 1;
+  result.enter[0] = 0.0;
+  result.leave[0] = t_max;
+  if (!(lipschitz > 0.0)) {
+    return result;
   }
-  result.t = t_in;
-  result.hit = outside_margin.hit;
-  return result;
+  double t = 0.0;
+  for (;;) {
+    const auto k = static_cast<std::size_t>(result.count - 1);
+    // Leave the interval ...
+    const Crossing exit =
+        next_crossing(geometry, stroke, start, direction, lipschitz, t, margin, t_max);
+    if (exit.status != Status::kOk) {
+      result.status = exit.status;
+      return result;
+    }
+    result.leave[k] = exit.before;
+    result.leave_limit[k] =
+        exit.found ? exit.margin_after.hit : LimitHit{WorkspaceBound::kSearchRange, -1};
+    if (!exit.found) {
+      return result;
+    }
+    // ... and find the next one, if any.
+    const Crossing entry = next_crossing(geometry, stroke, start, direction, lipschitz, exit.after,
+                                         exit.margin_after, t_max);
+    if (entry.status != Status::kOk) {
+      result.status = entry.status;
+      return result;
+    }
+    if (!entry.found) {
+      return result;
+    }
+    if (result.count == kMaxPathIntervals) {
+      result.truncated = true;
+      return result;
+    }
+    ++result.count;
+    result.enter[k + 1] = entry.after;
+    result.leave[k + 1] = t_max;
+    t = entry.after;
+    margin = margin_at(geometry, stroke, start + t * direction);
+  }
 }
 
 Excursions excursions(const Geometry& geometry, const StrokeLimits& stroke, const Pose& pose) {
@@ -351,23 +436,31 @@ Slice trace_slice(const Geometry& geometry, const StrokeLimits& stroke,
     Vector6d direction = Vector6d::Zero();
     direction(3 + axes[0]) = std::cos(angle);
     direction(3 + axes[1]) = std::sin(angle);
-    const PathLimit path = first_limit_along(geometry, stroke, start, direction, t_max);
-    if (path.status != Status::kOk) {
-      slice.status = path.status;
+    const PathIntervals path = inside_intervals_along(geometry, stroke, start, direction, t_max);
+    if (path.status != Status::kOk || path.truncated) {
+      slice.status = path.truncated ? Status::kNotConverged : path.status;
       return slice;
     }
+    const double radius = path.leave[0];
     slice.angle.push_back(angle);
-    slice.radius.push_back(path.t);
-    slice.limit.push_back(path.hit);
-    slice.boundary.emplace_back(center(axes[0]) + path.t * std::cos(angle),
-                                center(axes[1]) + path.t * std::sin(angle));
-    fine += path.t * path.t;
+    slice.radius.push_back(radius);
+    slice.limit.push_back(path.leave_limit[0]);
+    slice.boundary.emplace_back(center(axes[0]) + radius * std::cos(angle),
+                                center(axes[1]) + radius * std::sin(angle));
+    double squares = 0.0;  // sum of leave^2 - enter^2 over the ray's inside stretches
+    for (std::size_t k = 0; k < static_cast<std::size_t>(path.count); ++k) {
+      squares += path.leave[k] * path.leave[k] - path.enter[k] * path.enter[k];
+    }
+    if (path.count > 1) {
+      ++slice.hidden_rays;
+    }
+    fine += squares;
     if (j % 2 == 0) {
-      coarse += path.t * path.t;
+      coarse += squares;
     }
   }
-  // The area of a region star-shaped from the centre: (1/2) integral of r^2 over the angle,
-  // by the periodic trapezoidal rule.
+  // The area: (1/2) the integral over the angle of r^2 summed over the inside stretches of
+  // each ray (r_leave^2 - r_enter^2), by the periodic trapezoidal rule.
   slice.area = 0.5 * fine * (2.0 * std::numbers::pi / rays);
   const double coarse_area = 0.5 * coarse * (4.0 * std::numbers::pi / rays);
   slice.area_error = std::abs(slice.area - coarse_area);
@@ -423,34 +516,54 @@ SliceGrid slice_grid(const Geometry& geometry, const StrokeLimits& stroke,
 
 namespace {
 
-/// (1/3) sum r^3 dOmega over `polar` equal-area bands and 2 polar azimuths each (midpoint
-/// rules), with cond S sampled along each ray when `volume` is given.
+/// The solid angle seen from the centre of the part u' < u, v' < v of a cube face at unit
+/// distance (signed by quadrant): its differences give a cell's exact solid angle.
+double face_solid_angle(double u, double v) {
+  return std::atan(u * v / std::sqrt(1.0 + u * u + v * v));
+}
+
+/// (1/3) sum (r_leave^3 - r_enter^3) dOmega over the directions through a cube's six faces, each
+/// cut into cells x cells squares: one ray through each square's centre, weighted by its exact
+/// solid angle (no poles, so the rule is as smooth as the boundary), with cond S sampled along
+/// each ray when `volume` is given.
 Status volume_sum(const Geometry& geometry, const StrokeLimits& stroke, const Vector6d& start,
-                  const Eigen::Matrix3d& frame, int polar, double& sum, WorkspaceVolume* volume) {
+                  const Eigen::Matrix3d& frame, int cells, double& sum, WorkspaceVolume* volume) {
   const double t_max = translation_range(geometry, stroke, start.tail<3>());
-  const int azimuths = 2 * polar;
-  const double weight = (2.0 / polar) * (2.0 * std::numbers::pi / azimuths);
+  const double h = 2.0 / cells;
   sum = 0.0;
-  for (int band = 0; band < polar; ++band) {
-    const double cos_polar = -1.0 + (2.0 * band + 1.0) / polar;
-    const double sin_polar = std::sqrt(std::max(0.0, 1.0 - cos_polar * cos_polar));
-    for (int a = 0; a < azimuths; ++a) {
-      const double azimuth = 2.0 * std::numbers::pi * (a + 0.5) / azimuths;
+  for (int face = 0; face < 6; ++face) {
+    const int axis = face / 2;
+    const double sign = face % 2 == 0 ? 1.0 : -1.0;
+    for (int cell = 0; cell < cells * cells; ++cell) {
+      const double u0 = -1.0 + (cell / cells) * h;
+      const double v0 = -1.0 + (cell % cells) * h;
+      const double weight = face_solid_angle(u0 + h, v0 + h) - face_solid_angle(u0, v0 + h) -
+                            face_solid_angle(u0 + h, v0) + face_solid_angle(u0, v0);
+      Eigen::Vector3d point;
+      point(axis) = sign;
+      point((axis + 1) % 3) = u0 + 0.5 * h;
+      point((axis + 2) % 3) = v0 + 0.5 * h;
       Vector6d direction = Vector6d::Zero();
-      direction.tail<3>() = frame * Eigen::Vector3d(sin_polar * std::cos(azimuth),
-                                                    sin_polar * std::sin(azimuth), cos_polar);
-      const PathLimit path = first_limit_along(geometry, stroke, start, direction, t_max);
-      if (path.status != Status::kOk) {
-        return path.status;
+      direction.tail<3>() = frame * point.normalized();
+      const PathIntervals path = inside_intervals_along(geometry, stroke, start, direction, t_max);
+      if (path.status != Status::kOk || path.truncated) {
+        return path.truncated ? Status::kNotConverged : path.status;
       }
-      sum += path.t * path.t * path.t / 3.0 * weight;
+      double cubes = 0.0;  // sum of leave^3 - enter^3 over the ray's inside stretches
+      for (std::size_t k = 0; k < static_cast<std::size_t>(path.count); ++k) {
+        cubes += path.leave[k] * path.leave[k] * path.leave[k] -
+                 path.enter[k] * path.enter[k] * path.enter[k];
+      }
+      sum += cubes / 3.0 * weight;
       if (volume == nullptr) {
         continue;
       }
       ++volume->rays;
+      if (path.count > 1) {
+        ++volume->hidden_rays;
+      }
       for (const double fraction : {0.25, 0.5, 0.75, 1.0}) {
-        const Vector6d q = start + fraction * path.t * direction;
-        const Pose pose = Pose::from_vector(q);
+        const Pose pose = Pose::from_vector(start + fraction * path.leave[0] * direction);
         const double condition = condition_at(geometry, pose);
         if (!(condition >= volume->min_condition)) {
           volume->min_condition = condition;
@@ -467,22 +580,23 @@ Status volume_sum(const Geometry& geometry, const StrokeLimits& stroke, const Ve
 
 WorkspaceVolume workspace_volume(const Geometry& geometry, const StrokeLimits& stroke,
                                  const Eigen::Vector3d& euler, const Eigen::Vector3d& center,
-                                 int polar) {
+                                 int cells) {
   WorkspaceVolume result;
   result.min_condition = kNaN;
   result.min_condition_at.setConstant(kNaN);
-  if (polar < 2 || polar % 2 != 0) {
+  if (cells < 2 || cells % 2 != 0) {
     result.status = Status::kInvalidArgument;
     return result;
   }
   Vector6d start;
   start << euler, center;
-  // Two frames of directions (polar axis along Z, and along X) at two resolutions. The
-  // boundary's kinks (where the limiting actuator changes) make the rule's error irregular,
-  // so the error stated is the change from half the bands plus the spread between the frames.
-  Eigen::Matrix3d polar_along_x;
-  polar_along_x << 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0;
-  const std::array<Eigen::Matrix3d, 2> frames{Eigen::Matrix3d::Identity(), polar_along_x};
+  // Two frames of directions (the cube along the axes, and turned by 0.6 rad about (1, 2, 3))
+  // at two resolutions. The boundary's kinks (where the limiting actuator changes) make the
+  // rule's error irregular, so the error stated is the change from half the cells plus the
+  // spread between the frames.
+  const std::array<Eigen::Matrix3d, 2> frames{
+      Eigen::Matrix3d::Identity(),
+      Eigen::AngleAxisd(0.6, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix()};
   // cond S at the centre itself, then along the rays.
   result.min_condition = condition_at(geometry, Pose::from_vector(start));
   result.min_condition_at = center;
@@ -491,9 +605,9 @@ WorkspaceVolume workspace_volume(const Geometry& geometry, const StrokeLimits& s
   std::array<double, 2> coarse{};
   for (std::size_t f = 0; f < frames.size() && result.status == Status::kOk; ++f) {
     result.status =
-        volume_sum(geometry, stroke, start, frames[f], polar, fine[f], f == 0 ? &result : nullptr);
+        volume_sum(geometry, stroke, start, frames[f], cells, fine[f], f == 0 ? &result : nullptr);
     if (result.status == Status::kOk) {
-      result.status = volume_sum(geometry, stroke, start, frames[f], polar / 2, coarse[f], nullptr);
+      result.status = volume_sum(geometry, stroke, start, frames[f], cells / 2, coarse[f], nullptr);
     }
   }
   if (result.status != Status::kOk) {

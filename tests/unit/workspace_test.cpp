@@ -370,30 +370,76 @@ TEST(WorkspaceVolume, ConvergesToHalfALensAndItsStatedErrorHolds) {
   const Geometry geometry = lens_platform(kSeparation, 50.0);
   const StrokeLimits stroke{0.0, kRadius};
   const double exact = 0.5 * lens_volume(kRadius, kSeparation);
-  double previous_error = std::numeric_limits<double>::infinity();
-  for (const int polar : {8, 16, 32, 64}) {
+  // The rule's error is irregular across the kinks (the lens's rim, its cut by the base
+  // plane), so the check is on the stated error: it holds at each resolution and shrinks.
+  double previous_stated = std::numeric_limits<double>::infinity();
+  double error = 0.0;
+  for (const int cells : {8, 16, 32, 48}) {
     const WorkspaceVolume v =
-        workspace_volume(geometry, stroke, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), polar);
+        workspace_volume(geometry, stroke, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), cells);
     ASSERT_EQ(v.status, Status::kOk);
-    const double error = std::abs(v.volume - exact);
-    std::cout << "polar " << polar << ": volume " << v.volume << " exact " << exact << " error "
+    error = std::abs(v.volume - exact);
+    std::cout << "cells " << cells << ": volume " << v.volume << " exact " << exact << " error "
               << error << " stated " << v.volume_error << "\n";
-    EXPECT_LE(error, v.volume_error) << "polar " << polar;
-    EXPECT_LT(error, previous_error) << "polar " << polar;
-    previous_error = error;
+    EXPECT_LE(error, v.volume_error) << "cells " << cells;
+    EXPECT_LT(v.volume_error, previous_stated) << "cells " << cells;
+    previous_stated = v.volume_error;
   }
-  // At 64 bands the midpoint rules leave under 0.5 % (second order across the kinks).
-  EXPECT_LT(previous_error, 5e-3 * exact);
+  // At 48 cells the stated error is under 0.05 %, the true one within it.
+  EXPECT_LT(previous_stated, 5e-4 * exact);
 }
 
 TEST(WorkspaceVolume, IsAHemisphereForOneBall) {
   const Geometry geometry = lens_platform(0.0, 30.0);
   const WorkspaceVolume v = workspace_volume(geometry, StrokeLimits{0.0, 80.0},
-                                             Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 64);
+                                             Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 48);
   ASSERT_EQ(v.status, Status::kOk);
   const double exact = 2.0 / 3.0 * kPi * 80.0 * 80.0 * 80.0;
   EXPECT_LE(std::abs(v.volume - exact), v.volume_error);
   EXPECT_LT(std::abs(v.volume - exact), 5e-3 * exact);  // as above
+}
+
+/// Every joint pair at one point 50 in above the base origin: lengths are distances from the
+/// platform origin to that point, so the workspace is a spherical shell cut by the base plane.
+Geometry shell_platform() {
+  Geometry geometry = lens_platform(0.0, 50.0);
+  geometry.p_BoBi_B.row(2).setConstant(50.0);
+  return geometry;
+}
+
+TEST(PathIntervals, FindTheHoleOfASphericalShell) {
+  // From 40 in beside the centre along +x: inside for t in [0, 20], in the hole of radius 20
+  // for t in (20, 60), inside again up to the outer radius 80 at t = 120.
+  const PathIntervals path = inside_intervals_along(shell_platform(), StrokeLimits{20.0, 80.0},
+                                                    (Vector6d() << 0, 0, 0, -40, 0, 0).finished(),
+                                                    Vector6d::Unit(3), 500.0);
+  ASSERT_EQ(path.status, Status::kOk);
+  ASSERT_EQ(path.count, 2);
+  EXPECT_EQ(path.enter[0], 0.0);
+  // Each end within the bisection tolerance of its crossing (the lengths change at 1 in/in).
+  EXPECT_NEAR(path.leave[0], 20.0, kWorkspaceTolerance);
+  EXPECT_NEAR(path.enter[1], 60.0, kWorkspaceTolerance);
+  EXPECT_NEAR(path.leave[1], 120.0, kWorkspaceTolerance);
+  EXPECT_EQ(path.leave_limit[0].bound, WorkspaceBound::kMinLength);
+  EXPECT_EQ(path.leave_limit[1].bound, WorkspaceBound::kMaxLength);
+}
+
+TEST(WorkspaceVolume, CountsWhatTheCentreCannotSeeInACutShell) {
+  // The shell 20..80 in about a point 50 in above the base plane, less the cap below the plane
+  // (height 30 of the outer sphere), seen from beside the hole: rays through the hole leave and
+  // enter again.
+  const double exact = 4.0 / 3.0 * kPi * (80.0 * 80.0 * 80.0 - 20.0 * 20.0 * 20.0) -
+                       kPi * 30.0 * 30.0 * (3 * 80.0 - 30.0) / 3.0;
+  const WorkspaceVolume v =
+      workspace_volume(shell_platform(), StrokeLimits{20.0, 80.0}, Eigen::Vector3d::Zero(),
+                       Eigen::Vector3d(-40.0, 0.0, 0.0), 32);
+  ASSERT_EQ(v.status, Status::kOk);
+  std::cout << "shell: volume " << v.volume << " exact " << exact << " stated error "
+            << v.volume_error << ", " << v.hidden_rays << " of " << v.rays
+            << " rays leave and enter again\n";
+  EXPECT_GT(v.hidden_rays, 0);
+  EXPECT_LE(std::abs(v.volume - exact), v.volume_error);
+  EXPECT_LT(v.volume_error, 1e-2 * exact);
 }
 
 TEST(WorkspaceVolume, AgreesWithMonteCarloForTheTmbs) {
@@ -405,7 +451,7 @@ TEST(WorkspaceVolume, AgreesWithMonteCarloForTheTmbs) {
   const Geometry geometry = tmbs_geometry();
   const StrokeLimits stroke{130.0, 190.0};
   const WorkspaceVolume v =
-      workspace_volume(geometry, stroke, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 64);
+      workspace_volume(geometry, stroke, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 32);
   ASSERT_EQ(v.status, Status::kOk);
   const Eigen::Vector3d low(-80.0, -80.0, -45.0);
   const Eigen::Vector3d high(80.0, 80.0, 45.0);
