@@ -122,14 +122,16 @@ Speeds speeds(const Geometry& geometry, const Pose& pose, double max_speed);
 /// actuators can apply within their force limits: max f subject to W Q = f e_k,
 /// min_force <= Q_i <= max_force, with W the wrench map (Eq 11-15). W is square, so the linear
 /// program is one-dimensional, Q = f W^-1 e_k, and its optimum is in closed form for any limits.
+/// Directions in the order of the degrees of freedom: torques about x, y, z of P (TX, TY, TZ),
+/// then forces along X, Y, Z of B (FX, FY, FZ).
 struct PureWrenches {
   Status status = Status::kOk;  // kSingularMatrix when W is singular; kInvalidArgument when
                                 // min_force > max_force; kNonFinite
-  Vector6d max;                 // largest f per direction [lb] x3, [in lb] x3
+  Vector6d max;                 // largest f per direction [in lb] x3, [lb] x3
   Vector6d min;                 // smallest (most negative) f per direction
   std::array<LimitHit, 6> max_limit;
   std::array<LimitHit, 6> min_limit;
-  Matrix6d force_per_unit;  // column k: Q for a unit wrench e_k (W^-1 e_k) [lb per lb or in lb]
+  Matrix6d force_per_unit;  // column k: Q for a unit wrench in direction k [lb per in lb or lb]
   double payload_lb = 0.0;  // the weight beyond the platform's own that can be held at rest
                             // (max FZ - m g, the hold forces for a heavier platform) [lb]
   LimitHit payload_limit;

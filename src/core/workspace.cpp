@@ -352,7 +352,10 @@ PureWrenches pure_wrenches(const Geometry& geometry, const Pose& pose, const For
     result.status = Status::kSingularMatrix;
     return result;
   }
-  result.force_per_unit = lu.inverse();
+  // W's rows are [force_B; torque_P]; the directions follow the degrees of freedom, torques
+  // first.
+  const Matrix6d W_inv = lu.inverse();
+  result.force_per_unit << W_inv.rightCols<3>(), W_inv.leftCols<3>();
   for (int k = 0; k < 6; ++k) {
     // Q = f c with c = W^-1 e_k; each actuator bounds f from both sides.
     double upper = kInfinity;
@@ -388,8 +391,8 @@ PureWrenches pure_wrenches(const Geometry& geometry, const Pose& pose, const For
     }
   }
   // Holding a heavier platform at rest needs W Q = [0, 0, (m + m_p) g, 0, 0, 0] (Eq 12-15).
-  result.payload_lb = result.max(2) - mass * gravity;
-  result.payload_limit = result.max_limit[2];
+  result.payload_lb = result.max(5) - mass * gravity;
+  result.payload_limit = result.max_limit[5];
   return result;
 }
 

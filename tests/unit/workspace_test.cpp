@@ -242,9 +242,11 @@ Matrix6d reference_wrench_map(const Geometry& geometry, const Vector6d& q) {
   return W;
 }
 
-/// The actuator forces of a pure wrench f e_k, by Householder QR (not the library's LU).
+/// The actuator forces of a pure torque (k = 0..2, about x, y, z of P) or force (k = 3..5,
+/// along X, Y, Z of B) f, by Householder QR (not the library's LU). W's rows are [force; torque].
 Vector6d forces_for(const Matrix6d& W, int k, double f) {
-  return W.colPivHouseholderQr().solve(f * Vector6d::Unit(k));
+  const int row = k < 3 ? k + 3 : k - 3;
+  return W.colPivHouseholderQr().solve(f * Vector6d::Unit(row));
 }
 
 void check_pure_wrench(const Matrix6d& W, const ForceLimits& limits, int k, double f,
@@ -302,7 +304,8 @@ TEST(PureWrenches, AreSymmetricForSymmetricLimits) {
   EXPECT_EIGEN_NEAR(result.min, -result.max, 0.0);
   const Matrix6d C = reference_wrench_map(geometry, pose.to_vector()).inverse();
   for (int k = 0; k < 6; ++k) {
-    EXPECT_NEAR(result.max(k), 4e4 / C.col(k).cwiseAbs().maxCoeff(), result.max(k) * 1e-12);
+    const int row = k < 3 ? k + 3 : k - 3;  // W's rows are [force; torque]
+    EXPECT_NEAR(result.max(k), 4e4 / C.col(row).cwiseAbs().maxCoeff(), result.max(k) * 1e-12);
   }
 }
 
