@@ -18,7 +18,9 @@
   TMBS_COMMAND(jacobian)            \
   TMBS_COMMAND(pose)                \
   TMBS_COMMAND(simulate)            \
-  TMBS_COMMAND(hold)
+  TMBS_COMMAND(hold)                \
+  TMBS_COMMAND(workspace)           \
+  TMBS_COMMAND(draw)
 
 namespace tmbs::cli {
 

@@ -1,0 +1,181 @@
+#include "tmbs/cli/gnuplot.hpp"
+
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "tmbs/cli/dynamics_plot.hpp"  // find_on_path
+
+extern char** environ;
+
+namespace tmbs::cli {
+namespace {
+
+std::string temp_directory() {
+  const char* tmpdir = std::getenv("TMPDIR");
+  return (tmpdir != nullptr && *tmpdir != '\0') ? std::string(tmpdir) : std::string("/tmp");
+}
+
+/// Removes a temporary file when it goes out of scope.
+struct TempFile {
+  std::string path;
+  int fd = -1;
+  explicit TempFile(std::string_view stem)
+      : path(fmt::format("{}/{}-XXXXXX", temp_directory(), stem)) {
+    fd = ::mkstemp(path.data());
+    if (fd < 0) {
+      path.clear();
+    }
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  ~TempFile() {
+    if (fd >= 0) {
+      ::close(fd);
+    }
+    if (!path.empty()) {
+      std::remove(path.c_str());
+    }
+  }
+};
+
+/// Writes all of `text` to a file descriptor.
+bool write_all(int fd, std::string_view text) {
+  while (!text.empty()) {
+    const ssize_t written = ::write(fd, text.data(), text.size());
+    if (written < 0 && errno == EINTR) {
+      continue;
+    }
+    if (written <= 0) {
+      return false;
+    }
+    text.remove_prefix(static_cast<std::size_t>(written));
+  }
+  return true;
+}
+
+/// The first lines of a file (gnuplot's messages), at most 2000 characters.
+std::string read_head(const std::string& path) {
+  std::string text;
+  if (std::FILE* file = std::fopen(path.c_str(), "r")) {
+    char buffer[2001];
+    const std::size_t count = std::fread(buffer, 1, 2000, file);
+    text.assign(buffer, count);
+    std::fclose(file);
+  }
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) {
+    text.pop_back();
+  }
+  return text;
+}
+
+}  // namespace
+
+std::optional<PictureFormat> picture_format_of(std::string_view path) {
+  const auto dot = path.rfind('.');
+  if (dot == std::string_view::npos) {
+    return std::nullopt;
+  }
+  std::string extension;
+  for (const char c : path.substr(dot + 1)) {
+    extension.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+  }
+  if (extension == "png") {
+    return PictureFormat::kPng;
+  }
+  if (extension == "svg") {
+    return PictureFormat::kSvg;
+  }
+  if (extension == "gif") {
+    return PictureFormat::kGif;
+  }
+  return std::nullopt;
+}
+
+std::string gnuplot_single_quoted(std::string_view text) {
+  std::string quoted = "'";
+  for (const char c : text) {
+    if (c == '\'') {
+      quoted += "''";
+    } else if (c == '\n' || c == '\r') {
+      quoted += ' ';
+    } else {
+      quoted += c;
+    }
+  }
+  quoted += '\'';
+  return quoted;
+}
+
+std::string gnuplot_terminal(PictureFormat format, int width, int height, int gif_delay) {
+  switch (format) {
+    case PictureFormat::kPng:
+      return fmt::format("set terminal pngcairo size {},{} enhanced font 'sans,10'\n", width,
+                         height);
+    case PictureFormat::kSvg:
+      return fmt::format("set terminal svg size {},{} enhanced font 'sans,10' background 'white'\n",
+                         width, height);
+    case PictureFormat::kGif:
+      return fmt::format("set terminal gif animate delay {} loop 0 size {},{} font 'sans,9'\n",
+                         gif_delay, width, height);
+  }
+  return {};
+}
+
+Result<void> run_gnuplot(const std::string& script, const std::string& output_path) {
+  const std::string gnuplot = find_on_path("gnuplot");
+  if (gnuplot.empty()) {
+    return Error{"gnuplot was not found on PATH (Debian package gnuplot-nox)"};
+  }
+  TempFile script_file("tmbs-gnuplot-script");
+  TempFile messages("tmbs-gnuplot-messages");
+  if (script_file.path.empty() || messages.path.empty()) {
+    return Error{fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
+                             std::strerror(errno))};
+  }
+  if (!write_all(script_file.fd, script) || ::close(script_file.fd) != 0) {
+    script_file.fd = -1;
+    return Error{fmt::format("cannot write the temporary file {}", script_file.path)};
+  }
+  script_file.fd = -1;
+  // gnuplot's messages (errors, and the gif terminal's frame count) go to a file, shown only
+  // when it fails.
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, messages.fd, STDERR_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, messages.fd, STDOUT_FILENO);
+  std::string arg0 = "gnuplot";
+  std::string arg1 = script_file.path;
+  char* argv[] = {arg0.data(), arg1.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = ::posix_spawn(&pid, gnuplot.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) {
+    return Error{fmt::format("cannot run {}: {}", gnuplot, std::strerror(spawned))};
+  }
+  int wait_status = 0;
+  while (::waitpid(pid, &wait_status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(wait_status) || WEXITSTATUS(wait_status) != 0) {
+    return Error{fmt::format("gnuplot failed (exit status {}): {}",
+                             WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1,
+                             read_head(messages.path))};
+  }
+  struct stat info {};
+  if (::stat(output_path.c_str(), &info) != 0 || info.st_size == 0) {
+    return Error{
+        fmt::format("gnuplot wrote no picture to {}: {}", output_path, read_head(messages.path))};
+  }
+  return success();
+}
+
+}  // namespace tmbs::cli

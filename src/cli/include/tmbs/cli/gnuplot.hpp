@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// Pictures drawn by gnuplot (Debian package gnuplot-nox: its pngcairo, svg and gif terminals):
+/// a script with its data inline as datablocks, run in a child process.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "tmbs/common/result.hpp"
+
+namespace tmbs::cli {
+
+/// The picture formats of gnuplot's terminals that tmbs uses.
+enum class PictureFormat { kPng, kSvg, kGif };
+
+/// The format named by a file's extension (.png, .svg or .gif, any case), if any.
+std::optional<PictureFormat> picture_format_of(std::string_view path);
+
+/// A gnuplot single-quoted string: ' doubled, line breaks as blanks.
+std::string gnuplot_single_quoted(std::string_view text);
+
+/// The `set terminal ...` line of a format at a size in pixels (GIF: an animation with a delay
+/// between frames in hundredths of a second).
+std::string gnuplot_terminal(PictureFormat format, int width, int height, int gif_delay = 10);
+
+/// Runs gnuplot on a script that writes `output_path`. An Error when gnuplot is not on PATH,
+/// cannot be run, fails (its messages quoted) or writes an empty picture.
+Result<void> run_gnuplot(const std::string& script, const std::string& output_path);
+
+}  // namespace tmbs::cli
