@@ -19,6 +19,7 @@
   TMBS_COMMAND(pose)                \
   TMBS_COMMAND(simulate)            \
   TMBS_COMMAND(hold)                \
+  TMBS_COMMAND(servo)               \
   TMBS_COMMAND(workspace)           \
   TMBS_COMMAND(draw)
 
