@@ -1,5 +1,6 @@
 #include "tmbs/cli/row_engine.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -65,7 +66,8 @@ Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
 
 int run_rows(std::string_view command, const CommonOptions& options,
              std::span<const InputGroup> groups, std::vector<Column> result_columns,
-             const RowFunction& row, const TextBlockFunction& text_block) {
+             const RowFunction& row, const TextBlockFunction& text_block,
+             const RowCountFunction& count) {
   const Result<io::OutputFormat> chosen = choose_format(options.format);
   if (!chosen) {
     return usage_error(command, chosen.message());
@@ -128,53 +130,59 @@ int run_rows(std::string_view command, const CommonOptions& options,
       return kExitUsage;
     }
     ++rows;
-    const auto passthrough = input->passthrough();
-    for (std::size_t p = 0; p < passthrough_count; ++p) {
-      cells[p] = passthrough[p];
-    }
-    message.clear();
-    bool ok = false;
-    if (status == io::BatchInput::Status::kFailedRow) {
-      // A row that failed upstream: passed on as failed, with no results.
-      for (std::size_t c = passthrough_count; c + 1 < cells.size(); ++c) {
-        cells[c] = std::numeric_limits<double>::quiet_NaN();
+    // A failed row upstream has no values to count its results by: one row.
+    const std::size_t repeats = count && status != io::BatchInput::Status::kFailedRow
+                                    ? std::max<std::size_t>(count(values), 1)
+                                    : 1;
+    for (std::size_t repeat = 0; repeat < repeats; ++repeat) {
+      const auto passthrough = input->passthrough();
+      for (std::size_t p = 0; p < passthrough_count; ++p) {
+        cells[p] = passthrough[p];
       }
-      message = input->error();
-    } else {
-      CellCursor cursor(cells.data() + passthrough_count, cells.data() + cells.size() - 1);
-      ok = row(values, cursor, message);
-      if (!cursor.complete()) {
-        tmbs::io::message("tmbs {}: internal error: a row does not match the columns", command);
-        return kExitUsage;
-      }
-      // A row is ok only when every number in it is finite.
-      for (std::size_t c = passthrough_count; ok && c + 1 < cells.size(); ++c) {
-        if (const double* value = std::get_if<double>(&cells[c]); value && !std::isfinite(*value)) {
-          ok = false;
-          message =
-              fmt::format("{} is not a finite number", result_columns[c - passthrough_count].name);
+      message.clear();
+      bool ok = false;
+      if (status == io::BatchInput::Status::kFailedRow) {
+        // A row that failed upstream: passed on as failed, with no results.
+        for (std::size_t c = passthrough_count; c + 1 < cells.size(); ++c) {
+          cells[c] = std::numeric_limits<double>::quiet_NaN();
+        }
+        message = input->error();
+      } else {
+        CellCursor cursor(cells.data() + passthrough_count, cells.data() + cells.size() - 1);
+        ok = row(values, cursor, message);
+        if (!cursor.complete()) {
+          tmbs::io::message("tmbs {}: internal error: a row does not match the columns", command);
+          return kExitUsage;
+        }
+        // A row is ok only when every number in it is finite.
+        for (std::size_t c = passthrough_count; ok && c + 1 < cells.size(); ++c) {
+          if (const double* value = std::get_if<double>(&cells[c]); value && !std::isfinite(*value)) {
+            ok = false;
+            message =
+                fmt::format("{} is not a finite number", result_columns[c - passthrough_count].name);
+          }
         }
       }
-    }
-    cells.back() = ok ? std::string_view("ok") : std::string_view(message);
-    if (!ok) {
-      if (failed_rows == 0) {
-        first_failed_line = input->line();
+      cells.back() = ok ? std::string_view("ok") : std::string_view(message);
+      if (!ok) {
+        if (failed_rows == 0) {
+          first_failed_line = input->line();
+        }
+        ++failed_rows;
       }
-      ++failed_rows;
-    }
-    if (blocks) {
-      block.clear();
-      const std::span<const Cell> all(cells);
-      text_block(block, RowView{std::span(block_columns).first(passthrough_count),
-                                all.first(passthrough_count), all.subspan(passthrough_count)});
-      if (!io::write_whole(stdout, std::string_view(block.data(), block.size()))) {
-        return write_failure(errno);
-      }
-    } else {
-      writer.write_row(cells.data());
-      if (writer.failed()) {  // a broken pipe or a full disk stops the work
-        return write_failure(writer.error_number());
+      if (blocks) {
+        block.clear();
+        const std::span<const Cell> all(cells);
+        text_block(block, RowView{std::span(block_columns).first(passthrough_count),
+                                  all.first(passthrough_count), all.subspan(passthrough_count)});
+        if (!io::write_whole(stdout, std::string_view(block.data(), block.size()))) {
+          return write_failure(errno);
+        }
+      } else {
+        writer.write_row(cells.data());
+        if (writer.failed()) {  // a broken pipe or a full disk stops the work
+          return write_failure(writer.error_number());
+        }
       }
     }
   }
