@@ -4,6 +4,7 @@ project(tmbs VERSION 0.1.0 DESCRIPTION "Kinematics and dynamics of the Turret Mo
 
 option(TMBS_BUILD_TESTS "Build the GoogleTest suite and the golden transcript tests" ON)
 option(TMBS_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
+option(TMBS_BUILD_PYTHON "Build the Python module (pybind11) and its pytest suite" OFF)
 option(TMBS_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -15,6 +16,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/TmbsWarnings.cmake)
+
+# The Python module links the static libraries into a shared object.
+if(TMBS_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -30,6 +36,9 @@ add_subdirectory(src/config)
 add_subdirectory(src/sim)
 add_subdirectory(src/menu)
 add_subdirectory(src/cli)
+if(TMBS_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(TMBS_BUILD_TESTS)
   enable_testing()

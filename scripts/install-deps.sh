@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libfmt-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev libtomlplusplus-dev nlohmann-json3-dev
   gnuplot-nox clang libclang-rt-14-dev clang-format tmux
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 missing=()
 for package in "${packages[@]}"; do

@@ -1,0 +1,57 @@
+# The Python module `tmbs` (pybind11, NumPy arrays in and out), placed in <build>/python so
+# that `PYTHONPATH=build/default/python python3 -c "import tmbs"` works after the build, and
+# its pytest suite, run by ctest. Built when pybind11 and Python's development files are there
+# (Debian: pybind11-dev, python3-dev, python3-numpy, python3-pytest).
+
+# Debian's interpreter (it has numpy and pytest from Debian's packages), unless one is given.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "tmbs: the Python module is not built: pybind11 was not found "
+                 "(Debian: apt-get install pybind11-dev python3-dev python3-numpy)")
+  return()
+endif()
+message(STATUS "tmbs: the Python module is built for ${Python_EXECUTABLE}")
+
+pybind11_add_module(tmbs_python MODULE src/module.cpp src/arrays.cpp src/kinematics.cpp
+                    src/statics.cpp src/dynamics.cpp)
+set_target_properties(tmbs_python PROPERTIES OUTPUT_NAME tmbs
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+target_link_libraries(tmbs_python PRIVATE tmbs::core tmbs::config tmbs::sim tmbs::cli
+                                          tmbs_warnings)
+# pybind11's headers are third-party: no project warnings from them.
+target_include_directories(tmbs_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS} ${Python_INCLUDE_DIRS})
+# The type stubs beside the module.
+add_custom_command(TARGET tmbs_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/tmbs.pyi
+          ${PROJECT_BINARY_DIR}/python/tmbs.pyi)
+add_dependencies(tmbs_python tmbs)
+
+# cmake --install: into Python's site-packages (purelib of the interpreter built for), or
+# TMBS_PYTHON_INSTALL_DIR.
+execute_process(COMMAND ${Python_EXECUTABLE} -c
+                "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '', 'base': ''}).lstrip('/'))"
+                OUTPUT_VARIABLE tmbs_python_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(TMBS_PYTHON_INSTALL_DIR "${tmbs_python_platlib}" CACHE STRING
+    "Where cmake --install puts the Python module (relative to the prefix)")
+install(TARGETS tmbs_python LIBRARY DESTINATION ${TMBS_PYTHON_INSTALL_DIR})
+install(FILES tmbs.pyi DESTINATION ${TMBS_PYTHON_INSTALL_DIR})
+
+if(TMBS_BUILD_TESTS)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy"
+                  RESULT_VARIABLE tmbs_pytest_missing OUTPUT_QUIET ERROR_QUIET)
+  if(tmbs_pytest_missing)
+    message(WARNING "tmbs: pytest or numpy missing for ${Python_EXECUTABLE}: the Python tests "
+                    "are not run (Debian: apt-get install python3-pytest python3-numpy)")
+  else()
+    add_test(NAME python_tests
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    set_tests_properties(python_tests PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TMBS_EXECUTABLE=$<TARGET_FILE:tmbs>;TMBS_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      LABELS python)
+  endif()
+endif()

@@ -1,0 +1,73 @@
+// NumPy arrays of six numbers a row, in and out of the tmbs Python module.
+
+#include "arrays.hpp"
+
+#include <fmt/format.h>
+
+namespace tmbs::python {
+
+namespace {
+
+std::string shape_text(const py::array& array) {
+  std::string text = "(";
+  for (py::ssize_t k = 0; k < array.ndim(); ++k) {
+    text += (k == 0 ? "" : ", ") + std::to_string(array.shape(k));
+  }
+  return text + (array.ndim() == 1 ? ",)" : ")");
+}
+
+}  // namespace
+
+Rows6::Rows6(const py::handle& object, const char* function, const char* argument) {
+  if (py::isinstance<py::array>(object)) {
+    auto given = py::reinterpret_borrow<py::array>(object);
+    const char kind = given.dtype().kind();
+    if (kind != 'f' && kind != 'i' && kind != 'u') {
+      throw py::type_error(fmt::format("tmbs.{}: {} must hold real numbers (float64), got dtype {}",
+                                       function, argument, std::string(py::str(given.dtype()))));
+    }
+    array_ = given.dtype().is(py::dtype::of<double>())
+                 ? given
+                 : py::array(py::array_t<double, py::array::forcecast>::ensure(given));
+  } else {
+    auto converted = py::array_t<double, py::array::forcecast>::ensure(object);
+    if (!converted) {
+      PyErr_Clear();
+      throw py::type_error(fmt::format(
+          "tmbs.{}: {} must be an array of real numbers of shape (N, 6) or (6,), got {}", function,
+          argument, std::string(py::str(py::type::of(object).attr("__name__")))));
+    }
+    array_ = converted;
+  }
+  if (array_.ndim() == 1 && array_.shape(0) == 6) {
+    single_ = true;
+    rows_ = 1;
+    row_stride_ = 0;
+    column_stride_ = array_.strides(0);
+  } else if (array_.ndim() == 2 && array_.shape(1) == 6) {
+    rows_ = array_.shape(0);
+    row_stride_ = array_.strides(0);
+    column_stride_ = array_.strides(1);
+  } else {
+    throw py::value_error(fmt::format("tmbs.{}: {} must have shape (N, 6) or (6,), got {}",
+                                      function, argument, shape_text(array_)));
+  }
+  data_ = static_cast<const char*>(array_.data());
+}
+
+py::array_t<double> new_rows(py::ssize_t rows, py::ssize_t columns, bool single) {
+  if (single) {
+    return py::array_t<double>(columns);
+  }
+  return py::array_t<double>({rows, columns});
+}
+
+const Platform& platform_or_default(const py::object& platform) {
+  static const Platform kDefault = default_platform();
+  if (platform.is_none()) {
+    return kDefault;
+  }
+  return platform.cast<const Platform&>();
+}
+
+}  // namespace tmbs::python

@@ -1,0 +1,98 @@
+// The parts of the tmbs Python module and their docstrings (units as the commands have them).
+#pragma once
+
+#include <stdexcept>
+
+#include <pybind11/pybind11.h>
+
+namespace tmbs::python {
+
+namespace py = pybind11;
+
+/// A configuration file that could not be read (raised to Python as tmbs.ConfigError).
+class ConfigFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void bind_platform(py::module_& module);
+void bind_kinematics(py::module_& module);
+void bind_statics(py::module_& module);
+void bind_dynamics(py::module_& module);
+
+inline constexpr const char* kLengthsDoc =
+    R"(Actuator lengths at poses (report Eq 6-9), as `tmbs lengths`.
+
+poses: (N, 6) or (6,) array of EUx, EUy, EUz [rad], X, Y, Z [in] (Euler angles with
+R = Rz(EUz) Ry(EUy) Rx(EUx), offsets of the platform origin from neutral, base frame); float64
+arrays of any layout are read without a copy.
+platform: a tmbs.Platform (default: the report's TMBS).
+Returns (N, 6) or (6,) lengths L1..L6 [in]. A non-finite pose gives non-finite lengths.
+
+Example: tmbs.lengths([0.349, 0, 0, 0, 0, 0]) -> [136.6019..., 137.9424..., ...])";
+
+inline constexpr const char* kForwardDoc =
+    R"(Poses from actuator lengths by Newton-Raphson (report Eq 45-76), as `tmbs pose`.
+
+lengths: (N, 6) or (6,) array of L1..L6 [in]; the rows are a trajectory when warm is True.
+platform: a tmbs.Platform (default: the report's TMBS).
+warm: start each row from the previous row's pose (the core's warm-start policy), else from
+the original initial guess. tolerance: on every update [rad, in]. max_iterations: the cap.
+iterations: exactly this many updates (the menu's mode 1) instead of the tolerance.
+solver: "fast" (default) or "faithful" (the menu's, update for update).
+Returns a dict: pose (N, 6) [rad, in] (NaN where no pose), iterations, converged,
+residual (max |F_i| [in^2]) and status ("ok" or why the row has no pose), each with one entry
+per row (scalars for a (6,) input).)";
+
+inline constexpr const char* kAssembliesDoc =
+    R"(Every real assembly mode for six lengths, as `tmbs assemblies`.
+
+lengths: (6,) or (N, 6) array of L1..L6 [in]. platform: a tmbs.Platform (default: the TMBS).
+Returns, for a (6,) input, a list of dicts, one per real mode sorted by distance from the
+neutral pose: mode (1..n), pose (6,) [rad, in] with canonical angles, residual
+(max |L_i - L| [in]), cond_S, above_base, nearest (the mode tmbs.forward reaches cold),
+distance [in] and status ("ok" when every homotopy path was tracked); for (N, 6), a list of
+such lists.)";
+
+inline constexpr const char* kWrenchDoc =
+    R"(Net force and torque from actuator forces (report Eq 11-15), as `tmbs wrench`.
+
+poses: (N, 6) or (6,) [rad, in]; forces: (N, 6) or (6,) Q1..Q6 [lb] (one row for every pose,
+or one row per pose). weight: subtract mass_dynamics * gravity from FZ (Eq 12).
+Returns a dict: force (N, 3) FX, FY, FZ [lb] in the base frame, torque (N, 3) TX, TY, TZ
+[in lb] in the platform frame, angular_acceleration (N, 3) T / I [rad/s^2], status.)";
+
+inline constexpr const char* kRatesDoc =
+    R"(Actuator rates from platform rates (report Eq 16-20), as `tmbs rates`.
+
+poses: (N, 6) or (6,) [rad, in]; rates: (N, 6) or (6,) WX, WY, WZ [rad/s] (platform frame),
+VX, VY, VZ [in/s] (base frame).
+Returns a dict: swivel_velocity (N, 6, 3) SV1..SV6 [in/s] (base frame), length_rate (N, 6)
+LD1..LD6 [in/s], status.)";
+
+inline constexpr const char* kJacobianDoc =
+    R"(S, S^-1 and D at poses (report Eq 21-43), as `tmbs jacobian`.
+
+pose: (6,) or (N, 6) [rad, in]. platform: a tmbs.Platform (D uses its mass_menu, as the menu).
+Returns a dict: S, S_inv, D ((6, 6) or (N, 6, 6); S_inv and D NaN where S is singular),
+cond_S (2-norm condition number of S), D_eigenvalues (ascending), status.)";
+
+inline constexpr const char* kHoldDoc =
+    R"(The six forces that hold the platform at rest at a pose (Eq 12-15), as `tmbs hold`.
+
+pose: (6,) [rad, in] (default neutral). platform: a tmbs.Platform (mass_dynamics, gravity).
+Returns a dict: Q (6,) [lb], L (6,) [in], DL (6,) = L - DNEUTRAL [in], status.)";
+
+inline constexpr const char* kSimulateDoc =
+    R"(The report's dynamics run (section 5.9), as `tmbs simulate`.
+
+Keyword arguments as the command's options: forces (Q1..Q6 [lb], default the report's),
+end_time [s] (5), interval [s] (0.05), pose (initial, [rad, in]), rates (initial WX, WY, WZ
+[rad/s] platform frame, VX, VY, VZ [in/s] base frame), gyroscopic (True), integrator
+("dopri5" or "rk4"), step (rk4's largest step [s], 1e-3), rtol, atol (1e-10), max_euy [deg]
+(89.9), stroke ((min, max) [in] or None), d_matrix (False), platform.
+Returns a dict of arrays keyed by the CSV column names of `tmbs simulate --format csv`
+(T, L1.., EUx.., ...; D_STATUS a list of strings), and status: "ok", or the message of
+the stop (the reports before it are returned), with stop_time [s].)";
+
+}  // namespace tmbs::python
