@@ -17,8 +17,12 @@
   TMBS_COMMAND(rates)               \
   TMBS_COMMAND(jacobian)            \
   TMBS_COMMAND(pose)                \
+  TMBS_COMMAND(assemblies)          \
   TMBS_COMMAND(simulate)            \
-  TMBS_COMMAND(hold)
+  TMBS_COMMAND(hold)                \
+  TMBS_COMMAND(servo)               \
+  TMBS_COMMAND(workspace)           \
+  TMBS_COMMAND(draw)
 
 namespace tmbs::cli {
 
