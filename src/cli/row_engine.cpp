@@ -156,10 +156,11 @@ int run_rows(std::string_view command, const CommonOptions& options,
         }
         // A row is ok only when every number in it is finite.
         for (std::size_t c = passthrough_count; ok && c + 1 < cells.size(); ++c) {
-          if (const double* value = std::get_if<double>(&cells[c]); value && !std::isfinite(*value)) {
+          if (const double* value = std::get_if<double>(&cells[c]);
+              value && !std::isfinite(*value)) {
             ok = false;
-            message =
-                fmt::format("{} is not a finite number", result_columns[c - passthrough_count].name);
+            message = fmt::format("{} is not a finite number",
+                                  result_columns[c - passthrough_count].name);
           }
         }
       }

@@ -1,12 +1,15 @@
 # Regression tests of the review findings: GoogleTest cases that run the built tmbs as a user
 # (and an attacker) would, on failing output, absurd configurations, chained pipelines and
 # malformed files, and check its exit status, its messages and that every row marked ok holds
-# only finite numbers. They depend on nothing but the executable.
+# only finite numbers. They depend on nothing but the executable. One executable per group of
+# findings, so that each runs in a few seconds.
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(review_test review_test.cpp)
-target_link_libraries(review_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest
-                                          GTest::gtest_main tmbs_warnings)
-target_compile_definitions(review_test PRIVATE
-  TMBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TMBS_EXECUTABLE="$<TARGET_FILE:tmbs>")
-add_dependencies(review_test tmbs)
-gtest_discover_tests(review_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS review)
+foreach(group crash output messages property readme)
+  add_executable(review_${group}_test review_${group}_test.cpp)
+  target_link_libraries(review_${group}_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest
+                                                     GTest::gtest_main tmbs_warnings)
+  target_compile_definitions(review_${group}_test PRIVATE
+    TMBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TMBS_EXECUTABLE="$<TARGET_FILE:tmbs>")
+  add_dependencies(review_${group}_test tmbs)
+  gtest_discover_tests(review_${group}_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS review)
+endforeach()

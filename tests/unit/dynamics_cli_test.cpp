@@ -187,8 +187,9 @@ TEST(HoldCommand, NeutralPoseGivesSixEqualForcesThatHoldThePlatform) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--pose: expected 6 comma-separated numbers, found 5"), std::string::npos)
       << bad.err;
+  // A pose below the base is a failed row (status 1), as lengths makes it, not a usage error.
   const RunResult below = run_tmbs("hold --pose 0,0,0,0,0,-200");
-  EXPECT_EQ(below.status, 2);
+  EXPECT_EQ(below.status, 1);
   EXPECT_NE(below.err.find("base plane"), std::string::npos) << below.err;
 }
 

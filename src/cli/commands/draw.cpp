@@ -18,8 +18,8 @@
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/gnuplot.hpp"
-#include "tmbs/io/messages.hpp"
 #include "tmbs/io/batch_input.hpp"
+#include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/kinematics.hpp"
 
@@ -230,6 +230,7 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
     }
     std::array<Vector6d, 1> values;
     long long row = 0;
+    long long failed_rows = 0;
     for (;;) {
       const auto status = (*input)->next(values);
       if (status == io::BatchInput::Status::kEnd) {
@@ -237,6 +238,11 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
       }
       if (status == io::BatchInput::Status::kError) {
         return usage_error("draw", (*input)->error());
+      }
+      if (status == io::BatchInput::Status::kFailedRow) {
+        // A row an upstream command failed has no pose: it is not drawn, and stderr says so.
+        ++failed_rows;
+        continue;
       }
       if (row++ % options.every != 0) {
         continue;
@@ -248,6 +254,10 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
       }
       poses.push_back(Pose::from_vector(values[0]));
       titles.push_back(fmt::format("row {}:  {}", row, pose_title(poses.back())));
+    }
+    if (failed_rows > 0) {
+      tmbs::io::message("tmbs draw: {} failed {} of the input not drawn", failed_rows,
+                        failed_rows == 1 ? "row" : "rows");
     }
     if (poses.empty()) {
       return usage_error("draw", fmt::format("{} has no rows to draw", options.input));

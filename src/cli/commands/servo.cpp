@@ -24,8 +24,8 @@
 #include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/config/actuator.hpp"
-#include "tmbs/io/messages.hpp"
 #include "tmbs/io/csv_reader.hpp"
+#include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/servo.hpp"
@@ -386,7 +386,7 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
   const sim::SweepResult result = sim::sweep(context.platform, options, sweep);
   if (result.status == Status::kInvalidArgument || result.points.empty()) {
     tmbs::io::message("tmbs servo: no sweep: the closed loop is not stable at neutral ({})",
-               describe(result.status));
+                      describe(result.status));
     return kExitSomeRowsFailed;
   }
   std::vector<io::Column> columns = {
@@ -427,7 +427,7 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
           ? fmt::format("no -3 dB crossing between {} and {} Hz", sweep.from_hz, sweep.to_hz)
           : fmt::format("-3 dB bandwidth {:.4g} Hz", result.bandwidth_hz);
   tmbs::io::message("tmbs servo: {} ({})", bandwidth,
-             sim::kDofNames[static_cast<std::size_t>(sweep.dof)]);
+                    sim::kDofNames[static_cast<std::size_t>(sweep.dof)]);
   if (format == io::OutputFormat::kText) {
     fmt::print("{}\n", bandwidth);
   }
@@ -437,7 +437,7 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
                     fmt::format("tmbs servo --sweep {}: {}", arguments.sweep, bandwidth));
     if (!error.empty()) {
       tmbs::io::message("tmbs servo: no plot written to {}: {}; the table was written",
-                 arguments.plot, error);
+                        arguments.plot, error);
       status = kExitSomeRowsFailed;
     }
   }
@@ -508,7 +508,7 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   if (result.status != Status::kOk) {
     status = kExitSomeRowsFailed;
     tmbs::io::message("tmbs servo: {}; {} reports written",
-               sim::describe_stop(result, stop_options), result.report_count);
+                      sim::describe_stop(result, stop_options), result.report_count);
   }
   if (plot_format) {
     std::string error = plot_data.close();
@@ -519,7 +519,7 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
     }
     if (!error.empty()) {
       tmbs::io::message("tmbs servo: no plot written to {}: {}; the table was written",
-                 arguments.plot, error);
+                        arguments.plot, error);
       status = kExitSomeRowsFailed;
     }
   }

@@ -542,7 +542,7 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
     }
     if (sheet.excursion->status != Status::kOk) {
       tmbs::io::message("tmbs workspace: the excursions failed: {}",
-                 describe(sheet.excursion->status));
+                        describe(sheet.excursion->status));
       return kExitSomeRowsFailed;
     }
   }

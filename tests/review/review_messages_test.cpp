@@ -1,0 +1,212 @@
+// Regression tests of a review of tmbs as a new user and as an attacker would try it: messages,
+// inconsistencies and command-line conventions. Each runs the built executable through the shell
+// (review_support.hpp). A test named DISABLED_ documents a finding whose fix has not landed yet
+// (run it with
+// --gtest_also_run_disabled_tests).
+
+#include "review_support.hpp"
+
+namespace {
+
+using namespace review;
+
+// ---------------------------------------------------------------------------------------------
+// Messages
+
+TEST(ReviewMessages, CsvByteOrderMarkIsSkipped) {
+  const std::string path = write_file("bom.csv",
+                                      "\xEF\xBB\xBF"
+                                      "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n");
+  const RunResult run = tmbs("lengths -f csv --input '" + path + "'");
+  EXPECT_EQ(run.status, 0) << run.err;
+}
+
+TEST(ReviewMessages, MissingColumnsAreNamed) {
+  const std::string path = write_file("q1.csv", "Q1\n5\n");
+  const RunResult run =
+      tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1,1,1,1,1,1 --input '" + path + "'");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_FALSE(contains(run.err, "Q1,Q2,Q3,Q4,Q5,Q6")) << run.err;
+  EXPECT_TRUE(contains(run.err, "Q1")) << run.err;
+}
+
+TEST(ReviewMessages, UnclosedQuoteIsNamed) {
+  // The quote is never closed: the field runs on over many lines, past the record limit.
+  std::string text = "EUx,EUy,EUz,X,Y,Z\n\"0,0,0,0,0,0\n";
+  for (int i = 0; i < 40000; ++i) {
+    text += "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  }
+  const std::string path = write_file("quote.csv", text);
+  const RunResult run = tmbs("lengths -f csv --input '" + path + "'");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(contains(run.err, "quote")) << run.err;
+  EXPECT_FALSE(contains(run.err, "longer")) << run.err;
+}
+
+TEST(ReviewMessages, DISABLED_UnderflowHasTheMenusWording) {
+  const RunResult run = tmbs("lengths --pose 1e-400,0,0,0,0,0");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(contains(run.err, "within double precision range")) << run.err;
+}
+
+TEST(ReviewMessages, ControlBytesAreEscaped) {
+  const RunResult run = tmbs("lengths --pose \"$(printf 'a\\033[2Jb')\"");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_FALSE(contains(run.err, "\033")) << run.err;
+  const std::string path =
+      write_file("nul.csv", std::string("EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,\0x\n", 33));
+  const RunResult nul = tmbs("lengths -f csv --input '" + path + "'");
+  EXPECT_EQ(nul.status, 2);
+  EXPECT_EQ(nul.err.find('\0'), std::string::npos) << nul.err;
+}
+
+TEST(ReviewMessages, OneRowIsSingular) {
+  const std::string path = write_file("one.csv", "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n0,0,0,x,0,0\n");
+  const RunResult run = tmbs("lengths -f csv --input '" + path + "'");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_FALSE(contains(run.err, "1 rows")) << run.err;
+}
+
+TEST(ReviewMessages, HoldAtAnOverflowingPoseHasNoNan) {
+  const RunResult run = tmbs("hold --pose 0,0,0,1e100,0,0");
+  EXPECT_NE(run.status, 0);
+  EXPECT_FALSE(contains(run.err, "nan")) << run.err;
+  EXPECT_FALSE(contains(run.out, "nan")) << run.out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Inconsistencies
+
+// No header repeats a name after chaining, and the stroke flag is within_stroke.
+TEST(ReviewConsistency, ChainedCommandsDoNotRepeatColumnNames) {
+  const std::string path = write_file("chain.csv", "EUx,EUy,EUz,X,Y,Z\n0,0,0,1,0,0\n");
+  const std::string config = write_file(
+      "stroke.toml", config_with("# [geometry.stroke]\n# min_length = 130.0            # [in]\n"
+                                 "# max_length = 190.0            # [in]",
+                                 "[geometry.stroke]\nmin_length = 130.0\nmax_length = 190.0"));
+  const RunResult run = run_shell(
+      "tmbs lengths -f csv --config '" + config + "' --input '" + path +
+      "' | tmbs pose -f csv --input - | tmbs lengths -f csv --config '" + config + "' --input -");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Table table = parse_table(run.out);
+  std::vector<std::string> names;
+  for (const std::string& title : table.header) {
+    const std::string name = title.substr(0, title.find(" ["));
+    for (const std::string& seen : names) {
+      EXPECT_NE(seen, name) << run.out;
+    }
+    names.push_back(name);
+  }
+  EXPECT_GE(column(table, "within_stroke"), 0) << run.out;
+  EXPECT_LT(column(table, "in_stroke"), 0) << run.out;
+}
+
+TEST(ReviewConsistency, DISABLED_ColumnsOptionOnEveryCommand) {
+  for (const std::string& command : {std::string("lengths --pose 0,0,0,0,0,0"), std::string("hold"),
+                                     std::string("simulate --end-time 0.1")}) {
+    const RunResult run = tmbs(command + " -f csv --columns L1,L2");
+    ASSERT_EQ(run.status, 0) << command << ": " << run.err;
+    const Table table = parse_table(run.out);
+    ASSERT_FALSE(table.header.empty());
+    EXPECT_EQ(table.header.size(), 2U) << command << ": " << run.out;
+  }
+  const RunResult bad = tmbs("lengths --pose 0,0,0,0,0,0 --columns L9");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_TRUE(contains(bad.err, "L9")) << bad.err;
+}
+
+// JSON output is valid UTF-8 whatever bytes a pass-through column held.
+TEST(ReviewConsistency, JsonEscapesNonUtf8PassThrough) {
+  const std::string path =
+      write_file("latin1.csv", "EUx,EUy,EUz,X,Y,Z,label\n0,0,0,0,0,0,caf\xE9\n");
+  const RunResult run = tmbs("lengths -f json --input '" + path + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
+}
+
+// The plot: an empty one is refused, --plot '' is refused, the table survives a bad TMPDIR.
+TEST(ReviewConsistency, DISABLED_PlotEdges) {
+  const std::string png = scratch() + "/plot.png";
+  const RunResult empty = tmbs("simulate -f csv --end-time 0 --plot '" + png + "'");
+  EXPECT_EQ(empty.status, 2) << empty.err;
+  const RunResult no_name = tmbs("simulate -f csv --end-time 0.1 --plot ''");
+  EXPECT_EQ(no_name.status, 2) << no_name.err;
+  const RunResult bad_tmp =
+      run_shell("TMPDIR=/nonexistent/dir tmbs simulate -f csv --end-time 0.1 --plot '" + png + "'");
+  EXPECT_GE(parse_table(bad_tmp.out).rows.size(), 2U) << bad_tmp.err;
+}
+
+// Option values accept the menu's number syntax: r*c repeats and D exponents.
+TEST(ReviewConsistency, DISABLED_OptionValuesTakeTheMenusNumberSyntax) {
+  const RunResult repeated = tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces '6*1000'");
+  const RunResult plain =
+      tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1000,1000,1000,1000,1000,1000");
+  EXPECT_EQ(repeated.status, 0) << repeated.err;
+  EXPECT_EQ(repeated.out, plain.out);
+  const RunResult d_exponent = tmbs("lengths -f csv --pose 0,0,0,1.5D0,0,0");
+  const RunResult e_exponent = tmbs("lengths -f csv --pose 0,0,0,1.5E0,0,0");
+  EXPECT_EQ(d_exponent.status, 0) << d_exponent.err;
+  EXPECT_EQ(d_exponent.out, e_exponent.out);
+}
+
+// hold at a pose below the base is a failed row (status 1), as lengths makes it.
+TEST(ReviewConsistency, HoldBelowTheBaseIsAFailedRow) {
+  const RunResult run = tmbs("hold -f csv --pose 0,0,0,0,0,-200");
+  EXPECT_EQ(run.status, 1) << run.err;
+  EXPECT_EQ(tmbs("lengths -f csv --pose 0,0,0,0,0,-200").status != 2, true);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Command-line conventions
+
+TEST(ReviewConventions, DISABLED_UnknownCommandSuggestsTheNearestOne) {
+  const RunResult run = tmbs("lenghts");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(contains(run.err, "tmbs: unknown command \"lenghts\"; did you mean \"lengths\"?"))
+      << run.err;
+}
+
+TEST(ReviewConventions, DISABLED_HelpCommand) {
+  const RunResult run = tmbs("help lengths");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, tmbs("lengths --help").out);
+  EXPECT_EQ(tmbs("help").status, 0);
+}
+
+TEST(ReviewConventions, DISABLED_ConfigTwiceIsRefused) {
+  const std::string path = write_file("plain.toml", default_config());
+  const RunResult run =
+      tmbs("--config '" + path + "' lengths --pose 0,0,0,0,0,0 --config '" + path + "'");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(contains(run.err, "--config")) << run.err;
+}
+
+TEST(ReviewConventions, EmptyOptionValuesAreRefused) {
+  for (const std::string& command :
+       {std::string("pose --lengths 160,160,160,160,160,160 --tolerance ''"),
+        std::string("lengths --pose ''"), std::string("simulate --forces ''"),
+        std::string("hold --pose ''")}) {
+    const RunResult run = tmbs(command);
+    EXPECT_EQ(run.status, 2) << command;
+  }
+}
+
+TEST(ReviewConventions, DISABLED_EveryHelpEndsWithAnExample) {
+  for (const char* command :
+       {"lengths", "wrench", "rates", "jacobian", "pose", "simulate", "hold", "menu"}) {
+    const RunResult run = tmbs(command + std::string(" --help"));
+    EXPECT_EQ(run.status, 0);
+    EXPECT_TRUE(contains(run.out, "Example")) << command;
+  }
+}
+
+TEST(ReviewConventions, DISABLED_ShortOptionsOnSimulateAndHold) {
+  EXPECT_EQ(tmbs("hold -f csv -p 0,0,0,0,0,1").status, 0);
+  EXPECT_EQ(tmbs("simulate -f csv --end-time 0.1 -p 0,0,0,0,0,1 -q 1,1,1,1,1,1").status, 0);
+  const RunResult help = tmbs("lengths --help");
+  EXPECT_TRUE(contains(help.out, "text,csv,json") || contains(help.out, "{auto,text,csv,json}"))
+      << help.out;
+  EXPECT_TRUE(contains(tmbs("simulate --help").out, "{auto,text,csv,json}"));
+}
+
+}  // namespace
