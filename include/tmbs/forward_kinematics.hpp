@@ -3,6 +3,7 @@
 /// Pose from six actuator lengths by Newton-Raphson (report section 5.8, Eq 45-76; TMATRIX,
 /// INVERSE_MATRIX).
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -48,16 +49,24 @@ struct ForwardKinematicsOptions {
 /// The original program's initial guess: w = (0, 0, 0, 0, 0, mean of the six lengths).
 Vector6d original_initial_guess(const Vector6d& length);
 
+/// Six NaNs, for results not computed.
+inline const Vector6d kNanVector = Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
+
 /// Result of the Newton-Raphson solve.
 struct ForwardKinematicsResult {
-  Status status = Status::kOk;     // kOk, kSingularMatrix, kNonFinite, kNotConverged,
-                                   // kInvalidArgument, or kBelowBase (VERT = w(5) <= 0)
-  Vector6d w;                      // the last valid iterate (EUx, EUy, EUz, X, Y, VERT)
-  Pose pose;                       // the pose of w
-  int iterations = 0;              // updates performed
-  Vector6d residual;               // F at w [in^2]
-  Vector6d last_step;              // w_new - w_old of the last update (zero when none)
-  std::vector<Vector6d> iterates;  // w_0 (the guess), w_1, ... when record_iterates
+  Status status = Status::kOk;       // kOk, kSingularMatrix, kNonFinite, kNotConverged,
+                                     // kInvalidArgument, or kBelowBase (VERT = w(5) <= 0)
+  Vector6d w;                        // the last valid iterate (EUx, EUy, EUz, X, Y, VERT)
+  Pose pose;                         // the pose of w
+  int iterations = 0;                // updates performed
+  Vector6d residual;                 // F at w [in^2]
+  Vector6d last_step;                // w_new - w_old of the last update (zero when none)
+  Vector6d next_step = kNanVector;   // -T^-1 F at w: the update the residual still asks for
+                                     // (T of jacobian_w; NaN when T is singular or not finite)
+  Vector6d jacobian_w = kNanVector;  // where the T of next_step was taken (w, or a nearby
+                                     // iterate whose T the fast solver's chord updates reuse)
+  Vector6d inverse_row_sums = kNanVector;  // row sums of |T^-1| of that T (NaN when singular)
+  std::vector<Vector6d> iterates;          // w_0 (the guess), w_1, ... when record_iterates
 };
 
 /// Pose from actuator lengths by Newton-Raphson, w <- w - T^-1 F (report Eq 50), from a given
@@ -71,5 +80,9 @@ ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const
 /// The same from the original program's initial guess.
 ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const Vector6d& length,
                                                  const ForwardKinematicsOptions& options);
+
+/// Fills next_step, jacobian_w and inverse_row_sums of `result` from T at result.w and
+/// result.residual (report Eq 50, 53-76), by Eigen's LU.
+void set_next_step(const Geometry& geometry, ForwardKinematicsResult& result);
 
 }  // namespace tmbs

@@ -294,6 +294,7 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
   const int limit = tolerance_mode ? options.max_iterations : options.iteration_count;
   result.status = tolerance_mode ? Status::kNotConverged : Status::kOk;
   Elimination elimination;
+  Vector6d elimination_w = result.w;  // where the T of `elimination` was taken
   evaluate(joints, result.w, length_squared, limit > 0, system);
   while (result.iterations < limit) {
     Vector6d step;
@@ -311,6 +312,7 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
     } else if (eliminate(system, elimination) && elimination.valid &&
                1.0 / (elimination.T_norm * elimination.inverse_norm) >=
                    2.0 * kMinResidualJacobianRcond) {
+      elimination_w = result.w;
       // The exact reciprocal condition is below the faithful solver's LU estimate; a factor
       // of 2 covers the round-off of both, so above it the faithful solver accepts T too.
       step = -apply_inverse(elimination, system.F);
@@ -349,6 +351,20 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
   }
   result.pose = pose_from_unknowns(geometry, result.w);
   result.residual = residual_vector(system);
+  if (elimination.valid) {
+    // The update still asked for, with the T of the last elimination (a chord step).
+    result.next_step = -apply_inverse(elimination, system.F);
+    result.jacobian_w = elimination_w;
+    for (int k = 0; k < kN; ++k) {
+      double sum = 0.0;
+      for (int j = 0; j < kN; ++j) {
+        sum += std::abs(elimination.E[j][elimination.pivot_lane[k]]);
+      }
+      result.inverse_row_sums(k) = sum / std::abs(elimination.pivot[k]);
+    }
+  } else {
+    set_next_step(geometry, result);
+  }
   return result;
 }
 

@@ -115,7 +115,23 @@ ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const
   }
   result.pose = pose_from_unknowns(geometry, result.w);
   result.residual = residual;
+  set_next_step(geometry, result);
   return result;
+}
+
+void set_next_step(const Geometry& geometry, ForwardKinematicsResult& result) {
+  result.jacobian_w = result.w;
+  result.next_step.setConstant(std::numeric_limits<double>::quiet_NaN());
+  result.inverse_row_sums.setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (!result.w.allFinite() || !result.residual.allFinite()) {
+    return;
+  }
+  const Eigen::PartialPivLU<Matrix6d> lu(residual_jacobian(geometry, result.w));
+  if (!(lu.rcond() >= kMinResidualJacobianRcond)) {
+    return;
+  }
+  result.next_step = -lu.solve(result.residual);
+  result.inverse_row_sums = lu.inverse().cwiseAbs().rowwise().sum();
 }
 
 ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const Vector6d& length,

@@ -1,0 +1,105 @@
+#pragma once
+/// \file
+/// Lengths to a pose over rows: the checks on the lengths, and the warm-start policy. A row's
+/// answer is the pose the cold solve (from the initial guess) gives, unless the rows are a
+/// trajectory: then it is the pose continuous with the previous row's, and a warm start
+/// (from the previous row's pose) is accepted only where that is proven (report Eq 45-76).
+
+#include "tmbs/forward_kinematics.hpp"
+#include "tmbs/geometry.hpp"
+#include "tmbs/notation.hpp"
+
+namespace tmbs {
+
+/// What is wrong with six lengths before any solve.
+enum class LengthProblem {
+  kNone,         ///< the lengths may have a pose
+  kNonFinite,    ///< a length is NaN or infinite
+  kNotPositive,  ///< a length is zero or negative
+  kUnreachable,  ///< two legs break the quadrilateral (triangle) inequality of their joints
+};
+
+/// The outcome of check_lengths; `actuator` and `other` are 0-based (-1 when unused).
+struct LengthCheck {
+  LengthProblem problem = LengthProblem::kNone;
+  int actuator = -1;   // the length at fault
+  int other = -1;      // kUnreachable: the other leg of the pair
+  double limit = 0.0;  // kUnreachable: |B_i B_j| + |P_i P_j|, the most |L_i - L_j| can be [in]
+};
+
+/// Checks lengths before a solve: finite, positive, and for every pair of legs i, j the
+/// triangle inequality around B_i P_i P_j B_j, |L_i - L_j| <= |B_i B_j| + |P_i P_j| (a
+/// necessary condition for any pose; 64 eps of the sides allowed for the lengths' round-off).
+LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length);
+
+/// Which start gave a row's answer.
+enum class SolveStart {
+  kCold,       ///< from the initial guess (first row, after a failed row, or asked for)
+  kWarm,       ///< from the previous row's pose, proven continuous with it
+  kRestarted,  ///< a warm start was tried and not proven: solved again from the initial guess
+};
+
+/// "cold", "warm" or "restarted".
+constexpr const char* describe(SolveStart start) {
+  switch (start) {
+    case SolveStart::kCold:
+      return "cold";
+    case SolveStart::kWarm:
+      return "warm";
+    case SolveStart::kRestarted:
+      return "restarted";
+  }
+  return "unknown";
+}
+
+/// Radii of the Kantorovich theorem at an approximate solution w1 of the length equations
+/// (report Eq 52), in the scaled unknowns u = (r_P EUx, r_P EUy, r_P EUz, X, Y, VERT) [in]
+/// with r_P = max |p_PoPi_P| and the max norm: a root lies within `existence` of w1, and it
+/// is the only root within `uniqueness` of w1. Both are 0 when the theorem does not apply.
+struct KantorovichRadii {
+  double existence = 0.0;   // [in]
+  double uniqueness = 0.0;  // [in]
+};
+
+/// The radii from |T_u(w1)^-1| bounded by the row sums of |T^-1| (rows: EUx..VERT) of a T
+/// taken at jacobian_w, near w1; the Lipschitz constant of T_u on the ball is bounded from the
+/// geometry (Eq 53-76: |d(R Pp)/dEU| <= |Pp|, |L_i| bounded on the ball). The computed
+/// inverse's round-off is covered by doubling its norm.
+KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& length,
+                                   const Vector6d& w1, const Vector6d& jacobian_w,
+                                   const Vector6d& inverse_row_sums);
+
+/// The scaled max-norm distance |u(a) - u(b)| between two sets of unknowns [in].
+double scaled_distance(const Geometry& geometry, const Vector6d& a, const Vector6d& b);
+
+/// Which Newton-Raphson solver a row uses.
+enum class PoseSolver {
+  kFast,      ///< solve_forward_kinematics_fast
+  kFaithful,  ///< solve_forward_kinematics (the menu's, update for update)
+};
+
+/// A row's answer.
+struct PoseRow {
+  ForwardKinematicsResult result;  // the solve (w and pose with canonical angles when solved)
+  SolveStart start = SolveStart::kCold;
+  LengthCheck check;       // the lengths' check; no solve when it found a problem
+  bool converged = false;  // the final step and residual met the tolerance (every mode)
+  bool solved = false;     // converged, above the base plane, lengths valid: a pose
+  int iterations = 0;      // updates of every solve of the row (warm and cold)
+};
+
+/// One row of lengths to a pose (report Eq 45-76). With a previous row's w (previous_w not
+/// null), a warm solve from it is accepted only when it converges and the previous pose lies
+/// well inside the Kantorovich uniqueness ball of its result (2 d + existence < uniqueness:
+/// the result is then the root nearest the previous pose); otherwise the row is solved cold
+/// from cold_w (kRestarted). `converged` requires the last step below epsilon and every
+/// |F_i| <= kResidualTolerance * |L_i|^2 in both iteration modes.
+PoseRow solve_pose_row(const Geometry& geometry, const Vector6d& length, const Vector6d& cold_w,
+                       const Vector6d* previous_w, const ForwardKinematicsOptions& options,
+                       PoseSolver solver);
+
+/// Relative residual |F_i| / L_i^2 a converged row may keep: 1e-12 (at 200 in, 4e-8 in^2,
+/// 1e-10 in of length; a converged solve reaches ~1e-15 relative, 100 eps of |L|^2).
+inline constexpr double kResidualTolerance = 1e-12;
+
+}  // namespace tmbs
