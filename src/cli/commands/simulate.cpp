@@ -1,0 +1,251 @@
+// tmbs simulate: the report's dynamics program (section 5.9), the platform driven by six
+// constant actuator forces, reported at the communication instants.
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/commands.hpp"
+#include "tmbs/cli/dynamics_output.hpp"
+#include "tmbs/cli/dynamics_plot.hpp"
+#include "tmbs/dynamics.hpp"
+#include "tmbs/io/numbers.hpp"
+#include "tmbs/io/table_writer.hpp"
+#include "tmbs/sim/simulate.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+struct SimulateArguments {
+  std::string forces;
+  std::string pose;
+  std::string rates;
+  std::string stroke;
+  std::string integrator = "dopri5";
+  std::string format = "auto";
+  std::string plot;
+  double end_time_s = 5.0;
+  double interval_s = 0.05;
+  double rtol = 1e-10;
+  double atol = 1e-10;
+  double step_s = 1e-3;
+  double max_euy_deg = 89.9;
+  bool no_gyroscopic = false;
+  bool with_d = false;
+};
+
+/// The forces, initial state, integrator ... of the arguments, or what is wrong with them.
+Result<void> simulation_options(const SimulateArguments& arguments, Platform& config,
+                                sim::SimulationOptions& options) {
+  if (!arguments.forces.empty()) {
+    if (auto parsed = io::parse_values(arguments.forces, "--forces",
+                                       std::span<double>(options.force_lb.data(), 6));
+        !parsed) {
+      return parsed.error();
+    }
+  }
+  if (!arguments.pose.empty()) {
+    Vector6d pose;
+    if (auto parsed = io::parse_values(arguments.pose, "--pose", std::span<double>(pose.data(), 6));
+        !parsed) {
+      return parsed.error();
+    }
+    options.initial.pose = Pose::from_vector(pose);
+  }
+  if (!arguments.rates.empty()) {
+    Vector6d rates;
+    if (auto parsed =
+            io::parse_values(arguments.rates, "--rates", std::span<double>(rates.data(), 6));
+        !parsed) {
+      return parsed.error();
+    }
+    options.initial.w_BP_P = rates.head<3>();
+    options.initial.v_BPo_B = rates.tail<3>();
+  }
+  if (!arguments.stroke.empty()) {
+    double limits[2];
+    if (auto parsed = io::parse_values(arguments.stroke, "--stroke", std::span<double>(limits, 2));
+        !parsed) {
+      return parsed.error();
+    }
+    if (!(limits[0] > 0.0 && limits[0] < limits[1])) {
+      return Error{
+          fmt::format("--stroke MIN,MAX needs 0 < MIN < MAX (got {},{})", limits[0], limits[1])};
+    }
+    config.geometry.stroke = StrokeLimits{limits[0], limits[1]};
+  }
+  if (arguments.integrator == "dopri5") {
+    options.integrator = sim::Integrator::kDormandPrince;
+  } else if (arguments.integrator == "rk4") {
+    options.integrator = sim::Integrator::kRungeKutta4;
+  } else {
+    return Error{
+        fmt::format("--integrator must be dopri5 or rk4 (got \"{}\")", arguments.integrator)};
+  }
+  options.end_time_s = arguments.end_time_s;
+  options.communication_interval_s = arguments.interval_s;
+  options.relative_tolerance = arguments.rtol;
+  options.absolute_tolerance = arguments.atol;
+  options.rk4_max_step_s = arguments.step_s;
+  if (!std::isfinite(arguments.max_euy_deg) || !(arguments.max_euy_deg > 0.0) ||
+      !(arguments.max_euy_deg < 90.0)) {
+    return Error{fmt::format("--max-euy must lie strictly between 0 and 90 deg (got {})",
+                             arguments.max_euy_deg)};
+  }
+  options.limits.max_abs_euler_y_rad = arguments.max_euy_deg * kRadPerDeg;
+  options.model.gyroscopic = !arguments.no_gyroscopic;
+  options.with_decoupling = arguments.with_d;
+  if (auto error = sim::validate(config, options); !error.empty()) {
+    return Error{error};
+  }
+  return success();
+}
+
+int run_simulate(const CommandContext& context, const SimulateArguments& arguments) {
+  const Result<io::OutputFormat> format = choose_format(arguments.format);
+  if (!format) {
+    return usage_error("simulate", format.message());
+  }
+  std::optional<PlotFormat> plot_format;
+  if (!arguments.plot.empty()) {
+    plot_format = plot_format_of(arguments.plot);
+    if (!plot_format) {
+      return usage_error("simulate",
+                         fmt::format("--plot needs a file name ending in .png or .svg (got \"{}\")",
+                                     arguments.plot));
+    }
+  }
+  Platform config = context.platform;
+  sim::SimulationOptions options;
+  if (auto valid = simulation_options(arguments, config, options); !valid) {
+    return usage_error("simulate", valid.message());
+  }
+
+  PlotData plot_data;
+  if (plot_format) {
+    if (auto error = plot_data.open(); !error.empty()) {
+      return usage_error("simulate", "--plot: " + error);
+    }
+  }
+  int status = kExitOk;
+  sim::SimulationResult result;
+  {
+    io::TableWriter writer(stdout, *format, simulate_columns(options.with_decoupling));
+    std::vector<io::Cell> cells;
+    result = sim::simulate(config, options, [&](const sim::Sample& sample) {
+      simulate_cells(sample, options.with_decoupling, cells);
+      writer.write_row(cells);
+      if (plot_format) {
+        plot_data.add(sample);
+      }
+    });
+    writer.finish();
+  }
+  if (result.status != Status::kOk) {
+    status = kExitSomeRowsFailed;
+    if (result.report_count == 0) {
+      fmt::print(stderr, "tmbs simulate: {}\n", sim::describe_stop(result, options));
+    } else {
+      fmt::print(stderr, "tmbs simulate: {}; {} {} written, the last at t = {} s\n",
+                 sim::describe_stop(result, options), result.report_count,
+                 result.report_count == 1 ? "report" : "reports", result.last_report_time_s);
+    }
+  }
+  if (plot_format) {
+    std::string error = plot_data.close();
+    if (error.empty()) {
+      const std::string title =
+          result.status == Status::kOk
+              ? fmt::format("tmbs simulate: Q = {} lb", fmt::join(options.force_lb, ", "))
+              : fmt::format("tmbs simulate: Q = {} lb\n{}", fmt::join(options.force_lb, ", "),
+                            sim::describe_stop(result, options));
+      error = render_plot(plot_data, arguments.plot, *plot_format, title);
+    }
+    if (!error.empty()) {
+      fmt::print(stderr, "tmbs simulate: no plot written to {}: {}; the table was written\n",
+                 arguments.plot, error);
+      status = kExitSomeRowsFailed;
+    }
+  }
+  return status;
+}
+
+constexpr const char* kSimulateColumnsHelp =
+    "Columns: T [s]; L1..L6 actuator lengths [in]; DL1..DL6 = L - DNEUTRAL [in]; LD1..LD6 "
+    "actuator rates S [w; v] [in/s]; EUx EUy EUz Euler angles [rad]; EUxD EUyD EUzD their "
+    "rates [rad/s]; X Y Z platform origin from neutral [in]; VX VY VZ its velocity [in/s]; AX "
+    "AY AZ its acceleration [in/s^2] (base frame); WX WY WZ angular velocity [rad/s] and WDX "
+    "WDY WDZ angular acceleration [rad/s^2] in the platform frame; WXB WYB WZB and WDXB WDYB "
+    "WDZB the same in the base frame; E0..E3 Euler parameter magnitudes (EULERPARAM); "
+    "QUAT0..QUAT3 the signed unit quaternion (QUAT0 >= 0) of the same rotation; with --d-matrix "
+    "D_STATUS (ok, or singular when S is singular and D11..D66 are NaN / null) and D11..D66 "
+    "[lb s^2/in]. Exit status 0 when the end time is reached, 1 when the motion left the model "
+    "first (the reports so far are kept; the reason and the time are on stderr) or the plot "
+    "failed, 2 for a usage error.";
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, CommandContext& context) {
+  auto simulate_arguments = std::make_shared<SimulateArguments>();
+  auto* simulate = app.add_subcommand(
+      "simulate",
+      "Simulate the platform driven by six constant actuator forces (report section 5.9); "
+      "defaults reproduce the report's run");
+  simulate->footer(kSimulateColumnsHelp);
+  SimulateArguments& s = *simulate_arguments;
+  simulate->add_option("--forces", s.forces,
+                       "Actuator forces Q1,...,Q6 [lb] (default 16735.55 x 5, 14735.55)");
+  simulate->add_option("--end-time", s.end_time_s, "End time [s]")->capture_default_str();
+  simulate->add_option("--interval", s.interval_s, "Communication interval [s]")
+      ->capture_default_str();
+  simulate->add_option("--pose", s.pose,
+                       "Initial pose EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
+  simulate->add_option("--rates", s.rates,
+                       "Initial rates WX,WY,WZ [rad/s, platform frame],VX,VY,VZ [in/s, base "
+                       "frame] (default at rest)");
+  simulate->add_flag("--no-gyroscopic", s.no_gyroscopic,
+                     "Leave out the gyroscopic products (Iy - Iz) wy wz ... (Eq 79)");
+  simulate
+      ->add_option("--integrator", s.integrator,
+                   "dopri5 (adaptive Dormand-Prince 5(4), error-controlled) or rk4 "
+                   "(fixed-step Runge-Kutta 4)")
+      ->capture_default_str();
+  simulate->add_option("--rtol", s.rtol, "dopri5: relative tolerance per step")
+      ->capture_default_str();
+  simulate->add_option("--atol", s.atol, "dopri5: absolute tolerance per step")
+      ->capture_default_str();
+  simulate
+      ->add_option("--step", s.step_s,
+                   "rk4: largest step [s]; the step used divides the interval evenly")
+      ->capture_default_str();
+  simulate
+      ->add_option("--max-euy", s.max_euy_deg,
+                   "Stop when |EUy| reaches this angle [deg] (Euler rates are singular "
+                   "at 90)")
+      ->capture_default_str();
+  simulate->add_option("--stroke", s.stroke,
+                       "Stop when an actuator length leaves MIN,MAX [in] (default: the "
+                       "configuration's limits, if any)");
+  simulate->add_flag("--d-matrix", s.with_d, "Add the decoupling matrix D (Eq 40-43)");
+  add_format_option(simulate, s.format);
+  add_config_option(simulate, context);
+  simulate->add_option("--plot", s.plot,
+                       "Also draw lengths, rates, position and angles with gnuplot into "
+                       "FILE.png or FILE.svg");
+  simulate->callback([&context, simulate_arguments] {
+    context.run = [simulate_arguments](const CommandContext& ctx) {
+      return run_simulate(ctx, *simulate_arguments);
+    };
+  });
+}
+
+}  // namespace tmbs::cli
