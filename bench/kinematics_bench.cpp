@@ -12,6 +12,7 @@
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
+#include "tmbs/pose_solve.hpp"
 
 namespace tmbs::bench {
 namespace {
@@ -195,6 +196,49 @@ BENCHMARK_CAPTURE(BM_LengthsToPose, FaithfulCold, Solver::kFaithful, Start::kCol
 BENCHMARK_CAPTURE(BM_LengthsToPose, FaithfulWarm, Solver::kFaithful, Start::kWarm);
 BENCHMARK_CAPTURE(BM_LengthsToPose, FastCold, Solver::kFast, Start::kCold);
 BENCHMARK_CAPTURE(BM_LengthsToPose, FastWarm, Solver::kFast, Start::kWarm);
+
+/// A row of `tmbs pose` as the row policy solves it (the fast solver): the length checks, the
+/// solve, the convergence test and canonical angles; warm rows also the Kantorovich test of
+/// continuity with the previous pose (here 1 mm / 1 mrad off, accepted on every row).
+void BM_PoseRow(benchmark::State& state, Start start) {
+  const PoseSet& set = pose_set();
+  const PoseRowSetup setup = make_pose_row_setup(set.geometry);
+  std::vector<Vector6d> cold_w;
+  std::vector<Vector6d> previous_w;
+  for (std::size_t n = 0; n < set.poses.size(); ++n) {
+    cold_w.push_back(original_initial_guess(set.lengths[n]));
+    previous_w.push_back(warm_start(set.geometry, set.poses[n]));
+  }
+  const ForwardKinematicsOptions options;
+  const auto solve = [&](std::size_t n) {
+    return solve_pose_row(set.geometry, setup, set.lengths[n], cold_w[n],
+                          start == Start::kWarm ? &previous_w[n] : nullptr, options,
+                          &solve_forward_kinematics_fast);
+  };
+  std::int64_t iterations = 0;
+  std::int64_t failures = 0;
+  std::int64_t warm_rows = 0;
+  for (std::size_t n = 0; n < set.poses.size(); ++n) {
+    const PoseRow row = solve(n);
+    iterations += row.iterations;
+    failures += row.solved ? 0 : 1;
+    warm_rows += row.start == SolveStart::kWarm ? 1 : 0;
+  }
+  std::size_t n = 0;
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(solve(n).result.w.data());
+      n = n + 1 == set.poses.size() ? 0 : n + 1;
+    }
+  }
+  state.counters["mean_iterations"] =
+      static_cast<double>(iterations) / static_cast<double>(set.poses.size());
+  state.counters["failures"] = static_cast<double>(failures);
+  state.counters["warm_rows"] = static_cast<double>(warm_rows);
+}
+BENCHMARK_CAPTURE(BM_PoseRow, Cold, Start::kCold);
+BENCHMARK_CAPTURE(BM_PoseRow, Warm, Start::kWarm);
 
 }  // namespace
 }  // namespace tmbs::bench

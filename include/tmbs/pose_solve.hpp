@@ -27,9 +27,21 @@ struct LengthCheck {
   double limit = 0.0;  // kUnreachable: |B_i B_j| + |P_i P_j|, the most |L_i - L_j| can be [in]
 };
 
+/// What the row solves need of a geometry, computed once: the pairs' joint distances and the
+/// platform's joint radius.
+struct PoseRowSetup {
+  Matrix6d pair_limit;  // |B_i B_j| + |P_i P_j| [in]
+  double joint_radius;  // r_P = max |p_PoPi_P| [in], the scale of the angles
+};
+
+/// The setup of a geometry.
+PoseRowSetup make_pose_row_setup(const Geometry& geometry);
+
 /// Checks lengths before a solve: finite, positive, and for every pair of legs i, j the
 /// triangle inequality around B_i P_i P_j B_j, |L_i - L_j| <= |B_i B_j| + |P_i P_j| (a
 /// necessary condition for any pose; 64 eps of the sides allowed for the lengths' round-off).
+LengthCheck check_lengths(const PoseRowSetup& setup, const Vector6d& length);
+/// The same, building the setup.
 LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length);
 
 /// Which start gave a row's answer.
@@ -65,18 +77,24 @@ struct KantorovichRadii {
 /// taken at jacobian_w, near w1; the Lipschitz constant of T_u on the ball is bounded from the
 /// geometry (Eq 53-76: |d(R Pp)/dEU| <= |Pp|, |L_i| bounded on the ball). The computed
 /// inverse's round-off is covered by doubling its norm.
+/// `residual` is F at w1 (report Eq 52) [in^2].
+KantorovichRadii kantorovich_radii(double radius_P, const Vector6d& length,
+                                   const Vector6d& residual, const Vector6d& w1,
+                                   const Vector6d& jacobian_w, const Vector6d& inverse_row_sums);
+/// The same from a solve's result (its w, residual, jacobian_w and inverse_row_sums).
 KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& length,
-                                   const Vector6d& w1, const Vector6d& jacobian_w,
-                                   const Vector6d& inverse_row_sums);
+                                   const ForwardKinematicsResult& result);
 
 /// The scaled max-norm distance |u(a) - u(b)| between two sets of unknowns [in].
+double scaled_distance(double radius_P, const Vector6d& a, const Vector6d& b);
+/// The same with the joint radius of a geometry.
 double scaled_distance(const Geometry& geometry, const Vector6d& a, const Vector6d& b);
 
-/// Which Newton-Raphson solver a row uses.
-enum class PoseSolver {
-  kFast,      ///< solve_forward_kinematics_fast
-  kFaithful,  ///< solve_forward_kinematics (the menu's, update for update)
-};
+/// A lengths-to-pose solver from given unknowns: solve_forward_kinematics (the menu's, update
+/// for update) or solve_forward_kinematics_fast (the same pose to 1e-12).
+using LengthsSolver = ForwardKinematicsResult (*)(const Geometry& geometry, const Vector6d& length,
+                                                  const Vector6d& initial_w,
+                                                  const ForwardKinematicsOptions& options);
 
 /// A row's answer.
 struct PoseRow {
@@ -85,7 +103,7 @@ struct PoseRow {
   LengthCheck check;       // the lengths' check; no solve when it found a problem
   bool converged = false;  // the final step and residual met the tolerance (every mode)
   bool solved = false;     // converged, above the base plane, lengths valid: a pose
-  int iterations = 0;      // updates of every solve of the row (warm and cold)
+  int iterations = 0;      // updates of every solve of the row (warm and cold), also in result
 };
 
 /// One row of lengths to a pose (report Eq 45-76). With a previous row's w (previous_w not
@@ -94,9 +112,13 @@ struct PoseRow {
 /// the result is then the root nearest the previous pose); otherwise the row is solved cold
 /// from cold_w (kRestarted). `converged` requires the last step below epsilon and every
 /// |F_i| <= kResidualTolerance * |L_i|^2 in both iteration modes.
+PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, const Vector6d& length,
+                       const Vector6d& cold_w, const Vector6d* previous_w,
+                       const ForwardKinematicsOptions& options, LengthsSolver solver);
+/// The same, building the setup (for one row; over many rows, make the setup once).
 PoseRow solve_pose_row(const Geometry& geometry, const Vector6d& length, const Vector6d& cold_w,
                        const Vector6d* previous_w, const ForwardKinematicsOptions& options,
-                       PoseSolver solver);
+                       LengthsSolver solver);
 
 /// Relative residual |F_i| / L_i^2 a converged row may keep: 1e-12 (at 200 in, 4e-8 in^2,
 /// 1e-10 in of length; a converged solve reaches ~1e-15 relative, 100 eps of |L|^2).

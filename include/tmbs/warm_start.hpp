@@ -1,27 +1,24 @@
 #pragma once
 /// \file
-/// Poses along a trajectory of actuator lengths: each Newton-Raphson solve (report section 5.8,
-/// Eq 45-76) starts from the previous row's solution, as the report planned for its simulation,
-/// and falls back to the cold start where that fails.
+/// Poses along rows of actuator lengths (report section 5.8, Eq 45-76): the row policy of
+/// pose_solve.hpp (a warm start from the previous row's solution only where it is proven
+/// continuous with it, otherwise the cold start) for callers that want the solve alone.
 
 #include <optional>
 
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/notation.hpp"
+#include "tmbs/pose_solve.hpp"
 
 namespace tmbs {
 
-/// A lengths-to-pose solver from given unknowns: solve_forward_kinematics (the menu's, update
-/// for update) or solve_forward_kinematics_fast (the same pose to 1e-12).
-using LengthsSolver = ForwardKinematicsResult (*)(const Geometry& geometry, const Vector6d& length,
-                                                  const Vector6d& initial_w,
-                                                  const ForwardKinematicsOptions& options);
-
-/// The pose of `length` by `solver` (Eq 50): from `previous_w` when there is one, and, when
-/// that solve gives no pose (any status but kOk: a jump in the trajectory), again from
-/// `cold_start_w`, with `iterations` counting the updates of both solves. Without
-/// `previous_w`, one solve from `cold_start_w`. A result of status kOk is a pose (VERT > 0).
+/// The pose of `length` by `solver` (Eq 50) as solve_pose_row decides it: from `previous_w`
+/// when there is one and its result is proven the root nearest the previous pose (the
+/// Kantorovich test), otherwise from `cold_start_w`, with `iterations` counting the updates
+/// of both solves. A result of status kOk is a converged pose (VERT > 0, canonical angles);
+/// lengths that check_lengths refuses give kInvalidArgument (kNonFinite for NaN/Inf) and no
+/// solve; a solve that did not converge has kNotConverged.
 ForwardKinematicsResult solve_pose_warm_start(LengthsSolver solver, const Geometry& geometry,
                                               const Vector6d& length,
                                               const std::optional<Vector6d>& previous_w,

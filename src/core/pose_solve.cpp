@@ -1,11 +1,10 @@
 #include "tmbs/pose_solve.hpp"
+#include "tmbs/canonical_angles.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include "tmbs/fast_forward_kinematics.hpp"
 
 namespace tmbs {
 namespace {
@@ -14,14 +13,6 @@ namespace {
 double joint_radius(const Geometry& geometry) {
   const double radius = geometry.p_PoPi_P.colwise().norm().maxCoeff();
   return radius > 0.0 && std::isfinite(radius) ? radius : 1.0;
-}
-
-ForwardKinematicsResult run_solver(PoseSolver solver, const Geometry& geometry,
-                                   const Vector6d& length, const Vector6d& start_w,
-                                   const ForwardKinematicsOptions& options) {
-  return solver == PoseSolver::kFaithful
-             ? solve_forward_kinematics(geometry, length, start_w, options)
-             : solve_forward_kinematics_fast(geometry, length, start_w, options);
 }
 
 /// The last update and the one the residual still asks for are both below epsilon.
@@ -35,7 +26,19 @@ bool meets_tolerance(const ForwardKinematicsResult& result,
 
 }  // namespace
 
-LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length) {
+PoseRowSetup make_pose_row_setup(const Geometry& geometry) {
+  PoseRowSetup setup;
+  for (int i = 0; i < kActuatorCount; ++i) {
+    for (int j = 0; j < kActuatorCount; ++j) {
+      setup.pair_limit(i, j) = (geometry.p_BoBi_B.col(i) - geometry.p_BoBi_B.col(j)).norm() +
+                               (geometry.p_PoPi_P.col(i) - geometry.p_PoPi_P.col(j)).norm();
+    }
+  }
+  setup.joint_radius = joint_radius(geometry);
+  return setup;
+}
+
+LengthCheck check_lengths(const PoseRowSetup& setup, const Vector6d& length) {
   LengthCheck check;
   for (int i = 0; i < kActuatorCount; ++i) {
     if (!std::isfinite(length(i))) {
@@ -57,12 +60,8 @@ LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length) {
   constexpr double kAllowance = 64 * std::numeric_limits<double>::epsilon();
   for (int i = 0; i < kActuatorCount; ++i) {
     for (int j = 0; j < kActuatorCount; ++j) {
-      if (i == j) {
-        continue;
-      }
-      const double sides = (geometry.p_BoBi_B.col(i) - geometry.p_BoBi_B.col(j)).norm() +
-                           (geometry.p_PoPi_P.col(i) - geometry.p_PoPi_P.col(j)).norm();
-      if (length(i) - length(j) > sides + kAllowance * (length(i) + length(j) + sides)) {
+      const double sides = setup.pair_limit(i, j);
+      if (i != j && length(i) - length(j) > sides + kAllowance * (length(i) + length(j) + sides)) {
         check.problem = LengthProblem::kUnreachable;
         check.actuator = i;
         check.other = j;
@@ -74,21 +73,28 @@ LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length) {
   return check;
 }
 
-double scaled_distance(const Geometry& geometry, const Vector6d& a, const Vector6d& b) {
-  const Vector6d d = (a - b).cwiseAbs();
-  return std::max(joint_radius(geometry) * d.head<3>().maxCoeff(), d.tail<3>().maxCoeff());
+LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length) {
+  return check_lengths(make_pose_row_setup(geometry), length);
 }
 
-KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& length,
-                                   const Vector6d& w1, const Vector6d& jacobian_w,
-                                   const Vector6d& inverse_row_sums) {
+double scaled_distance(double radius_P, const Vector6d& a, const Vector6d& b) {
+  const Vector6d d = (a - b).cwiseAbs();
+  return std::max(radius_P * d.head<3>().maxCoeff(), d.tail<3>().maxCoeff());
+}
+
+double scaled_distance(const Geometry& geometry, const Vector6d& a, const Vector6d& b) {
+  return scaled_distance(joint_radius(geometry), a, b);
+}
+
+KantorovichRadii kantorovich_radii(double radius_P, const Vector6d& length,
+                                   const Vector6d& residual, const Vector6d& w1,
+                                   const Vector6d& jacobian_w, const Vector6d& inverse_row_sums) {
   KantorovichRadii radii;
-  const Vector6d residual = length_residuals(geometry, w1, length);
   if (!residual.allFinite() || !inverse_row_sums.allFinite() || !jacobian_w.allFinite() ||
-      !(length.array() > 0.0).all()) {
+      !w1.allFinite() || !(length.array() > 0.0).all() || !(radius_P > 0.0)) {
     return radii;
   }
-  const double s = joint_radius(geometry);
+  const double s = radius_P;
   // |T_u^-1| = |D T^-1| in the max norm, D = diag(r_P, r_P, r_P, 1, 1, 1); doubled for the
   // round-off of the computed inverse.
   const double beta_e = 2.0 * std::max(s * inverse_row_sums.head<3>().maxCoeff(),
@@ -107,7 +113,7 @@ KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& len
   const auto lipschitz = [&](double r) {
     return 2.0 * (12.0 + 6.0 * sqrt3) + 18.0 * (length_max + (3.0 + sqrt3) * r) / s;
   };
-  const double offset = scaled_distance(geometry, w1, jacobian_w);
+  const double offset = scaled_distance(s, w1, jacobian_w);
   const double ball = std::max(2.0 / (beta_e * lipschitz(0.0)), offset);
   const double K = lipschitz(ball);
   // The perturbation lemma from the T of jacobian_w to the T of w1.
@@ -127,11 +133,17 @@ KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& len
   return radii;
 }
 
-PoseRow solve_pose_row(const Geometry& geometry, const Vector6d& length, const Vector6d& cold_w,
-                       const Vector6d* previous_w, const ForwardKinematicsOptions& options,
-                       PoseSolver solver) {
+KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& length,
+                                   const ForwardKinematicsResult& result) {
+  return kantorovich_radii(joint_radius(geometry), length, result.residual, result.w,
+                           result.jacobian_w, result.inverse_row_sums);
+}
+
+PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, const Vector6d& length,
+                       const Vector6d& cold_w, const Vector6d* previous_w,
+                       const ForwardKinematicsOptions& options, LengthsSolver solver) {
   PoseRow row;
-  row.check = check_lengths(geometry, length);
+  row.check = check_lengths(setup, length);
   if (row.check.problem != LengthProblem::kNone) {
     row.result.status = row.check.problem == LengthProblem::kNonFinite ? Status::kNonFinite
                                                                        : Status::kInvalidArgument;
@@ -143,23 +155,25 @@ PoseRow solve_pose_row(const Geometry& geometry, const Vector6d& length, const V
   }
   bool accepted = false;
   if (previous_w != nullptr) {
-    row.result = run_solver(solver, geometry, length, *previous_w, options);
+    row.result = solver(geometry, length, *previous_w, options);
     row.iterations = row.result.iterations;
     if (meets_tolerance(row.result, options) && row.result.status == Status::kOk) {
       // The warm result is the root nearest the previous pose when the previous pose is well
       // inside its uniqueness ball: every other root is farther than uniqueness - d from the
       // previous pose, this one within d + existence.
-      const KantorovichRadii radii = kantorovich_radii(
-          geometry, length, row.result.w, row.result.jacobian_w, row.result.inverse_row_sums);
-      const double d = scaled_distance(geometry, row.result.w, *previous_w);
+      const KantorovichRadii radii =
+          kantorovich_radii(setup.joint_radius, length, row.result.residual, row.result.w,
+                            row.result.jacobian_w, row.result.inverse_row_sums);
+      const double d = scaled_distance(setup.joint_radius, row.result.w, *previous_w);
       accepted = radii.uniqueness > 0.0 && 2.0 * d + radii.existence < radii.uniqueness;
     }
     row.start = accepted ? SolveStart::kWarm : SolveStart::kRestarted;
   }
   if (!accepted) {
-    row.result = run_solver(solver, geometry, length, cold_w, options);
+    row.result = solver(geometry, length, cold_w, options);
     row.iterations += row.result.iterations;
   }
+  row.result.iterations = row.iterations;
   row.converged = meets_tolerance(row.result, options);
   row.solved = row.converged && row.result.status == Status::kOk;
   if (row.solved) {
@@ -167,6 +181,13 @@ PoseRow solve_pose_row(const Geometry& geometry, const Vector6d& length, const V
     row.result.pose = pose_from_unknowns(geometry, row.result.w);
   }
   return row;
+}
+
+PoseRow solve_pose_row(const Geometry& geometry, const Vector6d& length, const Vector6d& cold_w,
+                       const Vector6d* previous_w, const ForwardKinematicsOptions& options,
+                       LengthsSolver solver) {
+  return solve_pose_row(geometry, make_pose_row_setup(geometry), length, cold_w, previous_w,
+                        options, solver);
 }
 
 }  // namespace tmbs

@@ -2,22 +2,18 @@
 
 namespace tmbs {
 
-/// Eq 50 from the previous solution, then from the cold start where that gives no pose.
+/// Eq 50 by the row policy of solve_pose_row.
 ForwardKinematicsResult solve_pose_warm_start(LengthsSolver solver, const Geometry& geometry,
                                               const Vector6d& length,
                                               const std::optional<Vector6d>& previous_w,
                                               const Vector6d& cold_start_w,
                                               const ForwardKinematicsOptions& options) {
-  if (!previous_w) {
-    return solver(geometry, length, cold_start_w, options);
+  PoseRow row = solve_pose_row(geometry, length, cold_start_w, previous_w ? &*previous_w : nullptr,
+                               options, solver);
+  if (row.result.status == Status::kOk && !row.converged) {
+    row.result.status = Status::kNotConverged;
   }
-  ForwardKinematicsResult result = solver(geometry, length, *previous_w, options);
-  if (result.status != Status::kOk) {
-    const int warm_iterations = result.iterations;
-    result = solver(geometry, length, cold_start_w, options);
-    result.iterations += warm_iterations;
-  }
-  return result;
+  return row.result;
 }
 
 }  // namespace tmbs

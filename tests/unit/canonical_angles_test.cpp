@@ -9,6 +9,7 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
+#include "tmbs/canonical_angles.hpp"
 #include "tmbs/pose.hpp"
 
 namespace tmbs {

@@ -3,6 +3,7 @@
 // that are not solutions.
 
 #include "tmbs/certification.hpp"
+#include "tmbs/canonical_angles.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,6 +2,7 @@
 // start that never changes the answer of a row that does not continue the previous one.
 
 #include "tmbs/pose_solve.hpp"
+#include "tmbs/canonical_angles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
+#include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/kinematics.hpp"
 
 namespace tmbs {
@@ -38,10 +40,11 @@ std::vector<Pose> scattered_poses(std::size_t count, std::uint64_t seed) {
 TEST(PoseRows, WarmAndColdGiveTheSamePoseOnEveryScatteredRow) {
   const Geometry geometry = tmbs_geometry();
   const std::uint64_t seed = testing::test_seed();
-  for (const PoseSolver solver : {PoseSolver::kFast, PoseSolver::kFaithful}) {
+  for (const LengthsSolver solver : {&solve_forward_kinematics_fast, &solve_forward_kinematics}) {
     std::optional<Vector6d> previous;
     int restarted = 0;
-    for (const Pose& pose : scattered_poses(solver == PoseSolver::kFast ? 5000 : 1000, seed)) {
+    for (const Pose& pose :
+         scattered_poses(solver == &solve_forward_kinematics_fast ? 5000 : 1000, seed)) {
       const Vector6d length = actuator_lengths(geometry, pose);
       const Vector6d cold_w = original_initial_guess(length);
       const PoseRow warm = solve_pose_row(geometry, length, cold_w, previous ? &*previous : nullptr,
@@ -73,10 +76,11 @@ TEST(PoseRows, TheTwoRowExampleIsSolvedColdOnItsSecondRow) {
   const Vector6d length1 = actuator_lengths(geometry, first);
   const Vector6d length2 = actuator_lengths(geometry, second);
   const PoseRow row1 = solve_pose_row(geometry, length1, original_initial_guess(length1), nullptr,
-                                      tolerance_options(), PoseSolver::kFast);
+                                      tolerance_options(), &solve_forward_kinematics_fast);
   ASSERT_TRUE(row1.solved);
-  const PoseRow row2 = solve_pose_row(geometry, length2, original_initial_guess(length2),
-                                      &row1.result.w, tolerance_options(), PoseSolver::kFast);
+  const PoseRow row2 =
+      solve_pose_row(geometry, length2, original_initial_guess(length2), &row1.result.w,
+                     tolerance_options(), &solve_forward_kinematics_fast);
   ASSERT_TRUE(row2.solved);
   EXPECT_EQ(row2.start, SolveStart::kRestarted);
   EXPECT_EIGEN_NEAR(row2.result.pose.to_vector(), second.to_vector(), 1e-9);  // as above
@@ -97,9 +101,9 @@ TEST(PoseRows, ATrajectoryIsFollowedWarm) {
          20 * std::sin(0.7 * phase), 20 * std::cos(phase), 10 * std::sin(phase))
             .finished());
     const Vector6d length = actuator_lengths(geometry, pose);
-    const PoseRow row =
-        solve_pose_row(geometry, length, original_initial_guess(length),
-                       previous ? &*previous : nullptr, tolerance_options(), PoseSolver::kFast);
+    const PoseRow row = solve_pose_row(geometry, length, original_initial_guess(length),
+                                       previous ? &*previous : nullptr, tolerance_options(),
+                                       &solve_forward_kinematics_fast);
     ASSERT_TRUE(row.solved) << "row " << k;
     EXPECT_EIGEN_NEAR(row.result.pose.to_vector(), pose.to_vector(), 1e-9) << "row " << k;
     warm_rows += row.start == SolveStart::kWarm ? 1 : 0;
@@ -121,8 +125,7 @@ TEST(PoseRows, TheUniquenessRadiusHoldsNoOtherRootAndTheExistenceRadiusReachesTh
     const Vector6d root = unknowns_from_pose(geometry, pose);
     ForwardKinematicsResult near = solve_forward_kinematics(geometry, length, root, {});
     ASSERT_EQ(near.status, Status::kOk);
-    const KantorovichRadii radii =
-        kantorovich_radii(geometry, length, near.w, near.jacobian_w, near.inverse_row_sums);
+    const KantorovichRadii radii = kantorovich_radii(geometry, length, near);
     ASSERT_GT(radii.uniqueness, 0.0);
     const Eigen::Matrix3d M = Eigen::Vector3d(1, 1, -1).asDiagonal();
     const Eigen::Matrix3d R_mirror = M * rotation_BP(pose.euler) * M;
@@ -151,8 +154,7 @@ TEST(PoseRows, TheUniquenessRadiusHoldsNoOtherRootAndTheExistenceRadiusReachesTh
     const ForwardKinematicsResult unsolved = solve_forward_kinematics(
         geometry, length, off,
         ForwardKinematicsOptions{.mode = IterationMode::kFixedCount, .iteration_count = 0});
-    const KantorovichRadii from_off =
-        kantorovich_radii(geometry, length, off, unsolved.jacobian_w, unsolved.inverse_row_sums);
+    const KantorovichRadii from_off = kantorovich_radii(geometry, length, unsolved);
     ASSERT_GT(from_off.uniqueness, 0.0);
     EXPECT_LE(scaled_distance(geometry, off, root), from_off.existence);
   }
@@ -205,7 +207,7 @@ TEST(LengthChecks, RefuseZeroNegativeNonFiniteAndUnreachableLengths) {
   Vector6d negative = neutral;
   negative(0) = -negative(0);
   const PoseRow row = solve_pose_row(geometry, negative, original_initial_guess(negative), nullptr,
-                                     tolerance_options(), PoseSolver::kFast);
+                                     tolerance_options(), &solve_forward_kinematics_fast);
   EXPECT_FALSE(row.solved);
   EXPECT_FALSE(row.converged);
   EXPECT_EQ(row.iterations, 0);
@@ -216,7 +218,7 @@ TEST(PoseRows, ConvergedMeansTheStepAndTheResidualMeetTheToleranceInEveryMode) {
   const Vector6d length = actuator_lengths(
       geometry, Pose::from_vector((Vector6d() << 0.349, 0, 0, 0, 0, 0).finished()));
   const Vector6d guess = original_initial_guess(length);
-  for (const PoseSolver solver : {PoseSolver::kFast, PoseSolver::kFaithful}) {
+  for (const LengthsSolver solver : {&solve_forward_kinematics_fast, &solve_forward_kinematics}) {
     ForwardKinematicsOptions fixed;
     fixed.mode = IterationMode::kFixedCount;
     fixed.iteration_count = 0;

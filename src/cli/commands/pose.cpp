@@ -1,16 +1,18 @@
 // tmbs pose: actuator lengths to the pose by Newton-Raphson (the menu's option 5), over one set
-// of lengths or the rows of a CSV file (a trajectory: each solve warm-started by the core's
-// solve_pose_warm_start).
+// of lengths or the rows of a CSV file, by the core's row policy (solve_pose_row: a warm start
+// only where it is proven continuous with the previous row's pose), each pose certified by
+// Krawczyk's interval test.
 
 #include <limits>
 #include <memory>
 
+#include "tmbs/certification.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/io/numbers.hpp"
-#include "tmbs/warm_start.hpp"
+#include "tmbs/pose_solve.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -89,38 +91,68 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   columns.push_back({"iterations", "", 0});
   columns.push_back({"residual", "in^2", 3, true});
   columns.push_back({"converged", "", 0});
+  columns.push_back({"certified", "", 0});
+  columns.push_back({"certified_radius", "in", 3, true});
+  columns.push_back({"start", "", 0});
   add_stroke_column(columns, geometry);
 
-  // A trajectory: each solve starts from the previous row's pose (the report's plan for its
-  // simulation), unless --cold or the previous row failed.
+  // Rows: a warm start from the previous row's pose where the core proves the result the root
+  // nearest it (a trajectory), otherwise the cold start; --cold: always the cold start.
   std::optional<Vector6d> previous_w;
   const bool warm = !options.cold;
+  const PoseRowSetup setup = make_pose_row_setup(geometry);
   return run_rows(
       "pose", options.common, groups, std::move(columns),
       [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
         const Vector6d& length = in[0];
         const Vector6d cold_start = initial_w ? *initial_w : original_initial_guess(length);
-        const ForwardKinematicsResult result = solve_pose_warm_start(
-            solver, geometry, length, warm ? previous_w : std::nullopt, cold_start, solve);
-        const bool converged = result.status == Status::kOk &&
-                               (result.last_step.array().abs() < solve.epsilon.array()).all();
+        const PoseRow row =
+            solve_pose_row(geometry, setup, length, cold_start,
+                           warm && previous_w ? &*previous_w : nullptr, solve, solver);
+        const ForwardKinematicsResult& result = row.result;
+        const Certificate certificate =
+            row.solved ? certify_solution(geometry, length, result.w) : Certificate{};
         cells.put_vector(length);
         // No pose for a failed row (nan in CSV, null in JSON): its last iterate is not a
         // solution and must not be read as one.
-        cells.put_vector(result.status == Status::kOk
-                             ? result.pose.to_vector()
-                             : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
-        cells.put(static_cast<long long>(result.iterations));
+        cells.put_vector(row.solved ? result.pose.to_vector()
+                                    : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
+        cells.put(static_cast<long long>(row.iterations));
         cells.put(result.residual.cwiseAbs().maxCoeff());
-        cells.put(converged);
+        cells.put(row.converged);
+        cells.put(certificate.certified);
+        cells.put(certificate.certified ? certificate.radius
+                                        : std::numeric_limits<double>::quiet_NaN());
+        cells.put(std::string_view(describe(row.start)));
         put_stroke(cells, geometry, length);
-        if (result.status == Status::kBelowBase) {
+        const auto name = [](int i) { return fmt::format("L{}", i + 1); };
+        switch (row.check.problem) {
+          case LengthProblem::kNone:
+            break;
+          case LengthProblem::kNonFinite:
+            message = fmt::format("no pose: {} is not a finite number", name(row.check.actuator));
+            return false;
+          case LengthProblem::kNotPositive:
+            message = fmt::format("no pose: {} = {} is not positive", name(row.check.actuator),
+                                  length(row.check.actuator));
+            return false;
+          case LengthProblem::kUnreachable:
+            message = fmt::format(
+                "no pose: {} - {} = {:.6g} in exceeds {:.6g} in, the distance its joints allow",
+                name(row.check.actuator), name(row.check.other),
+                length(row.check.actuator) - length(row.check.other), row.check.limit);
+            return false;
+        }
+        if (row.converged && result.status == Status::kBelowBase) {
           message = "no pose: the solution has the platform at or below the base plane";
           return false;
         }
-        if (result.status != Status::kOk) {
-          message = fmt::format("no pose: {} after {} iterations", describe(result.status),
-                                result.iterations);
+        if (!row.solved) {
+          const bool broke =
+              result.status == Status::kSingularMatrix || result.status == Status::kNonFinite;
+          message =
+              fmt::format("no pose: {} after {} iterations",
+                          broke ? describe(result.status) : "did not converge", row.iterations);
           return false;
         }
         previous_w = result.w;
@@ -132,9 +164,13 @@ constexpr const char* kPoseExample = R"(
 Example (report Table 5-2):
   tmbs pose --lengths 136.6,137.9,157.9,162.7,186.1,180.9
   tmbs lengths --input poses.csv | tmbs pose --input -
-Over rows (a trajectory) each solve starts from the previous row's pose, unless --cold.
-Output: the pose, the iterations, the residual max |F_i| [in^2] and whether it converged;
-a row without a pose is marked in the status column and the exit status is 1.)";
+Over rows, a solve from the previous row's pose is kept only where the Kantorovich test
+proves it the solution nearest that pose (a trajectory); otherwise the row is solved from
+the initial guess. Output: the pose (canonical angles), the iterations, the residual
+max |F_i| [in^2], converged (the last step and the next both below the tolerance),
+certified (Krawczyk's interval test proves the only solution in a box of half-width
+certified_radius [in] in X, Y, Z and certified_radius / r_P [rad] in the angles) and start
+(cold, warm, restarted); a row without a pose is marked in the status column, exit status 1.)";
 
 }  // namespace
 
