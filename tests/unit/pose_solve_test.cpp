@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -20,6 +21,10 @@ namespace tmbs {
 namespace {
 
 ForwardKinematicsOptions tolerance_options() { return ForwardKinematicsOptions{}; }
+
+/// The fast solver and the menu's faithful one.
+const std::array<LengthsSolver, 2> kSolvers = {&solve_forward_kinematics_fast,
+                                               &solve_forward_kinematics};
 
 /// Random poses of the kind a user gives row by row: angles up to 0.5, 0.5, 0.8 rad, offsets
 /// up to 30 in.
@@ -40,11 +45,10 @@ std::vector<Pose> scattered_poses(std::size_t count, std::uint64_t seed) {
 TEST(PoseRows, WarmAndColdGiveTheSamePoseOnEveryScatteredRow) {
   const Geometry geometry = tmbs_geometry();
   const std::uint64_t seed = testing::test_seed();
-  for (const LengthsSolver solver : {&solve_forward_kinematics_fast, &solve_forward_kinematics}) {
+  for (const LengthsSolver solver : kSolvers) {
     std::optional<Vector6d> previous;
     int restarted = 0;
-    for (const Pose& pose :
-         scattered_poses(solver == &solve_forward_kinematics_fast ? 5000 : 1000, seed)) {
+    for (const Pose& pose : scattered_poses(solver == kSolvers[0] ? 5000 : 1000, seed)) {
       const Vector6d length = actuator_lengths(geometry, pose);
       const Vector6d cold_w = original_initial_guess(length);
       const PoseRow warm = solve_pose_row(geometry, length, cold_w, previous ? &*previous : nullptr,
@@ -218,7 +222,7 @@ TEST(PoseRows, ConvergedMeansTheStepAndTheResidualMeetTheToleranceInEveryMode) {
   const Vector6d length = actuator_lengths(
       geometry, Pose::from_vector((Vector6d() << 0.349, 0, 0, 0, 0, 0).finished()));
   const Vector6d guess = original_initial_guess(length);
-  for (const LengthsSolver solver : {&solve_forward_kinematics_fast, &solve_forward_kinematics}) {
+  for (const LengthsSolver solver : kSolvers) {
     ForwardKinematicsOptions fixed;
     fixed.mode = IterationMode::kFixedCount;
     fixed.iteration_count = 0;
