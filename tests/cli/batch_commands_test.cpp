@@ -366,10 +366,13 @@ TEST(PoseFromLengths, TextFormatAndFixedIterationCount) {
   EXPECT_NE(text.out.find("yes"), std::string::npos);
   const RunResult fixed =
       run_tmbs("pose -f csv --iterations 2 --lengths 136.6,137.9,157.9,162.7,186.1,180.9");
-  ASSERT_EQ(fixed.status, 0) << fixed.err;
+  // Two updates do not reach 1e-12, so the row is not converged and therefore not ok.
+  EXPECT_EQ(fixed.status, 1) << fixed.err;
   const CsvTable table = parse_csv(fixed.out);
   EXPECT_EQ(table.number(0, "iterations"), 2.0);
-  EXPECT_EQ(table.text(0, "converged"), "false");  // two updates do not reach 1e-12
+  EXPECT_EQ(table.text(0, "converged"), "false");
+  EXPECT_EQ(table.text(0, "status"), "no pose: did not converge after 2 iterations");
+  EXPECT_TRUE(std::isnan(table.number(0, "EUx")));  // a failed row has no pose
 }
 
 TEST(PoseFromLengths, AnUnreachableRowFailsAndTheOtherRowsAreStillRight) {
@@ -388,7 +391,10 @@ TEST(PoseFromLengths, AnUnreachableRowFailsAndTheOtherRowsAreStillRight) {
   EXPECT_EQ(table.text(1, "converged"), "false");
   EXPECT_NE(table.text(1, "status").find("no pose"), std::string::npos);
   EXPECT_TRUE(std::isnan(table.number(1, "EUx")));  // a failed row has no pose
-  EXPECT_GT(table.number(1, "residual"), 1e3);      // |1000^2 - L^2| stays large
+  // L1 - L2 = 840 in breaks the triangle inequality of the joints, so the row is refused
+  // before any iteration.
+  EXPECT_NE(table.text(1, "status").find("L1 - L2 = 840 in exceeds"), std::string::npos);
+  EXPECT_EQ(table.number(1, "iterations"), 0.0);
   // Exact lengths: the poses come back to Newton-Raphson's round-off (1e-12 steps; 1e-10 rad
   // and in allows for the conditioning of T, rcond ~ 1e-3).
   EXPECT_EIGEN_NEAR(row_pose(table, 0), roll, 1e-10);

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "cli_support.hpp"
 
@@ -44,10 +45,16 @@ bool sanitized() {
 // --- batch commands at numerical edges --------------------------------------------------------
 
 TEST(EdgesCli, PoseOfUnreachableLengthsSaysSoWithStatus1) {
-  for (const std::string lengths : {"10,10,10,10,10,10", "100,300,100,300,100,300"}) {
+  // Lengths the joints allow but no pose reaches iterate to the limit; lengths whose
+  // differences break a triangle inequality of the joints are refused before iterating.
+  const std::pair<std::string, std::string> cases[] = {
+      {"10,10,10,10,10,10", "tmbs pose: no pose: did not converge after 100 iterations\n"},
+      {"100,300,100,300,100,300",
+       "tmbs pose: no pose: L2 - L3 = 200 in exceeds 181.502 in, the distance its joints allow\n"}};
+  for (const auto& [lengths, message] : cases) {
     const RunResult r = run_tmbs("pose --lengths " + lengths + " -f csv");
     EXPECT_EQ(r.status, 1) << lengths;
-    EXPECT_EQ(r.err, "tmbs pose: no pose: did not converge after 100 iterations\n") << lengths;
+    EXPECT_EQ(r.err, message) << lengths;
     const CsvTable table = parse_csv(r.out);
     ASSERT_EQ(table.rows.size(), 1U);
     EXPECT_EQ(table.text(0, "converged"), "false");
