@@ -31,7 +31,57 @@ std::string_view describe(SampleError error) {
   return "unknown sample error";
 }
 
+namespace {
+
+/// Weights of the derivatives 0..2 at tau = 0 of the polynomial interpolating (tau_j, y_j),
+/// j < n, by Fornberg's recurrence (Math. Comp. 51, 1988): c[j][k] for derivative k. false
+/// when two tau coincide.
+bool interpolation_weights(const double* tau, int n, double* d1, double* d2) {
+  std::array<std::array<double, 3>, kMaxSchemeDegree + 1> c{};
+  c[0][0] = 1.0;
+  double c1 = 1.0;
+  double c4 = tau[0];
+  for (int i = 1; i < n; ++i) {
+    const auto si = static_cast<std::size_t>(i);
+    const int top = std::min(i, 2);
+    double c2 = 1.0;
+    const double c5 = c4;
+    c4 = tau[i];
+    for (int j = 0; j < i; ++j) {
+      const auto sj = static_cast<std::size_t>(j);
+      const double c3 = tau[i] - tau[j];
+      if (c3 == 0.0) {
+        return false;
+      }
+      c2 *= c3;
+      if (j == i - 1) {
+        for (int k = top; k >= 1; --k) {
+          const auto sk = static_cast<std::size_t>(k);
+          c[si][sk] = c1 * (k * c[si - 1][sk - 1] - c5 * c[si - 1][sk]) / c2;
+        }
+        c[si][0] = -c1 * c5 * c[si - 1][0] / c2;
+      }
+      for (int k = top; k >= 1; --k) {
+        const auto sk = static_cast<std::size_t>(k);
+        c[sj][sk] = (c4 * c[sj][sk] - k * c[sj][sk - 1]) / c3;
+      }
+      c[sj][0] = c4 * c[sj][0] / c3;
+    }
+    c1 = c2;
+  }
+  for (int j = 0; j < n; ++j) {
+    d1[j] = c[static_cast<std::size_t>(j)][1];
+    d2[j] = c[static_cast<std::size_t>(j)][2];
+  }
+  return true;
+}
+
+}  // namespace
+
 bool polynomial_derivative_weights(const double* tau, int n, int degree, double* d1, double* d2) {
+  if (degree + 1 == n) {
+    return interpolation_weights(tau, n, d1, d2);  // the interpolant: no least squares needed
+  }
   const int m = degree + 1;
   // Thin QR of the Vandermonde matrix V (n x m, V_jc = tau_j^c) by modified Gram-Schmidt with
   // a second pass, column-major in fixed storage.
