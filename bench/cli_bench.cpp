@@ -56,7 +56,9 @@ class CsvFiles {
     // the case `tmbs pose` starts each row from the previous row's pose for.
     const Geometry geometry = tmbs_geometry();
     fmt::memory_buffer trajectory_csv;
+    fmt::memory_buffer motion_csv;  // the same motion as T and the pose, for tmbs trajectory
     fmt::format_to(std::back_inserter(trajectory_csv), "L1,L2,L3,L4,L5,L6\n");
+    fmt::format_to(std::back_inserter(motion_csv), "T,EUx,EUy,EUz,X,Y,Z\n");
     for (std::size_t n = 0; n < kCsvRows; ++n) {
       const double t_s = 1e-3 * static_cast<double>(n);
       Vector6d dof;
@@ -65,10 +67,13 @@ class CsvFiles {
         dof(k) = amplitude * std::sin(2.0 * 3.141592653589793 * (0.1 + 0.1 * k) * t_s + k);
       }
       const Vector6d length = actuator_lengths(geometry, Pose::from_vector(dof));
+      fmt::format_to(std::back_inserter(motion_csv), "{},{},{},{},{},{},{}\n", t_s, dof(0), dof(1),
+                     dof(2), dof(3), dof(4), dof(5));
       fmt::format_to(std::back_inserter(trajectory_csv), "{},{},{},{},{},{}\n", length(0),
                      length(1), length(2), length(3), length(4), length(5));
     }
     write(trajectory_path(), trajectory_csv);
+    write(motion_path(), motion_csv);
   }
   CsvFiles(const CsvFiles&) = delete;
   CsvFiles& operator=(const CsvFiles&) = delete;
@@ -80,6 +85,7 @@ class CsvFiles {
   std::filesystem::path poses_path() const { return directory_ / "poses.csv"; }
   std::filesystem::path lengths_path() const { return directory_ / "lengths.csv"; }
   std::filesystem::path trajectory_path() const { return directory_ / "trajectory.csv"; }
+  std::filesystem::path motion_path() const { return directory_ / "motion.csv"; }
   std::filesystem::path output_path() const { return directory_ / "output.csv"; }
 
  private:
@@ -182,6 +188,20 @@ void BM_Cli_PoseTrajectory_1M(benchmark::State& state) {
   run_command(state, "pose", csv_files().trajectory_path());
 }
 BENCHMARK(BM_Cli_PoseTrajectory_1M)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Cli_Trajectory_1M(benchmark::State& state) {
+  run_command(state, "trajectory", csv_files().motion_path());
+}
+BENCHMARK(BM_Cli_Trajectory_1M)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Cli_TrajectorySummary_1M(benchmark::State& state) {
+  run_command(state, "trajectory --summary --stroke 130,190 --force 0,40000",
+              csv_files().motion_path());
+}
+BENCHMARK(BM_Cli_TrajectorySummary_1M)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 void BM_Cli_PoseCold_1M(benchmark::State& state) {
   run_command(state, "pose --cold", csv_files().lengths_path());

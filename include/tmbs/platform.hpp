@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "tmbs/geometry.hpp"
+#include "tmbs/limits.hpp"
 
 namespace tmbs {
 
@@ -14,6 +15,8 @@ namespace tmbs {
 struct Platform {
   Geometry geometry = tmbs_geometry();           // joints, HGT, DNEUTRAL, optional stroke limits
   MassProperties mass = tmbs_mass_properties();  // inertia, the two RMASS, gravity
+  ActuatorLimits limits;  // stroke, speed, acceleration, force limits ([limits]; the stroke also
+                          // from [geometry.stroke]); none by default
 };
 
 /// The report's TMBS (CONFIG and PARAMETERS, report section 5.1 and Table 1).

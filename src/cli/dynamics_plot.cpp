@@ -22,64 +22,11 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
-std::string temp_directory() {
-  const char* tmpdir = std::getenv("TMPDIR");
-  return (tmpdir != nullptr && *tmpdir != '\0') ? std::string(tmpdir) : std::string("/tmp");
-}
-
-/// A new empty temporary file named after `stem`; its path, or empty on failure.
-std::string make_temp_file(const std::string& stem, int& fd) {
-  std::string path = fmt::format("{}/{}-XXXXXX", temp_directory(), stem);
-  fd = ::mkstemp(path.data());
-  return fd < 0 ? std::string() : path;
-}
-
-/// A gnuplot single-quoted string: the only escape is '' for '.
-std::string gnuplot_quoted(std::string_view text) {
-  std::string quoted;
-  quoted.push_back('\'');
-  for (const char c : text) {
-    if (c == '\'') {
-      quoted += "''";
-    } else if (c == '\n' || c == '\r') {
-      quoted += ' ';
-    } else {
-      quoted += c;
-    }
-  }
-  quoted.push_back('\'');
-  return quoted;
-}
-
-/// A gnuplot double-quoted string (\\ and \" escaped), where a line break becomes \n.
-std::string gnuplot_double_quoted(std::string_view text) {
-  std::string quoted;
-  quoted.push_back('"');
-  for (const char c : text) {
-    if (c == '\\' || c == '"') {
-      quoted.push_back('\\');
-      quoted.push_back(c);
-    } else if (c == '\n') {
-      quoted += "\\n";
-    } else if (c != '\r') {
-      quoted.push_back(c);
-    }
-  }
-  quoted.push_back('"');
-  return quoted;
-}
-
 std::string gnuplot_script(const std::string& data_path, const std::string& output_path,
                            PlotFormat format, const std::string& title) {
   std::string script;
   auto out = std::back_inserter(script);
-  if (format == PlotFormat::kPng) {
-    fmt::format_to(out, "set terminal pngcairo size 1400,1000 enhanced font 'sans,11'\n");
-  } else {
-    fmt::format_to(out,
-                   "set terminal svg size 1400,1000 enhanced font 'sans,11' background "
-                   "'white'\n");
-  }
+  fmt::format_to(out, "{}\n", gnuplot_terminal(format));
   fmt::format_to(out, "set output {}\n", gnuplot_quoted(output_path));
   fmt::format_to(out, "data = {}\n", gnuplot_quoted(data_path));
   script +=
@@ -125,6 +72,56 @@ bool write_file(const std::string& path, int fd, const std::string& text) {
 }
 
 }  // namespace
+
+std::string temp_directory() {
+  const char* tmpdir = std::getenv("TMPDIR");
+  return (tmpdir != nullptr && *tmpdir != '\0') ? std::string(tmpdir) : std::string("/tmp");
+}
+
+std::string make_temp_file(const std::string& stem, int& fd) {
+  std::string path = fmt::format("{}/{}-XXXXXX", temp_directory(), stem);
+  fd = ::mkstemp(path.data());
+  return fd < 0 ? std::string() : path;
+}
+
+std::string gnuplot_quoted(std::string_view text) {
+  std::string quoted;
+  quoted.push_back('\'');
+  for (const char c : text) {
+    if (c == '\'') {
+      quoted += "''";
+    } else if (c == '\n' || c == '\r') {
+      quoted += ' ';
+    } else {
+      quoted += c;
+    }
+  }
+  quoted.push_back('\'');
+  return quoted;
+}
+
+std::string gnuplot_double_quoted(std::string_view text) {
+  std::string quoted;
+  quoted.push_back('"');
+  for (const char c : text) {
+    if (c == '\\' || c == '"') {
+      quoted.push_back('\\');
+      quoted.push_back(c);
+    } else if (c == '\n') {
+      quoted += "\\n";
+    } else if (c != '\r') {
+      quoted.push_back(c);
+    }
+  }
+  quoted.push_back('"');
+  return quoted;
+}
+
+std::string gnuplot_terminal(PlotFormat format) {
+  return format == PlotFormat::kPng
+             ? "set terminal pngcairo size 1400,1000 enhanced font 'sans,11'"
+             : "set terminal svg size 1400,1000 enhanced font 'sans,11' background 'white'";
+}
 
 std::optional<PlotFormat> plot_format_of(std::string_view path) {
   const auto dot = path.rfind('.');
@@ -235,12 +232,16 @@ std::string PlotData::close() {
 
 std::string render_plot(const PlotData& data, const std::string& output_path, PlotFormat format,
                         const std::string& title) {
+  if (data.rows() == 0) {
+    return "there is nothing to plot (no reports)";
+  }
+  return run_gnuplot(gnuplot_script(data.path(), output_path, format, title), output_path);
+}
+
+std::string run_gnuplot(const std::string& script, const std::string& output_path) {
   const std::string gnuplot = find_on_path("gnuplot");
   if (gnuplot.empty()) {
     return "gnuplot was not found on PATH (Debian package gnuplot-nox)";
-  }
-  if (data.rows() == 0) {
-    return "there is nothing to plot (no reports)";
   }
   int fd = -1;
   const std::string script_path = make_temp_file("tmbs-plot-script", fd);
@@ -248,8 +249,7 @@ std::string render_plot(const PlotData& data, const std::string& output_path, Pl
     return fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
                        std::strerror(errno));
   }
-  const bool written =
-      write_file(script_path, fd, gnuplot_script(data.path(), output_path, format, title));
+  const bool written = write_file(script_path, fd, script);
   std::string error;
   if (!written) {
     error = fmt::format("cannot write the temporary file {}", script_path);

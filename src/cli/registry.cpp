@@ -18,7 +18,8 @@
   TMBS_COMMAND(jacobian)            \
   TMBS_COMMAND(pose)                \
   TMBS_COMMAND(simulate)            \
-  TMBS_COMMAND(hold)
+  TMBS_COMMAND(hold)                \
+  TMBS_COMMAND(trajectory)
 
 namespace tmbs::cli {
 

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -181,9 +182,42 @@ struct JointKeys {
   std::string platform;
 };
 
+/// The [limits] table: each limit optional; min_length and max_length here or in
+/// [geometry.stroke], not both, and together they are the stroke the other commands use.
+void read_limits(const toml::table& table, const TreeReader& reader, Platform& config) {
+  const std::string path = "limits";
+  reader.check_keys(
+      table, path,
+      {"min_length", "max_length", "max_speed", "max_acceleration", "min_force", "max_force"});
+  const auto optional = [&](std::string_view key) -> std::optional<double> {
+    if (table.get(key) == nullptr) {
+      return std::nullopt;
+    }
+    return reader.number(table, path, key);
+  };
+  ActuatorLimits limits;
+  limits.min_length = optional("min_length");
+  limits.max_length = optional("max_length");
+  limits.max_speed = optional("max_speed");
+  limits.max_acceleration = optional("max_acceleration");
+  limits.min_force = optional("min_force");
+  limits.max_force = optional("max_force");
+  if (config.geometry.stroke && (limits.min_length || limits.max_length)) {
+    reader.fail(&table, path,
+                "give the length limits in [limits] or in [geometry.stroke], not both");
+  }
+  if (const LimitsError error = validate_limits(limits); error != LimitsError::kNone) {
+    reader.fail(&table, path, std::string(describe(error)));
+  }
+  if (limits.min_length && limits.max_length) {
+    config.geometry.stroke = StrokeLimits{*limits.min_length, *limits.max_length};
+  }
+  config.limits = merge_limits(config.limits, limits);
+}
+
 Platform read_config(const toml::table& root, const TreeReader& reader, JointKeys& keys) {
-  reader.check_keys(root, "", {"geometry", "mass"});
-  Platform config{Geometry{}, MassProperties{}};  // every field is read below
+  reader.check_keys(root, "", {"geometry", "mass", "limits"});
+  Platform config{Geometry{}, MassProperties{}, ActuatorLimits{}};  // every field is read below
   const toml::table& geometry = reader.table(root, "", "geometry", nullptr);
   reader.check_keys(geometry, "geometry", {"hgt", "dneutral", "circles", "joints", "stroke"});
   const double hgt = reader.number(geometry, "geometry", "hgt");
@@ -240,6 +274,10 @@ Platform read_config(const toml::table& root, const TreeReader& reader, JointKey
     reader.check_keys(*stroke, path, {"min_length", "max_length"});
     config.geometry.stroke = StrokeLimits{reader.number(*stroke, path, "min_length"),
                                           reader.number(*stroke, path, "max_length")};
+  }
+  config.limits = limits_from_stroke(config.geometry.stroke);
+  if (const toml::table* limits = reader.optional_table(root, "", "limits")) {
+    read_limits(*limits, reader, config);
   }
 
   const toml::table& mass = reader.table(root, "", "mass", nullptr);

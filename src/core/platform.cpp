@@ -45,7 +45,9 @@ PlatformCheck check_positive(double value, PlatformField field) {
 
 }  // namespace
 
-Platform default_platform() { return Platform{tmbs_geometry(), tmbs_mass_properties()}; }
+Platform default_platform() {
+  return Platform{tmbs_geometry(), tmbs_mass_properties(), ActuatorLimits{}};
+}
 
 /// The joint sets of CONFIG, the parameters of PARAMETERS, and S at neutral (Eq 6-9, 35-38).
 PlatformCheck check_platform(const Platform& platform) {

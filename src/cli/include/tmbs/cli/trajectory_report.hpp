@@ -1,0 +1,85 @@
+#pragma once
+/// \file
+/// `tmbs trajectory`: the summary of a run (the peaks of L, LD, LDD, Q and P per actuator with
+/// their times, the first violation of each limit, the share within the limits) and its plot.
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "tmbs/inverse_dynamics.hpp"
+#include "tmbs/io/table_writer.hpp"
+#include "tmbs/limits.hpp"
+
+namespace tmbs::cli {
+
+/// The result columns of a row: T, the pose, L, CMD, LD, LDD, Q, P and status.
+std::vector<io::Column> result_columns();
+
+/// The status of a row: "ok" or its violations, e.g. "L6<min_length; Q2>max_force".
+void describe_violations(const LimitViolations& violations, std::string& status);
+
+/// The quantities the summary and the plot follow.
+enum class TrajectoryQuantity { kLength, kRate, kAccel, kForce, kPower };
+inline constexpr int kTrajectoryQuantityCount = 5;
+
+/// Peaks and violations of the rows so far.
+class TrajectorySummary {
+ public:
+  explicit TrajectorySummary(const ActuatorLimits& limits) : limits_(limits) {}
+
+  /// Adds a row: its time, its result and the limits it violates.
+  void add(double time_s, const InverseDynamicsResult& result, const LimitViolations& violations);
+
+  /// Writes the table: one row per quantity and actuator, then the row "all".
+  void write(std::FILE* out, io::OutputFormat format) const;
+
+  long long rows() const { return rows_; }
+  long long rows_within() const { return rows_within_; }
+  double first_time() const { return first_t_; }
+  double last_time() const { return last_t_; }
+
+ private:
+  struct Peak {
+    double min = 0.0, t_min = 0.0, max = 0.0, t_max = 0.0;
+    double first_violation_t = 0.0;
+    long long violating_rows = 0;
+  };
+  ActuatorLimits limits_;
+  std::array<std::array<Peak, kActuatorCount>, kTrajectoryQuantityCount> peaks_{};
+  long long rows_ = 0;
+  long long rows_within_ = 0;
+  double first_t_ = 0.0;
+  double last_t_ = 0.0;
+  bool last_within_ = true;
+  double time_within_s_ = 0.0;
+  double first_violation_t_ = 0.0;
+};
+
+/// The plotted columns of every row, streamed to a temporary file, and the picture drawn from
+/// them by gnuplot: lengths, rates, forces and power against time, the limits as lines and the
+/// rows outside them shaded.
+class TrajectoryPlot {
+ public:
+  TrajectoryPlot() = default;
+  TrajectoryPlot(const TrajectoryPlot&) = delete;
+  TrajectoryPlot& operator=(const TrajectoryPlot&) = delete;
+  ~TrajectoryPlot();
+
+  /// Creates the temporary file; an empty string, or what failed.
+  std::string open();
+  /// Appends t, L1..L6, LD1..LD6, Q1..Q6, P1..P6 and 1 when the row violates a limit.
+  void add(double time_s, const InverseDynamicsResult& result, bool violates);
+  /// Draws the picture; an empty string, or what failed (gnuplot missing, its exit status).
+  std::string render(const std::string& output_path, const ActuatorLimits& limits,
+                     const std::string& title);
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  long long rows_ = 0;
+  bool write_failed_ = false;
+};
+
+}  // namespace tmbs::cli

@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// `tmbs trajectory`: reads the samples of a motion, derives the rates and accelerations the
+/// input does not give, solves the inverse dynamics of each row, checks the limits and writes
+/// the rows (or the summary) and the plot.
+
+#include <optional>
+#include <string>
+
+#include "tmbs/io/table_writer.hpp"
+#include "tmbs/limits.hpp"
+#include "tmbs/platform.hpp"
+
+namespace tmbs::cli {
+
+/// The options of `tmbs trajectory`.
+struct TrajectoryArguments {
+  std::string input;
+  std::string format = "auto";
+  std::string stroke;
+  std::string force;
+  std::optional<double> max_speed;
+  std::optional<double> max_acceleration;
+  int smooth = 0;
+  bool from_poses = false;
+  bool no_gyroscopic = false;
+  bool summary = false;
+  std::string plot;
+};
+
+/// Runs the command on the input of `arguments` with the limits given; the exit status.
+int run_trajectory(const TrajectoryArguments& arguments, const Platform& platform,
+                   const ActuatorLimits& limits, io::OutputFormat format);
+
+}  // namespace tmbs::cli

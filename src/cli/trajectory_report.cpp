@@ -1,0 +1,356 @@
+#include "tmbs/cli/trajectory_report.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <iterator>
+#include <limits>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tmbs/cli/dynamics_plot.hpp"
+#include "tmbs/io/numbers.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+constexpr std::array<std::string_view, kTrajectoryQuantityCount> kQuantityNames = {"L", "LD", "LDD",
+                                                                                   "Q", "P"};
+constexpr std::array<std::string_view, kTrajectoryQuantityCount> kQuantityUnits = {
+    "in", "in/s", "in/s^2", "lb", "in lb/s"};
+
+/// The value of a quantity of actuator i in a row.
+double quantity_value(const InverseDynamicsResult& result, int quantity, int i) {
+  switch (static_cast<TrajectoryQuantity>(quantity)) {
+    case TrajectoryQuantity::kLength:
+      return result.actuators.length(i);
+    case TrajectoryQuantity::kRate:
+      return result.rates.length_rate(i);
+    case TrajectoryQuantity::kAccel:
+      return result.rates.length_accel(i);
+    case TrajectoryQuantity::kForce:
+      return result.force_lb(i);
+    case TrajectoryQuantity::kPower:
+      return result.power_in_lb_s(i);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// Whether actuator i of a row violates a limit on this quantity (P has none).
+bool quantity_violated(const LimitViolations& violations, int quantity, int i) {
+  switch (static_cast<TrajectoryQuantity>(quantity)) {
+    case TrajectoryQuantity::kLength:
+      return violations.violates(i, LimitKind::kMinLength) ||
+             violations.violates(i, LimitKind::kMaxLength);
+    case TrajectoryQuantity::kRate:
+      return violations.violates(i, LimitKind::kMaxSpeed);
+    case TrajectoryQuantity::kAccel:
+      return violations.violates(i, LimitKind::kMaxAcceleration);
+    case TrajectoryQuantity::kForce:
+      return violations.violates(i, LimitKind::kMinForce) ||
+             violations.violates(i, LimitKind::kMaxForce);
+    case TrajectoryQuantity::kPower:
+      return false;
+  }
+  return false;
+}
+
+/// The limits on a quantity as lower and upper bounds (NaN where there is none).
+std::array<double, 2> quantity_bounds(const ActuatorLimits& limits, int quantity) {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  const auto value = [](const std::optional<double>& limit) { return limit ? *limit : kNone; };
+  switch (static_cast<TrajectoryQuantity>(quantity)) {
+    case TrajectoryQuantity::kLength:
+      return {value(limits.min_length), value(limits.max_length)};
+    case TrajectoryQuantity::kRate:
+      return {limits.max_speed ? -*limits.max_speed : kNone, value(limits.max_speed)};
+    case TrajectoryQuantity::kAccel:
+      return {limits.max_acceleration ? -*limits.max_acceleration : kNone,
+              value(limits.max_acceleration)};
+    case TrajectoryQuantity::kForce:
+      return {value(limits.min_force), value(limits.max_force)};
+    case TrajectoryQuantity::kPower:
+      return {kNone, kNone};
+  }
+  return {kNone, kNone};
+}
+
+}  // namespace
+
+std::vector<io::Column> result_columns() {
+  std::vector<io::Column> columns = {{"T", "s", 4}};
+  const auto add = [&columns](std::string_view prefix, std::string_view unit, int decimals) {
+    for (int i = 1; i <= kActuatorCount; ++i) {
+      columns.push_back({fmt::format("{}{}", prefix, i), std::string(unit), decimals});
+    }
+  };
+  for (const std::string_view name : {"EUx", "EUy", "EUz"}) {
+    columns.push_back({std::string(name), "rad", 6});
+  }
+  for (const std::string_view name : {"X", "Y", "Z"}) {
+    columns.push_back({std::string(name), "in", 4});
+  }
+  add("L", "in", 4);
+  add("CMD", "in", 4);
+  add("LD", "in/s", 4);
+  add("LDD", "in/s^2", 3);
+  add("Q", "lb", 2);
+  add("P", "in lb/s", 1);
+  columns.push_back({"status", "", 0});
+  return columns;
+}
+
+/// The status of a row: "ok" or its violations, e.g. "L6<min_length; Q2>max_force".
+void describe_violations(const LimitViolations& violations, std::string& status) {
+  status.clear();
+  for (int k = 0; k < kLimitKindCount; ++k) {
+    const auto kind = static_cast<LimitKind>(k);
+    for (int i = 0; i < kActuatorCount; ++i) {
+      if (violations.violates(i, kind)) {
+        if (!status.empty()) {
+          status += "; ";
+        }
+        fmt::format_to(std::back_inserter(status), "{}{}{}{}", limit_quantity(kind), i + 1,
+                       limit_comparison(kind), limit_name(kind));
+      }
+    }
+  }
+  if (status.empty()) {
+    status = "ok";
+  }
+}
+
+void TrajectorySummary::add(double time_s, const InverseDynamicsResult& result,
+                            const LimitViolations& violations) {
+  const bool within = result.status == Status::kOk && !violations.any();
+  for (int q = 0; q < kTrajectoryQuantityCount; ++q) {
+    for (int i = 0; i < kActuatorCount; ++i) {
+      Peak& peak = peaks_[static_cast<std::size_t>(q)][static_cast<std::size_t>(i)];
+      const double value = quantity_value(result, q, i);
+      if (rows_ == 0) {
+        peak = Peak{value, time_s, value, time_s, std::numeric_limits<double>::quiet_NaN(), 0};
+      } else {
+        // NaN (a row without forces) is neither a minimum nor a maximum.
+        if (value < peak.min || std::isnan(peak.min)) {
+          peak.min = value;
+          peak.t_min = time_s;
+        }
+        if (value > peak.max || std::isnan(peak.max)) {
+          peak.max = value;
+          peak.t_max = time_s;
+        }
+      }
+      if (quantity_violated(violations, q, i)) {
+        if (peak.violating_rows == 0) {
+          peak.first_violation_t = time_s;
+        }
+        ++peak.violating_rows;
+      }
+    }
+  }
+  if (rows_ == 0) {
+    first_t_ = time_s;
+    first_violation_t_ = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    // Each interval counts half for each of its two rows.
+    time_within_s_ +=
+        0.5 * (time_s - last_t_) * ((last_within_ ? 1.0 : 0.0) + (within ? 1.0 : 0.0));
+  }
+  if (!within && std::isnan(first_violation_t_)) {
+    first_violation_t_ = time_s;
+  }
+  last_t_ = time_s;
+  last_within_ = within;
+  ++rows_;
+  rows_within_ += within ? 1 : 0;
+}
+
+void TrajectorySummary::write(std::FILE* out, io::OutputFormat format) const {
+  std::vector<io::Column> columns = {
+      {"quantity", "", 0},
+      {"actuator", "", 0},
+      {"unit", "", 0},
+      {"min", "", 4},
+      {"T_min", "s", 4},
+      {"max", "", 4},
+      {"T_max", "s", 4},
+      {"limit_min", "", 4},
+      {"limit_max", "", 4},
+      {"violating_rows", "", 0},
+      {"T_first_violation", "s", 4},
+      {"share_within", "", 6},
+  };
+  io::TableWriter writer(out, format, columns);
+  std::vector<io::Cell> cells(columns.size());
+  const double rows = static_cast<double>(rows_);
+  for (int q = 0; q < kTrajectoryQuantityCount; ++q) {
+    const std::array<double, 2> bounds = quantity_bounds(limits_, q);
+    for (int i = 0; i < kActuatorCount; ++i) {
+      const Peak& peak = peaks_[static_cast<std::size_t>(q)][static_cast<std::size_t>(i)];
+      std::size_t c = 0;
+      cells[c++] = kQuantityNames[static_cast<std::size_t>(q)];
+      cells[c++] = static_cast<long long>(i + 1);
+      cells[c++] = kQuantityUnits[static_cast<std::size_t>(q)];
+      cells[c++] = peak.min;
+      cells[c++] = peak.t_min;
+      cells[c++] = peak.max;
+      cells[c++] = peak.t_max;
+      cells[c++] = bounds[0];
+      cells[c++] = bounds[1];
+      cells[c++] = peak.violating_rows;
+      cells[c++] = peak.violating_rows > 0 ? peak.first_violation_t
+                                           : std::numeric_limits<double>::quiet_NaN();
+      cells[c++] = 1.0 - static_cast<double>(peak.violating_rows) / rows;
+      writer.write_row(cells.data());
+    }
+  }
+  // The run as a whole ("all", actuator 0): its first and last times as T_min and T_max, the
+  // rows outside any limit (or without forces), and the share of the time within all limits
+  // (each interval half to each of its rows).
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const double duration = last_t_ - first_t_;
+  std::size_t c = 0;
+  cells[c++] = std::string_view("all");
+  cells[c++] = 0LL;
+  cells[c++] = std::string_view("");
+  cells[c++] = kNaN;
+  cells[c++] = first_t_;  // the run's span: its first and last times
+  cells[c++] = kNaN;
+  cells[c++] = last_t_;
+  cells[c++] = kNaN;
+  cells[c++] = kNaN;
+  cells[c++] = rows_ - rows_within_;
+  cells[c++] = first_violation_t_;
+  cells[c++] =
+      duration > 0.0 ? time_within_s_ / duration : static_cast<double>(rows_within_) / rows;
+  writer.write_row(cells.data());
+  writer.finish();
+}
+
+TrajectoryPlot::~TrajectoryPlot() {
+  if (file_ != nullptr) {
+    std::fclose(file_);
+  }
+  if (!path_.empty()) {
+    std::remove(path_.c_str());
+  }
+}
+
+std::string TrajectoryPlot::open() {
+  int fd = -1;
+  path_ = make_temp_file("tmbs-trajectory-plot", fd);
+  if (path_.empty()) {
+    return fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
+                       std::strerror(errno));
+  }
+  file_ = ::fdopen(fd, "w");
+  if (file_ == nullptr) {
+    ::close(fd);
+    return fmt::format("cannot write the temporary file {}", path_);
+  }
+  return {};
+}
+
+void TrajectoryPlot::add(double time_s, const InverseDynamicsResult& result, bool violates) {
+  if (file_ == nullptr) {
+    return;
+  }
+  fmt::memory_buffer line;
+  io::append_shortest(line, time_s);
+  const auto add_vector = [&line](const Vector6d& values) {
+    for (int i = 0; i < kActuatorCount; ++i) {
+      line.push_back(' ');
+      io::append_shortest(line, values(i));
+    }
+  };
+  add_vector(result.actuators.length);
+  add_vector(result.rates.length_rate);
+  add_vector(result.force_lb);
+  add_vector(result.power_in_lb_s);
+  line.append(std::string_view(violates ? " 1\n" : " 0\n"));
+  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
+    write_failed_ = true;
+  }
+  ++rows_;
+}
+
+std::string TrajectoryPlot::render(const std::string& output_path, const ActuatorLimits& limits,
+                                   const std::string& title) {
+  if (file_ == nullptr) {
+    return "the plot data file is not open";
+  }
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!closed || write_failed_) {
+    return fmt::format("cannot write the temporary file {}", path_);
+  }
+  if (rows_ == 0) {
+    return "there is nothing to plot (no rows)";
+  }
+  std::string script;
+  auto out = std::back_inserter(script);
+  fmt::format_to(out, "{}\n", gnuplot_terminal(*plot_format_of(output_path)));
+  fmt::format_to(out, "set output {}\n", gnuplot_quoted(output_path));
+  fmt::format_to(out, "data = {}\n", gnuplot_quoted(path_));
+  script +=
+      "set grid\n"
+      "set key top left box opaque font ',9'\n"
+      "set xlabel 'time t [s]'\n"
+      "set y2range [0:1]\n"
+      "unset y2tics\n"
+      "set style fill solid 1.0 noborder\n"
+      "set linetype 1 lc rgb '#1f77b4' lw 2\n"
+      "set linetype 2 lc rgb '#ff7f0e' lw 2\n"
+      "set linetype 3 lc rgb '#2ca02c' lw 2\n"
+      "set linetype 4 lc rgb '#d62728' lw 2\n"
+      "set linetype 5 lc rgb '#9467bd' lw 2\n"
+      "set linetype 6 lc rgb '#8c564b' lw 2\n"
+      "set linetype 7 lc rgb '#000000' lw 1.5 dt 2\n";
+  fmt::format_to(out, "set multiplot layout 2,2 title {} font ',12'\n",
+                 gnuplot_double_quoted(title));
+  struct Panel {
+    const char* title;
+    const char* label;
+    const char* name;
+    int first_column;
+    int quantity;
+  };
+  const Panel panels[] = {
+      {"Actuator lengths", "length L_i [in]", "L", 2,
+       static_cast<int>(TrajectoryQuantity::kLength)},
+      {"Actuator rates", "rate LD_i [in/s]", "LD", 8, static_cast<int>(TrajectoryQuantity::kRate)},
+      {"Actuator forces", "force Q_i [lb]", "Q", 14, static_cast<int>(TrajectoryQuantity::kForce)},
+      {"Actuator power", "power P_i = Q_i LD_i [in lb/s]", "P", 20,
+       static_cast<int>(TrajectoryQuantity::kPower)},
+  };
+  for (const Panel& panel : panels) {
+    fmt::format_to(out, "set title '{}'\nset ylabel '{}'\n", panel.title, panel.label);
+    // Rows outside a limit shaded behind the curves (y2 in [0, 1]), then the six curves, then
+    // the limits on this quantity as dashed lines.
+    fmt::format_to(out,
+                   "plot data using 1:26 axes x1y2 with filledcurves y1=0 fc rgb '#ffd0d0' "
+                   "title 'outside limits', for [i=1:6] data using 1:(column({}+i)) with lines "
+                   "lt i title sprintf('{}%d', i)",
+                   panel.first_column - 1, panel.name);
+    const std::array<double, 2> bounds = quantity_bounds(limits, panel.quantity);
+    for (const double bound : bounds) {
+      if (!std::isnan(bound)) {
+        fmt::memory_buffer number;
+        io::append_shortest(number, bound);
+        fmt::format_to(out, ", {} with lines lt 7 title 'limit {}'",
+                       std::string_view(number.data(), number.size()),
+                       std::string_view(number.data(), number.size()));
+      }
+    }
+    script += "\n";
+  }
+  script += "unset multiplot\nset output\n";
+  return run_gnuplot(script, output_path);
+}
+
+}  // namespace tmbs::cli

@@ -1,0 +1,449 @@
+#include "tmbs/cli/trajectory_run.hpp"
+
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <iterator>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/dynamics_plot.hpp"
+#include "tmbs/cli/trajectory_report.hpp"
+#include "tmbs/inverse_dynamics.hpp"
+#include "tmbs/io/csv_reader.hpp"
+#include "tmbs/io/numbers.hpp"
+#include "tmbs/io/output.hpp"
+#include "tmbs/sampled_motion.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+constexpr std::string_view kCommand = "trajectory";
+
+/// The input columns: the time, the pose and the optional exact rates and accelerations.
+constexpr std::array<std::string_view, 7> kSampleColumns = {"T", "EUx", "EUy", "EUz",
+                                                            "X", "Y",   "Z"};
+constexpr std::array<std::array<std::string_view, 3>, 4> kExactColumns = {{
+    {"WX", "WY", "WZ"},     // w_BP_P [rad/s]
+    {"VX", "VY", "VZ"},     // v_BPo_B [in/s]
+    {"WDX", "WDY", "WDZ"},  // wd_BP_P [rad/s^2]
+    {"AX", "AY", "AZ"},     // a_BPo_B [in/s^2]
+}};
+
+/// A sample read from a row, kept with its passed-through fields until its row is written.
+struct PendingRow {
+  std::size_t line = 0;
+  double time_s = 0.0;
+  Pose pose;
+  std::array<Eigen::Vector3d, 4> exact;  // w, V, w', A where the input gives them
+  std::string passthrough;               // the passed-through fields, back to back
+  std::vector<std::size_t> field_ends;   // where each field ends in `passthrough`
+};
+
+/// One run of the command: reads the samples, derives what the input does not give, writes
+/// the rows (or the summary) and the plot.
+class TrajectoryRun {
+ public:
+  TrajectoryRun(const TrajectoryArguments& arguments, const Platform& platform,
+                const ActuatorLimits& limits, io::OutputFormat format)
+      : arguments_(arguments),
+        platform_(platform),
+        format_(format),
+        model_{!arguments.no_gyroscopic},
+        limits_(limits),
+        summary_(limits) {}
+  ~TrajectoryRun() {
+    if (owns_file_ && file_ != nullptr) {
+      std::fclose(file_);
+    }
+  }
+  TrajectoryRun(const TrajectoryRun&) = delete;
+  TrajectoryRun& operator=(const TrajectoryRun&) = delete;
+
+  int run();
+
+ private:
+  Result<void> open();
+  Result<void> read_sample(std::span<const std::string_view> fields, PendingRow& row);
+  void write_row(const PlatformMotion& motion, const PendingRow& row, std::string_view problem);
+  void drain();
+  int finish_rows();
+
+  const TrajectoryArguments& arguments_;
+  const Platform& platform_;
+  io::OutputFormat format_;
+  DynamicsModel model_;
+  ActuatorLimits limits_;
+  TrajectorySummary summary_;
+  std::optional<PlotFormat> plot_format_;
+  TrajectoryPlot plot_;
+  std::FILE* file_ = nullptr;
+  bool owns_file_ = false;
+  std::unique_ptr<io::CsvReader> reader_;
+  std::array<std::size_t, 7> sample_columns_{};
+  std::array<std::optional<std::array<std::size_t, 3>>, 4> exact_columns_{};
+  bool all_exact_ = false;
+  std::vector<std::size_t> passthrough_columns_;
+  std::optional<MotionDifferentiator> differentiator_;
+  std::vector<PendingRow> pending_;  // a ring of one window, by sample index
+  std::unique_ptr<io::TableWriter> writer_;
+  std::size_t passthrough_count_ = 0;
+  std::vector<io::Cell> cells_;
+  std::string status_;
+  long long rows_ = 0;
+  long long failed_rows_ = 0;
+  long long outside_rows_ = 0;
+  std::size_t first_bad_line_ = 0;
+  double last_time_s_ = 0.0;
+};
+
+Result<void> TrajectoryRun::open() {
+  if (arguments_.input.empty()) {
+    return Error{"--input FILE (or - for standard input) is required"};
+  }
+  if (arguments_.input == "-") {
+    file_ = stdin;
+  } else {
+    file_ = std::fopen(arguments_.input.c_str(), "rb");
+    if (file_ == nullptr) {
+      return Error{fmt::format("cannot open the input \"{}\"", arguments_.input)};
+    }
+    owns_file_ = true;
+  }
+  reader_ = std::make_unique<io::CsvReader>(file_);
+  const io::CsvReadStatus status = reader_->next();
+  if (status == io::CsvReadStatus::kError) {
+    return Error{fmt::format("line {}: {}", reader_->line(), reader_->error())};
+  }
+  if (status == io::CsvReadStatus::kEnd) {
+    return Error{"the input has no header row (T, EUx, EUy, EUz, X, Y, Z)"};
+  }
+  const io::CsvHeader header(reader_->fields());
+  std::vector<bool> used(header.size(), false);
+  for (std::size_t k = 0; k < kSampleColumns.size(); ++k) {
+    const std::optional<std::size_t> column = header.find(kSampleColumns[k]);
+    if (!column) {
+      return Error{
+          fmt::format("the input has no column {} (it needs T [s] and the pose EUx, "
+                      "EUy, EUz [rad], X, Y, Z [in])",
+                      kSampleColumns[k])};
+    }
+    sample_columns_[k] = *column;
+    used[*column] = true;
+  }
+  all_exact_ = !arguments_.from_poses;
+  for (std::size_t g = 0; g < kExactColumns.size(); ++g) {
+    std::array<std::size_t, 3> columns{};
+    int found = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (const std::optional<std::size_t> column = header.find(kExactColumns[g][k])) {
+        columns[k] = *column;
+        ++found;
+      }
+    }
+    if (found != 0 && found != 3) {
+      return Error{
+          fmt::format("the input has only some of the columns {}, {}, {}: give all "
+                      "three or none",
+                      kExactColumns[g][0], kExactColumns[g][1], kExactColumns[g][2])};
+    }
+    if (found == 3 && !arguments_.from_poses) {
+      exact_columns_[g] = columns;
+      for (const std::size_t column : columns) {
+        used[column] = true;
+      }
+    } else {
+      all_exact_ = false;
+    }
+  }
+  std::vector<io::Column> results = result_columns();
+  std::vector<io::Column> columns;
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    if (used[c]) {
+      continue;
+    }
+    passthrough_columns_.push_back(c);
+    std::string name(io::column_name(header.title(c)));
+    for (const io::Column& result : results) {
+      if (result.name == name) {
+        name = "in_" + name;  // keep both: the input's column and the result's
+        break;
+      }
+    }
+    columns.push_back({name, std::string(io::column_unit(header.title(c))), 0});
+  }
+  passthrough_count_ = columns.size();
+  columns.insert(columns.end(), results.begin(), results.end());
+  cells_.resize(columns.size());
+  if (!arguments_.summary) {
+    writer_ = std::make_unique<io::TableWriter>(stdout, format_, std::move(columns));
+  }
+  if (!all_exact_) {
+    const DifferentiationScheme scheme = arguments_.smooth > 0
+                                             ? DifferentiationScheme::smoothing(arguments_.smooth)
+                                             : DifferentiationScheme::interpolating();
+    differentiator_.emplace(scheme);
+    if (differentiator_->scheme_error() != SampleError::kNone) {
+      return Error{fmt::format("--smooth {}: the half window must be 2 to {} samples",
+                               arguments_.smooth, kMaxHalfWindow)};
+    }
+    pending_.resize(static_cast<std::size_t>(2 * scheme.half_window + 1));
+  } else {
+    pending_.resize(1);
+  }
+  return success();
+}
+
+Result<void> TrajectoryRun::read_sample(std::span<const std::string_view> fields, PendingRow& row) {
+  const auto number = [&](std::size_t column, double& value) -> Result<void> {
+    if (column >= fields.size()) {
+      return Error{fmt::format("line {}: the row has {} fields, fewer than the header",
+                               reader_->line(), fields.size())};
+    }
+    const io::NumberParse parsed = io::parse_number(fields[column], value);
+    if (parsed != io::NumberParse::kOk) {
+      return Error{fmt::format("line {}, column {}: {}", reader_->line(), column + 1,
+                               io::describe_number_failure(parsed, fields[column]))};
+    }
+    return success();
+  };
+  row.line = reader_->line();
+  Vector6d pose;
+  if (auto parsed = number(sample_columns_[0], row.time_s); !parsed) {
+    return parsed;
+  }
+  for (int k = 0; k < 6; ++k) {
+    if (auto parsed = number(sample_columns_[static_cast<std::size_t>(k + 1)], pose(k)); !parsed) {
+      return parsed;
+    }
+  }
+  row.pose = Pose::from_vector(pose);
+  for (std::size_t g = 0; g < exact_columns_.size(); ++g) {
+    if (exact_columns_[g]) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (auto parsed = number((*exact_columns_[g])[k], row.exact[g](static_cast<int>(k)));
+            !parsed) {
+          return parsed;
+        }
+      }
+    }
+  }
+  if (rows_ > 0 || (differentiator_ && differentiator_->sample_count() > 0)) {
+    if (!(row.time_s > last_time_s_)) {
+      return Error{
+          fmt::format("line {}: the time T = {} s is not after the previous row's ({} "
+                      "s); times must increase strictly",
+                      row.line, row.time_s, last_time_s_)};
+    }
+  }
+  if (platform_.geometry.hgt + row.pose.offset.z() <= 0.0) {
+    return Error{
+        fmt::format("line {}: the pose puts the platform origin at or below the base "
+                    "plane (HGT + Z = {} in)",
+                    row.line, platform_.geometry.hgt + row.pose.offset.z())};
+  }
+  if (row.field_ends.capacity() < passthrough_columns_.size()) {
+    row.field_ends.reserve(passthrough_columns_.size());
+  }
+  row.passthrough.clear();
+  row.field_ends.clear();
+  for (const std::size_t column : passthrough_columns_) {
+    if (column < fields.size()) {
+      row.passthrough.append(fields[column]);
+    }
+    row.field_ends.push_back(row.passthrough.size());
+  }
+  last_time_s_ = row.time_s;
+  return success();
+}
+
+void TrajectoryRun::write_row(const PlatformMotion& derived, const PendingRow& row,
+                              std::string_view problem) {
+  PlatformMotion motion = derived;
+  motion.pose = row.pose;
+  Eigen::Vector3d* parts[] = {&motion.w_BP_P, &motion.v_BPo_B, &motion.wd_BP_P, &motion.a_BPo_B};
+  for (std::size_t g = 0; g < exact_columns_.size(); ++g) {
+    if (exact_columns_[g]) {
+      *parts[g] = row.exact[g];
+    }
+  }
+  const InverseDynamicsResult result =
+      inverse_dynamics(platform_.geometry, platform_.mass, model_, motion);
+  const LimitViolations violations =
+      check_limits(limits_, result.actuators.length, result.rates.length_rate,
+                   result.rates.length_accel, result.force_lb);
+  bool failed = !problem.empty() || result.status != Status::kOk;
+  if (!problem.empty()) {
+    status_ = problem;
+  } else if (result.status == Status::kSingularMatrix) {
+    status_ = fmt::format(
+        "no forces: the wrench matrix W is singular (reciprocal condition "
+        "{:.3g})",
+        result.reciprocal_condition);
+  } else if (result.status != Status::kOk) {
+    status_ = fmt::format("no forces: {}", describe(result.status));
+  } else {
+    describe_violations(violations, status_);
+  }
+  ++rows_;
+  if (failed) {
+    ++failed_rows_;
+  } else if (violations.any()) {
+    ++outside_rows_;
+  }
+  if ((failed || violations.any()) && first_bad_line_ == 0) {
+    first_bad_line_ = row.line;
+  }
+  summary_.add(row.time_s, result, violations);
+  if (plot_format_) {
+    plot_.add(row.time_s, result, failed || violations.any());
+  }
+  if (!writer_) {
+    return;
+  }
+  std::size_t c = 0;
+  std::size_t begin = 0;
+  for (const std::size_t end : row.field_ends) {
+    cells_[c++] = std::string_view(row.passthrough).substr(begin, end - begin);
+    begin = end;
+  }
+  cells_[c++] = row.time_s;
+  for (int k = 0; k < 3; ++k) {
+    cells_[c++] = row.pose.euler(k);
+  }
+  for (int k = 0; k < 3; ++k) {
+    cells_[c++] = row.pose.offset(k);
+  }
+  const auto put = [&](const Vector6d& values) {
+    for (int i = 0; i < kActuatorCount; ++i) {
+      cells_[c++] = values(i);
+    }
+  };
+  put(result.actuators.length);
+  put(result.actuators.leg_command);
+  put(result.rates.length_rate);
+  put(result.rates.length_accel);
+  put(result.force_lb);
+  put(result.power_in_lb_s);
+  cells_[c++] = std::string_view(status_);
+  writer_->write_row(cells_.data());
+}
+
+/// Writes every row the differentiator has ready.
+void TrajectoryRun::drain() {
+  DerivedSample derived;
+  while (differentiator_->has_next()) {
+    const SampleError error = differentiator_->next(derived);
+    const PendingRow& row = pending_[static_cast<std::size_t>(derived.index) % pending_.size()];
+    write_row(derived.motion, row,
+              error == SampleError::kNone ? std::string_view() : describe(error));
+  }
+}
+
+int TrajectoryRun::run() {
+  if (!arguments_.plot.empty()) {
+    plot_format_ = plot_format_of(arguments_.plot);
+    if (!plot_format_) {
+      return usage_error(kCommand,
+                         fmt::format("--plot needs a file name ending in .png or .svg (got \"{}\")",
+                                     arguments_.plot));
+    }
+    if (std::string error = plot_.open(); !error.empty()) {
+      return usage_error(kCommand, "--plot: " + error);
+    }
+  }
+  if (auto opened = open(); !opened) {
+    return usage_error(kCommand, opened.message());
+  }
+  std::string input_error;
+  for (;;) {
+    const io::CsvReadStatus status = reader_->next();
+    if (status == io::CsvReadStatus::kEnd) {
+      break;
+    }
+    if (status == io::CsvReadStatus::kError) {
+      input_error = fmt::format("line {}: {}", reader_->line(), reader_->error());
+      break;
+    }
+    const long long index = differentiator_ ? differentiator_->sample_count() : 0;
+    PendingRow& row = pending_[static_cast<std::size_t>(index) % pending_.size()];
+    if (auto read = read_sample(reader_->fields(), row); !read) {
+      input_error = read.message();
+      break;
+    }
+    if (!differentiator_) {
+      write_row(PlatformMotion::at_rest(row.pose), row, {});
+      continue;
+    }
+    if (const SampleError error = differentiator_->push(row.time_s, row.pose);
+        error != SampleError::kNone) {
+      input_error = fmt::format("line {}: {}", row.line, describe(error));
+      break;
+    }
+    drain();
+  }
+  if (differentiator_) {
+    // The rows so far are written even when the input stops with an error.
+    if (differentiator_->finish() == SampleError::kTooFewSamples && input_error.empty()) {
+      input_error = fmt::format(
+          "{} rows: rates and accelerations need 3 or more (or the "
+          "columns WX..WZ, VX..VZ, WDX..WDZ, AX..AZ)",
+          differentiator_->sample_count());
+    }
+    drain();
+  }
+  if (writer_) {
+    writer_->finish();
+  } else {
+    summary_.write(stdout, format_);
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error(kCommand, written.message());
+  }
+  if (!input_error.empty()) {
+    return usage_error(kCommand,
+                       fmt::format("input {}: {} ({} rows written before it)",
+                                   arguments_.input == "-" ? "standard input" : arguments_.input,
+                                   input_error, rows_));
+  }
+  int exit_status = failed_rows_ + outside_rows_ > 0 ? kExitSomeRowsFailed : kExitOk;
+  if (writer_ && ::isatty(STDERR_FILENO) == 1 && rows_ > 0) {
+    summary_.write(stderr, io::OutputFormat::kText);
+  }
+  if (plot_format_) {
+    const std::string title =
+        fmt::format("tmbs trajectory: {} rows from {} s to {} s, {} outside the limits", rows_,
+                    summary_.first_time(), summary_.last_time(), failed_rows_ + outside_rows_);
+    if (std::string error = plot_.render(arguments_.plot, limits_, title); !error.empty()) {
+      fmt::print(stderr, "tmbs trajectory: no plot written to {}: {}; the table was written\n",
+                 arguments_.plot, error);
+      exit_status = kExitSomeRowsFailed;
+    }
+  }
+  if (failed_rows_ + outside_rows_ > 0) {
+    fmt::print(stderr,
+               "tmbs trajectory: {} of {} rows outside the limits or without forces (the first "
+               "on line {}); see the status column\n",
+               failed_rows_ + outside_rows_, rows_, first_bad_line_);
+  }
+  return exit_status;
+}
+
+}  // namespace
+
+int run_trajectory(const TrajectoryArguments& arguments, const Platform& platform,
+                   const ActuatorLimits& limits, io::OutputFormat format) {
+  TrajectoryRun run(arguments, platform, limits, format);
+  return run.run();
+}
+
+}  // namespace tmbs::cli
