@@ -19,7 +19,8 @@
   TMBS_COMMAND(pose)                \
   TMBS_COMMAND(simulate)            \
   TMBS_COMMAND(hold)                \
-  TMBS_COMMAND(trajectory)
+  TMBS_COMMAND(trajectory)          \
+  TMBS_COMMAND(servo)
 
 namespace tmbs::cli {
 

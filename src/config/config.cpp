@@ -216,7 +216,8 @@ void read_limits(const toml::table& table, const TreeReader& reader, Platform& c
 }
 
 Platform read_config(const toml::table& root, const TreeReader& reader, JointKeys& keys) {
-  reader.check_keys(root, "", {"geometry", "mass", "limits"});
+  // [actuator] is read by `tmbs servo --actuator hydraulic`, which checks its keys.
+  reader.check_keys(root, "", {"geometry", "mass", "limits", "actuator"});
   Platform config{Geometry{}, MassProperties{}, ActuatorLimits{}};  // every field is read below
   const toml::table& geometry = reader.table(root, "", "geometry", nullptr);
   reader.check_keys(geometry, "geometry", {"hgt", "dneutral", "circles", "joints", "stroke"});
