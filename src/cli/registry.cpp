@@ -20,7 +20,9 @@
   TMBS_COMMAND(simulate)            \
   TMBS_COMMAND(hold)                \
   TMBS_COMMAND(trajectory)          \
-  TMBS_COMMAND(servo)
+  TMBS_COMMAND(servo)               \
+  TMBS_COMMAND(workspace)           \
+  TMBS_COMMAND(draw)
 
 namespace tmbs::cli {
 
