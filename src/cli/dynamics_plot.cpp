@@ -26,9 +26,9 @@ std::string gnuplot_script(const std::string& data_path, const std::string& outp
                            PlotFormat format, const std::string& title) {
   std::string script;
   auto out = std::back_inserter(script);
-  fmt::format_to(out, "{}\n", gnuplot_terminal(format));
-  fmt::format_to(out, "set output {}\n", gnuplot_quoted(output_path));
-  fmt::format_to(out, "data = {}\n", gnuplot_quoted(data_path));
+  fmt::format_to(out, "{}\n", plot_terminal(format));
+  fmt::format_to(out, "set output {}\n", plot_quoted(output_path));
+  fmt::format_to(out, "data = {}\n", plot_quoted(data_path));
   script +=
       "set grid\n"
       "set key top left box opaque font ',9'\n"
@@ -39,8 +39,7 @@ std::string gnuplot_script(const std::string& data_path, const std::string& outp
       "set linetype 4 lc rgb '#d62728' lw 2\n"
       "set linetype 5 lc rgb '#9467bd' lw 2\n"
       "set linetype 6 lc rgb '#8c564b' lw 2\n";
-  fmt::format_to(out, "set multiplot layout 2,2 title {} font ',12'\n",
-                 gnuplot_double_quoted(title));
+  fmt::format_to(out, "set multiplot layout 2,2 title {} font ',12'\n", plot_double_quoted(title));
   script +=
       "set title 'Actuator lengths'\n"
       "set ylabel 'length L_i [in]'\n"
@@ -73,18 +72,18 @@ bool write_file(const std::string& path, int fd, const std::string& text) {
 
 }  // namespace
 
-std::string temp_directory() {
+std::string plot_temp_directory() {
   const char* tmpdir = std::getenv("TMPDIR");
   return (tmpdir != nullptr && *tmpdir != '\0') ? std::string(tmpdir) : std::string("/tmp");
 }
 
-std::string make_temp_file(const std::string& stem, int& fd) {
-  std::string path = fmt::format("{}/{}-XXXXXX", temp_directory(), stem);
+std::string make_plot_temp_file(const std::string& stem, int& fd) {
+  std::string path = fmt::format("{}/{}-XXXXXX", plot_temp_directory(), stem);
   fd = ::mkstemp(path.data());
   return fd < 0 ? std::string() : path;
 }
 
-std::string gnuplot_quoted(std::string_view text) {
+std::string plot_quoted(std::string_view text) {
   std::string quoted;
   quoted.push_back('\'');
   for (const char c : text) {
@@ -100,7 +99,7 @@ std::string gnuplot_quoted(std::string_view text) {
   return quoted;
 }
 
-std::string gnuplot_double_quoted(std::string_view text) {
+std::string plot_double_quoted(std::string_view text) {
   std::string quoted;
   quoted.push_back('"');
   for (const char c : text) {
@@ -117,7 +116,7 @@ std::string gnuplot_double_quoted(std::string_view text) {
   return quoted;
 }
 
-std::string gnuplot_terminal(PlotFormat format) {
+std::string plot_terminal(PlotFormat format) {
   return format == PlotFormat::kPng
              ? "set terminal pngcairo size 1400,1000 enhanced font 'sans,11'"
              : "set terminal svg size 1400,1000 enhanced font 'sans,11' background 'white'";
@@ -175,9 +174,9 @@ PlotData::~PlotData() {
 
 std::string PlotData::open() {
   int fd = -1;
-  path_ = make_temp_file("tmbs-plot-data", fd);
+  path_ = make_plot_temp_file("tmbs-plot-data", fd);
   if (path_.empty()) {
-    return fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
+    return fmt::format("cannot create a temporary file in {}: {}", plot_temp_directory(),
                        std::strerror(errno));
   }
   file_ = ::fdopen(fd, "w");
@@ -235,18 +234,18 @@ std::string render_plot(const PlotData& data, const std::string& output_path, Pl
   if (data.rows() == 0) {
     return "there is nothing to plot (no reports)";
   }
-  return run_gnuplot(gnuplot_script(data.path(), output_path, format, title), output_path);
+  return run_plot_script(gnuplot_script(data.path(), output_path, format, title), output_path);
 }
 
-std::string run_gnuplot(const std::string& script, const std::string& output_path) {
+std::string run_plot_script(const std::string& script, const std::string& output_path) {
   const std::string gnuplot = find_on_path("gnuplot");
   if (gnuplot.empty()) {
     return "gnuplot was not found on PATH (Debian package gnuplot-nox)";
   }
   int fd = -1;
-  const std::string script_path = make_temp_file("tmbs-plot-script", fd);
+  const std::string script_path = make_plot_temp_file("tmbs-plot-script", fd);
   if (script_path.empty()) {
-    return fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
+    return fmt::format("cannot create a temporary file in {}: {}", plot_temp_directory(),
                        std::strerror(errno));
   }
   const bool written = write_file(script_path, fd, script);

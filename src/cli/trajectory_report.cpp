@@ -243,9 +243,9 @@ TrajectoryPlot::~TrajectoryPlot() {
 
 std::string TrajectoryPlot::open() {
   int fd = -1;
-  path_ = make_temp_file("tmbs-trajectory-plot", fd);
+  path_ = make_plot_temp_file("tmbs-trajectory-plot", fd);
   if (path_.empty()) {
-    return fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
+    return fmt::format("cannot create a temporary file in {}: {}", plot_temp_directory(),
                        std::strerror(errno));
   }
   file_ = ::fdopen(fd, "w");
@@ -294,9 +294,9 @@ std::string TrajectoryPlot::render(const std::string& output_path, const Actuato
   }
   std::string script;
   auto out = std::back_inserter(script);
-  fmt::format_to(out, "{}\n", gnuplot_terminal(*plot_format_of(output_path)));
-  fmt::format_to(out, "set output {}\n", gnuplot_quoted(output_path));
-  fmt::format_to(out, "data = {}\n", gnuplot_quoted(path_));
+  fmt::format_to(out, "{}\n", plot_terminal(*plot_format_of(output_path)));
+  fmt::format_to(out, "set output {}\n", plot_quoted(output_path));
+  fmt::format_to(out, "data = {}\n", plot_quoted(path_));
   script +=
       "set grid\n"
       "set key top left box opaque font ',9'\n"
@@ -311,8 +311,7 @@ std::string TrajectoryPlot::render(const std::string& output_path, const Actuato
       "set linetype 5 lc rgb '#9467bd' lw 2\n"
       "set linetype 6 lc rgb '#8c564b' lw 2\n"
       "set linetype 7 lc rgb '#000000' lw 1.5 dt 2\n";
-  fmt::format_to(out, "set multiplot layout 2,2 title {} font ',12'\n",
-                 gnuplot_double_quoted(title));
+  fmt::format_to(out, "set multiplot layout 2,2 title {} font ',12'\n", plot_double_quoted(title));
   struct Panel {
     const char* title;
     const char* label;
@@ -350,7 +349,7 @@ std::string TrajectoryPlot::render(const std::string& output_path, const Actuato
     script += "\n";
   }
   script += "unset multiplot\nset output\n";
-  return run_gnuplot(script, output_path);
+  return run_plot_script(script, output_path);
 }
 
 }  // namespace tmbs::cli

@@ -22,19 +22,19 @@ std::optional<PlotFormat> plot_format_of(std::string_view path);
 std::string find_on_path(std::string_view program);
 
 /// The directory of temporary files ($TMPDIR, else /tmp).
-std::string temp_directory();
+std::string plot_temp_directory();
 /// A new empty temporary file named after `stem`; its path (and its open descriptor in `fd`),
 /// or empty on failure.
-std::string make_temp_file(const std::string& stem, int& fd);
+std::string make_plot_temp_file(const std::string& stem, int& fd);
 /// A gnuplot single-quoted string: the only escape is '' for '.
-std::string gnuplot_quoted(std::string_view text);
+std::string plot_quoted(std::string_view text);
 /// A gnuplot double-quoted string (\\ and \" escaped), where a line break becomes \n.
-std::string gnuplot_double_quoted(std::string_view text);
+std::string plot_double_quoted(std::string_view text);
 /// The `set terminal` line of a picture format (1400 x 1000, white background).
-std::string gnuplot_terminal(PlotFormat format);
+std::string plot_terminal(PlotFormat format);
 /// Runs gnuplot on a script that writes `output_path`; an empty string, or what failed
 /// (gnuplot missing from PATH, its exit status, an empty picture).
-std::string run_gnuplot(const std::string& script, const std::string& output_path);
+std::string run_plot_script(const std::string& script, const std::string& output_path);
 
 /// The plotted columns of every report, streamed to a temporary file as the run goes.
 class PlotData {
