@@ -20,6 +20,7 @@
   TMBS_COMMAND(assemblies)          \
   TMBS_COMMAND(simulate)            \
   TMBS_COMMAND(hold)                \
+  TMBS_COMMAND(trajectory)          \
   TMBS_COMMAND(servo)               \
   TMBS_COMMAND(workspace)           \
   TMBS_COMMAND(draw)
