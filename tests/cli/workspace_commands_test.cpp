@@ -113,6 +113,38 @@ TEST(Workspace, SaysClearlyWhenNoLimitIsGivenOrTheyAreBad) {
   EXPECT_EQ(plot_alone.status, 2);
 }
 
+/// The report's TMBS (data/tmbs.toml) with a [limits] table appended.
+std::string tmbs_with_limits(const std::string& name, const std::string& limits_table) {
+  return write_file(name, read_all(std::string(TMBS_SOURCE_DIR) + "/data/tmbs.toml") +
+                              "\n[limits]\n" + limits_table);
+}
+
+TEST(Workspace, ReadsTheConfigurationsLimitsAndOptionsWinOverThem) {
+  const std::string config = tmbs_with_limits(
+      "limits.toml",
+      "min_length = 130.0\nmax_length = 190.0\nmax_speed = 10.0\nmin_force = -50000.0\n"
+      "max_force = 50000.0\n");
+  const RunResult from_options =
+      run_tmbs("workspace --stroke 130,190 --max-speed 10 --force -50000,50000 --format csv");
+  const RunResult from_config = run_tmbs("--config " + config + " workspace --format csv");
+  ASSERT_EQ(from_config.status, 0) << from_config.err;
+  // The same limits give the same data sheet, bit for bit (the same computation).
+  EXPECT_EQ(from_config.out, from_options.out);
+  // An option replaces its limit only: the speeds change, the stroke and forces stay.
+  const RunResult faster =
+      run_tmbs("--config " + config + " workspace --max-speed 20 --format csv");
+  const RunResult faster_options =
+      run_tmbs("workspace --stroke 130,190 --max-speed 20 --force -50000,50000 --format csv");
+  ASSERT_EQ(faster.status, 0) << faster.err;
+  EXPECT_EQ(faster.out, faster_options.out);
+  EXPECT_NE(faster.out, from_options.out);
+
+  const std::string one_sided = tmbs_with_limits("one-sided.toml", "max_force = 50000.0\n");
+  const RunResult refused = run_tmbs("--config " + one_sided + " workspace --format csv");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("min_force"), std::string::npos) << refused.err;
+}
+
 TEST(Workspace, SlicesAndVolumeInCsvAndTheirContourPlotAsSvg) {
   const std::string svg = (scratch_dir() + "/workspace.svg");
   const RunResult result = run_tmbs(

@@ -3,7 +3,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -34,8 +36,10 @@ std::string temp_path(const std::string& name) {
 CommandRun run_tmbs(const std::string& arguments) {
   const std::string out_path = temp_path("stdout");
   const std::string err_path = temp_path("stderr");
-  const std::string command = "'" + std::string(TMBS_EXECUTABLE) + "' " + arguments + " > '" +
-                              out_path + "' 2> '" + err_path + "'";
+  std::ostringstream command_text;  // (no chain of +: GCC 12's false -Wrestrict when inlined)
+  command_text << "'" << TMBS_EXECUTABLE << "' " << arguments << " > '" << out_path << "' 2> '"
+               << err_path << "'";
+  const std::string command = command_text.str();
   const int raw = std::system(command.c_str());
   CommandRun run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out_path), read_file(err_path)};
   std::remove(out_path.c_str());
@@ -120,6 +124,46 @@ TEST(ServoCli, BadInputIsNamed) {
   run = run_tmbs("servo --step Z,-200");  // below the base plane
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("outside the model"), std::string::npos) << run.err;
+}
+
+TEST(ServoCli, TheConfigurationsForceLimitsSaturateAsForceDoes) {
+  // A heave step that needs more than 20000 lb an actuator (the hold force alone is 15735 lb).
+  const std::string config_path = temp_path("limits.toml");
+  {
+    std::ofstream file(config_path);
+    std::string tmbs_toml = TMBS_SOURCE_DIR;
+    tmbs_toml.append("/data/tmbs.toml");
+    file << read_file(tmbs_toml) << "\n[limits]\nmin_force = 0.0\nmax_force = 20000.0\n";
+  }
+  const std::string step = "servo --step Z,1 --end-time 0.3 --interval 0.01 --format csv";
+  std::ostringstream with_config_text;
+  with_config_text << "--config '" << config_path << "' " << step;
+  const std::string with_config = with_config_text.str();
+  const std::string with_option = step + " --force 0,20000";
+  const CommandRun from_config = run_tmbs(with_config);
+  const CommandRun from_option = run_tmbs(with_option);
+  const CommandRun unlimited = run_tmbs(step);
+  std::remove(config_path.c_str());
+  ASSERT_EQ(from_config.status, 0) << from_config.err;
+  ASSERT_EQ(from_option.status, 0) << from_option.err;
+  // The same saturation either way, bit for bit; without it the forces differ.
+  EXPECT_EQ(from_config.out, from_option.out);
+  EXPECT_NE(from_config.out, unlimited.out);
+  const std::vector<std::string> lines = split(from_config.out, '\n');
+  const std::vector<std::string> header = split(lines.at(0), ',');
+  double largest = 0.0;
+  for (std::size_t row = 1; row < lines.size(); ++row) {
+    const std::vector<std::string> cells = split(lines[row], ',');
+    for (int i = 1; i <= 6; ++i) {
+      std::string name = "Q";  // (not "Q" + ...: GCC 12's false -Wrestrict)
+      name += std::to_string(i);
+      const int k = column(header, name);
+      ASSERT_GE(k, 0);
+      largest = std::max(largest, std::stod(cells.at(static_cast<std::size_t>(k))));
+    }
+  }
+  EXPECT_LE(largest, 20000.0);
+  EXPECT_EQ(largest, 20000.0);  // the step saturates (exactly at the limit: a clamp)
 }
 
 TEST(ServoCli, HydraulicExampleNeedsItsTableAndRuns) {

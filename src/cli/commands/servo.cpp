@@ -300,6 +300,12 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
     return Error{
         fmt::format("--actuator must be ideal, lag or hydraulic (got \"{}\")", a.actuator)};
   }
+  // The configuration's [limits] force bounds saturate every actuator model; --force wins.
+  if (const ActuatorLimits& configured = context.platform.limits;
+      configured.min_force || configured.max_force) {
+    p.force_min_lb = configured.min_force.value_or(p.force_min_lb);
+    p.force_max_lb = configured.max_force.value_or(p.force_max_lb);
+  }
   if (!a.force.empty()) {
     double limits[2];
     if (auto parsed = io::parse_values(a.force, "--force", std::span<double>(limits, 2)); !parsed) {

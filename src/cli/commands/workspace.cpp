@@ -72,7 +72,24 @@ Result<std::array<double, 2>> parse_pair(const std::string& text, std::string_vi
 Result<Limits> resolve_limits(const CommandContext& context, const WorkspaceOptions& options) {
   Limits limits;
   const Platform& platform = context.platform;
-  limits.stroke = platform.geometry.stroke;
+  limits.stroke = platform.geometry.stroke;  // [geometry.stroke], or [limits]' two lengths
+  // The configuration's [limits] first; each option below replaces its limit.
+  const ActuatorLimits& configured = platform.limits;
+  limits.max_speed = configured.max_speed;
+  if (configured.min_force || configured.max_force) {
+    if (!(configured.min_force && configured.max_force)) {
+      return Error{
+          "the configuration's [limits] gives only one of min_force and max_force: the force "
+          "limits need both (or --force MIN,MAX)"};
+    }
+    if (!(*configured.min_force <= 0.0 && *configured.max_force > 0.0)) {
+      return Error{fmt::format(
+          "the configuration's [limits] min_force = {} and max_force = {} lb: the workspace "
+          "needs min_force <= 0 < max_force (compression negative), or --force MIN,MAX",
+          *configured.min_force, *configured.max_force)};
+    }
+    limits.force = ForceLimits{*configured.min_force, *configured.max_force};
+  }
   if (!options.stroke.empty()) {
     const auto pair = parse_pair(options.stroke, "--stroke");
     if (!pair) {
@@ -106,7 +123,7 @@ Result<Limits> resolve_limits(const CommandContext& context, const WorkspaceOpti
   if (!limits.stroke && !limits.max_speed && !limits.force) {
     return Error{
         "no limits given: use --stroke MIN,MAX [in], --max-speed V [in/s] or --force MIN,MAX "
-        "[lb], or give the stroke in the configuration's [geometry.stroke]"};
+        "[lb], or give them in the configuration's [limits] (or the stroke in [geometry.stroke])"};
   }
   return limits;
 }
