@@ -87,7 +87,8 @@ struct LimitViolations {
   }
   /// Whether actuator `actuator` (0-based) violates limit `kind`.
   bool violates(int actuator, LimitKind kind) const {
-    return (mask[static_cast<std::size_t>(actuator)] >> static_cast<int>(kind) & 1U) != 0;
+    const unsigned bits = mask[static_cast<std::size_t>(actuator)];
+    return ((bits >> static_cast<unsigned>(kind)) & 1U) != 0;
   }
   /// Whether some actuator violates limit `kind`.
   bool violates(LimitKind kind) const {
