@@ -121,7 +121,9 @@ std::string render_bode(const sim::SweepResult& result, const std::string& outpu
     return true;
   };
   const bool written = write_all(data_fd, data) && write_all(script_fd, script);
-  const bool closed = (::close(data_fd) == 0) & (::close(script_fd) == 0);
+  const bool data_closed = ::close(data_fd) == 0;  // both closed, whatever the first gives
+  const bool script_closed = ::close(script_fd) == 0;
+  const bool closed = data_closed && script_closed;
   std::string error;
   if (!written || !closed) {
     error = "cannot write the temporary plot files";
