@@ -1,34 +1,28 @@
 #include "tmbs/cli/dynamics_plot.hpp"
 
-#include <spawn.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <iterator>
+#include <numbers>
 
 #include <fmt/format.h>
 
 #include "tmbs/io/numbers.hpp"
 
-extern char** environ;
-
 namespace tmbs::cli {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 std::string gnuplot_script(const std::string& data_path, const std::string& output_path,
                            PlotFormat format, const std::string& title) {
   std::string script;
   auto out = std::back_inserter(script);
   fmt::format_to(out, "{}\n", plot_terminal(format));
-  fmt::format_to(out, "set output {}\n", plot_quoted(output_path));
-  fmt::format_to(out, "data = {}\n", plot_quoted(data_path));
+  fmt::format_to(out, "set output {}\n", gnuplot_single_quoted(output_path));
+  fmt::format_to(out, "data = {}\n", gnuplot_single_quoted(data_path));
   script +=
       "set grid\n"
       "set key top left box opaque font ',9'\n"
@@ -60,44 +54,7 @@ std::string gnuplot_script(const std::string& data_path, const std::string& outp
   return script;
 }
 
-bool write_file(const std::string& path, int fd, const std::string& text) {
-  std::FILE* file = ::fdopen(fd, "w");
-  if (file == nullptr) {
-    ::close(fd);
-    return false;
-  }
-  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  return std::fclose(file) == 0 && written && !path.empty();
-}
-
 }  // namespace
-
-std::string plot_temp_directory() {
-  const char* tmpdir = std::getenv("TMPDIR");
-  return (tmpdir != nullptr && *tmpdir != '\0') ? std::string(tmpdir) : std::string("/tmp");
-}
-
-std::string make_plot_temp_file(const std::string& stem, int& fd) {
-  std::string path = fmt::format("{}/{}-XXXXXX", plot_temp_directory(), stem);
-  fd = ::mkstemp(path.data());
-  return fd < 0 ? std::string() : path;
-}
-
-std::string plot_quoted(std::string_view text) {
-  std::string quoted;
-  quoted.push_back('\'');
-  for (const char c : text) {
-    if (c == '\'') {
-      quoted += "''";
-    } else if (c == '\n' || c == '\r') {
-      quoted += ' ';
-    } else {
-      quoted += c;
-    }
-  }
-  quoted.push_back('\'');
-  return quoted;
-}
 
 std::string plot_double_quoted(std::string_view text) {
   std::string quoted;
@@ -123,47 +80,17 @@ std::string plot_terminal(PlotFormat format) {
 }
 
 std::optional<PlotFormat> plot_format_of(std::string_view path) {
-  const auto dot = path.rfind('.');
-  if (dot == std::string_view::npos) {
-    return std::nullopt;
-  }
-  std::string extension(path.substr(dot + 1));
-  for (char& c : extension) {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  if (extension == "png") {
+  const std::optional<PictureFormat> format = picture_format_of(path);
+  if (format == PictureFormat::kPng) {
     return PlotFormat::kPng;
   }
-  if (extension == "svg") {
+  if (format == PictureFormat::kSvg) {
     return PlotFormat::kSvg;
   }
-  return std::nullopt;
+  return std::nullopt;  // (no animation of a time history)
 }
 
-std::string find_on_path(std::string_view program) {
-  const char* path_variable = std::getenv("PATH");
-  if (path_variable == nullptr) {
-    return {};
-  }
-  std::string_view rest(path_variable);
-  while (true) {
-    const auto colon = rest.find(':');
-    const std::string_view field = rest.substr(0, colon);
-    const std::string_view directory = field.empty() ? std::string_view(".") : field;
-    const std::string candidate = fmt::format("{}/{}", directory, program);
-    struct stat info {};
-    if (::stat(candidate.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
-        ::access(candidate.c_str(), X_OK) == 0) {
-      return candidate;
-    }
-    if (colon == std::string_view::npos) {
-      return {};
-    }
-    rest.remove_prefix(colon + 1);
-  }
-}
-
-PlotData::~PlotData() {
+PlotDataFile::~PlotDataFile() {
   if (file_ != nullptr) {
     std::fclose(file_);
   }
@@ -172,13 +99,14 @@ PlotData::~PlotData() {
   }
 }
 
-std::string PlotData::open() {
-  int fd = -1;
-  path_ = make_plot_temp_file("tmbs-plot-data", fd);
-  if (path_.empty()) {
-    return fmt::format("cannot create a temporary file in {}: {}", plot_temp_directory(),
+std::string PlotDataFile::open(std::string_view stem) {
+  std::string path = fmt::format("{}/{}-XXXXXX", temp_directory(), stem);
+  const int fd = ::mkstemp(path.data());
+  if (fd < 0) {
+    return fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
                        std::strerror(errno));
   }
+  path_ = std::move(path);
   file_ = ::fdopen(fd, "w");
   if (file_ == nullptr) {
     ::close(fd);
@@ -187,8 +115,30 @@ std::string PlotData::open() {
   return {};
 }
 
-void PlotData::add(const sim::Sample& sample) {
+void PlotDataFile::write_line(std::string_view line) {
   if (file_ == nullptr) {
+    return;
+  }
+  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
+    write_failed_ = true;
+  }
+  ++rows_;
+}
+
+std::string PlotDataFile::close() {
+  if (file_ == nullptr) {
+    return "the plot data file is not open";
+  }
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!closed || write_failed_) {
+    return fmt::format("cannot write the temporary file {}", path_);
+  }
+  return {};
+}
+
+void PlotData::add(const sim::Sample& sample) {
+  if (!file_.is_open()) {
     return;
   }
   fmt::memory_buffer line;
@@ -211,22 +161,7 @@ void PlotData::add(const sim::Sample& sample) {
     add_value(report.euler(i) * kDegPerRad);
   }
   line.push_back('\n');
-  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
-    write_failed_ = true;
-  }
-  ++rows_;
-}
-
-std::string PlotData::close() {
-  if (file_ == nullptr) {
-    return "the plot data file is not open";
-  }
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!closed || write_failed_) {
-    return fmt::format("cannot write the temporary file {}", path_);
-  }
-  return {};
+  file_.write_line(std::string_view(line.data(), line.size()));
 }
 
 std::string render_plot(const PlotData& data, const std::string& output_path, PlotFormat format,
@@ -234,50 +169,9 @@ std::string render_plot(const PlotData& data, const std::string& output_path, Pl
   if (data.rows() == 0) {
     return "there is nothing to plot (no reports)";
   }
-  return run_plot_script(gnuplot_script(data.path(), output_path, format, title), output_path);
-}
-
-std::string run_plot_script(const std::string& script, const std::string& output_path) {
-  const std::string gnuplot = find_on_path("gnuplot");
-  if (gnuplot.empty()) {
-    return "gnuplot was not found on PATH (Debian package gnuplot-nox)";
-  }
-  int fd = -1;
-  const std::string script_path = make_plot_temp_file("tmbs-plot-script", fd);
-  if (script_path.empty()) {
-    return fmt::format("cannot create a temporary file in {}: {}", plot_temp_directory(),
-                       std::strerror(errno));
-  }
-  const bool written = write_file(script_path, fd, script);
-  std::string error;
-  if (!written) {
-    error = fmt::format("cannot write the temporary file {}", script_path);
-  } else {
-    std::string arg0 = "gnuplot";
-    std::string arg1 = script_path;
-    char* argv[] = {arg0.data(), arg1.data(), nullptr};
-    pid_t pid = 0;
-    const int spawned = ::posix_spawn(&pid, gnuplot.c_str(), nullptr, nullptr, argv, environ);
-    if (spawned != 0) {
-      error = fmt::format("cannot run {}: {}", gnuplot, std::strerror(spawned));
-    } else {
-      int wait_status = 0;
-      while (::waitpid(pid, &wait_status, 0) < 0 && errno == EINTR) {
-      }
-      if (!WIFEXITED(wait_status) || WEXITSTATUS(wait_status) != 0) {
-        error = fmt::format("gnuplot failed (exit status {})",
-                            WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1);
-      }
-    }
-  }
-  std::remove(script_path.c_str());
-  if (error.empty()) {
-    struct stat info {};
-    if (::stat(output_path.c_str(), &info) != 0 || info.st_size == 0) {
-      error = fmt::format("gnuplot wrote no picture to {}", output_path);
-    }
-  }
-  return error;
+  const Result<void> drawn =
+      run_gnuplot(gnuplot_script(data.path(), output_path, format, title), output_path);
+  return drawn ? std::string() : drawn.message();
 }
 
 }  // namespace tmbs::cli

@@ -13,17 +13,10 @@
 
 #include <fmt/format.h>
 
-#include "tmbs/cli/dynamics_plot.hpp"  // find_on_path
-
 extern char** environ;
 
 namespace tmbs::cli {
 namespace {
-
-std::string temp_directory() {
-  const char* tmpdir = std::getenv("TMPDIR");
-  return (tmpdir != nullptr && *tmpdir != '\0') ? std::string(tmpdir) : std::string("/tmp");
-}
 
 /// Removes a temporary file when it goes out of scope.
 struct TempFile {
@@ -79,6 +72,34 @@ std::string read_head(const std::string& path) {
 }
 
 }  // namespace
+
+std::string temp_directory() {
+  const char* tmpdir = std::getenv("TMPDIR");
+  return (tmpdir != nullptr && *tmpdir != '\0') ? std::string(tmpdir) : std::string("/tmp");
+}
+
+std::string find_on_path(std::string_view program) {
+  const char* path_variable = std::getenv("PATH");
+  if (path_variable == nullptr) {
+    return {};
+  }
+  std::string_view rest(path_variable);
+  while (true) {
+    const auto colon = rest.find(':');
+    const std::string_view field = rest.substr(0, colon);
+    const std::string_view directory = field.empty() ? std::string_view(".") : field;
+    const std::string candidate = fmt::format("{}/{}", directory, program);
+    struct stat info {};
+    if (::stat(candidate.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
+        ::access(candidate.c_str(), X_OK) == 0) {
+      return candidate;
+    }
+    if (colon == std::string_view::npos) {
+      return {};
+    }
+    rest.remove_prefix(colon + 1);
+  }
+}
 
 std::optional<PictureFormat> picture_format_of(std::string_view path) {
   const auto dot = path.rfind('.');

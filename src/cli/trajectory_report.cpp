@@ -1,11 +1,7 @@
 #include "tmbs/cli/trajectory_report.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <iterator>
 #include <limits>
 #include <string_view>
@@ -232,32 +228,8 @@ void TrajectorySummary::write(std::FILE* out, io::OutputFormat format) const {
   writer.finish();
 }
 
-TrajectoryPlot::~TrajectoryPlot() {
-  if (file_ != nullptr) {
-    std::fclose(file_);
-  }
-  if (!path_.empty()) {
-    std::remove(path_.c_str());
-  }
-}
-
-std::string TrajectoryPlot::open() {
-  int fd = -1;
-  path_ = make_plot_temp_file("tmbs-trajectory-plot", fd);
-  if (path_.empty()) {
-    return fmt::format("cannot create a temporary file in {}: {}", plot_temp_directory(),
-                       std::strerror(errno));
-  }
-  file_ = ::fdopen(fd, "w");
-  if (file_ == nullptr) {
-    ::close(fd);
-    return fmt::format("cannot write the temporary file {}", path_);
-  }
-  return {};
-}
-
 void TrajectoryPlot::add(double time_s, const InverseDynamicsResult& result, bool violates) {
-  if (file_ == nullptr) {
+  if (!file_.is_open()) {
     return;
   }
   fmt::memory_buffer line;
@@ -273,30 +245,22 @@ void TrajectoryPlot::add(double time_s, const InverseDynamicsResult& result, boo
   add_vector(result.force_lb);
   add_vector(result.power_in_lb_s);
   line.append(std::string_view(violates ? " 1\n" : " 0\n"));
-  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
-    write_failed_ = true;
-  }
-  ++rows_;
+  file_.write_line(std::string_view(line.data(), line.size()));
 }
 
 std::string TrajectoryPlot::render(const std::string& output_path, const ActuatorLimits& limits,
                                    const std::string& title) {
-  if (file_ == nullptr) {
-    return "the plot data file is not open";
+  if (std::string error = file_.close(); !error.empty()) {
+    return error;
   }
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!closed || write_failed_) {
-    return fmt::format("cannot write the temporary file {}", path_);
-  }
-  if (rows_ == 0) {
+  if (file_.rows() == 0) {
     return "there is nothing to plot (no rows)";
   }
   std::string script;
   auto out = std::back_inserter(script);
   fmt::format_to(out, "{}\n", plot_terminal(*plot_format_of(output_path)));
-  fmt::format_to(out, "set output {}\n", plot_quoted(output_path));
-  fmt::format_to(out, "data = {}\n", plot_quoted(path_));
+  fmt::format_to(out, "set output {}\n", gnuplot_single_quoted(output_path));
+  fmt::format_to(out, "data = {}\n", gnuplot_single_quoted(file_.path()));
   script +=
       "set grid\n"
       "set key top left box opaque font ',9'\n"
@@ -349,7 +313,8 @@ std::string TrajectoryPlot::render(const std::string& output_path, const Actuato
     script += "\n";
   }
   script += "unset multiplot\nset output\n";
-  return run_plot_script(script, output_path);
+  const Result<void> drawn = run_gnuplot(script, output_path);
+  return drawn ? std::string() : drawn.message();
 }
 
 }  // namespace tmbs::cli

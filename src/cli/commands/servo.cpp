@@ -9,14 +9,6 @@
 #include <string>
 #include <vector>
 
-#include <spawn.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-
 #include <fmt/format.h>
 
 #include "tmbs/cli/command_support.hpp"
@@ -63,95 +55,28 @@ struct ServoArguments {
 /// empty string, or what failed.
 std::string render_bode(const sim::SweepResult& result, const std::string& output_path,
                         PlotFormat format, const std::string& title) {
-  const std::string gnuplot = find_on_path("gnuplot");
-  if (gnuplot.empty()) {
-    return "gnuplot was not found on PATH (Debian package gnuplot-nox)";
-  }
-  const char* tmpdir = std::getenv("TMPDIR");
-  const std::string directory =
-      (tmpdir != nullptr && *tmpdir != '\0') ? std::string(tmpdir) : std::string("/tmp");
-  std::string data_path = directory + "/tmbs-bode-data-XXXXXX";
-  std::string script_path = directory + "/tmbs-bode-script-XXXXXX";
-  const int data_fd = ::mkstemp(data_path.data());
-  const int script_fd = data_fd < 0 ? -1 : ::mkstemp(script_path.data());
-  if (data_fd < 0 || script_fd < 0) {
-    if (data_fd >= 0) {
-      ::close(data_fd);
-      std::remove(data_path.c_str());
-    }
-    return fmt::format("cannot create a temporary file in {}: {}", directory, std::strerror(errno));
-  }
-  std::string data;
+  // The points inline, as a datablock: no data file to write and remove.
+  std::string script = fmt::format(
+      "set terminal {} size 1000,800 enhanced font 'sans,11'\n"
+      "set output {}\n"
+      "$bode << EOD\n",
+      format == PlotFormat::kPng ? "pngcairo" : "svg", gnuplot_single_quoted(output_path));
   for (const sim::SweepPoint& point : result.points) {
     if (point.status == Status::kOk) {
-      data += fmt::format("{} {} {}\n", point.frequency_hz, point.gain_db, point.phase_deg);
+      script += fmt::format("{} {} {}\n", point.frequency_hz, point.gain_db, point.phase_deg);
     }
   }
-  std::string quoted_title;
-  for (const char c : title) {
-    quoted_title += (c == '\'' ? std::string("''") : std::string(1, c));
-  }
-  std::string quoted_output;
-  for (const char c : output_path) {
-    quoted_output += (c == '\'' ? std::string("''") : std::string(1, c));
-  }
-  const std::string script = fmt::format(
-      "set terminal {} size 1000,800 enhanced font 'sans,11'\n"
-      "set output '{}'\n"
-      "set multiplot layout 2,1 title '{}'\n"
+  script += fmt::format(
+      "EOD\n"
+      "set multiplot layout 2,1 title {}\n"
       "set logscale x\nset grid\nset xlabel 'frequency [Hz]'\n"
-      "set ylabel 'gain [dB]'\nplot '{}' using 1:2 with linespoints notitle, -3 with lines dt 2 "
+      "set ylabel 'gain [dB]'\nplot $bode using 1:2 with linespoints notitle, -3 with lines dt 2 "
       "title '-3 dB'\n"
-      "set ylabel 'phase [deg]'\nplot '{}' using 1:3 with linespoints notitle\n"
+      "set ylabel 'phase [deg]'\nplot $bode using 1:3 with linespoints notitle\n"
       "unset multiplot\n",
-      format == PlotFormat::kPng ? "pngcairo" : "svg", quoted_output, quoted_title, data_path,
-      data_path);
-  const auto write_all = [](int fd, const std::string& text) {
-    std::size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-      if (n < 0 && errno == EINTR) {
-        continue;
-      }
-      if (n <= 0) {
-        return false;
-      }
-      done += static_cast<std::size_t>(n);
-    }
-    return true;
-  };
-  const bool written = write_all(data_fd, data) && write_all(script_fd, script);
-  const bool data_closed = ::close(data_fd) == 0;  // both closed, whatever the first gives
-  const bool script_closed = ::close(script_fd) == 0;
-  const bool closed = data_closed && script_closed;
-  std::string error;
-  if (!written || !closed) {
-    error = "cannot write the temporary plot files";
-  } else {
-    std::string arg0 = "gnuplot";
-    char* argv[] = {arg0.data(), script_path.data(), nullptr};
-    pid_t pid = 0;
-    const int spawned = ::posix_spawn(&pid, gnuplot.c_str(), nullptr, nullptr, argv, environ);
-    if (spawned != 0) {
-      error = fmt::format("cannot run {}: {}", gnuplot, std::strerror(spawned));
-    } else {
-      int wait_status = 0;
-      while (::waitpid(pid, &wait_status, 0) < 0 && errno == EINTR) {
-      }
-      if (!WIFEXITED(wait_status) || WEXITSTATUS(wait_status) != 0) {
-        error = "gnuplot failed";
-      }
-    }
-  }
-  std::remove(data_path.c_str());
-  std::remove(script_path.c_str());
-  if (error.empty()) {
-    struct stat info {};
-    if (::stat(output_path.c_str(), &info) != 0 || info.st_size == 0) {
-      error = fmt::format("gnuplot wrote no picture to {}", output_path);
-    }
-  }
-  return error;
+      gnuplot_single_quoted(title));
+  const Result<void> drawn = run_gnuplot(script, output_path);
+  return drawn ? std::string() : drawn.message();
 }
 
 /// "DOF,NUMBER[,NUMBER]": the dof's index and the numbers, or what is wrong.

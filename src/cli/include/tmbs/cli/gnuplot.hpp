@@ -17,6 +17,12 @@ enum class PictureFormat { kPng, kSvg, kGif };
 /// The format named by a file's extension (.png, .svg or .gif, any case), if any.
 std::optional<PictureFormat> picture_format_of(std::string_view path);
 
+/// The full path of an executable found on PATH, or empty.
+std::string find_on_path(std::string_view program);
+
+/// The directory of temporary files ($TMPDIR, else /tmp).
+std::string temp_directory();
+
 /// A gnuplot single-quoted string: ' doubled, line breaks as blanks.
 std::string gnuplot_single_quoted(std::string_view text);
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/limits.hpp"
@@ -62,13 +63,8 @@ class TrajectorySummary {
 /// rows outside them shaded.
 class TrajectoryPlot {
  public:
-  TrajectoryPlot() = default;
-  TrajectoryPlot(const TrajectoryPlot&) = delete;
-  TrajectoryPlot& operator=(const TrajectoryPlot&) = delete;
-  ~TrajectoryPlot();
-
   /// Creates the temporary file; an empty string, or what failed.
-  std::string open();
+  std::string open() { return file_.open("tmbs-trajectory-plot"); }
   /// Appends t, L1..L6, LD1..LD6, Q1..Q6, P1..P6 and 1 when the row violates a limit.
   void add(double time_s, const InverseDynamicsResult& result, bool violates);
   /// Draws the picture; an empty string, or what failed (gnuplot missing, its exit status).
@@ -76,10 +72,7 @@ class TrajectoryPlot {
                      const std::string& title);
 
  private:
-  std::string path_;
-  std::FILE* file_ = nullptr;
-  long long rows_ = 0;
-  bool write_failed_ = false;
+  PlotDataFile file_;
 };
 
 }  // namespace tmbs::cli
