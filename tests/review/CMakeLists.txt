@@ -6,6 +6,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 foreach(group crash output messages property readme)
   add_executable(review_${group}_test review_${group}_test.cpp)
+  target_include_directories(review_${group}_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(review_${group}_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest
                                                      GTest::gtest_main tmbs_warnings)
   target_compile_definitions(review_${group}_test PRIVATE

@@ -36,7 +36,7 @@ TEST(ReviewCrash, DeepConfigurationKeyIsRefused) {
        {key + " = 1\n", "[" + key + "]\n",
         "x = " + std::string(40000, '[') + std::string(40000, ']') + "\n"}) {
     const std::string path = write_file("deep.toml", text);
-    const RunResult run = tmbs("lengths --pose 0,0,0,0,0,0 --config '" + path + "'");
+    const RunResult run = run_tmbs("lengths --pose 0,0,0,0,0,0 --config '" + path + "'");
     EXPECT_EQ(run.status, 2) << run.err;
     EXPECT_TRUE(contains(run.err, "deep") || contains(run.err, "depth")) << run.err;
   }
@@ -52,7 +52,7 @@ TEST(ReviewNumbers, OverflowingPoseIsAFailedRowForEveryCommand) {
          {"lengths --pose " + pose, "wrench --forces 1,1,1,1,1,1 --pose " + pose,
           "wrench --weight --forces 1,1,1,1,1,1 --pose " + pose,
           "rates --rates 1,0,0,0,0,0 --pose " + pose, "jacobian --pose " + pose}) {
-      const RunResult run = tmbs(command + " -f csv");
+      const RunResult run = run_tmbs(command + " -f csv");
       EXPECT_EQ(run.status, 1) << command << "\n" << run.out << run.err;
       const Table table = parse_table(run.out);
       ASSERT_EQ(table.rows.size(), 1U) << command;
@@ -80,7 +80,7 @@ TEST(ReviewNumbers, TinyMassOrInertiaIsRefused) {
     for (const std::string& command :
          {std::string("hold"), std::string("wrench --forces 1,1,1,1,1,1 --pose 0,0,0,0,0,0"),
           std::string("jacobian --pose 0,0,0,0,0,0")}) {
-      const RunResult run = tmbs(command + " --config '" + path + "'");
+      const RunResult run = run_tmbs(command + " --config '" + path + "'");
       EXPECT_EQ(run.status, 2) << c.new_line << ": " << command << "\n" << run.out;
       EXPECT_TRUE(contains(run.err, c.key)) << run.err;
     }
@@ -90,7 +90,8 @@ TEST(ReviewNumbers, TinyMassOrInertiaIsRefused) {
 // An interval longer than the run still reports the end instant (or is refused).
 TEST(ReviewNumbers, IntervalLongerThanTheRun) {
   for (const char* interval : {"5e9", "1e300", "1.5", "1.0000000001"}) {
-    const RunResult run = tmbs(std::string("simulate -f csv --end-time 1 --interval ") + interval);
+    const RunResult run =
+        run_tmbs(std::string("simulate -f csv --end-time 1 --interval ") + interval);
     if (run.status == 2) {
       EXPECT_TRUE(contains(run.err, "--interval")) << run.err;
       continue;
@@ -107,13 +108,13 @@ TEST(ReviewNumbers, IntervalLongerThanTheRun) {
 TEST(ReviewNumbers, UnitsInCsvHeaders) {
   const std::string path =
       write_file("units.csv", "EUx [deg],EUy,EUz,X [mm],Y,Z\n90,0,0,254,0,0\n");
-  const RunResult run = tmbs("lengths -f csv --input '" + path + "'");
+  const RunResult run = run_tmbs("lengths -f csv --input '" + path + "'");
   if (run.status == 2) {
     EXPECT_TRUE(contains(run.err, "EUx [deg]") || contains(run.err, "X [mm]")) << run.err;
     return;
   }
   ASSERT_EQ(run.status, 0) << run.err;
-  const RunResult expected = tmbs("lengths -f csv --pose 1.5707963267948966,0,0,10,0,0");
+  const RunResult expected = run_tmbs("lengths -f csv --pose 1.5707963267948966,0,0,10,0,0");
   const Table got = parse_table(run.out);
   const Table want = parse_table(expected.out);
   ASSERT_EQ(got.rows.size(), 1U);
@@ -124,7 +125,7 @@ TEST(ReviewNumbers, UnitsInCsvHeaders) {
               std::stod(want.rows[0][static_cast<std::size_t>(column(want, "L1"))]), 1e-9);
   // An unknown unit is refused whatever happens to the known ones.
   const std::string odd = write_file("odd.csv", "EUx,EUy,EUz,X [furlong],Y,Z\n0,0,0,1,0,0\n");
-  const RunResult refused = tmbs("lengths -f csv --input '" + odd + "'");
+  const RunResult refused = run_tmbs("lengths -f csv --input '" + odd + "'");
   EXPECT_EQ(refused.status, 2);
   EXPECT_TRUE(contains(refused.err, "X [furlong]")) << refused.err;
 }
@@ -136,7 +137,7 @@ TEST(ReviewNumbers, NearDegenerateGeometryIsRefused) {
       config_with("platform_start_angle_deg = -60.0", "platform_start_angle_deg = 29.99999999"));
   for (const std::string& command : {std::string("lengths --pose 0,0,0,0,0,0"), std::string("hold"),
                                      std::string("pose --lengths 160,160,160,160,160,160")}) {
-    const RunResult run = tmbs(command + " --config '" + path + "'");
+    const RunResult run = run_tmbs(command + " --config '" + path + "'");
     EXPECT_EQ(run.status, 2) << command << "\n" << run.out;
     EXPECT_TRUE(contains(run.err, "condition")) << run.err;
   }

@@ -17,14 +17,14 @@ TEST(ReviewMessages, CsvByteOrderMarkIsSkipped) {
   const std::string path = write_file("bom.csv",
                                       "\xEF\xBB\xBF"
                                       "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n");
-  const RunResult run = tmbs("lengths -f csv --input '" + path + "'");
+  const RunResult run = run_tmbs("lengths -f csv --input '" + path + "'");
   EXPECT_EQ(run.status, 0) << run.err;
 }
 
 TEST(ReviewMessages, MissingColumnsAreNamed) {
   const std::string path = write_file("q1.csv", "Q1\n5\n");
   const RunResult run =
-      tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1,1,1,1,1,1 --input '" + path + "'");
+      run_tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1,1,1,1,1,1 --input '" + path + "'");
   EXPECT_EQ(run.status, 2);
   EXPECT_FALSE(contains(run.err, "Q1,Q2,Q3,Q4,Q5,Q6")) << run.err;
   EXPECT_TRUE(contains(run.err, "Q1")) << run.err;
@@ -37,38 +37,38 @@ TEST(ReviewMessages, UnclosedQuoteIsNamed) {
     text += "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
   }
   const std::string path = write_file("quote.csv", text);
-  const RunResult run = tmbs("lengths -f csv --input '" + path + "'");
+  const RunResult run = run_tmbs("lengths -f csv --input '" + path + "'");
   EXPECT_EQ(run.status, 2);
   EXPECT_TRUE(contains(run.err, "quote")) << run.err;
   EXPECT_FALSE(contains(run.err, "longer")) << run.err;
 }
 
 TEST(ReviewMessages, DISABLED_UnderflowHasTheMenusWording) {
-  const RunResult run = tmbs("lengths --pose 1e-400,0,0,0,0,0");
+  const RunResult run = run_tmbs("lengths --pose 1e-400,0,0,0,0,0");
   EXPECT_EQ(run.status, 2);
   EXPECT_TRUE(contains(run.err, "within double precision range")) << run.err;
 }
 
 TEST(ReviewMessages, ControlBytesAreEscaped) {
-  const RunResult run = tmbs("lengths --pose \"$(printf 'a\\033[2Jb')\"");
+  const RunResult run = run_tmbs("lengths --pose \"$(printf 'a\\033[2Jb')\"");
   EXPECT_EQ(run.status, 2);
   EXPECT_FALSE(contains(run.err, "\033")) << run.err;
   const std::string path =
       write_file("nul.csv", std::string("EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,\0x\n", 33));
-  const RunResult nul = tmbs("lengths -f csv --input '" + path + "'");
+  const RunResult nul = run_tmbs("lengths -f csv --input '" + path + "'");
   EXPECT_EQ(nul.status, 2);
   EXPECT_EQ(nul.err.find('\0'), std::string::npos) << nul.err;
 }
 
 TEST(ReviewMessages, OneRowIsSingular) {
   const std::string path = write_file("one.csv", "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n0,0,0,x,0,0\n");
-  const RunResult run = tmbs("lengths -f csv --input '" + path + "'");
+  const RunResult run = run_tmbs("lengths -f csv --input '" + path + "'");
   EXPECT_EQ(run.status, 2);
   EXPECT_FALSE(contains(run.err, "1 rows")) << run.err;
 }
 
 TEST(ReviewMessages, HoldAtAnOverflowingPoseHasNoNan) {
-  const RunResult run = tmbs("hold --pose 0,0,0,1e100,0,0");
+  const RunResult run = run_tmbs("hold --pose 0,0,0,1e100,0,0");
   EXPECT_NE(run.status, 0);
   EXPECT_FALSE(contains(run.err, "nan")) << run.err;
   EXPECT_FALSE(contains(run.out, "nan")) << run.out;
@@ -104,13 +104,13 @@ TEST(ReviewConsistency, ChainedCommandsDoNotRepeatColumnNames) {
 TEST(ReviewConsistency, DISABLED_ColumnsOptionOnEveryCommand) {
   for (const std::string& command : {std::string("lengths --pose 0,0,0,0,0,0"), std::string("hold"),
                                      std::string("simulate --end-time 0.1")}) {
-    const RunResult run = tmbs(command + " -f csv --columns L1,L2");
+    const RunResult run = run_tmbs(command + " -f csv --columns L1,L2");
     ASSERT_EQ(run.status, 0) << command << ": " << run.err;
     const Table table = parse_table(run.out);
     ASSERT_FALSE(table.header.empty());
     EXPECT_EQ(table.header.size(), 2U) << command << ": " << run.out;
   }
-  const RunResult bad = tmbs("lengths --pose 0,0,0,0,0,0 --columns L9");
+  const RunResult bad = run_tmbs("lengths --pose 0,0,0,0,0,0 --columns L9");
   EXPECT_EQ(bad.status, 2);
   EXPECT_TRUE(contains(bad.err, "L9")) << bad.err;
 }
@@ -119,7 +119,7 @@ TEST(ReviewConsistency, DISABLED_ColumnsOptionOnEveryCommand) {
 TEST(ReviewConsistency, JsonEscapesNonUtf8PassThrough) {
   const std::string path =
       write_file("latin1.csv", "EUx,EUy,EUz,X,Y,Z,label\n0,0,0,0,0,0,caf\xE9\n");
-  const RunResult run = tmbs("lengths -f json --input '" + path + "'");
+  const RunResult run = run_tmbs("lengths -f json --input '" + path + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
 }
@@ -127,9 +127,9 @@ TEST(ReviewConsistency, JsonEscapesNonUtf8PassThrough) {
 // The plot: an empty one is refused, --plot '' is refused, the table survives a bad TMPDIR.
 TEST(ReviewConsistency, DISABLED_PlotEdges) {
   const std::string png = scratch() + "/plot.png";
-  const RunResult empty = tmbs("simulate -f csv --end-time 0 --plot '" + png + "'");
+  const RunResult empty = run_tmbs("simulate -f csv --end-time 0 --plot '" + png + "'");
   EXPECT_EQ(empty.status, 2) << empty.err;
-  const RunResult no_name = tmbs("simulate -f csv --end-time 0.1 --plot ''");
+  const RunResult no_name = run_tmbs("simulate -f csv --end-time 0.1 --plot ''");
   EXPECT_EQ(no_name.status, 2) << no_name.err;
   const RunResult bad_tmp =
       run_shell("TMPDIR=/nonexistent/dir tmbs simulate -f csv --end-time 0.1 --plot '" + png + "'");
@@ -138,45 +138,45 @@ TEST(ReviewConsistency, DISABLED_PlotEdges) {
 
 // Option values accept the menu's number syntax: r*c repeats and D exponents.
 TEST(ReviewConsistency, DISABLED_OptionValuesTakeTheMenusNumberSyntax) {
-  const RunResult repeated = tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces '6*1000'");
+  const RunResult repeated = run_tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces '6*1000'");
   const RunResult plain =
-      tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1000,1000,1000,1000,1000,1000");
+      run_tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1000,1000,1000,1000,1000,1000");
   EXPECT_EQ(repeated.status, 0) << repeated.err;
   EXPECT_EQ(repeated.out, plain.out);
-  const RunResult d_exponent = tmbs("lengths -f csv --pose 0,0,0,1.5D0,0,0");
-  const RunResult e_exponent = tmbs("lengths -f csv --pose 0,0,0,1.5E0,0,0");
+  const RunResult d_exponent = run_tmbs("lengths -f csv --pose 0,0,0,1.5D0,0,0");
+  const RunResult e_exponent = run_tmbs("lengths -f csv --pose 0,0,0,1.5E0,0,0");
   EXPECT_EQ(d_exponent.status, 0) << d_exponent.err;
   EXPECT_EQ(d_exponent.out, e_exponent.out);
 }
 
 // hold at a pose below the base is a failed row (status 1), as lengths makes it.
 TEST(ReviewConsistency, HoldBelowTheBaseIsAFailedRow) {
-  const RunResult run = tmbs("hold -f csv --pose 0,0,0,0,0,-200");
+  const RunResult run = run_tmbs("hold -f csv --pose 0,0,0,0,0,-200");
   EXPECT_EQ(run.status, 1) << run.err;
-  EXPECT_EQ(tmbs("lengths -f csv --pose 0,0,0,0,0,-200").status != 2, true);
+  EXPECT_EQ(run_tmbs("lengths -f csv --pose 0,0,0,0,0,-200").status != 2, true);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Command-line conventions
 
 TEST(ReviewConventions, DISABLED_UnknownCommandSuggestsTheNearestOne) {
-  const RunResult run = tmbs("lenghts");
+  const RunResult run = run_tmbs("lenghts");
   EXPECT_EQ(run.status, 2);
   EXPECT_TRUE(contains(run.err, "tmbs: unknown command \"lenghts\"; did you mean \"lengths\"?"))
       << run.err;
 }
 
 TEST(ReviewConventions, DISABLED_HelpCommand) {
-  const RunResult run = tmbs("help lengths");
+  const RunResult run = run_tmbs("help lengths");
   EXPECT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(run.out, tmbs("lengths --help").out);
-  EXPECT_EQ(tmbs("help").status, 0);
+  EXPECT_EQ(run.out, run_tmbs("lengths --help").out);
+  EXPECT_EQ(run_tmbs("help").status, 0);
 }
 
 TEST(ReviewConventions, DISABLED_ConfigTwiceIsRefused) {
   const std::string path = write_file("plain.toml", default_config());
   const RunResult run =
-      tmbs("--config '" + path + "' lengths --pose 0,0,0,0,0,0 --config '" + path + "'");
+      run_tmbs("--config '" + path + "' lengths --pose 0,0,0,0,0,0 --config '" + path + "'");
   EXPECT_EQ(run.status, 2);
   EXPECT_TRUE(contains(run.err, "--config")) << run.err;
 }
@@ -186,7 +186,7 @@ TEST(ReviewConventions, EmptyOptionValuesAreRefused) {
        {std::string("pose --lengths 160,160,160,160,160,160 --tolerance ''"),
         std::string("lengths --pose ''"), std::string("simulate --forces ''"),
         std::string("hold --pose ''")}) {
-    const RunResult run = tmbs(command);
+    const RunResult run = run_tmbs(command);
     EXPECT_EQ(run.status, 2) << command;
   }
 }
@@ -194,19 +194,19 @@ TEST(ReviewConventions, EmptyOptionValuesAreRefused) {
 TEST(ReviewConventions, DISABLED_EveryHelpEndsWithAnExample) {
   for (const char* command :
        {"lengths", "wrench", "rates", "jacobian", "pose", "simulate", "hold", "menu"}) {
-    const RunResult run = tmbs(command + std::string(" --help"));
+    const RunResult run = run_tmbs(command + std::string(" --help"));
     EXPECT_EQ(run.status, 0);
     EXPECT_TRUE(contains(run.out, "Example")) << command;
   }
 }
 
 TEST(ReviewConventions, DISABLED_ShortOptionsOnSimulateAndHold) {
-  EXPECT_EQ(tmbs("hold -f csv -p 0,0,0,0,0,1").status, 0);
-  EXPECT_EQ(tmbs("simulate -f csv --end-time 0.1 -p 0,0,0,0,0,1 -q 1,1,1,1,1,1").status, 0);
-  const RunResult help = tmbs("lengths --help");
+  EXPECT_EQ(run_tmbs("hold -f csv -p 0,0,0,0,0,1").status, 0);
+  EXPECT_EQ(run_tmbs("simulate -f csv --end-time 0.1 -p 0,0,0,0,0,1 -q 1,1,1,1,1,1").status, 0);
+  const RunResult help = run_tmbs("lengths --help");
   EXPECT_TRUE(contains(help.out, "text,csv,json") || contains(help.out, "{auto,text,csv,json}"))
       << help.out;
-  EXPECT_TRUE(contains(tmbs("simulate --help").out, "{auto,text,csv,json}"));
+  EXPECT_TRUE(contains(run_tmbs("simulate --help").out, "{auto,text,csv,json}"));
 }
 
 }  // namespace

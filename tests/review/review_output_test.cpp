@@ -57,7 +57,7 @@ TEST(ReviewOutput, FailedRowsPassThroughAPipeline) {
 
 // simulate flushes its output at least once a second: a run killed after 3 s has written rows.
 TEST(ReviewOutput, SimulateFlushesWhileRunning) {
-  const RunResult hold = tmbs("hold -f csv");
+  const RunResult hold = run_tmbs("hold -f csv");
   const Table forces = parse_table(hold.out);
   ASSERT_EQ(forces.rows.size(), 1U);
   std::string q;

@@ -42,11 +42,11 @@ TEST(ReviewProperty, NoOkRowHasANonFiniteNumber) {
   }
   const std::string path = write_file("random.csv", poses);
   for (const char* command : {"lengths", "wrench", "wrench --weight", "rates", "jacobian"}) {
-    const RunResult run = tmbs(command + std::string(" -f csv --input '") + path + "'");
+    const RunResult run = run_tmbs(command + std::string(" -f csv --input '") + path + "'");
     EXPECT_NE(run.status, 2) << command << ": " << run.err;
     expect_ok_rows_finite(run.out, command);
     // JSON writes a non-finite number as null.
-    const RunResult json = tmbs(command + std::string(" -f json --input '") + path + "'");
+    const RunResult json = run_tmbs(command + std::string(" -f json --input '") + path + "'");
     ASSERT_TRUE(nlohmann::json::accept(json.out)) << command;
     for (const auto& row : nlohmann::json::parse(json.out)) {
       if (row.value("status", std::string()) != "ok") {
@@ -65,7 +65,7 @@ TEST(ReviewProperty, NoOkRowHasANonFiniteNumber) {
     for (const std::string& command :
          {"hold -f csv --config '" + config + "'",
           "simulate -f csv --end-time 0.05 --config '" + config + "'"}) {
-      const RunResult run = tmbs(command);
+      const RunResult run = run_tmbs(command);
       if (run.status != 2) {
         for (const std::string& field : split(run.out, ',')) {
           EXPECT_FALSE(is_non_finite_text(field)) << line << ": " << command;

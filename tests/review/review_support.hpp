@@ -21,36 +21,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run_tmbs.hpp"
+
 namespace review {
 
-struct RunResult {
-  int status = -1;  // the exit status, 128 + N for signal N, -1 when it did not end normally
-  std::string out;
-  std::string err;
-};
+using tmbs::testing::read_file;
+using tmbs::testing::RunResult;
+using tmbs::testing::write_file;
 
-inline const std::string& scratch() {
-  static const std::string dir = [] {
-    char name[] = "/tmp/tmbs-review-test-XXXXXX";
-    return std::string(::mkdtemp(name) != nullptr ? name : "/tmp");
-  }();
-  return dir;
-}
-
-inline std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = scratch() + "/" + name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
-
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-inline const std::string kTmbs = std::string("'") + TMBS_EXECUTABLE + "'";
+/// The scratch folder of this test process (run_tmbs.hpp's).
+inline std::string scratch() { return tmbs::testing::scratch_dir(); }
 
 /// Runs a shell command line in which `tmbs` names the built executable; standard output and
 /// standard error go to files unless the line redirects them itself (inside the subshell).
@@ -59,27 +39,17 @@ inline RunResult run_shell(const std::string& line, const std::string& input = "
   for (std::size_t at = 0; at < line.size();) {
     if (line.compare(at, 5, "tmbs ") == 0 &&
         (at == 0 || line[at - 1] == ' ' || line[at - 1] == '(' || line[at - 1] == '|')) {
-      expanded += kTmbs + " ";
+      expanded += "{tmbs} ";  // run_tmbs.hpp's name of the built executable
       at += 5;
     } else {
       expanded += line[at++];
     }
   }
-  const std::string in = write_file("stdin.txt", input);
-  const std::string out = scratch() + "/stdout.txt";
-  const std::string err = scratch() + "/stderr.txt";
-  const std::string command =
-      "( " + expanded + " ) < '" + in + "' > '" + out + "' 2> '" + err + "'";
-  const int raw = std::system(command.c_str());
-  RunResult result;
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  result.out = read_file(out);
-  result.err = read_file(err);
-  return result;
+  return tmbs::testing::run_shell(expanded, input);
 }
 
 /// Runs `tmbs <arguments>`.
-inline RunResult tmbs(const std::string& arguments, const std::string& input = "") {
+inline RunResult run_tmbs(const std::string& arguments, const std::string& input = "") {
   return run_shell("tmbs " + arguments, input);
 }
 

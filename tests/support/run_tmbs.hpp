@@ -7,9 +7,11 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 namespace tmbs::testing {
 
@@ -21,10 +23,20 @@ struct RunResult {
 };
 
 /// A scratch folder for the files of one test process (in static storage without a
-/// destructor, so that it outlives every other static object).
+/// destructor, so that it outlives every other static object), removed with its files when
+/// the process exits.
 inline const char* scratch_dir_path() {
   static char dir[] = "/tmp/tmbs-cli-test-XXXXXX";
-  static const bool made = ::mkdtemp(dir) != nullptr;
+  static const bool made = [] {
+    if (::mkdtemp(dir) == nullptr) {
+      return false;
+    }
+    std::atexit([] {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir, ignored);
+    });
+    return true;
+  }();
   return made ? dir : "/tmp";
 }
 inline std::string scratch_dir() { return scratch_dir_path(); }

@@ -1,12 +1,8 @@
 // `tmbs servo` run as a user runs it: command forms, columns, messages, exit statuses.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -14,38 +10,16 @@
 
 #include <gtest/gtest.h>
 
+#include "run_tmbs.hpp"
+
 namespace {
 
-struct CommandRun {
-  int status;
-  std::string out;
-  std::string err;
-};
+using CommandRun = tmbs::testing::RunResult;
+using tmbs::testing::read_file;
+using tmbs::testing::run_tmbs;
 
-std::string read_file(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-std::string temp_path(const std::string& name) {
-  return ::testing::TempDir() + "tmbs-servo-cli-" + std::to_string(::getpid()) + "-" + name;
-}
-
-CommandRun run_tmbs(const std::string& arguments) {
-  const std::string out_path = temp_path("stdout");
-  const std::string err_path = temp_path("stderr");
-  std::ostringstream command_text;  // (no chain of +: GCC 12's false -Wrestrict when inlined)
-  command_text << "'" << TMBS_EXECUTABLE << "' " << arguments << " > '" << out_path << "' 2> '"
-               << err_path << "'";
-  const std::string command = command_text.str();
-  const int raw = std::system(command.c_str());
-  CommandRun run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out_path), read_file(err_path)};
-  std::remove(out_path.c_str());
-  std::remove(err_path.c_str());
-  return run;
-}
+/// A path in this test process's scratch folder.
+std::string temp_path(const std::string& name) { return tmbs::testing::scratch_dir() + "/" + name; }
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> fields;
