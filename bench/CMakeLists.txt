@@ -5,5 +5,6 @@ file(GLOB TMBS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_ben
 add_executable(tmbs_bench ${TMBS_BENCH_SOURCES} allocation_counter.cpp)
 target_link_libraries(tmbs_bench PRIVATE tmbs::core tmbs::sim fmt::fmt benchmark::benchmark benchmark::benchmark_main
                                          tmbs_warnings)
+target_include_directories(tmbs_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(tmbs_bench PRIVATE TMBS_EXECUTABLE="$<TARGET_FILE:tmbs>")
 add_dependencies(tmbs_bench tmbs)

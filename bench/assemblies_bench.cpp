@@ -7,25 +7,14 @@
 #include <cstdint>
 
 #include "allocation_counter.hpp"
+#include "dietmaier.hpp"
 #include "fixtures.hpp"
 #include "tmbs/assemblies.hpp"
 
 namespace tmbs::bench {
 namespace {
 
-/// Dietmaier's (1998) geometry and lengths, all 40 modes real (data/dietmaier.toml).
-Geometry dietmaier_geometry() {
-  Geometry geometry;
-  geometry.p_BoBi_B << 0, 1.107915, 0.549094, 0.735077, 0.514188, 0.590473,  //
-      0, 0, 0.756063, -0.223935, -0.526063, 0.094733,                        //
-      0, 0, 0, 0.525991, -0.368418, -0.205018;
-  geometry.p_PoPi_P << 0, 0.542805, 0.956919, 0.665885, 0.478359, -0.137087,  //
-      0, 0, -0.528915, -0.353482, 1.158742, -0.235121,                        //
-      0, 0, 0, 1.402538, 0.107672, 0.353913;
-  geometry.hgt = 1.0;
-  geometry.dneutral = 1.0;
-  return geometry;
-}
+using testing::dietmaier_geometry;  // data/dietmaier.toml, all 40 modes real
 
 /// Reports modes, path failures and allocations per set of lengths.
 void report(benchmark::State& state, std::uint64_t allocations, double modes, double failures) {
@@ -56,8 +45,7 @@ BENCHMARK(BM_Assemblies_Tmbs)->Unit(benchmark::kMillisecond);
 
 void BM_Assemblies_Dietmaier(benchmark::State& state) {
   const AssemblySolver solver(dietmaier_geometry());
-  Vector6d length;
-  length << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
+  const Vector6d length = testing::dietmaier_lengths();
   double modes = 0.0;
   double failures = 0.0;
   const std::uint64_t start = allocation_count();

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "dietmaier.hpp"
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
 #include "tmbs/config/config.hpp"
@@ -20,27 +21,8 @@
 namespace tmbs {
 namespace {
 
-/// Dietmaier's (1998) geometry with 40 real assembly modes: base X_i and platform x_i as
-/// columns, with tmbs's p_BoBi_B = X_i and p_PoPi_P = x_i, so that his leg R x_i + t - X_i is
-/// tmbs's l_BiPi_B with p_BoPo_B = t = (X, Y, HGT + Z).
-Geometry dietmaier_geometry() {
-  Geometry geometry;
-  geometry.p_BoBi_B << 0, 1.107915, 0.549094, 0.735077, 0.514188, 0.590473,  //
-      0, 0, 0.756063, -0.223935, -0.526063, 0.094733,                        //
-      0, 0, 0, 0.525991, -0.368418, -0.205018;
-  geometry.p_PoPi_P << 0, 0.542805, 0.956919, 0.665885, 0.478359, -0.137087,  //
-      0, 0, -0.528915, -0.353482, 1.158742, -0.235121,                        //
-      0, 0, 0, 1.402538, 0.107672, 0.353913;
-  geometry.hgt = 1.0;
-  geometry.dneutral = 1.0;
-  return geometry;
-}
-
-Vector6d dietmaier_lengths() {
-  Vector6d length;
-  length << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
-  return length;
-}
+using testing::dietmaier_geometry;
+using testing::dietmaier_lengths;
 
 /// Whether a pose is among the modes: rotation and origin within the tolerances.
 bool among_modes(const Geometry& geometry, const AssemblyModes& modes, const Eigen::Matrix3d& R,
@@ -109,12 +91,8 @@ TEST(Assemblies, DietmaierHasFortyRealModes) {
   // The published mode, given to 15 digits; its lengths are rounded to 6, so it agrees with
   // the exact root of the rounded lengths to ~1e-6 / cond: 1e-9 is what the issue asks and
   // what the 15-digit data supports.
-  const Eigen::Vector3d t(0.955868038233880, -0.046995628998516, -0.290013283037649);
-  Eigen::Matrix3d R;
-  R << -0.040450357031281, -0.932229494397471, 0.359599691867884,  //
-      0.983337493748685, 0.026695523074364, 0.179818582009314,     //
-      -0.177231887661606, 0.360881585597300, 0.915616371179918;
-  EXPECT_TRUE(among_modes(geometry, modes, R, t, 1e-9, 1e-9));
+  EXPECT_TRUE(among_modes(geometry, modes, testing::dietmaier_published_R_BP(),
+                          testing::dietmaier_published_p_BoPo_B(), 1e-9, 1e-9));
 }
 
 TEST(Assemblies, DietmaierFileIsTheGeometryOfThePaper) {
@@ -127,14 +105,9 @@ TEST(Assemblies, DietmaierFileIsTheGeometryOfThePaper) {
   EXPECT_EQ(geometry.hgt, 1.0);
   // Dietmaier's leg R x_i + t - X_i with the published mode (R, t) is tmbs's leg at the pose
   // (Euler angles of R, t - (0, 0, HGT)): its lengths are the published ones (6 decimals).
-  Eigen::Matrix3d R;
-  R << -0.040450357031281, -0.932229494397471, 0.359599691867884,  //
-      0.983337493748685, 0.026695523074364, 0.179818582009314,     //
-      -0.177231887661606, 0.360881585597300, 0.915616371179918;
   Pose pose;
-  pose.euler = canonical_euler_angles(R);
-  pose.offset = Eigen::Vector3d(0.955868038233880, -0.046995628998516, -0.290013283037649) -
-                Eigen::Vector3d(0.0, 0.0, geometry.hgt);
+  pose.euler = canonical_euler_angles(testing::dietmaier_published_R_BP());
+  pose.offset = testing::dietmaier_published_p_BoPo_B() - Eigen::Vector3d(0.0, 0.0, geometry.hgt);
   // Lengths published to 6 decimals: half a unit of the 6th.
   EXPECT_EIGEN_NEAR(actuator_lengths(geometry, pose), dietmaier_lengths(), 5e-7);
 }

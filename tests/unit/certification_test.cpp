@@ -9,6 +9,7 @@
 
 #include <limits>
 
+#include "dietmaier.hpp"
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
@@ -113,23 +114,11 @@ TEST(Certification, RefusesNonSolutionsAndBadInput) {
 
 TEST(Certification, CertifiesDietmaiersPoseOnANonPlanarGeometry) {
   // Dietmaier (1998): a geometry with 40 real assembly modes; one of them, given to 15 digits.
-  Geometry geometry;
-  geometry.p_BoBi_B << 0, 1.107915, 0.549094, 0.735077, 0.514188, 0.590473,  //
-      0, 0, 0.756063, -0.223935, -0.526063, 0.094733,                        //
-      0, 0, 0, 0.525991, -0.368418, -0.205018;
-  geometry.p_PoPi_P << 0, 0.542805, 0.956919, 0.665885, 0.478359, -0.137087,  //
-      0, 0, -0.528915, -0.353482, 1.158742, -0.235121,                        //
-      0, 0, 0, 1.402538, 0.107672, 0.353913;
-  geometry.hgt = 0.0;
-  geometry.dneutral = 1.0;
-  const Vector6d length =
-      (Vector6d() << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071).finished();
-  Eigen::Matrix3d R;
-  R << -0.040450357031281, -0.932229494397471, 0.359599691867884,  //
-      0.983337493748685, 0.026695523074364, 0.179818582009314,     //
-      -0.177231887661606, 0.360881585597300, 0.915616371179918;
-  const Eigen::Vector3d t(0.955868038233880, -0.046995628998516, -0.290013283037649);
-  const Pose pose{euler_from_rotation(R), t};
+  const Geometry geometry = testing::dietmaier_geometry();
+  const Vector6d length = testing::dietmaier_lengths();
+  const Pose pose{
+      euler_from_rotation(testing::dietmaier_published_R_BP()),
+      testing::dietmaier_published_p_BoPo_B() - Eigen::Vector3d(0.0, 0.0, geometry.hgt)};
   // The published pose gives the published lengths to their 6 decimals.
   EXPECT_EIGEN_NEAR(actuator_lengths(geometry, pose), length, 1e-6);
   const Certificate certificate = certify_pose(geometry, length, pose);
