@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 #include <boost/numeric/odeint.hpp>
 
+#include "report_instants.hpp"
+
 namespace tmbs::sim {
 namespace {
 
@@ -75,38 +77,6 @@ class ClosedLoop {
   const ServoController& controller_;
   bool constant_;
   LengthCommand constant_command_;
-};
-
-/// The report instants 0, CINT, 2 CINT, ..., and the end time when it is not one of them
-/// (as simulate: an end time within 1e-9 CINT of a multiple is that multiple; for CINT = 1/N
-/// instant k is k / N).
-class Instants {
- public:
-  Instants(double interval, double end) : interval_(interval), end_(end) {
-    const double ratio = end_ / interval_;
-    const double nearest = std::round(ratio);
-    const bool on_grid = std::abs(ratio - nearest) <= 1e-9 * std::max(1.0, ratio);
-    count_ = on_grid ? static_cast<long long>(nearest) + 1
-                     : static_cast<long long>(std::floor(ratio)) + 2;
-    const double per_second = std::round(1.0 / interval_);
-    if (per_second >= 1.0 && std::abs(1.0 / interval_ - per_second) <= 1e-12 * per_second) {
-      per_second_ = per_second;
-    }
-  }
-  long long count() const { return count_; }
-  double at(long long k) const {
-    if (k == count_ - 1) {
-      return end_;
-    }
-    return per_second_ > 0.0 ? static_cast<double>(k) / per_second_
-                             : static_cast<double>(k) * interval_;
-  }
-
- private:
-  double interval_;
-  double end_;
-  double per_second_ = 0.0;
-  long long count_ = 1;
 };
 
 std::string check_positive(double value, const char* name) {
@@ -293,7 +263,7 @@ SimulationResult run_servo(const Platform& config, const ServoOptions& options,
     return result;
   }
   const ClosedLoop loop(config, options, controller);
-  const Instants instants(options.communication_interval_s, options.end_time_s);
+  const ReportInstants instants(options.communication_interval_s, options.end_time_s);
 
   ServoSample sample{};
   const auto report = [&](double t, const State& x) {

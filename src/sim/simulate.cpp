@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <boost/numeric/odeint.hpp>
 
+#include "report_instants.hpp"
+
 namespace tmbs::sim {
 namespace {
 
@@ -41,44 +43,6 @@ class EquationsOfMotion {
  private:
   const Platform& config_;
   const SimulationOptions& options_;
-};
-
-/// The report instants 0, CINT, 2 CINT, ..., and the end time when it is not one of them.
-class ReportInstants {
- public:
-  explicit ReportInstants(const SimulationOptions& options)
-      : interval_(options.communication_interval_s), end_(options.end_time_s) {
-    // An end time within 1e-9 CINT of a multiple of CINT is that multiple (0.05 * 100 is not
-    // exactly 5 in binary, and a report 1e-15 s before the end would be noise).
-    const double ratio = end_ / interval_;
-    const double nearest = std::round(ratio);
-    // (An interval longer than the run has no multiple in it but 0: the end is reported.)
-    const bool on_grid = nearest >= 1.0 && std::abs(ratio - nearest) <= 1e-9 * std::max(1.0, ratio);
-    count_ = on_grid ? static_cast<long long>(nearest) + 1
-                     : static_cast<long long>(std::floor(ratio)) + 2;
-    // For CINT = 1/N (0.05, 0.01, ...) instant k is k / N, the double nearest the decimal
-    // k CINT, so that 3 x 0.05 reads as 0.15 rather than 0.15000000000000002.
-    const double reports_per_second = std::round(1.0 / interval_);
-    if (reports_per_second >= 1.0 &&
-        std::abs(1.0 / interval_ - reports_per_second) <= 1e-12 * reports_per_second) {
-      reports_per_second_ = reports_per_second;
-    }
-  }
-  long long count() const { return count_; }
-  /// Instant k of 0 .. count() - 1; the last is the end time itself.
-  double at(long long k) const {
-    if (k == count_ - 1) {
-      return end_;
-    }
-    return reports_per_second_ > 0.0 ? static_cast<double>(k) / reports_per_second_
-                                     : static_cast<double>(k) * interval_;
-  }
-
- private:
-  double interval_;
-  double reports_per_second_ = 0.0;
-  double end_;
-  long long count_ = 1;
 };
 
 /// Bisection for the first instant outside the model in (t_valid, t_invalid], given the
@@ -358,7 +322,7 @@ SimulationResult simulate(const Platform& config, const SimulationOptions& optio
     result.last_report_time_s = std::numeric_limits<double>::quiet_NaN();
     return result;
   }
-  const ReportInstants instants(options);
+  const ReportInstants instants(options.communication_interval_s, options.end_time_s);
   Reporter reporter(config, options, observer, result);
   reporter.report(0.0, options.initial);
   if (options.integrator == Integrator::kDormandPrince) {

@@ -100,6 +100,16 @@ TEST(ServoCli, BadInputIsNamed) {
   EXPECT_NE(run.err.find("outside the model"), std::string::npos) << run.err;
 }
 
+TEST(ServoCli, AnIntervalLongerThanTheRunStillReportsTheEnd) {
+  // The report instants are simulate's (src/sim/report_instants.hpp): 0 and the end time.
+  const CommandRun run = run_tmbs("servo --step Z,1 --end-time 1 --interval 5e9 --format csv");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::vector<std::string> lines = split(run.out, '\n');
+  ASSERT_EQ(lines.size(), 3u) << run.out;  // the header and two rows
+  EXPECT_EQ(split(lines[1], ',').at(0), "0");
+  EXPECT_EQ(split(lines[2], ',').at(0), "1");
+}
+
 TEST(ServoCli, TheConfigurationsForceLimitsSaturateAsForceDoes) {
   // A heave step that needs more than 20000 lb an actuator (the hold force alone is 15735 lb).
   const std::string config_path = temp_path("limits.toml");
