@@ -53,8 +53,9 @@ TEST(ReviewMessages, ControlBytesAreEscaped) {
   const RunResult run = run_tmbs("lengths --pose \"$(printf 'a\\033[2Jb')\"");
   EXPECT_EQ(run.status, 2);
   EXPECT_FALSE(contains(run.err, "\033")) << run.err;
-  const std::string path =
-      write_file("nul.csv", std::string("EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,\0x\n", 33));
+  // A NUL byte inside a field; the length comes from the array (the literal holds 31 bytes).
+  constexpr char kNulRow[] = "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,\0x\n";
+  const std::string path = write_file("nul.csv", std::string(kNulRow, sizeof kNulRow - 1));
   const RunResult nul = run_tmbs("lengths -f csv --input '" + path + "'");
   EXPECT_EQ(nul.status, 2);
   EXPECT_EQ(nul.err.find('\0'), std::string::npos) << nul.err;
