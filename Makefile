@@ -2,7 +2,7 @@
 # is missing from Debian's packages first (as root) and build with the CMake presets.
 # `make bench` builds the benchmark suite in Release (build/bench) and runs it; BENCH_ARGS
 # passes further Google Benchmark options, e.g. BENCH_ARGS=--benchmark_filter=Lengths.
-.PHONY: deps build run test test-sanitize bench fuzz format clean
+.PHONY: deps build run test test-sanitize bench fuzz format tidy clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -38,6 +38,14 @@ FUZZ_SECONDS ?= 30
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+# clang-tidy (.clang-tidy: bugprone, modernize, performance) over the sources of src/, with the
+# compile commands of the default build (configured first). Not part of `make test`.
+TIDY_JOBS ?= 2
+tidy: deps
+	cmake --preset default
+	run-clang-tidy -quiet -j $(TIDY_JOBS) -p build/default \
+	  -extra-arg=-Wno-unknown-warning-option '$(CURDIR)/src/'
 
 clean:
 	rm -rf build

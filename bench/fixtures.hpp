@@ -4,9 +4,9 @@
 /// within +/-0.35 rad and +/-30 in of neutral, with their actuator lengths.
 
 #include <cstdint>
-#include <random>
 #include <vector>
 
+#include "random_poses.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/kinematics.hpp"
@@ -19,17 +19,10 @@ inline constexpr double kMaxAngleRad = 0.35;
 inline constexpr double kMaxOffsetIn = 30.0;
 inline constexpr std::size_t kPoseCount = 10000;
 
-/// `count` poses, uniform within +/-kMaxAngleRad and +/-kMaxOffsetIn on each axis.
+/// `count` poses, uniform within +/-kMaxAngleRad and +/-kMaxOffsetIn on each axis (the
+/// tests' generator, tests/support/random_poses.hpp, with the benchmarks' fixed seed).
 inline std::vector<Pose> random_poses(std::size_t count, std::uint64_t seed = kPoseSeed) {
-  std::mt19937_64 generator(seed);
-  std::uniform_real_distribution<double> angle_rad(-kMaxAngleRad, kMaxAngleRad);
-  std::uniform_real_distribution<double> offset_in(-kMaxOffsetIn, kMaxOffsetIn);
-  std::vector<Pose> poses(count);
-  for (Pose& pose : poses) {
-    pose.euler = Eigen::Vector3d(angle_rad(generator), angle_rad(generator), angle_rad(generator));
-    pose.offset = Eigen::Vector3d(offset_in(generator), offset_in(generator), offset_in(generator));
-  }
-  return poses;
+  return testing::random_poses(count, seed, kMaxAngleRad, kMaxOffsetIn);
 }
 
 /// The geometry, the random poses and their lengths.

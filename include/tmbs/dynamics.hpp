@@ -5,6 +5,8 @@
 /// the forces that hold it at rest (Eq 12-15 solved for Q), and the quantities the report
 /// prints at each communication instant (Figure 5-5).
 
+#include <numbers>
+
 #include <Eigen/Core>
 
 #include "tmbs/geometry.hpp"
@@ -77,7 +79,7 @@ struct HoldForces {
 HoldForces hold_forces(const Geometry& geometry, const MassProperties& mass, const Pose& pose);
 
 /// The default limit on |EUy|: 89.9 deg, where tan(EUy) ~ 573 amplifies the Euler rates.
-inline constexpr double kDefaultMaxAbsEulerYRad = 89.9 * 3.14159265358979323846 / 180.0;
+inline constexpr double kDefaultMaxAbsEulerYRad = 89.9 * std::numbers::pi / 180.0;
 
 /// Limits of the region the model describes, besides the base plane and the stroke.
 struct ValidityLimits {

@@ -46,6 +46,12 @@ struct ForwardKinematicsOptions {
   bool record_iterates = false;                  // keep every iterate (allocates)
 };
 
+/// The arguments of a lengths-to-pose solve, checked as both solvers check them: kNonFinite
+/// for a non-finite length, guess or (tolerance mode) epsilon; kInvalidArgument for a negative
+/// count, a cap below 1 or an epsilon that is not positive; else kOk (report Eq 45-50).
+Status solve_argument_status(const Vector6d& length, const Vector6d& initial_w,
+                             const ForwardKinematicsOptions& options);
+
 /// The original program's initial guess: w = (0, 0, 0, 0, 0, mean of the six lengths).
 Vector6d original_initial_guess(const Vector6d& length);
 

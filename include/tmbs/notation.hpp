@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Notation of the tmbs core, with the report's names beside ours.
+/// Notation of the tmbs core, with the report's names beside ours. docs/equations.md maps every
+/// equation of the report (Eq 1-84) to the function that implements it.
 ///
 /// Frames: B is the base (ground, "global") frame, P the platform ("body") frame.
 /// Points: Bo and Po are the frame origins, Bi and Pi the base and platform swivel joints of
@@ -15,9 +16,9 @@
 ///   u_BiPi_B   actuator unit vector in B (Eq 10)                 report UL_i
 ///   w_BP_P     platform angular velocity, expressed in P         report w_p (ANGVEL)
 ///   v_BPo_B    platform origin linear velocity, in B             report V_b (LINVEL)
-///   S          actuator rates from [w_BP_P; v_BPo_B] (Eq 21-38)  report Smat
+///   S          actuator rates from [w_BP_P; v_BPo_B] (Eq 35-38)  report Smat
 ///   D          decoupling matrix S^-T A S^-1 (Eq 40-43)           report Dmat
-///   T          Jacobian of the Newton-Raphson residuals (Eq 52+)  report Tmat
+///   T          Jacobian of the Newton-Raphson residuals (Eq 53-76) report Tmat
 ///
 /// Units: inches [in], seconds [s], pounds force [lb], radians [rad].
 

@@ -264,8 +264,8 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
   result.w = initial_w;
   result.last_step.setZero();
   const bool tolerance_mode = options.mode == IterationMode::kTolerance;
-  if (!length.allFinite() || !initial_w.allFinite() ||
-      (tolerance_mode && !options.epsilon.allFinite())) {
+  const Status argument_status = solve_argument_status(length, initial_w, options);
+  if (argument_status == Status::kNonFinite) {
     result.status = Status::kNonFinite;
     result.pose = pose_from_unknowns(geometry, result.w);
     result.residual.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -277,8 +277,7 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
     length_squared[i] = length(i) * length(i);
   }
   NewtonSystem system;
-  if ((!tolerance_mode && options.iteration_count < 0) ||
-      (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.array() > 0.0).all()))) {
+  if (argument_status == Status::kInvalidArgument) {
     result.status = Status::kInvalidArgument;
     result.pose = pose_from_unknowns(geometry, result.w);
     evaluate(joints, result.w, length_squared, false, system);

@@ -48,6 +48,20 @@ Matrix6d residual_jacobian(const Geometry& geometry, const Vector6d& w) {
   return T;
 }
 
+Status solve_argument_status(const Vector6d& length, const Vector6d& initial_w,
+                             const ForwardKinematicsOptions& options) {
+  const bool tolerance_mode = options.mode == IterationMode::kTolerance;
+  if (!length.allFinite() || !initial_w.allFinite() ||
+      (tolerance_mode && !options.epsilon.allFinite())) {
+    return Status::kNonFinite;
+  }
+  if ((!tolerance_mode && options.iteration_count < 0) ||
+      (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.array() > 0.0).all()))) {
+    return Status::kInvalidArgument;
+  }
+  return Status::kOk;
+}
+
 Vector6d original_initial_guess(const Vector6d& length) {
   Vector6d w = Vector6d::Zero();
   w(5) = length.mean();
@@ -61,15 +75,14 @@ ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const
   result.w = initial_w;
   result.last_step.setZero();
   const bool tolerance_mode = options.mode == IterationMode::kTolerance;
-  if (!length.allFinite() || !initial_w.allFinite() ||
-      (tolerance_mode && !options.epsilon.allFinite())) {
+  const Status argument_status = solve_argument_status(length, initial_w, options);
+  if (argument_status == Status::kNonFinite) {
     result.status = Status::kNonFinite;
     result.pose = pose_from_unknowns(geometry, result.w);
     result.residual.setConstant(std::numeric_limits<double>::quiet_NaN());
     return result;
   }
-  if ((!tolerance_mode && options.iteration_count < 0) ||
-      (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.array() > 0.0).all()))) {
+  if (argument_status == Status::kInvalidArgument) {
     result.status = Status::kInvalidArgument;
     result.pose = pose_from_unknowns(geometry, result.w);
     result.residual = length_residuals(geometry, result.w, length);

@@ -130,34 +130,25 @@ void TableWriter::write_cell_text(const Cell& cell, std::size_t column) {
   }
 }
 
-void TableWriter::write_cell_csv(const Cell& cell) {
+void TableWriter::write_cell_data(const Cell& cell) {
+  const bool json = format_ == OutputFormat::kJson;
   if (const auto* value = std::get_if<double>(&cell)) {
-    append_shortest(buffer_, *value);
-  } else if (const auto* integer = std::get_if<long long>(&cell)) {
-    fmt::format_to(std::back_inserter(buffer_), "{}", *integer);
-  } else if (const auto* flag = std::get_if<bool>(&cell)) {
-    buffer_.append(*flag ? std::string_view("true") : std::string_view("false"));
-  } else {
-    append_csv_field(buffer_, std::get<std::string_view>(cell));
-  }
-}
-
-void TableWriter::write_cell_json(const Cell& cell) {
-  if (const auto* value = std::get_if<double>(&cell)) {
-    if (*value == 0.0 && std::signbit(*value)) {
+    if (json && *value == 0.0 && std::signbit(*value)) {
       // "-0" is an integer to JSON readers (nlohmann-json reads it as 0): keep the sign.
       buffer_.append(std::string_view("-0.0"));
-    } else if (std::isfinite(*value)) {
-      append_shortest(buffer_, *value);
-    } else {
+    } else if (json && !std::isfinite(*value)) {
       buffer_.append(std::string_view("null"));  // JSON has no NaN or infinity
+    } else {
+      append_shortest(buffer_, *value);
     }
   } else if (const auto* integer = std::get_if<long long>(&cell)) {
     fmt::format_to(std::back_inserter(buffer_), "{}", *integer);
   } else if (const auto* flag = std::get_if<bool>(&cell)) {
     buffer_.append(*flag ? std::string_view("true") : std::string_view("false"));
-  } else {
+  } else if (json) {
     append_json_string(buffer_, std::get<std::string_view>(cell));
+  } else {
+    append_csv_field(buffer_, std::get<std::string_view>(cell));
   }
 }
 
@@ -182,7 +173,7 @@ void TableWriter::write_row(const Cell* cells) {
         if (i > 0) {
           buffer_.push_back(',');
         }
-        write_cell_csv(cells[i]);
+        write_cell_data(cells[i]);
       }
       buffer_.push_back('\n');
       break;
@@ -194,7 +185,7 @@ void TableWriter::write_row(const Cell* cells) {
         }
         append_json_string(buffer_, columns_[i].name);
         buffer_.append(std::string_view(": "));
-        write_cell_json(cells[i]);
+        write_cell_data(cells[i]);
       }
       buffer_.push_back('}');
       break;

@@ -281,17 +281,7 @@ ReadResult scan_list(std::string& line, const int& line_number, std::size_t coun
 ReadResult ListDirectedReader::read_reals(std::span<double> values,
                                           std::span<const RealField> fields) {
   std::vector<double> answers(values.begin(), values.end());
-  auto next = [this]() -> ReadResult {
-    switch (next_line()) {
-      case LineStatus::kOk:
-        return {};
-      case LineStatus::kEnd:
-        return {ReadResult::Kind::kEndOfInput, line_number_, "input ended"};
-      case LineStatus::kTooLong:
-        return too_long();
-    }
-    return {};
-  };
+  auto next = [this] { return read_next_line(); };
   auto assign = [&](std::size_t index, std::string_view token) -> ReadResult {
     const std::string_view name = index < fields.size() ? fields[index].name : "a value";
     const RealDomain domain = index < fields.size() ? fields[index].domain : RealDomain::kAny;
@@ -325,17 +315,7 @@ ReadResult ListDirectedReader::read_reals(std::span<double> values,
 
 ReadResult ListDirectedReader::read_integer(int& value, std::string_view name) {
   int answer = value;
-  auto next = [this]() -> ReadResult {
-    switch (next_line()) {
-      case LineStatus::kOk:
-        return {};
-      case LineStatus::kEnd:
-        return {ReadResult::Kind::kEndOfInput, line_number_, "input ended"};
-      case LineStatus::kTooLong:
-        return too_long();
-    }
-    return {};
-  };
+  auto next = [this] { return read_next_line(); };
   auto assign = [&](std::size_t, std::string_view token) -> ReadResult {
     if (!parse_fortran_integer(token, answer)) {
       return {ReadResult::Kind::kBadInput, line_number_,
@@ -350,7 +330,7 @@ ReadResult ListDirectedReader::read_integer(int& value, std::string_view name) {
   return result;
 }
 
-ReadResult ListDirectedReader::read_pause() {
+ReadResult ListDirectedReader::read_next_line() {
   switch (next_line()) {
     case LineStatus::kOk:
       return {};
@@ -361,5 +341,7 @@ ReadResult ListDirectedReader::read_pause() {
   }
   return {};
 }
+
+ReadResult ListDirectedReader::read_pause() { return read_next_line(); }
 
 }  // namespace tmbs::menu

@@ -464,7 +464,7 @@ class Menu {
     const Vector6d& tmatrix_w = stopped_before_update || updates == 0
                                     ? result.w
                                     : result.iterates[static_cast<std::size_t>(updates - 1)];
-    screens::forward_kinematics_result(out_, geometry(), answers_.length, updates, result.w,
+    screens::forward_kinematics_result(out_, answers_.length, updates, result.pose,
                                        length_residuals(geometry(), tmatrix_w, answers_.length));
     screens::forward_kinematics_failure(out_, result, solve_options.max_iterations);
     pause({PauseSpelling::kCapitals, 0, 0});  // FORMAT 3047

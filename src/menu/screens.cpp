@@ -433,8 +433,8 @@ void exceeded_elements(std::ostream& out, const Vector6d& step, const Vector6d& 
   }
 }
 
-void forward_kinematics_result(std::ostream& out, const Geometry& geometry, const Vector6d& length,
-                               int iterations, const Vector6d& w, const Vector6d& residual) {
+void forward_kinematics_result(std::ostream& out, const Vector6d& length, int iterations,
+                               const Pose& pose, const Vector6d& residual) {
   fmt::print(out, " ITERATION = {}\n\n", format_i(iterations, 5));  // FORMAT 3049
   std::string lengths = " L=  ";
   for (int i = 0; i < 6; ++i) {
@@ -443,7 +443,7 @@ void forward_kinematics_result(std::ostream& out, const Geometry& geometry, cons
   }
   out << lengths << "\n\n";
   out << "              EUx         EUy         EUz          fa          ss    vert-hgt\n";
-  const Vector6d dof = pose_from_unknowns(geometry, w).to_vector();
+  const Vector6d dof = pose.to_vector();
   std::string w_line = " w=  ";
   for (int k = 0; k < 6; ++k) {
     w_line += ' ';

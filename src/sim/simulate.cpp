@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <boost/numeric/odeint.hpp>
@@ -269,7 +270,7 @@ std::string validate(const Platform& config, const SimulationOptions& options) {
   }
   if (!std::isfinite(options.limits.max_abs_euler_y_rad) ||
       !(options.limits.max_abs_euler_y_rad > 0.0) ||
-      !(options.limits.max_abs_euler_y_rad < 0.5 * 3.14159265358979323846)) {
+      !(options.limits.max_abs_euler_y_rad < 0.5 * std::numbers::pi)) {
     return "the limit on |EUy| must lie strictly between 0 and 90 deg";
   }
   if (options.max_steps < 1) {
@@ -345,7 +346,7 @@ std::string describe_stop(const SimulationResult& result, const SimulationOption
     reason = fmt::format(
         "|EUy| reached the limit of {:.6g} deg (the Euler-rate singularity is "
         "at 90 deg)",
-        options.limits.max_abs_euler_y_rad * 180.0 / 3.14159265358979323846);
+        options.limits.max_abs_euler_y_rad * 180.0 / std::numbers::pi);
   } else if (result.status == Status::kNotConverged) {
     reason = result.step_count >= options.max_steps
                  ? fmt::format("the cap of {} integration steps was reached", options.max_steps)

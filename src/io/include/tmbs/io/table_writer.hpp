@@ -62,8 +62,9 @@ class TableWriter {
  private:
   void write_header();
   void write_cell_text(const Cell& cell, std::size_t column);
-  void write_cell_csv(const Cell& cell);
-  void write_cell_json(const Cell& cell);
+  /// A CSV or JSON cell: numbers in shortest round-trip form (JSON: null where not finite,
+  /// -0.0 for negative zero), true/false, strings quoted as the format quotes them.
+  void write_cell_data(const Cell& cell);
   void flush_if_full();
 
   std::FILE* out_;

@@ -72,6 +72,8 @@ class ListDirectedReader {
   enum class LineStatus { kOk, kEnd, kTooLong };
   LineStatus next_line();
   ReadResult too_long() const;
+  /// Reads the next line: ok, the end of input, or a line over the cap, as a ReadResult.
+  ReadResult read_next_line();
 
   std::istream& in_;
   std::size_t max_line_length_;

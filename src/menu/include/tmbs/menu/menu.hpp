@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The ported TMBS_KINEMATICS menu (report Appendix B; spec section 3).
+/// The ported TMBS_KINEMATICS menu (report Appendix B; README "The menu").
 
 #include <iosfwd>
 

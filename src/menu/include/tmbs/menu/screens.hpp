@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The screens of the TMBS_KINEMATICS menu (report Appendix B, D; spec section 3): each
+/// The screens of the TMBS_KINEMATICS menu (report Appendix B, D; README "The menu"): each
 /// function prints one screen or prompt, with the original's labels (OCR damage repaired) and
 /// FORTRAN-style fixed formats. No computation happens here beyond formatting.
 
@@ -114,9 +114,10 @@ void ask_epsilon(std::ostream& out);
 void iterate(std::ostream& out, const Vector6d& w);
 /// Option 5, mode 2: one line per element of w whose last step is not below its epsilon.
 void exceeded_elements(std::ostream& out, const Vector6d& step, const Vector6d& epsilon);
-/// Option 5: the result (ITERATION, lengths, w with VERT - HGT, the residuals F_i given).
-void forward_kinematics_result(std::ostream& out, const Geometry& geometry, const Vector6d& length,
-                               int iterations, const Vector6d& w, const Vector6d& residual);
+/// Option 5: the result (ITERATION, lengths, the solve's pose as w with VERT - HGT, the
+/// residuals F_i given).
+void forward_kinematics_result(std::ostream& out, const Vector6d& length, int iterations,
+                               const Pose& pose, const Vector6d& residual);
 /// Option 5: a solve that did not end well, in words (singular T, divergence, the cap), after
 /// the result.
 void forward_kinematics_failure(std::ostream& out, const ForwardKinematicsResult& result,
