@@ -9,12 +9,11 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/cli/units.hpp"
 #include "tmbs/io/numbers.hpp"
 
 namespace tmbs::cli {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 std::string gnuplot_script(const std::string& data_path, const std::string& output_path,
                            PlotFormat format, const std::string& title) {

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <exception>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <boost/numeric/odeint.hpp>
@@ -16,7 +16,6 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using State = std::array<double, kServoStateSize>;
@@ -106,7 +105,7 @@ CommandedMotion commanded_motion(const ServoCommand& command, double t) {
       set_dof(motion, command.dof, command.amplitude, 0.0, 0.0);
       break;
     case ServoCommand::Kind::kSine: {
-      const double w = 2.0 * kPi * command.frequency_hz;
+      const double w = 2.0 * std::numbers::pi * command.frequency_hz;
       const double a = command.amplitude;
       set_dof(motion, command.dof, a * std::sin(w * t), a * w * std::cos(w * t),
               -a * w * w * std::sin(w * t));
@@ -361,130 +360,6 @@ SimulationResult run_servo(const Platform& config, const ServoOptions& options,
   result.status = Status::kOk;
   result.stop_time_s = options.end_time_s;
   return result;
-}
-
-std::string validate_sweep(const SweepOptions& sweep) {
-  if (sweep.dof < 0 || sweep.dof > 5) {
-    return "the swept degree of freedom must be one of EUx, EUy, EUz, X, Y, Z";
-  }
-  if (!std::isfinite(sweep.from_hz) || !std::isfinite(sweep.to_hz) || !(sweep.from_hz > 0.0) ||
-      !(sweep.to_hz >= sweep.from_hz)) {
-    return fmt::format("the sweep needs 0 < --from <= --to, finite [Hz] (got {} and {})",
-                       sweep.from_hz, sweep.to_hz);
-  }
-  if (sweep.points < 1 || sweep.points > 1000) {
-    return fmt::format("the number of sweep points must be 1..1000 (got {})", sweep.points);
-  }
-  if (!std::isfinite(sweep.amplitude) || !(sweep.amplitude > 0.0)) {
-    return fmt::format("the sweep amplitude must be a positive finite number (got {})",
-                       sweep.amplitude);
-  }
-  if (sweep.fit_cycles < 1 || sweep.samples_per_cycle < 8) {
-    return "the sweep needs at least one fitted cycle and 8 samples per cycle";
-  }
-  return {};
-}
-
-SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep) {
-  SweepResult out;
-  out.bandwidth_hz = kNaN;
-  if (!validate_sweep(sweep).empty()) {
-    out.status = Status::kInvalidArgument;
-    return out;
-  }
-  const ServoController controller =
-      make_servo_controller(config.geometry, config.mass, base.servo);
-  const ServoLinearization lin =
-      linearize_servo(config.geometry, config.mass, controller, Pose::neutral());
-  if (controller.status != Status::kOk || lin.status != Status::kOk) {
-    out.status = controller.status != Status::kOk ? controller.status : lin.status;
-    return out;
-  }
-  double slowest = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < lin.size; ++i) {
-    slowest = std::min(slowest, -lin.poles(i).real());
-  }
-  if (!(slowest > 0.0)) {
-    out.status = Status::kNotConverged;  // the linearised loop is not stable: nothing settles
-    return out;
-  }
-  out.settle_time_s = 9.2 / slowest;
-  double previous_phase = 0.0;
-  for (int k = 0; k < sweep.points; ++k) {
-    const double fraction =
-        sweep.points == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(sweep.points - 1);
-    const double f = sweep.from_hz * std::pow(sweep.to_hz / sweep.from_hz, fraction);
-    const double period = 1.0 / f;
-    const double settle_cycles = std::max(2.0, std::ceil(out.settle_time_s / period));
-    ServoOptions options = base;
-    options.full_report = false;
-    options.command.kind = ServoCommand::Kind::kSine;
-    options.command.dof = sweep.dof;
-    options.command.amplitude = sweep.amplitude;
-    options.command.frequency_hz = f;
-    options.communication_interval_s = period / sweep.samples_per_cycle;
-    options.end_time_s = (settle_cycles + sweep.fit_cycles) * period;
-    const long long first = static_cast<long long>(settle_cycles) * sweep.samples_per_cycle;
-    const long long count = static_cast<long long>(sweep.fit_cycles) * sweep.samples_per_cycle;
-    std::array<std::complex<double>, 6> sums{};
-    long long index = 0;
-    long long used = 0;
-    const SimulationResult run = run_servo(config, options, [&](const ServoSample& s) {
-      if (index >= first && index < first + count) {
-        const Vector6d pose = s.state.pose.to_vector();
-        const std::complex<double> phasor =
-            std::exp(std::complex<double>(0.0, -2.0 * kPi * f * s.time_s));
-        for (std::size_t j = 0; j < 6; ++j) {
-          sums[j] += pose(static_cast<int>(j)) * phasor;
-        }
-        ++used;
-      }
-      ++index;
-    });
-    SweepPoint point;
-    point.frequency_hz = f;
-    if (run.status != Status::kOk || used != count) {
-      point.status = run.status != Status::kOk ? run.status : Status::kNotConverged;
-      point.gain_db = point.phase_deg = kNaN;
-      point.response_db.fill(kNaN);
-      out.points.push_back(point);
-      continue;
-    }
-    // The complex amplitude of A sin(w t) is -i A; H = c / (-i A).
-    const std::complex<double> command_amplitude(0.0, -sweep.amplitude);
-    for (std::size_t j = 0; j < 6; ++j) {
-      const std::complex<double> c = 2.0 * sums[j] / static_cast<double>(count);
-      // Below 1e-12 of the amplitude the response is round-off: reported as the floor.
-      const double ratio = std::abs(c) / sweep.amplitude;
-      point.response_db[j] = ratio > 1e-12 ? 20.0 * std::log10(ratio) : kResponseFloorDb;
-      if (static_cast<int>(j) == sweep.dof) {
-        const std::complex<double> H = c / command_amplitude;
-        point.gain_db = 20.0 * std::log10(std::abs(H));
-        double phase = std::arg(H) * 180.0 / kPi;
-        phase -= 360.0 * std::round((phase - previous_phase) / 360.0);  // unwrap
-        point.phase_deg = phase;
-        previous_phase = phase;
-      }
-    }
-    out.points.push_back(point);
-  }
-  for (std::size_t k = 0; k < out.points.size(); ++k) {
-    const SweepPoint& p = out.points[k];
-    if (p.status != Status::kOk) {
-      out.status = p.status;
-      break;
-    }
-    if (p.gain_db < -3.0) {
-      if (k == 0) {
-        break;  // below -3 dB from the first frequency: the bandwidth is below the sweep
-      }
-      const SweepPoint& q = out.points[k - 1];
-      const double s = (-3.0 - q.gain_db) / (p.gain_db - q.gain_db);
-      out.bandwidth_hz = q.frequency_hz * std::pow(p.frequency_hz / q.frequency_hz, s);
-      break;
-    }
-  }
-  return out;
 }
 
 }  // namespace tmbs::sim

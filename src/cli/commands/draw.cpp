@@ -18,6 +18,7 @@
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/gnuplot.hpp"
+#include "tmbs/cli/units.hpp"
 #include "tmbs/io/batch_input.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
@@ -26,7 +27,6 @@
 namespace tmbs::cli {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr std::size_t kMaxFrames = 5000;  // an animation of more frames is refused
 
 struct DrawOptions {

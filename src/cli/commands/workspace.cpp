@@ -8,9 +8,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <iterator>
-#include <memory>
-#include <numbers>
 #include <optional>
 #include <span>
 #include <string>
@@ -21,6 +18,8 @@
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/gnuplot.hpp"
+#include "tmbs/cli/units.hpp"
+#include "tmbs/cli/workspace_report.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/table_writer.hpp"
@@ -30,16 +29,6 @@ namespace tmbs::cli {
 namespace {
 
 using io::Cell;
-using io::Column;
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-constexpr double kMetrePerInch = 0.0254;
-constexpr double kNewtonPerPound = 4.4482216152605;              // lbf
-constexpr double kNewtonMetrePerInchPound = 0.1129848290276167;  // lbf in
-constexpr double kCubicMetrePerCubicInch = 0.0254 * 0.0254 * 0.0254;
-constexpr double kSquareMetrePerSquareInch = 0.0254 * 0.0254;
-constexpr std::array<const char*, 6> kDofNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
-constexpr std::array<const char*, 6> kDofWords = {"roll", "pitch", "yaw", "surge", "sway", "heave"};
 
 struct WorkspaceOptions {
   std::string pose;
@@ -55,13 +44,6 @@ struct WorkspaceOptions {
   std::string format = "auto";
 };
 
-/// The limits in force: each from its option, else from the configuration.
-struct Limits {
-  std::optional<StrokeLimits> stroke;
-  std::optional<double> max_speed;  // [in/s]
-  std::optional<ForceLimits> force;
-};
-
 Result<std::array<double, 2>> parse_pair(const std::string& text, std::string_view option) {
   std::array<double, 2> values{};
   if (auto parsed = io::parse_values(text, option, std::span<double>(values)); !parsed) {
@@ -70,8 +52,9 @@ Result<std::array<double, 2>> parse_pair(const std::string& text, std::string_vi
   return values;
 }
 
-Result<Limits> resolve_limits(const CommandContext& context, const WorkspaceOptions& options) {
-  Limits limits;
+Result<WorkspaceLimits> resolve_limits(const CommandContext& context,
+                                       const WorkspaceOptions& options) {
+  WorkspaceLimits limits;
   const Platform& platform = context.platform;
   limits.stroke = platform.geometry.stroke;  // [geometry.stroke], or [limits]' two lengths
   // The configuration's [limits] first; each option below replaces its limit.
@@ -127,377 +110,6 @@ Result<Limits> resolve_limits(const CommandContext& context, const WorkspaceOpti
         "[lb], or give them in the configuration's [limits] (or the stroke in [geometry.stroke])"};
   }
   return limits;
-}
-
-std::string limit_text(const LimitHit& hit) {
-  if (hit.actuator >= 0) {
-    return fmt::format("L{} {}", hit.actuator + 1, bound_name(hit.bound));
-  }
-  if (hit.bound == WorkspaceBound::kNone) {
-    return "";
-  }
-  return bound_name(hit.bound);
-}
-
-/// Everything computed at the pose.
-struct Sheet {
-  Pose pose;
-  Limits limits;
-  std::optional<Excursions> excursion;
-  std::optional<Speeds> speed;
-  std::optional<PureWrenches> wrench;
-  double weight_lb = 0.0;  // the platform's weight, mass_dynamics * gravity [lb]
-};
-
-std::vector<Column> sheet_columns() {
-  return {{"dof", ""},
-          {"unit", ""},
-          {"min", "", 6},
-          {"max", "", 6},
-          {"min_limit", ""},
-          {"max_limit", ""},
-          {"speed", "", 6},
-          {"speed_unit", ""},
-          {"speed_limit", ""},
-          {"force_min", "", 3},
-          {"force_max", "", 3},
-          {"force_unit", ""},
-          {"force_min_limit", ""},
-          {"force_max_limit", ""},
-          {"status", ""}};
-}
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// The rows of the table (CSV and JSON): one per degree of freedom, then the payload.
-int write_sheet_table(const Sheet& sheet, io::OutputFormat format) {
-  io::TableWriter writer(stdout, format, sheet_columns());
-  std::vector<std::string> texts;  // the limit texts, alive until each row is written
-  for (int k = 0; k < 6; ++k) {
-    const auto index = static_cast<std::size_t>(k);
-    const bool angle = k < 3;
-    texts.clear();
-    texts.reserve(5);
-    std::vector<Cell> cells;
-    cells.emplace_back(std::string_view(kDofNames[index]));
-    cells.emplace_back(std::string_view(angle ? "rad" : "in"));
-    if (sheet.excursion) {
-      const Excursion& e = sheet.excursion->dof[index];
-      texts.push_back(limit_text(e.min_limit));
-      texts.push_back(limit_text(e.max_limit));
-      cells.emplace_back(e.min);
-      cells.emplace_back(e.max);
-      cells.emplace_back(std::string_view(texts[0]));
-      cells.emplace_back(std::string_view(texts[1]));
-    } else {
-      cells.insert(cells.end(), {kNaN, kNaN, std::string_view(""), std::string_view("")});
-    }
-    if (sheet.speed) {
-      texts.push_back(limit_text(sheet.speed->limit[index]));
-      cells.emplace_back(sheet.speed->speed(k));
-      cells.emplace_back(std::string_view(angle ? "rad/s" : "in/s"));
-      cells.emplace_back(std::string_view(texts.back()));
-    } else {
-      cells.insert(cells.end(), {kNaN, std::string_view(""), std::string_view("")});
-    }
-    if (sheet.wrench) {
-      texts.push_back(limit_text(sheet.wrench->min_limit[index]));
-      texts.push_back(limit_text(sheet.wrench->max_limit[index]));
-      cells.emplace_back(sheet.wrench->min(k));
-      cells.emplace_back(sheet.wrench->max(k));
-      cells.emplace_back(std::string_view(angle ? "in lb" : "lb"));
-      cells.emplace_back(std::string_view(texts[texts.size() - 2]));
-      cells.emplace_back(std::string_view(texts.back()));
-    } else {
-      cells.insert(cells.end(),
-                   {kNaN, kNaN, std::string_view(""), std::string_view(""), std::string_view("")});
-    }
-    const bool singular = sheet.wrench && sheet.wrench->status != Status::kOk;
-    cells.emplace_back(std::string_view(singular ? "singular wrench map" : "ok"));
-    writer.write_row(cells);
-  }
-  if (sheet.wrench) {
-    const std::string limit = limit_text(sheet.wrench->payload_limit);
-    const bool ok = sheet.wrench->status == Status::kOk;
-    writer.write_row({std::string_view("payload"), std::string_view("lb"), kNaN, kNaN,
-                      std::string_view(""), std::string_view(""), kNaN, std::string_view(""),
-                      std::string_view(""), kNaN, sheet.wrench->payload_lb, std::string_view("lb"),
-                      std::string_view(""), std::string_view(limit),
-                      std::string_view(ok ? "ok" : "singular wrench map")});
-  }
-  writer.finish();
-  return std::ferror(stdout) ? kExitUsage : kExitOk;
-}
-
-/// Rows of cells as text, each column padded to its widest cell.
-void append_aligned(std::string& text, const std::vector<std::vector<std::string>>& rows) {
-  std::vector<std::size_t> widths;
-  for (const auto& row : rows) {
-    widths.resize(std::max(widths.size(), row.size()), 0);
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      widths[c] = std::max(widths[c], row[c].size());
-    }
-  }
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      line += row[c];
-      if (c + 1 < row.size()) {
-        line.append(widths[c] - row[c].size() + 2, ' ');
-      }
-    }
-    text += line;
-    text += '\n';
-  }
-}
-
-/// The data sheet for people: in, deg, in/s, deg/s, lb, with SI beside.
-void print_sheet(std::string& text, const Sheet& sheet) {
-  auto out = std::back_inserter(text);
-  const Vector6d q = sheet.pose.to_vector();
-  fmt::format_to(out,
-                 "Motion base data sheet at the pose EUx {:.3f}, EUy {:.3f}, EUz {:.3f} deg, "
-                 "X {:.3f}, Y {:.3f}, Z {:.3f} in\n",
-                 q(0) * kDegPerRad, q(1) * kDegPerRad, q(2) * kDegPerRad, q(3), q(4), q(5));
-  text += "Limits:";
-  if (sheet.limits.stroke) {
-    fmt::format_to(out, " stroke {:.2f} .. {:.2f} in ({:.4f} .. {:.4f} m);",
-                   sheet.limits.stroke->min_length, sheet.limits.stroke->max_length,
-                   sheet.limits.stroke->min_length * kMetrePerInch,
-                   sheet.limits.stroke->max_length * kMetrePerInch);
-  }
-  if (sheet.limits.max_speed) {
-    fmt::format_to(out, " actuator speed {:.2f} in/s ({:.4f} m/s);", *sheet.limits.max_speed,
-                   *sheet.limits.max_speed * kMetrePerInch);
-  }
-  if (sheet.limits.force) {
-    fmt::format_to(out, " actuator force {:.0f} .. {:.0f} lb ({:.2f} .. {:.2f} kN);",
-                   sheet.limits.force->min_force, sheet.limits.force->max_force,
-                   sheet.limits.force->min_force * kNewtonPerPound / 1000.0,
-                   sheet.limits.force->max_force * kNewtonPerPound / 1000.0);
-  }
-  text.back() = '\n';
-  text += '\n';
-  std::vector<std::vector<std::string>> rows;
-  rows.push_back({"degree", "excursion -", "(SI)", "stopped by", "excursion +", "(SI)",
-                  "stopped by", "speed", "(SI)", "force/torque +/-", "(SI)"});
-  for (int k = 0; k < 6; ++k) {
-    const auto index = static_cast<std::size_t>(k);
-    const bool angle = k < 3;
-    std::vector<std::string> row;
-    row.push_back(fmt::format("{} {}", kDofWords[index], kDofNames[index]));
-    if (sheet.excursion) {
-      const Excursion& e = sheet.excursion->dof[index];
-      for (const auto& [value, hit] :
-           {std::pair{e.min, e.min_limit}, std::pair{e.max, e.max_limit}}) {
-        row.push_back(angle ? fmt::format("{:+.3f} deg", value * kDegPerRad)
-                            : fmt::format("{:+.3f} in", value));
-        row.push_back(angle ? fmt::format("{:+.5f} rad", value)
-                            : fmt::format("{:+.4f} m", value * kMetrePerInch));
-        row.push_back(limit_text(hit));
-      }
-    } else {
-      row.insert(row.end(), {"-", "", "", "-", "", ""});
-    }
-    if (sheet.speed) {
-      const double v = sheet.speed->speed(k);
-      row.push_back(angle ? fmt::format("{:.2f} deg/s", v * kDegPerRad)
-                          : fmt::format("{:.2f} in/s", v));
-      row.push_back(angle ? fmt::format("{:.4f} rad/s", v)
-                          : fmt::format("{:.4f} m/s", v * kMetrePerInch));
-    } else {
-      row.insert(row.end(), {"-", ""});
-    }
-    if (sheet.wrench && sheet.wrench->status == Status::kOk) {
-      const double lo = sheet.wrench->min(k);
-      const double hi = sheet.wrench->max(k);
-      row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", lo, hi)
-                          : fmt::format("{:.0f} .. {:.0f} lb", lo, hi));
-      row.push_back(angle ? fmt::format("{:.1f} .. {:.1f} kN m",
-                                        lo * kNewtonMetrePerInchPound / 1000.0,
-                                        hi * kNewtonMetrePerInchPound / 1000.0)
-                          : fmt::format("{:.1f} .. {:.1f} kN", lo * kNewtonPerPound / 1000.0,
-                                        hi * kNewtonPerPound / 1000.0));
-    } else {
-      row.push_back(sheet.wrench ? "singular wrench map" : "-");
-    }
-    rows.push_back(std::move(row));
-  }
-  append_aligned(text, rows);
-  if (sheet.wrench && sheet.wrench->status == Status::kOk) {
-    const double payload = sheet.wrench->payload_lb;
-    fmt::format_to(out,
-                   "\nPayload held at rest: {:.0f} lb ({:.2f} kN) beyond the platform's own "
-                   "{:.0f} lb ({}).\n",
-                   payload, payload * kNewtonPerPound / 1000.0, sheet.weight_lb,
-                   limit_text(sheet.wrench->payload_limit));
-  }
-  text +=
-      "\nEach degree of freedom alone from the pose: excursions to 1e-9 rad or in with the "
-      "actuator and\nbound that stops them; speeds with every |LD_i| within the actuator speed "
-      "(angular rates\nabout the platform's axes); the largest pure torque or force within the "
-      "actuator forces.\n";
-}
-
-/// A slice with its grid, for the table, the text and the plot.
-struct TracedSlice {
-  Slice slice;
-  SliceGrid grid;
-  double level = 0.0;
-};
-
-const char* plane_name(SlicePlane plane) {
-  switch (plane) {
-    case SlicePlane::kXY:
-      return "XY";
-    case SlicePlane::kXZ:
-      return "XZ";
-    case SlicePlane::kYZ:
-      return "YZ";
-  }
-  return "?";
-}
-
-std::array<const char*, 3> plane_axis_names(SlicePlane plane) {
-  switch (plane) {
-    case SlicePlane::kXY:
-      return {"X", "Y", "Z"};
-    case SlicePlane::kXZ:
-      return {"X", "Z", "Y"};
-    case SlicePlane::kYZ:
-      return {"Y", "Z", "X"};
-  }
-  return {"X", "Y", "Z"};
-}
-
-std::vector<Column> slice_columns() {
-  return {{"plane", ""},           {"level", "in", 3},      {"size", "", 3},
-          {"size_error", "", 3},   {"size_unit", ""},       {"min_cond_S", "", 4},
-          {"min_cond_X", "in", 3}, {"min_cond_Y", "in", 3}, {"min_cond_Z", "in", 3},
-          {"samples", ""},         {"status", ""}};
-}
-
-int write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
-                      io::OutputFormat format) {
-  io::TableWriter writer(stdout, format, slice_columns());
-  for (const TracedSlice& traced : slices) {
-    const bool ok = traced.slice.status == Status::kOk;
-    writer.write_row({std::string_view(plane_name(traced.slice.plane)), traced.level,
-                      ok ? traced.slice.area : kNaN, ok ? traced.slice.area_error : kNaN,
-                      std::string_view("in^2"), traced.grid.min_condition,
-                      traced.grid.min_condition_at.x(), traced.grid.min_condition_at.y(),
-                      traced.grid.min_condition_at.z(),
-                      static_cast<long long>(traced.grid.inside_nodes),
-                      std::string_view(ok ? "ok" : "centre outside the workspace")});
-  }
-  const bool ok = volume.status == Status::kOk;
-  writer.write_row({std::string_view("volume"), kNaN, volume.volume, volume.volume_error,
-                    std::string_view("in^3"), volume.min_condition, volume.min_condition_at.x(),
-                    volume.min_condition_at.y(), volume.min_condition_at.z(),
-                    static_cast<long long>(volume.rays),
-                    ok ? std::string_view("ok") : describe(volume.status)});
-  writer.finish();
-  return std::ferror(stdout) ? kExitUsage : kExitOk;
-}
-
-void print_slices(std::string& text, std::span<const TracedSlice> slices,
-                  const WorkspaceVolume& volume) {
-  auto out = std::back_inserter(text);
-  text += "\nConstant-orientation slices (boundary by bisection along rays from the centre):\n";
-  fmt::format_to(out, "{:<14} {:<40} {:<18} {}\n", "slice", "area", "min cond S", "at X, Y, Z");
-  for (const TracedSlice& traced : slices) {
-    const auto axes = plane_axis_names(traced.slice.plane);
-    const std::string name =
-        fmt::format("{} {} = {:.2f}", plane_name(traced.slice.plane), axes[2], traced.level);
-    if (traced.slice.status != Status::kOk) {
-      fmt::format_to(out, "{:<14} centre outside the workspace\n", name);
-      continue;
-    }
-    fmt::format_to(
-        out, "{:<14} {:<40} {:<18.4f} {:.2f}, {:.2f}, {:.2f} in\n", name,
-        fmt::format("{:.1f} +/- {:.1f} in^2 ({:.4f} m^2)", traced.slice.area,
-                    traced.slice.area_error, traced.slice.area * kSquareMetrePerSquareInch),
-        traced.grid.min_condition, traced.grid.min_condition_at.x(),
-        traced.grid.min_condition_at.y(), traced.grid.min_condition_at.z());
-  }
-  if (volume.status == Status::kOk) {
-    fmt::format_to(out,
-                   "\nVolume at this orientation: {:.0f} +/- {:.0f} in^3 ({:.4f} +/- {:.4f} m^3), "
-                   "from {} rays;\ncond S over its sampled points {:.4f} (at {:.2f}, {:.2f}, "
-                   "{:.2f} in) .. {:.4f}.\n",
-                   volume.volume, volume.volume_error, volume.volume * kCubicMetrePerCubicInch,
-                   volume.volume_error * kCubicMetrePerCubicInch, volume.rays, volume.min_condition,
-                   volume.min_condition_at.x(), volume.min_condition_at.y(),
-                   volume.min_condition_at.z(), volume.max_condition);
-  } else {
-    fmt::format_to(out, "\nVolume: {}\n", describe(volume.status));
-  }
-}
-
-/// The contour plots of cond S over each slice with its traced boundary.
-std::string slices_script(std::span<const TracedSlice> slices, PictureFormat format,
-                          const std::string& output, const std::string& title) {
-  const int columns = slices.size() > 4 ? 3 : 2;
-  const int rows = static_cast<int>((slices.size() + static_cast<std::size_t>(columns) - 1) /
-                                    static_cast<std::size_t>(columns));
-  std::string script = gnuplot_terminal(format, 420 * columns, 380 * rows + 40);
-  auto out = std::back_inserter(script);
-  fmt::format_to(out, "set output {}\n", gnuplot_single_quoted(output));
-  std::size_t n = 0;
-  for (const TracedSlice& traced : slices) {
-    ++n;
-    fmt::format_to(out, "$boundary{} << EOD\n", n);
-    for (const Eigen::Vector2d& point : traced.slice.boundary) {
-      fmt::format_to(out, "{:.6f} {:.6f}\n", point.x(), point.y());
-    }
-    if (!traced.slice.boundary.empty()) {
-      fmt::format_to(out, "{:.6f} {:.6f}\n", traced.slice.boundary.front().x(),
-                     traced.slice.boundary.front().y());
-    }
-    fmt::format_to(out, "EOD\n$grid{} << EOD\n", n);
-    const std::size_t count = traced.grid.u.size();
-    for (std::size_t row = 0; row < traced.grid.v.size(); ++row) {
-      for (std::size_t column = 0; column < count; ++column) {
-        const double c = traced.grid.condition[row * count + column];
-        if (std::isnan(c)) {
-          fmt::format_to(out, "{:.6f} {:.6f} NaN\n", traced.grid.u[column], traced.grid.v[row]);
-        } else {
-          fmt::format_to(out, "{:.6f} {:.6f} {:.6f}\n", traced.grid.u[column], traced.grid.v[row],
-                         c);
-        }
-      }
-      script += "\n";
-    }
-    script += "EOD\n";
-  }
-  // Contour lines of cond S, computed by gnuplot into tables before the plots.
-  script += "set contour base\nunset surface\nset cntrparam levels auto 8\nset view map\n";
-  for (std::size_t k = 1; k <= slices.size(); ++k) {
-    fmt::format_to(out, "set table $contour{}\nsplot $grid{} using 1:2:3 with lines\nunset table\n",
-                   k, k);
-  }
-  script +=
-      "unset contour\nset surface\nset size ratio -1\nset key bottom right font ',8'\n"
-      "set palette defined (0 '#1a9850', 0.5 '#fee08b', 1 '#d73027')\nset cblabel 'cond S'\n"
-      "set grid front\n";
-  fmt::format_to(out, "set multiplot layout {},{} title {} noenhanced\n", rows, columns,
-                 gnuplot_single_quoted(title));
-  n = 0;
-  for (const TracedSlice& traced : slices) {
-    ++n;
-    const auto axes = plane_axis_names(traced.slice.plane);
-    fmt::format_to(out,
-                   "set title '{} slice, {} = {:.2f} in' noenhanced\nset xlabel '{} [in]'\n"
-                   "set ylabel '{} [in]'\n",
-                   plane_name(traced.slice.plane), axes[2], traced.level, axes[0], axes[1]);
-    fmt::format_to(out,
-                   "plot $grid{0} using 1:2:3 with image notitle, $contour{0} using 1:2 with "
-                   "lines lc rgb '#333333' lw 1 title 'cond S contours', $boundary{0} using 1:2 "
-                   "with lines lc rgb 'black' lw 2 title 'boundary'\n",
-                   n);
-  }
-  script += "unset multiplot\nset output\n";
-  return script;
 }
 
 int run_workspace(const CommandContext& context, const WorkspaceOptions& options) {

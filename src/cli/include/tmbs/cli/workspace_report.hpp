@@ -1,0 +1,59 @@
+#pragma once
+// tmbs workspace's output: the data sheet at a pose (src/cli/workspace_sheet.cpp) and the
+// constant-orientation slices with the volume (src/cli/workspace_slices.cpp), as a table
+// (CSV, JSON), as text for people and as a gnuplot script.
+
+#include <optional>
+#include <span>
+#include <string>
+
+#include "tmbs/cli/gnuplot.hpp"
+#include "tmbs/io/table_writer.hpp"
+#include "tmbs/workspace.hpp"
+
+namespace tmbs::cli {
+
+/// The limits in force: each from its option, else from the configuration.
+struct WorkspaceLimits {
+  std::optional<StrokeLimits> stroke;
+  std::optional<double> max_speed;  // [in/s]
+  std::optional<ForceLimits> force;
+};
+
+/// Everything computed at the pose.
+struct Sheet {
+  Pose pose;
+  WorkspaceLimits limits;
+  std::optional<Excursions> excursion;
+  std::optional<Speeds> speed;
+  std::optional<PureWrenches> wrench;
+  double weight_lb = 0.0;  // the platform's weight, mass_dynamics * gravity [lb]
+};
+
+/// The data sheet's rows (CSV, JSON): one per degree of freedom, then the payload; the exit
+/// status of the writes.
+int write_sheet_table(const Sheet& sheet, io::OutputFormat format);
+
+/// The data sheet for people: in, deg, in/s, deg/s, lb, with SI beside.
+void print_sheet(std::string& text, const Sheet& sheet);
+
+/// A slice with its grid, for the table, the text and the plot.
+struct TracedSlice {
+  Slice slice;
+  SliceGrid grid;
+  double level = 0.0;
+};
+
+/// The slices' and the volume's rows (CSV, JSON); the exit status of the writes.
+int write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
+                      io::OutputFormat format);
+
+/// The slices and the volume for people.
+void print_slices(std::string& text, std::span<const TracedSlice> slices,
+                  const WorkspaceVolume& volume);
+
+/// The contour plots of cond S over each slice with its traced boundary.
+std::string slices_script(std::span<const TracedSlice> slices, PictureFormat format,
+                          const std::string& output, const std::string& title);
+
+}  // namespace tmbs::cli

@@ -1,0 +1,229 @@
+// tmbs servo's options: the command (step, sine, a command file or a sweep), the controller,
+// the actuator model and the limits, from the command-line arguments and the configuration.
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tmbs/cli/servo_options.hpp"
+#include "tmbs/config/actuator.hpp"
+#include "tmbs/io/csv_reader.hpp"
+#include "tmbs/io/messages.hpp"
+#include "tmbs/io/numbers.hpp"
+#include "tmbs/servo.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+/// The trajectory of --command FILE: T and the six pose columns.
+Result<void> read_command_file(const std::string& path, sim::ServoCommand& command) {
+  std::FILE* file = path == "-" ? stdin : std::fopen(path.c_str(), "r");
+  if (file == nullptr) {
+    return Error{fmt::format("--command: cannot open \"{}\"", path)};
+  }
+  io::CsvReader reader(file);
+  Result<void> outcome = success();
+  io::CsvHeader header;
+  std::array<std::size_t, 7> columns{};
+  bool have_header = false;
+  while (true) {
+    const io::CsvReadStatus status = reader.next();
+    if (status == io::CsvReadStatus::kEnd) {
+      break;
+    }
+    if (status == io::CsvReadStatus::kError) {
+      outcome =
+          Error{fmt::format("--command {}: line {}: {}", path, reader.line(), reader.error())};
+      break;
+    }
+    if (!have_header) {
+      header = io::CsvHeader(reader.fields());
+      const char* names[] = {"T", "EUx", "EUy", "EUz", "X", "Y", "Z"};
+      for (std::size_t i = 0; i < 7; ++i) {
+        const auto found = header.find(names[i]);
+        if (!found) {
+          outcome =
+              Error{fmt::format("--command {}: no column {} (the file needs T, EUx, EUy, "
+                                "EUz, X, Y, Z)",
+                                path, names[i])};
+          break;
+        }
+        columns[i] = *found;
+      }
+      if (!outcome) {
+        break;
+      }
+      have_header = true;
+      continue;
+    }
+    const auto fields = reader.fields();
+    if (fields.size() != header.size()) {
+      outcome = Error{fmt::format("--command {}: line {}: {} fields, the header has {}", path,
+                                  reader.line(), fields.size(), header.size())};
+      break;
+    }
+    double values[7];
+    for (std::size_t i = 0; i < 7; ++i) {
+      double value = 0.0;
+      const io::NumberParse parsed = io::parse_number(fields[columns[i]], value);
+      if (parsed != io::NumberParse::kOk) {
+        outcome = Error{fmt::format("--command {}: line {}, column {}: {}", path, reader.line(),
+                                    header.title(columns[i]),
+                                    io::describe_number_failure(parsed, fields[columns[i]]))};
+        break;
+      }
+      values[i] = value;
+    }
+    if (!outcome) {
+      break;
+    }
+    command.time_s.push_back(values[0]);
+    Vector6d pose;
+    pose << values[1], values[2], values[3], values[4], values[5], values[6];
+    command.pose.push_back(pose);
+  }
+  if (file != stdin) {
+    std::fclose(file);
+  }
+  if (outcome && command.time_s.empty()) {
+    outcome = Error{fmt::format("--command {}: no rows", path)};
+  }
+  return outcome;
+}
+
+}  // namespace
+
+Result<int> parse_dof_values(const std::string& text, const char* option,
+                             std::span<double> values) {
+  const auto comma = text.find(',');
+  const std::string name = text.substr(0, comma);
+  const int dof = sim::dof_index(name);
+  if (dof < 0) {
+    return Error{
+        fmt::format("{} needs a degree of freedom EUx, EUy, EUz, X, Y or Z first (got "
+                    "\"{}\")",
+                    option, name)};
+  }
+  if (values.empty()) {
+    if (comma != std::string::npos) {
+      return Error{fmt::format("{} takes only a degree of freedom (got \"{}\")", option, text)};
+    }
+    return dof;
+  }
+  if (comma == std::string::npos) {
+    return Error{
+        fmt::format("{} needs {} number(s) after the degree of freedom", option, values.size())};
+  }
+  if (auto parsed = io::parse_values(text.substr(comma + 1), option, values); !parsed) {
+    return parsed.error();
+  }
+  return dof;
+}
+
+Result<void> servo_options(const CommandContext& context, const ServoArguments& a,
+                           sim::ServoOptions& options) {
+  const int forms = static_cast<int>(!a.step.empty()) + static_cast<int>(!a.sine.empty()) +
+                    static_cast<int>(!a.command_file.empty()) + static_cast<int>(!a.sweep.empty());
+  if (forms > 1) {
+    return Error{"give one of --step, --sine, --command and --sweep"};
+  }
+  ServoParameters& p = options.servo;
+  if (a.control == "decoupled") {
+    p.scheme = ControlScheme::kDecoupled;
+  } else if (a.control == "decentralized") {
+    p.scheme = ControlScheme::kDecentralized;
+  } else {
+    return Error{
+        fmt::format("--control must be decoupled or decentralized (got \"{}\")", a.control)};
+  }
+  const std::string feedforward =
+      a.feedforward.empty() ? (a.sweep.empty() ? "motion" : "weight") : a.feedforward;
+  if (feedforward == "motion") {
+    p.feedforward = Feedforward::kMotion;
+  } else if (feedforward == "weight") {
+    p.feedforward = Feedforward::kWeight;
+  } else {
+    return Error{fmt::format("--feedforward must be motion or weight (got \"{}\")", feedforward)};
+  }
+  p.integral = a.integral;
+  p.natural_frequency_hz = a.frequency_hz;
+  p.damping = a.damping;
+  p.actuator_bandwidth_hz = a.actuator_bandwidth_hz;
+  if (a.actuator == "ideal") {
+    p.actuator = ActuatorType::kIdeal;
+  } else if (a.actuator == "lag") {
+    p.actuator = ActuatorType::kLag;
+  } else if (a.actuator == "hydraulic") {
+    p.actuator = ActuatorType::kHydraulic;
+    Result<HydraulicParameters> h = config::load_actuator_table(context.config_path);
+    if (!h) {
+      return h.error();
+    }
+    p.hydraulic = *h;
+  } else {
+    return Error{
+        fmt::format("--actuator must be ideal, lag or hydraulic (got \"{}\")", a.actuator)};
+  }
+  // The configuration's [limits] force bounds saturate every actuator model; --force wins.
+  if (const ActuatorLimits& configured = context.platform.limits;
+      configured.min_force || configured.max_force) {
+    p.force_min_lb = configured.min_force.value_or(p.force_min_lb);
+    p.force_max_lb = configured.max_force.value_or(p.force_max_lb);
+  }
+  if (!a.force.empty()) {
+    double limits[2];
+    if (auto parsed = io::parse_values(a.force, "--force", std::span<double>(limits, 2)); !parsed) {
+      return parsed.error();
+    }
+    if (!(limits[0] < limits[1])) {
+      return Error{
+          fmt::format("--force MIN,MAX needs MIN < MAX (got {},{})", limits[0], limits[1])};
+    }
+    p.force_min_lb = limits[0];
+    p.force_max_lb = limits[1];
+  }
+  if (const std::string error = servo_parameters_error(p); !error.empty()) {
+    return Error{error};
+  }
+  sim::ServoCommand& c = options.command;
+  if (!a.step.empty()) {
+    double amplitude = 0.0;
+    Result<int> dof = parse_dof_values(a.step, "--step", std::span<double>(&amplitude, 1));
+    if (!dof) {
+      return dof.error();
+    }
+    c.kind = sim::ServoCommand::Kind::kStep;
+    c.dof = *dof;
+    c.amplitude = amplitude;
+  } else if (!a.sine.empty()) {
+    double values[2];
+    Result<int> dof = parse_dof_values(a.sine, "--sine", std::span<double>(values, 2));
+    if (!dof) {
+      return dof.error();
+    }
+    c.kind = sim::ServoCommand::Kind::kSine;
+    c.dof = *dof;
+    c.amplitude = values[0];
+    c.frequency_hz = values[1];
+  } else if (!a.command_file.empty()) {
+    c.kind = sim::ServoCommand::Kind::kTrajectory;
+    if (auto read = read_command_file(a.command_file, c); !read) {
+      return read;
+    }
+  }
+  options.end_time_s = a.end_time_s;
+  options.communication_interval_s = a.interval_s;
+  options.relative_tolerance = a.rtol;
+  options.absolute_tolerance = a.atol;
+  if (auto error = sim::validate_servo(context.platform, options); !error.empty()) {
+    return Error{error};
+  }
+  return success();
+}
+
+}  // namespace tmbs::cli

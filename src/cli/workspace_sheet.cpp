@@ -1,0 +1,234 @@
+// tmbs workspace's data sheet at a pose: the excursion of each degree of freedom, the speeds
+// and the pure wrenches, as table rows and as text.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <iterator>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/units.hpp"
+#include "tmbs/cli/workspace_report.hpp"
+#include "tmbs/io/table_writer.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+using io::Cell;
+using io::Column;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::array<const char*, 6> kDofNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
+constexpr std::array<const char*, 6> kDofWords = {"roll", "pitch", "yaw", "surge", "sway", "heave"};
+
+std::string limit_text(const LimitHit& hit) {
+  if (hit.actuator >= 0) {
+    return fmt::format("L{} {}", hit.actuator + 1, bound_name(hit.bound));
+  }
+  if (hit.bound == WorkspaceBound::kNone) {
+    return "";
+  }
+  return bound_name(hit.bound);
+}
+
+std::vector<Column> sheet_columns() {
+  return {{"dof", ""},
+          {"unit", ""},
+          {"min", "", 6},
+          {"max", "", 6},
+          {"min_limit", ""},
+          {"max_limit", ""},
+          {"speed", "", 6},
+          {"speed_unit", ""},
+          {"speed_limit", ""},
+          {"force_min", "", 3},
+          {"force_max", "", 3},
+          {"force_unit", ""},
+          {"force_min_limit", ""},
+          {"force_max_limit", ""},
+          {"status", ""}};
+}
+
+}  // namespace
+
+/// The rows of the table (CSV and JSON): one per degree of freedom, then the payload.
+int write_sheet_table(const Sheet& sheet, io::OutputFormat format) {
+  io::TableWriter writer(stdout, format, sheet_columns());
+  std::vector<std::string> texts;  // the limit texts, alive until each row is written
+  for (int k = 0; k < 6; ++k) {
+    const auto index = static_cast<std::size_t>(k);
+    const bool angle = k < 3;
+    texts.clear();
+    texts.reserve(5);
+    std::vector<Cell> cells;
+    cells.emplace_back(std::string_view(kDofNames[index]));
+    cells.emplace_back(std::string_view(angle ? "rad" : "in"));
+    if (sheet.excursion) {
+      const Excursion& e = sheet.excursion->dof[index];
+      texts.push_back(limit_text(e.min_limit));
+      texts.push_back(limit_text(e.max_limit));
+      cells.emplace_back(e.min);
+      cells.emplace_back(e.max);
+      cells.emplace_back(std::string_view(texts[0]));
+      cells.emplace_back(std::string_view(texts[1]));
+    } else {
+      cells.insert(cells.end(), {kNaN, kNaN, std::string_view(""), std::string_view("")});
+    }
+    if (sheet.speed) {
+      texts.push_back(limit_text(sheet.speed->limit[index]));
+      cells.emplace_back(sheet.speed->speed(k));
+      cells.emplace_back(std::string_view(angle ? "rad/s" : "in/s"));
+      cells.emplace_back(std::string_view(texts.back()));
+    } else {
+      cells.insert(cells.end(), {kNaN, std::string_view(""), std::string_view("")});
+    }
+    if (sheet.wrench) {
+      texts.push_back(limit_text(sheet.wrench->min_limit[index]));
+      texts.push_back(limit_text(sheet.wrench->max_limit[index]));
+      cells.emplace_back(sheet.wrench->min(k));
+      cells.emplace_back(sheet.wrench->max(k));
+      cells.emplace_back(std::string_view(angle ? "in lb" : "lb"));
+      cells.emplace_back(std::string_view(texts[texts.size() - 2]));
+      cells.emplace_back(std::string_view(texts.back()));
+    } else {
+      cells.insert(cells.end(),
+                   {kNaN, kNaN, std::string_view(""), std::string_view(""), std::string_view("")});
+    }
+    const bool singular = sheet.wrench && sheet.wrench->status != Status::kOk;
+    cells.emplace_back(std::string_view(singular ? "singular wrench map" : "ok"));
+    writer.write_row(cells);
+  }
+  if (sheet.wrench) {
+    const std::string limit = limit_text(sheet.wrench->payload_limit);
+    const bool ok = sheet.wrench->status == Status::kOk;
+    writer.write_row({std::string_view("payload"), std::string_view("lb"), kNaN, kNaN,
+                      std::string_view(""), std::string_view(""), kNaN, std::string_view(""),
+                      std::string_view(""), kNaN, sheet.wrench->payload_lb, std::string_view("lb"),
+                      std::string_view(""), std::string_view(limit),
+                      std::string_view(ok ? "ok" : "singular wrench map")});
+  }
+  writer.finish();
+  return std::ferror(stdout) ? kExitUsage : kExitOk;
+}
+
+namespace {
+
+/// Rows of cells as text, each column padded to its widest cell.
+void append_aligned(std::string& text, const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> widths;
+  for (const auto& row : rows) {
+    widths.resize(std::max(widths.size(), row.size()), 0);
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      widths[c] = std::max(widths[c], row[c].size());
+    }
+  }
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      line += row[c];
+      if (c + 1 < row.size()) {
+        line.append(widths[c] - row[c].size() + 2, ' ');
+      }
+    }
+    text += line;
+    text += '\n';
+  }
+}
+
+}  // namespace
+
+void print_sheet(std::string& text, const Sheet& sheet) {
+  auto out = std::back_inserter(text);
+  const Vector6d q = sheet.pose.to_vector();
+  fmt::format_to(out,
+                 "Motion base data sheet at the pose EUx {:.3f}, EUy {:.3f}, EUz {:.3f} deg, "
+                 "X {:.3f}, Y {:.3f}, Z {:.3f} in\n",
+                 q(0) * kDegPerRad, q(1) * kDegPerRad, q(2) * kDegPerRad, q(3), q(4), q(5));
+  text += "Limits:";
+  if (sheet.limits.stroke) {
+    fmt::format_to(out, " stroke {:.2f} .. {:.2f} in ({:.4f} .. {:.4f} m);",
+                   sheet.limits.stroke->min_length, sheet.limits.stroke->max_length,
+                   sheet.limits.stroke->min_length * kMetrePerInch,
+                   sheet.limits.stroke->max_length * kMetrePerInch);
+  }
+  if (sheet.limits.max_speed) {
+    fmt::format_to(out, " actuator speed {:.2f} in/s ({:.4f} m/s);", *sheet.limits.max_speed,
+                   *sheet.limits.max_speed * kMetrePerInch);
+  }
+  if (sheet.limits.force) {
+    fmt::format_to(out, " actuator force {:.0f} .. {:.0f} lb ({:.2f} .. {:.2f} kN);",
+                   sheet.limits.force->min_force, sheet.limits.force->max_force,
+                   sheet.limits.force->min_force * kNewtonPerPound / 1000.0,
+                   sheet.limits.force->max_force * kNewtonPerPound / 1000.0);
+  }
+  text.back() = '\n';
+  text += '\n';
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({"degree", "excursion -", "(SI)", "stopped by", "excursion +", "(SI)",
+                  "stopped by", "speed", "(SI)", "force/torque +/-", "(SI)"});
+  for (int k = 0; k < 6; ++k) {
+    const auto index = static_cast<std::size_t>(k);
+    const bool angle = k < 3;
+    std::vector<std::string> row;
+    row.push_back(fmt::format("{} {}", kDofWords[index], kDofNames[index]));
+    if (sheet.excursion) {
+      const Excursion& e = sheet.excursion->dof[index];
+      for (const auto& [value, hit] :
+           {std::pair{e.min, e.min_limit}, std::pair{e.max, e.max_limit}}) {
+        row.push_back(angle ? fmt::format("{:+.3f} deg", value * kDegPerRad)
+                            : fmt::format("{:+.3f} in", value));
+        row.push_back(angle ? fmt::format("{:+.5f} rad", value)
+                            : fmt::format("{:+.4f} m", value * kMetrePerInch));
+        row.push_back(limit_text(hit));
+      }
+    } else {
+      row.insert(row.end(), {"-", "", "", "-", "", ""});
+    }
+    if (sheet.speed) {
+      const double v = sheet.speed->speed(k);
+      row.push_back(angle ? fmt::format("{:.2f} deg/s", v * kDegPerRad)
+                          : fmt::format("{:.2f} in/s", v));
+      row.push_back(angle ? fmt::format("{:.4f} rad/s", v)
+                          : fmt::format("{:.4f} m/s", v * kMetrePerInch));
+    } else {
+      row.insert(row.end(), {"-", ""});
+    }
+    if (sheet.wrench && sheet.wrench->status == Status::kOk) {
+      const double lo = sheet.wrench->min(k);
+      const double hi = sheet.wrench->max(k);
+      row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", lo, hi)
+                          : fmt::format("{:.0f} .. {:.0f} lb", lo, hi));
+      row.push_back(angle ? fmt::format("{:.1f} .. {:.1f} kN m",
+                                        lo * kNewtonMetrePerInchPound / 1000.0,
+                                        hi * kNewtonMetrePerInchPound / 1000.0)
+                          : fmt::format("{:.1f} .. {:.1f} kN", lo * kNewtonPerPound / 1000.0,
+                                        hi * kNewtonPerPound / 1000.0));
+    } else {
+      row.push_back(sheet.wrench ? "singular wrench map" : "-");
+    }
+    rows.push_back(std::move(row));
+  }
+  append_aligned(text, rows);
+  if (sheet.wrench && sheet.wrench->status == Status::kOk) {
+    const double payload = sheet.wrench->payload_lb;
+    fmt::format_to(out,
+                   "\nPayload held at rest: {:.0f} lb ({:.2f} kN) beyond the platform's own "
+                   "{:.0f} lb ({}).\n",
+                   payload, payload * kNewtonPerPound / 1000.0, sheet.weight_lb,
+                   limit_text(sheet.wrench->payload_limit));
+  }
+  text +=
+      "\nEach degree of freedom alone from the pose: excursions to 1e-9 rad or in with the "
+      "actuator and\nbound that stops them; speeds with every |LD_i| within the actuator speed "
+      "(angular rates\nabout the platform's axes); the largest pure torque or force within the "
+      "actuator forces.\n";
+}
+
+}  // namespace tmbs::cli

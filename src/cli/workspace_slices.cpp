@@ -1,0 +1,185 @@
+// tmbs workspace --slices: the constant-orientation slices and the workspace volume, as table
+// rows, as text and as gnuplot contour plots of cond S.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <iterator>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/units.hpp"
+#include "tmbs/cli/workspace_report.hpp"
+#include "tmbs/io/table_writer.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+using io::Cell;
+using io::Column;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const char* plane_name(SlicePlane plane) {
+  switch (plane) {
+    case SlicePlane::kXY:
+      return "XY";
+    case SlicePlane::kXZ:
+      return "XZ";
+    case SlicePlane::kYZ:
+      return "YZ";
+  }
+  return "?";
+}
+
+std::array<const char*, 3> plane_axis_names(SlicePlane plane) {
+  switch (plane) {
+    case SlicePlane::kXY:
+      return {"X", "Y", "Z"};
+    case SlicePlane::kXZ:
+      return {"X", "Z", "Y"};
+    case SlicePlane::kYZ:
+      return {"Y", "Z", "X"};
+  }
+  return {"X", "Y", "Z"};
+}
+
+std::vector<Column> slice_columns() {
+  return {{"plane", ""},           {"level", "in", 3},      {"size", "", 3},
+          {"size_error", "", 3},   {"size_unit", ""},       {"min_cond_S", "", 4},
+          {"min_cond_X", "in", 3}, {"min_cond_Y", "in", 3}, {"min_cond_Z", "in", 3},
+          {"samples", ""},         {"status", ""}};
+}
+
+}  // namespace
+
+int write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
+                      io::OutputFormat format) {
+  io::TableWriter writer(stdout, format, slice_columns());
+  for (const TracedSlice& traced : slices) {
+    const bool ok = traced.slice.status == Status::kOk;
+    writer.write_row({std::string_view(plane_name(traced.slice.plane)), traced.level,
+                      ok ? traced.slice.area : kNaN, ok ? traced.slice.area_error : kNaN,
+                      std::string_view("in^2"), traced.grid.min_condition,
+                      traced.grid.min_condition_at.x(), traced.grid.min_condition_at.y(),
+                      traced.grid.min_condition_at.z(),
+                      static_cast<long long>(traced.grid.inside_nodes),
+                      std::string_view(ok ? "ok" : "centre outside the workspace")});
+  }
+  const bool ok = volume.status == Status::kOk;
+  writer.write_row({std::string_view("volume"), kNaN, volume.volume, volume.volume_error,
+                    std::string_view("in^3"), volume.min_condition, volume.min_condition_at.x(),
+                    volume.min_condition_at.y(), volume.min_condition_at.z(),
+                    static_cast<long long>(volume.rays),
+                    ok ? std::string_view("ok") : describe(volume.status)});
+  writer.finish();
+  return std::ferror(stdout) ? kExitUsage : kExitOk;
+}
+
+void print_slices(std::string& text, std::span<const TracedSlice> slices,
+                  const WorkspaceVolume& volume) {
+  auto out = std::back_inserter(text);
+  text += "\nConstant-orientation slices (boundary by bisection along rays from the centre):\n";
+  fmt::format_to(out, "{:<14} {:<40} {:<18} {}\n", "slice", "area", "min cond S", "at X, Y, Z");
+  for (const TracedSlice& traced : slices) {
+    const auto axes = plane_axis_names(traced.slice.plane);
+    const std::string name =
+        fmt::format("{} {} = {:.2f}", plane_name(traced.slice.plane), axes[2], traced.level);
+    if (traced.slice.status != Status::kOk) {
+      fmt::format_to(out, "{:<14} centre outside the workspace\n", name);
+      continue;
+    }
+    fmt::format_to(
+        out, "{:<14} {:<40} {:<18.4f} {:.2f}, {:.2f}, {:.2f} in\n", name,
+        fmt::format("{:.1f} +/- {:.1f} in^2 ({:.4f} m^2)", traced.slice.area,
+                    traced.slice.area_error, traced.slice.area * kSquareMetrePerSquareInch),
+        traced.grid.min_condition, traced.grid.min_condition_at.x(),
+        traced.grid.min_condition_at.y(), traced.grid.min_condition_at.z());
+  }
+  if (volume.status == Status::kOk) {
+    fmt::format_to(out,
+                   "\nVolume at this orientation: {:.0f} +/- {:.0f} in^3 ({:.4f} +/- {:.4f} m^3), "
+                   "from {} rays;\ncond S over its sampled points {:.4f} (at {:.2f}, {:.2f}, "
+                   "{:.2f} in) .. {:.4f}.\n",
+                   volume.volume, volume.volume_error, volume.volume * kCubicMetrePerCubicInch,
+                   volume.volume_error * kCubicMetrePerCubicInch, volume.rays, volume.min_condition,
+                   volume.min_condition_at.x(), volume.min_condition_at.y(),
+                   volume.min_condition_at.z(), volume.max_condition);
+  } else {
+    fmt::format_to(out, "\nVolume: {}\n", describe(volume.status));
+  }
+}
+
+/// The contour plots of cond S over each slice with its traced boundary.
+std::string slices_script(std::span<const TracedSlice> slices, PictureFormat format,
+                          const std::string& output, const std::string& title) {
+  const int columns = slices.size() > 4 ? 3 : 2;
+  const int rows = static_cast<int>((slices.size() + static_cast<std::size_t>(columns) - 1) /
+                                    static_cast<std::size_t>(columns));
+  std::string script = gnuplot_terminal(format, 420 * columns, 380 * rows + 40);
+  auto out = std::back_inserter(script);
+  fmt::format_to(out, "set output {}\n", gnuplot_single_quoted(output));
+  std::size_t n = 0;
+  for (const TracedSlice& traced : slices) {
+    ++n;
+    fmt::format_to(out, "$boundary{} << EOD\n", n);
+    for (const Eigen::Vector2d& point : traced.slice.boundary) {
+      fmt::format_to(out, "{:.6f} {:.6f}\n", point.x(), point.y());
+    }
+    if (!traced.slice.boundary.empty()) {
+      fmt::format_to(out, "{:.6f} {:.6f}\n", traced.slice.boundary.front().x(),
+                     traced.slice.boundary.front().y());
+    }
+    fmt::format_to(out, "EOD\n$grid{} << EOD\n", n);
+    const std::size_t count = traced.grid.u.size();
+    for (std::size_t row = 0; row < traced.grid.v.size(); ++row) {
+      for (std::size_t column = 0; column < count; ++column) {
+        const double c = traced.grid.condition[row * count + column];
+        if (std::isnan(c)) {
+          fmt::format_to(out, "{:.6f} {:.6f} NaN\n", traced.grid.u[column], traced.grid.v[row]);
+        } else {
+          fmt::format_to(out, "{:.6f} {:.6f} {:.6f}\n", traced.grid.u[column], traced.grid.v[row],
+                         c);
+        }
+      }
+      script += "\n";
+    }
+    script += "EOD\n";
+  }
+  // Contour lines of cond S, computed by gnuplot into tables before the plots.
+  script += "set contour base\nunset surface\nset cntrparam levels auto 8\nset view map\n";
+  for (std::size_t k = 1; k <= slices.size(); ++k) {
+    fmt::format_to(out, "set table $contour{}\nsplot $grid{} using 1:2:3 with lines\nunset table\n",
+                   k, k);
+  }
+  script +=
+      "unset contour\nset surface\nset size ratio -1\nset key bottom right font ',8'\n"
+      "set palette defined (0 '#1a9850', 0.5 '#fee08b', 1 '#d73027')\nset cblabel 'cond S'\n"
+      "set grid front\n";
+  fmt::format_to(out, "set multiplot layout {},{} title {} noenhanced\n", rows, columns,
+                 gnuplot_single_quoted(title));
+  n = 0;
+  for (const TracedSlice& traced : slices) {
+    ++n;
+    const auto axes = plane_axis_names(traced.slice.plane);
+    fmt::format_to(out,
+                   "set title '{} slice, {} = {:.2f} in' noenhanced\nset xlabel '{} [in]'\n"
+                   "set ylabel '{} [in]'\n",
+                   plane_name(traced.slice.plane), axes[2], traced.level, axes[0], axes[1]);
+    fmt::format_to(out,
+                   "plot $grid{0} using 1:2:3 with image notitle, $contour{0} using 1:2 with "
+                   "lines lc rgb '#333333' lw 1 title 'cond S contours', $boundary{0} using 1:2 "
+                   "with lines lc rgb 'black' lw 2 title 'boundary'\n",
+                   n);
+  }
+  script += "unset multiplot\nset output\n";
+  return script;
+}
+
+}  // namespace tmbs::cli
