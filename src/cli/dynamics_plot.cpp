@@ -2,26 +2,48 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <iterator>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
 
 #include "tmbs/cli/units.hpp"
+#include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 
 namespace tmbs::cli {
 namespace {
 
-std::string gnuplot_script(const std::string& data_path, const std::string& output_path,
-                           PlotFormat format, const std::string& title) {
+std::string gnuplot_script(const PlotData& data, const std::string& output_path, PlotFormat format,
+                           const std::string& title) {
+  // Each panel: its tick format, and the deviations from an offset when its range is within
+  // the round-off of its values (see y_axis_scale).
+  struct Panel {
+    const char* title;
+    const char* label;  // before its unit
+    const char* unit;
+    std::size_t first;  // first column of add's line (0 = t)
+    std::size_t count;
+    const char* names;  // the curves' titles, comma-separated, or "" for name + index
+    const char* name;
+  };
+  const Panel panels[] = {
+      {"Actuator lengths", "length L_i", "in", 1, 6, "", "L"},
+      {"Actuator rates", "rate LD_i", "in/s", 7, 6, "", "LD"},
+      {"Platform origin from neutral (base frame)", "position", "in", 13, 3, "X,Y,Z", ""},
+      {"Euler angles", "angle", "deg", 16, 3, "EUx,EUy,EUz", ""},
+  };
   std::string script;
   auto out = std::back_inserter(script);
   fmt::format_to(out, "{}\n", plot_terminal(format));
   fmt::format_to(out, "set output {}\n", gnuplot_single_quoted(output_path));
-  fmt::format_to(out, "data = {}\n", gnuplot_single_quoted(data_path));
+  fmt::format_to(out, "data = {}\n", gnuplot_single_quoted(data.path()));
   script +=
       "set grid\n"
       "set key top left box opaque font ',9'\n"
@@ -33,21 +55,33 @@ std::string gnuplot_script(const std::string& data_path, const std::string& outp
       "set linetype 5 lc rgb '#9467bd' lw 2\n"
       "set linetype 6 lc rgb '#8c564b' lw 2\n";
   fmt::format_to(out, "set multiplot layout 2,2 title {} font ',12'\n", plot_double_quoted(title));
+  for (const Panel& panel : panels) {
+    const std::array<double, 2> range = data.range(panel.first, panel.count);
+    const YAxisScale scale = y_axis_scale(range[0], range[1]);
+    const std::string offset = offset_suffix(scale);
+    script += gnuplot_y_format(scale);
+    fmt::format_to(out, "set title '{}'\nset ylabel '{}{} [{}]'\n", panel.title, panel.label,
+                   offset, panel.unit);
+    if (*panel.names == '\0') {
+      fmt::format_to(out,
+                     "plot for [i=1:{}] data using 1:(column({}+i){}) with lines title "
+                     "sprintf('{}%d', i)\n",
+                     panel.count, panel.first, offset, panel.name);
+    } else {
+      const std::string_view names(panel.names);
+      script += "plot";
+      std::size_t start = 0;
+      for (std::size_t k = 0; k < panel.count; ++k) {
+        const std::size_t comma = names.find(',', start);
+        const std::string_view curve = names.substr(start, comma - start);
+        fmt::format_to(out, "{} data using 1:(column({}){}) with lines title '{}'",
+                       k == 0 ? "" : ",", panel.first + k + 1, offset, curve);
+        start = comma + 1;
+      }
+      script += "\n";
+    }
+  }
   script +=
-      "set title 'Actuator lengths'\n"
-      "set ylabel 'length L_i [in]'\n"
-      "plot for [i=1:6] data using 1:(column(1+i)) with lines title sprintf('L%d', i)\n"
-      "set title 'Actuator rates'\n"
-      "set ylabel 'rate LD_i [in/s]'\n"
-      "plot for [i=1:6] data using 1:(column(7+i)) with lines title sprintf('LD%d', i)\n"
-      "set title 'Platform origin from neutral (base frame)'\n"
-      "set ylabel 'position [in]'\n"
-      "plot data using 1:14 with lines title 'X', '' using 1:15 with lines title 'Y', "
-      "'' using 1:16 with lines title 'Z'\n"
-      "set title 'Euler angles'\n"
-      "set ylabel 'angle [deg]'\n"
-      "plot data using 1:17 with lines title 'EUx', '' using 1:18 with lines title 'EUy', "
-      "'' using 1:19 with lines title 'EUz'\n"
       "unset multiplot\n"
       "set output\n";
   return script;
@@ -102,14 +136,16 @@ std::string PlotDataFile::open(std::string_view stem) {
   std::string path = fmt::format("{}/{}-XXXXXX", temp_directory(), stem);
   const int fd = ::mkstemp(path.data());
   if (fd < 0) {
-    return fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
-                       std::strerror(errno));
+    open_error_ = fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
+                              std::strerror(errno));
+    return open_error_;
   }
   path_ = std::move(path);
   file_ = ::fdopen(fd, "w");
   if (file_ == nullptr) {
     ::close(fd);
-    return fmt::format("cannot write the temporary file {}", path_);
+    open_error_ = fmt::format("cannot write the temporary file {}", path_);
+    return open_error_;
   }
   return {};
 }
@@ -126,7 +162,7 @@ void PlotDataFile::write_line(std::string_view line) {
 
 std::string PlotDataFile::close() {
   if (file_ == nullptr) {
-    return "the plot data file is not open";
+    return open_error_.empty() ? std::string("the plot data file is not open") : open_error_;
   }
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
@@ -136,40 +172,105 @@ std::string PlotDataFile::close() {
   return {};
 }
 
-void PlotData::add(const sim::Sample& sample) {
-  if (!file_.is_open()) {
+void PlotDataFile::write_values(std::span<const double> values) {
+  if (file_ == nullptr) {
     return;
   }
+  if (min_.size() < values.size()) {
+    min_.resize(values.size(), std::numeric_limits<double>::infinity());
+    max_.resize(values.size(), -std::numeric_limits<double>::infinity());
+  }
   fmt::memory_buffer line;
-  io::append_shortest(line, sample.time_s);
-  const auto add_value = [&line](double value) {
-    line.push_back(' ');
-    io::append_shortest(line, value);
-  };
-  const DynamicsReport& report = sample.report;
-  for (int i = 0; i < kActuatorCount; ++i) {
-    add_value(report.actuators.length(i));
-  }
-  for (int i = 0; i < kActuatorCount; ++i) {
-    add_value(report.length_rate(i));
-  }
-  for (int i = 0; i < 3; ++i) {
-    add_value(report.offset(i));
-  }
-  for (int i = 0; i < 3; ++i) {
-    add_value(report.euler(i) * kDegPerRad);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (k > 0) {
+      line.push_back(' ');
+    }
+    io::append_shortest(line, values[k]);
+    if (std::isfinite(values[k])) {
+      min_[k] = std::min(min_[k], values[k]);
+      max_[k] = std::max(max_[k], values[k]);
+    }
   }
   line.push_back('\n');
-  file_.write_line(std::string_view(line.data(), line.size()));
+  write_line(std::string_view(line.data(), line.size()));
+}
+
+std::array<double, 2> PlotDataFile::range(std::size_t first, std::size_t count) const {
+  double low = std::numeric_limits<double>::infinity();
+  double high = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = first; k < first + count && k < min_.size(); ++k) {
+    low = std::min(low, min_[k]);
+    high = std::max(high, max_[k]);
+  }
+  if (!(low <= high)) {
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  }
+  return {low, high};
+}
+
+void PlotData::add(const sim::Sample& sample) {
+  std::array<double, 19> values{};
+  values[0] = sample.time_s;
+  const DynamicsReport& report = sample.report;
+  for (int i = 0; i < kActuatorCount; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    values[1 + k] = report.actuators.length(i);
+    values[7 + k] = report.length_rate(i);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    values[13 + k] = report.offset(i);
+    values[16 + k] = report.euler(i) * kDegPerRad;
+  }
+  file_.write_values(values);
+}
+
+Result<std::optional<PlotFormat>> plot_request_of(const std::string& path) {
+  if (path.empty()) {
+    return std::optional<PlotFormat>();
+  }
+  const std::optional<PlotFormat> format = plot_format_of(path);
+  if (!format) {
+    return Error{fmt::format("--plot needs a file name ending in .png or .svg (got \"{}\")", path)};
+  }
+  return format;
+}
+
+Result<std::optional<PlotFormat>> time_history_plot(const std::string& path, double end_time_s) {
+  Result<std::optional<PlotFormat>> format = plot_request_of(path);
+  if (!format || !*format) {
+    return format;
+  }
+  if (!(end_time_s > 0.0)) {
+    return Error{fmt::format(
+        "--plot needs a run longer than 0 s (the end time is {} s: one report, no line)",
+        end_time_s)};
+  }
+  return format;
+}
+
+bool draw_time_history(PlotData& data, std::string_view command, const std::string& path,
+                       PlotFormat format, const std::string& title) {
+  std::string error = data.close();
+  if (error.empty()) {
+    error = render_plot(data, path, format, title);
+  }
+  if (!error.empty()) {
+    tmbs::io::message("tmbs {}: no plot written to {}: {}; the table was written", command, path,
+                      error);
+    return false;
+  }
+  return true;
 }
 
 std::string render_plot(const PlotData& data, const std::string& output_path, PlotFormat format,
                         const std::string& title) {
-  if (data.rows() == 0) {
-    return "there is nothing to plot (no reports)";
+  if (data.rows() < 2) {
+    return fmt::format("a time history needs at least two reports to draw (the run gave {})",
+                       data.rows());
   }
   const Result<void> drawn =
-      run_gnuplot(gnuplot_script(data.path(), output_path, format, title), output_path);
+      run_gnuplot(gnuplot_script(data, output_path, format, title), output_path);
   return drawn ? std::string() : drawn.message();
 }
 

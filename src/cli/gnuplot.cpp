@@ -5,13 +5,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include <fmt/format.h>
+
+#include "tmbs/io/numbers.hpp"
 
 extern char** environ;
 
@@ -150,6 +154,35 @@ std::string gnuplot_terminal(PictureFormat format, int width, int height, int gi
                          gif_delay, width, height);
   }
   return {};
+}
+
+YAxisScale y_axis_scale(double min, double max) {
+  constexpr int kFewest = 6;      // gnuplot's default %g
+  constexpr int kMostShown = 12;  // beyond this the values' own round-off shows in the labels
+  const double magnitude = std::max(std::abs(min), std::abs(max));
+  const double range = max - min;
+  if (!std::isfinite(magnitude) || !std::isfinite(range) || !(range > 0.0) || !(magnitude > 0.0)) {
+    return {};  // a constant: gnuplot widens the axis by a percent, %g tells its ticks apart
+  }
+  const double needed = std::ceil(std::log10(magnitude / (range / 10.0))) + 1.0;
+  if (needed > kMostShown) {
+    return {.offset = min + 0.5 * range, .digits = kFewest};
+  }
+  return {.offset = 0.0, .digits = static_cast<int>(std::max(needed, double{kFewest}))};
+}
+
+std::string gnuplot_y_format(const YAxisScale& scale) {
+  return fmt::format("set format y '%.{}g'\n", scale.digits);
+}
+
+std::string offset_suffix(const YAxisScale& scale) {
+  if (scale.offset == 0.0) {
+    return {};
+  }
+  fmt::memory_buffer number;
+  io::append_shortest(number, std::abs(scale.offset));
+  return fmt::format(" {} {}", scale.offset > 0.0 ? '-' : '+',
+                     std::string_view(number.data(), number.size()));
 }
 
 Result<void> run_gnuplot(const std::string& script, const std::string& output_path) {

@@ -59,7 +59,7 @@ std::vector<Column> sheet_columns() {
 }  // namespace
 
 /// The rows of the table (CSV and JSON): one per degree of freedom, then the payload.
-int write_sheet_table(const Sheet& sheet, io::OutputFormat format) {
+void write_sheet_table(const Sheet& sheet, io::OutputFormat format) {
   io::TableWriter writer(stdout, format, sheet_columns());
   std::vector<std::string> texts;  // the limit texts, alive until each row is written
   for (int k = 0; k < 6; ++k) {
@@ -115,7 +115,6 @@ int write_sheet_table(const Sheet& sheet, io::OutputFormat format) {
                       std::string_view(ok ? "ok" : "singular wrench map")});
   }
   writer.finish();
-  return std::ferror(stdout) ? kExitUsage : kExitOk;
 }
 
 namespace {

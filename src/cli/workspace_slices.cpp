@@ -59,8 +59,8 @@ std::vector<Column> slice_columns() {
 
 }  // namespace
 
-int write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
-                      io::OutputFormat format) {
+void write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
+                       io::OutputFormat format) {
   io::TableWriter writer(stdout, format, slice_columns());
   for (const TracedSlice& traced : slices) {
     const bool ok = traced.slice.status == Status::kOk;
@@ -79,7 +79,6 @@ int write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume
                     static_cast<long long>(volume.rays),
                     ok ? std::string_view("ok") : describe(volume.status)});
   writer.finish();
-  return std::ferror(stdout) ? kExitUsage : kExitOk;
 }
 
 void print_slices(std::string& text, std::span<const TracedSlice> slices,

@@ -1,5 +1,7 @@
 #include "tmbs/io/table_writer.hpp"
 
+#include "tmbs/io/output.hpp"
+
 #include "tmbs/io/messages.hpp"
 
 #include <unistd.h>
@@ -208,6 +210,7 @@ void TableWriter::flush() {
   if (!write_whole(out_, std::string_view(buffer_.data(), buffer_.size()))) {
     failed_ = true;
     error_number_ = errno;
+    note_write_failure(out_, error_number_);  // for finish_output, whoever calls it
   }
   buffer_.clear();
 }

@@ -125,16 +125,75 @@ TEST(ReviewConsistency, JsonEscapesNonUtf8PassThrough) {
   EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
 }
 
-// The plot: an empty one is refused, --plot '' is refused, the table survives a bad TMPDIR.
-TEST(ReviewConsistency, DISABLED_PlotEdges) {
+// The plot: a run too short to draw is refused up front (status 2), and a temporary folder
+// that cannot be used loses the plot, said on stderr (status 1), but not the table.
+TEST(ReviewConsistency, PlotEdges) {
   const std::string png = scratch() + "/plot.png";
-  const RunResult empty = run_tmbs("simulate -f csv --end-time 0 --plot '" + png + "'");
-  EXPECT_EQ(empty.status, 2) << empty.err;
+  for (const std::string command : {"simulate", "servo --step Z,0.1"}) {
+    const RunResult empty = run_tmbs(command + " -f csv --end-time 0 --plot '" + png + "'");
+    EXPECT_EQ(empty.status, 2) << command << ": " << empty.err;
+    EXPECT_TRUE(contains(empty.err, "--plot needs a run longer than 0 s")) << empty.err;
+    EXPECT_TRUE(empty.out.empty()) << empty.out;
+    const RunResult bad_tmp = run_shell("TMPDIR=/nonexistent/dir tmbs " + command +
+                                        " -f csv --end-time 0.1 --plot '" + png + "'");
+    EXPECT_EQ(bad_tmp.status, 1) << command << ": " << bad_tmp.err;
+    EXPECT_GE(parse_table(bad_tmp.out).rows.size(), 2U) << bad_tmp.err;
+    EXPECT_TRUE(contains(bad_tmp.err, "no plot written to")) << bad_tmp.err;
+    EXPECT_TRUE(contains(bad_tmp.err, "/nonexistent/dir")) << bad_tmp.err;
+    EXPECT_TRUE(contains(bad_tmp.err, "the table was written")) << bad_tmp.err;
+  }
+}
+
+// --plot '' names no file: refused as every empty option value is (finding 22).
+TEST(ReviewConsistency, DISABLED_PlotWithAnEmptyName) {
   const RunResult no_name = run_tmbs("simulate -f csv --end-time 0.1 --plot ''");
   EXPECT_EQ(no_name.status, 2) << no_name.err;
-  const RunResult bad_tmp =
-      run_shell("TMPDIR=/nonexistent/dir tmbs simulate -f csv --end-time 0.1 --plot '" + png + "'");
-  EXPECT_GE(parse_table(bad_tmp.out).rows.size(), 2U) << bad_tmp.err;
+}
+
+std::string joined(const std::vector<std::string>& fields) {
+  std::string text;
+  for (const std::string& field : fields) {
+    if (!text.empty()) {
+      text.push_back(',');
+    }
+    text.append(field);
+  }
+  return text;
+}
+
+// A panel whose values differ only in their last digits (the platform held at rest, where
+// the lengths drift by round-off) is drawn as deviations from the middle of its range, so
+// that its tick labels differ; other panels keep gnuplot's %g. The script is read from a
+// stand-in gnuplot on PATH that keeps it and writes a picture of one byte.
+TEST(ReviewConsistency, PlotLabelsFollowThePanelsRange) {
+  const std::string folder = scratch() + "/fake-gnuplot";
+  const std::string kept = scratch() + "/kept-script.gp";
+  ASSERT_EQ(std::system(("mkdir -p '" + folder + "'").c_str()), 0);
+  write_file("fake-gnuplot/gnuplot",
+             "#!/bin/sh\ncp \"$1\" '" + kept +
+                 "'\n"
+                 "out=$(sed -n \"s/^set output '\\(.*\\)'$/\\1/p\" \"$1\" | head -1)\n"
+                 "printf x > \"$out\"\n");
+  ASSERT_EQ(std::system(("chmod +x '" + folder + "/gnuplot'").c_str()), 0);
+  const RunResult hold = run_tmbs("hold -f csv");
+  const Table forces = parse_table(hold.out);
+  ASSERT_EQ(forces.rows.size(), 1U) << hold.out;
+  std::vector<std::string> held;
+  for (int i = 1; i <= 6; ++i) {
+    std::string name = "Q";
+    name += std::to_string(i);  // (not "Q" + ...: GCC 12's false -Wrestrict)
+    const int index = column(forces, name);
+    ASSERT_GE(index, 0) << hold.out;
+    held.push_back(forces.rows[0][static_cast<std::size_t>(index)]);
+  }
+  const std::string png = scratch() + "/held.png";
+  const RunResult run = run_shell("PATH='" + folder + "':\"$PATH\" tmbs simulate -f csv --forces " +
+                                  joined(held) + " --end-time 0.5 --plot '" + png + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string script = read_file(kept);
+  EXPECT_TRUE(contains(script, "set ylabel 'length L_i - 160.00328676")) << script;
+  EXPECT_TRUE(contains(script, "(column(1+i) - 160.00328676")) << script;
+  EXPECT_TRUE(contains(script, "set format y '%.6g'")) << script;
 }
 
 // Option values accept the menu's number syntax: r*c repeats and D exponents.

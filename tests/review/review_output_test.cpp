@@ -14,11 +14,25 @@ using namespace review;
 
 // Every command checks its writes and says so, status 2, claiming no rows it did not write.
 TEST(ReviewOutput, FullStdoutIsAnErrorForEveryCommand) {
+  const std::string trajectory = write_file(
+      "still.csv", "T,EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n0.02,0,0,0,0,0,0\n");
+  // Every command that writes a table, one-result and batch alike.
   for (const std::string& command :
        {std::string("lengths --pose 0,0,0,0,0,0"), std::string("hold"), std::string("simulate"),
         std::string("simulate --end-time 0.1"), std::string("jacobian --pose 0,0,0,0,0,0"),
-        std::string("pose --lengths 160,160,160,160,160,160")}) {
-    const RunResult run = run_shell("tmbs " + command + " -f csv >/dev/full");
+        std::string("pose --lengths 160,160,160,160,160,160"),
+        std::string("wrench --pose 0,0,0,0,0,0 --forces 1,1,1,1,1,1"),
+        std::string("rates --pose 0,0,0,0,0,0 --rates 0,0,0,0,0,0"),
+        std::string("assemblies --lengths 160,160,160,160,160,160"),
+        std::string("workspace --stroke 140,180"),
+        std::string("workspace --stroke 140,180 -f text"),
+        std::string("workspace --stroke 140,180 --slices --rays 16 --grid 5 --cells 4"),
+        std::string("servo --step Z,0.1 --end-time 0.1"), std::string("servo --sweep Z --points 2"),
+        "trajectory --input '" + trajectory + "'",
+        "trajectory --summary --input '" + trajectory + "'"}) {
+    const bool has_format = contains(command, " -f ");
+    const RunResult run =
+        run_shell("tmbs " + command + (has_format ? "" : " -f csv") + " >/dev/full");
     const std::string name = command.substr(0, command.find(' '));
     EXPECT_EQ(run.status, 2) << command << "\n" << run.err;
     EXPECT_TRUE(contains(run.err, "tmbs " + name + ": cannot write the output")) << run.err;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <span>
@@ -20,6 +21,7 @@
 #include "tmbs/io/csv_reader.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/servo.hpp"
 #include "tmbs/sim/servo.hpp"
@@ -125,6 +127,10 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
       writer.write_row(cells);
     }
     writer.finish();
+    if (writer.failed()) {
+      return usage_error("servo", fmt::format("cannot write the output: {}",
+                                              std::strerror(writer.error_number())));
+    }
   }
   const std::string bandwidth =
       std::isnan(result.bandwidth_hz)
@@ -134,6 +140,9 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
                     sim::kDofNames[static_cast<std::size_t>(sweep.dof)]);
   if (format == io::OutputFormat::kText) {
     fmt::print("{}\n", bandwidth);
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error("servo", written.message());
   }
   if (plot_format) {
     const std::string error =
@@ -153,27 +162,24 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   if (!format) {
     return usage_error("servo", format.message());
   }
-  std::optional<PlotFormat> plot_format;
-  if (!arguments.plot.empty()) {
-    plot_format = plot_format_of(arguments.plot);
-    if (!plot_format) {
-      return usage_error("servo",
-                         fmt::format("--plot needs a file name ending in .png or .svg (got \"{}\")",
-                                     arguments.plot));
-    }
-  }
   sim::ServoOptions options;
   if (auto valid = servo_options(context, arguments, options); !valid) {
     return usage_error("servo", valid.message());
   }
+  // A sweep draws its Bode diagram (any sweep has points); a run, its time history.
+  const Result<std::optional<PlotFormat>> plot_request =
+      arguments.sweep.empty() ? time_history_plot(arguments.plot, options.end_time_s)
+                              : plot_request_of(arguments.plot);
+  if (!plot_request) {
+    return usage_error("servo", plot_request.message());
+  }
+  const std::optional<PlotFormat> plot_format = *plot_request;
   if (!arguments.sweep.empty()) {
     return run_sweep(context, arguments, options, *format, plot_format);
   }
   PlotData plot_data;
   if (plot_format) {
-    if (auto error = plot_data.open(); !error.empty()) {
-      return usage_error("servo", "--plot: " + error);
-    }
+    plot_data.open();  // a failure is said after the table (draw_time_history), which is written
   }
   int status = kExitOk;
   sim::SimulationResult result;
@@ -205,6 +211,13 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
       }
     });
     writer.finish();
+    if (writer.failed()) {
+      return usage_error("servo", fmt::format("cannot write the output: {}",
+                                              std::strerror(writer.error_number())));
+    }
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error("servo", written.message());
   }
   sim::SimulationOptions stop_options;
   stop_options.end_time_s = options.end_time_s;
@@ -214,18 +227,10 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
     tmbs::io::message("tmbs servo: {}; {} reports written",
                       sim::describe_stop(result, stop_options), result.report_count);
   }
-  if (plot_format) {
-    std::string error = plot_data.close();
-    if (error.empty()) {
-      error = render_plot(plot_data, arguments.plot, *plot_format,
-                          fmt::format("tmbs servo --control {} --actuator {}", arguments.control,
-                                      arguments.actuator));
-    }
-    if (!error.empty()) {
-      tmbs::io::message("tmbs servo: no plot written to {}: {}; the table was written",
-                        arguments.plot, error);
-      status = kExitSomeRowsFailed;
-    }
+  if (plot_format && !draw_time_history(plot_data, "servo", arguments.plot, *plot_format,
+                                        fmt::format("tmbs servo --control {} --actuator {}",
+                                                    arguments.control, arguments.actuator))) {
+    status = kExitSomeRowsFailed;
   }
   return status;
 }

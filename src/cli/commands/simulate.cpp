@@ -121,15 +121,12 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   if (!format) {
     return usage_error("simulate", format.message());
   }
-  std::optional<PlotFormat> plot_format;
-  if (!arguments.plot.empty()) {
-    plot_format = plot_format_of(arguments.plot);
-    if (!plot_format) {
-      return usage_error("simulate",
-                         fmt::format("--plot needs a file name ending in .png or .svg (got \"{}\")",
-                                     arguments.plot));
-    }
+  const Result<std::optional<PlotFormat>> plot_request =
+      time_history_plot(arguments.plot, arguments.end_time_s);
+  if (!plot_request) {
+    return usage_error("simulate", plot_request.message());
   }
+  const std::optional<PlotFormat> plot_format = *plot_request;
   Platform config = context.platform;
   sim::SimulationOptions options;
   if (auto valid = simulation_options(arguments, config, options); !valid) {
@@ -138,9 +135,7 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
 
   PlotData plot_data;
   if (plot_format) {
-    if (auto error = plot_data.open(); !error.empty()) {
-      return usage_error("simulate", "--plot: " + error);
-    }
+    plot_data.open();  // a failure is said after the table (draw_time_history), which is written
   }
   int status = kExitOk;
   sim::SimulationResult result;
@@ -200,18 +195,12 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
     }
   }
   if (plot_format) {
-    std::string error = plot_data.close();
-    if (error.empty()) {
-      const std::string title =
-          result.status == Status::kOk
-              ? fmt::format("tmbs simulate: Q = {} lb", fmt::join(options.force_lb, ", "))
-              : fmt::format("tmbs simulate: Q = {} lb\n{}", fmt::join(options.force_lb, ", "),
-                            sim::describe_stop(result, options));
-      error = render_plot(plot_data, arguments.plot, *plot_format, title);
-    }
-    if (!error.empty()) {
-      tmbs::io::message("tmbs simulate: no plot written to {}: {}; the table was written",
-                        arguments.plot, error);
+    const std::string title =
+        result.status == Status::kOk
+            ? fmt::format("tmbs simulate: Q = {} lb", fmt::join(options.force_lb, ", "))
+            : fmt::format("tmbs simulate: Q = {} lb\n{}", fmt::join(options.force_lb, ", "),
+                          sim::describe_stop(result, options));
+    if (!draw_time_history(plot_data, "simulate", arguments.plot, *plot_format, title)) {
       status = kExitSomeRowsFailed;
     }
   }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -22,6 +23,7 @@
 #include "tmbs/cli/workspace_report.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/workspace.hpp"
 
@@ -235,25 +237,23 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
     volume = workspace_volume(geometry, *sheet.limits.stroke, euler, offset, options.cells);
   }
 
-  int status = kExitOk;
   if (*format == io::OutputFormat::kText) {
     std::string text;
     print_sheet(text, sheet);
     if (options.slices) {
       print_slices(text, slices, volume);
     }
-    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
-        std::fflush(stdout) != 0) {
-      status = kExitUsage;
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) {
+      io::note_write_failure(stdout, errno);
     }
   } else if (options.slices) {
-    status = write_slice_table(slices, volume, *format);
+    write_slice_table(slices, volume, *format);
   } else {
-    status = write_sheet_table(sheet, *format);
+    write_sheet_table(sheet, *format);
   }
-  if (status != kExitOk) {
-    tmbs::io::message("tmbs workspace: cannot write the output");
-    return status;
+  // A failed write of the table or the text, with its reason.
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error("workspace", written.message());
   }
   if (plot_format) {
     const Vector6d q = sheet.pose.to_vector();

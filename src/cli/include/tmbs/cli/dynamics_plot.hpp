@@ -3,12 +3,16 @@
 /// `tmbs simulate --plot FILE.png|FILE.svg`: the time histories drawn by gnuplot (actuator
 /// lengths, actuator rates, position and Euler angles in four panels).
 
+#include <array>
 #include <cstdio>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "tmbs/cli/gnuplot.hpp"
+#include "tmbs/common/result.hpp"
 #include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::cli {
@@ -37,6 +41,12 @@ class PlotDataFile {
   std::string open(std::string_view stem);
   /// Appends one line (with its line break); a failed write is remembered for close().
   void write_line(std::string_view line);
+  /// Appends one line of numbers (shortest round-trip form, blank-separated) and widens each
+  /// column's range by its finite values.
+  void write_values(std::span<const double> values);
+  /// The smallest and largest finite values of the columns [first, first + count) (0-based,
+  /// as passed to write_values) so far; NaNs when there are none.
+  std::array<double, 2> range(std::size_t first, std::size_t count) const;
   /// Flushes and closes the file; an empty string, or what failed.
   std::string close();
 
@@ -49,6 +59,9 @@ class PlotDataFile {
   std::FILE* file_ = nullptr;
   long long rows_ = 0;
   bool write_failed_ = false;
+  std::string open_error_;   // why open() failed, for close()
+  std::vector<double> min_;  // per column of write_values
+  std::vector<double> max_;
 };
 
 /// The plotted columns of every report, streamed to a temporary file as the run goes.
@@ -63,13 +76,34 @@ class PlotData {
 
   const std::string& path() const { return file_.path(); }
   long long rows() const { return file_.rows(); }
+  /// The range of the columns [first, first + count) of add's line (0 = t).
+  std::array<double, 2> range(std::size_t first, std::size_t count) const {
+    return file_.range(first, count);
+  }
 
  private:
   PlotDataFile file_;
 };
 
+/// What `--plot PATH` asks for: nothing (no path), the picture format, or an Error for a file
+/// name without .png or .svg.
+Result<std::optional<PlotFormat>> plot_request_of(const std::string& path);
+
+/// What `--plot PATH` asks of a run that ends at `end_time_s`: nothing (no path), the picture
+/// format, or an Error for a usage error (a file name without .png or .svg; a run of 0 s, whose
+/// one report draws no line).
+Result<std::optional<PlotFormat>> time_history_plot(const std::string& path, double end_time_s);
+
+/// After the run (the table written): closes the data and draws it into `path`. When that
+/// fails (the temporary file could not be made or written, too few reports, gnuplot) it says
+/// so on stderr, "tmbs <command>: no plot written to <path>: <why>; the table was written",
+/// and returns false.
+bool draw_time_history(PlotData& data, std::string_view command, const std::string& path,
+                       PlotFormat format, const std::string& title);
+
 /// Runs gnuplot on the data into `output_path`; an empty string, or a message saying what
-/// failed (gnuplot missing from PATH, its exit status and messages, an empty picture).
+/// failed (fewer than two reports, gnuplot missing from PATH, its exit status and messages,
+/// an empty picture). Each panel's tick labels have the digits its range needs.
 std::string render_plot(const PlotData& data, const std::string& output_path, PlotFormat format,
                         const std::string& title);
 

@@ -30,6 +30,26 @@ std::string gnuplot_single_quoted(std::string_view text);
 /// between frames in hundredths of a second).
 std::string gnuplot_terminal(PictureFormat format, int width, int height, int gif_delay = 10);
 
+/// How a y axis shows data over [min, max] so that neighbouring tick labels differ. gnuplot
+/// puts five to ten ticks on an axis, so a label must resolve a tenth of the range against the
+/// largest magnitude: that takes `digits` significant digits (6, gnuplot's %g, at least). When
+/// it would take more than 12 (a range within a few thousand ulps, as the round-off drift of
+/// a platform at rest), the axis shows the deviations from `offset`, the middle of the range,
+/// with 6 digits, and its label says so.
+struct YAxisScale {
+  double offset = 0.0;  // subtracted from every value; 0 shows the values as they are
+  int digits = 6;       // significant digits of the tick labels
+};
+
+YAxisScale y_axis_scale(double min, double max);
+
+/// `set format y '%.<digits>g'` (a line).
+std::string gnuplot_y_format(const YAxisScale& scale);
+
+/// " - <offset>" (" + <|offset|>" for a negative one; shortest round-trip form) for a using
+/// expression and an axis label, or "" when the offset is 0.
+std::string offset_suffix(const YAxisScale& scale);
+
 /// Runs gnuplot on a script that writes `output_path`. An Error when gnuplot is not on PATH,
 /// cannot be run, fails (its messages quoted) or writes an empty picture.
 Result<void> run_gnuplot(const std::string& script, const std::string& output_path);

@@ -30,9 +30,9 @@ struct Sheet {
   double weight_lb = 0.0;  // the platform's weight, mass_dynamics * gravity [lb]
 };
 
-/// The data sheet's rows (CSV, JSON): one per degree of freedom, then the payload; the exit
-/// status of the writes.
-int write_sheet_table(const Sheet& sheet, io::OutputFormat format);
+/// The data sheet's rows (CSV, JSON): one per degree of freedom, then the payload (a failed
+/// write is for io::finish_output to report).
+void write_sheet_table(const Sheet& sheet, io::OutputFormat format);
 
 /// The data sheet for people: in, deg, in/s, deg/s, lb, with SI beside.
 void print_sheet(std::string& text, const Sheet& sheet);
@@ -44,9 +44,9 @@ struct TracedSlice {
   double level = 0.0;
 };
 
-/// The slices' and the volume's rows (CSV, JSON); the exit status of the writes.
-int write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
-                      io::OutputFormat format);
+/// The slices' and the volume's rows (CSV, JSON) (a failed write is for io::finish_output).
+void write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
+                       io::OutputFormat format);
 
 /// The slices and the volume for people.
 void print_slices(std::string& text, std::span<const TracedSlice> slices,

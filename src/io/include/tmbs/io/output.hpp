@@ -9,7 +9,12 @@
 
 namespace tmbs::io {
 
-/// Flushes `out` and checks its error flag; an Error "cannot write the output: <reason>".
+/// Flushes `out` and checks its error flag and the failures noted for it (writes that went
+/// past stdio, such as the table writers'); an Error "cannot write the output: <reason>".
 Result<void> finish_output(std::FILE* out);
+
+/// Notes that a write to `out` failed with errno `error_number` (the first failure is kept),
+/// so that finish_output reports it whoever wrote.
+void note_write_failure(std::FILE* out, int error_number);
 
 }  // namespace tmbs::io
