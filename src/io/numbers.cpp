@@ -96,18 +96,4 @@ Result<Vector6d> parse_vector6(std::string_view text, std::string_view option) {
   return values;
 }
 
-void append_shortest(fmt::memory_buffer& buffer, double value) {
-  if (std::isnan(value)) {
-    buffer.append(std::string_view("nan"));
-  } else if (std::isinf(value)) {
-    buffer.append(value > 0 ? std::string_view("inf") : std::string_view("-inf"));
-  } else {
-    // std::to_chars without a precision writes the shortest decimal that reads back to the
-    // same double (as fmt's "{}" does, at a fraction of the cost per number).
-    char digits[32];
-    const auto result = std::to_chars(digits, digits + sizeof digits, value);
-    buffer.append(digits, result.ptr);
-  }
-}
-
 }  // namespace tmbs::io

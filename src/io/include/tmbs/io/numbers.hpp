@@ -3,6 +3,7 @@
 /// Numbers as tmbs reads and writes them: a field or an option value parsed whole with
 /// std::from_chars (finite values only), and doubles written in their shortest round-trip form.
 
+#include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
@@ -32,7 +33,17 @@ Result<void> parse_values(std::string_view text, std::string_view option, std::s
 /// Six numbers, e.g. a pose "EUx,EUy,EUz,X,Y,Z"; the message names the option.
 Result<Vector6d> parse_vector6(std::string_view text, std::string_view option);
 
-/// Appends a double in shortest round-trip form; NaN and infinities as "nan", "inf", "-inf".
+/// Room write_shortest needs after `out` [chars]: its text is at most 24 characters
+/// ("-2.2250738585072014e-308"), and it may use the rest as scratch space.
+inline constexpr std::size_t kShortestRoom = 48;
+
+/// Writes a double exactly as std::to_chars(out, last, value) does (the shortest text that
+/// reads back to the same double, in fixed or exponent form, whichever is shorter, fixed on a
+/// tie), NaN and infinities as "nan", "inf", "-inf", at a fraction of its cost; returns the end
+/// of the text. The kShortestRoom chars from `out` must be writable.
+char* write_shortest(char* out, double value);
+
+/// Appends a double in shortest round-trip form (write_shortest).
 void append_shortest(fmt::memory_buffer& buffer, double value);
 
 }  // namespace tmbs::io
