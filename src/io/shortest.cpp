@@ -28,7 +28,7 @@ constexpr double kFastLimit = 9007199254740992.0;
 
 /// The number of decimal digits of value >= 1.
 int decimal_digit_count(std::uint64_t value) {
-  constexpr std::array<std::uint64_t, 20> kPowers = [] {
+  static constexpr std::array<std::uint64_t, 20> kPowers = [] {
     std::array<std::uint64_t, 20> powers{};
     std::uint64_t power = 1;
     for (std::uint64_t& entry : powers) {
@@ -106,7 +106,7 @@ char* write_shortest(char* out, double value) {
   const int fixed_length = exponent >= 0 ? count + exponent   // ddd000
                            : point >= 0  ? count + 1          // ddd.ddd
                                          : count + 1 - point;  // 0.000ddd
-  if (fixed_length <= exponent_length) {  // a tie goes to the fixed form
+  if (fixed_length <= exponent_length) {                      // a tie goes to the fixed form
     if (exponent >= 0) {
       out[0] = lead;
       store(out + 1, rest);
