@@ -37,6 +37,7 @@
 
 #include <Eigen/Core>
 
+#include "tmbs/certification.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/notation.hpp"
 #include "tmbs/pose.hpp"
@@ -46,19 +47,21 @@ namespace tmbs {
 /// The most finite roots a six-actuator platform has (Husty 1996; Dietmaier 1998 all real).
 inline constexpr int kMaxAssemblyModes = 40;
 
-/// The canonical Euler angles of a rotation: R = Rz(EUz) Ry(EUy) Rx(EUx) with EUx, EUz in
-/// (-pi, pi] and EUy in [-pi/2, pi/2] (inverse of report Eq 4). At EUy = +-pi/2 only EUz -+ EUx
-/// is defined: EUx = 0 is chosen.
-Eigen::Vector3d canonical_euler_angles(const Eigen::Matrix3d& R_BP);
-
 /// One real assembly mode.
 struct AssemblyMode {
   Pose pose;                // canonical angles [rad], offsets from neutral [in]
   double residual = 0.0;    // max_i | |l_i(pose)| - L_i | [in]
   double cond_S = 0.0;      // 2-norm condition number of S at the pose (report Eq 35-38)
   bool above_base = false;  // platform origin above the base plane, HGT + Z > 0
-  bool nearest = false;     // the pose Newton-Raphson reaches from the original initial guess
-  double distance = 0.0;    // sort key: |offset| + r_P * rotation angle from neutral [in]
+  // The pose `tmbs pose --cold` returns: solve_pose_row from original_initial_guess with the
+  // fast solver and the default options, when that row is solved (converged, above the base).
+  bool nearest = false;
+  double distance = 0.0;  // sort key: |offset| + r_P * rotation angle from neutral [in]
+  // Krawczyk's interval test (certification.hpp) proves this the only solution in the box of
+  // half-width certified_radius [in] in X, Y, Z and certified_radius / max|p_PoPi_P| [rad] in
+  // the angles around it; certified_radius is 0 when not certified.
+  bool certified = false;
+  double certified_radius = 0.0;
 };
 
 /// How complete a set of modes is.
@@ -119,5 +122,22 @@ class AssemblySolver {
 
 /// All real assembly modes, with the start system of the last geometry cached per thread.
 AssemblyModes solve_assemblies(const Geometry& geometry, const Vector6d& length);
+
+/// A pose (any spelling of its angles) and the real assembly modes of its lengths, as the
+/// menu's option 5 reports them after its last iterate.
+struct PoseAmongModes {
+  Certificate certificate;  // Krawczyk's test around the pose (certify_solution)
+  AssemblyStatus status = AssemblyStatus::kComplete;  // kIncomplete: modes may be missing
+  int modes = 0;                                      // real assembly modes of the lengths
+  int other_modes = 0;                                // those that are not the pose
+};
+
+/// Certifies w (EUx, EUy, EUz, X, Y, VERT; report Eq 52) and counts the real modes of the
+/// lengths other than it. A mode is the pose w when its canonical angles (modulo 2 pi) and
+/// offsets lie in the certified box around w; without a certificate, when its rotation and
+/// origin are within 1e-6 (relative to the largest length) of w's, the accuracy of a converged
+/// Newton-Raphson pose (w converged to 1e-12, the modes to round-off).
+PoseAmongModes pose_among_modes(const AssemblySolver& solver, const Vector6d& length,
+                                const Vector6d& w);
 
 }  // namespace tmbs

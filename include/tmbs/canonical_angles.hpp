@@ -20,9 +20,11 @@ Eigen::Vector3d canonical_euler(const Eigen::Vector3d& euler);
 /// The pose with canonical Euler angles (canonical_euler) and the same offsets.
 Pose canonical_pose(const Pose& pose);
 
-/// Canonical Euler angles of a rotation matrix R_BP = Rz Ry Rx (report Eq 4): EUy =
-/// atan2(-R20, hypot(R00, R10)), EUx = atan2(R21, R22), EUz = atan2(R10, R00); at gimbal lock
-/// (hypot(R00, R10) below 1e-12) EUz = 0 and EUx carries the whole angle about the vertical.
+/// Canonical Euler angles of a rotation matrix R_BP = Rz Ry Rx (report Eq 4), the one
+/// rotation-to-angles function of tmbs: EUy = atan2(-R20, hypot(R00, R10)) in [-pi/2, pi/2],
+/// EUz = atan2(R10, R00) and EUx from Rz(EUz)^T R_BP, both in (-pi, pi]. At gimbal lock
+/// (hypot(R00, R10) below 1e-12, EUy = +-pi/2 to 1e-12) EUz = 0 and EUx carries the whole
+/// rotation about the vertical. The angles reproduce R_BP to round-off everywhere.
 Eigen::Vector3d euler_from_rotation(const Eigen::Matrix3d& R_BP);
 
 }  // namespace tmbs

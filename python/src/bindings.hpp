@@ -50,9 +50,10 @@ inline constexpr const char* kAssembliesDoc =
 lengths: (6,) or (N, 6) array of L1..L6 [in]. platform: a tmbs.Platform (default: the TMBS).
 Returns, for a (6,) input, a list of dicts, one per real mode sorted by distance from the
 neutral pose: mode (1..n), pose (6,) [rad, in] with canonical angles, residual
-(max |L_i - L| [in]), cond_S, above_base, nearest (the mode tmbs.forward reaches cold),
-distance [in] and status ("ok" when every homotopy path was tracked); for (N, 6), a list of
-such lists.)";
+(max |L_i - L| [in]), cond_S, above_base, certified and certified_radius [in] (Krawczyk's
+test of `tmbs assemblies`; radius 0 when not certified), nearest (the mode tmbs.forward
+reaches cold), distance [in] and status ("ok" when every homotopy path was tracked); for
+(N, 6), a list of such lists.)";
 
 inline constexpr const char* kWrenchDoc =
     R"(Net force and torque from actuator forces (report Eq 11-15), as `tmbs wrench`.

@@ -158,6 +158,8 @@ py::dict mode_dict(const AssemblyMode& mode) {
   out["residual"] = mode.residual;
   out["cond_S"] = mode.cond_S;
   out["above_base"] = mode.above_base;
+  out["certified"] = mode.certified;
+  out["certified_radius"] = mode.certified_radius;
   out["nearest"] = mode.nearest;
   out["distance"] = mode.distance;
   return out;

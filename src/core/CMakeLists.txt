@@ -22,6 +22,8 @@ endif()
 # magnitudes are O(1) to O(1e8), so the textbook formula needs none of the C99 Annex G
 # recovery of infinities and NaNs (a library call per product without this flag).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/assemblies.cpp PROPERTIES
-                              COMPILE_OPTIONS -fcx-fortran-rules)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/assemblies.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/assembly_homotopy.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/assembly_start_system.cpp
+                              PROPERTIES COMPILE_OPTIONS -fcx-fortran-rules)
 endif()

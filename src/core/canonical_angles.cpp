@@ -38,16 +38,21 @@ Eigen::Vector3d canonical_euler(const Eigen::Vector3d& euler) {
 Pose canonical_pose(const Pose& pose) { return {canonical_euler(pose.euler), pose.offset}; }
 
 Eigen::Vector3d euler_from_rotation(const Eigen::Matrix3d& R_BP) {
+  // R = Rz(EUz) Ry(EUy) Rx(EUx) (report Eq 4): R20 = -sin EUy, (R00, R10) = cos EUy (cos EUz,
+  // sin EUz). EUx then comes from Rz(EUz)^T R = Ry(EUy) Rx(EUx), whose middle row is
+  // (0, cos EUx, -sin EUx) for every EUy: EUx and EUz together reproduce R to round-off even
+  // where EUy is near +-pi/2 and EUz alone is ill-determined.
   const double cos_y = std::hypot(R_BP(0, 0), R_BP(1, 0));
   const double y = std::atan2(-R_BP(2, 0), cos_y);
+  // Gimbal lock: below 1e-12, R00 and R10 are round-off of a rotation about the vertical that
+  // EUx alone can carry (EUz = 0, the documented choice).
   constexpr double kGimbalLockCos = 1e-12;
-  if (cos_y < kGimbalLockCos) {
-    // EUy = +-pi/2: R01 = sin(EUx -+ EUz) * (+-1), R11 = cos(EUx -+ EUz); EUz = 0.
-    const double sin_y = y > 0.0 ? 1.0 : -1.0;
-    return canonical_euler({std::atan2(sin_y * R_BP(0, 1), R_BP(1, 1)), y, 0.0});
-  }
-  return canonical_euler(
-      {std::atan2(R_BP(2, 1), R_BP(2, 2)), y, std::atan2(R_BP(1, 0), R_BP(0, 0))});
+  const double z = cos_y < kGimbalLockCos ? 0.0 : std::atan2(R_BP(1, 0), R_BP(0, 0));
+  const double sin_z = std::sin(z);
+  const double cos_z = std::cos(z);
+  const double x = std::atan2(sin_z * R_BP(0, 2) - cos_z * R_BP(1, 2),
+                              cos_z * R_BP(1, 1) - sin_z * R_BP(0, 1));
+  return canonical_euler({x, y, z});
 }
 
 }  // namespace tmbs

@@ -4,8 +4,8 @@
 add_test(NAME layout.equation_index
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/equations_index.cmake)
-# The two files still over the limit, whose split is under way.
-set(TMBS_PENDING_SPLITS "src/core/assemblies.cpp;src/menu/screens.cpp")
+# The file still over the limit, whose split is under way.
+set(TMBS_PENDING_SPLITS "src/menu/screens.cpp")
 add_test(NAME layout.source_file_size
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DLIMIT=450
                  "-DPENDING=${TMBS_PENDING_SPLITS}" -P

@@ -14,9 +14,13 @@
 #include "dietmaier.hpp"
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
+#include "tmbs/canonical_angles.hpp"
+#include "tmbs/certification.hpp"
 #include "tmbs/config/config.hpp"
+#include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/kinematics.hpp"
+#include "tmbs/pose_solve.hpp"
 
 namespace tmbs {
 namespace {
@@ -35,35 +39,6 @@ bool among_modes(const Geometry& geometry, const AssemblyModes& modes, const Eig
     }
   }
   return false;
-}
-
-TEST(CanonicalEulerAngles, RoundTripsAndRanges) {
-  std::mt19937_64 generator(testing::test_seed());
-  std::uniform_real_distribution<double> angle(-10.0, 10.0);
-  for (int k = 0; k < 2000; ++k) {
-    const Eigen::Vector3d euler(angle(generator), angle(generator), angle(generator));
-    const Eigen::Matrix3d R = rotation_BP(euler);
-    const Eigen::Vector3d canonical = canonical_euler_angles(R);
-    EXPECT_GT(canonical(0), -std::numbers::pi);
-    EXPECT_LE(canonical(0), std::numbers::pi);
-    EXPECT_GE(canonical(1), -std::numbers::pi / 2);
-    EXPECT_LE(canonical(1), std::numbers::pi / 2);
-    EXPECT_GT(canonical(2), -std::numbers::pi);
-    EXPECT_LE(canonical(2), std::numbers::pi);
-    // atan2/asin of entries of a rotation: a few eps per entry.
-    EXPECT_EIGEN_NEAR(rotation_BP(canonical), R, 1e-14);
-  }
-  // Gimbal lock: EUx = 0 by choice, and R kept.
-  for (const double b : {std::numbers::pi / 2, -std::numbers::pi / 2}) {
-    const Eigen::Matrix3d R = rotation_BP(Eigen::Vector3d(0.3, b, -1.2));
-    const Eigen::Vector3d canonical = canonical_euler_angles(R);
-    EXPECT_EQ(canonical(0), 0.0);
-    EXPECT_EIGEN_NEAR(rotation_BP(canonical), R, 1e-14);
-  }
-  // -pi maps to pi.
-  const Eigen::Vector3d canonical =
-      canonical_euler_angles(rotation_BP(Eigen::Vector3d(-std::numbers::pi, 0.0, 0.0)));
-  EXPECT_GT(canonical(0), 0.0);
 }
 
 TEST(Assemblies, DietmaierHasFortyRealModes) {
@@ -106,7 +81,7 @@ TEST(Assemblies, DietmaierFileIsTheGeometryOfThePaper) {
   // Dietmaier's leg R x_i + t - X_i with the published mode (R, t) is tmbs's leg at the pose
   // (Euler angles of R, t - (0, 0, HGT)): its lengths are the published ones (6 decimals).
   Pose pose;
-  pose.euler = canonical_euler_angles(testing::dietmaier_published_R_BP());
+  pose.euler = euler_from_rotation(testing::dietmaier_published_R_BP());
   pose.offset = testing::dietmaier_published_p_BoPo_B() - Eigen::Vector3d(0.0, 0.0, geometry.hgt);
   // Lengths published to 6 decimals: half a unit of the 6th.
   EXPECT_EIGEN_NEAR(actuator_lengths(geometry, pose), dietmaier_lengths(), 5e-7);
@@ -244,7 +219,7 @@ TEST(Assemblies, RandomGeometriesHaveFortyRootsAndTheGeneratingPose) {
     EXPECT_EQ(solver.root_count(), 40) << "geometry " << g;
     for (int k = 0; k < 8; ++k) {
       Pose pose;
-      pose.euler = canonical_euler_angles(random_rotation(generator));
+      pose.euler = euler_from_rotation(random_rotation(generator));
       pose.offset = Eigen::Vector3d(offset(generator), offset(generator), offset(generator));
       const Vector6d length = actuator_lengths(geometry, pose);
       const AssemblyModes modes = solver.solve(length);
@@ -289,11 +264,20 @@ TEST(Assemblies, TmbsModesComeInMirrorPairsAcrossTheBasePlane) {
       EXPECT_GE(mode.cond_S, 1.0);
     }
     EXPECT_EQ(2 * above, modes.count);
-    // tmbs pose converges from its initial guess for these poses (forward_kinematics_test):
-    // that pose is exactly one of the modes.
-    const ForwardKinematicsResult newton =
-        solve_forward_kinematics(geometry, length, ForwardKinematicsOptions{});
-    EXPECT_EQ(nearest, newton.status == Status::kOk ? 1 : 0);
+    // tmbs pose --cold (its row policy, the fast solver) converges from its initial guess for
+    // these poses: that pose is exactly one of the modes, the one marked nearest.
+    const PoseRow newton =
+        solve_pose_row(geometry, length, original_initial_guess(length), nullptr,
+                       ForwardKinematicsOptions{}, &solve_forward_kinematics_fast);
+    ASSERT_TRUE(newton.solved);
+    EXPECT_EQ(nearest, 1);
+    for (int k = 0; k < modes.count; ++k) {
+      const AssemblyMode& mode = modes.modes[static_cast<std::size_t>(k)];
+      if (mode.nearest) {
+        // Newton-Raphson converged to 1e-12 in w; the modes are polished to round-off.
+        EXPECT_EIGEN_NEAR(mode.pose.to_vector(), newton.result.pose.to_vector(), 1e-9);
+      }
+    }
     check_modes(geometry, length, modes, 300, 150.0, generator);
   }
 }
@@ -318,6 +302,91 @@ TEST(Assemblies, EveryRandomTmbsPoseIsAmongItsModes) {
   }
   std::cout << poses.size() << " poses: " << modes_found << " modes, " << failures
             << " path failures (all retried)\n";
+}
+
+/// Whether the unknowns w lie in a certificate's box (angles modulo 2 pi, both canonical).
+bool in_box(const Certificate& certificate, const Vector6d& w) {
+  const Eigen::Vector3d center = canonical_euler(certificate.center_w.head<3>());
+  const Eigen::Vector3d angles = canonical_euler(w.head<3>());
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(std::remainder(angles(k) - center(k), 2.0 * std::numbers::pi)) >
+            certificate.half_width_w(k) ||
+        std::abs(w(3 + k) - certificate.center_w(3 + k)) > certificate.half_width_w(3 + k)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(Assemblies, ModesAreCertifiedInBoxesThatHoldNoOtherMode) {
+  const std::uint64_t seed = testing::test_seed();
+  const Geometry tmbs = tmbs_geometry();
+  const Geometry dietmaier = dietmaier_geometry();
+  std::vector<std::pair<const Geometry*, Vector6d>> cases = {{&dietmaier, dietmaier_lengths()}};
+  for (const Pose& pose : testing::random_poses(10, seed, 0.5, 30.0)) {
+    cases.emplace_back(&tmbs, actuator_lengths(tmbs, pose));
+  }
+  int certified = 0;
+  int modes_seen = 0;
+  for (const auto& [geometry, length] : cases) {
+    const AssemblyModes modes = solve_assemblies(*geometry, length);
+    ASSERT_EQ(modes.status, AssemblyStatus::kComplete);
+    for (int k = 0; k < modes.count; ++k) {
+      const AssemblyMode& mode = modes.modes[static_cast<std::size_t>(k)];
+      ++modes_seen;
+      // The mode's own certificate, recomputed: the same box.
+      const Certificate certificate = certify_pose(*geometry, length, mode.pose);
+      EXPECT_EQ(mode.certified, certificate.certified);
+      EXPECT_EQ(mode.certified_radius, certificate.radius);
+      if (!mode.certified) {
+        EXPECT_EQ(mode.certified_radius, 0.0);
+        continue;
+      }
+      ++certified;
+      EXPECT_GT(mode.certified_radius, 0.0);
+      // Exactly one solution in the box: no other mode may lie in it.
+      for (int j = 0; j < modes.count; ++j) {
+        const Vector6d other =
+            unknowns_from_pose(*geometry, modes.modes[static_cast<std::size_t>(j)].pose);
+        EXPECT_EQ(in_box(certificate, other), j == k) << "modes " << k + 1 << ", " << j + 1;
+      }
+    }
+  }
+  // Dietmaier's 40 and the TMBS's at moderate poses are all nonsingular.
+  EXPECT_EQ(certified, modes_seen);
+}
+
+TEST(PoseAmongModes, APoseIsOneModeInAnySpellingAndAPointOffItIsNone) {
+  const Geometry geometry = tmbs_geometry();
+  const AssemblySolver solver(geometry);
+  const std::uint64_t seed = testing::test_seed();
+  for (const Pose& pose : testing::random_poses(6, seed, 0.5, 30.0)) {
+    const Vector6d length = actuator_lengths(geometry, pose);
+    const int count = solver.solve(length).count;
+    const Vector6d w = unknowns_from_pose(geometry, pose);
+    // The pose itself, turned by 2 pi, and in its other spelling (EUx + pi, pi - EUy, EUz + pi):
+    // the same rotation, certified, and one of the modes.
+    Vector6d turned = w;
+    turned(0) += 2.0 * std::numbers::pi;
+    turned(2) -= 4.0 * std::numbers::pi;
+    Vector6d other_spelling = w;
+    other_spelling.head<3>() << w(0) + std::numbers::pi, std::numbers::pi - w(1),
+        w(2) + std::numbers::pi;
+    for (const Vector6d& spelling : {w, turned, other_spelling}) {
+      const PoseAmongModes found = pose_among_modes(solver, length, spelling);
+      EXPECT_TRUE(found.certificate.certified);
+      EXPECT_EQ(found.status, AssemblyStatus::kComplete);
+      EXPECT_EQ(found.modes, count);
+      EXPECT_EQ(found.other_modes, count - 1) << "w = " << spelling.transpose();
+    }
+    // 5 in off the pose in X: no solution within the largest box tried (1 in), so no
+    // certificate, and every mode is another.
+    Vector6d off = w;
+    off(3) += 5.0;
+    const PoseAmongModes found = pose_among_modes(solver, length, off);
+    EXPECT_FALSE(found.certificate.certified);
+    EXPECT_EQ(found.other_modes, count);
+  }
 }
 
 TEST(Assemblies, BadAndUnreachableLengths) {

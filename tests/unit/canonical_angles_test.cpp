@@ -79,22 +79,45 @@ TEST(CanonicalEuler, EdgeCases) {
 TEST(EulerFromRotation, RecoversTheRotationWithCanonicalAngles) {
   const std::uint64_t seed = testing::test_seed();
   std::mt19937_64 generator(seed);
-  for (int k = 0; k < 2000; ++k) {
-    const Eigen::Vector3d euler = testing::random_vector<3>(generator, 6.0);
-    const Eigen::Matrix3d R = rotation_BP(euler);
-    const Eigen::Vector3d recovered = euler_from_rotation(R);
-    EXPECT_TRUE(in_canonical_ranges(recovered));
-    // atan2 of entries with eps errors; 1e-13 leaves room near (not at) the lock, where the
-    // split between EUx and EUz is ill-conditioned but R is not.
-    EXPECT_EIGEN_NEAR(rotation_BP(recovered), R, 1e-13) << "from " << euler.transpose();
-    EXPECT_EIGEN_NEAR(recovered, canonical_euler(euler), 1e-9) << "from " << euler.transpose();
+  for (const double magnitude : {1.0, 6.0, 10.0}) {
+    for (int k = 0; k < 2000; ++k) {
+      const Eigen::Vector3d euler = testing::random_vector<3>(generator, magnitude);
+      const Eigen::Matrix3d R = rotation_BP(euler);
+      const Eigen::Vector3d recovered = euler_from_rotation(R);
+      EXPECT_TRUE(in_canonical_ranges(recovered));
+      // atan2 of entries with errors of a few eps, and EUx taken from R with EUz removed: the
+      // rotation back to a few eps per entry (4 eps: R's products and the sin/cos of EUz).
+      EXPECT_EIGEN_NEAR(rotation_BP(recovered), R, 1e-15) << "from " << euler.transpose();
+      // Away from the lock the spelling is unique: the canonical angles of the input, to the
+      // conditioning of atan2 (eps / cos EUy).
+      const Eigen::Vector3d canonical = canonical_euler(euler);
+      if (std::cos(canonical.y()) > 1e-3) {
+        EXPECT_EIGEN_NEAR(recovered, canonical, 1e-12) << "from " << euler.transpose();
+      }
+    }
   }
+}
+
+TEST(EulerFromRotation, NearAndAtGimbalLock) {
   for (const double y : {kPi / 2, -kPi / 2}) {
+    // At the lock (cos EUy of pi/2 in double is 6e-17): EUz = 0 by the documented choice, EUx
+    // carries the rotation about the vertical, and R is kept to a few eps.
     const Eigen::Matrix3d R = rotation_BP({0.4, y, -0.7});
     const Eigen::Vector3d recovered = euler_from_rotation(R);
-    EXPECT_EQ(recovered.z(), 0.0);                        // the documented choice at the lock
-    EXPECT_EIGEN_NEAR(rotation_BP(recovered), R, 1e-15);  // a few eps of unit entries
+    EXPECT_EQ(recovered.z(), 0.0);
+    EXPECT_NEAR(std::abs(recovered.y()), kPi / 2, 1e-12);  // the lock's threshold on cos EUy
+    EXPECT_EIGEN_NEAR(rotation_BP(recovered), R, 1e-15);
+    // Just off the lock (cos EUy from 1e-11 to 1e-5) EUx and EUz are separately ill-determined
+    // but R is still reproduced to round-off.
+    for (const double off : {1e-11, 1e-9, 1e-7, 1e-5}) {
+      const Eigen::Matrix3d near = rotation_BP({0.4, y > 0 ? y - off : y + off, -0.7});
+      EXPECT_EIGEN_NEAR(rotation_BP(euler_from_rotation(near)), near, 1e-15) << "off " << off;
+    }
   }
+  // -pi (as a double) spells as +pi: the ranges are open at -pi.
+  const Eigen::Vector3d half_turn = euler_from_rotation(rotation_BP({-kPi, 0.0, -kPi}));
+  EXPECT_TRUE(in_canonical_ranges(half_turn));
+  EXPECT_EIGEN_NEAR(rotation_BP(half_turn), rotation_BP({kPi, 0.0, kPi}), 1e-15);
 }
 
 }  // namespace

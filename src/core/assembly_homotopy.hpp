@@ -1,0 +1,235 @@
+#pragma once
+// The polynomial system of the assembly modes and its path tracker (internal to the core): the
+// seven quadrics in Study's parameters on an affine chart of P^7, their evaluation, a complex
+// linear solve, and the predictor-corrector tracker of the homotopies (include/tmbs/
+// assemblies.hpp describes the method). Built with -fcx-fortran-rules (src/core/CMakeLists.txt).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstdint>
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "tmbs/assemblies.hpp"
+
+namespace tmbs {
+namespace detail {
+
+using Complex = std::complex<double>;
+using Vector6c = Eigen::Matrix<Complex, 6, 1>;
+using Vector7c = Eigen::Matrix<Complex, 7, 1>;
+using Vector8c = Eigen::Matrix<Complex, 8, 1>;
+using Matrix7c = Eigen::Matrix<Complex, 7, 7>;
+using Matrix87c = Eigen::Matrix<Complex, 8, 7>;
+using Vector8d = Eigen::Matrix<double, 8, 1>;
+using Matrix8d = Eigen::Matrix<double, 8, 8>;
+
+}  // namespace detail
+
+/// The polynomial system of a geometry and its generic roots (the start system).
+struct AssemblySolver::StartSystem {
+  using Complex = detail::Complex;
+  using Vector6c = detail::Vector6c;
+  using Vector7c = detail::Vector7c;
+  using Vector8c = detail::Vector8c;
+  using Matrix87c = detail::Matrix87c;
+  using Matrix8d = detail::Matrix8d;
+
+  Geometry geometry;
+  double scale = 1.0;            // the system's unit of length [in]
+  double platform_radius = 0.0;  // mean |p_PoPi_P|, for the sort key [in]
+  std::array<Matrix8d, 6> A;     // z^T A_i z = |e x_i - X_i e + 2 g|^2 (scaled)
+  Vector8c z_p;                  // the affine chart z = z_p + N y of P^7
+  Matrix87c N;
+  // In the chart: rows 7i..7i+6 of P are P_i = N^T Q_i N (i = 0..5 the legs' A_i, 6 Study's
+  // quadric, 7 D), column i of q is N^T Q_i z_p, r(i) = z_p^T Q_i z_p.
+  Eigen::Matrix<Complex, 56, 7> P;
+  Eigen::Matrix<Complex, 7, 8> q;
+  Eigen::Matrix<Complex, 8, 1> r;
+  Vector6c lambda0;  // the start parameters: random complex L_i^2 (scaled)
+  Vector6c detour;   // a second random complex parameter point, for retries
+  int count = 0;     // finite nonsingular roots at lambda0
+  std::array<Vector7c, kMaxAssemblyModes> roots;
+  bool ready = false;
+};
+
+namespace detail {
+
+using StartSystem = AssemblySolver::StartSystem;
+
+/// Bilinear (unconjugated) product a^T b.
+template <int N>
+Complex bilinear(const Eigen::Matrix<Complex, N, 1>& a, const Eigen::Matrix<Complex, N, 1>& b) {
+  return (a.array() * b.array()).sum();
+}
+
+/// The seven quadrics F(y; lambda) (six legs, Study's quadric), their Jacobian dF/dy, and
+/// e . e (the derivative of leg equation i with respect to lambda_i is -e . e). In the chart
+/// z = z_p + N y each quadric z^T Q z is y^T P y + 2 q . y + r with P = N^T Q N, q = N^T Q z_p,
+/// r = z_p^T Q z_p, precomputed: one 56 x 7 product per evaluation.
+inline void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c& y,
+                     Vector7c& F, Matrix7c& J, Complex& ee) {
+  const Eigen::Matrix<Complex, 56, 1> Py = system.P * y;
+  const Vector7c Ky = Py.tail<7>() + system.q.col(7);
+  ee = bilinear<7>(y, Ky + system.q.col(7)) + system.r(7);
+  for (int i = 0; i < 7; ++i) {
+    const Vector7c half_gradient = Py.segment<7>(7 * i) + system.q.col(i);
+    F(i) = bilinear<7>(y, half_gradient + system.q.col(i)) + system.r(i);
+    if (i < 6) {
+      F(i) -= lambda(i) * ee;
+      J.row(i) = 2.0 * (half_gradient - lambda(i) * Ky).transpose();
+    } else {
+      J.row(i) = 2.0 * half_gradient.transpose();
+    }
+  }
+}
+
+/// Solves A x = b in place (b becomes x) by Gaussian elimination with partial pivoting on
+/// |re|^2 + |im|^2 (Eigen's PartialPivLU pivots on |.|, a hypot call per entry: half the
+/// time of the homotopy). False when a pivot is zero or the result is not finite.
+inline bool solve_in_place(Matrix7c A, Vector7c& b) {
+  for (int k = 0; k < 7; ++k) {
+    int pivot = k;
+    double largest = std::norm(A(k, k));
+    for (int i = k + 1; i < 7; ++i) {
+      const double size = std::norm(A(i, k));
+      if (size > largest) {
+        largest = size;
+        pivot = i;
+      }
+    }
+    if (!(largest > 0.0)) {
+      return false;
+    }
+    if (pivot != k) {
+      A.row(k).swap(A.row(pivot));
+      std::swap(b(k), b(pivot));
+    }
+    const Complex inverse = 1.0 / A(k, k);
+    for (int i = k + 1; i < 7; ++i) {
+      const Complex factor = A(i, k) * inverse;
+      for (int j = k + 1; j < 7; ++j) {
+        A(i, j) -= factor * A(k, j);
+      }
+      b(i) -= factor * b(k);
+    }
+  }
+  for (int k = 6; k >= 0; --k) {
+    Complex sum = b(k);
+    for (int j = k + 1; j < 7; ++j) {
+      sum -= A(k, j) * b(j);
+    }
+    b(k) = sum / A(k, k);
+  }
+  return b.allFinite();
+}
+
+/// Settings of the path tracker.
+struct TrackSettings {
+  double initial_step = 0.1;
+  double max_step = 0.5;
+  int successes_to_grow = 1;  // accepted steps in a row before the step is doubled
+  double min_step = 1e-12;
+  int max_steps = 4000;
+  // Largest first Newton correction accepted, relative to 1 + |y|: the predictor must land
+  // this close to the path, which keeps the corrector near its own path. Loose by default:
+  // a jump to another path leaves two paths on one endpoint, which check_endpoints detects
+  // (a set of jumps that only permutes the endpoints gives the same roots).
+  double max_first_correction = 3e-2;
+  // Corrector convergence, relative to 1 + |y|: tight enough to stay on the path (distinct
+  // paths are O(1e-3) apart or the step would shrink), loose enough to be met at round-off
+  // when dF/dy has a condition number up to 1e6 (1e6 * eps = 2e-10); every endpoint is
+  // polished to round-off afterwards.
+  double tolerance = 1e-9;
+};
+
+enum class PathOutcome { kReached, kFailed };
+
+/// Tracks y from t = 0 to t = 1 along H(y, t) = 0: RK4 on the Davidenko equation
+/// dy/dt = -H_y^-1 H_t, a Newton corrector, the step doubled after successes in a row and
+/// halved on a failure. `homotopy(y, t, H, H_y, H_t)` evaluates the homotopy.
+template <typename Homotopy>
+PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& settings,
+                  int& steps_taken) {
+  Vector7c H;
+  Vector7c H_t;
+  Matrix7c H_y;
+  const auto tangent = [&](const Vector7c& at, double t, Vector7c& dy) {
+    homotopy(at, t, H, H_y, H_t);
+    dy = -H_t;
+    return solve_in_place(H_y, dy);
+  };
+  double t = 0.0;
+  double step = settings.initial_step;
+  int successes = 0;
+  for (steps_taken = 0; steps_taken < settings.max_steps; ++steps_taken) {
+    if (t >= 1.0) {
+      return PathOutcome::kReached;
+    }
+    const double h = std::min(step, 1.0 - t);
+    const double t_next = (h == 1.0 - t) ? 1.0 : t + h;
+    Vector7c k1, k2, k3, k4;
+    bool ok = tangent(y, t, k1) && tangent(y + 0.5 * h * k1, t + 0.5 * h, k2) &&
+              tangent(y + 0.5 * h * k2, t + 0.5 * h, k3) && tangent(y + h * k3, t_next, k4);
+    Vector7c candidate = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    if (ok) {
+      ok = false;
+      double previous = std::numeric_limits<double>::infinity();
+      for (int iteration = 0; iteration < 4; ++iteration) {
+        homotopy(candidate, t_next, H, H_y, H_t);
+        Vector7c delta = -H;
+        const double size =
+            solve_in_place(H_y, delta) ? delta.norm() : std::numeric_limits<double>::quiet_NaN();
+        const double unit = 1.0 + candidate.norm();
+        if (!std::isfinite(size) ||
+            (iteration == 0 && size > settings.max_first_correction * unit)) {
+          break;
+        }
+        candidate += delta;
+        if (size <= settings.tolerance * unit) {
+          ok = true;
+          break;
+        }
+        if (size > 0.5 * previous) {
+          break;  // not contracting: the predictor is outside Newton's basin
+        }
+        previous = size;
+      }
+    }
+    if (ok) {
+      y = candidate;
+      t = t_next;
+      if (++successes >= settings.successes_to_grow) {
+        step = std::min(2.0 * step, settings.max_step);
+        successes = 0;
+      }
+    } else {
+      step *= 0.5;
+      successes = 0;
+      if (step < settings.min_step) {
+        return PathOutcome::kFailed;
+      }
+    }
+  }
+  return t >= 1.0 ? PathOutcome::kReached : PathOutcome::kFailed;
+}
+
+/// Tracks y along the straight segment of parameters from `from` to `to`.
+PathOutcome track_parameters(const StartSystem& system, const Vector6c& from, const Vector6c& to,
+                             Vector7c& y, const TrackSettings& settings);
+
+/// A few Newton iterations on F(y; lambda) = 0 (to round-off); false when an update fails.
+bool polish(const StartSystem& system, const Vector6c& lambda, Vector7c& y);
+
+/// z = z_p + N y divided by its largest coordinate: the same point of P^7 for every chart.
+Vector8c normalized_point(const StartSystem& system, const Vector7c& y);
+
+/// The start system of a geometry (system.geometry set): its chart, start parameters and
+/// generic roots; system.ready tells whether it was found.
+void build_start_system(StartSystem& system, std::uint64_t seed);
+
+}  // namespace detail
+}  // namespace tmbs
