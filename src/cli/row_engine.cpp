@@ -64,6 +64,25 @@ Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
   return std::optional<Vector6d>(*parsed);
 }
 
+std::string length_problem_message(const LengthCheck& check, const Vector6d& length) {
+  const auto name = [](int i) { return fmt::format("L{}", i + 1); };
+  switch (check.problem) {
+    case LengthProblem::kNone:
+      return {};
+    case LengthProblem::kNonFinite:
+      return fmt::format("no pose: {} is not a finite number", name(check.actuator));
+    case LengthProblem::kNotPositive:
+      return fmt::format("no pose: {} = {} is not positive", name(check.actuator),
+                         length(check.actuator));
+    case LengthProblem::kUnreachable:
+      return fmt::format(
+          "no pose: {} - {} = {:.6g} in exceeds {:.6g} in, the distance its joints allow",
+          name(check.actuator), name(check.other), length(check.actuator) - length(check.other),
+          check.limit);
+  }
+  return "no pose: the lengths were refused";
+}
+
 int run_rows(std::string_view command, const CommonOptions& options,
              std::span<const InputGroup> groups, std::vector<Column> result_columns,
              const RowFunction& row, const TextBlockFunction& text_block,

@@ -1,5 +1,6 @@
 // tmbs assemblies: every real assembly mode (pose) for six actuator lengths, over one set of
-// lengths or the rows of a CSV file, one output row per mode.
+// lengths or the rows of a CSV file, one output row per mode, each certified by Krawczyk's
+// interval test and the one `tmbs pose --cold` returns marked.
 
 #include <algorithm>
 #include <limits>
@@ -8,6 +9,7 @@
 #include "tmbs/assemblies.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
+#include "tmbs/pose_solve.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -19,47 +21,83 @@ struct AssembliesOptions {
 
 /// The modes of the current input row and the next one to write.
 struct ModeRows {
+  LengthCheck check;
   AssemblyModes modes;
   int next = 0;
 };
+
+/// The columns after the input's: the mode, its pose and what is known of it.
+std::vector<Column> assemblies_columns() {
+  std::vector<Column> columns;
+  add_columns(columns, kLengthColumns, "in", 4);
+  columns.push_back({"mode", "", 0});
+  const std::vector<Column> pose = pose_columns();
+  columns.insert(columns.end(), pose.begin(), pose.end());
+  columns.push_back({"residual", "in", 3, true});
+  columns.push_back({"cond_S", "", 2});
+  columns.push_back({"above_base", "", 0});
+  columns.push_back({"certified", "", 0});
+  columns.push_back({"certified_radius", "in", 3, true});
+  columns.push_back({"nearest", "", 0});
+  columns.push_back({"path_failures", "", 0});
+  return columns;
+}
+
+/// Why a set of lengths has no listed mode, or why its list may be short; empty when complete.
+std::string modes_message(const ModeRows& state, const Vector6d& length) {
+  if (state.check.problem != LengthProblem::kNone) {
+    return length_problem_message(state.check, length);
+  }
+  const AssemblyModes& modes = state.modes;
+  switch (modes.status) {
+    case AssemblyStatus::kComplete:
+      return modes.count == 0 ? "no real assembly mode has these lengths" : std::string();
+    case AssemblyStatus::kIncomplete:
+      return fmt::format(
+          "{} of {} homotopy paths could not be tracked, even when retried: modes may be missing",
+          modes.paths_lost, modes.paths);
+    case AssemblyStatus::kInvalidLengths:
+    case AssemblyStatus::kNoStartSystem:
+      break;
+  }
+  return std::string(describe(modes.status));
+}
 
 int run_assemblies(const CommandContext& context, const AssembliesOptions& options) {
   auto lengths = parse_optional_six(options.lengths, "--lengths");
   if (!lengths) {
     return usage_error("assemblies", lengths.message());
   }
+  const Geometry& geometry = context.platform.geometry;
   const std::array<InputGroup, 1> groups = {InputGroup{kLengthColumns, "--lengths", *lengths}};
-  const auto solver = std::make_shared<const AssemblySolver>(context.platform.geometry);
-  std::vector<Column> columns;
-  add_columns(columns, kLengthColumns, "in", 4);
-  columns.push_back({"mode", "", 0});
-  const std::vector<Column> pose = pose_columns();
-  columns.insert(columns.end(), pose.begin(), pose.end());
-  columns.push_back({"residual", "in", 3});
-  columns.push_back({"cond_S", "", 2});
-  columns.push_back({"above_base", "", 0});
-  columns.push_back({"nearest", "", 0});
+  const auto solver = std::make_shared<const AssemblySolver>(geometry);
+  const auto setup = std::make_shared<const PoseRowSetup>(make_pose_row_setup(geometry));
   const auto state = std::make_shared<ModeRows>();
-  const RowCountFunction count = [solver, state](std::span<const Vector6d> in) {
-    state->modes = solver->solve(in[0]);
+  // Lengths that no pose can have (check_lengths) are refused before any path is tracked.
+  const RowCountFunction count = [solver, setup, state](std::span<const Vector6d> in) {
+    state->check = check_lengths(*setup, in[0]);
+    state->modes =
+        state->check.problem == LengthProblem::kNone ? solver->solve(in[0]) : AssemblyModes{};
     state->next = 0;
     return static_cast<std::size_t>(std::max(state->modes.count, 1));
   };
   return run_rows(
-      "assemblies", options.common, groups, std::move(columns),
+      "assemblies", options.common, groups, assemblies_columns(),
       [state](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
         const AssemblyModes& modes = state->modes;
         cells.put_vector(in[0]);
+        message = modes_message(*state, in[0]);
         if (modes.count == 0) {
+          constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
           cells.put(0LL);
-          cells.put_vector(Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
-          cells.put(std::numeric_limits<double>::quiet_NaN());
-          cells.put(std::numeric_limits<double>::quiet_NaN());
+          cells.put_vector(Vector6d::Constant(kNaN));
+          cells.put(kNaN);
+          cells.put(kNaN);
           cells.put(false);
           cells.put(false);
-          message = modes.status == AssemblyStatus::kComplete
-                        ? std::string("no real assembly mode has these lengths")
-                        : std::string(describe(modes.status));
+          cells.put(kNaN);
+          cells.put(false);
+          cells.put(static_cast<long long>(modes.path_failures));
           return false;
         }
         const AssemblyMode& mode = modes.modes[static_cast<std::size_t>(state->next++)];
@@ -68,12 +106,11 @@ int run_assemblies(const CommandContext& context, const AssembliesOptions& optio
         cells.put(mode.residual);
         cells.put(mode.cond_S);
         cells.put(mode.above_base);
+        cells.put(mode.certified);
+        cells.put(mode.certified_radius);
         cells.put(mode.nearest);
-        if (modes.status != AssemblyStatus::kComplete) {
-          message = std::string(describe(modes.status));
-          return false;
-        }
-        return true;
+        cells.put(static_cast<long long>(modes.path_failures));
+        return message.empty();
       },
       nullptr, count);
 }
@@ -85,8 +122,12 @@ Example (Dietmaier's platform with 40 real modes):
 Output: one row per real mode (the input row's columns repeated): mode 1..n sorted by the
 distance from the neutral pose, |(X, Y, Z)| + r_P * rotation angle [in] (r_P the mean platform
 joint radius); the pose (EUx, EUz in (-pi, pi], EUy in [-pi/2, pi/2]); residual = max |L_i - L|
-[in]; cond_S; above_base (HGT + Z > 0); nearest (the mode tmbs pose returns from its default
-initial guess). Lengths without a real mode give one failed row (exit status 1).)";
+[in]; cond_S; above_base (HGT + Z > 0); certified (Krawczyk's interval test proves the only
+solution in a box of half-width certified_radius [in] in X, Y, Z and certified_radius / r_max
+[rad] in the angles, r_max the largest platform joint radius; 0 when not certified); nearest
+(the mode tmbs pose --cold returns); path_failures (homotopy path trackings that failed
+and were retried, for the row's lengths). Lengths that no pose can have, or without a real mode, give one failed row, and a set
+whose paths could not all be tracked says so in its status (exit status 1).)";
 
 }  // namespace
 

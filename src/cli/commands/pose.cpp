@@ -125,23 +125,9 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
                                         : std::numeric_limits<double>::quiet_NaN());
         cells.put(std::string_view(describe(row.start)));
         put_stroke(cells, geometry, length);
-        const auto name = [](int i) { return fmt::format("L{}", i + 1); };
-        switch (row.check.problem) {
-          case LengthProblem::kNone:
-            break;
-          case LengthProblem::kNonFinite:
-            message = fmt::format("no pose: {} is not a finite number", name(row.check.actuator));
-            return false;
-          case LengthProblem::kNotPositive:
-            message = fmt::format("no pose: {} = {} is not positive", name(row.check.actuator),
-                                  length(row.check.actuator));
-            return false;
-          case LengthProblem::kUnreachable:
-            message = fmt::format(
-                "no pose: {} - {} = {:.6g} in exceeds {:.6g} in, the distance its joints allow",
-                name(row.check.actuator), name(row.check.other),
-                length(row.check.actuator) - length(row.check.other), row.check.limit);
-            return false;
+        if (row.check.problem != LengthProblem::kNone) {
+          message = length_problem_message(row.check, length);
+          return false;
         }
         if (row.converged && result.status == Status::kBelowBase) {
           message = "no pose: the solution has the platform at or below the base plane";

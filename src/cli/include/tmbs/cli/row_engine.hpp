@@ -22,6 +22,7 @@
 #include "tmbs/io/batch_input.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/notation.hpp"
+#include "tmbs/pose_solve.hpp"
 
 namespace tmbs::cli {
 
@@ -101,6 +102,10 @@ void put_stroke(CellCursor& cells, const Geometry& geometry, const Vector6d& len
 /// Six numbers of an option, if it was given (empty text: none).
 Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
                                                    std::string_view option);
+
+/// The message of a row whose lengths check_lengths refused ("no pose: L3 = -160 is not
+/// positive", naming the length or the pair of legs); empty when the check found no problem.
+std::string length_problem_message(const LengthCheck& check, const Vector6d& length);
 
 /// For a command that writes several result rows per input row (one per assembly mode): the
 /// number of result rows of an input row (at least 1); `row` is then called that many times.
