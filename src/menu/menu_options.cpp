@@ -1,13 +1,16 @@
 // The menu's options 1 to 5, each one task of the original program (report Appendix B):
 // actuator lengths, the net force and torque, actuator rates, S and D with the CONTRAVES
-// menu, and the pose from lengths by Newton-Raphson.
+// menu, and the pose from lengths by Newton-Raphson (with tmbs's line on its certificate and
+// the other real assembly modes).
 
+#include <memory>
 #include <optional>
 #include <string>
 
 #include <fmt/core.h>
 
 #include "menu_session.hpp"
+#include "tmbs/assemblies.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
@@ -200,6 +203,13 @@ void Menu::option_forward_kinematics() {
   screens::forward_kinematics_result(out_, answers_.length, updates, result.pose,
                                      length_residuals(geometry(), tmatrix_w, answers_.length));
   screens::forward_kinematics_failure(out_, result, solve_options.max_iterations);
+  // tmbs's line after the original's screens: the certificate of w and the other real modes
+  // (the start system of the geometry is built at the first option 5).
+  if (!assembly_solver_) {
+    assembly_solver_ = std::make_unique<AssemblySolver>(geometry());
+  }
+  screens::pose_among_modes(out_,
+                            tmbs::pose_among_modes(*assembly_solver_, answers_.length, result.w));
   pause({PauseSpelling::kCapitals, 0, 0});  // FORMAT 3047
 }
 

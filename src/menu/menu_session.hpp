@@ -6,12 +6,14 @@
 #include <array>
 #include <functional>
 #include <istream>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include "tmbs/assemblies.hpp"
 #include "tmbs/kinematics.hpp"
 #include "tmbs/menu/list_directed.hpp"
 #include "tmbs/menu/menu.hpp"
@@ -155,7 +157,8 @@ class Menu {
   const MenuOptions& options_;
   Answers answers_;
   int bad_answers_in_a_row_ = 0;
-  bool in_startup_ = true;  // CONFIG's screens, before the first menu
+  bool in_startup_ = true;                           // CONFIG's screens, before the first menu
+  std::unique_ptr<AssemblySolver> assembly_solver_;  // option 5's, built once per session
 };
 
 }  // namespace tmbs::menu::detail

@@ -4,10 +4,8 @@
 add_test(NAME layout.equation_index
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/equations_index.cmake)
-# The file still over the limit, whose split is under way.
-set(TMBS_PENDING_SPLITS "src/menu/screens.cpp")
+# No file is pending a split (source_size.cmake's PENDING): every one is within the limit.
 add_test(NAME layout.source_file_size
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DLIMIT=450
-                 "-DPENDING=${TMBS_PENDING_SPLITS}" -P
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DLIMIT=450 -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/source_size.cmake)
 set_tests_properties(layout.equation_index layout.source_file_size PROPERTIES LABELS layout)

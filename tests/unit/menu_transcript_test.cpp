@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "eigen_testing.hpp"
+#include "tmbs/assemblies.hpp"
 #include "tmbs/euler.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/geometry.hpp"
@@ -432,6 +433,97 @@ TEST(MenuTranscript, Option5RecoversThePoseOfTheLengths) {
       EXPECT_GT((length_back - true_length).cwiseAbs().maxCoeff(), 1e-3);
     }
   }
+}
+
+/// Option 5's last line (tmbs's, not the original's): the certificate and the other modes.
+struct CertificationLine {
+  bool certified = false;
+  double radius = 0.0;  // [in]
+  int other_modes = -1;
+  bool no_mode = false;  // "no real assembly mode has these lengths"
+};
+
+CertificationLine certification_line(const std::vector<std::string>& lines) {
+  CertificationLine parsed;
+  int found = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
+    const bool certified = line.rfind(" CERTIFIED: one pose in a box of +-", 0) == 0;
+    if (!certified && line.rfind(" NOT CERTIFIED: ", 0) != 0) {
+      continue;
+    }
+    ++found;
+    // Right after the result (the Fi line or the words of a failure), before the pause.
+    EXPECT_EQ(lines.at(i + 1), " HIT RETURN TO CONTINUE");
+    parsed.certified = certified;
+    if (certified) {
+      parsed.radius = std::strtod(line.c_str() + line.find("+-") + 2, nullptr);
+    }
+    parsed.no_mode = line.find("; no real assembly mode has these lengths") != std::string::npos;
+    const std::size_t semicolon = line.find("; ");
+    if (!parsed.no_mode && semicolon != std::string::npos &&
+        line.find(" other real assembly mode", semicolon) != std::string::npos) {
+      parsed.other_modes = std::atoi(line.c_str() + semicolon + 2);
+    }
+  }
+  EXPECT_EQ(found, 1);
+  return parsed;
+}
+
+TEST(MenuTranscript, Option5SaysWhetherThePoseIsCertifiedAndCountsTheOtherModes) {
+  const Geometry geometry = tmbs_geometry();
+  const AssemblySolver solver(geometry);
+  const std::vector<Option5Case> cases = {
+      {"option5_neutral", Pose::neutral(), true},
+      {"option5_count_converging", pose_of(0.349, 0, 0, 0, 0, 0), true},
+      {"option5_tolerance_roll", pose_of(0.349, 0, 0, 0, 0, 0), true},
+      {"option5_tolerance_cap", pose_of(0.349, 0, 0, 0, 0, 0), true},
+      {"option5_tolerance_heave", pose_of(0, 0, 0, 0, 0, 30), true},
+      {"input_split_lines", pose_of(0.349, 0, 0, 0, 0, 0), true},
+      {"input_several_per_line", pose_of(0.349, 0, 0, 0, 0, 0), true},
+      {"option5_count_short", pose_of(0.349, 0, 0, 0, 0, 0), false},
+  };
+  for (const Option5Case& c : cases) {
+    SCOPED_TRACE(c.case_name);
+    const CertificationLine line = certification_line(read_transcript(c.case_name));
+    const AssemblyModes modes = solver.solve(actuator_lengths(geometry, c.pose));
+    ASSERT_EQ(modes.status, AssemblyStatus::kComplete);
+    // The TMBS's modes come in mirror pairs (tests/unit/assemblies_test.cpp); the result is
+    // one of them, so the others are an odd number.
+    EXPECT_EQ(line.other_modes, modes.count - 1);
+    EXPECT_EQ(line.other_modes % 2, 1);
+    EXPECT_TRUE(line.certified);
+    const std::vector<std::vector<double>> w_rows = result_w_rows(read_transcript(c.case_name));
+    ASSERT_EQ(w_rows.size(), 1U);
+    Vector6d printed;
+    for (int k = 0; k < 6; ++k) {
+      printed(k) = w_rows[0][static_cast<std::size_t>(k)];
+    }
+    const Vector6d error = (printed - c.pose.to_vector()).cwiseAbs();
+    if (c.converged) {
+      // Krawczyk's smallest boxes: a few Newton steps of a converged pose, far below 1e-6 in.
+      EXPECT_LT(line.radius, 1e-6);
+    } else {
+      // The unconverged iterate is visibly off the pose the lengths came from (more than its
+      // printing, 6 decimals), and its box holds that pose: within the radius in the offsets
+      // and the radius over the joint radius in the angles (the radius printed with one digit,
+      // E7.1: at least the printed value less half a unit of that digit).
+      EXPECT_GT(error.maxCoeff(), kHalfUlpF_6);
+      const double radius = line.radius - 0.5 * std::pow(10.0, std::floor(std::log10(line.radius)));
+      const double joint_radius = geometry.p_PoPi_P.colwise().norm().maxCoeff();
+      EXPECT_LE(error.head<3>().maxCoeff(), radius / joint_radius + kHalfUlpF_6);
+      EXPECT_LE(error.tail<3>().maxCoeff(), radius + kHalfUlpF_6);
+    }
+  }
+  // Lengths no pose has (option5_no_pose: 10 in each) and the first iterate of count mode at
+  // a limit of 0 (160 in each: the iterate is no mode, so every mode is another).
+  const CertificationLine no_pose = certification_line(read_transcript("option5_no_pose"));
+  EXPECT_FALSE(no_pose.certified);
+  EXPECT_TRUE(no_pose.no_mode);
+  EXPECT_EQ(solver.solve(Vector6d::Constant(10.0)).count, 0);
+  const CertificationLine first = certification_line(read_transcript("option5_count_zero"));
+  EXPECT_FALSE(first.certified);
+  EXPECT_EQ(first.other_modes, solver.solve(Vector6d::Constant(160.0)).count);
 }
 
 TEST(MenuTranscript, Option5ReportsWhatDidNotConverge) {

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "tmbs/assemblies.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/jacobian.hpp"
@@ -122,5 +123,9 @@ void forward_kinematics_result(std::ostream& out, const Vector6d& length, int it
 /// the result.
 void forward_kinematics_failure(std::ostream& out, const ForwardKinematicsResult& result,
                                 int max_iterations);
+/// Option 5, last (a line the original did not have): whether Krawczyk's test certifies the
+/// result w (the only pose in a box around it) and how many other real assembly modes the
+/// lengths have.
+void pose_among_modes(std::ostream& out, const PoseAmongModes& found);
 
 }  // namespace tmbs::menu::screens
