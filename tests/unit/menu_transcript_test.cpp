@@ -389,9 +389,9 @@ struct Option5Case {
   bool converged;  // whether the printed result must be the pose
 };
 
-TEST(MenuTranscript, Option5RecoversThePoseOfTheLengths) {
-  const Geometry geometry = tmbs_geometry();
-  const std::vector<Option5Case> cases = {
+/// The transcripts of option 5 whose lengths come from a known pose.
+std::vector<Option5Case> option5_cases() {
+  return {
       {"option5_neutral", Pose::neutral(), true},
       {"option5_count_converging", pose_of(0.349, 0, 0, 0, 0, 0), true},
       {"option5_tolerance_roll", pose_of(0.349, 0, 0, 0, 0, 0), true},
@@ -401,6 +401,11 @@ TEST(MenuTranscript, Option5RecoversThePoseOfTheLengths) {
       {"input_several_per_line", pose_of(0.349, 0, 0, 0, 0, 0), true},
       {"option5_count_short", pose_of(0.349, 0, 0, 0, 0, 0), false},
   };
+}
+
+TEST(MenuTranscript, Option5RecoversThePoseOfTheLengths) {
+  const Geometry geometry = tmbs_geometry();
+  const std::vector<Option5Case> cases = option5_cases();
   for (const Option5Case& c : cases) {
     SCOPED_TRACE(c.case_name);
     const std::vector<std::string> lines = read_transcript(c.case_name);
@@ -473,16 +478,7 @@ CertificationLine certification_line(const std::vector<std::string>& lines) {
 TEST(MenuTranscript, Option5SaysWhetherThePoseIsCertifiedAndCountsTheOtherModes) {
   const Geometry geometry = tmbs_geometry();
   const AssemblySolver solver(geometry);
-  const std::vector<Option5Case> cases = {
-      {"option5_neutral", Pose::neutral(), true},
-      {"option5_count_converging", pose_of(0.349, 0, 0, 0, 0, 0), true},
-      {"option5_tolerance_roll", pose_of(0.349, 0, 0, 0, 0, 0), true},
-      {"option5_tolerance_cap", pose_of(0.349, 0, 0, 0, 0, 0), true},
-      {"option5_tolerance_heave", pose_of(0, 0, 0, 0, 0, 30), true},
-      {"input_split_lines", pose_of(0.349, 0, 0, 0, 0, 0), true},
-      {"input_several_per_line", pose_of(0.349, 0, 0, 0, 0, 0), true},
-      {"option5_count_short", pose_of(0.349, 0, 0, 0, 0, 0), false},
-  };
+  const std::vector<Option5Case> cases = option5_cases();
   for (const Option5Case& c : cases) {
     SCOPED_TRACE(c.case_name);
     const CertificationLine line = certification_line(read_transcript(c.case_name));
