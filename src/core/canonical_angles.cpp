@@ -50,8 +50,8 @@ Eigen::Vector3d euler_from_rotation(const Eigen::Matrix3d& R_BP) {
   const double z = cos_y < kGimbalLockCos ? 0.0 : std::atan2(R_BP(1, 0), R_BP(0, 0));
   const double sin_z = std::sin(z);
   const double cos_z = std::cos(z);
-  const double x = std::atan2(sin_z * R_BP(0, 2) - cos_z * R_BP(1, 2),
-                              cos_z * R_BP(1, 1) - sin_z * R_BP(0, 1));
+  const double x =
+      std::atan2(sin_z * R_BP(0, 2) - cos_z * R_BP(1, 2), cos_z * R_BP(1, 1) - sin_z * R_BP(0, 1));
   return canonical_euler({x, y, z});
 }
 
