@@ -4,7 +4,7 @@ project(tmbs VERSION 0.1.0 DESCRIPTION "Kinematics and dynamics of the Turret Mo
 
 option(TMBS_BUILD_TESTS "Build the GoogleTest suite and the golden transcript tests" ON)
 option(TMBS_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
-option(TMBS_BUILD_PYTHON "Build the Python module (pybind11) and its pytest suite" OFF)
+option(TMBS_BUILD_PYTHON "Build the Python module (pybind11) and its pytest suite when pybind11 is found" ON)
 option(TMBS_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -7,6 +7,13 @@
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
+# Python first, so that missing development files are a message, not pybind11's fatal error.
+find_package(Python 3.6 COMPONENTS Interpreter Development QUIET)
+if(NOT Python_FOUND)
+  message(STATUS "tmbs: the Python module is not built: Python's development files were not "
+                 "found (Debian: apt-get install python3-dev pybind11-dev python3-numpy)")
+  return()
+endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG QUIET)
 if(NOT pybind11_FOUND)
@@ -16,8 +23,14 @@ if(NOT pybind11_FOUND)
 endif()
 message(STATUS "tmbs: the Python module is built for ${Python_EXECUTABLE}")
 
-pybind11_add_module(tmbs_python MODULE src/module.cpp src/arrays.cpp src/kinematics.cpp
-                    src/statics.cpp src/dynamics.cpp)
+# NO_EXTRAS: no link-time optimisation (the libraries it links are not LTO objects, so it would
+# only re-optimise the bindings, and GCC warns that it runs its LTRANS jobs serially); the
+# module is stripped as pybind11 otherwise does.
+pybind11_add_module(tmbs_python MODULE NO_EXTRAS src/module.cpp src/arrays.cpp
+                    src/kinematics.cpp src/statics.cpp src/dynamics.cpp)
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|MinSizeRel)$")
+  pybind11_strip(tmbs_python)
+endif()
 set_target_properties(tmbs_python PROPERTIES OUTPUT_NAME tmbs
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(tmbs_python PRIVATE tmbs::core tmbs::config tmbs::sim tmbs::cli
@@ -30,11 +43,23 @@ add_custom_command(TARGET tmbs_python POST_BUILD
           ${PROJECT_BINARY_DIR}/python/tmbs.pyi)
 add_dependencies(tmbs_python tmbs)
 
-# cmake --install: into Python's site-packages (purelib of the interpreter built for), or
-# TMBS_PYTHON_INSTALL_DIR.
-execute_process(COMMAND ${Python_EXECUTABLE} -c
-                "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '', 'base': ''}).lstrip('/'))"
-                OUTPUT_VARIABLE tmbs_python_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+# cmake --install: into the interpreter's site-packages under the install prefix (Debian's
+# dist-packages, e.g. lib/python3.11/dist-packages for /usr/local), else its posix_prefix
+# scheme's platlib there, or TMBS_PYTHON_INSTALL_DIR (relative to the prefix).
+execute_process(
+  COMMAND ${Python_EXECUTABLE} -c [=[
+import os, site, sys, sysconfig
+prefix = os.path.abspath(sys.argv[1])
+for path in site.getsitepackages():
+    relative = os.path.relpath(path, prefix)
+    if relative != os.pardir and not relative.startswith(os.pardir + os.sep):
+        break
+else:
+    relative = os.path.relpath(sysconfig.get_path(
+        "platlib", "posix_prefix", vars={"platbase": prefix, "base": prefix}), prefix)
+print(relative)
+]=] ${CMAKE_INSTALL_PREFIX}
+  OUTPUT_VARIABLE tmbs_python_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(TMBS_PYTHON_INSTALL_DIR "${tmbs_python_platlib}" CACHE STRING
     "Where cmake --install puts the Python module (relative to the prefix)")
 install(TARGETS tmbs_python LIBRARY DESTINATION ${TMBS_PYTHON_INSTALL_DIR})
