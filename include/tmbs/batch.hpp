@@ -4,6 +4,7 @@
 /// many poses (report Eq 6-9) with the poses' sines and cosines computed a block at a time in
 /// SIMD registers. They agree with the scalar functions to round-off (see the tests).
 
+#include <cstddef>
 #include <span>
 
 #include "tmbs/geometry.hpp"
@@ -24,5 +25,21 @@ Status sin_cos_batch(std::span<const double> angle_rad, std::span<double> sin_an
 /// written, when the spans differ in size.
 Status actuator_lengths_batch(const Geometry& geometry, std::span<const Pose> poses,
                               std::span<Vector6d> lengths);
+
+/// Poses stored as rows of six doubles (EUx, EUy, EUz [rad], X, Y, Z [in]) in someone else's
+/// memory, e.g. a NumPy array of any layout: value k of pose n is
+/// data[n * row_stride + k * column_stride] (strides in doubles, either sign).
+struct PoseRowsView {
+  const double* data = nullptr;
+  std::size_t count = 0;
+  std::ptrdiff_t row_stride = 6;
+  std::ptrdiff_t column_stride = 1;
+};
+
+/// The same as rows of doubles: L1..L6 [in] of pose n in lengths[6 n] .. lengths[6 n + 5],
+/// the same numbers as the Pose overload to the bit. Allocates nothing. kInvalidArgument, and
+/// nothing written, when lengths.size() != 6 * poses.count.
+Status actuator_lengths_batch(const Geometry& geometry, const PoseRowsView& poses,
+                              std::span<double> lengths);
 
 }  // namespace tmbs

@@ -2,6 +2,8 @@
 
 #include "arrays.hpp"
 
+#include <cstdint>
+
 #include <fmt/format.h>
 
 namespace tmbs::python {
@@ -14,6 +16,20 @@ std::string shape_text(const py::array& array) {
     text += (k == 0 ? "" : ", ") + std::to_string(array.shape(k));
   }
   return text + (array.ndim() == 1 ? ",)" : ")");
+}
+
+/// Whether a float64 array's numbers lie at multiples of 8 bytes (data and strides).
+bool aligned(const py::array& array) {
+  constexpr auto kDouble = static_cast<py::ssize_t>(sizeof(double));
+  if (reinterpret_cast<std::uintptr_t>(array.data()) % alignof(double) != 0) {
+    return false;
+  }
+  for (py::ssize_t k = 0; k < array.ndim(); ++k) {
+    if (array.strides(k) % kDouble != 0) {
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -29,6 +45,11 @@ Rows6::Rows6(const py::handle& object, const char* function, const char* argumen
     array_ = given.dtype().is(py::dtype::of<double>())
                  ? given
                  : py::array(py::array_t<double, py::array::forcecast>::ensure(given));
+    if (!aligned(array_)) {
+      // Numbers at addresses or strides that are not multiples of 8 bytes (a view into a
+      // byte buffer): one aligned copy, by NumPy.
+      array_ = py::module_::import("numpy").attr("require")(array_, "float64", "CA");
+    }
   } else {
     auto converted = py::array_t<double, py::array::forcecast>::ensure(object);
     if (!converted) {
@@ -39,20 +60,21 @@ Rows6::Rows6(const py::handle& object, const char* function, const char* argumen
     }
     array_ = converted;
   }
+  constexpr auto kDouble = static_cast<py::ssize_t>(sizeof(double));
   if (array_.ndim() == 1 && array_.shape(0) == 6) {
     single_ = true;
     rows_ = 1;
     row_stride_ = 0;
-    column_stride_ = array_.strides(0);
+    column_stride_ = array_.strides(0) / kDouble;
   } else if (array_.ndim() == 2 && array_.shape(1) == 6) {
     rows_ = array_.shape(0);
-    row_stride_ = array_.strides(0);
-    column_stride_ = array_.strides(1);
+    row_stride_ = array_.strides(0) / kDouble;
+    column_stride_ = array_.strides(1) / kDouble;
   } else {
     throw py::value_error(fmt::format("tmbs.{}: {} must have shape (N, 6) or (6,), got {}",
                                       function, argument, shape_text(array_)));
   }
-  data_ = static_cast<const char*>(array_.data());
+  data_ = static_cast<const double*>(array_.data());
 }
 
 py::array_t<double> new_rows(py::ssize_t rows, py::ssize_t columns, bool single) {

@@ -1,12 +1,12 @@
 // NumPy arrays of six numbers a row, in and out of the tmbs Python module.
 #pragma once
 
-#include <cstring>
 #include <string>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "tmbs/batch.hpp"
 #include "tmbs/notation.hpp"
 #include "tmbs/platform.hpp"
 
@@ -14,9 +14,10 @@ namespace tmbs::python {
 
 namespace py = pybind11;
 
-/// A read-only view of an (N, 6) or (6,) float64 array, any strides: a float64 ndarray is read
-/// in place (C- or F-contiguous or strided, no copy); other real dtypes and sequences are
-/// converted to float64 once. Keeps its data alive; readable without the GIL.
+/// A read-only view of an (N, 6) or (6,) float64 array, any strides: an aligned float64 ndarray
+/// is read in place (C- or F-contiguous or strided, no copy); other real dtypes, sequences and
+/// arrays whose numbers are not aligned in memory are converted to an aligned C-contiguous
+/// float64 array once. Keeps its data alive; readable without the GIL.
 class Rows6 {
  public:
   /// Reads `object`; TypeError or ValueError naming `function` and `argument` when it is not
@@ -28,19 +29,23 @@ class Rows6 {
   /// Row n as a vector.
   Vector6d row(py::ssize_t n) const {
     Vector6d out;
-    const char* base = data_ + n * row_stride_;
+    const double* base = data_ + n * row_stride_;
     for (int j = 0; j < 6; ++j) {
-      std::memcpy(&out(j), base + j * column_stride_, sizeof(double));  // may be unaligned
+      out(j) = base[j * column_stride_];
     }
     return out;
+  }
+  /// The rows for the core's batched functions.
+  PoseRowsView view() const {
+    return {data_, static_cast<std::size_t>(rows_), row_stride_, column_stride_};
   }
 
  private:
   py::array array_;
-  const char* data_ = nullptr;
+  const double* data_ = nullptr;
   py::ssize_t rows_ = 0;
-  py::ssize_t row_stride_ = 0;     // [bytes]
-  py::ssize_t column_stride_ = 0;  // [bytes]
+  py::ssize_t row_stride_ = 0;     // [doubles]
+  py::ssize_t column_stride_ = 0;  // [doubles]
   bool single_ = false;
 };
 

@@ -67,18 +67,20 @@ void sin_cos_chunks(const double* angle_rad, double* sin_angle, double* cos_angl
                 static_cast<int>(count - start));
 }
 
-/// Lengths at kBlock poses (the unused lanes of a short last block hold the neutral pose).
+/// A block of poses and their lengths, structure of arrays (the unused lanes of a short last
+/// block hold the neutral pose).
+struct LengthBlock {
+  double angle[3 * kBlock];               // EUx of the block, then EUy, then EUz [rad]
+  double offset[3][kBlock];               // X, Y, Z [in]
+  double length[kActuatorCount][kBlock];  // L1..L6 [in]
+};
+
+/// The lengths of a block whose poses are filled in.
 TMBS_VECTOR_CLONES
-void lengths_block(const JointTable& joints, const Pose* poses, int count, Vector6d* lengths) {
-  double angle[3 * kBlock];
-  double offset[3][kBlock];
-  for (int j = 0; j < kBlock; ++j) {
-    const bool used = j < count;
-    for (int axis = 0; axis < 3; ++axis) {
-      angle[axis * kBlock + j] = used ? poses[j].euler(axis) : 0.0;
-      offset[axis][j] = used ? poses[j].offset(axis) : 0.0;
-    }
-  }
+void lengths_block(const JointTable& joints, LengthBlock& block) {
+  const double* angle = block.angle;
+  const auto& offset = block.offset;
+  auto& length = block.length;
   double sin_angle[3 * kBlock];
   double cos_angle[3 * kBlock];
   sin_cos_array(angle, sin_angle, cos_angle, 3 * kBlock);
@@ -108,7 +110,6 @@ void lengths_block(const JointTable& joints, const Pose* poses, int count, Vecto
   }
 
   // Eq 6-9: L_i = R Pp_i + P_b - Bb_i and |L_i|.
-  double length[kActuatorCount][kBlock];
   for (int i = 0; i < kActuatorCount; ++i) {
     const double px = joints.platform[0][i];
     const double py = joints.platform[1][i];
@@ -123,9 +124,16 @@ void lengths_block(const JointTable& joints, const Pose* poses, int count, Vecto
       length[i][j] = std::sqrt(lx * lx + ly * ly + lz * lz);
     }
   }
-  for (int j = 0; j < count; ++j) {
-    for (int i = 0; i < kActuatorCount; ++i) {
-      lengths[j](i) = length[i][j];
+}
+
+/// The poses of a block from `pose(j, k)`, value k of the block's pose j < count.
+template <typename PoseValue>
+void fill_block(LengthBlock& block, int count, const PoseValue& pose) {
+  for (int j = 0; j < kBlock; ++j) {
+    const bool used = j < count;
+    for (int axis = 0; axis < 3; ++axis) {
+      block.angle[axis * kBlock + j] = used ? pose(j, axis) : 0.0;
+      block.offset[axis][j] = used ? pose(j, 3 + axis) : 0.0;
     }
   }
 }
@@ -148,9 +156,44 @@ Status actuator_lengths_batch(const Geometry& geometry, std::span<const Pose> po
   }
   const JointTable joints = make_joint_table(geometry);
   constexpr auto kBlockSize = static_cast<std::size_t>(kBlock);
+  LengthBlock block;
   for (std::size_t start = 0; start < poses.size(); start += kBlockSize) {
     const int count = static_cast<int>(std::min(kBlockSize, poses.size() - start));
-    lengths_block(joints, poses.data() + start, count, lengths.data() + start);
+    const Pose* first = poses.data() + start;
+    fill_block(block, count, [first](int j, int k) {
+      return k < 3 ? first[j].euler(k) : first[j].offset(k - 3);
+    });
+    lengths_block(joints, block);
+    for (int j = 0; j < count; ++j) {
+      for (int i = 0; i < kActuatorCount; ++i) {
+        lengths[start + static_cast<std::size_t>(j)](i) = block.length[i][j];
+      }
+    }
+  }
+  return Status::kOk;
+}
+
+Status actuator_lengths_batch(const Geometry& geometry, const PoseRowsView& poses,
+                              std::span<double> lengths) {
+  if (lengths.size() != 6 * poses.count) {
+    return Status::kInvalidArgument;
+  }
+  const JointTable joints = make_joint_table(geometry);
+  constexpr auto kBlockSize = static_cast<std::size_t>(kBlock);
+  LengthBlock block;
+  for (std::size_t start = 0; start < poses.count; start += kBlockSize) {
+    const int count = static_cast<int>(std::min(kBlockSize, poses.count - start));
+    const double* first = poses.data + static_cast<std::ptrdiff_t>(start) * poses.row_stride;
+    fill_block(block, count, [first, &poses](int j, int k) {
+      return first[j * poses.row_stride + k * poses.column_stride];
+    });
+    lengths_block(joints, block);
+    double* out = lengths.data() + 6 * start;
+    for (int j = 0; j < count; ++j) {
+      for (int i = 0; i < kActuatorCount; ++i) {
+        out[6 * j + i] = block.length[i][j];
+      }
+    }
   }
   return Status::kOk;
 }

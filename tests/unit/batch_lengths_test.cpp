@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -172,6 +173,72 @@ TEST(ActuatorLengthsBatch, RefusesSpansOfDifferentSizes) {
   for (const Vector6d& length : lengths) {
     EXPECT_EQ(length, Vector6d::Constant(-1.0));  // nothing written
   }
+}
+
+/// The poses as rows of six doubles, row-major (layout "C") or column-major ("F").
+std::vector<double> pose_table(const std::vector<Pose>& poses, bool row_major) {
+  const std::size_t n = poses.size();
+  std::vector<double> table(6 * n);
+  for (std::size_t r = 0; r < n; ++r) {
+    const Vector6d pose = poses[r].to_vector();
+    for (std::size_t k = 0; k < 6; ++k) {
+      table[row_major ? 6 * r + k : k * n + r] = pose(static_cast<Eigen::Index>(k));
+    }
+  }
+  return table;
+}
+
+TEST(ActuatorLengthsBatch, RowsOfDoublesGiveThePoseOverloadsBitsInEveryLayout) {
+  // The Python module reads NumPy arrays through PoseRowsView: the same numbers to the bit as
+  // the Pose overload (the same lane arithmetic), for any strides and every block remainder.
+  Geometry geometry = tmbs_geometry();
+  geometry.p_PoPi_P(2, 4) = 3.5;  // out of plane: the third column of R_BP
+  std::vector<Pose> poses = random_poses(37, kSeed + 5);
+  poses[5].euler.y() = std::numeric_limits<double>::quiet_NaN();
+  poses[6].euler.x() = 2.5e5;  // beyond the reduction
+  std::vector<Vector6d> expected(poses.size());
+  ASSERT_EQ(actuator_lengths_batch(geometry, poses, expected), Status::kOk);
+  const auto n = static_cast<std::ptrdiff_t>(poses.size());
+  const std::vector<double> c_order = pose_table(poses, true);
+  const std::vector<double> f_order = pose_table(poses, false);
+  std::vector<double> backwards = c_order;  // each row stored Z, Y, X, EUz, EUy, EUx
+  for (std::size_t r = 0; r < poses.size(); ++r) {
+    std::reverse(backwards.begin() + static_cast<std::ptrdiff_t>(6 * r),
+                 backwards.begin() + static_cast<std::ptrdiff_t>(6 * r + 6));
+  }
+  const std::vector<PoseRowsView> views = {
+      {c_order.data(), poses.size(), 6, 1},                 // C-contiguous
+      {f_order.data(), poses.size(), 1, n},                 // F-contiguous
+      {c_order.data() + 6 * (n - 1), poses.size(), -6, 1},  // rows reversed (last row first)
+      {backwards.data() + 5, poses.size(), 6, -1},          // columns reversed
+      {c_order.data(), poses.size() / 2, 12, 1},            // every other row
+  };
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    std::vector<double> lengths(6 * views[v].count, -1.0);
+    ASSERT_EQ(actuator_lengths_batch(geometry, views[v], lengths), Status::kOk);
+    for (std::size_t r = 0; r < views[v].count; ++r) {
+      const std::size_t source = v == 2 ? poses.size() - 1 - r : v == 4 ? 2 * r : r;
+      for (int i = 0; i < kActuatorCount; ++i) {
+        const double got = lengths[6 * r + static_cast<std::size_t>(i)];
+        const double want = expected[source](i);
+        EXPECT_TRUE(got == want || (std::isnan(got) && std::isnan(want)))
+            << "view " << v << " row " << r << " L" << i + 1 << ": " << got << " vs " << want;
+      }
+    }
+  }
+}
+
+TEST(ActuatorLengthsBatch, RowsOfDoublesRefuseAWrongOutputSize) {
+  const Geometry geometry = tmbs_geometry();
+  const std::vector<double> table = pose_table(random_poses(3, kSeed), true);
+  std::vector<double> lengths(17, -1.0);
+  EXPECT_EQ(actuator_lengths_batch(geometry, PoseRowsView{table.data(), 3, 6, 1}, lengths),
+            Status::kInvalidArgument);
+  for (const double length : lengths) {
+    EXPECT_EQ(length, -1.0);  // nothing written
+  }
+  std::vector<double> none;
+  EXPECT_EQ(actuator_lengths_batch(geometry, PoseRowsView{nullptr, 0, 6, 1}, none), Status::kOk);
 }
 
 }  // namespace

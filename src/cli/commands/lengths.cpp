@@ -3,9 +3,9 @@
 
 #include <memory>
 
+#include "tmbs/batch.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
-#include "tmbs/kinematics.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -31,8 +31,13 @@ int run_lengths(const CommandContext& context, const LengthsOptions& options) {
   return run_rows(
       "lengths", options.common, groups, std::move(columns),
       [&geometry](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
-        // The fast path of Eq 6-9; the leg commands as ACTUATOR computes them.
-        const Vector6d length = actuator_lengths(geometry, Pose::from_vector(in[0]));
+        // Eq 6-9 by the batched core, the numbers of tmbs.lengths to the bit (a pose's lengths
+        // do not depend on its place in a batch: the lanes are independent and the core is
+        // built without contraction); the leg commands as ACTUATOR computes them.
+        const Pose row_pose = Pose::from_vector(in[0]);
+        Vector6d length;
+        (void)actuator_lengths_batch(geometry, std::span<const Pose>(&row_pose, 1),
+                                     std::span<Vector6d>(&length, 1));
         cells.put_vector(in[0]);
         cells.put_vector(length);
         cells.put_vector((length.array() - geometry.dneutral).matrix());
