@@ -2,7 +2,7 @@
 
 Inches, seconds, pounds force, radians. A pose is (EUx, EUy, EUz, X, Y, Z)."""
 
-from typing import Any, Optional, Sequence, Tuple, Union
+from typing import Any, List, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -38,15 +38,45 @@ class Platform:
     def gravity(self) -> float: ...  # [in/s^2]
 
 def lengths(poses: ArrayLike6, platform: Optional[Platform] = None) -> npt.NDArray[np.float64]:
-    """(N, 6) or (6,) poses [rad, in] to actuator lengths L1..L6 [in] (report Eq 6-9)."""
+    """(N, 6) or (6,) poses EUx, EUy, EUz [rad], X, Y, Z [in] to actuator lengths L1..L6 [in]
+    (report Eq 6-9), the numbers of `tmbs lengths` to the bit."""
+
+class ForwardResult(TypedDict, total=False):
+    """tmbs.forward's result; each entry is a scalar (a str for start and status) for a (6,)
+    input; certified and certified_radius only with certify=True."""
+    pose: npt.NDArray[np.float64]  # (N, 6) or (6,): EUx, EUy, EUz [rad], X, Y, Z [in]; NaN: no pose
+    iterations: Union[npt.NDArray[np.int64], int]  # updates of every solve of the row
+    residual: Union[npt.NDArray[np.float64], float]  # max |F_i| [in^2]
+    converged: Union[npt.NDArray[np.bool_], bool]  # last update and the next below tolerance
+    certified: Union[npt.NDArray[np.bool_], bool]  # Krawczyk: the only solution in a box
+    certified_radius: Union[npt.NDArray[np.float64], float]  # the box's half-width [in]; NaN
+    start: Union[List[str], str]  # "cold", "warm" or "restarted"
+    status: Union[List[str], str]  # "ok" or why the row has no pose
 
 def forward(lengths: ArrayLike6, platform: Optional[Platform] = None, warm: bool = True,
-            tolerance: float = 1e-12, max_iterations: int = 100,
-            iterations: Optional[int] = None, solver: str = "fast") -> dict[str, Any]:
-    """Lengths [in] to poses by Newton-Raphson: pose, iterations, converged, residual, status."""
+            tolerance: Union[float, ArrayLike6] = 1e-12, max_iterations: int = 100,
+            iterations: Optional[int] = None, solver: str = "fast",
+            initial_guess: Optional[ArrayLike6] = None, certify: bool = True) -> ForwardResult:
+    """Lengths L1..L6 [in] to poses [rad, in] by Newton-Raphson, as `tmbs pose`: the core's row
+    policy (a warm start only where proven continuous with the previous row's pose), each pose
+    certified by Krawczyk's interval test."""
 
-def assemblies(lengths: ArrayLike6, platform: Optional[Platform] = None) -> list[Any]:
-    """Every real assembly mode of six lengths [in]: a list of dicts (a list of lists for N)."""
+class AssemblyMode(TypedDict):
+    """One real assembly mode (tmbs.assemblies); mode 0 with a NaN pose: lengths without one."""
+    mode: int  # 1..n, sorted by distance
+    pose: npt.NDArray[np.float64]  # (6,) EUx, EUy, EUz [rad] (canonical), X, Y, Z [in]
+    residual: float  # max |L_i - L| [in]
+    cond_S: float
+    above_base: bool  # HGT + Z > 0
+    nearest: bool  # the mode tmbs.forward reaches from its default initial guess
+    distance: float  # |(X, Y, Z)| + r_P * rotation angle [in]
+    status: str  # "ok", or the message of `tmbs assemblies`
+
+def assemblies(lengths: ArrayLike6,
+               platform: Optional[Platform] = None) -> Union[List[AssemblyMode],
+                                                             List[List[AssemblyMode]]]:
+    """Every real assembly mode of six lengths L1..L6 [in], as `tmbs assemblies`: a list of
+    dicts for a (6,) input, a list of such lists for (N, 6)."""
 
 def wrench(poses: ArrayLike6, forces: ArrayLike6, platform: Optional[Platform] = None,
            weight: bool = False) -> dict[str, Any]:

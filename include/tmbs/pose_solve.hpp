@@ -46,7 +46,7 @@ LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length);
 
 /// Which start gave a row's answer.
 enum class SolveStart {
-  kCold,       ///< from the initial guess (first row, after a failed row, or asked for)
+  kCold,       ///< from the initial guess (first row, or asked for)
   kWarm,       ///< from the previous row's pose, proven continuous with it
   kRestarted,  ///< a warm start was tried and not proven: solved again from the initial guess
 };

@@ -34,26 +34,51 @@ Example: tmbs.lengths([0.349, 0, 0, 0, 0, 0]) -> [136.6019..., 137.9424..., ...]
 inline constexpr const char* kForwardDoc =
     R"(Poses from actuator lengths by Newton-Raphson (report Eq 45-76), as `tmbs pose`.
 
-lengths: (N, 6) or (6,) array of L1..L6 [in]; the rows are a trajectory when warm is True.
+lengths: (N, 6) or (6,) array of L1..L6 [in], in order (a trajectory, or any rows).
 platform: a tmbs.Platform (default: the report's TMBS).
-warm: start each row from the previous row's pose (the core's warm-start policy), else from
-the original initial guess. tolerance: on every update [rad, in]. max_iterations: the cap.
-iterations: exactly this many updates (the menu's mode 1) instead of the tolerance.
-solver: "fast" (default) or "faithful" (the menu's, update for update).
-Returns a dict: pose (N, 6) [rad, in] (NaN where no pose), iterations, converged,
-residual (max |F_i| [in^2]) and status ("ok" or why the row has no pose), each with one entry
-per row (scalars for a (6,) input).)";
+warm: solve each row first from the previous row's pose and keep that result only when the
+Kantorovich test proves it the solution nearest the previous pose (a trajectory); otherwise,
+and for the first row and a row after a failed one, solve from the initial guess (cold).
+warm=False is `tmbs pose --cold`. Either way a row's pose is the cold one unless the rows
+are a trajectory.
+tolerance: one number or six (EUx, EUy, EUz [rad], X, Y, VERT [in]): stop when every update
+is below it (default 1e-12). max_iterations: the cap in that mode (default 100).
+iterations: exactly this many updates instead (the menu's mode 1); a row is still ok only
+when it converged.
+solver: "fast" (default) or "faithful" (the menu's, update for update; the same pose to 1e-12).
+initial_guess: (6,) pose [rad, in] of every cold solve (default: zero angles and offsets with
+VERT the mean length).
+certify: run Krawczyk's interval test on every pose (default True, as the command does; it
+costs about 4 us a row, several times the solve along a trajectory); False leaves out
+certified and certified_radius.
+Returns a dict, one entry per row (scalars for a (6,) input):
+  pose (N, 6) EUx, EUy, EUz [rad] (canonical: EUx, EUz in (-pi, pi], EUy in [-pi/2, pi/2]),
+    X, Y, Z [in]; NaN where the row has no pose;
+  iterations (int64: the updates of every solve of the row); residual (max |F_i| [in^2]);
+  converged (bool: the last update and the next both below the tolerance);
+  certified (bool: Krawczyk's interval test proves the only solution in a box around the
+    pose); certified_radius (the box's half-width [in] in X, Y, Z, divided by the platform's
+    joint radius in the angles [rad]; NaN when not certified);
+  start (list of "cold", "warm" or "restarted"); status (list of "ok" or why the row has no
+    pose, as the command's status column).
+
+Example: tmbs.forward(tmbs.lengths([0.349, 0, 0, 0, 0, 0]))["pose"] -> [0.349, 0, 0, 0, 0, 0]
+(to 1e-12).)";
 
 inline constexpr const char* kAssembliesDoc =
     R"(Every real assembly mode for six lengths, as `tmbs assemblies`.
 
 lengths: (6,) or (N, 6) array of L1..L6 [in]. platform: a tmbs.Platform (default: the TMBS).
 Returns, for a (6,) input, a list of dicts, one per real mode sorted by distance from the
-neutral pose: mode (1..n), pose (6,) [rad, in] with canonical angles, residual
-(max |L_i - L| [in]), cond_S, above_base, certified and certified_radius [in] (Krawczyk's
-test of `tmbs assemblies`; radius 0 when not certified), nearest (the mode tmbs.forward
-reaches cold), distance [in] and status ("ok" when every homotopy path was tracked); for
-(N, 6), a list of such lists.)";
+neutral pose: mode (1..n), pose (6,) EUx, EUy, EUz [rad] (canonical angles), X, Y, Z [in],
+residual (max |L_i - L| [in]), cond_S, above_base (HGT + Z > 0), certified and
+certified_radius [in] (Krawczyk's test of `tmbs assemblies`; radius 0 when not certified),
+nearest (the mode tmbs.forward reaches from its default initial guess), distance (the sort key,
+|(X, Y, Z)| + r_P * rotation angle [in]) and status ("ok" when every homotopy path was
+tracked, else the command's message). Lengths that no pose can have, or without a real mode,
+give, as the command does, one entry with mode 0, a NaN pose and the message in status. For
+(N, 6), a list of such lists. The geometry's start system (about 0.1 s) is computed once per
+thread and geometry.)";
 
 inline constexpr const char* kWrenchDoc =
     R"(Net force and torque from actuator forces (report Eq 11-15), as `tmbs wrench`.

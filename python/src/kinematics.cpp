@@ -14,13 +14,14 @@
 #include "bindings.hpp"
 #include "tmbs/assemblies.hpp"
 #include "tmbs/batch.hpp"
+#include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/dynamics.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
+#include "tmbs/pose_solve.hpp"
 #include "tmbs/statics.hpp"
-#include "tmbs/warm_start.hpp"
 
 namespace tmbs::python {
 
@@ -37,57 +38,68 @@ void put_row(py::array_t<double>& array, py::ssize_t row,
   }
 }
 
-/// Poses to lengths through the batched core, a block at a time (no allocation per pose).
+/// Poses to lengths through the batched core, read in place and written into the result (no
+/// copy, no allocation but the result's).
 py::array_t<double> lengths(const py::object& poses_object, const py::object& platform_object) {
   const Rows6 poses(poses_object, "lengths", "poses");
   const Geometry& geometry = platform_or_default(platform_object).geometry;
   py::array_t<double> out = new_rows(poses.rows(), 6, poses.single());
-  double* data = out.mutable_data();
+  const std::span<double> lengths_out(out.mutable_data(), static_cast<std::size_t>(out.size()));
+  Status status = Status::kOk;
   {
     py::gil_scoped_release release;
-    constexpr py::ssize_t kChunk = 512;
-    std::array<Pose, kChunk> pose_block;
-    std::array<Vector6d, kChunk> length_block;
-    for (py::ssize_t start = 0; start < poses.rows(); start += kChunk) {
-      const py::ssize_t count = std::min(kChunk, poses.rows() - start);
-      for (py::ssize_t k = 0; k < count; ++k) {
-        pose_block[static_cast<std::size_t>(k)] = Pose::from_vector(poses.row(start + k));
-      }
-      const auto n = static_cast<std::size_t>(count);
-      (void)actuator_lengths_batch(geometry, std::span<const Pose>(pose_block.data(), n),
-                                   std::span<Vector6d>(length_block.data(), n));
-      for (py::ssize_t k = 0; k < count; ++k) {
-        const Vector6d& length = length_block[static_cast<std::size_t>(k)];
-        for (int j = 0; j < 6; ++j) {
-          data[(start + k) * 6 + j] = length(j);
-        }
-      }
-    }
+    status = actuator_lengths_batch(geometry, poses.view(), lengths_out);
+  }
+  if (status != Status::kOk) {  // the sizes agree by construction
+    throw std::logic_error("tmbs.lengths: the result does not match the poses");
   }
   return out;
 }
 
-/// Lengths to poses by Newton-Raphson, as `tmbs pose` solves them.
+/// A Python float or six values: the tolerance of every unknown, or of each.
+Vector6d tolerance_of(const py::object& tolerance) {
+  Vector6d epsilon;
+  if (py::isinstance<py::float_>(tolerance) || py::isinstance<py::int_>(tolerance)) {
+    epsilon.setConstant(tolerance.cast<double>());
+  } else {
+    const Rows6 six(tolerance, "forward", "tolerance");
+    if (!six.single()) {
+      throw py::value_error("tmbs.forward: tolerance must be one number or six (EUx..Z)");
+    }
+    epsilon = six.row(0);
+  }
+  if (!(epsilon.array() > 0.0).all() || !epsilon.allFinite()) {
+    throw py::value_error(fmt::format("tmbs.forward: tolerance must be positive and finite, got {}",
+                                      std::string(py::str(tolerance))));
+  }
+  return epsilon;
+}
+
+/// A row's entry of a result: the array for (N, 6) input, its one element for (6,).
+template <typename T>
+py::object entry(bool single, const py::array_t<T>& array) {
+  return single ? py::cast(array.at(0)) : py::object(array);
+}
+
+/// Lengths to poses by Newton-Raphson, as `tmbs pose` solves them: the same row policy
+/// (cli::PoseRowSolver over the core's solve_pose_row), certificate and messages.
 py::dict forward(const py::object& lengths_object, const py::object& platform_object, bool warm,
-                 double tolerance, int max_iterations, const py::object& iterations_object,
-                 const std::string& solver_name) {
+                 const py::object& tolerance, int max_iterations,
+                 const py::object& iterations_object, const std::string& solver_name,
+                 const py::object& initial_guess, bool certify) {
   const Rows6 lengths_in(lengths_object, "forward", "lengths");
   const Geometry& geometry = platform_or_default(platform_object).geometry;
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
-    throw py::value_error(
-        fmt::format("tmbs.forward: tolerance must be a positive number, got {}", tolerance));
-  }
+  ForwardKinematicsOptions options;
+  options.epsilon = tolerance_of(tolerance);
   if (max_iterations < 1 || max_iterations > 1000000) {
     throw py::value_error(
         fmt::format("tmbs.forward: max_iterations must lie in 1..1000000, got {}", max_iterations));
   }
+  options.max_iterations = max_iterations;
   if (solver_name != "fast" && solver_name != "faithful") {
     throw py::value_error(fmt::format(
         "tmbs.forward: solver must be \"fast\" or \"faithful\", got \"{}\"", solver_name));
   }
-  ForwardKinematicsOptions options;
-  options.epsilon.setConstant(tolerance);
-  options.max_iterations = max_iterations;
   if (!iterations_object.is_none()) {
     const int count = iterations_object.cast<int>();
     if (count < 0 || count > 1000000) {
@@ -97,61 +109,97 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
     options.mode = IterationMode::kFixedCount;
     options.iteration_count = count;
   }
+  std::optional<Vector6d> initial_w;
+  if (!initial_guess.is_none()) {
+    const Rows6 guess(initial_guess, "forward", "initial_guess");
+    if (!guess.single()) {
+      throw py::value_error("tmbs.forward: initial_guess must be one pose, shape (6,)");
+    }
+    if (!guess.row(0).allFinite()) {
+      throw py::value_error("tmbs.forward: initial_guess must be finite");
+    }
+    initial_w = unknowns_from_pose(geometry, Pose::from_vector(guess.row(0)));
+  }
+  // Both solvers give the same pose to 1e-12; the faithful one is the menu's.
   const LengthsSolver solver = solver_name == "faithful"
                                    ? LengthsSolver{&solve_forward_kinematics}
                                    : LengthsSolver{&solve_forward_kinematics_fast};
   const py::ssize_t n = lengths_in.rows();
-  py::array_t<double> pose = new_rows(n, 6, lengths_in.single());
-  py::array_t<long long> iterations(std::vector<py::ssize_t>{n});
-  py::array_t<bool> converged(std::vector<py::ssize_t>{n});
-  py::array_t<double> residual(std::vector<py::ssize_t>{n});
-  std::vector<std::string> status(static_cast<std::size_t>(n));
+  const bool single = lengths_in.single();
+  py::array_t<double> pose = new_rows(n, 6, single);
+  const std::vector<py::ssize_t> shape{n};
+  py::array_t<long long> iterations(shape);
+  py::array_t<bool> converged(shape);
+  py::array_t<double> residual(shape);
+  py::array_t<bool> certified(shape);
+  py::array_t<double> certified_radius(shape);
+  std::vector<SolveStart> start(static_cast<std::size_t>(n));
+  std::vector<std::pair<py::ssize_t, std::string>> failures;  // the failed rows and why
   {
     py::gil_scoped_release release;
     double* pose_data = pose.mutable_data();
     long long* iteration_data = iterations.mutable_data();
     bool* converged_data = converged.mutable_data();
     double* residual_data = residual.mutable_data();
-    std::optional<Vector6d> previous_w;
-    for (py::ssize_t row = 0; row < n; ++row) {
-      const Vector6d length = lengths_in.row(row);
-      const ForwardKinematicsResult result =
-          solve_pose_warm_start(solver, geometry, length, warm ? previous_w : std::nullopt,
-                                original_initial_guess(length), options);
+    bool* certified_data = certified.mutable_data();
+    double* radius_data = certified_radius.mutable_data();
+    cli::PoseRowSolver rows(geometry, options, solver, warm, initial_w, certify);
+    for (py::ssize_t k = 0; k < n; ++k) {
+      const Vector6d length = lengths_in.row(k);
+      const cli::PoseRowAnswer answer = rows.solve(length);
+      const PoseRow& row = answer.row;
+      // No pose for a failed row: its last iterate is not a solution.
       const Vector6d pose_vector =
-          result.status == Status::kOk ? result.pose.to_vector() : Vector6d::Constant(kNaN);
+          row.solved ? row.result.pose.to_vector() : Vector6d::Constant(kNaN);
       for (int j = 0; j < 6; ++j) {
-        pose_data[row * 6 + j] = pose_vector(j);
+        pose_data[k * 6 + j] = pose_vector(j);
       }
-      iteration_data[row] = result.iterations;
-      residual_data[row] = result.residual.cwiseAbs().maxCoeff();
-      converged_data[row] = result.status == Status::kOk &&
-                            (result.last_step.array().abs() < options.epsilon.array()).all();
-      std::string& row_status = status[static_cast<std::size_t>(row)];
-      if (result.status == Status::kOk) {
-        row_status = "ok";
-        previous_w = result.w;
-      } else if (result.status == Status::kBelowBase) {
-        row_status = "no pose: the solution has the platform at or below the base plane";
-        previous_w.reset();
-      } else {
-        row_status = fmt::format("no pose: {} after {} iterations", describe(result.status),
-                                 result.iterations);
-        previous_w.reset();
+      iteration_data[k] = row.iterations;
+      residual_data[k] = row.result.residual.cwiseAbs().maxCoeff();
+      converged_data[k] = row.converged;
+      certified_data[k] = answer.certificate.certified;
+      radius_data[k] = answer.certificate.certified ? answer.certificate.radius : kNaN;
+      const auto index = static_cast<std::size_t>(k);
+      start[index] = row.start;
+      if (!row.solved) {
+        failures.emplace_back(k, cli::pose_row_failure(row, length));
       }
     }
   }
+  // The strings: one Python object for "ok" and for each start (in SolveStart's order), shared
+  // by the rows.
+  const py::str ok("ok");
+  const std::array<py::str, 3> start_names = {py::str(describe(SolveStart::kCold)),
+                                              py::str(describe(SolveStart::kWarm)),
+                                              py::str(describe(SolveStart::kRestarted))};
+  py::list status_list(n);
+  py::list start_list(n);
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const auto index = static_cast<std::size_t>(k);
+    status_list[index] = ok;
+    start_list[index] = start_names[static_cast<std::size_t>(start[index])];
+  }
+  for (const auto& [k, message] : failures) {
+    status_list[static_cast<std::size_t>(k)] = py::str(message);
+  }
   py::dict out;
   out["pose"] = pose;
-  out["iterations"] = lengths_in.single() ? py::object(py::int_(iterations.at(0))) : iterations;
-  out["converged"] = lengths_in.single() ? py::object(py::bool_(converged.at(0))) : converged;
-  out["residual"] = lengths_in.single() ? py::object(py::float_(residual.at(0))) : residual;
-  out["status"] = lengths_in.single() ? py::object(py::str(status[0])) : py::cast(status);
+  out["iterations"] = entry(single, iterations);
+  out["converged"] = entry(single, converged);
+  out["residual"] = entry(single, residual);
+  if (certify) {
+    out["certified"] = entry(single, certified);
+    out["certified_radius"] = entry(single, certified_radius);
+  }
+  out["start"] = single ? py::object(start_list[0]) : py::object(start_list);
+  out["status"] = single ? py::object(status_list[0]) : py::object(status_list);
   return out;
 }
 
-py::dict mode_dict(const AssemblyMode& mode) {
+/// A mode as a dict, with the status of its row as `tmbs assemblies` writes it.
+py::dict mode_dict(int number, const AssemblyMode& mode, const std::string& status) {
   py::dict out;
+  out["mode"] = number;
   py::array_t<double> pose(6);
   put_row(pose, 0, mode.pose.to_vector());
   out["pose"] = pose;
@@ -162,29 +210,48 @@ py::dict mode_dict(const AssemblyMode& mode) {
   out["certified_radius"] = mode.certified_radius;
   out["nearest"] = mode.nearest;
   out["distance"] = mode.distance;
+  out["status"] = status;
   return out;
 }
 
-/// Every real assembly mode, as `tmbs assemblies` lists them.
+/// Every real assembly mode, as `tmbs assemblies` lists them: one dict per mode; lengths
+/// without a real mode give the command's failed row (mode 0, NaN pose, the message).
 py::object assemblies(const py::object& lengths_object, const py::object& platform_object) {
   const Rows6 lengths_in(lengths_object, "assemblies", "lengths");
   const Geometry& geometry = platform_or_default(platform_object).geometry;
-  std::vector<AssemblyModes> solved(static_cast<std::size_t>(lengths_in.rows()));
+  const auto count = static_cast<std::size_t>(lengths_in.rows());
+  std::vector<AssemblyModes> solved(count);
+  std::vector<LengthCheck> checks(count);
   {
     py::gil_scoped_release release;
-    const AssemblySolver solver(geometry);
-    for (py::ssize_t row = 0; row < lengths_in.rows(); ++row) {
-      solved[static_cast<std::size_t>(row)] = solver.solve(lengths_in.row(row));
+    // Lengths that no pose can have are refused before any path is tracked, as the command
+    // does. The geometry's start system is computed once per thread and geometry (~0.1 s).
+    const PoseRowSetup setup = make_pose_row_setup(geometry);
+    for (std::size_t row = 0; row < count; ++row) {
+      const Vector6d length = lengths_in.row(static_cast<py::ssize_t>(row));
+      checks[row] = check_lengths(setup, length);
+      if (checks[row].problem == LengthProblem::kNone) {
+        solved[row] = solve_assemblies(geometry, length);
+      }
     }
   }
   py::list rows;
-  for (const AssemblyModes& modes : solved) {
+  for (std::size_t row = 0; row < count; ++row) {
+    const AssemblyModes& modes = solved[row];
+    const std::string failure =
+        cli::assemblies_failure(checks[row], modes, lengths_in.row(static_cast<py::ssize_t>(row)));
     py::list list;
+    if (modes.count == 0) {
+      AssemblyMode none;
+      none.pose = Pose::from_vector(Vector6d::Constant(kNaN));
+      none.residual = kNaN;
+      none.cond_S = kNaN;
+      none.distance = kNaN;
+      list.append(mode_dict(0, none, failure));
+    }
+    const std::string status = failure.empty() ? std::string("ok") : failure;
     for (int k = 0; k < modes.count; ++k) {
-      py::dict mode = mode_dict(modes.modes[static_cast<std::size_t>(k)]);
-      mode["mode"] = k + 1;
-      mode["status"] = std::string(describe(modes.status));
-      list.append(mode);
+      list.append(mode_dict(k + 1, modes.modes[static_cast<std::size_t>(k)], status));
     }
     rows.append(list);
   }
@@ -197,7 +264,8 @@ void bind_kinematics(py::module_& module) {
   module.def("lengths", &lengths, py::arg("poses"), py::arg("platform") = py::none(), kLengthsDoc);
   module.def("forward", &forward, py::arg("lengths"), py::arg("platform") = py::none(),
              py::arg("warm") = true, py::arg("tolerance") = 1e-12, py::arg("max_iterations") = 100,
-             py::arg("iterations") = py::none(), py::arg("solver") = "fast", kForwardDoc);
+             py::arg("iterations") = py::none(), py::arg("solver") = "fast",
+             py::arg("initial_guess") = py::none(), py::arg("certify") = true, kForwardDoc);
   module.def("assemblies", &assemblies, py::arg("lengths"), py::arg("platform") = py::none(),
              kAssembliesDoc);
 }

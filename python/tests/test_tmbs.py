@@ -6,6 +6,7 @@ import concurrent.futures
 import json
 import os
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -14,19 +15,41 @@ import tmbs
 from conftest import EXECUTABLE, LENGTHS, POSE, SOURCE_DIR, column, csv_text, run_cli
 
 
-# tmbs.lengths runs the batched core (actuator_lengths_batch), `tmbs lengths` the scalar
-# actuator_lengths; they agree to round-off but differ in the last bit on about 1 % of the
-# numbers (measured: 14 of 1200, at most 2.8e-14 in). The fix is for `tmbs lengths` to take the
-# batched path too; until then this test is expected to fail (strict: it fails once it passes).
-@pytest.mark.xfail(strict=True, reason="tmbs lengths uses the scalar path, tmbs.lengths the batch")
-def test_lengths_match_the_command_bit_for_bit(random_poses):
-    rows, status = run_cli(["lengths", "--input", "-"], csv_text(POSE, random_poses))
+def test_lengths_match_the_command_bit_for_bit():
+    # Both run the batched core (actuator_lengths_batch), the command one pose a call and the
+    # module 512 at a time: a pose's lengths do not depend on its place in a batch. 2,000
+    # poses: the scalar path differed from the batch in the last bit on ~1 % of the numbers.
+    rng = np.random.default_rng(20260617)
+    poses = rng.uniform(-1.0, 1.0, size=(2000, 6)) * [0.5, 0.5, 0.8, 30.0, 30.0, 30.0]
+    rows, status = run_cli(["lengths", "--input", "-"], csv_text(POSE, poses))
     assert status == 0
     expected = column(rows, LENGTHS)
-    got = tmbs.lengths(random_poses)
-    assert got.shape == (len(random_poses), 6) and got.dtype == np.float64
+    got = tmbs.lengths(poses)
+    assert got.shape == (len(poses), 6) and got.dtype == np.float64
     # Exact: the same double-precision computation (report Eq 6-9) in both.
     np.testing.assert_array_equal(got, expected)
+    # The leg commands are L - DNEUTRAL.
+    np.testing.assert_array_equal(column(rows, [f"CMD{i}" for i in range(1, 7)]),
+                                  got - tmbs.Platform.default().dneutral)
+    # And the numbers are Eq 6-9: |R p_i + (X, Y, HGT + Z) - b_i| with R = Rz Ry Rx, written
+    # out here in NumPy (1e-12 in: round-off of lengths ~200 in and of two sin/cos kernels).
+    np.testing.assert_allclose(got, lengths_by_numpy(poses), rtol=0, atol=1e-12)
+
+
+def lengths_by_numpy(poses):
+    """Report Eq 4, 6-9 in NumPy, independent of the module: (N, 6) poses to (N, 6) lengths."""
+    platform = tmbs.Platform.default()
+    ax, ay, az = poses[:, 0], poses[:, 1], poses[:, 2]
+    sx, cx, sy, cy, sz, cz = np.sin(ax), np.cos(ax), np.sin(ay), np.cos(ay), np.sin(az), np.cos(az)
+    zero, one = np.zeros_like(ax), np.ones_like(ax)
+    rx = np.stack([one, zero, zero, zero, cx, -sx, zero, sx, cx], axis=-1).reshape(-1, 3, 3)
+    ry = np.stack([cy, zero, sy, zero, one, zero, -sy, zero, cy], axis=-1).reshape(-1, 3, 3)
+    rz = np.stack([cz, -sz, zero, sz, cz, zero, zero, zero, one], axis=-1).reshape(-1, 3, 3)
+    rotation = rz @ ry @ rx
+    origin = poses[:, 3:] + [0.0, 0.0, platform.hgt]
+    legs = (np.einsum("nij,kj->nki", rotation, platform.platform_joints) + origin[:, None, :]
+            - platform.base_joints[None, :, :])
+    return np.linalg.norm(legs, axis=-1)
 
 
 def test_lengths_of_table_5_2_row():
@@ -44,11 +67,26 @@ def test_layouts_give_the_same_numbers(random_poses):
     wide[:, ::2] = random_poses
     np.testing.assert_array_equal(tmbs.lengths(wide[:, ::2]), reference)
     np.testing.assert_array_equal(tmbs.lengths(random_poses[::-1])[::-1], reference)
+    np.testing.assert_array_equal(tmbs.lengths(random_poses[:, ::-1][:, ::-1]), reference)
+    np.testing.assert_array_equal(tmbs.lengths(random_poses[::3]), reference[::3])
+    # Numbers not aligned to 8 bytes (a view into a byte buffer): copied once, same numbers.
+    np.testing.assert_array_equal(tmbs.lengths(misaligned(random_poses)), reference)
+    np.testing.assert_array_equal(tmbs.forward(misaligned(reference[:5]))["pose"],
+                                  tmbs.forward(reference[:5])["pose"])
     np.testing.assert_array_equal(tmbs.lengths(random_poses.tolist()), reference)
     np.testing.assert_array_equal(tmbs.lengths(random_poses.astype(np.float32).astype(np.float64)),
                                   tmbs.lengths(random_poses.astype(np.float32)))
     assert tmbs.lengths(np.zeros((0, 6))).shape == (0, 6)
     assert tmbs.lengths(np.zeros((3, 6), dtype=np.int64)).shape == (3, 6)
+
+
+def misaligned(array):
+    """A float64 copy of `array` at an odd address."""
+    buffer = np.zeros(array.size * 8 + 1, dtype=np.uint8)
+    copy = np.ndarray(array.shape, dtype=np.float64, buffer=buffer, offset=1)
+    copy[...] = array
+    assert not copy.flags.aligned
+    return copy
 
 
 @pytest.mark.parametrize("shape", [(5,), (7,), (3, 5), (2, 3, 6), ()])
@@ -64,41 +102,147 @@ def test_wrong_types_are_refused_by_name(bad):
         tmbs.lengths(bad)
 
 
+POSE_COLUMNS = ["iterations", "residual", "converged", "certified", "certified_radius", "start",
+                "status"]
+
+
+def assert_forward_matches_pose(got, rows):
+    """tmbs.forward's result equals `tmbs pose`'s rows, every column, bit for bit."""
+    assert len(rows) == len(got["status"])
+    np.testing.assert_array_equal(got["pose"], column(rows, POSE))
+    np.testing.assert_array_equal(got["residual"], column(rows, ["residual"])[:, 0])
+    np.testing.assert_array_equal(got["certified_radius"],
+                                  column(rows, ["certified_radius"])[:, 0])
+    assert got["iterations"].dtype == np.int64
+    assert list(got["iterations"]) == [int(row["iterations"]) for row in rows]
+    assert list(got["converged"]) == [row["converged"] == "true" for row in rows]
+    assert list(got["certified"]) == [row["certified"] == "true" for row in rows]
+    assert got["start"] == [row["start"] for row in rows]
+    assert got["status"] == [row["status"] for row in rows]
+
+
+def trajectory_poses(n=101):
+    """A smooth motion sampled at n instants over 1 s (angles to 0.2 rad, offsets to 10 in)."""
+    t = np.linspace(0.0, 1.0, n)[:, None]
+    return np.hstack([0.2 * np.sin(2 * np.pi * t), 0.1 * np.cos(2 * np.pi * t), 0.05 * t,
+                      5 * t, -3 * t, 10 * np.sin(np.pi * t)])
+
+
 def test_forward_matches_the_command_along_a_trajectory():
-    t = np.linspace(0.0, 1.0, 101)[:, None]
-    poses = np.hstack([0.2 * np.sin(2 * np.pi * t), 0.1 * np.cos(2 * np.pi * t), 0.05 * t,
-                       5 * t, -3 * t, 10 * np.sin(np.pi * t)])
+    poses = trajectory_poses(1001)  # at 1 kHz
     lengths = tmbs.lengths(poses)
     rows, status = run_cli(["pose", "--input", "-"], csv_text(LENGTHS, lengths))
     assert status == 0
     got = tmbs.forward(lengths)
-    np.testing.assert_array_equal(got["pose"], column(rows, POSE))
-    np.testing.assert_array_equal(got["residual"], column(rows, ["residual"])[:, 0])
-    assert list(got["iterations"]) == [int(row["iterations"]) for row in rows]
-    assert list(got["converged"]) == [row["converged"] == "true" for row in rows]
-    assert got["status"] == [row["status"] for row in rows]
+    assert_forward_matches_pose(got, rows)
+    # A trajectory: the first row cold, the others warm; every pose certified. (At 100 Hz,
+    # trajectory_poses(101), about half the warm starts are not proven and restart.)
+    assert got["start"] == ["cold"] + ["warm"] * (len(poses) - 1)
+    assert got["certified"].all() and (got["certified_radius"] > 0).all()
     # And the poses are the generating ones (round trip, 1e-9 in / rad: far above the solve's
     # 1e-12 tolerance amplified by cond(T) ~ 1e2, far below any visible error).
     np.testing.assert_allclose(got["pose"], poses, atol=1e-9)
     cold = tmbs.forward(lengths, warm=False)
+    rows, status = run_cli(["pose", "--cold", "--input", "-"], csv_text(LENGTHS, lengths))
+    assert status == 0
+    assert_forward_matches_pose(cold, rows)
+    assert cold["start"] == ["cold"] * len(poses)
     np.testing.assert_allclose(cold["pose"], poses, atol=1e-9)
 
 
-def test_forward_failed_rows_are_statuses_not_exceptions():
-    lengths = np.array([[10.0] * 6, [np.nan] * 6, [160.0033] * 6])
+def test_forward_matches_the_command_on_random_rows(random_poses):
+    # Random rows are no trajectory: warm starts are tried and most are not proven (restarted),
+    # and every row still gets the pose it came from (the cold one).
+    lengths = tmbs.lengths(random_poses)
+    rows, status = run_cli(["pose", "--input", "-"], csv_text(LENGTHS, lengths))
+    assert status == 0
     got = tmbs.forward(lengths)
-    assert got["status"][0] != "ok" and got["status"][1] != "ok" and got["status"][2] == "ok"
-    assert np.isnan(got["pose"][0]).all() and np.isnan(got["pose"][1]).all()
-    assert not got["converged"][0] and got["converged"][2]
-    single = tmbs.forward(np.full(6, 160.0033))
+    assert_forward_matches_pose(got, rows)
+    assert "restarted" in got["start"]
+    np.testing.assert_allclose(got["pose"], random_poses, atol=1e-9)
+
+
+@pytest.mark.parametrize("options", [
+    {"cli": ["--solver", "faithful"], "py": {"solver": "faithful"}},
+    {"cli": ["--iterations", "3"], "py": {"iterations": 3}},
+    {"cli": ["--iterations", "12"], "py": {"iterations": 12}},
+    {"cli": ["--max-iterations", "4"], "py": {"max_iterations": 4}},
+    {"cli": ["--tolerance", "1e-6"], "py": {"tolerance": 1e-6}},
+    {"cli": ["--tolerance", "1e-6,1e-7,1e-8,1e-3,1e-4,1e-5"],
+     "py": {"tolerance": [1e-6, 1e-7, 1e-8, 1e-3, 1e-4, 1e-5]}},
+    {"cli": ["--initial-guess", "0.1,0,0,0,0,5"], "py": {"initial_guess": [0.1, 0, 0, 0, 0, 5]}},
+    {"cli": ["--cold", "--solver", "faithful", "--iterations", "5"],
+     "py": {"warm": False, "solver": "faithful", "iterations": 5}},
+])
+def test_forward_options_match_the_command(options):
+    lengths = tmbs.lengths(trajectory_poses(21))
+    rows, _ = run_cli(["pose", "--input", "-", *options["cli"]], csv_text(LENGTHS, lengths))
+    assert_forward_matches_pose(tmbs.forward(lengths, **options["py"]), rows)
+
+
+def test_forward_failed_rows_match_the_command():
+    good = tmbs.lengths(trajectory_poses(1001)[:4])
+    lengths = np.vstack([good[:2],
+                         [-good[0, 0], *good[0, 1:]],     # negative
+                         [0.0, *good[0, 1:]],             # zero
+                         [100, 300, 100, 300, 100, 300],  # legs' triangle inequality broken
+                         [10.0] * 6,                      # below the base
+                         good[2:]])
+    rows, status = run_cli(["pose", "--input", "-"], csv_text(LENGTHS, lengths))
+    assert status == 1
+    got = tmbs.forward(lengths)
+    assert_forward_matches_pose(got, rows)
+    assert got["status"][2].startswith("no pose: L1 = -") and "not positive" in got["status"][2]
+    assert got["status"][3] == "no pose: L1 = 0 is not positive"
+    assert "the distance its joints allow" in got["status"][4]
+    assert not any(status == "ok" for status in got["status"][2:6])
+    assert np.isnan(got["pose"][2:6]).all() and np.isnan(got["certified_radius"][2:6]).all()
+    assert not got["certified"][2:6].any()
+    # After failed rows the warm start is from the last solved row (README "tmbs pose").
+    assert got["start"][6:] == ["warm", "warm"]
+    np.testing.assert_allclose(got["pose"][6:], trajectory_poses(1001)[2:4], atol=1e-9)
+
+
+def test_forward_non_finite_rows_are_statuses():
+    # (`tmbs pose` takes a nan field as a row failed upstream and does not solve it.)
+    good = tmbs.lengths(trajectory_poses(1001)[:3])
+    got = tmbs.forward(np.vstack([good[0], [np.nan, *good[0, 1:]], [np.inf] * 6, good[1:]]))
+    assert got["status"][1] == "no pose: L1 is not a finite number"
+    assert got["status"][2] == "no pose: L1 is not a finite number"
+    assert np.isnan(got["pose"][1:3]).all() and got["status"][3:] == ["ok", "ok"]
+    single = tmbs.forward(good[0])
     assert single["pose"].shape == (6,) and single["status"] == "ok"
+    assert isinstance(single["iterations"], int) and isinstance(single["certified"], bool)
+    assert single["start"] == "cold" and single["certified_radius"] > 0
+
+
+def test_forward_without_certification():
+    lengths = tmbs.lengths(trajectory_poses(1001)[:50])
+    full = tmbs.forward(lengths)
+    quick = tmbs.forward(lengths, certify=False)
+    assert "certified" not in quick and "certified_radius" not in quick
+    for key in quick:
+        if isinstance(quick[key], np.ndarray):
+            np.testing.assert_array_equal(quick[key], full[key], err_msg=key)
+        else:
+            assert quick[key] == full[key], key
 
 
 def test_forward_argument_errors():
     with pytest.raises(ValueError, match="tolerance"):
         tmbs.forward(np.full(6, 160.0), tolerance=0.0)
+    with pytest.raises(ValueError, match="tolerance"):
+        tmbs.forward(np.full(6, 160.0), tolerance=[1e-9] * 5)
     with pytest.raises(ValueError, match="solver"):
         tmbs.forward(np.full(6, 160.0), solver="quick")
+    with pytest.raises(ValueError, match="max_iterations"):
+        tmbs.forward(np.full(6, 160.0), max_iterations=0)
+    with pytest.raises(ValueError, match="iterations"):
+        tmbs.forward(np.full(6, 160.0), iterations=-1)
+    with pytest.raises(ValueError, match="initial_guess"):
+        tmbs.forward(np.full(6, 160.0), initial_guess=np.zeros((2, 6)))
+    with pytest.raises(ValueError, match="tmbs.forward: lengths must have shape"):
+        tmbs.forward(np.full(5, 160.0))
 
 
 def test_wrench_matches_the_command(random_poses):
@@ -210,6 +354,25 @@ def test_configuration_errors_name_the_file(tmp_path):
         tmbs.Platform.from_toml(str(tmp_path / "missing.toml"))
 
 
+def test_assemblies_match_the_command():
+    poses = np.array([[0.1, -0.05, 0.2, 3.0, -4.0, 10.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]])
+    # Then lengths no pose has (the legs' triangle inequality broken), and a negative length.
+    lengths = np.vstack([tmbs.lengths(poses), [100, 300, 100, 300, 100, 300], [-160.0] * 6])
+    rows, status = run_cli(["assemblies", "--input", "-"], csv_text(LENGTHS, lengths))
+    assert status == 1  # the last two rows have no mode
+    got = [mode for modes in tmbs.assemblies(lengths) for mode in modes]
+    assert len(got) == len(rows)
+    np.testing.assert_array_equal([mode["pose"] for mode in got], column(rows, POSE))
+    for name in ("mode", "residual", "cond_S"):
+        np.testing.assert_array_equal([mode[name] for mode in got], column(rows, [name])[:, 0])
+    for name in ("above_base", "nearest"):
+        assert [mode[name] for mode in got] == [row[name] == "true" for row in rows]
+    assert [mode["status"] for mode in got] == [row["status"] for row in rows]
+    assert got[-2]["mode"] == 0 and got[-2]["status"] == "no real assembly mode has these lengths"
+    assert got[-1]["mode"] == 0 and got[-1]["status"] == "the lengths must be finite and positive"
+    assert np.isnan(got[-1]["pose"]).all() and not got[-1]["above_base"]
+
+
 def test_assemblies_contain_the_generating_pose():
     pose = np.array([0.1, -0.05, 0.2, 3.0, -4.0, 10.0])
     modes = tmbs.assemblies(tmbs.lengths(pose))
@@ -217,8 +380,25 @@ def test_assemblies_contain_the_generating_pose():
     # The generating pose is among the modes (1e-8: the polished roots are at ~1e-12).
     distances = [np.max(np.abs(mode["pose"] - pose)) for mode in modes]
     assert min(distances) < 1e-8
+    # The mode marked nearest is the pose tmbs.forward reaches cold (1e-9: both converged).
+    nearest = [mode for mode in modes if mode["nearest"]]
+    assert len(nearest) == 1
+    np.testing.assert_allclose(nearest[0]["pose"],
+                               tmbs.forward(tmbs.lengths(pose), warm=False)["pose"], atol=1e-9)
     # A planar base and platform: every mode has its mirror across the base plane.
     assert sum(mode["above_base"] for mode in modes) * 2 == len(modes)
+    # Each mode has the given lengths (1e-9 in, the polished residual's scale).
+    for mode in modes:
+        np.testing.assert_allclose(tmbs.lengths(mode["pose"]), tmbs.lengths(pose), atol=1e-9)
+
+
+def test_assemblies_of_dietmaiers_platform():
+    # Dietmaier 1998: 40 real modes for these lengths (data/dietmaier.toml).
+    platform = tmbs.Platform.from_toml(os.path.join(SOURCE_DIR, "data", "dietmaier.toml"))
+    lengths = [1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071]
+    modes = tmbs.assemblies(lengths, platform)
+    assert len(modes) == 40 and all(mode["status"] == "ok" for mode in modes)
+    assert [mode["mode"] for mode in modes] == list(range(1, 41))
 
 
 def test_threads_give_the_same_results(random_poses):
@@ -238,3 +418,17 @@ def test_threads_give_the_same_results(random_poses):
 def test_help_reads_like_the_command_help():
     assert "Eq 6-9" in tmbs.lengths.__doc__ and "[in]" in tmbs.lengths.__doc__
     assert "tmbs pose" in tmbs.forward.__doc__
+
+
+def test_the_readme_example_runs(tmp_path):
+    # The example of README "Python", as written there, run in a scratch folder (it may write
+    # its plot there).
+    with open(os.path.join(SOURCE_DIR, "README.md"), encoding="utf-8") as readme:
+        text = readme.read()
+    section = text[text.index("\n## Python\n"):]
+    code = section[section.index("```python\n") + len("```python\n"):section.index("\n```\n")]
+    completed = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True,
+                               text=True, check=False)
+    assert completed.returncode == 0, completed.stderr
+    assert "largest |pose - forward(lengths(pose))|" in completed.stdout
+    assert "'restarted': 0" in completed.stdout

@@ -8,6 +8,7 @@
 
 #include "tmbs/assemblies.hpp"
 #include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/pose_solve.hpp"
 
@@ -43,26 +44,6 @@ std::vector<Column> assemblies_columns() {
   return columns;
 }
 
-/// Why a set of lengths has no listed mode, or why its list may be short; empty when complete.
-std::string modes_message(const ModeRows& state, const Vector6d& length) {
-  if (state.check.problem != LengthProblem::kNone) {
-    return length_problem_message(state.check, length);
-  }
-  const AssemblyModes& modes = state.modes;
-  switch (modes.status) {
-    case AssemblyStatus::kComplete:
-      return modes.count == 0 ? "no real assembly mode has these lengths" : std::string();
-    case AssemblyStatus::kIncomplete:
-      return fmt::format(
-          "{} of {} homotopy paths could not be tracked, even when retried: modes may be missing",
-          modes.paths_lost, modes.paths);
-    case AssemblyStatus::kInvalidLengths:
-    case AssemblyStatus::kNoStartSystem:
-      break;
-  }
-  return std::string(describe(modes.status));
-}
-
 int run_assemblies(const CommandContext& context, const AssembliesOptions& options) {
   auto lengths = parse_optional_six(options.lengths, "--lengths");
   if (!lengths) {
@@ -86,7 +67,7 @@ int run_assemblies(const CommandContext& context, const AssembliesOptions& optio
       [state](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
         const AssemblyModes& modes = state->modes;
         cells.put_vector(in[0]);
-        message = modes_message(*state, in[0]);
+        message = assemblies_failure(state->check, modes, in[0]);
         if (modes.count == 0) {
           constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
           cells.put(0LL);

@@ -6,13 +6,12 @@
 #include <limits>
 #include <memory>
 
-#include "tmbs/certification.hpp"
 #include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/io/numbers.hpp"
-#include "tmbs/pose_solve.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -98,20 +97,14 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
 
   // Rows: a warm start from the previous row's pose where the core proves the result the root
   // nearest it (a trajectory), otherwise the cold start; --cold: always the cold start.
-  std::optional<Vector6d> previous_w;
-  const bool warm = !options.cold;
-  const PoseRowSetup setup = make_pose_row_setup(geometry);
+  PoseRowSolver rows(geometry, solve, solver, !options.cold, initial_w, /*certify=*/true);
   return run_rows(
       "pose", options.common, groups, std::move(columns),
       [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
         const Vector6d& length = in[0];
-        const Vector6d cold_start = initial_w ? *initial_w : original_initial_guess(length);
-        const PoseRow row =
-            solve_pose_row(geometry, setup, length, cold_start,
-                           warm && previous_w ? &*previous_w : nullptr, solve, solver);
+        const PoseRowAnswer answer = rows.solve(length);
+        const PoseRow& row = answer.row;
         const ForwardKinematicsResult& result = row.result;
-        const Certificate certificate =
-            row.solved ? certify_solution(geometry, length, result.w) : Certificate{};
         cells.put_vector(length);
         // No pose for a failed row (nan in CSV, null in JSON): its last iterate is not a
         // solution and must not be read as one.
@@ -120,28 +113,15 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
         cells.put(static_cast<long long>(row.iterations));
         cells.put(result.residual.cwiseAbs().maxCoeff());
         cells.put(row.converged);
-        cells.put(certificate.certified);
-        cells.put(certificate.certified ? certificate.radius
-                                        : std::numeric_limits<double>::quiet_NaN());
+        cells.put(answer.certificate.certified);
+        cells.put(answer.certificate.certified ? answer.certificate.radius
+                                               : std::numeric_limits<double>::quiet_NaN());
         cells.put(std::string_view(describe(row.start)));
         put_stroke(cells, geometry, length);
-        if (row.check.problem != LengthProblem::kNone) {
-          message = length_problem_message(row.check, length);
-          return false;
-        }
-        if (row.converged && result.status == Status::kBelowBase) {
-          message = "no pose: the solution has the platform at or below the base plane";
-          return false;
-        }
         if (!row.solved) {
-          const bool broke =
-              result.status == Status::kSingularMatrix || result.status == Status::kNonFinite;
-          message =
-              fmt::format("no pose: {} after {} iterations",
-                          broke ? describe(result.status) : "did not converge", row.iterations);
+          message = pose_row_failure(row, length);
           return false;
         }
-        previous_w = result.w;
         return true;
       });
 }

@@ -1,0 +1,65 @@
+#pragma once
+/// \file
+/// The rows of `tmbs pose` and `tmbs assemblies`, shared with the Python module (tmbs.forward,
+/// tmbs.assemblies): lengths to poses by the core's row policy (solve_pose_row: a warm start
+/// from the previous row's pose only where the Kantorovich test proves it continuous with it),
+/// each solved pose certified by Krawczyk's interval test, and the messages of failed rows.
+
+#include <optional>
+#include <string>
+
+#include "tmbs/assemblies.hpp"
+#include "tmbs/certification.hpp"
+#include "tmbs/forward_kinematics.hpp"
+#include "tmbs/geometry.hpp"
+#include "tmbs/notation.hpp"
+#include "tmbs/pose_solve.hpp"
+
+namespace tmbs::cli {
+
+/// One row's answer: the core's row and, for a solved row, its certificate.
+struct PoseRowAnswer {
+  PoseRow row;
+  Certificate certificate;  // not certified (radius 0) for a row without a pose or not tested
+};
+
+/// Rows of lengths to poses, in order. Keeps the geometry's row setup and the unknowns of the
+/// last solved row, the warm start of the next row (the first row is solved cold; a failed row
+/// leaves them, as a row that failed upstream, which `tmbs pose` never sees, must); allocates
+/// nothing per row.
+class PoseRowSolver {
+ public:
+  /// `warm`: start from the previous solved row's pose where proven (else always cold);
+  /// `initial_w`: the cold start of every row (default: original_initial_guess of the row);
+  /// `certify`: run Krawczyk's test on each solved row (about 4 us a row; `tmbs pose` always
+  /// does).
+  PoseRowSolver(const Geometry& geometry, const ForwardKinematicsOptions& options,
+                LengthsSolver solver, bool warm, const std::optional<Vector6d>& initial_w,
+                bool certify);
+
+  /// The next row (report Eq 45-76).
+  PoseRowAnswer solve(const Vector6d& length);
+
+ private:
+  const Geometry& geometry_;
+  PoseRowSetup setup_;
+  ForwardKinematicsOptions options_;
+  LengthsSolver solver_;
+  bool warm_;
+  bool certify_;
+  std::optional<Vector6d> initial_w_;
+  std::optional<Vector6d> previous_w_;
+};
+
+/// Empty for a solved row; otherwise why it has no pose ("no pose: L2 = -1 is not positive",
+/// "no pose: did not converge after 100 iterations", ...).
+std::string pose_row_failure(const PoseRow& row, const Vector6d& length);
+
+/// Empty when `modes` are all the real modes of `length` and there is one at least; otherwise
+/// the message of the rows of `tmbs assemblies`: the lengths refused by `check` (as `tmbs pose`
+/// refuses them), "no real assembly mode has these lengths", "3 of 40 homotopy paths could not
+/// be tracked, even when retried: modes may be missing", ...
+std::string assemblies_failure(const LengthCheck& check, const AssemblyModes& modes,
+                               const Vector6d& length);
+
+}  // namespace tmbs::cli

@@ -1,0 +1,73 @@
+// The rows of `tmbs pose` and tmbs.forward: the core's row policy, the certificate and the
+// message of a row without a pose.
+
+#include "tmbs/cli/pose_rows.hpp"
+
+#include <fmt/format.h>
+
+#include "tmbs/cli/row_engine.hpp"
+
+namespace tmbs::cli {
+
+PoseRowSolver::PoseRowSolver(const Geometry& geometry, const ForwardKinematicsOptions& options,
+                             LengthsSolver solver, bool warm,
+                             const std::optional<Vector6d>& initial_w, bool certify)
+    : geometry_(geometry),
+      setup_(make_pose_row_setup(geometry)),
+      options_(options),
+      solver_(solver),
+      warm_(warm),
+      certify_(certify),
+      initial_w_(initial_w) {}
+
+PoseRowAnswer PoseRowSolver::solve(const Vector6d& length) {
+  const Vector6d cold_start = initial_w_ ? *initial_w_ : original_initial_guess(length);
+  PoseRowAnswer answer;
+  answer.row = solve_pose_row(geometry_, setup_, length, cold_start,
+                              warm_ && previous_w_ ? &*previous_w_ : nullptr, options_, solver_);
+  if (answer.row.solved) {
+    if (certify_) {
+      answer.certificate = certify_solution(geometry_, length, answer.row.result.w);
+    }
+    previous_w_ = answer.row.result.w;
+  }
+  return answer;
+}
+
+std::string pose_row_failure(const PoseRow& row, const Vector6d& length) {
+  if (row.check.problem != LengthProblem::kNone) {
+    return length_problem_message(row.check, length);
+  }
+  const ForwardKinematicsResult& result = row.result;
+  if (row.converged && result.status == Status::kBelowBase) {
+    return "no pose: the solution has the platform at or below the base plane";
+  }
+  if (!row.solved) {
+    const bool broke =
+        result.status == Status::kSingularMatrix || result.status == Status::kNonFinite;
+    return fmt::format("no pose: {} after {} iterations",
+                       broke ? describe(result.status) : "did not converge", row.iterations);
+  }
+  return {};
+}
+
+std::string assemblies_failure(const LengthCheck& check, const AssemblyModes& modes,
+                               const Vector6d& length) {
+  if (check.problem != LengthProblem::kNone) {
+    return length_problem_message(check, length);
+  }
+  switch (modes.status) {
+    case AssemblyStatus::kComplete:
+      return modes.count == 0 ? "no real assembly mode has these lengths" : std::string();
+    case AssemblyStatus::kIncomplete:
+      return fmt::format(
+          "{} of {} homotopy paths could not be tracked, even when retried: modes may be missing",
+          modes.paths_lost, modes.paths);
+    case AssemblyStatus::kInvalidLengths:
+    case AssemblyStatus::kNoStartSystem:
+      break;
+  }
+  return std::string(describe(modes.status));
+}
+
+}  // namespace tmbs::cli
