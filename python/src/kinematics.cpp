@@ -56,17 +56,25 @@ py::array_t<double> lengths(const py::object& poses_object, const py::object& pl
   return out;
 }
 
-/// A Python float or six values: the tolerance of every unknown, or of each.
+/// One number or six: the tolerance of every unknown, or of each (EUx, EUy, EUz, X, Y, VERT).
 Vector6d tolerance_of(const py::object& tolerance) {
+  const auto values = py::array_t<double, py::array::forcecast>::ensure(tolerance);
+  if (!values) {
+    PyErr_Clear();
+    throw py::type_error("tmbs.forward: tolerance must be a number or six numbers");
+  }
   Vector6d epsilon;
-  if (py::isinstance<py::float_>(tolerance) || py::isinstance<py::int_>(tolerance)) {
-    epsilon.setConstant(tolerance.cast<double>());
-  } else {
-    const Rows6 six(tolerance, "forward", "tolerance");
-    if (!six.single()) {
-      throw py::value_error("tmbs.forward: tolerance must be one number or six (EUx..Z)");
+  if (values.ndim() == 0) {
+    epsilon.setConstant(*values.data());
+  } else if (values.ndim() == 1 && values.shape(0) == 6) {
+    for (int j = 0; j < 6; ++j) {
+      epsilon(j) = values.at(j);
     }
-    epsilon = six.row(0);
+  } else {
+    throw py::value_error(fmt::format(
+        "tmbs.forward: tolerance must be one number or six (EUx, EUy, EUz, X, Y, VERT), got {} "
+        "numbers",
+        values.size()));
   }
   if (!(epsilon.array() > 0.0).all() || !epsilon.allFinite()) {
     throw py::value_error(fmt::format("tmbs.forward: tolerance must be positive and finite, got {}",

@@ -221,6 +221,8 @@ def test_forward_without_certification():
     full = tmbs.forward(lengths)
     quick = tmbs.forward(lengths, certify=False)
     assert "certified" not in quick and "certified_radius" not in quick
+    empty = tmbs.forward(np.zeros((0, 6)))
+    assert empty["pose"].shape == (0, 6) and empty["status"] == [] and empty["start"] == []
     for key in quick:
         if isinstance(quick[key], np.ndarray):
             np.testing.assert_array_equal(quick[key], full[key], err_msg=key)
@@ -231,8 +233,13 @@ def test_forward_without_certification():
 def test_forward_argument_errors():
     with pytest.raises(ValueError, match="tolerance"):
         tmbs.forward(np.full(6, 160.0), tolerance=0.0)
-    with pytest.raises(ValueError, match="tolerance"):
+    with pytest.raises(ValueError, match="tolerance must be one number or six"):
         tmbs.forward(np.full(6, 160.0), tolerance=[1e-9] * 5)
+    with pytest.raises(ValueError, match="tolerance must be positive"):
+        tmbs.forward(np.full(6, 160.0), tolerance=[1e-9] * 5 + [np.nan])
+    with pytest.raises(TypeError, match="tolerance"):
+        tmbs.forward(np.full(6, 160.0), tolerance="tight")
+    assert tmbs.forward(np.full(6, 160.0033), tolerance=np.float32(1e-6))["status"] == "ok"
     with pytest.raises(ValueError, match="solver"):
         tmbs.forward(np.full(6, 160.0), solver="quick")
     with pytest.raises(ValueError, match="max_iterations"):
@@ -427,8 +434,11 @@ def test_the_readme_example_runs(tmp_path):
         text = readme.read()
     section = text[text.index("\n## Python\n"):]
     code = section[section.index("```python\n") + len("```python\n"):section.index("\n```\n")]
+    # The module this suite imports, also when PYTHONPATH was given relative to another folder.
+    path = os.pathsep.join(filter(None, [os.path.dirname(os.path.abspath(tmbs.__file__)),
+                                         os.environ.get("PYTHONPATH")]))
     completed = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True,
-                               text=True, check=False)
+                               text=True, check=False, env=dict(os.environ, PYTHONPATH=path))
     assert completed.returncode == 0, completed.stderr
     assert "largest |pose - forward(lengths(pose))|" in completed.stdout
     assert "'restarted': 0" in completed.stdout
