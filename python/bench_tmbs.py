@@ -61,6 +61,12 @@ def main():
            lambda: tmbs.forward(lengths, certify=False), len(lengths), "us", repeats=5)
     report("tmbs.forward cold (warm=False), the same rows",
            lambda: tmbs.forward(lengths, warm=False), len(lengths), "us", repeats=5)
+    # One call for one row, as a 1 kHz loop would make it: from the previous pose (the guess).
+    previous, row = warm["pose"][499], lengths[500]
+    report("tmbs.forward, one (6,) row from the previous pose, certify=False",
+           lambda: tmbs.forward(row, initial_guess=previous, certify=False), 1, "us", repeats=2001)
+    report("tmbs.forward, one (6,) row from the previous pose, certified",
+           lambda: tmbs.forward(row, initial_guess=previous), 1, "us", repeats=2001)
     random_lengths = tmbs.lengths(poses[:10_000])
     report("tmbs.forward, 10,000 random rows (no trajectory)",
            lambda: tmbs.forward(random_lengths), len(random_lengths), "us", repeats=5)
