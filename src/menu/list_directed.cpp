@@ -1,16 +1,14 @@
 #include "tmbs/menu/list_directed.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cctype>
 #include <charconv>
-#include <cmath>
-#include <limits>
 #include <streambuf>
 #include <system_error>
 #include <vector>
 
 #include <fmt/core.h>
+
+#include "tmbs/io/numbers.hpp"
 
 namespace tmbs::menu {
 namespace {
@@ -19,27 +17,6 @@ constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-/// Whether a token spells NaN or Inf the way C, FORTRAN or a spreadsheet would.
-bool looks_non_finite(std::string_view token) {
-  if (!token.empty() && (token.front() == '+' || token.front() == '-')) {
-    token.remove_prefix(1);
-  }
-  std::string lower;
-  for (const char c : token.substr(0, 8)) {
-    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return lower.starts_with("nan") || lower.starts_with("inf");
-}
-
-/// Parses a repeat count r of `r*c`: digits only, at least 1.
-bool parse_repeat(std::string_view text, std::size_t& repeat) {
-  if (text.empty() || !std::all_of(text.begin(), text.end(), is_digit)) {
-    return false;
-  }
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), repeat);
-  return error == std::errc{} && end == text.data() + text.size() && repeat >= 1;
-}
 
 }  // namespace
 
@@ -62,82 +39,6 @@ std::string quote_token(std::string_view token) {
   }
   quoted += '"';
   return quoted;
-}
-
-bool is_fortran_real_syntax(std::string_view token) {
-  std::size_t i = 0;
-  const std::size_t n = token.size();
-  if (i < n && (token[i] == '+' || token[i] == '-')) {
-    ++i;
-  }
-  std::size_t mantissa_digits = 0;
-  while (i < n && is_digit(token[i])) {
-    ++i;
-    ++mantissa_digits;
-  }
-  if (i < n && token[i] == '.') {
-    ++i;
-    while (i < n && is_digit(token[i])) {
-      ++i;
-      ++mantissa_digits;
-    }
-  }
-  if (mantissa_digits == 0) {
-    return false;
-  }
-  // The exponent: a letter E or D with an optional sign, or (as gfortran and VAX FORTRAN read
-  // list-directed input) a sign alone: `1.0+1` is 10.0, `1.0-1` is 0.1.
-  const auto is_sign = [&](std::size_t k) { return k < n && (token[k] == '+' || token[k] == '-'); };
-  const bool letter =
-      i < n && (token[i] == 'e' || token[i] == 'E' || token[i] == 'd' || token[i] == 'D');
-  if (letter || is_sign(i)) {
-    if (letter) {
-      ++i;
-    }
-    if (is_sign(i)) {
-      ++i;
-    }
-    std::size_t exponent_digits = 0;
-    while (i < n && is_digit(token[i])) {
-      ++i;
-      ++exponent_digits;
-    }
-    if (exponent_digits == 0) {
-      return false;
-    }
-  }
-  return i == n;
-}
-
-bool parse_fortran_real(std::string_view token, double& value) {
-  if (!is_fortran_real_syntax(token)) {
-    return false;
-  }
-  // std::from_chars takes neither a '+', a D exponent nor an exponent without its letter:
-  // hand it the C spelling.
-  const std::string_view unsigned_token = token.starts_with('+') ? token.substr(1) : token;
-  std::string text;
-  text.reserve(unsigned_token.size() + 1);
-  for (std::size_t k = 0; k < unsigned_token.size(); ++k) {
-    const char c = unsigned_token[k];
-    if (c == 'd' || c == 'D') {
-      text += 'e';
-    } else if ((c == '+' || c == '-') && k > 0 && unsigned_token[k - 1] != 'e' &&
-               unsigned_token[k - 1] != 'E' && unsigned_token[k - 1] != 'd' &&
-               unsigned_token[k - 1] != 'D') {
-      text += 'e';  // a sign after the mantissa starts the exponent
-      text += c;
-    } else {
-      text += c;
-    }
-  }
-  double parsed = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), parsed);
-  if (error != std::errc{} || end != text.data() + text.size() || !std::isfinite(parsed)) {
-    return false;
-  }
-  value = parsed;
-  return true;
 }
 
 bool parse_fortran_integer(std::string_view token, int& value) {
@@ -247,26 +148,17 @@ ReadResult scan_list(std::string& line, const int& line_number, std::size_t coun
     }
     const std::string_view token(line.data() + start, pos - start);
     after_comma = false;
-    const std::size_t star = token.find('*');
-    if (star == std::string_view::npos) {
-      if (ReadResult assigned = assign(index, token); !assigned.ok()) {
-        return assigned;
-      }
-      ++index;
-      continue;
-    }
-    std::size_t repeat = 0;
-    if (!parse_repeat(token.substr(0, star), repeat)) {
+    io::ListItem item;
+    if (!io::parse_list_item(token, item)) {
       return {ReadResult::Kind::kBadInput, line_number,
               fmt::format("expected a repeat count (a positive integer) before '*', got {}",
                           quote_token(token))};
     }
-    const std::string_view repeated = token.substr(star + 1);
     // Repeats beyond the variables of this read are dropped like the rest of its last line.
-    const std::size_t used = std::min(repeat, count - index);
+    const std::size_t used = std::min(item.repeat, count - index);
     for (std::size_t k = 0; k < used; ++k) {
-      if (!repeated.empty()) {  // `r*` alone is r null values
-        if (ReadResult assigned = assign(index, repeated); !assigned.ok()) {
+      if (!item.value.empty()) {  // `r*` alone is r null values
+        if (ReadResult assigned = assign(index, item.value); !assigned.ok()) {
           return assigned;
         }
       }
@@ -286,18 +178,21 @@ ReadResult ListDirectedReader::read_reals(std::span<double> values,
     const std::string_view name = index < fields.size() ? fields[index].name : "a value";
     const RealDomain domain = index < fields.size() ? fields[index].domain : RealDomain::kAny;
     double value = 0.0;
-    if (!parse_fortran_real(token, value)) {
-      if (looks_non_finite(token)) {
+    // The options' number syntax and wording (tmbs/io/numbers.hpp), said as "expected ...".
+    switch (io::parse_real(token, value)) {
+      case io::NumberParse::kOk:
+        break;
+      case io::NumberParse::kNonFinite:
         return {ReadResult::Kind::kBadInput, line_number_,
                 fmt::format("expected a finite number for {}, got {}", name, quote_token(token))};
-      }
-      if (is_fortran_real_syntax(token)) {
+      case io::NumberParse::kOutOfRange:
         return {ReadResult::Kind::kBadInput, line_number_,
                 fmt::format("expected a number within double precision range for {}, got {}", name,
                             quote_token(token))};
-      }
-      return {ReadResult::Kind::kBadInput, line_number_,
-              fmt::format("expected a number for {}, got {}", name, quote_token(token))};
+      case io::NumberParse::kEmpty:
+      case io::NumberParse::kNotANumber:
+        return {ReadResult::Kind::kBadInput, line_number_,
+                fmt::format("expected a number for {}, got {}", name, quote_token(token))};
     }
     if (domain == RealDomain::kPositive && !(value > 0.0)) {
       return {ReadResult::Kind::kBadInput, line_number_,

@@ -523,7 +523,7 @@ TEST(BadInput, UsageErrorsGiveStatusTwoAndAMessage) {
   };
   const Case cases[] = {
       {"lengths", "give --pose or --input FILE"},
-      {"lengths --pose 1,2,3", "--pose: expected 6 comma-separated numbers, found 3"},
+      {"lengths --pose 1,2,3", "--pose: expected 6 numbers, found 3"},
       {"lengths --pose 0,0,0,0,0,x", "--pose: value 6 \"x\" is not a number"},
       {"lengths --pose 0,0,0,0,0,0 --format xml", "--format"},
       {"lengths --input /nonexistent.csv", "cannot open input \"/nonexistent.csv\""},

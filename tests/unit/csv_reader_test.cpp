@@ -181,7 +181,8 @@ TEST(ParseNumber, ParsesWholeFieldsOnly) {
   EXPECT_EQ(parse_number("0x10", value), NumberParse::kNotANumber);
   EXPECT_EQ(parse_number("nan", value), NumberParse::kNonFinite);
   EXPECT_EQ(parse_number("-inf", value), NumberParse::kNonFinite);
-  EXPECT_EQ(parse_number("1e999", value), NumberParse::kNonFinite);
+  EXPECT_EQ(parse_number("1e999", value), NumberParse::kOutOfRange);
+  EXPECT_EQ(parse_number("1e-400", value), NumberParse::kOutOfRange);
 }
 
 }  // namespace

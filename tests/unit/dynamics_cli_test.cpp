@@ -132,10 +132,10 @@ TEST(SimulateCommand, BadArgumentsAreUsageErrorsNamingTheArgument) {
     const char* message;
   };
   for (const Case& c :
-       {Case{"--forces 1,2,3", "--forces: expected 6 comma-separated numbers, found 3"},
+       {Case{"--forces 1,2,3", "--forces: expected 6 numbers, found 3"},
         Case{"--forces 1,2,3,4,5,x", "--forces: value 6 \"x\" is not a number"},
         Case{"--pose 0,0,0,0,0,nan", "--pose: value 6 \"nan\" is not a finite number"},
-        Case{"--rates 1,2,3,4,5,6,7", "--rates: expected 6 comma-separated numbers, found 7"},
+        Case{"--rates 1,2,3,4,5,6,7", "--rates: expected 6 numbers, found 7"},
         Case{"--interval 0", "communication interval"}, Case{"--end-time -1", "end time"},
         Case{"--integrator euler", "--integrator must be dopri5 or rk4"},
         Case{"--rtol 0", "relative tolerance"},
@@ -185,8 +185,7 @@ TEST(HoldCommand, NeutralPoseGivesSixEqualForcesThatHoldThePlatform) {
   }
   const RunResult bad = run_tmbs("hold --pose 0,0,0,1,2");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("--pose: expected 6 comma-separated numbers, found 5"), std::string::npos)
-      << bad.err;
+  EXPECT_NE(bad.err.find("--pose: expected 6 numbers, found 5"), std::string::npos) << bad.err;
   // A pose below the base is a failed row (status 1), as lengths makes it, not a usage error.
   const RunResult below = run_tmbs("hold --pose 0,0,0,0,0,-200");
   EXPECT_EQ(below.status, 1);

@@ -291,17 +291,7 @@ TEST(ListDirectedReader, QuotesLongTokensShortened) {
   EXPECT_EQ(quote_token("a\"b\\c"), "\"a\\\"b\\\\c\"");
 }
 
-TEST(FortranRealSyntax, ParsesExactlyWhatFortranWrites) {
-  double value = 0;
-  EXPECT_TRUE(parse_fortran_real("+.5D+2", value));
-  EXPECT_EQ(value, 50.0);
-  EXPECT_TRUE(parse_fortran_real("-7", value));
-  EXPECT_EQ(value, -7.0);
-  for (const char* bad :
-       {"",    "+",   "-",       "e5",  "1e",   "1e+", "0x10", "1,0",   " 1",  "1 ",
-        "nan", "inf", "1.5E3.0", "--1", "1d5d", "1+",  "1-+2", "1e1+1", "+1+", "1.5+-3"}) {
-    EXPECT_FALSE(parse_fortran_real(bad, value)) << bad;
-  }
+TEST(FortranIntegerSyntax, TakesASignAndDigitsWithinInt) {
   int integer = 0;
   EXPECT_TRUE(parse_fortran_integer("-2147483648", integer));
   EXPECT_EQ(integer, std::numeric_limits<int>::min());

@@ -30,18 +30,15 @@ struct PoseOptions {
 /// --tolerance: one value for every unknown, or six.
 Result<Vector6d> parse_tolerance(const std::string& text) {
   Vector6d epsilon;
-  if (text.find(',') != std::string::npos) {
-    auto six = io::parse_vector6(text, "--tolerance");
-    if (!six) {
-      return six.error();
-    }
-    epsilon = *six;
-  } else {
-    double one = 0.0;
-    if (auto parsed = io::parse_values(text, "--tolerance", std::span<double>(&one, 1)); !parsed) {
-      return parsed.error();
-    }
-    epsilon.setConstant(one);
+  const Result<std::size_t> count =
+      io::parse_number_list(text, "--tolerance", std::span<double>(epsilon.data(), 6));
+  if (!count) {
+    return count.error();
+  }
+  if (*count == 1) {
+    epsilon.setConstant(epsilon(0));
+  } else if (*count != 6) {
+    return Error{fmt::format("--tolerance: expected 1 or 6 numbers, found {}", *count)};
   }
   if (!(epsilon.array() > 0.0).all()) {
     return Error{"--tolerance: every value must be positive"};

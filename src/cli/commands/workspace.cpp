@@ -193,22 +193,17 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
   if (options.slices) {
     std::vector<double> levels;
     if (!options.levels.empty()) {
-      std::string_view rest = options.levels;
-      while (!rest.empty()) {
-        const auto comma = rest.find(',');
-        const std::string_view field = rest.substr(0, comma);
-        double value = 0.0;
-        if (io::parse_number(field, value) != io::NumberParse::kOk) {
-          return usage_error(
-              "workspace", fmt::format("--levels: {}", io::describe_number_failure(
-                                                           io::parse_number(field, value), field)));
-        }
-        levels.push_back(value);
-        if (levels.size() > 50) {
-          return usage_error("workspace", "--levels: at most 50 heights");
-        }
-        rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+      constexpr std::size_t kMaxLevels = 50;
+      std::array<double, kMaxLevels> given{};
+      const Result<std::size_t> count =
+          io::parse_number_list(options.levels, "--levels", std::span<double>(given));
+      if (!count) {
+        return usage_error("workspace", count.message());
       }
+      if (*count > kMaxLevels) {
+        return usage_error("workspace", fmt::format("--levels: at most {} heights", kMaxLevels));
+      }
+      levels.assign(given.begin(), given.begin() + static_cast<std::ptrdiff_t>(*count));
     } else {
       const Excursion& heave = sheet.excursion->dof[5];
       for (int k = 0; k < 5; ++k) {

@@ -1,7 +1,15 @@
 #pragma once
 /// \file
-/// Numbers as tmbs reads and writes them: a field or an option value parsed whole with
-/// std::from_chars (finite values only), and doubles written in their shortest round-trip form.
+/// Numbers as tmbs reads and writes them. Two syntaxes are read:
+///
+/// - CSV fields, strictly: one number per field, parsed whole with std::from_chars
+///   (parse_number), so that a file means the same to every tool that reads it.
+/// - The menu's answers and the options' values, in the syntax of FORTRAN list-directed input
+///   as gfortran reads it (parse_real, parse_values): `160.`, `.5`, `+2.5`, `1.5E3`, `1.5D-3`,
+///   an exponent without its letter (`1.0+1` is 10.0), and in a list `r*c` for r copies of c.
+///
+/// Both report a failure as a NumberParse with the same wording (describe_number_failure; the
+/// menu says it as "expected ..."). Doubles are written in their shortest round-trip form.
 
 #include <cstddef>
 #include <span>
@@ -15,20 +23,50 @@
 
 namespace tmbs::io {
 
-/// Result of parsing a number field.
-enum class NumberParse { kOk, kEmpty, kNotANumber, kNonFinite };
+/// Result of parsing a number.
+enum class NumberParse {
+  kOk,
+  kEmpty,       ///< nothing but blanks
+  kNotANumber,  ///< not the syntax of a number
+  kNonFinite,   ///< NaN or an infinity, spelled as C, FORTRAN or a spreadsheet spells them
+  kOutOfRange,  ///< a number beyond double's range either way (1e309, 1e-400)
+};
 
 /// A field without surrounding blanks, tabs and carriage returns.
 std::string_view trim_field(std::string_view text);
 
-/// Parses a whole field as a double with std::from_chars (surrounding spaces and a leading '+'
-/// allowed). Non-finite values ("nan", "inf") give kNonFinite.
+/// Parses a whole CSV field as a double with std::from_chars (surrounding spaces and a leading
+/// '+' allowed). "nan", "inf" give kNonFinite; 1e999, 1e-400 kOutOfRange.
 NumberParse parse_number(std::string_view field, double& value);
 
-/// What was wrong with a field that did not parse: "is empty", "\"x\" is not a number", ...
+/// Parses one token (no blanks) as a FORTRAN real constant: an optional sign, digits with an
+/// optional point, an optional exponent (E, e, D or d with an optional sign, or a sign alone).
+/// `value` is set only for kOk.
+NumberParse parse_real(std::string_view token, double& value);
+
+/// One item of a list-directed list: `c`, or `r*c` for r copies of c (r a positive integer;
+/// an empty c is r null values).
+struct ListItem {
+  std::size_t repeat = 1;
+  std::string_view value;
+};
+/// Splits a token into its repeat count and value; false when the count before a '*' is not a
+/// positive integer.
+bool parse_list_item(std::string_view token, ListItem& item);
+
+/// What was wrong with a field or value that did not parse: "is empty", "\"x\" is not a
+/// number", "\"1e-400\" is not a number within double precision range", ...
 std::string describe_number_failure(NumberParse result, std::string_view field);
 
-/// Parses "a,b,c,..." (exactly values.size() finite numbers); the message names the option.
+/// Parses an option's list of numbers in the menu's syntax: values separated by commas and/or
+/// blanks, `r*c` for r copies of c, each number as parse_real reads it; an empty value (two
+/// commas, a comma at either end) and a null repeat (`6*`) are errors. Stores up to
+/// values.size() numbers and returns how many the list holds (more than values.size() is not
+/// an error here). Messages name the option and the value's position.
+Result<std::size_t> parse_number_list(std::string_view text, std::string_view option,
+                                      std::span<double> values);
+
+/// Parses exactly values.size() numbers with parse_number_list ("a,b,c", "6*1000", ...).
 Result<void> parse_values(std::string_view text, std::string_view option, std::span<double> values);
 /// Six numbers, e.g. a pose "EUx,EUy,EUz,X,Y,Z"; the message names the option.
 Result<Vector6d> parse_vector6(std::string_view text, std::string_view option);

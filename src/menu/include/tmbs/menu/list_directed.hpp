@@ -8,9 +8,10 @@
 /// (nothing between two commas, or a comma before the first value) keeps the variable's
 /// previous value, and `/` ends the read keeping the remaining values. This follows gfortran:
 /// a comma that opens a continuation line after a value is a separator, not a null value.
-/// Reals take FORTRAN's forms (`160.`, `.5`, `-1`, `1.5E3`, `1.5D-3`); NaN, Inf and anything
-/// else are rejected with a message that names the field and quotes the token. A line longer
-/// than the cap is an error, so no input can make the reader hold unbounded memory.
+/// Reals take FORTRAN's forms (`160.`, `.5`, `-1`, `1.5E3`, `1.5D-3`), read by
+/// tmbs::io::parse_real as the options' values are; NaN, Inf and anything else are rejected
+/// with a message that names the field and quotes the token. A line longer than the cap is an
+/// error, so no input can make the reader hold unbounded memory.
 
 #include <cstddef>
 #include <istream>
@@ -83,13 +84,6 @@ class ListDirectedReader {
 
 /// A token quoted for a message: at most 40 characters, non-printable bytes as \xNN.
 std::string quote_token(std::string_view token);
-
-/// Parses a FORTRAN real constant (`160.`, `.5`, `-1`, `+2.5`, `1.5E3`, `1.5d-3`). Returns
-/// false for anything else, including NaN, Inf and numbers beyond double's range.
-bool parse_fortran_real(std::string_view token, double& value);
-
-/// Whether the token has the form of a FORTRAN real constant (finite or not in value).
-bool is_fortran_real_syntax(std::string_view token);
 
 /// Parses an optionally signed decimal integer within the range of int.
 bool parse_fortran_integer(std::string_view token, int& value);
