@@ -26,9 +26,19 @@ Result<io::OutputFormat> choose_format(std::string_view name) {
 }
 
 CLI::Option* add_format_option(CLI::App* command, std::string& format) {
-  return command->add_option("-f,--format", format,
-                             "Output format: text, csv or json (default: text on a terminal, csv "
-                             "otherwise)");
+  // The check lists the choices in the help ("TEXT:{auto,text,csv,json}") and in the message of
+  // a bad one ("--format: must be auto, text, csv or json (got "xml")").
+  return command
+      ->add_option("-f,--format", format,
+                   "Output format: auto (text on a terminal, csv otherwise), text, csv or json")
+      ->check(CLI::Validator(
+          [](const std::string& name) {
+            io::OutputFormat ignored = io::OutputFormat::kCsv;
+            return name == "auto" || io::parse_output_format(name, ignored)
+                       ? std::string()
+                       : fmt::format("must be auto, text, csv or json (got \"{}\")", name);
+          },
+          "{auto,text,csv,json}", "FORMAT"));
 }
 
 void add_config_option(CLI::App* command, CommandContext& context) {

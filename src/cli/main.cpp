@@ -1,10 +1,11 @@
 // tmbs: the command line. The only place that knows about argv, files and exit codes.
 
-#include <cstdio>
+#include <string>
+#include <vector>
 
-#include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
+#include "tmbs/cli/command_line.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/version.hpp"
@@ -13,35 +14,45 @@
 
 int main(int argc, char** argv) {
   using tmbs::cli::CommandContext;
+  // Named, so that the help reads "Usage: tmbs ..." however tmbs was started.
   CLI::App app{
       "tmbs: kinematics and dynamics of the TACOM Turret Motion Base Simulator.\n"
-      "Without a subcommand, runs the TMBS_KINEMATICS menu."};
+      "Without a subcommand, runs the TMBS_KINEMATICS menu.",
+      "tmbs"};
   app.set_version_flag("-V,--version", std::string("tmbs ") + tmbs::cli::kVersion);
   CommandContext context;
   app.add_option("--config", context.config_path,
                  "TOML file with the platform's geometry and mass properties "
                  "(default: the report's TMBS)");
   app.require_subcommand(0, 1);
+  app.footer(
+      "\"tmbs help <command>\" (or \"tmbs <command> --help\") shows a command's options and an "
+      "example.\n\nExamples:\n"
+      "  tmbs lengths --pose 0.349,0,0,0,0,0\n"
+      "  printf '1\\n0.349,0,0\\n0,0,0\\n6\\n' | tmbs menu --no-pause");
   tmbs::cli::add_commands(app, context);
-  // An option given an empty value (`--tolerance ''`) is an error, never its default.
-  const CLI::Validator non_empty(
-      [](std::string& value) {
-        return value.empty() ? std::string("an empty value is not allowed") : std::string();
-      },
-      "", "NON_EMPTY");
-  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
-    for (CLI::Option* option : command->get_options([](CLI::Option*) { return true; })) {
-      if (option->get_expected_min() > 0) {
-        option->check(non_empty);
-      }
-    }
-  }
+  tmbs::cli::apply_option_conventions(app);
 
+  std::vector<std::string> args(argv, argv + argc);
+  if (args.empty()) {
+    args.emplace_back("tmbs");
+  }
+  if (const auto stop = tmbs::cli::prepare_arguments(app, args)) {
+    return *stop;
+  }
+  std::vector<const char*> pointers;
+  pointers.reserve(args.size());
+  for (const std::string& arg : args) {
+    pointers.push_back(arg.c_str());
+  }
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(pointers.size()), pointers.data());
   } catch (const CLI::ParseError& error) {
-    const int status = app.exit(error);
-    return status == 0 ? 0 : tmbs::cli::kExitUsage;
+    return tmbs::cli::report_parse_error(app, error);
+  }
+  if (auto once = tmbs::cli::check_options_given_once(app); !once) {
+    tmbs::io::message("tmbs: {}", once.message());
+    return tmbs::cli::kExitUsage;
   }
 
   if (context.config_path.empty()) {

@@ -22,7 +22,7 @@ void add_common_options(CLI::App* command, CommonOptions& options, CommandContex
   command->add_option("-i,--input", options.input,
                       "CSV file of input rows (a header row names the columns), - for standard "
                       "input");
-  add_format_option(command, options.format)->check(CLI::IsMember({"auto", "text", "csv", "json"}));
+  add_format_option(command, options.format);
   add_config_option(command, context);
 }
 

@@ -43,7 +43,7 @@ TEST(ReviewMessages, UnclosedQuoteIsNamed) {
   EXPECT_FALSE(contains(run.err, "longer")) << run.err;
 }
 
-TEST(ReviewMessages, DISABLED_UnderflowHasTheMenusWording) {
+TEST(ReviewMessages, UnderflowHasTheMenusWording) {
   const RunResult run = run_tmbs("lengths --pose 1e-400,0,0,0,0,0");
   EXPECT_EQ(run.status, 2);
   EXPECT_TRUE(contains(run.err, "within double precision range")) << run.err;
@@ -197,7 +197,7 @@ TEST(ReviewConsistency, PlotLabelsFollowThePanelsRange) {
 }
 
 // Option values accept the menu's number syntax: r*c repeats and D exponents.
-TEST(ReviewConsistency, DISABLED_OptionValuesTakeTheMenusNumberSyntax) {
+TEST(ReviewConsistency, OptionValuesTakeTheMenusNumberSyntax) {
   const RunResult repeated = run_tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces '6*1000'");
   const RunResult plain =
       run_tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1000,1000,1000,1000,1000,1000");
@@ -219,21 +219,21 @@ TEST(ReviewConsistency, HoldBelowTheBaseIsAFailedRow) {
 // ---------------------------------------------------------------------------------------------
 // Command-line conventions
 
-TEST(ReviewConventions, DISABLED_UnknownCommandSuggestsTheNearestOne) {
+TEST(ReviewConventions, UnknownCommandSuggestsTheNearestOne) {
   const RunResult run = run_tmbs("lenghts");
   EXPECT_EQ(run.status, 2);
   EXPECT_TRUE(contains(run.err, "tmbs: unknown command \"lenghts\"; did you mean \"lengths\"?"))
       << run.err;
 }
 
-TEST(ReviewConventions, DISABLED_HelpCommand) {
+TEST(ReviewConventions, HelpCommand) {
   const RunResult run = run_tmbs("help lengths");
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, run_tmbs("lengths --help").out);
   EXPECT_EQ(run_tmbs("help").status, 0);
 }
 
-TEST(ReviewConventions, DISABLED_ConfigTwiceIsRefused) {
+TEST(ReviewConventions, ConfigTwiceIsRefused) {
   const std::string path = write_file("plain.toml", default_config());
   const RunResult run =
       run_tmbs("--config '" + path + "' lengths --pose 0,0,0,0,0,0 --config '" + path + "'");
@@ -251,7 +251,7 @@ TEST(ReviewConventions, EmptyOptionValuesAreRefused) {
   }
 }
 
-TEST(ReviewConventions, DISABLED_EveryHelpEndsWithAnExample) {
+TEST(ReviewConventions, EveryHelpEndsWithAnExample) {
   for (const char* command :
        {"lengths", "wrench", "rates", "jacobian", "pose", "simulate", "hold", "menu"}) {
     const RunResult run = run_tmbs(command + std::string(" --help"));
@@ -260,7 +260,7 @@ TEST(ReviewConventions, DISABLED_EveryHelpEndsWithAnExample) {
   }
 }
 
-TEST(ReviewConventions, DISABLED_ShortOptionsOnSimulateAndHold) {
+TEST(ReviewConventions, ShortOptionsOnSimulateAndHold) {
   EXPECT_EQ(run_tmbs("hold -f csv -p 0,0,0,0,0,1").status, 0);
   EXPECT_EQ(run_tmbs("simulate -f csv --end-time 0.1 -p 0,0,0,0,0,1 -q 1,1,1,1,1,1").status, 0);
   const RunResult help = run_tmbs("lengths --help");

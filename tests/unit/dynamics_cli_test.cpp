@@ -141,7 +141,7 @@ TEST(SimulateCommand, BadArgumentsAreUsageErrorsNamingTheArgument) {
         Case{"--rtol 0", "relative tolerance"},
         Case{"--integrator rk4 --step 0", "Runge-Kutta step"}, Case{"--max-euy 90", "--max-euy"},
         Case{"--stroke 170,150", "--stroke"},
-        Case{"--format xml", "--format must be auto, text, csv or json"},
+        Case{"--format xml", "--format: must be auto, text, csv or json (got \"xml\")"},
         Case{"--plot out.pdf", ".png or .svg"}}) {
     const RunResult run = run_tmbs(std::string("simulate ") + c.arguments);
     EXPECT_EQ(run.status, 2) << c.arguments;

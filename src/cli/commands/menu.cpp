@@ -25,6 +25,12 @@ int run_menu_with(const CommandContext& context, bool pauses, bool compact) {
 
 void add_menu_command(CLI::App& app, CommandContext& context) {
   auto* menu = app.add_subcommand("menu", "The TMBS_KINEMATICS menu (the default)");
+  menu->footer(
+      "Reads the answers from standard input (a terminal, a pipe or a file) and writes the "
+      "screens to standard output. Exit status 0 at the menu's end (or at the end of input "
+      "between tasks), 2 for a bad answer from a pipe or file or an output that cannot be "
+      "written.\n\nExample (option 1 at EUx = 0.349 rad, then option 6 to stop):\n  printf "
+      "'1\\n0.349,0,0\\n0,0,0\\n6\\n' | tmbs menu --no-pause");
   auto no_pause = std::make_shared<bool>(false);
   menu->add_flag("--no-pause", *no_pause, "Skip the HIT RETURN TO CONTINUE pauses");
   auto compact = std::make_shared<bool>(false);

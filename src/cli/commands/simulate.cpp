@@ -218,7 +218,8 @@ constexpr const char* kSimulateColumnsHelp =
     "D_STATUS (ok, or singular when S is singular and D11..D66 are NaN / null) and D11..D66 "
     "[lb s^2/in]. Exit status 0 when the end time is reached, 1 when the motion left the model "
     "first (the reports so far are kept; the reason and the time are on stderr) or the plot "
-    "failed, 2 for a usage error.";
+    "failed, 2 for a usage error.\n\nExample:\n  tmbs simulate --end-time 1 --interval 0.1 -q "
+    "5*16735.55,14735.55 -f csv";
 
 }  // namespace
 
