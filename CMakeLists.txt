@@ -36,6 +36,8 @@ add_subdirectory(src/config)
 add_subdirectory(src/sim)
 add_subdirectory(src/menu)
 add_subdirectory(src/cli)
+# cmake --install: tmbs, its man page, bash and zsh completions, data/*.toml.
+include(cmake/TmbsInstall.cmake)
 # Before the python directory: add_test is ignored there unless testing is enabled first.
 if(TMBS_BUILD_TESTS)
   enable_testing()

@@ -4,7 +4,8 @@ execute_process(COMMAND ${TMBS} --help OUTPUT_VARIABLE main_help RESULT_VARIABLE
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "tmbs --help failed: ${status}")
 endif()
-string(REGEX MATCH "Subcommands:\n.*" subcommand_block "${main_help}")
+# The block of commands ends at the first blank line (the footer's examples follow it).
+string(REGEX MATCH "Subcommands:\n[^\n]*(\n[^\n]+)*" subcommand_block "${main_help}")
 string(REGEX MATCHALL "\n  [a-z]+ " command_lines "${subcommand_block}")
 set(include_text "[COMMANDS]\n")
 foreach(line IN LISTS command_lines)

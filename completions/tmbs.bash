@@ -25,7 +25,7 @@ _tmbs() {
   if [[ -z "$command" ]]; then
     help="$("${COMP_WORDS[0]}" --help 2>/dev/null)"
     if [[ "$cur" != -* ]]; then
-      COMPREPLY=($(compgen -W "$(sed -n '/^Subcommands:/,$s/^  \([a-z][a-z]*\) .*/\1/p' <<<"$help") help" -- "$cur"))
+      COMPREPLY=($(compgen -W "$(sed -n '/^Subcommands:/,/^$/s/^  \([a-z][a-z]*\) .*/\1/p' <<<"$help") help" -- "$cur"))
       return
     fi
   else

@@ -14,3 +14,11 @@ foreach(group crash output messages property readme)
   add_dependencies(review_${group}_test tmbs)
   gtest_discover_tests(review_${group}_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS review)
 endforeach()
+
+# Finding 24: cmake --install into a scratch prefix puts tmbs, its man page, the completions
+# and data/*.toml where Debian looks for them, and each works (install_test.cmake).
+add_test(NAME review_install
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_scratch -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(review_install PROPERTIES LABELS review)

@@ -28,7 +28,8 @@ if(NOT status EQUAL 0 OR NOT lengths MATCHES "L1 \\[in\\]")
   message(FATAL_ERROR "the installed tmbs does not run: ${status} ${lengths}")
 endif()
 file(READ ${prefix}/share/man/man1/tmbs.1 man_page)
-foreach(command lengths wrench rates jacobian pose simulate hold menu)
+foreach(command menu lengths wrench rates jacobian pose assemblies simulate hold trajectory servo
+                workspace draw)
   if(NOT man_page MATCHES "\\.SS tmbs ${command}\n")
     message(FATAL_ERROR "the man page has no section for tmbs ${command}")
   endif()
@@ -38,5 +39,16 @@ execute_process(
   OUTPUT_VARIABLE completed RESULT_VARIABLE status)
 if(NOT status EQUAL 0 OR NOT completed STREQUAL "simulate\n")
   message(FATAL_ERROR "the bash completion of 'tmbs simul' gave '${completed}'")
+endif()
+# The commands are read from the help's list of commands only, not from its examples (which
+# start with "tmbs" and "printf").
+execute_process(
+  COMMAND bash -c "PATH='${prefix}/bin':\$PATH; source '${prefix}/share/bash-completion/completions/tmbs'; COMP_WORDS=(tmbs p); COMP_CWORD=1; _tmbs; echo \"\${COMPREPLY[*]}\"; COMP_WORDS=(tmbs t); _tmbs; echo \"\${COMPREPLY[*]}\""
+  OUTPUT_VARIABLE completed RESULT_VARIABLE status)
+if(NOT status EQUAL 0 OR NOT completed STREQUAL "pose\ntrajectory\n")
+  message(FATAL_ERROR "the bash completion of 'tmbs p' and 'tmbs t' gave '${completed}'")
+endif()
+if(man_page MATCHES "\\.SS tmbs (tmbs|printf)")
+  message(FATAL_ERROR "the man page has a section for an example's first word")
 endif()
 file(REMOVE_RECURSE ${WORK_DIR})
