@@ -372,11 +372,12 @@ def test_assemblies_match_the_command():
     np.testing.assert_array_equal([mode["pose"] for mode in got], column(rows, POSE))
     for name in ("mode", "residual", "cond_S"):
         np.testing.assert_array_equal([mode[name] for mode in got], column(rows, [name])[:, 0])
-    for name in ("above_base", "nearest"):
+    for name in ("above_base", "certified", "nearest"):
         assert [mode[name] for mode in got] == [row[name] == "true" for row in rows]
     assert [mode["status"] for mode in got] == [row["status"] for row in rows]
-    assert got[-2]["mode"] == 0 and got[-2]["status"] == "no real assembly mode has these lengths"
-    assert got[-1]["mode"] == 0 and got[-1]["status"] == "the lengths must be finite and positive"
+    # Both refused before any path is tracked, with tmbs pose's messages.
+    assert got[-2]["mode"] == 0 and got[-2]["status"].startswith("no pose: L2 - L3 = 200 in exceeds")
+    assert got[-1]["mode"] == 0 and got[-1]["status"] == "no pose: L1 = -160 is not positive"
     assert np.isnan(got[-1]["pose"]).all() and not got[-1]["above_base"]
 
 
