@@ -145,9 +145,19 @@ TEST(ReviewConsistency, PlotEdges) {
 }
 
 // --plot '' names no file: refused as every empty option value is (finding 22).
-TEST(ReviewConsistency, DISABLED_PlotWithAnEmptyName) {
-  const RunResult no_name = run_tmbs("simulate -f csv --end-time 0.1 --plot ''");
-  EXPECT_EQ(no_name.status, 2) << no_name.err;
+TEST(ReviewConsistency, PlotWithAnEmptyName) {
+  for (const std::string& command :
+       {std::string("simulate -f csv --end-time 0.1"),
+        std::string("servo --step Z,0.1 --end-time 0.1"),
+        "trajectory --input '" +
+            write_file("still-plot.csv",
+                       "T,EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n0.02,0,0,0,0,0,0\n") +
+            "'"}) {
+    const RunResult no_name = run_tmbs(command + " --plot ''");
+    EXPECT_EQ(no_name.status, 2) << command << "\n" << no_name.err;
+    EXPECT_TRUE(contains(no_name.err, "--plot: an empty value is not allowed")) << no_name.err;
+    EXPECT_TRUE(no_name.out.empty()) << command;
+  }
 }
 
 std::string joined(const std::vector<std::string>& fields) {
