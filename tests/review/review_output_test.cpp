@@ -122,19 +122,66 @@ TEST(ReviewOutput, ConcurrentAppendsKeepLinesWhole) {
 
 // Runs too long or too large are refused up front (or stopped quickly), the same rule before
 // and during the run; --force lifts the output-size limit.
-TEST(ReviewHang, DISABLED_UnboundedRunsAreRefusedUpFront) {
+TEST(ReviewHang, UnboundedRunsAreRefusedUpFront) {
   for (const std::string& options : {std::string("--rates 1e10,0,0,0,0,0"),
                                      std::string("--integrator rk4 --step 5e-8 --interval 0.5"),
                                      std::string("--interval 5e-7")}) {
     const RunResult run =
         run_shell("timeout -s KILL 8 tmbs simulate -f csv " + options + " | wc -c");
-    EXPECT_NE(std::stol(run.out), 0L) << options;  // wc ran
+    ASSERT_FALSE(run.out.empty()) << options;  // wc ran
     EXPECT_LT(std::stol(run.out), 100L * 1024 * 1024) << options;
     const RunResult direct =
         run_shell("timeout -s KILL 8 tmbs simulate -f csv " + options + " > /dev/null");
     EXPECT_EQ(direct.status, 2) << options << ": " << direct.err;
     EXPECT_FALSE(direct.err.empty()) << options;
   }
+}
+
+// The table a run would write is estimated before it starts (reports x columns x bytes per
+// cell): beyond 100 MB it is refused, naming the flag that allows it, with nothing written;
+// with the flag it runs. The estimate counts every report, so a long --end-time with a coarse
+// --interval stays allowed.
+TEST(ReviewHang, LargeTablesNeedTheirFlag) {
+  const RunResult simulate = run_tmbs("simulate -f csv --interval 5e-7");
+  EXPECT_EQ(simulate.status, 2) << simulate.err;
+  EXPECT_TRUE(contains(simulate.err, "needs --force")) << simulate.err;
+  EXPECT_TRUE(contains(simulate.err, "10000002 rows of")) << simulate.err;  // 5 s / 5e-7 + 2
+  EXPECT_TRUE(simulate.out.empty());
+  const RunResult servo = run_tmbs("servo -f csv --interval 1e-6");
+  EXPECT_EQ(servo.status, 2) << servo.err;
+  EXPECT_TRUE(contains(servo.err, "needs --large-output")) << servo.err;  // its --force: forces
+  EXPECT_TRUE(servo.out.empty());
+  // Allowed: the first lines of a forced run (head closes the pipe; the run stops at once).
+  const RunResult forced =
+      run_shell("tmbs simulate -f csv --interval 5e-7 --force 2>/dev/null | head -n 3");
+  const std::vector<std::string> lines = split(forced.out, '\n');
+  ASSERT_GE(lines.size(), 3U) << forced.out;
+  EXPECT_EQ(lines[0].substr(0, 6), "T [s],") << lines[0];
+  // 0.4 s at the report interval 1e-4: 4,002 rows, well within the limit.
+  EXPECT_EQ(run_tmbs("simulate -f csv --end-time 0.4 --interval 1e-4").status, 0);
+  EXPECT_EQ(run_tmbs("simulate -f csv --end-time 1e6 --interval 1e3").status, 1);  // below base
+}
+
+// A run longer than two seconds shows its progress on a terminal's stderr, one line rewritten
+// in place and erased at the end; never when stderr is not a terminal.
+TEST(ReviewHang, LongRunsShowProgressOnATerminal) {
+  const std::string arguments =
+      " simulate -f csv --integrator rk4 --step 2e-7 --end-time 0.7 --interval 0.5";
+  // script(1) runs the command on a pseudo-terminal and keeps what it showed.
+  const std::string on_pty = write_file(
+      "progress.sh", std::string("'") + TMBS_EXECUTABLE + "'" + arguments + " > /dev/null\n");
+  const std::string typescript = scratch() + "/progress.txt";
+  const RunResult on_terminal =
+      run_shell("script -qec \"sh '" + on_pty + "'\" '" + typescript + "' > /dev/null");
+  EXPECT_EQ(on_terminal.status, 0) << on_terminal.err;
+  const std::string shown = read_file(typescript);
+  EXPECT_TRUE(contains(shown, "tmbs simulate: t = ")) << shown;
+  EXPECT_TRUE(contains(shown, " s of 0.7 s, ")) << shown;
+  EXPECT_TRUE(contains(shown, " steps, ")) << shown;
+  EXPECT_TRUE(contains(shown, "\r\x1b[K")) << shown;  // erased at the end
+  const RunResult piped = run_shell("tmbs" + arguments + " > /dev/null");
+  EXPECT_EQ(piped.status, 0) << piped.err;
+  EXPECT_TRUE(piped.err.empty()) << piped.err;
 }
 
 }  // namespace

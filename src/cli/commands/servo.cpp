@@ -16,6 +16,7 @@
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
+#include "tmbs/cli/run_limits.hpp"
 #include "tmbs/cli/servo_options.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/io/csv_reader.hpp"
@@ -177,6 +178,13 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   if (!arguments.sweep.empty()) {
     return run_sweep(context, arguments, options, *format, plot_format);
   }
+  const std::vector<io::Column> columns = servo_columns();
+  if (auto size = check_table_size(
+          estimated_report_count(options.end_time_s, options.communication_interval_s),
+          columns.size(), *format, arguments.large_output, "--large-output");
+      !size) {
+    return usage_error("servo", size.message());
+  }
   PlotData plot_data;
   if (plot_format) {
     plot_data.open();  // a failure is said after the table (draw_time_history), which is written
@@ -184,7 +192,7 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   int status = kExitOk;
   sim::SimulationResult result;
   {
-    io::TableWriter writer(stdout, *format, servo_columns());
+    io::TableWriter writer(stdout, *format, columns);
     std::vector<io::Cell> cells;
     std::vector<io::Cell> simulate_part;
     const std::size_t simulate_count = simulate_columns(false).size();
@@ -278,6 +286,8 @@ void add_servo_command(CLI::App& app, CommandContext& context) {
   servo->add_option("--rtol", a.rtol, "Relative tolerance per step")->capture_default_str();
   servo->add_option("--atol", a.atol, "Absolute tolerance per step")->capture_default_str();
   servo->add_option("--sweep", a.sweep, "Sweep the frequency response in this dof");
+  servo->add_flag("--large-output", a.large_output,
+                  "Write a table estimated over 100 MB (refused without it)");
   servo->add_option("--from", a.from_hz, "Sweep: first frequency [Hz]")->capture_default_str();
   servo->add_option("--to", a.to_hz, "Sweep: last frequency [Hz]")->capture_default_str();
   servo->add_option("--points", a.points, "Sweep: frequencies, log-spaced")->capture_default_str();

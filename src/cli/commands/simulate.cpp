@@ -19,6 +19,7 @@
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
+#include "tmbs/cli/run_limits.hpp"
 #include "tmbs/dynamics.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
@@ -47,6 +48,7 @@ struct SimulateArguments {
   double max_euy_deg = 89.9;
   bool no_gyroscopic = false;
   bool with_d = false;
+  bool force = false;
 };
 
 /// The forces, initial state, integrator ... of the arguments, or what is wrong with them.
@@ -133,6 +135,13 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
     return usage_error("simulate", valid.message());
   }
 
+  const std::vector<io::Column> columns = simulate_columns(options.with_decoupling);
+  if (auto size = check_table_size(
+          estimated_report_count(options.end_time_s, options.communication_interval_s),
+          columns.size(), *format, arguments.force, "--force");
+      !size) {
+    return usage_error("simulate", size.message());
+  }
   PlotData plot_data;
   if (plot_format) {
     plot_data.open();  // a failure is said after the table (draw_time_history), which is written
@@ -142,7 +151,9 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   bool write_failed = false;
   int write_error = 0;
   {
-    io::TableWriter writer(stdout, *format, simulate_columns(options.with_decoupling));
+    io::TableWriter writer(stdout, *format, columns);
+    RunProgress progress("simulate", options.end_time_s);
+    long long rows_written = 0;
     std::vector<io::Cell> cells;
     // Rows reach the output at least once a second of run time, and each row at once on a
     // terminal; a failed write stops the run.
@@ -157,15 +168,20 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
       }
       return false;
     };
-    options.progress = [&](double, long long step_count) {
+    options.progress = [&](double t_s, long long step_count) {
       if ((step_count & 1023) == 0 && flush_due()) {
         writer.flush();
       }
+      progress.update(t_s, step_count, rows_written);
       return !writer.failed();
     };
     result = sim::simulate(config, options, [&](const sim::Sample& sample) {
       simulate_cells(sample, options.with_decoupling, cells);
+      if (terminal) {
+        progress.clear_line();  // the row goes to the same terminal
+      }
       writer.write_row(cells);
+      ++rows_written;
       if (terminal || flush_due()) {
         writer.flush();
       }
@@ -265,6 +281,8 @@ void add_simulate_command(CLI::App& app, CommandContext& context) {
                        "Stop when an actuator length leaves MIN,MAX [in] (default: the "
                        "configuration's limits, if any)");
   simulate->add_flag("--d-matrix", s.with_d, "Add the decoupling matrix D (Eq 40-43)");
+  simulate->add_flag("--force,--large-output", s.force,
+                     "Write a table estimated over 100 MB (refused without it)");
   add_format_option(simulate, s.format);
   add_config_option(simulate, context);
   simulate->add_option("--plot", s.plot,

@@ -35,6 +35,7 @@ struct ServoArguments {
   int points = 25;
   double amplitude = 0.01;
   bool integral = false;
+  bool large_output = false;  // --large-output: write a table estimated over kMaxTableBytes
 };
 
 /// "DOF,NUMBER[,NUMBER]": the dof's index and the numbers, or what is wrong.
