@@ -70,9 +70,9 @@ void RunProgress::update(double t_s, long long step_count, long long row_count) 
   last_shown_ = now;
   shown_ = true;
   // \r and the erase-to-end-of-line code rewrite the line in place.
-  const std::string line =
-      fmt::format("\rtmbs {}: t = {:.6g} s of {:.6g} s, {} steps, {} rows\x1b[K", command_, t_s,
-                  end_time_s_, step_count, row_count);
+  const std::string line = fmt::format(
+      "\rtmbs {}: t = {:.6g} s of {:.6g} s, {} step{}, {} row{}\x1b[K", command_, t_s, end_time_s_,
+      step_count, step_count == 1 ? "" : "s", row_count, row_count == 1 ? "" : "s");
   std::fputs(line.c_str(), stderr);
   std::fflush(stderr);
 }
