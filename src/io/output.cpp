@@ -30,13 +30,24 @@ struct NotedFailures {
   }
   void note(std::FILE* file, int error_number) {
     const std::lock_guard<std::mutex> lock(mutex);
+    Failure* free = nullptr;  // (a forgotten stream leaves a gap: look past it)
     for (Failure& failure : failures) {
       if (failure.file == file) {
         return;  // the first failure is the reason
       }
-      if (failure.file == nullptr) {
-        failure = {file, error_number != 0 ? error_number : -1};
-        return;
+      if (failure.file == nullptr && free == nullptr) {
+        free = &failure;
+      }
+    }
+    if (free != nullptr) {
+      *free = {file, error_number != 0 ? error_number : -1};
+    }
+  }
+  void forget(std::FILE* file) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (Failure& failure : failures) {
+      if (failure.file == file) {
+        failure = {};
       }
     }
   }
@@ -52,6 +63,8 @@ NotedFailures& noted_failures() {
 void note_write_failure(std::FILE* out, int error_number) {
   noted_failures().note(out, error_number);
 }
+
+void forget_write_failure(std::FILE* out) { noted_failures().forget(out); }
 
 Result<void> finish_output(std::FILE* out) {
   if (const int noted = noted_failures().find(out); noted != 0) {

@@ -17,4 +17,8 @@ Result<void> finish_output(std::FILE* out);
 /// so that finish_output reports it whoever wrote.
 void note_write_failure(std::FILE* out, int error_number);
 
+/// Forgets the failure noted for `out`, before it is closed: a stream opened later at the same
+/// address starts clean (a process that writes several outputs in turn, such as a fuzzer).
+void forget_write_failure(std::FILE* out);
+
 }  // namespace tmbs::io
