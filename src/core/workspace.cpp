@@ -16,7 +16,6 @@ namespace tmbs {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 /// Bracketing steps along one path are capped so that no input can loop for long; a straight
 /// path meets a length bound at most twice per actuator, so honest paths take far fewer.
