@@ -16,7 +16,6 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using State = std::array<double, kServoStateSize>;
 
