@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -127,8 +128,12 @@ int run_rows(std::string_view command, const CommonOptions& options,
   const bool blocks = format == io::OutputFormat::kText && text_block;
   const std::vector<Column> block_columns = blocks ? columns : std::vector<Column>();
   fmt::memory_buffer block;
-  io::TableWriter writer(stdout, blocks ? io::OutputFormat::kCsv : format,
-                         blocks ? std::vector<Column>() : std::move(columns));
+  // Text blocks are written as they are made: no table writer then (its end would add an
+  // empty header line after the last block, unchecked).
+  std::optional<io::TableWriter> table;
+  if (!blocks) {
+    table.emplace(stdout, format, std::move(columns));
+  }
   const auto write_failure = [&](int error_number) {
     return usage_error(command,
                        fmt::format("cannot write the output: {}", std::strerror(error_number)));
@@ -139,10 +144,17 @@ int run_rows(std::string_view command, const CommonOptions& options,
       break;
     }
     if (status == io::BatchInput::Status::kError) {
+      // The rows before it are written first; if they could not be, that is the failure to
+      // report (no count of rows that never reached the output).
       if (!blocks) {
-        writer.finish();
+        table->finish();
+        if (table->failed()) {
+          return write_failure(table->error_number());
+        }
       }
-      std::fflush(stdout);
+      if (auto written = io::finish_output(stdout); !written) {
+        return usage_error(command, written.message());
+      }
       tmbs::io::message("tmbs {}: input {}: {} ({} {} written before it)", command,
                         options.input == "-" ? std::string("standard input") : options.input,
                         input->error(), rows, rows == 1 ? "row" : "rows");
@@ -199,17 +211,17 @@ int run_rows(std::string_view command, const CommonOptions& options,
           return write_failure(errno);
         }
       } else {
-        writer.write_row(cells.data());
-        if (writer.failed()) {  // a broken pipe or a full disk stops the work
-          return write_failure(writer.error_number());
+        table->write_row(cells.data());
+        if (table->failed()) {  // a broken pipe or a full disk stops the work
+          return write_failure(table->error_number());
         }
       }
     }
   }
   if (!blocks) {
-    writer.finish();
-    if (writer.failed()) {
-      return write_failure(writer.error_number());
+    table->finish();
+    if (table->failed()) {
+      return write_failure(table->error_number());
     }
   }
   if (auto written = io::finish_output(stdout); !written) {

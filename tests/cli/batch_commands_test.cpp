@@ -678,5 +678,20 @@ TEST(BadOutput, AFullDiskIsAnErrorNotSilentLoss) {
             std::string::npos);
 }
 
+TEST(BadOutput, AnInputErrorAfterAFailedWriteReportsTheWriteAndCountsNoRows) {
+  // Two good rows, then a bad number: the rows before it never reach /dev/full, so the
+  // message must be the failed write, not "(2 rows written before it)".
+  const std::string input =
+      write_file("bad_after_two.csv", "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n0,0,0,1,0,0\n0,0,x,0,0,0\n");
+  const std::string command = std::string("'") + TMBS_EXECUTABLE + "' lengths --input '" + input +
+                              "' -f json > /dev/full 2> '" + scratch_dir() + "/full_input.txt'";
+  const int raw = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  const std::string message = read_file(scratch_dir() + "/full_input.txt");
+  EXPECT_NE(message.find("cannot write the output"), std::string::npos) << message;
+  EXPECT_EQ(message.find("written before it"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace tmbs::cli::testing
