@@ -15,8 +15,10 @@ class ReportInstants {
     // exactly 5 in binary, and a report 1e-15 s before the end would be noise).
     const double ratio = end_ / interval_;
     const double nearest = std::round(ratio);
-    // (An interval longer than the run has no multiple in it but 0: the end is reported.)
-    const bool on_grid = nearest >= 1.0 && std::abs(ratio - nearest) <= 1e-9 * std::max(1.0, ratio);
+    // (An interval longer than the run has no multiple in it but 0: the end is reported. An
+    // end time of 0 is the instant 0 itself, reported once.)
+    const bool on_grid =
+        end_ == 0.0 || (nearest >= 1.0 && std::abs(ratio - nearest) <= 1e-9 * std::max(1.0, ratio));
     count_ = on_grid ? static_cast<long long>(nearest) + 1
                      : static_cast<long long>(std::floor(ratio)) + 2;
     // For CINT = 1/N (0.05, 0.01, ...) instant k is k / N, the double nearest the decimal

@@ -100,6 +100,19 @@ TEST(HelpTexts, TheMenusExampleRuns) {
   EXPECT_EQ(parse_csv(simulate.out).rows.size(), 11U) << "t = 0, 0.1, ..., 1";
 }
 
+// An end time of 0 is the one report instant 0 (it was reported twice, as 0 and as the end).
+TEST(ReportInstants, AnEndTimeOfZeroIsReportedOnce) {
+  for (const char* integrator : {"dopri5", "rk4"}) {
+    const RunResult run =
+        run_tmbs(std::string("simulate --end-time 0 --integrator ") + integrator + " -f csv");
+    EXPECT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(parse_csv(run.out).rows.size(), 1U) << integrator << "\n" << run.out;
+  }
+  const RunResult servo = run_tmbs("servo --end-time 0 -f csv");
+  EXPECT_EQ(servo.status, 0) << servo.err;
+  EXPECT_EQ(parse_csv(servo.out).rows.size(), 1U) << servo.out;
+}
+
 TEST(OptionValues, ConfigGivenBeforeAndAfterTheCommandIsRefused) {
   const std::string config = std::string(TMBS_SOURCE_DIR) + "/data/tmbs.toml";
   const RunResult twice =
