@@ -16,7 +16,6 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 
-
 using State = std::array<double, kServoStateSize>;
 
 ServoVector to_eigen(const State& x) { return Eigen::Map<const ServoVector>(x.data()); }
