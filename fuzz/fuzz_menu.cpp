@@ -4,19 +4,41 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <sstream>
 #include <string>
 
 #include "tmbs/menu/menu.hpp"
 #include "tmbs/platform.hpp"
 
+namespace {
+
+const tmbs::Platform& platform() {
+  static const tmbs::Platform config = tmbs::default_platform();
+  return config;
+}
+
+// Option 5's assembly solver, built once before the first input: its start system (about
+// 0.1 s, seconds under the sanitizers) is the menu's cost once per session, not per input.
+std::shared_ptr<const tmbs::AssemblySolver>& assembly_solver() {
+  static std::shared_ptr<const tmbs::AssemblySolver> solver;
+  return solver;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  assembly_solver() = std::make_shared<const tmbs::AssemblySolver>(platform().geometry);
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) {
     return 0;
   }
-  static const tmbs::Platform config = tmbs::default_platform();
   tmbs::menu::MenuOptions options;
-  options.config = config;
+  options.config = platform();
+  options.assembly_solver = assembly_solver();
   options.pauses = (data[0] & 1U) != 0;
   options.interactive = (data[0] & 2U) != 0;
   options.tolerance_iteration_cap = 1 + data[0] / 4 % 100;

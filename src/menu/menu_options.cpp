@@ -206,7 +206,7 @@ void Menu::option_forward_kinematics() {
   // tmbs's line after the original's screens: the certificate of w and the other real modes
   // (the start system of the geometry is built at the first option 5).
   if (!assembly_solver_) {
-    assembly_solver_ = std::make_unique<AssemblySolver>(geometry());
+    assembly_solver_ = std::make_shared<const AssemblySolver>(geometry());
   }
   screens::pose_among_modes(out_,
                             tmbs::pose_among_modes(*assembly_solver_, answers_.length, result.w));

@@ -86,7 +86,11 @@ struct Answers {
 class Menu {
  public:
   Menu(std::istream& in, std::ostream& out, std::ostream& err, const MenuOptions& options)
-      : reader_(in), out_(out), err_(err), options_(options) {}
+      : reader_(in),
+        out_(out),
+        err_(err),
+        options_(options),
+        assembly_solver_(options.assembly_solver) {}
 
   /// The PLAY MENU until option 6 or the end of input.
   int run();
@@ -157,8 +161,9 @@ class Menu {
   const MenuOptions& options_;
   Answers answers_;
   int bad_answers_in_a_row_ = 0;
-  bool in_startup_ = true;                           // CONFIG's screens, before the first menu
-  std::unique_ptr<AssemblySolver> assembly_solver_;  // option 5's, built once per session
+  bool in_startup_ = true;  // CONFIG's screens, before the first menu
+  // Option 5's: the caller's, or built at the first option 5 of the session.
+  std::shared_ptr<const AssemblySolver> assembly_solver_;
 };
 
 }  // namespace tmbs::menu::detail

@@ -3,7 +3,9 @@
 /// The ported TMBS_KINEMATICS menu (report Appendix B; README "The menu").
 
 #include <iosfwd>
+#include <memory>
 
+#include "tmbs/assemblies.hpp"
 #include "tmbs/platform.hpp"
 
 namespace tmbs::menu {
@@ -26,6 +28,10 @@ struct MenuOptions {
   bool interactive = false;  // input is a terminal: bad answers are asked again
   bool compact = false;      // --compact: each run of blank lines is shown as one
   int tolerance_iteration_cap = kToleranceIterationCap;  // option 5, tolerance mode (>= 1)
+  /// The assembly solver of config.geometry for option 5's last line (the other real modes).
+  /// Empty: built at the first option 5 (its start system takes about 0.1 s); a caller that
+  /// runs many menus on one geometry builds it once and passes it to each.
+  std::shared_ptr<const AssemblySolver> assembly_solver;
 };
 
 /// Runs the menu on the given streams; returns the process exit status (0, or 2 for bad or
