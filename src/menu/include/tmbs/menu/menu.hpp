@@ -31,7 +31,7 @@ struct MenuOptions {
   /// The assembly solver of config.geometry for option 5's last line (the other real modes).
   /// Empty: built at the first option 5 (its start system takes about 0.1 s); a caller that
   /// runs many menus on one geometry builds it once and passes it to each.
-  std::shared_ptr<const AssemblySolver> assembly_solver;
+  std::shared_ptr<const AssemblySolver> assembly_solver = nullptr;
 };
 
 /// Runs the menu on the given streams; returns the process exit status (0, or 2 for bad or
