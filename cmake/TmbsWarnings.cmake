@@ -11,3 +11,27 @@ option(TMBS_WERROR "Treat warnings as errors" ON)
 if(TMBS_WERROR)
   target_compile_options(tmbs_warnings INTERFACE -Werror)
 endif()
+
+# GCC 12 warns inside its own AVX-512 intrinsics: the _mm512_undefined_*() idiom `__m512d __Y =
+# __Y;` is reported as (maybe) uninitialized wherever Eigen's AVX-512 packets inline it, so a
+# build with -march=native on an AVX-512 machine stopped at -Werror. Probed with the build's own
+# flags: only a compiler that warns on that header line gets the two warnings off (for GCC 13
+# and for builds without AVX-512 they stay on, as errors).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS "${CMAKE_CXX_FLAGS} -O2 -Wall -Werror")
+  check_cxx_source_compiles([[
+    #include <immintrin.h>
+    #if defined(__AVX512DQ__)
+    __m512d broadcast(__m128d x) { return _mm512_broadcast_f64x2(x); }
+    __m512 insert(__m512 a, __m256 b) { return _mm512_insertf32x8(a, b, 1); }
+    #endif
+    int main() { return 0; }
+  ]] TMBS_INTRINSICS_WARNING_FREE)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(NOT TMBS_INTRINSICS_WARNING_FREE)
+    message(STATUS "GCC warns inside its AVX-512 intrinsics: -Wno-uninitialized "
+                   "-Wno-maybe-uninitialized for this build")
+    target_compile_options(tmbs_warnings INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized)
+  endif()
+endif()
