@@ -12,11 +12,12 @@ if(TMBS_WERROR)
   target_compile_options(tmbs_warnings INTERFACE -Werror)
 endif()
 
-# GCC 12 warns inside its own AVX-512 intrinsics: the _mm512_undefined_*() idiom `__m512d __Y =
-# __Y;` is reported as (maybe) uninitialized wherever Eigen's AVX-512 packets inline it, so a
-# build with -march=native on an AVX-512 machine stopped at -Werror. Probed with the build's own
-# flags: only a compiler that warns on that header line gets the two warnings off (for GCC 13
-# and for builds without AVX-512 they stay on, as errors).
+# GCC 12's middle-end warnings fire on library code inlined into ours when it is built for an
+# AVX-512 machine (-march=native): its own intrinsics' _mm512_undefined_*() idiom `__m512d __Y =
+# __Y;` is reported as (maybe) uninitialized wherever Eigen's AVX-512 packets inline it, and a
+# std::function moved inside CLI11's validators as a null dereference, so such a build stopped
+# at -Werror. Probed with the build's own flags: only a compiler that warns on the intrinsics
+# gets those three warnings off (GCC 13, and builds without AVX-512, keep them as errors).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   include(CheckCXXSourceCompiles)
   set(CMAKE_REQUIRED_FLAGS "${CMAKE_CXX_FLAGS} -O2 -Wall -Werror")
@@ -31,7 +32,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   unset(CMAKE_REQUIRED_FLAGS)
   if(NOT TMBS_INTRINSICS_WARNING_FREE)
     message(STATUS "GCC warns inside its AVX-512 intrinsics: -Wno-uninitialized "
-                   "-Wno-maybe-uninitialized for this build")
-    target_compile_options(tmbs_warnings INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized)
+                   "-Wno-maybe-uninitialized -Wno-null-dereference for this build")
+    target_compile_options(tmbs_warnings INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized
+                                                   -Wno-null-dereference)
   endif()
 endif()
