@@ -80,19 +80,21 @@ std::size_t csv_records(const std::string& text) {
   }
 }
 
-/// N of "(N rows written before it)" or "(1 row written before it)" in a message.
+/// N of "(N rows written before it)" or "(1 row written before it)" at the end of a message
+/// line. The same words inside a message (an input's column name or field echoed in it) are
+/// not the count: only an occurrence that ends its line and follows digits is.
 std::optional<std::size_t> rows_claimed(const std::string& err) {
-  for (const std::string_view tail : {" rows written before it)", " row written before it)"}) {
-    const std::size_t at = err.find(tail);
-    if (at == std::string::npos) {
-      continue;
+  for (const std::string_view tail : {" rows written before it)\n", " row written before it)\n"}) {
+    for (std::size_t at = err.rfind(tail); at != std::string::npos;
+         at = at == 0 ? std::string::npos : err.rfind(tail, at - 1)) {
+      std::size_t start = at;
+      while (start > 0 && err[start - 1] >= '0' && err[start - 1] <= '9') {
+        --start;
+      }
+      if (start < at && start > 0 && err[start - 1] == '(') {
+        return std::strtoull(err.c_str() + start, nullptr, 10);
+      }
     }
-    std::size_t start = at;
-    while (start > 0 && err[start - 1] >= '0' && err[start - 1] <= '9') {
-      --start;
-    }
-    check(start < at);
-    return std::strtoull(err.c_str() + start, nullptr, 10);
   }
   return std::nullopt;
 }
