@@ -59,7 +59,8 @@ std::vector<io::Column> simulate_columns(bool with_decoupling) {
 }
 
 void simulate_cells(const sim::Sample& sample, bool with_decoupling, std::vector<io::Cell>& cells) {
-  const std::size_t count = 1 + 18 + 6 + 12 + 12 + 8 + (with_decoupling ? 37 : 0);
+  // T; L, DL, LD; EU, EUD; X, V, A; W, WD, WB, WDB; E, QUAT; D_STATUS and D.
+  const std::size_t count = 1 + 18 + 6 + 9 + 12 + 8 + (with_decoupling ? 37 : 0);
   if (cells.size() != count) {
     cells.resize(count);
   }

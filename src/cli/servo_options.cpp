@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/cli/servo_options.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/io/csv_reader.hpp"
@@ -128,7 +129,8 @@ Result<int> parse_dof_values(const std::string& text, const char* option,
 Result<void> servo_options(const CommandContext& context, const ServoArguments& a,
                            sim::ServoOptions& options) {
   const int forms = static_cast<int>(!a.step.empty()) + static_cast<int>(!a.sine.empty()) +
-                    static_cast<int>(!a.command_file.empty()) + static_cast<int>(!a.sweep.empty());
+                    static_cast<int>(!a.command_file.empty()) + static_cast<int>(!a.sweep.empty()) +
+                    static_cast<int>(a.command_samples.has_value());
   if (forms > 1) {
     return Error{"give one of --step, --sine, --command and --sweep"};
   }
@@ -215,6 +217,12 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
     if (auto read = read_command_file(a.command_file, c); !read) {
       return read;
     }
+  } else if (a.command_samples) {
+    c = *a.command_samples;
+    c.kind = sim::ServoCommand::Kind::kTrajectory;
+    if (c.time_s.empty()) {
+      return Error{"--command: no rows"};
+    }
   }
   options.end_time_s = a.end_time_s;
   options.communication_interval_s = a.interval_s;
@@ -224,6 +232,89 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
     return Error{error};
   }
   return success();
+}
+
+Result<sim::SweepOptions> sweep_options(const ServoArguments& arguments) {
+  sim::SweepOptions sweep;
+  Result<int> dof = parse_dof_values(arguments.sweep, "--sweep", std::span<double>());
+  if (!dof) {
+    return dof.error();
+  }
+  sweep.dof = *dof;
+  sweep.from_hz = arguments.from_hz;
+  sweep.to_hz = arguments.to_hz;
+  sweep.points = arguments.points;
+  sweep.amplitude = arguments.amplitude;
+  if (auto error = sim::validate_sweep(sweep); !error.empty()) {
+    return Error{error};
+  }
+  return sweep;
+}
+
+std::vector<io::Column> servo_columns() {
+  std::vector<io::Column> columns = simulate_columns(false);
+  for (int i = 1; i <= 6; ++i) {
+    columns.push_back({fmt::format("CMD_L{}", i), "in", 6});
+  }
+  for (int i = 1; i <= 6; ++i) {
+    // ERR, not E: simulate's E0..E3 are the Euler parameters.
+    columns.push_back({fmt::format("ERR{}", i), "in", 8, true});
+  }
+  for (int i = 1; i <= 6; ++i) {
+    columns.push_back({fmt::format("Q{}", i), "lb", 3});
+  }
+  return columns;
+}
+
+void servo_cells(const sim::ServoSample& s, std::vector<io::Cell>& cells) {
+  sim::Sample sample;
+  sample.time_s = s.time_s;
+  sample.state = s.state;
+  sample.report = s.report;
+  simulate_cells(sample, false, cells);
+  for (int i = 0; i < 6; ++i) {
+    cells.emplace_back(s.command.length(i));
+  }
+  for (int i = 0; i < 6; ++i) {
+    cells.emplace_back(s.loop.error(i));
+  }
+  for (int i = 0; i < 6; ++i) {
+    cells.emplace_back(s.loop.force_lb(i));
+  }
+}
+
+std::vector<io::Column> sweep_columns(int dof) {
+  std::vector<io::Column> columns = {
+      {"frequency", "Hz", 4}, {"gain", "dB", 4}, {"phase", "deg", 3}};
+  for (int j = 0; j < 6; ++j) {
+    if (j != dof) {
+      columns.push_back(
+          {fmt::format("to_{}", sim::kDofNames[static_cast<std::size_t>(j)]), "dB", 2});
+    }
+  }
+  columns.push_back({"status", "", 0});
+  return columns;
+}
+
+void sweep_cells(const sim::SweepPoint& point, int dof, std::vector<io::Cell>& cells) {
+  cells.clear();
+  const bool ok = point.status == Status::kOk;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  cells.emplace_back(point.frequency_hz);
+  cells.emplace_back(ok ? point.gain_db : nan);
+  cells.emplace_back(ok ? point.phase_deg : nan);
+  for (int j = 0; j < 6; ++j) {
+    if (j != dof) {
+      cells.emplace_back(ok ? point.response_db[static_cast<std::size_t>(j)] : nan);
+    }
+  }
+  cells.emplace_back(ok ? std::string_view("ok") : describe(point.status));
+}
+
+std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepOptions& sweep) {
+  return std::isnan(result.bandwidth_hz)
+             ? fmt::format("no -3 dB crossing between {} and {} Hz", sweep.from_hz, sweep.to_hz)
+             : fmt::format("-3 dB bandwidth {:.4g} Hz", result.bandwidth_hz);
 }
 
 }  // namespace tmbs::cli

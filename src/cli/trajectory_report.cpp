@@ -166,8 +166,8 @@ void TrajectorySummary::add(double time_s, const InverseDynamicsResult& result,
   rows_within_ += within ? 1 : 0;
 }
 
-void TrajectorySummary::write(std::FILE* out, io::OutputFormat format) const {
-  std::vector<io::Column> columns = {
+std::vector<io::Column> summary_columns() {
+  return {
       {"quantity", "", 0},
       {"actuator", "", 0},
       {"unit", "", 0},
@@ -181,8 +181,16 @@ void TrajectorySummary::write(std::FILE* out, io::OutputFormat format) const {
       {"T_first_violation", "s", 4},
       {"share_within", "", 6},
   };
-  io::TableWriter writer(out, format, columns);
-  std::vector<io::Cell> cells(columns.size());
+}
+
+void TrajectorySummary::write(std::FILE* out, io::OutputFormat format) const {
+  io::TableWriter writer(out, format, summary_columns());
+  table_rows([&writer](const io::Cell* cells) { writer.write_row(cells); });
+  writer.finish();
+}
+
+void TrajectorySummary::table_rows(const std::function<void(const io::Cell*)>& sink) const {
+  std::vector<io::Cell> cells(summary_columns().size());
   const double rows = static_cast<double>(rows_);
   for (int q = 0; q < kTrajectoryQuantityCount; ++q) {
     const std::array<double, 2> bounds = quantity_bounds(limits_, q);
@@ -202,7 +210,7 @@ void TrajectorySummary::write(std::FILE* out, io::OutputFormat format) const {
       cells[c++] = peak.violating_rows > 0 ? peak.first_violation_t
                                            : std::numeric_limits<double>::quiet_NaN();
       cells[c++] = 1.0 - static_cast<double>(peak.violating_rows) / rows;
-      writer.write_row(cells.data());
+      sink(cells.data());
     }
   }
   // The run as a whole ("all", actuator 0): its first and last times as T_min and T_max, the
@@ -224,8 +232,7 @@ void TrajectorySummary::write(std::FILE* out, io::OutputFormat format) const {
   cells[c++] = first_violation_t_;
   cells[c++] =
       duration > 0.0 ? time_within_s_ / duration : static_cast<double>(rows_within_) / rows;
-  writer.write_row(cells.data());
-  writer.finish();
+  sink(cells.data());
 }
 
 void TrajectoryPlot::add(double time_s, const InverseDynamicsResult& result, bool violates) {

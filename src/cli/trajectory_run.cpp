@@ -17,6 +17,7 @@
 
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
+#include "tmbs/cli/trajectory_engine.hpp"
 #include "tmbs/cli/trajectory_report.hpp"
 #include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/io/csv_reader.hpp"
@@ -39,14 +40,18 @@ constexpr std::array<std::array<std::string_view, 3>, 4> kExactColumns = {{
     {"AX", "AY", "AZ"},     // a_BPo_B [in/s^2]
 }};
 
-/// A sample read from a row, kept with its passed-through fields until its row is written.
+/// The input line of a sample and its passed-through fields, kept until its row is written.
 struct PendingRow {
   std::size_t line = 0;
+  std::string passthrough;              // the passed-through fields, back to back
+  std::vector<std::size_t> field_ends;  // where each field ends in `passthrough`
+};
+
+/// A sample as read from a row.
+struct ReadSample {
   double time_s = 0.0;
   Pose pose;
-  std::array<Eigen::Vector3d, 4> exact;  // w, V, w', A where the input gives them
-  std::string passthrough;               // the passed-through fields, back to back
-  std::vector<std::size_t> field_ends;   // where each field ends in `passthrough`
+  ExactMotion exact;  // w, V, w', A where the input gives them
 };
 
 /// One run of the command: reads the samples, derives what the input does not give, writes
@@ -55,12 +60,7 @@ class TrajectoryRun {
  public:
   TrajectoryRun(const TrajectoryArguments& arguments, const Platform& platform,
                 const ActuatorLimits& limits, io::OutputFormat format)
-      : arguments_(arguments),
-        platform_(platform),
-        format_(format),
-        model_{!arguments.no_gyroscopic},
-        limits_(limits),
-        summary_(limits) {}
+      : arguments_(arguments), platform_(platform), format_(format), limits_(limits) {}
   ~TrajectoryRun() {
     if (owns_file_ && file_ != nullptr) {
       std::fclose(file_);
@@ -73,17 +73,15 @@ class TrajectoryRun {
 
  private:
   Result<void> open();
-  Result<void> read_sample(std::span<const std::string_view> fields, PendingRow& row);
-  void write_row(const PlatformMotion& motion, const PendingRow& row, std::string_view problem);
-  void drain();
-  int finish_rows();
+  Result<void> read_sample(std::span<const std::string_view> fields, ReadSample& sample,
+                           PendingRow& row);
+  void write_row(const TrajectoryRow& row);
 
   const TrajectoryArguments& arguments_;
   const Platform& platform_;
   io::OutputFormat format_;
-  DynamicsModel model_;
   ActuatorLimits limits_;
-  TrajectorySummary summary_;
+  std::optional<TrajectoryEngine> engine_;
   std::optional<PlotFormat> plot_format_;
   TrajectoryPlot plot_;
   std::FILE* file_ = nullptr;
@@ -91,19 +89,12 @@ class TrajectoryRun {
   std::unique_ptr<io::CsvReader> reader_;
   std::array<std::size_t, 7> sample_columns_{};
   std::array<std::optional<std::array<std::size_t, 3>>, 4> exact_columns_{};
-  bool all_exact_ = false;
   std::vector<std::size_t> passthrough_columns_;
-  std::optional<MotionDifferentiator> differentiator_;
-  std::vector<PendingRow> pending_;  // a ring of one window, by sample index
+  std::vector<PendingRow> pending_;  // a ring of the engine's window, by sample index
   std::unique_ptr<io::TableWriter> writer_;
   std::size_t passthrough_count_ = 0;
   std::vector<io::Cell> cells_;
-  std::string status_;
-  long long rows_ = 0;
-  long long failed_rows_ = 0;
-  long long outside_rows_ = 0;
   std::size_t first_bad_line_ = 0;
-  double last_time_s_ = 0.0;
 };
 
 Result<void> TrajectoryRun::open() {
@@ -140,7 +131,7 @@ Result<void> TrajectoryRun::open() {
     sample_columns_[k] = *column;
     used[*column] = true;
   }
-  all_exact_ = !arguments_.from_poses;
+  std::array<bool, 4> exact_given{};
   for (std::size_t g = 0; g < kExactColumns.size(); ++g) {
     std::array<std::size_t, 3> columns{};
     int found = 0;
@@ -158,11 +149,10 @@ Result<void> TrajectoryRun::open() {
     }
     if (found == 3 && !arguments_.from_poses) {
       exact_columns_[g] = columns;
+      exact_given[g] = true;
       for (const std::size_t column : columns) {
         used[column] = true;
       }
-    } else {
-      all_exact_ = false;
     }
   }
   std::vector<io::Column> results = result_columns();
@@ -187,23 +177,16 @@ Result<void> TrajectoryRun::open() {
   if (!arguments_.summary) {
     writer_ = std::make_unique<io::TableWriter>(stdout, format_, std::move(columns));
   }
-  if (!all_exact_) {
-    const DifferentiationScheme scheme = arguments_.smooth > 0
-                                             ? DifferentiationScheme::smoothing(arguments_.smooth)
-                                             : DifferentiationScheme::interpolating();
-    differentiator_.emplace(scheme);
-    if (differentiator_->scheme_error() != SampleError::kNone) {
-      return Error{fmt::format("--smooth {}: the half window must be 2 to {} samples",
-                               arguments_.smooth, kMaxHalfWindow)};
-    }
-    pending_.resize(static_cast<std::size_t>(2 * scheme.half_window + 1));
-  } else {
-    pending_.resize(1);
+  engine_.emplace(platform_, limits_, arguments_, exact_given);
+  if (auto checked = engine_->check(); !checked) {
+    return checked;
   }
+  pending_.resize(engine_->window());
   return success();
 }
 
-Result<void> TrajectoryRun::read_sample(std::span<const std::string_view> fields, PendingRow& row) {
+Result<void> TrajectoryRun::read_sample(std::span<const std::string_view> fields,
+                                        ReadSample& sample, PendingRow& row) {
   const auto number = [&](std::size_t column, double& value) -> Result<void> {
     if (column >= fields.size()) {
       return Error{fmt::format("line {}: the row has {} fields, fewer than the header",
@@ -218,7 +201,7 @@ Result<void> TrajectoryRun::read_sample(std::span<const std::string_view> fields
   };
   row.line = reader_->line();
   Vector6d pose;
-  if (auto parsed = number(sample_columns_[0], row.time_s); !parsed) {
+  if (auto parsed = number(sample_columns_[0], sample.time_s); !parsed) {
     return parsed;
   }
   for (int k = 0; k < 6; ++k) {
@@ -226,30 +209,16 @@ Result<void> TrajectoryRun::read_sample(std::span<const std::string_view> fields
       return parsed;
     }
   }
-  row.pose = Pose::from_vector(pose);
+  sample.pose = Pose::from_vector(pose);
   for (std::size_t g = 0; g < exact_columns_.size(); ++g) {
     if (exact_columns_[g]) {
       for (std::size_t k = 0; k < 3; ++k) {
-        if (auto parsed = number((*exact_columns_[g])[k], row.exact[g](static_cast<int>(k)));
+        if (auto parsed = number((*exact_columns_[g])[k], sample.exact[g](static_cast<int>(k)));
             !parsed) {
           return parsed;
         }
       }
     }
-  }
-  if (rows_ > 0 || (differentiator_ && differentiator_->sample_count() > 0)) {
-    if (!(row.time_s > last_time_s_)) {
-      return Error{
-          fmt::format("line {}: the time T = {} s is not after the previous row's ({} "
-                      "s); times must increase strictly",
-                      row.line, row.time_s, last_time_s_)};
-    }
-  }
-  if (platform_.geometry.hgt + row.pose.offset.z() <= 0.0) {
-    return Error{
-        fmt::format("line {}: the pose puts the platform origin at or below the base "
-                    "plane (HGT + Z = {} in)",
-                    row.line, platform_.geometry.hgt + row.pose.offset.z())};
   }
   if (row.field_ends.capacity() < passthrough_columns_.size()) {
     row.field_ends.reserve(passthrough_columns_.size());
@@ -262,50 +231,17 @@ Result<void> TrajectoryRun::read_sample(std::span<const std::string_view> fields
     }
     row.field_ends.push_back(row.passthrough.size());
   }
-  last_time_s_ = row.time_s;
   return success();
 }
 
-void TrajectoryRun::write_row(const PlatformMotion& derived, const PendingRow& row,
-                              std::string_view problem) {
-  PlatformMotion motion = derived;
-  motion.pose = row.pose;
-  Eigen::Vector3d* parts[] = {&motion.w_BP_P, &motion.v_BPo_B, &motion.wd_BP_P, &motion.a_BPo_B};
-  for (std::size_t g = 0; g < exact_columns_.size(); ++g) {
-    if (exact_columns_[g]) {
-      *parts[g] = row.exact[g];
-    }
-  }
-  const InverseDynamicsResult result =
-      inverse_dynamics(platform_.geometry, platform_.mass, model_, motion);
-  const LimitViolations violations =
-      check_limits(limits_, result.actuators.length, result.rates.length_rate,
-                   result.rates.length_accel, result.force_lb);
-  bool failed = !problem.empty() || result.status != Status::kOk;
-  if (!problem.empty()) {
-    status_ = problem;
-  } else if (result.status == Status::kSingularMatrix) {
-    status_ = fmt::format(
-        "no forces: the wrench matrix W is singular (reciprocal condition "
-        "{:.3g})",
-        result.reciprocal_condition);
-  } else if (result.status != Status::kOk) {
-    status_ = fmt::format("no forces: {}", describe(result.status));
-  } else {
-    describe_violations(violations, status_);
-  }
-  ++rows_;
-  if (failed) {
-    ++failed_rows_;
-  } else if (violations.any()) {
-    ++outside_rows_;
-  }
-  if ((failed || violations.any()) && first_bad_line_ == 0) {
+void TrajectoryRun::write_row(const TrajectoryRow& result) {
+  const PendingRow& row = pending_[static_cast<std::size_t>(result.index) % pending_.size()];
+  const bool failed = result.failed;
+  if ((failed || result.violates) && first_bad_line_ == 0) {
     first_bad_line_ = row.line;
   }
-  summary_.add(row.time_s, result, violations);
   if (plot_format_) {
-    plot_.add(row.time_s, result, failed || violations.any());
+    plot_.add(result.time_s, *result.result, failed || result.violates);
   }
   if (!writer_) {
     return;
@@ -316,37 +252,8 @@ void TrajectoryRun::write_row(const PlatformMotion& derived, const PendingRow& r
     cells_[c++] = std::string_view(row.passthrough).substr(begin, end - begin);
     begin = end;
   }
-  cells_[c++] = row.time_s;
-  for (int k = 0; k < 3; ++k) {
-    cells_[c++] = row.pose.euler(k);
-  }
-  for (int k = 0; k < 3; ++k) {
-    cells_[c++] = row.pose.offset(k);
-  }
-  const auto put = [&](const Vector6d& values) {
-    for (int i = 0; i < kActuatorCount; ++i) {
-      cells_[c++] = values(i);
-    }
-  };
-  put(result.actuators.length);
-  put(result.actuators.leg_command);
-  put(result.rates.length_rate);
-  put(result.rates.length_accel);
-  put(result.force_lb);
-  put(result.power_in_lb_s);
-  cells_[c++] = std::string_view(status_);
+  result_cells(result, cells_.data() + c);
   writer_->write_row(cells_.data());
-}
-
-/// Writes every row the differentiator has ready.
-void TrajectoryRun::drain() {
-  DerivedSample derived;
-  while (differentiator_->has_next()) {
-    const SampleError error = differentiator_->next(derived);
-    const PendingRow& row = pending_[static_cast<std::size_t>(derived.index) % pending_.size()];
-    write_row(derived.motion, row,
-              error == SampleError::kNone ? std::string_view() : describe(error));
-  }
 }
 
 int TrajectoryRun::run() {
@@ -365,6 +272,8 @@ int TrajectoryRun::run() {
     return usage_error(kCommand, opened.message());
   }
   std::string input_error;
+  const TrajectoryRowHandler handler = [this](const TrajectoryRow& row) { write_row(row); };
+  long long engine_rows = 0;  // the samples the engine took
   for (;;) {
     const io::CsvReadStatus status = reader_->next();
     if (status == io::CsvReadStatus::kEnd) {
@@ -374,37 +283,26 @@ int TrajectoryRun::run() {
       input_error = fmt::format("line {}: {}", reader_->line(), reader_->error());
       break;
     }
-    const long long index = differentiator_ ? differentiator_->sample_count() : 0;
-    PendingRow& row = pending_[static_cast<std::size_t>(index) % pending_.size()];
-    if (auto read = read_sample(reader_->fields(), row); !read) {
+    ReadSample sample;
+    PendingRow& row = pending_[static_cast<std::size_t>(engine_rows) % pending_.size()];
+    if (auto read = read_sample(reader_->fields(), sample, row); !read) {
       input_error = read.message();
       break;
     }
-    if (!differentiator_) {
-      write_row(PlatformMotion::at_rest(row.pose), row, {});
-      continue;
-    }
-    if (const SampleError error = differentiator_->push(row.time_s, row.pose);
-        error != SampleError::kNone) {
-      input_error = fmt::format("line {}: {}", row.line, describe(error));
+    if (auto pushed = engine_->push(sample.time_s, sample.pose, sample.exact, handler); !pushed) {
+      input_error = fmt::format("line {}: {}", row.line, pushed.message());
       break;
     }
-    drain();
+    ++engine_rows;
   }
-  if (differentiator_) {
-    // The rows so far are written even when the input stops with an error.
-    if (differentiator_->finish() == SampleError::kTooFewSamples && input_error.empty()) {
-      input_error = fmt::format(
-          "{} rows: rates and accelerations need 3 or more (or the "
-          "columns WX..WZ, VX..VZ, WDX..WDZ, AX..AZ)",
-          differentiator_->sample_count());
-    }
-    drain();
+  // The rows so far are written even when the input stops with an error.
+  if (auto finished = engine_->finish(handler); !finished && input_error.empty()) {
+    input_error = finished.message();
   }
   if (writer_) {
     writer_->finish();
   } else {
-    summary_.write(stdout, format_);
+    engine_->summary().write(stdout, format_);
   }
   if (auto written = io::finish_output(stdout); !written) {
     return usage_error(kCommand, written.message());
@@ -413,27 +311,29 @@ int TrajectoryRun::run() {
     return usage_error(kCommand,
                        fmt::format("input {}: {} ({} rows written before it)",
                                    arguments_.input == "-" ? "standard input" : arguments_.input,
-                                   input_error, rows_));
+                                   input_error, engine_->rows()));
   }
-  int exit_status = failed_rows_ + outside_rows_ > 0 ? kExitSomeRowsFailed : kExitOk;
-  if (writer_ && ::isatty(STDERR_FILENO) == 1 && rows_ > 0) {
-    summary_.write(stderr, io::OutputFormat::kText);
+  const long long rows = engine_->rows();
+  const long long bad_rows = engine_->failed_rows() + engine_->outside_rows();
+  int exit_status = bad_rows > 0 ? kExitSomeRowsFailed : kExitOk;
+  if (writer_ && ::isatty(STDERR_FILENO) == 1 && rows > 0) {
+    engine_->summary().write(stderr, io::OutputFormat::kText);
   }
   if (plot_format_) {
     const std::string title =
-        fmt::format("tmbs trajectory: {} rows from {} s to {} s, {} outside the limits", rows_,
-                    summary_.first_time(), summary_.last_time(), failed_rows_ + outside_rows_);
+        fmt::format("tmbs trajectory: {} rows from {} s to {} s, {} outside the limits", rows,
+                    engine_->summary().first_time(), engine_->summary().last_time(), bad_rows);
     if (std::string error = plot_.render(arguments_.plot, limits_, title); !error.empty()) {
       fmt::print(stderr, "tmbs trajectory: no plot written to {}: {}; the table was written\n",
                  arguments_.plot, error);
       exit_status = kExitSomeRowsFailed;
     }
   }
-  if (failed_rows_ + outside_rows_ > 0) {
+  if (bad_rows > 0) {
     fmt::print(stderr,
                "tmbs trajectory: {} of {} rows outside the limits or without forces (the first "
                "on line {}); see the status column\n",
-               failed_rows_ + outside_rows_, rows_, first_bad_line_);
+               bad_rows, rows, first_bad_line_);
   }
   return exit_status;
 }

@@ -38,6 +38,8 @@ std::string limit_text(const LimitHit& hit) {
   return bound_name(hit.bound);
 }
 
+}  // namespace
+
 std::vector<Column> sheet_columns() {
   return {{"dof", ""},
           {"unit", ""},
@@ -56,11 +58,7 @@ std::vector<Column> sheet_columns() {
           {"status", ""}};
 }
 
-}  // namespace
-
-/// The rows of the table (CSV and JSON): one per degree of freedom, then the payload.
-void write_sheet_table(const Sheet& sheet, io::OutputFormat format) {
-  io::TableWriter writer(stdout, format, sheet_columns());
+void sheet_rows(const Sheet& sheet, const RowSink& sink) {
   std::vector<std::string> texts;  // the limit texts, alive until each row is written
   for (int k = 0; k < 6; ++k) {
     const auto index = static_cast<std::size_t>(k);
@@ -103,17 +101,22 @@ void write_sheet_table(const Sheet& sheet, io::OutputFormat format) {
     }
     const bool singular = sheet.wrench && sheet.wrench->status != Status::kOk;
     cells.emplace_back(std::string_view(singular ? "singular wrench map" : "ok"));
-    writer.write_row(cells);
+    sink(cells);
   }
   if (sheet.wrench) {
     const std::string limit = limit_text(sheet.wrench->payload_limit);
     const bool ok = sheet.wrench->status == Status::kOk;
-    writer.write_row({std::string_view("payload"), std::string_view("lb"), kNaN, kNaN,
-                      std::string_view(""), std::string_view(""), kNaN, std::string_view(""),
-                      std::string_view(""), kNaN, sheet.wrench->payload_lb, std::string_view("lb"),
-                      std::string_view(""), std::string_view(limit),
-                      std::string_view(ok ? "ok" : "singular wrench map")});
+    sink({std::string_view("payload"), std::string_view("lb"), kNaN, kNaN, std::string_view(""),
+          std::string_view(""), kNaN, std::string_view(""), std::string_view(""), kNaN,
+          sheet.wrench->payload_lb, std::string_view("lb"), std::string_view(""),
+          std::string_view(limit), std::string_view(ok ? "ok" : "singular wrench map")});
   }
+}
+
+/// The rows of the table (CSV and JSON): one per degree of freedom, then the payload.
+void write_sheet_table(const Sheet& sheet, io::OutputFormat format) {
+  io::TableWriter writer(stdout, format, sheet_columns());
+  sheet_rows(sheet, [&writer](const std::vector<Cell>& cells) { writer.write_row(cells); });
   writer.finish();
 }
 

@@ -50,6 +50,8 @@ std::array<const char*, 3> plane_axis_names(SlicePlane plane) {
   return {"X", "Y", "Z"};
 }
 
+}  // namespace
+
 std::vector<Column> slice_columns() {
   return {{"plane", ""},           {"level", "in", 3},      {"size", "", 3},
           {"size_error", "", 3},   {"size_unit", ""},       {"min_cond_S", "", 4},
@@ -57,27 +59,30 @@ std::vector<Column> slice_columns() {
           {"samples", ""},         {"status", ""}};
 }
 
-}  // namespace
+void slice_rows(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
+                const RowSink& sink) {
+  for (const TracedSlice& traced : slices) {
+    const bool ok = traced.slice.status == Status::kOk;
+    sink({std::string_view(plane_name(traced.slice.plane)), traced.level,
+          ok ? traced.slice.area : kNaN, ok ? traced.slice.area_error : kNaN,
+          std::string_view("in^2"), traced.grid.min_condition, traced.grid.min_condition_at.x(),
+          traced.grid.min_condition_at.y(), traced.grid.min_condition_at.z(),
+          static_cast<long long>(traced.grid.inside_nodes),
+          std::string_view(ok ? "ok" : "centre outside the workspace")});
+  }
+  const bool ok = volume.status == Status::kOk;
+  sink({std::string_view("volume"), kNaN, volume.volume, volume.volume_error,
+        std::string_view("in^3"), volume.min_condition, volume.min_condition_at.x(),
+        volume.min_condition_at.y(), volume.min_condition_at.z(),
+        static_cast<long long>(volume.rays),
+        ok ? std::string_view("ok") : describe(volume.status)});
+}
 
 void write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
                        io::OutputFormat format) {
   io::TableWriter writer(stdout, format, slice_columns());
-  for (const TracedSlice& traced : slices) {
-    const bool ok = traced.slice.status == Status::kOk;
-    writer.write_row({std::string_view(plane_name(traced.slice.plane)), traced.level,
-                      ok ? traced.slice.area : kNaN, ok ? traced.slice.area_error : kNaN,
-                      std::string_view("in^2"), traced.grid.min_condition,
-                      traced.grid.min_condition_at.x(), traced.grid.min_condition_at.y(),
-                      traced.grid.min_condition_at.z(),
-                      static_cast<long long>(traced.grid.inside_nodes),
-                      std::string_view(ok ? "ok" : "centre outside the workspace")});
-  }
-  const bool ok = volume.status == Status::kOk;
-  writer.write_row({std::string_view("volume"), kNaN, volume.volume, volume.volume_error,
-                    std::string_view("in^3"), volume.min_condition, volume.min_condition_at.x(),
-                    volume.min_condition_at.y(), volume.min_condition_at.z(),
-                    static_cast<long long>(volume.rays),
-                    ok ? std::string_view("ok") : describe(volume.status)});
+  slice_rows(slices, volume,
+             [&writer](const std::vector<Cell>& cells) { writer.write_row(cells); });
   writer.finish();
 }
 

@@ -58,71 +58,27 @@ std::string render_bode(const sim::SweepResult& result, const std::string& outpu
   return drawn ? std::string() : drawn.message();
 }
 
-/// "DOF,NUMBER[,NUMBER]": the dof's index and the numbers, or what is wrong.
-std::vector<io::Column> servo_columns() {
-  std::vector<io::Column> columns = simulate_columns(false);
-  for (int i = 1; i <= 6; ++i) {
-    columns.push_back({fmt::format("CMD_L{}", i), "in", 6});
-  }
-  for (int i = 1; i <= 6; ++i) {
-    // ERR, not E: simulate's E0..E3 are the Euler parameters.
-    columns.push_back({fmt::format("ERR{}", i), "in", 8, true});
-  }
-  for (int i = 1; i <= 6; ++i) {
-    columns.push_back({fmt::format("Q{}", i), "lb", 3});
-  }
-  return columns;
-}
-
 int run_sweep(const CommandContext& context, const ServoArguments& arguments,
               sim::ServoOptions& options, io::OutputFormat format,
               std::optional<PlotFormat> plot_format) {
-  sim::SweepOptions sweep;
-  Result<int> dof = parse_dof_values(arguments.sweep, "--sweep", std::span<double>());
-  if (!dof) {
-    return usage_error("servo", dof.message());
+  const Result<sim::SweepOptions> sweep = sweep_options(arguments);
+  if (!sweep) {
+    return usage_error("servo", sweep.message());
   }
-  sweep.dof = *dof;
-  sweep.from_hz = arguments.from_hz;
-  sweep.to_hz = arguments.to_hz;
-  sweep.points = arguments.points;
-  sweep.amplitude = arguments.amplitude;
-  if (auto error = sim::validate_sweep(sweep); !error.empty()) {
-    return usage_error("servo", error);
-  }
-  const sim::SweepResult result = sim::sweep(context.platform, options, sweep);
+  const sim::SweepResult result = sim::sweep(context.platform, options, *sweep);
   if (result.status == Status::kInvalidArgument || result.points.empty()) {
     tmbs::io::message("tmbs servo: no sweep: the closed loop is not stable at neutral ({})",
                       describe(result.status));
     return kExitSomeRowsFailed;
   }
-  std::vector<io::Column> columns = {
-      {"frequency", "Hz", 4}, {"gain", "dB", 4}, {"phase", "deg", 3}};
-  for (int j = 0; j < 6; ++j) {
-    if (j != sweep.dof) {
-      columns.push_back(
-          {fmt::format("to_{}", sim::kDofNames[static_cast<std::size_t>(j)]), "dB", 2});
-    }
-  }
-  columns.push_back({"status", "", 0});
+  const std::vector<io::Column> columns = sweep_columns(sweep->dof);
   int status = kExitOk;
   {
     io::TableWriter writer(stdout, format, columns);
     std::vector<io::Cell> cells;
     for (const sim::SweepPoint& point : result.points) {
-      cells.clear();
-      const bool ok = point.status == Status::kOk;
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      cells.emplace_back(point.frequency_hz);
-      cells.emplace_back(ok ? point.gain_db : nan);
-      cells.emplace_back(ok ? point.phase_deg : nan);
-      for (int j = 0; j < 6; ++j) {
-        if (j != sweep.dof) {
-          cells.emplace_back(ok ? point.response_db[static_cast<std::size_t>(j)] : nan);
-        }
-      }
-      cells.emplace_back(ok ? std::string_view("ok") : describe(point.status));
-      if (!ok) {
+      sweep_cells(point, sweep->dof, cells);
+      if (point.status != Status::kOk) {
         status = kExitSomeRowsFailed;
       }
       writer.write_row(cells);
@@ -133,12 +89,9 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
                                               std::strerror(writer.error_number())));
     }
   }
-  const std::string bandwidth =
-      std::isnan(result.bandwidth_hz)
-          ? fmt::format("no -3 dB crossing between {} and {} Hz", sweep.from_hz, sweep.to_hz)
-          : fmt::format("-3 dB bandwidth {:.4g} Hz", result.bandwidth_hz);
+  const std::string bandwidth = describe_bandwidth(result, *sweep);
   tmbs::io::message("tmbs servo: {} ({})", bandwidth,
-                    sim::kDofNames[static_cast<std::size_t>(sweep.dof)]);
+                    sim::kDofNames[static_cast<std::size_t>(sweep->dof)]);
   if (format == io::OutputFormat::kText) {
     fmt::print("{}\n", bandwidth);
   }
@@ -194,27 +147,14 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   {
     io::TableWriter writer(stdout, *format, columns);
     std::vector<io::Cell> cells;
-    std::vector<io::Cell> simulate_part;
-    const std::size_t simulate_count = simulate_columns(false).size();
     sim::Sample sample;
     result = sim::run_servo(context.platform, options, [&](const sim::ServoSample& s) {
-      sample.time_s = s.time_s;
-      sample.state = s.state;
-      sample.report = s.report;
-      simulate_cells(sample, false, simulate_part);
-      cells.assign(simulate_part.begin(),
-                   simulate_part.begin() + static_cast<std::ptrdiff_t>(simulate_count));
-      for (int i = 0; i < 6; ++i) {
-        cells.emplace_back(s.command.length(i));
-      }
-      for (int i = 0; i < 6; ++i) {
-        cells.emplace_back(s.loop.error(i));
-      }
-      for (int i = 0; i < 6; ++i) {
-        cells.emplace_back(s.loop.force_lb(i));
-      }
+      servo_cells(s, cells);
       writer.write_row(cells);
       if (plot_format) {
+        sample.time_s = s.time_s;
+        sample.state = s.state;
+        sample.report = s.report;
         plot_data.add(sample);
       }
     });

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <numbers>
 #include <span>
 #include <string>
 #include <vector>
@@ -20,6 +19,7 @@
 #include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/cli/run_limits.hpp"
+#include "tmbs/cli/simulate_options.hpp"
 #include "tmbs/dynamics.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
@@ -29,94 +29,6 @@
 
 namespace tmbs::cli {
 namespace {
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
-struct SimulateArguments {
-  std::string forces;
-  std::string pose;
-  std::string rates;
-  std::string stroke;
-  std::string integrator = "dopri5";
-  std::string format = "auto";
-  std::string plot;
-  double end_time_s = 5.0;
-  double interval_s = 0.05;
-  double rtol = 1e-10;
-  double atol = 1e-10;
-  double step_s = 1e-3;
-  double max_euy_deg = 89.9;
-  bool no_gyroscopic = false;
-  bool with_d = false;
-  bool force = false;
-};
-
-/// The forces, initial state, integrator ... of the arguments, or what is wrong with them.
-Result<void> simulation_options(const SimulateArguments& arguments, Platform& config,
-                                sim::SimulationOptions& options) {
-  if (!arguments.forces.empty()) {
-    if (auto parsed = io::parse_values(arguments.forces, "--forces",
-                                       std::span<double>(options.force_lb.data(), 6));
-        !parsed) {
-      return parsed.error();
-    }
-  }
-  if (!arguments.pose.empty()) {
-    Vector6d pose;
-    if (auto parsed = io::parse_values(arguments.pose, "--pose", std::span<double>(pose.data(), 6));
-        !parsed) {
-      return parsed.error();
-    }
-    options.initial.pose = Pose::from_vector(pose);
-  }
-  if (!arguments.rates.empty()) {
-    Vector6d rates;
-    if (auto parsed =
-            io::parse_values(arguments.rates, "--rates", std::span<double>(rates.data(), 6));
-        !parsed) {
-      return parsed.error();
-    }
-    options.initial.w_BP_P = rates.head<3>();
-    options.initial.v_BPo_B = rates.tail<3>();
-  }
-  if (!arguments.stroke.empty()) {
-    double limits[2];
-    if (auto parsed = io::parse_values(arguments.stroke, "--stroke", std::span<double>(limits, 2));
-        !parsed) {
-      return parsed.error();
-    }
-    if (!(limits[0] > 0.0 && limits[0] < limits[1])) {
-      return Error{
-          fmt::format("--stroke MIN,MAX needs 0 < MIN < MAX (got {},{})", limits[0], limits[1])};
-    }
-    config.geometry.stroke = StrokeLimits{limits[0], limits[1]};
-  }
-  if (arguments.integrator == "dopri5") {
-    options.integrator = sim::Integrator::kDormandPrince;
-  } else if (arguments.integrator == "rk4") {
-    options.integrator = sim::Integrator::kRungeKutta4;
-  } else {
-    return Error{
-        fmt::format("--integrator must be dopri5 or rk4 (got \"{}\")", arguments.integrator)};
-  }
-  options.end_time_s = arguments.end_time_s;
-  options.communication_interval_s = arguments.interval_s;
-  options.relative_tolerance = arguments.rtol;
-  options.absolute_tolerance = arguments.atol;
-  options.rk4_max_step_s = arguments.step_s;
-  if (!std::isfinite(arguments.max_euy_deg) || !(arguments.max_euy_deg > 0.0) ||
-      !(arguments.max_euy_deg < 90.0)) {
-    return Error{fmt::format("--max-euy must lie strictly between 0 and 90 deg (got {})",
-                             arguments.max_euy_deg)};
-  }
-  options.limits.max_abs_euler_y_rad = arguments.max_euy_deg * kRadPerDeg;
-  options.model.gyroscopic = !arguments.no_gyroscopic;
-  options.with_decoupling = arguments.with_d;
-  if (auto error = sim::validate(config, options); !error.empty()) {
-    return Error{error};
-  }
-  return success();
-}
 
 int run_simulate(const CommandContext& context, const SimulateArguments& arguments) {
   const Result<io::OutputFormat> format = choose_format(arguments.format);

@@ -11,6 +11,7 @@
 
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
+#include "tmbs/cli/trajectory_engine.hpp"
 #include "tmbs/cli/trajectory_run.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/limits.hpp"
@@ -19,33 +20,6 @@ namespace tmbs::cli {
 namespace {
 
 constexpr std::string_view kCommand = "trajectory";
-
-/// The limits of the platform (configuration) with those of the options over them.
-Result<ActuatorLimits> limits_of(const TrajectoryArguments& arguments, const Platform& platform) {
-  ActuatorLimits options;
-  if (!arguments.stroke.empty()) {
-    std::array<double, 2> stroke{};
-    if (auto parsed = io::parse_values(arguments.stroke, "--stroke", stroke); !parsed) {
-      return parsed.error();
-    }
-    options.min_length = stroke[0];
-    options.max_length = stroke[1];
-  }
-  if (!arguments.force.empty()) {
-    std::array<double, 2> force{};
-    if (auto parsed = io::parse_values(arguments.force, "--force", force); !parsed) {
-      return parsed.error();
-    }
-    options.min_force = force[0];
-    options.max_force = force[1];
-  }
-  options.max_speed = arguments.max_speed;
-  options.max_acceleration = arguments.max_acceleration;
-  if (const LimitsError error = validate_limits(options); error != LimitsError::kNone) {
-    return Error{fmt::format("the limits of the options: {}", describe(error))};
-  }
-  return merge_limits(platform.limits, options);
-}
 
 }  // namespace
 
@@ -98,12 +72,9 @@ void add_trajectory_command(CLI::App& app, CommandContext& context) {
       if (!format) {
         return usage_error(kCommand, format.message());
       }
-      const Result<ActuatorLimits> limits = limits_of(*arguments, ctx.platform);
+      const Result<ActuatorLimits> limits = trajectory_limits(*arguments, ctx.platform);
       if (!limits) {
         return usage_error(kCommand, limits.message());
-      }
-      if (const LimitsError error = validate_limits(*limits); error != LimitsError::kNone) {
-        return usage_error(kCommand, fmt::format("the limits: {}", describe(error)));
       }
       return run_trajectory(*arguments, ctx.platform, *limits, *format);
     };

@@ -32,20 +32,6 @@ namespace {
 
 using io::Cell;
 
-struct WorkspaceOptions {
-  std::string pose;
-  std::string stroke;
-  std::string force;
-  std::optional<double> max_speed;
-  bool slices = false;
-  std::string levels;
-  int rays = 256;
-  int grid = 41;
-  int cells = 32;
-  std::string plot;
-  std::string format = "auto";
-};
-
 Result<std::array<double, 2>> parse_pair(const std::string& text, std::string_view option) {
   std::array<double, 2> values{};
   if (auto parsed = io::parse_values(text, option, std::span<double>(values)); !parsed) {
@@ -54,10 +40,8 @@ Result<std::array<double, 2>> parse_pair(const std::string& text, std::string_vi
   return values;
 }
 
-Result<WorkspaceLimits> resolve_limits(const CommandContext& context,
-                                       const WorkspaceOptions& options) {
+Result<WorkspaceLimits> resolve_limits(const Platform& platform, const WorkspaceOptions& options) {
   WorkspaceLimits limits;
-  const Platform& platform = context.platform;
   limits.stroke = platform.geometry.stroke;  // [geometry.stroke], or [limits]' two lengths
   // The configuration's [limits] first; each option below replaces its limit.
   const ActuatorLimits& configured = platform.limits;
@@ -114,67 +98,61 @@ Result<WorkspaceLimits> resolve_limits(const CommandContext& context,
   return limits;
 }
 
-int run_workspace(const CommandContext& context, const WorkspaceOptions& options) {
-  const Result<io::OutputFormat> format = choose_format(options.format);
-  if (!format) {
-    return usage_error("workspace", format.message());
-  }
-  const auto limits = resolve_limits(context, options);
+}  // namespace
+
+Result<WorkspaceReport> compute_workspace(const Platform& platform,
+                                          const WorkspaceOptions& options) {
+  const auto limits = resolve_limits(platform, options);
   if (!limits) {
-    return usage_error("workspace", limits.message());
+    return limits.error();
   }
-  Sheet sheet;
+  WorkspaceReport report;
+  Sheet& sheet = report.sheet;
   sheet.limits = *limits;
   if (!options.pose.empty()) {
     auto parsed = io::parse_vector6(options.pose, "--pose");
     if (!parsed) {
-      return usage_error("workspace", parsed.message());
+      return Error{parsed.message()};
     }
     sheet.pose = Pose::from_vector(*parsed);
   } else {
     sheet.pose = Pose::neutral();
   }
-  const Geometry& geometry = context.platform.geometry;
-  const MassProperties& mass = context.platform.mass;
+  const Geometry& geometry = platform.geometry;
+  const MassProperties& mass = platform.mass;
   if (!(geometry.hgt + sheet.pose.offset.z() > 0.0)) {
-    return usage_error("workspace", "the pose puts the platform origin at or below the base plane");
+    return Error{"the pose puts the platform origin at or below the base plane"};
   }
   if (options.slices && !sheet.limits.stroke) {
-    return usage_error("workspace", "--slices needs stroke limits (--stroke MIN,MAX)");
+    return Error{"--slices needs stroke limits (--stroke MIN,MAX)"};
   }
   if (!options.plot.empty() && !options.slices) {
-    return usage_error("workspace", "--plot draws the slices: give --slices too");
+    return Error{"--plot draws the slices: give --slices too"};
   }
-  std::optional<PictureFormat> plot_format;
   if (!options.plot.empty()) {
-    plot_format = picture_format_of(options.plot);
-    if (plot_format != PictureFormat::kPng && plot_format != PictureFormat::kSvg) {
-      return usage_error(
-          "workspace", fmt::format("--plot needs a .png or .svg file (got \"{}\")", options.plot));
+    report.plot_format = picture_format_of(options.plot);
+    if (report.plot_format != PictureFormat::kPng && report.plot_format != PictureFormat::kSvg) {
+      return Error{fmt::format("--plot needs a .png or .svg file (got \"{}\")", options.plot)};
     }
   }
   if (options.rays < 8 || options.rays > 100000 || options.rays % 2 != 0) {
-    return usage_error("workspace",
-                       fmt::format("--rays must be even, 8..100000 (got {})", options.rays));
+    return Error{fmt::format("--rays must be even, 8..100000 (got {})", options.rays)};
   }
   if (options.grid < 2 || options.grid > 1000) {
-    return usage_error("workspace", fmt::format("--grid must be 2..1000 (got {})", options.grid));
+    return Error{fmt::format("--grid must be 2..1000 (got {})", options.grid)};
   }
   if (options.cells < 4 || options.cells > 256 || options.cells % 2 != 0) {
-    return usage_error("workspace",
-                       fmt::format("--cells must be even, 4..256 (got {})", options.cells));
+    return Error{fmt::format("--cells must be even, 4..256 (got {})", options.cells)};
   }
   if (sheet.limits.stroke) {
     sheet.excursion = excursions(geometry, *sheet.limits.stroke, sheet.pose);
     if (sheet.excursion->status == Status::kOutsideStroke) {
-      return usage_error("workspace", fmt::format("the pose is outside the stroke {} .. {} in",
-                                                  sheet.limits.stroke->min_length,
-                                                  sheet.limits.stroke->max_length));
+      return Error{fmt::format("the pose is outside the stroke {} .. {} in",
+                               sheet.limits.stroke->min_length, sheet.limits.stroke->max_length)};
     }
     if (sheet.excursion->status != Status::kOk) {
-      tmbs::io::message("tmbs workspace: the excursions failed: {}",
-                        describe(sheet.excursion->status));
-      return kExitSomeRowsFailed;
+      report.failure = fmt::format("the excursions failed: {}", describe(sheet.excursion->status));
+      return report;
     }
   }
   if (sheet.limits.max_speed) {
@@ -185,11 +163,8 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
     sheet.wrench =
         pure_wrenches(geometry, sheet.pose, *sheet.limits.force, mass.mass_dynamics, mass.gravity);
   }
-  const bool wrench_failed = sheet.wrench && sheet.wrench->status != Status::kOk;
-
   // The slices: X-Y at several heights, X-Z and Y-Z through the pose, and the volume.
-  std::vector<TracedSlice> slices;
-  WorkspaceVolume volume;
+  std::vector<TracedSlice>& slices = report.slices;
   if (options.slices) {
     std::vector<double> levels;
     if (!options.levels.empty()) {
@@ -198,10 +173,10 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
       const Result<std::size_t> count =
           io::parse_number_list(options.levels, "--levels", std::span<double>(given));
       if (!count) {
-        return usage_error("workspace", count.message());
+        return Error{count.message()};
       }
       if (*count > kMaxLevels) {
-        return usage_error("workspace", fmt::format("--levels: at most {} heights", kMaxLevels));
+        return Error{fmt::format("--levels: at most {} heights", kMaxLevels)};
       }
       levels.assign(given.begin(), given.begin() + static_cast<std::ptrdiff_t>(*count));
     } else {
@@ -229,9 +204,32 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
       traced.grid = slice_grid(geometry, *sheet.limits.stroke, euler, traced.slice, options.grid);
       slices.push_back(std::move(traced));
     }
-    volume = workspace_volume(geometry, *sheet.limits.stroke, euler, offset, options.cells);
+    report.volume = workspace_volume(geometry, *sheet.limits.stroke, euler, offset, options.cells);
   }
 
+  return report;
+}
+
+namespace {
+
+int run_workspace(const CommandContext& context, const WorkspaceOptions& options) {
+  const Result<io::OutputFormat> format = choose_format(options.format);
+  if (!format) {
+    return usage_error("workspace", format.message());
+  }
+  const Result<WorkspaceReport> computed = compute_workspace(context.platform, options);
+  if (!computed) {
+    return usage_error("workspace", computed.message());
+  }
+  if (!computed->failure.empty()) {
+    tmbs::io::message("tmbs workspace: {}", computed->failure);
+    return kExitSomeRowsFailed;
+  }
+  const Sheet& sheet = computed->sheet;
+  const std::vector<TracedSlice>& slices = computed->slices;
+  const WorkspaceVolume& volume = computed->volume;
+  const std::optional<PictureFormat>& plot_format = computed->plot_format;
+  const bool wrench_failed = sheet.wrench && sheet.wrench->status != Status::kOk;
   if (*format == io::OutputFormat::kText) {
     std::string text;
     print_sheet(text, sheet);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ namespace tmbs::cli {
 
 /// The result columns of a row: T, the pose, L, CMD, LD, LDD, Q, P and status.
 std::vector<io::Column> result_columns();
+
+/// The summary's columns: quantity, actuator, unit, min, T_min, ..., share_within.
+std::vector<io::Column> summary_columns();
 
 /// The status of a row: "ok" or its violations, e.g. "L6<min_length; Q2>max_force".
 void describe_violations(const LimitViolations& violations, std::string& status);
@@ -35,6 +39,9 @@ class TrajectorySummary {
 
   /// Writes the table: one row per quantity and actuator, then the row "all".
   void write(std::FILE* out, io::OutputFormat format) const;
+
+  /// The table's rows (summary_columns().size() cells each) to `sink`.
+  void table_rows(const std::function<void(const io::Cell*)>& sink) const;
 
   long long rows() const { return rows_; }
   long long rows_within() const { return rows_within_; }

@@ -3,15 +3,36 @@
 // constant-orientation slices with the volume (src/cli/workspace_slices.cpp), as a table
 // (CSV, JSON), as text for people and as a gnuplot script.
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "tmbs/cli/gnuplot.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/workspace.hpp"
 
 namespace tmbs::cli {
+
+/// The options of `tmbs workspace` as given (on the command line, or by the Python module's
+/// keyword arguments), before validation.
+struct WorkspaceOptions {
+  std::string pose;
+  std::string stroke;
+  std::string force;
+  std::optional<double> max_speed;
+  bool slices = false;
+  std::string levels;
+  int rays = 256;
+  int grid = 41;
+  int cells = 32;
+  std::string plot;
+  std::string format = "auto";
+};
+
+/// A row of a table, for the writer or another consumer (the Python module).
+using RowSink = std::function<void(const std::vector<io::Cell>&)>;
 
 /// The limits in force: each from its option, else from the configuration.
 struct WorkspaceLimits {
@@ -30,8 +51,13 @@ struct Sheet {
   double weight_lb = 0.0;  // the platform's weight, mass_dynamics * gravity [lb]
 };
 
-/// The data sheet's rows (CSV, JSON): one per degree of freedom, then the payload (a failed
-/// write is for io::finish_output to report).
+/// The data sheet's columns: dof, unit, min, max, ..., status.
+std::vector<io::Column> sheet_columns();
+
+/// The data sheet's rows: one per degree of freedom, then the payload (with force limits).
+void sheet_rows(const Sheet& sheet, const RowSink& sink);
+
+/// The data sheet's rows (CSV, JSON) (a failed write is for io::finish_output to report).
 void write_sheet_table(const Sheet& sheet, io::OutputFormat format);
 
 /// The data sheet for people: in, deg, in/s, deg/s, lb, with SI beside.
@@ -44,6 +70,13 @@ struct TracedSlice {
   double level = 0.0;
 };
 
+/// The slices' columns: plane, level, size, ..., status.
+std::vector<io::Column> slice_columns();
+
+/// The slices' rows, then the volume's.
+void slice_rows(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
+                const RowSink& sink);
+
 /// The slices' and the volume's rows (CSV, JSON) (a failed write is for io::finish_output).
 void write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
                        io::OutputFormat format);
@@ -55,5 +88,19 @@ void print_slices(std::string& text, std::span<const TracedSlice> slices,
 /// The contour plots of cond S over each slice with its traced boundary.
 std::string slices_script(std::span<const TracedSlice> slices, PictureFormat format,
                           const std::string& output, const std::string& title);
+
+/// Everything `tmbs workspace` computes for its options.
+struct WorkspaceReport {
+  Sheet sheet;
+  std::vector<TracedSlice> slices;  // with --slices
+  WorkspaceVolume volume;           // with --slices
+  std::optional<PictureFormat> plot_format;
+  std::string failure;  // a computation that failed (exit status 1), else empty
+};
+
+/// Checks the options (the configuration's limits under them) and computes the data sheet and
+/// the slices; what is wrong with the options (exit status 2) as an error.
+Result<WorkspaceReport> compute_workspace(const Platform& platform,
+                                          const WorkspaceOptions& options);
 
 }  // namespace tmbs::cli
