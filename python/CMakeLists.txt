@@ -26,8 +26,9 @@ message(STATUS "tmbs: the Python module is built for ${Python_EXECUTABLE}")
 # NO_EXTRAS: no link-time optimisation (the libraries it links are not LTO objects, so it would
 # only re-optimise the bindings, and GCC warns that it runs its LTRANS jobs serially); the
 # module is stripped as pybind11 otherwise does.
-pybind11_add_module(tmbs_python MODULE NO_EXTRAS src/module.cpp src/arrays.cpp
-                    src/kinematics.cpp src/statics.cpp src/dynamics.cpp)
+pybind11_add_module(tmbs_python MODULE NO_EXTRAS src/module.cpp src/arrays.cpp src/tables.cpp
+                    src/kinematics.cpp src/statics.cpp src/dynamics.cpp src/motion.cpp
+                    src/servo.cpp)
 if(CMAKE_BUILD_TYPE MATCHES "^(Release|MinSizeRel)$")
   pybind11_strip(tmbs_python)
 endif()

@@ -100,3 +100,40 @@ def simulate(*, forces: Optional[ArrayLike6] = None, end_time: float = 5.0,
              stroke: Optional[Tuple[float, float]] = None, d_matrix: bool = False,
              platform: Optional[Platform] = None) -> dict[str, Any]:
     """The report's dynamics run: arrays keyed by the CSV column names, status, stop_time."""
+
+Limits = Union[Tuple[float, float], Sequence[float], str]  # (MIN, MAX), or the option's text
+
+def trajectory(T: Union[npt.NDArray[np.float64], Sequence[float]], poses: ArrayLike6,
+               rates: Optional[ArrayLike6] = None, accelerations: Optional[ArrayLike6] = None,
+               platform: Optional[Platform] = None, *, stroke: Optional[Limits] = None,
+               max_speed: Optional[float] = None, max_acceleration: Optional[float] = None,
+               force: Optional[Limits] = None, smooth: int = 0, from_poses: bool = False,
+               gyroscopic: bool = True) -> dict[str, Any]:
+    """`tmbs trajectory` on arrays: T (N,) [s], poses (N, 6) [rad, in], optional exact rates
+    WX..VZ [rad/s, in/s] and accelerations WDX..AZ [rad/s^2, in/s^2] (N, 6). Arrays keyed by the
+    CSV column names (L, CMD [in], LD [in/s], LDD [in/s^2], Q [lb], P [in lb/s]; status a list)
+    and summary, the dict of --summary."""
+
+def workspace(*, pose: Optional[ArrayLike6] = None, stroke: Optional[Limits] = None,
+              max_speed: Optional[float] = None, force: Optional[Limits] = None,
+              slices: bool = False, levels: Optional[Union[Sequence[float], str]] = None,
+              rays: int = 256, grid: int = 41, cells: int = 32,
+              platform: Optional[Platform] = None) -> dict[str, Any]:
+    """`tmbs workspace`'s data sheet keyed by its CSV column names (dof, min, max [rad or in],
+    speed [rad/s or in/s], force_min, force_max [in lb or lb], ...); with slices=True also
+    slices: the --slices table with boundary, u, v and condition arrays per slice."""
+
+DofCommand = Union[str, Tuple[Any, ...]]  # ("Z", 1.0), ("Y", 2.0, 1.5) or "Z,1"
+
+def servo(*, step: Optional[DofCommand] = None, sine: Optional[DofCommand] = None,
+          command: Optional[Union[str, Tuple[Any, Any], dict[str, Any]]] = None,
+          sweep: Optional[str] = None, control: str = "decoupled",
+          feedforward: Optional[str] = None, integral: bool = False, frequency: float = 5.0,
+          damping: float = 0.7, actuator: str = "ideal", actuator_bandwidth: float = 20.0,
+          force: Optional[Limits] = None, end_time: float = 2.0, interval: float = 0.005,
+          rtol: float = 1e-10, atol: float = 1e-10, from_hz: float = 0.5, to_hz: float = 50.0,
+          points: int = 25, amplitude: float = 0.01, config: Optional[str] = None,
+          platform: Optional[Platform] = None) -> dict[str, Any]:
+    """`tmbs servo`: arrays keyed by the CSV column names (simulate's, CMD_L, ERR [in], Q [lb]),
+    status and stop_time [s]; for a sweep frequency [Hz], gain [dB], phase [deg], to_<dof> [dB],
+    status, bandwidth [Hz] and summary."""

@@ -19,6 +19,8 @@ void bind_platform(py::module_& module);
 void bind_kinematics(py::module_& module);
 void bind_statics(py::module_& module);
 void bind_dynamics(py::module_& module);
+void bind_motion(py::module_& module);
+void bind_servo(py::module_& module);
 
 inline constexpr const char* kLengthsDoc =
     R"(Actuator lengths at poses (report Eq 6-9), as `tmbs lengths`.
@@ -120,5 +122,81 @@ end_time [s] (5), interval [s] (0.05), pose (initial, [rad, in]), rates (initial
 Returns a dict of arrays keyed by the CSV column names of `tmbs simulate --format csv`
 (T, L1.., EUx.., ...; D_STATUS a list of strings), and status: "ok", or the message of
 the stop (the reports before it are returned), with stop_time [s].)";
+
+inline constexpr const char* kTrajectoryDoc =
+    R"(Actuator lengths, rates, accelerations, forces and powers along a motion, each row
+checked against the actuator limits, as `tmbs trajectory` (the inverse problem of the report's
+dynamics, section 5.9).
+
+T: (N,) sample times [s], strictly increasing (not necessarily uniform).
+poses: (N, 6) EUx, EUy, EUz [rad], X, Y, Z [in] at those times.
+rates: optional (N, 6) exact WX, WY, WZ [rad/s, platform frame], VX, VY, VZ [in/s, base
+frame]; accelerations: optional (N, 6) exact WDX, WDY, WDZ [rad/s^2], AX, AY, AZ [in/s^2]
+(the command's optional columns, as tmbs.simulate returns them). What is absent is derived from
+the poses (a polynomial through 5 samples: rates O(h^4), accelerations O(h^3)).
+platform: a tmbs.Platform (default: the report's TMBS); its [limits] apply under the options.
+Keyword arguments as the command's options: stroke (MIN, MAX) [in], max_speed [in/s],
+max_acceleration [in/s^2], force (MIN, MAX) [lb] (each also as the option's text, e.g.
+"130,190"); smooth (N: a cubic fitted to the 2N+1 samples around each row, for measured,
+noisy poses; 0: off); from_poses (derive the rates and accelerations even where given);
+gyroscopic (False: drop w x (I w), Eq 79 instead of Eq 78).
+Returns a dict of arrays keyed by the CSV column names of `tmbs trajectory --format csv`: T,
+EUx..Z, L1..L6, CMD1..CMD6 = L - DNEUTRAL [in], LD1..LD6 [in/s], LDD1..LDD6 [in/s^2], Q1..Q6
+[lb] (Newton-Euler, Eq 77-79, through the wrench map), P1..P6 = Q LD [in lb/s], status (a list:
+"ok", the limits violated, e.g. "L6<min_length; Q2>max_force", or why the row has no forces);
+and summary: the dict of `tmbs trajectory --summary` (quantity, actuator, unit, min, T_min,
+max, T_max, limit_min, limit_max, violating_rows, T_first_violation, share_within; the last row
+"all" is the run). ValueError with the command's message for bad options or input (a time not
+increasing, a pose below the base, a non-finite number, fewer than 3 rows without the exact
+columns).)";
+
+inline constexpr const char* kWorkspaceDoc =
+    R"(The motion base's data sheet at a pose, as `tmbs workspace`: the excursion of each
+degree of freedom within the stroke, the speed the actuator rate limit allows (from S, report
+Eq 35-38), the largest pure forces and torques within the actuator force limits (the wrench
+map, Eq 11-15) and the payload; with slices=True the constant-orientation slices and the volume.
+
+Keyword arguments as the command's options: pose (6,) EUx, EUy, EUz [rad], X, Y, Z [in]
+(default neutral); stroke (MIN, MAX) actuator length [in]; max_speed largest |LD| [in/s];
+force (MIN, MAX) actuator force [lb] (compression negative); slices; levels (Z1, Z2, ...
+heights of the X-Y slices [in], default 5 across the heave excursion); rays per slice (256);
+grid nodes per side of a slice (41); cells per face of the volume's cube (32); platform (a
+tmbs.Platform; its [limits] apply under the options). At least one limit is needed.
+Returns a dict keyed by the CSV column names of `tmbs workspace --format csv`: dof, unit,
+min, max [rad or in], min_limit, max_limit (what stops each, e.g. "L3 max_length"), speed
+[rad/s or in/s], speed_unit, speed_limit, force_min, force_max [lb or in lb], force_unit,
+force_min_limit, force_max_limit, status; one entry per degree of freedom EUx..Z, then
+"payload" [lb] (in force_max) when force limits are given. With slices=True also slices: the
+columns of `tmbs workspace --slices --format csv` (plane, level [in], size, size_error,
+size_unit, min_cond_S, min_cond_X, min_cond_Y, min_cond_Z [in], samples, status; the last row
+is the volume [in^3]) and, per slice, boundary ((rays, 2) traced points in the plane's two
+coordinates [in]), u, v (the grid's coordinates [in]) and condition ((len(v), len(u)) cond S,
+NaN outside). ValueError with the command's message for bad options.)";
+
+inline constexpr const char* kServoDoc =
+    R"(The platform dynamics under six closed actuator loops (the report's comprehensive
+model, section 5.10.1), or its closed-loop frequency response, as `tmbs servo`.
+
+Keyword arguments as the command's options. Command (one of): step (DOF, AMPLITUDE): a step
+at t = 0, DOF one of "EUx", "EUy", "EUz" [rad], "X", "Y", "Z" [in]; sine (DOF, AMPLITUDE,
+FREQUENCY [Hz]); command: a trajectory, (T (N,) [s], poses (N, 6) [rad, in]), a dict with
+T, EUx..Z (what tmbs.simulate, tmbs.trajectory and tmbs.servo return) or the path of a CSV
+file (cubic interpolation); sweep: DOF, the frequency response in that dof, with from_hz
+(0.5), to_hz (50), points (25, log-spaced) and amplitude [rad or in] (0.01). Step and sine
+also take the option's text, "Z,1".
+control: "decoupled" (D of the current pose) or "decentralized"; feedforward: "motion" or
+"weight" (default motion; weight for a sweep); integral (Ki = 0.1 wn^3); frequency: loop
+wn / 2 pi [Hz] (5); damping: zeta (0.7); actuator: "ideal", "lag" or "hydraulic" (needs
+config, a TOML file with the [actuator] table); actuator_bandwidth: lag's corner [Hz] (20);
+force: saturation (MIN, MAX) [lb]; end_time [s] (2); interval: communication interval [s]
+(0.005); rtol, atol (1e-10); config: the configuration file (--config: the platform and its
+[actuator] table) or platform: a tmbs.Platform, not both.
+Returns a dict of arrays keyed by the CSV column names of `tmbs servo --format csv`: those of
+tmbs.simulate, CMD_L1..6 commanded lengths [in], ERR1..ERR6 length errors [in], Q1..Q6 applied
+forces [lb]; status ("ok", or why the run left the model: the reports before it are
+returned) and stop_time [s]. For a sweep: frequency [Hz], gain [dB], phase [deg], to_<dof>
+[dB] for the other five, status (a list), bandwidth (the -3 dB frequency [Hz], NaN if none)
+and summary (the command's line about it). ValueError with the command's message for bad
+options.)";
 
 }  // namespace tmbs::python

@@ -96,4 +96,6 @@ PYBIND11_MODULE(tmbs, module) {
   tmbs::python::bind_kinematics(module);
   tmbs::python::bind_statics(module);
   tmbs::python::bind_dynamics(module);
+  tmbs::python::bind_motion(module);
+  tmbs::python::bind_servo(module);
 }

@@ -429,17 +429,26 @@ def test_help_reads_like_the_command_help():
 
 
 def test_the_readme_example_runs(tmp_path):
-    # The example of README "Python", as written there, run in a scratch folder (it may write
+    # The examples of README "Python", as written there, run in a scratch folder (it may write
     # its plot there).
     with open(os.path.join(SOURCE_DIR, "README.md"), encoding="utf-8") as readme:
         text = readme.read()
     section = text[text.index("\n## Python\n"):]
-    code = section[section.index("```python\n") + len("```python\n"):section.index("\n```\n")]
+    end = section.find("\n## ", 1)
+    section = section if end < 0 else section[:end]
+    blocks = section.split("```python\n")[1:]
+    assert len(blocks) >= 2
     # The module this suite imports, also when PYTHONPATH was given relative to another folder.
     path = os.pathsep.join(filter(None, [os.path.dirname(os.path.abspath(tmbs.__file__)),
                                          os.environ.get("PYTHONPATH")]))
-    completed = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True,
-                               text=True, check=False, env=dict(os.environ, PYTHONPATH=path))
-    assert completed.returncode == 0, completed.stderr
-    assert "largest |pose - forward(lengths(pose))|" in completed.stdout
-    assert "'restarted': 0" in completed.stdout
+    stdout = ""
+    for block in blocks:
+        code = block[:block.index("\n```\n")]
+        completed = subprocess.run([sys.executable, "-c", code], cwd=tmp_path,
+                                   capture_output=True, text=True, check=False,
+                                   env=dict(os.environ, PYTHONPATH=path))
+        assert completed.returncode == 0, completed.stderr
+        stdout += completed.stdout
+    assert "largest |pose - forward(lengths(pose))|" in stdout
+    assert "'restarted': 0" in stdout
+    assert "heave step: Z(1 s) = 1.000000 in, status ok" in stdout

@@ -1,0 +1,240 @@
+// trajectory and workspace in the tmbs Python module: `tmbs trajectory` on arrays of samples
+// and `tmbs workspace`'s data sheet and slices, as dicts keyed by the commands' CSV column
+// names. The options are read and checked, and the rows computed, by the commands' own code
+// (tmbs/cli/trajectory_engine.hpp, tmbs/cli/workspace_report.hpp).
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "tables.hpp"
+#include "tmbs/cli/trajectory_engine.hpp"
+#include "tmbs/cli/workspace_report.hpp"
+
+namespace tmbs::python {
+
+namespace {
+
+constexpr std::array<const char*, 6> kPoseNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
+constexpr std::array<const char*, 6> kRateNames = {"WX", "WY", "WZ", "VX", "VY", "VZ"};
+constexpr std::array<const char*, 6> kAccelerationNames = {"WDX", "WDY", "WDZ", "AX", "AY", "AZ"};
+
+/// An optional (N, 6) argument with N rows.
+std::optional<Rows6> rows_of(const py::object& object, const char* argument, py::ssize_t rows) {
+  if (object.is_none()) {
+    return std::nullopt;
+  }
+  Rows6 given(object, "trajectory", argument);
+  if (given.single() || given.rows() != rows) {
+    throw py::value_error(fmt::format(
+        "tmbs.trajectory: {} must have shape (N, 6) with N = {}, the length of T", argument, rows));
+  }
+  return given;
+}
+
+py::dict trajectory(const py::object& times, const py::object& poses, const py::object& rates,
+                    const py::object& accelerations, const py::object& platform_object,
+                    const py::object& stroke, std::optional<double> max_speed,
+                    std::optional<double> max_acceleration, const py::object& force, int smooth,
+                    bool from_poses, bool gyroscopic) {
+  const auto t = py::array_t<double, py::array::forcecast>::ensure(times);
+  if (!t || t.ndim() != 1) {
+    PyErr_Clear();
+    throw py::value_error("tmbs.trajectory: T must be a 1-D array of sample times [s]");
+  }
+  const py::ssize_t n = t.shape(0);
+  const Rows6 pose_rows(poses, "trajectory", "poses");
+  if (pose_rows.single() || pose_rows.rows() != n) {
+    throw py::value_error(fmt::format(
+        "tmbs.trajectory: poses must have shape (N, 6) with N = {}, the length of T", n));
+  }
+  const std::optional<Rows6> rate_rows = rows_of(rates, "rates", n);
+  const std::optional<Rows6> acceleration_rows = rows_of(accelerations, "accelerations", n);
+
+  cli::TrajectoryArguments arguments;
+  if (!stroke.is_none()) {
+    arguments.stroke = option_text(stroke, "trajectory", "stroke", 2);
+  }
+  if (!force.is_none()) {
+    arguments.force = option_text(force, "trajectory", "force", 2);
+  }
+  arguments.max_speed = max_speed;
+  arguments.max_acceleration = max_acceleration;
+  arguments.smooth = smooth;
+  arguments.from_poses = from_poses;
+  arguments.no_gyroscopic = !gyroscopic;
+  const Platform& platform = platform_or_default(platform_object);
+  const Result<ActuatorLimits> limits = cli::trajectory_limits(arguments, platform);
+  if (!limits) {
+    throw py::value_error("tmbs.trajectory: " + limits.message());
+  }
+  const bool exact_rates = rate_rows.has_value();
+  const bool exact_accelerations = acceleration_rows.has_value();
+  cli::TrajectoryEngine engine(
+      platform, *limits, arguments,
+      {exact_rates, exact_rates, exact_accelerations, exact_accelerations});
+  if (auto checked = engine.check(); !checked) {
+    throw py::value_error("tmbs.trajectory: " + checked.message());
+  }
+
+  TableCollector table(cli::result_columns());
+  TableCollector summary(cli::summary_columns());
+  std::string error;
+  {
+    py::gil_scoped_release release;
+    const auto time = t.unchecked<1>();
+    std::vector<io::Cell> cells(table.columns().size());
+    const cli::TrajectoryRowHandler handler = [&](const cli::TrajectoryRow& row) {
+      cli::result_cells(row, cells.data());
+      table.add(cells);
+    };
+    // As the command reads a number: a non-finite one is an input error.
+    const auto finite = [&](py::ssize_t row, const char* name, double value) {
+      if (std::isfinite(value)) {
+        return true;
+      }
+      error = fmt::format("row {}: {} = {} is not a finite number", row, name, value);
+      return false;
+    };
+    for (py::ssize_t k = 0; k < n && error.empty(); ++k) {
+      const Vector6d pose = pose_rows.row(k);
+      bool ok = finite(k, "T", time(k));
+      for (int j = 0; j < 6 && ok; ++j) {
+        ok = finite(k, kPoseNames[static_cast<std::size_t>(j)], pose(j));
+      }
+      cli::ExactMotion exact;
+      for (const auto& [given, names, first] :
+           {std::tuple{&rate_rows, &kRateNames, 0},
+            std::tuple{&acceleration_rows, &kAccelerationNames, 2}}) {
+        if (!*given || !engine.exact_used()[static_cast<std::size_t>(first)]) {
+          continue;
+        }
+        const Vector6d values = (*given)->row(k);
+        for (int j = 0; j < 6 && ok; ++j) {
+          ok = finite(k, (*names)[static_cast<std::size_t>(j)], values(j));
+        }
+        exact[static_cast<std::size_t>(first)] = values.head<3>();
+        exact[static_cast<std::size_t>(first + 1)] = values.tail<3>();
+      }
+      if (!ok) {
+        break;
+      }
+      if (auto pushed = engine.push(time(k), Pose::from_vector(pose), exact, handler); !pushed) {
+        error = fmt::format("row {}: {}", k, pushed.message());
+      }
+    }
+    if (auto finished = engine.finish(handler); !finished && error.empty()) {
+      error = finished.message();
+    }
+    engine.summary().table_rows([&summary](const io::Cell* row) { summary.add(row); });
+  }
+  if (!error.empty()) {
+    throw py::value_error(
+        fmt::format("tmbs.trajectory: {} ({} rows computed before it)", error, engine.rows()));
+  }
+  py::dict out = table.to_dict();
+  out["summary"] = summary.to_dict();
+  return out;
+}
+
+py::dict workspace(const py::object& pose, const py::object& stroke,
+                   std::optional<double> max_speed, const py::object& force, bool slices,
+                   const py::object& levels, int rays, int grid, int cells,
+                   const py::object& platform_object) {
+  cli::WorkspaceOptions options;
+  if (!pose.is_none()) {
+    options.pose = option_text(pose, "workspace", "pose", 6);
+  }
+  if (!stroke.is_none()) {
+    options.stroke = option_text(stroke, "workspace", "stroke", 2);
+  }
+  options.max_speed = max_speed;
+  if (!force.is_none()) {
+    options.force = option_text(force, "workspace", "force", 2);
+  }
+  options.slices = slices;
+  if (!levels.is_none()) {
+    options.levels = option_text(levels, "workspace", "levels", 0);
+  }
+  options.rays = rays;
+  options.grid = grid;
+  options.cells = cells;
+  const Platform& platform = platform_or_default(platform_object);
+  Result<cli::WorkspaceReport> report = Error{""};
+  TableCollector sheet(cli::sheet_columns());
+  TableCollector slice_table(cli::slice_columns());
+  {
+    py::gil_scoped_release release;
+    report = cli::compute_workspace(platform, options);
+    if (report && report->failure.empty()) {
+      cli::sheet_rows(report->sheet,
+                      [&sheet](const std::vector<io::Cell>& row) { sheet.add(row); });
+      if (slices) {
+        cli::slice_rows(report->slices, report->volume,
+                        [&slice_table](const std::vector<io::Cell>& row) { slice_table.add(row); });
+      }
+    }
+  }
+  if (!report) {
+    throw py::value_error("tmbs.workspace: " + report.message());
+  }
+  if (!report->failure.empty()) {
+    throw std::runtime_error("tmbs.workspace: " + report->failure);
+  }
+  py::dict out = sheet.to_dict();
+  if (slices) {
+    py::dict slice_out = slice_table.to_dict();
+    py::list boundary;
+    py::list u;
+    py::list v;
+    py::list condition;
+    for (const cli::TracedSlice& traced : report->slices) {
+      const auto& points = traced.slice.boundary;
+      py::array_t<double> xy({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+      auto view = xy.mutable_unchecked<2>();
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        view(static_cast<py::ssize_t>(k), 0) = points[k].x();
+        view(static_cast<py::ssize_t>(k), 1) = points[k].y();
+      }
+      boundary.append(xy);
+      u.append(py::array_t<double>(static_cast<py::ssize_t>(traced.grid.u.size()),
+                                   traced.grid.u.data()));
+      v.append(py::array_t<double>(static_cast<py::ssize_t>(traced.grid.v.size()),
+                                   traced.grid.v.data()));
+      py::array_t<double> c({static_cast<py::ssize_t>(traced.grid.v.size()),
+                             static_cast<py::ssize_t>(traced.grid.u.size())});
+      std::copy(traced.grid.condition.begin(), traced.grid.condition.end(), c.mutable_data());
+      condition.append(c);
+    }
+    slice_out["boundary"] = boundary;
+    slice_out["u"] = u;
+    slice_out["v"] = v;
+    slice_out["condition"] = condition;
+    out["slices"] = slice_out;
+  }
+  return out;
+}
+
+}  // namespace
+
+void bind_motion(py::module_& module) {
+  module.def("trajectory", &trajectory, py::arg("T"), py::arg("poses"),
+             py::arg("rates") = py::none(), py::arg("accelerations") = py::none(),
+             py::arg("platform") = py::none(), py::kw_only(), py::arg("stroke") = py::none(),
+             py::arg("max_speed") = py::none(), py::arg("max_acceleration") = py::none(),
+             py::arg("force") = py::none(), py::arg("smooth") = 0, py::arg("from_poses") = false,
+             py::arg("gyroscopic") = true, kTrajectoryDoc);
+  module.def("workspace", &workspace, py::kw_only(), py::arg("pose") = py::none(),
+             py::arg("stroke") = py::none(), py::arg("max_speed") = py::none(),
+             py::arg("force") = py::none(), py::arg("slices") = false,
+             py::arg("levels") = py::none(), py::arg("rays") = 256, py::arg("grid") = 41,
+             py::arg("cells") = 32, py::arg("platform") = py::none(), kWorkspaceDoc);
+}
+
+}  // namespace tmbs::python

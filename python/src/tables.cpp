@@ -1,0 +1,170 @@
+// The tables of the tmbs commands as dicts of NumPy arrays.
+
+#include "tables.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+namespace tmbs::python {
+
+TableCollector::TableCollector(std::vector<io::Column> columns)
+    : columns_(std::move(columns)), data_(columns_.size()) {}
+
+void TableCollector::to_mixed(Data& data) {
+  if (data.kind == Kind::kMixed) {
+    return;
+  }
+  for (const double v : data.numbers) {
+    data.mixed.emplace_back(v);
+  }
+  for (const long long v : data.integers) {
+    data.mixed.emplace_back(v);
+  }
+  for (const bool v : data.flags) {
+    data.mixed.emplace_back(v);
+  }
+  for (std::string& v : data.texts) {
+    data.mixed.emplace_back(std::move(v));
+  }
+  data.numbers.clear();
+  data.integers.clear();
+  data.flags.clear();
+  data.texts.clear();
+  data.kind = Kind::kMixed;
+}
+
+void TableCollector::add(const io::Cell* cells) {
+  for (std::size_t k = 0; k < data_.size(); ++k) {
+    Data& data = data_[k];
+    const io::Cell& cell = cells[k];
+    const Kind kind = std::holds_alternative<double>(cell)      ? Kind::kDouble
+                      : std::holds_alternative<long long>(cell) ? Kind::kInteger
+                      : std::holds_alternative<bool>(cell)      ? Kind::kBool
+                                                                : Kind::kText;
+    if (data.kind == Kind::kNone) {
+      data.kind = kind;
+    } else if (data.kind != kind) {
+      to_mixed(data);
+    }
+    switch (data.kind) {
+      case Kind::kDouble:
+        data.numbers.push_back(std::get<double>(cell));
+        break;
+      case Kind::kInteger:
+        data.integers.push_back(std::get<long long>(cell));
+        break;
+      case Kind::kBool:
+        data.flags.push_back(std::get<bool>(cell));
+        break;
+      case Kind::kText:
+        data.texts.emplace_back(std::get<std::string_view>(cell));
+        break;
+      default:
+        std::visit(
+            [&data](const auto& value) {
+              if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::string_view>) {
+                data.mixed.emplace_back(std::string(value));
+              } else {
+                data.mixed.emplace_back(value);
+              }
+            },
+            cell);
+        break;
+    }
+  }
+  ++rows_;
+}
+
+namespace {
+
+template <typename T, typename Source>
+py::array_t<T> to_array(const Source& values) {
+  py::array_t<T> array(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), array.mutable_data());
+  return array;
+}
+
+}  // namespace
+
+py::dict TableCollector::to_dict() const {
+  py::dict out;
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    const Data& data = data_[k];
+    const py::str name(columns_[k].name);
+    switch (data.kind) {
+      case Kind::kNone:
+      case Kind::kDouble:
+        out[name] = to_array<double>(data.numbers);
+        break;
+      case Kind::kInteger:
+        out[name] = to_array<std::int64_t>(data.integers);
+        break;
+      case Kind::kBool:
+        out[name] = to_array<bool>(data.flags);
+        break;
+      case Kind::kText:
+        out[name] = py::cast(data.texts);
+        break;
+      case Kind::kMixed: {
+        py::list list;
+        for (const Owned& value : data.mixed) {
+          std::visit([&list](const auto& v) { list.append(py::cast(v)); }, value);
+        }
+        out[name] = list;
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+std::string option_text(const py::handle& value, const char* function, const char* argument,
+                        std::size_t count) {
+  if (py::isinstance<py::str>(value)) {
+    return value.cast<std::string>();
+  }
+  const auto numbers = py::array_t<double, py::array::forcecast>::ensure(value);
+  if (!numbers || numbers.ndim() > 1 ||
+      (count > 0 && static_cast<std::size_t>(numbers.size()) != count)) {
+    PyErr_Clear();
+    if (count == 0) {
+      throw py::value_error(
+          fmt::format("tmbs.{}: {} must be numbers (or the option's text)", function, argument));
+    }
+    throw py::value_error(fmt::format("tmbs.{}: {} must be {} number{} (or the option's text)",
+                                      function, argument, count, count == 1 ? "" : "s"));
+  }
+  std::string text;
+  for (py::ssize_t k = 0; k < numbers.size(); ++k) {
+    text += fmt::format("{}{}", k == 0 ? "" : ",", numbers.at(k));
+  }
+  return text;
+}
+
+std::string dof_option_text(const py::handle& value, const char* function, const char* argument) {
+  if (py::isinstance<py::str>(value)) {
+    return value.cast<std::string>();
+  }
+  if (!py::isinstance<py::sequence>(value) || py::len(value) < 1 ||
+      !py::isinstance<py::str>(value[py::int_(0)])) {
+    throw py::value_error(fmt::format(
+        "tmbs.{}: {} must be (DOF, numbers...) with DOF one of \"EUx\", \"EUy\", \"EUz\", \"X\", "
+        "\"Y\", \"Z\" (or the option's text \"DOF,...\")",
+        function, argument));
+  }
+  const auto items = py::reinterpret_borrow<py::sequence>(value);
+  std::string text = items[0].cast<std::string>();
+  for (std::size_t k = 1; k < items.size(); ++k) {
+    try {
+      text += fmt::format(",{}", items[k].cast<double>());
+    } catch (const py::cast_error&) {
+      throw py::value_error(fmt::format("tmbs.{}: {}[{}] must be a number", function, argument, k));
+    }
+  }
+  return text;
+}
+
+}  // namespace tmbs::python

@@ -1,0 +1,414 @@
+"""tmbs.trajectory, tmbs.workspace and tmbs.servo against `tmbs trajectory`, `tmbs workspace`
+and `tmbs servo`: the same numbers, bit for bit (CSV carries shortest round-trip numbers, so
+float() of a field is the exact double), the same statuses and messages, and clear errors for
+wrong arrays and options."""
+
+import concurrent.futures
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import tmbs
+from conftest import EXECUTABLE, POSE, SOURCE_DIR, csv_text, run_cli
+
+RATES = ["WX", "WY", "WZ", "VX", "VY", "VZ"]
+ACCELERATIONS = ["WDX", "WDY", "WDZ", "AX", "AY", "AZ"]
+
+
+def assert_columns_match(got, rows, skip=()):
+    """Every CSV column of `rows` equals got[name]: numbers bit for bit (NaN as NaN), words as
+    strings, true/false as bools."""
+    assert rows, "the command wrote no rows"
+    for name in rows[0]:
+        if name in skip:
+            continue
+        assert name in got, name
+        fields = [row[name] for row in rows]
+        value = got[name]
+        if isinstance(value, list):
+            assert value == fields, name
+        elif value.dtype == np.bool_:
+            assert list(value) == [field == "true" for field in fields], name
+        elif value.dtype == np.int64:
+            assert list(value) == [int(field) for field in fields], name
+        else:
+            assert value.dtype == np.float64 and value.shape == (len(rows),), name
+            np.testing.assert_array_equal(value, [float(field) for field in fields], err_msg=name)
+
+
+def sine_motion(n=201, rate=100.0):
+    """A sinusoidal motion at `rate` Hz: roll 0.1 rad and heave 8 in at 0.5 Hz, sway 3 in."""
+    t = np.arange(n) / rate
+    w = 2 * np.pi * 0.5
+    poses = np.zeros((n, 6))
+    poses[:, 0] = 0.1 * np.sin(w * t)
+    poses[:, 4] = 3 * np.sin(2 * w * t)
+    poses[:, 5] = 8 * np.sin(w * t)
+    return t, poses
+
+
+# --- trajectory -------------------------------------------------------------------------------
+
+TRAJECTORY_OPTIONS = [
+    {"cli": [], "py": {}},
+    {"cli": ["--stroke", "150,170", "--force", "0,16500"], "py": {"stroke": (150, 170),
+                                                                  "force": (0, 16500)}},
+    {"cli": ["--max-speed", "10", "--max-acceleration", "30", "--no-gyroscopic"],
+     "py": {"max_speed": 10, "max_acceleration": 30, "gyroscopic": False}},
+    {"cli": ["--smooth", "3", "--stroke", "130,190"], "py": {"smooth": 3, "stroke": "130,190"}},
+]
+
+
+@pytest.mark.parametrize("options", TRAJECTORY_OPTIONS)
+def test_trajectory_matches_the_command(options):
+    t, poses = sine_motion()
+    rows, status = run_cli(["trajectory", "--input", "-", *options["cli"]],
+                           csv_text(["T", *POSE], np.column_stack([t, poses])))
+    assert status in (0, 1)
+    got = tmbs.trajectory(t, poses, **options["py"])
+    assert_columns_match(got, rows)
+    assert got["L1"].shape == (len(t),) and got["Q6"].dtype == np.float64
+    # The summary as `--summary` writes it.
+    summary, summary_status = run_cli(["trajectory", "--input", "-", "--summary",
+                                       *options["cli"]],
+                                      csv_text(["T", *POSE], np.column_stack([t, poses])))
+    assert summary_status == status
+    assert_columns_match(got["summary"], summary)
+    # Exit status 1 exactly when some row is outside the limits.
+    assert (status == 1) == any(s != "ok" for s in got["status"])
+
+
+def test_trajectory_with_the_exact_columns_of_simulate():
+    # tmbs.simulate's output with its rates and accelerations is valid input, as on the
+    # command line (`tmbs simulate -f csv | tmbs trajectory --input -`).
+    sim = tmbs.simulate(end_time=0.5, interval=0.01)
+    names = ["T", *POSE, *RATES, *ACCELERATIONS]
+    table = np.column_stack([sim[name] for name in names])
+    rows, status = run_cli(["trajectory", "--input", "-", "--force", "-1e6,1e6"],
+                           csv_text(names, table))
+    assert status == 0
+    poses = np.column_stack([sim[name] for name in POSE])
+    rates = np.column_stack([sim[name] for name in RATES])
+    accelerations = np.column_stack([sim[name] for name in ACCELERATIONS])
+    got = tmbs.trajectory(sim["T"], poses, rates, accelerations, force=(-1e6, 1e6))
+    assert_columns_match(got, rows)
+    # The inverse problem gives back simulate's constant forces (1e-6 lb of ~1.6e4: the
+    # round trip is 3e-13 relative, README "tmbs trajectory").
+    np.testing.assert_allclose(got["Q1"], 16735.55, rtol=1e-9)
+    np.testing.assert_allclose(got["Q6"], 14735.55, rtol=1e-9)
+    # Only the rates given: the accelerations are derived, as with only WX..VZ in the file.
+    rows, _ = run_cli(["trajectory", "--input", "-"],
+                      csv_text(["T", *POSE, *RATES], np.column_stack([sim["T"], poses, rates])))
+    assert_columns_match(tmbs.trajectory(sim["T"], poses, rates), rows)
+    # from_poses ignores them.
+    derived = tmbs.trajectory(sim["T"], poses)
+    ignored = tmbs.trajectory(sim["T"], poses, rates, accelerations, from_poses=True)
+    np.testing.assert_array_equal(ignored["Q1"], derived["Q1"])
+
+
+def test_trajectory_layouts_and_dtypes():
+    t, poses = sine_motion(60)
+    reference = tmbs.trajectory(t, poses)
+    wide = np.zeros((len(t), 12))
+    wide[:, ::2] = poses
+    for given_t, given_poses in [(t, np.asfortranarray(poses)), (t, wide[:, ::2]),
+                                 (list(t), poses.tolist()),
+                                 (np.repeat(t, 2)[::2], poses)]:
+        got = tmbs.trajectory(given_t, given_poses)
+        for name in ("L1", "LD3", "LDD6", "Q2", "P5"):
+            np.testing.assert_array_equal(got[name], reference[name], err_msg=name)
+        assert got["status"] == reference["status"]
+
+
+@pytest.mark.parametrize("args, message", [
+    ((np.zeros((3, 2)), np.zeros((3, 6))), "T must be a 1-D array"),
+    ((np.arange(3.0), np.zeros((4, 6))), r"poses must have shape \(N, 6\) with N = 3"),
+    ((np.arange(3.0), np.zeros(6)), r"poses must have shape \(N, 6\)"),
+    ((np.arange(3.0), np.zeros((3, 5))), r"poses must have shape \(N, 6\) or \(6,\)"),
+    ((np.arange(3.0), np.zeros((3, 6)), np.zeros((2, 6))), r"rates must have shape \(N, 6\)"),
+])
+def test_trajectory_wrong_shapes(args, message):
+    with pytest.raises(ValueError, match="tmbs.trajectory: " + message):
+        tmbs.trajectory(*args)
+
+
+def cli_message(args, stdin_text=None):
+    """The message of a failed command (stderr without its 'tmbs <command>: ' prefix)."""
+    completed = subprocess.run([EXECUTABLE, *args], input=stdin_text, capture_output=True,
+                               text=True, check=False)
+    assert completed.returncode == 2, completed.stderr
+    return completed.stderr.strip().split(": ", 1)[1]
+
+
+@pytest.mark.parametrize("cli, py", [
+    (["--stroke", "190,130"], {"stroke": (190, 130)}),
+    (["--force", "5,1"], {"force": (5, 1)}),
+    (["--max-speed", "-1"], {"max_speed": -1}),
+    (["--smooth", "1"], {"smooth": 1}),
+])
+def test_trajectory_bad_options_have_the_commands_message(cli, py):
+    t, poses = sine_motion(20)
+    text = csv_text(["T", *POSE], np.column_stack([t, poses]))
+    expected = cli_message(["trajectory", "--input", "-", *cli], text)
+    with pytest.raises(ValueError) as raised:
+        tmbs.trajectory(t, poses, **py)
+    assert str(raised.value) == "tmbs.trajectory: " + expected
+
+
+def test_trajectory_bad_input_is_refused_with_the_row():
+    t, poses = sine_motion(20)
+    back = t.copy()
+    back[7] = back[6]
+    with pytest.raises(ValueError, match=r"row 7: the time T = .* is not after the previous"):
+        tmbs.trajectory(back, poses)
+    low = poses.copy()
+    low[4, 5] = -500.0
+    with pytest.raises(ValueError, match="row 4: the pose puts the platform origin at or below"):
+        tmbs.trajectory(t, low)
+    bad = poses.copy()
+    bad[2, 1] = np.nan
+    with pytest.raises(ValueError, match="row 2: EUy = nan is not a finite number"):
+        tmbs.trajectory(t, bad)
+    with pytest.raises(ValueError, match="2 rows: rates and accelerations need 3 or more"):
+        tmbs.trajectory(t[:2], poses[:2])
+    # With the exact columns two rows, or one, are enough (no derivatives needed).
+    one = tmbs.trajectory(t[:1], poses[:1], np.zeros((1, 6)), np.zeros((1, 6)))
+    # At rest the forces are hold's (1e-9 relative: the same equilibrium by Newton-Euler
+    # through the wrench map and by the statics, each to round-off of forces ~1.6e4 lb).
+    np.testing.assert_allclose([one[f"Q{i}"][0] for i in range(1, 7)],
+                               tmbs.hold(poses[0])["Q"], rtol=1e-9)
+
+
+# --- workspace --------------------------------------------------------------------------------
+
+WORKSPACE_OPTIONS = [
+    {"cli": ["--stroke", "130,190"], "py": {"stroke": (130, 190)}},
+    {"cli": ["--stroke", "130,190", "--max-speed", "10", "--force", "-50000,50000"],
+     "py": {"stroke": (130, 190), "max_speed": 10, "force": (-50000, 50000)}},
+    {"cli": ["--max-speed", "12.5", "--pose", "0.1,0,0.05,2,-3,10"],
+     "py": {"max_speed": 12.5, "pose": [0.1, 0, 0.05, 2, -3, 10]}},
+    {"cli": ["--force", "-30000,40000", "--pose", "0,0,0,0,0,-10"],
+     "py": {"force": "-30000,40000", "pose": np.array([0, 0, 0, 0, 0, -10.0])}},
+]
+
+
+@pytest.mark.parametrize("options", WORKSPACE_OPTIONS)
+def test_workspace_matches_the_command(options):
+    rows, status = run_cli(["workspace", *options["cli"]])
+    assert status == 0
+    got = tmbs.workspace(**options["py"])
+    assert_columns_match(got, rows)
+    assert got["dof"][:6] == POSE
+    # JSON too (null for NaN).
+    completed = subprocess.run([EXECUTABLE, "workspace", *options["cli"], "--format", "json"],
+                               capture_output=True, text=True, check=True)
+    for k, row in enumerate(json.loads(completed.stdout)):
+        for name, value in row.items():
+            if isinstance(value, float):
+                assert got[name][k] == value, name
+            elif value is None:
+                assert np.isnan(got[name][k]), name
+
+
+def test_workspace_slices_match_the_command():
+    cli = ["--stroke", "130,190", "--slices", "--levels", "-10,0,12", "--rays", "64",
+           "--grid", "9", "--cells", "8"]
+    rows, status = run_cli(["workspace", *cli])
+    assert status == 0
+    got = tmbs.workspace(stroke=(130, 190), slices=True, levels=[-10, 0, 12], rays=64, grid=9,
+                         cells=8)
+    slices = got["slices"]
+    assert_columns_match(slices, rows)
+    assert slices["plane"] == ["XY", "XY", "XY", "XZ", "YZ", "volume"]
+    assert len(slices["boundary"]) == 5 and slices["boundary"][0].shape == (64, 2)
+    assert slices["condition"][0].shape == (9, 9)
+    # The smallest cond S of a slice is the smallest of its grid (NaN outside).
+    for k in range(5):
+        assert np.nanmin(slices["condition"][k]) == slices["min_cond_S"][k]
+    # The sheet comes with the slices.
+    assert_columns_match(got, run_cli(["workspace", "--stroke", "130,190"])[0])
+
+
+@pytest.mark.parametrize("cli, py", [
+    ([], {}),
+    (["--stroke", "190,130"], {"stroke": (190, 130)}),
+    (["--force", "1,2"], {"force": (1, 2)}),
+    (["--stroke", "130,190", "--rays", "7"], {"stroke": (130, 190), "rays": 7}),
+    (["--max-speed", "1", "--slices"], {"max_speed": 1, "slices": True}),
+    (["--stroke", "130,190", "--pose", "0,0,0,0,0,60"], {"stroke": (130, 190),
+                                                        "pose": [0, 0, 0, 0, 0, 60]}),
+])
+def test_workspace_bad_options_have_the_commands_message(cli, py):
+    expected = cli_message(["workspace", *cli])
+    with pytest.raises(ValueError) as raised:
+        tmbs.workspace(**py)
+    assert str(raised.value) == "tmbs.workspace: " + expected
+
+
+def test_workspace_wrong_shapes():
+    with pytest.raises(ValueError, match="tmbs.workspace: pose must be 6 numbers"):
+        tmbs.workspace(stroke=(130, 190), pose=np.zeros(5))
+    with pytest.raises(ValueError, match="tmbs.workspace: stroke must be 2 numbers"):
+        tmbs.workspace(stroke=(130, 150, 190))
+
+
+def test_workspace_reads_the_platforms_limits(tmp_path):
+    config = tmp_path / "limits.toml"
+    with open(os.path.join(SOURCE_DIR, "data", "tmbs.toml"), encoding="utf-8") as source:
+        config.write_text(source.read() + "\n[limits]\nmin_length = 135\nmax_length = 185\n")
+    rows, status = run_cli(["--config", str(config), "workspace"])
+    assert status == 0
+    assert_columns_match(tmbs.workspace(platform=tmbs.Platform.from_toml(str(config))), rows)
+
+
+# --- servo ------------------------------------------------------------------------------------
+
+SERVO_OPTIONS = [
+    {"cli": ["--step", "Z,1"], "py": {"step": ("Z", 1.0)}},
+    {"cli": ["--step", "EUx,0.05", "--control", "decentralized", "--integral"],
+     "py": {"step": "EUx,0.05", "control": "decentralized", "integral": True}},
+    {"cli": ["--sine", "Y,2,1.5", "--actuator", "lag", "--actuator-bandwidth", "15",
+             "--force", "-30000,30000", "--frequency", "4", "--damping", "0.8"],
+     "py": {"sine": ("Y", 2, 1.5), "actuator": "lag", "actuator_bandwidth": 15,
+            "force": (-30000, 30000), "frequency": 4, "damping": 0.8}},
+]
+
+
+@pytest.mark.parametrize("options", SERVO_OPTIONS)
+def test_servo_matches_the_command(options):
+    timing = ["--end-time", "0.3", "--interval", "0.01"]
+    rows, status = run_cli(["servo", *options["cli"], *timing])
+    assert status == 0
+    got = tmbs.servo(**options["py"], end_time=0.3, interval=0.01)
+    assert got["status"] == "ok" and got["stop_time"] == pytest.approx(0.3)
+    assert_columns_match(got, rows)
+    assert got["T"].shape == (31,)
+
+
+def test_servo_columns_hold_what_their_names_say():
+    got = tmbs.servo(step=("Z", 1.0), end_time=1.0, interval=0.01)
+    # The commanded lengths of a 1 in heave step are the lengths of that pose (1e-9 in: the
+    # same Eq 6-9 of lengths ~160 in, by the servo's inverse kinematics and tmbs.lengths).
+    commanded = np.column_stack([got[f"CMD_L{i}"] for i in range(1, 7)])
+    np.testing.assert_allclose(commanded[1:], np.tile(tmbs.lengths([0, 0, 0, 0, 0, 1.0]),
+                                                      (len(commanded) - 1, 1)), atol=1e-9)
+    # ERR = CMD_L - L, and the decoupled loop has settled Z to 1 in by t = 1 s (1e-6 in; its
+    # error decays as e^(-22 t)).
+    for i in range(1, 7):
+        np.testing.assert_allclose(got[f"ERR{i}"], got[f"CMD_L{i}"] - got[f"L{i}"], atol=1e-9)
+    assert abs(got["Z"][-1] - 1.0) < 1e-6
+
+
+def test_servo_command_trajectory_matches_the_file(tmp_path):
+    t, poses = sine_motion(41, rate=20.0)
+    path = tmp_path / "motion.csv"
+    path.write_text(csv_text(["T", *POSE], np.column_stack([t, poses])))
+    timing = ["--end-time", "0.5", "--interval", "0.02"]
+    rows, status = run_cli(["servo", "--command", str(path), *timing])
+    assert status == 0
+    for command in [(t, poses), {"T": t, **{name: poses[:, k] for k, name in enumerate(POSE)}},
+                    str(path)]:
+        got = tmbs.servo(command=command, end_time=0.5, interval=0.02)
+        assert_columns_match(got, rows)
+
+
+def test_servo_hydraulic_from_the_configuration():
+    config = os.path.join(SOURCE_DIR, "data", "hydraulic-example.toml")
+    timing = ["--end-time", "0.05", "--interval", "0.005"]
+    rows, status = run_cli(["--config", config, "servo", "--step", "Z,0.5", "--actuator",
+                            "hydraulic", *timing])
+    assert status in (0, 1)
+    got = tmbs.servo(step=("Z", 0.5), actuator="hydraulic", config=config, end_time=0.05,
+                     interval=0.005)
+    assert_columns_match(got, rows)
+    with pytest.raises(ValueError, match="not both"):
+        tmbs.servo(step=("Z", 0.5), config=config, platform=tmbs.Platform.default())
+
+
+def test_servo_sweep_matches_the_command():
+    cli = ["--sweep", "Z", "--from", "1", "--to", "8", "--points", "3"]
+    completed = subprocess.run([EXECUTABLE, "servo", *cli, "--format", "csv"],
+                               capture_output=True, text=True, check=False)
+    assert completed.returncode == 0
+    rows, _ = run_cli(["servo", *cli])
+    got = tmbs.servo(sweep="Z", from_hz=1, to_hz=8, points=3)
+    assert_columns_match(got, rows)
+    assert got["summary"] in completed.stderr
+    assert np.isnan(got["bandwidth"]) or 1 <= got["bandwidth"] <= 8
+
+
+@pytest.mark.parametrize("cli, py", [
+    (["--step", "Q,1"], {"step": ("Q", 1)}),
+    (["--step", "Z,1", "--sine", "Z,1,1"], {"step": ("Z", 1), "sine": ("Z", 1, 1)}),
+    (["--control", "ideal"], {"control": "ideal"}),
+    (["--actuator", "hydraulic"], {"actuator": "hydraulic"}),
+    (["--force", "5,1"], {"force": (5, 1)}),
+    (["--sweep", "Z", "--from", "10", "--to", "1"], {"sweep": "Z", "from_hz": 10, "to_hz": 1}),
+    (["--interval", "0"], {"interval": 0}),
+])
+def test_servo_bad_options_have_the_commands_message(cli, py):
+    expected = cli_message(["servo", *cli])
+    with pytest.raises(ValueError) as raised:
+        tmbs.servo(**py)
+    assert str(raised.value) == "tmbs.servo: " + expected
+
+
+def test_servo_wrong_command_shapes():
+    with pytest.raises(ValueError, match=r"command's poses must have shape \(N, 6\) for the 3"):
+        tmbs.servo(command=(np.arange(3.0), np.zeros((4, 6))))
+    with pytest.raises(ValueError, match="command has no column EUz"):
+        tmbs.servo(command={"T": [0.0], "EUx": [0.0], "EUy": [0.0]})
+    with pytest.raises(ValueError, match="step must be"):
+        tmbs.servo(step=(1.0, 2.0))
+
+
+# --- simulate through the command's option code ------------------------------------------------
+
+@pytest.mark.parametrize("cli, py", [
+    (["--integrator", "euler"], {"integrator": "euler"}),
+    (["--max-euy", "95"], {"max_euy": 95}),
+    (["--stroke", "190,130"], {"stroke": (190, 130)}),
+    (["--interval", "-1"], {"interval": -1}),
+])
+def test_simulate_bad_options_have_the_commands_message(cli, py):
+    expected = cli_message(["simulate", *cli])
+    with pytest.raises(ValueError) as raised:
+        tmbs.simulate(**py)
+    assert str(raised.value) == "tmbs.simulate: " + expected
+
+
+def test_simulate_options_match_the_command():
+    cli = ["--end-time", "0.2", "--interval", "0.02", "-q", "16000,16100,16200,16300,16400,14000",
+           "--pose", "0.01,0,0,0,0,1", "--rates", "0,0.1,0,1,0,0", "--integrator", "rk4"]
+    rows, status = run_cli(["simulate", *cli])
+    assert status == 0
+    got = tmbs.simulate(end_time=0.2, interval=0.02,
+                        forces=[16000, 16100, 16200, 16300, 16400, 14000],
+                        pose=[0.01, 0, 0, 0, 0, 1], rates=[0, 0.1, 0, 1, 0, 0], integrator="rk4")
+    assert_columns_match(got, rows)
+
+
+# --- threads ----------------------------------------------------------------------------------
+
+def test_the_new_functions_give_the_same_results_from_threads():
+    t, poses = sine_motion(200)
+
+    def work(_):
+        return (tmbs.trajectory(t, poses, force=(0, 17000))["Q3"],
+                tmbs.workspace(stroke=(130, 190), max_speed=10)["max"],
+                tmbs.servo(step=("Z", 1), end_time=0.1, interval=0.01)["ERR2"])
+
+    expected = work(None)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
+        for got in pool.map(work, range(12)):
+            for a, b in zip(got, expected):
+                np.testing.assert_array_equal(a, b)
+
+
+def test_docstrings_read_like_the_command_help():
+    assert "tmbs trajectory" in tmbs.trajectory.__doc__ and "[in/s^2]" in tmbs.trajectory.__doc__
+    assert "tmbs workspace" in tmbs.workspace.__doc__ and "[lb]" in tmbs.workspace.__doc__
+    assert "tmbs servo" in tmbs.servo.__doc__ and "[Hz]" in tmbs.servo.__doc__
