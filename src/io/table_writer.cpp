@@ -22,6 +22,21 @@ std::string column_title(const Column& column) {
   return column.unit.empty() ? column.name : column.name + " [" + column.unit + "]";
 }
 
+/// The width of text on a terminal: its UTF-8 characters (the bytes that do not continue one).
+std::size_t text_width(std::string_view text) {
+  return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  }));
+}
+
+/// `text` right-aligned in `width` characters.
+void append_padded(fmt::memory_buffer& out, std::string_view text, std::size_t width) {
+  for (std::size_t used = text_width(text); used < width; ++used) {
+    out.push_back(' ');
+  }
+  out.append(text);
+}
+
 /// CSV field quoting (RFC 4180): quote fields holding a comma, a quote or a line break.
 void append_csv_field(fmt::memory_buffer& buffer, std::string_view text) {
   if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
@@ -78,11 +93,19 @@ bool parse_output_format(std::string_view name, OutputFormat& format) {
   return true;
 }
 
-TableWriter::TableWriter(std::FILE* out, OutputFormat format, std::vector<Column> columns)
-    : out_(out), format_(format), columns_(std::move(columns)) {
-  text_widths_.reserve(columns_.size());
-  for (const Column& column : columns_) {
-    text_widths_.push_back(std::max(kMinTextWidth, column_title(column).size()));
+TableWriter::TableWriter(std::FILE* out, OutputFormat format, std::vector<Column> columns,
+                         std::vector<std::size_t> shown)
+    : out_(out), format_(format), columns_(std::move(columns)), shown_(std::move(shown)) {
+  // (a position past the columns names nothing)
+  std::erase_if(shown_, [this](std::size_t column) { return column >= columns_.size(); });
+  if (shown_.empty()) {
+    for (std::size_t column = 0; column < columns_.size(); ++column) {
+      shown_.push_back(column);
+    }
+  }
+  text_widths_.reserve(shown_.size());
+  for (const std::size_t column : shown_) {
+    text_widths_.push_back(std::max(kMinTextWidth, text_width(column_title(columns_[column]))));
   }
 }
 
@@ -92,18 +115,20 @@ void TableWriter::write_header() {
   header_written_ = true;
   switch (format_) {
     case OutputFormat::kText:
-      for (std::size_t i = 0; i < columns_.size(); ++i) {
-        fmt::format_to(std::back_inserter(buffer_), "{}{:>{}}", i == 0 ? "" : " ",
-                       column_title(columns_[i]), text_widths_[i]);
+      for (std::size_t i = 0; i < shown_.size(); ++i) {
+        if (i > 0) {
+          buffer_.push_back(' ');
+        }
+        append_padded(buffer_, column_title(columns_[shown_[i]]), text_widths_[i]);
       }
       buffer_.push_back('\n');
       break;
     case OutputFormat::kCsv:
-      for (std::size_t i = 0; i < columns_.size(); ++i) {
+      for (std::size_t i = 0; i < shown_.size(); ++i) {
         if (i > 0) {
           buffer_.push_back(',');
         }
-        append_csv_field(buffer_, column_title(columns_[i]));
+        append_csv_field(buffer_, column_title(columns_[shown_[i]]));
       }
       buffer_.push_back('\n');
       break;
@@ -113,23 +138,50 @@ void TableWriter::write_header() {
   }
 }
 
-void TableWriter::write_cell_text(const Cell& cell, std::size_t column) {
-  const std::size_t width = text_widths_[column];
+void TableWriter::append_cell_text(fmt::memory_buffer& out, const Cell& cell,
+                                   std::size_t column) const {
+  const Column& info = columns_[column];
   if (const auto* value = std::get_if<double>(&cell)) {
-    if (columns_[column].text_exponent) {
-      fmt::format_to(std::back_inserter(buffer_), "{:>{}.{}e}", *value, width,
-                     columns_[column].text_decimals);
+    if (info.text_exponent) {
+      fmt::format_to(std::back_inserter(out), "{:.{}e}", *value, info.text_decimals);
     } else {
-      fmt::format_to(std::back_inserter(buffer_), "{:>{}.{}f}", *value, width,
-                     columns_[column].text_decimals);
+      fmt::format_to(std::back_inserter(out), "{:.{}f}", *value, info.text_decimals);
     }
   } else if (const auto* integer = std::get_if<long long>(&cell)) {
-    fmt::format_to(std::back_inserter(buffer_), "{:>{}}", *integer, width);
+    fmt::format_to(std::back_inserter(out), "{}", *integer);
   } else if (const auto* flag = std::get_if<bool>(&cell)) {
-    fmt::format_to(std::back_inserter(buffer_), "{:>{}}", *flag ? "yes" : "no", width);
+    out.append(*flag ? std::string_view("yes") : std::string_view("no"));
   } else {
-    fmt::format_to(std::back_inserter(buffer_), "{:>{}}", std::get<std::string_view>(cell), width);
+    out.append(std::get<std::string_view>(cell));
   }
+}
+
+void TableWriter::append_text_row(const std::string_view* texts) {
+  for (std::size_t i = 0; i < shown_.size(); ++i) {
+    if (i > 0) {
+      buffer_.push_back(' ');
+    }
+    append_padded(buffer_, texts[i], text_widths_[i]);
+  }
+  buffer_.push_back('\n');
+}
+
+void TableWriter::settle_text() {
+  text_settled_ = true;
+  const std::size_t count = shown_.size();
+  const std::string_view held(held_text_.data(), held_text_.size());
+  std::vector<std::string_view> texts(held_ends_.size());
+  for (std::size_t k = 0, start = 0; k < held_ends_.size(); start = held_ends_[k++]) {
+    texts[k] = held.substr(start, held_ends_[k] - start);
+    text_widths_[k % count] = std::max(text_widths_[k % count], text_width(texts[k]));
+  }
+  write_header();
+  for (std::size_t k = 0; k < texts.size(); k += count) {
+    append_text_row(texts.data() + k);
+  }
+  held_text_.clear();
+  held_ends_.clear();
+  held_ends_.shrink_to_fit();
 }
 
 void TableWriter::write_cell_data(const Cell& cell) {
@@ -157,40 +209,54 @@ void TableWriter::write_cell_data(const Cell& cell) {
 void TableWriter::write_row(const std::vector<Cell>& cells) { write_row(cells.data()); }
 
 void TableWriter::write_row(const Cell* cells) {
+  if (format_ == OutputFormat::kText) {
+    any_row_ = true;
+    if (!text_settled_) {
+      for (const std::size_t column : shown_) {
+        append_cell_text(held_text_, cells[column], column);
+        held_ends_.push_back(held_text_.size());
+      }
+      if (held_ends_.size() >= kTextProbeRows * shown_.size()) {
+        settle_text();
+        flush_if_full();
+      }
+      return;
+    }
+    for (std::size_t i = 0; i < shown_.size(); ++i) {
+      if (i > 0) {
+        buffer_.push_back(' ');
+      }
+      cell_text_.clear();
+      append_cell_text(cell_text_, cells[shown_[i]], shown_[i]);
+      append_padded(buffer_, std::string_view(cell_text_.data(), cell_text_.size()),
+                    text_widths_[i]);
+    }
+    buffer_.push_back('\n');
+    flush_if_full();
+    return;
+  }
   if (!header_written_) {
     write_header();
   }
-  switch (format_) {
-    case OutputFormat::kText:
-      for (std::size_t i = 0; i < columns_.size(); ++i) {
-        if (i > 0) {
-          buffer_.push_back(' ');
-        }
-        write_cell_text(cells[i], i);
+  if (format_ == OutputFormat::kCsv) {
+    for (std::size_t i = 0; i < shown_.size(); ++i) {
+      if (i > 0) {
+        buffer_.push_back(',');
       }
-      buffer_.push_back('\n');
-      break;
-    case OutputFormat::kCsv:
-      for (std::size_t i = 0; i < columns_.size(); ++i) {
-        if (i > 0) {
-          buffer_.push_back(',');
-        }
-        write_cell_data(cells[i]);
+      write_cell_data(cells[shown_[i]]);
+    }
+    buffer_.push_back('\n');
+  } else {
+    buffer_.append(std::string_view(any_row_ ? ",\n  {" : "\n  {"));
+    for (std::size_t i = 0; i < shown_.size(); ++i) {
+      if (i > 0) {
+        buffer_.append(std::string_view(", "));
       }
-      buffer_.push_back('\n');
-      break;
-    case OutputFormat::kJson:
-      buffer_.append(std::string_view(any_row_ ? ",\n  {" : "\n  {"));
-      for (std::size_t i = 0; i < columns_.size(); ++i) {
-        if (i > 0) {
-          buffer_.append(std::string_view(", "));
-        }
-        append_json_string(buffer_, columns_[i].name);
-        buffer_.append(std::string_view(": "));
-        write_cell_data(cells[i]);
-      }
-      buffer_.push_back('}');
-      break;
+      append_json_string(buffer_, columns_[shown_[i]].name);
+      buffer_.append(std::string_view(": "));
+      write_cell_data(cells[shown_[i]]);
+    }
+    buffer_.push_back('}');
   }
   any_row_ = true;
   flush_if_full();
@@ -203,6 +269,9 @@ void TableWriter::flush_if_full() {
 }
 
 void TableWriter::flush() {
+  if (format_ == OutputFormat::kText && !text_settled_ && !held_ends_.empty()) {
+    settle_text();  // the rows so far set the widths: they go out now
+  }
   if (failed_) {
     buffer_.clear();  // after a failed write nothing more is written
     return;
@@ -220,7 +289,9 @@ void TableWriter::finish() {
     return;
   }
   finished_ = true;
-  if (!header_written_) {
+  if (format_ == OutputFormat::kText && !text_settled_) {
+    settle_text();  // (the header, even of a table without rows)
+  } else if (!header_written_) {
     write_header();
   }
   if (format_ == OutputFormat::kJson) {

@@ -17,24 +17,30 @@
 namespace tmbs::io {
 namespace {
 
-/// Writes rows with a TableWriter into a string.
+/// What a stream holds from its start.
+std::string read_back(std::FILE* file) {
+  std::rewind(file);
+  std::string text;
+  char chunk[4096];
+  std::size_t count = 0;
+  while ((count = std::fread(chunk, 1, sizeof chunk, file)) > 0) {
+    text.append(chunk, count);
+  }
+  return text;
+}
+
+/// Writes rows with a TableWriter into a string (`shown` as the writer takes it).
 std::string write_table(OutputFormat format, std::vector<Column> columns,
-                        const std::vector<std::vector<Cell>>& rows) {
+                        const std::vector<std::vector<Cell>>& rows,
+                        std::vector<std::size_t> shown = {}) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::tmpfile(), &std::fclose);
   {
-    TableWriter writer(file.get(), format, std::move(columns));
+    TableWriter writer(file.get(), format, std::move(columns), std::move(shown));
     for (const auto& row : rows) {
       writer.write_row(row);
     }
   }
-  std::rewind(file.get());
-  std::string text;
-  char chunk[4096];
-  std::size_t count = 0;
-  while ((count = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
-    text.append(chunk, count);
-  }
-  return text;
+  return read_back(file.get());
 }
 
 /// Doubles of every kind: random bit patterns (all exponents), subnormals, extremes, -0.
@@ -139,6 +145,84 @@ TEST(TableWriter, TextIsAlignedInColumns) {
             "     L1 [in] residual [in^2]            n\n"
             "    136.6019       3.600e-12            6\n"
             "     -2.5000       0.000e+00           12\n");
+}
+
+// The columns shown, in the order asked, the same in every format; the cells not shown are
+// still given (whole rows) and left out.
+TEST(TableWriter, ShowsTheChosenColumnsInTheirOrder) {
+  const std::vector<Column> columns = {{"a", "in", 2}, {"b", ""}, {"status", ""}};
+  const std::vector<std::vector<Cell>> rows = {{1.5, 7LL, std::string_view("ok")},
+                                               {-2.25, 8LL, std::string_view("bad")}};
+  EXPECT_EQ(write_table(OutputFormat::kCsv, columns, rows, {2, 0}),
+            "status,a [in]\nok,1.5\nbad,-2.25\n");
+  const nlohmann::json json =
+      nlohmann::json::parse(write_table(OutputFormat::kJson, columns, rows, {1}));
+  ASSERT_EQ(json.size(), 2U);
+  EXPECT_EQ(json[0].size(), 1U) << json;
+  EXPECT_EQ(json[1].at("b").get<long long>(), 8);
+  EXPECT_EQ(write_table(OutputFormat::kText, columns, rows, {2, 0}),
+            "      status       a [in]\n"
+            "          ok         1.50\n"
+            "         bad        -2.25\n");
+  // No selection (or only positions past the columns): every column.
+  EXPECT_EQ(write_table(OutputFormat::kCsv, columns, rows, {}),
+            write_table(OutputFormat::kCsv, columns, rows, {7}));
+}
+
+// A text column is as wide as the widest of its first rows' values, so that a long
+// pass-through field or a large number keeps the columns aligned; width is counted in UTF-8
+// characters, not bytes.
+TEST(TableWriter, TextWidthsFitTheFirstRows) {
+  const std::string label = "a label longer than twelve";
+  const std::string degrees = "12\xc2\xb0";  // "12°": 4 bytes, 3 characters
+  const std::string text = write_table(OutputFormat::kText, {{"label", ""}, {"x", "in", 1}},
+                                       {{std::string_view("b"), 1.0},
+                                        {std::string_view(label), 123456789012345.0},
+                                        {std::string_view(degrees), -1.0}});
+  const std::vector<std::string> lines = [&] {
+    std::vector<std::string> out;
+    for (std::size_t start = 0, end = 0; (end = text.find('\n', start)) != std::string::npos;
+         start = end + 1) {
+      out.push_back(text.substr(start, end - start));
+    }
+    return out;
+  }();
+  ASSERT_EQ(lines.size(), 4U) << text;
+  // Each line: the label right-aligned in the label's width, a space, the number in its own.
+  const std::size_t label_width = label.size();
+  const std::size_t x_width = std::string("123456789012345.0").size();
+  EXPECT_EQ(lines[0], std::string(label_width - 5, ' ') + "label " + std::string(x_width - 6, ' ') +
+                          "x [in]");
+  EXPECT_EQ(lines[1],
+            std::string(label_width - 1, ' ') + "b " + std::string(x_width - 3, ' ') + "1.0");
+  EXPECT_EQ(lines[2], label + " 123456789012345.0");
+  EXPECT_EQ(lines[3], std::string(label_width - 3, ' ') + degrees + " " +
+                          std::string(x_width - 4, ' ') + "-1.0");
+}
+
+// The rows held back for the widths go out at a flush (a terminal sees each row at once), and
+// those after it keep the widths then fixed; an empty text table still has its header.
+TEST(TableWriter, AFlushFixesTheTextWidths) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::tmpfile(), &std::fclose);
+  TableWriter writer(file.get(), OutputFormat::kText, {{"n", ""}});
+  writer.write_row({7LL});
+  EXPECT_EQ(read_back(file.get()), "") << "held back until a flush or kTextProbeRows rows";
+  writer.flush();
+  EXPECT_EQ(read_back(file.get()), "           n\n           7\n");
+  writer.write_row({12345678901234567LL});  // wider than the column: written whole, unaligned
+  writer.finish();
+  EXPECT_EQ(read_back(file.get()), "           n\n           7\n12345678901234567\n");
+  EXPECT_EQ(write_table(OutputFormat::kText, {{"a", "in"}, {"b", ""}}, {}),
+            "      a [in]            b\n");
+}
+
+// Widths come from the first kTextProbeRows rows: a wider value after them is not held for.
+TEST(TableWriter, TextHoldsBackAtMostTheProbeRows) {
+  std::vector<std::vector<Cell>> rows(TableWriter::kTextProbeRows, std::vector<Cell>{1LL});
+  rows.push_back({1234567890123456LL});
+  const std::string text = write_table(OutputFormat::kText, {{"n", ""}}, rows);
+  EXPECT_EQ(text.substr(0, 26), "           n\n           1\n");
+  EXPECT_NE(text.find("\n1234567890123456\n"), std::string::npos) << text;
 }
 
 TEST(TableWriter, ManyRowsStreamThroughTheBuffer) {

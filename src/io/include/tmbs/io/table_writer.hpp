@@ -35,18 +35,26 @@ struct Column {
 /// One value of a row. Strings are passed-through fields and words such as a status.
 using Cell = std::variant<double, long long, bool, std::string_view>;
 
-/// Writes a table to a FILE*, buffered.
+/// Writes a table to a FILE*, buffered. The rows are given whole (a cell per column); `shown`
+/// picks the columns written and their order (positions in `columns`; empty: every column),
+/// the same in every format. Text is aligned: each column as wide as its title, 12
+/// characters, or the widest of its values in the first kTextProbeRows rows (or the rows
+/// before the first flush), whichever is wider; so those rows are held back until then.
 class TableWriter {
  public:
-  TableWriter(std::FILE* out, OutputFormat format, std::vector<Column> columns);
+  /// Rows whose text widths set the columns' widths.
+  static constexpr std::size_t kTextProbeRows = 50;
+
+  TableWriter(std::FILE* out, OutputFormat format, std::vector<Column> columns,
+              std::vector<std::size_t> shown = {});
   TableWriter(const TableWriter&) = delete;
   TableWriter& operator=(const TableWriter&) = delete;
   ~TableWriter();
 
-  /// The columns, as given.
+  /// The columns, as given (shown or not).
   const std::vector<Column>& columns() const { return columns_; }
 
-  /// Writes one row; `cells` has one value per column.
+  /// Writes one row; `cells` has one value per column (shown or not).
   void write_row(const std::vector<Cell>& cells);
   /// Writes one row from a pointer to columns().size() cells (no allocation).
   void write_row(const Cell* cells);
@@ -61,7 +69,11 @@ class TableWriter {
 
  private:
   void write_header();
-  void write_cell_text(const Cell& cell, std::size_t column);
+  /// A text cell without padding.
+  void append_cell_text(fmt::memory_buffer& out, const Cell& cell, std::size_t column) const;
+  /// The text rows held back: their widths fix the columns', then they go out after the header.
+  void settle_text();
+  void append_text_row(const std::string_view* texts);
   /// A CSV or JSON cell: numbers in shortest round-trip form (JSON: null where not finite,
   /// -0.0 for negative zero), true/false, strings quoted as the format quotes them.
   void write_cell_data(const Cell& cell);
@@ -70,8 +82,13 @@ class TableWriter {
   std::FILE* out_;
   OutputFormat format_;
   std::vector<Column> columns_;
-  std::vector<std::size_t> text_widths_;
+  std::vector<std::size_t> shown_;        // positions in columns_, in the order written
+  std::vector<std::size_t> text_widths_;  // per shown column
   fmt::memory_buffer buffer_;
+  fmt::memory_buffer cell_text_;        // one cell's text, before its padding
+  fmt::memory_buffer held_text_;        // the held-back text rows' cells, back to back
+  std::vector<std::size_t> held_ends_;  // where each of their cells ends in held_text_
+  bool text_settled_ = false;
   bool header_written_ = false;
   bool finished_ = false;
   bool any_row_ = false;
