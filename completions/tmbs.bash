@@ -20,6 +20,10 @@ _tmbs() {
       COMPREPLY=($(compgen -W "auto text csv json" -- "$cur"))
       return
       ;;
+    --columns)
+      COMPREPLY=($(compgen -W "all" -- "$cur"))
+      return
+      ;;
   esac
   local help
   if [[ -z "$command" ]]; then

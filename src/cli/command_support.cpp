@@ -1,13 +1,59 @@
 #include "tmbs/cli/command_support.hpp"
-#include "tmbs/io/messages.hpp"
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
+#include "tmbs/cli/command_line.hpp"
+#include "tmbs/io/messages.hpp"
+#include "tmbs/io/numbers.hpp"
+
 namespace tmbs::cli {
+namespace {
+
+std::optional<std::size_t> find_column(std::span<const io::Column> columns, std::string_view name) {
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (columns[c].name == name) {
+      return c;
+    }
+  }
+  return std::nullopt;
+}
+
+bool same_ignoring_case(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+/// The message of a name that is not a column's: the nearest name (one that differs only in
+/// case first) and the list of them.
+std::string unknown_column(std::span<const io::Column> columns, std::string_view name) {
+  std::vector<std::string> names;
+  names.reserve(columns.size());
+  std::optional<std::string> near;
+  for (const io::Column& column : columns) {
+    names.push_back(column.name);
+    if (!near && same_ignoring_case(column.name, name)) {
+      near = column.name;
+    }
+  }
+  if (!near) {
+    near = nearest_name(name, names);
+  }
+  return fmt::format("--columns: no column \"{}\"{}; the columns are {} (or all)", name,
+                     near ? fmt::format(" (did you mean \"{}\"?)", *near) : std::string(),
+                     fmt::join(names, ", "));
+}
+
+}  // namespace
 
 int usage_error(std::string_view command, std::string_view message) {
   tmbs::io::message("tmbs {}: {}", command, message);
@@ -39,6 +85,82 @@ CLI::Option* add_format_option(CLI::App* command, std::string& format) {
                        : fmt::format("must be auto, text, csv or json (got \"{}\")", name);
           },
           "{auto,text,csv,json}", "FORMAT"));
+}
+
+CLI::Option* add_columns_option(CLI::App* command, std::string& names) {
+  return command->add_option("--columns", names,
+                             "The columns to write, in this order: NAME,... as the CSV header "
+                             "names them (pass-through ones too), or all (every column; text on "
+                             "a terminal shows fewer by default where rows are wide)");
+}
+
+Result<std::vector<std::size_t>> choose_columns(
+    std::string_view command, std::string_view names, std::span<const io::Column> columns,
+    io::OutputFormat format, std::span<const std::string_view> terminal_default) {
+  std::vector<std::size_t> shown;
+  if (names.empty()) {
+    if (format != io::OutputFormat::kText || terminal_default.empty() ||
+        ::isatty(STDOUT_FILENO) != 1) {
+      return shown;
+    }
+    for (const std::string_view name : terminal_default) {
+      if (const std::optional<std::size_t> column = find_column(columns, name)) {
+        shown.push_back(*column);
+      }
+    }
+    if (shown.empty() || shown.size() == columns.size()) {
+      return std::vector<std::size_t>();
+    }
+    tmbs::io::message(
+        "tmbs {}: a terminal shows {} of the {} columns; --columns all shows every one, "
+        "--columns NAME,... those named",
+        command, shown.size(), columns.size());
+    return shown;
+  }
+  if (io::trim_field(names) == "all") {
+    return shown;
+  }
+  std::string_view rest = names;
+  for (;;) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view name = io::trim_field(rest.substr(0, comma));
+    if (name.empty()) {
+      return Error{fmt::format("--columns: an empty name in \"{}\" (give NAME,NAME,...)", names)};
+    }
+    if (name == "all") {
+      return Error{"--columns: all stands alone (it means every column)"};
+    }
+    const std::optional<std::size_t> column = find_column(columns, name);
+    if (!column) {
+      return Error{unknown_column(columns, name)};
+    }
+    if (std::find(shown.begin(), shown.end(), *column) != shown.end()) {
+      return Error{fmt::format("--columns: {} is named twice", columns[*column].name)};
+    }
+    shown.push_back(*column);
+    if (comma == std::string_view::npos) {
+      return shown;
+    }
+    rest.remove_prefix(comma + 1);
+  }
+}
+
+std::set<std::string> column_names(std::span<const io::Column> columns) {
+  std::set<std::string> names;
+  for (const io::Column& column : columns) {
+    names.insert(column.name);
+  }
+  return names;
+}
+
+std::string unique_column_name(std::string_view name, std::set<std::string>& used) {
+  std::string unique(name);
+  for (int copy = 1; used.count(unique) > 0; ++copy) {
+    unique =
+        (copy == 1 ? std::string("in_") : "in" + std::to_string(copy) + "_") + std::string(name);
+  }
+  used.insert(unique);
+  return unique;
 }
 
 void add_config_option(CLI::App* command, CommandContext& context) {

@@ -24,6 +24,7 @@ void add_common_options(CLI::App* command, CommonOptions& options, CommandContex
                       "CSV file of input rows (a header row names the columns), - for standard "
                       "input");
   add_format_option(command, options.format);
+  add_columns_option(command, options.columns);
   add_config_option(command, context);
 }
 
@@ -102,22 +103,19 @@ int run_rows(std::string_view command, const CommonOptions& options,
   result_columns.push_back({"status", "", 0});
   // No header repeats a name: a passed-through column named as a result (or as an earlier
   // passed-through one) becomes in_<name>, then in2_<name>, in3_<name>, ...
-  std::set<std::string> used;
-  for (const Column& result : result_columns) {
-    used.insert(result.name);
-  }
+  std::set<std::string> used = column_names(result_columns);
   std::vector<Column> columns;
   for (const std::string& title : input->passthrough_titles()) {
-    const std::string name(io::column_name(title));
-    std::string unique = name;
-    for (int copy = 1; used.count(unique) > 0; ++copy) {
-      unique = (copy == 1 ? std::string("in_") : "in" + std::to_string(copy) + "_") + name;
-    }
-    used.insert(unique);
-    columns.push_back({unique, std::string(io::column_unit(title)), 0});
+    columns.push_back(
+        {unique_column_name(io::column_name(title), used), std::string(io::column_unit(title)), 0});
   }
   const std::size_t passthrough_count = columns.size();
   columns.insert(columns.end(), result_columns.begin(), result_columns.end());
+  Result<std::vector<std::size_t>> shown =
+      choose_columns(command, options.columns, columns, format, options.terminal_columns);
+  if (!shown) {
+    return usage_error(command, shown.message());
+  }
 
   std::vector<Cell> cells(columns.size());
   std::vector<Vector6d> values(groups.size());
@@ -125,14 +123,15 @@ int run_rows(std::string_view command, const CommonOptions& options,
   std::size_t rows = 0;
   std::size_t failed_rows = 0;
   std::size_t first_failed_line = 0;
-  const bool blocks = format == io::OutputFormat::kText && text_block;
+  // A command's own text blocks show every column: --columns makes it a table.
+  const bool blocks = format == io::OutputFormat::kText && text_block && options.columns.empty();
   const std::vector<Column> block_columns = blocks ? columns : std::vector<Column>();
   fmt::memory_buffer block;
   // Text blocks are written as they are made: no table writer then (its end would add an
   // empty header line after the last block, unchecked).
   std::optional<io::TableWriter> table;
   if (!blocks) {
-    table.emplace(stdout, format, std::move(columns));
+    table.emplace(stdout, format, std::move(columns), std::move(*shown));
   }
   const auto write_failure = [&](int error_number) {
     return usage_error(command,

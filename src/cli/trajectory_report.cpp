@@ -183,8 +183,9 @@ std::vector<io::Column> summary_columns() {
   };
 }
 
-void TrajectorySummary::write(std::FILE* out, io::OutputFormat format) const {
-  io::TableWriter writer(out, format, summary_columns());
+void TrajectorySummary::write(std::FILE* out, io::OutputFormat format,
+                              std::vector<std::size_t> shown) const {
+  io::TableWriter writer(out, format, summary_columns(), std::move(shown));
   table_rows([&writer](const io::Cell* cells) { writer.write_row(cells); });
   writer.finish();
 }

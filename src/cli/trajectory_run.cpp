@@ -8,6 +8,7 @@
 #include <iterator>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
 #include <string_view>
@@ -59,8 +60,8 @@ struct ReadSample {
 class TrajectoryRun {
  public:
   TrajectoryRun(const TrajectoryArguments& arguments, const Platform& platform,
-                const ActuatorLimits& limits, io::OutputFormat format)
-      : arguments_(arguments), platform_(platform), format_(format), limits_(limits) {}
+                const ActuatorLimits& limits, const TableChoice& table)
+      : arguments_(arguments), platform_(platform), table_(table), limits_(limits) {}
   ~TrajectoryRun() {
     if (owns_file_ && file_ != nullptr) {
       std::fclose(file_);
@@ -79,7 +80,7 @@ class TrajectoryRun {
 
   const TrajectoryArguments& arguments_;
   const Platform& platform_;
-  io::OutputFormat format_;
+  TableChoice table_;
   ActuatorLimits limits_;
   std::optional<TrajectoryEngine> engine_;
   std::optional<PlotFormat> plot_format_;
@@ -156,26 +157,26 @@ Result<void> TrajectoryRun::open() {
     }
   }
   std::vector<io::Column> results = result_columns();
+  std::set<std::string> names = column_names(results);
   std::vector<io::Column> columns;
   for (std::size_t c = 0; c < header.size(); ++c) {
-    if (used[c]) {
-      continue;
+    if (!used[c]) {
+      passthrough_columns_.push_back(c);
+      columns.push_back({unique_column_name(io::column_name(header.title(c)), names),
+                         std::string(io::column_unit(header.title(c))), 0});
     }
-    passthrough_columns_.push_back(c);
-    std::string name(io::column_name(header.title(c)));
-    for (const io::Column& result : results) {
-      if (result.name == name) {
-        name = "in_" + name;  // keep both: the input's column and the result's
-        break;
-      }
-    }
-    columns.push_back({name, std::string(io::column_unit(header.title(c))), 0});
   }
   passthrough_count_ = columns.size();
   columns.insert(columns.end(), results.begin(), results.end());
   cells_.resize(columns.size());
   if (!arguments_.summary) {
-    writer_ = std::make_unique<io::TableWriter>(stdout, format_, std::move(columns));
+    Result<std::vector<std::size_t>> shown = choose_columns(
+        kCommand, arguments_.columns, columns, table_.format, kTrajectoryTerminalColumns);
+    if (!shown) {
+      return shown.error();
+    }
+    writer_ = std::make_unique<io::TableWriter>(stdout, table_.format, std::move(columns),
+                                                std::move(*shown));
   }
   engine_.emplace(platform_, limits_, arguments_, exact_given);
   if (auto checked = engine_->check(); !checked) {
@@ -302,7 +303,7 @@ int TrajectoryRun::run() {
   if (writer_) {
     writer_->finish();
   } else {
-    engine_->summary().write(stdout, format_);
+    engine_->summary().write(stdout, table_.format, table_.summary_columns);
   }
   if (auto written = io::finish_output(stdout); !written) {
     return usage_error(kCommand, written.message());
@@ -341,8 +342,8 @@ int TrajectoryRun::run() {
 }  // namespace
 
 int run_trajectory(const TrajectoryArguments& arguments, const Platform& platform,
-                   const ActuatorLimits& limits, io::OutputFormat format) {
-  TrajectoryRun run(arguments, platform, limits, format);
+                   const ActuatorLimits& limits, const TableChoice& table) {
+  TrajectoryRun run(arguments, platform, limits, table);
   return run.run();
 }
 

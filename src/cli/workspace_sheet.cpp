@@ -113,9 +113,11 @@ void sheet_rows(const Sheet& sheet, const RowSink& sink) {
   }
 }
 
-/// The rows of the table (CSV and JSON): one per degree of freedom, then the payload.
-void write_sheet_table(const Sheet& sheet, io::OutputFormat format) {
-  io::TableWriter writer(stdout, format, sheet_columns());
+/// The rows of the table (CSV, JSON, or text with --columns): one per degree of freedom, then
+/// the payload.
+void write_sheet_table(const Sheet& sheet, io::OutputFormat format,
+                       std::vector<std::size_t> shown) {
+  io::TableWriter writer(stdout, format, sheet_columns(), std::move(shown));
   sheet_rows(sheet, [&writer](const std::vector<Cell>& cells) { writer.write_row(cells); });
   writer.finish();
 }

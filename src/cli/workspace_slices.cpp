@@ -79,8 +79,8 @@ void slice_rows(std::span<const TracedSlice> slices, const WorkspaceVolume& volu
 }
 
 void write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
-                       io::OutputFormat format) {
-  io::TableWriter writer(stdout, format, slice_columns());
+                       io::OutputFormat format, std::vector<std::size_t> shown) {
+  io::TableWriter writer(stdout, format, slice_columns(), std::move(shown));
   slice_rows(slices, volume,
              [&writer](const std::vector<Cell>& cells) { writer.write_row(cells); });
   writer.finish();

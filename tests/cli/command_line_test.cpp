@@ -83,6 +83,7 @@ TEST(HelpTexts, EveryCommandEndsWithAnExampleAndListsTheFormats) {
         << command << ": the example runs the command";
     if (std::string(command) != "menu") {
       EXPECT_TRUE(contains(help.out, "{auto,text,csv,json}")) << command;
+      EXPECT_TRUE(contains(help.out, "--columns")) << command;
     }
   }
   const RunResult bad = run_tmbs("hold -f xml");
@@ -98,6 +99,10 @@ TEST(HelpTexts, TheMenusExampleRuns) {
       run_tmbs("simulate --end-time 1 --interval 0.1 -q 5*16735.55,14735.55 -f csv");
   EXPECT_EQ(simulate.status, 0) << simulate.err;
   EXPECT_EQ(parse_csv(simulate.out).rows.size(), 11U) << "t = 0, 0.1, ..., 1";
+  const RunResult columns =
+      run_tmbs("simulate --end-time 1 --columns T,Z,L1,L2,L3,L4,L5,L6 -f csv");
+  EXPECT_EQ(columns.status, 0) << columns.err;
+  EXPECT_EQ(parse_csv(columns.out).titles.size(), 8U) << columns.out;
 }
 
 // An end time of 0 is the one report instant 0 (it was reported twice, as 0 and as the end).

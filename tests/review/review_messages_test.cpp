@@ -102,18 +102,137 @@ TEST(ReviewConsistency, ChainedCommandsDoNotRepeatColumnNames) {
   EXPECT_LT(column(table, "in_stroke"), 0) << run.out;
 }
 
-TEST(ReviewConsistency, DISABLED_ColumnsOptionOnEveryCommand) {
-  for (const std::string& command : {std::string("lengths --pose 0,0,0,0,0,0"), std::string("hold"),
-                                     std::string("simulate --end-time 0.1")}) {
-    const RunResult run = run_tmbs(command + " -f csv --columns L1,L2");
-    ASSERT_EQ(run.status, 0) << command << ": " << run.err;
-    const Table table = parse_table(run.out);
-    ASSERT_FALSE(table.header.empty());
-    EXPECT_EQ(table.header.size(), 2U) << command << ": " << run.out;
+/// The names of a CSV header, without their units.
+std::vector<std::string> header_names(const std::string& csv) {
+  std::vector<std::string> names;
+  for (const std::string& title : parse_table(csv).header) {
+    names.push_back(title.substr(0, title.find(" [")));
   }
-  const RunResult bad = run_tmbs("lengths --pose 0,0,0,0,0,0 --columns L9");
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_TRUE(contains(bad.err, "L9")) << bad.err;
+  return names;
+}
+
+/// A motion for trajectory: simulate's rows.
+std::string motion_file() {
+  const RunResult motion = run_tmbs("simulate -f csv --end-time 0.1");
+  EXPECT_EQ(motion.status, 0) << motion.err;
+  return write_file("columns_motion.csv", motion.out);
+}
+
+// --columns on every command that writes a table: the columns named, in their order, in CSV
+// and JSON; an unknown name is a usage error that names it and lists the columns.
+TEST(ReviewConsistency, ColumnsOptionOnEveryCommand) {
+  const std::string motion = motion_file();
+  struct Case {
+    std::string command;
+    std::vector<std::string> columns;
+  };
+  const std::vector<Case> cases = {
+      {"lengths --pose 0,0,0,0,0,0", {"L2", "L1"}},
+      {"pose --lengths 160,160,160,160,160,160", {"Z", "status", "EUx"}},
+      {"wrench --pose 0,0,0,0,0,0 --forces 1,1,1,1,1,1", {"FZ", "status"}},
+      {"rates --pose 0,0,0,0,0,0 --rates 0,0,0,0,0,1", {"LD6", "WZ"}},
+      {"jacobian --pose 0,0,0,0,0,0", {"cond_S", "D11"}},
+      {"assemblies --lengths 160,160,160,160,160,160", {"mode", "Z", "status"}},
+      {"hold", {"L1", "Q1"}},
+      {"simulate --end-time 0.1", {"Z", "T"}},
+      {"servo --step Z,1 --end-time 0.01", {"ERR3", "T"}},
+      {"servo --sweep Z --points 3", {"gain", "frequency"}},
+      {"trajectory --input '" + motion + "'", {"Q1", "T", "in_L1"}},
+      {"trajectory --summary --input '" + motion + "'", {"max", "quantity"}},
+      {"workspace --stroke 130,190", {"max", "dof"}},
+      {"workspace --stroke 130,190 --slices --rays 16 --grid 4 --cells 4", {"size", "plane"}},
+  };
+  for (const Case& c : cases) {
+    std::string list;
+    for (const std::string& name : c.columns) {
+      list += (list.empty() ? "" : ",") + name;
+    }
+    const RunResult run = run_tmbs(c.command + " -f csv --columns " + list);
+    ASSERT_EQ(run.status, 0) << c.command << ": " << run.err;
+    EXPECT_EQ(header_names(run.out), c.columns) << c.command << ":\n" << run.out;
+    const RunResult json = run_tmbs(c.command + " -f json --columns " + list);
+    ASSERT_EQ(json.status, 0) << c.command << ": " << json.err;
+    const nlohmann::ordered_json rows = nlohmann::ordered_json::parse(json.out);
+    ASSERT_FALSE(rows.empty()) << c.command;
+    std::vector<std::string> keys;
+    for (const auto& item : rows[0].items()) {
+      keys.push_back(item.key());
+    }
+    EXPECT_EQ(keys, c.columns) << c.command << ":\n" << json.out;
+    // Text: the header names them in the same order (and nothing else).
+    const RunResult text = run_tmbs(c.command + " -f text --columns " + list);
+    ASSERT_EQ(text.status, 0) << c.command << ": " << text.err;
+    std::vector<std::string> words;
+    std::istringstream header(text.out.substr(0, text.out.find('\n')));
+    for (std::string word; header >> word;) {
+      if (word.front() != '[') {
+        words.push_back(word);
+      }
+    }
+    EXPECT_EQ(words, c.columns) << c.command << ":\n" << text.out;
+    // --columns all: every column (as without it, off a terminal).
+    EXPECT_EQ(run_tmbs(c.command + " -f csv --columns all").out,
+              run_tmbs(c.command + " -f csv").out)
+        << c.command;
+    const RunResult bad = run_tmbs(c.command + " -f csv --columns " + list + ",L9x");
+    EXPECT_EQ(bad.status, 2) << c.command;
+    EXPECT_TRUE(contains(bad.err, "no column \"L9x\"")) << c.command << ": " << bad.err;
+    EXPECT_TRUE(contains(bad.err, "the columns are ")) << bad.err;
+    EXPECT_TRUE(bad.out.empty()) << c.command << ": " << bad.out;
+    const RunResult twice = run_tmbs(c.command + " -f csv --columns " + list + "," + c.columns[0]);
+    EXPECT_EQ(twice.status, 2) << c.command;
+    EXPECT_TRUE(contains(twice.err, c.columns[0] + " is named twice")) << twice.err;
+    const RunResult empty = run_tmbs(c.command + " -f csv --columns ''");
+    EXPECT_EQ(empty.status, 2) << c.command;
+    EXPECT_TRUE(contains(empty.err, "--columns")) << empty.err;
+  }
+  const RunResult near = run_tmbs("lengths --pose 0,0,0,0,0,0 --columns l1");
+  EXPECT_EQ(near.status, 2);
+  EXPECT_TRUE(contains(near.err, "did you mean \"L1\"?")) << near.err;
+}
+
+// Pass-through columns are named by their output names, and a row's status decides the exit
+// status whether or not the status column is shown.
+TEST(ReviewConsistency, ColumnsNamePassThroughAndKeepTheStatus) {
+  const std::string path =
+      write_file("columns_pass.csv",
+                 "label,EUx,EUy,EUz,X,Y,Z,L1\nfirst,0,0,0,0,0,0,1\nsecond,0,0,0,1e155,0,0,2\n");
+  const RunResult run = run_tmbs("lengths -f csv --columns in_L1,label,L1 --input '" + path + "'");
+  EXPECT_EQ(run.status, 1) << run.err;  // the second row overflows
+  EXPECT_EQ(header_names(run.out), (std::vector<std::string>{"in_L1", "label", "L1"})) << run.out;
+  const Table table = parse_table(run.out);
+  ASSERT_EQ(table.rows.size(), 2U) << run.out;
+  EXPECT_EQ(table.rows[0][0], "1");
+  EXPECT_EQ(table.rows[1][1], "second");
+  EXPECT_TRUE(contains(run.err, "1 of 2 rows failed")) << run.err;
+  const RunResult ok = run_tmbs("lengths -f csv --columns L1 --pose 0,0,0,0,0,0");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
+// Text output stays aligned with pass-through fields wider than the default column width:
+// every line of the table is as long as the header.
+TEST(ReviewConsistency, TextStaysAlignedWithLongPassThroughFields) {
+  const std::string path = write_file(
+      "columns_long.csv",
+      "EUx,EUy,EUz,X,Y,Z,label\n0,0,0,0,0,0,short\n0,0,0,1,0,0,a label much wider than twelve\n"
+      "0,0,0,2,0,0,\xc3\xa9t\xc3\xa9\n");
+  const RunResult run = run_tmbs("lengths -f text --input '" + path + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::vector<std::string> lines = split(run.out, '\n');
+  ASSERT_GE(lines.size(), 4U) << run.out;
+  const auto characters = [](const std::string& line) {
+    std::size_t count = 0;
+    for (const char c : line) {
+      count += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+    }
+    return count;
+  };
+  for (std::size_t k = 1; k < 4; ++k) {
+    EXPECT_EQ(characters(lines[k]), characters(lines[0])) << run.out;
+  }
+  // The label column ends where its header ends.
+  const std::size_t end = lines[0].find("label") + 5;
+  EXPECT_EQ(lines[2].find("twelve") + 6, end) << run.out;
 }
 
 // JSON output is valid UTF-8 whatever bytes a pass-through column held.

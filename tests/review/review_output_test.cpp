@@ -3,6 +3,8 @@
 // named DISABLED_ documents a finding whose fix has not landed yet (run it with
 // --gtest_also_run_disabled_tests).
 
+#include <algorithm>
+
 #include "review_support.hpp"
 
 namespace {
@@ -182,6 +184,51 @@ TEST(ReviewHang, LongRunsShowProgressOnATerminal) {
   const RunResult piped = run_shell("tmbs" + arguments + " > /dev/null");
   EXPECT_EQ(piped.status, 0) << piped.err;
   EXPECT_TRUE(piped.err.empty()) << piped.err;
+}
+
+// Text to a terminal shows a short set of simulate's columns and says once how to see all;
+// --columns all, and every pipe or file, shows every column.
+TEST(ReviewOutput, SimulateOnATerminalShowsAShortDefault) {
+  const auto on_terminal = [](const std::string& name, const std::string& arguments) {
+    const std::string on_pty =
+        write_file(name + ".sh", std::string("'") + TMBS_EXECUTABLE + "' simulate --end-time 0.1" +
+                                     arguments + "\n");
+    const std::string typescript = scratch() + "/" + name + ".txt";
+    const RunResult run =
+        run_shell("script -qec \"sh '" + on_pty + "'\" '" + typescript + "' > /dev/null");
+    EXPECT_EQ(run.status, 0) << run.err;
+    return read_file(typescript);
+  };
+  const auto longest_row = [](const std::string& shown) {
+    std::size_t longest = 0;
+    for (const std::string& line : split(shown, '\n')) {
+      if (contains(line, "0.0500")) {  // the row at t = 0.05
+        longest = std::max(longest, line.size());
+      }
+    }
+    return longest;
+  };
+  const std::string short_default = on_terminal("columns_short", "");
+  EXPECT_TRUE(contains(short_default,
+                       "tmbs simulate: a terminal shows 13 of the 54 columns; "
+                       "--columns all shows every one"))
+      << short_default;
+  EXPECT_TRUE(contains(short_default, "T [s]")) << short_default;
+  EXPECT_TRUE(contains(short_default, "EUx [rad]")) << short_default;
+  EXPECT_TRUE(contains(short_default, "L6 [in]")) << short_default;
+  EXPECT_FALSE(contains(short_default, "QUAT0")) << short_default;
+  EXPECT_GT(longest_row(short_default), 0U) << short_default;
+  EXPECT_LE(longest_row(short_default), 200U) << "13 columns of 12 characters and a space, "
+                                                 "with a line end";
+  const std::string all = on_terminal("columns_all", " --columns all");
+  EXPECT_FALSE(contains(all, "a terminal shows")) << all;
+  EXPECT_TRUE(contains(all, "QUAT3")) << all;
+  EXPECT_GT(longest_row(all), 600U) << "54 columns";
+  // Through a pipe, text has every column and nothing on stderr.
+  const RunResult piped = run_tmbs("simulate --end-time 0.1 -f text");
+  EXPECT_EQ(piped.status, 0) << piped.err;
+  EXPECT_TRUE(piped.err.empty()) << piped.err;
+  EXPECT_TRUE(contains(piped.out, "QUAT3")) << piped.out;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // interval test and the one `tmbs pose --cold` returns marked.
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <memory>
 
@@ -110,6 +111,11 @@ solution in a box of half-width certified_radius [in] in X, Y, Z and certified_r
 and were retried, for the row's lengths). Lengths that no pose can have, or without a real mode, give one failed row, and a set
 whose paths could not all be tracked says so in its status (exit status 1).)";
 
+/// Text on a terminal without --columns: each assembly's pose, residual, side of the base and
+/// status.
+constexpr std::array<std::string_view, 10> kAssembliesTerminalColumns = {
+    "mode", "EUx", "EUy", "EUz", "X", "Y", "Z", "residual", "above_base", "status"};
+
 }  // namespace
 
 void add_assemblies_command(CLI::App& app, CommandContext& context) {
@@ -117,6 +123,7 @@ void add_assemblies_command(CLI::App& app, CommandContext& context) {
   auto* command =
       app.add_subcommand("assemblies", "Every real assembly mode (pose) for six actuator lengths");
   command->add_option("-l,--lengths", options->lengths, "L1,...,L6 [in]");
+  options->common.terminal_columns = kAssembliesTerminalColumns;
   add_common_options(command, options->common, context);
   command->footer(kAssembliesExample);
   command->callback([&context, options] {

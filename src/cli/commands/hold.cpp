@@ -1,11 +1,14 @@
 // tmbs hold: the six actuator forces that hold the platform at rest at a pose against its
 // weight (Eq 12-15 solved for Q).
 
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -24,12 +27,23 @@ namespace {
 struct HoldArguments {
   std::string pose;
   std::string format = "auto";
+  std::string columns;
 };
+
+/// Text on a terminal without --columns: the forces and the lengths.
+constexpr std::array<std::string_view, 12> kHoldTerminalColumns = {
+    "Q1", "Q2", "Q3", "Q4", "Q5", "Q6", "L1", "L2", "L3", "L4", "L5", "L6"};
 
 int run_hold(const CommandContext& context, const HoldArguments& arguments) {
   const Result<io::OutputFormat> format = choose_format(arguments.format);
   if (!format) {
     return usage_error("hold", format.message());
+  }
+  const std::vector<io::Column> columns = hold_columns();
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("hold", arguments.columns, columns, *format, kHoldTerminalColumns);
+  if (!shown) {
+    return usage_error("hold", shown.message());
   }
   Vector6d pose_vector = Vector6d::Zero();
   if (!arguments.pose.empty()) {
@@ -57,7 +71,7 @@ int run_hold(const CommandContext& context, const HoldArguments& arguments) {
         describe(hold.status), hold.reciprocal_condition);
     return kExitSomeRowsFailed;
   }
-  io::TableWriter writer(stdout, *format, hold_columns());
+  io::TableWriter writer(stdout, *format, columns, std::move(*shown));
   writer.write_row(hold_cells(hold));
   writer.finish();
   if (writer.failed()) {
@@ -86,6 +100,7 @@ void add_hold_command(CLI::App& app, CommandContext& context) {
   hold->add_option("-p,--pose", hold_arguments->pose,
                    "Pose EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
   add_format_option(hold, hold_arguments->format);
+  add_columns_option(hold, hold_arguments->columns);
   add_config_option(hold, context);
   hold->callback([&context, hold_arguments] {
     context.run = [hold_arguments](const CommandContext& ctx) {

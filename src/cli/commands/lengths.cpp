@@ -1,6 +1,7 @@
 // tmbs lengths: pose to actuator lengths and leg commands (the menu's option 1), over one pose
 // or the rows of a CSV file.
 
+#include <array>
 #include <memory>
 
 #include "tmbs/batch.hpp"
@@ -54,8 +55,15 @@ constexpr const char* kLengthsExample = R"(
 Example (report Table 5-2, EUx = 0.349 rad):
   tmbs lengths --pose 0.349,0,0,0,0,0
   tmbs lengths --input poses.csv --format json
+  tmbs lengths --input poses.csv --columns L1,L2,L3,L4,L5,L6,status
 where poses.csv has a header row EUx,EUy,EUz,X,Y,Z; other columns are passed through.
-Output: the pose, lengths L1..L6 and leg commands CMD1..CMD6 = L - DNEUTRAL [in].)";
+Output: the pose, lengths L1..L6 and leg commands CMD1..CMD6 = L - DNEUTRAL [in]; text on a
+terminal shows the pose, L1..L6 and status (--columns all: every column).)";
+
+/// Text on a terminal without --columns: the pose, its lengths, the stroke flag and the status.
+constexpr std::array<std::string_view, 14> kLengthsTerminalColumns = {
+    "EUx", "EUy", "EUz",           "X",     "Y", "Z", "L1", "L2", "L3", "L4",
+    "L5",  "L6",  "within_stroke", "status"};
 
 }  // namespace
 
@@ -63,6 +71,7 @@ void add_lengths_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<LengthsOptions>();
   auto* command = app.add_subcommand("lengths", "Pose to actuator lengths and leg commands");
   command->add_option("-p,--pose", options->pose, "EUx,EUy,EUz [rad],X,Y,Z [in]");
+  options->common.terminal_columns = kLengthsTerminalColumns;
   add_common_options(command, options->common, context);
   command->footer(kLengthsExample);
   command->callback([&context, options] {

@@ -3,6 +3,7 @@
 // only where it is proven continuous with the previous row's pose), each pose certified by
 // Krawczyk's interval test.
 
+#include <array>
 #include <limits>
 #include <memory>
 
@@ -135,6 +136,10 @@ certified (Krawczyk's interval test proves the only solution in a box of half-wi
 certified_radius [in] in X, Y, Z and certified_radius / r_P [rad] in the angles) and start
 (cold, warm, restarted); a row without a pose is marked in the status column, exit status 1.)";
 
+/// Text on a terminal without --columns: the pose, how it was found and the status.
+constexpr std::array<std::string_view, 9> kPoseTerminalColumns = {
+    "EUx", "EUy", "EUz", "X", "Y", "Z", "iterations", "residual", "status"};
+
 }  // namespace
 
 void add_pose_command(CLI::App& app, CommandContext& context) {
@@ -163,6 +168,7 @@ void add_pose_command(CLI::App& app, CommandContext& context) {
                    "fast (default): the vectorised Newton-Raphson; faithful: the menu's, "
                    "update for update (the same pose to 1e-12)")
       ->check(CLI::IsMember({"fast", "faithful"}));
+  options->common.terminal_columns = kPoseTerminalColumns;
   add_common_options(command, options->common, context);
   command->footer(kPoseExample);
   command->callback([&context, options] {

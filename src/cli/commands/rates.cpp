@@ -1,6 +1,7 @@
 // tmbs rates: pose and platform rates to swivel point velocities and actuator rates (the
 // menu's option 3), over one value or the rows of a CSV file.
 
+#include <array>
 #include <memory>
 
 #include "tmbs/cli/command_support.hpp"
@@ -74,6 +75,10 @@ Example:
 Rates: WX, WY, WZ [rad/s] in the platform frame, VX, VY, VZ [in/s] in the base frame.
 Output: swivel point velocities SV1X..SV6Z and actuator rates LD1..LD6 [in/s].)";
 
+/// Text on a terminal without --columns: the rates given, the actuator rates and the status.
+constexpr std::array<std::string_view, 13> kRatesTerminalColumns = {
+    "WX", "WY", "WZ", "VX", "VY", "VZ", "LD1", "LD2", "LD3", "LD4", "LD5", "LD6", "status"};
+
 }  // namespace
 
 void add_rates_command(CLI::App& app, CommandContext& context) {
@@ -83,6 +88,7 @@ void add_rates_command(CLI::App& app, CommandContext& context) {
   command->add_option("-p,--pose", options->pose, "EUx,EUy,EUz [rad],X,Y,Z [in]");
   command->add_option("-r,--rates", options->rates,
                       "WX,WY,WZ [rad/s, platform frame],VX,VY,VZ [in/s, base frame]");
+  options->common.terminal_columns = kRatesTerminalColumns;
   add_common_options(command, options->common, context);
   command->footer(kRatesExample);
   command->callback([&context, options] {

@@ -1,6 +1,7 @@
 // tmbs servo: the platform dynamics of simulate under six closed actuator loops (the report's
 // comprehensive model, section 5.10.1), and its closed-loop frequency response.
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -8,6 +9,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -58,6 +60,10 @@ std::string render_bode(const sim::SweepResult& result, const std::string& outpu
   return drawn ? std::string() : drawn.message();
 }
 
+/// Text on a terminal without --columns: the time, the pose and the length errors.
+constexpr std::array<std::string_view, 13> kServoTerminalColumns = {
+    "T", "EUx", "EUy", "EUz", "X", "Y", "Z", "ERR1", "ERR2", "ERR3", "ERR4", "ERR5", "ERR6"};
+
 int run_sweep(const CommandContext& context, const ServoArguments& arguments,
               sim::ServoOptions& options, io::OutputFormat format,
               std::optional<PlotFormat> plot_format) {
@@ -65,16 +71,21 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
   if (!sweep) {
     return usage_error("servo", sweep.message());
   }
+  const std::vector<io::Column> columns = sweep_columns(sweep->dof);
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("servo", arguments.columns, columns, format);
+  if (!shown) {
+    return usage_error("servo", shown.message());
+  }
   const sim::SweepResult result = sim::sweep(context.platform, options, *sweep);
   if (result.status == Status::kInvalidArgument || result.points.empty()) {
     tmbs::io::message("tmbs servo: no sweep: the closed loop is not stable at neutral ({})",
                       describe(result.status));
     return kExitSomeRowsFailed;
   }
-  const std::vector<io::Column> columns = sweep_columns(sweep->dof);
   int status = kExitOk;
   {
-    io::TableWriter writer(stdout, format, columns);
+    io::TableWriter writer(stdout, format, columns, std::move(*shown));
     std::vector<io::Cell> cells;
     for (const sim::SweepPoint& point : result.points) {
       sweep_cells(point, sweep->dof, cells);
@@ -132,9 +143,15 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
     return run_sweep(context, arguments, options, *format, plot_format);
   }
   const std::vector<io::Column> columns = servo_columns();
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("servo", arguments.columns, columns, *format, kServoTerminalColumns);
+  if (!shown) {
+    return usage_error("servo", shown.message());
+  }
   if (auto size = check_table_size(
           estimated_report_count(options.end_time_s, options.communication_interval_s),
-          columns.size(), *format, arguments.large_output, "--large-output");
+          shown->empty() ? columns.size() : shown->size(), *format, arguments.large_output,
+          "--large-output");
       !size) {
     return usage_error("servo", size.message());
   }
@@ -145,7 +162,7 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   int status = kExitOk;
   sim::SimulationResult result;
   {
-    io::TableWriter writer(stdout, *format, columns);
+    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
     std::vector<io::Cell> cells;
     sim::Sample sample;
     result = sim::run_servo(context.platform, options, [&](const sim::ServoSample& s) {
@@ -234,6 +251,7 @@ void add_servo_command(CLI::App& app, CommandContext& context) {
   servo->add_option("--amplitude", a.amplitude, "Sweep: sine amplitude [rad or in]")
       ->capture_default_str();
   add_format_option(servo, a.format);
+  add_columns_option(servo, a.columns);
   add_config_option(servo, context);
   servo->add_option("--plot", a.plot,
                     "Also draw lengths, rates, position and angles into FILE.png or FILE.svg");

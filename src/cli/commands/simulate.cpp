@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -30,6 +32,10 @@
 namespace tmbs::cli {
 namespace {
 
+/// Text on a terminal without --columns: the time, the pose and the lengths.
+constexpr std::array<std::string_view, 13> kSimulateTerminalColumns = {
+    "T", "EUx", "EUy", "EUz", "X", "Y", "Z", "L1", "L2", "L3", "L4", "L5", "L6"};
+
 int run_simulate(const CommandContext& context, const SimulateArguments& arguments) {
   const Result<io::OutputFormat> format = choose_format(arguments.format);
   if (!format) {
@@ -48,9 +54,14 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   }
 
   const std::vector<io::Column> columns = simulate_columns(options.with_decoupling);
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("simulate", arguments.columns, columns, *format, kSimulateTerminalColumns);
+  if (!shown) {
+    return usage_error("simulate", shown.message());
+  }
   if (auto size = check_table_size(
           estimated_report_count(options.end_time_s, options.communication_interval_s),
-          columns.size(), *format, arguments.force, "--force");
+          shown->empty() ? columns.size() : shown->size(), *format, arguments.force, "--force");
       !size) {
     return usage_error("simulate", size.message());
   }
@@ -63,7 +74,7 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   bool write_failed = false;
   int write_error = 0;
   {
-    io::TableWriter writer(stdout, *format, columns);
+    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
     RunProgress progress("simulate", options.end_time_s);
     long long rows_written = 0;
     std::vector<io::Cell> cells;
@@ -146,8 +157,10 @@ constexpr const char* kSimulateColumnsHelp =
     "D_STATUS (ok, or singular when S is singular and D11..D66 are NaN / null) and D11..D66 "
     "[lb s^2/in]. Exit status 0 when the end time is reached, 1 when the motion left the model "
     "first (the reports so far are kept; the reason and the time are on stderr) or the plot "
-    "failed, 2 for a usage error.\n\nExample:\n  tmbs simulate --end-time 1 --interval 0.1 -q "
-    "5*16735.55,14735.55 -f csv";
+    "failed, 2 for a usage error. Text on a terminal shows T, EUx..Z and L1..L6 (--columns all: "
+    "every column).\n\nExamples:\n  tmbs simulate --end-time 1 --interval 0.1 -q "
+    "5*16735.55,14735.55 -f csv\n  tmbs simulate --end-time 1 --columns T,Z,L1,L2,L3,L4,L5,L6 -f "
+    "csv";
 
 }  // namespace
 
@@ -196,6 +209,7 @@ void add_simulate_command(CLI::App& app, CommandContext& context) {
   simulate->add_flag("--force,--large-output", s.force,
                      "Write a table estimated over 100 MB (refused without it)");
   add_format_option(simulate, s.format);
+  add_columns_option(simulate, s.columns);
   add_config_option(simulate, context);
   simulate->add_option("--plot", s.plot,
                        "Also draw lengths, rates, position and angles with gnuplot into "

@@ -12,6 +12,7 @@
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/trajectory_engine.hpp"
+#include "tmbs/cli/trajectory_report.hpp"
 #include "tmbs/cli/trajectory_run.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/limits.hpp"
@@ -47,6 +48,7 @@ void add_trajectory_command(CLI::App& app, CommandContext& context) {
       ->add_option("-i,--input", arguments->input, "CSV file of the motion, - for standard input")
       ->required();
   add_format_option(command, arguments->format);
+  add_columns_option(command, arguments->columns);
   add_config_option(command, context);
   command->add_option("--stroke", arguments->stroke, "Length limits MIN,MAX [in]");
   command->add_option("--max-speed", arguments->max_speed, "Largest |LD| [in/s]");
@@ -76,7 +78,16 @@ void add_trajectory_command(CLI::App& app, CommandContext& context) {
       if (!limits) {
         return usage_error(kCommand, limits.message());
       }
-      return run_trajectory(*arguments, ctx.platform, *limits, *format);
+      TableChoice table{*format, {}};
+      if (arguments->summary) {
+        Result<std::vector<std::size_t>> shown =
+            choose_columns(kCommand, arguments->columns, summary_columns(), *format);
+        if (!shown) {
+          return usage_error(kCommand, shown.message());
+        }
+        table.summary_columns = std::move(*shown);
+      }
+      return run_trajectory(*arguments, ctx.platform, *limits, table);
     };
   });
 }

@@ -217,6 +217,12 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
   if (!format) {
     return usage_error("workspace", format.message());
   }
+  // Text is the data sheet for people; with --columns, the table's columns named.
+  Result<std::vector<std::size_t>> shown = choose_columns(
+      "workspace", options.columns, options.slices ? slice_columns() : sheet_columns(), *format);
+  if (!shown) {
+    return usage_error("workspace", shown.message());
+  }
   const Result<WorkspaceReport> computed = compute_workspace(context.platform, options);
   if (!computed) {
     return usage_error("workspace", computed.message());
@@ -230,7 +236,7 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
   const WorkspaceVolume& volume = computed->volume;
   const std::optional<PictureFormat>& plot_format = computed->plot_format;
   const bool wrench_failed = sheet.wrench && sheet.wrench->status != Status::kOk;
-  if (*format == io::OutputFormat::kText) {
+  if (*format == io::OutputFormat::kText && options.columns.empty()) {
     std::string text;
     print_sheet(text, sheet);
     if (options.slices) {
@@ -240,9 +246,9 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
       io::note_write_failure(stdout, errno);
     }
   } else if (options.slices) {
-    write_slice_table(slices, volume, *format);
+    write_slice_table(slices, volume, *format, std::move(*shown));
   } else {
-    write_sheet_table(sheet, *format);
+    write_sheet_table(sheet, *format, std::move(*shown));
   }
   // A failed write of the table or the text, with its reason.
   if (auto written = io::finish_output(stdout); !written) {
@@ -301,6 +307,7 @@ void add_workspace_command(CLI::App& app, CommandContext& context) {
                       "(default 32: 6 x 32^2 rays)");
   command->add_option("--plot", options->plot, "Contour plots of the slices, FILE.png or FILE.svg");
   add_format_option(command, options->format);
+  add_columns_option(command, options->columns);
   add_config_option(command, context);
   command->footer(kWorkspaceExample);
   command->callback([&context, options] {

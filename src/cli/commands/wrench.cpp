@@ -1,6 +1,7 @@
 // tmbs wrench: pose and actuator forces to the net force and torque on the platform (the
 // menu's option 2), over one value or the rows of a CSV file.
 
+#include <array>
 #include <memory>
 
 #include "tmbs/cli/command_support.hpp"
@@ -76,6 +77,10 @@ Example (equal forces at the neutral pose: no torque):
 Output: FX, FY, FZ [lb] in the base frame, TX, TY, TZ [in lb] in the platform frame,
 ANGACX..Z = T / I [rad/s^2]. --weight subtracts mass_dynamics * gravity from FZ (Eq 12).)";
 
+/// Text on a terminal without --columns: the wrench, the angular acceleration and the status.
+constexpr std::array<std::string_view, 10> kWrenchTerminalColumns = {
+    "FX", "FY", "FZ", "TX", "TY", "TZ", "ANGACX", "ANGACY", "ANGACZ", "status"};
+
 }  // namespace
 
 void add_wrench_command(CLI::App& app, CommandContext& context) {
@@ -85,6 +90,7 @@ void add_wrench_command(CLI::App& app, CommandContext& context) {
   command->add_option("-q,--forces", options->forces, "Q1..Q6, actuator forces [lb]");
   command->add_flag("--weight", options->weight,
                     "Subtract the weight mass_dynamics * gravity from FZ (Eq 12)");
+  options->common.terminal_columns = kWrenchTerminalColumns;
   add_common_options(command, options->common, context);
   command->footer(kWrenchExample);
   command->callback([&context, options] {

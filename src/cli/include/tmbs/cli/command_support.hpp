@@ -1,9 +1,14 @@
 #pragma once
 /// \file
 /// What every command shares: the exit statuses, usage errors, the --format choice (`auto` is
-/// text on a terminal and CSV otherwise) and the --config option.
+/// text on a terminal and CSV otherwise), the --columns choice and the --config option.
 
+#include <cstddef>
+#include <set>
+#include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +32,28 @@ Result<io::OutputFormat> choose_format(std::string_view name);
 
 /// Adds `-f,--format` (auto, text, csv, json) storing into `format`.
 CLI::Option* add_format_option(CLI::App* command, std::string& format);
+
+/// Adds `--columns NAME,...` (the columns of the table, in the order given; `all` for every one)
+/// storing into `names`.
+CLI::Option* add_columns_option(CLI::App* command, std::string& names);
+
+/// The columns a command's table shows, as positions in `columns` in the order shown (for
+/// io::TableWriter; empty: every column). `names` is the value of --columns: the columns'
+/// names (as the CSV and JSON headers have them, pass-through ones included), separated by
+/// commas, or `all`. Without --columns every column is shown, except in text to a terminal,
+/// where a command with wide rows shows its `terminal_default` (those of its names that the
+/// table has) and says so once on standard error. An Error names an unknown column (with the
+/// nearest name and the list of them), a column named twice or an empty name.
+Result<std::vector<std::size_t>> choose_columns(
+    std::string_view command, std::string_view names, std::span<const io::Column> columns,
+    io::OutputFormat format, std::span<const std::string_view> terminal_default = {});
+
+/// The names of `columns`.
+std::set<std::string> column_names(std::span<const io::Column> columns);
+
+/// A passed-through input column's name that none of `used` is (so that no header repeats a
+/// name): `name`, else in_<name>, in2_<name>, in3_<name>, ...; added to `used`.
+std::string unique_column_name(std::string_view name, std::set<std::string>& used);
 
 /// Adds `--config FILE` to a subcommand (as `tmbs --config FILE <command>` does).
 void add_config_option(CLI::App* command, CommandContext& context);

@@ -43,9 +43,12 @@ inline constexpr std::string_view kLengthsNotFinite = "the lengths are not finit
 struct CommonOptions {
   std::string input;            // --input FILE or -
   std::string format = "auto";  // --format
+  std::string columns;          // --columns NAME,... (choose_columns)
+  /// The command's columns shown by text on a terminal without --columns (none: all).
+  std::span<const std::string_view> terminal_columns;
 };
 
-/// Adds --input, --format and --config.
+/// Adds --input, --format, --columns and --config.
 void add_common_options(CLI::App* command, CommonOptions& options, CommandContext& context);
 
 /// Where a command writes the cells of a row: bounded, so that a command writing more or fewer

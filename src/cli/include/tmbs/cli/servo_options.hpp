@@ -26,6 +26,7 @@ struct ServoArguments {
   std::string actuator = "ideal";
   std::string force;
   std::string format = "auto";
+  std::string columns;  // --columns (choose_columns)
   std::string plot;
   double frequency_hz = 5.0;
   double damping = 0.7;

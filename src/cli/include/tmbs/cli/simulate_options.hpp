@@ -20,6 +20,7 @@ struct SimulateArguments {
   std::string stroke;
   std::string integrator = "dopri5";
   std::string format = "auto";
+  std::string columns;  // --columns (choose_columns)
   std::string plot;
   double end_time_s = 5.0;
   double interval_s = 0.05;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tmbs/cli/dynamics_plot.hpp"
@@ -18,6 +19,10 @@ namespace tmbs::cli {
 
 /// The result columns of a row: T, the pose, L, CMD, LD, LDD, Q, P and status.
 std::vector<io::Column> result_columns();
+
+/// Those shown by text on a terminal without --columns: T, L, Q and status.
+inline constexpr std::array<std::string_view, 14> kTrajectoryTerminalColumns = {
+    "T", "L1", "L2", "L3", "L4", "L5", "L6", "Q1", "Q2", "Q3", "Q4", "Q5", "Q6", "status"};
 
 /// The summary's columns: quantity, actuator, unit, min, T_min, ..., share_within.
 std::vector<io::Column> summary_columns();
@@ -37,8 +42,9 @@ class TrajectorySummary {
   /// Adds a row: its time, its result and the limits it violates.
   void add(double time_s, const InverseDynamicsResult& result, const LimitViolations& violations);
 
-  /// Writes the table: one row per quantity and actuator, then the row "all".
-  void write(std::FILE* out, io::OutputFormat format) const;
+  /// Writes the table: one row per quantity and actuator, then the row "all"; `shown` as
+  /// io::TableWriter takes it.
+  void write(std::FILE* out, io::OutputFormat format, std::vector<std::size_t> shown = {}) const;
 
   /// The table's rows (summary_columns().size() cells each) to `sink`.
   void table_rows(const std::function<void(const io::Cell*)>& sink) const;

@@ -4,8 +4,10 @@
 /// input does not give, solves the inverse dynamics of each row, checks the limits and writes
 /// the rows (or the summary) and the plot.
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/limits.hpp"
@@ -17,6 +19,7 @@ namespace tmbs::cli {
 struct TrajectoryArguments {
   std::string input;
   std::string format = "auto";
+  std::string columns;  // --columns (choose_columns)
   std::string stroke;
   std::string force;
   std::optional<double> max_speed;
@@ -28,8 +31,15 @@ struct TrajectoryArguments {
   std::string plot;
 };
 
+/// The table's format, and with --summary the columns of its table shown (choose_columns;
+/// those of the rows are chosen once the input's header is read).
+struct TableChoice {
+  io::OutputFormat format = io::OutputFormat::kCsv;
+  std::vector<std::size_t> summary_columns;
+};
+
 /// Runs the command on the input of `arguments` with the limits given; the exit status.
 int run_trajectory(const TrajectoryArguments& arguments, const Platform& platform,
-                   const ActuatorLimits& limits, io::OutputFormat format);
+                   const ActuatorLimits& limits, const TableChoice& table);
 
 }  // namespace tmbs::cli

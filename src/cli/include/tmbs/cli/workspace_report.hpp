@@ -29,6 +29,7 @@ struct WorkspaceOptions {
   int cells = 32;
   std::string plot;
   std::string format = "auto";
+  std::string columns;  // --columns (choose_columns)
 };
 
 /// A row of a table, for the writer or another consumer (the Python module).
@@ -57,8 +58,9 @@ std::vector<io::Column> sheet_columns();
 /// The data sheet's rows: one per degree of freedom, then the payload (with force limits).
 void sheet_rows(const Sheet& sheet, const RowSink& sink);
 
-/// The data sheet's rows (CSV, JSON) (a failed write is for io::finish_output to report).
-void write_sheet_table(const Sheet& sheet, io::OutputFormat format);
+/// The data sheet's rows (CSV, JSON, or text with --columns); `shown` as io::TableWriter takes
+/// it (a failed write is for io::finish_output to report).
+void write_sheet_table(const Sheet& sheet, io::OutputFormat format, std::vector<std::size_t> shown);
 
 /// The data sheet for people: in, deg, in/s, deg/s, lb, with SI beside.
 void print_sheet(std::string& text, const Sheet& sheet);
@@ -77,9 +79,10 @@ std::vector<io::Column> slice_columns();
 void slice_rows(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
                 const RowSink& sink);
 
-/// The slices' and the volume's rows (CSV, JSON) (a failed write is for io::finish_output).
+/// The slices' and the volume's rows (CSV, JSON, or text with --columns); `shown` as
+/// io::TableWriter takes it (a failed write is for io::finish_output).
 void write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
-                       io::OutputFormat format);
+                       io::OutputFormat format, std::vector<std::size_t> shown);
 
 /// The slices and the volume for people.
 void print_slices(std::string& text, std::span<const TracedSlice> slices,
