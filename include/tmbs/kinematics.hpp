@@ -28,7 +28,8 @@ Eigen::Vector3d platform_origin_B(const Geometry& geometry, const Pose& pose);
 /// Swivel points, actuator vectors, lengths, unit vectors and leg commands (report Eq 6-10).
 ActuatorState actuator_state(const Geometry& geometry, const Pose& pose);
 
-/// Actuator lengths alone (report Eq 6-9), the fast path of pose to lengths.
+/// Actuator lengths alone (report Eq 6-9), the fast path of pose to lengths: sin and cos by the
+/// batch's kernel (within about 1 ulp), the same bits as actuator_lengths_batch.
 Vector6d actuator_lengths(const Geometry& geometry, const Pose& pose);
 
 /// Swivel point velocities and actuator rates at a pose.

@@ -24,5 +24,11 @@ ForwardKinematicsResult solve_pose_warm_start(LengthsSolver solver, const Geomet
                                               const std::optional<Vector6d>& previous_w,
                                               const Vector6d& cold_start_w,
                                               const ForwardKinematicsOptions& options);
+/// The same with the geometry's row setup made once (make_pose_row_setup), for many rows.
+ForwardKinematicsResult solve_pose_warm_start(LengthsSolver solver, const Geometry& geometry,
+                                              const PoseRowSetup& setup, const Vector6d& length,
+                                              const std::optional<Vector6d>& previous_w,
+                                              const Vector6d& cold_start_w,
+                                              const ForwardKinematicsOptions& options);
 
 }  // namespace tmbs

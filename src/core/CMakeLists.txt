@@ -8,9 +8,14 @@ target_compile_features(tmbs_core PUBLIC cxx_std_20)
 # No floating-point contraction: the batched paths run in function clones for several
 # instruction sets (with and without FMA), and every clone must give the same bits.
 target_compile_options(tmbs_core PRIVATE -ffp-contract=off)
-# The batched paths read no errno, so their sqrt may vectorise.
+# The batched paths and actuator_lengths read no errno, so their sqrt may vectorise (and is
+# one instruction, without the branch to the library for a negative argument).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/batch.cpp PROPERTIES COMPILE_OPTIONS
   -fno-math-errno)
+# actuator_lengths passes 4-lane vectors to the always-inlined sin/cos kernel only; GCC and
+# clang warn that the ABI of such vectors differs without AVX, which no call ever uses.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/kinematics.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")
 # The fast solver passes 8-lane vectors between functions of its own anonymous namespace;
 # clang warns that their ABI differs with AVX-512 off, which cannot matter for functions no
 # other translation unit calls.

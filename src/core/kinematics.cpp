@@ -2,6 +2,12 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
+#include <cstdint>
+
+#include "sin_cos_kernel.hpp"
+#include "vector_clones.hpp"
+
 namespace tmbs {
 
 Eigen::Vector3d platform_origin_B(const Geometry& geometry, const Pose& pose) {
@@ -20,11 +26,50 @@ ActuatorState actuator_state(const Geometry& geometry, const Pose& pose) {
   return state;
 }
 
+TMBS_VECTOR_CLONES
 Vector6d actuator_lengths(const Geometry& geometry, const Pose& pose) {
-  const Eigen::Matrix3d R_BP = rotation_BP(pose.euler);
-  const Eigen::Vector3d p_BoPo_B = platform_origin_B(geometry, pose);
-  const Matrix36d l_BiPi_B = ((R_BP * geometry.p_PoPi_P).colwise() + p_BoPo_B) - geometry.p_BoBi_B;
-  return l_BiPi_B.colwise().norm().transpose();
+  // The arithmetic of actuator_lengths_batch for one pose, operation for operation, so that
+  // the two give the same bits: sin and cos by the kernel of the batch (within about 1 ulp,
+  // three libm calls cost twice the rest), R_BP in the closed form of rotation_BP, and each
+  // component of L_i summed left to right.
+  // The three kernels side by side in one vector of four lanes (the fourth a zero); angles
+  // the reduction does not cover are redone by libm afterwards.
+  using Lanes4 = double __attribute__((vector_size(32)));
+  using Bits4 = std::int64_t __attribute__((vector_size(32)));
+  const Lanes4 angle = {pose.euler.x(), pose.euler.y(), pose.euler.z(), 0.0};
+  Lanes4 s;
+  Lanes4 c;
+  detail::sin_cos_reduced_generic<Lanes4, Bits4>(angle, s, c);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(std::abs(angle[axis]) <= detail::kSinCosReducedLimit)) {  // large or not finite
+      s[axis] = std::sin(angle[axis]);
+      c[axis] = std::cos(angle[axis]);
+    }
+  }
+  const double sx = s[0];
+  const double cx = c[0];
+  const double sy = s[1];
+  const double cy = c[1];
+  const double sz = s[2];
+  const double cz = c[2];
+  const double R[3][3] = {{cz * cy, -sz * cx + sy * cz * sx, sz * sx + sy * cz * cx},
+                          {cy * sz, cz * cx + sz * sy * sx, -cz * sx + sz * sy * cx},
+                          {-sy, cy * sx, cy * cx}};
+  const double origin[3] = {pose.offset.x(), pose.offset.y(), geometry.hgt + pose.offset.z()};
+  // Eq 6-9, L_i = R Pp_i + P_b - Bb_i and |L_i|, one actuator per SIMD lane.
+  const double* platform = geometry.p_PoPi_P.data();  // column-major: joint i at 3 i
+  const double* base = geometry.p_BoBi_B.data();
+  Vector6d length;
+  for (int i = 0; i < kActuatorCount; ++i) {
+    const double px = platform[3 * i];
+    const double py = platform[3 * i + 1];
+    const double pz = platform[3 * i + 2];
+    const double lx = R[0][0] * px + R[0][1] * py + R[0][2] * pz + origin[0] - base[3 * i];
+    const double ly = R[1][0] * px + R[1][1] * py + R[1][2] * pz + origin[1] - base[3 * i + 1];
+    const double lz = R[2][0] * px + R[2][1] * py + R[2][2] * pz + origin[2] - base[3 * i + 2];
+    length(i) = std::sqrt(lx * lx + ly * ly + lz * lz);
+  }
+  return length;
 }
 
 ActuatorRates actuator_rates(const Geometry& geometry, const ActuatorState& state,

@@ -14,14 +14,28 @@
 
 #include <bit>
 #include <cstdint>
+#include <type_traits>
 
 namespace tmbs::detail {
 
 /// Largest |angle| [rad] the reduction handles: |k| <= 1e5 * 2 / pi < 2^17 < 2^20.
 inline constexpr double kSinCosReducedLimit = 1e5;
 
-/// sin(x) and cos(x) for |x| <= kSinCosReducedLimit, within about 1 ulp (see the file comment).
-inline void sin_cos_reduced(double x, double& sin_x, double& cos_x) {
+/// Lanes of `a` where `mask` holds, else of `b` (a scalar bool or a vector comparison).
+template <typename Real, typename Bits, typename Mask>
+[[gnu::always_inline]] inline Real select(Mask mask, Real a, Real b) {
+  if constexpr (std::is_same_v<Real, double>) {
+    return mask ? a : b;
+  } else {
+    const Bits m = static_cast<Bits>(mask);
+    return std::bit_cast<Real>((std::bit_cast<Bits>(a) & m) | (std::bit_cast<Bits>(b) & ~m));
+  }
+}
+
+/// The kernel for a double (Bits = std::uint64_t) or a GCC vector of doubles (Bits the vector of
+/// 64-bit integers of the same size): the same operations lane by lane, so the same bits.
+template <typename Real, typename Bits>
+[[gnu::always_inline]] inline void sin_cos_reduced_generic(Real x, Real& sin_x, Real& cos_x) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kRoundMagic = 0x1.8p52;  // adding it rounds to an integer (|value| < 2^51)
   constexpr double kPiOver2Part1 = 1.57079632673412561417e+00;  // first 33 bits of pi/2
@@ -42,30 +56,35 @@ inline void sin_cos_reduced(double x, double& sin_x, double& cos_x) {
   constexpr double kC5 = 2.08757232129817482790e-09;
   constexpr double kC6 = -1.13596475577881948265e-11;
 
-  const double shifted = x * kTwoOverPi + kRoundMagic;
-  const double k = shifted - kRoundMagic;
-  const double r = ((x - k * kPiOver2Part1) - k * kPiOver2Part2) - k * kPiOver2Part3;
+  const Real shifted = x * kTwoOverPi + kRoundMagic;
+  const Real k = shifted - kRoundMagic;
+  const Real r = ((x - k * kPiOver2Part1) - k * kPiOver2Part2) - k * kPiOver2Part3;
 
-  const double z = r * r;
-  const double sin_r_sum =
+  const Real z = r * r;
+  const Real sin_r_sum =
       r + (z * r) * (kS1 + z * (kS2 + z * (kS3 + z * (kS4 + z * (kS5 + z * kS6)))));
-  const double sin_r = z == 0.0 ? r : sin_r_sum;  // keeps the sign of a zero angle
-  const double half_z = 0.5 * z;
-  const double one_minus_half_z = 1.0 - half_z;
-  const double cos_r = one_minus_half_z +
-                       (((1.0 - one_minus_half_z) - half_z) +
-                        z * (z * (kC1 + z * (kC2 + z * (kC3 + z * (kC4 + z * (kC5 + z * kC6)))))));
+  const Real sin_r = select<Real, Bits>(z == 0.0, r, sin_r_sum);  // the sign of a zero angle
+  const Real half_z = 0.5 * z;
+  const Real one_minus_half_z = 1.0 - half_z;
+  const Real cos_r = one_minus_half_z +
+                     (((1.0 - one_minus_half_z) - half_z) +
+                      z * (z * (kC1 + z * (kC2 + z * (kC3 + z * (kC4 + z * (kC5 + z * kC6)))))));
 
   // The low two bits of the shifted value are k mod 4, the quadrant of x:
   // quadrant 0: (s, c), 1: (c, -s), 2: (-s, -c), 3: (-c, s).
-  const std::uint64_t quadrant = std::bit_cast<std::uint64_t>(shifted) & 3U;
-  const std::uint64_t swap_mask = std::uint64_t{0} - (quadrant & 1U);
-  const std::uint64_t sin_r_bits = std::bit_cast<std::uint64_t>(sin_r);
-  const std::uint64_t cos_r_bits = std::bit_cast<std::uint64_t>(cos_r);
-  const std::uint64_t sin_sign = (quadrant & 2U) << 62U;
-  const std::uint64_t cos_sign = ((quadrant + 1U) & 2U) << 62U;
-  sin_x = std::bit_cast<double>(((sin_r_bits & ~swap_mask) | (cos_r_bits & swap_mask)) ^ sin_sign);
-  cos_x = std::bit_cast<double>(((cos_r_bits & ~swap_mask) | (sin_r_bits & swap_mask)) ^ cos_sign);
+  const Bits quadrant = std::bit_cast<Bits>(shifted) & 3;
+  const Bits swap_mask = 0 - (quadrant & 1);
+  const Bits sin_r_bits = std::bit_cast<Bits>(sin_r);
+  const Bits cos_r_bits = std::bit_cast<Bits>(cos_r);
+  const Bits sin_sign = (quadrant & 2) << 62;
+  const Bits cos_sign = ((quadrant + 1) & 2) << 62;
+  sin_x = std::bit_cast<Real>(((sin_r_bits & ~swap_mask) | (cos_r_bits & swap_mask)) ^ sin_sign);
+  cos_x = std::bit_cast<Real>(((cos_r_bits & ~swap_mask) | (sin_r_bits & swap_mask)) ^ cos_sign);
+}
+
+/// sin(x) and cos(x) for |x| <= kSinCosReducedLimit, within about 1 ulp (see the file comment).
+[[gnu::always_inline]] inline void sin_cos_reduced(double x, double& sin_x, double& cos_x) {
+  sin_cos_reduced_generic<double, std::uint64_t>(x, sin_x, cos_x);
 }
 
 }  // namespace tmbs::detail

@@ -165,6 +165,36 @@ TEST(ActuatorLengthsBatch, WideAndNonFiniteAnglesFollowTheScalarPath) {
   }
 }
 
+TEST(ActuatorLengthsBatch, TheScalarPathGivesTheSameBits) {
+  // actuator_lengths performs the batch's operations in the batch's order, so the CLI's lengths
+  // (the batch) and every single-pose caller agree exactly: random poses, a geometry with
+  // joints out of its planes, an angle beyond the reduction and non-finite values.
+  Geometry general = tmbs_geometry();
+  for (int i = 0; i < kActuatorCount; ++i) {
+    general.p_PoPi_P(2, i) = -4.0 + 1.5 * i;
+    general.p_BoBi_B(2, i) = 2.0 - 0.5 * i;
+  }
+  std::vector<Pose> poses = random_poses(2000, kSeed + 5);
+  poses[3].euler.x() = 123456.7;
+  poses[7].euler.z() = std::numeric_limits<double>::quiet_NaN();
+  poses[9].offset.y() = std::numeric_limits<double>::infinity();
+  poses[11].euler.y() = -3.0;  // another quadrant
+  for (const Geometry& geometry : {tmbs_geometry(), general}) {
+    std::vector<Vector6d> lengths(poses.size());
+    ASSERT_EQ(actuator_lengths_batch(geometry, poses, lengths), Status::kOk);
+    for (std::size_t n = 0; n < poses.size(); ++n) {
+      const Vector6d single = actuator_lengths(geometry, poses[n]);
+      for (int i = 0; i < kActuatorCount; ++i) {
+        if (std::isnan(single(i))) {
+          EXPECT_TRUE(std::isnan(lengths[n](i))) << "pose " << n << " actuator " << i;
+        } else {
+          EXPECT_EQ(single(i), lengths[n](i)) << "pose " << n << " actuator " << i;
+        }
+      }
+    }
+  }
+}
+
 TEST(ActuatorLengthsBatch, RefusesSpansOfDifferentSizes) {
   const Geometry geometry = tmbs_geometry();
   const std::vector<Pose> poses = random_poses(3, kSeed);
