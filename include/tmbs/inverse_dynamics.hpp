@@ -60,7 +60,9 @@ struct InverseDynamicsResult {
   ActuatorAccelerations rates;  // LD, LDD
   Vector6d force_lb;            // Q_1..Q_6 with W Q = required_wrench (NaN unless kOk) [lb]
   Vector6d power_in_lb_s;       // P_i = Q_i LD_i [in lb/s]
-  double reciprocal_condition;  // LU estimate of 1 / cond_1(W)
+  /// 1 / cond_1(W): from the computed inverse where that is at least twice the threshold
+  /// kMinReciprocalCondition, else the LU estimate (the number the singular test compares).
+  double reciprocal_condition;
 };
 
 /// The actuator forces that produce a motion: W Q = [m (A + g e_z); I w' + w x (I w)], W the
