@@ -123,6 +123,9 @@ void describe_violations(const LimitViolations& violations, std::string& status)
 
 void TrajectorySummary::add(double time_s, const InverseDynamicsResult& result,
                             const LimitViolations& violations) {
+  if (!collecting_) {
+    return;
+  }
   const bool within = result.status == Status::kOk && !violations.any();
   for (int q = 0; q < kTrajectoryQuantityCount; ++q) {
     for (int i = 0; i < kActuatorCount; ++i) {

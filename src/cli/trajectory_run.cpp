@@ -179,6 +179,10 @@ Result<void> TrajectoryRun::open() {
                                                 std::move(*shown));
   }
   engine_.emplace(platform_, limits_, arguments_, exact_given);
+  // Only a summary that is written (--summary, a terminal's stderr, a plot's title) needs the
+  // peaks of every row.
+  engine_->set_summary_collecting(!writer_ || ::isatty(STDERR_FILENO) == 1 ||
+                                  plot_format_.has_value());
   if (auto checked = engine_->check(); !checked) {
     return checked;
   }

@@ -239,13 +239,28 @@ void TableWriter::write_row(const Cell* cells) {
     write_header();
   }
   if (format_ == OutputFormat::kCsv) {
+    // Room for the rest of the row's numbers and separators at once (one resize a row, not
+    // two a number); other cells go through the buffer, and the room is made again.
+    const auto make_room = [&](std::size_t size, std::size_t cells_left) {
+      buffer_.resize(size + cells_left * (kShortestRoom + 1) + 1);
+      return buffer_.data() + size;
+    };
+    char* out = make_room(buffer_.size(), shown_.size());
     for (std::size_t i = 0; i < shown_.size(); ++i) {
       if (i > 0) {
-        buffer_.push_back(',');
+        *out++ = ',';
       }
-      write_cell_data(cells[shown_[i]]);
+      const Cell& cell = cells[shown_[i]];
+      if (const auto* value = std::get_if<double>(&cell)) {
+        out = write_shortest(out, *value);
+        continue;
+      }
+      buffer_.resize(static_cast<std::size_t>(out - buffer_.data()));
+      write_cell_data(cell);
+      out = make_room(buffer_.size(), shown_.size() - i);
     }
-    buffer_.push_back('\n');
+    *out++ = '\n';
+    buffer_.resize(static_cast<std::size_t>(out - buffer_.data()));
   } else {
     buffer_.append(std::string_view(any_row_ ? ",\n  {" : "\n  {"));
     for (std::size_t i = 0; i < shown_.size(); ++i) {

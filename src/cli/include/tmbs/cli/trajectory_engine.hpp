@@ -78,6 +78,8 @@ class TrajectoryEngine {
   Result<void> finish(const TrajectoryRowHandler& handler);
 
   const TrajectorySummary& summary() const { return summary_; }
+  /// Whether the summary keeps its peaks (TrajectorySummary::set_collecting; true unless set).
+  void set_summary_collecting(bool collecting) { summary_.set_collecting(collecting); }
   long long rows() const { return rows_; }
   long long failed_rows() const { return failed_rows_; }
   long long outside_rows() const { return outside_rows_; }

@@ -39,7 +39,12 @@ class TrajectorySummary {
  public:
   explicit TrajectorySummary(const ActuatorLimits& limits) : limits_(limits) {}
 
-  /// Adds a row: its time, its result and the limits it violates.
+  /// Whether add() keeps the rows (true until set): only a summary that is written needs them
+  /// (--summary, the table on a terminal, a plot's title), and its peaks cost a twentieth of
+  /// a row of `tmbs trajectory`.
+  void set_collecting(bool collecting) { collecting_ = collecting; }
+
+  /// Adds a row: its time, its result and the limits it violates (nothing when not collecting).
   void add(double time_s, const InverseDynamicsResult& result, const LimitViolations& violations);
 
   /// Writes the table: one row per quantity and actuator, then the row "all"; `shown` as
@@ -69,6 +74,7 @@ class TrajectorySummary {
   bool last_within_ = true;
   double time_within_s_ = 0.0;
   double first_violation_t_ = 0.0;
+  bool collecting_ = true;
 };
 
 /// The plotted columns of every row, streamed to a temporary file, and the picture drawn from
