@@ -8,6 +8,7 @@
 #include "allocation_counter.hpp"
 #include "fixtures.hpp"
 #include "tmbs/batch.hpp"
+#include "tmbs/certification.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
@@ -239,6 +240,28 @@ void BM_PoseRow(benchmark::State& state, Start start) {
 }
 BENCHMARK_CAPTURE(BM_PoseRow, Cold, Start::kCold);
 BENCHMARK_CAPTURE(BM_PoseRow, Warm, Start::kWarm);
+
+/// The certificate of a solved row (`tmbs pose`'s certified column, tmbs.forward's default):
+/// Krawczyk's test around the solution, here the unknowns of the generating pose.
+void BM_CertifySolution(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  std::vector<Vector6d> w;
+  std::int64_t certified = 0;
+  for (std::size_t n = 0; n < set.poses.size(); ++n) {
+    w.push_back(unknowns_from_pose(set.geometry, set.poses[n]));
+    certified += certify_solution(set.geometry, set.lengths[n], w[n]).certified ? 1 : 0;
+  }
+  std::size_t n = 0;
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(certify_solution(set.geometry, set.lengths[n], w[n]).radius);
+      n = n + 1 == set.poses.size() ? 0 : n + 1;
+    }
+  }
+  state.counters["certified"] = static_cast<double>(certified);
+}
+BENCHMARK(BM_CertifySolution);
 
 }  // namespace
 }  // namespace tmbs::bench

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include "interval.hpp"
+#include "lu_inverse.hpp"
 #include "tmbs/forward_kinematics.hpp"
 
 namespace tmbs {
@@ -52,9 +53,9 @@ void evaluate(const Geometry& geometry, const Vector6d& length, const Vector6d& 
             round_up(center_w(3 + k) + half_width_w(3 + k))};
   }
   for (int i = 0; i < kN; ++i) {
-    const Interval px = Interval::point(geometry.p_PoPi_P(0, i));
-    const Interval py = Interval::point(geometry.p_PoPi_P(1, i));
-    const Interval pz = Interval::point(geometry.p_PoPi_P(2, i));
+    const double px = geometry.p_PoPi_P(0, i);
+    const double py = geometry.p_PoPi_P(1, i);
+    const double pz = geometry.p_PoPi_P(2, i);
     const Interval qx = r00 * px + r01 * py + r02 * pz;
     const Interval qy = r10 * px + r11 * py + r12 * pz;
     const Interval qz = r20 * px + r21 * py + r22 * pz;
@@ -89,11 +90,18 @@ bool finite_positive(const Vector6d& length) {
 
 /// Y, the floating-point inverse of T(c); false when T(c) is not invertible in floating point.
 bool approximate_inverse(const Geometry& geometry, const Vector6d& center_w, Matrix6d& Y) {
-  const Eigen::PartialPivLU<Matrix6d> lu(residual_jacobian(geometry, center_w));
-  if (!(lu.rcond() >= kMinResidualJacobianRcond)) {
+  const Matrix6d T = residual_jacobian(geometry, center_w);
+  const Eigen::PartialPivLU<Matrix6d> lu(T);
+  Y = detail::inverse_from_lu(lu);
+  // The test of the solvers, lu.rcond() >= kMinResidualJacobianRcond, decided by the exact
+  // reciprocal condition from Y where that clears twice the threshold (the LU estimate is
+  // never below the exact value; the factor covers the round-off of both), else by the
+  // estimate. Any finite Y keeps Krawczyk's proof valid.
+  const double exact =
+      1.0 / (T.cwiseAbs().colwise().sum().maxCoeff() * Y.cwiseAbs().colwise().sum().maxCoeff());
+  if (!(exact >= 2.0 * kMinResidualJacobianRcond) && !(lu.rcond() >= kMinResidualJacobianRcond)) {
     return false;
   }
-  Y = lu.inverse();
   return Y.allFinite();
 }
 
@@ -108,13 +116,13 @@ bool krawczyk_with_inverse(const Geometry& geometry, const Vector6d& length,
     // (Y F(c))_i and the magnitude bound of row i of (I - Y T(X)) (X - c), X - c = +-h.
     Interval newton{0.0, 0.0};
     for (int k = 0; k < kN; ++k) {
-      newton = newton + Interval::point(Y(i, k)) * at_center.F[k];
+      newton = newton + Y(i, k) * at_center.F[k];
     }
     double spread = 0.0;
     for (int j = 0; j < kN; ++j) {
       Interval m = Interval::point(i == j ? 1.0 : 0.0);
       for (int k = 0; k < kN; ++k) {
-        m = m - Interval::point(Y(i, k)) * over_box.T[k][j];
+        m = m - Y(i, k) * over_box.T[k][j];
       }
       spread = round_up(spread + round_up(m.magnitude() * half_width_w(j)));
     }

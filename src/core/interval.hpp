@@ -49,8 +49,20 @@ inline Interval operator*(const Interval& a, const Interval& b) {
   return {round_down(std::min(std::min(p1, p2), std::min(p3, p4))),
           round_up(std::max(std::max(p1, p2), std::max(p3, p4)))};
 }
-/// Multiplication by an exact double (exact for the factor 2).
-inline Interval operator*(double c, const Interval& a) { return Interval::point(c) * a; }
+/// Multiplication by an exact double (exact for the factor 2): the same bounds as
+/// Interval::point(c) * a with two products instead of four (rounding is monotonic, so c a.lo
+/// and c a.hi are the least and the greatest of the four); a NaN product takes the general
+/// path, so that it is handled as there.
+inline Interval operator*(double c, const Interval& a) {
+  const double p_lo = c * a.lo;
+  const double p_hi = c * a.hi;
+  if (std::isnan(p_lo) || std::isnan(p_hi)) {
+    return Interval::point(c) * a;
+  }
+  return c >= 0.0 ? Interval{round_down(p_lo), round_up(p_hi)}
+                  : Interval{round_down(p_hi), round_up(p_lo)};
+}
+inline Interval operator*(const Interval& a, double c) { return c * a; }
 /// a^2, which is never negative.
 inline Interval square(const Interval& a) {
   const double lo2 = a.lo * a.lo;

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include "lu_inverse.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/statics.hpp"
 
@@ -48,31 +49,6 @@ Vector6d required_wrench(const MassProperties& mass, const DynamicsModel& model,
   return wrench;
 }
 
-namespace {
-
-/// |W^-1|_1 from the LU factors P W = L U: the columns of U^-1 L^-1 are those of W^-1 = U^-1
-/// L^-1 P in another order, so their largest absolute sum is the norm (inf or NaN when a
-/// pivot is zero). Substitution a whole row of the six right-hand sides at a time (row-major,
-/// so each row is one short vector): Eigen's inverse() goes through its blocked solvers.
-double inverse_norm_1(const Eigen::PartialPivLU<Matrix6d>& lu) {
-  const Matrix6d& LU = lu.matrixLU();
-  Eigen::Matrix<double, 6, 6, Eigen::RowMajor> X = Matrix6d::Identity();
-  for (int i = 1; i < kActuatorCount; ++i) {  // L Y = I, L unit lower triangular
-    for (int k = 0; k < i; ++k) {
-      X.row(i) -= LU(i, k) * X.row(k);
-    }
-  }
-  for (int i = kActuatorCount - 1; i >= 0; --i) {  // U X = Y
-    for (int k = i + 1; k < kActuatorCount; ++k) {
-      X.row(i) -= LU(i, k) * X.row(k);
-    }
-    X.row(i) /= LU(i, i);
-  }
-  return X.cwiseAbs().colwise().sum().maxCoeff();
-}
-
-}  // namespace
-
 InverseDynamicsResult inverse_dynamics(const Geometry& geometry, const MassProperties& mass,
                                        const DynamicsModel& model, const PlatformMotion& motion) {
   InverseDynamicsResult result;
@@ -101,13 +77,13 @@ InverseDynamicsResult inverse_dynamics(const Geometry& geometry, const MassPrope
   // W^T is S with its two column blocks swapped, so the threshold of rate_matrices applies,
   // as in hold_forces. Its test is Eigen's LU estimate of 1 / cond_1(W), which is never below
   // the exact value (the estimate of |W^-1|_1 is a lower bound of it). The exact value from the
-  // computed inverse (two triangular solves on the identity, a fifth of the estimate's cost)
-  // decides first:
+  // computed inverse (detail::inverse_from_lu, a fifth of the estimate's cost) decides first:
   // where it clears twice the threshold -- the factor covers the round-off of the inverse and
   // of the estimate -- the estimate clears the threshold too, so the outcome is the estimate's.
   // Below that the estimate itself decides, and is the number reported.
   const double W_norm = W.cwiseAbs().colwise().sum().maxCoeff();
-  const double exact = 1.0 / (W_norm * inverse_norm_1(lu));
+  const double exact =
+      1.0 / (W_norm * detail::inverse_from_lu(lu).cwiseAbs().colwise().sum().maxCoeff());
   result.reciprocal_condition = exact >= 2.0 * kMinReciprocalCondition ? exact : lu.rcond();
   if (!(result.reciprocal_condition >= kMinReciprocalCondition)) {
     result.status = Status::kSingularMatrix;
