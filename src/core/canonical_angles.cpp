@@ -9,6 +9,11 @@ namespace {
 /// The angle reduced to (-pi, pi] (std::remainder is exact; 2 pi is the double nearest it).
 double reduce_angle(double angle_rad) {
   constexpr double kPi = std::numbers::pi;
+  if (angle_rad > -kPi && angle_rad <= kPi) {
+    // What std::remainder returns here (x / 2 pi within [-1/2, 1/2], the quotient 0 with ties
+    // to even), without the library call: most angles a solver returns are already reduced.
+    return angle_rad;
+  }
   double reduced = std::remainder(angle_rad, 2.0 * kPi);
   if (reduced <= -kPi) {
     reduced += 2.0 * kPi;
