@@ -3,6 +3,7 @@
 #include "tables.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
@@ -39,7 +40,14 @@ void TableCollector::to_mixed(Data& data) {
 void TableCollector::add(const io::Cell* cells) {
   for (std::size_t k = 0; k < data_.size(); ++k) {
     Data& data = data_[k];
-    const io::Cell& cell = cells[k];
+    const io::Cell& given = cells[k];
+    // A cell without a value by design (io::NoValue: an empty CSV field) is NaN in a column of
+    // numbers and "" in a column of words, as a CSV reader takes an empty field.
+    const bool no_value = std::holds_alternative<io::NoValue>(given);
+    const io::Cell cell = !no_value ? given
+                          : data.kind == Kind::kText
+                              ? io::Cell(std::string_view())
+                              : io::Cell(std::numeric_limits<double>::quiet_NaN());
     const Kind kind = std::holds_alternative<double>(cell)      ? Kind::kDouble
                       : std::holds_alternative<long long>(cell) ? Kind::kInteger
                       : std::holds_alternative<bool>(cell)      ? Kind::kBool
@@ -65,8 +73,11 @@ void TableCollector::add(const io::Cell* cells) {
       default:
         std::visit(
             [&data](const auto& value) {
-              if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::string_view>) {
+              using Value = std::decay_t<decltype(value)>;
+              if constexpr (std::is_same_v<Value, std::string_view>) {
                 data.mixed.emplace_back(std::string(value));
+              } else if constexpr (std::is_same_v<Value, io::NoValue>) {
+                data.mixed.emplace_back(std::string());  // (never: NoValue became NaN or "")
               } else {
                 data.mixed.emplace_back(value);
               }

@@ -19,8 +19,8 @@ ACCELERATIONS = ["WDX", "WDY", "WDZ", "AX", "AY", "AZ"]
 
 
 def assert_columns_match(got, rows, skip=()):
-    """Every CSV column of `rows` equals got[name]: numbers bit for bit (NaN as NaN), words as
-    strings, true/false as bools."""
+    """Every CSV column of `rows` equals got[name]: numbers bit for bit (NaN as NaN, an empty
+    field as NaN), words as strings, true/false as bools."""
     assert rows, "the command wrote no rows"
     for name in rows[0]:
         if name in skip:
@@ -36,7 +36,9 @@ def assert_columns_match(got, rows, skip=()):
             assert list(value) == [int(field) for field in fields], name
         else:
             assert value.dtype == np.float64 and value.shape == (len(rows),), name
-            np.testing.assert_array_equal(value, [float(field) for field in fields], err_msg=name)
+            # An empty field is a cell without a value by design: NaN here.
+            numbers = [float(field) if field != "" else float("nan") for field in fields]
+            np.testing.assert_array_equal(value, numbers, err_msg=name)
 
 
 def sine_motion(n=201, rate=100.0):
@@ -202,7 +204,7 @@ def test_workspace_matches_the_command(options):
     got = tmbs.workspace(**options["py"])
     assert_columns_match(got, rows)
     assert got["dof"][:6] == POSE
-    # JSON too (null for NaN).
+    # JSON too (null for NaN and for a cell without a value: NaN or "" here).
     completed = subprocess.run([EXECUTABLE, "workspace", *options["cli"], "--format", "json"],
                                capture_output=True, text=True, check=True)
     for k, row in enumerate(json.loads(completed.stdout)):
@@ -210,7 +212,8 @@ def test_workspace_matches_the_command(options):
             if isinstance(value, float):
                 assert got[name][k] == value, name
             elif value is None:
-                assert np.isnan(got[name][k]), name
+                assert got[name][k] == "" if isinstance(got[name], list) else \
+                    np.isnan(got[name][k]), name
 
 
 def test_workspace_slices_match_the_command():

@@ -195,6 +195,12 @@ void TrajectorySummary::write(std::FILE* out, io::OutputFormat format,
 
 void TrajectorySummary::table_rows(const std::function<void(const io::Cell*)>& sink) const {
   std::vector<io::Cell> cells(summary_columns().size());
+  // A NaN here is a value the run does not have (no limit on the quantity, no violation, no
+  // row with forces): written as no value, not as a number.
+  constexpr io::NoValue kNone = io::kNoValue;
+  const auto or_none = [](double value) -> io::Cell {
+    return std::isnan(value) ? io::Cell(io::kNoValue) : io::Cell(value);
+  };
   const double rows = static_cast<double>(rows_);
   for (int q = 0; q < kTrajectoryQuantityCount; ++q) {
     const std::array<double, 2> bounds = quantity_bounds(limits_, q);
@@ -204,15 +210,14 @@ void TrajectorySummary::table_rows(const std::function<void(const io::Cell*)>& s
       cells[c++] = kQuantityNames[static_cast<std::size_t>(q)];
       cells[c++] = static_cast<long long>(i + 1);
       cells[c++] = kQuantityUnits[static_cast<std::size_t>(q)];
-      cells[c++] = peak.min;
-      cells[c++] = peak.t_min;
-      cells[c++] = peak.max;
-      cells[c++] = peak.t_max;
-      cells[c++] = bounds[0];
-      cells[c++] = bounds[1];
+      cells[c++] = or_none(peak.min);
+      cells[c++] = or_none(peak.t_min);
+      cells[c++] = or_none(peak.max);
+      cells[c++] = or_none(peak.t_max);
+      cells[c++] = or_none(bounds[0]);
+      cells[c++] = or_none(bounds[1]);
       cells[c++] = peak.violating_rows;
-      cells[c++] = peak.violating_rows > 0 ? peak.first_violation_t
-                                           : std::numeric_limits<double>::quiet_NaN();
+      cells[c++] = peak.violating_rows > 0 ? or_none(peak.first_violation_t) : kNone;
       cells[c++] = 1.0 - static_cast<double>(peak.violating_rows) / rows;
       sink(cells.data());
     }
@@ -220,20 +225,19 @@ void TrajectorySummary::table_rows(const std::function<void(const io::Cell*)>& s
   // The run as a whole ("all", actuator 0): its first and last times as T_min and T_max, the
   // rows outside any limit (or without forces), and the share of the time within all limits
   // (each interval half to each of its rows).
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const double duration = last_t_ - first_t_;
   std::size_t c = 0;
   cells[c++] = std::string_view("all");
   cells[c++] = 0LL;
-  cells[c++] = std::string_view("");
-  cells[c++] = kNaN;
+  cells[c++] = kNone;
+  cells[c++] = kNone;
   cells[c++] = first_t_;  // the run's span: its first and last times
-  cells[c++] = kNaN;
+  cells[c++] = kNone;
   cells[c++] = last_t_;
-  cells[c++] = kNaN;
-  cells[c++] = kNaN;
+  cells[c++] = kNone;
+  cells[c++] = kNone;
   cells[c++] = rows_ - rows_within_;
-  cells[c++] = first_violation_t_;
+  cells[c++] = or_none(first_violation_t_);
   cells[c++] =
       duration > 0.0 ? time_within_s_ / duration : static_cast<double>(rows_within_) / rows;
   sink(cells.data());

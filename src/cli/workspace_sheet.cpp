@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
-#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -24,7 +23,8 @@ namespace {
 using io::Cell;
 using io::Column;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// What a row has no value for (a limit not given, the payload's excursions): no number.
+constexpr io::NoValue kNone = io::kNoValue;
 constexpr std::array<const char*, 6> kDofNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
 constexpr std::array<const char*, 6> kDofWords = {"roll", "pitch", "yaw", "surge", "sway", "heave"};
 
@@ -77,7 +77,7 @@ void sheet_rows(const Sheet& sheet, const RowSink& sink) {
       cells.emplace_back(std::string_view(texts[0]));
       cells.emplace_back(std::string_view(texts[1]));
     } else {
-      cells.insert(cells.end(), {kNaN, kNaN, std::string_view(""), std::string_view("")});
+      cells.insert(cells.end(), 4, kNone);
     }
     if (sheet.speed) {
       texts.push_back(limit_text(sheet.speed->limit[index]));
@@ -85,7 +85,7 @@ void sheet_rows(const Sheet& sheet, const RowSink& sink) {
       cells.emplace_back(std::string_view(angle ? "rad/s" : "in/s"));
       cells.emplace_back(std::string_view(texts.back()));
     } else {
-      cells.insert(cells.end(), {kNaN, std::string_view(""), std::string_view("")});
+      cells.insert(cells.end(), 3, kNone);
     }
     if (sheet.wrench) {
       texts.push_back(limit_text(sheet.wrench->min_limit[index]));
@@ -96,8 +96,7 @@ void sheet_rows(const Sheet& sheet, const RowSink& sink) {
       cells.emplace_back(std::string_view(texts[texts.size() - 2]));
       cells.emplace_back(std::string_view(texts.back()));
     } else {
-      cells.insert(cells.end(),
-                   {kNaN, kNaN, std::string_view(""), std::string_view(""), std::string_view("")});
+      cells.insert(cells.end(), 5, kNone);
     }
     const bool singular = sheet.wrench && sheet.wrench->status != Status::kOk;
     cells.emplace_back(std::string_view(singular ? "singular wrench map" : "ok"));
@@ -106,9 +105,8 @@ void sheet_rows(const Sheet& sheet, const RowSink& sink) {
   if (sheet.wrench) {
     const std::string limit = limit_text(sheet.wrench->payload_limit);
     const bool ok = sheet.wrench->status == Status::kOk;
-    sink({std::string_view("payload"), std::string_view("lb"), kNaN, kNaN, std::string_view(""),
-          std::string_view(""), kNaN, std::string_view(""), std::string_view(""), kNaN,
-          sheet.wrench->payload_lb, std::string_view("lb"), std::string_view(""),
+    sink({std::string_view("payload"), std::string_view("lb"), kNone, kNone, kNone, kNone, kNone,
+          kNone, kNone, kNone, sheet.wrench->payload_lb, std::string_view("lb"), kNone,
           std::string_view(limit), std::string_view(ok ? "ok" : "singular wrench map")});
   }
 }

@@ -71,7 +71,7 @@ void slice_rows(std::span<const TracedSlice> slices, const WorkspaceVolume& volu
           std::string_view(ok ? "ok" : "centre outside the workspace")});
   }
   const bool ok = volume.status == Status::kOk;
-  sink({std::string_view("volume"), kNaN, volume.volume, volume.volume_error,
+  sink({std::string_view("volume"), io::kNoValue, volume.volume, volume.volume_error,
         std::string_view("in^3"), volume.min_condition, volume.min_condition_at.x(),
         volume.min_condition_at.y(), volume.min_condition_at.z(),
         static_cast<long long>(volume.rays),

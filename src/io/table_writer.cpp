@@ -151,6 +151,8 @@ void TableWriter::append_cell_text(fmt::memory_buffer& out, const Cell& cell,
     fmt::format_to(std::back_inserter(out), "{}", *integer);
   } else if (const auto* flag = std::get_if<bool>(&cell)) {
     out.append(*flag ? std::string_view("yes") : std::string_view("no"));
+  } else if (std::holds_alternative<NoValue>(cell)) {
+    out.push_back('-');
   } else {
     out.append(std::get<std::string_view>(cell));
   }
@@ -199,6 +201,10 @@ void TableWriter::write_cell_data(const Cell& cell) {
     fmt::format_to(std::back_inserter(buffer_), "{}", *integer);
   } else if (const auto* flag = std::get_if<bool>(&cell)) {
     buffer_.append(*flag ? std::string_view("true") : std::string_view("false"));
+  } else if (std::holds_alternative<NoValue>(cell)) {
+    if (json) {
+      buffer_.append(std::string_view("null"));
+    }  // CSV: an empty field
   } else if (json) {
     append_json_string(buffer_, std::get<std::string_view>(cell));
   } else {

@@ -10,6 +10,15 @@ namespace {
 
 using namespace review;
 
+std::string fmt_pose(double eux, double euy, double euz, double x, double y, double z) {
+  std::string text = " --pose ";
+  for (const double value : {eux, euy, euz, x, y, z}) {
+    text += std::to_string(value) + ",";
+  }
+  text.pop_back();
+  return text;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Property: no command writes inf, nan or null in a row marked ok, over random input.
 
@@ -73,6 +82,73 @@ TEST(ReviewProperty, NoOkRowHasANonFiniteNumber) {
       }
     }
   }
+}
+
+// workspace over random poses and limits (each of stroke, speed and force given or not, with
+// slices or not): a row marked ok has only finite numbers, and where it has nothing to say (a
+// limit not given, the payload's excursions, the volume's level) an empty CSV field and JSON
+// null, both in the same cells. Checked against the CSV and JSON of the same run: a nan, an
+// inf or a null in an ok row, or a null where CSV has a number, fails.
+TEST(ReviewProperty, WorkspaceOkRowsHaveNoNonFiniteNumber) {
+  unsigned state = 2024U;
+  const auto next = [&state] {
+    state = state * 1664525U + 1013904223U;
+    return state >> 8U;
+  };
+  const auto uniform = [&next](double low, double high) {
+    return low + (high - low) * static_cast<double>(next() % 100000U) / 100000.0;
+  };
+  int ok_rows = 0;
+  int empty_cells = 0;
+  for (int run = 0; run < 40; ++run) {
+    std::string options = fmt_pose(uniform(-0.2, 0.2), uniform(-0.2, 0.2), uniform(-0.2, 0.2),
+                                   uniform(-10, 10), uniform(-10, 10), uniform(-10, 10));
+    const unsigned limits = 1U + next() % 7U;  // at least one limit
+    if ((limits & 1U) != 0U) {
+      options += " --stroke " + std::to_string(uniform(120, 150)) + "," +
+                 std::to_string(uniform(170, 200));
+    }
+    if ((limits & 2U) != 0U) {
+      options += " --max-speed " + std::to_string(uniform(0.1, 50));
+    }
+    if ((limits & 4U) != 0U) {
+      options += " --force " + std::to_string(uniform(-60000, -100)) + "," +
+                 std::to_string(uniform(100, 60000));
+    }
+    if ((limits & 1U) != 0U && next() % 3U == 0U) {
+      options += " --slices --rays 16 --grid 5 --cells 4";
+    }
+    const RunResult csv = run_tmbs("workspace -f csv" + options);
+    const RunResult json = run_tmbs("workspace -f json" + options);
+    ASSERT_EQ(csv.status, json.status) << options;
+    if (csv.status == 2) {
+      EXPECT_FALSE(csv.err.empty()) << options;  // a pose outside the stroke: said so
+      continue;
+    }
+    expect_ok_rows_finite(csv.out, "workspace" + options);
+    const Table table = parse_table(csv.out);
+    ASSERT_TRUE(nlohmann::json::accept(json.out)) << options;
+    const nlohmann::json rows = nlohmann::json::parse(json.out);
+    ASSERT_EQ(rows.size(), table.rows.size()) << options;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      if (rows[r].value("status", std::string()) != "ok") {
+        continue;
+      }
+      ++ok_rows;
+      ASSERT_EQ(table.rows[r].size(), table.header.size()) << options;
+      for (std::size_t c = 0; c < table.header.size(); ++c) {
+        const std::string name = table.header[c].substr(0, table.header[c].find(" ["));
+        const nlohmann::json& field = rows[r].at(name);
+        const bool empty = table.rows[r][c].empty();
+        empty_cells += empty ? 1 : 0;
+        EXPECT_EQ(field.is_null(), empty) << options << ": " << name << " = " << field;
+        EXPECT_TRUE(!field.is_number() || std::isfinite(field.get<double>())) << options;
+      }
+    }
+  }
+  // The runs reached ok rows, and rows with something left out by design.
+  EXPECT_GT(ok_rows, 100);
+  EXPECT_GT(empty_cells, 100);
 }
 
 }  // namespace

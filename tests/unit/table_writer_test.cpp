@@ -246,5 +246,23 @@ TEST(TableWriter, ParsesFormatNames) {
   EXPECT_FALSE(parse_output_format("xml", format));
 }
 
+// A cell with no value by design: "-" in text, an empty CSV field, JSON null; never "nan".
+TEST(TableWriter, NoValueIsWrittenAsNoNumber) {
+  const std::vector<std::vector<Cell>> rows = {{kNoValue, 1.5, std::string_view("ok")}};
+  const std::vector<Column> columns = {{"a", "in"}, {"b", "in"}, {"status", ""}};
+  EXPECT_EQ(write_table(OutputFormat::kCsv, columns, rows), "a [in],b [in],status\n,1.5,ok\n");
+  const nlohmann::json json =
+      nlohmann::json::parse(write_table(OutputFormat::kJson, columns, rows));
+  ASSERT_EQ(json.size(), 1U);
+  EXPECT_TRUE(json[0].at("a").is_null());
+  EXPECT_EQ(json[0].at("b").get<double>(), 1.5);
+  const std::string text = write_table(OutputFormat::kText, columns, rows);
+  const std::string row = text.substr(text.find('\n') + 1);
+  EXPECT_EQ(row.substr(0, row.find_first_not_of(' ')).size() + 1, 12U)
+      << text;  // "-" right-aligned
+  EXPECT_EQ(row[11], '-') << text;
+  EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace tmbs::io

@@ -32,8 +32,14 @@ struct Column {
   bool text_exponent = false;
 };
 
+/// A cell that has no value by design (a limit the command was not given, the level of a
+/// volume): not a number, so not a non-finite one. Text writes "-", CSV an empty field, JSON
+/// null. A row marked ok holds no NaN or infinity; where it has nothing to say it says NoValue.
+struct NoValue {};
+inline constexpr NoValue kNoValue{};
+
 /// One value of a row. Strings are passed-through fields and words such as a status.
-using Cell = std::variant<double, long long, bool, std::string_view>;
+using Cell = std::variant<double, long long, bool, std::string_view, NoValue>;
 
 /// Writes a table to a FILE*, buffered. The rows are given whole (a cell per column); `shown`
 /// picks the columns written and their order (positions in `columns`; empty: every column),
@@ -75,7 +81,8 @@ class TableWriter {
   void settle_text();
   void append_text_row(const std::string_view* texts);
   /// A CSV or JSON cell: numbers in shortest round-trip form (JSON: null where not finite,
-  /// -0.0 for negative zero), true/false, strings quoted as the format quotes them.
+  /// -0.0 for negative zero), true/false, strings quoted as the format quotes them, NoValue
+  /// as an empty field (CSV) or null (JSON).
   void write_cell_data(const Cell& cell);
   void flush_if_full();
 
