@@ -4,6 +4,7 @@
 // --gtest_also_run_disabled_tests).
 
 #include <algorithm>
+#include <chrono>
 
 #include "review_support.hpp"
 
@@ -164,24 +165,64 @@ TEST(ReviewHang, LargeTablesNeedTheirFlag) {
   EXPECT_EQ(run_tmbs("simulate -f csv --end-time 1e6 --interval 1e3").status, 1);  // below base
 }
 
-// A run longer than two seconds shows its progress on a terminal's stderr, one line rewritten
-// in place and erased at the end; never when stderr is not a terminal.
-TEST(ReviewHang, LongRunsShowProgressOnATerminal) {
-  const std::string arguments =
-      " simulate -f csv --integrator rk4 --step 2e-7 --end-time 0.7 --interval 0.5";
-  // script(1) runs the command on a pseudo-terminal and keeps what it showed.
-  const std::string on_pty = write_file(
-      "progress.sh", std::string("'") + TMBS_EXECUTABLE + "'" + arguments + " > /dev/null\n");
+// simulate on a pseudo-terminal (script(1) keeps what it showed) with rk4 steps of 2e-7 s to
+// `end_time_s`: its result, what the terminal showed, and how long it took.
+struct TerminalRun {
+  RunResult run;
+  std::string shown;
+  double seconds = 0.0;
+};
+
+// A time as the progress line shows it (six significant digits; given so, it reads back so).
+std::string fmt_end(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", seconds);
+  return text;
+}
+
+std::string progress_arguments(double end_time_s) {
+  return " simulate -f csv --integrator rk4 --step 2e-7 --interval 5 --end-time " +
+         fmt_end(end_time_s);
+}
+
+TerminalRun run_on_terminal(double end_time_s) {
+  const std::string on_pty =
+      write_file("progress.sh", std::string("'") + TMBS_EXECUTABLE + "'" +
+                                    progress_arguments(end_time_s) + " > /dev/null\n");
   const std::string typescript = scratch() + "/progress.txt";
-  const RunResult on_terminal =
-      run_shell("script -qec \"sh '" + on_pty + "'\" '" + typescript + "' > /dev/null");
-  EXPECT_EQ(on_terminal.status, 0) << on_terminal.err;
-  const std::string shown = read_file(typescript);
-  EXPECT_TRUE(contains(shown, "tmbs simulate: t = ")) << shown;
-  EXPECT_TRUE(contains(shown, " s of 0.7 s, ")) << shown;
-  EXPECT_TRUE(contains(shown, " steps, ")) << shown;
-  EXPECT_TRUE(contains(shown, "\r\x1b[K")) << shown;  // erased at the end
-  const RunResult piped = run_shell("tmbs" + arguments + " > /dev/null");
+  const auto start = std::chrono::steady_clock::now();
+  TerminalRun result;
+  result.run = run_shell("script -qec \"sh '" + on_pty + "'\" '" + typescript + "' > /dev/null");
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.shown = read_file(typescript);
+  return result;
+}
+
+// A run longer than two seconds shows its progress on a terminal's stderr, one line rewritten
+// in place and erased at the end; a short run shows none, and never when stderr is not a
+// terminal. The run's length is found from a short run's speed, so that the long one takes
+// about 4 s whatever the build (0.6 s of simulated time in Release, 0.04 s under ASan), and
+// grown until it does take over 3 s of wall time (past the 2 s threshold and the first line).
+TEST(ReviewHang, LongRunsShowProgressOnATerminal) {
+  double end_time_s = 0.004;  // 20,000 steps: well under a second in every build
+  TerminalRun run = run_on_terminal(end_time_s);
+  ASSERT_EQ(run.run.status, 0) << run.run.err;
+  if (run.seconds < 1.5) {
+    EXPECT_FALSE(contains(run.shown, "tmbs simulate: t = ")) << run.seconds << " s: " << run.shown;
+  }
+  for (int attempt = 0; attempt < 6 && run.seconds < 3.0; ++attempt) {
+    // Aim at 4 s; at least double, at most 2 s of simulated time (the cap of 1e7 steps).
+    end_time_s = std::min(2.0, end_time_s * std::clamp(4.0 / run.seconds, 2.0, 200.0));
+    run = run_on_terminal(end_time_s);
+    ASSERT_EQ(run.run.status, 0) << run.run.err;
+  }
+  ASSERT_GE(run.seconds, 3.0) << "no run of up to " << end_time_s << " s took 3 s";
+  const std::string of_end = fmt_end(end_time_s);
+  EXPECT_TRUE(contains(run.shown, "tmbs simulate: t = ")) << run.seconds << " s: " << run.shown;
+  EXPECT_TRUE(contains(run.shown, " s of " + of_end + " s, ")) << of_end << ": " << run.shown;
+  EXPECT_TRUE(contains(run.shown, " steps, ")) << run.shown;
+  EXPECT_TRUE(contains(run.shown, "\r\x1b[K")) << run.shown;  // erased at the end
+  const RunResult piped = run_shell("tmbs" + progress_arguments(end_time_s) + " > /dev/null");
   EXPECT_EQ(piped.status, 0) << piped.err;
   EXPECT_TRUE(piped.err.empty()) << piped.err;
 }
