@@ -4,7 +4,7 @@
 # only finite numbers. They depend on nothing but the executable. One executable per group of
 # findings, so that each runs in a few seconds.
 find_package(nlohmann_json 3 REQUIRED)
-foreach(group crash output messages property readme)
+foreach(group crash output messages property readme write_failure)
   add_executable(review_${group}_test review_${group}_test.cpp)
   target_include_directories(review_${group}_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(review_${group}_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest
