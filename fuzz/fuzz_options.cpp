@@ -1,12 +1,15 @@
 // libFuzzer target: option values of `pose` and `simulate`. The first byte chooses the command;
 // each following line is one option, its first byte choosing which and the rest its value
 // (number syntax, tolerances, iteration counts, end time and interval, integrator settings).
-// Every list is parsed as main() parses it; a list whose run is small (a bounded number of
-// iterations, report instants and integration steps, judged from the values as strtod reads
-// them) is also run. Checked (abort on a violation): the status is 0, 1 or 2 with a message
-// when not 0; JSON output is valid and its "ok" rows finite; simulate's CSV reports the
-// instants 0, CINT, 2 CINT, ... and, when the run ends normally, the end time last (the
-// report-instant rule); no crash, no sanitizer report, no hang (libFuzzer's -timeout).
+// Every list is parsed as main() parses it and run: `pose` when its iteration counts are
+// bounded (up to 1000, as strtod reads them), `simulate` always, its work bounded by the
+// command's own rules with run_command.hpp's smaller bounds (the step estimate and the table
+// size refuse a run up front, the step cap stops one), so that long runs, fine intervals and
+// the refusals are all reached within a bounded time per input. Checked (abort on a violation): the
+// status is 0, 1 or 2 with a message when not 0; JSON output is valid and its "ok" rows finite;
+// simulate's CSV reports the instants 0, CINT, 2 CINT, ... and, when the run ends normally, the end
+// time last (the report-instant rule); no crash, no sanitizer report, no hang (libFuzzer's
+// -timeout).
 #include <unistd.h>
 
 #include <cmath>
@@ -61,8 +64,8 @@ std::optional<double> number(const std::map<std::string, std::string>& given,
   return value;
 }
 
-/// Whether the run of these options is small. Values strtod cannot read are left to the
-/// command only when the default applies (the option was not given).
+/// Whether the pose solve of these options is bounded. Values strtod cannot read are left to
+/// the command only when the default applies (the option was not given).
 bool pose_is_small(const std::map<std::string, std::string>& given) {
   for (const char* name : {"--max-iterations", "--iterations"}) {
     if (given.count(name) > 0) {
@@ -75,36 +78,22 @@ bool pose_is_small(const std::map<std::string, std::string>& given) {
   return true;
 }
 
-bool simulate_is_small(const std::map<std::string, std::string>& given, double& end_time,
-                       double& interval) {
+/// The end time and report interval as simulate reads them, when strtod reads both (or they
+/// are the defaults): the report-instant rule is checked against them.
+bool simulate_times(const std::map<std::string, std::string>& given, double& end_time,
+                    double& interval) {
   const auto read = [&](const char* name, double fallback, double& out) {
     if (given.count(name) == 0) {
       out = fallback;
       return true;
     }
     const auto value = number(given, name);
-    if (!value) {
-      return false;
-    }
-    out = *value;
-    return true;
+    out = value.value_or(0.0);
+    return value.has_value();
   };
-  double rtol = 0.0;
-  double atol = 0.0;
-  double step = 0.0;
-  if (!read("--end-time", 5.0, end_time) || !read("--interval", 0.05, interval) ||
-      !read("--rtol", 1e-10, rtol) || !read("--atol", 1e-10, atol) || !read("--step", 1e-3, step)) {
-    return false;
-  }
-  // Simulated time bounds the steps (dopri5 at these tolerances, rk4 at this step), and the
-  // reports are at most 200 (a refused value is refused before any work: allowed).
-  const bool refused = !(end_time >= 0.0) || !(interval > 0.0) || !std::isfinite(end_time) ||
-                       !std::isfinite(interval);
-  if (refused) {
-    return true;
-  }
-  return end_time <= 0.25 && end_time / interval <= 200.0 && rtol >= 1e-12 && atol >= 1e-12 &&
-         step >= 1e-4;
+  const bool end_read = read("--end-time", 5.0, end_time);
+  const bool interval_read = read("--interval", 0.05, interval);
+  return end_read && interval_read;
 }
 
 /// The report-instant rule on simulate's CSV output: T starts at 0, rises by at most CINT
@@ -182,8 +171,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view chosen = format == given.end() ? "auto" : std::string_view(format->second);
   double end_time = 0.0;
   double interval = 0.0;
-  const bool small = simulate ? simulate_is_small(given, end_time, interval) : pose_is_small(given);
-  const fuzz::Run run = fuzz::run_command(args, std::nullopt, small);
+  const bool times_known = simulate && simulate_times(given, end_time, interval);
+  const fuzz::Run run = fuzz::run_command(args, std::nullopt, simulate || pose_is_small(given));
   if (run.status == fuzz::kParsedOnly) {
     return 0;
   }
@@ -194,7 +183,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(table.valid && table.ok_rows_finite && table.unique_keys);
   }
   const bool csv = chosen == "csv" || (chosen == "auto" && ::isatty(STDOUT_FILENO) != 1);
-  if (simulate && run.status != 2 && csv && !run.out.empty()) {
+  if (times_known && run.status != 2 && csv && !run.out.empty()) {
     check_instants(run.out, run.status, end_time, interval);
   }
   return 0;

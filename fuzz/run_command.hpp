@@ -57,6 +57,13 @@ inline std::FILE* stream_on(const MemFile& file) {
   return stream;
 }
 
+/// The bounds on a simulate or servo run in the fuzz targets, through the commands' own rules
+/// (CommandContext): the estimate refuses a run beyond them up front, the cap stops one that
+/// reaches them. 20,000 steps take well under a second under the sanitizers, and 2 MB is
+/// about 2,000 rows of simulate's CSV.
+inline constexpr long long kFuzzMaxSteps = 20'000;
+inline constexpr double kFuzzMaxTableBytes = 2e6;
+
 /// The status of a run that was parsed but not executed.
 inline constexpr int kParsedOnly = -2;
 
@@ -83,6 +90,8 @@ inline Run run_command(const std::vector<std::string>& arguments, std::optional<
   Run run;
   {
     tmbs::cli::CommandContext context;
+    context.max_simulate_steps = kFuzzMaxSteps;
+    context.max_table_bytes = kFuzzMaxTableBytes;
     CLI::App app{"tmbs", "tmbs"};
     app.add_option("--config", context.config_path, "configuration");
     app.require_subcommand(0, 1);

@@ -28,18 +28,18 @@ double estimated_report_count(double end_time_s, double interval_s) {
 }
 
 Result<void> check_table_size(double rows, std::size_t columns, io::OutputFormat format, bool force,
-                              std::string_view force_flag) {
+                              std::string_view force_flag, double max_bytes) {
   const double bytes =
       rows * static_cast<double>(columns) * static_cast<double>(estimated_cell_bytes(format));
-  if (force || bytes <= kMaxTableBytes) {
+  if (force || bytes <= max_bytes) {
     return success();
   }
   const bool gigabytes = bytes >= 1e9;
   return Error{fmt::format(
-      "the run would write about {:.3g} {} ({:.0f} rows of {} columns); more than {:.0f} MB "
+      "the run would write about {:.3g} {} ({:.0f} rows of {} columns); more than {:.3g} MB "
       "needs {} (or a longer --interval, a shorter --end-time)",
       gigabytes ? bytes / 1e9 : bytes / 1e6, gigabytes ? "GB" : "MB", rows, columns,
-      kMaxTableBytes / 1e6, force_flag)};
+      max_bytes / 1e6, force_flag)};
 }
 
 RunProgress::RunProgress(std::string_view command, double end_time_s)

@@ -345,6 +345,101 @@ TEST(ReviewConsistency, HoldBelowTheBaseIsAFailedRow) {
   EXPECT_EQ(run_tmbs("lengths -f csv --pose 0,0,0,0,0,-200").status != 2, true);
 }
 
+// simulate --d-matrix uses mass_dynamics and jacobian mass_menu, and the README says so: D at
+// t = 0 of a run from neutral is jacobian's D at neutral exactly when the two masses are made
+// equal, and not with the TMBS's own (192 and 468.75 lb s^2/in).
+TEST(ReviewConsistency, DecouplingMatrixMassIsTheDynamicsMass) {
+  const auto d_columns = [](const std::string& csv) {
+    const Table table = parse_table(csv);
+    std::vector<double> d;
+    for (int i = 1; i <= 6; ++i) {
+      for (int j = 1; j <= 6; ++j) {
+        std::string name = "D";
+        name += std::to_string(10 * i + j);  // (not "D" + ...: GCC 12's false -Wrestrict)
+        const int at = column(table, name);
+        EXPECT_GE(at, 0) << csv;
+        d.push_back(at < 0 || table.rows.empty()
+                        ? 0.0
+                        : std::stod(table.rows[0][static_cast<std::size_t>(at)]));
+      }
+    }
+    return d;
+  };
+  const auto largest_difference = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double most = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      most = std::max(most, std::abs(a[k] - b[k]) / std::max(1.0, std::abs(b[k])));
+    }
+    return most;
+  };
+  const std::string same =
+      write_file("same-mass.toml", config_with("mass_menu = 468.75", "mass_menu = 192.0"));
+  for (const auto& [config, equal] :
+       {std::pair{std::string(), false}, std::pair{" --config '" + same + "'", true}}) {
+    const RunResult simulate = run_tmbs("simulate -f csv --end-time 0 --d-matrix" + config);
+    const RunResult jacobian = run_tmbs("jacobian -f csv --pose 0,0,0,0,0,0" + config);
+    ASSERT_EQ(simulate.status, 0) << simulate.err;
+    ASSERT_EQ(jacobian.status, 0) << jacobian.err;
+    // The same formula on the same S: round-off of a few products of S^-1 (1e-9 relative).
+    const double difference = largest_difference(d_columns(simulate.out), d_columns(jacobian.out));
+    if (equal) {
+      EXPECT_LT(difference, 1e-9) << config;
+    } else {
+      EXPECT_GT(difference, 0.1) << "the masses differ by a factor 2.4";
+    }
+  }
+  const std::string readme = read_file(std::string(TMBS_SOURCE_DIR) + "/README.md");
+  EXPECT_TRUE(contains(readme,
+                       "`--d-matrix`: `ok` or `singular`, and D = S^-T diag(I, m, m, m) "
+                       "S^-1 with m = mass_dynamics"))
+      << "the README's simulate columns say which mass D uses";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The menu through the executable (finding 13, 15, 16; the golden transcripts have more)
+
+// A UTF-8 byte order mark before the first answer is skipped: the session is the one without.
+TEST(ReviewMenu, ByteOrderMarkOfAnAnswerFileIsSkipped) {
+  const std::string answers = "1\n0.349,0,0\n0,0,0\n6\n";
+  const RunResult plain = run_tmbs("menu --no-pause", answers);
+  const RunResult marked = run_tmbs("menu --no-pause", "\xEF\xBB\xBF" + answers);
+  EXPECT_EQ(plain.status, 0) << plain.err;
+  EXPECT_EQ(marked.status, 0) << marked.err;
+  EXPECT_EQ(marked.out, plain.out);
+  EXPECT_TRUE(contains(marked.out, "ACTUATOR LEG COMMAND")) << marked.out;  // option 1 ran
+}
+
+// End of input before any task (at the first pause of the introduction, or at once) is a
+// normal end; inside a task it is not.
+TEST(ReviewMenu, EndOfInputBeforeAnyTaskIsANormalEnd) {
+  for (const std::string& input : {std::string(), std::string("\n"), std::string("\n\n\n\n")}) {
+    const RunResult run = run_tmbs("menu", input);
+    EXPECT_EQ(run.status, 0) << input.size() << " lines: " << run.err;
+    EXPECT_FALSE(contains(run.err, "in the middle of a task")) << run.err;
+  }
+  const RunResult in_task = run_tmbs("menu --no-pause", "1\n0,0,0\n");
+  EXPECT_EQ(in_task.status, 2);
+  EXPECT_TRUE(contains(in_task.err, "in the middle of a task")) << in_task.err;
+}
+
+// From a pipe an out-of-range choice is a bad answer (status 2, the line named), as "abc" is,
+// so that a typo does not shift the later answers.
+TEST(ReviewMenu, OutOfRangeChoiceFromAPipeIsABadAnswer) {
+  for (const std::string& choice : {std::string("0"), std::string("7"), std::string("-1")}) {
+    const RunResult run = run_tmbs("menu --no-pause", choice + "\n6\n");
+    EXPECT_EQ(run.status, 2) << choice;
+    EXPECT_TRUE(contains(run.err,
+                         "tmbs: line 1: expected 1, 2, 3, 4, 5 or 6 for the menu choice, "
+                         "got \"" +
+                             choice + "\""))
+        << run.err;
+  }
+  const RunResult mode = run_tmbs("menu --no-pause", "5\n6*160\n3\n1\n0\n6\n");
+  EXPECT_EQ(mode.status, 2);
+  EXPECT_TRUE(contains(mode.err, "expected 1 or 2 for how the iterations are governed, got \"3\""))
+      << mode.err;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Command-line conventions
 

@@ -54,6 +54,24 @@ TEST(ReviewOutput, BrokenPipeIsNotSuccess) {
   EXPECT_TRUE(hold_status == "2\n" || hold_status == "0\n") << hold_status;
 }
 
+// A batch command checks its writes as it goes: on an endless input whose output pipe is
+// closed, it stops at the first failed write (status 2, SIGPIPE ignored) instead of reading
+// for ever. A command that checked only at the end would be killed by the timeout (137).
+TEST(ReviewOutput, BrokenPipeStopsABatchCommandOnAnEndlessInput) {
+  const std::string status_file = scratch() + "/batch-pipe-status.txt";
+  for (const std::string& command :
+       {std::string("lengths"), std::string("wrench --forces 1,1,1,1,1,1"),
+        std::string("rates --rates 1,0,0,0,0,0"), std::string("jacobian")}) {
+    const RunResult run = run_shell(
+        "{ echo EUx,EUy,EUz,X,Y,Z; yes 0.01,0,0,1,0,0; } | (trap '' PIPE; timeout -s KILL 20 "
+        "tmbs " +
+        command + " -f csv --input -; echo $? > '" + status_file + "') | head -c 1000");
+    EXPECT_EQ(run.out.size(), 1000U) << command;
+    EXPECT_EQ(read_file(status_file), "2\n") << command << ": " << run.err;
+    EXPECT_TRUE(contains(run.err, "cannot write the output")) << command << ": " << run.err;
+  }
+}
+
 // A row tmbs itself failed (status not ok, inf fields) passes through the next command as a
 // failed row, and the rows after it still run.
 TEST(ReviewOutput, FailedRowsPassThroughAPipeline) {

@@ -151,7 +151,7 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   if (auto size = check_table_size(
           estimated_report_count(options.end_time_s, options.communication_interval_s),
           shown->empty() ? columns.size() : shown->size(), *format, arguments.large_output,
-          "--large-output");
+          "--large-output", context.max_table_bytes.value_or(kMaxTableBytes));
       !size) {
     return usage_error("servo", size.message());
   }

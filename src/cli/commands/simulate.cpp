@@ -49,6 +49,9 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   const std::optional<PlotFormat> plot_format = *plot_request;
   Platform config = context.platform;
   sim::SimulationOptions options;
+  if (context.max_simulate_steps) {
+    options.max_steps = *context.max_simulate_steps;
+  }
   if (auto valid = simulation_options(arguments, config, options); !valid) {
     return usage_error("simulate", valid.message());
   }
@@ -61,7 +64,8 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   }
   if (auto size = check_table_size(
           estimated_report_count(options.end_time_s, options.communication_interval_s),
-          shown->empty() ? columns.size() : shown->size(), *format, arguments.force, "--force");
+          shown->empty() ? columns.size() : shown->size(), *format, arguments.force, "--force",
+          context.max_table_bytes.value_or(kMaxTableBytes));
       !size) {
     return usage_error("simulate", size.message());
   }

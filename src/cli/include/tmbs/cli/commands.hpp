@@ -7,6 +7,7 @@
 /// listed, in the order of `tmbs --help`, in src/cli/registry.cpp (one line per command).
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -20,6 +21,11 @@ struct CommandContext {
   std::string config_path;                        // --config FILE; empty for the embedded TMBS
   Platform platform;                              // loaded before `run` is called
   std::function<int(const CommandContext&)> run;  // set by the chosen subcommand
+  /// Smaller bounds on the work of a simulate or servo run than the commands' own, for a
+  /// harness that must bound each run's time (the fuzz targets): the same rules, refusing
+  /// up front what the estimate puts beyond them and stopping a run that reaches them.
+  std::optional<long long> max_simulate_steps;  // none: sim::SimulationOptions' cap (1e7)
+  std::optional<double> max_table_bytes;        // none: kMaxTableBytes (100 MB)
 };
 
 /// Registers every subcommand of tmbs on `app` (src/cli/registry.cpp).

@@ -28,12 +28,12 @@ std::size_t estimated_cell_bytes(io::OutputFormat format);
 /// bound by at most one.
 double estimated_report_count(double end_time_s, double interval_s);
 
-/// Ok when a table of `rows` rows of `columns` cells is within kMaxTableBytes or `force` is
-/// set; else an error saying how large it would be and what to change (`force_flag`, the
-/// command's name of the flag: --force for simulate, --large-output for servo, whose --force
-/// is its force saturation).
+/// Ok when a table of `rows` rows of `columns` cells is within `max_bytes` (kMaxTableBytes
+/// but where a harness sets less: CommandContext::max_table_bytes) or `force` is set; else an error
+/// saying how large it would be and what to change (`force_flag`, the command's name of the flag:
+/// --force for simulate, --large-output for servo, whose --force is its force saturation).
 Result<void> check_table_size(double rows, std::size_t columns, io::OutputFormat format, bool force,
-                              std::string_view force_flag);
+                              std::string_view force_flag, double max_bytes = kMaxTableBytes);
 
 /// A line on stderr, rewritten at most once a second from two seconds into a run on, when
 /// stderr is a terminal: "tmbs simulate: t = 1.25 s of 5 s, 312500 steps, 26 rows". The line
