@@ -1,15 +1,18 @@
-// libFuzzer target: option values of `pose` and `simulate`. The first byte chooses the command;
-// each following line is one option, its first byte choosing which and the rest its value
-// (number syntax, tolerances, iteration counts, end time and interval, integrator settings).
-// Every list is parsed as main() parses it and run: `pose` when its iteration counts are
-// bounded (up to 1000, as strtod reads them), `simulate` always, its work bounded by the
-// command's own rules with run_command.hpp's smaller bounds (the step estimate and the table
-// size refuse a run up front, the step cap stops one), so that long runs, fine intervals and
-// the refusals are all reached within a bounded time per input. Checked (abort on a violation): the
-// status is 0, 1 or 2 with a message when not 0; JSON output is valid and its "ok" rows finite;
-// simulate's CSV reports the instants 0, CINT, 2 CINT, ... and, when the run ends normally, the end
-// time last (the report-instant rule); no crash, no sanitizer report, no hang (libFuzzer's
-// -timeout).
+// libFuzzer target: option values of `pose` and `simulate`. The first byte chooses the command
+// (bit 0) and an output failure (bit 1, at a limit of 64 times its upper six bits); each
+// following line is one option, its first byte choosing which and the rest its value (number
+// syntax, tolerances, iteration counts, end time and interval, integrator settings). Every
+// list is parsed as main() parses it and run: `pose` when its iteration counts are bounded (up
+// to 1000, as strtod reads them), `simulate` always, its work bounded by the command's own
+// rules with run_command.hpp's smaller bounds (the step estimate and the table size refuse a
+// run up front, the step cap stops one), so that long runs, fine intervals and the refusals
+// are all reached within a bounded time per input. Checked (abort on a violation): the status
+// is 0, 1 or 2 with a message when not 0; JSON output is valid and its "ok" rows finite;
+// simulate's CSV reports the instants 0, CINT, 2 CINT, ... and, when the run ends normally,
+// the end time last (the report-instant rule); with the failure bit, a second run on an output
+// that refuses to grow past the limit (as in fuzz_batch) exits 2 saying "cannot write the
+// output" with a prefix of the whole output when that is longer, else runs as the first; no
+// crash, no sanitizer report, no hang (libFuzzer's -timeout).
 #include <unistd.h>
 
 #include <cmath>
@@ -186,5 +189,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (times_known && run.status != 2 && csv && !run.out.empty()) {
     check_instants(run.out, run.status, end_time, interval);
   }
+  if ((data[0] & 2U) == 0) {
+    return 0;
+  }
+  const std::size_t limit = static_cast<std::size_t>(data[0] >> 2U) * 64;
+  const fuzz::Run cut = fuzz::run_command(args, limit, true);
+  if (run.out.size() <= limit) {
+    check(cut.status == run.status && cut.out == run.out && cut.err == run.err);
+    return 0;
+  }
+  check(cut.status == 2);
+  check(cut.err.find("cannot write the output") != std::string::npos);
+  check(cut.out.size() <= limit && run.out.compare(0, cut.out.size(), cut.out) == 0);
   return 0;
 }

@@ -59,9 +59,10 @@ inline std::FILE* stream_on(const MemFile& file) {
 
 /// The bounds on a simulate or servo run in the fuzz targets, through the commands' own rules
 /// (CommandContext): the estimate refuses a run beyond them up front, the cap stops one that
-/// reaches them. 20,000 steps take well under a second under the sanitizers, and 2 MB is
-/// about 2,000 rows of simulate's CSV.
-inline constexpr long long kFuzzMaxSteps = 20'000;
+/// reaches them. An rk4 step takes about 90 us under the sanitizers (measured: 9,500 steps in
+/// 0.9 s), so 10,000 steps stay near a second per run and two runs (fuzz_options' output
+/// failure) well within run.sh's -timeout=5; 2 MB is about 2,000 rows of simulate's CSV.
+inline constexpr long long kFuzzMaxSteps = 10'000;
 inline constexpr double kFuzzMaxTableBytes = 2e6;
 
 /// The status of a run that was parsed but not executed.
