@@ -151,4 +151,52 @@ TEST(ReviewProperty, WorkspaceOkRowsHaveNoNonFiniteNumber) {
   EXPECT_GT(empty_cells, 100);
 }
 
+// trajectory over random motions (X and Y offsets from tiny to 1e15 in, angles and Z within
+// 0.1, times that rise by random steps) and servo over random steps: trajectory's rows marked ok
+// hold only finite numbers; servo's rows (no status column: a run stops instead) hold none at all.
+TEST(ReviewProperty, TrajectoryAndServoRowsHaveNoNonFiniteNumber) {
+  unsigned state = 777U;
+  int ok_rows = 0;
+  const auto next = [&state] {
+    state = state * 1664525U + 1013904223U;
+    return state >> 8U;
+  };
+  for (int run = 0; run < 8; ++run) {
+    std::string motion = "T,EUx,EUy,EUz,X,Y,Z\n";
+    double t = 0.0;
+    const int exponent = static_cast<int>(next() % 320U) - 10;  // 1e-10 .. 1e309 (overflow)
+    for (int row = 0; row < 40; ++row) {
+      t += 0.001 * static_cast<double>(1U + next() % 20U);
+      motion += std::to_string(t);
+      for (int k = 0; k < 6; ++k) {
+        const double unit = static_cast<double>(next() % 2001U) / 1000.0 - 1.0;
+        motion += ',';  // (appended piece by piece: GCC 12's false -Wrestrict on "," + ...)
+        motion += std::to_string(unit);
+        motion += 'e';
+        motion += std::to_string(k < 3 || k == 5 ? -1 : exponent / 20);  // Z within 0.1 in
+      }
+      motion += "\n";
+    }
+    const std::string path = write_file("motion.csv", motion);
+    const RunResult table = run_tmbs("trajectory -f csv --input '" + path + "'");
+    EXPECT_NE(table.status, 2) << table.err;
+    expect_ok_rows_finite(table.out, "trajectory");
+    const Table rows = parse_table(table.out);
+    const int status = column(rows, "status");
+    for (const auto& row : rows.rows) {
+      ok_rows += status >= 0 && row[static_cast<std::size_t>(status)] == "ok" ? 1 : 0;
+    }
+    const std::string dof = std::string(1, "XYZ"[next() % 3U]);
+    const std::string size = std::to_string(static_cast<double>(next() % 1000U) / 100.0);
+    const RunResult servo = run_tmbs("servo -f csv --end-time 0.05 --step " + dof + "," + size);
+    EXPECT_NE(servo.status, 2) << servo.err;
+    for (const std::string& line : split(servo.out, '\n')) {
+      for (const std::string& field : split(line, ',')) {
+        EXPECT_FALSE(is_non_finite_text(field)) << "servo --step " << dof << "," << size;
+      }
+    }
+  }
+  EXPECT_GT(ok_rows, 40);  // the motions reached ok rows, not only failed ones
+}
+
 }  // namespace
