@@ -167,9 +167,9 @@ TEST(ReviewReadme, BadInputTableGivesWhatItSays) {
     }
   }
   // Every finding with a command line of its own is in the table (10 and 11 are timing and
-  // concurrency, 18 is --columns, 23 and 24 the examples and the install: tests of their own).
+  // concurrency, 23 and 24 the examples and the install: tests of their own).
   for (int finding = 1; finding <= 24; ++finding) {
-    if (finding == 10 || finding == 11 || finding == 18 || finding == 23 || finding == 24) {
+    if (finding == 10 || finding == 11 || finding == 23 || finding == 24) {
       continue;
     }
     EXPECT_NE(std::find(findings.begin(), findings.end(), finding), findings.end())
