@@ -1,6 +1,7 @@
 #include "tmbs/cli/trajectory_report.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "tmbs/cli/dynamics_plot.hpp"
+#include "tmbs/cli/gnuplot.hpp"
 #include "tmbs/io/numbers.hpp"
 
 namespace tmbs::cli {
@@ -247,20 +249,18 @@ void TrajectoryPlot::add(double time_s, const InverseDynamicsResult& result, boo
   if (!file_.is_open()) {
     return;
   }
-  fmt::memory_buffer line;
-  io::append_shortest(line, time_s);
-  const auto add_vector = [&line](const Vector6d& values) {
+  std::array<double, 26> values{};
+  values[0] = time_s;
+  const Vector6d* const parts[] = {&result.actuators.length, &result.rates.length_rate,
+                                   &result.force_lb, &result.power_in_lb_s};
+  std::size_t k = 1;
+  for (const Vector6d* part : parts) {
     for (int i = 0; i < kActuatorCount; ++i) {
-      line.push_back(' ');
-      io::append_shortest(line, values(i));
+      values[k++] = (*part)(i);
     }
-  };
-  add_vector(result.actuators.length);
-  add_vector(result.rates.length_rate);
-  add_vector(result.force_lb);
-  add_vector(result.power_in_lb_s);
-  line.append(std::string_view(violates ? " 1\n" : " 0\n"));
-  file_.write_line(std::string_view(line.data(), line.size()));
+  }
+  values[k] = violates ? 1.0 : 0.0;
+  file_.write_values(values);  // and each column's range, for the tick labels
 }
 
 std::string TrajectoryPlot::render(const std::string& output_path, const ActuatorLimits& limits,
@@ -293,35 +293,51 @@ std::string TrajectoryPlot::render(const std::string& output_path, const Actuato
   fmt::format_to(out, "set multiplot layout 2,2 title {} font ',12'\n", plot_double_quoted(title));
   struct Panel {
     const char* title;
-    const char* label;
+    const char* label;  // before its unit
+    const char* unit;
     const char* name;
     int first_column;
     int quantity;
   };
   const Panel panels[] = {
-      {"Actuator lengths", "length L_i [in]", "L", 2,
+      {"Actuator lengths", "length L_i", "in", "L", 2,
        static_cast<int>(TrajectoryQuantity::kLength)},
-      {"Actuator rates", "rate LD_i [in/s]", "LD", 8, static_cast<int>(TrajectoryQuantity::kRate)},
-      {"Actuator forces", "force Q_i [lb]", "Q", 14, static_cast<int>(TrajectoryQuantity::kForce)},
-      {"Actuator power", "power P_i = Q_i LD_i [in lb/s]", "P", 20,
+      {"Actuator rates", "rate LD_i", "in/s", "LD", 8, static_cast<int>(TrajectoryQuantity::kRate)},
+      {"Actuator forces", "force Q_i", "lb", "Q", 14, static_cast<int>(TrajectoryQuantity::kForce)},
+      {"Actuator power", "power P_i = Q_i LD_i", "in lb/s", "P", 20,
        static_cast<int>(TrajectoryQuantity::kPower)},
   };
   for (const Panel& panel : panels) {
-    fmt::format_to(out, "set title '{}'\nset ylabel '{}'\n", panel.title, panel.label);
+    // The tick labels have the digits the panel's range needs, the curves and the limits drawn
+    // alike; deviations from mid-range where the range is within the values' round-off (see
+    // y_axis_scale).
+    const std::array<double, 2> bounds = quantity_bounds(limits, panel.quantity);
+    std::array<double, 2> range = file_.range(static_cast<std::size_t>(panel.first_column - 1),
+                                              static_cast<std::size_t>(kActuatorCount));
+    for (const double bound : bounds) {
+      if (std::isfinite(bound)) {
+        range[0] = std::isnan(range[0]) ? bound : std::min(range[0], bound);
+        range[1] = std::isnan(range[1]) ? bound : std::max(range[1], bound);
+      }
+    }
+    const YAxisScale scale = y_axis_scale(range[0], range[1]);
+    const std::string offset = offset_suffix(scale);
+    script += gnuplot_y_format(scale);
+    fmt::format_to(out, "set title '{}'\nset ylabel '{}{} [{}]'\n", panel.title, panel.label,
+                   offset, panel.unit);
     // Rows outside a limit shaded behind the curves (y2 in [0, 1]), then the six curves, then
     // the limits on this quantity as dashed lines.
     fmt::format_to(out,
                    "plot data using 1:26 axes x1y2 with filledcurves y1=0 fc rgb '#ffd0d0' "
-                   "title 'outside limits', for [i=1:6] data using 1:(column({}+i)) with lines "
+                   "title 'outside limits', for [i=1:6] data using 1:(column({}+i){}) with lines "
                    "lt i title sprintf('{}%d', i)",
-                   panel.first_column - 1, panel.name);
-    const std::array<double, 2> bounds = quantity_bounds(limits, panel.quantity);
+                   panel.first_column - 1, offset, panel.name);
     for (const double bound : bounds) {
       if (!std::isnan(bound)) {
         fmt::memory_buffer number;
         io::append_shortest(number, bound);
-        fmt::format_to(out, ", {} with lines lt 7 title 'limit {}'",
-                       std::string_view(number.data(), number.size()),
+        fmt::format_to(out, ", {}{} with lines lt 7 title 'limit {}'",
+                       std::string_view(number.data(), number.size()), offset,
                        std::string_view(number.data(), number.size()));
       }
     }

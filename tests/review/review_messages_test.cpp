@@ -294,16 +294,23 @@ std::string joined(const std::vector<std::string>& fields) {
 // the lengths drift by round-off) is drawn as deviations from the middle of its range, so
 // that its tick labels differ; other panels keep gnuplot's %g. The script is read from a
 // stand-in gnuplot on PATH that keeps it and writes a picture of one byte.
-TEST(ReviewConsistency, PlotLabelsFollowThePanelsRange) {
+// A stand-in gnuplot in a folder of its own that keeps its script at `kept` and writes a
+// picture of one byte; the folder, to put first on PATH.
+std::string fake_gnuplot(const std::string& kept) {
   const std::string folder = scratch() + "/fake-gnuplot";
-  const std::string kept = scratch() + "/kept-script.gp";
-  ASSERT_EQ(std::system(("mkdir -p '" + folder + "'").c_str()), 0);
+  EXPECT_EQ(std::system(("mkdir -p '" + folder + "'").c_str()), 0);
   write_file("fake-gnuplot/gnuplot",
              "#!/bin/sh\ncp \"$1\" '" + kept +
                  "'\n"
                  "out=$(sed -n \"s/^set output '\\(.*\\)'$/\\1/p\" \"$1\" | head -1)\n"
                  "printf x > \"$out\"\n");
-  ASSERT_EQ(std::system(("chmod +x '" + folder + "/gnuplot'").c_str()), 0);
+  EXPECT_EQ(std::system(("chmod +x '" + folder + "/gnuplot'").c_str()), 0);
+  return folder;
+}
+
+TEST(ReviewConsistency, PlotLabelsFollowThePanelsRange) {
+  const std::string kept = scratch() + "/kept-script.gp";
+  const std::string folder = fake_gnuplot(kept);
   const RunResult hold = run_tmbs("hold -f csv");
   const Table forces = parse_table(hold.out);
   ASSERT_EQ(forces.rows.size(), 1U) << hold.out;
@@ -323,6 +330,37 @@ TEST(ReviewConsistency, PlotLabelsFollowThePanelsRange) {
   EXPECT_TRUE(contains(script, "set ylabel 'length L_i - 160.00328676")) << script;
   EXPECT_TRUE(contains(script, "(column(1+i) - 160.00328676")) << script;
   EXPECT_TRUE(contains(script, "set format y '%.6g'")) << script;
+}
+
+// trajectory's plot follows the same rule: a motion whose lengths differ only in their last
+// digits (heave steps of 1e-11 in, far below the round-off of 160 in shown to 6 digits) has
+// its lengths drawn as deviations from mid-range, the limits drawn on the same scale; a panel
+// with limits spans them, and keeps %g.
+TEST(ReviewConsistency, TrajectoryPlotLabelsFollowThePanelsRange) {
+  const std::string kept = scratch() + "/kept-trajectory.gp";
+  const std::string folder = fake_gnuplot(kept);
+  std::string motion = "T,EUx,EUy,EUz,X,Y,Z\n";
+  for (int k = 0; k <= 20; ++k) {
+    motion += std::to_string(0.01 * k) + ",0,0,0,0,0," + std::to_string(k) + "e-11\n";
+  }
+  const std::string input = write_file("tiny-heave.csv", motion);
+  const std::string png = scratch() + "/tiny-heave.png";
+  const RunResult run =
+      run_shell("PATH='" + folder + "':\"$PATH\" tmbs trajectory -f csv --input '" + input +
+                "' --plot '" + png + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string script = read_file(kept);
+  EXPECT_TRUE(contains(script, "set ylabel 'length L_i - 160.00328676")) << script;
+  EXPECT_TRUE(contains(script, "(column(1+i) - 160.00328676")) << script;
+  // With stroke limits the lengths panel spans them: plain labels, limits at their values.
+  const RunResult limited = run_shell(
+      "PATH='" + folder + "':\"$PATH\" tmbs trajectory -f csv --stroke 130,190 --input '" + input +
+      "' --plot '" + png + "'");
+  ASSERT_EQ(limited.status, 0) << limited.err;
+  const std::string plain = read_file(kept);
+  EXPECT_TRUE(contains(plain, "set ylabel 'length L_i [in]'")) << plain;
+  EXPECT_TRUE(contains(plain, ", 130 with lines lt 7 title 'limit 130'")) << plain;
+  EXPECT_FALSE(contains(plain, "(column(1+i) - 160.")) << plain;
 }
 
 // Option values accept the menu's number syntax: r*c repeats and D exponents.
