@@ -69,3 +69,6 @@ foreach(test_dir IN LISTS TMBS_TEST_DIRS)
     add_subdirectory(${test_dir})
   endif()
 endforeach()
+
+# The certification test also checks the core's private enclosure of Krawczyk's operator.
+target_include_directories(certification_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)

@@ -3,7 +3,8 @@
 /// A proof that six actuator lengths have exactly one pose in a small box: Krawczyk's interval
 /// Newton test on the length equations F_i(w) = |L_i(w)|^2 - L_i^2 = 0 (report Eq 46, 52) in the
 /// unknowns w = (EUx, EUy, EUz, X, Y, VERT), evaluated in interval arithmetic with outward
-/// rounding, so that the proof holds for the real numbers and not only in floating point.
+/// rounding (the product Y T(X) in midpoint-radius form with a bound of its rounding errors),
+/// so that the proof holds for the real numbers and not only in floating point.
 
 #include "tmbs/geometry.hpp"
 #include "tmbs/notation.hpp"

@@ -5,8 +5,10 @@
 
 #include <Eigen/LU>
 
+#include "certification_internal.hpp"
 #include "interval.hpp"
 #include "lu_inverse.hpp"
+#include "sin_cos_kernel.hpp"
 #include "tmbs/forward_kinematics.hpp"
 
 namespace tmbs {
@@ -17,65 +19,135 @@ using detail::round_down;
 using detail::round_up;
 
 constexpr int kN = kActuatorCount;
+constexpr double kUnitRoundoff = 0x1p-53;  // u, rounding to nearest
 
-/// F (Eq 52) and, when `with_jacobian`, T = dF/dw (Eq 53-76) enclosed over the box
-/// center_w +- half_width_w, with the closed forms of the fast solver: dR/dEUx Pp = R (0, -pz,
-/// py), dR/dEUy Pp = (cz qz, sz qz, -(sz qy + cz qx)), dR/dEUz Pp = (-qy, qx, 0), q = R Pp.
-struct IntervalSystem {
-  Interval F[kN];
-  Interval T[kN][kN];  // T[i][j] = dF_i / dw_j
+/// Enclosures of sin m and cos m. For |m| <= kSinCosReducedLimit from the batch kernel
+/// (sin_cos_kernel.hpp): its reduction is exact to |k| 8.5e-32 <= 5.5e-27 and its fdlibm
+/// polynomials are within 1 ulp; each bound is moved by 2^-50 |value| (4 ulp) + 2^-80
+/// (> 5.5e-27), of which rounding the move to nearest keeps at least 3.5 ulp + 2^-80.
+/// Otherwise the C library's sin and cos, moved outward by two ulp (interval.hpp).
+void center_sin_cos(double m, Interval& sin_m, Interval& cos_m) {
+  if (!(std::abs(m) <= detail::kSinCosReducedLimit)) {
+    detail::sin_cos(m, 0.0, sin_m, cos_m);
+    return;
+  }
+  double s = 0.0;
+  double c = 0.0;
+  detail::sin_cos_reduced(m, s, c);
+  const auto widen = [](double x) {
+    const double move = std::abs(x) * 0x1p-50 + 0x1p-80;
+    return Interval{std::max(x - move, -1.0), std::min(x + move, 1.0)};
+  };
+  sin_m = widen(s);
+  cos_m = widen(c);
+}
+
+/// R_BP = Rz Ry Rx (Eq 4), each entry enclosed from enclosures of the angles' sines and cosines.
+struct IntervalRotation {
+  Interval r[3][3];
 };
 
-void evaluate(const Geometry& geometry, const Vector6d& length, const Vector6d& center_w,
-              const Vector6d& half_width_w, bool with_jacobian, IntervalSystem& system) {
-  Interval sx{};
-  Interval cx{};
-  Interval sy{};
-  Interval cy{};
-  Interval sz{};
-  Interval cz{};
-  detail::sin_cos(center_w(0), half_width_w(0), sx, cx);
-  detail::sin_cos(center_w(1), half_width_w(1), sy, cy);
-  detail::sin_cos(center_w(2), half_width_w(2), sz, cz);
-  // R_BP = Rz Ry Rx (Eq 4), each entry enclosed over the box.
-  const Interval r00 = cz * cy;
-  const Interval r01 = sy * cz * sx - sz * cx;
-  const Interval r02 = sz * sx + sy * cz * cx;
-  const Interval r10 = cy * sz;
-  const Interval r11 = cz * cx + sz * sy * sx;
-  const Interval r12 = sz * sy * cx - cz * sx;
-  const Interval r20 = -sy;
-  const Interval r21 = cy * sx;
-  const Interval r22 = cy * cx;
+IntervalRotation rotation(const Interval (&s)[3], const Interval (&c)[3]) {
+  const Interval &sx = s[0], &sy = s[1], &sz = s[2];
+  const Interval &cx = c[0], &cy = c[1], &cz = c[2];
+  return {{{cz * cy, sy * cz * sx - sz * cx, sz * sx + sy * cz * cx},
+           {cy * sz, cz * cx + sz * sy * sx, sz * sy * cx - cz * sx},
+           {-sy, cy * sx, cy * cx}}};
+}
+
+/// The terms of the box's center, computed once for every box tried.
+struct CenterTerms {
+  Interval sin_w[3];  // sin and cos of the center's angles
+  Interval cos_w[3];
+  Interval newton[kN];  // Y F(c)
+};
+
+/// F (Eq 52) at the center enclosed, then Y F(c) (the Newton step of Krawczyk's operator).
+/// The center's sines and cosines, without the Newton step.
+CenterTerms center_angles(const Vector6d& center_w) {
+  CenterTerms center;
+  for (int k = 0; k < 3; ++k) {
+    center_sin_cos(center_w(k), center.sin_w[k], center.cos_w[k]);
+  }
+  return center;
+}
+
+CenterTerms center_terms(const Geometry& geometry, const Vector6d& length, const Vector6d& center_w,
+                         const Matrix6d& Y) {
+  CenterTerms center = center_angles(center_w);
+  const IntervalRotation rot = rotation(center.sin_w, center.cos_w);
+  Interval F[kN];
+  for (int i = 0; i < kN; ++i) {
+    Interval squared = -detail::square(Interval::point(length(i)));
+    for (int a = 0; a < 3; ++a) {
+      const Interval q = rot.r[a][0] * geometry.p_PoPi_P(0, i) +
+                         rot.r[a][1] * geometry.p_PoPi_P(1, i) +
+                         rot.r[a][2] * geometry.p_PoPi_P(2, i);
+      const Interval l =
+          q + Interval::point(center_w(3 + a)) - Interval::point(geometry.p_BoBi_B(a, i));  // Eq 46
+      squared = squared + detail::square(l);
+    }
+    F[i] = squared;
+  }
+  for (int i = 0; i < kN; ++i) {
+    Interval newton{0.0, 0.0};
+    for (int k = 0; k < kN; ++k) {
+      newton = newton + Y(i, k) * F[k];
+    }
+    center.newton[i] = newton;
+  }
+  return center;
+}
+
+/// T = dF/dw (Eq 53-76) enclosed over the box center_w +- half_width_w in midpoint-radius form,
+/// T(X) within mid +- rad, with the closed forms of the fast solver: dR/dEUx Pp = R (0, -pz, py),
+/// dR/dEUy Pp = (cz qz, sz qz, -(sz qy + cz qx)), dR/dEUz Pp = (-qy, qx, 0), q = R Pp. False
+/// when an enclosure is not finite.
+bool jacobian_over_box(const Geometry& geometry, const Vector6d& center_w,
+                       const Vector6d& half_width_w, const CenterTerms& center, Matrix6d& mid,
+                       Matrix6d& rad) {
+  Interval s[3];
+  Interval c[3];
+  for (int k = 0; k < 3; ++k) {
+    detail::sin_cos_about(center.sin_w[k], center.cos_w[k], half_width_w(k), s[k], c[k]);
+  }
+  const IntervalRotation rot = rotation(s, c);
+  const auto& r = rot.r;
   Interval t[3];
   for (int k = 0; k < 3; ++k) {
     t[k] = {round_down(center_w(3 + k) - half_width_w(3 + k)),
             round_up(center_w(3 + k) + half_width_w(3 + k))};
   }
+  Interval T[kN][kN];  // T[i][j] = dF_i / dw_j
   for (int i = 0; i < kN; ++i) {
     const double px = geometry.p_PoPi_P(0, i);
     const double py = geometry.p_PoPi_P(1, i);
     const double pz = geometry.p_PoPi_P(2, i);
-    const Interval qx = r00 * px + r01 * py + r02 * pz;
-    const Interval qy = r10 * px + r11 * py + r12 * pz;
-    const Interval qz = r20 * px + r21 * py + r22 * pz;
+    const Interval qx = r[0][0] * px + r[0][1] * py + r[0][2] * pz;
+    const Interval qy = r[1][0] * px + r[1][1] * py + r[1][2] * pz;
+    const Interval qz = r[2][0] * px + r[2][1] * py + r[2][2] * pz;
     const Interval lx = qx + t[0] - Interval::point(geometry.p_BoBi_B(0, i));  // Eq 46
     const Interval ly = qy + t[1] - Interval::point(geometry.p_BoBi_B(1, i));
     const Interval lz = qz + t[2] - Interval::point(geometry.p_BoBi_B(2, i));
-    system.F[i] = square(lx) + square(ly) + square(lz) - square(Interval::point(length(i)));
-    if (!with_jacobian) {
-      continue;
-    }
-    const Interval ax = r02 * py - r01 * pz;
-    const Interval ay = r12 * py - r11 * pz;
-    const Interval az = r22 * py - r21 * pz;
-    system.T[i][0] = 2.0 * (lx * ax + ly * ay + lz * az);
-    system.T[i][1] = 2.0 * (lx * (cz * qz) + ly * (sz * qz) - lz * (sz * qy + cz * qx));
-    system.T[i][2] = 2.0 * (ly * qx - lx * qy);
-    system.T[i][3] = 2.0 * lx;
-    system.T[i][4] = 2.0 * ly;
-    system.T[i][5] = 2.0 * lz;
+    const Interval ax = r[0][2] * py - r[0][1] * pz;
+    const Interval ay = r[1][2] * py - r[1][1] * pz;
+    const Interval az = r[2][2] * py - r[2][1] * pz;
+    T[i][0] = 2.0 * (lx * ax + ly * ay + lz * az);
+    T[i][1] = 2.0 * (lx * (c[2] * qz) + ly * (s[2] * qz) - lz * (s[2] * qy + c[2] * qx));
+    T[i][2] = 2.0 * (ly * qx - lx * qy);
+    T[i][3] = 2.0 * lx;
+    T[i][4] = 2.0 * ly;
+    T[i][5] = 2.0 * lz;
   }
+  for (int i = 0; i < kN; ++i) {
+    for (int j = 0; j < kN; ++j) {
+      // hi - m and m - lo are rounded to nearest; round_up moves each by at least one ulp.
+      const double m = 0.5 * (T[i][j].lo + T[i][j].hi);
+      mid(i, j) = m;
+      rad(i, j) = std::max(round_up(T[i][j].hi - m), round_up(m - T[i][j].lo));
+    }
+  }
+  return mid.allFinite() && rad.allFinite();
 }
 
 /// The platform's joint radius max |p_PoPi_P| [in], the scale of the angles in the box.
@@ -105,29 +177,49 @@ bool approximate_inverse(const Geometry& geometry, const Vector6d& center_w, Mat
   return Y.allFinite();
 }
 
-bool krawczyk_with_inverse(const Geometry& geometry, const Vector6d& length,
-                           const Vector6d& center_w, const Vector6d& half_width_w,
-                           const Matrix6d& Y) {
-  IntervalSystem at_center;
-  evaluate(geometry, length, center_w, Vector6d::Zero(), false, at_center);
-  IntervalSystem over_box;
-  evaluate(geometry, length, center_w, half_width_w, true, over_box);
+/// Upper bounds of the rows of (I - Y T(X)) (X - c) with the product Y T(X) in midpoint-radius form
+/// (Rump 1999): with T(X) within mid +- rad, every x in X has |I - Y T(x)| <= |I - Y mid| + |Y|
+/// rad. G = I - Y mid is computed in floating point (to nearest, in any order of the sums, with or
+/// without fused multiply-adds): Higham, Accuracy and Stability of Numerical Algorithms (2002),
+/// Eq 3.13, gives |G - (I - Y mid)| <= gamma_7 (I + |Y| |mid|), gamma_7 = 7u / (1 - 7u) < 8u. So
+/// row i of (I - Y T(X)) (X - c), X - c = +-h, is at most s_i = (|G| h + gamma_7 h + |Y| v)_i with
+/// v = (gamma_7 |mid| + rad) h. Every term of s is a product or sum of non-negative numbers, at
+/// most 17 operations deep, each rounding to no less than (1 - u) times its exact value
+/// (Higham Eq 2.4) or, on underflow, no less than 2^-1075 below it; so s is at most the
+/// computed value times (1 + 64u) (since (1 - u)^17 (1 + 64 u) > 1) plus
+/// 2^-1000 (1 + max |Y|), far above the underflow losses (< 100 (1 + max |Y|) 2^-1075).
+bool row_bounds(const Geometry& geometry, const Vector6d& center_w, const Vector6d& half_width_w,
+                const Matrix6d& Y, const CenterTerms& center, Vector6d& bound) {
+  Matrix6d mid;
+  Matrix6d rad;
+  if (!jacobian_over_box(geometry, center_w, half_width_w, center, mid, rad)) {
+    return false;
+  }
+  constexpr double kGamma7 = 8.0 * kUnitRoundoff;
+  const Matrix6d abs_Y = Y.cwiseAbs();
+  Matrix6d G = Matrix6d::Identity();
+  G.noalias() -= Y * mid;
+  const Vector6d v = (kGamma7 * mid.cwiseAbs() + rad) * half_width_w;
+  const Vector6d sum = G.cwiseAbs() * half_width_w + kGamma7 * half_width_w + abs_Y * v;
+  const double underflow = 0x1p-1000 * (1.0 + abs_Y.maxCoeff());
   for (int i = 0; i < kN; ++i) {
-    // (Y F(c))_i and the magnitude bound of row i of (I - Y T(X)) (X - c), X - c = +-h.
-    Interval newton{0.0, 0.0};
-    for (int k = 0; k < kN; ++k) {
-      newton = newton + Y(i, k) * at_center.F[k];
-    }
-    double spread = 0.0;
-    for (int j = 0; j < kN; ++j) {
-      Interval m = Interval::point(i == j ? 1.0 : 0.0);
-      for (int k = 0; k < kN; ++k) {
-        m = m - Y(i, k) * over_box.T[k][j];
-      }
-      spread = round_up(spread + round_up(m.magnitude() * half_width_w(j)));
-    }
+    bound(i) = round_up(sum(i) * (1.0 + 64.0 * kUnitRoundoff) + underflow);
+  }
+  return bound.allFinite();
+}
+
+/// Krawczyk's test: K(X) = c - Y F(c) + (I - Y T(X)) (X - c) strictly inside X.
+bool krawczyk_with_inverse(const Geometry& geometry, const Vector6d& center_w,
+                           const Vector6d& half_width_w, const Matrix6d& Y,
+                           const CenterTerms& center) {
+  Vector6d bound;
+  if (!row_bounds(geometry, center_w, half_width_w, Y, center, bound)) {
+    return false;
+  }
+  for (int i = 0; i < kN; ++i) {
+    const double spread = bound(i);
     const Interval c = Interval::point(center_w(i));
-    const Interval k_i = c - newton + Interval{-spread, spread};
+    const Interval k_i = c - center.newton[i] + Interval{-spread, spread};
     // K_i inside the open interval (c - h, c + h): the bounds are rounded toward the center.
     const double box_lo = round_up(center_w(i) - half_width_w(i));
     const double box_hi = round_down(center_w(i) + half_width_w(i));
@@ -140,6 +232,17 @@ bool krawczyk_with_inverse(const Geometry& geometry, const Vector6d& length,
 
 }  // namespace
 
+namespace detail {
+
+bool krawczyk_row_bounds(const Geometry& geometry, const Vector6d& center_w,
+                         const Vector6d& half_width_w, Matrix6d& Y, Vector6d& bound) {
+  return center_w.allFinite() && half_width_w.allFinite() && (half_width_w.array() >= 0.0).all() &&
+         approximate_inverse(geometry, center_w, Y) &&
+         row_bounds(geometry, center_w, half_width_w, Y, center_angles(center_w), bound);
+}
+
+}  // namespace detail
+
 bool krawczyk_contracts(const Geometry& geometry, const Vector6d& length, const Vector6d& center_w,
                         const Vector6d& half_width_w) {
   if (!finite_positive(length) || !center_w.allFinite() || !half_width_w.allFinite() ||
@@ -148,7 +251,8 @@ bool krawczyk_contracts(const Geometry& geometry, const Vector6d& length, const 
   }
   Matrix6d Y;
   return approximate_inverse(geometry, center_w, Y) &&
-         krawczyk_with_inverse(geometry, length, center_w, half_width_w, Y);
+         krawczyk_with_inverse(geometry, center_w, half_width_w, Y,
+                               center_terms(geometry, length, center_w, Y));
 }
 
 Certificate certify_solution(const Geometry& geometry, const Vector6d& length, const Vector6d& w) {
@@ -162,7 +266,11 @@ Certificate certify_solution(const Geometry& geometry, const Vector6d& length, c
   const auto scaled_norm = [scale](const Vector6d& v) {
     return std::max(v.head<3>().cwiseAbs().maxCoeff() * scale, v.tail<3>().cwiseAbs().maxCoeff());
   };
-  const Vector6d step = Y * length_residuals(geometry, w, length);
+  const CenterTerms center = center_terms(geometry, length, w, Y);
+  Vector6d step;  // Y F(w), the Newton step, from the midpoints of its enclosure
+  for (int i = 0; i < kN; ++i) {
+    step(i) = 0.5 * (center.newton[i].lo + center.newton[i].hi);
+  }
   // The smallest box: a few Newton steps, and above the round-off of F (eps |L|^2 ~ 1e-11
   // in^2 over |T| ~ 1e2 in, relative to the size of w).
   double radius = std::max(4.0 * scaled_norm(step), 1e-12 * (1.0 + scaled_norm(w)));
@@ -170,7 +278,7 @@ Certificate certify_solution(const Geometry& geometry, const Vector6d& length, c
   for (; radius <= kMaxRadius; radius *= 100.0) {
     Vector6d half_width;
     half_width << Eigen::Vector3d::Constant(radius / scale), Eigen::Vector3d::Constant(radius);
-    if (krawczyk_with_inverse(geometry, length, w, half_width, Y)) {
+    if (krawczyk_with_inverse(geometry, w, half_width, Y, center)) {
       certificate.certified = true;
       certificate.radius = radius;
       certificate.half_width_w = half_width;

@@ -73,13 +73,11 @@ inline Interval square(const Interval& a) {
   return {std::max(0.0, round_down(std::min(lo2, hi2))), round_up(std::max(lo2, hi2))};
 }
 
-/// sin and cos over the interval m +- r (r >= 0), by Taylor's theorem about the point m:
-/// sin(m + d) = sin m + d cos m - (d^2 / 2) sin(xi), and the same for cos.
-inline void sin_cos(double m, double r, Interval& sin_x, Interval& cos_x) {
-  const double sm = std::sin(m);
-  const double cm = std::cos(m);
-  const Interval sin_m = {round_down(round_down(sm)), round_up(round_up(sm))};
-  const Interval cos_m = {round_down(round_down(cm)), round_up(round_up(cm))};
+/// sin and cos over the interval m +- r (r >= 0) from enclosures sin_m and cos_m of sin m and
+/// cos m, by Taylor's theorem about the point m: sin(m + d) = sin m + d cos m - (d^2 / 2)
+/// sin(xi), and the same for cos.
+inline void sin_cos_about(const Interval& sin_m, const Interval& cos_m, double r, Interval& sin_x,
+                          Interval& cos_x) {
   const Interval d = {-r, r};
   const double remainder = round_up(round_up(r * r) * 0.5);
   const Interval second = {-remainder, remainder};
@@ -87,6 +85,15 @@ inline void sin_cos(double m, double r, Interval& sin_x, Interval& cos_x) {
   cos_x = cos_m - sin_m * d + second;
   sin_x = {std::max(sin_x.lo, -1.0), std::min(sin_x.hi, 1.0)};
   cos_x = {std::max(cos_x.lo, -1.0), std::min(cos_x.hi, 1.0)};
+}
+
+/// sin and cos over the interval m +- r (r >= 0), from the C library's sin m and cos m.
+inline void sin_cos(double m, double r, Interval& sin_x, Interval& cos_x) {
+  const double sm = std::sin(m);
+  const double cm = std::cos(m);
+  const Interval sin_m = {round_down(round_down(sm)), round_up(round_up(sm))};
+  const Interval cos_m = {round_down(round_down(cm)), round_up(round_up(cm))};
+  sin_cos_about(sin_m, cos_m, r, sin_x, cos_x);
 }
 
 }  // namespace tmbs::detail

@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <numbers>
+
+#include "certification_internal.hpp"
 
 #include "dietmaier.hpp"
 #include "eigen_testing.hpp"
@@ -125,6 +128,83 @@ TEST(Certification, CertifiesDietmaiersPoseOnANonPlanarGeometry) {
   ASSERT_TRUE(certificate.certified);
   // The 15-digit data and 6-decimal lengths put the root ~1e-6 from the published pose.
   EXPECT_LE(certificate.radius, 1e-3);
+}
+
+TEST(Certification, TheRowBoundsHoldAtSampledPointsOfTheBox) {
+  // The enclosure of Krawczyk's operator: for every x in the box, row i of |I - Y T(x)| h is at
+  // most bound(i). Checked at the box's corners (where the variation of T is largest for
+  // these nearly linear entries) and at random points, on boxes from 1e-8 in to 1 in.
+  const Geometry geometry = tmbs_geometry();
+  const std::uint64_t seed = testing::test_seed();
+  std::mt19937_64 generator(seed + 2);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> sign(0, 1);
+  const double scale = geometry.p_PoPi_P.colwise().norm().maxCoeff();  // [in/rad]
+  double largest_ratio = 0.0;
+  for (const Pose& pose : testing::random_poses(200, seed, 0.5, 30.0)) {
+    const Vector6d center = unknowns_from_pose(geometry, pose);
+    for (const double radius : {1e-8, 1e-4, 1e-2, 1.0}) {
+      Vector6d h;
+      for (int k = 0; k < 6; ++k) {
+        h(k) = radius * (0.55 + 0.45 * unit(generator)) / (k < 3 ? scale : 1.0);
+      }
+      Matrix6d Y;
+      Vector6d bound;
+      ASSERT_TRUE(detail::krawczyk_row_bounds(geometry, center, h, Y, bound));
+      for (int sample = 0; sample < 40; ++sample) {
+        Vector6d offset;
+        for (int k = 0; k < 6; ++k) {
+          offset(k) = h(k) * (sample < 20 ? (sign(generator) != 0 ? 1.0 : -1.0) : unit(generator));
+        }
+        const Matrix6d T = residual_jacobian(geometry, center + offset);
+        const Vector6d row = (Matrix6d::Identity() - Y * T).cwiseAbs() * h;  // the sampled spread
+        // The sample's own round-off: T(x) and Y T(x) in floating point, below 64 u |Y| |T| h
+        // (u = 2^-53; a few roundings in each of T's entries, six in each product).
+        const Vector6d round_off = 64.0 * 0x1p-53 * (Y.cwiseAbs() * T.cwiseAbs() * h);
+        for (int i = 0; i < 6; ++i) {
+          EXPECT_LE(row(i), bound(i) + round_off(i))
+              << "radius " << radius << " row " << i << " pose " << pose.to_vector().transpose();
+          largest_ratio = std::max(largest_ratio, row(i) / bound(i));
+        }
+      }
+    }
+  }
+  // The bound is not vacuous: some sampled row comes within a factor of 4 of it (the interval
+  // evaluation of T over the box overestimates its range by about the box's width again).
+  EXPECT_GT(largest_ratio, 0.25);
+}
+
+TEST(Certification, RefusesSingularPosesAndHoldsTheRootNearThem) {
+  const Geometry geometry = tmbs_geometry();
+  // Gimbal lock: at EUy = 90 deg, EUx and EUz turn about the same axis, so T's first and third
+  // columns are parallel and T is singular; no box around the pose is certified.
+  Pose pose = Pose::neutral();
+  pose.euler(1) = std::numbers::pi / 2.0;
+  EXPECT_FALSE(certify_pose(geometry, actuator_lengths(geometry, pose), pose).certified);
+  // Near it, a certified box still holds the pose the lengths came from.
+  int certified = 0;
+  for (const double distance : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14}) {
+    pose.euler(1) = std::numbers::pi / 2.0 - distance;
+    const Vector6d length = actuator_lengths(geometry, pose);
+    const Certificate certificate = certify_pose(geometry, length, pose);
+    if (certificate.certified) {
+      ++certified;
+      EXPECT_TRUE(box_contains(certificate, unknowns_from_pose(geometry, pose)))
+          << "distance " << distance << " radius " << certificate.radius;
+    }
+  }
+  EXPECT_GE(certified, 1);  // far from the singularity the pose is certified
+  EXPECT_LT(certified, 7);  // at 1e-14 rad T is singular in floating point
+  // The legs crossing: with the platform's joint pairs at 30 deg from the base's, the neutral
+  // pose is singular (validity_test); at 30 - 1e-12 deg it is singular in floating point.
+  for (const double angle : {30.0, 30.0 - 1e-12}) {
+    ConfigParameters parameters = tmbs_config_parameters();
+    parameters.platform_start_angle_deg = angle;
+    const Geometry crossed = make_geometry(parameters);
+    EXPECT_FALSE(certify_pose(crossed, actuator_lengths(crossed, Pose::neutral()), Pose::neutral())
+                     .certified)
+        << "angle " << angle;
+  }
 }
 
 }  // namespace
