@@ -76,25 +76,31 @@ CenterTerms center_terms(const Geometry& geometry, const Vector6d& length, const
                          const Matrix6d& Y) {
   CenterTerms center = center_angles(center_w);
   const IntervalRotation rot = rotation(center.sin_w, center.cos_w);
-  Interval F[kN];
+  Vector6d f_mid;  // F(c) within f_mid +- f_rad
+  Vector6d f_rad;
   for (int i = 0; i < kN; ++i) {
-    Interval squared = -detail::square(Interval::point(length(i)));
+    Interval F = -detail::square(Interval::point(length(i)));
     for (int a = 0; a < 3; ++a) {
       const Interval q = rot.r[a][0] * geometry.p_PoPi_P(0, i) +
                          rot.r[a][1] * geometry.p_PoPi_P(1, i) +
                          rot.r[a][2] * geometry.p_PoPi_P(2, i);
       const Interval l =
           q + Interval::point(center_w(3 + a)) - Interval::point(geometry.p_BoBi_B(a, i));  // Eq 46
-      squared = squared + detail::square(l);
+      F = F + detail::square(l);
     }
-    F[i] = squared;
+    f_mid(i) = 0.5 * (F.lo + F.hi);
+    f_rad(i) = std::max(round_up(F.hi - f_mid(i)), round_up(f_mid(i) - F.lo));
   }
+  // Y F(c) within n +- rho: the computed n = Y f_mid is within gamma_6 |Y| |f_mid| of the
+  // exact product (Higham Eq 3.13), so rho = |Y| (f_rad + gamma_6 |f_mid|), a non-negative
+  // sum at most 8 operations deep, bounded as in row_bounds below.
+  constexpr double kGamma6 = 7.0 * kUnitRoundoff;  // > 6u / (1 - 6u)
+  const Vector6d n = Y * f_mid;
+  const Vector6d rho = Y.cwiseAbs() * (f_rad + kGamma6 * f_mid.cwiseAbs());
+  const double underflow = 0x1p-1000 * (1.0 + Y.cwiseAbs().maxCoeff());
   for (int i = 0; i < kN; ++i) {
-    Interval newton{0.0, 0.0};
-    for (int k = 0; k < kN; ++k) {
-      newton = newton + Y(i, k) * F[k];
-    }
-    center.newton[i] = newton;
+    const double spread = round_up(rho(i) * (1.0 + 64.0 * kUnitRoundoff) + underflow);
+    center.newton[i] = {round_down(n(i) - spread), round_up(n(i) + spread)};
   }
   return center;
 }
