@@ -8,14 +8,14 @@
 
 #include <Eigen/LU>
 
-#include "sin_cos_kernel.hpp"
-#include "vector_clones.hpp"
-
-// The lane vectors are passed only to functions that are always inlined, so no call ever uses
-// the ABI that GCC warns about.
+// The lane vectors (here and in the sin/cos kernel, hence before its header) are passed only
+// to functions that are always inlined, so no call ever uses the ABI that GCC warns about.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
+
+#include "sin_cos_kernel.hpp"
+#include "vector_clones.hpp"
 
 namespace tmbs {
 namespace {
@@ -64,12 +64,21 @@ struct NewtonSystem {
   Lanes F;      // |L_i|^2 - L_i^2 [in^2]
 };
 
-[[gnu::always_inline]] inline void sin_cos(double angle_rad, double& sin_angle, double& cos_angle) {
-  if (std::abs(angle_rad) <= detail::kSinCosReducedLimit) {
-    detail::sin_cos_reduced(angle_rad, sin_angle, cos_angle);
-  } else {
-    sin_angle = std::sin(angle_rad);
-    cos_angle = std::cos(angle_rad);
+using Lanes4 = double __attribute__((vector_size(32)));
+using Bits4 = std::int64_t __attribute__((vector_size(32)));
+
+/// The sines and cosines of the three angles: the kernels side by side in one vector of four
+/// lanes (the fourth a zero), the same bits as three scalar kernels; angles the reduction does
+/// not cover are redone by libm.
+[[gnu::always_inline]] inline void sin_cos(const Vector6d& w, Lanes4& sin_angle,
+                                           Lanes4& cos_angle) {
+  const Lanes4 angle = {w(0), w(1), w(2), 0.0};
+  detail::sin_cos_reduced_generic<Lanes4, Bits4>(angle, sin_angle, cos_angle);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(std::abs(angle[axis]) <= detail::kSinCosReducedLimit)) {  // large or not finite
+      sin_angle[axis] = std::sin(angle[axis]);
+      cos_angle[axis] = std::cos(angle[axis]);
+    }
   }
 }
 
@@ -77,15 +86,15 @@ struct NewtonSystem {
 [[gnu::always_inline]] inline void evaluate(const JointLanes& joints, const Vector6d& w,
                                             const Lanes& length_squared, bool with_jacobian,
                                             NewtonSystem& system) {
-  double sx = 0.0;
-  double cx = 0.0;
-  double sy = 0.0;
-  double cy = 0.0;
-  double sz = 0.0;
-  double cz = 0.0;
-  sin_cos(w(0), sx, cx);
-  sin_cos(w(1), sy, cy);
-  sin_cos(w(2), sz, cz);
+  Lanes4 s;
+  Lanes4 c;
+  sin_cos(w, s, c);
+  const double sx = s[0];
+  const double cx = c[0];
+  const double sy = s[1];
+  const double cy = c[1];
+  const double sz = s[2];
+  const double cz = c[2];
   // R_BP = Rz Ry Rx (Eq 4), as rotation_BP.
   const double r00 = cz * cy;
   const double r01 = -sz * cx + sy * cz * sx;
@@ -130,6 +139,7 @@ struct NewtonSystem {
 struct Elimination {
   int pivot_lane[kN];   // the actuator lane whose row is eliminated at stage k
   double pivot[kN];     // its pivot
+  Lanes pivot_lanes;    // pivot[k] at lane pivot_lane[k]; 1 at lanes 6, 7 (one division each)
   Lanes E[kN];          // column j of E
   Lanes T[kN];          // the columns of the T eliminated
   double T_norm;        // |T|_1
@@ -176,10 +186,12 @@ struct Elimination {
     e.pivot_lane[k] = pivot_lane;
     e.pivot[k] = pivot;
   }
-  Lanes inverse_pivot_abs{};
+  e.pivot_lanes = Lanes{0, 0, 0, 0, 0, 0, 1.0, 1.0};
   for (int k = 0; k < kN; ++k) {
-    inverse_pivot_abs[e.pivot_lane[k]] = 1.0 / std::abs(e.pivot[k]);
+    e.pivot_lanes[e.pivot_lane[k]] = e.pivot[k];
   }
+  // Lane-wise, so each lane is the same correctly rounded quotient as a scalar division.
+  const Lanes inverse_pivot_abs = 1.0 / lane_abs(e.pivot_lanes);
   e.inverse_norm = 0.0;
   for (int j = 0; j < kN; ++j) {
     e.inverse_norm = std::max(e.inverse_norm, actuator_sum(lane_abs(e.E[j]) * inverse_pivot_abs));
@@ -197,24 +209,18 @@ struct Elimination {
   return norm;
 }
 
-/// |T|_1 of the T of `system`.
-[[gnu::always_inline]] inline double jacobian_norm(const NewtonSystem& system) {
-  double norm = 0.0;
-  for (int j = 0; j < kN; ++j) {
-    norm = std::max(norm, actuator_sum(lane_abs(system.T[j])));
-  }
-  return norm;
-}
-
 /// x = T^-1 b from the elimination.
 [[gnu::always_inline]] inline Vector6d apply_inverse(const Elimination& e, const Lanes& b) {
   Lanes eb = e.E[0] * b[0];
   for (int j = 1; j < kN; ++j) {
     eb += e.E[j] * b[j];
   }
+  // One division of the lanes: lane pivot_lane[k] is eb[pivot_lane[k]] / pivot[k], rounded
+  // as the scalar quotient.
+  const Lanes quotient = eb / e.pivot_lanes;
   Vector6d x;
   for (int k = 0; k < kN; ++k) {
-    x(k) = eb[e.pivot_lane[k]] / e.pivot[k];
+    x(k) = quotient[e.pivot_lane[k]];
   }
   return x;
 }
@@ -248,9 +254,16 @@ Vector6d residual_vector(const NewtonSystem& system) {
 // A simplified (chord) update w <- w - T_e^-1 F(w) reuses the last elimination while the
 // Jacobian T(w) stays close to T_e: with rho = |T_e^-1|_1 |T(w) - T_e|_1 < 1, T(w) is regular
 // and |T(w)^-1|_1 <= |T_e^-1|_1 / (1 - rho) (the perturbation lemma), so its reciprocal
-// condition is at least (1 - rho) / (|T(w)|_1 |T_e^-1|_1) -- when that clears the faithful
-// solver's threshold the faithful solver accepts T(w) too -- and each update contracts the
-// error by about rho. Above kChordMaxContraction a Newton update (a new elimination) is made.
+// condition is at least (1 - rho) / (|T(w)|_1 |T_e^-1|_1) >= (1 - rho) / ((|T_e|_1 +
+// |T(w) - T_e|_1) |T_e^-1|_1) (the triangle inequality, which spares a second norm of T(w))
+// -- when that clears the faithful solver's threshold the faithful solver accepts T(w) too --
+// and each update contracts the error by about rho. Above kChordMaxContraction a Newton
+// update (a new elimination) is made.
+//
+// The product of norms is not much above |T_e^-1 (T(w) - T_e)|_1 itself here: over the
+// benchmarks' random poses by a factor of 2 to 4 (not cond(T)), and the first Newton step of
+// a start 1 mm / 1 mrad off leaves |T_e^-1 (T(w) - T_e)|_1 at 0.14-0.2, so even the exact
+// product would not allow a chord update there at a useful contraction; the norms are kept.
 constexpr double kChordMaxContraction = 0.02;
 
 }  // namespace
@@ -301,9 +314,10 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
     // regular; a fixed count performs Newton updates, as the menu's iterates are shown.
     bool chord = false;
     if (tolerance_mode && elimination.valid) {
-      const double contraction = elimination.inverse_norm * change_norm(system, elimination);
+      const double change = change_norm(system, elimination);
+      const double contraction = elimination.inverse_norm * change;
       chord = contraction <= kChordMaxContraction &&
-              (1.0 - contraction) / (jacobian_norm(system) * elimination.inverse_norm) >=
+              (1.0 - contraction) / ((elimination.T_norm + change) * elimination.inverse_norm) >=
                   2.0 * kMinResidualJacobianRcond;
     }
     if (chord) {
@@ -354,12 +368,15 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
     // The update still asked for, with the T of the last elimination (a chord step).
     result.next_step = -apply_inverse(elimination, system.F);
     result.jacobian_w = elimination_w;
+    // Lane-wise: lane pivot_lane[k] sums |E| over the columns in the same order as a loop
+    // over j would, and divides by |pivot[k]|.
+    Lanes sums = Lanes{} + lane_abs(elimination.E[0]);
+    for (int j = 1; j < kN; ++j) {
+      sums += lane_abs(elimination.E[j]);
+    }
+    const Lanes row_sums = sums / lane_abs(elimination.pivot_lanes);
     for (int k = 0; k < kN; ++k) {
-      double sum = 0.0;
-      for (int j = 0; j < kN; ++j) {
-        sum += std::abs(elimination.E[j][elimination.pivot_lane[k]]);
-      }
-      result.inverse_row_sums(k) = sum / std::abs(elimination.pivot[k]);
+      result.inverse_row_sums(k) = row_sums[elimination.pivot_lane[k]];
     }
   } else {
     set_next_step(geometry, result);
