@@ -36,8 +36,31 @@ constexpr std::int64_t kAbsMask = 0x7fffffffffffffff;
 [[gnu::always_inline]] inline Lanes lane_abs(const Lanes& value) {
   return std::bit_cast<Lanes>(std::bit_cast<LaneBits>(value) & kAbsMask);
 }
-[[gnu::always_inline]] inline double actuator_sum(const Lanes& value) {
-  return ((value[0] + value[1]) + (value[2] + value[3])) + (value[4] + value[5]);
+/// Lanes 0, 2, 4, 6 of a then of b plus lanes 1, 3, 5, 7 of a then of b: the sums of adjacent
+/// pairs of lanes of two vectors.
+[[gnu::always_inline]] inline Lanes pair_sums(const Lanes& a, const Lanes& b) {
+  return __builtin_shufflevector(a, b, 0, 2, 4, 6, 8, 10, 12, 14) +
+         __builtin_shufflevector(a, b, 1, 3, 5, 7, 9, 11, 13, 15);
+}
+
+/// The largest sum of lanes 0-5 of six nonnegative columns (a loop of std::max from 0), each
+/// sum ((v0 + v1) + (v2 + v3)) + (v4 + v5), made for all six at once by a transposition (three
+/// levels of pair sums) rather than one horizontal sum a column: the pairs (0 1) (2 3) (4 5)
+/// (6 7), then ((0 1) (2 3)) and ((4 5) (6 7)), where (6 7) is an exact zero (lanes 6 and 7
+/// are cleared), then their sum.
+[[gnu::always_inline]] inline double largest_column_sum(const Lanes (&column)[kActuatorCount]) {
+  Lanes c[kActuatorCount];
+  for (int j = 0; j < kActuatorCount; ++j) {
+    c[j] = std::bit_cast<Lanes>(std::bit_cast<LaneBits>(column[j]) & kActuatorLanes);
+  }
+  const Lanes quads = pair_sums(pair_sums(c[0], c[1]), pair_sums(c[2], c[3]));
+  const Lanes last = pair_sums(c[4], c[5]);
+  const Lanes sums = pair_sums(quads, pair_sums(last, last));  // lane j: column j (j < 6)
+  double largest = 0.0;
+  for (int j = 0; j < kActuatorCount; ++j) {
+    largest = std::max(largest, sums[j]);
+  }
+  return largest;
 }
 
 /// The joints, one actuator per lane.
@@ -152,14 +175,15 @@ struct Elimination {
 [[gnu::always_inline]] inline bool eliminate(const NewtonSystem& system, Elimination& e) {
   e.valid = false;
   Lanes T[kN];
-  e.T_norm = 0.0;
+  Lanes magnitude[kN];
   for (int j = 0; j < kN; ++j) {
     T[j] = system.T[j];
     e.T[j] = system.T[j];
-    e.T_norm = std::max(e.T_norm, actuator_sum(lane_abs(T[j])));
+    magnitude[j] = lane_abs(T[j]);
     e.E[j] = Lanes{};
     e.E[j][j] = 1.0;
   }
+  e.T_norm = largest_column_sum(magnitude);
   unsigned used = 0;  // bit i: lane i has been a pivot
   for (int k = 0; k < kN; ++k) {
     int pivot_lane = -1;
@@ -192,21 +216,21 @@ struct Elimination {
   }
   // Lane-wise, so each lane is the same correctly rounded quotient as a scalar division.
   const Lanes inverse_pivot_abs = 1.0 / lane_abs(e.pivot_lanes);
-  e.inverse_norm = 0.0;
   for (int j = 0; j < kN; ++j) {
-    e.inverse_norm = std::max(e.inverse_norm, actuator_sum(lane_abs(e.E[j]) * inverse_pivot_abs));
+    magnitude[j] = lane_abs(e.E[j]) * inverse_pivot_abs;
   }
+  e.inverse_norm = largest_column_sum(magnitude);
   e.valid = std::isfinite(e.inverse_norm) && std::isfinite(e.T_norm);
   return true;
 }
 
 /// |T_now - T_e|_1 between the T of `system` and the T eliminated.
 [[gnu::always_inline]] inline double change_norm(const NewtonSystem& system, const Elimination& e) {
-  double norm = 0.0;
+  Lanes magnitude[kN];
   for (int j = 0; j < kN; ++j) {
-    norm = std::max(norm, actuator_sum(lane_abs(system.T[j] - e.T[j])));
+    magnitude[j] = lane_abs(system.T[j] - e.T[j]);
   }
-  return norm;
+  return largest_column_sum(magnitude);
 }
 
 /// x = T^-1 b from the elimination.
