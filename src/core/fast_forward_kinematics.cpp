@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/LU>
@@ -69,14 +70,26 @@ struct JointLanes {
   Lanes base[3];      // p_BoBi_B [in]
 };
 
-JointLanes make_joint_lanes(const Geometry& geometry) {
-  JointLanes joints{};
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int i = 0; i < kN; ++i) {
-      joints.platform[axis][i] = geometry.p_PoPi_P(axis, i);
-      joints.base[axis][i] = geometry.p_BoBi_B(axis, i);
-    }
-  }
+/// The x, y and z rows of a column-major 3x6 matrix (m = x0 y0 z0 x1 ... z5) as lanes, lanes 6
+/// and 7 zero: three vector loads and a shuffle or two a row, inlined into the vector clone.
+[[gnu::always_inline]] inline void rows_as_lanes(const double* m, Lanes (&row)[3]) {
+  Lanes a;  // m0..m7
+  Lanes b;  // m8..m15
+  Lanes c;  // m10..m17
+  std::memcpy(&a, m, sizeof a);
+  std::memcpy(&b, m + 8, sizeof b);
+  std::memcpy(&c, m + 10, sizeof c);
+  row[0] = actuator_lanes_only(__builtin_shufflevector(a, b, 0, 3, 6, 9, 12, 15, 0, 0));
+  row[1] = actuator_lanes_only(__builtin_shufflevector(a, c, 1, 4, 7, 8, 11, 14, 0, 0));
+  const Lanes z_high = __builtin_shufflevector(b, c, 0, 3, 6, 15, 0, 0, 0, 0);  // m8 m11 m14 m17
+  row[2] = actuator_lanes_only(__builtin_shufflevector(a, z_high, 2, 5, 8, 9, 10, 11, 0, 0));
+}
+
+[[gnu::always_inline]] inline JointLanes make_joint_lanes(const Geometry& geometry) {
+  static_assert(Matrix36d::RowsAtCompileTime == 3 && !Matrix36d::IsRowMajor);
+  JointLanes joints;
+  rows_as_lanes(geometry.p_PoPi_P.data(), joints.platform);
+  rows_as_lanes(geometry.p_BoBi_B.data(), joints.base);
   return joints;
 }
 
