@@ -8,10 +8,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
-#include <regex>
 #include <set>
+#include <string>
+#include <string_view>
 
 #include "review_support.hpp"
 
@@ -47,13 +49,30 @@ CutRun run_cut(const std::string& line, const std::string& input, std::size_t li
   return cut;
 }
 
-/// The largest count of rows or reports a message says were written (-1 for none).
+/// The largest count of rows or reports a message says were written (-1 for none): each run
+/// of digits followed by " row written", " rows written", " report written" or " reports
+/// written". (Scanned by hand: GCC 12's <regex> does not build warning-free under the
+/// sanitizers.)
 long long rows_claimed(const std::string& err) {
-  static const std::regex claim(R"((\d+) (rows?|reports?) written)");
   long long most = -1;
-  for (auto it = std::sregex_iterator(err.begin(), err.end(), claim); it != std::sregex_iterator();
-       ++it) {
-    most = std::max(most, std::stoll((*it)[1].str()));
+  std::size_t i = 0;
+  while (i < err.size()) {
+    if (std::isdigit(static_cast<unsigned char>(err[i])) == 0) {
+      ++i;
+      continue;
+    }
+    const std::size_t start = i;
+    while (i < err.size() && std::isdigit(static_cast<unsigned char>(err[i])) != 0) {
+      ++i;
+    }
+    const std::string_view rest = std::string_view(err).substr(i);
+    for (const std::string_view words :
+         {" row written", " rows written", " report written", " reports written"}) {
+      if (rest.substr(0, words.size()) == words) {
+        most = std::max(most, std::stoll(err.substr(start, i - start)));
+        break;
+      }
+    }
   }
   return most;
 }
