@@ -100,22 +100,12 @@ struct NewtonSystem {
   Lanes F;      // |L_i|^2 - L_i^2 [in^2]
 };
 
-using Lanes4 = double __attribute__((vector_size(32)));
-using Bits4 = std::int64_t __attribute__((vector_size(32)));
+using detail::Lanes4;
 
-/// The sines and cosines of the three angles: the kernels side by side in one vector of four
-/// lanes (the fourth a zero), the same bits as three scalar kernels; angles the reduction does
-/// not cover are redone by libm.
+/// The sines and cosines of the three angles of w (detail::sin_cos_angles).
 [[gnu::always_inline]] inline void sin_cos(const Vector6d& w, Lanes4& sin_angle,
                                            Lanes4& cos_angle) {
-  const Lanes4 angle = {w(0), w(1), w(2), 0.0};
-  detail::sin_cos_reduced_generic<Lanes4, Bits4>(angle, sin_angle, cos_angle);
-  for (int axis = 0; axis < 3; ++axis) {
-    if (!(std::abs(angle[axis]) <= detail::kSinCosReducedLimit)) {  // large or not finite
-      sin_angle[axis] = std::sin(angle[axis]);
-      cos_angle[axis] = std::cos(angle[axis]);
-    }
-  }
+  detail::sin_cos_angles(w(0), w(1), w(2), sin_angle, cos_angle);
 }
 
 /// Fills F, and T when `with_jacobian`, at w = (EUx, EUy, EUz, X, Y, VERT).

@@ -32,20 +32,9 @@ Vector6d actuator_lengths(const Geometry& geometry, const Pose& pose) {
   // the two give the same bits: sin and cos by the kernel of the batch (within about 1 ulp,
   // three libm calls cost twice the rest), R_BP in the closed form of rotation_BP, and each
   // component of L_i summed left to right.
-  // The three kernels side by side in one vector of four lanes (the fourth a zero); angles
-  // the reduction does not cover are redone by libm afterwards.
-  using Lanes4 = double __attribute__((vector_size(32)));
-  using Bits4 = std::int64_t __attribute__((vector_size(32)));
-  const Lanes4 angle = {pose.euler.x(), pose.euler.y(), pose.euler.z(), 0.0};
-  Lanes4 s;
-  Lanes4 c;
-  detail::sin_cos_reduced_generic<Lanes4, Bits4>(angle, s, c);
-  for (int axis = 0; axis < 3; ++axis) {
-    if (!(std::abs(angle[axis]) <= detail::kSinCosReducedLimit)) {  // large or not finite
-      s[axis] = std::sin(angle[axis]);
-      c[axis] = std::cos(angle[axis]);
-    }
-  }
+  detail::Lanes4 s;
+  detail::Lanes4 c;
+  detail::sin_cos_angles(pose.euler.x(), pose.euler.y(), pose.euler.z(), s, c);
   const double sx = s[0];
   const double cx = c[0];
   const double sy = s[1];

@@ -13,6 +13,7 @@
 /// ones must go to std::sin and std::cos instead.
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 
@@ -85,6 +86,28 @@ template <typename Real, typename Bits>
 /// sin(x) and cos(x) for |x| <= kSinCosReducedLimit, within about 1 ulp (see the file comment).
 [[gnu::always_inline]] inline void sin_cos_reduced(double x, double& sin_x, double& cos_x) {
   sin_cos_reduced_generic<double, std::uint64_t>(x, sin_x, cos_x);
+}
+
+/// Four doubles and four 64-bit integers in one vector (GCC's vector extension).
+using Lanes4 = double __attribute__((vector_size(32)));
+using Bits4 = std::int64_t __attribute__((vector_size(32)));
+
+/// The sines and cosines of three angles (EUx, EUy, EUz) [rad]: the kernels side by side in one
+/// vector of four lanes (the fourth a zero), the same bits as three scalar kernels; angles the
+/// reduction does not cover (large or not finite) are redone by libm. (A template, Real =
+/// Lanes4, so that only the translation units that call it, built for vector instructions,
+/// instantiate the kernel on vectors.)
+template <typename Real, typename Bits = Bits4>
+[[gnu::always_inline]] inline void sin_cos_angles(double x, double y, double z, Real& sin_angle,
+                                                  Real& cos_angle) {
+  const Real angle = {x, y, z, 0.0};
+  sin_cos_reduced_generic<Real, Bits>(angle, sin_angle, cos_angle);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(std::abs(angle[axis]) <= kSinCosReducedLimit)) {
+      sin_angle[axis] = std::sin(angle[axis]);
+      cos_angle[axis] = std::cos(angle[axis]);
+    }
+  }
 }
 
 }  // namespace tmbs::detail
