@@ -16,13 +16,15 @@ namespace {
 
 using testing::dietmaier_geometry;  // data/dietmaier.toml, all 40 modes real
 
-/// Reports modes, path failures and allocations per set of lengths.
-void report(benchmark::State& state, std::uint64_t allocations, double modes, double failures) {
+/// Reports modes, path failures, mirrored endpoints and allocations per set of lengths.
+void report(benchmark::State& state, std::uint64_t allocations, double modes, double failures,
+            double mirrored) {
   state.counters["allocs_per_iter"] =
       benchmark::Counter(static_cast<double>(allocations), benchmark::Counter::kAvgIterations);
   state.counters["modes"] = benchmark::Counter(modes, benchmark::Counter::kAvgIterations);
   state.counters["path_failures"] =
       benchmark::Counter(failures, benchmark::Counter::kAvgIterations);
+  state.counters["mirrored"] = benchmark::Counter(mirrored, benchmark::Counter::kAvgIterations);
 }
 
 void BM_Assemblies_Tmbs(benchmark::State& state) {
@@ -31,15 +33,17 @@ void BM_Assemblies_Tmbs(benchmark::State& state) {
   std::size_t k = 0;
   double modes = 0.0;
   double failures = 0.0;
+  double mirrored = 0.0;
   const std::uint64_t start = allocation_count();
   for (auto _ : state) {
     const AssemblyModes result = solver.solve(set.lengths[k]);
     benchmark::DoNotOptimize(result.count);
     modes += result.count;
     failures += result.path_failures;
+    mirrored += result.mirrored;
     k = (k + 1) % set.lengths.size();
   }
-  report(state, allocation_count() - start, modes, failures);
+  report(state, allocation_count() - start, modes, failures, mirrored);
 }
 BENCHMARK(BM_Assemblies_Tmbs)->Unit(benchmark::kMillisecond);
 
@@ -48,14 +52,16 @@ void BM_Assemblies_Dietmaier(benchmark::State& state) {
   const Vector6d length = testing::dietmaier_lengths();
   double modes = 0.0;
   double failures = 0.0;
+  double mirrored = 0.0;
   const std::uint64_t start = allocation_count();
   for (auto _ : state) {
     const AssemblyModes result = solver.solve(length);
     benchmark::DoNotOptimize(result.count);
     modes += result.count;
     failures += result.path_failures;
+    mirrored += result.mirrored;
   }
-  report(state, allocation_count() - start, modes, failures);
+  report(state, allocation_count() - start, modes, failures, mirrored);
 }
 BENCHMARK(BM_Assemblies_Dietmaier)->Unit(benchmark::kMillisecond);
 

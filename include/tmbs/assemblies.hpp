@@ -25,6 +25,13 @@
 ///   under complex conjugation, which checks that no path jumped;
 /// - every real endpoint is polished by Newton-Raphson on the six length equations in double
 ///   precision (rotation-vector updates) and kept only when its length residual is small.
+/// - a planar geometry (base and platform joints each in their frame's z = 0, the TMBS) has
+///   the reflection across the base plane, (R, p) -> (M R M, M p) with M = diag(1, 1, -1),
+///   as a symmetry of every length equation: a linear map of P^7 that pairs the roots for
+///   every parameter value and maps each path onto its partner's. The start roots are checked
+///   to pair up (else all are tracked), one path of each pair is tracked and the other's
+///   endpoint is its mirror: 14 of the TMBS's 28 paths. Pairs whose endpoints fail the checks
+///   below are tracked again path by path before any other retry.
 /// Paths that fail are retried with smaller steps, then all paths through a random complex
 /// detour; failures are counted and a result whose paths could not all be tracked says so.
 /// The elimination route (a degree-40 univariate polynomial) was not taken: its coefficients
@@ -92,10 +99,13 @@ struct AssemblyModes {
   AssemblyStatus status = AssemblyStatus::kComplete;
   int count = 0;                                           // real modes found
   std::array<AssemblyMode, kMaxAssemblyModes> modes = {};  // the first `count` are valid
-  int paths = 0;          // paths tracked (the geometry's number of finite roots)
+  int paths = 0;          // path endpoints, tracked or mirrored (the finite roots)
   int complex_roots = 0;  // endpoints that are not real
   int path_failures = 0;  // path trackings that failed, including those a retry repaired
   int paths_lost = 0;     // paths that no retry could track (status kIncomplete when > 0)
+  // Endpoints that are the mirror of a tracked path's across the base plane (planar
+  // geometries, whose roots pair up: see the method above), not tracked again by a retry.
+  int mirrored = 0;
 };
 
 /// All real assembly modes of one geometry; the start system is computed once, here.

@@ -90,9 +90,9 @@ double polish_real(const Geometry& geometry, const Vector6d& length, Eigen::Matr
 
 /// Endpoints of every path for one set of lengths.
 struct Endpoints {
-  std::array<Vector7c, kMaxAssemblyModes> y;
   std::array<Vector8c, kMaxAssemblyModes> point;  // normalized in P^7
   std::array<bool, kMaxAssemblyModes> bad = {};
+  std::array<bool, kMaxAssemblyModes> mirrored = {};  // the mirror of another's endpoint
 };
 
 /// Marks failed, duplicated and conjugate-less endpoints as bad; returns how many are bad.
@@ -173,26 +173,54 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
   }
 
   Endpoints endpoints;
-  const auto finish = [&](int k, Vector7c y, PathOutcome outcome) {
+  // Tracks root k along the segment; with `mirror`, root k's partner's endpoint is the mirror
+  // of its endpoint (StartSystem::mirror).
+  const auto finish = [&](int k, Vector7c y, PathOutcome outcome, bool mirror) {
     const auto index = static_cast<std::size_t>(k);
     endpoints.bad[index] = outcome != PathOutcome::kReached;
     if (!endpoints.bad[index]) {
       polish(system, lambda1, y);
     }
-    endpoints.y[index] = y;
     endpoints.point[index] = normalized_point(system, y);
+    endpoints.mirrored[index] = false;
+    const auto j = static_cast<std::size_t>(system.mirror[index]);
+    if (mirror && j != index) {
+      endpoints.bad[j] = endpoints.bad[index];
+      endpoints.point[j] = detail::mirror_point(endpoints.point[index]);
+      endpoints.mirrored[j] = true;
+    }
     if (endpoints.bad[index]) {
       ++result.path_failures;
     }
   };
-  // First attempt: every path along the straight segment.
+  std::fill(endpoints.bad.begin(), endpoints.bad.begin() + count, true);
+  int bad = count;
+  // First attempt, for a planar geometry: one path of each mirror pair along the straight
+  // segment, its partner's endpoint the mirror of its own.
   const TrackSettings normal;
-  for (int k = 0; k < count; ++k) {
-    Vector7c y = system.roots[static_cast<std::size_t>(k)];
-    finish(k, y, track_parameters(system, system.lambda0, lambda1, y, normal));
+  if (system.symmetric) {
+    for (int k = 0; k < count; ++k) {
+      if (system.mirror[static_cast<std::size_t>(k)] >= k) {
+        Vector7c y = system.roots[static_cast<std::size_t>(k)];
+        finish(k, y, track_parameters(system, system.lambda0, lambda1, y, normal), true);
+      }
+    }
+    bad = check_endpoints(count, endpoints);
   }
-  int bad = check_endpoints(count, endpoints);
-  // Second: the bad paths again with steps ten times smaller and a closer predictor.
+  // Then every path not yet good, one by one, along the straight segment (all of them without
+  // mirror pairs). A jump between neighbouring paths that only permutes their endpoints is
+  // harmless when each path is tracked, but leaves a mirrored pair on duplicates: those pairs
+  // are tracked here path by path.
+  if (bad > 0) {
+    for (int k = 0; k < count; ++k) {
+      if (endpoints.bad[static_cast<std::size_t>(k)]) {
+        Vector7c y = system.roots[static_cast<std::size_t>(k)];
+        finish(k, y, track_parameters(system, system.lambda0, lambda1, y, normal), false);
+      }
+    }
+    bad = check_endpoints(count, endpoints);
+  }
+  // Next: the bad paths again with steps ten times smaller and a closer predictor.
   TrackSettings careful;
   careful.initial_step = 0.002;
   careful.max_step = 0.01;
@@ -203,12 +231,12 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
     for (int k = 0; k < count; ++k) {
       if (endpoints.bad[static_cast<std::size_t>(k)]) {
         Vector7c y = system.roots[static_cast<std::size_t>(k)];
-        finish(k, y, track_parameters(system, system.lambda0, lambda1, y, careful));
+        finish(k, y, track_parameters(system, system.lambda0, lambda1, y, careful), false);
       }
     }
     bad = check_endpoints(count, endpoints);
   }
-  // Third: every path through the detour parameters, carefully.
+  // Last: every path through the detour parameters, carefully.
   if (bad > 0) {
     for (int k = 0; k < count; ++k) {
       Vector7c y = system.roots[static_cast<std::size_t>(k)];
@@ -216,11 +244,13 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
       if (outcome == PathOutcome::kReached) {
         outcome = track_parameters(system, system.detour, lambda1, y, careful);
       }
-      finish(k, y, outcome);
+      finish(k, y, outcome, false);
     }
     bad = check_endpoints(count, endpoints);
   }
   result.paths_lost = bad;
+  result.mirrored = static_cast<int>(
+      std::count(endpoints.mirrored.begin(), endpoints.mirrored.begin() + count, true));
 
   // Real endpoints, polished and verified.
   const double length_scale = length.maxCoeff();

@@ -49,4 +49,15 @@ Vector8c normalized_point(const StartSystem& system, const Vector7c& y) {
   return z / z(largest);
 }
 
+/// The mirror of a normalized point of P^7 across the base plane, normalized.
+Vector8c mirror_point(const Vector8c& u) {
+  Vector8c v = u;
+  for (const int k : {1, 2, 4, 7}) {
+    v(k) = -v(k);
+  }
+  Eigen::Index largest = 0;
+  v.cwiseAbs().maxCoeff(&largest);
+  return v / v(largest);
+}
+
 }  // namespace tmbs::detail

@@ -53,6 +53,15 @@ struct AssemblySolver::StartSystem {
   Vector6c detour;   // a second random complex parameter point, for retries
   int count = 0;     // finite nonsingular roots at lambda0
   std::array<Vector7c, kMaxAssemblyModes> roots;
+  // Planar geometries (every base and platform joint in its frame's z = 0): the reflection
+  // of a pose across the base plane, (R, p) -> (M R M, M p) with M = diag(1, 1, -1), keeps
+  // every length, and in Study's parameters it is the linear map mirror_point (T z). So the
+  // roots come in mirror pairs for every parameter value and the path of a root's mirror is
+  // the mirror of its path: solve tracks one root of each pair. mirror[k] is root k's
+  // partner (k itself when the root is its own mirror); symmetric is false, and every root
+  // is tracked, when the geometry is not planar or the start roots do not pair up.
+  std::array<int, kMaxAssemblyModes> mirror = {};
+  bool symmetric = false;
   bool ready = false;
 };
 
@@ -226,6 +235,12 @@ bool polish(const StartSystem& system, const Vector6c& lambda, Vector7c& y);
 
 /// z = z_p + N y divided by its largest coordinate: the same point of P^7 for every chart.
 Vector8c normalized_point(const StartSystem& system, const Vector7c& y);
+
+/// The mirror of a normalized point of P^7 across the base plane, normalized: T z with
+/// T = diag(1, -1, -1, 1, -1, 1, 1, -1). The reflection conjugates the rotation by M, which
+/// on quaternions is q -> k q k^-1 = (q0, -q1, -q2, q3) =: phi(q); M p = -phi(p) for a pure
+/// quaternion p, so g = p e / 2 goes to (M p) phi(e) / 2 = -phi(g).
+Vector8c mirror_point(const Vector8c& u);
 
 /// The start system of a geometry (system.geometry set): its chart, start parameters and
 /// generic roots; system.ready tells whether it was found.

@@ -85,6 +85,46 @@ bool regular_root(const StartSystem& system, Vector7c& y) {
          F.norm() <= 1e-10 * (1.0 + y.squaredNorm());
 }
 
+/// Pairs each root with its mirror when the geometry is planar (StartSystem::mirror).
+void pair_mirror_roots(StartSystem& system) {
+  system.symmetric = false;
+  // Planar: every joint's z within 1e-12 of the system's unit. A joint that far off its plane
+  // moves a root by ~1e-12 times its condition (below 1e4 for the roots kept), far below the
+  // 1e-7 at which endpoints are told real or complex; the real modes are then polished and
+  // verified in the true geometry all the same.
+  const double planar = 1e-12 * system.scale;
+  if (system.geometry.p_BoBi_B.row(2).cwiseAbs().maxCoeff() > planar ||
+      system.geometry.p_PoPi_P.row(2).cwiseAbs().maxCoeff() > planar) {
+    return;
+  }
+  std::array<Vector8c, kMaxAssemblyModes> point;
+  for (int k = 0; k < system.count; ++k) {
+    point[static_cast<std::size_t>(k)] =
+        normalized_point(system, system.roots[static_cast<std::size_t>(k)]);
+  }
+  // Partners within 1e-7 (the roots are accurate to ~1e-13, distinct ones lie O(1) apart);
+  // the pairing must be an involution, else every root is tracked.
+  for (int k = 0; k < system.count; ++k) {
+    const Vector8c image = mirror_point(point[static_cast<std::size_t>(k)]);
+    int partner = -1;
+    for (int j = 0; j < system.count; ++j) {
+      if ((image - point[static_cast<std::size_t>(j)]).norm() <= 1e-7) {
+        partner = partner < 0 ? j : -2;  // -2: ambiguous
+      }
+    }
+    if (partner < 0) {
+      return;
+    }
+    system.mirror[static_cast<std::size_t>(k)] = partner;
+  }
+  for (int k = 0; k < system.count; ++k) {
+    if (system.mirror[static_cast<std::size_t>(system.mirror[static_cast<std::size_t>(k)])] != k) {
+      return;
+    }
+  }
+  system.symmetric = true;
+}
+
 }  // namespace
 
 /// The start system: chart, start parameters, and the roots by a total-degree homotopy and
@@ -198,6 +238,7 @@ void build_start_system(StartSystem& system, std::uint64_t seed) {
     }
     quiet_loops = added ? 0 : quiet_loops + 1;
   }
+  pair_mirror_roots(system);
   system.ready = system.count > 0;
 }
 

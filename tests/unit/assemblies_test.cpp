@@ -282,6 +282,47 @@ TEST(Assemblies, TmbsModesComeInMirrorPairsAcrossTheBasePlane) {
   }
 }
 
+// The planar route (one path of each mirror pair tracked) against the general one: the TMBS
+// with its base joints raised 10 in is no longer planar in z = 0, so every path is tracked, and
+// its modes are the TMBS's with the platform origin 10 in higher (leg R x + p - X unchanged).
+TEST(Assemblies, MirroredPathsGiveTheModesOfEveryPathTracked) {
+  const Geometry geometry = tmbs_geometry();
+  Geometry raised = geometry;
+  const double rise = 10.0;  // [in]
+  raised.p_BoBi_B.row(2).array() += rise;
+  const AssemblySolver solver(geometry);
+  const AssemblySolver general(raised);
+  ASSERT_TRUE(solver.ready() && general.ready());
+  const std::uint64_t seed = testing::test_seed();
+  const auto poses = testing::random_poses(20, seed, 0.5, 30.0);
+  int mirrored = 0;
+  for (const Pose& pose : poses) {
+    const Vector6d length = actuator_lengths(geometry, pose);
+    const AssemblyModes modes = solver.solve(length);
+    const AssemblyModes all = general.solve(length);
+    ASSERT_EQ(modes.status, AssemblyStatus::kComplete);
+    ASSERT_EQ(all.status, AssemblyStatus::kComplete);
+    // The TMBS's 28 start roots form 14 mirror pairs (none is its own mirror).
+    EXPECT_EQ(modes.paths, 28);
+    EXPECT_LE(modes.mirrored, 14);
+    EXPECT_EQ(all.mirrored, 0);
+    mirrored += modes.mirrored;
+    ASSERT_EQ(modes.count, all.count) << "pose " << pose.to_vector().transpose();
+    for (int k = 0; k < all.count; ++k) {
+      const Pose& other = all.modes[static_cast<std::size_t>(k)].pose;
+      // Both are polished to round-off: the tolerances of the generating pose's test.
+      EXPECT_TRUE(among_modes(geometry, modes, rotation_BP(other.euler),
+                              platform_origin_B(raised, other) - Eigen::Vector3d(0, 0, rise), 1e-9,
+                              1e-7))
+          << "mode " << k + 1 << " of every path is not among the mirrored route's";
+    }
+  }
+  // A jump in the first attempt sends its pair back to be tracked path by path (0.04% of the
+  // pairs over the benchmarks' 10,000 poses); a wrong mirror map would send every pair back.
+  std::cout << mirrored << " of " << 14 * poses.size() << " endpoints mirrored\n";
+  EXPECT_GE(mirrored, 13 * static_cast<int>(poses.size()));
+}
+
 TEST(Assemblies, EveryRandomTmbsPoseIsAmongItsModes) {
   const Geometry geometry = tmbs_geometry();
   const AssemblySolver solver(geometry);
