@@ -47,6 +47,8 @@ struct AssemblySolver::StartSystem {
   // In the chart: rows 7i..7i+6 of P are P_i = N^T Q_i N (i = 0..5 the legs' A_i, 6 Study's
   // quadric, 7 D), column i of q is N^T Q_i z_p, r(i) = z_p^T Q_i z_p.
   Eigen::Matrix<Complex, 56, 7> P;
+  std::array<double, 56 * 7> P_re{};  // P's real and imaginary parts, column by column
+  std::array<double, 56 * 7> P_im{};
   Eigen::Matrix<Complex, 7, 8> q;
   Eigen::Matrix<Complex, 8, 1> r;
   Vector6c lambda0;  // the start parameters: random complex L_i^2 (scaled)
@@ -78,63 +80,19 @@ Complex bilinear(const Eigen::Matrix<Complex, N, 1>& a, const Eigen::Matrix<Comp
 /// The seven quadrics F(y; lambda) (six legs, Study's quadric), their Jacobian dF/dy, and
 /// e . e (the derivative of leg equation i with respect to lambda_i is -e . e). In the chart
 /// z = z_p + N y each quadric z^T Q z is y^T P y + 2 q . y + r with P = N^T Q N, q = N^T Q z_p,
-/// r = z_p^T Q z_p, precomputed: one 56 x 7 product per evaluation.
-inline void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c& y,
-                     Vector7c& F, Matrix7c& J, Complex& ee) {
-  const Eigen::Matrix<Complex, 56, 1> Py = system.P * y;
-  const Vector7c Ky = Py.tail<7>() + system.q.col(7);
-  ee = bilinear<7>(y, Ky + system.q.col(7)) + system.r(7);
-  for (int i = 0; i < 7; ++i) {
-    const Vector7c half_gradient = Py.segment<7>(7 * i) + system.q.col(i);
-    F(i) = bilinear<7>(y, half_gradient + system.q.col(i)) + system.r(i);
-    if (i < 6) {
-      F(i) -= lambda(i) * ee;
-      J.row(i) = 2.0 * (half_gradient - lambda(i) * Ky).transpose();
-    } else {
-      J.row(i) = 2.0 * half_gradient.transpose();
-    }
-  }
-}
+/// r = z_p^T Q z_p, precomputed: one 56 x 7 product per evaluation, in real arithmetic on the
+/// split parts of P (StartSystem::P_re, P_im) and vectorised across the 56 rows.
+void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c& y, Vector7c& F,
+              Matrix7c& J, Complex& ee);
 
-/// Solves A x = b in place (b becomes x) by Gaussian elimination with partial pivoting on
-/// |re|^2 + |im|^2 (Eigen's PartialPivLU pivots on |.|, a hypot call per entry: half the
-/// time of the homotopy). False when a pivot is zero or the result is not finite.
-inline bool solve_in_place(Matrix7c A, Vector7c& b) {
-  for (int k = 0; k < 7; ++k) {
-    int pivot = k;
-    double largest = std::norm(A(k, k));
-    for (int i = k + 1; i < 7; ++i) {
-      const double size = std::norm(A(i, k));
-      if (size > largest) {
-        largest = size;
-        pivot = i;
-      }
-    }
-    if (!(largest > 0.0)) {
-      return false;
-    }
-    if (pivot != k) {
-      A.row(k).swap(A.row(pivot));
-      std::swap(b(k), b(pivot));
-    }
-    const Complex inverse = 1.0 / A(k, k);
-    for (int i = k + 1; i < 7; ++i) {
-      const Complex factor = A(i, k) * inverse;
-      for (int j = k + 1; j < 7; ++j) {
-        A(i, j) -= factor * A(k, j);
-      }
-      b(i) -= factor * b(k);
-    }
-  }
-  for (int k = 6; k >= 0; --k) {
-    Complex sum = b(k);
-    for (int j = k + 1; j < 7; ++j) {
-      sum -= A(k, j) * b(j);
-    }
-    b(k) = sum / A(k, k);
-  }
-  return b.allFinite();
-}
+/// Solves A x = b (b becomes x) by Gaussian elimination with partial pivoting on
+/// |re|^2 + |im|^2 (Eigen's PartialPivLU pivots on |.|, a hypot call per entry). The rows of
+/// [A b] are held as 8 real and 8 imaginary parts, so that each elimination of a row is a few
+/// 8-lane operations (on entries left of the pivot too, which are never read again); a second
+/// right-hand side, when given, is solved in the same elimination (A x2 = second in place).
+/// One division per pivot (its reciprocal). False when a pivot is zero or a result is not
+/// finite.
+bool solve_in_place(const Matrix7c& A, Vector7c& b, Vector7c* second = nullptr);
 
 /// Settings of the path tracker.
 struct TrackSettings {
@@ -153,13 +111,20 @@ struct TrackSettings {
   // when dF/dy has a condition number up to 1e6 (1e6 * eps = 2e-10); every endpoint is
   // polished to round-off afterwards.
   double tolerance = 1e-9;
+  // When > 0, the step follows the predictor's error instead of doubling after successes:
+  // the first Newton correction c (relative to 1 + |y|) is RK4's local error, O(h^5), so the
+  // next step is h (step_target / c)^(1/5), within [h / 2, 2 h] and max_step.
+  double step_target = 0.0;
 };
 
 enum class PathOutcome { kReached, kFailed };
 
 /// Tracks y from t = 0 to t = 1 along H(y, t) = 0: RK4 on the Davidenko equation
 /// dy/dt = -H_y^-1 H_t, a Newton corrector, the step doubled after successes in a row and
-/// halved on a failure. `homotopy(y, t, H, H_y, H_t)` evaluates the homotopy.
+/// halved on a failure. `homotopy(y, t, H, H_y, H_t)` evaluates the homotopy. The first RK4
+/// stage of a step is the tangent at the corrector's last iterate, solved in the same
+/// elimination as its Newton update (that iterate is within the corrector's tolerance of the
+/// new point), and is kept when a step is rejected (y and t are unchanged).
 template <typename Homotopy>
 PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& settings,
                   int& steps_taken) {
@@ -174,28 +139,40 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
   double t = 0.0;
   double step = settings.initial_step;
   int successes = 0;
+  Vector7c k1;
+  bool have_k1 = false;
   for (steps_taken = 0; steps_taken < settings.max_steps; ++steps_taken) {
     if (t >= 1.0) {
       return PathOutcome::kReached;
     }
     const double h = std::min(step, 1.0 - t);
     const double t_next = (h == 1.0 - t) ? 1.0 : t + h;
-    Vector7c k1, k2, k3, k4;
-    bool ok = tangent(y, t, k1) && tangent(y + 0.5 * h * k1, t + 0.5 * h, k2) &&
+    if (!have_k1) {
+      have_k1 = tangent(y, t, k1);
+    }
+    Vector7c k2, k3, k4;
+    bool ok = have_k1 && tangent(y + 0.5 * h * k1, t + 0.5 * h, k2) &&
               tangent(y + 0.5 * h * k2, t + 0.5 * h, k3) && tangent(y + h * k3, t_next, k4);
     Vector7c candidate = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    double first_correction = 0.0;
+    Vector7c next_k1;
+    bool have_next_k1 = false;
     if (ok) {
       ok = false;
       double previous = std::numeric_limits<double>::infinity();
       for (int iteration = 0; iteration < 4; ++iteration) {
         homotopy(candidate, t_next, H, H_y, H_t);
         Vector7c delta = -H;
-        const double size =
-            solve_in_place(H_y, delta) ? delta.norm() : std::numeric_limits<double>::quiet_NaN();
+        next_k1 = -H_t;
+        have_next_k1 = solve_in_place(H_y, delta, &next_k1);
+        const double size = have_next_k1 ? delta.norm() : std::numeric_limits<double>::quiet_NaN();
         const double unit = 1.0 + candidate.norm();
         if (!std::isfinite(size) ||
             (iteration == 0 && size > settings.max_first_correction * unit)) {
           break;
+        }
+        if (iteration == 0) {
+          first_correction = size / unit;
         }
         candidate += delta;
         if (size <= settings.tolerance * unit) {
@@ -211,7 +188,13 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
     if (ok) {
       y = candidate;
       t = t_next;
-      if (++successes >= settings.successes_to_grow) {
+      k1 = next_k1;
+      have_k1 = have_next_k1;
+      if (settings.step_target > 0.0) {
+        const double factor =
+            first_correction > 0.0 ? std::pow(settings.step_target / first_correction, 0.2) : 2.0;
+        step = std::min(std::clamp(factor, 0.5, 2.0) * h, settings.max_step);
+      } else if (++successes >= settings.successes_to_grow) {
         step = std::min(2.0 * step, settings.max_step);
         successes = 0;
       }

@@ -164,6 +164,12 @@ void build_start_system(StartSystem& system, std::uint64_t seed) {
     system.q.col(i) = system.N.transpose() * Qc * system.z_p;
     system.r(i) = (system.z_p.transpose() * Qc * system.z_p)(0, 0);
   }
+  for (int j = 0; j < 7; ++j) {
+    for (int row = 0; row < 56; ++row) {
+      system.P_re[static_cast<std::size_t>(56 * j + row)] = system.P(row, j).real();
+      system.P_im[static_cast<std::size_t>(56 * j + row)] = system.P(row, j).imag();
+    }
+  }
   for (int i = 0; i < 6; ++i) {
     system.lambda0(i) = random.complex();
     system.detour(i) = random.complex();
