@@ -10,37 +10,57 @@ namespace tmbs::detail {
 
 TMBS_VECTOR_CLONES
 void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c& y, Vector7c& F,
-              Matrix7c& J, Complex& ee) {
-  // Py = P y, lane-wise over the 56 rows (the same operations in every clone).
-  double py_re[56] = {};
-  double py_im[56] = {};
+              Jacobian7& J, Complex& ee) {
+  // Py = P y, lane-wise over the 64 rows (the same operations in every clone).
+  alignas(64) double py_re[64];
+  alignas(64) double py_im[64];
+  for (int r = 0; r < 64; ++r) {
+    py_re[r] = 0.0;
+    py_im[r] = 0.0;
+  }
   for (int j = 0; j < 7; ++j) {
     const double yr = y(j).real();
     const double yi = y(j).imag();
-    const double* column_re = system.P_re.data() + 56 * j;
-    const double* column_im = system.P_im.data() + 56 * j;
-    for (int r = 0; r < 56; ++r) {
+    const double* column_re = system.P_re.data() + 64 * j;
+    const double* column_im = system.P_im.data() + 64 * j;
+    for (int r = 0; r < 64; ++r) {
       py_re[r] += column_re[r] * yr - column_im[r] * yi;
       py_im[r] += column_re[r] * yi + column_im[r] * yr;
     }
   }
-  const auto py = [&](int row) { return Complex(py_re[row], py_im[row]); };
-  Vector7c Ky;
-  for (int c = 0; c < 7; ++c) {
-    Ky(c) = py(49 + c) + system.q(c, 7);
-  }
-  ee = system.r(7);
-  for (int c = 0; c < 7; ++c) {
-    ee += y(c) * (Ky(c) + system.q(c, 7));
-  }
-  for (int i = 0; i < 7; ++i) {
-    Complex value = system.r(i);
-    for (int c = 0; c < 7; ++c) {
-      const Complex half_gradient = py(7 * i + c) + system.q(c, i);
-      value += y(c) * (half_gradient + system.q(c, i));
-      J(i, c) = 2.0 * (i < 6 ? half_gradient - lambda(i) * Ky(c) : half_gradient);
+  // Half-gradients P_i y + q_i of the eight quadrics (the last, D's, is K y + q_7).
+  alignas(64) double half_re[8][8];
+  alignas(64) double half_im[8][8];
+  for (int i = 0; i < 8; ++i) {
+    for (int c = 0; c < 8; ++c) {
+      half_re[i][c] =
+          py_re[8 * i + c] + system.q_re[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
+      half_im[i][c] =
+          py_im[8 * i + c] + system.q_im[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
     }
-    F(i) = i < 6 ? value - lambda(i) * ee : value;
+  }
+  // z^T Q_i z = y . (P_i y + 2 q_i) + r_i.
+  const auto quadric = [&](int i) {
+    double sum_re = system.r(i).real();
+    double sum_im = system.r(i).imag();
+    for (int c = 0; c < 7; ++c) {
+      const auto ci = static_cast<std::size_t>(c);
+      const double a_re = half_re[i][c] + system.q_re[static_cast<std::size_t>(i)][ci];
+      const double a_im = half_im[i][c] + system.q_im[static_cast<std::size_t>(i)][ci];
+      sum_re += y(c).real() * a_re - y(c).imag() * a_im;
+      sum_im += y(c).real() * a_im + y(c).imag() * a_re;
+    }
+    return Complex(sum_re, sum_im);
+  };
+  ee = quadric(7);
+  for (int i = 0; i < 7; ++i) {
+    const double l_re = i < 6 ? lambda(i).real() : 0.0;
+    const double l_im = i < 6 ? lambda(i).imag() : 0.0;
+    for (int c = 0; c < 8; ++c) {
+      J.re[i][c] = 2.0 * (half_re[i][c] - (l_re * half_re[7][c] - l_im * half_im[7][c]));
+      J.im[i][c] = 2.0 * (half_im[i][c] - (l_re * half_im[7][c] + l_im * half_re[7][c]));
+    }
+    F(i) = i < 6 ? quadric(i) - lambda(i) * ee : quadric(i);
   }
 }
 
@@ -49,17 +69,15 @@ void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c&
 using Row8 = double __attribute__((vector_size(64)));
 
 TMBS_VECTOR_CLONES
-bool solve_in_place(const Matrix7c& A, Vector7c& b, Vector7c* second) {
+bool solve_in_place(const Jacobian7& A, Vector7c& b, Vector7c* second) {
   // Row i of [A b] in re[i], im[i]; the second right-hand side in lane 0 of re2[i], im2[i].
   Row8 re[7];
   Row8 im[7];
   Row8 re2[7] = {};
   Row8 im2[7] = {};
   for (int i = 0; i < 7; ++i) {
-    for (int j = 0; j < 7; ++j) {
-      re[i][j] = A(i, j).real();
-      im[i][j] = A(i, j).imag();
-    }
+    __builtin_memcpy(&re[i], A.re[i], sizeof(Row8));
+    __builtin_memcpy(&im[i], A.im[i], sizeof(Row8));
     re[i][7] = b(i).real();
     im[i][7] = b(i).imag();
     if (second != nullptr) {
@@ -133,7 +151,7 @@ bool solve_in_place(const Matrix7c& A, Vector7c& b, Vector7c* second) {
 PathOutcome track_parameters(const StartSystem& system, const Vector6c& from, const Vector6c& to,
                              Vector7c& y, const TrackSettings& settings) {
   const Vector6c direction = to - from;
-  const auto homotopy = [&](const Vector7c& at, double s, Vector7c& H, Matrix7c& H_y,
+  const auto homotopy = [&](const Vector7c& at, double s, Vector7c& H, Jacobian7& H_y,
                             Vector7c& H_s) {
     Complex ee;
     evaluate(system, from + s * direction, at, H, H_y, ee);
@@ -147,7 +165,7 @@ PathOutcome track_parameters(const StartSystem& system, const Vector6c& from, co
 /// A few Newton iterations on F(y; lambda) = 0 (to round-off); false when an update fails.
 bool polish(const StartSystem& system, const Vector6c& lambda, Vector7c& y) {
   Vector7c F;
-  Matrix7c J;
+  Jacobian7 J;
   Complex ee;
   for (int iteration = 0; iteration < 6; ++iteration) {
     evaluate(system, lambda, y, F, J, ee);

@@ -27,6 +27,23 @@ using Matrix87c = Eigen::Matrix<Complex, 8, 7>;
 using Vector8d = Eigen::Matrix<double, 8, 1>;
 using Matrix8d = Eigen::Matrix<double, 8, 8>;
 
+/// dF/dy in split form, the layout solve_in_place eliminates in: row i's real parts in
+/// re[i][0..6], its imaginary parts in im[i][0..6]; lane 7 is 0.
+struct Jacobian7 {
+  alignas(64) double re[7][8];
+  alignas(64) double im[7][8];
+  /// The same matrix as complex numbers.
+  Matrix7c matrix() const {
+    Matrix7c A;
+    for (int i = 0; i < 7; ++i) {
+      for (int j = 0; j < 7; ++j) {
+        A(i, j) = Complex(re[i][j], im[i][j]);
+      }
+    }
+    return A;
+  }
+};
+
 }  // namespace detail
 
 /// The polynomial system of a geometry and its generic roots (the start system).
@@ -47,10 +64,14 @@ struct AssemblySolver::StartSystem {
   // In the chart: rows 7i..7i+6 of P are P_i = N^T Q_i N (i = 0..5 the legs' A_i, 6 Study's
   // quadric, 7 D), column i of q is N^T Q_i z_p, r(i) = z_p^T Q_i z_p.
   Eigen::Matrix<Complex, 56, 7> P;
-  std::array<double, 56 * 7> P_re{};  // P's real and imaginary parts, column by column
-  std::array<double, 56 * 7> P_im{};
   Eigen::Matrix<Complex, 7, 8> q;
   Eigen::Matrix<Complex, 8, 1> r;
+  // The same in split form for the evaluation: column j of P in P_re[64 j ..], P_im, quadric
+  // i's rows at 8 i .. 8 i + 6 (8 i + 7 is 0); q_re[i][c] = Re q(c, i) (q_re[i][7] = 0).
+  std::array<double, 64 * 7> P_re{};
+  std::array<double, 64 * 7> P_im{};
+  std::array<std::array<double, 8>, 8> q_re{};
+  std::array<std::array<double, 8>, 8> q_im{};
   Vector6c lambda0;  // the start parameters: random complex L_i^2 (scaled)
   Vector6c detour;   // a second random complex parameter point, for retries
   int count = 0;     // finite nonsingular roots at lambda0
@@ -83,7 +104,7 @@ Complex bilinear(const Eigen::Matrix<Complex, N, 1>& a, const Eigen::Matrix<Comp
 /// r = z_p^T Q z_p, precomputed: one 56 x 7 product per evaluation, in real arithmetic on the
 /// split parts of P (StartSystem::P_re, P_im) and vectorised across the 56 rows.
 void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c& y, Vector7c& F,
-              Matrix7c& J, Complex& ee);
+              Jacobian7& J, Complex& ee);
 
 /// Solves A x = b (b becomes x) by Gaussian elimination with partial pivoting on
 /// |re|^2 + |im|^2 (Eigen's PartialPivLU pivots on |.|, a hypot call per entry). The rows of
@@ -92,7 +113,7 @@ void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c&
 /// right-hand side, when given, is solved in the same elimination (A x2 = second in place).
 /// One division per pivot (its reciprocal). False when a pivot is zero or a result is not
 /// finite.
-bool solve_in_place(const Matrix7c& A, Vector7c& b, Vector7c* second = nullptr);
+bool solve_in_place(const Jacobian7& A, Vector7c& b, Vector7c* second = nullptr);
 
 /// Settings of the path tracker.
 struct TrackSettings {
@@ -115,6 +136,7 @@ struct TrackSettings {
   // the first Newton correction c (relative to 1 + |y|) is RK4's local error, O(h^5), so the
   // next step is h (step_target / c)^(1/5), within [h / 2, 2 h] and max_step.
   double step_target = 0.0;
+  int max_corrections = 4;  // Newton iterations of the corrector, each contracting by 2 or more
 };
 
 enum class PathOutcome { kReached, kFailed };
@@ -130,7 +152,7 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
                   int& steps_taken) {
   Vector7c H;
   Vector7c H_t;
-  Matrix7c H_y;
+  Jacobian7 H_y;
   const auto tangent = [&](const Vector7c& at, double t, Vector7c& dy) {
     homotopy(at, t, H, H_y, H_t);
     dy = -H_t;
@@ -160,7 +182,7 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
     if (ok) {
       ok = false;
       double previous = std::numeric_limits<double>::infinity();
-      for (int iteration = 0; iteration < 4; ++iteration) {
+      for (int iteration = 0; iteration < settings.max_corrections; ++iteration) {
         homotopy(candidate, t_next, H, H_y, H_t);
         Vector7c delta = -H;
         next_k1 = -H_t;

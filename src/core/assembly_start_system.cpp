@@ -75,10 +75,10 @@ bool regular_root(const StartSystem& system, Vector7c& y) {
   }
   const Vector8c z = system.z_p + system.N * y;
   Vector7c F;
-  Matrix7c J;
+  Jacobian7 J;
   Complex ee;
   evaluate(system, system.lambda0, y, F, J, ee);
-  const double rcond = Eigen::PartialPivLU<Matrix7c>(J).rcond();
+  const double rcond = Eigen::PartialPivLU<Matrix7c>(J.matrix()).rcond();
   // rcond 1e-9: far above the ~1e-16 of the singular endpoints on e = 0, far below the
   // ~1e-3 of generic roots; |e| / |z| 1e-5 separates e = 0 from poses the same way.
   return y.allFinite() && rcond > 1e-9 && z.head<4>().norm() > 1e-5 * z.norm() &&
@@ -165,9 +165,18 @@ void build_start_system(StartSystem& system, std::uint64_t seed) {
     system.r(i) = (system.z_p.transpose() * Qc * system.z_p)(0, 0);
   }
   for (int j = 0; j < 7; ++j) {
-    for (int row = 0; row < 56; ++row) {
-      system.P_re[static_cast<std::size_t>(56 * j + row)] = system.P(row, j).real();
-      system.P_im[static_cast<std::size_t>(56 * j + row)] = system.P(row, j).imag();
+    for (int i = 0; i < 8; ++i) {
+      for (int c = 0; c < 7; ++c) {
+        const auto index = static_cast<std::size_t>(64 * j + 8 * i + c);
+        system.P_re[index] = system.P(7 * i + c, j).real();
+        system.P_im[index] = system.P(7 * i + c, j).imag();
+      }
+    }
+  }
+  for (int i = 0; i < 8; ++i) {
+    for (int c = 0; c < 7; ++c) {
+      system.q_re[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)] = system.q(c, i).real();
+      system.q_im[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)] = system.q(c, i).imag();
     }
   }
   for (int i = 0; i < 6; ++i) {
@@ -177,15 +186,23 @@ void build_start_system(StartSystem& system, std::uint64_t seed) {
 
   // Total degree: H = gamma (1 - t) G + t F with G_k = y_k^2 - 1, 2^7 start roots +-1.
   const Complex gamma = random.unit();
-  const auto total_degree = [&](const Vector7c& at, double t, Vector7c& H, Matrix7c& H_y,
+  const auto total_degree = [&](const Vector7c& at, double t, Vector7c& H, Jacobian7& H_y,
                                 Vector7c& H_t) {
     Complex ee;
     Vector7c F;
     evaluate(system, system.lambda0, at, F, H_y, ee);
     const Vector7c G = (at.array().square() - 1.0).matrix();
     H = gamma * (1.0 - t) * G + t * F;
-    H_y *= t;
-    H_y.diagonal() += gamma * (1.0 - t) * 2.0 * at;
+    for (int i = 0; i < 7; ++i) {
+      for (int c = 0; c < 7; ++c) {
+        H_y.re[i][c] *= t;
+        H_y.im[i][c] *= t;
+      }
+      const Complex diagonal =
+          Complex(H_y.re[i][i], H_y.im[i][i]) + gamma * (1.0 - t) * 2.0 * at(i);
+      H_y.re[i][i] = diagonal.real();
+      H_y.im[i][i] = diagonal.imag();
+    }
     H_t = F - gamma * G;
   };
   TrackSettings settings;  // careful: a root lost here is lost for every set of lengths
