@@ -137,6 +137,9 @@ struct TrackSettings {
   // next step is h (step_target / c)^(1/5), within [h / 2, 2 h] and max_step.
   double step_target = 0.0;
   int max_corrections = 4;  // Newton iterations of the corrector, each contracting by 2 or more
+  // Accept once the quadratic convergence of the last two updates puts the next one below the
+  // tolerance (which saves the evaluation that would only confirm it).
+  bool estimate_convergence = false;
 };
 
 enum class PathOutcome { kReached, kFailed };
@@ -203,6 +206,13 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
         }
         if (size > 0.5 * previous) {
           break;  // not contracting: the predictor is outside Newton's basin
+        }
+        // Newton's error after this update, size^2 times the contraction constant that the
+        // last two updates show (size / previous^2): below the tolerance, the step is done.
+        if (settings.estimate_convergence && iteration > 0 &&
+            size * size * size <= settings.tolerance * unit * previous * previous) {
+          ok = true;
+          break;
         }
         previous = size;
       }
