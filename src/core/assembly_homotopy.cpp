@@ -1,6 +1,8 @@
 // The path tracking of the assembly modes' homotopies: a segment of parameters, the polishing
 // of a root, its point of P^7.
 
+#include <cstdint>
+
 #include <Eigen/LU>
 
 #include "assembly_homotopy.hpp"
@@ -65,83 +67,121 @@ void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c&
 }
 
 // A row of [A b]: 8 real or imaginary parts (GCC's vector extension: one register with
-// AVX-512, two with AVX2, four with SSE2; local to the functions below).
+// AVX-512, two with AVX2, four with SSE2; local to the functions below), and a lane mask.
 using Row8 = double __attribute__((vector_size(64)));
+using Mask8 = std::int64_t __attribute__((vector_size(64)));
+
+namespace {
+
+/// The rows of [A b] and the second right-hand side during the elimination.
+struct Rows {
+  Row8 re[7];
+  Row8 im[7];
+  double re2[7];
+  double im2[7];
+};
+
+/// Step K of the elimination: the pivot of column K among rows K..6 moved to row K by lane
+/// masks (no indexing by the pivot, so that the rows can stay in registers), then row K's
+/// multiples subtracted from the rows below. False when the column is zero.
+template <int K>
+[[gnu::always_inline]] inline bool eliminate(Rows& rows, double (&inverse_re)[7],
+                                             double (&inverse_im)[7]) {
+  int pivot = K;
+  double largest = rows.re[K][K] * rows.re[K][K] + rows.im[K][K] * rows.im[K][K];
+#pragma GCC unroll 8
+  for (int i = K + 1; i < 7; ++i) {
+    const double size = rows.re[i][K] * rows.re[i][K] + rows.im[i][K] * rows.im[i][K];
+    const bool larger = size > largest;
+    largest = larger ? size : largest;
+    pivot = larger ? i : pivot;
+  }
+  if (!(largest > 0.0)) {
+    return false;
+  }
+  const Row8 old_re = rows.re[K];
+  const Row8 old_im = rows.im[K];
+  const double old_re2 = rows.re2[K];
+  const double old_im2 = rows.im2[K];
+#pragma GCC unroll 8
+  for (int i = K + 1; i < 7; ++i) {
+    const bool here = pivot == i;
+    const Mask8 mask = Mask8{} - static_cast<std::int64_t>(here);
+    rows.re[K] = mask ? rows.re[i] : rows.re[K];
+    rows.im[K] = mask ? rows.im[i] : rows.im[K];
+    rows.re[i] = mask ? old_re : rows.re[i];
+    rows.im[i] = mask ? old_im : rows.im[i];
+    rows.re2[K] = here ? rows.re2[i] : rows.re2[K];
+    rows.im2[K] = here ? rows.im2[i] : rows.im2[K];
+    rows.re2[i] = here ? old_re2 : rows.re2[i];
+    rows.im2[i] = here ? old_im2 : rows.im2[i];
+  }
+  const Row8 pivot_re = rows.re[K];
+  const Row8 pivot_im = rows.im[K];
+  const double reciprocal = 1.0 / largest;
+  inverse_re[K] = pivot_re[K] * reciprocal;
+  inverse_im[K] = -pivot_im[K] * reciprocal;
+#pragma GCC unroll 8
+  for (int i = K + 1; i < 7; ++i) {
+    const double a_re = rows.re[i][K];
+    const double a_im = rows.im[i][K];
+    const double factor_re = a_re * inverse_re[K] - a_im * inverse_im[K];
+    const double factor_im = a_re * inverse_im[K] + a_im * inverse_re[K];
+    rows.re[i] -= factor_re * pivot_re - factor_im * pivot_im;
+    rows.im[i] -= factor_re * pivot_im + factor_im * pivot_re;
+    rows.re2[i] -= factor_re * rows.re2[K] - factor_im * rows.im2[K];
+    rows.im2[i] -= factor_re * rows.im2[K] + factor_im * rows.re2[K];
+  }
+  return true;
+}
+
+}  // namespace
 
 TMBS_VECTOR_CLONES
 bool solve_in_place(const Jacobian7& A, Vector7c& b, Vector7c* second) {
-  // Row i of [A b] in re[i], im[i]; the second right-hand side in lane 0 of re2[i], im2[i].
-  Row8 re[7];
-  Row8 im[7];
-  Row8 re2[7] = {};
-  Row8 im2[7] = {};
+  Rows rows;
   for (int i = 0; i < 7; ++i) {
-    __builtin_memcpy(&re[i], A.re[i], sizeof(Row8));
-    __builtin_memcpy(&im[i], A.im[i], sizeof(Row8));
-    re[i][7] = b(i).real();
-    im[i][7] = b(i).imag();
-    if (second != nullptr) {
-      re2[i][0] = (*second)(i).real();
-      im2[i][0] = (*second)(i).imag();
-    }
+    __builtin_memcpy(&rows.re[i], A.re[i], sizeof(Row8));
+    __builtin_memcpy(&rows.im[i], A.im[i], sizeof(Row8));
+    rows.re[i][7] = b(i).real();
+    rows.im[i][7] = b(i).imag();
+    rows.re2[i] = second != nullptr ? (*second)(i).real() : 0.0;
+    rows.im2[i] = second != nullptr ? (*second)(i).imag() : 0.0;
   }
-  double inverse_re[7];  // 1 / A(k, k) after the pivoting
+  double inverse_re[7];  // 1 / U(k, k)
   double inverse_im[7];
-  for (int k = 0; k < 7; ++k) {
-    int pivot = k;
-    double largest = re[k][k] * re[k][k] + im[k][k] * im[k][k];
-    for (int i = k + 1; i < 7; ++i) {
-      const double size = re[i][k] * re[i][k] + im[i][k] * im[i][k];
-      if (size > largest) {
-        largest = size;
-        pivot = i;
-      }
-    }
-    if (!(largest > 0.0)) {
-      return false;
-    }
-    if (pivot != k) {
-      std::swap(re[k], re[pivot]);
-      std::swap(im[k], im[pivot]);
-      std::swap(re2[k], re2[pivot]);
-      std::swap(im2[k], im2[pivot]);
-    }
-    const Row8 pivot_re = re[k];
-    const Row8 pivot_im = im[k];
-    const Row8 pivot_re2 = re2[k];
-    const Row8 pivot_im2 = im2[k];
-    const double reciprocal = 1.0 / largest;
-    inverse_re[k] = pivot_re[k] * reciprocal;
-    inverse_im[k] = -pivot_im[k] * reciprocal;
-    for (int i = k + 1; i < 7; ++i) {
-      const double factor_re = re[i][k] * inverse_re[k] - im[i][k] * inverse_im[k];
-      const double factor_im = re[i][k] * inverse_im[k] + im[i][k] * inverse_re[k];
-      re[i] -= factor_re * pivot_re - factor_im * pivot_im;
-      im[i] -= factor_re * pivot_im + factor_im * pivot_re;
-      re2[i] -= factor_re * pivot_re2 - factor_im * pivot_im2;
-      im2[i] -= factor_re * pivot_im2 + factor_im * pivot_re2;
-    }
+  if (!(eliminate<0>(rows, inverse_re, inverse_im) && eliminate<1>(rows, inverse_re, inverse_im) &&
+        eliminate<2>(rows, inverse_re, inverse_im) && eliminate<3>(rows, inverse_re, inverse_im) &&
+        eliminate<4>(rows, inverse_re, inverse_im) && eliminate<5>(rows, inverse_re, inverse_im) &&
+        eliminate<6>(rows, inverse_re, inverse_im))) {
+    return false;
   }
+  double x_re[7];
+  double x_im[7];
+  double x_re2[7];
+  double x_im2[7];
+#pragma GCC unroll 8
   for (int k = 6; k >= 0; --k) {
-    double sum_re = re[k][7];
-    double sum_im = im[k][7];
-    double sum_re2 = re2[k][0];
-    double sum_im2 = im2[k][0];
+    double sum_re = rows.re[k][7];
+    double sum_im = rows.im[k][7];
+    double sum_re2 = rows.re2[k];
+    double sum_im2 = rows.im2[k];
+#pragma GCC unroll 8
     for (int j = k + 1; j < 7; ++j) {
-      sum_re -= re[k][j] * re[j][7] - im[k][j] * im[j][7];
-      sum_im -= re[k][j] * im[j][7] + im[k][j] * re[j][7];
-      sum_re2 -= re[k][j] * re2[j][0] - im[k][j] * im2[j][0];
-      sum_im2 -= re[k][j] * im2[j][0] + im[k][j] * re2[j][0];
+      sum_re -= rows.re[k][j] * x_re[j] - rows.im[k][j] * x_im[j];
+      sum_im -= rows.re[k][j] * x_im[j] + rows.im[k][j] * x_re[j];
+      sum_re2 -= rows.re[k][j] * x_re2[j] - rows.im[k][j] * x_im2[j];
+      sum_im2 -= rows.re[k][j] * x_im2[j] + rows.im[k][j] * x_re2[j];
     }
-    re[k][7] = sum_re * inverse_re[k] - sum_im * inverse_im[k];
-    im[k][7] = sum_re * inverse_im[k] + sum_im * inverse_re[k];
-    re2[k][0] = sum_re2 * inverse_re[k] - sum_im2 * inverse_im[k];
-    im2[k][0] = sum_re2 * inverse_im[k] + sum_im2 * inverse_re[k];
+    x_re[k] = sum_re * inverse_re[k] - sum_im * inverse_im[k];
+    x_im[k] = sum_re * inverse_im[k] + sum_im * inverse_re[k];
+    x_re2[k] = sum_re2 * inverse_re[k] - sum_im2 * inverse_im[k];
+    x_im2[k] = sum_re2 * inverse_im[k] + sum_im2 * inverse_re[k];
   }
   for (int i = 0; i < 7; ++i) {
-    b(i) = Complex(re[i][7], im[i][7]);
+    b(i) = Complex(x_re[i], x_im[i]);
     if (second != nullptr) {
-      (*second)(i) = Complex(re2[i][0], im2[i][0]);
+      (*second)(i) = Complex(x_re2[i], x_im2[i]);
     }
   }
   return b.allFinite() && (second == nullptr || second->allFinite());
