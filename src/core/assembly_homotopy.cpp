@@ -10,66 +10,91 @@
 
 namespace tmbs::detail {
 
+// A row of [A b]: 8 real or imaginary parts (GCC's vector extension: one register with
+// AVX-512, two with AVX2, four with SSE2; local to the functions below), and a lane mask.
+using Row8 = double __attribute__((vector_size(64)));
+using Mask8 = std::int64_t __attribute__((vector_size(64)));
+
+namespace {
+
+/// The sums of each vector's 8 lanes, as the lanes of one vector (a transposition of pair
+/// sums: the same additions in the same order in every clone).
+[[gnu::always_inline]] inline void lane_sums(const Row8 (&v)[8], Row8& sums) {
+  Row8 pairs[4];
+  for (int k = 0; k < 4; ++k) {
+    pairs[k] = __builtin_shufflevector(v[2 * k], v[2 * k + 1], 0, 8, 2, 10, 4, 12, 6, 14) +
+               __builtin_shufflevector(v[2 * k], v[2 * k + 1], 1, 9, 3, 11, 5, 13, 7, 15);
+  }
+  Row8 quads[2];
+  for (int k = 0; k < 2; ++k) {
+    quads[k] = __builtin_shufflevector(pairs[2 * k], pairs[2 * k + 1], 0, 1, 8, 9, 4, 5, 12, 13) +
+               __builtin_shufflevector(pairs[2 * k], pairs[2 * k + 1], 2, 3, 10, 11, 6, 7, 14, 15);
+  }
+  sums = __builtin_shufflevector(quads[0], quads[1], 0, 1, 2, 3, 8, 9, 10, 11) +
+         __builtin_shufflevector(quads[0], quads[1], 4, 5, 6, 7, 12, 13, 14, 15);
+}
+
+}  // namespace
+
 TMBS_VECTOR_CLONES
 void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c& y, Vector7c& F,
               Jacobian7& J, Complex& ee) {
-  // Py = P y, lane-wise over the 64 rows (the same operations in every clone).
-  alignas(64) double py_re[64];
-  alignas(64) double py_im[64];
-  for (int r = 0; r < 64; ++r) {
-    py_re[r] = 0.0;
-    py_im[r] = 0.0;
+  // Half-gradients P_i y + q_i of the eight quadrics (the last, D's, is K y + q_7), lane c
+  // of half_re[i] the real part of component c (lane 7 is 0): P y lane-wise over 64 rows.
+  Row8 half_re[8];
+  Row8 half_im[8];
+  for (int i = 0; i < 8; ++i) {
+    __builtin_memcpy(&half_re[i], system.q_re[static_cast<std::size_t>(i)].data(), sizeof(Row8));
+    __builtin_memcpy(&half_im[i], system.q_im[static_cast<std::size_t>(i)].data(), sizeof(Row8));
   }
+  Row8 y_re = {};
+  Row8 y_im = {};
   for (int j = 0; j < 7; ++j) {
+    y_re[j] = y(j).real();
+    y_im[j] = y(j).imag();
     const double yr = y(j).real();
     const double yi = y(j).imag();
-    const double* column_re = system.P_re.data() + 64 * j;
-    const double* column_im = system.P_im.data() + 64 * j;
-    for (int r = 0; r < 64; ++r) {
-      py_re[r] += column_re[r] * yr - column_im[r] * yi;
-      py_im[r] += column_re[r] * yi + column_im[r] * yr;
+    for (int i = 0; i < 8; ++i) {
+      Row8 column_re;
+      Row8 column_im;
+      const auto offset = static_cast<std::size_t>(64 * j + 8 * i);
+      __builtin_memcpy(&column_re, system.P_re.data() + offset, sizeof(Row8));
+      __builtin_memcpy(&column_im, system.P_im.data() + offset, sizeof(Row8));
+      half_re[i] += column_re * yr - column_im * yi;
+      half_im[i] += column_re * yi + column_im * yr;
     }
   }
-  // Half-gradients P_i y + q_i of the eight quadrics (the last, D's, is K y + q_7).
-  alignas(64) double half_re[8][8];
-  alignas(64) double half_im[8][8];
+  // z^T Q_i z = y . (P_i y + 2 q_i) + r_i, all eight at once.
+  Row8 product_re[8];
+  Row8 product_im[8];
   for (int i = 0; i < 8; ++i) {
-    for (int c = 0; c < 8; ++c) {
-      half_re[i][c] =
-          py_re[8 * i + c] + system.q_re[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
-      half_im[i][c] =
-          py_im[8 * i + c] + system.q_im[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
-    }
+    Row8 q_re;
+    Row8 q_im;
+    __builtin_memcpy(&q_re, system.q_re[static_cast<std::size_t>(i)].data(), sizeof(Row8));
+    __builtin_memcpy(&q_im, system.q_im[static_cast<std::size_t>(i)].data(), sizeof(Row8));
+    const Row8 a_re = half_re[i] + q_re;
+    const Row8 a_im = half_im[i] + q_im;
+    product_re[i] = y_re * a_re - y_im * a_im;
+    product_im[i] = y_re * a_im + y_im * a_re;
   }
-  // z^T Q_i z = y . (P_i y + 2 q_i) + r_i.
+  Row8 quadric_re;
+  Row8 quadric_im;
+  lane_sums(product_re, quadric_re);
+  lane_sums(product_im, quadric_im);
   const auto quadric = [&](int i) {
-    double sum_re = system.r(i).real();
-    double sum_im = system.r(i).imag();
-    for (int c = 0; c < 7; ++c) {
-      const auto ci = static_cast<std::size_t>(c);
-      const double a_re = half_re[i][c] + system.q_re[static_cast<std::size_t>(i)][ci];
-      const double a_im = half_im[i][c] + system.q_im[static_cast<std::size_t>(i)][ci];
-      sum_re += y(c).real() * a_re - y(c).imag() * a_im;
-      sum_im += y(c).real() * a_im + y(c).imag() * a_re;
-    }
-    return Complex(sum_re, sum_im);
+    return Complex(quadric_re[i] + system.r(i).real(), quadric_im[i] + system.r(i).imag());
   };
   ee = quadric(7);
   for (int i = 0; i < 7; ++i) {
     const double l_re = i < 6 ? lambda(i).real() : 0.0;
     const double l_im = i < 6 ? lambda(i).imag() : 0.0;
-    for (int c = 0; c < 8; ++c) {
-      J.re[i][c] = 2.0 * (half_re[i][c] - (l_re * half_re[7][c] - l_im * half_im[7][c]));
-      J.im[i][c] = 2.0 * (half_im[i][c] - (l_re * half_im[7][c] + l_im * half_re[7][c]));
-    }
+    const Row8 row_re = 2.0 * (half_re[i] - (l_re * half_re[7] - l_im * half_im[7]));
+    const Row8 row_im = 2.0 * (half_im[i] - (l_re * half_im[7] + l_im * half_re[7]));
+    __builtin_memcpy(J.re[i], &row_re, sizeof(Row8));
+    __builtin_memcpy(J.im[i], &row_im, sizeof(Row8));
     F(i) = i < 6 ? quadric(i) - lambda(i) * ee : quadric(i);
   }
 }
-
-// A row of [A b]: 8 real or imaginary parts (GCC's vector extension: one register with
-// AVX-512, two with AVX2, four with SSE2; local to the functions below), and a lane mask.
-using Row8 = double __attribute__((vector_size(64)));
-using Mask8 = std::int64_t __attribute__((vector_size(64)));
 
 namespace {
 
