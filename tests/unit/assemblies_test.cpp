@@ -317,8 +317,8 @@ TEST(Assemblies, MirroredPathsGiveTheModesOfEveryPathTracked) {
           << "mode " << k + 1 << " of every path is not among the mirrored route's";
     }
   }
-  // A jump in the first attempt sends its pair back to be tracked path by path (0.04% of the
-  // pairs over the benchmarks' 10,000 poses); a wrong mirror map would send every pair back.
+  // A jump in the first attempt sends its pair back to be tracked path by path (0.1% of the
+  // pairs over the benchmarks' 10,000 poses); a wrong mirror map pairs no start roots at all.
   std::cout << mirrored << " of " << 14 * poses.size() << " endpoints mirrored\n";
   EXPECT_GE(mirrored, 13 * static_cast<int>(poses.size()));
 }
