@@ -2,6 +2,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -262,6 +264,54 @@ void BM_CertifySolution(benchmark::State& state) {
   state.counters["certified"] = static_cast<double>(certified);
 }
 BENCHMARK(BM_CertifySolution);
+
+/// The certificate shared by neighbouring rows (SharedCertificate) along the 1 kHz trajectory
+/// of python/bench_tmbs.py (10,000 rows: angles to 0.2 rad, offsets to 10 in, VERT 8 sin 3t),
+/// each row's unknowns those of its generating pose. Arguments: the first box's radius
+/// [1e-5 r_P, 1e-3 in for the TMBS], the number of sizes tried (each twice the last).
+void BM_SharedCertificate(benchmark::State& state) {
+  const Geometry geometry = tmbs_geometry();
+  std::vector<Vector6d> w;
+  std::vector<Vector6d> lengths;
+  for (int k = 0; k < 10000; ++k) {
+    const double t = k * 1e-3;  // [s]
+    Vector6d pose;
+    pose << 0.2 * std::sin(t), 0.1 * std::sin(2 * t), 0.05 * std::sin(t), 10 * std::sin(t),
+        5 * std::cos(t), 8 * std::sin(3 * t);
+    w.push_back(unknowns_from_pose(geometry, Pose::from_vector(pose)));
+    lengths.push_back(actuator_lengths(geometry, Pose::from_vector(pose)));
+  }
+  SharedBoxSizes sizes;
+  sizes.first_radius = static_cast<double>(state.range(0)) * 1e-5;
+  sizes.tries = static_cast<int>(state.range(1));
+  SharedCertificate shared(geometry, sizes);
+  std::size_t n = 0;
+  std::int64_t rows = 0;
+  std::int64_t certified = 0;
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      const Certificate certificate = shared.certify(lengths[n], w[n]);
+      certified += certificate.certified ? 1 : 0;
+      benchmark::DoNotOptimize(certificate.radius);
+      ++rows;
+      if (++n == w.size()) {  // the last row is far from the first: start again
+        n = 0;
+        shared.clear();
+      }
+    }
+  }
+  state.counters["rows_per_box"] =
+      static_cast<double>(rows) / static_cast<double>(std::max<long>(1, shared.boxes_built()));
+  state.counters["uncertified"] = static_cast<double>(rows - certified);
+}
+BENCHMARK(BM_SharedCertificate)
+    ->Args({500, 3})  // SharedBoxSizes's default: 0.5, 1, 2 in
+    ->Args({500, 1})
+    ->Args({1000, 1})
+    ->Args({2000, 1})
+    ->Args({4000, 1})
+    ->Args({500, 4});
 
 }  // namespace
 }  // namespace tmbs::bench

@@ -49,7 +49,11 @@ class ForwardResult(TypedDict, total=False):
     residual: Union[npt.NDArray[np.float64], float]  # max |F_i| [in^2]
     converged: Union[npt.NDArray[np.bool_], bool]  # last update and the next below tolerance
     certified: Union[npt.NDArray[np.bool_], bool]  # Krawczyk: the only solution in a box
-    certified_radius: Union[npt.NDArray[np.float64], float]  # the box's half-width [in]; NaN
+    # the half-width [in] (angles: / r_P [rad]) of a box around the pose holding exactly one
+    # solution: for warm rows, the largest such box inside the box shared with the rows
+    # before (about 1-2 in along a trajectory); for cold and restarted rows, a box a few
+    # Newton steps wide (about 1e-10 in); NaN when not certified
+    certified_radius: Union[npt.NDArray[np.float64], float]
     start: Union[List[str], str]  # "cold", "warm" or "restarted"
     status: Union[List[str], str]  # "ok" or why the row has no pose
 
@@ -59,7 +63,7 @@ def forward(lengths: ArrayLike6, platform: Optional[Platform] = None, warm: bool
             initial_guess: Optional[ArrayLike6] = None, certify: bool = True) -> ForwardResult:
     """Lengths L1..L6 [in] to poses [rad, in] by Newton-Raphson, as `tmbs pose`: the core's row
     policy (a warm start only where proven continuous with the previous row's pose), each pose
-    certified by Krawczyk's interval test."""
+    certified by Krawczyk's interval test (warm rows by a box shared with the rows before)."""
 
 class AssemblyMode(TypedDict):
     """One real assembly mode (tmbs.assemblies); mode 0 with a NaN pose: lengths without one."""

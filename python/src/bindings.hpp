@@ -60,7 +60,10 @@ Returns a dict, one entry per row (scalars for a (6,) input):
   converged (bool: the last update and the next both below the tolerance);
   certified (bool: Krawczyk's interval test proves the only solution in a box around the
     pose); certified_radius (the box's half-width [in] in X, Y, Z, divided by the platform's
-    joint radius in the angles [rad]; NaN when not certified);
+    joint radius in the angles [rad]; NaN when not certified): for a warm row the largest box
+    around the pose inside the box that the test proved for the rows since the last cold one
+    (about 1 to 2 in along a trajectory), for a cold or restarted row a box a few Newton steps
+    wide (about 1e-10 in);
   start (list of "cold", "warm" or "restarted"); status (list of "ok" or why the row has no
     pose, as the command's status column).
 

@@ -12,6 +12,25 @@
 #include "tmbs/forward_kinematics.hpp"
 
 namespace tmbs {
+namespace detail {
+
+void newton_enclosure(const Matrix6d& Y, const Matrix6d& abs_Y, double underflow,
+                      const Vector6d& f_mid, const Vector6d& f_rad,
+                      Interval (&newton)[kActuatorCount]) {
+  // Y F(c) within n +- rho: the computed n = Y f_mid is within gamma_6 |Y| |f_mid| of the
+  // exact product (Higham Eq 3.13), so rho = |Y| (f_rad + gamma_6 |f_mid|), a non-negative
+  // sum at most 8 operations deep, bounded as in row_bounds.
+  constexpr double kGamma6 = 7.0 * 0x1p-53;  // > 6u / (1 - 6u)
+  const Vector6d n = Y * f_mid;
+  const Vector6d rho = abs_Y * (f_rad + kGamma6 * f_mid.cwiseAbs());
+  for (int i = 0; i < kActuatorCount; ++i) {
+    const double spread = round_up(rho(i) * (1.0 + 64.0 * 0x1p-53) + underflow);
+    newton[i] = {round_down(n(i) - spread), round_up(n(i) + spread)};
+  }
+}
+
+}  // namespace detail
+
 namespace {
 
 using detail::Interval;
@@ -91,17 +110,9 @@ CenterTerms center_terms(const Geometry& geometry, const Vector6d& length, const
     f_mid(i) = 0.5 * (F.lo + F.hi);
     f_rad(i) = std::max(round_up(F.hi - f_mid(i)), round_up(f_mid(i) - F.lo));
   }
-  // Y F(c) within n +- rho: the computed n = Y f_mid is within gamma_6 |Y| |f_mid| of the
-  // exact product (Higham Eq 3.13), so rho = |Y| (f_rad + gamma_6 |f_mid|), a non-negative
-  // sum at most 8 operations deep, bounded as in row_bounds below.
-  constexpr double kGamma6 = 7.0 * kUnitRoundoff;  // > 6u / (1 - 6u)
-  const Vector6d n = Y * f_mid;
-  const Vector6d rho = Y.cwiseAbs() * (f_rad + kGamma6 * f_mid.cwiseAbs());
-  const double underflow = 0x1p-1000 * (1.0 + Y.cwiseAbs().maxCoeff());
-  for (int i = 0; i < kN; ++i) {
-    const double spread = round_up(rho(i) * (1.0 + 64.0 * kUnitRoundoff) + underflow);
-    center.newton[i] = {round_down(n(i) - spread), round_up(n(i) + spread)};
-  }
+  const Matrix6d abs_Y = Y.cwiseAbs();
+  detail::newton_enclosure(Y, abs_Y, 0x1p-1000 * (1.0 + abs_Y.maxCoeff()), f_mid, f_rad,
+                           center.newton);
   return center;
 }
 
@@ -245,6 +256,42 @@ bool krawczyk_row_bounds(const Geometry& geometry, const Vector6d& center_w,
   return center_w.allFinite() && half_width_w.allFinite() && (half_width_w.array() >= 0.0).all() &&
          approximate_inverse(geometry, center_w, Y) &&
          row_bounds(geometry, center_w, half_width_w, Y, center_angles(center_w), bound);
+}
+
+double certificate_scale(const Geometry& geometry) { return joint_radius(geometry); }
+
+bool krawczyk_inverse(const Geometry& geometry, const Vector6d& center_w, Matrix6d& Y) {
+  return center_w.allFinite() && approximate_inverse(geometry, center_w, Y);
+}
+
+bool krawczyk_spread(const Geometry& geometry, const Vector6d& center_w,
+                     const Vector6d& half_width_w, const Matrix6d& Y, Vector6d& bound) {
+  return center_w.allFinite() && half_width_w.allFinite() && (half_width_w.array() >= 0.0).all() &&
+         row_bounds(geometry, center_w, half_width_w, Y, center_angles(center_w), bound);
+}
+
+bool center_squares(const Geometry& geometry, const Vector6d& center_w,
+                    Interval (&squares)[kActuatorCount]) {
+  if (!center_w.allFinite()) {
+    return false;
+  }
+  const CenterTerms center = center_angles(center_w);
+  const IntervalRotation rot = rotation(center.sin_w, center.cos_w);
+  bool finite = true;
+  for (int i = 0; i < kN; ++i) {
+    Interval sum = Interval::point(0.0);
+    for (int a = 0; a < 3; ++a) {
+      const Interval q = rot.r[a][0] * geometry.p_PoPi_P(0, i) +
+                         rot.r[a][1] * geometry.p_PoPi_P(1, i) +
+                         rot.r[a][2] * geometry.p_PoPi_P(2, i);
+      const Interval l =
+          q + Interval::point(center_w(3 + a)) - Interval::point(geometry.p_BoBi_B(a, i));  // Eq 46
+      sum = sum + square(l);
+    }
+    squares[i] = sum;
+    finite = finite && std::isfinite(sum.lo) && std::isfinite(sum.hi);
+  }
+  return finite;
 }
 
 }  // namespace detail

@@ -1,6 +1,7 @@
 #pragma once
 // The enclosure behind Krawczyk's test (certification.cpp), internal to the core and its tests.
 
+#include "interval.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/notation.hpp"
 
@@ -12,5 +13,28 @@ namespace tmbs::detail {
 /// T(center_w) fails the solvers' conditioning test or an enclosure is not finite.
 bool krawczyk_row_bounds(const Geometry& geometry, const Vector6d& center_w,
                          const Vector6d& half_width_w, Matrix6d& Y, Vector6d& bound);
+
+/// The platform's joint radius r_P = max |p_PoPi_P| [in] by which the boxes scale the angles
+/// (1 when that is not positive and finite).
+double certificate_scale(const Geometry& geometry);
+
+/// Y, the floating-point inverse of T(center_w) of krawczyk_row_bounds; false as there.
+bool krawczyk_inverse(const Geometry& geometry, const Vector6d& center_w, Matrix6d& Y);
+
+/// The spreads of krawczyk_row_bounds for a given Y (any Y keeps the bound valid).
+bool krawczyk_spread(const Geometry& geometry, const Vector6d& center_w,
+                     const Vector6d& half_width_w, const Matrix6d& Y, Vector6d& bound);
+
+/// squares[i] encloses |l_i(center_w)|^2 (report Eq 46), so that F_i(center_w) = squares[i] -
+/// L_i^2 for any lengths L; false when an enclosure is not finite.
+bool center_squares(const Geometry& geometry, const Vector6d& center_w,
+                    Interval (&squares)[kActuatorCount]);
+
+/// Y F(c) enclosed from F(c) within f_mid +- f_rad: newton[i] holds (Y F(c))_i, with the
+/// floating-point product's error bounded (Higham Eq 3.13). abs_Y = |Y|; underflow = 2^-1000
+/// (1 + max |Y|).
+void newton_enclosure(const Matrix6d& Y, const Matrix6d& abs_Y, double underflow,
+                      const Vector6d& f_mid, const Vector6d& f_rad,
+                      Interval (&newton)[kActuatorCount]);
 
 }  // namespace tmbs::detail

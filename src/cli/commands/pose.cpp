@@ -133,8 +133,10 @@ proves it the solution nearest that pose (a trajectory); otherwise the row is so
 the initial guess. Output: the pose (canonical angles), the iterations, the residual
 max |F_i| [in^2], converged (the last step and the next both below the tolerance),
 certified (Krawczyk's interval test proves the only solution in a box of half-width
-certified_radius [in] in X, Y, Z and certified_radius / r_P [rad] in the angles) and start
-(cold, warm, restarted); a row without a pose is marked in the status column, exit status 1.)";
+certified_radius [in] in X, Y, Z and certified_radius / r_P [rad] in the angles: for a warm
+row the largest box around the pose inside a box proven for the rows since the last cold
+one, for a cold or restarted row a box a few Newton steps wide) and start (cold, warm,
+restarted); a row without a pose is marked in the status column, exit status 1.)";
 
 /// Text on a terminal without --columns: the pose, how it was found and the status.
 constexpr std::array<std::string_view, 9> kPoseTerminalColumns = {

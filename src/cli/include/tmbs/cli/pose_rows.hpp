@@ -31,8 +31,10 @@ class PoseRowSolver {
  public:
   /// `warm`: start from the previous solved row's pose where proven (else always cold);
   /// `initial_w`: the cold start of every row (default: original_initial_guess of the row);
-  /// `certify`: run Krawczyk's test on each solved row (about 4 us a row; `tmbs pose` always
-  /// does).
+  /// `certify`: run Krawczyk's test on each solved row (`tmbs pose` always does): a cold or
+  /// restarted row by certify_solution (about 1.6 us), a warm row by the SharedCertificate of
+  /// the rows since the last cold one (about 0.15 us along a 1 kHz trajectory), whose radius is
+  /// that of the largest box around the row's pose inside the shared box.
   PoseRowSolver(const Geometry& geometry, const ForwardKinematicsOptions& options,
                 LengthsSolver solver, bool warm, const std::optional<Vector6d>& initial_w,
                 bool certify);
@@ -49,6 +51,7 @@ class PoseRowSolver {
   bool certify_;
   std::optional<Vector6d> initial_w_;
   std::optional<Vector6d> previous_w_;
+  SharedCertificate shared_;  // the box shared by the warm rows since the last cold one
 };
 
 /// Empty for a solved row; otherwise why it has no pose ("no pose: L2 = -1 is not positive",
