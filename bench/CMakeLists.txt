@@ -3,7 +3,7 @@ find_package(benchmark REQUIRED)
 
 file(GLOB TMBS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 add_executable(tmbs_bench ${TMBS_BENCH_SOURCES} allocation_counter.cpp)
-target_link_libraries(tmbs_bench PRIVATE tmbs::core tmbs::sim fmt::fmt benchmark::benchmark benchmark::benchmark_main
+target_link_libraries(tmbs_bench PRIVATE tmbs::core tmbs::sim tmbs::cli fmt::fmt benchmark::benchmark benchmark::benchmark_main
                                          tmbs_warnings)
 target_include_directories(tmbs_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(tmbs_bench PRIVATE TMBS_EXECUTABLE="$<TARGET_FILE:tmbs>")

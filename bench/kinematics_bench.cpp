@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "allocation_counter.hpp"
 #include "fixtures.hpp"
 #include "tmbs/batch.hpp"
 #include "tmbs/certification.hpp"
+#include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
@@ -265,21 +267,30 @@ void BM_CertifySolution(benchmark::State& state) {
 }
 BENCHMARK(BM_CertifySolution);
 
+/// The 1 kHz trajectory of python/bench_tmbs.py (10,000 rows).
 /// The certificate shared by neighbouring rows (SharedCertificate) along the 1 kHz trajectory
 /// of python/bench_tmbs.py (10,000 rows: angles to 0.2 rad, offsets to 10 in, VERT 8 sin 3t),
 /// each row's unknowns those of its generating pose. Arguments: the first box's radius
 /// [1e-5 r_P, 1e-3 in for the TMBS], the number of sizes tried (each twice the last).
-void BM_SharedCertificate(benchmark::State& state) {
-  const Geometry geometry = tmbs_geometry();
-  std::vector<Vector6d> w;
-  std::vector<Vector6d> lengths;
+std::vector<Pose> python_bench_trajectory() {
+  std::vector<Pose> poses;
   for (int k = 0; k < 10000; ++k) {
     const double t = k * 1e-3;  // [s]
     Vector6d pose;
     pose << 0.2 * std::sin(t), 0.1 * std::sin(2 * t), 0.05 * std::sin(t), 10 * std::sin(t),
         5 * std::cos(t), 8 * std::sin(3 * t);
-    w.push_back(unknowns_from_pose(geometry, Pose::from_vector(pose)));
-    lengths.push_back(actuator_lengths(geometry, Pose::from_vector(pose)));
+    poses.push_back(Pose::from_vector(pose));
+  }
+  return poses;
+}
+
+void BM_SharedCertificate(benchmark::State& state) {
+  const Geometry geometry = tmbs_geometry();
+  std::vector<Vector6d> w;
+  std::vector<Vector6d> lengths;
+  for (const Pose& pose : python_bench_trajectory()) {
+    w.push_back(unknowns_from_pose(geometry, pose));
+    lengths.push_back(actuator_lengths(geometry, pose));
   }
   SharedBoxSizes sizes;
   sizes.first_radius = static_cast<double>(state.range(0)) * 1e-5;
@@ -312,6 +323,40 @@ BENCHMARK(BM_SharedCertificate)
     ->Args({2000, 1})
     ->Args({4000, 1})
     ->Args({500, 4});
+
+/// The rows of tmbs.forward and `tmbs pose` without Python or I/O: cli::PoseRowSolver (fast
+/// solver, warm) along the trajectory of python/bench_tmbs.py, certified or not (argument).
+void BM_PoseRowsTrajectory(benchmark::State& state) {
+  const Geometry geometry = tmbs_geometry();
+  std::vector<Vector6d> lengths;
+  for (const Pose& pose : python_bench_trajectory()) {
+    lengths.push_back(actuator_lengths(geometry, pose));
+  }
+  const bool certify = state.range(0) != 0;
+  std::optional<cli::PoseRowSolver> rows;
+  std::size_t n = 0;
+  std::int64_t warm_rows = 0;
+  std::int64_t certified = 0;
+  std::int64_t count = 0;
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      if (n == 0) {  // the trajectory again from its first (cold) row
+        rows.emplace(geometry, ForwardKinematicsOptions{},
+                     LengthsSolver{&solve_forward_kinematics_fast}, true, std::nullopt, certify);
+      }
+      const cli::PoseRowAnswer answer = rows->solve(lengths[n]);
+      benchmark::DoNotOptimize(answer.row.result.w.data());
+      warm_rows += answer.row.start == SolveStart::kWarm ? 1 : 0;
+      certified += answer.certificate.certified ? 1 : 0;
+      ++count;
+      n = n + 1 == lengths.size() ? 0 : n + 1;
+    }
+  }
+  state.counters["warm_rows"] = static_cast<double>(warm_rows) / static_cast<double>(count);
+  state.counters["certified"] = static_cast<double>(certified) / static_cast<double>(count);
+}
+BENCHMARK(BM_PoseRowsTrajectory)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace tmbs::bench

@@ -2,6 +2,7 @@
 // rates, jacobian and hold, each the computation of the tmbs command of the same name.
 
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -139,10 +140,12 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   py::array_t<long long> iterations(shape);
   py::array_t<bool> converged(shape);
   py::array_t<double> residual(shape);
-  py::array_t<bool> certified(shape);
-  py::array_t<double> certified_radius(shape);
-  std::vector<SolveStart> start(static_cast<std::size_t>(n));
-  std::vector<std::pair<py::ssize_t, std::string>> failures;  // the failed rows and why
+  // The certificate's columns only when asked for (no memory to fault in otherwise).
+  const std::vector<py::ssize_t> certificate_shape{certify ? n : 0};
+  py::array_t<bool> certified(certificate_shape);
+  py::array_t<double> certified_radius(certificate_shape);
+  std::vector<std::uint8_t> start(static_cast<std::size_t>(n));  // SolveStart
+  std::vector<std::pair<py::ssize_t, std::string>> failures;     // the failed rows and why
   {
     py::gil_scoped_release release;
     double* pose_data = pose.mutable_data();
@@ -165,10 +168,11 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
       iteration_data[k] = row.iterations;
       residual_data[k] = row.result.residual.cwiseAbs().maxCoeff();
       converged_data[k] = row.converged;
-      certified_data[k] = answer.certificate.certified;
-      radius_data[k] = answer.certificate.certified ? answer.certificate.radius : kNaN;
-      const auto index = static_cast<std::size_t>(k);
-      start[index] = row.start;
+      if (certify) {
+        certified_data[k] = answer.certificate.certified;
+        radius_data[k] = answer.certificate.certified ? answer.certificate.radius : kNaN;
+      }
+      start[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.start);
       if (!row.solved) {
         failures.emplace_back(k, cli::pose_row_failure(row, length));
       }
@@ -182,10 +186,11 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
                                               py::str(describe(SolveStart::kRestarted))};
   py::list status_list(n);
   py::list start_list(n);
+  // Filled in place (the lists are new, their items empty): one new reference a row each.
   for (py::ssize_t k = 0; k < n; ++k) {
-    const auto index = static_cast<std::size_t>(k);
-    status_list[index] = ok;
-    start_list[index] = start_names[static_cast<std::size_t>(start[index])];
+    const py::str& start_name = start_names[start[static_cast<std::size_t>(k)]];
+    PyList_SET_ITEM(status_list.ptr(), k, ok.inc_ref().ptr());
+    PyList_SET_ITEM(start_list.ptr(), k, start_name.inc_ref().ptr());
   }
   for (const auto& [k, message] : failures) {
     status_list[static_cast<std::size_t>(k)] = py::str(message);
