@@ -50,9 +50,9 @@ when it converged.
 solver: "fast" (default) or "faithful" (the menu's, update for update; the same pose to 1e-12).
 initial_guess: (6,) pose [rad, in] of every cold solve (default: zero angles and offsets with
 VERT the mean length).
-certify: run Krawczyk's interval test on every pose (default True, as the command does; it
-costs about 4 us a row, several times the solve along a trajectory); False leaves out
-certified and certified_radius.
+certify: run Krawczyk's interval test on every pose (default True, as the command does; about
+1.6 us a cold or restarted row, about 0.15 us a warm row of a 1 kHz trajectory, whose rows
+share one box); False leaves out certified and certified_radius.
 Returns a dict, one entry per row (scalars for a (6,) input):
   pose (N, 6) EUx, EUy, EUz [rad] (canonical: EUx, EUz in (-pi, pi], EUy in [-pi/2, pi/2]),
     X, Y, Z [in]; NaN where the row has no pose;
