@@ -148,6 +148,13 @@ def test_forward_matches_the_command_along_a_trajectory():
     assert_forward_matches_pose(cold, rows)
     assert cold["start"] == ["cold"] * len(poses)
     np.testing.assert_allclose(cold["pose"], poses, atol=1e-9)
+    # The certified radius: warm rows share a box proven once for several rows, so theirs is
+    # the largest box around the pose inside it (the boxes are 0.5 to 2 in, to round-off, and
+    # the test needs room for the spread of Krawczyk's operator: above 1e-3 in); a cold row's
+    # own box is a few Newton steps wide (about 1e-10 in; below 1e-6 in).
+    warm_radius = got["certified_radius"][1:]
+    assert (warm_radius > 1e-3).all() and (warm_radius <= 2 * (1 + 1e-12)).all()
+    assert got["certified_radius"][0] < 1e-6 and (cold["certified_radius"] < 1e-6).all()
 
 
 def test_forward_matches_the_command_on_random_rows(random_poses):
