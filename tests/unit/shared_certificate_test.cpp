@@ -167,6 +167,35 @@ TEST(SharedCertificate, ABoxNeverHoldsAnotherAssemblyMode) {
   EXPECT_GE(kept_small, 20);
 }
 
+TEST(SharedCertificate, AnAnswerInTheBoxButFarFromItsRootIsNotCertified) {
+  // The root lies in the kept box, and so does the "answer" w, but the box of radius r around
+  // w that the box contains (r = h - |w - c|) does not reach the root: w must not be
+  // certified, although the kept box's test passes for these lengths. Each axis, both signs,
+  // w at 0.9 of the half-width from the root (the box around it then has radius 0.1 h, and
+  // the root lies 0.9 h away). Control: w within 1e-9 h of the root is certified.
+  const Geometry geometry = tmbs_geometry();
+  const std::uint64_t seed = testing::test_seed();
+  for (const Pose& pose : testing::random_poses(50, seed, 0.4, 20.0)) {
+    SharedCertificate shared(geometry);
+    const Vector6d w_root = unknowns_from_pose(geometry, pose);
+    const Vector6d length = actuator_lengths(geometry, pose);
+    ASSERT_TRUE(shared.certify(length, w_root).certified);
+    ASSERT_TRUE(shared.has_box());
+    const Vector6d h = shared.box_half_width();
+    for (int j = 0; j < 6; ++j) {
+      for (const double sign : {-1.0, 1.0}) {
+        Vector6d w_off = w_root;
+        w_off(j) += sign * 0.9 * h(j);
+        ASSERT_TRUE(kept_box_contains(shared, w_off));
+        EXPECT_FALSE(shared.certify_from_box(length, w_off).certified) << "axis " << j;
+        Vector6d w_near = w_root;
+        w_near(j) += sign * 1e-9 * h(j);
+        EXPECT_TRUE(shared.certify_from_box(length, w_near).certified) << "axis " << j;
+      }
+    }
+  }
+}
+
 TEST(SharedCertificate, LengthsOfADistantRowAreNotCertifiedFromAStaleBox) {
   // Rows that jump: the kept box is from one pose; the next row's lengths are of a pose far
   // away (another assembly mode of the TMBS: the mirror across the base plane, or a jump of
