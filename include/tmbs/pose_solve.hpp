@@ -32,6 +32,9 @@ struct LengthCheck {
 struct PoseRowSetup {
   Matrix6d pair_limit;  // |B_i B_j| + |P_i P_j| [in]
   double joint_radius;  // r_P = max |p_PoPi_P| [in], the scale of the angles
+  // The smallest pair_limit(i, j), i != j [in], or any nonnegative value below it: lengths
+  // whose range max L - min L is at most this pass the pair tests without them (0 is safe).
+  double smallest_pair_limit = 0.0;
 };
 
 /// The setup of a geometry.

@@ -51,8 +51,13 @@ Matrix6d residual_jacobian(const Geometry& geometry, const Vector6d& w) {
 Status solve_argument_status(const Vector6d& length, const Vector6d& initial_w,
                              const ForwardKinematicsOptions& options) {
   const bool tolerance_mode = options.mode == IterationMode::kTolerance;
-  if (!length.allFinite() || !initial_w.allFinite() ||
-      (tolerance_mode && !options.epsilon.allFinite())) {
+  // x - x is 0 for finite x and NaN otherwise: the finiteness of the vectors in one vector test
+  // (allFinite tests each value with a branch).
+  Vector6d probe = (length - length) + (initial_w - initial_w);
+  if (tolerance_mode) {
+    probe += options.epsilon - options.epsilon;
+  }
+  if (!(probe.array() == 0.0).all()) {
     return Status::kNonFinite;
   }
   if ((!tolerance_mode && options.iteration_count < 0) ||

@@ -16,12 +16,147 @@ double joint_radius(const Geometry& geometry) {
 }
 
 /// The last update and the one the residual still asks for are both below epsilon.
-bool meets_tolerance(const ForwardKinematicsResult& result,
-                     const ForwardKinematicsOptions& options) {
+[[gnu::always_inline]] inline bool meets_tolerance(const ForwardKinematicsResult& result,
+                                                   const ForwardKinematicsOptions& options) {
   const bool solve_ok = result.status == Status::kOk || result.status == Status::kBelowBase;
   return solve_ok && result.iterations > 0 &&
          (result.last_step.array().abs() < options.epsilon.array()).all() &&
          (result.next_step.array().abs() < options.epsilon.array()).all();  // false for NaN
+}
+
+/// scaled_distance, inlined into the row policy.
+[[gnu::always_inline]] inline double distance_scaled(double radius_P, const Vector6d& a,
+                                                     const Vector6d& b) {
+  const Vector6d d = (a - b).cwiseAbs();
+  return std::max(radius_P * d.head<3>().maxCoeff(), d.tail<3>().maxCoeff());
+}
+
+/// kantorovich_radii, inlined into the row policy.
+[[gnu::always_inline]] inline KantorovichRadii radii_at(double radius_P, const Vector6d& length,
+                                                        const Vector6d& residual,
+                                                        const Vector6d& w1,
+                                                        const Vector6d& jacobian_w,
+                                                        const Vector6d& inverse_row_sums) {
+  KantorovichRadii radii;
+  if (!residual.allFinite() || !inverse_row_sums.allFinite() || !jacobian_w.allFinite() ||
+      !w1.allFinite() || !(length.array() > 0.0).all() || !(radius_P > 0.0)) {
+    return radii;
+  }
+  const double s = radius_P;
+  // |T_u^-1| = |D T^-1| in the max norm, D = diag(r_P, r_P, r_P, 1, 1, 1); doubled for the
+  // round-off of the computed inverse.
+  const double beta_e = 2.0 * std::max(s * inverse_row_sums.head<3>().maxCoeff(),
+                                       inverse_row_sums.tail<3>().maxCoeff());
+  // Lipschitz constant of T_u on a ball of radius r about w1 (max norm, induced row-sum norm):
+  // |T_u(x) - T_u(y)| <= max_i sum_ab |H_i,ab| |x - y|, H_i = 2 J^T J + 2 sum_k l_k d2 l_k,
+  // J = dL_i/du with angle columns of norm <= |Pp_i| / r_P <= 1 and the identity for the
+  // offsets: sum |2 J^T J| <= 2 (9 + 6 sqrt 3 + 3); the second derivatives act on the angles
+  // only, |L_i . d2(R Pp_i)| / r_P^2 <= |L_i| / r_P for each of the 9 pairs; on the ball
+  // |L_i| <= |L_i(w1)| + (3 + sqrt 3) r, |L_i(w1)| <= L_i + |F_i| / (2 L_i) (the six
+  // quotients as one vector division, each lane the correctly rounded scalar quotient).
+  const Vector6d length_bound = length.array() + residual.array().abs() / (2.0 * length.array());
+  // Each bound is positive and not NaN (F finite, L > 0), so their largest is that of the
+  // loop of std::max from 0, in one reduction.
+  const double length_max = length_bound.maxCoeff();
+  const double sqrt3 = std::numbers::sqrt3;
+  const auto lipschitz = [&](double r) {
+    return 2.0 * (12.0 + 6.0 * sqrt3) + 18.0 * (length_max + (3.0 + sqrt3) * r) / s;
+  };
+  const double offset = distance_scaled(s, w1, jacobian_w);
+  const double ball = std::max(2.0 / (beta_e * lipschitz(0.0)), offset);
+  const double K = lipschitz(ball);
+  // The perturbation lemma from the T of jacobian_w to the T of w1.
+  const double drift = beta_e * K * offset;
+  if (!(drift < 0.5)) {
+    return radii;
+  }
+  const double beta = beta_e / (1.0 - drift);
+  const double eta = beta * residual.cwiseAbs().maxCoeff();  // >= |T_u(w1)^-1 F(w1)|
+  const double h = beta * K * eta;
+  if (!(h <= 0.5) || !std::isfinite(h)) {
+    return radii;
+  }
+  const double root = std::sqrt(1.0 - 2.0 * h);
+  radii.existence = (1.0 - root) / (beta * K);
+  radii.uniqueness = (1.0 + root) / (beta * K);
+  return radii;
+}
+
+/// Whether the Kantorovich test of solve_pose_row accepts (2 d + existence < uniqueness, the
+/// radii of radii_at), decided exactly by radii_at.
+bool continuity_proven(double radius_P, const Vector6d& length, const ForwardKinematicsResult& r,
+                       double d) {
+  const KantorovichRadii radii =
+      radii_at(radius_P, length, r.residual, r.w, r.jacobian_w, r.inverse_row_sums);
+  return radii.uniqueness > 0.0 && 2.0 * d + radii.existence < radii.uniqueness;
+}
+
+/// A quick sufficient condition for continuity_proven: true only where it is true, on most
+/// rows it accepts. radii_at is a chain of five divisions and a square root whose latency the
+/// row waits for; here the same real quantities are bounded by products, with no division on
+/// the result's path (1 / r_P and 2 / L0- depend on the inputs only). In exact arithmetic, with
+/// lm = max_i (L_i + |F_i| / (2 L_i)) <= max L + max |F| / (2 min L) = lm+, L0 = lipschitz(0)
+/// >= A + 18 max L / r_P = L0-, q = 2 / (beta_e L0) and K = lipschitz(max(q, offset)) (radii_at):
+/// G = beta_e K <= beta_e A + 18 (beta_e lm+ + c max(2 / L0-, beta_e offset)) / r_P = G+,
+/// drift = G offset <= G+ offset = drift+, beta = beta_e / (1 - drift) <= beta_e (1 + 2
+/// drift+) (drift+ <= 1/2), P = beta K <= (1 + 2 drift+) G+ = P+ and h = P beta max |F| <=
+/// P+ beta_e (1 + 2 drift+) max |F| = h+. The test 2 d + (1 - root) / P < (1 + root) / P is
+/// d P < root = sqrt(1 - 2 h), implied by (d P+)^2 <= 0.98 (1 - 2 h+). Asking drift+ <= 0.4
+/// and h+ <= 0.4 (against 0.5) and d P+ <= 0.99 root (root >= 0.44) leaves margins of 1% or
+/// more, far above the relative round-off of either computation (~40 operations of 1.1e-16):
+/// radii_at's computed decision is the same.
+bool continuity_evident(double radius_P, const Vector6d& length, const ForwardKinematicsResult& r,
+                        double d) {
+  const double s = radius_P;
+  // x - x is 0 for finite x and NaN otherwise: one vector test of the four vectors radii_at
+  // requires finite (Eigen's maxCoeff below may skip NaN).
+  const Vector6d probe = (r.residual - r.residual) + (r.inverse_row_sums - r.inverse_row_sums) +
+                         (r.w - r.w) + (r.jacobian_w - r.jacobian_w);
+  const double length_low = length.minCoeff();
+  if (!(probe.array() == 0.0).all() || !(length_low > 0.0) || !(s > 0.0)) {
+    return false;
+  }
+  const double sqrt3 = std::numbers::sqrt3;
+  const double lipschitz_base = 2.0 * (12.0 + 6.0 * sqrt3);
+  const double inverse_s = 1.0 / s;
+  const double length_high = length.maxCoeff();
+  const double q_scaled = 2.0 / (lipschitz_base + 18.0 * length_high * inverse_s);  // beta_e q
+  const double beta_e = 2.0 * std::max(s * r.inverse_row_sums.head<3>().maxCoeff(),
+                                       r.inverse_row_sums.tail<3>().maxCoeff());
+  const double residual_max = r.residual.cwiseAbs().maxCoeff();
+  const double offset = distance_scaled(s, r.w, r.jacobian_w);
+  const double length_max = length_high + residual_max * (0.5 / length_low);
+  const double G = beta_e * lipschitz_base +
+                   18.0 *
+                       (beta_e * length_max + (3.0 + sqrt3) * std::max(q_scaled, beta_e * offset)) *
+                       inverse_s;
+  const double drift = G * offset;
+  const double growth = 1.0 + 2.0 * drift;  // beta <= beta_e growth
+  const double P = growth * G;
+  const double h = P * (beta_e * growth) * residual_max;
+  const double dP = d * P;
+  return beta_e > 0.0 && drift <= 0.4 && h <= 0.4 && dP * dP <= 0.98 * (1.0 - 2.0 * h);
+}
+
+/// The result of a row whose lengths check_lengths refused: no solve, the cold unknowns.
+ForwardKinematicsResult refused_result(const Geometry& geometry, const LengthCheck& check,
+                                       const Vector6d& cold_w) {
+  ForwardKinematicsResult result;
+  result.status =
+      check.problem == LengthProblem::kNonFinite ? Status::kNonFinite : Status::kInvalidArgument;
+  result.w = cold_w;
+  result.pose = pose_from_unknowns(geometry, cold_w);
+  result.residual = kNanVector;
+  result.last_step.setZero();
+  return result;
+}
+
+/// Whether the angles are canonical already (canonical_euler would return them bit for bit:
+/// each within (-pi, pi], EUy within [-pi/2, pi/2]); false for NaN.
+bool canonical_already(const Vector6d& w) {
+  constexpr double kPi = std::numbers::pi;
+  return w(0) > -kPi && w(0) <= kPi && w(1) >= -kPi / 2 && w(1) <= kPi / 2 && w(2) > -kPi &&
+         w(2) <= kPi;
 }
 
 }  // namespace
@@ -35,11 +170,31 @@ PoseRowSetup make_pose_row_setup(const Geometry& geometry) {
     }
   }
   setup.joint_radius = joint_radius(geometry);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kActuatorCount; ++i) {
+    for (int j = 0; j < kActuatorCount; ++j) {
+      if (i != j) {
+        smallest = std::min(smallest, setup.pair_limit(i, j));
+      }
+    }
+  }
+  // A NaN distance (std::min keeps the first of unordered values) or none left: the pair
+  // tests decide every row.
+  setup.smallest_pair_limit = smallest >= 0.0 && std::isfinite(smallest) ? smallest : 0.0;
   return setup;
 }
 
 LengthCheck check_lengths(const PoseRowSetup& setup, const Vector6d& length) {
   LengthCheck check;
+  // Most rows: every length positive and finite (NaN fails both comparisons), and no
+  // difference L_i - L_j above the range max L - min L, which is within the smallest pair
+  // limit: rounding is monotone, so fl(L_i - L_j) <= fl(max - min) <= pair_limit(i, j) <=
+  // the test's right side (its allowance is nonnegative), and no pair test below can fail.
+  const auto lengths = length.array();
+  if ((lengths > 0.0).all() && (lengths < std::numeric_limits<double>::infinity()).all() &&
+      lengths.maxCoeff() - lengths.minCoeff() <= setup.smallest_pair_limit) {
+    return check;
+  }
   for (int i = 0; i < kActuatorCount; ++i) {
     if (!std::isfinite(length(i))) {
       check.problem = LengthProblem::kNonFinite;
@@ -78,8 +233,7 @@ LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length) {
 }
 
 double scaled_distance(double radius_P, const Vector6d& a, const Vector6d& b) {
-  const Vector6d d = (a - b).cwiseAbs();
-  return std::max(radius_P * d.head<3>().maxCoeff(), d.tail<3>().maxCoeff());
+  return distance_scaled(radius_P, a, b);
 }
 
 double scaled_distance(const Geometry& geometry, const Vector6d& a, const Vector6d& b) {
@@ -89,48 +243,7 @@ double scaled_distance(const Geometry& geometry, const Vector6d& a, const Vector
 KantorovichRadii kantorovich_radii(double radius_P, const Vector6d& length,
                                    const Vector6d& residual, const Vector6d& w1,
                                    const Vector6d& jacobian_w, const Vector6d& inverse_row_sums) {
-  KantorovichRadii radii;
-  if (!residual.allFinite() || !inverse_row_sums.allFinite() || !jacobian_w.allFinite() ||
-      !w1.allFinite() || !(length.array() > 0.0).all() || !(radius_P > 0.0)) {
-    return radii;
-  }
-  const double s = radius_P;
-  // |T_u^-1| = |D T^-1| in the max norm, D = diag(r_P, r_P, r_P, 1, 1, 1); doubled for the
-  // round-off of the computed inverse.
-  const double beta_e = 2.0 * std::max(s * inverse_row_sums.head<3>().maxCoeff(),
-                                       inverse_row_sums.tail<3>().maxCoeff());
-  // Lipschitz constant of T_u on a ball of radius r about w1 (max norm, induced row-sum norm):
-  // |T_u(x) - T_u(y)| <= max_i sum_ab |H_i,ab| |x - y|, H_i = 2 J^T J + 2 sum_k l_k d2 l_k,
-  // J = dL_i/du with angle columns of norm <= |Pp_i| / r_P <= 1 and the identity for the
-  // offsets: sum |2 J^T J| <= 2 (9 + 6 sqrt 3 + 3); the second derivatives act on the angles
-  // only, |L_i . d2(R Pp_i)| / r_P^2 <= |L_i| / r_P for each of the 9 pairs; on the ball
-  // |L_i| <= |L_i(w1)| + (3 + sqrt 3) r, |L_i(w1)| <= L_i + |F_i| / (2 L_i).
-  double length_max = 0.0;
-  for (int i = 0; i < kActuatorCount; ++i) {
-    length_max = std::max(length_max, length(i) + std::abs(residual(i)) / (2.0 * length(i)));
-  }
-  const double sqrt3 = std::numbers::sqrt3;
-  const auto lipschitz = [&](double r) {
-    return 2.0 * (12.0 + 6.0 * sqrt3) + 18.0 * (length_max + (3.0 + sqrt3) * r) / s;
-  };
-  const double offset = scaled_distance(s, w1, jacobian_w);
-  const double ball = std::max(2.0 / (beta_e * lipschitz(0.0)), offset);
-  const double K = lipschitz(ball);
-  // The perturbation lemma from the T of jacobian_w to the T of w1.
-  const double drift = beta_e * K * offset;
-  if (!(drift < 0.5)) {
-    return radii;
-  }
-  const double beta = beta_e / (1.0 - drift);
-  const double eta = beta * residual.cwiseAbs().maxCoeff();  // >= |T_u(w1)^-1 F(w1)|
-  const double h = beta * K * eta;
-  if (!(h <= 0.5) || !std::isfinite(h)) {
-    return radii;
-  }
-  const double root = std::sqrt(1.0 - 2.0 * h);
-  radii.existence = (1.0 - root) / (beta * K);
-  radii.uniqueness = (1.0 + root) / (beta * K);
-  return radii;
+  return radii_at(radius_P, length, residual, w1, jacobian_w, inverse_row_sums);
 }
 
 KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& length,
@@ -142,42 +255,46 @@ KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& len
 PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, const Vector6d& length,
                        const Vector6d& cold_w, const Vector6d* previous_w,
                        const ForwardKinematicsOptions& options, LengthsSolver solver) {
-  PoseRow row;
-  row.check = check_lengths(setup, length);
-  if (row.check.problem != LengthProblem::kNone) {
-    row.result.status = row.check.problem == LengthProblem::kNonFinite ? Status::kNonFinite
-                                                                       : Status::kInvalidArgument;
-    row.result.w = cold_w;
-    row.result.pose = pose_from_unknowns(geometry, cold_w);
-    row.result.residual = kNanVector;
-    row.result.last_step.setZero();
+  const LengthCheck check = check_lengths(setup, length);
+  const bool refused = check.problem != LengthProblem::kNone;
+  const bool warm = !refused && previous_w != nullptr;
+  // The row is built around its first result, which the solver returns in place (no copy).
+  PoseRow row{.result = refused ? refused_result(geometry, check, cold_w)
+                                : solver(geometry, length, warm ? *previous_w : cold_w, options),
+              .start = warm ? SolveStart::kWarm : SolveStart::kCold,
+              .check = check,
+              .converged = false,
+              .solved = false,
+              .iterations = 0};
+  if (refused) {
     return row;
   }
-  bool accepted = false;
-  if (previous_w != nullptr) {
-    row.result = solver(geometry, length, *previous_w, options);
-    row.iterations = row.result.iterations;
-    if (meets_tolerance(row.result, options) && row.result.status == Status::kOk) {
+  row.iterations = row.result.iterations;
+  bool converged = meets_tolerance(row.result, options);
+  if (warm) {
+    bool accepted = false;
+    if (converged && row.result.status == Status::kOk) {
       // The warm result is the root nearest the previous pose when the previous pose is well
       // inside its uniqueness ball: every other root is farther than uniqueness - d from the
       // previous pose, this one within d + existence.
-      const KantorovichRadii radii =
-          kantorovich_radii(setup.joint_radius, length, row.result.residual, row.result.w,
-                            row.result.jacobian_w, row.result.inverse_row_sums);
-      const double d = scaled_distance(setup.joint_radius, row.result.w, *previous_w);
-      accepted = radii.uniqueness > 0.0 && 2.0 * d + radii.existence < radii.uniqueness;
+      const double d = distance_scaled(setup.joint_radius, row.result.w, *previous_w);
+      accepted = continuity_evident(setup.joint_radius, length, row.result, d) ||
+                 continuity_proven(setup.joint_radius, length, row.result, d);
     }
-    row.start = accepted ? SolveStart::kWarm : SolveStart::kRestarted;
-  }
-  if (!accepted) {
-    row.result = solver(geometry, length, cold_w, options);
-    row.iterations += row.result.iterations;
+    if (!accepted) {
+      row.start = SolveStart::kRestarted;
+      row.result = solver(geometry, length, cold_w, options);
+      row.iterations += row.result.iterations;
+      converged = meets_tolerance(row.result, options);
+    }
   }
   row.result.iterations = row.iterations;
-  row.converged = meets_tolerance(row.result, options);
-  row.solved = row.converged && row.result.status == Status::kOk;
+  row.converged = converged;
+  row.solved = converged && row.result.status == Status::kOk;
   if (row.solved) {
-    row.result.w.head<3>() = canonical_euler(row.result.w.head<3>());
+    if (!canonical_already(row.result.w)) {
+      row.result.w.head<3>() = canonical_euler(row.result.w.head<3>());
+    }
     row.result.pose = pose_from_unknowns(geometry, row.result.w);
   }
   return row;

@@ -249,5 +249,125 @@ TEST(PoseRows, ConvergedMeansTheStepAndTheResidualMeetTheToleranceInEveryMode) {
   }
 }
 
+/// The Kantorovich test of solve_pose_row, decided from the public radii: the warm solve from
+/// `previous` converged (the last step and the next below epsilon) with status kOk, and 2 d +
+/// existence < uniqueness.
+bool warm_start_proven(const Geometry& geometry, const Vector6d& length, const Vector6d& previous,
+                       LengthsSolver solver) {
+  const ForwardKinematicsOptions options = tolerance_options();
+  const ForwardKinematicsResult warm = solver(geometry, length, previous, options);
+  const bool converged = warm.status == Status::kOk && warm.iterations > 0 &&
+                         (warm.last_step.array().abs() < options.epsilon.array()).all() &&
+                         (warm.next_step.array().abs() < options.epsilon.array()).all();
+  if (!converged) {
+    return false;
+  }
+  const KantorovichRadii radii = kantorovich_radii(geometry, length, warm);
+  const double d = scaled_distance(geometry, warm.w, previous);
+  return radii.uniqueness > 0.0 && 2.0 * d + radii.existence < radii.uniqueness;
+}
+
+TEST(PoseRows, TheWarmDecisionIsTheKantorovichTestEvenAtItsBoundary) {
+  // The row policy decides most rows by a quick sufficient bound before the radii: it must
+  // accept exactly where the radii accept. Previous poses along a random direction from the
+  // root, at steps around the boundary of acceptance (found by bisection) and well inside it.
+  const Geometry geometry = tmbs_geometry();
+  const PoseRowSetup setup = make_pose_row_setup(geometry);
+  const std::uint64_t seed = testing::test_seed();
+  std::mt19937_64 generator(seed);
+  int warm_rows = 0;
+  int restarted_rows = 0;
+  for (const LengthsSolver solver : kSolvers) {
+    for (const Pose& pose : scattered_poses(60, seed)) {
+      const Vector6d length = actuator_lengths(geometry, pose);
+      const Vector6d root = unknowns_from_pose(geometry, pose);
+      Vector6d direction;
+      direction.head<3>() = testing::random_vector<3>(generator, 1.0) / setup.joint_radius;
+      direction.tail<3>() = testing::random_vector<3>(generator, 1.0);
+      const auto previous_at = [&](double t) -> Vector6d { return root + t * direction; };
+      double accepted = 1e-3;  // [in]: a start this near is proven on every pose here
+      double refused = 100.0;  // far beyond any uniqueness radius of the TMBS
+      ASSERT_TRUE(warm_start_proven(geometry, length, previous_at(accepted), solver));
+      ASSERT_FALSE(warm_start_proven(geometry, length, previous_at(refused), solver));
+      for (int halving = 0; halving < 45; ++halving) {
+        const double middle = 0.5 * (accepted + refused);
+        (warm_start_proven(geometry, length, previous_at(middle), solver) ? accepted : refused) =
+            middle;
+      }
+      for (const double t : {0.5 * accepted, 0.9 * accepted, 0.99 * accepted, accepted, refused,
+                             1.01 * refused, 1.1 * refused}) {
+        const Vector6d previous = previous_at(t);
+        const PoseRow row = solve_pose_row(geometry, setup, length, original_initial_guess(length),
+                                           &previous, tolerance_options(), solver);
+        const bool proven = warm_start_proven(geometry, length, previous, solver);
+        EXPECT_EQ(row.start, proven ? SolveStart::kWarm : SolveStart::kRestarted)
+            << "step " << t << " boundary " << accepted;
+        (proven ? warm_rows : restarted_rows) += 1;
+      }
+    }
+  }
+  // Both decisions are tested on many rows (the boundary's two sides at least).
+  EXPECT_GT(warm_rows, 200);
+  EXPECT_GT(restarted_rows, 200);
+}
+
+/// check_lengths's pair tests as written, on every pair (the reference for its quick path).
+LengthCheck pair_test_reference(const Geometry& geometry, const Vector6d& length) {
+  LengthCheck check;
+  constexpr double kAllowance = 64 * std::numeric_limits<double>::epsilon();
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      const double sides = (geometry.p_BoBi_B.col(i) - geometry.p_BoBi_B.col(j)).norm() +
+                           (geometry.p_PoPi_P.col(i) - geometry.p_PoPi_P.col(j)).norm();
+      if (i != j && length(i) - length(j) > sides + kAllowance * (length(i) + length(j) + sides)) {
+        return LengthCheck{LengthProblem::kUnreachable, i, j, sides};
+      }
+    }
+  }
+  return check;
+}
+
+TEST(LengthChecks, TheQuickPathRefusesWhatEveryPairTestRefuses) {
+  // Lengths whose range is near the smallest pair limit: the quick path (the range within that
+  // limit) and the pair tests must give the same check, refusal, pair and limit.
+  const Geometry geometry = tmbs_geometry();
+  const PoseRowSetup setup = make_pose_row_setup(geometry);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      smallest = i == j ? smallest : std::min(smallest, setup.pair_limit(i, j));
+    }
+  }
+  EXPECT_EQ(setup.smallest_pair_limit, smallest);
+  PoseRowSetup without_quick_path = setup;
+  without_quick_path.smallest_pair_limit = 0.0;
+  std::mt19937_64 generator(testing::test_seed());
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int refused = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Spreads from 0.9 to 1.6 times the smallest limit: both sides of it.
+    const double spread = smallest * (0.9 + 0.7 * unit(generator));
+    Vector6d length =
+        Vector6d::Constant(geometry.dneutral) + testing::random_vector<6>(generator, 0.5 * spread);
+    if (k % 7 == 0) {  // exactly at a pair's limit, where the allowance decides
+      const int i = k % 6;
+      const int j = (k / 6) % 6 == i ? (i + 1) % 6 : (k / 6) % 6;
+      length(i) = length(j) + setup.pair_limit(i, j);
+    }
+    const LengthCheck quick = check_lengths(setup, length);
+    const LengthCheck full = check_lengths(without_quick_path, length);
+    const LengthCheck reference = pair_test_reference(geometry, length);
+    for (const LengthCheck& check : {full, reference}) {
+      EXPECT_EQ(quick.problem, check.problem) << length.transpose();
+      EXPECT_EQ(quick.actuator, check.actuator);
+      EXPECT_EQ(quick.other, check.other);
+      EXPECT_EQ(quick.limit, check.limit);
+    }
+    refused += quick.problem == LengthProblem::kUnreachable ? 1 : 0;
+  }
+  EXPECT_GT(refused, 1000);
+  EXPECT_LT(refused, 19000);
+}
+
 }  // namespace
 }  // namespace tmbs
