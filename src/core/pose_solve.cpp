@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <new>
 #include <numbers>
 
 namespace tmbs {
@@ -82,6 +84,27 @@ double joint_radius(const Geometry& geometry) {
   return radii;
 }
 
+/// The extremes of six lengths (meaningful when all are finite) and whether all are finite.
+struct LengthRange {
+  double low;
+  double high;
+  bool finite;
+};
+
+[[gnu::always_inline]] inline LengthRange length_range(const Vector6d& length) {
+  // x - x is 0 for finite x and NaN otherwise: one vector test.
+  return {length.minCoeff(), length.maxCoeff(), ((length - length).array() == 0.0).all()};
+}
+
+/// check_lengths's quick path: every length finite and positive, and no difference L_i - L_j
+/// above the range max L - min L, which is within the smallest pair limit: rounding is
+/// monotone, so fl(L_i - L_j) <= fl(max - min) <= pair_limit(i, j) <= the pair test's right
+/// side (its allowance is nonnegative), and no pair test can fail.
+[[gnu::always_inline]] inline bool lengths_plain(const PoseRowSetup& setup,
+                                                 const LengthRange& range) {
+  return range.finite && range.low > 0.0 && range.high - range.low <= setup.smallest_pair_limit;
+}
+
 /// Whether the Kantorovich test of solve_pose_row accepts (2 d + existence < uniqueness, the
 /// radii of radii_at), decided exactly by radii_at.
 bool continuity_proven(double radius_P, const Vector6d& length, const ForwardKinematicsResult& r,
@@ -105,21 +128,21 @@ bool continuity_proven(double radius_P, const Vector6d& length, const ForwardKin
 /// and h+ <= 0.4 (against 0.5) and d P+ <= 0.99 root (root >= 0.44) leaves margins of 1% or
 /// more, far above the relative round-off of either computation (~40 operations of 1.1e-16):
 /// radii_at's computed decision is the same.
-bool continuity_evident(double radius_P, const Vector6d& length, const ForwardKinematicsResult& r,
+bool continuity_evident(double radius_P, const LengthRange& range, const ForwardKinematicsResult& r,
                         double d) {
   const double s = radius_P;
   // x - x is 0 for finite x and NaN otherwise: one vector test of the four vectors radii_at
   // requires finite (Eigen's maxCoeff below may skip NaN).
   const Vector6d probe = (r.residual - r.residual) + (r.inverse_row_sums - r.inverse_row_sums) +
                          (r.w - r.w) + (r.jacobian_w - r.jacobian_w);
-  const double length_low = length.minCoeff();
-  if (!(probe.array() == 0.0).all() || !(length_low > 0.0) || !(s > 0.0)) {
+  const double length_low = range.low;
+  if (!(probe.array() == 0.0).all() || !range.finite || !(length_low > 0.0) || !(s > 0.0)) {
     return false;
   }
   const double sqrt3 = std::numbers::sqrt3;
   const double lipschitz_base = 2.0 * (12.0 + 6.0 * sqrt3);
   const double inverse_s = 1.0 / s;
-  const double length_high = length.maxCoeff();
+  const double length_high = range.high;
   const double q_scaled = 2.0 / (lipschitz_base + 18.0 * length_high * inverse_s);  // beta_e q
   const double beta_e = 2.0 * std::max(s * r.inverse_row_sums.head<3>().maxCoeff(),
                                        r.inverse_row_sums.tail<3>().maxCoeff());
@@ -186,13 +209,7 @@ PoseRowSetup make_pose_row_setup(const Geometry& geometry) {
 
 LengthCheck check_lengths(const PoseRowSetup& setup, const Vector6d& length) {
   LengthCheck check;
-  // Most rows: every length positive and finite (NaN fails both comparisons), and no
-  // difference L_i - L_j above the range max L - min L, which is within the smallest pair
-  // limit: rounding is monotone, so fl(L_i - L_j) <= fl(max - min) <= pair_limit(i, j) <=
-  // the test's right side (its allowance is nonnegative), and no pair test below can fail.
-  const auto lengths = length.array();
-  if ((lengths > 0.0).all() && (lengths < std::numeric_limits<double>::infinity()).all() &&
-      lengths.maxCoeff() - lengths.minCoeff() <= setup.smallest_pair_limit) {
+  if (lengths_plain(setup, length_range(length))) {  // most rows
     return check;
   }
   for (int i = 0; i < kActuatorCount; ++i) {
@@ -255,17 +272,26 @@ KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& len
 PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, const Vector6d& length,
                        const Vector6d& cold_w, const Vector6d* previous_w,
                        const ForwardKinematicsOptions& options, LengthsSolver solver) {
-  const LengthCheck check = check_lengths(setup, length);
-  const bool refused = check.problem != LengthProblem::kNone;
+  const LengthRange range = length_range(length);
+  PoseRow row;
+  if (!lengths_plain(setup, range)) {  // the check's default is kNone: most rows pass as they are
+    row.check = check_lengths(setup, length);
+  }
+  const bool refused = row.check.problem != LengthProblem::kNone;
   const bool warm = !refused && previous_w != nullptr;
-  // The row is built around its first result, which the solver returns in place (no copy).
-  PoseRow row{.result = refused ? refused_result(geometry, check, cold_w)
-                                : solver(geometry, length, warm ? *previous_w : cold_w, options),
-              .start = warm ? SolveStart::kWarm : SolveStart::kCold,
-              .check = check,
-              .converged = false,
-              .solved = false,
-              .iterations = 0};
+  row.start = warm ? SolveStart::kWarm : SolveStart::kCold;
+  // The first result is made in place (GCC clears the whole row before an aggregate
+  // initialisation of it, and an assignment copies the result): the default result is
+  // replaced by the solver's (a prvalue, so no copy), and restored if the solver throws.
+  std::destroy_at(&row.result);
+  try {
+    ::new (static_cast<void*>(&row.result)) ForwardKinematicsResult(
+        refused ? refused_result(geometry, row.check, cold_w)
+                : solver(geometry, length, warm ? *previous_w : cold_w, options));
+  } catch (...) {
+    ::new (static_cast<void*>(&row.result)) ForwardKinematicsResult();
+    throw;
+  }
   if (refused) {
     return row;
   }
@@ -278,7 +304,7 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
       // inside its uniqueness ball: every other root is farther than uniqueness - d from the
       // previous pose, this one within d + existence.
       const double d = distance_scaled(setup.joint_radius, row.result.w, *previous_w);
-      accepted = continuity_evident(setup.joint_radius, length, row.result, d) ||
+      accepted = continuity_evident(setup.joint_radius, range, row.result, d) ||
                  continuity_proven(setup.joint_radius, length, row.result, d);
     }
     if (!accepted) {
@@ -295,7 +321,10 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
     if (!canonical_already(row.result.w)) {
       row.result.w.head<3>() = canonical_euler(row.result.w.head<3>());
     }
-    row.result.pose = pose_from_unknowns(geometry, row.result.w);
+    // pose_from_unknowns, inlined.
+    row.result.pose.euler = row.result.w.head<3>();
+    row.result.pose.offset = row.result.w.tail<3>();
+    row.result.pose.offset.z() -= geometry.hgt;
   }
   return row;
 }
