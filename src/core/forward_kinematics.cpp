@@ -51,17 +51,18 @@ Matrix6d residual_jacobian(const Geometry& geometry, const Vector6d& w) {
 Status solve_argument_status(const Vector6d& length, const Vector6d& initial_w,
                              const ForwardKinematicsOptions& options) {
   const bool tolerance_mode = options.mode == IterationMode::kTolerance;
-  // x - x is 0 for finite x and NaN otherwise: the finiteness of the vectors in one vector test
-  // (allFinite tests each value with a branch).
+  // x - x is 0 for finite x and NaN otherwise, and so is the sum: the finiteness of the vectors
+  // in one vector reduction (allFinite tests each value with a branch).
   Vector6d probe = (length - length) + (initial_w - initial_w);
   if (tolerance_mode) {
     probe += options.epsilon - options.epsilon;
   }
-  if (!(probe.array() == 0.0).all()) {
+  if (!(probe.sum() == 0.0)) {
     return Status::kNonFinite;
   }
+  // epsilon is finite here, so its least value is positive exactly when all are.
   if ((!tolerance_mode && options.iteration_count < 0) ||
-      (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.array() > 0.0).all()))) {
+      (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.minCoeff() > 0.0)))) {
     return Status::kInvalidArgument;
   }
   return Status::kOk;

@@ -21,9 +21,13 @@ double joint_radius(const Geometry& geometry) {
 [[gnu::always_inline]] inline bool meets_tolerance(const ForwardKinematicsResult& result,
                                                    const ForwardKinematicsOptions& options) {
   const bool solve_ok = result.status == Status::kOk || result.status == Status::kBelowBase;
-  return solve_ok && result.iterations > 0 &&
-         (result.last_step.array().abs() < options.epsilon.array()).all() &&
-         (result.next_step.array().abs() < options.epsilon.array()).all();  // false for NaN
+  // The twelve comparisons without a branch each (false for NaN).
+  bool below = true;
+  for (int i = 0; i < kActuatorCount; ++i) {
+    below &= std::abs(result.last_step(i)) < options.epsilon(i);
+    below &= std::abs(result.next_step(i)) < options.epsilon(i);
+  }
+  return solve_ok && result.iterations > 0 && below;
 }
 
 /// scaled_distance, inlined into the row policy.
@@ -92,8 +96,9 @@ struct LengthRange {
 };
 
 [[gnu::always_inline]] inline LengthRange length_range(const Vector6d& length) {
-  // x - x is 0 for finite x and NaN otherwise: one vector test.
-  return {length.minCoeff(), length.maxCoeff(), ((length - length).array() == 0.0).all()};
+  // x - x is 0 for finite x and NaN otherwise, so the sum is 0 exactly when all are finite: one
+  // vector reduction (a test of each value would branch on each).
+  return {length.minCoeff(), length.maxCoeff(), (length - length).sum() == 0.0};
 }
 
 /// check_lengths's quick path: every length finite and positive, and no difference L_i - L_j
@@ -131,12 +136,12 @@ bool continuity_proven(double radius_P, const Vector6d& length, const ForwardKin
 bool continuity_evident(double radius_P, const LengthRange& range, const ForwardKinematicsResult& r,
                         double d) {
   const double s = radius_P;
-  // x - x is 0 for finite x and NaN otherwise: one vector test of the four vectors radii_at
-  // requires finite (Eigen's maxCoeff below may skip NaN).
+  // x - x is 0 for finite x and NaN otherwise (so is their sum): one vector test of the four
+  // vectors radii_at requires finite (Eigen's maxCoeff below may skip NaN).
   const Vector6d probe = (r.residual - r.residual) + (r.inverse_row_sums - r.inverse_row_sums) +
                          (r.w - r.w) + (r.jacobian_w - r.jacobian_w);
   const double length_low = range.low;
-  if (!(probe.array() == 0.0).all() || !range.finite || !(length_low > 0.0) || !(s > 0.0)) {
+  if (!(probe.sum() == 0.0) || !range.finite || !(length_low > 0.0) || !(s > 0.0)) {
     return false;
   }
   const double sqrt3 = std::numbers::sqrt3;
