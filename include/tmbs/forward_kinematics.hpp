@@ -22,8 +22,12 @@ inline constexpr double kMinResidualJacobianRcond = 1e-14;
 
 /// The Newton-Raphson unknowns w = (EUx, EUy, EUz, X, Y, VERT) with VERT = HGT + Z.
 Vector6d unknowns_from_pose(const Geometry& geometry, const Pose& pose);
-/// The pose of the unknowns w (Z = VERT - HGT).
-Pose pose_from_unknowns(const Geometry& geometry, const Vector6d& w);
+/// The pose of the unknowns w (Z = VERT - HGT); inline, as every solve ends with it.
+inline Pose pose_from_unknowns(const Geometry& geometry, const Vector6d& w) {
+  Vector6d dof = w;
+  dof(5) -= geometry.hgt;
+  return Pose::from_vector(dof);
+}
 
 /// Residuals F_i = |L_i(w)|^2 - L_i^2 (report Eq 46, 52) [in^2].
 Vector6d length_residuals(const Geometry& geometry, const Vector6d& w, const Vector6d& length);
@@ -48,9 +52,27 @@ struct ForwardKinematicsOptions {
 
 /// The arguments of a lengths-to-pose solve, checked as both solvers check them: kNonFinite
 /// for a non-finite length, guess or (tolerance mode) epsilon; kInvalidArgument for a negative
-/// count, a cap below 1 or an epsilon that is not positive; else kOk (report Eq 45-50).
-Status solve_argument_status(const Vector6d& length, const Vector6d& initial_w,
-                             const ForwardKinematicsOptions& options);
+/// count, a cap below 1 or an epsilon that is not positive; else kOk (report Eq 45-50). Inline:
+/// it is part of every solve.
+inline Status solve_argument_status(const Vector6d& length, const Vector6d& initial_w,
+                                    const ForwardKinematicsOptions& options) {
+  const bool tolerance_mode = options.mode == IterationMode::kTolerance;
+  // x - x is 0 for finite x and NaN otherwise, and so is the sum: the finiteness of the vectors
+  // in one vector reduction (allFinite tests each value with a branch).
+  Vector6d probe = (length - length) + (initial_w - initial_w);
+  if (tolerance_mode) {
+    probe += options.epsilon - options.epsilon;
+  }
+  if (!(probe.sum() == 0.0)) {
+    return Status::kNonFinite;
+  }
+  // epsilon is finite here, so its least value is positive exactly when all are.
+  if ((!tolerance_mode && options.iteration_count < 0) ||
+      (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.minCoeff() > 0.0)))) {
+    return Status::kInvalidArgument;
+  }
+  return Status::kOk;
+}
 
 /// The original program's initial guess: w = (0, 0, 0, 0, 0, mean of the six lengths).
 Vector6d original_initial_guess(const Vector6d& length);

@@ -21,12 +21,6 @@ Vector6d unknowns_from_pose(const Geometry& geometry, const Pose& pose) {
   return w;
 }
 
-Pose pose_from_unknowns(const Geometry& geometry, const Vector6d& w) {
-  Vector6d dof = w;
-  dof(5) -= geometry.hgt;
-  return Pose::from_vector(dof);
-}
-
 Vector6d length_residuals(const Geometry& geometry, const Vector6d& w, const Vector6d& length) {
   const Matrix36d l_BiPi_B =
       actuator_vectors(geometry, rotation_BP(w.head<3>()), w.tail<3>());     // Eq 46
@@ -46,26 +40,6 @@ Matrix6d residual_jacobian(const Geometry& geometry, const Vector6d& w) {
       2.0 * (l_BiPi_B.cwiseProduct(dR.dR_dEUz * geometry.p_PoPi_P)).colwise().sum().transpose();
   T.block<6, 3>(0, 3) = 2.0 * l_BiPi_B.transpose();
   return T;
-}
-
-Status solve_argument_status(const Vector6d& length, const Vector6d& initial_w,
-                             const ForwardKinematicsOptions& options) {
-  const bool tolerance_mode = options.mode == IterationMode::kTolerance;
-  // x - x is 0 for finite x and NaN otherwise, and so is the sum: the finiteness of the vectors
-  // in one vector reduction (allFinite tests each value with a branch).
-  Vector6d probe = (length - length) + (initial_w - initial_w);
-  if (tolerance_mode) {
-    probe += options.epsilon - options.epsilon;
-  }
-  if (!(probe.sum() == 0.0)) {
-    return Status::kNonFinite;
-  }
-  // epsilon is finite here, so its least value is positive exactly when all are.
-  if ((!tolerance_mode && options.iteration_count < 0) ||
-      (tolerance_mode && (options.max_iterations < 1 || !(options.epsilon.minCoeff() > 0.0)))) {
-    return Status::kInvalidArgument;
-  }
-  return Status::kOk;
 }
 
 Vector6d original_initial_guess(const Vector6d& length) {
