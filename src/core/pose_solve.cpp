@@ -326,10 +326,7 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
     if (!canonical_already(row.result.w)) {
       row.result.w.head<3>() = canonical_euler(row.result.w.head<3>());
     }
-    // pose_from_unknowns, inlined.
-    row.result.pose.euler = row.result.w.head<3>();
-    row.result.pose.offset = row.result.w.tail<3>();
-    row.result.pose.offset.z() -= geometry.hgt;
+    row.result.pose = pose_from_unknowns(geometry, row.result.w);
   }
   return row;
 }
