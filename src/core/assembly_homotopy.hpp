@@ -137,6 +137,11 @@ struct TrackSettings {
   // next step is h (step_target / c)^(1/5), within [h / 2, 2 h] and max_step.
   double step_target = 0.0;
   int max_corrections = 4;  // Newton iterations of the corrector, each contracting by 2 or more
+  // When > 0, a rejected step of length h is retried at retry_fraction h, or, when its first
+  // correction c exceeded max_first_correction, at that fraction of the length that RK4's
+  // O(h^5) error puts at the limit, h (max_first_correction / c)^(1/5), but at least h / 4;
+  // when 0, the step is halved.
+  double retry_fraction = 0.0;
   // Accept once the quadratic convergence of the last two updates puts the next one below the
   // tolerance (which saves the evaluation that would only confirm it).
   bool estimate_convergence = false;
@@ -146,10 +151,10 @@ enum class PathOutcome { kReached, kFailed };
 
 /// Tracks y from t = 0 to t = 1 along H(y, t) = 0: RK4 on the Davidenko equation
 /// dy/dt = -H_y^-1 H_t, a Newton corrector, the step doubled after successes in a row and
-/// halved on a failure. `homotopy(y, t, H, H_y, H_t)` evaluates the homotopy. The first RK4
-/// stage of a step is the tangent at the corrector's last iterate, solved in the same
-/// elimination as its Newton update (that iterate is within the corrector's tolerance of the
-/// new point), and is kept when a step is rejected (y and t are unchanged).
+/// shrunk on a failure (TrackSettings::retry_fraction). `homotopy(y, t, H, H_y, H_t)` evaluates the
+/// homotopy. The first RK4 stage of a step is the tangent at the corrector's last iterate, solved
+/// in the same elimination as its Newton update (that iterate is within the corrector's tolerance
+/// of the new point), and is kept when a step is rejected (y and t are unchanged).
 template <typename Homotopy>
 PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& settings,
                   int& steps_taken) {
@@ -180,6 +185,7 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
               tangent(y + 0.5 * h * k2, t + 0.5 * h, k3) && tangent(y + h * k3, t_next, k4);
     Vector7c candidate = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     double first_correction = 0.0;
+    double rejected_correction = 0.0;  // the first correction of a step rejected for its size
     Vector7c next_k1;
     bool have_next_k1 = false;
     if (ok) {
@@ -194,6 +200,7 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
         const double unit = 1.0 + candidate.norm();
         if (!std::isfinite(size) ||
             (iteration == 0 && size > settings.max_first_correction * unit)) {
+          rejected_correction = iteration == 0 ? size / unit : 0.0;
           break;
         }
         if (iteration == 0) {
@@ -231,7 +238,19 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
         successes = 0;
       }
     } else {
-      step *= 0.5;
+      // From the rejected step's length h, not the step: a step clipped at t = 1 would else be
+      // retried unchanged.
+      if (settings.retry_fraction > 0.0) {
+        double fraction = settings.retry_fraction;
+        if (std::isfinite(rejected_correction) && rejected_correction > 0.0) {
+          fraction = std::clamp(
+              fraction * std::pow(settings.max_first_correction / rejected_correction, 0.2), 0.25,
+              fraction);
+        }
+        step = fraction * h;
+      } else {
+        step *= 0.5;
+      }
       successes = 0;
       if (step < settings.min_step) {
         return PathOutcome::kFailed;
