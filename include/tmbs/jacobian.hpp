@@ -38,6 +38,13 @@ RateMatrices rate_matrices(const Geometry& geometry, const ActuatorState& state,
 /// The 2-norm condition number sigma_max / sigma_min of a 6x6 matrix (infinity if singular).
 double condition_number(const Matrix6d& matrix);
 
+/// The same number by one-sided Jacobi rotations (Hestenes): the columns are rotated in
+/// pairs until every pair is orthogonal to 1e-15 of its norms, and the singular values are
+/// the column norms. Singular values only, no QR preconditioning: about half the time of
+/// condition_number. Both are backward stable, so the two agree to a few eps times the
+/// condition number (infinity if singular or not finite).
+double condition_number_by_rotations(const Matrix6d& matrix);
+
 /// The decoupling matrix D = S^-T A S^-1 with A = diag(I, m, m, m) (report Eq 40-43).
 Matrix6d decoupling_matrix(const Matrix6d& S_inv, const Eigen::Vector3d& inertia_P, double mass);
 

@@ -312,7 +312,8 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
                                 platform_origin_B(geometry, mode.pose)) -
                                geometry.p_BoBi_B;
     mode.residual = (l_BiPi_B.colwise().norm().transpose() - length).cwiseAbs().maxCoeff();
-    mode.cond_S = condition_number(rate_matrix(geometry, actuator_state(geometry, mode.pose)));
+    mode.cond_S =
+        condition_number_by_rotations(rate_matrix(geometry, actuator_state(geometry, mode.pose)));
     mode.above_base = p_BoPo_B.z() > 0.0;
     const double angle = std::acos(std::clamp(0.5 * (R_BP.trace() - 1.0), -1.0, 1.0));
     mode.distance = mode.pose.offset.norm() + system.platform_radius * angle;

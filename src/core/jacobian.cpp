@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -55,6 +56,69 @@ double condition_number(const Matrix6d& matrix) {
     return std::numeric_limits<double>::infinity();
   }
   return sigma(0) / sigma(5);
+}
+
+double condition_number_by_rotations(const Matrix6d& matrix) {
+  if (!matrix.allFinite()) {
+    return std::numeric_limits<double>::infinity();
+  }
+  double a[6][6];  // a[j] is column j
+  for (int j = 0; j < 6; ++j) {
+    for (int i = 0; i < 6; ++i) {
+      a[j][i] = matrix(i, j);
+    }
+  }
+  const auto dot = [&](int p, int q) {
+    double sum = 0.0;
+    for (int i = 0; i < 6; ++i) {
+      sum += a[p][i] * a[q][i];
+    }
+    return sum;
+  };
+  // Five or six sweeps at the assembly modes; 30 bounds a matrix that would not converge.
+  for (int sweep = 0; sweep < 30; ++sweep) {
+    double norm[6];
+    for (int j = 0; j < 6; ++j) {
+      norm[j] = dot(j, j);
+    }
+    bool rotated = false;
+    for (int p = 0; p < 5; ++p) {
+      for (int q = p + 1; q < 6; ++q) {
+        const double gamma = dot(p, q);
+        if (!(std::abs(gamma) > 1e-15 * std::sqrt(norm[p] * norm[q]))) {
+          continue;
+        }
+        rotated = true;
+        // The rotation that makes columns p and q orthogonal (the smaller of its angles).
+        const double zeta = (norm[q] - norm[p]) / (2.0 * gamma);
+        const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::hypot(1.0, zeta));
+        const double c = 1.0 / std::sqrt(1.0 + t * t);
+        const double s = c * t;
+        for (int i = 0; i < 6; ++i) {
+          const double x = a[p][i];
+          const double y = a[q][i];
+          a[p][i] = c * x - s * y;
+          a[q][i] = s * x + c * y;
+        }
+        norm[p] -= t * gamma;
+        norm[q] += t * gamma;
+      }
+    }
+    if (!rotated) {
+      break;
+    }
+  }
+  double largest = 0.0;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < 6; ++j) {
+    const double norm = dot(j, j);
+    largest = std::max(largest, norm);
+    smallest = std::min(smallest, norm);
+  }
+  if (!(smallest > 0.0)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return std::sqrt(largest) / std::sqrt(smallest);
 }
 
 Vector6d actuator_rates_from_platform_rates(const Matrix6d& S, const Vector6d& platform_rates) {

@@ -181,6 +181,7 @@ TEST(Allocation, HotPathsAllocateNothing) {
       allocations_of([&] { sink = static_cast<double>(sin_cos_batch(angles, sines, cosines)); }),
       0);
   EXPECT_EQ(allocations_of([&] { sink = condition_number(S); }), 0);
+  EXPECT_EQ(allocations_of([&] { sink = condition_number_by_rotations(S); }), 0);
 }
 
 TEST(Allocation, RecordingIteratesIsTheOnlyAllocatingOption) {

@@ -19,6 +19,7 @@
 #include "tmbs/config/config.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
+#include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
 #include "tmbs/pose_solve.hpp"
 
@@ -59,6 +60,12 @@ TEST(Assemblies, DietmaierHasFortyRealModes) {
     const Vector6d recomputed = actuator_lengths(geometry, mode.pose);
     EXPECT_LE((recomputed - length).cwiseAbs().maxCoeff(), 1e-13) << "mode " << k + 1;
     EXPECT_LE(mode.residual, 1e-13);
+    // cond_S by rotations against the SVD: both are backward stable, so each singular value
+    // is within a few eps sigma_max of the exact one and the ratio within a few eps cond_S
+    // relative (measured: 0.3 eps cond_S at most); 16 eps cond_S relative.
+    const double svd = condition_number(rate_matrix(geometry, actuator_state(geometry, mode.pose)));
+    EXPECT_NEAR(mode.cond_S, svd, 16.0 * std::numeric_limits<double>::epsilon() * svd * svd)
+        << "mode " << k + 1;
     if (k > 0) {
       EXPECT_LE(modes.modes[static_cast<std::size_t>(k - 1)].distance, mode.distance);
     }

@@ -4,6 +4,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <cmath>
+#include <limits>
+#include <random>
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
@@ -115,6 +119,46 @@ TEST(RateMatrices, ConditionNumberOfTheNeutralPose) {
   EXPECT_GT(condition, 10.0);
   EXPECT_LT(condition, 1e4);
   EXPECT_EQ(condition_number(Matrix6d::Identity() * 3.0), 1.0);
+}
+
+TEST(RateMatrices, ConditionNumberByRotationsIsTheSvds) {
+  // Both are backward stable: each singular value is within a few eps sigma_max of the exact
+  // one, so the ratios agree to a few eps times the condition number, relative; 16 eps cond
+  // (the measured difference at Dietmaier's 40 modes is 0.3 eps cond at most).
+  const double eps = std::numeric_limits<double>::epsilon();
+  const Geometry geometry = tmbs_geometry();
+  for (const Pose& pose : testing::random_poses(300, testing::test_seed())) {
+    const Matrix6d S = rate_matrix(geometry, actuator_state(geometry, pose));
+    const double svd = condition_number(S);
+    EXPECT_NEAR(condition_number_by_rotations(S), svd, 16.0 * eps * svd * svd);
+  }
+  // U diag(sigma) V^T with random orthogonal U, V and condition numbers 1 to 1e12.
+  std::mt19937_64 generator(testing::test_seed());
+  std::normal_distribution<double> normal;
+  const auto orthogonal = [&] {
+    Matrix6d A;
+    for (double& x : A.reshaped()) {
+      x = normal(generator);
+    }
+    return Matrix6d(Eigen::HouseholderQR<Matrix6d>(A).householderQ());
+  };
+  for (int k = 0; k <= 12; ++k) {
+    const double condition = std::pow(10.0, k);
+    Vector6d sigma;
+    for (int i = 0; i < 6; ++i) {
+      sigma(i) = std::pow(condition, -i / 5.0);
+    }
+    const Matrix6d A = orthogonal() * sigma.asDiagonal() * orthogonal().transpose();
+    const double svd = condition_number(A);
+    EXPECT_NEAR(condition_number_by_rotations(A), svd, 16.0 * eps * svd * svd) << "cond 1e" << k;
+    EXPECT_NEAR(svd, condition, 16.0 * eps * condition * condition) << "cond 1e" << k;
+  }
+  EXPECT_EQ(condition_number_by_rotations(Matrix6d::Identity() * 3.0), 1.0);
+  Matrix6d singular = Matrix6d::Identity();
+  singular(4, 4) = 0.0;
+  EXPECT_EQ(condition_number_by_rotations(singular), std::numeric_limits<double>::infinity());
+  singular(4, 4) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(condition_number_by_rotations(singular), std::numeric_limits<double>::infinity());
 }
 
 TEST(WrenchMatrix, IsTheVirtualWorkDualOfS) {
