@@ -74,6 +74,21 @@ IntervalRotation rotation(const Interval (&s)[3], const Interval (&c)[3]) {
            {-sy, cy * sx, cy * cx}}};
 }
 
+/// start + |l_i(c)|^2 enclosed (Eq 46), the three squares added to `start` one by one (F(c) =
+/// -L_i^2 + |l_i(c)|^2 for Krawczyk's test at c, |l_i(c)|^2 alone for the shared certificate).
+Interval add_leg_square(const Geometry& geometry, const Vector6d& center_w,
+                        const IntervalRotation& rot, int i, Interval start) {
+  for (int a = 0; a < 3; ++a) {
+    const Interval q = rot.r[a][0] * geometry.p_PoPi_P(0, i) +
+                       rot.r[a][1] * geometry.p_PoPi_P(1, i) +
+                       rot.r[a][2] * geometry.p_PoPi_P(2, i);
+    const Interval l =
+        q + Interval::point(center_w(3 + a)) - Interval::point(geometry.p_BoBi_B(a, i));  // Eq 46
+    start = start + detail::square(l);
+  }
+  return start;
+}
+
 /// The terms of the box's center, computed once for every box tried.
 struct CenterTerms {
   Interval sin_w[3];  // sin and cos of the center's angles
@@ -98,15 +113,8 @@ CenterTerms center_terms(const Geometry& geometry, const Vector6d& length, const
   Vector6d f_mid;  // F(c) within f_mid +- f_rad
   Vector6d f_rad;
   for (int i = 0; i < kN; ++i) {
-    Interval F = -detail::square(Interval::point(length(i)));
-    for (int a = 0; a < 3; ++a) {
-      const Interval q = rot.r[a][0] * geometry.p_PoPi_P(0, i) +
-                         rot.r[a][1] * geometry.p_PoPi_P(1, i) +
-                         rot.r[a][2] * geometry.p_PoPi_P(2, i);
-      const Interval l =
-          q + Interval::point(center_w(3 + a)) - Interval::point(geometry.p_BoBi_B(a, i));  // Eq 46
-      F = F + detail::square(l);
-    }
+    const Interval F =
+        add_leg_square(geometry, center_w, rot, i, -detail::square(Interval::point(length(i))));
     f_mid(i) = 0.5 * (F.lo + F.hi);
     f_rad(i) = std::max(round_up(F.hi - f_mid(i)), round_up(f_mid(i) - F.lo));
   }
@@ -279,15 +287,7 @@ bool center_squares(const Geometry& geometry, const Vector6d& center_w,
   const IntervalRotation rot = rotation(center.sin_w, center.cos_w);
   bool finite = true;
   for (int i = 0; i < kN; ++i) {
-    Interval sum = Interval::point(0.0);
-    for (int a = 0; a < 3; ++a) {
-      const Interval q = rot.r[a][0] * geometry.p_PoPi_P(0, i) +
-                         rot.r[a][1] * geometry.p_PoPi_P(1, i) +
-                         rot.r[a][2] * geometry.p_PoPi_P(2, i);
-      const Interval l =
-          q + Interval::point(center_w(3 + a)) - Interval::point(geometry.p_BoBi_B(a, i));  // Eq 46
-      sum = sum + square(l);
-    }
+    const Interval sum = add_leg_square(geometry, center_w, rot, i, Interval::point(0.0));
     squares[i] = sum;
     finite = finite && std::isfinite(sum.lo) && std::isfinite(sum.hi);
   }
