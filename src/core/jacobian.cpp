@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -58,6 +59,15 @@ double condition_number(const Matrix6d& matrix) {
   return sigma(0) / sigma(5);
 }
 
+namespace {
+// The 15 pairs of six columns in five rounds of three disjoint pairs (a round-robin order).
+constexpr std::array<std::array<int, 6>, 5> kRounds = {{{0, 5, 1, 4, 2, 3},
+                                                        {0, 4, 3, 5, 1, 2},
+                                                        {0, 3, 2, 4, 1, 5},
+                                                        {0, 2, 1, 3, 4, 5},
+                                                        {0, 1, 2, 5, 3, 4}}};
+}  // namespace
+
 double condition_number_by_rotations(const Matrix6d& matrix) {
   if (!matrix.allFinite()) {
     return std::numeric_limits<double>::infinity();
@@ -82,8 +92,13 @@ double condition_number_by_rotations(const Matrix6d& matrix) {
       norm[j] = dot(j, j);
     }
     bool rotated = false;
-    for (int p = 0; p < 5; ++p) {
-      for (int q = p + 1; q < 6; ++q) {
+    // The 15 pairs in five rounds of three disjoint pairs (a round-robin ordering): the
+    // rotations of a round touch distinct columns, so that the processor overlaps their
+    // divisions and square roots instead of waiting on a chain through column 0.
+    for (const auto& round : kRounds) {
+      for (int pair = 0; pair < 3; ++pair) {
+        const int p = round[static_cast<std::size_t>(2 * pair)];
+        const int q = round[static_cast<std::size_t>(2 * pair + 1)];
         const double gamma = dot(p, q);
         if (!(std::abs(gamma) > 1e-15 * std::sqrt(norm[p] * norm[q]))) {
           continue;
@@ -91,7 +106,11 @@ double condition_number_by_rotations(const Matrix6d& matrix) {
         rotated = true;
         // The rotation that makes columns p and q orthogonal (the smaller of its angles).
         const double zeta = (norm[q] - norm[p]) / (2.0 * gamma);
-        const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::hypot(1.0, zeta));
+        // sqrt(1 + zeta^2) without hypot's call (within an ulp of it); |zeta| above 1e150
+        // would overflow its square, and there sqrt(1 + zeta^2) is |zeta| to round-off.
+        const double magnitude = std::abs(zeta);
+        const double root = magnitude < 1e150 ? std::sqrt(1.0 + zeta * zeta) : magnitude;
+        const double t = std::copysign(1.0, zeta) / (magnitude + root);
         const double c = 1.0 / std::sqrt(1.0 + t * t);
         const double s = c * t;
         for (int i = 0; i < 6; ++i) {
