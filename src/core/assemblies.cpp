@@ -57,6 +57,7 @@ void pose_of_point(const Vector8d& z, double scale, Eigen::Matrix3d& R_BP,
 double polish_real(const Geometry& geometry, const Vector6d& length, Eigen::Matrix3d& R_BP,
                    Eigen::Vector3d& p_BoPo_B) {
   const double scale = std::max(length.maxCoeff(), 1.0);
+  double previous = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < 40; ++iteration) {
     const Matrix36d p_PoPi_B = R_BP * geometry.p_PoPi_P;
     const Matrix36d l_BiPi_B = (p_PoPi_B.colwise() + p_BoPo_B) - geometry.p_BoBi_B;
@@ -77,9 +78,19 @@ double polish_real(const Geometry& geometry, const Vector6d& length, Eigen::Matr
     }
     p_BoPo_B += delta.tail<3>();
     // Converged when the update is at round-off: 4 eps in angle, 4 eps * scale in offset.
-    if (angle <= 1e-15 && delta.tail<3>().norm() <= 1e-15 * scale) {
+    const double offset = delta.tail<3>().norm();
+    if (angle <= 1e-15 && offset <= 1e-15 * scale) {
       break;
     }
+    // Or when the updates stop contracting at round-off (1e-12 relative, a thousand times
+    // the 1e-15 above, far below any update of a converging iteration that is not yet at
+    // round-off, whose quadratic convergence shrinks it at least by 2 per step): the
+    // iterate then wanders at round-off and further updates would not improve it.
+    const double size = angle + offset / scale;
+    if (size <= 1e-12 && size > 0.5 * previous) {
+      break;
+    }
+    previous = size;
   }
   const Eigen::Quaterniond q(R_BP);  // re-orthonormalise after the updates
   R_BP = q.normalized().toRotationMatrix();
