@@ -227,6 +227,12 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
   // retries at some fractions (0.6, 0.75, 0.8, 0.88, 0.92, not 0.65, 0.7, 0.85, 0.9, 0.95,
   // nor halving): the careful retry, run alone, lands on the same conjugate-less endpoints.
   normal.retry_fraction = 0.9;
+  // The corrector meets 1e-6 (relative) on the steps before t = 1 and the full 1e-9 on the
+  // last: distinct paths are O(1e-3) apart, so 1e-6 keeps each step on its path, and the next
+  // step's first correction (the step's gauge, 3e-3) hardly sees it. Fewer corrector
+  // iterations; the same modes over the 10,000 random TMBS poses, Dietmaier's 40, and no
+  // path lost over 5,000 random sets of lengths of each geometry.
+  normal.path_tolerance = 1e-6;
   if (system.symmetric) {
     for (int k = 0; k < count; ++k) {
       if (system.mirror[static_cast<std::size_t>(k)] >= k) {

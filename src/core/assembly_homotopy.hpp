@@ -132,6 +132,9 @@ struct TrackSettings {
   // when dF/dy has a condition number up to 1e6 (1e6 * eps = 2e-10); every endpoint is
   // polished to round-off afterwards.
   double tolerance = 1e-9;
+  // When > 0, the corrector's tolerance on the steps that end before t = 1 (the last step
+  // still meets `tolerance`): only the endpoint needs the full accuracy.
+  double path_tolerance = 0.0;
   // When > 0, the step follows the predictor's error instead of doubling after successes:
   // the first Newton correction c (relative to 1 + |y|) is RK4's local error, O(h^5), so the
   // next step is h (step_target / c)^(1/5), within [h / 2, 2 h] and max_step.
@@ -191,6 +194,9 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
     if (ok) {
       ok = false;
       double previous = std::numeric_limits<double>::infinity();
+      const double tolerance = (t_next < 1.0 && settings.path_tolerance > 0.0)
+                                   ? settings.path_tolerance
+                                   : settings.tolerance;
       for (int iteration = 0; iteration < settings.max_corrections; ++iteration) {
         homotopy(candidate, t_next, H, H_y, H_t);
         Vector7c delta = -H;
@@ -207,7 +213,7 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
           first_correction = size / unit;
         }
         candidate += delta;
-        if (size <= settings.tolerance * unit) {
+        if (size <= tolerance * unit) {
           ok = true;
           break;
         }
@@ -217,7 +223,7 @@ PathOutcome track(const Homotopy& homotopy, Vector7c& y, const TrackSettings& se
         // Newton's error after this update, size^2 times the contraction constant that the
         // last two updates show (size / previous^2): below the tolerance, the step is done.
         if (settings.estimate_convergence && iteration > 0 &&
-            size * size * size <= settings.tolerance * unit * previous * previous) {
+            size * size * size <= tolerance * unit * previous * previous) {
           ok = true;
           break;
         }
