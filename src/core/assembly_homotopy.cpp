@@ -2,6 +2,7 @@
 // of a root, its point of P^7.
 
 #include <cstdint>
+#include <limits>
 
 #include <Eigen/LU>
 
@@ -232,6 +233,7 @@ bool polish(const StartSystem& system, const Vector6c& lambda, Vector7c& y) {
   Vector7c F;
   Jacobian7 J;
   Complex ee;
+  double previous = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < 6; ++iteration) {
     evaluate(system, lambda, y, F, J, ee);
     Vector7c delta = -F;
@@ -239,9 +241,14 @@ bool polish(const StartSystem& system, const Vector6c& lambda, Vector7c& y) {
       return false;
     }
     y += delta;
-    if (delta.norm() <= 1e-15 * (1.0 + y.norm())) {
+    const double size = delta.norm() / (1.0 + y.norm());
+    // At round-off, or stalled there: an update below 1e-12 that does not halve the one before
+    // (the updates at round-off wander above 1e-15, and Newton's quadratic convergence, or the
+    // halving at a double root, shrinks every update before it by 2 or more).
+    if (size <= 1e-15 || (size <= 1e-12 && size > 0.5 * previous)) {
       break;
     }
+    previous = size;
   }
   return true;
 }
