@@ -115,29 +115,18 @@ using detail::Lanes4;
   Lanes4 s;
   Lanes4 c;
   sin_cos(w, s, c);
-  const double sx = s[0];
-  const double cx = c[0];
-  const double sy = s[1];
-  const double cy = c[1];
   const double sz = s[2];
   const double cz = c[2];
   // R_BP = Rz Ry Rx (Eq 4), as rotation_BP.
-  const double r00 = cz * cy;
-  const double r01 = -sz * cx + sy * cz * sx;
-  const double r02 = sz * sx + sy * cz * cx;
-  const double r10 = cy * sz;
-  const double r11 = cz * cx + sz * sy * sx;
-  const double r12 = -cz * sx + sz * sy * cx;
-  const double r20 = -sy;
-  const double r21 = cy * sx;
-  const double r22 = cy * cx;
+  const detail::RotationEntries rotation = detail::rotation_from_sin_cos(s, c);
+  const auto& R = rotation.r;
   const Lanes& px = joints.platform[0];
   const Lanes& py = joints.platform[1];
   const Lanes& pz = joints.platform[2];
   // q_i = R Pp_i, L_i = q_i + P_b - Bb_i (Eq 46).
-  const Lanes qx = r00 * px + r01 * py + r02 * pz;
-  const Lanes qy = r10 * px + r11 * py + r12 * pz;
-  const Lanes qz = r20 * px + r21 * py + r22 * pz;
+  const Lanes qx = R[0][0] * px + R[0][1] * py + R[0][2] * pz;
+  const Lanes qy = R[1][0] * px + R[1][1] * py + R[1][2] * pz;
+  const Lanes qz = R[2][0] * px + R[2][1] * py + R[2][2] * pz;
   const Lanes lx = qx + w(3) - joints.base[0];
   const Lanes ly = qy + w(4) - joints.base[1];
   const Lanes lz = qz + w(5) - joints.base[2];
@@ -147,9 +136,9 @@ using detail::Lanes4;
   }
   // dR/dEUx Pp = R Mx Pp = R (0, -pz, py); dR/dEUy Pp = (Rz My Rz^T) q = (cz qz, sz qz,
   // -(sz qy + cz qx)); dR/dEUz Pp = Mz q = (-qy, qx, 0) (Eq 62-69).
-  const Lanes ax = r02 * py - r01 * pz;
-  const Lanes ay = r12 * py - r11 * pz;
-  const Lanes az = r22 * py - r21 * pz;
+  const Lanes ax = R[0][2] * py - R[0][1] * pz;
+  const Lanes ay = R[1][2] * py - R[1][1] * pz;
+  const Lanes az = R[2][2] * py - R[2][1] * pz;
   system.T[0] = actuator_lanes_only(2.0 * (lx * ax + ly * ay + lz * az));
   system.T[1] =
       actuator_lanes_only(2.0 * (lx * (cz * qz) + ly * (sz * qz) - lz * (sz * qy + cz * qx)));

@@ -35,15 +35,8 @@ Vector6d actuator_lengths(const Geometry& geometry, const Pose& pose) {
   detail::Lanes4 s;
   detail::Lanes4 c;
   detail::sin_cos_angles(pose.euler.x(), pose.euler.y(), pose.euler.z(), s, c);
-  const double sx = s[0];
-  const double cx = c[0];
-  const double sy = s[1];
-  const double cy = c[1];
-  const double sz = s[2];
-  const double cz = c[2];
-  const double R[3][3] = {{cz * cy, -sz * cx + sy * cz * sx, sz * sx + sy * cz * cx},
-                          {cy * sz, cz * cx + sz * sy * sx, -cz * sx + sz * sy * cx},
-                          {-sy, cy * sx, cy * cx}};
+  const detail::RotationEntries rotation = detail::rotation_from_sin_cos(s, c);
+  const auto& R = rotation.r;
   const double origin[3] = {pose.offset.x(), pose.offset.y(), geometry.hgt + pose.offset.z()};
   // Eq 6-9, L_i = R Pp_i + P_b - Bb_i and |L_i|, one actuator per SIMD lane.
   const double* platform = geometry.p_PoPi_P.data();  // column-major: joint i at 3 i

@@ -110,4 +110,23 @@ template <typename Real, typename Bits = Bits4>
   }
 }
 
+/// R_BP = Rz Ry Rx (report Eq 4) in the closed form of rotation_BP, from the sines and cosines
+/// of sin_cos_angles (lanes 0, 1, 2: EUx, EUy, EUz); the same operations in the same order for
+/// every caller, so that actuator_lengths and the fast solver give the batch's bits.
+struct RotationEntries {
+  double r[3][3];
+};
+template <typename Real>
+[[gnu::always_inline]] inline RotationEntries rotation_from_sin_cos(const Real& s, const Real& c) {
+  const double sx = s[0];
+  const double cx = c[0];
+  const double sy = s[1];
+  const double cy = c[1];
+  const double sz = s[2];
+  const double cz = c[2];
+  return {{{cz * cy, -sz * cx + sy * cz * sx, sz * sx + sy * cz * cx},
+           {cy * sz, cz * cx + sz * sy * sx, -cz * sx + sz * sy * cx},
+           {-sy, cy * sx, cy * cx}}};
+}
+
 }  // namespace tmbs::detail
