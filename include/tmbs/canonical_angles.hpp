@@ -3,6 +3,8 @@
 /// The canonical spelling of the Euler angles of a rotation (report Eq 4), as every computed
 /// pose is printed.
 
+#include <numbers>
+
 #include <Eigen/Core>
 
 #include "tmbs/pose.hpp"
@@ -15,7 +17,14 @@ namespace tmbs {
 /// spelling of the same rotation. At EUy = +-pi/2 (gimbal lock) R fixes only EUx - EUz (EUy =
 /// pi/2) or EUx + EUz (EUy = -pi/2); there the reduced EUx and EUz are kept as they are, so
 /// that poses approaching the lock do not jump. Non-finite angles are returned unchanged.
-Eigen::Vector3d canonical_euler(const Eigen::Vector3d& euler);
+/// Angles already canonical (most that a solver returns) are returned inline, without a call.
+Eigen::Vector3d canonical_euler_reduced(const Eigen::Vector3d& euler);
+inline Eigen::Vector3d canonical_euler(const Eigen::Vector3d& euler) {
+  constexpr double kPi = std::numbers::pi;
+  const bool canonical = euler.x() > -kPi && euler.x() <= kPi && euler.y() >= -kPi / 2 &&
+                         euler.y() <= kPi / 2 && euler.z() > -kPi && euler.z() <= kPi;
+  return canonical ? euler : canonical_euler_reduced(euler);  // NaN: not canonical
+}
 
 /// The pose with canonical Euler angles (canonical_euler) and the same offsets.
 Pose canonical_pose(const Pose& pose);

@@ -23,7 +23,7 @@ double reduce_angle(double angle_rad) {
 
 }  // namespace
 
-Eigen::Vector3d canonical_euler(const Eigen::Vector3d& euler) {
+Eigen::Vector3d canonical_euler_reduced(const Eigen::Vector3d& euler) {
   if (!euler.allFinite()) {
     return euler;
   }

@@ -179,14 +179,6 @@ ForwardKinematicsResult refused_result(const Geometry& geometry, const LengthChe
   return result;
 }
 
-/// Whether the angles are canonical already (canonical_euler would return them bit for bit:
-/// each within (-pi, pi], EUy within [-pi/2, pi/2]); false for NaN.
-bool canonical_already(const Vector6d& w) {
-  constexpr double kPi = std::numbers::pi;
-  return w(0) > -kPi && w(0) <= kPi && w(1) >= -kPi / 2 && w(1) <= kPi / 2 && w(2) > -kPi &&
-         w(2) <= kPi;
-}
-
 }  // namespace
 
 PoseRowSetup make_pose_row_setup(const Geometry& geometry) {
@@ -323,9 +315,7 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
   row.converged = converged;
   row.solved = converged && row.result.status == Status::kOk;
   if (row.solved) {
-    if (!canonical_already(row.result.w)) {
-      row.result.w.head<3>() = canonical_euler(row.result.w.head<3>());
-    }
+    row.result.w.head<3>() = canonical_euler(row.result.w.head<3>());
     row.result.pose = pose_from_unknowns(geometry, row.result.w);
   }
   return row;
