@@ -181,10 +181,6 @@ double joint_radius(const Geometry& geometry) {
   return radius > 0.0 && std::isfinite(radius) ? radius : 1.0;
 }
 
-bool finite_positive(const Vector6d& length) {
-  return length.allFinite() && (length.array() > 0.0).all();
-}
-
 /// Y, the floating-point inverse of T(c); false when T(c) is not invertible in floating point.
 bool approximate_inverse(const Geometry& geometry, const Vector6d& center_w, Matrix6d& Y) {
   const Matrix6d T = residual_jacobian(geometry, center_w);
@@ -298,7 +294,7 @@ bool center_squares(const Geometry& geometry, const Vector6d& center_w,
 
 bool krawczyk_contracts(const Geometry& geometry, const Vector6d& length, const Vector6d& center_w,
                         const Vector6d& half_width_w) {
-  if (!finite_positive(length) || !center_w.allFinite() || !half_width_w.allFinite() ||
+  if (!detail::finite_positive(length) || !center_w.allFinite() || !half_width_w.allFinite() ||
       !(half_width_w.array() > 0.0).all()) {
     return false;
   }
@@ -312,7 +308,7 @@ Certificate certify_solution(const Geometry& geometry, const Vector6d& length, c
   Certificate certificate;
   certificate.center_w = w;
   Matrix6d Y;
-  if (!finite_positive(length) || !w.allFinite() || !approximate_inverse(geometry, w, Y)) {
+  if (!detail::finite_positive(length) || !w.allFinite() || !approximate_inverse(geometry, w, Y)) {
     return certificate;
   }
   const double scale = joint_radius(geometry);  // [in/rad]
@@ -329,8 +325,7 @@ Certificate certify_solution(const Geometry& geometry, const Vector6d& length, c
   double radius = std::max(4.0 * scaled_norm(step), 1e-12 * (1.0 + scaled_norm(w)));
   constexpr double kMaxRadius = 1.0;  // [in]; far beyond any converged solution's error
   for (; radius <= kMaxRadius; radius *= 100.0) {
-    Vector6d half_width;
-    half_width << Eigen::Vector3d::Constant(radius / scale), Eigen::Vector3d::Constant(radius);
+    const Vector6d half_width = detail::box_half_widths(radius, scale);
     if (krawczyk_with_inverse(geometry, w, half_width, Y, center)) {
       certificate.certified = true;
       certificate.radius = radius;

@@ -14,6 +14,19 @@ namespace tmbs::detail {
 bool krawczyk_row_bounds(const Geometry& geometry, const Vector6d& center_w,
                          const Vector6d& half_width_w, Matrix6d& Y, Vector6d& bound);
 
+/// Every length finite and positive: the lengths a certificate can be asked for.
+inline bool finite_positive(const Vector6d& length) {
+  return length.allFinite() && (length.array() > 0.0).all();
+}
+
+/// The half-widths of a box of scaled radius `radius` [in]: radius / scale [rad] in the angles
+/// (scale = certificate_scale, r_P), radius in the offsets.
+inline Vector6d box_half_widths(double radius, double scale) {
+  Vector6d half_width;
+  half_width << Eigen::Vector3d::Constant(radius / scale), Eigen::Vector3d::Constant(radius);
+  return half_width;
+}
+
 /// The platform's joint radius r_P = max |p_PoPi_P| [in] by which the boxes scale the angles
 /// (1 when that is not positive and finite).
 double certificate_scale(const Geometry& geometry);

@@ -18,16 +18,8 @@ using detail::round_up;
 
 constexpr int kN = kActuatorCount;
 
-bool finite_positive(const Vector6d& length) {
-  return length.allFinite() && (length.array() > 0.0).all();
-}
-
-/// The half-widths of a box of scaled radius r [in]: r / r_P in the angles, r in the offsets.
-Vector6d half_widths(double radius, double scale) {
-  Vector6d h;
-  h << Eigen::Vector3d::Constant(radius / scale), Eigen::Vector3d::Constant(radius);
-  return h;
-}
+using detail::box_half_widths;
+using detail::finite_positive;
 
 }  // namespace
 
@@ -80,7 +72,7 @@ Certificate SharedCertificate::certify_from_box(const Vector6d& length, const Ve
   if (!contracts(length, k_lo, k_hi)) {
     return certificate;
   }
-  const Vector6d h = half_widths(radius, scale_);
+  const Vector6d h = box_half_widths(radius, scale_);
   for (int j = 0; j < kN; ++j) {
     const double lo = w(j) - h(j);
     const double hi = w(j) + h(j);
@@ -108,6 +100,14 @@ Certificate SharedCertificate::build_box(const Vector6d& length, const Vector6d&
     return certificate;
   }
   center_ = w;
+  // The box w +- h of scaled radius r, and its bounds rounded toward w for the test.
+  const auto set_box = [&](double radius_in) {
+    half_width_ = box_half_widths(radius_in, scale_);
+    for (int j = 0; j < kN; ++j) {
+      box_lo_(j) = round_up(w(j) - half_width_(j));
+      box_hi_(j) = round_down(w(j) + half_width_(j));
+    }
+  };
   abs_Y_ = Y_.cwiseAbs();
   underflow_ = 0x1p-1000 * (1.0 + abs_Y_.maxCoeff());
   for (int i = 0; i < kN; ++i) {
@@ -121,13 +121,9 @@ Certificate SharedCertificate::build_box(const Vector6d& length, const Vector6d&
   Vector6d k_hi;
   double radius = sizes_.first_radius * scale_;
   for (int k = 0; k < sizes_.tries && radius > 0.0 && std::isfinite(radius); ++k) {
-    half_width_ = half_widths(radius, scale_);
+    set_box(radius);
     if (!detail::krawczyk_spread(*geometry_, w, half_width_, Y_, spread_)) {
       break;
-    }
-    for (int j = 0; j < kN; ++j) {
-      box_lo_(j) = round_up(w(j) - half_width_(j));
-      box_hi_(j) = round_down(w(j) + half_width_(j));
     }
     if (!contracts(length, k_lo, k_hi)) {
       break;
@@ -147,12 +143,8 @@ Certificate SharedCertificate::build_box(const Vector6d& length, const Vector6d&
   if (best == 0.0) {
     return certify_solution(*geometry_, length, w);
   }
-  half_width_ = half_widths(best, scale_);
+  set_box(best);
   spread_ = best_spread;
-  for (int j = 0; j < kN; ++j) {
-    box_lo_(j) = round_up(w(j) - half_width_(j));
-    box_hi_(j) = round_down(w(j) + half_width_(j));
-  }
   has_box_ = true;
   ++boxes_built_;
   certificate.certified = true;
