@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "cli_support.hpp"
+#include "singular_screen.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define TMBS_EDGES_SANITIZED 1
@@ -134,8 +135,7 @@ TEST(EdgesCli, SimulateFromBeyondTheEulerLimitStopsAtOnceSayingWhy) {
 TEST(EdgesCli, MenuAtTheSingularityAndWithAnOverflowingPose) {
   RunResult r = run_tmbs("menu --no-pause", "4\n0,0,1.5707963267948966\n0,0,0\n6\n");
   EXPECT_EQ(r.status, 0);
-  EXPECT_NE(r.out.find("THE S MATRIX IS SINGULAR AT THIS POSE (condition number"),
-            std::string::npos);
+  tmbs::testing::expect_singular_s_screen(r.out);
   EXPECT_EQ(r.out.find("S INVERSE MATRIX"), std::string::npos);
   r = run_tmbs("menu --no-pause", "1\n0,0,0\n1e308,0,0\n6\n");
   EXPECT_EQ(r.status, 0);

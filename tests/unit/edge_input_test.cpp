@@ -14,6 +14,7 @@
 #include <string>
 #include <variant>
 
+#include "singular_screen.hpp"
 #include "tmbs/config/config.hpp"
 #include "tmbs/menu/list_directed.hpp"
 #include "tmbs/menu/menu.hpp"
@@ -64,9 +65,7 @@ TEST(EdgeMenu, OptionFourAtTheSingularityShowsTheConditionNumberAndRefusesSInver
   // EUz = 90 deg is a singularity of the TMBS's rate matrix (det S changes sign there).
   const Session s = run("4\n0,0,1.5707963267948966\n0,0,0\n6\n");
   EXPECT_EQ(s.status, 0);
-  EXPECT_NE(s.out.find("THE S MATRIX IS SINGULAR AT THIS POSE (condition number"),
-            std::string::npos);
-  EXPECT_NE(s.out.find("below the limit  0.100E-11"), std::string::npos) << s.out;
+  testing::expect_singular_s_screen(s.out);
   EXPECT_EQ(s.out.find("S INVERSE MATRIX"), std::string::npos);
   EXPECT_EQ(s.out.find("D MATRIX"), std::string::npos);
   EXPECT_EQ(s.out.find("NaN"), std::string::npos);
