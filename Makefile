@@ -2,7 +2,7 @@
 # is missing from Debian's packages first (as root) and build with the CMake presets.
 # `make bench` builds the benchmark suite in Release (build/bench) and runs it; BENCH_ARGS
 # passes further Google Benchmark options, e.g. BENCH_ARGS=--benchmark_filter=Lengths.
-.PHONY: deps build run test test-sanitize bench fuzz format tidy clean
+.PHONY: deps build run test test-sanitize bench fuzz mutate format tidy clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -35,6 +35,14 @@ fuzz: deps
 	./fuzz/run.sh $(FUZZ_SECONDS)
 
 FUZZ_SECONDS ?= 30
+
+# The mutation check (scripts/mutate/mutate.py): each mutant of scripts/mutate/mutants.txt
+# applied in turn to a copy of the sources (build/mutate), rebuilt and tested; a table of the
+# mutants killed and survived and the kill ratio. Slow (hours), not in CI. MUTANTS selects
+# some by name, e.g. make mutate MUTANTS='core.limit_* menu.*'.
+MUTANTS ?=
+mutate: deps
+	./scripts/mutate/mutate.py $(MUTANTS)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
