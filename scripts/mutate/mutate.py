@@ -18,7 +18,7 @@ rewritten; not counted as killed), `no-build` (the mutant does not compile: rewr
 `equivalent` (the list explains why no test can fail; not run unless --all). The kill ratio is
 killed / (killed + survived).
 
-Usage: scripts/mutate/mutate.py [--list FILE] [--all] [--no-baseline] [PATTERN ...]
+Usage: scripts/mutate/mutate.py [--list FILE] [--all] [--every-killer] [--no-baseline] [PATTERN ...]
   PATTERN selects mutants by name (shell wildcards: `core.*`); none selects them all.
   `make mutate MUTANTS='core.* menu.e10'` runs this with those patterns.
 The unmutated suite is run first (once per state of the sources) to make sure it passes.
@@ -155,7 +155,7 @@ def find_executable(target):
     return None
 
 
-def quick_tests(first, log):
+def quick_tests(first, log, every_killer=False):
     """The mutant's `first` tests: GoogleTest executables (names ending in _test: built and
     run directly, with the tmbs executable) and ctest regexes (run after building tmbs).
     Returns the failed tests, or None when they could not be built (then the whole suite
@@ -184,17 +184,20 @@ def quick_tests(first, log):
             names = [line.split("]", 1)[1].strip().split(" ")[0]
                      for line in result.stdout.splitlines() if line.startswith("[  FAILED  ]")]
             failed += sorted(set(n for n in names if n and not n[0].isdigit())) or [target]
-            break
+            if not every_killer:
+                break
     if not failed and regexes:
-        failed = ctest(log, include="|".join(regexes))
+        failed = ctest(log, include="|".join(regexes), every_killer=every_killer)
     return failed
 
 
-def ctest(log, include=None, exclude=None):
-    """Runs the suite (or the tests matching include), stopping at the first failure; returns
-    the failed tests (empty when all passed)."""
-    command = ["ctest", "--test-dir", BUILD, "-j", JOBS, "--stop-on-failure",
-               "--timeout", TEST_TIMEOUT, "--output-on-failure"]
+def ctest(log, include=None, exclude=None, every_killer=False):
+    """Runs the suite (or the tests matching include), stopping at the first failure unless
+    every_killer; returns the failed tests (empty when all passed)."""
+    command = ["ctest", "--test-dir", BUILD, "-j", JOBS, "--timeout", TEST_TIMEOUT,
+               "--output-on-failure"]
+    if not every_killer:
+        command.append("--stop-on-failure")
     if include:
         command += ["-R", include]
     if exclude:
@@ -255,6 +258,10 @@ def main():
     parser.add_argument("patterns", nargs="*", help="mutant names (shell wildcards)")
     parser.add_argument("--list", default=os.path.join(ROOT, "scripts", "mutate", "mutants.txt"))
     parser.add_argument("--all", action="store_true", help="run the equivalent mutants too")
+    parser.add_argument("--every-killer", action="store_true",
+                        help="run the whole suite on every mutant, without stopping at the first "
+                        "failure, and list every test that fails (to see which rules are checked "
+                        "by more than one test)")
     parser.add_argument("--no-baseline", action="store_true",
                         help="skip the check that the unmutated suite passes")
     args = parser.parse_args()
@@ -300,13 +307,15 @@ def main():
                 stream.write(f"\n=== {name}: {mutant['what']}\n")
             try:
                 mutation.apply()
-                failed = quick_tests(mutant["first"], log) if mutant.get("first") else None
+                failed = None
+                if mutant.get("first") and not args.every_killer:
+                    failed = quick_tests(mutant["first"], log)
                 if failed:
                     status = "killed"
                 elif not build(log):
                     status = "no-build"
                 else:
-                    failed = ctest(log)
+                    failed = ctest(log, every_killer=args.every_killer)
                     status = "killed" if failed else "survived"
                 killer = ", ".join(failed or [])
             finally:

@@ -95,10 +95,31 @@ TEST(HelpTexts, EveryCommandEndsWithAnExampleAndListsTheFormats) {
 TEST(HelpTexts, TheMenusExampleRuns) {
   const RunResult run = run_tmbs("menu --no-pause", "1\n0.349,0,0\n0,0,0\n6\n");
   EXPECT_EQ(run.status, 0) << run.err;
+  // Option 1 at the roll of Table 5-2: its lengths are the table's to its one decimal (0.05
+  // in), and each leg command is the length less DNEUTRAL = 160.0033 in (both F12.4: 1e-4).
+  const double table_5_2[6] = {136.6, 137.9, 157.9, 162.7, 186.1, 180.9};
+  for (int i = 0; i < 6; ++i) {
+    const std::string label = " ACTUATOR LEG COMMAND L" + std::to_string(i + 1) + " =";
+    const std::size_t at = run.out.find(label);
+    ASSERT_NE(at, std::string::npos) << label;
+    const std::string line = run.out.substr(at, run.out.find('\n', at) - at);
+    const double command = std::stod(line.substr(label.size()));
+    const double length = std::stod(line.substr(line.find("LENGTH=") + 7));
+    EXPECT_NEAR(length, table_5_2[i], 0.05) << line;
+    EXPECT_NEAR(command, length - 160.0033, 1e-4 + 1e-9) << line;
+  }
   const RunResult simulate =
       run_tmbs("simulate --end-time 1 --interval 0.1 -q 5*16735.55,14735.55 -f csv");
   EXPECT_EQ(simulate.status, 0) << simulate.err;
-  EXPECT_EQ(parse_csv(simulate.out).rows.size(), 11U) << "t = 0, 0.1, ..., 1";
+  const CsvTable table = parse_csv(simulate.out);
+  ASSERT_EQ(table.rows.size(), 11U) << "t = 0, 0.1, ..., 1";
+  for (std::size_t row = 0; row < table.rows.size(); ++row) {
+    EXPECT_NEAR(table.number(row, "T"), 0.1 * static_cast<double>(row), 1e-12);
+  }
+  // It starts at rest at neutral; with more than the hold force (15735.37 lb) on five
+  // actuators the platform rises.
+  EXPECT_EQ(table.number(0, "Z"), 0.0);
+  EXPECT_GT(table.number(1, "Z"), 0.0);
   const RunResult columns =
       run_tmbs("simulate --end-time 1 --columns T,Z,L1,L2,L3,L4,L5,L6 -f csv");
   EXPECT_EQ(columns.status, 0) << columns.err;

@@ -91,6 +91,18 @@ TEST(PosePolicy, ATrajectoryRunsWarm) {
   for (std::size_t row = 1; row < table.rows.size(); ++row) {
     EXPECT_EQ(table.text(row, "start"), "warm") << "row " << row;
   }
+  // Each row's pose is the pose its lengths came from: the lengths are printed to round-trip
+  // digits and the solve converges to 1e-12 in w, so the poses agree to 1e-9 (rad, in).
+  for (std::size_t row = 0; row < table.rows.size(); ++row) {
+    const double t = static_cast<double>(row) * 1e-3;
+    const double expected[6] = {0.3 * std::sin(t), 0.1 * t, -0.2 * std::sin(2 * t), 10 * t, -5 * t,
+                                3 * std::sin(t)};
+    const char* names[6] = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_NEAR(table.number(row, names[k]), expected[k], 1e-9)
+          << "row " << row << " " << names[k];
+    }
+  }
 }
 
 TEST(PosePolicy, BadLengthsAreRefusedWithAMessage) {

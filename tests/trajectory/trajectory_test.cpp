@@ -396,17 +396,32 @@ TEST(Trajectory, ConfigurationLimitsApplyAndOptionsWin) {
                              "\n[limits]\nmax_force = 16000.0\n";
   const std::string config_path = write_file("limits.toml", config);
   const std::string csv = sinusoid_csv(uniform_times(1.0, 0.05), 0.0);  // at rest, neutral
-  // At rest at neutral every actuator holds 15735.37 lb.
-  EXPECT_EQ(run_tmbs("trajectory --format csv --input - --config " + config_path, csv).status, 0);
+  // At rest at neutral every actuator holds 15735.37 lb: within 16000, over 15000. By the
+  // symmetry each carries a sixth of the weight m g along its axis, whose vertical part is
+  // HGT / L: Q = m g L / (6 HGT), with m = 192, g = 386.4 and HGT = 125.73 of data/tmbs.toml.
+  const auto expect_within = [](const RunResult& run) {
+    EXPECT_EQ(run.status, 0) << run.err;
+    const CsvTable table = parse_csv(run.out);
+    ASSERT_EQ(table.rows.size(), 21U);
+    for (std::size_t row = 0; row < table.rows.size(); ++row) {
+      EXPECT_EQ(table.text(row, "status"), "ok") << "row " << row;
+      for (int i = 1; i <= 6; ++i) {
+        const double length = table.number(row, fmt::format("L{}", i));
+        EXPECT_NEAR(table.number(row, fmt::format("Q{}", i)),
+                    192.0 * 386.4 * length / (6.0 * 125.73), 1e-6)
+            << "row " << row;
+      }
+    }
+  };
+  expect_within(run_tmbs("trajectory --format csv --input - --config " + config_path, csv));
   const std::string tight =
       write_file("tight.toml", read_file(std::string(TMBS_SOURCE_DIR) + "/data/tmbs.toml") +
                                    "\n[limits]\nmax_force = 15000.0\n");
   const RunResult flagged = run_tmbs("trajectory --format csv --input - --config " + tight, csv);
   EXPECT_EQ(flagged.status, 1);
   EXPECT_NE(flagged.out.find("Q1>max_force; Q2>max_force"), std::string::npos);
-  EXPECT_EQ(
-      run_tmbs("trajectory --format csv --input - --force 0,16000 --config " + tight, csv).status,
-      0);
+  expect_within(
+      run_tmbs("trajectory --format csv --input - --force 0,16000 --config " + tight, csv));
 }
 
 }  // namespace

@@ -8,9 +8,13 @@
 #include <string>
 #include <vector>
 
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "run_tmbs.hpp"
+#include "tmbs/geometry.hpp"
+#include "tmbs/kinematics.hpp"
 
 namespace {
 
@@ -59,10 +63,32 @@ TEST(ServoCli, HeaveStepWritesTheSimulateColumnsAndTheLoops) {
   EXPECT_NEAR(l1, cmd, 1e-6);
 }
 
-TEST(ServoCli, SineAndTrajectoryCommandsRun) {
+TEST(ServoCli, SineAndTrajectoryCommandsPrintTheirCommandsAndErrors) {
   const CommandRun sine =
       run_tmbs("servo --sine EUx,0.01,1 --end-time 0.5 --interval 0.05 --format csv");
   ASSERT_EQ(sine.status, 0) << sine.err;
+  {
+    // Every row: CMD_L are the lengths of the commanded roll 0.01 sin(2 pi t), recomputed
+    // here (printed to round-trip digits: round-off of ~160 in), and ERR = CMD_L - L.
+    const std::vector<std::string> lines = split(sine.out, '\n');
+    ASSERT_EQ(lines.size(), 12u);
+    const std::vector<std::string> header = split(lines[0], ',');
+    const tmbs::Geometry geometry = tmbs::tmbs_geometry();
+    for (std::size_t row = 1; row < lines.size(); ++row) {
+      const std::vector<std::string> cells = split(lines[row], ',');
+      const auto value = [&](const std::string& name) {
+        return std::stod(cells.at(static_cast<std::size_t>(column(header, name))));
+      };
+      tmbs::Pose pose = tmbs::Pose::neutral();
+      pose.euler.x() = 0.01 * std::sin(2.0 * std::numbers::pi * value("T"));
+      const tmbs::Vector6d length = tmbs::actuator_lengths(geometry, pose);
+      for (int i = 0; i < 6; ++i) {
+        const std::string n = std::to_string(i + 1);
+        EXPECT_NEAR(value("CMD_L" + n), length(i), 1e-12) << "row " << row;
+        EXPECT_NEAR(value("ERR" + n), value("CMD_L" + n) - value("L" + n), 1e-12) << "row " << row;
+      }
+    }
+  }
   const std::string path = temp_path("trajectory.csv");
   {
     std::ofstream file(path);
