@@ -7,7 +7,7 @@ occurs exactly once, and its replacement. For every mutant in turn the driver
 
   1. applies it to a copy of the sources (build/mutate/tree: the working tree itself is never
      touched, so an interrupted run leaves nothing mutated; the copy is restored on Ctrl-C too),
-  2. rebuilds the copy incrementally (build/mutate/tree/build/default, through ccache),
+  2. rebuilds the copy incrementally (build/mutate/tree/build/default, through ccache if any),
   3. runs the tests the mutant names `first`, if any (only their executables are rebuilt), and
      when they pass rebuilds everything and runs the whole suite with `ctest --stop-on-failure`
      (so that a killed mutant is quick),
@@ -129,8 +129,10 @@ def run(command, log, cwd=TREE):
 def configure(log):
     if os.path.exists(os.path.join(BUILD, "build.ninja")):
         return True
-    return run(["cmake", "--preset", "default", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache",
-                "-DCMAKE_C_COMPILER_LAUNCHER=ccache"], log) == 0
+    launcher = []
+    if shutil.which("ccache"):
+        launcher = ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache", "-DCMAKE_C_COMPILER_LAUNCHER=ccache"]
+    return run(["cmake", "--preset", "default", *launcher], log) == 0
 
 
 def build(log):
@@ -262,6 +264,9 @@ def main():
                         help="run the whole suite on every mutant, without stopping at the first "
                         "failure, and list every test that fails (to see which rules are checked "
                         "by more than one test)")
+    parser.add_argument("--first-only", action="store_true",
+                        help="run only each mutant's `first` tests (a quick look: a mutant they "
+                        "do not kill is reported `not-first`, neither killed nor survived)")
     parser.add_argument("--no-baseline", action="store_true",
                         help="skip the check that the unmutated suite passes")
     args = parser.parse_args()
@@ -308,10 +313,12 @@ def main():
             try:
                 mutation.apply()
                 failed = None
-                if mutant.get("first") and not args.every_killer:
-                    failed = quick_tests(mutant["first"], log)
+                if mutant.get("first") and (args.first_only or not args.every_killer):
+                    failed = quick_tests(mutant["first"], log, args.every_killer)
                 if failed:
                     status = "killed"
+                elif args.first_only:
+                    status = "not-first"
                 elif not build(log):
                     status = "no-build"
                 else:
@@ -335,7 +342,7 @@ def main():
     for name, path, status, killer, _ in rows:
         lines.append(f"{name:38} {path:36} {status:10} {killer}")
     counts = {s: sum(1 for row in rows if row[2] == s)
-              for s in ("killed", "survived", "equivalent", "stale", "no-build")}
+              for s in ("killed", "survived", "equivalent", "stale", "no-build", "not-first")}
     summary = ", ".join(f"{n} {s}" for s, n in counts.items() if n)
     ratio = f"{100.0 * killed / (killed + survived):.1f} %" if killed + survived else "n/a"
     lines.append(f"\nkill ratio {ratio} ({killed} of {killed + survived} run); {summary}")
