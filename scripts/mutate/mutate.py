@@ -273,7 +273,12 @@ def main():
     mutants = parse_mutants(args.list)
     patterns = [p for arg in args.patterns for p in arg.split()]
     if patterns:
-        mutants = [m for m in mutants if any(fnmatch.fnmatchcase(m["name"], p) for p in patterns)]
+        # In the order of the patterns (the first that matches), so that a run can put the
+        # mutants of interest first: `sim.sine_* '*'`.
+        mutants = sorted(
+            (m for m in mutants if any(fnmatch.fnmatchcase(m["name"], p) for p in patterns)),
+            key=lambda m: next(i for i, p in enumerate(patterns)
+                               if fnmatch.fnmatchcase(m["name"], p)))
         if not mutants:
             sys.exit(f"mutate: no mutant matches {' '.join(patterns)}")
     for signum in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):

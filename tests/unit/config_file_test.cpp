@@ -163,6 +163,9 @@ TEST(ConfigFile, InvalidFilesAreRefusedWithTheKeyAndTheProblem) {
   std::string wide_spacing = with_geometry(kCircles);
   wide_spacing.replace(wide_spacing.find("base_half_spacing = 9.0"), 23,
                        "base_half_spacing = 130.0");
+  std::string radius_spacing = with_geometry(kCircles);  // a pair's joints meet at the far side
+  radius_spacing.replace(radius_spacing.find("base_half_spacing = 9.0"), 23,
+                         "base_half_spacing = 125.0");
   std::string zero_spacing = with_geometry(kCircles);
   zero_spacing.replace(zero_spacing.find("platform_half_spacing = 9.0"), 27,
                        "platform_half_spacing = 0.0");
@@ -191,6 +194,8 @@ TEST(ConfigFile, InvalidFilesAreRefusedWithTheKeyAndTheProblem) {
       {"negative inertia", negative_inertia, "key 'mass.inertia[2]': must be positive"},
       {"short inertia", short_inertia, "key 'mass.inertia': expected an array of 3 elements"},
       {"spacing beyond radius", wide_spacing,
+       "key 'geometry.circles.base_half_spacing': must be at least 0 and less than base_radius"},
+      {"spacing equal to the radius", radius_spacing,
        "key 'geometry.circles.base_half_spacing': must be at least 0 and less than base_radius"},
       {"zero spacing", zero_spacing,
        "geometry.circles (platform joints)': joints 1 and 2 coincide"},
