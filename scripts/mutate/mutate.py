@@ -119,11 +119,34 @@ def sync_tree():
     return digest.hexdigest()
 
 
-def run(command, log, cwd=TREE):
+CHILD = None  # the command running now, in a process group of its own (ended on a signal)
+
+
+def run(command, log, cwd=TREE, timeout=None):
+    """Runs a command with its output appended to the log; returns its exit status (None when
+    it timed out: its process group is then ended)."""
+    global CHILD
     with open(log, "a", encoding="utf-8") as stream:
         stream.write(f"$ {' '.join(command)}\n")
         stream.flush()
-        return subprocess.run(command, cwd=cwd, stdout=stream, stderr=subprocess.STDOUT).returncode
+        CHILD = subprocess.Popen(command, cwd=cwd, stdout=stream, stderr=subprocess.STDOUT,
+                                 start_new_session=True)
+        try:
+            return CHILD.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            end_child()
+            return None
+        finally:
+            CHILD = None
+
+
+def end_child():
+    if CHILD is not None and CHILD.poll() is None:
+        try:
+            os.killpg(CHILD.pid, signal.SIGTERM)
+            CHILD.wait(timeout=30)
+        except (ProcessLookupError, subprocess.TimeoutExpired):
+            os.killpg(CHILD.pid, signal.SIGKILL)
 
 
 def configure(log):
@@ -171,20 +194,21 @@ def quick_tests(first, log, every_killer=False):
         path = find_executable(target)
         if path is None:
             return None
+        output = os.path.join(WORK, "test_output.txt")
+        status = run([path, "--gtest_brief=1"], output, cwd=os.path.dirname(path),
+                     timeout=float(TEST_TIMEOUT))
+        with open(output, encoding="utf-8", errors="replace") as stream:
+            text = stream.read()
+        os.remove(output)
         with open(log, "a", encoding="utf-8") as stream:
-            stream.write(f"$ {path}\n")
-            stream.flush()
-            try:
-                result = subprocess.run([path, "--gtest_brief=1"], cwd=os.path.dirname(path),
-                                        capture_output=True, text=True,
-                                        timeout=float(TEST_TIMEOUT))
-            except subprocess.TimeoutExpired:
-                failed.append(f"{target} (timed out)")
+            stream.write(text)
+        if status is None:
+            failed.append(f"{target} (timed out)")
+            if not every_killer:
                 break
-            stream.write(result.stdout + result.stderr)
-        if result.returncode != 0:
+        elif status != 0:
             names = [line.split("]", 1)[1].strip().split(" ")[0]
-                     for line in result.stdout.splitlines() if line.startswith("[  FAILED  ]")]
+                     for line in text.splitlines() if line.startswith("[  FAILED  ]")]
             failed += sorted(set(n for n in names if n and not n[0].isdigit())) or [target]
             if not every_killer:
                 break
@@ -248,6 +272,7 @@ class Mutation:
 
 
 def on_signal(signum, _frame):
+    end_child()
     if Mutation.active is not None:
         Mutation.active.restore()
     print(f"\nmutate: interrupted (signal {signum}); the copy of the sources is restored",
