@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
+#include "tmbs/geometry.hpp"
+#include "tmbs/kinematics.hpp"
 
 namespace tmbs::cli::testing {
 namespace {
@@ -387,8 +389,21 @@ TEST(Trajectory, RowsBeforeAnInputErrorAreWritten) {
       "T,EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0,0\n0.1,0,0,0,0,0,1\n0.2,0,0,0,0,0,2\n0.3,0,0,0,0,0,3\n"
       "0.3,0,0,0,0,0,4\n");
   EXPECT_EQ(result.status, 2);
-  EXPECT_EQ(parse_csv(result.out).rows.size(), 4U);
+  const CsvTable table = parse_csv(result.out);
+  ASSERT_EQ(table.rows.size(), 4U);
   EXPECT_NE(result.err.find("4 rows written before it"), std::string::npos) << result.err;
+  // The rows written are those of the input: heave k in at t = 0.1 k s, with its lengths.
+  const Geometry geometry = tmbs_geometry();
+  const double times[4] = {0.0, 0.1, 0.2, 0.3};
+  for (std::size_t row = 0; row < 4; ++row) {
+    const double k = static_cast<double>(row);
+    EXPECT_EQ(table.number(row, "T"), times[row]);
+    EXPECT_EQ(table.number(row, "Z"), k);
+    const Vector6d length = actuator_lengths(geometry, Pose::from_vector(Vector6d::Unit(5) * k));
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_NEAR(table.number(row, fmt::format("L{}", i + 1)), length(i), 1e-12 * length(i));
+    }
+  }
 }
 
 TEST(Trajectory, ConfigurationLimitsApplyAndOptionsWin) {
