@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -120,6 +122,14 @@ Result<std::vector<std::size_t>> choose_columns(
   if (io::trim_field(names) == "all") {
     return shown;
   }
+  // One index of the names and one mark per column: --columns naming n of n columns costs
+  // O(n), not O(n^2).
+  std::unordered_map<std::string_view, std::size_t> index;
+  index.reserve(columns.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    index.try_emplace(columns[c].name, c);
+  }
+  std::vector<bool> named(columns.size(), false);
   std::string_view rest = names;
   for (;;) {
     const std::size_t comma = rest.find(',');
@@ -130,14 +140,16 @@ Result<std::vector<std::size_t>> choose_columns(
     if (name == "all") {
       return Error{"--columns: all stands alone (it means every column)"};
     }
-    const std::optional<std::size_t> column = find_column(columns, name);
-    if (!column) {
+    const auto found = index.find(name);
+    if (found == index.end()) {
       return Error{unknown_column(columns, name)};
     }
-    if (std::find(shown.begin(), shown.end(), *column) != shown.end()) {
-      return Error{fmt::format("--columns: {} is named twice", columns[*column].name)};
+    const std::size_t column = found->second;
+    if (named[column]) {
+      return Error{fmt::format("--columns: {} is named twice", columns[column].name)};
     }
-    shown.push_back(*column);
+    named[column] = true;
+    shown.push_back(column);
     if (comma == std::string_view::npos) {
       return shown;
     }
@@ -145,22 +157,30 @@ Result<std::vector<std::size_t>> choose_columns(
   }
 }
 
-std::set<std::string> column_names(std::span<const io::Column> columns) {
-  std::set<std::string> names;
-  for (const io::Column& column : columns) {
-    names.insert(column.name);
+UniqueColumnNames::UniqueColumnNames(std::span<const io::Column> taken) {
+  used_.reserve(taken.size());
+  for (const io::Column& column : taken) {
+    used_.insert(column.name);
   }
-  return names;
 }
 
-std::string unique_column_name(std::string_view name, std::set<std::string>& used) {
+std::string UniqueColumnNames::operator()(std::string_view name) {
   std::string unique(name);
-  for (int copy = 1; used.count(unique) > 0; ++copy) {
+  if (used_.insert(unique).second) {
+    return unique;
+  }
+  // The copies of one name are tried from where the last search for it stopped, so that a
+  // header of n equal names costs O(n) look-ups, not O(n^2). A name skipped here is taken
+  // for good, so no later search needs it again.
+  int& copy = next_copy_.try_emplace(unique, 1).first->second;
+  for (;; ++copy) {
     unique =
         (copy == 1 ? std::string("in_") : "in" + std::to_string(copy) + "_") + std::string(name);
+    if (used_.insert(unique).second) {
+      ++copy;
+      return unique;
+    }
   }
-  used.insert(unique);
-  return unique;
 }
 
 void add_config_option(CLI::App* command, CommandContext& context) {

@@ -8,7 +8,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 
 #include "tmbs/cli/command_support.hpp"
@@ -103,11 +102,12 @@ int run_rows(std::string_view command, const CommonOptions& options,
   result_columns.push_back({"status", "", 0});
   // No header repeats a name: a passed-through column named as a result (or as an earlier
   // passed-through one) becomes in_<name>, then in2_<name>, in3_<name>, ...
-  std::set<std::string> used = column_names(result_columns);
+  UniqueColumnNames unique_name(result_columns);
   std::vector<Column> columns;
+  columns.reserve(input->passthrough_titles().size() + result_columns.size());
   for (const std::string& title : input->passthrough_titles()) {
     columns.push_back(
-        {unique_column_name(io::column_name(title), used), std::string(io::column_unit(title)), 0});
+        {unique_name(io::column_name(title)), std::string(io::column_unit(title)), 0});
   }
   const std::size_t passthrough_count = columns.size();
   columns.insert(columns.end(), result_columns.begin(), result_columns.end());

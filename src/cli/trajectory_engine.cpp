@@ -3,6 +3,9 @@
 #include "tmbs/cli/trajectory_engine.hpp"
 
 #include <array>
+#include <cmath>
+#include <limits>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -90,6 +93,12 @@ TrajectoryEngine::TrajectoryEngine(const Platform& platform, const ActuatorLimit
 }
 
 Result<void> TrajectoryEngine::check() const {
+  // 0 is the interpolating scheme; a negative half window is no window (and ignored by the
+  // scheme choice above even with all the rates exact).
+  if (smooth_ < 0) {
+    return Error{fmt::format("--smooth {}: the half window must be 2 to {} samples (or 0: none)",
+                             smooth_, kMaxHalfWindow)};
+  }
   if (differentiator_ && differentiator_->scheme_error() != SampleError::kNone) {
     return Error{fmt::format("--smooth {}: the half window must be 2 to {} samples", smooth_,
                              kMaxHalfWindow)};
@@ -156,6 +165,35 @@ void TrajectoryEngine::drain(const TrajectoryRowHandler& handler) {
   }
 }
 
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The group of the first non-finite result (L, CMD, LD, LDD, Q, P with its actuator), or "".
+std::string_view first_non_finite(const InverseDynamicsResult& result) {
+  static constexpr std::array<std::array<std::string_view, 6>, 6> kNames = {{
+      {"L1", "L2", "L3", "L4", "L5", "L6"},
+      {"CMD1", "CMD2", "CMD3", "CMD4", "CMD5", "CMD6"},
+      {"LD1", "LD2", "LD3", "LD4", "LD5", "LD6"},
+      {"LDD1", "LDD2", "LDD3", "LDD4", "LDD5", "LDD6"},
+      {"Q1", "Q2", "Q3", "Q4", "Q5", "Q6"},
+      {"P1", "P2", "P3", "P4", "P5", "P6"},
+  }};
+  const Vector6d* groups[] = {&result.actuators.length,  &result.actuators.leg_command,
+                              &result.rates.length_rate, &result.rates.length_accel,
+                              &result.force_lb,          &result.power_in_lb_s};
+  for (std::size_t g = 0; g < kNames.size(); ++g) {
+    for (int i = 0; i < 6; ++i) {
+      if (!std::isfinite((*groups[g])(i))) {
+        return kNames[g][static_cast<std::size_t>(i)];
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 void TrajectoryEngine::hand_out(long long index, const PlatformMotion& derived,
                                 std::string_view problem, const TrajectoryRowHandler& handler) {
   const Sample& sample = samples_[static_cast<std::size_t>(index) % samples_.size()];
@@ -167,14 +205,29 @@ void TrajectoryEngine::hand_out(long long index, const PlatformMotion& derived,
       *parts[g] = sample.exact[g];
     }
   }
-  const InverseDynamicsResult result =
+  InverseDynamicsResult result =
       inverse_dynamics(platform_.geometry, platform_.mass, model_, motion);
+  // A row is ok only when every number it writes is finite: exact rates near the largest
+  // doubles (WX = 1e160) overflow in the accelerations, forces or powers. Such a row fails,
+  // its numbers NaN (neither a peak of the summary nor a limit violated).
+  const std::string_view overflow =
+      problem.empty() && result.status == Status::kOk ? first_non_finite(result) : "";
+  if (!overflow.empty()) {
+    result.status = Status::kNonFinite;
+    for (Vector6d* values :
+         {&result.actuators.length, &result.actuators.leg_command, &result.rates.length_rate,
+          &result.rates.length_accel, &result.force_lb, &result.power_in_lb_s}) {
+      *values = values->unaryExpr([](double v) { return std::isfinite(v) ? v : kNaN; });
+    }
+  }
   const LimitViolations violations =
       check_limits(limits_, result.actuators.length, result.rates.length_rate,
                    result.rates.length_accel, result.force_lb);
-  const bool failed = !problem.empty() || result.status != Status::kOk;
+  const bool failed = !problem.empty() || result.status != Status::kOk || !overflow.empty();
   if (!problem.empty()) {
     status_ = problem;
+  } else if (!overflow.empty()) {
+    status_ = fmt::format("{} overflows (not a finite number): the motion is too fast", overflow);
   } else if (result.status == Status::kSingularMatrix) {
     status_ =
         fmt::format("no forces: the wrench matrix W is singular (reciprocal condition {:.3g})",

@@ -8,7 +8,6 @@
 #include <iterator>
 #include <memory>
 #include <optional>
-#include <set>
 #include <span>
 #include <string>
 #include <string_view>
@@ -22,6 +21,7 @@
 #include "tmbs/cli/trajectory_report.hpp"
 #include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/io/csv_reader.hpp"
+#include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/sampled_motion.hpp"
@@ -94,6 +94,8 @@ class TrajectoryRun {
   std::vector<PendingRow> pending_;  // a ring of the engine's window, by sample index
   std::unique_ptr<io::TableWriter> writer_;
   std::size_t passthrough_count_ = 0;
+  std::size_t header_size_ = 0;      // the fields every row has
+  std::vector<std::string> titles_;  // the header's titles, for messages
   std::vector<io::Cell> cells_;
   std::size_t first_bad_line_ = 0;
 };
@@ -114,13 +116,21 @@ Result<void> TrajectoryRun::open() {
   reader_ = std::make_unique<io::CsvReader>(file_);
   const io::CsvReadStatus status = reader_->next();
   if (status == io::CsvReadStatus::kError) {
-    return Error{fmt::format("line {}: {}", reader_->line(), reader_->error())};
+    return Error{reader_->error()};  // the reader's messages name the line
   }
   if (status == io::CsvReadStatus::kEnd) {
     return Error{"the input has no header row (T, EUx, EUy, EUz, X, Y, Z)"};
   }
   const io::CsvHeader header(reader_->fields());
+  header_size_ = header.size();
   std::vector<bool> used(header.size(), false);
+  // A column read as input appears once: a second X would be passed through unread.
+  const auto once = [&](std::string_view name) -> Result<void> {
+    if (header.count(name) > 1) {
+      return Error{fmt::format("column {} appears more than once", name)};
+    }
+    return success();
+  };
   for (std::size_t k = 0; k < kSampleColumns.size(); ++k) {
     const std::optional<std::size_t> column = header.find(kSampleColumns[k]);
     if (!column) {
@@ -128,6 +138,9 @@ Result<void> TrajectoryRun::open() {
           fmt::format("the input has no column {} (it needs T [s] and the pose EUx, "
                       "EUy, EUz [rad], X, Y, Z [in])",
                       kSampleColumns[k])};
+    }
+    if (auto single = once(kSampleColumns[k]); !single) {
+      return single;
     }
     sample_columns_[k] = *column;
     used[*column] = true;
@@ -138,6 +151,9 @@ Result<void> TrajectoryRun::open() {
     int found = 0;
     for (std::size_t k = 0; k < 3; ++k) {
       if (const std::optional<std::size_t> column = header.find(kExactColumns[g][k])) {
+        if (auto single = once(kExactColumns[g][k]); !single) {
+          return single;
+        }
         columns[k] = *column;
         ++found;
       }
@@ -157,12 +173,14 @@ Result<void> TrajectoryRun::open() {
     }
   }
   std::vector<io::Column> results = result_columns();
-  std::set<std::string> names = column_names(results);
+  UniqueColumnNames unique_name(results);
   std::vector<io::Column> columns;
+  titles_.reserve(header.size());
   for (std::size_t c = 0; c < header.size(); ++c) {
+    titles_.push_back(header.title(c));
     if (!used[c]) {
       passthrough_columns_.push_back(c);
-      columns.push_back({unique_column_name(io::column_name(header.title(c)), names),
+      columns.push_back({unique_name(io::column_name(header.title(c))),
                          std::string(io::column_unit(header.title(c))), 0});
     }
   }
@@ -192,14 +210,15 @@ Result<void> TrajectoryRun::open() {
 
 Result<void> TrajectoryRun::read_sample(std::span<const std::string_view> fields,
                                         ReadSample& sample, PendingRow& row) {
+  // Every row has the header's fields: a short or long row is misaligned data.
+  if (fields.size() != header_size_) {
+    return Error{fmt::format("line {}: {} fields, but the header has {} columns", reader_->line(),
+                             fields.size(), header_size_)};
+  }
   const auto number = [&](std::size_t column, double& value) -> Result<void> {
-    if (column >= fields.size()) {
-      return Error{fmt::format("line {}: the row has {} fields, fewer than the header",
-                               reader_->line(), fields.size())};
-    }
     const io::NumberParse parsed = io::parse_number(fields[column], value);
     if (parsed != io::NumberParse::kOk) {
-      return Error{fmt::format("line {}, column {}: {}", reader_->line(), column + 1,
+      return Error{fmt::format("line {}, column {}: {}", reader_->line(), titles_[column],
                                io::describe_number_failure(parsed, fields[column]))};
     }
     return success();
@@ -285,7 +304,7 @@ int TrajectoryRun::run() {
       break;
     }
     if (status == io::CsvReadStatus::kError) {
-      input_error = fmt::format("line {}: {}", reader_->line(), reader_->error());
+      input_error = reader_->error();
       break;
     }
     ReadSample sample;
@@ -304,9 +323,11 @@ int TrajectoryRun::run() {
   if (auto finished = engine_->finish(handler); !finished && input_error.empty()) {
     input_error = finished.message();
   }
+  // A summary is of the whole input: none after an input error, none of no rows.
+  const bool summary_written = !writer_ && input_error.empty() && engine_->rows() > 0;
   if (writer_) {
     writer_->finish();
-  } else {
+  } else if (summary_written) {
     engine_->summary().write(stdout, table_.format, table_.summary_columns);
   }
   if (auto written = io::finish_output(stdout); !written) {
@@ -314,9 +335,13 @@ int TrajectoryRun::run() {
   }
   if (!input_error.empty()) {
     return usage_error(kCommand,
-                       fmt::format("input {}: {} ({} rows written before it)",
+                       fmt::format("input {}: {} ({} rows {} before it{})",
                                    arguments_.input == "-" ? "standard input" : arguments_.input,
-                                   input_error, engine_->rows()));
+                                   input_error, engine_->rows(), writer_ ? "written" : "read",
+                                   writer_ ? "" : "; no summary written"));
+  }
+  if (!writer_ && !summary_written) {
+    tmbs::io::message("tmbs trajectory: the input has no rows: no summary written");
   }
   const long long rows = engine_->rows();
   const long long bad_rows = engine_->failed_rows() + engine_->outside_rows();

@@ -4,10 +4,11 @@
 /// text on a terminal and CSV otherwise), the --columns choice and the --config option.
 
 #include <cstddef>
-#include <set>
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -48,12 +49,21 @@ Result<std::vector<std::size_t>> choose_columns(
     std::string_view command, std::string_view names, std::span<const io::Column> columns,
     io::OutputFormat format, std::span<const std::string_view> terminal_default = {});
 
-/// The names of `columns`.
-std::set<std::string> column_names(std::span<const io::Column> columns);
+/// The names of a table's columns kept unique (so that no header repeats a name): a
+/// passed-through input column keeps its `name` unless a result column or an earlier column
+/// has it, and is then in_<name>, in2_<name>, in3_<name>, ... (the first of these still free).
+/// Each call costs an amortised constant number of hash look-ups, whatever the header.
+class UniqueColumnNames {
+ public:
+  /// `taken`: the result columns, whose names are never given to a passed-through column.
+  explicit UniqueColumnNames(std::span<const io::Column> taken);
+  /// `name`, or its first free copy; taken from then on.
+  std::string operator()(std::string_view name);
 
-/// A passed-through input column's name that none of `used` is (so that no header repeats a
-/// name): `name`, else in_<name>, in2_<name>, in3_<name>, ...; added to `used`.
-std::string unique_column_name(std::string_view name, std::set<std::string>& used);
+ private:
+  std::unordered_set<std::string> used_;
+  std::unordered_map<std::string, int> next_copy_;  // the next copy number to try, by name
+};
 
 /// Adds `--config FILE` to a subcommand (as `tmbs --config FILE <command>` does).
 void add_config_option(CLI::App* command, CommandContext& context);
