@@ -38,8 +38,7 @@ Result<void> read_command_file(const std::string& path, sim::ServoCommand& comma
       break;
     }
     if (status == io::CsvReadStatus::kError) {
-      outcome =
-          Error{fmt::format("--command {}: line {}: {}", path, reader.line(), reader.error())};
+      outcome = Error{fmt::format("--command {}: {}", path, reader.error())};  // it names the line
       break;
     }
     if (!have_header) {

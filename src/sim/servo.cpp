@@ -83,6 +83,53 @@ std::string check_positive(double value, const char* name) {
   return {};
 }
 
+/// Points checked inside each stretch of a command between two known poses: a sine's range
+/// (the commanded degree of freedom moves along a line), a trajectory's cubic between two
+/// samples (fewer: a file may have millions of rows, and a cubic dips at most once).
+constexpr int kProbesPerSineRange = 16;
+constexpr int kProbesPerSampleInterval = 4;
+
+/// A commanded pose that a run visits, and the first instant it does [s].
+struct VisitedPose {
+  Pose pose;
+  double time_s;
+};
+
+/// The commanded poses a run visits over [0, end_time_s] (samples of them where it visits a
+/// continuum): a step its one pose, a sine the range of A sin(2 pi f t) it reaches by the end
+/// time, a trajectory its samples and its interpolation between them.
+std::vector<VisitedPose> visited_poses(const ServoCommand& c, double end_time_s) {
+  std::vector<VisitedPose> visited;
+  if (c.kind == ServoCommand::Kind::kHold || c.kind == ServoCommand::Kind::kStep) {
+    visited.push_back({commanded_motion(c, 0.0).pose, 0.0});
+  } else if (c.kind == ServoCommand::Kind::kSine) {
+    // The phase reached by the end time, and the extremes of sin over [0, phase].
+    const double w = 2.0 * std::numbers::pi * c.frequency_hz;
+    const double phase = w * end_time_s;
+    const double high = phase >= 0.5 * std::numbers::pi ? 1.0 : std::sin(phase);
+    const double low = phase >= 1.5 * std::numbers::pi ? -1.0 : std::min(0.0, std::sin(phase));
+    for (int k = 0; k <= kProbesPerSineRange; ++k) {
+      const double s = low + (high - low) * k / kProbesPerSineRange;
+      CommandedMotion m = CommandedMotion::at_rest(Pose::neutral());
+      set_dof(m, std::clamp(c.dof, 0, 5), c.amplitude * s, 0.0, 0.0);
+      const double first = s >= 0.0 ? std::asin(s) : std::numbers::pi - std::asin(s);
+      visited.push_back({m.pose, first / w});
+    }
+  } else {
+    for (std::size_t i = 0; i < c.time_s.size(); ++i) {
+      visited.push_back({Pose::from_vector(c.pose[i]), c.time_s[i]});
+      if (i + 1 < c.time_s.size() && c.time_s[i] < end_time_s) {
+        const double h = c.time_s[i + 1] - c.time_s[i];
+        for (int k = 1; k <= kProbesPerSampleInterval; ++k) {
+          const double t = c.time_s[i] + h * k / (kProbesPerSampleInterval + 1);
+          visited.push_back({commanded_motion(c, t).pose, t});
+        }
+      }
+    }
+  }
+  return visited;
+}
+
 }  // namespace
 
 int dof_index(const std::string& name) {
@@ -208,34 +255,21 @@ std::string validate_servo(const Platform& config, const ServoOptions& options) 
       }
     }
   }
-  // The commanded poses the loops will see must have lengths and a regular S.
-  std::vector<Pose> probes;
-  if (c.kind == ServoCommand::Kind::kTrajectory) {
-    for (const Vector6d& pose : c.pose) {
-      probes.push_back(Pose::from_vector(pose));
-    }
-  } else {
-    CommandedMotion m = CommandedMotion::at_rest(Pose::neutral());
-    set_dof(m, std::clamp(c.dof, 0, 5), c.amplitude, 0.0, 0.0);
-    probes.push_back(m.pose);
-    set_dof(m, std::clamp(c.dof, 0, 5), -c.amplitude, 0.0, 0.0);
-    probes.push_back(m.pose);
-  }
-  for (const Pose& pose : probes) {
+  // The commanded poses the loops will see must have lengths and a regular S: those the
+  // command visits over [0, end time], and only those.
+  for (const auto& [pose, time_s] : visited_poses(c, options.end_time_s)) {
     const LengthCommand command =
         length_command(config.geometry, config.mass, options.servo, CommandedMotion::at_rest(pose));
-    const PlatformState rest = PlatformState::at_rest(pose);
-    if (command.status != Status::kOk ||
-        check_state(config.geometry, options.limits, rest) != Status::kOk) {
-      return fmt::format("the commanded pose ({}, {}, {}, {}, {}, {}) is outside the model: {}",
-                         pose.euler.x(), pose.euler.y(), pose.euler.z(), pose.offset.x(),
-                         pose.offset.y(), pose.offset.z(),
-                         command.status != Status::kOk
-                             ? describe(command.status)
-                             : describe(check_state(config.geometry, options.limits, rest)));
+    const Status state = check_state(config.geometry, options.limits, PlatformState::at_rest(pose));
+    if (command.status != Status::kOk || state != Status::kOk) {
+      return fmt::format(
+          "the commanded pose ({}, {}, {}, {}, {}, {}) at t = {} s is outside the model: {}",
+          pose.euler.x(), pose.euler.y(), pose.euler.z(), pose.offset.x(), pose.offset.y(),
+          pose.offset.z(), time_s,
+          describe(command.status != Status::kOk ? command.status : state));
     }
   }
-  return {};
+  return servo_start_error(config, options);
 }
 
 SimulationResult run_servo(const Platform& config, const ServoOptions& options,
@@ -335,6 +369,12 @@ SimulationResult run_servo(const Platform& config, const ServoOptions& options,
       return result;
     }
     ++result.step_count;
+    if (options.progress && !options.progress(stepper.current_time(), result.step_count)) {
+      result.cancelled = true;
+      result.status = Status::kNotConverged;
+      result.stop_time_s = stepper.current_time();
+      return result;
+    }
     const double t_current = stepper.current_time();
     double t_valid = stepper.previous_time();
     for (; next < instants.count() && instants.at(next) <= t_current; ++next) {

@@ -39,37 +39,92 @@ std::string validate_sweep(const SweepOptions& sweep) {
   return {};
 }
 
-SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep) {
-  SweepResult out;
-  out.bandwidth_hz = kNaN;
-  if (!validate_sweep(sweep).empty()) {
-    out.status = Status::kInvalidArgument;
-    return out;
-  }
+namespace {
+
+/// The settling time of the linearised loop at neutral (9.2 / its slowest decay rate) [s], or
+/// a message: the loop cannot be linearised, or is not stable.
+std::string settle_time(const Platform& config, const ServoOptions& base, double& settle_s) {
   const ServoController controller =
       make_servo_controller(config.geometry, config.mass, base.servo);
+  if (controller.status != Status::kOk) {
+    return fmt::format("no closed loop at neutral ({})", describe(controller.status));
+  }
   const ServoLinearization lin =
       linearize_servo(config.geometry, config.mass, controller, Pose::neutral());
-  if (controller.status != Status::kOk || lin.status != Status::kOk) {
-    out.status = controller.status != Status::kOk ? controller.status : lin.status;
-    return out;
+  if (lin.status != Status::kOk) {
+    return fmt::format("the closed loop has no equilibrium at neutral ({})", describe(lin.status));
   }
   double slowest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < lin.size; ++i) {
     slowest = std::min(slowest, -lin.poles(i).real());
   }
   if (!(slowest > 0.0)) {
-    out.status = Status::kNotConverged;  // the linearised loop is not stable: nothing settles
+    return "the closed loop is not stable at neutral (a pole of its linearisation has a real "
+           "part >= 0): nothing settles";
+  }
+  settle_s = 9.2 / slowest;
+  return {};
+}
+
+/// The frequency of point k [Hz].
+double point_frequency(const SweepOptions& sweep, int k) {
+  const double fraction =
+      sweep.points == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(sweep.points - 1);
+  return sweep.from_hz * std::pow(sweep.to_hz / sweep.from_hz, fraction);
+}
+
+/// The whole cycles skipped at frequency f_hz before the fit.
+double settle_cycles(double settle_s, double f_hz) {
+  return std::max(2.0, std::ceil(settle_s * f_hz));
+}
+
+}  // namespace
+
+std::string sweep_error(const Platform& config, const ServoOptions& base,
+                        const SweepOptions& sweep) {
+  if (std::string error = validate_sweep(sweep); !error.empty()) {
+    return error;
+  }
+  double settle_s = 0.0;
+  if (std::string error = settle_time(config, base, settle_s); !error.empty()) {
+    return error;
+  }
+  // Every point reports samples_per_cycle times a cycle over its settling and fitted cycles:
+  // the whole sweep is held to the reports of one run (kMaxReports), as simulate's runs are.
+  double reports = 0.0;
+  for (int k = 0; k < sweep.points; ++k) {
+    const double f = point_frequency(sweep, k);
+    reports += (settle_cycles(settle_s, f) + sweep.fit_cycles) * sweep.samples_per_cycle;
+  }
+  if (!(reports <= kMaxReports)) {
+    return fmt::format(
+        "the sweep needs about {:.3g} reports ({} a cycle over the {:.3g} s the loop takes to "
+        "settle and {} fitted cycles, up to {:.6g} Hz); at most {:.3g} are allowed: lower --to "
+        "or --points",
+        reports, sweep.samples_per_cycle, settle_s, sweep.fit_cycles, sweep.to_hz, kMaxReports);
+  }
+  return {};
+}
+
+SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep) {
+  SweepResult out;
+  out.bandwidth_hz = kNaN;
+  out.error = sweep_error(config, base, sweep);
+  if (!out.error.empty()) {
+    out.status = Status::kInvalidArgument;
     return out;
   }
-  out.settle_time_s = 9.2 / slowest;
+  if (std::string error = settle_time(config, base, out.settle_time_s); !error.empty()) {
+    out.status = Status::kInvalidArgument;
+    out.error = error;
+    return out;
+  }
   double previous_phase = 0.0;
   for (int k = 0; k < sweep.points; ++k) {
-    const double fraction =
-        sweep.points == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(sweep.points - 1);
-    const double f = sweep.from_hz * std::pow(sweep.to_hz / sweep.from_hz, fraction);
+    const double f = point_frequency(sweep, k);
     const double period = 1.0 / f;
-    const double settle_cycles = std::max(2.0, std::ceil(out.settle_time_s / period));
+    // At most kMaxReports / samples_per_cycle cycles (sweep_error): the casts below are exact.
+    const double skipped_cycles = settle_cycles(out.settle_time_s, f);
     ServoOptions options = base;
     options.full_report = false;
     options.command.kind = ServoCommand::Kind::kSine;
@@ -77,8 +132,8 @@ SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepO
     options.command.amplitude = sweep.amplitude;
     options.command.frequency_hz = f;
     options.communication_interval_s = period / sweep.samples_per_cycle;
-    options.end_time_s = (settle_cycles + sweep.fit_cycles) * period;
-    const long long first = static_cast<long long>(settle_cycles) * sweep.samples_per_cycle;
+    options.end_time_s = (skipped_cycles + sweep.fit_cycles) * period;
+    const long long first = static_cast<long long>(skipped_cycles) * sweep.samples_per_cycle;
     const long long count = static_cast<long long>(sweep.fit_cycles) * sweep.samples_per_cycle;
     std::array<std::complex<double>, 6> sums{};
     long long index = 0;

@@ -1,7 +1,10 @@
 // tmbs servo: the platform dynamics of simulate under six closed actuator loops (the report's
 // comprehensive model, section 5.10.1), and its closed-loop frequency response.
 
+#include <unistd.h>
+
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -77,10 +80,16 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
   if (!shown) {
     return usage_error("servo", shown.message());
   }
+  // Refused before any row: options out of range, a loop that does not settle, a sweep beyond
+  // the report budget of one run.
+  if (const std::string error = sim::sweep_error(context.platform, options, *sweep);
+      !error.empty()) {
+    return usage_error("servo", fmt::format("no sweep: {}", error));
+  }
   const sim::SweepResult result = sim::sweep(context.platform, options, *sweep);
   if (result.status == Status::kInvalidArgument || result.points.empty()) {
-    tmbs::io::message("tmbs servo: no sweep: the closed loop is not stable at neutral ({})",
-                      describe(result.status));
+    tmbs::io::message("tmbs servo: no sweep: {}",
+                      result.error.empty() ? describe(result.status) : result.error);
     return kExitSomeRowsFailed;
   }
   int status = kExitOk;
@@ -163,11 +172,41 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   sim::SimulationResult result;
   {
     io::TableWriter writer(stdout, *format, columns, std::move(*shown));
+    RunProgress progress("servo", options.end_time_s);
+    long long rows_written = 0;
     std::vector<io::Cell> cells;
     sim::Sample sample;
+    // As simulate: rows reach the output at least once a second of run time (a pipe's reader
+    // sees them as the run goes), and each row at once on a terminal, under the progress
+    // line; a failed write stops the run.
+    const bool terminal = ::isatty(::fileno(stdout)) == 1;
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point last_flush = Clock::now();
+    const auto flush_due = [&] {
+      const Clock::time_point now = Clock::now();
+      if (now - last_flush >= std::chrono::seconds(1)) {
+        last_flush = now;
+        return true;
+      }
+      return false;
+    };
+    options.progress = [&](double t_s, long long step_count) {
+      if ((step_count & 63) == 0 && flush_due()) {
+        writer.flush();
+      }
+      progress.update(t_s, step_count, rows_written);
+      return !writer.failed();
+    };
     result = sim::run_servo(context.platform, options, [&](const sim::ServoSample& s) {
       servo_cells(s, cells);
+      if (terminal) {
+        progress.clear_line();  // the row goes to the same terminal
+      }
       writer.write_row(cells);
+      ++rows_written;
+      if (terminal || flush_due()) {
+        writer.flush();
+      }
       if (plot_format) {
         sample.time_s = s.time_s;
         sample.state = s.state;

@@ -49,10 +49,23 @@ struct ServoOptions {
   ValidityLimits limits;
   long long max_steps = 50'000'000;
   bool full_report = true;  // compute the DynamicsReport of every sample
+  /// Called after every integration step with the time reached and the steps taken; a false
+  /// return stops the run (SimulationResult::cancelled), as simulate's.
+  std::function<bool(double t_s, long long step_count)> progress;
 };
 
-/// An empty string if the run is well defined, else a message naming what is wrong.
+/// An empty string if the run is well defined, else a message naming what is wrong (its
+/// options, the commanded poses it visits, servo_start_error).
 std::string validate_servo(const Platform& config, const ServoOptions& options);
+
+/// The largest |pole| of the loop linearised at neutral [1/s] (NaN without a linearisation).
+double fastest_servo_rate(const Platform& config, const ServoParameters& parameters);
+
+/// An empty string if the run can start, else why not: a hold force at neutral outside the
+/// force limits (--force, the hydraulic force limit, supply_pressure x piston_area), or more
+/// integration steps than the cap, at least end time x fastest_servo_rate / 3.3 (the
+/// explicit integrator's stability limit).
+std::string servo_start_error(const Platform& config, const ServoOptions& options);
 
 /// One report of a closed-loop run.
 struct ServoSample {
@@ -101,6 +114,7 @@ struct SweepResult {
   double bandwidth_hz = 0.0;   // first -3 dB crossing (log interpolation); NaN if none
   double settle_time_s = 0.0;  // the transient time skipped at every frequency [s]
   Status status = Status::kOk;
+  std::string error;  // kInvalidArgument: why there is no sweep (sweep_error)
 };
 
 /// An empty string if the sweep is well defined, else what is wrong.
@@ -110,5 +124,12 @@ std::string validate_sweep(const SweepOptions& sweep);
 /// given amplitude from the equilibrium, the transient skipped (9.2 / the slowest decay rate of
 /// the linearised loop: e^-9.2 = 1e-4), then gain and phase fitted over whole cycles.
 SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep);
+
+/// An empty string if `sweep` can run on `config` from `base`, else what is wrong: its options
+/// (validate_sweep), a closed loop that is not stable at neutral (nothing settles), or more
+/// reports over all its points than one run may make (kMaxReports: a point's reports grow
+/// with its frequency times the settling time).
+std::string sweep_error(const Platform& config, const ServoOptions& base,
+                        const SweepOptions& sweep);
 
 }  // namespace tmbs::sim

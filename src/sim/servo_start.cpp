@@ -1,0 +1,91 @@
+// What a closed-loop run needs before its first step: actuators that can hold the platform at
+// neutral (the initial equilibrium), and a loop whose fastest mode the explicit integrator can
+// follow within the step cap.
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "tmbs/sim/servo.hpp"
+
+namespace tmbs::sim {
+namespace {
+
+/// The stability limit of the Dormand-Prince 5(4) pair: |lambda h| below about 3.3 on the
+/// negative real axis (and a little more along the imaginary axis), whatever the tolerance.
+constexpr double kStabilityLimit = 3.3;
+
+}  // namespace
+
+double fastest_servo_rate(const Platform& config, const ServoParameters& parameters) {
+  const ServoController controller =
+      make_servo_controller(config.geometry, config.mass, parameters);
+  if (controller.status != Status::kOk) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const ServoLinearization lin =
+      linearize_servo(config.geometry, config.mass, controller, Pose::neutral());
+  if (lin.status != Status::kOk) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  double fastest = 0.0;
+  for (int i = 0; i < lin.size; ++i) {
+    fastest = std::max(fastest, std::abs(lin.poles(i)));
+  }
+  return fastest;
+}
+
+std::string servo_start_error(const Platform& config, const ServoOptions& options) {
+  const ServoParameters& p = options.servo;
+  const ServoController controller = make_servo_controller(config.geometry, config.mass, p);
+  if (controller.status != Status::kOk) {
+    return fmt::format("no closed loop at neutral: {}", describe(controller.status));
+  }
+  // The run starts from the loop's equilibrium at neutral, where the actuators carry the
+  // platform's weight: forces they cannot give leave no equilibrium to start from.
+  const bool hydraulic = p.actuator == ActuatorType::kHydraulic;
+  const double pressure_limit_lb =
+      hydraulic ? p.hydraulic.piston_area_in2 * p.hydraulic.supply_pressure_psi
+                : std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 6; ++i) {
+    const double hold_lb = controller.hold_neutral_lb(i);
+    if (hold_lb < p.force_min_lb || hold_lb > p.force_max_lb) {
+      return fmt::format(
+          "actuator {} holds the platform at neutral with {:.6g} lb, outside the force limits "
+          "[{:.6g}, {:.6g}] lb: the loop has no equilibrium to start from",
+          i + 1, hold_lb, p.force_min_lb, p.force_max_lb);
+    }
+    if (hydraulic && !(std::abs(hold_lb) < pressure_limit_lb)) {
+      return fmt::format(
+          "actuator {} holds the platform at neutral with {:.6g} lb, but supply_pressure x "
+          "piston_area gives at most {:.6g} lb: the loop has no equilibrium to start from",
+          i + 1, hold_lb, pressure_limit_lb);
+    }
+    if (hydraulic && !(std::abs(hold_lb) < p.hydraulic.force_limit_lb)) {
+      return fmt::format(
+          "actuator {} holds the platform at neutral with {:.6g} lb, beyond the force limit of "
+          "{:.6g} lb: the loop has no equilibrium to start from",
+          i + 1, hold_lb, p.hydraulic.force_limit_lb);
+    }
+  }
+  const double fastest = fastest_servo_rate(config, p);
+  if (!std::isfinite(fastest)) {
+    return "the closed loop has no equilibrium at neutral to start from (its linearisation "
+           "failed)";
+  }
+  // An explicit step cannot be longer than kStabilityLimit / the fastest rate: a lower bound
+  // on the steps, checked against the cap before the run rather than reached after hours.
+  const double steps = options.end_time_s * fastest / kStabilityLimit;
+  if (!(steps <= static_cast<double>(options.max_steps))) {
+    return fmt::format(
+        "the run needs at least {:.3g} integration steps (end time x the loop's fastest rate "
+        "at neutral, {:.3g} /s, / {}); at most {} are allowed: a shorter --end-time, or a lower "
+        "loop frequency, actuator or valve bandwidth",
+        steps, fastest, kStabilityLimit, options.max_steps);
+  }
+  return {};
+}
+
+}  // namespace tmbs::sim
