@@ -35,7 +35,14 @@ enum class PlatformFault {
   kNotNormal,            ///< a mass or inertia is below the normal doubles (denormal)
   kMassRatio,            ///< the inertias and masses (as m r^2) span more than 1e7 (validity.hpp)
   kIllConditionedAtNeutral,  ///< cond_2(S) at the neutral pose beyond kMaxPlatformCondition
+  kGravityRange,             ///< gravity outside [kMinGravity, kMaxGravity]
 };
+
+/// The gravity a platform may have [in/s^2]: 1 to 1e5 (0.0026 g to 260 g; the TMBS's is
+/// 32.2 * 12 = 386.4). Outside it the weight terms are not a motion base's: zero or negative
+/// gravity turns the hold forces around, 1e300 makes them overflow.
+inline constexpr double kMinGravity = 1.0;
+inline constexpr double kMaxGravity = 1e5;
 
 /// Which part of the platform the fault is in.
 enum class PlatformField {

@@ -7,4 +7,4 @@ add_library(tmbs_config STATIC ${TMBS_CONFIG_SOURCES})
 add_library(tmbs::config ALIAS tmbs_config)
 target_include_directories(tmbs_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_config PUBLIC tmbs::core tmbs::common
-                                  PRIVATE tomlplusplus::tomlplusplus tmbs_warnings)
+                                  PRIVATE tomlplusplus::tomlplusplus fmt::fmt tmbs_warnings)

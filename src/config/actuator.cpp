@@ -1,5 +1,6 @@
 #include "tmbs/config/actuator.hpp"
 
+#include <array>
 #include <cmath>
 #include <exception>
 #include <optional>
@@ -21,40 +22,33 @@ Result<HydraulicParameters> load_actuator_table(const std::string& path) {
       return Error{path + ": --actuator hydraulic needs an [actuator] table"};
     }
     HydraulicParameters h;
-    struct Key {
-      const char* name;
-      double* value;
-    };
-    const Key keys[] = {{"piston_area", &h.piston_area_in2},
-                        {"supply_pressure", &h.supply_pressure_psi},
-                        {"bulk_modulus", &h.bulk_modulus_psi},
-                        {"total_volume", &h.total_volume_in3},
-                        {"leakage", &h.leakage_in3_per_s_psi},
-                        {"valve_gain", &h.valve_gain},
-                        {"valve_bandwidth_hz", &h.valve_bandwidth_hz},
-                        {"force_gain", &h.force_gain_per_lb},
-                        {"force_limit", &h.force_limit_lb}};
+    // In the order of kActuatorKeys.
+    const std::array<double*, kActuatorKeys.size()> values = {
+        &h.piston_area_in2,    &h.supply_pressure_psi,   &h.bulk_modulus_psi,
+        &h.total_volume_in3,   &h.leakage_in3_per_s_psi, &h.valve_gain,
+        &h.valve_bandwidth_hz, &h.force_gain_per_lb,     &h.force_limit_lb};
     for (const auto& [key, node] : *table) {
       bool known = false;
-      for (const Key& k : keys) {
-        known = known || key.str() == k.name;
+      for (const std::string_view name : kActuatorKeys) {
+        known = known || key.str() == name;
       }
       if (!known) {
         return Error{path + ":" + std::to_string(node.source().begin.line) + ": actuator." +
                      std::string(key.str()) + ": unknown key"};
       }
     }
-    for (const Key& k : keys) {
-      const toml::node* node = table->get(k.name);
+    for (std::size_t k = 0; k < kActuatorKeys.size(); ++k) {
+      const std::string name(kActuatorKeys[k]);
+      const toml::node* node = table->get(name);
       if (node == nullptr) {
-        return Error{path + ": actuator." + k.name + ": missing key"};
+        return Error{path + ": actuator." + name + ": missing key"};
       }
       const std::optional<double> value = node->value<double>();
       if (!value || !std::isfinite(*value)) {
-        return Error{path + ":" + std::to_string(node->source().begin.line) + ": actuator." +
-                     k.name + ": expected a finite number"};
+        return Error{path + ":" + std::to_string(node->source().begin.line) + ": actuator." + name +
+                     ": expected a finite number"};
       }
-      *k.value = *value;
+      *values[k] = *value;
     }
     return h;
   } catch (const toml::parse_error& error) {

@@ -8,10 +8,13 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "tmbs/config/actuator.hpp"
 #include "tmbs/config/toml_depth.hpp"
 #include "tmbs/validity.hpp"
 
@@ -71,6 +74,10 @@ class TreeReader {
   /// Refuses keys of `table` not in `allowed`.
   void check_keys(const toml::table& table, const std::string& path,
                   std::initializer_list<std::string_view> allowed) const {
+    check_keys(table, path, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  }
+  void check_keys(const toml::table& table, const std::string& path,
+                  std::span<const std::string_view> allowed) const {
     for (const auto& [key, node] : table) {
       bool known = false;
       for (const std::string_view name : allowed) {
@@ -219,8 +226,14 @@ void read_limits(const toml::table& table, const TreeReader& reader, Platform& c
 }
 
 Platform read_config(const toml::table& root, const TreeReader& reader, JointKeys& keys) {
-  // [actuator] is read by `tmbs servo --actuator hydraulic`, which checks its keys.
   reader.check_keys(root, "", {"geometry", "mass", "limits", "actuator"});
+  // [actuator] serves servo --actuator hydraulic only, but every command checks the file whole.
+  if (const toml::table* actuator = reader.optional_table(root, "", "actuator")) {
+    reader.check_keys(*actuator, "actuator", kActuatorKeys);
+    for (const auto& [key, node] : *actuator) {
+      reader.number_of(node, "actuator." + std::string(key.str()));
+    }
+  }
   Platform config{Geometry{}, MassProperties{}, ActuatorLimits{}};  // every field is read below
   const toml::table& geometry = reader.table(root, "", "geometry", nullptr);
   reader.check_keys(geometry, "geometry", {"hgt", "dneutral", "circles", "joints", "stroke"});
@@ -357,9 +370,16 @@ Result<void> validate(const Platform& platform, const JointKeys& keys) {
       return Error{key + "an actuator has zero length at the neutral pose"};
     case PlatformFault::kNotNormal:
       return Error{key + "must be a normal double (at least 2.2e-308)"};
-    case PlatformFault::kMassRatio:
-      return Error{"keys 'mass.inertia', 'mass.mass_menu', 'mass.mass_dynamics': " +
-                   std::string(describe(RangeDefect::kMassRatio))};
+    case PlatformFault::kMassRatio:  // m r^2: the platform's size is as much the cause
+      return Error{fmt::format(
+          "keys 'mass.inertia', 'mass.mass_menu', 'mass.mass_dynamics' with '{}' (r = {:.6g} "
+          "in): {}",
+          keys.platform, std::sqrt(platform.geometry.p_PoPi_P.colwise().squaredNorm().mean()),
+          describe(RangeDefect::kMassRatio))};
+    case PlatformFault::kGravityRange:
+      return Error{key + fmt::format("must lie between {} and {:g} in/s^2 (got {:g}; the TMBS's "
+                                     "is 32.2 * 12 = 386.4)",
+                                     kMinGravity, kMaxGravity, platform.mass.gravity)};
     case PlatformFault::kIllConditionedAtNeutral:
       return Error{key + std::string(describe(RangeDefect::kNeutralCondition))};
     case PlatformFault::kSingularAtNeutral:

@@ -75,6 +75,9 @@ PlatformCheck check_platform(const Platform& platform) {
   if (!std::isfinite(mass.gravity)) {
     return {PlatformFault::kNonFinite, PlatformField::kGravity};
   }
+  if (!(mass.gravity >= kMinGravity && mass.gravity <= kMaxGravity)) {
+    return {PlatformFault::kGravityRange, PlatformField::kGravity};
+  }
   if (geometry.stroke) {
     if (auto check = check_positive(geometry.stroke->min_length, PlatformField::kStrokeMin);
         !check.ok()) {
