@@ -121,7 +121,8 @@ def trajectory(T: Union[npt.NDArray[np.float64], Sequence[float]], poses: ArrayL
 def workspace(*, pose: Optional[ArrayLike6] = None, stroke: Optional[Limits] = None,
               max_speed: Optional[float] = None, force: Optional[Limits] = None,
               slices: bool = False, levels: Optional[Union[Sequence[float], str]] = None,
-              rays: int = 256, grid: int = 41, cells: int = 32,
+              rays: Optional[int] = None, grid: Optional[int] = None,
+              cells: Optional[int] = None,
               platform: Optional[Platform] = None) -> dict[str, Any]:
     """`tmbs workspace`'s data sheet keyed by its CSV column names (dof, min, max [rad or in],
     speed [rad/s or in/s], force_min, force_max [in lb or lb], ...); with slices=True also

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <fmt/format.h>
@@ -145,8 +146,8 @@ py::dict trajectory(const py::object& times, const py::object& poses, const py::
 
 py::dict workspace(const py::object& pose, const py::object& stroke,
                    std::optional<double> max_speed, const py::object& force, bool slices,
-                   const py::object& levels, int rays, int grid, int cells,
-                   const py::object& platform_object) {
+                   const py::object& levels, std::optional<int> rays, std::optional<int> grid,
+                   std::optional<int> cells, const py::object& platform_object) {
   cli::WorkspaceOptions options;
   if (!pose.is_none()) {
     options.pose = option_text(pose, "workspace", "pose", 6);
@@ -162,9 +163,14 @@ py::dict workspace(const py::object& pose, const py::object& stroke,
   if (!levels.is_none()) {
     options.levels = option_text(levels, "workspace", "levels", 0);
   }
-  options.rays = rays;
-  options.grid = grid;
-  options.cells = cells;
+  for (const auto& [value, name, field] :
+       {std::tuple{rays, "--rays", &options.rays}, std::tuple{grid, "--grid", &options.grid},
+        std::tuple{cells, "--cells", &options.cells}}) {
+    if (value) {
+      *field = *value;
+      options.slice_settings_given.emplace_back(name);
+    }
+  }
   const Platform& platform = platform_or_default(platform_object);
   Result<cli::WorkspaceReport> report = Error{""};
   TableCollector sheet(cli::sheet_columns());
@@ -233,8 +239,9 @@ void bind_motion(py::module_& module) {
   module.def("workspace", &workspace, py::kw_only(), py::arg("pose") = py::none(),
              py::arg("stroke") = py::none(), py::arg("max_speed") = py::none(),
              py::arg("force") = py::none(), py::arg("slices") = false,
-             py::arg("levels") = py::none(), py::arg("rays") = 256, py::arg("grid") = 41,
-             py::arg("cells") = 32, py::arg("platform") = py::none(), kWorkspaceDoc);
+             py::arg("levels") = py::none(), py::arg("rays") = py::none(),
+             py::arg("grid") = py::none(), py::arg("cells") = py::none(),
+             py::arg("platform") = py::none(), kWorkspaceDoc);
 }
 
 }  // namespace tmbs::python

@@ -11,6 +11,7 @@
 #include "tmbs/cli/version.hpp"
 #include "tmbs/config/config.hpp"
 #include "tmbs/io/messages.hpp"
+#include "tmbs/io/table_writer.hpp"
 
 int main(int argc, char** argv) {
   using tmbs::cli::CommandContext;
@@ -68,5 +69,14 @@ int main(int argc, char** argv) {
   if (!context.run) {
     return tmbs::cli::run_default_menu(context);
   }
-  return context.run(context);
+  const int status = context.run(context);
+  // One rule for every command: a row marked ok has finite numbers (TableWriter marks the
+  // others failed); the exit status says so too.
+  if (const long long rows = tmbs::io::non_finite_rows();
+      rows > 0 && status == tmbs::cli::kExitOk) {
+    tmbs::io::message("tmbs: {} {} a number that is not finite: marked failed in the status column",
+                      rows, rows == 1 ? "row had" : "rows had");
+    return tmbs::cli::kExitSomeRowsFailed;
+  }
+  return status;
 }

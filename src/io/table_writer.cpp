@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -103,6 +104,7 @@ TableWriter::TableWriter(std::FILE* out, OutputFormat format, std::vector<Column
       shown_.push_back(column);
     }
   }
+  status_column_ = status_column(columns_);
   text_widths_.reserve(shown_.size());
   for (const std::size_t column : shown_) {
     text_widths_.push_back(std::max(kMinTextWidth, text_width(column_title(columns_[column]))));
@@ -212,9 +214,56 @@ void TableWriter::write_cell_data(const Cell& cell) {
   }
 }
 
+namespace {
+
+std::atomic<long long>& non_finite_row_count() {
+  static std::atomic<long long> count{0};
+  return count;
+}
+
+}  // namespace
+
+long long non_finite_rows() { return non_finite_row_count().load(); }
+
+std::size_t status_column(const std::vector<Column>& columns) {
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (columns[c].name == "status") {
+      return c;
+    }
+  }
+  return columns.size();
+}
+
+std::string non_finite_status(const std::vector<Column>& columns, const Cell* cells,
+                              std::size_t status) {
+  if (status >= columns.size()) {
+    return {};
+  }
+  const auto* word = std::get_if<std::string_view>(&cells[status]);
+  if (word == nullptr || *word != "ok") {
+    return {};
+  }
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (const auto* value = std::get_if<double>(&cells[c]); value && !std::isfinite(*value)) {
+      return columns[c].name + " is not a finite number";
+    }
+  }
+  return {};
+}
+
 void TableWriter::write_row(const std::vector<Cell>& cells) { write_row(cells.data()); }
 
 void TableWriter::write_row(const Cell* cells) {
+  if (status_column_ < columns_.size()) {
+    if (std::string problem = non_finite_status(columns_, cells, status_column_);
+        !problem.empty()) {
+      guarded_.assign(cells, cells + columns_.size());
+      guarded_status_ = std::move(problem);
+      guarded_[status_column_] = std::string_view(guarded_status_);
+      ++non_finite_row_count();
+      cells = guarded_.data();
+    }
+  }
   if (format_ == OutputFormat::kText) {
     any_row_ = true;
     if (!text_settled_) {

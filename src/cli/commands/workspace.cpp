@@ -129,6 +129,13 @@ Result<WorkspaceReport> compute_workspace(const Platform& platform,
   if (!options.plot.empty() && !options.slices) {
     return Error{"--plot draws the slices: give --slices too"};
   }
+  if (!options.levels.empty() && !options.slices) {
+    return Error{"--levels gives the heights of the slices: give --slices too"};
+  }
+  if (!options.slice_settings_given.empty() && !options.slices) {
+    return Error{fmt::format("{} shapes the slices and the volume: give --slices too",
+                             fmt::join(options.slice_settings_given, ", "))};
+  }
   if (!options.plot.empty()) {
     report.plot_format = picture_format_of(options.plot);
     if (report.plot_format != PictureFormat::kPng && report.plot_format != PictureFormat::kSvg) {
@@ -162,6 +169,22 @@ Result<WorkspaceReport> compute_workspace(const Platform& platform,
   if (sheet.limits.force) {
     sheet.wrench =
         pure_wrenches(geometry, sheet.pose, *sheet.limits.force, mass.mass_dynamics, mass.gravity);
+  }
+  // Finite options can still overflow here (--force -1e308,1e308, --max-speed at a pose
+  // 1e200 in away): a sheet is written only of finite numbers.
+  if (sheet.speed && (sheet.speed->status != Status::kOk || !sheet.speed->speed.allFinite())) {
+    report.failure =
+        fmt::format("the speeds are not finite numbers at this pose for --max-speed {:g} in/s",
+                    *sheet.limits.max_speed);
+    return report;
+  }
+  if (sheet.wrench && sheet.wrench->status != Status::kSingularMatrix &&
+      (!sheet.wrench->max.allFinite() || !sheet.wrench->min.allFinite() ||
+       !std::isfinite(sheet.wrench->payload_lb))) {
+    report.failure = fmt::format(
+        "the forces and the payload are not finite numbers for --force {:g},{:g} lb at this pose",
+        sheet.limits.force->min_force, sheet.limits.force->max_force);
+    return report;
   }
   // The slices: X-Y at several heights, X-Z and Y-Z through the pose, and the volume.
   std::vector<TracedSlice>& slices = report.slices;
@@ -268,7 +291,22 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
       return kExitSomeRowsFailed;
     }
   }
-  return wrench_failed ? kExitSomeRowsFailed : kExitOk;
+  // A slice whose centre is outside the workspace (or a failed volume) is a failed row.
+  std::size_t failed_slices = 0;
+  for (const TracedSlice& traced : slices) {
+    failed_slices += traced.slice.status == Status::kOk ? 0 : 1;
+  }
+  if (failed_slices > 0) {
+    tmbs::io::message(
+        "tmbs workspace: {} of {} slices failed: their centre is outside the "
+        "workspace (see --levels and --pose)",
+        failed_slices, slices.size());
+  }
+  const bool volume_failed = options.slices && volume.status != Status::kOk;
+  if (volume_failed) {
+    tmbs::io::message("tmbs workspace: the volume failed: {}", describe(volume.status));
+  }
+  return wrench_failed || failed_slices > 0 || volume_failed ? kExitSomeRowsFailed : kExitOk;
 }
 
 constexpr const char* kWorkspaceExample = R"(
@@ -300,17 +338,24 @@ void add_workspace_command(CLI::App& app, CommandContext& context) {
   command->add_option("--levels", options->levels,
                       "Z1,Z2,... heights of the X-Y slices [in] (default 5 across the heave "
                       "excursion)");
-  command->add_option("--rays", options->rays, "Rays per slice (default 256)");
-  command->add_option("--grid", options->grid, "Grid nodes per side of a slice (default 41)");
-  command->add_option("--cells", options->cells,
-                      "Cells per face of the cube whose centres the volume's rays pass through "
-                      "(default 32: 6 x 32^2 rays)");
+  CLI::Option* rays = command->add_option("--rays", options->rays, "Rays per slice (default 256)");
+  CLI::Option* grid =
+      command->add_option("--grid", options->grid, "Grid nodes per side of a slice (default 41)");
+  CLI::Option* cells =
+      command->add_option("--cells", options->cells,
+                          "Cells per face of the cube whose centres the volume's rays pass "
+                          "through (default 32: 6 x 32^2 rays)");
   command->add_option("--plot", options->plot, "Contour plots of the slices, FILE.png or FILE.svg");
   add_format_option(command, options->format);
   add_columns_option(command, options->columns);
   add_config_option(command, context);
   command->footer(kWorkspaceExample);
-  command->callback([&context, options] {
+  command->callback([&context, options, rays, grid, cells] {
+    for (const CLI::Option* given : {rays, grid, cells}) {
+      if (given->count() > 0) {
+        options->slice_settings_given.push_back(given->get_name());
+      }
+    }
     context.run = [options](const CommandContext& ctx) { return run_workspace(ctx, *options); };
   });
 }

@@ -27,6 +27,9 @@ struct WorkspaceOptions {
   int rays = 256;
   int grid = 41;
   int cells = 32;
+  /// The options that shape the slices and were given (--levels, --rays, --grid, --cells):
+  /// refused without --slices, where nothing would use them.
+  std::vector<std::string> slice_settings_given;
   std::string plot;
   std::string format = "auto";
   std::string columns;  // --columns (choose_columns)

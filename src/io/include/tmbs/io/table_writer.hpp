@@ -60,7 +60,9 @@ class TableWriter {
   /// The columns, as given (shown or not).
   const std::vector<Column>& columns() const { return columns_; }
 
-  /// Writes one row; `cells` has one value per column (shown or not).
+  /// Writes one row; `cells` has one value per column (shown or not). A row whose status
+  /// column says ok but which holds a NaN or an infinity is written failed instead
+  /// (non_finite_status), and counted (non_finite_rows).
   void write_row(const std::vector<Cell>& cells);
   /// Writes one row from a pointer to columns().size() cells (no allocation).
   void write_row(const Cell* cells);
@@ -88,6 +90,9 @@ class TableWriter {
 
   std::FILE* out_;
   OutputFormat format_;
+  std::size_t status_column_ = 0;  // the column named status (columns_.size(): none)
+  std::vector<Cell> guarded_;      // a row marked failed for a non-finite number
+  std::string guarded_status_;     // its status
   std::vector<Column> columns_;
   std::vector<std::size_t> shown_;        // positions in columns_, in the order written
   std::vector<std::size_t> text_widths_;  // per shown column
@@ -102,6 +107,20 @@ class TableWriter {
   bool failed_ = false;
   int error_number_ = 0;
 };
+
+/// The rows any TableWriter of this process marked failed because a number in a row marked
+/// ok was not finite (see TableWriter::write_row).
+long long non_finite_rows();
+
+/// The position of the column named "status" (columns.size() if none).
+std::size_t status_column(const std::vector<Column>& columns);
+
+/// The status of a row marked ok (its cell at `status`, from status_column) whose cells are
+/// not all finite numbers: "<column> is not a finite number", naming the first such column;
+/// empty if the row is finite or not ok. One rule for every table: a row is ok only when its
+/// numbers are.
+std::string non_finite_status(const std::vector<Column>& columns, const Cell* cells,
+                              std::size_t status);
 
 /// Writes all of `text` to `out` (after what stdio holds for it) with as few write calls as
 /// the system allows; false, with errno set, on a failed write.
