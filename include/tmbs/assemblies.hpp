@@ -103,6 +103,9 @@ struct AssemblyModes {
   int complex_roots = 0;  // endpoints that are not real
   int path_failures = 0;  // path trackings that failed, including those a retry repaired
   int paths_lost = 0;     // paths that no retry could track (status kIncomplete when > 0)
+  int modes_missed = 0;   // 1 when the pose solver converged to a mode no path reached
+                          // (status kIncomplete too): at most paths_lost + modes_missed
+                          // modes are missing
   // Endpoints that are the mirror of a tracked path's across the base plane (planar
   // geometries, whose roots pair up: see the method above), not tracked again by a retry.
   int mirrored = 0;

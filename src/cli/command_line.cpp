@@ -65,6 +65,13 @@ std::string describe_extra(const CLI::App& command, const std::string& argument)
     return fmt::format("unexpected argument \"{}\"", argument);
   }
   const std::string option = argument.substr(0, argument.find('='));
+  if (command.get_option_no_throw(option) != nullptr) {
+    // A known option left over: it came after "--", where nothing is an option.
+    return fmt::format(
+        "\"{}\" comes after \"--\", where no argument is an option (and the command takes "
+        "no other arguments): remove the \"--\"",
+        option);
+  }
   std::vector<std::string> names;
   for (const CLI::Option* known : command.get_options([](const CLI::Option*) { return true; })) {
     for (const std::string& name : known->get_lnames()) {
@@ -238,6 +245,12 @@ int report_parse_error(const CLI::App& app, const CLI::ParseError& error) {
     if (const std::vector<std::string> extras = app.remaining(true); !extras.empty()) {
       what = describe_extra(command == nullptr ? app : *command, extras.front());
     }
+  }
+  // CLI11's "--pose: At Most 1 required but received 2": an option given more than once.
+  constexpr std::string_view kAtMostOnce = ": At Most 1 required but received ";
+  if (const std::size_t at = what.find(kAtMostOnce); at != std::string::npos) {
+    what = fmt::format("{} may be given once (it was given {} times)", what.substr(0, at),
+                       what.substr(at + kAtMostOnce.size()));
   }
   tmbs::io::message("tmbs{}: {}", name, what);
   tmbs::io::message("Run \"tmbs help{}\" for the options.", name);

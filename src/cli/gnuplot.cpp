@@ -72,7 +72,22 @@ std::string read_head(const std::string& path) {
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) {
     text.pop_back();
   }
-  return text;
+  // One line for a message: each line break (and the blanks around it) becomes "; ".
+  std::string line;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n' || text[i] == '\r') {
+      while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) {
+        line.pop_back();
+      }
+      while (i + 1 < text.size() && std::isspace(static_cast<unsigned char>(text[i + 1]))) {
+        ++i;
+      }
+      line += "; ";
+    } else {
+      line += text[i];
+    }
+  }
+  return line;
 }
 
 }  // namespace

@@ -66,9 +66,15 @@ std::string assemblies_failure(const LengthCheck& check, const AssemblyModes& mo
     case AssemblyStatus::kComplete:
       return modes.count == 0 ? "no real assembly mode has these lengths" : std::string();
     case AssemblyStatus::kIncomplete:
+      if (modes.paths_lost == 0) {
+        return "the pose solver's solution is a mode that no homotopy path reached: modes may "
+               "be missing";
+      }
       return fmt::format(
-          "{} of {} homotopy paths could not be tracked, even when retried: modes may be missing",
-          modes.paths_lost, modes.paths);
+          "{} of {} homotopy paths could not be tracked, even when retried{}: modes may be "
+          "missing",
+          modes.paths_lost, modes.paths,
+          modes.modes_missed > 0 ? ", and the pose solver's solution is a mode none reached" : "");
     case AssemblyStatus::kInvalidLengths:
     case AssemblyStatus::kNoStartSystem:
       break;

@@ -355,7 +355,7 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
       }
     }
     if (!matched) {
-      ++result.paths_lost;
+      result.modes_missed = 1;
     }
   }
   // Each mode's certificate: Krawczyk's test in a box around it.
@@ -365,7 +365,7 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
     mode.certified = certificate.certified;
     mode.certified_radius = certificate.radius;
   }
-  if (result.paths_lost > 0) {
+  if (result.paths_lost > 0 || result.modes_missed > 0) {
     result.status = AssemblyStatus::kIncomplete;
   }
   return result;

@@ -206,6 +206,15 @@ bool CsvReader::split(std::string_view record) {
       continue;
     }
     const std::size_t comma = record.find(',', i);
+    // A carriage return inside a line (outside quotes): the lines end in CR alone, as old Mac
+    // files do, and the whole file reads as one line.
+    if (record.substr(i, comma == std::string_view::npos ? record.npos : comma - i).find('\r') !=
+        std::string_view::npos) {
+      fail("line " + std::to_string(record_line_) +
+           ": a carriage return inside the line: the file's lines end in CR alone (convert "
+           "them to LF or CR LF line endings)");
+      return false;
+    }
     if (comma == std::string_view::npos) {
       fields_.push_back(record.substr(i));
       return true;

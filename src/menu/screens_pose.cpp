@@ -129,6 +129,11 @@ void pose_among_modes(std::ostream& out, const PoseAmongModes& found) {
       const bool incomplete = found.status == AssemblyStatus::kIncomplete;
       if (found.modes == 0 && !incomplete) {
         modes = "no real assembly mode has these lengths";
+      } else if (incomplete && found.other_modes == 0) {
+        // "at least 0" says nothing: none found, and the search was incomplete.
+        modes =
+            "no other real assembly mode found (the search was incomplete: some may be "
+            "missing)";
       } else {
         modes = fmt::format("{}{} other real assembly mode{}", incomplete ? "at least " : "",
                             found.other_modes, found.other_modes == 1 ? "" : "s");

@@ -2,10 +2,15 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <memory>
 
+#include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
+#include "tmbs/io/messages.hpp"
 #include "tmbs/menu/menu.hpp"
 
 namespace tmbs::cli {
@@ -18,7 +23,18 @@ int run_menu_with(const CommandContext& context, bool pauses, bool compact) {
       .interactive = ::isatty(STDIN_FILENO) == 1,
       .compact = compact,
   };
-  return menu::run_menu(std::cin, std::cout, std::cerr, options);
+  const int status = menu::run_menu(std::cin, std::cout, std::cerr, options);
+  // std::cin reads through stdio: a read error (standard input a directory, EIO) ends the
+  // answers as the end of input does, so it is told apart here, with its reason (read
+  // again: the error repeats, and nothing is left to read anyway).
+  if (std::ferror(stdin) != 0) {
+    char byte = 0;
+    const int error = ::read(STDIN_FILENO, &byte, 1) < 0 ? errno : EIO;
+    std::cout.flush();
+    tmbs::io::message("tmbs menu: read error: {}", std::strerror(error));
+    return kExitUsage;
+  }
+  return status;
 }
 
 }  // namespace
