@@ -20,8 +20,7 @@
 namespace tmbs::cli {
 namespace {
 
-std::string gnuplot_script(const PlotData& data, const std::string& output_path, PlotFormat format,
-                           const std::string& title) {
+std::string gnuplot_script(const PlotData& data, PlotFormat format, const std::string& title) {
   // Each panel: its tick format, and the deviations from an offset when its range is within
   // the round-off of its values (see y_axis_scale).
   struct Panel {
@@ -42,7 +41,7 @@ std::string gnuplot_script(const PlotData& data, const std::string& output_path,
   std::string script;
   auto out = std::back_inserter(script);
   fmt::format_to(out, "{}\n", plot_terminal(format));
-  fmt::format_to(out, "set output {}\n", gnuplot_single_quoted(output_path));
+  script += "set output tmbs_output\n";
   fmt::format_to(out, "data = {}\n", gnuplot_single_quoted(data.path()));
   script +=
       "set grid\n"
@@ -129,6 +128,7 @@ PlotDataFile::~PlotDataFile() {
   }
   if (!path_.empty()) {
     std::remove(path_.c_str());
+    forget_temporary(path_);
   }
 }
 
@@ -141,6 +141,7 @@ std::string PlotDataFile::open(std::string_view stem) {
     return open_error_;
   }
   path_ = std::move(path);
+  remember_temporary(path_);
   file_ = ::fdopen(fd, "w");
   if (file_ == nullptr) {
     ::close(fd);
@@ -269,8 +270,7 @@ std::string render_plot(const PlotData& data, const std::string& output_path, Pl
     return fmt::format("a time history needs at least two reports to draw (the run gave {})",
                        data.rows());
   }
-  const Result<void> drawn =
-      run_gnuplot(gnuplot_script(data, output_path, format, title), output_path);
+  const Result<void> drawn = run_gnuplot(gnuplot_script(data, format, title), output_path);
   return drawn ? std::string() : drawn.message();
 }
 

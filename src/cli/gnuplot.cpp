@@ -1,5 +1,7 @@
 #include "tmbs/cli/gnuplot.hpp"
 
+#include <limits.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -22,6 +24,46 @@ extern char** environ;
 namespace tmbs::cli {
 namespace {
 
+// The temporary files a signal removes, and the gnuplot child it stops first (so that it
+// writes nothing after). Only async-signal-safe calls in the handler.
+constexpr int kTemporarySlots = 16;
+char g_temporary[kTemporarySlots][PATH_MAX];
+volatile sig_atomic_t g_temporary_used[kTemporarySlots] = {};
+volatile sig_atomic_t g_child = 0;
+
+extern "C" void remove_temporaries_and_stop(int signal_number) {
+  if (g_child > 0) {
+    ::kill(static_cast<pid_t>(g_child), SIGKILL);
+    int ignored = 0;
+    ::waitpid(static_cast<pid_t>(g_child), &ignored, 0);
+  }
+  for (int k = 0; k < kTemporarySlots; ++k) {
+    if (g_temporary_used[k] != 0) {
+      ::unlink(g_temporary[k]);
+    }
+  }
+  ::signal(signal_number, SIG_DFL);
+  ::raise(signal_number);
+}
+
+void install_signal_handlers() {
+  static const bool installed = [] {
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction previous {};
+      ::sigaction(signal_number, nullptr, &previous);
+      if (previous.sa_handler == SIG_IGN) {
+        continue;  // ignored by whoever started tmbs (nohup, a background job): stays so
+      }
+      struct sigaction action {};
+      action.sa_handler = remove_temporaries_and_stop;
+      sigemptyset(&action.sa_mask);
+      ::sigaction(signal_number, &action, nullptr);
+    }
+    return true;
+  }();
+  (void)installed;
+}
+
 /// Removes a temporary file when it goes out of scope.
 struct TempFile {
   std::string path;
@@ -31,6 +73,8 @@ struct TempFile {
     fd = ::mkstemp(path.data());
     if (fd < 0) {
       path.clear();
+    } else {
+      remember_temporary(path);
     }
   }
   TempFile(const TempFile&) = delete;
@@ -41,6 +85,7 @@ struct TempFile {
     }
     if (!path.empty()) {
       std::remove(path.c_str());
+      forget_temporary(path);
     }
   }
 };
@@ -185,20 +230,97 @@ std::string offset_suffix(const YAxisScale& scale) {
                      std::string_view(number.data(), number.size()));
 }
 
+void remember_temporary(const std::string& path) {
+  install_signal_handlers();
+  if (path.size() >= PATH_MAX) {
+    return;
+  }
+  for (int k = 0; k < kTemporarySlots; ++k) {
+    if (g_temporary_used[k] == 0) {
+      std::memcpy(g_temporary[k], path.c_str(), path.size() + 1);
+      g_temporary_used[k] = 1;
+      return;
+    }
+  }
+}
+
+void forget_temporary(const std::string& path) {
+  for (int k = 0; k < kTemporarySlots; ++k) {
+    if (g_temporary_used[k] != 0 && path == g_temporary[k]) {
+      g_temporary_used[k] = 0;
+      return;
+    }
+  }
+}
+
+bool picture_is_complete(PictureFormat format, std::string_view bytes) {
+  switch (format) {
+    case PictureFormat::kPng:  // the IEND chunk: length 0, type, CRC
+      return bytes.size() > 20 &&
+             bytes.ends_with(std::string_view("\0\0\0\0IEND\xae\x42\x60\x82", 12));
+    case PictureFormat::kSvg: {
+      const auto end = bytes.rfind("</svg>");
+      return end != std::string_view::npos &&
+             bytes.find_first_not_of(" \t\r\n", end + 6) == std::string_view::npos;
+    }
+    case PictureFormat::kGif:
+      return bytes.size() > 13 && bytes.starts_with("GIF") && bytes.back() == '\x3b';
+  }
+  return false;
+}
+
 Result<void> run_gnuplot(const std::string& script, const std::string& output_path) {
+  const std::optional<PictureFormat> format = picture_format_of(output_path);
+  if (!format) {
+    return Error{fmt::format("{} is not a .png, .svg or .gif file", output_path)};
+  }
+  struct stat existing {};
+  if (::stat(output_path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
+    return Error{
+        fmt::format("{} is not a regular file (a picture is only written to a file)", output_path)};
+  }
   const std::string gnuplot = find_on_path("gnuplot");
   if (gnuplot.empty()) {
     return Error{"gnuplot was not found on PATH (Debian package gnuplot-nox)"};
   }
+  // The picture is drawn into a temporary file in the output's directory, then renamed.
+  const auto slash = output_path.rfind('/');
+  const std::string directory =
+      slash == std::string::npos ? std::string(".") : output_path.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? output_path : output_path.substr(slash + 1);
+  std::string picture_path = fmt::format("{}/.{}-XXXXXX", directory, base);
+  const int picture_fd = ::mkstemp(picture_path.data());
+  if (picture_fd < 0) {
+    return Error{fmt::format("cannot write {}: cannot create a file in {}: {}", output_path,
+                             directory, std::strerror(errno))};
+  }
+  const mode_t mask = ::umask(0);  // the picture gets the mode a new file would
+  ::umask(mask);
+  ::fchmod(picture_fd, 0666 & ~mask);
+  ::close(picture_fd);
+  remember_temporary(picture_path);
+  struct PictureGuard {
+    std::string path;
+    ~PictureGuard() {
+      if (!path.empty()) {
+        std::remove(path.c_str());
+        forget_temporary(path);
+      }
+    }
+  } picture{picture_path};
   TempFile script_file("tmbs-gnuplot-script");
   TempFile messages("tmbs-gnuplot-messages");
   if (script_file.path.empty() || messages.path.empty()) {
     return Error{fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
                              std::strerror(errno))};
   }
-  if (!write_all(script_file.fd, script) || ::close(script_file.fd) != 0) {
+  const std::string preamble =
+      fmt::format("tmbs_output = {}\n", gnuplot_single_quoted(picture_path));
+  if (!write_all(script_file.fd, preamble) || !write_all(script_file.fd, script) ||
+      ::close(script_file.fd) != 0) {
     script_file.fd = -1;
-    return Error{fmt::format("cannot write the temporary file {}", script_file.path)};
+    return Error{fmt::format("cannot write the temporary file {}: {}", script_file.path,
+                             std::strerror(errno))};
   }
   script_file.fd = -1;
   // gnuplot's messages (errors, and the gif terminal's frame count) go to a file, shown only
@@ -216,19 +338,38 @@ Result<void> run_gnuplot(const std::string& script, const std::string& output_pa
   if (spawned != 0) {
     return Error{fmt::format("cannot run {}: {}", gnuplot, std::strerror(spawned))};
   }
+  g_child = pid;
   int wait_status = 0;
   while (::waitpid(pid, &wait_status, 0) < 0 && errno == EINTR) {
   }
+  g_child = 0;
   if (!WIFEXITED(wait_status) || WEXITSTATUS(wait_status) != 0) {
     return Error{fmt::format("gnuplot failed (exit status {}): {}",
                              WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1,
                              read_head(messages.path))};
   }
-  struct stat info {};
-  if (::stat(output_path.c_str(), &info) != 0 || info.st_size == 0) {
+  std::string bytes;
+  if (std::FILE* drawn = std::fopen(picture_path.c_str(), "rb")) {
+    char buffer[65536];
+    std::size_t count = 0;
+    while ((count = std::fread(buffer, 1, sizeof buffer, drawn)) > 0) {
+      bytes.append(buffer, count);
+    }
+    std::fclose(drawn);
+  }
+  if (bytes.empty()) {
     return Error{
         fmt::format("gnuplot wrote no picture to {}: {}", output_path, read_head(messages.path))};
   }
+  if (!picture_is_complete(*format, bytes)) {
+    return Error{fmt::format("the picture for {} is incomplete ({} bytes: a short write): {}",
+                             output_path, bytes.size(), read_head(messages.path))};
+  }
+  if (::rename(picture_path.c_str(), output_path.c_str()) != 0) {
+    return Error{fmt::format("cannot write {}: {}", output_path, std::strerror(errno))};
+  }
+  forget_temporary(picture_path);
+  picture.path.clear();
   return success();
 }
 

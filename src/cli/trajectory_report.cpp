@@ -274,11 +274,11 @@ std::string TrajectoryPlot::render(const std::string& output_path, const Actuato
   std::string script;
   auto out = std::back_inserter(script);
   fmt::format_to(out, "{}\n", plot_terminal(*plot_format_of(output_path)));
-  fmt::format_to(out, "set output {}\n", gnuplot_single_quoted(output_path));
+  script += "set output tmbs_output\n";
   fmt::format_to(out, "data = {}\n", gnuplot_single_quoted(file_.path()));
   script +=
       "set grid\n"
-      "set key top left box opaque font ',9'\n"
+      "set key outside right top vertical Left reverse font ',9'\n"
       "set xlabel 'time t [s]'\n"
       "set y2range [0:1]\n"
       "unset y2tics\n"
@@ -325,20 +325,56 @@ std::string TrajectoryPlot::render(const std::string& output_path, const Actuato
     script += gnuplot_y_format(scale);
     fmt::format_to(out, "set title '{}'\nset ylabel '{}{} [{}]'\n", panel.title, panel.label,
                    offset, panel.unit);
-    // Rows outside a limit shaded behind the curves (y2 in [0, 1]), then the six curves, then
-    // the limits on this quantity as dashed lines.
+    // The y range holds the curves and the limits with a margin, so that a limit line is
+    // inside the frame, labelled at its left end.
+    script += "unset label\n";
+    const bool has_limit = std::isfinite(bounds[0]) || std::isfinite(bounds[1]);
+    if (has_limit && std::isfinite(range[0]) && std::isfinite(range[1])) {
+      const double span = range[1] > range[0] ? range[1] - range[0] : std::abs(range[0]) + 1.0;
+      fmt::format_to(out, "set yrange [{} : {}]\n", range[0] - 0.08 * span - scale.offset,
+                     range[1] + 0.08 * span - scale.offset);
+    } else {
+      script += "set yrange [*:*]\n";
+    }
+    std::string outside;  // this panel's rows beyond this panel's limits, as a gnuplot test
+    for (int end = 0; end < 2; ++end) {
+      const double bound = bounds[static_cast<std::size_t>(end)];
+      if (!std::isfinite(bound)) {
+        continue;
+      }
+      fmt::memory_buffer number;
+      io::append_shortest(number, bound);
+      const std::string_view text(number.data(), number.size());
+      fmt::format_to(out,
+                     "set label {} '{} {} {}' at graph 0.01, first {}{} offset 0,{} left "
+                     "front font ',9'\n",
+                     end + 1, end == 0 ? "min" : "max", text, panel.unit, text, offset,
+                     end == 0 ? "-0.7" : "0.7");
+      for (int i = 1; i <= kActuatorCount; ++i) {
+        fmt::format_to(std::back_inserter(outside), "{}column({}) {} {}",
+                       outside.empty() ? "" : " || ", panel.first_column - 1 + i,
+                       end == 0 ? "<" : ">", text);
+      }
+    }
+    // Rows outside this panel's limits shaded behind the curves (y2 in [0, 1]), then the six
+    // curves, then the limits as dashed lines.
+    script += "plot";
+    if (!outside.empty()) {
+      fmt::format_to(out,
+                     " data using 1:(({}) ? 1 : 0) axes x1y2 with fillsteps fc rgb "
+                     "'#ffd0d0' title 'beyond the {} limit',",
+                     outside, panel.name);
+    }
     fmt::format_to(out,
-                   "plot data using 1:26 axes x1y2 with filledcurves y1=0 fc rgb '#ffd0d0' "
-                   "title 'outside limits', for [i=1:6] data using 1:(column({}+i){}) with lines "
-                   "lt i title sprintf('{}%d', i)",
+                   " for [i=1:6] data using 1:(column({}+i){}) with lines lt i title "
+                   "sprintf('{}%d', i)",
                    panel.first_column - 1, offset, panel.name);
     for (const double bound : bounds) {
-      if (!std::isnan(bound)) {
+      if (std::isfinite(bound)) {
         fmt::memory_buffer number;
         io::append_shortest(number, bound);
-        fmt::format_to(out, ", {}{} with lines lt 7 title 'limit {}'",
-                       std::string_view(number.data(), number.size()), offset,
-                       std::string_view(number.data(), number.size()));
+        fmt::format_to(out, ", {}{} with lines lt 7 notitle",
+                       std::string_view(number.data(), number.size()), offset);
       }
     }
     script += "\n";

@@ -328,7 +328,10 @@ int TrajectoryRun::run() {
     const std::string title =
         fmt::format("tmbs trajectory: {} rows from {} s to {} s, {} outside the limits", rows,
                     engine_->summary().first_time(), engine_->summary().last_time(), bad_rows);
-    if (std::string error = plot_.render(arguments_.plot, limits_, title); !error.empty()) {
+    const std::string error = arguments_.summary
+                                  ? render_summary_chart(engine_->summary(), arguments_.plot, title)
+                                  : plot_.render(arguments_.plot, limits_, title);
+    if (!error.empty()) {
       fmt::print(stderr, "tmbs trajectory: no plot written to {}: {}; the table was written\n",
                  arguments_.plot, error);
       exit_status = kExitSomeRowsFailed;

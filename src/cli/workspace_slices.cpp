@@ -122,13 +122,13 @@ void print_slices(std::string& text, std::span<const TracedSlice> slices,
 
 /// The contour plots of cond S over each slice with its traced boundary.
 std::string slices_script(std::span<const TracedSlice> slices, PictureFormat format,
-                          const std::string& output, const std::string& title) {
+                          const std::string& title) {
   const int columns = slices.size() > 4 ? 3 : 2;
   const int rows = static_cast<int>((slices.size() + static_cast<std::size_t>(columns) - 1) /
                                     static_cast<std::size_t>(columns));
   std::string script = gnuplot_terminal(format, 420 * columns, 380 * rows + 40);
   auto out = std::back_inserter(script);
-  fmt::format_to(out, "set output {}\n", gnuplot_single_quoted(output));
+  script += "set output tmbs_output\n";
   std::size_t n = 0;
   for (const TracedSlice& traced : slices) {
     ++n;
@@ -162,8 +162,38 @@ std::string slices_script(std::span<const TracedSlice> slices, PictureFormat for
     fmt::format_to(out, "set table $contour{}\nsplot $grid{} using 1:2:3 with lines\nunset table\n",
                    k, k);
   }
+  // One x, y and colour scale for every slice, so that the slices compare at a glance.
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  double least = low;
+  double most = -low;
+  for (const TracedSlice& traced : slices) {
+    for (const std::vector<double>* axis : {&traced.grid.u, &traced.grid.v}) {
+      for (const double value : *axis) {
+        low = std::min(low, value);
+        high = std::max(high, value);
+      }
+    }
+    for (const Eigen::Vector2d& point : traced.slice.boundary) {
+      low = std::min({low, point.x(), point.y()});
+      high = std::max({high, point.x(), point.y()});
+    }
+    for (const double c : traced.grid.condition) {
+      if (std::isfinite(c)) {
+        least = std::min(least, c);
+        most = std::max(most, c);
+      }
+    }
+  }
+  if (low < high) {
+    fmt::format_to(out, "set xrange [{0:.6f}:{1:.6f}]\nset yrange [{0:.6f}:{1:.6f}]\n", low, high);
+  }
+  if (least < most) {
+    fmt::format_to(out, "set cbrange [{:.6f}:{:.6f}]\n", least, most);
+  }
   script +=
-      "unset contour\nset surface\nset size ratio -1\nset key bottom right font ',8'\n"
+      "unset contour\nset surface\nset size ratio -1\nset key outside below horizontal "
+      "font ',8'\n"
       "set palette defined (0 '#1a9850', 0.5 '#fee08b', 1 '#d73027')\nset cblabel 'cond S'\n"
       "set grid front\n";
   fmt::format_to(out, "set multiplot layout {},{} title {} noenhanced\n", rows, columns,

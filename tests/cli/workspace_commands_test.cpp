@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -185,12 +186,13 @@ TEST(Draw, SvgHasTheBaseThePlatformTheSixActuatorsAndTheGun) {
   pose.offset.z() = 10.0;
   const Vector6d length = actuator_lengths(tmbs_geometry(), pose);
   for (int i = 0; i < kActuatorCount; ++i) {
-    // Each actuator is labelled with its length to 0.1 in.
-    const std::string label = fmt::format("ACT{} {:.1f} in", i + 1, length(i));
+    // Each actuator's length to 0.01 in is listed, with its margin to the stroke.
+    const std::string label = fmt::format("L{} {:.2f} in, margin {:.2f}", i + 1, length(i),
+                                          std::min(length(i) - 130.0, 190.0 - length(i)));
     EXPECT_NE(picture.find(label), std::string::npos) << label;
   }
   for (const char* text : {"gun x_P", "y_P", "z_P", "base", "platform", "actuators", "EUx 11.46",
-                           "actuator length within the stroke [in]"}) {
+                           "margin to the stroke 130..190 in"}) {
     EXPECT_NE(picture.find(text), std::string::npos) << text;
   }
   // The base and platform outlines, six actuators and the axes are drawn as paths.

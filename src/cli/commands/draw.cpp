@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -17,6 +18,7 @@
 
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
+#include "tmbs/cli/draw_scene.hpp"
 #include "tmbs/cli/gnuplot.hpp"
 #include "tmbs/cli/units.hpp"
 #include "tmbs/io/batch_input.hpp"
@@ -36,110 +38,21 @@ struct DrawOptions {
   std::string animate;
   std::string stroke;
   std::string size = "900,700";
-  std::string view = "62,32";
+  std::string view;  // default: default_view at the first pose
   int every = 1;
   int delay = 10;
 };
 
-/// What the picture needs to know beyond the poses.
-struct Scene {
-  double half_width = 0.0;  // x and y range +/- this [in]
-  double top = 0.0;         // z range [0, top] [in]
-  double color_min = 0.0;   // colour range of the actuator lengths [in]
-  double color_max = 0.0;
-  bool stroke_known = false;
-};
-
-void append_point(std::string& block, const Eigen::Vector3d& point, double value = 0.0) {
-  block += fmt::format("{:.6f} {:.6f} {:.6f} {:.6f}\n", point.x(), point.y(), point.z(), value);
-}
-
-/// One frame: the datablocks of the base, the platform and the actuators, the labels, the
-/// platform frame's axes and the gun direction (platform x), and the splot.
-std::string frame_script(const Geometry& geometry, const Pose& pose, const std::string& title) {
-  const ActuatorState state = actuator_state(geometry, pose);
-  std::string script;
-  auto out = std::back_inserter(script);
-  script += "$base << EOD\n";
-  for (int i = 0; i <= kActuatorCount; ++i) {
-    append_point(script, geometry.p_BoBi_B.col(i % kActuatorCount));
-  }
-  script += "EOD\n$platform << EOD\n";
-  for (int i = 0; i <= kActuatorCount; ++i) {
-    append_point(script, state.p_BoPi_B.col(i % kActuatorCount));
-  }
-  script += "EOD\n$actuators << EOD\n";
-  for (int i = 0; i < kActuatorCount; ++i) {
-    append_point(script, geometry.p_BoBi_B.col(i), state.length(i));
-    append_point(script, state.p_BoPi_B.col(i), state.length(i));
-    script += "\n";
-  }
-  script += "EOD\nunset label\nunset arrow\n";
-  for (int i = 0; i < kActuatorCount; ++i) {
-    const Eigen::Vector3d middle =
-        0.5 * (geometry.p_BoBi_B.col(i) + state.p_BoPi_B.col(i)) + Eigen::Vector3d(0.0, 0.0, 4.0);
-    fmt::format_to(out,
-                   "set label {} 'ACT{} {:.1f} in' at {:.4f},{:.4f},{:.4f} font ',8' noenhanced\n",
-                   i + 1, i + 1, state.length(i), middle.x(), middle.y(), middle.z());
-  }
-  // The platform frame's axes from its origin; x, the gun's direction, drawn longest.
-  const double radius = geometry.p_PoPi_P.colwise().norm().maxCoeff();
-  const std::array<double, 3> axis_length = {1.4 * radius, 0.6 * radius, 0.6 * radius};
-  const std::array<const char*, 3> axis_colour = {"#d62728", "#2ca02c", "#1f77b4"};
-  const std::array<const char*, 3> axis_name = {"gun x_P", "y_P", "z_P"};
-  const Eigen::Vector3d& origin = state.p_BoPo_B;
-  for (int k = 0; k < 3; ++k) {
-    const auto index = static_cast<std::size_t>(k);
-    const Eigen::Vector3d tip = origin + axis_length[index] * state.R_BP.col(k);
-    fmt::format_to(out,
-                   "set arrow {} from {:.4f},{:.4f},{:.4f} to {:.4f},{:.4f},{:.4f} lw {} lc rgb "
-                   "'{}' front\n",
-                   k + 1, origin.x(), origin.y(), origin.z(), tip.x(), tip.y(), tip.z(),
-                   k == 0 ? 3 : 2, axis_colour[index]);
-    fmt::format_to(out,
-                   "set label {} '{}' at {:.4f},{:.4f},{:.4f} tc rgb '{}' font ',9' noenhanced\n",
-                   11 + k, axis_name[index], tip.x(), tip.y(), tip.z(), axis_colour[index]);
-  }
-  fmt::format_to(out, "set title {} noenhanced\n", gnuplot_single_quoted(title));
-  script +=
-      "splot $base using 1:2:3 with lines lw 2 lc rgb 'black' title 'base', \\\n"
-      "      $platform using 1:2:3 with lines lw 2 lc rgb '#555555' title 'platform', \\\n"
-      "      $actuators using 1:2:3:4 with lines lw 5 lc palette title 'actuators', \\\n"
-      "      $actuators using 1:2:3 with points pt 7 ps 0.8 lc rgb 'black' notitle\n";
-  return script;
+/// A coordinate of a title: two decimals, or four digits and an exponent beyond a million.
+std::string title_number(double value) {
+  return std::abs(value) < 1e6 ? fmt::format("{:.2f}", value) : fmt::format("{:.4g}", value);
 }
 
 std::string pose_title(const Pose& pose) {
-  return fmt::format("EUx {:.2f}  EUy {:.2f}  EUz {:.2f} deg,  X {:.2f}  Y {:.2f}  Z {:.2f} in",
-                     pose.euler.x() * kDegPerRad, pose.euler.y() * kDegPerRad,
-                     pose.euler.z() * kDegPerRad, pose.offset.x(), pose.offset.y(),
-                     pose.offset.z());
-}
-
-std::string draw_script(const Geometry& geometry, std::span<const Pose> poses, const Scene& scene,
-                        PictureFormat format, const std::string& output, int width, int height,
-                        double rot_x, double rot_z, int delay,
-                        std::span<const std::string> titles) {
-  std::string script = gnuplot_terminal(format, width, height, delay);
-  auto out = std::back_inserter(script);
-  fmt::format_to(out, "set output {}\n", gnuplot_single_quoted(output));
-  fmt::format_to(out,
-                 "set view {},{}\nset view equal xyz\nset xyplane at 0\nset grid\n"
-                 "set xrange [{:.3f}:{:.3f}]\nset yrange [{:.3f}:{:.3f}]\nset zrange [0:{:.3f}]\n",
-                 rot_x, rot_z, -scene.half_width, scene.half_width, -scene.half_width,
-                 scene.half_width, scene.top);
-  script +=
-      "set xlabel 'X [in]'\nset ylabel 'Y [in]'\nset zlabel 'Z [in]' rotate parallel\n"
-      "set key top left\nset palette defined (0 '#2166ac', 0.5 '#1a9850', 1 '#d73027')\n";
-  fmt::format_to(out, "set cbrange [{:.4f}:{:.4f}]\nset cblabel {}\n", scene.color_min,
-                 scene.color_max,
-                 gnuplot_single_quoted(scene.stroke_known ? "actuator length within the stroke [in]"
-                                                          : "actuator length [in]"));
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    script += frame_script(geometry, poses[k], titles[k]);
-  }
-  script += "set output\n";
-  return script;
+  return fmt::format(
+      "EUx {}  EUy {}  EUz {} deg,  X {}  Y {}  Z {} in", title_number(pose.euler.x() * kDegPerRad),
+      title_number(pose.euler.y() * kDegPerRad), title_number(pose.euler.z() * kDegPerRad),
+      title_number(pose.offset.x()), title_number(pose.offset.y()), title_number(pose.offset.z()));
 }
 
 Result<std::array<double, 2>> parse_pair(const std::string& text, std::string_view option) {
@@ -188,12 +101,16 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
       width_value != std::floor(width_value) || height_value != std::floor(height_value)) {
     return usage_error("draw", "--size must be two whole numbers of pixels in 100..4000");
   }
-  const auto view = parse_pair(options.view, "--view");
-  if (!view) {
-    return usage_error("draw", view.message());
-  }
-  if (!((*view)[0] >= 0.0 && (*view)[0] <= 180.0 && (*view)[1] >= 0.0 && (*view)[1] <= 360.0)) {
-    return usage_error("draw", "--view must be ROT_X in 0..180 and ROT_Z in 0..360 [deg]");
+  std::optional<DrawView> view;
+  if (!options.view.empty()) {
+    const auto pair = parse_pair(options.view, "--view");
+    if (!pair) {
+      return usage_error("draw", pair.message());
+    }
+    if (!((*pair)[0] >= 0.0 && (*pair)[0] <= 180.0 && (*pair)[1] >= 0.0 && (*pair)[1] <= 360.0)) {
+      return usage_error("draw", "--view must be ROT_X in 0..180 and ROT_Z in 0..360 [deg]");
+    }
+    view = DrawView{(*pair)[0], (*pair)[1]};
   }
   std::optional<StrokeLimits> stroke = geometry.stroke;
   if (!options.stroke.empty()) {
@@ -228,6 +145,14 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
     if (!input) {
       return usage_error("draw", input.message());
     }
+    // A T column (a trajectory's time) puts the time on each frame.
+    std::optional<std::size_t> time_column;
+    for (std::size_t k = 0; k < (*input)->passthrough_titles().size(); ++k) {
+      const std::string& name = (*input)->passthrough_titles()[k];
+      if (name == "T" || name == "t" || name.starts_with("T [")) {
+        time_column = k;
+      }
+    }
     std::array<Vector6d, 1> values;
     long long row = 0;
     long long failed_rows = 0;
@@ -253,7 +178,15 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
                                                kMaxFrames));
       }
       poses.push_back(Pose::from_vector(values[0]));
-      titles.push_back(fmt::format("row {}:  {}", row, pose_title(poses.back())));
+      std::string when = fmt::format("row {}", row);
+      if (time_column) {
+        const std::string_view field = (*input)->passthrough()[*time_column];
+        double t = 0.0;
+        if (io::parse_number(field, t) == io::NumberParse::kOk) {
+          when = fmt::format("t = {:.3f} s, row {}", t, row);
+        }
+      }
+      titles.push_back(fmt::format("{}:  {}", when, pose_title(poses.back())));
     }
     if (failed_rows > 0) {
       tmbs::io::message("tmbs draw: {} failed {} of the input not drawn", failed_rows,
@@ -269,38 +202,43 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
     }
   }
 
-  // The scene's extent and colour range over every frame.
-  Scene scene;
+  // The scene's extent and colour range over every frame; a pose that cannot be drawn is
+  // refused before any file is made.
+  DrawPicture picture;
   const double platform_radius = geometry.p_PoPi_P.colwise().norm().maxCoeff();
   double half_width = geometry.p_BoBi_B.colwise().norm().maxCoeff();
   double top = 0.0;
-  double shortest = std::numeric_limits<double>::infinity();
-  double longest = -shortest;
-  for (const Pose& pose : poses) {
-    const ActuatorState state = actuator_state(geometry, pose);
-    if (!state.length.allFinite() || !(geometry.hgt + pose.offset.z() > 0.0)) {
-      return usage_error("draw", fmt::format("the pose {} puts the platform at or below the "
-                                             "base plane or is not finite",
-                                             pose_title(pose)));
+  double least = std::numeric_limits<double>::infinity();
+  double most = -least;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const ActuatorState state = actuator_state(geometry, poses[k]);
+    if (const std::string why = undrawable_pose(geometry, poses[k], state); !why.empty()) {
+      return usage_error("draw", fmt::format("cannot draw {}: the pose {}", titles[k], why));
     }
     half_width = std::max(half_width, state.p_BoPo_B.head<2>().norm() + 1.4 * platform_radius);
     top = std::max(top, state.p_BoPo_B.z() + 1.4 * platform_radius);
-    shortest = std::min(shortest, state.length.minCoeff());
-    longest = std::max(longest, state.length.maxCoeff());
+    for (int i = 0; i < kActuatorCount; ++i) {
+      const double value = actuator_color_value(stroke, state.length(i));
+      least = std::min(least, value);
+      most = std::max(most, value);
+    }
   }
-  scene.half_width = 1.1 * half_width;
-  scene.top = top;
-  if (stroke) {
-    scene.color_min = stroke->min_length;
-    scene.color_max = stroke->max_length;
-    scene.stroke_known = true;
-  } else {
-    scene.color_min = shortest - 1.0;
-    scene.color_max = longest + 1.0;
+  picture.format = *format;
+  picture.width = static_cast<int>(width_value);
+  picture.height = static_cast<int>(height_value);
+  picture.delay = options.delay;
+  picture.half_width = 1.1 * half_width;
+  picture.top = top;
+  picture.stroke = stroke;
+  picture.view = view ? *view : default_view(geometry, actuator_state(geometry, poses.front()));
+  if (stroke) {  // from the least margin (0 or below) to the middle of the stroke
+    picture.color_min = std::min(0.0, least);
+    picture.color_max = 0.5 * (stroke->max_length - stroke->min_length);
+  } else {  // the lengths, widened by an inch: a pose with six equal lengths has a range
+    picture.color_min = least - 1.0;
+    picture.color_max = most + 1.0;
   }
-  const std::string script =
-      draw_script(geometry, poses, scene, *format, path, static_cast<int>(width_value),
-                  static_cast<int>(height_value), (*view)[0], (*view)[1], options.delay, titles);
+  const std::string script = draw_script(geometry, poses, titles, picture);
   if (auto drawn = run_gnuplot(script, path); !drawn) {
     tmbs::io::message("tmbs draw: {}", drawn.message());
     return kExitSomeRowsFailed;
@@ -312,9 +250,11 @@ constexpr const char* kDrawExample = R"(
 Examples:
   tmbs draw --pose 0.2,0,0,0,0,10 --output tmbs.png
   tmbs draw --input trajectory.csv --animate tmbs.gif --every 5
-The base (black), the platform (grey), the six actuators coloured by their length (within the
-stroke when it is known: blue shortest, red longest), the platform frame's axes and the gun
-direction x_P. Needs gnuplot (Debian package gnuplot-nox). Exit status 0; 1 when gnuplot fails;
+The base (black), the platform (grey), the joints B1..B6 and P1..P6, the six actuators coloured
+by their length (blue shortest, red longest), or by their margin to the stroke when it is known
+(red at an end, green mid-stroke), the platform frame's axes and the gun direction x_P. The
+default view keeps every joint and label apart. A T column of --input puts the time on each
+frame. Needs gnuplot (Debian package gnuplot-nox). Exit status 0; 1 when gnuplot fails;
 2 for a usage or input error.)";
 
 }  // namespace
@@ -335,8 +275,9 @@ void add_draw_command(CLI::App& app, CommandContext& context) {
                       "MIN,MAX actuator lengths [in] for the colours (default the "
                       "configuration's)");
   command->add_option("--size", options->size, "W,H in pixels (default 900,700)");
-  command->add_option("--view", options->view,
-                      "ROT_X,ROT_Z of gnuplot's view [deg] (default 62,32)");
+  command->add_option(
+      "--view", options->view,
+      "ROT_X,ROT_Z of gnuplot's view [deg] (default: the view that keeps the joints apart)");
   add_config_option(command, context);
   command->footer(kDrawExample);
   command->callback([&context, options] {

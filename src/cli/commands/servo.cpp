@@ -20,6 +20,7 @@
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/cli/run_limits.hpp"
 #include "tmbs/cli/servo_options.hpp"
+#include "tmbs/cli/servo_plot.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/io/csv_reader.hpp"
 #include "tmbs/io/messages.hpp"
@@ -31,34 +32,6 @@
 
 namespace tmbs::cli {
 namespace {
-
-/// Draws the Bode diagram of a sweep (gain and phase against log frequency) with gnuplot; an
-/// empty string, or what failed.
-std::string render_bode(const sim::SweepResult& result, const std::string& output_path,
-                        PlotFormat format, const std::string& title) {
-  // The points inline, as a datablock: no data file to write and remove.
-  std::string script = fmt::format(
-      "set terminal {} size 1000,800 enhanced font 'sans,11'\n"
-      "set output {}\n"
-      "$bode << EOD\n",
-      format == PlotFormat::kPng ? "pngcairo" : "svg", gnuplot_single_quoted(output_path));
-  for (const sim::SweepPoint& point : result.points) {
-    if (point.status == Status::kOk) {
-      script += fmt::format("{} {} {}\n", point.frequency_hz, point.gain_db, point.phase_deg);
-    }
-  }
-  script += fmt::format(
-      "EOD\n"
-      "set multiplot layout 2,1 title {}\n"
-      "set logscale x\nset grid\nset xlabel 'frequency [Hz]'\n"
-      "set ylabel 'gain [dB]'\nplot $bode using 1:2 with linespoints notitle, -3 with lines dt 2 "
-      "title '-3 dB'\n"
-      "set ylabel 'phase [deg]'\nplot $bode using 1:3 with linespoints notitle\n"
-      "unset multiplot\n",
-      gnuplot_single_quoted(title));
-  const Result<void> drawn = run_gnuplot(script, output_path);
-  return drawn ? std::string() : drawn.message();
-}
 
 /// Text on a terminal without --columns: the time, the pose and the length errors.
 constexpr std::array<std::string_view, 13> kServoTerminalColumns = {
@@ -111,8 +84,8 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
   }
   if (plot_format) {
     const std::string error =
-        render_bode(result, arguments.plot, *plot_format,
-                    fmt::format("tmbs servo --sweep {}: {}", arguments.sweep, bandwidth));
+        render_bode(result, sweep->dof, arguments.plot, *plot_format,
+                    fmt::format("{}\n{}", servo_command_title(arguments), bandwidth));
     if (!error.empty()) {
       tmbs::io::message("tmbs servo: no plot written to {}: {}; the table was written",
                         arguments.plot, error);
@@ -155,24 +128,20 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
       !size) {
     return usage_error("servo", size.message());
   }
-  PlotData plot_data;
+  ServoPlot plot_data;
   if (plot_format) {
-    plot_data.open();  // a failure is said after the table (draw_time_history), which is written
+    plot_data.open();  // a failure is said after the table (render), which is written
   }
   int status = kExitOk;
   sim::SimulationResult result;
   {
     io::TableWriter writer(stdout, *format, columns, std::move(*shown));
     std::vector<io::Cell> cells;
-    sim::Sample sample;
     result = sim::run_servo(context.platform, options, [&](const sim::ServoSample& s) {
       servo_cells(s, cells);
       writer.write_row(cells);
       if (plot_format) {
-        sample.time_s = s.time_s;
-        sample.state = s.state;
-        sample.report = s.report;
-        plot_data.add(sample);
+        plot_data.add(s, options.command);
       }
     });
     writer.finish();
@@ -192,10 +161,15 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
     tmbs::io::message("tmbs servo: {}; {} reports written",
                       sim::describe_stop(result, stop_options), result.report_count);
   }
-  if (plot_format && !draw_time_history(plot_data, "servo", arguments.plot, *plot_format,
-                                        fmt::format("tmbs servo --control {} --actuator {}",
-                                                    arguments.control, arguments.actuator))) {
-    status = kExitSomeRowsFailed;
+  if (plot_format) {
+    const std::string error =
+        plot_data.render(arguments.plot, *plot_format, servo_command_title(arguments),
+                         options.servo.force_min_lb, options.servo.force_max_lb);
+    if (!error.empty()) {
+      tmbs::io::message("tmbs servo: no plot written to {}: {}; the table was written",
+                        arguments.plot, error);
+      status = kExitSomeRowsFailed;
+    }
   }
   return status;
 }
@@ -253,8 +227,10 @@ void add_servo_command(CLI::App& app, CommandContext& context) {
   add_format_option(servo, a.format);
   add_columns_option(servo, a.columns);
   add_config_option(servo, context);
-  servo->add_option("--plot", a.plot,
-                    "Also draw lengths, rates, position and angles into FILE.png or FILE.svg");
+  servo->add_option(
+      "--plot", a.plot,
+      "Also draw the commanded and actual pose, the length errors and the forces (a sweep: "
+      "its Bode diagram and cross-coupling) into FILE.png or FILE.svg");
   servo->callback([&context, arguments] {
     context.run = [arguments](const CommandContext& ctx) { return run_servo(ctx, *arguments); };
   });

@@ -261,8 +261,7 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
         "{:.1f} in",
         q(0) * kDegPerRad, q(1) * kDegPerRad, q(2) * kDegPerRad, sheet.limits.stroke->min_length,
         sheet.limits.stroke->max_length);
-    if (auto drawn =
-            run_gnuplot(slices_script(slices, *plot_format, options.plot, title), options.plot);
+    if (auto drawn = run_gnuplot(slices_script(slices, *plot_format, title), options.plot);
         !drawn) {
       tmbs::io::message("tmbs workspace: {}", drawn.message());
       return kExitSomeRowsFailed;

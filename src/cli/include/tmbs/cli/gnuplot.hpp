@@ -50,8 +50,25 @@ std::string gnuplot_y_format(const YAxisScale& scale);
 /// expression and an axis label, or "" when the offset is 0.
 std::string offset_suffix(const YAxisScale& scale);
 
-/// Runs gnuplot on a script that writes `output_path`. An Error when gnuplot is not on PATH,
-/// cannot be run, fails (its messages quoted) or writes an empty picture.
+/// A temporary file (gnuplot's script, its data, a picture being written) removed when tmbs
+/// is stopped by SIGINT, SIGTERM or SIGHUP as well as when it is done with it: remember_temporary
+/// names it to the signal handler (installed with the first), forget_temporary once it is gone
+/// or renamed. At most 16 at once; a path beyond that or longer than PATH_MAX is still removed
+/// by its owner, only not on a signal.
+void remember_temporary(const std::string& path);
+void forget_temporary(const std::string& path);
+
+/// Whether `bytes` end as a whole picture of the format (PNG: the IEND chunk; SVG: </svg>;
+/// GIF: the trailer byte), so that a short write is found.
+bool picture_is_complete(PictureFormat format, std::string_view bytes);
+
+/// Runs gnuplot on a script that sets `set output tmbs_output`: the variable names a temporary
+/// file next to `output_path` (in the same directory), renamed onto `output_path` once gnuplot
+/// succeeded and the picture is complete, so that no partial picture is ever left at
+/// `output_path`. An Error, with the reason, when the output is not a regular file or its
+/// directory cannot take a file, gnuplot is not on PATH, cannot be run, fails (its messages
+/// quoted), writes an empty or incomplete picture, or the rename fails; the temporary files are
+/// removed on every path, a signal included.
 Result<void> run_gnuplot(const std::string& script, const std::string& output_path);
 
 }  // namespace tmbs::cli

@@ -94,4 +94,15 @@ class TrajectoryPlot {
   PlotDataFile file_;
 };
 
+/// The gnuplot script of the summary as a chart (--summary --plot): a panel per quantity, each
+/// actuator's values from their minimum to their maximum as a bar (red when a row went beyond
+/// a limit) against the limits as dashed, labelled lines; the least margin to a limit, as a
+/// share of the limits' span, named in the title and marked by an arrow.
+std::string summary_chart_script(const TrajectorySummary& summary, PictureFormat format,
+                                 const std::string& title);
+
+/// Draws that chart into `output_path`; an empty string, or what failed.
+std::string render_summary_chart(const TrajectorySummary& summary, const std::string& output_path,
+                                 const std::string& title);
+
 }  // namespace tmbs::cli

@@ -88,9 +88,10 @@ void write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolum
 void print_slices(std::string& text, std::span<const TracedSlice> slices,
                   const WorkspaceVolume& volume);
 
-/// The contour plots of cond S over each slice with its traced boundary.
+/// The contour plots of cond S over each slice with its traced boundary, every slice on the
+/// same x and y ranges and colour scale, the legends below the slices.
 std::string slices_script(std::span<const TracedSlice> slices, PictureFormat format,
-                          const std::string& output, const std::string& title);
+                          const std::string& title);
 
 /// Everything `tmbs workspace` computes for its options.
 struct WorkspaceReport {

@@ -1,0 +1,214 @@
+// `tmbs trajectory --summary --plot`: the summary drawn as a chart, a panel per quantity with
+// each actuator's range of values (its minimum to its maximum) against the limits, the least
+// margin to a limit marked.
+
+#include <array>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "tmbs/cli/gnuplot.hpp"
+#include "tmbs/cli/trajectory_report.hpp"
+#include "tmbs/io/numbers.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+double number_of(const io::Cell& cell) {
+  return std::visit(
+      [](const auto& value) -> double {
+        using T = std::decay_t<decltype(value)>;
+        if constexpr (std::is_same_v<T, double>) {
+          return value;
+        } else if constexpr (std::is_same_v<T, long long>) {
+          return static_cast<double>(value);
+        } else {
+          return std::numeric_limits<double>::quiet_NaN();
+        }
+      },
+      cell);
+}
+
+std::string_view text_of(const io::Cell& cell) {
+  return std::visit(
+      [](const auto& value) -> std::string_view {
+        if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::string_view>) {
+          return value;
+        } else {
+          return {};
+        }
+      },
+      cell);
+}
+
+std::string shortest(double value) {
+  fmt::memory_buffer number;
+  io::append_shortest(number, value);
+  return std::string(number.data(), number.size());
+}
+
+/// One actuator's row of the summary for one quantity.
+struct Bar {
+  double min = 0.0, max = 0.0, limit_min = 0.0, limit_max = 0.0;
+  long long violating_rows = 0;
+};
+
+/// The margin of a bar to its limits (negative beyond one) and that margin as a share of the
+/// limits' span (or of the one limit's magnitude); NaN without a limit.
+std::array<double, 2> margin_of(const Bar& bar) {
+  double margin = std::numeric_limits<double>::infinity();
+  if (std::isfinite(bar.limit_min)) {
+    margin = std::min(margin, bar.min - bar.limit_min);
+  }
+  if (std::isfinite(bar.limit_max)) {
+    margin = std::min(margin, bar.limit_max - bar.max);
+  }
+  if (!std::isfinite(margin)) {
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  }
+  const double scale = std::isfinite(bar.limit_min) && std::isfinite(bar.limit_max)
+                           ? bar.limit_max - bar.limit_min
+                           : std::abs(std::isfinite(bar.limit_min) ? bar.limit_min : bar.limit_max);
+  return {margin, scale > 0.0 ? margin / scale : margin};
+}
+
+}  // namespace
+
+std::string summary_chart_script(const TrajectorySummary& summary, PictureFormat format,
+                                 const std::string& title) {
+  constexpr std::array<std::string_view, kTrajectoryQuantityCount> kTitles = {
+      "Actuator lengths L", "Actuator rates LD", "Actuator accelerations LDD", "Actuator forces Q",
+      "Actuator power P"};
+  std::array<std::array<Bar, kActuatorCount>, kTrajectoryQuantityCount> bars{};
+  std::array<std::string, kTrajectoryQuantityCount> units;
+  summary.table_rows([&](const io::Cell* cells) {
+    const std::string_view name = text_of(cells[0]);
+    const auto actuator = static_cast<int>(number_of(cells[1]));
+    if (name.empty() || name == "all" || actuator < 1 || actuator > kActuatorCount) {
+      return;
+    }
+    static constexpr std::array<std::string_view, kTrajectoryQuantityCount> kNames = {
+        "L", "LD", "LDD", "Q", "P"};
+    for (std::size_t q = 0; q < kNames.size(); ++q) {
+      if (kNames[q] == name) {
+        units[q] = std::string(text_of(cells[2]));
+        bars[q][static_cast<std::size_t>(actuator - 1)] =
+            Bar{number_of(cells[3]), number_of(cells[5]), number_of(cells[7]), number_of(cells[8]),
+                static_cast<long long>(number_of(cells[9]))};
+      }
+    }
+  });
+  // The least margin of all, as a share of its limits, named in the title and marked.
+  std::size_t worst_q = kTrajectoryQuantityCount;
+  std::size_t worst_i = 0;
+  double worst_share = std::numeric_limits<double>::infinity();
+  for (std::size_t q = 0; q < bars.size(); ++q) {
+    for (std::size_t i = 0; i < bars[q].size(); ++i) {
+      const double share = margin_of(bars[q][i])[1];
+      if (share < worst_share) {
+        worst_share = share;
+        worst_q = q;
+        worst_i = i;
+      }
+    }
+  }
+  static constexpr std::array<std::string_view, kTrajectoryQuantityCount> kShort = {
+      "L", "LD", "LDD", "Q", "P"};
+  std::string worst = "no limits given";
+  if (worst_q < bars.size()) {
+    const double margin = margin_of(bars[worst_q][worst_i])[0];
+    worst = fmt::format("least margin {} {}{}: {:.4g} {} ({:.1f}% of the limits' span)",
+                        margin < 0.0 ? "(beyond the limit)" : "to a limit", kShort[worst_q],
+                        worst_i + 1, margin, units[worst_q], 100.0 * worst_share);
+  }
+  std::string script = gnuplot_terminal(format, 1400, 900);
+  auto out = std::back_inserter(script);
+  script +=
+      "set output tmbs_output\nset grid ytics\nset xrange [0.4:6.6]\nset xtics 1,1,6\n"
+      "set xlabel 'actuator'\nset style fill solid 0.6 border -1\nset key outside below "
+      "horizontal font ',9'\n";
+  fmt::format_to(out, "set multiplot layout 2,3 title {} font ',12' noenhanced\n",
+                 plot_double_quoted(title + "\n" + worst));
+  for (std::size_t q = 0; q < bars.size(); ++q) {
+    // x, the range's middle, half a bar's width, half the range, a colour: red beyond a
+    // limit, blue within.
+    fmt::format_to(out, "$q{} << EOD\n", q);
+    double low = std::numeric_limits<double>::infinity();
+    double high = -low;
+    for (std::size_t i = 0; i < bars[q].size(); ++i) {
+      const Bar& bar = bars[q][i];
+      fmt::format_to(out, "{} {} {} {} {}\n", i + 1, shortest(bar.min), shortest(bar.max),
+                     bar.violating_rows, bar.violating_rows > 0 ? "0xd62728" : "0x1f77b4");
+      for (const double value : {bar.min, bar.max, bar.limit_min, bar.limit_max}) {
+        if (std::isfinite(value)) {
+          low = std::min(low, value);
+          high = std::max(high, value);
+        }
+      }
+    }
+    script += "EOD\nunset label\nunset arrow\n";
+    fmt::format_to(out, "set title '{}' noenhanced\nset ylabel '[{}]' noenhanced\n", kTitles[q],
+                   units[q]);
+    if (low <= high) {
+      const double span = high > low ? high - low : std::abs(high) + 1.0;
+      fmt::format_to(out, "set yrange [{}:{}]\n", shortest(low - 0.12 * span),
+                     shortest(high + 0.12 * span));
+    } else {
+      script += "set yrange [*:*]\n";
+    }
+    const Bar& first = bars[q][0];
+    std::string limits;
+    for (const auto& [bound, name] :
+         {std::pair{first.limit_min, "min"}, std::pair{first.limit_max, "max"}}) {
+      if (std::isfinite(bound)) {
+        fmt::format_to(out,
+                       "set label '{} {} {}' at graph 0.01, first {} offset 0,{} left front "
+                       "font ',9' noenhanced\n",
+                       name, shortest(bound), units[q], shortest(bound),
+                       std::string_view(name) == "min" ? "-0.7" : "0.7");
+        limits +=
+            fmt::format(", {} with lines lc rgb 'black' dt 2 lw 1.5 notitle", shortest(bound));
+      }
+    }
+    if (q == worst_q) {
+      const Bar& bar = bars[q][worst_i];
+      const bool at_max =
+          std::isfinite(bar.limit_max) &&
+          (!std::isfinite(bar.limit_min) || bar.limit_max - bar.max <= bar.min - bar.limit_min);
+      const double y = at_max ? bar.max : bar.min;
+      fmt::format_to(out,
+                     "set arrow from {0},{1} to {0},{2} lc rgb 'black' lw 2 front\n"
+                     "set label 'least margin' at {0},{2} center offset 0,{3} front font ',9'\n",
+                     worst_i + 1, shortest(y), shortest(at_max ? bar.limit_max : bar.limit_min),
+                     at_max ? "0.8" : "-0.8");
+    }
+    fmt::format_to(out,
+                   "plot $q{0} using 1:(($2+$3)/2):(0.3):(($3-$2)/2 > 0 ? ($3-$2)/2 : 0):5 with "
+                   "boxxyerror lc rgb variable title 'min..max (red: beyond a limit)'{1}\n",
+                   q, limits);
+  }
+  script += "unset multiplot\nset output\n";
+  return script;
+}
+
+std::string render_summary_chart(const TrajectorySummary& summary, const std::string& output_path,
+                                 const std::string& title) {
+  const std::optional<PictureFormat> format = picture_format_of(output_path);
+  if (!format || *format == PictureFormat::kGif) {
+    return "the chart needs a .png or .svg file";
+  }
+  if (summary.rows() == 0) {
+    return "there is nothing to plot (no rows)";
+  }
+  const Result<void> drawn =
+      run_gnuplot(summary_chart_script(summary, *format, title), output_path);
+  return drawn ? std::string() : drawn.message();
+}
+
+}  // namespace tmbs::cli
