@@ -293,17 +293,19 @@ std::string joined(const std::vector<std::string>& fields) {
 // A panel whose values differ only in their last digits (the platform held at rest, where
 // the lengths drift by round-off) is drawn as deviations from the middle of its range, so
 // that its tick labels differ; other panels keep gnuplot's %g. The script is read from a
-// stand-in gnuplot on PATH that keeps it and writes a picture of one byte.
-// A stand-in gnuplot in a folder of its own that keeps its script at `kept` and writes a
-// picture of one byte; the folder, to put first on PATH.
+// stand-in gnuplot on PATH that keeps it and writes the smallest picture that ends as a PNG does.
+// A stand-in gnuplot in a folder of its own that keeps its script at `kept` and writes to the
+// picture's temporary name (tmbs_output) a PNG signature and IEND chunk; the folder, to put
+// first on PATH.
 std::string fake_gnuplot(const std::string& kept) {
   const std::string folder = scratch() + "/fake-gnuplot";
   EXPECT_EQ(std::system(("mkdir -p '" + folder + "'").c_str()), 0);
   write_file("fake-gnuplot/gnuplot",
              "#!/bin/sh\ncp \"$1\" '" + kept +
                  "'\n"
-                 "out=$(sed -n \"s/^set output '\\(.*\\)'$/\\1/p\" \"$1\" | head -1)\n"
-                 "printf x > \"$out\"\n");
+                 "out=$(sed -n \"s/^tmbs_output = '\\(.*\\)'$/\\1/p\" \"$1\" | head -1)\n"
+                 "printf '\\211PNG\\r\\n\\032\\nxxxx\\000\\000\\000\\000IEND\\256B\\140\\202' > "
+                 "\"$out\"\n");
   EXPECT_EQ(std::system(("chmod +x '" + folder + "/gnuplot'").c_str()), 0);
   return folder;
 }
@@ -359,7 +361,8 @@ TEST(ReviewConsistency, TrajectoryPlotLabelsFollowThePanelsRange) {
   ASSERT_EQ(limited.status, 0) << limited.err;
   const std::string plain = read_file(kept);
   EXPECT_TRUE(contains(plain, "set ylabel 'length L_i [in]'")) << plain;
-  EXPECT_TRUE(contains(plain, ", 130 with lines lt 7 title 'limit 130'")) << plain;
+  EXPECT_TRUE(contains(plain, ", 130 with lines lt 7 notitle")) << plain;
+  EXPECT_TRUE(contains(plain, "set label 1 'min 130 in' at graph 0.01, first 130")) << plain;
   EXPECT_FALSE(contains(plain, "(column(1+i) - 160.")) << plain;
 }
 
