@@ -1,10 +1,9 @@
 // The choice of a table's columns (--columns, choose_columns) and the names of passed-through
-// columns (unique_column_name), as every command uses them.
+// columns (UniqueColumnNames), as every command uses them.
 
 #include <gtest/gtest.h>
 
 #include <array>
-#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,12 +62,13 @@ TEST(ChooseColumns, RefusesUnknownRepeatedAndEmptyNames) {
 }
 
 TEST(UniqueColumnName, PrefixesNamesAlreadyTaken) {
-  std::set<std::string> used = column_names(kColumns);
-  EXPECT_EQ(unique_column_name("note", used), "note");
-  EXPECT_EQ(unique_column_name("L1", used), "in_L1");
-  EXPECT_EQ(unique_column_name("L1", used), "in2_L1");
-  EXPECT_EQ(unique_column_name("in_L1", used), "in_in_L1");
-  EXPECT_EQ(used.count("in2_L1"), 1U);
+  UniqueColumnNames unique_name(kColumns);
+  EXPECT_EQ(unique_name("note"), "note");
+  EXPECT_EQ(unique_name("L1"), "in_L1");
+  EXPECT_EQ(unique_name("L1"), "in2_L1");
+  EXPECT_EQ(unique_name("in_L1"), "in_in_L1");
+  EXPECT_EQ(unique_name("in2_L1"), "in_in2_L1") << "a copy's name is taken once given";
+  EXPECT_EQ(unique_name("note"), "in_note");
 }
 
 }  // namespace
