@@ -108,7 +108,12 @@ Status check_state(const Geometry& geometry, const ValidityLimits& limits,
   if (geometry.hgt + state.pose.offset.z() <= 0.0) {
     return Status::kBelowBase;
   }
-  if (geometry.stroke && !within_stroke(geometry, actuator_lengths(geometry, state.pose))) {
+  // A finite pose can still be too far out for its lengths (X = 1e308): no report of it.
+  const Vector6d length = actuator_lengths(geometry, state.pose);
+  if (!length.allFinite()) {
+    return Status::kNonFinite;
+  }
+  if (geometry.stroke && !within_stroke(geometry, length)) {
     return Status::kOutsideStroke;
   }
   return Status::kOk;

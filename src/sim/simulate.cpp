@@ -292,6 +292,14 @@ std::string validate(const Platform& config, const SimulationOptions& options) {
       !std::isfinite(mass.gravity)) {
     return "the mass properties must be finite, with positive mass and inertias";
   }
+  // Finite forces and state can still overflow in the accelerations (Q = 1e308 lb).
+  const StateDerivative start =
+      state_derivative(config.geometry, mass, options.model, options.force_lb, options.initial);
+  if (!start.wd_BP_P.allFinite() || !start.a_BPo_B.allFinite() || !start.net_force_B.allFinite() ||
+      !start.net_torque_P.allFinite() || !start.euler_rate.allFinite()) {
+    return "the forces and the initial state give accelerations that are not finite numbers "
+           "(forces or rates too large)";
+  }
   return {};
 }
 
