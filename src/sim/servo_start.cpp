@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -68,6 +69,26 @@ std::string servo_start_error(const Platform& config, const ServoOptions& option
           "actuator {} holds the platform at neutral with {:.6g} lb, beyond the force limit of "
           "{:.6g} lb: the loop has no equilibrium to start from",
           i + 1, hold_lb, p.hydraulic.force_limit_lb);
+    }
+  }
+  // A first-order actuator or spool has its own pole at 2 pi x its bandwidth, whatever the
+  // rest of the loop: a bound that holds even where the loop cannot be linearised.
+  struct OwnRate {
+    double rate_per_s;
+    const char* what;
+  };
+  const OwnRate own[] = {
+      {p.actuator == ActuatorType::kLag ? 2.0 * std::numbers::pi * p.actuator_bandwidth_hz : 0.0,
+       "2 pi x the actuator bandwidth (--actuator-bandwidth)"},
+      {hydraulic ? 2.0 * std::numbers::pi * p.hydraulic.valve_bandwidth_hz : 0.0,
+       "2 pi x the valve bandwidth (valve_bandwidth_hz)"}};
+  for (const OwnRate& bound : own) {
+    const double steps = options.end_time_s * bound.rate_per_s / kStabilityLimit;
+    if (!(steps <= static_cast<double>(options.max_steps))) {
+      return fmt::format(
+          "the run needs at least {:.3g} integration steps (end time x {}, {:.3g} /s, / {}); "
+          "at most {} are allowed: a shorter --end-time or a lower bandwidth",
+          steps, bound.what, bound.rate_per_s, kStabilityLimit, options.max_steps);
     }
   }
   const double fastest = fastest_servo_rate(config, p);
