@@ -369,7 +369,7 @@ TEST(Trajectory, InputErrorsNameTheLineAndExitWithStatusTwo) {
        "need 3 or more"},
       {"T,EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0,0\n0.1,0,0,0,0,0,-200\n0.2,0,0,0,0,0,0\n",
        "line 3: the pose puts the platform origin at or below the base plane"},
-      {"T,EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0,0\n0.1,0,nan,0,0,0,0\n", "line 3, column 3"},
+      {"T,EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0,0\n0.1,0,nan,0,0,0,0\n", "line 3, column EUy"},
       {"T,EUx,EUy,EUz,X,Y\n0,0,0,0,0,0\n", "no column Z"},
       {"T,EUx,EUy,EUz,X,Y,Z,WX,WY\n0,0,0,0,0,0,0,0,0\n", "only some of the columns WX, WY, WZ"},
   };
