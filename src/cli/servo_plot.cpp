@@ -209,10 +209,11 @@ std::string bode_script(const sim::SweepResult& result, int dof, PlotFormat form
     }
     script += "\n";
   }
+  script += "EOD\n";
   script += kLineTypes;
   fmt::format_to(
       out,
-      "EOD\nset multiplot layout 3,1 title {} noenhanced\n"
+      "set multiplot layout 3,1 title {} noenhanced\n"
       "set logscale x\nset grid\nset xlabel 'frequency [Hz]'\n"
       "set key outside right top vertical\n"
       "set title 'Gain of {}'\nset ylabel 'gain [dB]'\n"
