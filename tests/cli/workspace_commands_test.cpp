@@ -110,8 +110,8 @@ TEST(Workspace, SaysClearlyWhenNoLimitIsGivenOrTheyAreBad) {
   const RunResult outside = run_tmbs("workspace --stroke 170,190");
   EXPECT_EQ(outside.status, 2);
   EXPECT_NE(outside.err.find("outside the stroke"), std::string::npos) << outside.err;
-  const RunResult plot_alone = run_tmbs("workspace --stroke 130,190 --plot x.png");
-  EXPECT_EQ(plot_alone.status, 2);
+  const RunResult plot_alone = run_tmbs("workspace --plot x.png");
+  EXPECT_EQ(plot_alone.status, 2);  // no limits: nothing to draw
 }
 
 /// The report's TMBS (data/tmbs.toml) with a [limits] table appended.

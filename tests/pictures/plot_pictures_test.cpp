@@ -316,5 +316,49 @@ TEST(PlotPictures, WorkspaceSlicesShareTheirAxesAndColourScale) {
               script.find("set cbrange") < script.find("set multiplot"));
 }
 
+TEST(PlotPictures, WorkspaceWithoutSlicesDrawsTheDataSheetsBars) {
+  if (!have_gnuplot()) {
+    GTEST_SKIP() << "gnuplot is not installed";
+  }
+  const std::string bin = keeping("sheet");
+  const std::string png = scratch_dir() + "/sheet.png";
+  const RunResult run = run_with(bin,
+                                 "workspace -f csv --stroke 130,190 --max-speed 10 --force "
+                                 "-50000,50000 --plot '" +
+                                     png + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto blocks = datablocks(read_file(scratch_dir() + "/sheet.gp"));
+  ASSERT_EQ(blocks.size(), 6u);  // excursions, speeds, forces: rotations and translations
+  // The bars are the sheet's numbers (rotations in degrees): min, max; 0, speed; min, max.
+  std::istringstream table(run.out);
+  std::string line;
+  std::getline(table, line);
+  for (int k = 0; k < 6 && std::getline(table, line); ++k) {
+    std::vector<double> cells;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) {
+      cells.push_back(std::strtod(field.c_str(), nullptr));
+    }
+    const double scale = k < 3 ? 180.0 / std::numbers::pi : 1.0;
+    const auto bar = [&](int panel) {
+      const Datablock& block = blocks[static_cast<std::size_t>(2 * panel + (k < 3 ? 0 : 1))];
+      std::vector<double> values;
+      std::istringstream row(block.lines.at(static_cast<std::size_t>(k % 3)));
+      for (double v = 0; row >> v;) {
+        values.push_back(v);
+      }
+      return values;
+    };
+    const auto excursion = bar(0), speed = bar(1), force = bar(2);
+    EXPECT_NEAR(excursion[1], cells[2] * scale, 1e-9 * std::abs(cells[2] * scale)) << k;
+    EXPECT_NEAR(excursion[2], cells[3] * scale, 1e-9 * std::abs(cells[3] * scale)) << k;
+    EXPECT_EQ(speed[1], 0.0);
+    EXPECT_NEAR(speed[2], cells[6] * scale, 1e-9 * cells[6] * scale) << k;
+    EXPECT_NEAR(force[1], cells[9], 1e-9 * std::abs(cells[9])) << k;
+    EXPECT_NEAR(force[2], cells[10], 1e-9 * std::abs(cells[10])) << k;
+  }
+  EXPECT_TRUE(tmbs::cli::picture_is_complete(tmbs::cli::PictureFormat::kPng, read_file(png)));
+}
+
 }  // namespace
 }  // namespace tmbs::pictures::testing

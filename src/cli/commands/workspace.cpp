@@ -126,9 +126,6 @@ Result<WorkspaceReport> compute_workspace(const Platform& platform,
   if (options.slices && !sheet.limits.stroke) {
     return Error{"--slices needs stroke limits (--stroke MIN,MAX)"};
   }
-  if (!options.plot.empty() && !options.slices) {
-    return Error{"--plot draws the slices: give --slices too"};
-  }
   if (!options.levels.empty() && !options.slices) {
     return Error{"--levels gives the heights of the slices: give --slices too"};
   }
@@ -279,13 +276,21 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
   }
   if (plot_format) {
     const Vector6d q = sheet.pose.to_vector();
-    const std::string title = fmt::format(
-        "Constant-orientation workspace, EUx {:.2f} EUy {:.2f} EUz {:.2f} deg, stroke {:.1f} .. "
-        "{:.1f} in",
-        q(0) * kDegPerRad, q(1) * kDegPerRad, q(2) * kDegPerRad, sheet.limits.stroke->min_length,
-        sheet.limits.stroke->max_length);
-    if (auto drawn = run_gnuplot(slices_script(slices, *plot_format, title), options.plot);
-        !drawn) {
+    // The slices need the stroke (checked with the options); the sheet shows what is given.
+    const std::string script =
+        options.slices
+            ? slices_script(
+                  slices, *plot_format,
+                  fmt::format("Constant-orientation workspace, EUx {:.2f} EUy {:.2f} "
+                              "EUz {:.2f} deg, stroke {:.1f} .. {:.1f} in",
+                              q(0) * kDegPerRad, q(1) * kDegPerRad, q(2) * kDegPerRad,
+                              sheet.limits.stroke->min_length, sheet.limits.stroke->max_length))
+            : sheet_chart_script(sheet, *plot_format,
+                                 fmt::format("The data sheet at EUx {:.2f} EUy {:.2f} EUz {:.2f} "
+                                             "deg, X {:.2f} Y {:.2f} Z {:.2f} in",
+                                             q(0) * kDegPerRad, q(1) * kDegPerRad,
+                                             q(2) * kDegPerRad, q(3), q(4), q(5)));
+    if (auto drawn = run_gnuplot(script, options.plot); !drawn) {
       tmbs::io::message("tmbs workspace: {}", drawn.message());
       return kExitSomeRowsFailed;
     }
@@ -344,7 +349,9 @@ void add_workspace_command(CLI::App& app, CommandContext& context) {
       command->add_option("--cells", options->cells,
                           "Cells per face of the cube whose centres the volume's rays pass "
                           "through (default 32: 6 x 32^2 rays)");
-  command->add_option("--plot", options->plot, "Contour plots of the slices, FILE.png or FILE.svg");
+  command->add_option("--plot", options->plot,
+                      "Contour plots of the slices (with --slices), else the data sheet as a "
+                      "chart, FILE.png or FILE.svg");
   add_format_option(command, options->format);
   add_columns_option(command, options->columns);
   add_config_option(command, context);

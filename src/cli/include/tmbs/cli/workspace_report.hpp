@@ -96,6 +96,11 @@ void print_slices(std::string& text, std::span<const TracedSlice> slices,
 std::string slices_script(std::span<const TracedSlice> slices, PictureFormat format,
                           const std::string& title);
 
+/// The data sheet as a chart (--plot without --slices): per degree of freedom its excursion,
+/// and its largest speed and pure force or torque where those limits are given, each bar's end
+/// labelled with the actuator that ends it.
+std::string sheet_chart_script(const Sheet& sheet, PictureFormat format, const std::string& title);
+
 /// Everything `tmbs workspace` computes for its options.
 struct WorkspaceReport {
   Sheet sheet;
