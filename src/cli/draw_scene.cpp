@@ -88,6 +88,10 @@ std::string frame_script(const Geometry& geometry, const Pose& pose, const std::
           fmt::format(", margin {:.2f}", actuator_color_value(picture.stroke, state.length(i)));
     }
   }
+  if (picture.stroke) {  // what the margin is
+    lengths += fmt::format("\\nmargin = min(L - {:g}, {:g} - L) [in]", picture.stroke->min_length,
+                           picture.stroke->max_length);
+  }
   fmt::format_to(out, "set label 20 \"{}\" at screen 0.02,0.80 left font ',9' noenhanced\n",
                  lengths);
   // The platform frame's axes from its origin; x, the gun's direction, drawn longest.
@@ -145,9 +149,7 @@ std::string draw_script(const Geometry& geometry, std::span<const Pose> poses,
   fmt::format_to(
       out, "set cbrange [{:.4f}:{:.4f}]\nset cblabel {}\n", picture.color_min, picture.color_max,
       gnuplot_single_quoted(
-          picture.stroke ? fmt::format("actuator colour: margin to the stroke {:g}..{:g} in, "
-                                       "min(L - {:g}, {:g} - L) [in]",
-                                       picture.stroke->min_length, picture.stroke->max_length,
+          picture.stroke ? fmt::format("actuator colour: margin to the stroke {:g}..{:g} in",
                                        picture.stroke->min_length, picture.stroke->max_length)
                          : std::string("actuator colour: length L [in]")));
   for (std::size_t k = 0; k < poses.size(); ++k) {

@@ -182,11 +182,13 @@ std::string summary_chart_script(const TrajectorySummary& summary, PictureFormat
           std::isfinite(bar.limit_max) &&
           (!std::isfinite(bar.limit_min) || bar.limit_max - bar.max <= bar.min - bar.limit_min);
       const double y = at_max ? bar.max : bar.min;
+      const double limit = at_max ? bar.limit_max : bar.limit_min;
+      // The arrow from the peak to the limit, the words beside it (right of the bar).
       fmt::format_to(out,
                      "set arrow from {0},{1} to {0},{2} lc rgb 'black' lw 2 front\n"
-                     "set label 'least margin' at {0},{2} center offset 0,{3} front font ',9'\n",
-                     worst_i + 1, shortest(y), shortest(at_max ? bar.limit_max : bar.limit_min),
-                     at_max ? "0.8" : "-0.8");
+                     "set label 'least margin' at {3},{4} left front font ',9'\n",
+                     worst_i + 1, shortest(y), shortest(limit), static_cast<double>(worst_i) + 1.33,
+                     shortest(0.5 * (y + limit)));
     }
     fmt::format_to(out,
                    "plot $q{0} using 1:(($2+$3)/2):(0.3):(($3-$2)/2 > 0 ? ($3-$2)/2 : 0):5 with "

@@ -38,7 +38,7 @@ struct DrawOptions {
   std::string animate;
   std::string stroke;
   std::string size = "900,700";
-  std::string view;  // default: default_view at the first pose
+  std::string view;  // default: default_view at the neutral pose
   int every = 1;
   int delay = 10;
 };
@@ -230,7 +230,7 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
   picture.half_width = 1.1 * half_width;
   picture.top = top;
   picture.stroke = stroke;
-  picture.view = view ? *view : default_view(geometry, actuator_state(geometry, poses.front()));
+  picture.view = view ? *view : default_view(geometry, actuator_state(geometry, Pose::neutral()));
   if (stroke) {  // from the least margin (0 or below) to the middle of the stroke
     picture.color_min = std::min(0.0, least);
     picture.color_max = 0.5 * (stroke->max_length - stroke->min_length);
@@ -253,7 +253,7 @@ Examples:
 The base (black), the platform (grey), the joints B1..B6 and P1..P6, the six actuators coloured
 by their length (blue shortest, red longest), or by their margin to the stroke when it is known
 (red at an end, green mid-stroke), the platform frame's axes and the gun direction x_P. The
-default view keeps every joint and label apart. A T column of --input puts the time on each
+default view keeps every joint and label apart at the neutral pose. A T column of --input puts the time on each
 frame. Needs gnuplot (Debian package gnuplot-nox). Exit status 0; 1 when gnuplot fails;
 2 for a usage or input error.)";
 

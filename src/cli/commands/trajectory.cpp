@@ -66,8 +66,9 @@ void add_trajectory_command(CLI::App& app, CommandContext& context) {
                     "Instead of rows, the peaks of L, LD, LDD, Q and P per actuator with their "
                     "times, the violations of each limit and the share within the limits");
   command->add_option("--plot", arguments->plot,
-                      "Draw lengths, rates, forces and power against time (gnuplot) into "
-                      "FILE.png or FILE.svg");
+                      "Draw lengths, rates, forces and power against time (gnuplot; with "
+                      "--summary, the peaks against the limits as a chart) into FILE.png or "
+                      "FILE.svg");
   command->callback([&context, arguments] {
     context.run = [arguments](const CommandContext& ctx) {
       const Result<io::OutputFormat> format = choose_format(arguments->format);
