@@ -351,7 +351,7 @@ TEST(Trajectory, PlotsLengthsRatesForcesAndPower) {
   const std::string svg = read_file(picture);
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   for (const char* title : {"Actuator lengths", "Actuator rates", "Actuator forces",
-                            "Actuator power", "outside limits", "limit 22000"}) {
+                            "Actuator power", "beyond the L limit", "max 22000 lb"}) {
     EXPECT_NE(svg.find(title), std::string::npos) << title;
   }
 }
