@@ -77,13 +77,16 @@ TEST(Certification, RefusesBoxesThatHoldNoSolution) {
     const Vector6d root = unknowns_from_pose(geometry, pose);
     // Around the root: passes (the control).
     EXPECT_TRUE(krawczyk_contracts(geometry, length, root, half_width));
-    // The same box moved 1e-3 in along each offset, or 1e-5 rad along each angle: far
-    // outside the box, so it holds no solution and the test must refuse it.
+    // The same box moved 1e-3 in along each offset, or 1e-5 rad along each angle, either
+    // way: far outside the box, so it holds no solution and the test must refuse it (K(X)
+    // then pokes out of the box's lower end, or of its upper end).
     for (int k = 0; k < 6; ++k) {
-      const double shift = k < 3 ? 1e-5 : 1e-3;
-      EXPECT_FALSE(
-          krawczyk_contracts(geometry, length, root + shift * Vector6d::Unit(k), half_width))
-          << "unknown " << k;
+      for (const double sign : {1.0, -1.0}) {
+        const double shift = sign * (k < 3 ? 1e-5 : 1e-3);
+        EXPECT_FALSE(
+            krawczyk_contracts(geometry, length, root + shift * Vector6d::Unit(k), half_width))
+            << "unknown " << k << ", shift " << shift;
+      }
     }
   }
 }

@@ -14,7 +14,9 @@
 
 #include "cli_support.hpp"
 #include "tmbs/cli/run_limits.hpp"
+#include "tmbs/geometry.hpp"
 #include "tmbs/io/csv_reader.hpp"
+#include "tmbs/kinematics.hpp"
 #include "tmbs/platform.hpp"
 #include "tmbs/sim/simulate.hpp"
 
@@ -56,6 +58,20 @@ TEST(InputBoundaries, HoldRefusesAnOriginExactlyInTheBasePlane) {
                 192.0 * 386.4 * length / (6.0 * (125.73 - 124.73)), 1e-6 * 192.0 * 386.4 * length)
         << "Q" << i;
   }
+}
+
+TEST(InputBoundaries, ALengthExactlyAtEitherEndOfTheStrokeIsWithinIt) {
+  Geometry geometry = tmbs_geometry();
+  geometry.stroke = StrokeLimits{140.0, 185.0};
+  Vector6d length = Vector6d::Constant(160.0);
+  length(1) = 185.0;
+  length(4) = 140.0;
+  EXPECT_TRUE(within_stroke(geometry, length));
+  length(1) = std::nextafter(185.0, 1e9);
+  EXPECT_FALSE(within_stroke(geometry, length));
+  length(1) = 185.0;
+  length(4) = std::nextafter(140.0, 0.0);
+  EXPECT_FALSE(within_stroke(geometry, length));
 }
 
 TEST(InputBoundaries, TheEstimatedReportRowsAreNeverFewerThanTheRowsWritten) {
