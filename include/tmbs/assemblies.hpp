@@ -66,9 +66,11 @@ struct AssemblyMode {
   double distance = 0.0;  // sort key: |offset| + r_P * rotation angle from neutral [in]
   // Krawczyk's interval test (certification.hpp) proves this the only solution in the box of
   // half-width certified_radius [in] in X, Y, Z and certified_radius / max|p_PoPi_P| [rad] in
-  // the angles around it; certified_radius is 0 when not certified.
+  // the angles around it; certified_radius is 0 when not certified. error_bound [in] bounds
+  // the pose's distance from that solution (Certificate::error_bound; 0 when not certified).
   bool certified = false;
   double certified_radius = 0.0;
+  double error_bound = 0.0;
 };
 
 /// How complete a set of modes is.

@@ -12,10 +12,20 @@
 
 namespace tmbs {
 
-/// The outcome of the interval test.
+/// The outcome of the interval test. Two different numbers: `radius` says how far the
+/// solution is unique (no other pose of these lengths lies in the box), `error_bound` how far
+/// the pose is from that one exact solution. Both are in the scaled max norm: offsets [in],
+/// angles [rad] times the platform's joint radius r_P = max |p_PoPi_P| [in].
 struct Certificate {
   bool certified = false;  // the box holds exactly one solution of the six length equations
   double radius = 0.0;     // half-width of the box in the offsets [in]; 0 when not certified
+  // A rigorous bound [in] on the error of the pose of center_w (Z = VERT - HGT, rounding
+  // included): the exact solution in the box is within error_bound of it in X, Y, Z and within
+  // error_bound / r_P [rad] in each angle; from the enclosure of that solution that
+  // Krawczyk's test yields: the farthest point of K(X) from center_w, or, from a shared box,
+  // the tighter mean value bound |Y F(w)| / (1 - q) (shared_certificate.cpp). 0 when not
+  // certified.
+  double error_bound = 0.0;
   Vector6d half_width_w = Vector6d::Zero();  // the box: center_w +- half_width_w (angles
                                              // [rad] = radius / the platform's joint radius)
   Vector6d center_w = Vector6d::Zero();      // the box's center (EUx, EUy, EUz, X, Y, VERT)

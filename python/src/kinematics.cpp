@@ -143,7 +143,8 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   // The certificate's columns only when asked for (no memory to fault in otherwise).
   const std::vector<py::ssize_t> certificate_shape{certify ? n : 0};
   py::array_t<bool> certified(certificate_shape);
-  py::array_t<double> certified_radius(certificate_shape);
+  py::array_t<double> unique_within(certificate_shape);
+  py::array_t<double> error_bound(certificate_shape);
   std::vector<std::uint8_t> start(static_cast<std::size_t>(n));  // SolveStart
   std::vector<std::pair<py::ssize_t, std::string>> failures;     // the failed rows and why
   {
@@ -153,7 +154,8 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
     bool* converged_data = converged.mutable_data();
     double* residual_data = residual.mutable_data();
     bool* certified_data = certified.mutable_data();
-    double* radius_data = certified_radius.mutable_data();
+    double* unique_data = unique_within.mutable_data();
+    double* error_data = error_bound.mutable_data();
     cli::PoseRowSolver rows(geometry, options, solver, warm, initial_w, certify);
     for (py::ssize_t k = 0; k < n; ++k) {
       const Vector6d length = lengths_in.row(k);
@@ -169,8 +171,11 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
       residual_data[k] = row.result.residual.cwiseAbs().maxCoeff();
       converged_data[k] = row.converged;
       if (certify) {
-        certified_data[k] = answer.certificate.certified;
-        radius_data[k] = answer.certificate.certified ? answer.certificate.radius : kNaN;
+        // As `tmbs pose` reports it; NaN where the CSV cell is empty.
+        const cli::ReportedCertificate reported = cli::report_certificate(answer.certificate);
+        certified_data[k] = reported.certified;
+        unique_data[k] = reported.certified ? reported.unique_within : kNaN;
+        error_data[k] = reported.certified ? reported.error_bound : kNaN;
       }
       start[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.start);
       if (!row.solved) {
@@ -202,7 +207,8 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   out["residual"] = entry(single, residual);
   if (certify) {
     out["certified"] = entry(single, certified);
-    out["certified_radius"] = entry(single, certified_radius);
+    out["unique_within"] = entry(single, unique_within);
+    out["error_bound"] = entry(single, error_bound);
   }
   out["start"] = single ? py::object(start_list[0]) : py::object(start_list);
   out["status"] = single ? py::object(status_list[0]) : py::object(status_list);
@@ -219,8 +225,11 @@ py::dict mode_dict(int number, const AssemblyMode& mode, const std::string& stat
   out["residual"] = mode.residual;
   out["cond_S"] = mode.cond_S;
   out["above_base"] = mode.above_base;
-  out["certified"] = mode.certified;
-  out["certified_radius"] = mode.certified_radius;
+  const cli::ReportedCertificate reported =
+      cli::report_certificate(mode.certified, mode.certified_radius, mode.error_bound);
+  out["certified"] = reported.certified;
+  out["unique_within"] = reported.certified ? reported.unique_within : kNaN;
+  out["error_bound"] = reported.certified ? reported.error_bound : kNaN;
   out["nearest"] = mode.nearest;
   out["distance"] = mode.distance;
   out["status"] = status;

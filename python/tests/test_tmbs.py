@@ -102,8 +102,13 @@ def test_wrong_types_are_refused_by_name(bad):
         tmbs.lengths(bad)
 
 
-POSE_COLUMNS = ["iterations", "residual", "converged", "certified", "certified_radius", "start",
-                "status"]
+POSE_COLUMNS = ["iterations", "residual", "converged", "certified", "unique_within",
+                "error_bound", "start", "status"]
+
+
+def certificate_column(rows, name):
+    """A certificate's column of CLI rows: NaN where the cell is empty (not certified)."""
+    return np.array([float(row[name]) if row[name] != "" else np.nan for row in rows])
 
 
 def assert_forward_matches_pose(got, rows):
@@ -111,8 +116,8 @@ def assert_forward_matches_pose(got, rows):
     assert len(rows) == len(got["status"])
     np.testing.assert_array_equal(got["pose"], column(rows, POSE))
     np.testing.assert_array_equal(got["residual"], column(rows, ["residual"])[:, 0])
-    np.testing.assert_array_equal(got["certified_radius"],
-                                  column(rows, ["certified_radius"])[:, 0])
+    for name in ["unique_within", "error_bound"]:
+        np.testing.assert_array_equal(got[name], certificate_column(rows, name))
     assert got["iterations"].dtype == np.int64
     assert list(got["iterations"]) == [int(row["iterations"]) for row in rows]
     assert list(got["converged"]) == [row["converged"] == "true" for row in rows]
@@ -138,7 +143,11 @@ def test_forward_matches_the_command_along_a_trajectory():
     # A trajectory: the first row cold, the others warm; every pose certified. (At 100 Hz,
     # trajectory_poses(101), about half the warm starts are not proven and restart.)
     assert got["start"] == ["cold"] + ["warm"] * (len(poses) - 1)
-    assert got["certified"].all() and (got["certified_radius"] > 0).all()
+    assert got["certified"].all() and (got["unique_within"] > 0).all()
+    # The error bound bounds the distance from the generating pose's exact solution: the
+    # printed pose is within it (the generating pose itself differs from that solution by
+    # the rounding of the lengths, about 1e-13 in, below the bound's 1e-9 in tolerance here).
+    assert (got["error_bound"] < got["unique_within"]).all()
     # And the poses are the generating ones (round trip, 1e-9 in / rad: far above the solve's
     # 1e-12 tolerance amplified by cond(T) ~ 1e2, far below any visible error).
     np.testing.assert_allclose(got["pose"], poses, atol=1e-9)
@@ -152,9 +161,11 @@ def test_forward_matches_the_command_along_a_trajectory():
     # the largest box around the pose inside it (the boxes are 0.5 to 2 in, to round-off, and
     # the test needs room for the spread of Krawczyk's operator: above 1e-3 in); a cold row's
     # own box is a few Newton steps wide (about 1e-10 in; below 1e-6 in).
-    warm_radius = got["certified_radius"][1:]
+    warm_radius = got["unique_within"][1:]
     assert (warm_radius > 1e-3).all() and (warm_radius <= 2 * (1 + 1e-12)).all()
-    assert got["certified_radius"][0] < 1e-6 and (cold["certified_radius"] < 1e-6).all()
+    assert got["unique_within"][0] < 1e-6 and (cold["unique_within"] < 1e-6).all()
+    # The error bounds, far below the uniqueness radii, cold rows' about round-off.
+    assert (cold["error_bound"] < 1e-10).all() and (got["error_bound"][1:] < 1e-9).all()
 
 
 def test_forward_matches_the_command_on_random_rows(random_poses):
@@ -203,7 +214,8 @@ def test_forward_failed_rows_match_the_command():
     assert got["status"][3] == "no pose: L1 = 0 is not positive"
     assert "the distance its joints allow" in got["status"][4]
     assert not any(status == "ok" for status in got["status"][2:6])
-    assert np.isnan(got["pose"][2:6]).all() and np.isnan(got["certified_radius"][2:6]).all()
+    assert np.isnan(got["pose"][2:6]).all() and np.isnan(got["unique_within"][2:6]).all()
+    assert np.isnan(got["error_bound"][2:6]).all()
     assert not got["certified"][2:6].any()
     # After failed rows the warm start is from the last solved row (README "tmbs pose").
     assert got["start"][6:] == ["warm", "warm"]
@@ -220,14 +232,16 @@ def test_forward_non_finite_rows_are_statuses():
     single = tmbs.forward(good[0])
     assert single["pose"].shape == (6,) and single["status"] == "ok"
     assert isinstance(single["iterations"], int) and isinstance(single["certified"], bool)
-    assert single["start"] == "cold" and single["certified_radius"] > 0
+    assert single["start"] == "cold" and single["unique_within"] > 0
+    assert 0 < single["error_bound"] < single["unique_within"]
 
 
 def test_forward_without_certification():
     lengths = tmbs.lengths(trajectory_poses(1001)[:50])
     full = tmbs.forward(lengths)
     quick = tmbs.forward(lengths, certify=False)
-    assert "certified" not in quick and "certified_radius" not in quick
+    assert "certified" not in quick and "unique_within" not in quick
+    assert "error_bound" not in quick
     empty = tmbs.forward(np.zeros((0, 6)))
     assert empty["pose"].shape == (0, 6) and empty["status"] == [] and empty["start"] == []
     for key in quick:

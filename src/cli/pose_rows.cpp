@@ -3,6 +3,8 @@
 
 #include "tmbs/cli/pose_rows.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "tmbs/cli/row_engine.hpp"
@@ -38,6 +40,30 @@ PoseRowAnswer PoseRowSolver::solve(const Vector6d& length) {
     previous_w_ = answer.row.result.w;
   }
   return answer;
+}
+
+ReportedCertificate report_certificate(bool certified, double radius, double error_bound) {
+  if (!certified || !std::isfinite(radius) || !std::isfinite(error_bound)) {
+    return {};
+  }
+  return {true, radius, error_bound};
+}
+
+void add_certificate_columns(std::vector<io::Column>& columns) {
+  columns.push_back({"certified", "", 0});
+  columns.push_back({"unique_within", "in", 3, true});
+  columns.push_back({"error_bound", "in", 3, true});
+}
+
+void put_certificate(CellCursor& cells, const ReportedCertificate& certificate) {
+  cells.put(certificate.certified);
+  if (certificate.certified) {
+    cells.put(certificate.unique_within);
+    cells.put(certificate.error_bound);
+  } else {
+    cells.put(io::kNoValue);
+    cells.put(io::kNoValue);
+  }
 }
 
 std::string pose_row_failure(const PoseRow& row, const Vector6d& length) {

@@ -364,6 +364,7 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
     const Certificate certificate = certify_pose(geometry, length, mode.pose);
     mode.certified = certificate.certified;
     mode.certified_radius = certificate.radius;
+    mode.error_bound = certificate.error_bound;
   }
   if (result.paths_lost > 0 || result.modes_missed > 0) {
     result.status = AssemblyStatus::kIncomplete;

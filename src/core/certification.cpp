@@ -229,10 +229,11 @@ bool row_bounds(const Geometry& geometry, const Vector6d& center_w, const Vector
   return bound.allFinite();
 }
 
-/// Krawczyk's test: K(X) = c - Y F(c) + (I - Y T(X)) (X - c) strictly inside X.
+/// Krawczyk's test: K(X) = c - Y F(c) + (I - Y T(X)) (X - c) strictly inside X; K(X) within
+/// [k_lo, k_hi] (outward rounding) when it is.
 bool krawczyk_with_inverse(const Geometry& geometry, const Vector6d& center_w,
                            const Vector6d& half_width_w, const Matrix6d& Y,
-                           const CenterTerms& center) {
+                           const CenterTerms& center, Vector6d& k_lo, Vector6d& k_hi) {
   Vector6d bound;
   if (!row_bounds(geometry, center_w, half_width_w, Y, center, bound)) {
     return false;
@@ -247,6 +248,8 @@ bool krawczyk_with_inverse(const Geometry& geometry, const Vector6d& center_w,
     if (!(std::isfinite(k_i.lo) && std::isfinite(k_i.hi) && k_i.lo > box_lo && k_i.hi < box_hi)) {
       return false;
     }
+    k_lo(i) = k_i.lo;
+    k_hi(i) = k_i.hi;
   }
   return true;
 }
@@ -299,9 +302,11 @@ bool krawczyk_contracts(const Geometry& geometry, const Vector6d& length, const 
     return false;
   }
   Matrix6d Y;
+  Vector6d k_lo;
+  Vector6d k_hi;
   return approximate_inverse(geometry, center_w, Y) &&
          krawczyk_with_inverse(geometry, center_w, half_width_w, Y,
-                               center_terms(geometry, length, center_w, Y));
+                               center_terms(geometry, length, center_w, Y), k_lo, k_hi);
 }
 
 Certificate certify_solution(const Geometry& geometry, const Vector6d& length, const Vector6d& w) {
@@ -326,11 +331,11 @@ Certificate certify_solution(const Geometry& geometry, const Vector6d& length, c
   constexpr double kMaxRadius = 1.0;  // [in]; far beyond any converged solution's error
   for (; radius <= kMaxRadius; radius *= 100.0) {
     const Vector6d half_width = detail::box_half_widths(radius, scale);
-    if (krawczyk_with_inverse(geometry, w, half_width, Y, center)) {
-      certificate.certified = true;
-      certificate.radius = radius;
-      certificate.half_width_w = half_width;
-      return certificate;
+    Vector6d k_lo;
+    Vector6d k_hi;
+    if (krawczyk_with_inverse(geometry, w, half_width, Y, center, k_lo, k_hi)) {
+      return detail::proven_certificate(
+          w, radius, half_width, detail::enclosure_error(w, k_lo, k_hi, scale, geometry.hgt));
     }
   }
   return certificate;

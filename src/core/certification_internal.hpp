@@ -1,7 +1,11 @@
 #pragma once
 // The enclosure behind Krawczyk's test (certification.cpp), internal to the core and its tests.
 
+#include <algorithm>
+#include <cmath>
+
 #include "interval.hpp"
+#include "tmbs/certification.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/notation.hpp"
 
@@ -25,6 +29,42 @@ inline Vector6d box_half_widths(double radius, double scale) {
   Vector6d half_width;
   half_width << Eigen::Vector3d::Constant(radius / scale), Eigen::Vector3d::Constant(radius);
   return half_width;
+}
+
+/// The bound on the error of the pose of w (certification.hpp, Certificate::error_bound) from
+/// [k_lo, k_hi], an enclosure of the one solution w* in the box: the distance from w to the
+/// enclosure's farthest point in each unknown, rounded up, the angles' times `scale` (r_P),
+/// and Z's with the rounding between Z and VERT = Z + HGT (at most half an ulp of |VERT| +
+/// |HGT|, once either way); the largest of the six [in]. Not finite when the enclosure is not.
+inline double enclosure_error(const Vector6d& w, const Vector6d& k_lo, const Vector6d& k_hi,
+                              double scale, double hgt) {
+  double error = 0.0;
+  for (int j = 0; j < kActuatorCount; ++j) {
+    double farthest = std::max(round_up(k_hi(j) - w(j)), round_up(w(j) - k_lo(j)));
+    if (j < 3) {
+      farthest = round_up(farthest * scale);
+    } else if (j == 5) {
+      farthest = round_up(farthest + (std::abs(w(5)) + std::abs(hgt)) * 0x1p-52);
+    }
+    error = std::max(error, farthest);  // (a NaN farthest is kept by the check below)
+    if (!std::isfinite(farthest)) {
+      return farthest;
+    }
+  }
+  return error;
+}
+
+/// A certificate that passed: w is the center, the box's scaled radius `radius` and
+/// half-widths, and the error bound of enclosure_error.
+inline Certificate proven_certificate(const Vector6d& w, double radius,
+                                      const Vector6d& half_width_w, double error_bound) {
+  Certificate certificate;
+  certificate.center_w = w;
+  certificate.certified = true;
+  certificate.radius = radius;
+  certificate.half_width_w = half_width_w;
+  certificate.error_bound = error_bound;
+  return certificate;
 }
 
 /// The platform's joint radius r_P = max |p_PoPi_P| [in] by which the boxes scale the angles

@@ -21,6 +21,56 @@ constexpr int kN = kActuatorCount;
 using detail::box_half_widths;
 using detail::finite_positive;
 
+/// What the kept box gives a row's error bound.
+struct BoxTerms {
+  const Matrix6d& Y;
+  const Matrix6d& abs_Y;
+  double underflow;
+  const Vector6d& spread;      // row bounds of (I - Y T(X)) (X - c)
+  const Vector6d& half_width;  // h, X = c +- h
+  double scale;                // r_P
+  double hgt;
+};
+
+/// A bound on the error of w much tighter than K(X)'s, for w in the kept box X, whose one
+/// solution w* of `length` it also holds; squares[i] encloses |l_i(w)|^2. By the mean value
+/// theorem F(w*) - F(w) = J (w* - w), each row of J the row of T = dF/dw at a point of the
+/// segment from w to w*, inside X, so J lies in T(X)'s enclosure; with F(w*) = 0,
+/// w* - w = -Y F(w) + (I - Y J) (w* - w). In the scaled max norm |v| = max_j s_j |v_j| (s_j =
+/// r_P for the angles, 1 for the offsets) |w* - w| <= |Y F(w)| + q |w* - w|, q = max_i s_i
+/// sum_j |(I - Y J)_ij| / s_j <= max_i s_i spread_i / min_j s_j h_j (spread_i >= sum_j
+/// |(I - Y J)_ij| h_j); so |w* - w| <= |Y F(w)| / (1 - q) when q < 1. Every step rounded up;
+/// Z's rounding from VERT added as in enclosure_error. Infinity when q >= 1 or an enclosure
+/// is not finite.
+double mean_value_error(const BoxTerms& box, const Vector6d& length, const Vector6d& w,
+                        const Interval (&squares)[kN]) {
+  Vector6d f_mid;
+  Vector6d f_rad;
+  for (int i = 0; i < kN; ++i) {
+    const Interval F = squares[i] - detail::square(Interval::point(length(i)));
+    f_mid(i) = 0.5 * (F.lo + F.hi);
+    f_rad(i) = std::max(round_up(F.hi - f_mid(i)), round_up(f_mid(i) - F.lo));
+  }
+  Interval newton[kN];
+  detail::newton_enclosure(box.Y, box.abs_Y, box.underflow, f_mid, f_rad, newton);
+  double step = 0.0;                 // |Y F(w)|, scaled
+  double row = 0.0;                  // max_i s_i spread_i
+  double width = box.half_width(3);  // min_j s_j h_j
+  for (int j = 0; j < kN; ++j) {
+    const double s = j < 3 ? box.scale : 1.0;
+    const double n = std::max(std::abs(newton[j].lo), std::abs(newton[j].hi));
+    step = std::max(step, j < 3 ? round_up(n * s) : n);
+    row = std::max(row, j < 3 ? round_up(box.spread(j) * s) : box.spread(j));
+    width = std::min(width, j < 3 ? round_down(box.half_width(j) * s) : box.half_width(j));
+  }
+  const double q = round_up(row / width);
+  if (!(q < 1.0) || !std::isfinite(step)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double error = round_up(step / round_down(1.0 - q));
+  return round_up(error + (std::abs(w(5)) + std::abs(box.hgt)) * 0x1p-52);
+}
+
 }  // namespace
 
 SharedCertificate::SharedCertificate(const Geometry& geometry, const SharedBoxSizes& sizes)
@@ -84,10 +134,14 @@ Certificate SharedCertificate::certify_from_box(const Vector6d& length, const Ve
       return certificate;
     }
   }
-  certificate.certified = true;
-  certificate.radius = radius;
-  certificate.half_width_w = h;
-  return certificate;
+  // The error: K(X; L')'s farthest point, or tighter, the mean value bound at w.
+  Interval squares[kN];
+  double error = detail::enclosure_error(w, k_lo, k_hi, scale_, geometry_->hgt);
+  if (detail::center_squares(*geometry_, w, squares)) {
+    const BoxTerms box{Y_, abs_Y_, underflow_, spread_, half_width_, scale_, geometry_->hgt};
+    error = std::min(error, mean_value_error(box, length, w, squares));
+  }
+  return detail::proven_certificate(w, radius, h, error);
 }
 
 Certificate SharedCertificate::build_box(const Vector6d& length, const Vector6d& w) {
@@ -117,6 +171,7 @@ Certificate SharedCertificate::build_box(const Vector6d& length, const Vector6d&
   // The growing sizes, until one fails; the last that passed is kept.
   double best = 0.0;
   Vector6d best_spread = Vector6d::Zero();
+  double best_error = 0.0;  // the error bound from the enclosure K(X; L) of the box kept
   Vector6d k_lo;
   Vector6d k_hi;
   double radius = sizes_.first_radius * scale_;
@@ -134,6 +189,7 @@ Certificate SharedCertificate::build_box(const Vector6d& length, const Vector6d&
     if (best == 0.0 || roomy) {
       best = radius;
       best_spread = spread_;
+      best_error = detail::enclosure_error(w, k_lo, k_hi, scale_, geometry_->hgt);
     }
     if (!roomy) {
       break;
@@ -146,11 +202,11 @@ Certificate SharedCertificate::build_box(const Vector6d& length, const Vector6d&
   set_box(best);
   spread_ = best_spread;
   has_box_ = true;
+  // The box's center is w: F(w) from the squares kept, for the mean value bound.
+  const BoxTerms box{Y_, abs_Y_, underflow_, spread_, half_width_, scale_, geometry_->hgt};
+  best_error = std::min(best_error, mean_value_error(box, length, w, squares));
   ++boxes_built_;
-  certificate.certified = true;
-  certificate.radius = best;
-  certificate.half_width_w = half_width_;
-  return certificate;
+  return detail::proven_certificate(w, best, half_width_, best_error);
 }
 
 Certificate SharedCertificate::certify(const Vector6d& length, const Vector6d& w) {

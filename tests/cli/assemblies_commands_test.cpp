@@ -70,11 +70,21 @@ void expect_valid_modes(const CsvTable& table, const Geometry& geometry, const V
     EXPECT_EQ(table.text(row, "above_base"),
               platform_origin_B(geometry, pose).z() > 0.0 ? "true" : "false");
     EXPECT_GE(table.number(row, "cond_S"), 1.0);
-    // Certified, or said not to be (radius 0).
+    // Certified, with an error bound inside the box of uniqueness, or said not to be (no
+    // numbers).
     if (table.text(row, "certified") == "true") {
-      EXPECT_GT(table.number(row, "certified_radius"), 0.0);
+      EXPECT_GT(table.number(row, "unique_within"), 0.0);
+      EXPECT_GT(table.number(row, "error_bound"), 0.0);
+      EXPECT_LT(table.number(row, "error_bound"), table.number(row, "unique_within"));
+      // The mode's residual, a length error [in], is within what the error bound allows (the
+      // exact mode has none): offsets each within e move a length by at most sqrt(3) e, angles
+      // each within e / r_P turn a joint at most 3 e / r_P * r_P = 3 e, so residual <= 4.8
+      // error_bound, plus the rounding of the lengths.
+      EXPECT_LE(table.number(row, "residual"),
+                5.0 * table.number(row, "error_bound") + 1e-12 * scale);
     } else {
-      EXPECT_EQ(table.number(row, "certified_radius"), 0.0);
+      EXPECT_EQ(table.text(row, "unique_within"), "");
+      EXPECT_EQ(table.text(row, "error_bound"), "");
     }
   }
 }
@@ -222,7 +232,7 @@ TEST(Assemblies, CsvJsonAndTextAgree) {
   }
   // Text: a header naming the columns, then one line per mode.
   for (const char* name : {"mode", "EUx", "residual", "cond_S", "above_base", "certified",
-                           "certified_radius", "nearest", "path_failures", "status"}) {
+                           "unique_within", "error_bound", "nearest", "path_failures", "status"}) {
     EXPECT_NE(text.out.find(name), std::string::npos) << name;
   }
   std::size_t lines = 0;

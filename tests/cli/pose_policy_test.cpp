@@ -34,7 +34,8 @@ TEST(PosePolicy, TheTwoRowExampleGivesTheInputPoseOnBothRows) {
           << "row " << row << " " << name;
     }
     EXPECT_EQ(table.text(row, "certified"), "true");
-    EXPECT_GT(table.number(row, "certified_radius"), 0.0);
+    EXPECT_GT(table.number(row, "unique_within"), 0.0);
+    EXPECT_LT(table.number(row, "error_bound"), table.number(row, "unique_within"));
     EXPECT_EQ(table.text(row, "converged"), "true");
   }
 }

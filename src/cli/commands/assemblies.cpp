@@ -38,8 +38,7 @@ std::vector<Column> assemblies_columns() {
   columns.push_back({"residual", "in", 3, true});
   columns.push_back({"cond_S", "", 2});
   columns.push_back({"above_base", "", 0});
-  columns.push_back({"certified", "", 0});
-  columns.push_back({"certified_radius", "in", 3, true});
+  add_certificate_columns(columns);
   columns.push_back({"nearest", "", 0});
   columns.push_back({"path_failures", "", 0});
   return columns;
@@ -76,8 +75,7 @@ int run_assemblies(const CommandContext& context, const AssembliesOptions& optio
           cells.put(kNaN);
           cells.put(kNaN);
           cells.put(false);
-          cells.put(false);
-          cells.put(kNaN);
+          put_certificate(cells, ReportedCertificate{});
           cells.put(false);
           cells.put(static_cast<long long>(modes.path_failures));
           return false;
@@ -88,8 +86,8 @@ int run_assemblies(const CommandContext& context, const AssembliesOptions& optio
         cells.put(mode.residual);
         cells.put(mode.cond_S);
         cells.put(mode.above_base);
-        cells.put(mode.certified);
-        cells.put(mode.certified_radius);
+        put_certificate(
+            cells, report_certificate(mode.certified, mode.certified_radius, mode.error_bound));
         cells.put(mode.nearest);
         cells.put(static_cast<long long>(modes.path_failures));
         return message.empty();
@@ -104,9 +102,11 @@ Example (Dietmaier's platform with 40 real modes):
 Output: one row per real mode (the input row's columns repeated): mode 1..n sorted by the
 distance from the neutral pose, |(X, Y, Z)| + r_P * rotation angle [in] (r_P the mean platform
 joint radius); the pose (EUx, EUz in (-pi, pi], EUy in [-pi/2, pi/2]); residual = max |L_i - L|
-[in]; cond_S; above_base (HGT + Z > 0); certified (Krawczyk's interval test proves the only
-solution in a box of half-width certified_radius [in] in X, Y, Z and certified_radius / r_max
-[rad] in the angles, r_max the largest platform joint radius; 0 when not certified); nearest
+[in]; cond_S; above_base (HGT + Z > 0); certified (Krawczyk's interval test passed: no other
+mode lies within unique_within [in] of the pose in X, Y, Z and unique_within / r_max [rad] in
+the angles, r_max the largest platform joint radius, and the exact mode is within
+error_bound [in] of the printed pose, error_bound / r_max [rad] in the angles; both empty
+when not certified); nearest
 (the mode tmbs pose --cold returns); path_failures (homotopy path trackings that failed
 and were retried, for the row's lengths). Lengths that no pose can have, or without a real mode, give one failed row, and a set
 whose paths could not all be tracked says so in its status (exit status 1).)";

@@ -88,8 +88,7 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   columns.push_back({"iterations", "", 0});
   columns.push_back({"residual", "in^2", 3, true});
   columns.push_back({"converged", "", 0});
-  columns.push_back({"certified", "", 0});
-  columns.push_back({"certified_radius", "in", 3, true});
+  add_certificate_columns(columns);
   columns.push_back({"start", "", 0});
   add_stroke_column(columns, geometry);
 
@@ -111,9 +110,7 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
         cells.put(static_cast<long long>(row.iterations));
         cells.put(result.residual.cwiseAbs().maxCoeff());
         cells.put(row.converged);
-        cells.put(answer.certificate.certified);
-        cells.put(answer.certificate.certified ? answer.certificate.radius
-                                               : std::numeric_limits<double>::quiet_NaN());
+        put_certificate(cells, report_certificate(answer.certificate));
         cells.put(std::string_view(describe(row.start)));
         put_stroke(cells, geometry, length);
         if (!row.solved) {
@@ -132,11 +129,20 @@ Over rows, a solve from the previous row's pose is kept only where the Kantorovi
 proves it the solution nearest that pose (a trajectory); otherwise the row is solved from
 the initial guess. Output: the pose (canonical angles), the iterations, the residual
 max |F_i| [in^2], converged (the last step and the next both below the tolerance),
-certified (Krawczyk's interval test proves the only solution in a box of half-width
-certified_radius [in] in X, Y, Z and certified_radius / r_P [rad] in the angles: for a warm
-row the largest box around the pose inside a box proven for the rows since the last cold
-one, for a cold or restarted row a box a few Newton steps wide) and start (cold, warm,
-restarted); a row without a pose is marked in the status column, exit status 1.)";
+certified (Krawczyk's interval test passed), its two numbers, start (cold, warm, restarted)
+and status; a row without a pose is marked in the status column, exit status 1.
+The certificate's numbers say different things (r_P: the platform's joint radius):
+  unique_within [in]  no other pose has these lengths within this of the pose (in X, Y, Z;
+                      unique_within / r_P [rad] in the angles). For a warm row the largest
+                      box around the pose inside a box proven for the rows since the last
+                      cold one (about 1 in); for a cold or restarted row a box a few Newton
+                      steps wide (about 1e-10 in). It is not the pose's error.
+  error_bound [in]    the pose's error: the exact solution is within this of the printed
+                      pose (CSV, JSON) in X, Y, Z and within error_bound / r_P [rad] in each
+                      angle, rounding included (from the enclosure of the solution that
+                      Krawczyk's test yields; about 1e-12 in, warm rows and cold alike).
+A certificate that cannot be computed leaves both empty with certified no; the row keeps
+its pose.)";
 
 /// Text on a terminal without --columns: the pose, how it was found and the status.
 constexpr std::array<std::string_view, 9> kPoseTerminalColumns = {

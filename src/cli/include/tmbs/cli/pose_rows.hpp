@@ -8,14 +8,19 @@
 #include <optional>
 #include <string>
 
+#include <vector>
+
 #include "tmbs/assemblies.hpp"
 #include "tmbs/certification.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/geometry.hpp"
+#include "tmbs/io/table_writer.hpp"
 #include "tmbs/notation.hpp"
 #include "tmbs/pose_solve.hpp"
 
 namespace tmbs::cli {
+
+class CellCursor;  // row_engine.hpp
 
 /// One row's answer: the core's row and, for a solved row, its certificate.
 struct PoseRowAnswer {
@@ -53,6 +58,28 @@ class PoseRowSolver {
   std::optional<Vector6d> previous_w_;
   SharedCertificate shared_;  // the box shared by the warm rows since the last cold one
 };
+
+/// A certificate as it is reported: certified only when Krawczyk's test passed and both its
+/// numbers are finite (a certificate whose radius or error bound cannot be computed proves
+/// nothing); otherwise not certified, with no numbers. One rule for `tmbs pose`, `tmbs
+/// assemblies` and the Python module.
+struct ReportedCertificate {
+  bool certified = false;
+  double unique_within = 0.0;  // [in] the radius of the box with one solution (radius)
+  double error_bound = 0.0;    // [in] the pose's distance from that solution at most
+};
+ReportedCertificate report_certificate(bool certified, double radius, double error_bound);
+inline ReportedCertificate report_certificate(const Certificate& certificate) {
+  return report_certificate(certificate.certified, certificate.radius, certificate.error_bound);
+}
+
+/// The certificate's columns of `tmbs pose` and `tmbs assemblies`: certified, unique_within
+/// [in], error_bound [in].
+void add_certificate_columns(std::vector<io::Column>& columns);
+
+/// Their cells: yes/no and the two numbers, or no values (an empty CSV field, JSON null, "-")
+/// when not certified.
+void put_certificate(CellCursor& cells, const ReportedCertificate& certificate);
 
 /// Empty for a solved row; otherwise why it has no pose ("no pose: L2 = -1 is not positive",
 /// "no pose: did not converge after 100 iterations", ...).
