@@ -43,17 +43,21 @@ def lengths(poses: ArrayLike6, platform: Optional[Platform] = None) -> npt.NDArr
 
 class ForwardResult(TypedDict, total=False):
     """tmbs.forward's result; each entry is a scalar (a str for start and status) for a (6,)
-    input; certified and certified_radius only with certify=True."""
+    input; certified, unique_within and error_bound only with certify=True."""
     pose: npt.NDArray[np.float64]  # (N, 6) or (6,): EUx, EUy, EUz [rad], X, Y, Z [in]; NaN: no pose
     iterations: Union[npt.NDArray[np.int64], int]  # updates of every solve of the row
     residual: Union[npt.NDArray[np.float64], float]  # max |F_i| [in^2]
     converged: Union[npt.NDArray[np.bool_], bool]  # last update and the next below tolerance
     certified: Union[npt.NDArray[np.bool_], bool]  # Krawczyk: the only solution in a box
-    # the half-width [in] (angles: / r_P [rad]) of a box around the pose holding exactly one
-    # solution: for warm rows, the largest such box inside the box shared with the rows
-    # before (about 1-2 in along a trajectory); for cold and restarted rows, a box a few
-    # Newton steps wide (about 1e-10 in); NaN when not certified
-    certified_radius: Union[npt.NDArray[np.float64], float]
+    # uniqueness, not error: the half-width [in] (angles: / r_P [rad]) of a box around the
+    # pose holding exactly one solution: for warm rows, the largest such box inside the box
+    # shared with the rows before (about 1-2 in along a trajectory); for cold and restarted
+    # rows, a box a few Newton steps wide (about 1e-10 in); NaN when not certified
+    unique_within: Union[npt.NDArray[np.float64], float]
+    # the pose's error: the exact solution is within this [in] of the returned pose in X, Y,
+    # Z (angles: / r_P [rad]), rounding included (Krawczyk's enclosure K(X)); NaN when not
+    # certified
+    error_bound: Union[npt.NDArray[np.float64], float]
     start: Union[List[str], str]  # "cold", "warm" or "restarted"
     status: Union[List[str], str]  # "ok" or why the row has no pose
 
@@ -72,6 +76,9 @@ class AssemblyMode(TypedDict):
     residual: float  # max |L_i - L| [in]
     cond_S: float
     above_base: bool  # HGT + Z > 0
+    certified: bool  # Krawczyk's test passed
+    unique_within: float  # [in] no other mode this near (angles: / r_max [rad]); NaN if not
+    error_bound: float  # [in] the mode's error at most (angles: / r_max [rad]); NaN if not
     nearest: bool  # the mode tmbs.forward reaches from its default initial guess
     distance: float  # |(X, Y, Z)| + r_P * rotation angle [in]
     status: str  # "ok", or the message of `tmbs assemblies`
@@ -141,4 +148,5 @@ def servo(*, step: Optional[DofCommand] = None, sine: Optional[DofCommand] = Non
           platform: Optional[Platform] = None) -> dict[str, Any]:
     """`tmbs servo`: arrays keyed by the CSV column names (simulate's, CMD_L, ERR [in], Q [lb]),
     status and stop_time [s]; for a sweep frequency [Hz], gain [dB], phase [deg], to_<dof> [dB],
-    status, bandwidth [Hz] and summary."""
+    status, bandwidth [Hz] (refined between the two points that bracket it; NaN when none do)
+    and summary (where the bandwidth is: between points, below or above the sweep)."""

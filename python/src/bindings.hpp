@@ -52,18 +52,22 @@ initial_guess: (6,) pose [rad, in] of every cold solve (default: zero angles and
 VERT the mean length).
 certify: run Krawczyk's interval test on every pose (default True, as the command does; about
 1.6 us a cold or restarted row, about 0.15 us a warm row of a 1 kHz trajectory, whose rows
-share one box); False leaves out certified and certified_radius.
+share one box); False leaves out certified, unique_within and error_bound.
 Returns a dict, one entry per row (scalars for a (6,) input):
   pose (N, 6) EUx, EUy, EUz [rad] (canonical: EUx, EUz in (-pi, pi], EUy in [-pi/2, pi/2]),
     X, Y, Z [in]; NaN where the row has no pose;
   iterations (int64: the updates of every solve of the row); residual (max |F_i| [in^2]);
   converged (bool: the last update and the next both below the tolerance);
-  certified (bool: Krawczyk's interval test proves the only solution in a box around the
-    pose); certified_radius (the box's half-width [in] in X, Y, Z, divided by the platform's
-    joint radius in the angles [rad]; NaN when not certified): for a warm row the largest box
-    around the pose inside the box that the test proved for the rows since the last cold one
-    (about 1 to 2 in along a trajectory), for a cold or restarted row a box a few Newton steps
-    wide (about 1e-10 in);
+  certified (bool: Krawczyk's interval test passed, and both its numbers are finite);
+  unique_within [in] (no other pose has these lengths within this of the pose in X, Y, Z,
+    unique_within / r_P [rad] in the angles, r_P the platform's joint radius; NaN when not
+    certified): for a warm row the largest box around the pose inside the box that the test
+    proved for the rows since the last cold one (about 1 to 2 in along a trajectory), for a
+    cold or restarted row a box a few Newton steps wide (about 1e-10 in); not an error bound;
+  error_bound [in] (the pose's error: the exact solution is within this of the returned pose
+    in X, Y, Z and within error_bound / r_P [rad] in each angle, rounding included, from the
+    enclosure of the solution that Krawczyk's test yields, about 1e-12 in on cold and warm
+    rows alike; NaN when not certified);
   start (list of "cold", "warm" or "restarted"); status (list of "ok" or why the row has no
     pose, as the command's status column).
 
@@ -76,8 +80,9 @@ inline constexpr const char* kAssembliesDoc =
 lengths: (6,) or (N, 6) array of L1..L6 [in]. platform: a tmbs.Platform (default: the TMBS).
 Returns, for a (6,) input, a list of dicts, one per real mode sorted by distance from the
 neutral pose: mode (1..n), pose (6,) EUx, EUy, EUz [rad] (canonical angles), X, Y, Z [in],
-residual (max |L_i - L| [in]), cond_S, above_base (HGT + Z > 0), certified and
-certified_radius [in] (Krawczyk's test of `tmbs assemblies`; radius 0 when not certified),
+residual (max |L_i - L| [in]), cond_S, above_base (HGT + Z > 0), certified, unique_within
+[in] (no other mode within it, angles / r_max) and error_bound [in] (the mode's error at most,
+angles / r_max) as `tmbs assemblies` (NaN when not certified),
 nearest (the mode tmbs.forward reaches from its default initial guess), distance (the sort key,
 |(X, Y, Z)| + r_P * rotation angle [in]) and status ("ok" when every homotopy path was
 tracked, else the command's message). Lengths that no pose can have, or without a real mode,
@@ -198,8 +203,10 @@ Returns a dict of arrays keyed by the CSV column names of `tmbs servo --format c
 tmbs.simulate, CMD_L1..6 commanded lengths [in], ERR1..ERR6 length errors [in], Q1..Q6 applied
 forces [lb]; status ("ok", or why the run left the model: the reports before it are
 returned) and stop_time [s]. For a sweep: frequency [Hz], gain [dB], phase [deg], to_<dof>
-[dB] for the other five, status (a list), bandwidth (the -3 dB frequency [Hz], NaN if none)
-and summary (the command's line about it). ValueError with the command's message for bad
+[dB] for the other five, status (a list), bandwidth (the -3 dB frequency [Hz], refined
+between the two points that bracket it to 0.2 % by more simulated frequencies; NaN when no
+two points bracket it) and summary (the command's line: the bandwidth, or that it is below
+the sweep, above it, or that one frequency cannot bracket it). ValueError with the command's message for bad
 options.)";
 
 }  // namespace tmbs::python

@@ -257,7 +257,7 @@ std::vector<io::Column> servo_columns() {
   }
   for (int i = 1; i <= 6; ++i) {
     // ERR, not E: simulate's E0..E3 are the Euler parameters.
-    columns.push_back({fmt::format("ERR{}", i), "in", 8, true});
+    columns.push_back({fmt::format("ERR{}", i), "in", 3, true});
   }
   for (int i = 1; i <= 6; ++i) {
     columns.push_back({fmt::format("Q{}", i), "lb", 3});
@@ -311,9 +311,36 @@ void sweep_cells(const sim::SweepPoint& point, int dof, std::vector<io::Cell>& c
 }
 
 std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepOptions& sweep) {
-  return std::isnan(result.bandwidth_hz)
-             ? fmt::format("no -3 dB crossing between {} and {} Hz", sweep.from_hz, sweep.to_hz)
-             : fmt::format("-3 dB bandwidth {:.4g} Hz", result.bandwidth_hz);
+  const auto gain_at = [&](std::size_t k) {
+    return fmt::format("{:.2f} dB at {:.4g} Hz", result.points[k].gain_db,
+                       result.points[k].frequency_hz);
+  };
+  switch (result.place) {
+    case sim::BandwidthPlace::kBetween:
+      return fmt::format(
+          "-3 dB bandwidth {:.4g} Hz (refined between {:.4g} and {:.4g} Hz by {} more "
+          "frequencies)",
+          result.bandwidth_hz, result.bracket_lo_hz, result.bracket_hi_hz, result.refinements);
+    case sim::BandwidthPlace::kBelowRange:
+      return fmt::format(
+          "the -3 dB bandwidth is below the sweep: {} already (sweep from a "
+          "lower --from)",
+          gain_at(0));
+    case sim::BandwidthPlace::kAboveRange:
+      return fmt::format(
+          "the -3 dB bandwidth is above the sweep: {} at the last frequency "
+          "(sweep to a higher --to)",
+          gain_at(result.points.size() - 1));
+    case sim::BandwidthPlace::kTooFewPoints:
+      return fmt::format(
+          "too few points to bracket the -3 dB bandwidth: one frequency, {} "
+          "(give --points 2 or more and --from below --to)",
+          gain_at(0));
+    case sim::BandwidthPlace::kNone:
+      break;
+  }
+  return fmt::format("no -3 dB bandwidth: a sweep point between {} and {} Hz failed", sweep.from_hz,
+                     sweep.to_hz);
 }
 
 }  // namespace tmbs::cli

@@ -109,6 +109,8 @@ std::string sweep_error(const Platform& config, const ServoOptions& base,
 SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep) {
   SweepResult out;
   out.bandwidth_hz = kNaN;
+  out.bracket_lo_hz = kNaN;
+  out.bracket_hi_hz = kNaN;
   out.error = sweep_error(config, base, sweep);
   if (!out.error.empty()) {
     out.status = Status::kInvalidArgument;
@@ -119,11 +121,12 @@ SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepO
     out.error = error;
     return out;
   }
-  double previous_phase = 0.0;
-  for (int k = 0; k < sweep.points; ++k) {
-    const double f = point_frequency(sweep, k);
+  // One frequency: the sine from rest, the transient skipped, the response fitted over whole
+  // cycles (phase unwrapped against previous_phase).
+  const auto measure = [&](double f, double previous_phase) {
     const double period = 1.0 / f;
-    // At most kMaxReports / samples_per_cycle cycles (sweep_error): the casts below are exact.
+    // At most kMaxReports / samples_per_cycle cycles (sweep_error, and the refinements'
+    // budget below): the casts below are exact.
     const double skipped_cycles = settle_cycles(out.settle_time_s, f);
     ServoOptions options = base;
     options.full_report = false;
@@ -156,8 +159,7 @@ SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepO
       point.status = run.status != Status::kOk ? run.status : Status::kNotConverged;
       point.gain_db = point.phase_deg = kNaN;
       point.response_db.fill(kNaN);
-      out.points.push_back(point);
-      continue;
+      return point;
     }
     // The complex amplitude of A sin(w t) is -i A; H = c / (-i A).
     const std::complex<double> command_amplitude(0.0, -sweep.amplitude);
@@ -172,27 +174,97 @@ SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepO
         double phase = std::arg(H) * 180.0 / std::numbers::pi;
         phase -= 360.0 * std::round((phase - previous_phase) / 360.0);  // unwrap
         point.phase_deg = phase;
-        previous_phase = phase;
       }
+    }
+    return point;
+  };
+  // The reports of a point, and those left for the refinements within kMaxReports.
+  const auto reports_of = [&](double f) {
+    return (settle_cycles(out.settle_time_s, f) + sweep.fit_cycles) * sweep.samples_per_cycle;
+  };
+  double reports_left = kMaxReports;
+  double previous_phase = 0.0;
+  for (int k = 0; k < sweep.points; ++k) {
+    const double f = point_frequency(sweep, k);
+    reports_left -= reports_of(f);
+    const SweepPoint point = measure(f, previous_phase);
+    if (point.status == Status::kOk) {
+      previous_phase = point.phase_deg;
     }
     out.points.push_back(point);
   }
   for (std::size_t k = 0; k < out.points.size(); ++k) {
-    const SweepPoint& p = out.points[k];
-    if (p.status != Status::kOk) {
-      out.status = p.status;
-      break;
-    }
-    if (p.gain_db < -3.0) {
-      if (k == 0) {
-        break;  // below -3 dB from the first frequency: the bandwidth is below the sweep
-      }
-      const SweepPoint& q = out.points[k - 1];
-      const double s = (-3.0 - q.gain_db) / (p.gain_db - q.gain_db);
-      out.bandwidth_hz = q.frequency_hz * std::pow(p.frequency_hz / q.frequency_hz, s);
-      break;
+    if (out.points[k].status != Status::kOk) {
+      out.status = out.points[k].status;
+      return out;  // a point that failed: no bandwidth is claimed
     }
   }
+  // Where the first -3 dB crossing is: below the first frequency, above the last, or between
+  // two neighbours, where it is refined.
+  if (sweep.points < 2 || !(sweep.to_hz > sweep.from_hz)) {
+    out.place = BandwidthPlace::kTooFewPoints;
+    return out;
+  }
+  std::size_t k = 0;
+  while (k < out.points.size() && !(out.points[k].gain_db < -3.0)) {
+    ++k;
+  }
+  if (k == 0) {
+    out.place = BandwidthPlace::kBelowRange;
+    return out;
+  }
+  if (k == out.points.size()) {
+    out.place = BandwidthPlace::kAboveRange;
+    return out;
+  }
+  out.place = BandwidthPlace::kBetween;
+  // The Illinois variant of regula falsi on g(ln f) + 3 = 0 between the two points (g the
+  // gain [dB]), each new frequency simulated as a sweep point is, until the bracket is within
+  // kBracketRatio (0.2 %): the crossing then lies within it, and the log interpolation across
+  // it is within 0.2 % of the crossing of the simulated response.
+  constexpr double kBracketRatio = 1.002;
+  constexpr int kMostRefinements = 24;
+  double x_lo = std::log(out.points[k - 1].frequency_hz);
+  double x_hi = std::log(out.points[k].frequency_hz);
+  double g_lo = out.points[k - 1].gain_db + 3.0;  // >= 0
+  double g_hi = out.points[k].gain_db + 3.0;      // < 0
+  int side = 0;                                   // the end kept last time: -1 low, +1 high
+  while (x_hi - x_lo > std::log(kBracketRatio) && out.refinements < kMostRefinements) {
+    double x = (x_lo * g_hi - x_hi * g_lo) / (g_hi - g_lo);
+    // Not too near an end, so that the bracket shrinks from both sides.
+    const double margin = 0.05 * (x_hi - x_lo);
+    x = std::clamp(x, x_lo + margin, x_hi - margin);
+    if (!(reports_of(std::exp(x)) <= reports_left)) {
+      break;  // no more reports: the bracket so far (the message names it)
+    }
+    reports_left -= reports_of(std::exp(x));
+    const SweepPoint point = measure(std::exp(x), out.points[k - 1].phase_deg);
+    ++out.refinements;
+    if (point.status != Status::kOk) {
+      out.status = point.status;
+      out.place = BandwidthPlace::kNone;
+      return out;
+    }
+    const double g = point.gain_db + 3.0;
+    if (g >= 0.0) {
+      x_lo = x;
+      g_lo = g;
+      if (side == -1) {
+        g_hi *= 0.5;  // Illinois: the end kept twice counts half
+      }
+      side = -1;
+    } else {
+      x_hi = x;
+      g_hi = g;
+      if (side == +1) {
+        g_lo *= 0.5;
+      }
+      side = +1;
+    }
+  }
+  out.bandwidth_hz = std::exp(x_lo + (x_hi - x_lo) * std::clamp(g_lo / (g_lo - g_hi), 0.0, 1.0));
+  out.bracket_lo_hz = std::exp(x_lo);
+  out.bracket_hi_hz = std::exp(x_hi);
   return out;
 }
 

@@ -67,7 +67,8 @@ std::vector<io::Column> sweep_columns(int dof);
 /// Fills `cells` with one frequency of a sweep in `dof`.
 void sweep_cells(const sim::SweepPoint& point, int dof, std::vector<io::Cell>& cells);
 
-/// "-3 dB bandwidth 5.04 Hz", or that the sweep found no crossing.
+/// Where the bandwidth is: "-3 dB bandwidth 5.05 Hz (refined between ...)", below the sweep,
+/// above it, too few points to bracket it, or none for a failed point.
 std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepOptions& sweep);
 
 }  // namespace tmbs::cli

@@ -108,10 +108,27 @@ struct SweepOptions {
   int samples_per_cycle = 64;
 };
 
+/// Where a sweep found the -3 dB bandwidth (the first frequency where the gain falls below
+/// -3 dB).
+enum class BandwidthPlace {
+  kNone,          ///< a point failed: nothing is claimed
+  kTooFewPoints,  ///< one frequency (--points 1 or --from = --to) brackets nothing
+  kBelowRange,    ///< below -3 dB already at the first frequency
+  kAboveRange,    ///< at or above -3 dB at every frequency
+  kBetween,       ///< between two points, refined there
+};
+
 /// The result of a sweep: the points and the -3 dB bandwidth.
 struct SweepResult {
   std::vector<SweepPoint> points;
-  double bandwidth_hz = 0.0;   // first -3 dB crossing (log interpolation); NaN if none
+  BandwidthPlace place = BandwidthPlace::kNone;
+  // kBetween: the first -3 dB crossing, refined between the two points that bracket it by
+  // more simulated frequencies (regula falsi in log f) to a bracket [bracket_lo_hz,
+  // bracket_hi_hz] within 0.2 %; NaN otherwise.
+  double bandwidth_hz = 0.0;
+  double bracket_lo_hz = 0.0;
+  double bracket_hi_hz = 0.0;
+  int refinements = 0;         // the frequencies simulated to refine it (not in points)
   double settle_time_s = 0.0;  // the transient time skipped at every frequency [s]
   Status status = Status::kOk;
   std::string error;  // kInvalidArgument: why there is no sweep (sweep_error)
@@ -122,7 +139,8 @@ std::string validate_sweep(const SweepOptions& sweep);
 
 /// The closed-loop frequency response in one dof: at each log-spaced frequency a sine of the
 /// given amplitude from the equilibrium, the transient skipped (9.2 / the slowest decay rate of
-/// the linearised loop: e^-9.2 = 1e-4), then gain and phase fitted over whole cycles.
+/// the linearised loop: e^-9.2 = 1e-4), then gain and phase fitted over whole cycles; then
+/// where the -3 dB bandwidth is (BandwidthPlace), refined where two points bracket it.
 SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep);
 
 /// An empty string if `sweep` can run on `config` from `base`, else what is wrong: its options
