@@ -71,23 +71,40 @@ void Menu::out_of_range(int answer, std::string_view choices, std::string_view n
              fmt::format("expected {} for {}, got \"{}\"", choices, name, answer)});
 }
 
-/// Reports bad input: at a terminal the question is asked again, from a pipe the menu ends.
+/// Reports bad input: at a terminal the question is asked again, from a pipe the menu ends
+/// (with the line of the script it read). At a terminal the message waits for the question
+/// asked again (show_pending_message): printed now, the screen's blank lines before the
+/// question would push it out of sight; and a line number says nothing there.
 void Menu::bad_input(const ReadResult& result) {
   flush_output();
-  fmt::print(err_, "tmbs: line {}: {}\n", result.line, result.message);
-  err_.flush();
   if (!options_.interactive) {
+    fmt::print(err_, "tmbs: line {}: {}\n", result.line, result.message);
+    err_.flush();
     throw MenuStop{kExitBadInput};
   }
+  pending_message_ = fmt::format("tmbs: {}\n", result.message);
   if (++bad_answers_in_a_row_ >= kMaxBadAnswersInARow) {
+    show_pending_message();
     fmt::print(err_, "tmbs: {} bad answers in a row: giving up\n", bad_answers_in_a_row_);
     err_.flush();
     throw MenuStop{kExitBadInput};
   }
 }
 
+/// The message of the last bad answer at a terminal, after the screen that asks again (so
+/// that it stays in sight until the next answer).
+void Menu::show_pending_message() {
+  if (pending_message_.empty()) {
+    return;
+  }
+  fmt::print(err_, "{}", pending_message_);
+  err_.flush();
+  pending_message_.clear();
+}
+
 void Menu::input_ended(std::string_view waiting_for) {
   flush_output();
+  show_pending_message();
   fmt::print(err_, "tmbs: input ended after line {}, in the middle of a task (waiting for {})\n",
              reader_.line_number(), waiting_for);
   err_.flush();
@@ -101,6 +118,7 @@ void Menu::pause(const screens::PausePrompt& prompt) {
   }
   screens::pause_prompt(out_, prompt);
   flush_output();
+  show_pending_message();
   const ReadResult result = reader_.read_pause();
   if (result.kind == ReadResult::Kind::kEndOfInput) {
     if (in_startup_) {
@@ -119,6 +137,7 @@ void Menu::ask_reals(const Prompt& prompt, std::span<double> values,
   for (;;) {
     prompt(out_);
     flush_output();
+    show_pending_message();
     const ReadResult result = reader_.read_reals(values, fields);
     if (result.ok()) {
       bad_answers_in_a_row_ = 0;
@@ -139,6 +158,7 @@ int Menu::ask_integer(const Prompt& prompt, int& value, std::string_view name,
   for (;;) {
     prompt(out_);
     flush_output();
+    show_pending_message();
     int answer = value;
     ReadResult result = reader_.read_integer(answer, name);
     if (result.kind == ReadResult::Kind::kEndOfInput) {

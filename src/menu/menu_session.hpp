@@ -106,8 +106,12 @@ class Menu {
   /// terminal nothing is said, and the caller does what the original did.
   void out_of_range(int answer, std::string_view choices, std::string_view name);
 
-  /// Reports bad input: at a terminal the question is asked again, from a pipe the menu ends.
+  /// Reports bad input: at a terminal the question is asked again (the message shown after
+  /// the screen that asks it, without a line number), from a pipe the menu ends.
   void bad_input(const ReadResult& result);
+
+  /// Writes the message of a bad answer at a terminal, if one waits, to stderr.
+  void show_pending_message();
 
   [[noreturn]] void input_ended(std::string_view waiting_for);
 
@@ -161,7 +165,8 @@ class Menu {
   const MenuOptions& options_;
   Answers answers_;
   int bad_answers_in_a_row_ = 0;
-  bool in_startup_ = true;  // CONFIG's screens, before the first menu
+  std::string pending_message_;  // a bad answer's message at a terminal, until the next prompt
+  bool in_startup_ = true;       // CONFIG's screens, before the first menu
   // Option 5's: the caller's, or built at the first option 5 of the session.
   std::shared_ptr<const AssemblySolver> assembly_solver_;
 };

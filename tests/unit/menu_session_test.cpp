@@ -51,9 +51,9 @@ TEST(MenuSession, AtATerminalABadAnswerIsAskedAgain) {
   const Session s = run("x\n1\n0,abc,0\nNaN\n0,0,0\n0,0,0\n6\n", /*interactive=*/true);
   EXPECT_EQ(s.status, 0);
   EXPECT_EQ(s.err,
-            "tmbs: line 1: expected an integer for the menu choice, got \"x\"\n"
-            "tmbs: line 3: expected a number for EUy, got \"abc\"\n"
-            "tmbs: line 4: expected a finite number for EUx, got \"NaN\"\n");
+            "tmbs: expected an integer for the menu choice, got \"x\"\n"
+            "tmbs: expected a number for EUy, got \"abc\"\n"
+            "tmbs: expected a finite number for EUx, got \"NaN\"\n");
   EXPECT_EQ(count(s.out, "ENTER 1,2,3,4,5 or 6"), 3);  // x, then 1, then 6
   EXPECT_EQ(count(s.out, "Enter command EUx, EUy, EUz (In rads)?"), 3);
   EXPECT_EQ(count(s.out, "***** ACTUATOR LENGTHS *****"), 1);
