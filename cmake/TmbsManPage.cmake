@@ -1,5 +1,8 @@
 # Writes the man page of tmbs with help2man: the main help, and a COMMANDS section with the
 # help text of every command. Run as cmake -DTMBS=... -DHELP2MAN=... -DOUTPUT=... -P this.
+# The commands' help goes into .nf blocks that man indents by 7 columns: wrapped to 72 they
+# read at 80 (tmbs wraps its help to COLUMNS).
+set(ENV{COLUMNS} 72)
 execute_process(COMMAND ${TMBS} --help OUTPUT_VARIABLE main_help RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "tmbs --help failed: ${status}")

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -13,6 +14,7 @@
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
+#include "tmbs/io/table_writer.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -140,6 +142,45 @@ std::optional<std::string> nearest_name(std::string_view word, std::span<const s
   return extended;
 }
 
+std::string_view option_placeholder(std::string_view long_name) {
+  // What goes after each option that takes text: the same words as its description.
+  static constexpr std::pair<std::string_view, std::string_view> kPlaceholders[] = {
+      {"input", "FILE"},
+      {"config", "FILE"},
+      {"command", "FILE"},
+      {"plot", "FILE"},
+      {"output", "FILE"},
+      {"animate", "FILE"},
+      {"columns", "NAME,..."},
+      {"format", "NAME"},
+      {"solver", "NAME"},
+      {"pose", "EUx,EUy,EUz,X,Y,Z"},
+      {"initial-guess", "EUx,EUy,EUz,X,Y,Z"},
+      {"lengths", "L1,L2,L3,L4,L5,L6"},
+      {"forces", "Q1,Q2,Q3,Q4,Q5,Q6"},
+      {"rates", "WX,WY,WZ,VX,VY,VZ"},
+      {"stroke", "MIN,MAX"},
+      {"force", "MIN,MAX"},
+      {"tolerance", "EPS[,EPS2,...,EPS6]"},
+      {"step", "DOF,AMPLITUDE"},
+      {"sine", "DOF,AMPLITUDE,HZ"},
+      {"sweep", "DOF"},
+      {"levels", "Z1,Z2,..."},
+      {"size", "W,H"},
+      {"view", "ROT_X,ROT_Z"},
+      {"actuator", "ideal|lag|hydraulic"},
+      {"control", "decoupled|decentralized"},
+      {"feedforward", "motion|weight"},
+      {"integrator", "dopri5|rk4"},
+  };
+  for (const auto& [name, placeholder] : kPlaceholders) {
+    if (name == long_name) {
+      return placeholder;
+    }
+  }
+  return {};
+}
+
 void apply_option_conventions(CLI::App& app) {
   const CLI::Validator non_empty(
       [](std::string& value) { return value.empty() ? std::string(kEmptyValue) : std::string(); },
@@ -159,6 +200,13 @@ void apply_option_conventions(CLI::App& app) {
   for (CLI::Option* option : app.get_options([](CLI::Option*) { return true; })) {
     if (option->get_expected_min() == 0) {
       continue;  // a flag
+    }
+    // A text option's placeholder says what goes there ("--pose EUx,EUy,EUz,X,Y,Z").
+    if (option->get_type_name().starts_with("TEXT") && !option->get_lnames().empty()) {
+      if (const std::string_view placeholder = option_placeholder(option->get_lnames().front());
+          !placeholder.empty()) {
+        option->type_name(std::string(placeholder));
+      }
     }
     // A transform goes before every check: first the empty value, then the number syntax.
     if (option->get_type_name().starts_with("FLOAT")) {
@@ -229,9 +277,133 @@ Result<void> check_options_given_once(const CLI::App& app) {
   return success();
 }
 
+namespace {
+
+/// The shape of a line of help: its indentation, the column its continuation lines start at
+/// (an option's or a definition's description column, after the run of spaces that follows
+/// its name; else its indentation; four more for an example command) and whether it is an
+/// example command (a line of its own, continued with a backslash).
+struct LineShape {
+  std::size_t lead = 0;
+  std::size_t hang = 0;
+  bool command = false;
+  bool definition = false;
+};
+
+LineShape line_shape(std::string_view line) {
+  LineShape shape;
+  shape.lead = std::min(line.find_first_not_of(' '), line.size());
+  const std::string_view body = line.substr(shape.lead);
+  shape.command = body.starts_with("tmbs ") || body.starts_with("printf ");
+  shape.hang = shape.lead;
+  if (shape.command) {
+    shape.hang = shape.lead + 4;
+  } else if (shape.lead > 0) {
+    const std::size_t gap = line.find("  ", shape.lead);
+    if (gap != std::string_view::npos && line.find_first_not_of(' ', gap) != line.npos) {
+      shape.hang = line.find_first_not_of(' ', gap);
+      shape.definition = true;
+    }
+  }
+  return shape;
+}
+
+/// Appends one line of help wrapped to `width` (see wrap_help).
+void wrap_line(std::string_view line, std::size_t width, std::string& out) {
+  const LineShape shape = line_shape(line);
+  const std::size_t lead = shape.lead;
+  const bool command = shape.command;
+  std::size_t hang = shape.hang;
+  if (hang + 20 > width) {
+    hang = std::min(lead + 4, width / 2);
+  }
+  // A command goes on to the next line as the shell reads it: a backslash at the end.
+  const std::string_view continued = command ? " \\" : "";
+  std::size_t indent = 0;  // the spaces written before `line`
+  while (indent + line.size() > width) {
+    // The last space with the text before it within the room left.
+    const std::size_t room = width - indent - continued.size();
+    const std::size_t start = std::min(line.find_first_not_of(' '), line.size());
+    std::size_t cut = std::string_view::npos;
+    for (std::size_t k = start + 1; k < line.size() && k <= room; ++k) {
+      if (line[k] == ' ' && line[k - 1] != ' ') {
+        cut = k;
+      }
+    }
+    if (cut == std::string_view::npos) {
+      break;  // a word longer than the line: left whole
+    }
+    out.append(indent, ' ');
+    out.append(line.substr(0, cut));
+    out.append(continued);
+    out.push_back('\n');
+    line = line.substr(std::min(line.find_first_not_of(' ', cut), line.size()));
+    indent = hang;
+  }
+  out.append(indent, ' ');
+  out.append(line);
+  out.push_back('\n');
+}
+
+}  // namespace
+
+std::string wrap_help(std::string_view text, std::size_t width) {
+  // The lines, each joined to the one before where it goes on with its text (a paragraph's
+  // next line at its indentation, a description's at its column), then wrapped.
+  std::vector<std::string> logical;
+  LineShape last;
+  bool joinable = false;
+  const bool ends_with_break = text.ends_with('\n');
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    const std::string_view line = text.substr(0, end);
+    const LineShape shape = line_shape(line);
+    const bool blank = shape.lead == line.size();
+    // (An option's line, "Usage: ..." and a new definition start lines of their own.)
+    const std::string_view body = line.substr(shape.lead);
+    if (joinable && !blank && !shape.command && shape.lead == last.hang && !body.starts_with('-') &&
+        !body.starts_with("Usage:") && !(shape.definition && shape.lead == last.lead)) {
+      logical.back() += ' ';
+      logical.back() += line.substr(shape.lead);
+    } else {
+      logical.emplace_back(line);
+      last = shape;
+    }
+    joinable = !blank && !last.command && !line.ends_with(':');
+    text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+  }
+  std::string out;
+  for (const std::string& line : logical) {
+    wrap_line(line, width, out);
+  }
+  if (!ends_with_break && !out.empty()) {
+    out.pop_back();  // the text did not end with a line break
+  }
+  return out;
+}
+
+std::size_t help_width() {
+  const std::size_t width = io::text_width_limit(stdout);
+  return width == 0 ? 80 : std::max<std::size_t>(width, 40);
+}
+
 int report_parse_error(const CLI::App& app, const CLI::ParseError& error) {
+  const bool help = dynamic_cast<const CLI::CallForHelp*>(&error) != nullptr;
+  const bool all_help = dynamic_cast<const CLI::CallForAllHelp*>(&error) != nullptr;
+  if (help || all_help) {
+    // The help of the command asked for, wrapped to the terminal (80 columns in a pipe).
+    const std::string text =
+        app.help("", all_help ? CLI::AppFormatMode::All : CLI::AppFormatMode::Normal);
+    const std::string wrapped = wrap_help(text, help_width());
+    std::fwrite(wrapped.data(), 1, wrapped.size(), stdout);
+    if (auto written = io::finish_output(stdout); !written) {
+      tmbs::io::message("tmbs: {}", written.message());
+      return kExitUsage;
+    }
+    return kExitOk;
+  }
   if (error.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {
-    app.exit(error);  // the help or the version, to standard output
+    app.exit(error);  // the version, to standard output
     if (auto written = io::finish_output(stdout); !written) {
       tmbs::io::message("tmbs: {}", written.message());
       return kExitUsage;

@@ -15,6 +15,7 @@
 #include "tmbs/cli/command_line.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/table_writer.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -119,6 +120,7 @@ Result<std::vector<std::size_t>> choose_columns(
         command, shown.size(), columns.size());
     return shown;
   }
+  io::keep_text_columns();  // the columns named (or all) are written, whatever the width
   if (io::trim_field(names) == "all") {
     return shown;
   }

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
       "\"tmbs help <command>\" (or \"tmbs <command> --help\") shows a command's options and an "
       "example.\n\nExamples:\n"
       "  tmbs lengths --pose 0.349,0,0,0,0,0\n"
+      "\n"  // (help2man joins the lines of a paragraph: each example is one)
       "  printf '1\\n0.349,0,0\\n0,0,0\\n6\\n' | tmbs menu --no-pause");
   tmbs::cli::add_commands(app, context);
   tmbs::cli::apply_option_conventions(app);

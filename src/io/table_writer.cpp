@@ -4,6 +4,7 @@
 
 #include "tmbs/io/messages.hpp"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <iterator>
 
 namespace tmbs::io {
@@ -79,7 +81,27 @@ void append_json_string(fmt::memory_buffer& buffer, std::string_view text) {
   buffer.push_back('"');
 }
 
+bool keep_columns = false;  // keep_text_columns
+
 }  // namespace
+
+std::size_t text_width_limit(std::FILE* out) {
+  if (const char* columns = std::getenv("COLUMNS"); columns != nullptr && *columns != '\0') {
+    char* end = nullptr;
+    const long width = std::strtol(columns, &end, 10);
+    if (*end == '\0' && width > 0 && width < 100000) {
+      return static_cast<std::size_t>(width);
+    }
+  }
+  const int fd = out == nullptr ? -1 : ::fileno(out);
+  struct winsize size {};
+  if (fd >= 0 && ::isatty(fd) == 1 && ::ioctl(fd, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) {
+    return size.ws_col;
+  }
+  return 0;
+}
+
+void keep_text_columns() { keep_columns = true; }
 
 bool parse_output_format(std::string_view name, OutputFormat& format) {
   if (name == "text") {
@@ -170,6 +192,41 @@ void TableWriter::append_text_row(const std::string_view* texts) {
   buffer_.push_back('\n');
 }
 
+std::vector<std::size_t> TableWriter::fit_text_width() {
+  std::vector<std::size_t> kept(shown_.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    kept[i] = i;
+  }
+  const std::size_t limit = keep_columns ? 0 : text_width_limit(out_);
+  const auto width = [&] {
+    std::size_t total = kept.empty() ? 0 : kept.size() - 1;  // the separating spaces
+    for (const std::size_t i : kept) {
+      total += text_widths_[i];
+    }
+    return total;
+  };
+  const bool status_last = !kept.empty() && columns_[shown_.back()].name == "status";
+  const std::size_t all = kept.size();
+  while (limit > 0 && kept.size() > (status_last ? 2 : 1) && width() > limit) {
+    kept.erase(kept.end() - (status_last ? 2 : 1));
+  }
+  if (kept.size() < all) {
+    std::vector<std::size_t> shown;
+    std::vector<std::size_t> widths;
+    for (const std::size_t i : kept) {
+      shown.push_back(shown_[i]);
+      widths.push_back(text_widths_[i]);
+    }
+    shown_ = std::move(shown);
+    text_widths_ = std::move(widths);
+    message(
+        "tmbs: {} of the {} columns fit in {} characters (COLUMNS or the terminal's width); "
+        "--columns NAME,... chooses them, --format csv writes every one",
+        kept.size(), all, limit);
+  }
+  return kept;
+}
+
 void TableWriter::settle_text() {
   text_settled_ = true;
   const std::size_t count = shown_.size();
@@ -179,9 +236,14 @@ void TableWriter::settle_text() {
     texts[k] = held.substr(start, held_ends_[k] - start);
     text_widths_[k % count] = std::max(text_widths_[k % count], text_width(texts[k]));
   }
+  const std::vector<std::size_t> kept = fit_text_width();
   write_header();
+  std::vector<std::string_view> row(kept.size());
   for (std::size_t k = 0; k < texts.size(); k += count) {
-    append_text_row(texts.data() + k);
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      row[i] = texts[k + kept[i]];
+    }
+    append_text_row(row.data());
   }
   held_text_.clear();
   held_ends_.clear();

@@ -29,7 +29,12 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 /// first.
 std::optional<std::string> nearest_name(std::string_view word, std::span<const std::string> names);
 
-/// Adds to every option of `app` and its subcommands that takes a value: an empty value is an
+/// The placeholder of a text option in the help ("FILE" for input, "EUx,EUy,EUz,X,Y,Z" for
+/// pose, ...), by its long name; empty for a name without one.
+std::string_view option_placeholder(std::string_view long_name);
+
+/// Adds to every option of `app` and its subcommands that takes a value: its placeholder
+/// (option_placeholder) in place of CLI11's TEXT; an empty value is an
 /// error naming the option; a FLOAT value is read as parse_real reads it (`1.5D3`, `1.0+1`)
 /// with its messages (`"1e-400" is not a number within double precision range`).
 void apply_option_conventions(CLI::App& app);
@@ -45,9 +50,18 @@ std::optional<int> prepare_arguments(const CLI::App& app, std::vector<std::strin
 /// the command, since one of the two would be dropped.
 Result<void> check_options_given_once(const CLI::App& app);
 
-/// Reports a CLI11 parse error (help and version text to standard output, anything else as
-/// `tmbs <command>: <message>` on standard error, an unknown option with the nearest one) and
-/// returns the exit status.
+/// Help text wrapped to `width` columns: a long line breaks at spaces, an option's description
+/// going on under its start, a paragraph under its own indentation, an example command with
+/// a shell continuation (" \\") and four more spaces; a word longer than the line stays whole.
+std::string wrap_help(std::string_view text, std::size_t width);
+
+/// The width of help: text_width_limit of standard output (COLUMNS or the terminal's),
+/// at least 40; 80 when neither gives one (a pipe, such as help2man's).
+std::size_t help_width();
+
+/// Reports a CLI11 parse error (help, wrapped by wrap_help, and version text to standard output,
+/// anything else as `tmbs <command>: <message>` on standard error, an unknown option with the
+/// nearest one) and returns the exit status.
 int report_parse_error(const CLI::App& app, const CLI::ParseError& error);
 
 }  // namespace tmbs::cli

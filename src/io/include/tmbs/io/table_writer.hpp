@@ -24,7 +24,8 @@ bool parse_output_format(std::string_view name, OutputFormat& format);
 
 /// A column: its name (the report's, e.g. "L1"), its unit ("in", "rad/s", "" for none), the
 /// decimals it shows in text output, and whether text shows it in exponent form (for values
-/// such as residuals that span many orders of magnitude).
+/// such as residuals, errors and bounds that span many orders of magnitude: 3 decimals, four
+/// significant digits as in 7.870e-01, is the rule for them; CSV and JSON keep every digit).
 struct Column {
   std::string name;
   std::string unit;
@@ -41,11 +42,22 @@ inline constexpr NoValue kNoValue{};
 /// One value of a row. Strings are passed-through fields and words such as a status.
 using Cell = std::variant<double, long long, bool, std::string_view, NoValue>;
 
+/// The width [characters] that text tables fit on `out`: COLUMNS when the environment sets it
+/// to a positive number (asked for, whatever `out` is), else the terminal's width when `out`
+/// is a terminal, else 0 (no limit: a pipe or a file gets every column).
+std::size_t text_width_limit(std::FILE* out);
+
+/// Turns off the fitting of text tables to text_width_limit for the rest of the process (a
+/// command whose --columns names the columns: they are written as asked).
+void keep_text_columns();
+
 /// Writes a table to a FILE*, buffered. The rows are given whole (a cell per column); `shown`
 /// picks the columns written and their order (positions in `columns`; empty: every column),
 /// the same in every format. Text is aligned: each column as wide as its title, 12
 /// characters, or the widest of its values in the first kTextProbeRows rows (or the rows
-/// before the first flush), whichever is wider; so those rows are held back until then.
+/// before the first flush), whichever is wider; so those rows are held back until then. A text
+/// table wider than text_width_limit(out) loses columns from the right (a last status column
+/// stays) until it fits, with a note on stderr saying how many are shown.
 class TableWriter {
  public:
   /// Rows whose text widths set the columns' widths.
@@ -82,6 +94,9 @@ class TableWriter {
   /// The text rows held back: their widths fix the columns', then they go out after the header.
   void settle_text();
   void append_text_row(const std::string_view* texts);
+  /// Drops shown columns until the text fits the width limit; the positions (in the shown
+  /// columns before) of those kept.
+  std::vector<std::size_t> fit_text_width();
   /// A CSV or JSON cell: numbers in shortest round-trip form (JSON: null where not finite,
   /// -0.0 for negative zero), true/false, strings quoted as the format quotes them, NoValue
   /// as an empty field (CSV) or null (JSON).
