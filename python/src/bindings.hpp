@@ -66,8 +66,8 @@ Returns a dict, one entry per row (scalars for a (6,) input):
     cold or restarted row a box a few Newton steps wide (about 1e-10 in); not an error bound;
   error_bound [in] (the pose's error: the exact solution is within this of the returned pose
     in X, Y, Z and within error_bound / r_P [rad] in each angle, rounding included, from the
-    enclosure of the solution that Krawczyk's test yields, about 1e-12 in on cold and warm
-    rows alike; NaN when not certified);
+    enclosure of the solution that Krawczyk's test yields, about 1e-12 in on cold rows and
+    1e-10 in on warm ones; NaN when not certified);
   start (list of "cold", "warm" or "restarted"); status (list of "ok" or why the row has no
     pose, as the command's status column).
 

@@ -7,6 +7,7 @@
 
 #include "certification_internal.hpp"
 #include "interval.hpp"
+#include "sin_cos_kernel.hpp"
 #include "tmbs/certification.hpp"
 
 namespace tmbs {
@@ -20,6 +21,63 @@ constexpr int kN = kActuatorCount;
 
 using detail::box_half_widths;
 using detail::finite_positive;
+
+/// |l_i(w)|^2 (report Eq 46) in floating point with a bound of its error: squares[i] = m_i
+/// +- r_i, for the mean value bound of a warm row (an interval evaluation would cost several
+/// times more). The batch kernel's sines and cosines are within 2^-50 |x| + 2^-80 <= eps_t =
+/// 2^-49.9 of the exact ones (as certification.cpp's center_sin_cos takes them). Each entry
+/// of R = Rz Ry Rx (Eq 4) is a sum of at most two products of at most three of them, each at
+/// most 1 in magnitude: from the inputs at most 6.02 eps_t, from the rounding at most 2
+/// gamma_3, below eps_R = 2^-46 (Higham, Accuracy and Stability of Numerical Algorithms, Eq
+/// 3.13; with or without fused multiply-adds). Then q = R p within eps_R |p|_1 + gamma_3
+/// sum_j |R_aj| |p_j|; l = q + t - b within that plus gamma_2 (|q| + |t| + |b|); |l|^2
+/// within sum_a (2 |l_a| + dl_a) dl_a + gamma_3 |l|^2. Each bound, a sum of non-negative
+/// terms a few operations deep, is doubled for its own rounding. False beyond the kernel's
+/// range (|angle| > kSinCosReducedLimit) or when a value is not finite.
+bool point_squares(const Geometry& geometry, const Vector6d& w, Interval (&squares)[kN]) {
+  double s[3];
+  double c[3];
+  for (int k = 0; k < 3; ++k) {
+    if (!(std::abs(w(k)) <= detail::kSinCosReducedLimit)) {
+      return false;
+    }
+    detail::sin_cos_reduced(w(k), s[k], c[k]);
+  }
+  constexpr double kU = 0x1p-53;
+  constexpr double kGamma2 = 3.0 * kU;  // > 2u / (1 - 2u)
+  constexpr double kGamma3 = 4.0 * kU;
+  constexpr double kRotationError = 0x1p-46;
+  const double sx = s[0], sy = s[1], sz = s[2];
+  const double cx = c[0], cy = c[1], cz = c[2];
+  const double R[3][3] = {{cz * cy, sy * cz * sx - sz * cx, sz * sx + sy * cz * cx},
+                          {cy * sz, cz * cx + sz * sy * sx, sz * sy * cx - cz * sx},
+                          {-sy, cy * sx, cy * cx}};
+  bool finite = true;
+  for (int i = 0; i < kN; ++i) {
+    const double p[3] = {geometry.p_PoPi_P(0, i), geometry.p_PoPi_P(1, i), geometry.p_PoPi_P(2, i)};
+    const double p_sum = std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]);
+    double square = 0.0;
+    double square_error = 0.0;
+    double square_size = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double q = R[a][0] * p[0] + R[a][1] * p[1] + R[a][2] * p[2];
+      const double q_error =
+          kRotationError * p_sum + kGamma3 * (std::abs(R[a][0] * p[0]) + std::abs(R[a][1] * p[1]) +
+                                              std::abs(R[a][2] * p[2]));
+      const double t = w(3 + a);
+      const double b = geometry.p_BoBi_B(a, i);
+      const double l = q + t - b;  // Eq 46
+      const double l_error = 2.0 * (q_error + kGamma2 * (std::abs(q) + std::abs(t) + std::abs(b)));
+      square += l * l;
+      square_size += l * l;
+      square_error += (2.0 * std::abs(l) + l_error) * l_error;
+    }
+    const double r = 2.0 * (square_error + kGamma3 * square_size);
+    squares[i] = {round_down(square - r), round_up(square + r)};
+    finite = finite && std::isfinite(squares[i].lo) && std::isfinite(squares[i].hi);
+  }
+  return finite;
+}
 
 /// What the kept box gives a row's error bound.
 struct BoxTerms {
@@ -137,7 +195,7 @@ Certificate SharedCertificate::certify_from_box(const Vector6d& length, const Ve
   // The error: K(X; L')'s farthest point, or tighter, the mean value bound at w.
   Interval squares[kN];
   double error = detail::enclosure_error(w, k_lo, k_hi, scale_, geometry_->hgt);
-  if (detail::center_squares(*geometry_, w, squares)) {
+  if (point_squares(*geometry_, w, squares) || detail::center_squares(*geometry_, w, squares)) {
     const BoxTerms box{Y_, abs_Y_, underflow_, spread_, half_width_, scale_, geometry_->hgt};
     error = std::min(error, mean_value_error(box, length, w, squares));
   }

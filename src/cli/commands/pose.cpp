@@ -140,7 +140,7 @@ The certificate's numbers say different things (r_P: the platform's joint radius
   error_bound [in]    the pose's error: the exact solution is within this of the printed
                       pose (CSV, JSON) in X, Y, Z and within error_bound / r_P [rad] in each
                       angle, rounding included (from the enclosure of the solution that
-                      Krawczyk's test yields; about 1e-12 in, warm rows and cold alike).
+                      Krawczyk's test yields; about 1e-12 in cold, 1e-10 in warm).
 A certificate that cannot be computed leaves both empty with certified no; the row keeps
 its pose.)";
 
