@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
+#include <numeric>
 
 namespace tmbs::io {
 namespace {
@@ -82,23 +83,20 @@ void append_json_string(fmt::memory_buffer& buffer, std::string_view text) {
 }
 
 bool keep_columns = false;  // keep_text_columns
-
 }  // namespace
 
 std::size_t text_width_limit(std::FILE* out) {
   if (const char* columns = std::getenv("COLUMNS"); columns != nullptr && *columns != '\0') {
     char* end = nullptr;
-    const long width = std::strtol(columns, &end, 10);
-    if (*end == '\0' && width > 0 && width < 100000) {
+    if (const long width = std::strtol(columns, &end, 10);
+        *end == '\0' && width > 0 && width < 100000) {
       return static_cast<std::size_t>(width);
     }
   }
   const int fd = out == nullptr ? -1 : ::fileno(out);
   struct winsize size {};
-  if (fd >= 0 && ::isatty(fd) == 1 && ::ioctl(fd, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) {
-    return size.ws_col;
-  }
-  return 0;
+  const bool tty = fd >= 0 && ::isatty(fd) == 1 && ::ioctl(fd, TIOCGWINSZ, &size) == 0;
+  return tty ? size.ws_col : 0;  // (0 from a terminal that does not know: no limit)
 }
 
 void keep_text_columns() { keep_columns = true; }
@@ -194,16 +192,11 @@ void TableWriter::append_text_row(const std::string_view* texts) {
 
 std::vector<std::size_t> TableWriter::fit_text_width() {
   std::vector<std::size_t> kept(shown_.size());
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    kept[i] = i;
-  }
+  std::iota(kept.begin(), kept.end(), std::size_t{0});
   const std::size_t limit = keep_columns ? 0 : text_width_limit(out_);
-  const auto width = [&] {
-    std::size_t total = kept.empty() ? 0 : kept.size() - 1;  // the separating spaces
-    for (const std::size_t i : kept) {
-      total += text_widths_[i];
-    }
-    return total;
+  const auto width = [&] {  // the columns' widths and the spaces between them
+    return std::accumulate(kept.begin(), kept.end(), kept.size() - 1,
+                           [&](std::size_t sum, std::size_t i) { return sum + text_widths_[i]; });
   };
   const bool status_last = !kept.empty() && columns_[shown_.back()].name == "status";
   const std::size_t all = kept.size();
@@ -211,14 +204,13 @@ std::vector<std::size_t> TableWriter::fit_text_width() {
     kept.erase(kept.end() - (status_last ? 2 : 1));
   }
   if (kept.size() < all) {
-    std::vector<std::size_t> shown;
-    std::vector<std::size_t> widths;
-    for (const std::size_t i : kept) {
-      shown.push_back(shown_[i]);
-      widths.push_back(text_widths_[i]);
+    // (kept is increasing: each column moves to its new place, or stays)
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      shown_[k] = shown_[kept[k]];
+      text_widths_[k] = text_widths_[kept[k]];
     }
-    shown_ = std::move(shown);
-    text_widths_ = std::move(widths);
+    shown_.resize(kept.size());
+    text_widths_.resize(kept.size());
     message(
         "tmbs: {} of the {} columns fit in {} characters (COLUMNS or the terminal's width); "
         "--columns NAME,... chooses them, --format csv writes every one",
