@@ -4,6 +4,7 @@
 
 #include "tmbs/io/messages.hpp"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,7 +12,9 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <iterator>
+#include <numeric>
 
 namespace tmbs::io {
 namespace {
@@ -79,7 +82,24 @@ void append_json_string(fmt::memory_buffer& buffer, std::string_view text) {
   buffer.push_back('"');
 }
 
+bool keep_columns = false;  // keep_text_columns
 }  // namespace
+
+std::size_t text_width_limit(std::FILE* out) {
+  if (const char* columns = std::getenv("COLUMNS"); columns != nullptr && *columns != '\0') {
+    char* end = nullptr;
+    if (const long width = std::strtol(columns, &end, 10);
+        *end == '\0' && width > 0 && width < 100000) {
+      return static_cast<std::size_t>(width);
+    }
+  }
+  const int fd = out == nullptr ? -1 : ::fileno(out);
+  struct winsize size {};
+  const bool tty = fd >= 0 && ::isatty(fd) == 1 && ::ioctl(fd, TIOCGWINSZ, &size) == 0;
+  return tty ? size.ws_col : 0;  // (0 from a terminal that does not know: no limit)
+}
+
+void keep_text_columns() { keep_columns = true; }
 
 bool parse_output_format(std::string_view name, OutputFormat& format) {
   if (name == "text") {
@@ -170,6 +190,35 @@ void TableWriter::append_text_row(const std::string_view* texts) {
   buffer_.push_back('\n');
 }
 
+std::vector<std::size_t> TableWriter::fit_text_width() {
+  std::vector<std::size_t> kept(shown_.size());
+  std::iota(kept.begin(), kept.end(), std::size_t{0});
+  const std::size_t limit = keep_columns ? 0 : text_width_limit(out_);
+  const auto width = [&] {  // the columns' widths and the spaces between them
+    return std::accumulate(kept.begin(), kept.end(), kept.size() - 1,
+                           [&](std::size_t sum, std::size_t i) { return sum + text_widths_[i]; });
+  };
+  const bool status_last = !kept.empty() && columns_[shown_.back()].name == "status";
+  const std::size_t all = kept.size();
+  while (limit > 0 && kept.size() > (status_last ? 2 : 1) && width() > limit) {
+    kept.erase(kept.end() - (status_last ? 2 : 1));
+  }
+  if (kept.size() < all) {
+    // (kept is increasing: each column moves to its new place, or stays)
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      shown_[k] = shown_[kept[k]];
+      text_widths_[k] = text_widths_[kept[k]];
+    }
+    shown_.resize(kept.size());
+    text_widths_.resize(kept.size());
+    message(
+        "tmbs: {} of the {} columns fit in {} characters (COLUMNS or the terminal's width); "
+        "--columns NAME,... chooses them, --format csv writes every one",
+        kept.size(), all, limit);
+  }
+  return kept;
+}
+
 void TableWriter::settle_text() {
   text_settled_ = true;
   const std::size_t count = shown_.size();
@@ -179,9 +228,14 @@ void TableWriter::settle_text() {
     texts[k] = held.substr(start, held_ends_[k] - start);
     text_widths_[k % count] = std::max(text_widths_[k % count], text_width(texts[k]));
   }
+  const std::vector<std::size_t> kept = fit_text_width();
   write_header();
+  std::vector<std::string_view> row(kept.size());
   for (std::size_t k = 0; k < texts.size(); k += count) {
-    append_text_row(texts.data() + k);
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      row[i] = texts[k + kept[i]];
+    }
+    append_text_row(row.data());
   }
   held_text_.clear();
   held_ends_.clear();
