@@ -12,12 +12,42 @@ _tmbs() {
     esac
   done
   case "$prev" in
-    --config|-i|--input|--plot)
+    --config|-i|--input|--plot|-o|--output|--animate|--command)
       COMPREPLY=($(compgen -f -- "$cur"))
       return
       ;;
+    # The options that take one of a fixed set: their values, not option names.
     -f|--format)
       COMPREPLY=($(compgen -W "auto text csv json" -- "$cur"))
+      return
+      ;;
+    --actuator)
+      COMPREPLY=($(compgen -W "ideal lag hydraulic" -- "$cur"))
+      return
+      ;;
+    --control)
+      COMPREPLY=($(compgen -W "decoupled decentralized" -- "$cur"))
+      return
+      ;;
+    --feedforward)
+      COMPREPLY=($(compgen -W "motion weight" -- "$cur"))
+      return
+      ;;
+    --integrator)
+      COMPREPLY=($(compgen -W "dopri5 rk4" -- "$cur"))
+      return
+      ;;
+    --solver)
+      COMPREPLY=($(compgen -W "fast faithful" -- "$cur"))
+      return
+      ;;
+    --sweep)
+      COMPREPLY=($(compgen -W "EUx EUy EUz X Y Z" -- "$cur"))
+      return
+      ;;
+    --step|--sine)
+      COMPREPLY=($(compgen -W "EUx, EUy, EUz, X, Y, Z," -- "$cur"))
+      compopt -o nospace 2>/dev/null
       return
       ;;
     --columns)

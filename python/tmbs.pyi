@@ -37,9 +37,10 @@ class Platform:
     @property
     def gravity(self) -> float: ...  # [in/s^2]
 
-def lengths(poses: ArrayLike6, platform: Optional[Platform] = None) -> npt.NDArray[np.float64]:
-    """(N, 6) or (6,) poses EUx, EUy, EUz [rad], X, Y, Z [in] to actuator lengths L1..L6 [in]
-    (report Eq 6-9), the numbers of `tmbs lengths` to the bit."""
+def lengths(poses: ArrayLike6, platform: Optional[Platform] = None, *,
+            degrees: bool = False) -> npt.NDArray[np.float64]:
+    """(N, 6) or (6,) poses EUx, EUy, EUz [rad, or deg with degrees=True], X, Y, Z [in] to
+    actuator lengths L1..L6 [in] (report Eq 6-9), the numbers of `tmbs lengths` to the bit."""
 
 class ForwardResult(TypedDict, total=False):
     """tmbs.forward's result; each entry is a scalar (a str for start and status) for a (6,)
@@ -119,11 +120,12 @@ def trajectory(T: Union[npt.NDArray[np.float64], Sequence[float]], poses: ArrayL
                platform: Optional[Platform] = None, *, stroke: Optional[Limits] = None,
                max_speed: Optional[float] = None, max_acceleration: Optional[float] = None,
                force: Optional[Limits] = None, smooth: int = 0, from_poses: bool = False,
-               gyroscopic: bool = True) -> dict[str, Any]:
+               gyroscopic: bool = True, degrees: bool = False) -> dict[str, Any]:
     """`tmbs trajectory` on arrays: T (N,) [s], poses (N, 6) [rad, in], optional exact rates
     WX..VZ [rad/s, in/s] and accelerations WDX..AZ [rad/s^2, in/s^2] (N, 6). Arrays keyed by the
-    CSV column names (L, CMD [in], LD [in/s], LDD [in/s^2], Q [lb], P [in lb/s]; status a list)
-    and summary, the dict of --summary."""
+    CSV column names (L, CMD [in], LD [in/s], LDD [in/s^2], Q [lb], P [in lb/s]; status a list:
+    "unchecked" when no limit was given) and summary, the dict of --summary; degrees=True: the
+    angles and angular rates in degrees, in and out."""
 
 def workspace(*, pose: Optional[ArrayLike6] = None, stroke: Optional[Limits] = None,
               max_speed: Optional[float] = None, force: Optional[Limits] = None,

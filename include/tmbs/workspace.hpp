@@ -17,10 +17,11 @@
 
 namespace tmbs {
 
-/// Optional actuator force limits (tension positive, as Q in Eq 11).
+/// Optional actuator force limits (a positive Q pushes, the actuator extending against its
+/// load, as Q in Eq 11; a negative Q pulls).
 struct ForceLimits {
-  double min_force;  // smallest (most compressive) allowed actuator force [lb]
-  double max_force;  // largest allowed actuator force [lb]
+  double min_force;  // smallest allowed actuator force (the hardest pull, <= 0) [lb]
+  double max_force;  // largest allowed actuator force (the hardest push) [lb]
 };
 
 /// What stops a motion: an actuator at one of its stroke bounds, the platform origin reaching
@@ -123,7 +124,10 @@ Speeds speeds(const Geometry& geometry, const Pose& pose, double max_speed);
 /// min_force <= Q_i <= max_force, with W the wrench map (Eq 11-15). W is square, so the linear
 /// program is one-dimensional, Q = f W^-1 e_k, and its optimum is in closed form for any limits.
 /// Directions in the order of the degrees of freedom: torques about x, y, z of P (TX, TY, TZ),
-/// then forces along X, Y, Z of B (FX, FY, FZ).
+/// then forces along X, Y, Z of B (FX, FY, FZ). A positive force Q pushes: the actuator
+/// extends against its load. `max`, `min` are about zero force (without the weight);
+/// `held_max`, `held_min` with the platform's weight held at rest (Q = Q_hold + f W^-1 e_k),
+/// what the actuators can apply beyond holding it (NaN when they cannot hold it).
 struct PureWrenches {
   Status status = Status::kOk;  // kSingularMatrix when W is singular; kInvalidArgument when
                                 // min_force > max_force; kNonFinite
@@ -131,6 +135,10 @@ struct PureWrenches {
   Vector6d min;                 // smallest (most negative) f per direction
   std::array<LimitHit, 6> max_limit;
   std::array<LimitHit, 6> min_limit;
+  Vector6d held_max;  // as max, with the weight held
+  Vector6d held_min;
+  std::array<LimitHit, 6> held_max_limit;
+  std::array<LimitHit, 6> held_min_limit;
   Matrix6d force_per_unit;  // column k: Q for a unit wrench in direction k [lb per in lb or lb]
   double payload_lb = 0.0;  // the weight beyond the platform's own that can be held at rest
                             // (max FZ - m g, the hold forces for a heavier platform) [lb]

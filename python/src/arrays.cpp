@@ -3,6 +3,7 @@
 #include "arrays.hpp"
 
 #include <cstdint>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -75,6 +76,24 @@ Rows6::Rows6(const py::handle& object, const char* function, const char* argumen
                                       function, argument, shape_text(array_)));
   }
   data_ = static_cast<const double*>(array_.data());
+}
+
+py::object angles_from_degrees(const py::object& object, bool degrees, const char* function,
+                               const char* argument) {
+  if (!degrees || object.is_none()) {
+    return object;
+  }
+  const Rows6 rows(object, function, argument);
+  py::array_t<double> out = new_rows(rows.rows(), 6, rows.single());
+  double* data = out.mutable_data();
+  for (py::ssize_t n = 0; n < rows.rows(); ++n) {
+    Vector6d row = rows.row(n);
+    row.head<3>() *= std::numbers::pi / 180.0;
+    for (int j = 0; j < 6; ++j) {
+      data[n * 6 + j] = row(j);
+    }
+  }
+  return out;
 }
 
 py::array_t<double> new_rows(py::ssize_t rows, py::ssize_t columns, bool single) {

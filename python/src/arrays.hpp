@@ -52,6 +52,12 @@ class Rows6 {
 /// A new C-contiguous float64 array of shape (rows, columns), or (columns,) when `single`.
 py::array_t<double> new_rows(py::ssize_t rows, py::ssize_t columns, bool single);
 
+/// With `degrees`: a new float64 array of the rows of `object` ((N, 6) or (6,)) with the first
+/// three numbers of each row (EUx, EUy, EUz; WX, WY, WZ; WDX, WDY, WDZ) from degrees to
+/// radians; without: `object` itself. None stays None.
+py::object angles_from_degrees(const py::object& object, bool degrees, const char* function,
+                               const char* argument);
+
 /// The platform argument: None is the report's TMBS.
 const Platform& platform_or_default(const py::object& platform);
 

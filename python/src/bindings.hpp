@@ -29,6 +29,7 @@ poses: (N, 6) or (6,) array of EUx, EUy, EUz [rad], X, Y, Z [in] (Euler angles w
 R = Rz(EUz) Ry(EUy) Rx(EUx), offsets of the platform origin from neutral, base frame); float64
 arrays of any layout are read without a copy.
 platform: a tmbs.Platform (default: the report's TMBS).
+degrees: True for EUx, EUy, EUz in degrees (as `tmbs lengths --degrees`).
 Returns (N, 6) or (6,) lengths L1..L6 [in]. A non-finite pose gives non-finite lengths.
 
 Example: tmbs.lengths([0.349, 0, 0, 0, 0, 0]) -> [136.6019..., 137.9424..., ...])";
@@ -109,9 +110,11 @@ LD1..LD6 [in/s], status.)";
 inline constexpr const char* kJacobianDoc =
     R"(S, S^-1 and D at poses (report Eq 21-43), as `tmbs jacobian`.
 
-pose: (6,) or (N, 6) [rad, in]. platform: a tmbs.Platform (D uses its mass_menu, as the menu).
+pose: (6,) or (N, 6) [rad, in]. platform: a tmbs.Platform (D uses its mass_dynamics, as the
+dynamics and `tmbs jacobian` do; the menu's option 4 uses mass_menu).
 Returns a dict: S, S_inv, D ((6, 6) or (N, 6, 6); S_inv and D NaN where S is singular),
-cond_S (2-norm condition number of S), D_eigenvalues (ascending), status.)";
+cond_S (2-norm condition number of S), D_eigenvalues (ascending), D_mass (the mass of D
+[lb s^2/in]), status.)";
 
 inline constexpr const char* kHoldDoc =
     R"(The six forces that hold the platform at rest at a pose (Eq 12-15), as `tmbs hold`.
@@ -147,14 +150,16 @@ Keyword arguments as the command's options: stroke (MIN, MAX) [in], max_speed [i
 max_acceleration [in/s^2], force (MIN, MAX) [lb] (each also as the option's text, e.g.
 "130,190"); smooth (N: a cubic fitted to the 2N+1 samples around each row, for measured,
 noisy poses; 0: off); from_poses (derive the rates and accelerations even where given);
-gyroscopic (False: drop w x (I w), Eq 79 instead of Eq 78).
+gyroscopic (False: drop w x (I w), Eq 79 instead of Eq 78); degrees (True: EUx..EUz [deg],
+WX..WZ [deg/s], WDX..WDZ [deg/s^2], in and out, as --degrees).
 Returns a dict of arrays keyed by the CSV column names of `tmbs trajectory --format csv`: T,
 EUx..Z, L1..L6, CMD1..CMD6 = L - DNEUTRAL [in], LD1..LD6 [in/s], LDD1..LDD6 [in/s^2], Q1..Q6
 [lb] (Newton-Euler, Eq 77-79, through the wrench map), P1..P6 = Q LD [in lb/s], status (a list:
-"ok", the limits violated, e.g. "L6<min_length; Q2>max_force", or why the row has no forces);
-and summary: the dict of `tmbs trajectory --summary` (quantity, actuator, unit, min, T_min,
-max, T_max, limit_min, limit_max, violating_rows, T_first_violation, share_within; the last row
-"all" is the run). ValueError with the command's message for bad options or input (a time not
+"ok" within the limits given, "unchecked" when no limit was given, the limits violated, e.g.
+"L6<min_length; Q2>max_force", or why the row has no forces); and summary: the dict of `tmbs
+trajectory --summary` (quantity, actuator, unit, min, T_min, max, T_max, limit_min, limit_max,
+violating_rows, T_first_violation, share_within (NaN where no limit was given), checked (the
+limits given on the quantity, or "none"); the last row "all" is the run). ValueError with the command's message for bad options or input (a time not
 increasing, a pose below the base, a non-finite number, fewer than 3 rows without the exact
 columns).)";
 
@@ -166,15 +171,17 @@ map, Eq 11-15) and the payload; with slices=True the constant-orientation slices
 
 Keyword arguments as the command's options: pose (6,) EUx, EUy, EUz [rad], X, Y, Z [in]
 (default neutral); stroke (MIN, MAX) actuator length [in]; max_speed largest |LD| [in/s];
-force (MIN, MAX) actuator force [lb] (compression negative); slices; levels (Z1, Z2, ...
-heights of the X-Y slices [in], default 5 across the heave excursion); rays per slice (256);
+force (MIN, MAX) actuator force [lb] (positive pushes: the actuator extends against the
+load); slices; levels (Z1, Z2, ... heights of the X-Y slices [in], default 5 across the heave excursion); rays per slice (256);
 grid nodes per side of a slice (41); cells per face of the volume's cube (32); platform (a
 tmbs.Platform; its [limits] apply under the options). At least one limit is needed.
 Returns a dict keyed by the CSV column names of `tmbs workspace --format csv`: dof, unit,
 min, max [rad or in], min_limit, max_limit (what stops each, e.g. "L3 max_length"), speed
-[rad/s or in/s], speed_unit, speed_limit, force_min, force_max [lb or in lb], force_unit,
-force_min_limit, force_max_limit, status; one entry per degree of freedom EUx..Z, then
-"payload" [lb] (in force_max) when force limits are given. With slices=True also slices: the
+[rad/s or in/s], speed_unit, speed_limit, force_min, force_max [lb or in lb] (with the
+platform's weight held), force_unit, force_min_limit, force_max_limit, force_min_no_weight,
+force_max_no_weight (about zero force), status; one entry per degree of freedom EUx..Z, then
+"payload" [lb] (in force_max; None, and a status saying why, when it is not positive) when
+force limits are given. With slices=True also slices: the
 columns of `tmbs workspace --slices --format csv` (plane, level [in], size, size_error,
 size_unit, min_cond_S, min_cond_X, min_cond_Y, min_cond_Z [in], samples, status; the last row
 is the volume [in^3]) and, per slice, boundary ((rays, 2) traced points in the plane's two

@@ -41,7 +41,9 @@ void put_row(py::array_t<double>& array, py::ssize_t row,
 
 /// Poses to lengths through the batched core, read in place and written into the result (no
 /// copy, no allocation but the result's).
-py::array_t<double> lengths(const py::object& poses_object, const py::object& platform_object) {
+py::array_t<double> lengths(const py::object& poses_given, const py::object& platform_object,
+                            bool degrees) {
+  const py::object poses_object = angles_from_degrees(poses_given, degrees, "lengths", "poses");
   const Rows6 poses(poses_object, "lengths", "poses");
   const Geometry& geometry = platform_or_default(platform_object).geometry;
   py::array_t<double> out = new_rows(poses.rows(), 6, poses.single());
@@ -283,7 +285,8 @@ py::object assemblies(const py::object& lengths_object, const py::object& platfo
 }  // namespace
 
 void bind_kinematics(py::module_& module) {
-  module.def("lengths", &lengths, py::arg("poses"), py::arg("platform") = py::none(), kLengthsDoc);
+  module.def("lengths", &lengths, py::arg("poses"), py::arg("platform") = py::none(), py::kw_only(),
+             py::arg("degrees") = false, kLengthsDoc);
   module.def("forward", &forward, py::arg("lengths"), py::arg("platform") = py::none(),
              py::arg("warm") = true, py::arg("tolerance") = 1e-12, py::arg("max_iterations") = 100,
              py::arg("iterations") = py::none(), py::arg("solver") = "fast",

@@ -17,6 +17,7 @@
 #include "tables.hpp"
 #include "tmbs/cli/trajectory_engine.hpp"
 #include "tmbs/cli/workspace_report.hpp"
+#include "tmbs/io/units.hpp"
 
 namespace tmbs::python {
 
@@ -39,11 +40,17 @@ std::optional<Rows6> rows_of(const py::object& object, const char* argument, py:
   return given;
 }
 
-py::dict trajectory(const py::object& times, const py::object& poses, const py::object& rates,
-                    const py::object& accelerations, const py::object& platform_object,
-                    const py::object& stroke, std::optional<double> max_speed,
-                    std::optional<double> max_acceleration, const py::object& force, int smooth,
-                    bool from_poses, bool gyroscopic) {
+py::dict trajectory(const py::object& times, const py::object& poses_given,
+                    const py::object& rates_given, const py::object& accelerations_given,
+                    const py::object& platform_object, const py::object& stroke,
+                    std::optional<double> max_speed, std::optional<double> max_acceleration,
+                    const py::object& force, int smooth, bool from_poses, bool gyroscopic,
+                    bool degrees) {
+  // degrees=True: EUx..EUz, WX..WZ and WDX..WDZ in degrees, in and out.
+  const py::object poses = angles_from_degrees(poses_given, degrees, "trajectory", "poses");
+  const py::object rates = angles_from_degrees(rates_given, degrees, "trajectory", "rates");
+  const py::object accelerations =
+      angles_from_degrees(accelerations_given, degrees, "trajectory", "accelerations");
   const auto t = py::array_t<double, py::array::forcecast>::ensure(times);
   if (!t || t.ndim() != 1) {
     PyErr_Clear();
@@ -84,7 +91,11 @@ py::dict trajectory(const py::object& times, const py::object& poses, const py::
     throw py::value_error("tmbs.trajectory: " + checked.message());
   }
 
-  TableCollector table(cli::result_columns());
+  std::vector<io::Column> columns = cli::result_columns();
+  if (degrees) {
+    io::show_in_degrees(columns);
+  }
+  TableCollector table(std::move(columns));
   TableCollector summary(cli::summary_columns());
   std::string error;
   {
@@ -235,7 +246,7 @@ void bind_motion(py::module_& module) {
              py::arg("platform") = py::none(), py::kw_only(), py::arg("stroke") = py::none(),
              py::arg("max_speed") = py::none(), py::arg("max_acceleration") = py::none(),
              py::arg("force") = py::none(), py::arg("smooth") = 0, py::arg("from_poses") = false,
-             py::arg("gyroscopic") = true, kTrajectoryDoc);
+             py::arg("gyroscopic") = true, py::arg("degrees") = false, kTrajectoryDoc);
   module.def("workspace", &workspace, py::kw_only(), py::arg("pose") = py::none(),
              py::arg("stroke") = py::none(), py::arg("max_speed") = py::none(),
              py::arg("force") = py::none(), py::arg("slices") = false,

@@ -135,8 +135,8 @@ py::dict jacobian(const py::object& poses_object, const py::object& platform_obj
     for (py::ssize_t row = 0; row < n; ++row) {
       const ActuatorState state =
           actuator_state(platform.geometry, Pose::from_vector(poses.row(row)));
-      const RateMatrices m =
-          rate_matrices(platform.geometry, state, platform.mass.inertia_P, platform.mass.mass_menu);
+      const RateMatrices m = rate_matrices(platform.geometry, state, platform.mass.inertia_P,
+                                           platform.mass.mass_dynamics);
       const double cond_S = condition_number(m.S);
       const bool regular = m.status == Status::kOk;
       Vector6d values = Vector6d::Constant(kNaN);
@@ -170,6 +170,7 @@ py::dict jacobian(const py::object& poses_object, const py::object& platform_obj
   out["D"] = D;
   out["cond_S"] = poses.single() ? py::object(py::float_(cond.at(0))) : py::object(cond);
   out["D_eigenvalues"] = eigenvalues;
+  out["D_mass"] = platform.mass.mass_dynamics;  // the mass of D [lb s^2/in]
   out["status"] = status_object(status, poses.single());
   return out;
 }

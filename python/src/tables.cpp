@@ -59,7 +59,7 @@ void TableCollector::add(const io::Cell* cells) {
     }
     switch (data.kind) {
       case Kind::kDouble:
-        data.numbers.push_back(std::get<double>(cell));
+        data.numbers.push_back(std::get<double>(cell) * columns_[k].scale);  // [deg] columns
         break;
       case Kind::kInteger:
         data.integers.push_back(std::get<long long>(cell));

@@ -79,8 +79,10 @@ def test_trajectory_matches_the_command(options):
                                       csv_text(["T", *POSE], np.column_stack([t, poses])))
     assert summary_status == status
     assert_columns_match(got["summary"], summary)
-    # Exit status 1 exactly when some row is outside the limits.
-    assert (status == 1) == any(s != "ok" for s in got["status"])
+    # Exit status 1 exactly when some row is outside the limits; no limit: every row unchecked.
+    assert (status == 1) == any(s not in ("ok", "unchecked") for s in got["status"])
+    limited = any(o in options["cli"] for o in ("--stroke", "--force", "--max-speed"))
+    assert (not limited) == all(s == "unchecked" for s in got["status"])
 
 
 def test_trajectory_with_the_exact_columns_of_simulate():

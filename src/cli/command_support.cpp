@@ -97,6 +97,13 @@ CLI::Option* add_columns_option(CLI::App* command, std::string& names) {
                              "a terminal shows fewer by default where rows are wide)");
 }
 
+CLI::Option* add_degrees_option(CLI::App* command, bool& degrees) {
+  return command->add_flag("--degrees", degrees,
+                           "Angles in degrees (EUx, EUy, EUz [deg], angular rates [deg/s], "
+                           "[deg/s^2]) in the options, in input columns without a unit and in "
+                           "the output; radians without it");
+}
+
 Result<std::vector<std::size_t>> choose_columns(
     std::string_view command, std::string_view names, std::span<const io::Column> columns,
     io::OutputFormat format, std::span<const std::string_view> terminal_default) {

@@ -1,10 +1,12 @@
 #include "tmbs/cli/row_engine.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -14,14 +16,17 @@
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/kinematics.hpp"
 
 namespace tmbs::cli {
 
 void add_common_options(CLI::App* command, CommonOptions& options, CommandContext& context) {
   command->add_option("-i,--input", options.input,
-                      "CSV file of input rows (a header row names the columns), - for standard "
-                      "input");
+                      "CSV file of input rows (a header row names the columns, with units such as "
+                      "[deg] or [mm] where they are not tmbs's), - for standard input (read "
+                      "without --input when it is piped)");
+  add_degrees_option(command, options.degrees);
   add_format_option(command, options.format);
   add_columns_option(command, options.columns);
   add_config_option(command, context);
@@ -41,16 +46,55 @@ std::vector<Column> pose_columns() {
   return columns;
 }
 
-void add_stroke_column(std::vector<Column>& columns, const Geometry& geometry) {
-  if (geometry.stroke) {
+Result<ActuatorLimits> length_limits(const ActuatorLimits& limits, const std::string& stroke) {
+  ActuatorLimits lengths;
+  lengths.min_length = limits.min_length;
+  lengths.max_length = limits.max_length;
+  if (!stroke.empty()) {
+    std::array<double, 2> pair{};
+    if (auto parsed = io::parse_values(stroke, "--stroke", pair); !parsed) {
+      return parsed.error();
+    }
+    if (!(std::isfinite(pair[1]) && pair[0] > 0.0 && pair[0] < pair[1])) {
+      return Error{
+          fmt::format("--stroke must be MIN,MAX with 0 < MIN < MAX [in] (got {})", stroke)};
+    }
+    lengths.min_length = pair[0];
+    lengths.max_length = pair[1];
+  }
+  return lengths;
+}
+
+void add_stroke_column(std::vector<Column>& columns, const ActuatorLimits& limits) {
+  if (limits.min_length || limits.max_length) {
     columns.push_back({"within_stroke", "", 0});
   }
 }
 
-void put_stroke(CellCursor& cells, const Geometry& geometry, const Vector6d& length) {
-  if (geometry.stroke) {
-    cells.put(within_stroke(geometry, length));
+bool put_stroke(CellCursor& cells, const ActuatorLimits& limits, const Vector6d& length,
+                std::string& message) {
+  if (!limits.min_length && !limits.max_length) {
+    return true;
   }
+  const LimitViolations violations =
+      check_limits(limits, length, Vector6d::Zero(), Vector6d::Zero(), Vector6d::Zero());
+  cells.put(!violations.any());
+  if (!violations.any()) {
+    return true;
+  }
+  message = "outside the stroke:";
+  for (int i = 0; i < kActuatorCount; ++i) {
+    for (const LimitKind kind : {LimitKind::kMinLength, LimitKind::kMaxLength}) {
+      if (violations.violates(i, kind)) {
+        const double limit =
+            kind == LimitKind::kMinLength ? *limits.min_length : *limits.max_length;
+        fmt::format_to(std::back_inserter(message), "{} L{} = {:.6g} {} {} {:.6g} in",
+                       message.back() == ':' ? "" : ";", i + 1, length(i), limit_comparison(kind),
+                       limit_name(kind), limit);
+      }
+    }
+  }
+  return false;
 }
 
 Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
@@ -93,12 +137,16 @@ int run_rows(std::string_view command, const CommonOptions& options,
     return usage_error(command, chosen.message());
   }
   const io::OutputFormat format = *chosen;
-  Result<std::unique_ptr<io::BatchInput>> opened = io::BatchInput::open(options.input, groups);
+  Result<std::unique_ptr<io::BatchInput>> opened =
+      io::BatchInput::open(options.input, groups, options.degrees);
   if (!opened) {
     return usage_error(command, opened.message());
   }
   const std::unique_ptr<io::BatchInput> input = std::move(*opened);
 
+  if (options.degrees) {
+    io::show_in_degrees(result_columns);
+  }
   result_columns.push_back({"status", "", 0});
   // No header repeats a name: a passed-through column named as a result (or as an earlier
   // passed-through one) becomes in_<name>, then in2_<name>, in3_<name>, ...
@@ -155,7 +203,9 @@ int run_rows(std::string_view command, const CommonOptions& options,
         return usage_error(command, written.message());
       }
       tmbs::io::message("tmbs {}: input {}: {} ({} {} written before it)", command,
-                        options.input == "-" ? std::string("standard input") : options.input,
+                        options.input.empty() || options.input == "-"
+                            ? std::string("standard input")
+                            : options.input,
                         input->error(), rows, rows == 1 ? "row" : "rows");
       return kExitUsage;
     }
@@ -202,10 +252,17 @@ int run_rows(std::string_view command, const CommonOptions& options,
         ++failed_rows;
       }
       if (blocks) {
+        // A text block formats the numbers itself: in the columns' units (degrees).
+        for (std::size_t c = passthrough_count; c + 1 < cells.size(); ++c) {
+          if (double* value = std::get_if<double>(&cells[c])) {
+            *value *= block_columns[c].scale;
+          }
+        }
         block.clear();
         const std::span<const Cell> all(cells);
         text_block(block, RowView{std::span(block_columns).first(passthrough_count),
-                                  all.first(passthrough_count), all.subspan(passthrough_count)});
+                                  all.first(passthrough_count), all.subspan(passthrough_count),
+                                  std::span(block_columns).subspan(passthrough_count)});
         if (!io::write_whole(stdout, std::string_view(block.data(), block.size()))) {
           return write_failure(errno);
         }

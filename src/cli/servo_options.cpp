@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,13 +17,16 @@
 #include "tmbs/io/csv_reader.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/servo.hpp"
 
 namespace tmbs::cli {
 namespace {
 
-/// The trajectory of --command FILE: T and the six pose columns.
-Result<void> read_command_file(const std::string& path, sim::ServoCommand& command) {
+/// The trajectory of --command FILE: T and the six pose columns (names in any case; the
+/// header's units converted, tmbs/io/units.hpp; angles without a unit in degrees with
+/// --degrees).
+Result<void> read_command_file(const std::string& path, bool degrees, sim::ServoCommand& command) {
   std::FILE* file = path == "-" ? stdin : std::fopen(path.c_str(), "r");
   if (file == nullptr) {
     return Error{fmt::format("--command: cannot open \"{}\"", path)};
@@ -31,6 +35,8 @@ Result<void> read_command_file(const std::string& path, sim::ServoCommand& comma
   Result<void> outcome = success();
   io::CsvHeader header;
   std::array<std::size_t, 7> columns{};
+  std::array<io::UnitScale, 7> scales{};
+  std::array<bool, 7> implicit_radians{};
   bool have_header = false;
   while (true) {
     const io::CsvReadStatus status = reader.next();
@@ -43,17 +49,30 @@ Result<void> read_command_file(const std::string& path, sim::ServoCommand& comma
     }
     if (!have_header) {
       header = io::CsvHeader(reader.fields());
-      const char* names[] = {"T", "EUx", "EUy", "EUz", "X", "Y", "Z"};
+      constexpr std::array<std::string_view, 7> names = {"T", "EUx", "EUy", "EUz", "X", "Y", "Z"};
       for (std::size_t i = 0; i < 7; ++i) {
         const auto found = header.find(names[i]);
         if (!found) {
-          outcome =
-              Error{fmt::format("--command {}: no column {} (the file needs T, EUx, EUy, "
-                                "EUz, X, Y, Z)",
-                                path, names[i])};
+          const auto near = header.nearest(names[i], names);
+          outcome = Error{
+              fmt::format("--command {}: no column {}{} (the file needs T, EUx, EUy, EUz, X, Y, Z)",
+                          path, names[i],
+                          near ? fmt::format(" (the header has \"{}\": did you mean {}?)",
+                                             header.title(*near), names[i])
+                               : std::string())};
+          break;
+        }
+        const std::string_view unit = io::column_unit(header.title(*found));
+        const io::Quantity quantity = io::quantity_of_column(names[i]);
+        const Result<io::UnitScale> scale =
+            io::input_scale(quantity, unit, degrees, header.title(*found));
+        if (!scale) {
+          outcome = Error{fmt::format("--command {}: {}", path, scale.message())};
           break;
         }
         columns[i] = *found;
+        scales[i] = *scale;
+        implicit_radians[i] = quantity == io::Quantity::kAngle && unit.empty() && !degrees;
       }
       if (!outcome) {
         break;
@@ -77,7 +96,11 @@ Result<void> read_command_file(const std::string& path, sim::ServoCommand& comma
                                     io::describe_number_failure(parsed, fields[columns[i]]))};
         break;
       }
-      values[i] = value;
+      values[i] = scales[i](value);
+      if (implicit_radians[i] && io::radians_note_due(values[i])) {
+        io::note_angle_in_radians(values[i],
+                                  fmt::format("--command {}: line {}", path, reader.line()));
+      }
     }
     if (!outcome) {
       break;
@@ -94,6 +117,11 @@ Result<void> read_command_file(const std::string& path, sim::ServoCommand& comma
     outcome = Error{fmt::format("--command {}: no rows", path)};
   }
   return outcome;
+}
+
+/// For an amplitude in degree of freedom `dof` (0..2 the angles): pi/180 with --degrees.
+double angle_input_scale(bool degrees, int dof) {
+  return degrees && dof < 3 ? std::numbers::pi / 180.0 : 1.0;
 }
 
 }  // namespace
@@ -200,7 +228,7 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
     }
     c.kind = sim::ServoCommand::Kind::kStep;
     c.dof = *dof;
-    c.amplitude = amplitude;
+    c.amplitude = amplitude * angle_input_scale(a.degrees, *dof);
   } else if (!a.sine.empty()) {
     double values[2];
     Result<int> dof = parse_dof_values(a.sine, "--sine", std::span<double>(values, 2));
@@ -209,11 +237,11 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
     }
     c.kind = sim::ServoCommand::Kind::kSine;
     c.dof = *dof;
-    c.amplitude = values[0];
+    c.amplitude = values[0] * angle_input_scale(a.degrees, *dof);
     c.frequency_hz = values[1];
   } else if (!a.command_file.empty()) {
     c.kind = sim::ServoCommand::Kind::kTrajectory;
-    if (auto read = read_command_file(a.command_file, c); !read) {
+    if (auto read = read_command_file(a.command_file, a.degrees, c); !read) {
       return read;
     }
   } else if (a.command_samples) {
@@ -243,7 +271,7 @@ Result<sim::SweepOptions> sweep_options(const ServoArguments& arguments) {
   sweep.from_hz = arguments.from_hz;
   sweep.to_hz = arguments.to_hz;
   sweep.points = arguments.points;
-  sweep.amplitude = arguments.amplitude;
+  sweep.amplitude = arguments.amplitude * angle_input_scale(arguments.degrees, *dof);
   if (auto error = sim::validate_sweep(sweep); !error.empty()) {
     return Error{error};
   }

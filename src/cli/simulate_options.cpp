@@ -2,6 +2,7 @@
 
 #include "tmbs/cli/simulate_options.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <span>
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/units.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -32,6 +34,8 @@ Result<void> simulation_options(const SimulateArguments& arguments, Platform& co
         !parsed) {
       return parsed.error();
     }
+    io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), arguments.degrees,
+                                  "--pose");
     options.initial.pose = Pose::from_vector(pose);
   }
   if (!arguments.rates.empty()) {
@@ -41,6 +45,9 @@ Result<void> simulation_options(const SimulateArguments& arguments, Platform& co
         !parsed) {
       return parsed.error();
     }
+    constexpr std::array<std::string_view, 6> kRateNames = {"WX", "WY", "WZ", "VX", "VY", "VZ"};
+    io::option_in_tmbs_units(std::span<double>(rates.data(), 6), kRateNames, arguments.degrees,
+                             "--rates");
     options.initial.w_BP_P = rates.head<3>();
     options.initial.v_BPo_B = rates.tail<3>();
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -42,6 +43,27 @@ Result<ActuatorLimits> trajectory_limits(const TrajectoryArguments& arguments,
     return Error{fmt::format("the limits: {}", describe(error))};
   }
   return limits;
+}
+
+std::string limits_note(const ActuatorLimits& limits) {
+  if (limits.empty()) {
+    return "no limits were given, so no row was checked (status unchecked): give --stroke "
+           "MIN,MAX [in], --max-speed V [in/s], --max-acceleration A [in/s^2], --force MIN,MAX "
+           "[lb] or a [limits] table in the configuration (--config FILE)";
+  }
+  const std::optional<double>* values[kLimitKindCount] = {
+      &limits.min_length,       &limits.max_length, &limits.max_speed,
+      &limits.max_acceleration, &limits.min_force,  &limits.max_force};
+  std::vector<std::string_view> checked;
+  std::vector<std::string_view> unchecked;
+  for (int k = 0; k < kLimitKindCount; ++k) {
+    (values[k]->has_value() ? checked : unchecked).push_back(limit_name(static_cast<LimitKind>(k)));
+  }
+  if (unchecked.empty()) {
+    return {};
+  }
+  return fmt::format("checked {}; not checked (not given): {}", fmt::join(checked, ", "),
+                     fmt::join(unchecked, ", "));
 }
 
 void result_cells(const TrajectoryRow& row, io::Cell* cells) {
@@ -234,6 +256,8 @@ void TrajectoryEngine::hand_out(long long index, const PlatformMotion& derived,
                     result.reciprocal_condition);
   } else if (result.status != Status::kOk) {
     status_ = fmt::format("no forces: {}", describe(result.status));
+  } else if (limits_.empty()) {
+    status_ = kUncheckedStatus;  // nothing to check the row against: not "ok"
   } else {
     describe_violations(violations, status_);
   }

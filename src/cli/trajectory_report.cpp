@@ -58,6 +58,27 @@ bool quantity_violated(const LimitViolations& violations, int quantity, int i) {
   return false;
 }
 
+/// The names of the limits given on a quantity ("min_length,max_length", "max_speed").
+std::string_view checked_names(const ActuatorLimits& limits, int quantity) {
+  switch (static_cast<TrajectoryQuantity>(quantity)) {
+    case TrajectoryQuantity::kLength:
+      return limits.min_length && limits.max_length ? "min_length,max_length"
+             : limits.min_length                    ? "min_length"
+                                                    : "max_length";
+    case TrajectoryQuantity::kRate:
+      return "max_speed";
+    case TrajectoryQuantity::kAccel:
+      return "max_acceleration";
+    case TrajectoryQuantity::kForce:
+      return limits.min_force && limits.max_force ? "min_force,max_force"
+             : limits.min_force                   ? "min_force"
+                                                  : "max_force";
+    case TrajectoryQuantity::kPower:
+      return "none";
+  }
+  return "none";
+}
+
 /// The limits on a quantity as lower and upper bounds (NaN where there is none).
 std::array<double, 2> quantity_bounds(const ActuatorLimits& limits, int quantity) {
   constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
@@ -171,6 +192,18 @@ void TrajectorySummary::add(double time_s, const InverseDynamicsResult& result,
   rows_within_ += within ? 1 : 0;
 }
 
+TrajectorySummary::TrajectorySummary(const ActuatorLimits& limits) : limits_(limits) {
+  const std::optional<double>* values[kLimitKindCount] = {
+      &limits.min_length,       &limits.max_length, &limits.max_speed,
+      &limits.max_acceleration, &limits.min_force,  &limits.max_force};
+  for (int k = 0; k < kLimitKindCount; ++k) {
+    if (values[k]->has_value()) {
+      all_checked_ += (all_checked_.empty() ? "" : ",");
+      all_checked_ += limit_name(static_cast<LimitKind>(k));
+    }
+  }
+}
+
 std::vector<io::Column> summary_columns() {
   return {
       {"quantity", "", 0},
@@ -185,6 +218,7 @@ std::vector<io::Column> summary_columns() {
       {"violating_rows", "", 0},
       {"T_first_violation", "s", 4},
       {"share_within", "", 6},
+      {"checked", "", 0},
   };
 }
 
@@ -220,7 +254,11 @@ void TrajectorySummary::table_rows(const std::function<void(const io::Cell*)>& s
       cells[c++] = or_none(bounds[1]);
       cells[c++] = peak.violating_rows;
       cells[c++] = peak.violating_rows > 0 ? or_none(peak.first_violation_t) : kNone;
-      cells[c++] = 1.0 - static_cast<double>(peak.violating_rows) / rows;
+      // A quantity without a limit has no share within it (not 1: nothing was checked).
+      const bool limited = !std::isnan(bounds[0]) || !std::isnan(bounds[1]);
+      cells[c++] = limited ? io::Cell(1.0 - static_cast<double>(peak.violating_rows) / rows)
+                           : io::Cell(kNone);
+      cells[c++] = limited ? checked_names(limits_, q) : std::string_view("none");
       sink(cells.data());
     }
   }
@@ -240,8 +278,14 @@ void TrajectorySummary::table_rows(const std::function<void(const io::Cell*)>& s
   cells[c++] = kNone;
   cells[c++] = rows_ - rows_within_;
   cells[c++] = or_none(first_violation_t_);
-  cells[c++] =
-      duration > 0.0 ? time_within_s_ / duration : static_cast<double>(rows_within_) / rows;
+  if (limits_.empty()) {
+    cells[c++] = kNone;  // no limits: nothing is within or outside them
+    cells[c++] = std::string_view("none");
+  } else {
+    cells[c++] =
+        duration > 0.0 ? time_within_s_ / duration : static_cast<double>(rows_within_) / rows;
+    cells[c++] = std::string_view(all_checked_);
+  }
   sink(cells.data());
 }
 

@@ -24,6 +24,7 @@
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/sampled_motion.hpp"
 
 namespace tmbs::cli {
@@ -89,6 +90,9 @@ class TrajectoryRun {
   bool owns_file_ = false;
   std::unique_ptr<io::CsvReader> reader_;
   std::array<std::size_t, 7> sample_columns_{};
+  std::array<io::UnitScale, 7> sample_scales_{};  // to s, rad, in from the header's units
+  std::array<bool, 3> implicit_radians_{};        // EUx, EUy, EUz without a unit nor --degrees
+  std::array<std::array<io::UnitScale, 3>, 4> exact_scales_{};
   std::array<std::optional<std::array<std::size_t, 3>>, 4> exact_columns_{};
   std::vector<std::size_t> passthrough_columns_;
   std::vector<PendingRow> pending_;  // a ring of the engine's window, by sample index
@@ -101,10 +105,11 @@ class TrajectoryRun {
 };
 
 Result<void> TrajectoryRun::open() {
-  if (arguments_.input.empty()) {
+  // Without --input, piped input is read.
+  if (arguments_.input.empty() && ::isatty(STDIN_FILENO) == 1) {
     return Error{"--input FILE (or - for standard input) is required"};
   }
-  if (arguments_.input == "-") {
+  if (arguments_.input.empty() || arguments_.input == "-") {
     file_ = stdin;
   } else {
     file_ = std::fopen(arguments_.input.c_str(), "rb");
@@ -131,18 +136,36 @@ Result<void> TrajectoryRun::open() {
     }
     return success();
   };
+  // A header's unit is converted where tmbs knows it for the column, refused otherwise.
+  const auto scale_of = [&](std::string_view name, std::size_t column) {
+    return io::input_scale(io::quantity_of_column(name), io::column_unit(header.title(column)),
+                           arguments_.degrees, header.title(column));
+  };
   for (std::size_t k = 0; k < kSampleColumns.size(); ++k) {
     const std::optional<std::size_t> column = header.find(kSampleColumns[k]);
     if (!column) {
-      return Error{
-          fmt::format("the input has no column {} (it needs T [s] and the pose EUx, "
-                      "EUy, EUz [rad], X, Y, Z [in])",
-                      kSampleColumns[k])};
+      const std::optional<std::size_t> near = header.nearest(kSampleColumns[k], kSampleColumns);
+      return Error{fmt::format(
+          "the input has no column {}{} (it needs T [s] and the pose EUx, EUy, EUz [rad], X, Y, "
+          "Z [in])",
+          kSampleColumns[k],
+          near ? fmt::format(" (the header has \"{}\": did you mean {}?)", header.title(*near),
+                             kSampleColumns[k])
+               : std::string())};
+    }
+    const Result<io::UnitScale> scale = scale_of(kSampleColumns[k], *column);
+    if (!scale) {
+      return scale.error();
     }
     if (auto single = once(kSampleColumns[k]); !single) {
       return single;
     }
     sample_columns_[k] = *column;
+    sample_scales_[k] = *scale;
+    if (k >= 1 && k <= 3) {
+      implicit_radians_[k - 1] =
+          !arguments_.degrees && io::column_unit(header.title(*column)).empty();
+    }
     used[*column] = true;
   }
   std::array<bool, 4> exact_given{};
@@ -165,6 +188,13 @@ Result<void> TrajectoryRun::open() {
                       kExactColumns[g][0], kExactColumns[g][1], kExactColumns[g][2])};
     }
     if (found == 3 && !arguments_.from_poses) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        const Result<io::UnitScale> scale = scale_of(kExactColumns[g][k], columns[k]);
+        if (!scale) {
+          return scale.error();
+        }
+        exact_scales_[g][k] = *scale;
+      }
       exact_columns_[g] = columns;
       exact_given[g] = true;
       for (const std::size_t column : columns) {
@@ -173,6 +203,9 @@ Result<void> TrajectoryRun::open() {
     }
   }
   std::vector<io::Column> results = result_columns();
+  if (arguments_.degrees) {
+    io::show_in_degrees(results);
+  }
   UniqueColumnNames unique_name(results);
   std::vector<io::Column> columns;
   titles_.reserve(header.size());
@@ -228,9 +261,16 @@ Result<void> TrajectoryRun::read_sample(std::span<const std::string_view> fields
   if (auto parsed = number(sample_columns_[0], sample.time_s); !parsed) {
     return parsed;
   }
+  sample.time_s = sample_scales_[0](sample.time_s);
   for (int k = 0; k < 6; ++k) {
-    if (auto parsed = number(sample_columns_[static_cast<std::size_t>(k + 1)], pose(k)); !parsed) {
+    const auto column = static_cast<std::size_t>(k + 1);
+    if (auto parsed = number(sample_columns_[column], pose(k)); !parsed) {
       return parsed;
+    }
+    pose(k) = sample_scales_[column](pose(k));
+    if (k < 3 && implicit_radians_[column - 1] && io::radians_note_due(pose(k))) {
+      io::note_angle_in_radians(pose(k),
+                                fmt::format("line {}, {}", row.line, kSampleColumns[column]));
     }
   }
   sample.pose = Pose::from_vector(pose);
@@ -241,6 +281,8 @@ Result<void> TrajectoryRun::read_sample(std::span<const std::string_view> fields
             !parsed) {
           return parsed;
         }
+        double& value = sample.exact[g](static_cast<int>(k));
+        value = exact_scales_[g][k](value);
       }
     }
   }
@@ -336,7 +378,9 @@ int TrajectoryRun::run() {
   if (!input_error.empty()) {
     return usage_error(kCommand,
                        fmt::format("input {}: {} ({} rows {} before it{})",
-                                   arguments_.input == "-" ? "standard input" : arguments_.input,
+                                   arguments_.input.empty() || arguments_.input == "-"
+                                       ? "standard input"
+                                       : arguments_.input,
                                    input_error, engine_->rows(), writer_ ? "written" : "read",
                                    writer_ ? "" : "; no summary written"));
   }
@@ -349,10 +393,17 @@ int TrajectoryRun::run() {
   if (writer_ && ::isatty(STDERR_FILENO) == 1 && rows > 0) {
     engine_->summary().write(stderr, io::OutputFormat::kText);
   }
+  if (const std::string note = limits_note(limits_); !note.empty()) {
+    fmt::print(stderr, "tmbs trajectory: {}\n", note);
+  }
   if (plot_format_) {
     const std::string title =
-        fmt::format("tmbs trajectory: {} rows from {} s to {} s, {} outside the limits", rows,
-                    engine_->summary().first_time(), engine_->summary().last_time(), bad_rows);
+        limits_.empty()
+            ? fmt::format("tmbs trajectory: {} rows from {} s to {} s, no limits checked", rows,
+                          engine_->summary().first_time(), engine_->summary().last_time())
+            : fmt::format("tmbs trajectory: {} rows from {} s to {} s, {} outside the limits", rows,
+                          engine_->summary().first_time(), engine_->summary().last_time(),
+                          bad_rows);
     const std::string error = arguments_.summary
                                   ? render_summary_chart(engine_->summary(), arguments_.plot, title)
                                   : plot_.render(arguments_.plot, limits_, title);

@@ -38,7 +38,24 @@ std::string limit_text(const LimitHit& hit) {
   return bound_name(hit.bound);
 }
 
+constexpr std::string_view kCannotHold =
+    "the actuators cannot hold the platform's weight within the force limits";
+
 }  // namespace
+
+std::string payload_status(const Sheet& sheet) {
+  if (!sheet.wrench || sheet.wrench->status != Status::kOk) {
+    return "singular wrench map";
+  }
+  const double payload = sheet.wrench->payload_lb;
+  if (!(payload > 0.0)) {
+    return fmt::format(
+        "no payload: the force limits hold at most {:.0f} lb here, not the platform's own {:.0f} "
+        "lb ({}; a positive force pushes, the actuator extending against the load)",
+        payload + sheet.weight_lb, sheet.weight_lb, limit_text(sheet.wrench->payload_limit));
+  }
+  return "ok";
+}
 
 std::vector<Column> sheet_columns() {
   return {{"dof", ""},
@@ -55,6 +72,8 @@ std::vector<Column> sheet_columns() {
           {"force_unit", ""},
           {"force_min_limit", ""},
           {"force_max_limit", ""},
+          {"force_min_no_weight", "", 3},
+          {"force_max_no_weight", "", 3},
           {"status", ""}};
 }
 
@@ -66,14 +85,16 @@ void sheet_rows(const Sheet& sheet, const RowSink& sink) {
     texts.clear();
     texts.reserve(5);
     std::vector<Cell> cells;
+    const bool degrees = angle && sheet.degrees;
+    const double scale = degrees ? kDegPerRad : 1.0;  // --degrees: the angles' rows in deg
     cells.emplace_back(std::string_view(kDofNames[index]));
-    cells.emplace_back(std::string_view(angle ? "rad" : "in"));
+    cells.emplace_back(std::string_view(degrees ? "deg" : angle ? "rad" : "in"));
     if (sheet.excursion) {
       const Excursion& e = sheet.excursion->dof[index];
       texts.push_back(limit_text(e.min_limit));
       texts.push_back(limit_text(e.max_limit));
-      cells.emplace_back(e.min);
-      cells.emplace_back(e.max);
+      cells.emplace_back(e.min * scale);
+      cells.emplace_back(e.max * scale);
       cells.emplace_back(std::string_view(texts[0]));
       cells.emplace_back(std::string_view(texts[1]));
     } else {
@@ -81,33 +102,44 @@ void sheet_rows(const Sheet& sheet, const RowSink& sink) {
     }
     if (sheet.speed) {
       texts.push_back(limit_text(sheet.speed->limit[index]));
-      cells.emplace_back(sheet.speed->speed(k));
-      cells.emplace_back(std::string_view(angle ? "rad/s" : "in/s"));
+      cells.emplace_back(sheet.speed->speed(k) * scale);
+      cells.emplace_back(std::string_view(degrees ? "deg/s" : angle ? "rad/s" : "in/s"));
       cells.emplace_back(std::string_view(texts.back()));
     } else {
       cells.insert(cells.end(), 3, kNone);
     }
+    // The force or torque the actuators can apply with the platform's weight held, then
+    // about zero force (without the weight).
+    bool held = true;
     if (sheet.wrench) {
-      texts.push_back(limit_text(sheet.wrench->min_limit[index]));
-      texts.push_back(limit_text(sheet.wrench->max_limit[index]));
-      cells.emplace_back(sheet.wrench->min(k));
-      cells.emplace_back(sheet.wrench->max(k));
+      const PureWrenches& w = *sheet.wrench;
+      held = std::isfinite(w.held_min(k)) && std::isfinite(w.held_max(k));
+      texts.push_back(limit_text(w.held_min_limit[index]));
+      texts.push_back(limit_text(w.held_max_limit[index]));
+      cells.emplace_back(held ? Cell(w.held_min(k)) : Cell(kNone));
+      cells.emplace_back(held ? Cell(w.held_max(k)) : Cell(kNone));
       cells.emplace_back(std::string_view(angle ? "in lb" : "lb"));
       cells.emplace_back(std::string_view(texts[texts.size() - 2]));
       cells.emplace_back(std::string_view(texts.back()));
+      cells.emplace_back(w.min(k));
+      cells.emplace_back(w.max(k));
     } else {
-      cells.insert(cells.end(), 5, kNone);
+      cells.insert(cells.end(), 7, kNone);
     }
     const bool singular = sheet.wrench && sheet.wrench->status != Status::kOk;
-    cells.emplace_back(std::string_view(singular ? "singular wrench map" : "ok"));
+    const std::string_view status = singular ? std::string_view("singular wrench map")
+                                    : held   ? std::string_view("ok")
+                                             : kCannotHold;
+    cells.emplace_back(status);
     sink(cells);
   }
   if (sheet.wrench) {
     const std::string limit = limit_text(sheet.wrench->payload_limit);
-    const bool ok = sheet.wrench->status == Status::kOk;
+    const std::string status = payload_status(sheet);
     sink({std::string_view("payload"), std::string_view("lb"), kNone, kNone, kNone, kNone, kNone,
-          kNone, kNone, kNone, sheet.wrench->payload_lb, std::string_view("lb"), kNone,
-          std::string_view(limit), std::string_view(ok ? "ok" : "singular wrench map")});
+          kNone, kNone, kNone, status == "ok" ? Cell(sheet.wrench->payload_lb) : Cell(kNone),
+          std::string_view("lb"), kNone, std::string_view(limit), kNone, kNone,
+          std::string_view(status)});
   }
 }
 
@@ -174,7 +206,8 @@ void print_sheet(std::string& text, const Sheet& sheet) {
   text += '\n';
   std::vector<std::vector<std::string>> rows;
   rows.push_back({"degree", "excursion -", "(SI)", "stopped by", "excursion +", "(SI)",
-                  "stopped by", "speed", "(SI)", "force/torque +/-", "(SI)"});
+                  "stopped by", "speed", "(SI)", "force/torque, weight held", "(SI)",
+                  "without the weight"});
   for (int k = 0; k < 6; ++k) {
     const auto index = static_cast<std::size_t>(k);
     const bool angle = k < 3;
@@ -203,15 +236,23 @@ void print_sheet(std::string& text, const Sheet& sheet) {
       row.insert(row.end(), {"-", ""});
     }
     if (sheet.wrench && sheet.wrench->status == Status::kOk) {
-      const double lo = sheet.wrench->min(k);
-      const double hi = sheet.wrench->max(k);
-      row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", lo, hi)
-                          : fmt::format("{:.0f} .. {:.0f} lb", lo, hi));
-      row.push_back(angle ? fmt::format("{:.1f} .. {:.1f} kN m",
-                                        lo * kNewtonMetrePerInchPound / 1000.0,
-                                        hi * kNewtonMetrePerInchPound / 1000.0)
-                          : fmt::format("{:.1f} .. {:.1f} kN", lo * kNewtonPerPound / 1000.0,
-                                        hi * kNewtonPerPound / 1000.0));
+      const double lo = sheet.wrench->held_min(k);
+      const double hi = sheet.wrench->held_max(k);
+      if (std::isfinite(lo) && std::isfinite(hi)) {
+        row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", lo, hi)
+                            : fmt::format("{:.0f} .. {:.0f} lb", lo, hi));
+        row.push_back(angle ? fmt::format("{:.1f} .. {:.1f} kN m",
+                                          lo * kNewtonMetrePerInchPound / 1000.0,
+                                          hi * kNewtonMetrePerInchPound / 1000.0)
+                            : fmt::format("{:.1f} .. {:.1f} kN", lo * kNewtonPerPound / 1000.0,
+                                          hi * kNewtonPerPound / 1000.0));
+      } else {
+        row.insert(row.end(), {"cannot hold the weight", ""});
+      }
+      const double free_lo = sheet.wrench->min(k);
+      const double free_hi = sheet.wrench->max(k);
+      row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", free_lo, free_hi)
+                          : fmt::format("{:.0f} .. {:.0f} lb", free_lo, free_hi));
     } else {
       row.push_back(sheet.wrench ? "singular wrench map" : "-");
     }
@@ -220,17 +261,22 @@ void print_sheet(std::string& text, const Sheet& sheet) {
   append_aligned(text, rows);
   if (sheet.wrench && sheet.wrench->status == Status::kOk) {
     const double payload = sheet.wrench->payload_lb;
-    fmt::format_to(out,
-                   "\nPayload held at rest: {:.0f} lb ({:.2f} kN) beyond the platform's own "
-                   "{:.0f} lb ({}).\n",
-                   payload, payload * kNewtonPerPound / 1000.0, sheet.weight_lb,
-                   limit_text(sheet.wrench->payload_limit));
+    if (const std::string status = payload_status(sheet); status != "ok") {
+      fmt::format_to(out, "\nPayload held at rest: none: {}.\n", status.substr(12));
+    } else {
+      fmt::format_to(out,
+                     "\nPayload held at rest: {:.0f} lb ({:.2f} kN) beyond the platform's own "
+                     "{:.0f} lb ({}).\n",
+                     payload, payload * kNewtonPerPound / 1000.0, sheet.weight_lb,
+                     limit_text(sheet.wrench->payload_limit));
+    }
   }
   text +=
       "\nEach degree of freedom alone from the pose: excursions to 1e-9 rad or in with the "
       "actuator and\nbound that stops them; speeds with every |LD_i| within the actuator speed "
       "(angular rates\nabout the platform's axes); the largest pure torque or force within the "
-      "actuator forces.\n";
+      "actuator forces,\nwith the platform's weight held and without it (about zero force; a "
+      "positive actuator force\npushes, the actuator extending against the load).\n";
 }
 
 }  // namespace tmbs::cli

@@ -116,38 +116,50 @@ PureWrenches pure_wrenches(const Geometry& geometry, const Pose& pose, const For
   // first.
   const Matrix6d W_inv = lu.inverse();
   result.force_per_unit << W_inv.rightCols<3>(), W_inv.leftCols<3>();
-  for (int k = 0; k < 6; ++k) {
-    // Q = f c with c = W^-1 e_k; each actuator bounds f from both sides.
-    double upper = kInfinity;
-    double lower = -kInfinity;
-    LimitHit upper_hit;
-    LimitHit lower_hit;
-    bool feasible = true;
-    for (int i = 0; i < kActuatorCount; ++i) {
-      const double c = result.force_per_unit(i, k);
-      if (c == 0.0) {
-        feasible = feasible && limits.min_force <= 0.0 && 0.0 <= limits.max_force;
-        continue;
+  result.held_max.setConstant(kNaN);
+  result.held_min.setConstant(kNaN);
+  // Holding the weight at rest: W Q_hold = [0, 0, m g, 0, 0, 0] (Eq 12-15), FZ's column.
+  const Vector6d hold_lb = result.force_per_unit.col(5) * (mass * gravity);
+  for (const bool held : {false, true}) {
+    const Vector6d offset = held ? hold_lb : Vector6d::Zero();
+    Vector6d& maximum = held ? result.held_max : result.max;
+    Vector6d& minimum = held ? result.held_min : result.min;
+    auto& maximum_limit = held ? result.held_max_limit : result.max_limit;
+    auto& minimum_limit = held ? result.held_min_limit : result.min_limit;
+    for (int k = 0; k < 6; ++k) {
+      // Q = offset + f c with c = W^-1 e_k; each actuator bounds f from both sides.
+      double upper = kInfinity;
+      double lower = -kInfinity;
+      LimitHit upper_hit;
+      LimitHit lower_hit;
+      bool feasible = true;
+      for (int i = 0; i < kActuatorCount; ++i) {
+        const double c = result.force_per_unit(i, k);
+        if (c == 0.0) {
+          feasible = feasible && limits.min_force <= offset(i) && offset(i) <= limits.max_force;
+          continue;
+        }
+        const double at_max = (limits.max_force - offset(i)) / c;  // f at which Q_i = max_force
+        const double at_min = (limits.min_force - offset(i)) / c;  // f at which Q_i = min_force
+        const double high = c > 0.0 ? at_max : at_min;
+        const double low = c > 0.0 ? at_min : at_max;
+        if (high < upper) {
+          upper = high;
+          upper_hit = {c > 0.0 ? WorkspaceBound::kMaxForce : WorkspaceBound::kMinForce, i};
+        }
+        if (low > lower) {
+          lower = low;
+          lower_hit = {c > 0.0 ? WorkspaceBound::kMinForce : WorkspaceBound::kMaxForce, i};
+        }
       }
-      const double at_max = limits.max_force / c;  // f at which Q_i = max_force
-      const double at_min = limits.min_force / c;  // f at which Q_i = min_force
-      const double high = c > 0.0 ? at_max : at_min;
-      const double low = c > 0.0 ? at_min : at_max;
-      if (high < upper) {
-        upper = high;
-        upper_hit = {c > 0.0 ? WorkspaceBound::kMaxForce : WorkspaceBound::kMinForce, i};
+      const auto index = static_cast<std::size_t>(k);
+      // With the weight held, f = 0 must be possible: else the actuators cannot hold it.
+      if (feasible && lower <= upper && (!held || (lower <= 0.0 && 0.0 <= upper))) {
+        maximum(k) = upper;
+        minimum(k) = lower;
+        maximum_limit[index] = upper_hit;
+        minimum_limit[index] = lower_hit;
       }
-      if (low > lower) {
-        lower = low;
-        lower_hit = {c > 0.0 ? WorkspaceBound::kMinForce : WorkspaceBound::kMaxForce, i};
-      }
-    }
-    const auto index = static_cast<std::size_t>(k);
-    if (feasible && lower <= upper) {
-      result.max(k) = upper;
-      result.min(k) = lower;
-      result.max_limit[index] = upper_hit;
-      result.min_limit[index] = lower_hit;
     }
   }
   // Holding a heavier platform at rest needs W Q = [0, 0, (m + m_p) g, 0, 0, 0] (Eq 12-15).

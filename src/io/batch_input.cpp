@@ -1,9 +1,13 @@
 #include "tmbs/io/batch_input.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 
 #include <fmt/format.h>
+
+#include "tmbs/io/units.hpp"
 
 namespace tmbs::io {
 namespace {
@@ -20,44 +24,51 @@ std::string titles_of(const CsvHeader& header) {
   return titles;
 }
 
-/// The unit of an input column, as tmbs writes it: [rad] for EUx..EUz, [in] for X, Y, Z and
-/// L1..L6, [lb] for Q1..Q6, [rad/s] for WX..WZ, [in/s] for VX..VZ.
-std::string_view unit_of(std::string_view name) {
-  if (name.rfind("EU", 0) == 0) {
-    return "rad";
+/// "the header has no column EUx" and, when a title is one or two letters from it, "(the
+/// header has "EUq": did you mean EUx?)".
+std::string missing_column(const CsvHeader& header, std::string_view name,
+                           std::span<const std::string_view> taken) {
+  std::string text = fmt::format("the header has no column {}", name);
+  if (const auto near = header.nearest(name, taken)) {
+    text += fmt::format(" (the header has \"{}\": did you mean {}?)", header.title(*near), name);
   }
-  if (name == "X" || name == "Y" || name == "Z" || name.front() == 'L') {
-    return "in";
-  }
-  if (name.front() == 'Q') {
-    return "lb";
-  }
-  if (name.front() == 'W') {
-    return "rad/s";
-  }
-  if (name.front() == 'V') {
-    return "in/s";
-  }
-  return "";
+  return text;
 }
 
 }  // namespace
 
 Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
-                                                     std::span<const InputGroup> groups) {
+                                                     std::span<const InputGroup> groups,
+                                                     bool degrees) {
   std::unique_ptr<BatchInput> input(new BatchInput());
   input->groups_.assign(groups.begin(), groups.end());
   input->group_columns_.resize(groups.size());
+  input->group_scales_.assign(groups.size(), {});
+  input->group_implicit_radians_.assign(groups.size(), {});
   input->group_from_file_.assign(groups.size(), false);
-  if (path.empty()) {
-    for (const InputGroup& group : groups) {
-      if (!group.value) {
-        return Error{fmt::format("give {} or --input FILE", group.option)};
-      }
+  // The options' angles: in degrees with --degrees, else radians (noted when beyond 2 pi).
+  for (InputGroup& group : input->groups_) {
+    if (group.value) {
+      option_in_tmbs_units(std::span<double>(group.value->data(), 6), group.columns, degrees,
+                           group.option);
+    }
+  }
+  const InputGroup* missing = nullptr;
+  for (const InputGroup& group : groups) {
+    if (!group.value && missing == nullptr) {
+      missing = &group;
+    }
+  }
+  // Without --input, piped input is read when an option is missing.
+  const bool implicit_stdin = path.empty() && missing != nullptr && ::isatty(STDIN_FILENO) != 1;
+  if (path.empty() && !implicit_stdin) {
+    if (missing != nullptr) {
+      return Error{fmt::format("give {} or --input FILE", missing->option)};
     }
     return input;
   }
-  if (path == "-") {
+  const std::string source = implicit_stdin ? std::string("-") : path;
+  if (path == "-" || implicit_stdin) {
     input->file_ = stdin;
   } else {
     input->file_ = std::fopen(path.c_str(), "rb");
@@ -69,11 +80,14 @@ Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
   input->reader_ = std::make_unique<CsvReader>(input->file_);
   const CsvReadStatus status = input->reader_->next();
   if (status == CsvReadStatus::kError) {
-    return Error{fmt::format("input {}: {}", source_name(path), input->reader_->error())};
+    return Error{fmt::format("input {}: {}", source_name(source), input->reader_->error())};
+  }
+  if (status == CsvReadStatus::kEnd && implicit_stdin) {
+    return Error{fmt::format("give {} or --input FILE (standard input is empty)", missing->option)};
   }
   if (status == CsvReadStatus::kEnd) {
     return Error{fmt::format("input {}: no header row (the first row names the columns, e.g. {})",
-                             source_name(path), fmt::join(groups.front().columns, ","))};
+                             source_name(source), fmt::join(groups.front().columns, ","))};
   }
   input->header_ = CsvHeader(input->reader_->fields());
   const CsvHeader& header = input->header_;
@@ -86,10 +100,10 @@ Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
     }
     if (found == 0) {
       if (!group.value) {
-        return Error{fmt::format(
-            "input {}: the header has no column {} (columns {} are needed, or {}); found: {}",
-            source_name(path), group.columns.front(), fmt::join(group.columns, ","), group.option,
-            titles_of(header))};
+        return Error{fmt::format("input {}: {} (columns {} are needed, or {}); found: {}",
+                                 source_name(source),
+                                 missing_column(header, group.columns.front(), group.columns),
+                                 fmt::join(group.columns, ","), group.option, titles_of(header))};
       }
       continue;
     }
@@ -101,28 +115,30 @@ Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
         }
       }
       return Error{fmt::format("input {} has {} {} and {} is given too: give one or the other",
-                               source_name(path), present.size() == 1 ? "column" : "columns",
+                               source_name(source), present.size() == 1 ? "column" : "columns",
                                fmt::join(present, ","), group.option)};
     }
     for (std::size_t k = 0; k < 6; ++k) {
       const std::string_view name = group.columns[k];
       const auto column = header.find(name);
       if (!column) {
-        return Error{fmt::format("input {}: the header has no column {}", source_name(path), name)};
+        return Error{fmt::format("input {}: {}", source_name(source),
+                                 missing_column(header, name, group.columns))};
       }
       if (header.count(name) > 1) {
         return Error{
-            fmt::format("input {}: column {} appears more than once", source_name(path), name)};
+            fmt::format("input {}: column {} appears more than once", source_name(source), name)};
       }
-      // A unit other than the column's own is refused: tmbs converts no units.
+      // A unit tmbs knows for the quantity is converted; any other is refused.
       const std::string_view unit = column_unit(header.title(*column));
-      const std::string_view own = unit_of(name);
-      if (!unit.empty() && unit != own) {
-        return Error{fmt::format(
-            "input {}: column \"{}\": the unit must be the column's own, [{}] (tmbs converts no "
-            "units)",
-            source_name(path), header.title(*column), own)};
+      const Quantity quantity = quantity_of_column(name);
+      const Result<UnitScale> scale = input_scale(quantity, unit, degrees, header.title(*column));
+      if (!scale) {
+        return Error{fmt::format("input {}: {}", source_name(source), scale.message())};
       }
+      input->group_scales_[g][k] = *scale;
+      input->group_implicit_radians_[g][k] =
+          quantity == Quantity::kAngle && unit.empty() && !degrees;
       input->group_columns_[g][k] = *column;
       used[*column] = true;
     }
@@ -199,6 +215,12 @@ BatchInput::Status BatchInput::next(std::span<Vector6d> values) {
         error_ = fmt::format("line {}, column {}: {}", reader_->line(), groups_[g].columns[k],
                              describe_number_failure(result, field));
         return Status::kError;
+      }
+      double& value = values[g](static_cast<Eigen::Index>(k));
+      value = group_scales_[g][k](value);
+      if (group_implicit_radians_[g][k] && radians_note_due(value)) {
+        note_angle_in_radians(value,
+                              fmt::format("line {}, {}", reader_->line(), groups_[g].columns[k]));
       }
     }
   }

@@ -1,5 +1,7 @@
 #include "tmbs/io/csv_reader.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -255,9 +257,46 @@ CsvHeader::CsvHeader(std::span<const std::string_view> titles) {
   }
 }
 
+namespace {
+
+char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
+
+bool same_name(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (lower(a[k]) != lower(b[k])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The edit distance between two names, ignoring case (names are short: a header's titles).
+std::size_t name_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) {
+    row[j] = j;
+  }
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const std::size_t change = diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1);
+      row[j] = std::min({change, row[j - 1] + 1, above + 1});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
 std::optional<std::size_t> CsvHeader::find(std::string_view name) const {
   for (std::size_t i = 0; i < names_.size(); ++i) {
-    if (names_[i] == name) {
+    if (same_name(names_[i], name)) {
       return i;
     }
   }
@@ -267,9 +306,27 @@ std::optional<std::size_t> CsvHeader::find(std::string_view name) const {
 std::size_t CsvHeader::count(std::string_view name) const {
   std::size_t found = 0;
   for (const std::string& column : names_) {
-    found += column == name ? std::size_t{1} : std::size_t{0};
+    found += same_name(column, name) ? std::size_t{1} : std::size_t{0};
   }
   return found;
+}
+
+std::optional<std::size_t> CsvHeader::nearest(std::string_view name,
+                                              std::span<const std::string_view> taken) const {
+  std::optional<std::size_t> best;
+  std::size_t best_distance = name.size() <= 2 ? 1 : 2;  // at most this many edits
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    if (std::any_of(taken.begin(), taken.end(),
+                    [&](std::string_view other) { return same_name(names_[i], other); })) {
+      continue;
+    }
+    const std::size_t distance = name_distance(names_[i], name);
+    if (distance > 0 && distance <= best_distance && (!best || distance < best_distance)) {
+      best = i;
+      best_distance = distance;
+    }
+  }
+  return best;
 }
 
 }  // namespace tmbs::io

@@ -164,10 +164,11 @@ void TableWriter::append_cell_text(fmt::memory_buffer& out, const Cell& cell,
                                    std::size_t column) const {
   const Column& info = columns_[column];
   if (const auto* value = std::get_if<double>(&cell)) {
+    const double shown = *value * info.scale;
     if (info.text_exponent) {
-      fmt::format_to(std::back_inserter(out), "{:.{}e}", *value, info.text_decimals);
+      fmt::format_to(std::back_inserter(out), "{:.{}e}", shown, info.text_decimals);
     } else {
-      fmt::format_to(std::back_inserter(out), "{:.{}f}", *value, info.text_decimals);
+      fmt::format_to(std::back_inserter(out), "{:.{}f}", shown, info.text_decimals);
     }
   } else if (const auto* integer = std::get_if<long long>(&cell)) {
     fmt::format_to(std::back_inserter(out), "{}", *integer);
@@ -242,9 +243,11 @@ void TableWriter::settle_text() {
   held_ends_.shrink_to_fit();
 }
 
-void TableWriter::write_cell_data(const Cell& cell) {
+void TableWriter::write_cell_data(const Cell& cell, double scale) {
   const bool json = format_ == OutputFormat::kJson;
-  if (const auto* value = std::get_if<double>(&cell)) {
+  if (const auto* scaled = std::get_if<double>(&cell)) {
+    const double value_storage = *scaled * scale;
+    const double* value = &value_storage;
     if (json && *value == 0.0 && std::signbit(*value)) {
       // "-0" is an integer to JSON readers (nlohmann-json reads it as 0): keep the sign.
       buffer_.append(std::string_view("-0.0"));
@@ -361,7 +364,7 @@ void TableWriter::write_row(const Cell* cells) {
       }
       const Cell& cell = cells[shown_[i]];
       if (const auto* value = std::get_if<double>(&cell)) {
-        out = write_shortest(out, *value);
+        out = write_shortest(out, *value * columns_[shown_[i]].scale);
         continue;
       }
       buffer_.resize(static_cast<std::size_t>(out - buffer_.data()));
@@ -378,7 +381,7 @@ void TableWriter::write_row(const Cell* cells) {
       }
       append_json_string(buffer_, columns_[shown_[i]].name);
       buffer_.append(std::string_view(": "));
-      write_cell_data(cells[shown_[i]]);
+      write_cell_data(cells[shown_[i]], columns_[shown_[i]].scale);
     }
     buffer_.push_back('}');
   }

@@ -140,7 +140,12 @@ TEST(MenuAgreement, Option3AndRates) {
 TEST(MenuAgreement, Option4AndJacobian) {
   const RunResult menu = run_tmbs("menu --no-pause", "4\n0.349,0,0\n0,0,0\n3\n6\n");
   ASSERT_EQ(menu.status, 0) << menu.err;
-  const CsvTable jacobian = parse_csv(run_tmbs("jacobian -f csv --pose 0.349,0,0,0,0,0").out);
+  // The menu's D uses mass_menu, jacobian's the platform's mass_dynamics: made the menu's here.
+  std::string config = read_file(std::string(TMBS_SOURCE_DIR) + "/data/tmbs.toml");
+  config.replace(config.find("mass_dynamics = 192.0"), 21, "mass_dynamics = 468.75");
+  const CsvTable jacobian = parse_csv(run_tmbs("jacobian -f csv --pose 0.349,0,0,0,0,0 --config " +
+                                               write_file("menu-mass.toml", config))
+                                          .out);
   const std::vector<std::string> S = matrix_after(menu.out, "** S MATRIX **");
   const std::vector<std::string> D = matrix_after(menu.out, "D-MATRIX");
   ASSERT_EQ(S.size(), 36u);

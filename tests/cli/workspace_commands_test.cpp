@@ -71,8 +71,11 @@ TEST(Workspace, CsvRowsAreTheCoreExcursionsSpeedsAndForcesBitForBit) {
     EXPECT_EQ(table.text(k, "max_limit"), fmt::format("L{} {}", e.dof[k].max_limit.actuator + 1,
                                                       bound_name(e.dof[k].max_limit.bound)));
     EXPECT_EQ(table.number(k, "speed"), s.speed(dof));
-    EXPECT_EQ(table.number(k, "force_min"), w.min(dof));
-    EXPECT_EQ(table.number(k, "force_max"), w.max(dof));
+    // With the platform's weight held, and about zero force without it.
+    EXPECT_EQ(table.number(k, "force_min"), w.held_min(dof));
+    EXPECT_EQ(table.number(k, "force_max"), w.held_max(dof));
+    EXPECT_EQ(table.number(k, "force_min_no_weight"), w.min(dof));
+    EXPECT_EQ(table.number(k, "force_max_no_weight"), w.max(dof));
     EXPECT_EQ(table.text(k, "status"), "ok");
   }
   EXPECT_EQ(table.text(6, "dof"), "payload");

@@ -386,9 +386,9 @@ TEST(ReviewConsistency, HoldBelowTheBaseIsAFailedRow) {
   EXPECT_EQ(run_tmbs("lengths -f csv --pose 0,0,0,0,0,-200").status != 2, true);
 }
 
-// simulate --d-matrix uses mass_dynamics and jacobian mass_menu, and the README says so: D at
-// t = 0 of a run from neutral is jacobian's D at neutral exactly when the two masses are made
-// equal, and not with the TMBS's own (192 and 468.75 lb s^2/in).
+// simulate --d-matrix and jacobian use mass_dynamics (the menu mass_menu), and the README says
+// so: D at t = 0 of a run from neutral is jacobian's D at neutral whatever mass_menu is, and
+// changing mass_dynamics changes both.
 TEST(ReviewConsistency, DecouplingMatrixMassIsTheDynamicsMass) {
   const auto d_columns = [](const std::string& csv) {
     const Table table = parse_table(csv);
@@ -413,21 +413,25 @@ TEST(ReviewConsistency, DecouplingMatrixMassIsTheDynamicsMass) {
     }
     return most;
   };
-  const std::string same =
-      write_file("same-mass.toml", config_with("mass_menu = 468.75", "mass_menu = 192.0"));
-  for (const auto& [config, equal] :
-       {std::pair{std::string(), false}, std::pair{" --config '" + same + "'", true}}) {
+  const std::string menu_mass =
+      write_file("menu-mass.toml", config_with("mass_menu = 468.75", "mass_menu = 192.0"));
+  const std::string dynamics_mass = write_file(
+      "dynamics-mass.toml", config_with("mass_dynamics = 192.0", "mass_dynamics = 468.75"));
+  const std::vector<double> default_d =
+      d_columns(run_tmbs("jacobian -f csv --pose 0,0,0,0,0,0").out);
+  for (const std::string& config :
+       {std::string(), " --config '" + menu_mass + "'", " --config '" + dynamics_mass + "'"}) {
     const RunResult simulate = run_tmbs("simulate -f csv --end-time 0 --d-matrix" + config);
     const RunResult jacobian = run_tmbs("jacobian -f csv --pose 0,0,0,0,0,0" + config);
     ASSERT_EQ(simulate.status, 0) << simulate.err;
     ASSERT_EQ(jacobian.status, 0) << jacobian.err;
     // The same formula on the same S: round-off of a few products of S^-1 (1e-9 relative).
     const double difference = largest_difference(d_columns(simulate.out), d_columns(jacobian.out));
-    if (equal) {
-      EXPECT_LT(difference, 1e-9) << config;
-    } else {
-      EXPECT_GT(difference, 0.1) << "the masses differ by a factor 2.4";
-    }
+    EXPECT_LT(difference, 1e-9) << config;
+    // Only mass_dynamics moves D (the masses differ by a factor 2.4).
+    EXPECT_EQ(largest_difference(d_columns(jacobian.out), default_d) > 0.1,
+              config.find("dynamics-mass") != std::string::npos)
+        << config;
   }
   const std::string readme = read_file(std::string(TMBS_SOURCE_DIR) + "/README.md");
   EXPECT_TRUE(contains(readme,

@@ -184,7 +184,8 @@ TEST(ReviewProperty, TrajectoryAndServoRowsHaveNoNonFiniteNumber) {
     const Table rows = parse_table(table.out);
     const int status = column(rows, "status");
     for (const auto& row : rows.rows) {
-      ok_rows += status >= 0 && row[static_cast<std::size_t>(status)] == "ok" ? 1 : 0;
+      // No limits given: the computed rows are unchecked (never ok).
+      ok_rows += status >= 0 && row[static_cast<std::size_t>(status)] == "unchecked" ? 1 : 0;
     }
     const std::string dof = std::string(1, "XYZ"[next() % 3U]);
     const std::string size = std::to_string(static_cast<double>(next() % 1000U) / 100.0);

@@ -114,7 +114,9 @@ inline void expect_ok_rows_finite(const std::string& csv, const std::string& wha
   ASSERT_GE(status, 0) << what << ": no status column in\n" << csv;
   for (const auto& row : table.rows) {
     ASSERT_GT(row.size(), static_cast<std::size_t>(status)) << what;
-    if (row[static_cast<std::size_t>(status)] != "ok") {
+    // A row computed in full: ok, or unchecked (trajectory without limits).
+    if (row[static_cast<std::size_t>(status)] != "ok" &&
+        row[static_cast<std::size_t>(status)] != "unchecked") {
       continue;
     }
     for (const std::string& field : row) {

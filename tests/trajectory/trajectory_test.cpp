@@ -74,7 +74,7 @@ TEST(Trajectory, SimulatedRunGivesBackItsForcesFromTheExactColumns) {
                     1e-8 * expected[static_cast<std::size_t>(i)])
             << options << " row " << row << " Q" << i + 1;
       }
-      EXPECT_EQ(table.text(row, "status"), "ok");
+      EXPECT_EQ(table.text(row, "status"), "unchecked");  // no limits were given
     }
   }
 }

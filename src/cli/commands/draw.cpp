@@ -24,6 +24,7 @@
 #include "tmbs/io/batch_input.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/kinematics.hpp"
 
 namespace tmbs::cli {
@@ -41,6 +42,7 @@ struct DrawOptions {
   std::string view;  // default: default_view at the neutral pose
   int every = 1;
   int delay = 10;
+  bool degrees = false;
 };
 
 /// A coordinate of a title: two decimals, or four digits and an exponent beyond a million.
@@ -135,13 +137,14 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
         return usage_error("draw", parsed.message());
       }
       q = *parsed;
+      io::pose_option_in_tmbs_units(std::span<double, 6>(q.data(), 6), options.degrees, "--pose");
     }
     poses.push_back(Pose::from_vector(q));
     titles.push_back(pose_title(poses.back()));
   } else {
     const std::array<io::InputGroup, 1> groups = {
         io::InputGroup{{"EUx", "EUy", "EUz", "X", "Y", "Z"}, "--pose", std::nullopt}};
-    auto input = io::BatchInput::open(options.input, groups);
+    auto input = io::BatchInput::open(options.input, groups, options.degrees);
     if (!input) {
       return usage_error("draw", input.message());
     }
@@ -268,6 +271,7 @@ void add_draw_command(CLI::App& app, CommandContext& context) {
                       "A CSV file of poses (columns EUx..Z; - for standard input)");
   command->add_option("-o,--output", options->output, "The picture, FILE.png or FILE.svg");
   command->add_option("--animate", options->animate, "An animation of --input's rows, FILE.gif");
+  add_degrees_option(command, options->degrees);
   command->add_option("--every", options->every, "Draw every Nth row of --input (default 1)");
   command->add_option("--delay", options->delay,
                       "Between frames of the animation [1/100 s] (default 10)");

@@ -20,6 +20,7 @@
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
+#include "tmbs/io/units.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -28,6 +29,7 @@ struct HoldArguments {
   std::string pose;
   std::string format = "auto";
   std::string columns;
+  bool degrees = false;
 };
 
 /// Text on a terminal without --columns: the forces and the lengths.
@@ -39,7 +41,10 @@ int run_hold(const CommandContext& context, const HoldArguments& arguments) {
   if (!format) {
     return usage_error("hold", format.message());
   }
-  const std::vector<io::Column> columns = hold_columns();
+  std::vector<io::Column> columns = hold_columns();
+  if (arguments.degrees) {
+    io::show_in_degrees(columns);
+  }
   Result<std::vector<std::size_t>> shown =
       choose_columns("hold", arguments.columns, columns, *format, kHoldTerminalColumns);
   if (!shown) {
@@ -52,6 +57,8 @@ int run_hold(const CommandContext& context, const HoldArguments& arguments) {
         !parsed) {
       return usage_error("hold", parsed.message());
     }
+    io::pose_option_in_tmbs_units(std::span<double, 6>(pose_vector.data(), 6), arguments.degrees,
+                                  "--pose");
   }
   const Platform& config = context.platform;
   const Pose pose = Pose::from_vector(pose_vector);
@@ -99,6 +106,7 @@ void add_hold_command(CLI::App& app, CommandContext& context) {
       "0,0,0,0,0,10 --format csv");
   hold->add_option("-p,--pose", hold_arguments->pose,
                    "Pose EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
+  add_degrees_option(hold, hold_arguments->degrees);
   add_format_option(hold, hold_arguments->format);
   add_columns_option(hold, hold_arguments->columns);
   add_config_option(hold, context);

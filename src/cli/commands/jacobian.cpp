@@ -27,6 +27,7 @@ constexpr std::size_t kMatrixCount = 3;  // S, S^-1, D
 constexpr std::size_t kFirstMatrixCell = kPoseCell + 6;
 constexpr std::size_t kConditionCell = kFirstMatrixCell + kMatrixCount * kMatrixCells;
 constexpr std::size_t kFirstEigenvalueCell = kConditionCell + 1;
+constexpr std::size_t kMassCell = kFirstEigenvalueCell + 6;
 
 /// The text layout of one row: the pose, the three matrices as 6x6 blocks, cond(S), the
 /// eigenvalues of D and the status.
@@ -37,12 +38,16 @@ void jacobian_text_block(fmt::memory_buffer& out, const RowView& row) {
                    std::get<std::string_view>(row.passthrough[p]));
   }
   fmt::format_to(std::back_inserter(out),
-                 "EUx = {:.6f}  EUy = {:.6f}  EUz = {:.6f} [rad]  X = {:.4f}  Y = {:.4f}  "
+                 "EUx = {:.6f}  EUy = {:.6f}  EUz = {:.6f} [{}]  X = {:.4f}  Y = {:.4f}  "
                  "Z = {:.4f} [in]\n",
                  number(kPoseCell), number(kPoseCell + 1), number(kPoseCell + 2),
-                 number(kPoseCell + 3), number(kPoseCell + 4), number(kPoseCell + 5));
-  const char* titles[kMatrixCount] = {"S MATRIX (Eq 35-38)", "S INVERSE MATRIX (Jacobian, Eq 39)",
-                                      "D MATRIX (Eq 40-43)"};
+                 row.result_columns[kPoseCell].unit, number(kPoseCell + 3), number(kPoseCell + 4),
+                 number(kPoseCell + 5));
+  const std::string titles[kMatrixCount] = {
+      "S MATRIX (Eq 35-38)", "S INVERSE MATRIX (Jacobian, Eq 39)",
+      fmt::format("D MATRIX (Eq 40-43), with the platform's mass m = {} lb s^2/in "
+                  "(mass_dynamics; the menu's option 4 uses mass_menu)",
+                  number(kMassCell))};
   for (std::size_t m = 0; m < kMatrixCount; ++m) {
     fmt::format_to(std::back_inserter(out), "{}\n", titles[m]);
     const std::size_t first = kFirstMatrixCell + m * kMatrixCells;
@@ -81,13 +86,18 @@ int run_jacobian(const CommandContext& context, const JacobianOptions& options) 
   columns.push_back({"cond_S", "", 4});
   add_columns(columns, std::array<std::string_view, 6>{"DE1", "DE2", "DE3", "DE4", "DE5", "DE6"},
               "", 4);
-  add_stroke_column(columns, geometry);
+  // D with the platform's mass (mass_dynamics, as the dynamics use it; the menu's option 4
+  // uses mass_menu), named in the column D_mass.
+  columns.push_back({"D_mass", "lb s^2/in", 4});
+  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
+  add_stroke_column(columns, *stroke);
   return run_rows(
       "jacobian", options.common, groups, std::move(columns),
-      [&geometry, &mass](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+      [&geometry, &mass, &stroke](std::span<const Vector6d> in, CellCursor& cells,
+                                  std::string& message) {
         const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
         const RateMatrices matrices =
-            rate_matrices(geometry, state, mass.inertia_P, mass.mass_menu);
+            rate_matrices(geometry, state, mass.inertia_P, mass.mass_dynamics);
         cells.put_vector(in[0]);
         const auto put_matrix = [&cells](const Matrix6d& matrix) {
           for (int i = 0; i < 6; ++i) {
@@ -101,7 +111,8 @@ int run_jacobian(const CommandContext& context, const JacobianOptions& options) 
         cells.put(cond_S);
         if (matrices.status != Status::kOk) {
           cells.put_vector(Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
-          put_stroke(cells, geometry, state.length);
+          cells.put(mass.mass_dynamics);
+          put_stroke(cells, *stroke, state.length, message);
           message =
               state.length.allFinite()
                   ? fmt::format("S is singular (condition number {:.3g}): no S^-1 or D", cond_S)
@@ -111,8 +122,8 @@ int run_jacobian(const CommandContext& context, const JacobianOptions& options) 
         // D is symmetric positive definite where S is regular; eigenvalues ascending.
         const Eigen::SelfAdjointEigenSolver<Matrix6d> solver(matrices.D, Eigen::EigenvaluesOnly);
         cells.put_vector(solver.eigenvalues());
-        put_stroke(cells, geometry, state.length);
-        return true;
+        cells.put(mass.mass_dynamics);
+        return put_stroke(cells, *stroke, state.length, message);
       },
       jacobian_text_block);
 }
@@ -121,7 +132,9 @@ constexpr const char* kJacobianExample = R"(
 Example:
   tmbs jacobian --pose 0.349,0,0,0,0,0 --format json
 Output: S (S11..S66, row-major), S^-1 (Sinv11..), D = S^-T diag(I, m) S^-1 (D11..),
-cond_S (2-norm condition number of S) and the eigenvalues DE1..DE6 of D, ascending.
+cond_S (2-norm condition number of S), the eigenvalues DE1..DE6 of D, ascending, and
+D_mass, the mass m of D: the platform's (mass_dynamics, 192 lb s^2/in by default, as the
+dynamics use it; the menu's option 4 uses mass_menu, 468.75).
 A row where S is singular fails (status 1): S is printed, S^-1 and D are nan.)";
 
 }  // namespace

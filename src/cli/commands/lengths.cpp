@@ -14,6 +14,7 @@ namespace {
 struct LengthsOptions {
   CommonOptions common;
   std::string pose;
+  std::string stroke;  // --stroke MIN,MAX
 };
 
 int run_lengths(const CommandContext& context, const LengthsOptions& options) {
@@ -28,10 +29,14 @@ int run_lengths(const CommandContext& context, const LengthsOptions& options) {
   add_columns(columns,
               std::array<std::string_view, 6>{"CMD1", "CMD2", "CMD3", "CMD4", "CMD5", "CMD6"}, "in",
               4);
-  add_stroke_column(columns, geometry);
+  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits, options.stroke);
+  if (!stroke) {
+    return usage_error("lengths", stroke.message());
+  }
+  add_stroke_column(columns, *stroke);
   return run_rows(
       "lengths", options.common, groups, std::move(columns),
-      [&geometry](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+      [&geometry, &stroke](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
         // Eq 6-9 by the batched core, the numbers of tmbs.lengths to the bit (a pose's lengths
         // do not depend on its place in a batch: the lanes are independent and the core is
         // built without contraction); the leg commands as ACTUATOR computes them.
@@ -42,12 +47,12 @@ int run_lengths(const CommandContext& context, const LengthsOptions& options) {
         cells.put_vector(in[0]);
         cells.put_vector(length);
         cells.put_vector((length.array() - geometry.dneutral).matrix());
-        put_stroke(cells, geometry, length);
+        const bool within = put_stroke(cells, *stroke, length, message);
         if (!length.allFinite()) {
           message = kLengthsNotFinite;
           return false;
         }
-        return true;
+        return within;
       });
 }
 
@@ -58,7 +63,10 @@ Example (report Table 5-2, EUx = 0.349 rad):
   tmbs lengths --input poses.csv --columns L1,L2,L3,L4,L5,L6,status
 where poses.csv has a header row EUx,EUy,EUz,X,Y,Z; other columns are passed through.
 Output: the pose, lengths L1..L6 and leg commands CMD1..CMD6 = L - DNEUTRAL [in]; text on a
-terminal shows the pose, L1..L6 and status (--columns all: every column).)";
+terminal shows the pose, L1..L6 and status (--columns all: every column). Where length
+limits are given (--stroke, or min_length/max_length in the configuration's [limits] or
+[geometry.stroke]), within_stroke says whether every length is within them, and a row
+outside fails (its status names the lengths; exit status 1).)";
 
 /// Text on a terminal without --columns: the pose, its lengths, the stroke flag and the status.
 constexpr std::array<std::string_view, 14> kLengthsTerminalColumns = {
@@ -71,6 +79,9 @@ void add_lengths_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<LengthsOptions>();
   auto* command = app.add_subcommand("lengths", "Pose to actuator lengths and leg commands");
   command->add_option("-p,--pose", options->pose, "EUx,EUy,EUz [rad],X,Y,Z [in]");
+  command->add_option("--stroke", options->stroke,
+                      "Length limits MIN,MAX [in] (over the configuration's [limits] or "
+                      "[geometry.stroke]): a row with a length outside fails, exit status 1");
   options->common.terminal_columns = kLengthsTerminalColumns;
   add_common_options(command, options->common, context);
   command->footer(kLengthsExample);

@@ -13,6 +13,7 @@
 #include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/units.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -78,6 +79,8 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
     if (!guess) {
       return usage_error("pose", guess.message());
     }
+    io::pose_option_in_tmbs_units(std::span<double, 6>(guess->data(), 6), options.common.degrees,
+                                  "--initial-guess");
     initial_w = unknowns_from_pose(geometry, Pose::from_vector(*guess));
   }
 
@@ -90,7 +93,8 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   columns.push_back({"converged", "", 0});
   add_certificate_columns(columns);
   columns.push_back({"start", "", 0});
-  add_stroke_column(columns, geometry);
+  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
+  add_stroke_column(columns, *stroke);
 
   // Rows: a warm start from the previous row's pose where the core proves the result the root
   // nearest it (a trajectory), otherwise the cold start; --cold: always the cold start.
@@ -112,12 +116,12 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
         cells.put(row.converged);
         put_certificate(cells, report_certificate(answer.certificate));
         cells.put(std::string_view(describe(row.start)));
-        put_stroke(cells, geometry, length);
+        const bool within = put_stroke(cells, *stroke, length, message);
         if (!row.solved) {
           message = pose_row_failure(row, length);
           return false;
         }
-        return true;
+        return within;
       });
 }
 

@@ -42,10 +42,11 @@ int run_rates(const CommandContext& context, const RatesOptions& options) {
   }
   add_columns(columns, std::array<std::string_view, 6>{"LD1", "LD2", "LD3", "LD4", "LD5", "LD6"},
               "in/s", 4);
-  add_stroke_column(columns, geometry);
+  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
+  add_stroke_column(columns, *stroke);
   return run_rows(
       "rates", options.common, groups, std::move(columns),
-      [&geometry](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+      [&geometry, &stroke](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
         const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
         const ActuatorRates rates =
             actuator_rates(geometry, state, in[1].head<3>(), in[1].tail<3>());
@@ -55,7 +56,7 @@ int run_rates(const CommandContext& context, const RatesOptions& options) {
           cells.put_vector(rates.v_BPi_B.col(i));
         }
         cells.put_vector(rates.length_rate);
-        put_stroke(cells, geometry, state.length);
+        const bool within = put_stroke(cells, *stroke, state.length, message);
         if (actuator_state_status(state) != Status::kOk) {
           message = kLengthsNotFinite;
           return false;
@@ -64,7 +65,7 @@ int run_rates(const CommandContext& context, const RatesOptions& options) {
           message = "the actuator rates are not finite numbers";
           return false;
         }
-        return true;
+        return within;
       });
 }
 

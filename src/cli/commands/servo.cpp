@@ -30,6 +30,7 @@
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/servo.hpp"
 #include "tmbs/sim/servo.hpp"
 
@@ -124,7 +125,10 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   if (!arguments.sweep.empty()) {
     return run_sweep(context, arguments, options, *format, plot_format);
   }
-  const std::vector<io::Column> columns = servo_columns();
+  std::vector<io::Column> columns = servo_columns();
+  if (arguments.degrees) {
+    io::show_in_degrees(columns);
+  }
   Result<std::vector<std::size_t>> shown =
       choose_columns("servo", arguments.columns, columns, *format, kServoTerminalColumns);
   if (!shown) {
@@ -233,7 +237,8 @@ void add_servo_command(CLI::App& app, CommandContext& context) {
                     "[rad], X, Y, Z [in])");
   servo->add_option("--sine", a.sine, "A sine DOF,AMPLITUDE,FREQUENCY [Hz]");
   servo->add_option("--command", a.command_file,
-                    "A trajectory: CSV with T and EUx, EUy, EUz, X, Y, Z (cubic interpolation)");
+                    "A trajectory: CSV with T and EUx, EUy, EUz, X, Y, Z (cubic interpolation; "
+                    "header units such as T [ms], X [mm], EUx [deg] converted)");
   servo->add_option("--control", a.control, "decoupled (D of the current pose) or decentralized")
       ->capture_default_str();
   servo->add_option("--feedforward", a.feedforward,
@@ -263,6 +268,7 @@ void add_servo_command(CLI::App& app, CommandContext& context) {
   servo->add_option("--points", a.points, "Sweep: frequencies, log-spaced")->capture_default_str();
   servo->add_option("--amplitude", a.amplitude, "Sweep: sine amplitude [rad or in]")
       ->capture_default_str();
+  add_degrees_option(servo, a.degrees);
   add_format_option(servo, a.format);
   add_columns_option(servo, a.columns);
   add_config_option(servo, context);

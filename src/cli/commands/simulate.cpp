@@ -27,6 +27,7 @@
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::cli {
@@ -56,7 +57,10 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
     return usage_error("simulate", valid.message());
   }
 
-  const std::vector<io::Column> columns = simulate_columns(options.with_decoupling);
+  std::vector<io::Column> columns = simulate_columns(options.with_decoupling);
+  if (arguments.degrees) {
+    io::show_in_degrees(columns);
+  }
   Result<std::vector<std::size_t>> shown =
       choose_columns("simulate", arguments.columns, columns, *format, kSimulateTerminalColumns);
   if (!shown) {
@@ -186,6 +190,7 @@ void add_simulate_command(CLI::App& app, CommandContext& context) {
   simulate->add_option("--rates", s.rates,
                        "Initial rates WX,WY,WZ [rad/s, platform frame],VX,VY,VZ [in/s, base "
                        "frame] (default at rest)");
+  add_degrees_option(simulate, s.degrees);
   simulate->add_flag("--no-gyroscopic", s.no_gyroscopic,
                      "Leave out the gyroscopic products (Iy - Iz) wy wz ... (Eq 79)");
   simulate

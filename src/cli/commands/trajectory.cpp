@@ -31,22 +31,28 @@ void add_trajectory_command(CLI::App& app, CommandContext& context) {
       "Actuator lengths, rates, accelerations, forces and powers along a motion (T and the "
       "pose per row), each row checked against the actuator limits");
   command->footer(
-      "Input columns: T [s], EUx, EUy, EUz [rad], X, Y, Z [in]; optionally the exact rates and "
+      "Input columns: T [s], EUx, EUy, EUz [rad], X, Y, Z [in] (names in any case; a header "
+      "unit such as T [ms], X [mm], EUx [deg] is converted; one tmbs does not know is "
+      "refused); optionally the exact rates and "
       "accelerations as tmbs simulate writes them: WX, WY, WZ [rad/s, platform frame], VX, VY, "
       "VZ [in/s], WDX, WDY, WDZ [rad/s^2], AX, AY, AZ [in/s^2]. What is absent is derived from "
       "the poses (a polynomial through 5 samples: rates O(h^4), accelerations O(h^3); "
       "--smooth N: a cubic fitted to 2N+1 samples).\n"
       "Output columns: T, the pose, L1..L6, CMD1..CMD6 = L - DNEUTRAL [in], LD1..LD6 [in/s], "
       "LDD1..LDD6 [in/s^2], Q1..Q6 [lb] (Newton-Euler, Eq 77-79, through the wrench map), "
-      "P1..P6 = Q LD [in lb/s], status (ok or the limits violated, e.g. "
-      "L6<min_length; Q2>max_force).\n"
-      "Limits: the configuration's [limits] and [geometry.stroke], with the options over them.\n"
-      "Exit status 0 when every row is within the limits, 1 when some row is not, 2 for usage or "
+      "P1..P6 = Q LD [in lb/s], status (ok: within the limits given; the limits violated, e.g. "
+      "L6<min_length; Q2>max_force; unchecked: no limits were given).\n"
+      "Limits: the configuration's [limits] and [geometry.stroke], with the options over them; "
+      "without any, no row is checked (status unchecked, no share within the limits) and "
+      "stderr says so.\n"
+      "Exit status 0 when every row is within the limits given (or none was given), 1 when some "
+      "row is not, 2 for usage or "
       "input errors.\n"
       "Example: tmbs simulate --format csv | tmbs trajectory --input - --force 0,20000 --summary");
-  command
-      ->add_option("-i,--input", arguments->input, "CSV file of the motion, - for standard input")
-      ->required();
+  command->add_option("-i,--input", arguments->input,
+                      "CSV file of the motion, - for standard input (read without --input when "
+                      "it is piped)");
+  add_degrees_option(command, arguments->degrees);
   add_format_option(command, arguments->format);
   add_columns_option(command, arguments->columns);
   add_config_option(command, context);

@@ -25,6 +25,7 @@
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/workspace.hpp"
 
 namespace tmbs::cli {
@@ -55,7 +56,8 @@ Result<WorkspaceLimits> resolve_limits(const Platform& platform, const Workspace
     if (!(*configured.min_force <= 0.0 && *configured.max_force > 0.0)) {
       return Error{fmt::format(
           "the configuration's [limits] min_force = {} and max_force = {} lb: the workspace "
-          "needs min_force <= 0 < max_force (compression negative), or --force MIN,MAX",
+          "needs min_force <= 0 < max_force (a positive force pushes: the actuator extends "
+          "against the load), or --force MIN,MAX",
           *configured.min_force, *configured.max_force)};
     }
     limits.force = ForceLimits{*configured.min_force, *configured.max_force};
@@ -85,7 +87,8 @@ Result<WorkspaceLimits> resolve_limits(const Platform& platform, const Workspace
     }
     if (!((*pair)[0] <= 0.0 && (*pair)[1] > 0.0)) {
       return Error{fmt::format(
-          "--force must be MIN,MAX with MIN <= 0 < MAX [lb] (compression negative; got {})",
+          "--force must be MIN,MAX with MIN <= 0 < MAX [lb] (a positive force pushes: the "
+          "actuator extends against the load; got {})",
           options.force)};
     }
     limits.force = ForceLimits{(*pair)[0], (*pair)[1]};
@@ -109,11 +112,14 @@ Result<WorkspaceReport> compute_workspace(const Platform& platform,
   WorkspaceReport report;
   Sheet& sheet = report.sheet;
   sheet.limits = *limits;
+  sheet.degrees = options.degrees;
   if (!options.pose.empty()) {
     auto parsed = io::parse_vector6(options.pose, "--pose");
     if (!parsed) {
       return Error{parsed.message()};
     }
+    io::pose_option_in_tmbs_units(std::span<double, 6>(parsed->data(), 6), options.degrees,
+                                  "--pose");
     sheet.pose = Pose::from_vector(*parsed);
   } else {
     sheet.pose = Pose::neutral();
@@ -255,7 +261,8 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
   const std::vector<TracedSlice>& slices = computed->slices;
   const WorkspaceVolume& volume = computed->volume;
   const std::optional<PictureFormat>& plot_format = computed->plot_format;
-  const bool wrench_failed = sheet.wrench && sheet.wrench->status != Status::kOk;
+  // A singular wrench map, or force limits that cannot hold the platform: failed rows.
+  const bool wrench_failed = sheet.wrench && payload_status(sheet) != "ok";
   if (*format == io::OutputFormat::kText && options.columns.empty()) {
     std::string text;
     print_sheet(text, sheet);
@@ -320,10 +327,13 @@ Examples:
   tmbs workspace --stroke 130,190 --pose 0,0,0,0,0,10 --format json
 Rows (CSV, JSON): dof EUx..Z with min, max [rad or in] and the limit that stops each (e.g.
 "L3 max_length"), speed [rad/s or in/s] and the actuator at max_speed, force_min, force_max [lb
-or in lb] and the actuator at its force limit; then "payload" [lb] in force_max. With --slices
+or in lb] with the platform's weight held and the actuator at its force limit, and
+force_min_no_weight, force_max_no_weight about zero force (without the weight); then "payload"
+[lb] in force_max, a failed row when it is not positive (the limits cannot hold the platform).
+A positive actuator force pushes (the actuator extends against the load). With --slices
 the rows are the slices (plane, level, area, its error, min cond S) and the volume. Limits
-from the options, else the configuration. Exit status 0; 1 when the wrench map is singular or
-the plot fails; 2 for a usage error (no limits, a pose outside the stroke).)";
+from the options, else the configuration. Exit status 0; 1 when the wrench map is singular, the
+force limits cannot hold the platform or the plot fails; 2 for a usage error (no limits, a pose outside the stroke).)";
 
 }  // namespace
 
@@ -334,9 +344,11 @@ void add_workspace_command(CLI::App& app, CommandContext& context) {
       "The data sheet: excursions, speeds, forces and payload at a pose; slices and volume");
   command->add_option("-p,--pose", options->pose, "EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
   command->add_option("--stroke", options->stroke, "MIN,MAX actuator length [in]");
+  add_degrees_option(command, options->degrees);
   command->add_option("--max-speed", options->max_speed, "Largest actuator rate |LD| [in/s]");
   command->add_option("--force", options->force,
-                      "MIN,MAX actuator force [lb] (compression negative)");
+                      "MIN,MAX actuator force [lb] (positive pushes: the actuator extends against "
+                      "the load, as hold's +15,735 lb at neutral)");
   command->add_flag("--slices", options->slices,
                     "Also constant-orientation slices (X-Y at --levels, X-Z, Y-Z) and the volume");
   command->add_option("--levels", options->levels,

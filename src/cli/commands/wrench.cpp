@@ -40,11 +40,12 @@ int run_wrench(const CommandContext& context, const WrenchOptions& options) {
   add_columns(columns, std::array<std::string_view, 3>{"FX", "FY", "FZ"}, "lb", 6);
   add_columns(columns, std::array<std::string_view, 3>{"TX", "TY", "TZ"}, "in lb", 6);
   add_columns(columns, std::array<std::string_view, 3>{"ANGACX", "ANGACY", "ANGACZ"}, "rad/s^2", 8);
-  add_stroke_column(columns, geometry);
+  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
+  add_stroke_column(columns, *stroke);
   const bool weight = options.weight;
   return run_rows("wrench", options.common, groups, std::move(columns),
-                  [&geometry, &mass, weight](std::span<const Vector6d> in, CellCursor& cells,
-                                             std::string& message) {
+                  [&geometry, &mass, weight, &stroke](std::span<const Vector6d> in,
+                                                      CellCursor& cells, std::string& message) {
                     const ActuatorState state = actuator_state(geometry, Pose::from_vector(in[0]));
                     const PlatformWrench wrench = platform_wrench(geometry, state, in[1]);
                     const Eigen::Vector3d force_B =
@@ -57,7 +58,7 @@ int run_wrench(const CommandContext& context, const WrenchOptions& options) {
                     cells.put_vector(force_B);
                     cells.put_vector(wrench.net_torque_P);
                     cells.put_vector(angular_acceleration_P);
-                    put_stroke(cells, geometry, state.length);
+                    const bool within = put_stroke(cells, *stroke, state.length, message);
                     if (actuator_state_status(state) != Status::kOk) {
                       message = kLengthsNotFinite;
                       return false;
@@ -66,7 +67,7 @@ int run_wrench(const CommandContext& context, const WrenchOptions& options) {
                       message = "the force or torque is not a finite number";
                       return false;
                     }
-                    return true;
+                    return within;
                   });
 }
 

@@ -49,6 +49,10 @@ Result<std::vector<std::size_t>> choose_columns(
     std::string_view command, std::string_view names, std::span<const io::Column> columns,
     io::OutputFormat format, std::span<const std::string_view> terminal_default = {});
 
+/// Adds `--degrees` (angles in degrees, angular rates in deg/s and deg/s^2, in the options,
+/// the input columns without a unit and the output) storing into `degrees`.
+CLI::Option* add_degrees_option(CLI::App* command, bool& degrees);
+
 /// The names of a table's columns kept unique (so that no header repeats a name): a
 /// passed-through input column keeps its `name` unless a result column or an earlier column
 /// has it, and is then in_<name>, in2_<name>, in3_<name>, ... (the first of these still free).

@@ -21,6 +21,7 @@
 #include "tmbs/geometry.hpp"
 #include "tmbs/io/batch_input.hpp"
 #include "tmbs/io/table_writer.hpp"
+#include "tmbs/limits.hpp"
 #include "tmbs/notation.hpp"
 #include "tmbs/pose_solve.hpp"
 
@@ -44,11 +45,12 @@ struct CommonOptions {
   std::string input;            // --input FILE or -
   std::string format = "auto";  // --format
   std::string columns;          // --columns NAME,... (choose_columns)
+  bool degrees = false;         // --degrees: angles and angular rates in degrees
   /// The command's columns shown by text on a terminal without --columns (none: all).
   std::span<const std::string_view> terminal_columns;
 };
 
-/// Adds --input, --format, --columns and --config.
+/// Adds --input, --format, --columns, --degrees and --config.
 void add_common_options(CLI::App* command, CommonOptions& options, CommandContext& context);
 
 /// Where a command writes the cells of a row: bounded, so that a command writing more or fewer
@@ -88,7 +90,8 @@ using RowFunction =
 struct RowView {
   std::span<const Column> passthrough_columns;
   std::span<const Cell> passthrough;
-  std::span<const Cell> results;  // the command's cells, then the status
+  std::span<const Cell> results;           // the command's cells, then the status
+  std::span<const Column> result_columns;  // theirs (units [deg] with --degrees)
 };
 using TextBlockFunction = std::function<void(fmt::memory_buffer& out, const RowView& row)>;
 
@@ -98,9 +101,18 @@ void add_columns(std::vector<Column>& columns, std::span<const std::string_view>
 /// EUx, EUy, EUz [rad], X, Y, Z [in].
 std::vector<Column> pose_columns();
 
-/// Where the geometry has stroke limits, the per-row flag `within_stroke`.
-void add_stroke_column(std::vector<Column>& columns, const Geometry& geometry);
-void put_stroke(CellCursor& cells, const Geometry& geometry, const Vector6d& length);
+/// The length limits a computing command checks its rows against: min_length and max_length
+/// of `limits` (the configuration's [limits] or [geometry.stroke]), replaced by `stroke`
+/// (--stroke MIN,MAX) when it is not empty; an Error for a bad --stroke.
+Result<ActuatorLimits> length_limits(const ActuatorLimits& limits, const std::string& stroke = {});
+
+/// Where a length limit is given, the per-row flag `within_stroke`.
+void add_stroke_column(std::vector<Column>& columns, const ActuatorLimits& limits);
+/// Puts the flag (where a length limit is given); false, with `message` naming the lengths
+/// outside ("outside the stroke: L6 = 190.2 > max_length 190 in"), when the row is not within.
+/// A length on its limit is within it.
+bool put_stroke(CellCursor& cells, const ActuatorLimits& limits, const Vector6d& length,
+                std::string& message);
 
 /// Six numbers of an option, if it was given (empty text: none).
 Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,

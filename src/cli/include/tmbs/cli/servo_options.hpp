@@ -41,6 +41,7 @@ struct ServoArguments {
   double amplitude = 0.01;
   bool integral = false;
   bool large_output = false;  // --large-output: write a table estimated over kMaxTableBytes
+  bool degrees = false;       // --degrees: angles (options, --command, output) in degrees
   /// The trajectory as samples (T and the poses) instead of --command FILE (the Python module).
   std::optional<sim::ServoCommand> command_samples;
 };

@@ -31,6 +31,7 @@ struct SimulateArguments {
   bool no_gyroscopic = false;
   bool with_d = false;
   bool force = false;
+  bool degrees = false;  // --degrees: --pose's angles and --rates' WX..WZ, and the output
 };
 
 /// The forces, initial state, integrator ... of the arguments, or what is wrong with them;

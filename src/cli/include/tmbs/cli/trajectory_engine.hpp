@@ -35,12 +35,20 @@ Result<ActuatorLimits> trajectory_limits(const TrajectoryArguments& arguments,
 using ExactMotion = std::array<Eigen::Vector3d, 4>;
 
 /// A row of the result, valid during the call of the handler that receives it.
+/// The status of a row with forces when no limit was given: nothing was checked.
+inline constexpr std::string_view kUncheckedStatus = "unchecked";
+
+/// The stderr note of a run: "no limits were given ... give --stroke ..." when none was,
+/// "checked min_length, max_length; not checked (not given): ..." when some were, "" when all.
+std::string limits_note(const ActuatorLimits& limits);
+
 struct TrajectoryRow {
   long long index = 0;  // the sample's number from 0
   double time_s = 0.0;
   const Pose* pose = nullptr;
   const InverseDynamicsResult* result = nullptr;
-  std::string_view status;  // "ok", the limits violated, or why the row has no forces
+  std::string_view status;  // "ok", "unchecked" (no limits), the limits violated, or why the
+                            // row has no forces
   bool failed = false;      // no forces
   bool violates = false;    // some limit violated
 };

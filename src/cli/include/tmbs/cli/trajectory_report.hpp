@@ -24,7 +24,8 @@ std::vector<io::Column> result_columns();
 inline constexpr std::array<std::string_view, 14> kTrajectoryTerminalColumns = {
     "T", "L1", "L2", "L3", "L4", "L5", "L6", "Q1", "Q2", "Q3", "Q4", "Q5", "Q6", "status"};
 
-/// The summary's columns: quantity, actuator, unit, min, T_min, ..., share_within.
+/// The summary's columns: quantity, actuator, unit, min, T_min, ..., share_within (no value
+/// where no limit was given), checked (the limits given on the quantity, or none).
 std::vector<io::Column> summary_columns();
 
 /// The status of a row: "ok" or its violations, e.g. "L6<min_length; Q2>max_force".
@@ -37,7 +38,7 @@ inline constexpr int kTrajectoryQuantityCount = 5;
 /// Peaks and violations of the rows so far.
 class TrajectorySummary {
  public:
-  explicit TrajectorySummary(const ActuatorLimits& limits) : limits_(limits) {}
+  explicit TrajectorySummary(const ActuatorLimits& limits);
 
   /// Whether add() keeps the rows (true until set): only a summary that is written needs them
   /// (--summary, the table on a terminal, a plot's title), and its peaks cost a twentieth of
@@ -66,6 +67,7 @@ class TrajectorySummary {
     long long violating_rows = 0;
   };
   ActuatorLimits limits_;
+  std::string all_checked_;  // the names of the limits given, "min_length,max_speed,..."
   std::array<std::array<Peak, kActuatorCount>, kTrajectoryQuantityCount> peaks_{};
   long long rows_ = 0;
   long long rows_within_ = 0;

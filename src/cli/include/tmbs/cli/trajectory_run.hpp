@@ -28,6 +28,7 @@ struct TrajectoryArguments {
   bool from_poses = false;
   bool no_gyroscopic = false;
   bool summary = false;
+  bool degrees = false;  // --degrees: the pose's angles (and WX.., WDX..) in degrees
   std::string plot;
 };
 

@@ -32,7 +32,8 @@ struct WorkspaceOptions {
   std::vector<std::string> slice_settings_given;
   std::string plot;
   std::string format = "auto";
-  std::string columns;  // --columns (choose_columns)
+  std::string columns;   // --columns (choose_columns)
+  bool degrees = false;  // --degrees: the pose's angles, and the table's angular rows, in deg
 };
 
 /// A row of a table, for the writer or another consumer (the Python module).
@@ -53,10 +54,15 @@ struct Sheet {
   std::optional<Speeds> speed;
   std::optional<PureWrenches> wrench;
   double weight_lb = 0.0;  // the platform's weight, mass_dynamics * gravity [lb]
+  bool degrees = false;    // the table's EUx..EUz rows in deg and deg/s
 };
 
 /// The data sheet's columns: dof, unit, min, max, ..., status.
 std::vector<io::Column> sheet_columns();
+
+/// The payload row's status: "ok" for a positive payload, else why there is none ("no
+/// payload: the force limits hold at most ... lb here, not the platform's own ... lb").
+std::string payload_status(const Sheet& sheet);
 
 /// The data sheet's rows: one per degree of freedom, then the payload (with force limits).
 void sheet_rows(const Sheet& sheet, const RowSink& sink);

@@ -2,7 +2,10 @@
 /// \file
 /// The input rows of a batch command: groups of six numbers (a pose, six lengths, six forces,
 /// six rates) from options (`--pose 0.349,0,0,0,0,0`) or from the named columns of a CSV file
-/// or standard input (`--input poses.csv`, `--input -`), with the other columns passed through.
+/// or standard input (`--input poses.csv`, `--input -`, or piped input without --input), with
+/// the other columns passed through. Column names match ignoring case; a header's units are
+/// converted to tmbs's (tmbs/io/units.hpp), and with `degrees` the angles and angular rates of
+/// the options and of the columns without a unit are in degrees.
 
 #include <array>
 #include <cstdio>
@@ -16,6 +19,7 @@
 #include "tmbs/common/result.hpp"
 #include "tmbs/io/csv_reader.hpp"
 #include "tmbs/io/numbers.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/notation.hpp"
 
 namespace tmbs::io {
@@ -30,11 +34,13 @@ struct InputGroup {
 /// Rows of input: one from the options alone, or one per data row of a CSV source.
 class BatchInput {
  public:
-  /// Opens `path` ("-" is standard input; "" means the options alone) and reads its header.
-  /// An Error if the file cannot be opened or the header lacks a column that no option
-  /// supplies.
+  /// Opens `path` ("-" is standard input; "" means the options alone, or standard input when
+  /// an option is missing and standard input is not a terminal) and reads its header. An
+  /// Error if the file cannot be opened, the header lacks a column that no option supplies
+  /// (with the nearest name in the header) or names a unit that is not the column's.
   static Result<std::unique_ptr<BatchInput>> open(const std::string& path,
-                                                  std::span<const InputGroup> groups);
+                                                  std::span<const InputGroup> groups,
+                                                  bool degrees = false);
   ~BatchInput();
   BatchInput(const BatchInput&) = delete;
   BatchInput& operator=(const BatchInput&) = delete;
@@ -64,7 +70,9 @@ class BatchInput {
   bool options_row_done_ = false;
   CsvHeader header_;
   std::vector<InputGroup> groups_;
-  std::vector<std::array<std::size_t, 6>> group_columns_;  // per group; empty -> option value
+  std::vector<std::array<std::size_t, 6>> group_columns_;    // per group; empty -> option value
+  std::vector<std::array<UnitScale, 6>> group_scales_;       // to tmbs's units, per column
+  std::vector<std::array<bool, 6>> group_implicit_radians_;  // angles in radians by default
   std::vector<bool> group_from_file_;
   std::vector<std::size_t> passthrough_columns_;
   std::vector<std::string> passthrough_titles_;

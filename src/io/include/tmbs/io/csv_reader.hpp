@@ -71,7 +71,7 @@ std::string_view column_name(std::string_view title);
 /// The unit of a header title: "L1 [in]" -> "in", "L1" -> "".
 std::string_view column_unit(std::string_view title);
 
-/// A header row: column names found by name.
+/// A header row: column names found by name, ignoring case ("eux" is EUx).
 class CsvHeader {
  public:
   CsvHeader() = default;
@@ -84,6 +84,11 @@ class CsvHeader {
   std::optional<std::size_t> find(std::string_view name) const;
   /// How many columns have this name.
   std::size_t count(std::string_view name) const;
+  /// The column whose name is nearest `name` but not it (one or two letters apart, ignoring
+  /// case: "EUq" for EUx), for a did-you-mean; none when no name is that near. Columns named
+  /// as one of `taken` (the other columns a command reads: EUy for EUx) are not offered.
+  std::optional<std::size_t> nearest(std::string_view name,
+                                     std::span<const std::string_view> taken = {}) const;
 
  private:
   std::vector<std::string> titles_;

@@ -25,12 +25,15 @@ bool parse_output_format(std::string_view name, OutputFormat& format);
 /// A column: its name (the report's, e.g. "L1"), its unit ("in", "rad/s", "" for none), the
 /// decimals it shows in text output, and whether text shows it in exponent form (for values
 /// such as residuals, errors and bounds that span many orders of magnitude: 3 decimals, four
-/// significant digits as in 7.870e-01, is the rule for them; CSV and JSON keep every digit).
+/// significant digits as in 7.870e-01, is the rule for them; CSV and JSON keep every digit), and
+/// the factor its numbers are written with (180/pi for an angle computed in radians and shown in
+/// degrees; else 1).
 struct Column {
   std::string name;
   std::string unit;
   int text_decimals = 6;
   bool text_exponent = false;
+  double scale = 1.0;
 };
 
 /// A cell that has no value by design (a limit the command was not given, the level of a
@@ -100,7 +103,7 @@ class TableWriter {
   /// A CSV or JSON cell: numbers in shortest round-trip form (JSON: null where not finite,
   /// -0.0 for negative zero), true/false, strings quoted as the format quotes them, NoValue
   /// as an empty field (CSV) or null (JSON).
-  void write_cell_data(const Cell& cell);
+  void write_cell_data(const Cell& cell, double scale = 1.0);
   void flush_if_full();
 
   std::FILE* out_;
