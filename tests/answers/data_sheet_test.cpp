@@ -3,6 +3,11 @@
 // its reason, the force and torque capacities with the platform's weight held and, labelled,
 // without it, and the mass of jacobian's D named in its output (the platform's).
 
+// GCC 12 warns falsely (-Wrestrict) in std::string's operator+ of a literal and a temporary
+// when it inlines it here; the warning is off for this file (before <string> is included).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include <gtest/gtest.h>
 
 #include <cmath>

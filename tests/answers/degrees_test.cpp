@@ -5,6 +5,11 @@
 // does not know, naming the column and the unit; an angle beyond 2 pi in radians is computed
 // and noted on stderr once.
 
+// GCC 12 warns falsely (-Wrestrict) in std::string's operator+ of a literal and a temporary
+// when it inlines it here; the warning is off for this file (before <string> is included).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include <gtest/gtest.h>
 
 #include <string>

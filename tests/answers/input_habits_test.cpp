@@ -2,6 +2,11 @@
 // with a did-you-mean for one that does not exist, and completions that offer the values of
 // the options taking a fixed set.
 
+// GCC 12 warns falsely (-Wrestrict) in std::string's operator+ of a literal and a temporary
+// when it inlines it here; the warning is off for this file (before <string> is included).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include <gtest/gtest.h>
 
 #include <cctype>

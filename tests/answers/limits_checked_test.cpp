@@ -5,6 +5,11 @@
 // is not ok and gives exit status 1. The limits are set from the printed values of a generated
 // motion, so that "on the limit" is exact.
 
+// GCC 12 warns falsely (-Wrestrict) in std::string's operator+ of a literal and a temporary
+// when it inlines it here; the warning is off for this file (before <string> is included).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -144,7 +149,7 @@ TEST_F(TrajectoryLimits, SomeLimitsNameWhatWasCheckedAndARowOnTheLimitIsWithin) 
                            std::to_string(i) + ">max_length";
       }
     }
-    expected_outside += expected_status.empty() ? 0 : 1;
+    expected_outside += expected_status.empty() ? 0U : 1U;
     EXPECT_EQ(outside_rows.text(r, "status"), expected_status.empty() ? "ok" : expected_status)
         << "row " << r;
   }
@@ -239,7 +244,7 @@ TEST(LengthsLimits, StrokeAndConfiguredLimitsFailTheRowsOutsideWithExitStatusOne
               << outside_rows.text(r, "status");
         }
       }
-      failed += low ? 1 : 0;
+      failed += low ? 1U : 0U;
       EXPECT_EQ(outside_rows.text(r, "within_stroke"), low ? "false" : "true");
       EXPECT_EQ(outside_rows.text(r, "status") == "ok", !low);
     }
