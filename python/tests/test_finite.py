@@ -21,8 +21,9 @@ def test_trajectory_overflowing_exact_rates_fail_their_row(column, value):
     rates = np.zeros((5, 6))
     rates[2, column] = value
     got = tmbs.trajectory(t, poses, rates)
-    assert list(got["status"][:2]) == ["ok", "ok"]
-    assert got["status"][2] != "ok"
+    # No limits given: the computed rows are unchecked, the overflowing one failed.
+    assert list(got["status"][:2]) == ["unchecked", "unchecked"]
+    assert got["status"][2] not in ("ok", "unchecked")
     assert "not a finite number" in got["status"][2]
     # The row's overflowed numbers are NaN (no infinity is written), at least one of them.
     values = [got[f"{group}{i}"][2] for group in ("LD", "LDD", "Q", "P") for i in range(1, 7)]
