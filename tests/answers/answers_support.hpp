@@ -123,12 +123,13 @@ inline bool close(double a, double b, double relative = 1e-12, double absolute =
   return std::abs(a - b) <= std::max(absolute, relative * std::max(std::abs(a), std::abs(b)));
 }
 
-/// Every numeric column of `expected` agrees with `actual` to 1e-12 (relative, absolute near
-/// zero), where `actual`'s angular columns ([deg], [deg/s], [deg/s^2]) are first taken back to
-/// radians; words must be equal. The units of the same column must be the same but for rad ->
-/// deg. `what` names the comparison in failures.
+/// Every numeric column of `expected` agrees with `actual` to `relative` (`absolute` near
+/// zero; 1e-12 unless given), where `actual`'s angular columns ([deg], [deg/s], [deg/s^2]) are
+/// first taken back to radians; words must be equal. The units of the same column must be the same
+/// but for rad -> deg. `what` names the comparison in failures.
 inline void expect_same_table(const CsvTable& expected, const CsvTable& actual,
-                              const std::string& what) {
+                              const std::string& what, double relative = 1e-12,
+                              double absolute = 1e-12) {
   ASSERT_EQ(expected.titles.size(), actual.titles.size()) << what;
   ASSERT_EQ(expected.rows.size(), actual.rows.size()) << what;
   ASSERT_FALSE(expected.rows.empty()) << what;
@@ -151,7 +152,7 @@ inline void expect_same_table(const CsvTable& expected, const CsvTable& actual,
       if (parse_number(want, a) == NumberParse::kOk && parse_number(got, b) == NumberParse::kOk) {
         // Degrees to radians and back round twice (2 ulp); the commands' results are smooth
         // functions of the angles, so they agree to round-off, far inside 1e-12.
-        EXPECT_TRUE(close(a, to_degrees ? b / kDegPerRad : b))
+        EXPECT_TRUE(close(a, to_degrees ? b / kDegPerRad : b, relative, absolute))
             << what << ": row " << r << ", " << name << ": " << want << " vs " << got;
       } else {
         EXPECT_EQ(want, got) << what << ": row " << r << ", " << name;

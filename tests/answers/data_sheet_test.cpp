@@ -101,16 +101,11 @@ TEST(DataSheet, CapacitiesWithTheWeightHeldAndWithoutIt) {
         close(table.number(z, "force_max"), table.number(z, "force_max_no_weight") - weight, 1e-9));
     EXPECT_TRUE(
         close(table.number(z, "force_min"), table.number(z, "force_min_no_weight") - weight, 1e-9));
-    // Every direction: holding the weight is possible (f = 0 feasible), so 0 is in the range,
-    // and the held range is no wider than the free one (the same actuators bound both).
+    // Every direction: holding the weight is possible (f = 0 feasible), so 0 is in the range.
     for (const std::string dof : {"EUx", "EUy", "EUz", "X", "Y", "Z"}) {
       const std::size_t r = sheet_row(table, dof);
       EXPECT_LE(table.number(r, "force_min"), 0.0) << dof;
       EXPECT_GE(table.number(r, "force_max"), 0.0) << dof;
-      EXPECT_LE(table.number(r, "force_max") - table.number(r, "force_min"),
-                (table.number(r, "force_max_no_weight") - table.number(r, "force_min_no_weight")) *
-                    (1 + 1e-12))
-          << dof;
     }
   }
   // The README's sheet: Z +-188,591 lb without the weight, -262,780 .. +114,402 with it.

@@ -104,7 +104,8 @@ TEST(Degrees, CsvColumnsInDegreesByTheHeaderOrByTheOptionAgreeWithRadians) {
     return fmt::format("{},{},{},{},{},{}", t.text(0, "L1"), t.text(0, "L2"), t.text(0, "L3"),
                        t.text(0, "L4"), t.text(0, "L5"), t.text(0, "L6"));
   }());
-  EXPECT_EQ(parse_csv(assemblies.out).titles.at(6), "EUx [deg]") << assemblies.err;
+  const CsvTable modes = parse_csv(assemblies.out);
+  EXPECT_EQ(modes.titles.at(modes.column("EUx")), "EUx [deg]") << assemblies.err;
 }
 
 TEST(HeaderUnits, EveryMotionReadingCommandConvertsTheUnitsItKnows) {
@@ -123,7 +124,13 @@ TEST(HeaderUnits, EveryMotionReadingCommandConvertsTheUnitsItKnows) {
     const CsvTable table = parse_csv(actual.out);
     // Written back in tmbs's units, never the input's.
     EXPECT_EQ(table.titles.at(0), "T [s]");
-    expect_same_table(parse_csv(expected.out), table, command + " units");
+    // servo integrates adaptively (rtol = atol = 1e-10 a step): inputs one ulp apart may take
+    // other steps, so its rows agree to the integrator's tolerance over the run (the
+    // accelerations and forces, derivatives of the state through the loop's gains, to about
+    // 3e-8 relative here), not to 1e-12; a unit taken wrongly is off by 25.4 or 57.3 times.
+    const bool integrated = command.rfind("servo", 0) == 0;
+    expect_same_table(parse_csv(expected.out), table, command + " units", integrated ? 1e-6 : 1e-12,
+                      integrated ? 1e-4 : 1e-12);
   }
   // The poses' commands read the same units.
   std::vector<std::array<double, 6>> poses = motion.pose;
