@@ -376,13 +376,13 @@ int TrajectoryRun::run() {
     return usage_error(kCommand, written.message());
   }
   if (!input_error.empty()) {
-    return usage_error(kCommand,
-                       fmt::format("input {}: {} ({} rows {} before it{})",
-                                   arguments_.input.empty() || arguments_.input == "-"
-                                       ? "standard input"
-                                       : arguments_.input,
-                                   input_error, engine_->rows(), writer_ ? "written" : "read",
-                                   writer_ ? "" : "; no summary written"));
+    return usage_error(
+        kCommand,
+        fmt::format("input {}: {} ({} rows {} before it{})",
+                    arguments_.input.empty() || arguments_.input == "-" ? "standard input"
+                                                                        : arguments_.input,
+                    input_error, engine_->rows(), writer_ ? "written" : "read",
+                    writer_ ? "" : "; no summary written"));
   }
   if (!writer_ && !summary_written) {
     tmbs::io::message("tmbs trajectory: the input has no rows: no summary written");
