@@ -644,20 +644,27 @@ TEST(ConfigOption, PosesOutsideTheStrokeLimitsAreFlaggedPerRow) {
   }
   const RunResult result = run_tmbs("lengths -f csv --config " + config + " --input " +
                                     write_file("stroke-poses.csv", pose_file(poses)));
-  EXPECT_EQ(result.status, 0) << result.err;  // a flag, not a failure
+  // A limit given to a computing command: a row outside it is not ok, exit status 1.
+  EXPECT_EQ(result.status, 1) << result.err;
   const CsvTable table = parse_csv(result.out);
   ASSERT_EQ(table.rows.size(), 3u);
   EXPECT_EQ(table.text(0, "within_stroke"), "true");   // 160.0 x 6
   EXPECT_EQ(table.text(1, "within_stroke"), "false");  // 136.6 < 140 and 186.1 > 182
   EXPECT_EQ(table.text(2, "within_stroke"), "false");  // 184.5 > 182
+  EXPECT_EQ(table.text(0, "status"), "ok");
+  EXPECT_NE(table.text(1, "status").find("L1 = 136.602 < min_length 140 in"), std::string::npos)
+      << table.text(1, "status");
   // Every command that takes a pose flags it; pose flags the given lengths.
   for (const char* command :
        {"wrench --forces 1,1,1,1,1,1 --pose 0.349,0,0,0,0,0",
         "rates --rates 0,0,0,0,0,1 --pose 0.349,0,0,0,0,0", "jacobian --pose 0.349,0,0,0,0,0",
         "pose --lengths 136.6,137.9,157.9,162.7,186.1,180.9"}) {
     const RunResult flagged = run_tmbs(fmt::format("{} -f csv --config {}", command, config));
-    EXPECT_EQ(flagged.status, 0) << command << ": " << flagged.err;
+    EXPECT_EQ(flagged.status, 1) << command << ": " << flagged.err;
     EXPECT_EQ(parse_csv(flagged.out).text(0, "within_stroke"), "false") << command;
+    EXPECT_NE(parse_csv(flagged.out).text(0, "status").find("outside the stroke"),
+              std::string::npos)
+        << command;
   }
 }
 
