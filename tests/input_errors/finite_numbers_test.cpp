@@ -63,9 +63,11 @@ void expect_finite_rule(const std::string& line, const RunResult& run) {
     }
   }
   for (const std::vector<std::string>& row : table.rows) {
-    const bool ok = status == table.titles.size() || row.at(status) == "ok";
+    // A row computed in full: ok, or unchecked (trajectory without limits).
+    const bool ok =
+        status == table.titles.size() || row.at(status) == "ok" || row.at(status) == "unchecked";
     if (run.status == 0 && status < table.titles.size()) {
-      EXPECT_EQ(row.at(status), "ok") << "exit 0 with a failed row";
+      EXPECT_TRUE(ok) << "exit 0 with a failed row: " << row.at(status);
     }
     if (!ok) {
       continue;
@@ -174,7 +176,7 @@ TEST(FiniteNumbers, EveryInputColumnOfTrajectory) {
   const std::string status = rows.at(2).at("status");
   EXPECT_NE(status, "ok");
   EXPECT_NE(status.find("not a finite number"), std::string::npos) << status;
-  EXPECT_EQ(rows.at(1).at("status"), "ok");
+  EXPECT_EQ(rows.at(1).at("status"), "unchecked");  // no limits were given
 }
 
 // Breaks when simulate or servo write a non-finite number in a row (their tables have no
