@@ -108,7 +108,7 @@ TEST(ColumnNames, TrajectoryRenamesTenToTheFiveRepeatedNamesUniquely) {
   ASSERT_EQ(row.size(), titles.size());
   EXPECT_EQ(row[kRepeated - 1], "x");
   EXPECT_EQ(row[kRepeated], "0.02");
-  EXPECT_EQ(row.back(), "ok");
+  EXPECT_EQ(row.back(), "unchecked");  // computed; no limits were given
 }
 
 // Breaks when --columns looks each name up by a linear search (O(n^2) for n names) or
