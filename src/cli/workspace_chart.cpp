@@ -111,14 +111,15 @@ std::string sheet_chart_script(const Sheet& sheet, PictureFormat format, const s
   if (sheet.wrench) {
     for (int k = 0; k < 6; ++k) {
       const auto i = static_cast<std::size_t>(k);
-      low[i] = sheet.wrench->min(k);
-      high[i] = sheet.wrench->max(k);
-      low_hit[i] = hit_name(sheet.wrench->min_limit[i]);
-      high_hit[i] = hit_name(sheet.wrench->max_limit[i]);
+      low[i] = sheet.wrench->held_min(k);  // with the weight held, as the sheet's columns
+      high[i] = sheet.wrench->held_max(k);
+      low_hit[i] = hit_name(sheet.wrench->held_min_limit[i]);
+      high_hit[i] = hit_name(sheet.wrench->held_max_limit[i]);
     }
-    bar_panel(script, "Largest pure torques (platform frame)", "in lb", 0, low, high, low_hit,
+    bar_panel(script, "Largest pure torques, weight held (platform frame)", "in lb", 0, low, high,
+              low_hit, high_hit);
+    bar_panel(script, "Largest pure forces, weight held (base frame)", "lb", 3, low, high, low_hit,
               high_hit);
-    bar_panel(script, "Largest pure forces (base frame)", "lb", 3, low, high, low_hit, high_hit);
   }
   script += "unset multiplot\nset output\n";
   return script;

@@ -1,8 +1,7 @@
 #include "tmbs/io/table_writer.hpp"
 
-#include "tmbs/io/output.hpp"
-
 #include "tmbs/io/messages.hpp"
+#include "tmbs/io/output.hpp"
 
 #include <sys/ioctl.h>
 #include <unistd.h>
@@ -117,12 +116,10 @@ bool parse_output_format(std::string_view name, OutputFormat& format) {
 TableWriter::TableWriter(std::FILE* out, OutputFormat format, std::vector<Column> columns,
                          std::vector<std::size_t> shown)
     : out_(out), format_(format), columns_(std::move(columns)), shown_(std::move(shown)) {
-  // (a position past the columns names nothing)
   std::erase_if(shown_, [this](std::size_t column) { return column >= columns_.size(); });
   if (shown_.empty()) {
-    for (std::size_t column = 0; column < columns_.size(); ++column) {
-      shown_.push_back(column);
-    }
+    shown_.resize(columns_.size());
+    std::iota(shown_.begin(), shown_.end(), std::size_t{0});
   }
   status_column_ = status_column(columns_);
   text_widths_.reserve(shown_.size());

@@ -173,7 +173,8 @@ TEST(TerminalHelp, IsWrappedToTheWidthWithPlaceholdersThatSayWhatGoesThere) {
   EXPECT_NE(lengths.out.find("--pose EUx,EUy,EUz,X,Y,Z"), std::string::npos) << lengths.out;
   EXPECT_NE(lengths.out.find("--input FILE"), std::string::npos) << lengths.out;
   const RunResult trajectory = run_tmbs("trajectory --help");
-  EXPECT_NE(trajectory.out.find("--input FILE REQUIRED"), std::string::npos) << trajectory.out;
+  // --input may be left out (piped standard input is then read): its placeholder says FILE.
+  EXPECT_NE(trajectory.out.find("-i,--input FILE "), std::string::npos) << trajectory.out;
   // A pseudo-terminal's width, without COLUMNS.
   PtySession session({"simulate", "--help"}, 70, 40);
   ASSERT_TRUE(session.started());
