@@ -9,12 +9,13 @@
 #include <complex>
 #include <functional>
 #include <numbers>
-#include <regex>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "cli_support.hpp"
+#include "text_scan.hpp"
 
 namespace tmbs::cli::testing {
 namespace {
@@ -50,9 +51,13 @@ double design_bandwidth(bool lag, double f_n, double zeta, double f_a) {
 
 /// The bandwidth tmbs prints on stderr, or NaN.
 double printed_bandwidth(const std::string& err) {
-  std::smatch match;
-  static const std::regex pattern("-3 dB bandwidth ([0-9.eE+-]+) Hz \\(refined between");
-  return std::regex_search(err, match, pattern) ? std::stod(match[1]) : std::nan("");
+  // "-3 dB bandwidth <number> Hz (refined between"
+  for (const std::string& field : all_between(err, "-3 dB bandwidth ", " Hz (refined between")) {
+    if (const std::optional<double> value = whole_number(field)) {
+      return *value;
+    }
+  }
+  return std::nan("");
 }
 
 TEST(SweepBandwidth, IsRefinedToOnePercentOfTheLoopsOwnForAnyNumberOfPoints) {
@@ -84,14 +89,17 @@ TEST(SweepBandwidth, SaysWhenTheBandwidthIsBelowOrAboveTheRangeOrNotBracketed) {
   const double wn = 2 * kPi;
   const std::complex<double> s3(0.0, 2 * kPi * 3);
   const double gain_3 = 20 * std::log10(std::abs(wn * wn / (s3 * s3 + 1.4 * wn * s3 + wn * wn)));
-  std::smatch match;
-  const std::regex said(
-      "the -3 dB bandwidth is below the sweep: (-[0-9.]+) dB at 3 Hz already "
-      "\\(sweep from a lower --from\\)");
-  ASSERT_TRUE(std::regex_search(below.err, match, said)) << below.err;
+  // "the -3 dB bandwidth is below the sweep: -<gain> dB at 3 Hz already (sweep from a lower
+  // --from)"
+  const std::optional<std::string> said =
+      text_between(below.err, "the -3 dB bandwidth is below the sweep: ",
+                   " dB at 3 Hz already (sweep from a lower --from)");
+  ASSERT_TRUE(said) << below.err;
+  const std::optional<double> printed_gain = whole_number(*said);
+  ASSERT_TRUE(printed_gain && said->starts_with('-')) << below.err;
   // The printed gain, the simulated loop's: the design's to 0.5 dB (the platform's own
   // stiffness counts more against a soft 1 Hz loop than against the 5 Hz one).
-  EXPECT_NEAR(std::stod(match[1]), gain_3, 0.5) << below.err;
+  EXPECT_NEAR(*printed_gain, gain_3, 0.5) << below.err;
   // The example hydraulics in roll: about 0.24 Hz, below the default sweep from 0.5 Hz.
   const RunResult roll =
       run_tmbs("servo --config " + std::string(TMBS_SOURCE_DIR) +

@@ -1,6 +1,6 @@
 # The layout's rules, checked on the sources themselves: the index of the report's equations
-# covers Eq 1-84 and names only functions that exist, and no source file under src/ grows
-# past 450 lines.
+# covers Eq 1-84 and names only functions that exist, no source file under src/ grows past
+# 450 lines, and no source includes <regex>.
 add_test(NAME layout.equation_index
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/equations_index.cmake)
@@ -8,4 +8,8 @@ add_test(NAME layout.equation_index
 add_test(NAME layout.source_file_size
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DLIMIT=450 -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/source_size.cmake)
-set_tests_properties(layout.equation_index layout.source_file_size PROPERTIES LABELS layout)
+# No source includes <regex> (no_regex.cmake says why).
+add_test(NAME layout.no_regex COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/no_regex.cmake)
+set_tests_properties(layout.equation_index layout.source_file_size layout.no_regex
+                     PROPERTIES LABELS layout)

@@ -4,15 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <map>
-#include <regex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "run_tmbs.hpp"
+#include "text_scan.hpp"
 #include "tmbs/cli/gnuplot.hpp"
 
 namespace tmbs::pictures::testing {
@@ -120,34 +122,82 @@ struct SvgPolyline {
 };
 inline std::vector<SvgPolyline> svg_polylines(const std::string& svg) {
   std::vector<SvgPolyline> lines;
-  static const std::regex path("<path stroke='([^']*)'[^>]*? d='([^']*)'");
-  static const std::regex point("([ML])\\s*(-?[0-9.]+),(-?[0-9.]+)");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator();
-       ++it) {
-    const std::string stroke = (*it)[1];
-    const std::string d = (*it)[2];
-    for (auto p = std::sregex_iterator(d.begin(), d.end(), point); p != std::sregex_iterator();
-         ++p) {
-      if ((*p)[1] == "M") {
-        lines.push_back({stroke, {}});
+  // Each <path stroke='...' ... d='...'>, and in d each "M x,y" or "L x,y".
+  std::size_t from = 0;
+  while (auto stroke = text_between(svg, "<path stroke='", "'", from, &from)) {
+    const std::size_t tag_end = svg.find('>', from);
+    const std::size_t d_at = svg.find(" d='", from);
+    if (d_at == std::string::npos || d_at > tag_end) {
+      continue;
+    }
+    const std::optional<std::string> d = text_between(svg, " d='", "'", d_at, &from);
+    if (!d) {
+      break;
+    }
+    const char* at = d->c_str();
+    const char* const end = at + d->size();
+    while (at < end) {
+      const char command = *at++;
+      if (command != 'M' && command != 'L') {
+        continue;
+      }
+      char* after_x = nullptr;
+      const double x = std::strtod(at, &after_x);
+      if (after_x == at || *after_x != ',') {
+        continue;
+      }
+      char* after_y = nullptr;
+      const double y = std::strtod(after_x + 1, &after_y);
+      if (after_y == after_x + 1) {
+        continue;
+      }
+      at = after_y;
+      if (command == 'M') {
+        lines.push_back({*stroke, {}});
       }
       if (!lines.empty()) {
-        lines.back().points.emplace_back(std::stod((*p)[2]), std::stod((*p)[3]));
+        lines.back().points.emplace_back(x, y);
       }
     }
   }
   return lines;
 }
 
-/// The position of each text of the SVG (its translate()), by its content.
+/// The position of each text of the SVG (its translate()), by its content: each
+/// <g transform="translate(x,y)" ...> followed by <text>, and its first run of characters
+/// (inside a <tspan> when there is one).
 inline std::multimap<std::string, Eigen::Vector2d> svg_texts(const std::string& svg) {
   std::multimap<std::string, Eigen::Vector2d> texts;
-  static const std::regex text(
-      "<g transform=\"translate\\((-?[0-9.]+),(-?[0-9.]+)\\)\"[^>]*>\\s*<text>"
-      "(?:<tspan[^>]*>)?([^<]*)<");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator();
-       ++it) {
-    texts.emplace((*it)[3], Eigen::Vector2d(std::stod((*it)[1]), std::stod((*it)[2])));
+  std::size_t from = 0;
+  while (auto position = text_between(svg, "<g transform=\"translate(", ")\"", from, &from)) {
+    const std::size_t comma = position->find(',');
+    const std::optional<double> x = whole_number(position->substr(0, comma));
+    const std::optional<double> y =
+        comma == std::string::npos ? std::nullopt : whole_number(position->substr(comma + 1));
+    const std::size_t tag_end = svg.find('>', from);
+    if (!x || !y || tag_end == std::string::npos) {
+      continue;
+    }
+    std::size_t at = tag_end + 1;
+    while (at < svg.size() && std::isspace(static_cast<unsigned char>(svg[at])) != 0) {
+      ++at;
+    }
+    if (svg.compare(at, 6, "<text>") != 0) {
+      continue;
+    }
+    at += 6;
+    if (svg.compare(at, 6, "<tspan") == 0) {
+      const std::size_t tspan_end = svg.find('>', at);
+      if (tspan_end == std::string::npos) {
+        continue;
+      }
+      at = tspan_end + 1;
+    }
+    const std::size_t text_end = svg.find('<', at);
+    if (text_end == std::string::npos) {
+      continue;
+    }
+    texts.emplace(svg.substr(at, text_end - at), Eigen::Vector2d(*x, *y));
   }
   return texts;
 }

@@ -6,10 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -91,7 +92,7 @@ TEST(PlotPictures, TrajectoryShadesEachPanelForItsOwnLimitAndLabelsTheLimitsInsi
                             bound == panel.low ? "<" : ">", fmt::format("{:g}", bound));
       }
     }
-    std::string shortest_test = std::regex_replace(test, std::regex("100000"), "1e+05");
+    std::string shortest_test = replace_all(test, "100000", "1e+05");
     EXPECT_TRUE(contains(script, "data using 1:((" + shortest_test + ") ? 1 : 0)"))
         << panel.name << "\n"
         << shortest_test << "\n"
@@ -110,11 +111,17 @@ TEST(PlotPictures, TrajectoryShadesEachPanelForItsOwnLimitAndLabelsTheLimitsInsi
     EXPECT_EQ(shaded > 0, std::string(panel.name) == "LD") << panel.name << ": " << shaded;
   }
   // The limits inside each panel's y range, labelled; the legends outside the plots.
-  const std::regex yrange("set yrange \\[(\\S+) : (\\S+)\\]");
   std::vector<std::array<double, 2>> ranges;
-  for (auto it = std::sregex_iterator(script.begin(), script.end(), yrange);
-       it != std::sregex_iterator(); ++it) {
-    ranges.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+  for (const std::string& range : all_between(script, "set yrange [", "]")) {
+    // A panel's "low : high", each a number (an autoscaled "*:*" is not a panel's).
+    const std::size_t colon = range.find(" : ");
+    if (colon == std::string::npos) {
+      continue;
+    }
+    const std::optional<double> low = whole_number(range.substr(0, colon));
+    const std::optional<double> high = whole_number(range.substr(colon + 3));
+    ASSERT_TRUE(low && high) << range;
+    ranges.push_back({*low, *high});
   }
   ASSERT_EQ(ranges.size(), 3u) << script;
   EXPECT_TRUE(ranges[0][0] < 130 && ranges[0][1] > 190);
@@ -291,13 +298,17 @@ TEST(PlotPictures, WorkspaceSlicesShareTheirAxesAndColourScale) {
   // boundary point within them.
   EXPECT_EQ(count_of(script, "set xrange"), 1u);
   EXPECT_EQ(count_of(script, "set cbrange"), 1u);
-  std::smatch match;
-  ASSERT_TRUE(std::regex_search(script, match,
-                                std::regex("set xrange \\[(\\S+):(\\S+)\\]\nset yrange \\[(\\S+):"
-                                           "(\\S+)\\]")));
-  EXPECT_EQ(match[1], match[3]);
-  EXPECT_EQ(match[2], match[4]);
-  const double low = std::stod(match[1]), high = std::stod(match[2]);
+  // "set xrange [a:b]" and on the next line "set yrange [a:b]": the same two numbers.
+  const std::optional<std::string> xrange = text_between(script, "set xrange [", "]");
+  ASSERT_TRUE(xrange) << script;
+  EXPECT_TRUE(contains(script, "set xrange [" + *xrange + "]\nset yrange [" + *xrange + "]"))
+      << script;
+  const std::size_t colon = xrange->find(':');
+  ASSERT_NE(colon, std::string::npos) << *xrange;
+  const std::optional<double> low_read = whole_number(xrange->substr(0, colon));
+  const std::optional<double> high_read = whole_number(xrange->substr(colon + 1));
+  ASSERT_TRUE(low_read && high_read) << *xrange;
+  const double low = *low_read, high = *high_read;
   for (const Datablock& block : datablocks(script)) {
     if (block.name.starts_with("boundary")) {
       for (const auto& point : numbers_of([&] {

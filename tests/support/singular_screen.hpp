@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "text_scan.hpp"
 
 namespace tmbs::testing {
 
@@ -40,23 +43,36 @@ inline double expect_singular_s_screen(const std::string& out) {
   if (lines.size() != 4) {
     return 0.0;
   }
-  const std::regex first(
-      R"( THE S MATRIX IS SINGULAR AT THIS POSE \(condition number ( 0\.\d{3}E\+\d{2}), reciprocal)");
-  const std::regex second(
-      R"( condition estimate ( 0\.\d{3}E[+-]\d{2}) below the limit  0\.100E-11\):)");
-  std::smatch condition;
-  std::smatch reciprocal;
-  EXPECT_TRUE(std::regex_match(lines[0], condition, first)) << "[" << lines[0] << "]";
-  EXPECT_TRUE(std::regex_match(lines[1], reciprocal, second)) << "[" << lines[1] << "]";
+  // " THE S MATRIX IS SINGULAR AT THIS POSE (condition number  0.dddE+dd, reciprocal" and
+  // " condition estimate  0.dddE-dd below the limit  0.100E-11):".
+  const std::string first_head = " THE S MATRIX IS SINGULAR AT THIS POSE (condition number ";
+  const std::string first_tail = ", reciprocal";
+  const std::string second_head = " condition estimate ";
+  const std::string second_tail = " below the limit  0.100E-11):";
+  const auto field = [](const std::string& line, const std::string& head, const std::string& tail,
+                        std::string_view shape) -> std::optional<std::string> {
+    if (line.size() != head.size() + shape.size() + tail.size() || !line.starts_with(head) ||
+        !line.ends_with(tail)) {
+      return std::nullopt;
+    }
+    std::string value = line.substr(head.size(), shape.size());
+    return has_shape(value, shape) ? std::optional<std::string>(value) : std::nullopt;
+  };
+  const std::optional<std::string> condition =
+      field(lines[0], first_head, first_tail, " 0.###E+##");
+  const std::optional<std::string> reciprocal =
+      field(lines[1], second_head, second_tail, " 0.###E~##");
+  EXPECT_TRUE(condition.has_value()) << "[" << lines[0] << "]";
+  EXPECT_TRUE(reciprocal.has_value()) << "[" << lines[1] << "]";
   EXPECT_EQ(lines[2], " the platform cannot be held or moved in every direction here, so there is");
   EXPECT_EQ(lines[3], " no S inverse, no D matrix and no rates. Back to the main menu.");
-  if (condition.size() < 2 || reciprocal.size() < 2) {
+  if (!condition || !reciprocal) {
     return 0.0;
   }
   // The reciprocal condition estimate is below the limit, and the condition number is then
   // above its inverse (the estimate is within a factor of the dimension of the truth: 6).
-  const double rcond = std::strtod(reciprocal[1].str().c_str(), nullptr);
-  const double cond = std::strtod(condition[1].str().c_str(), nullptr);
+  const double rcond = std::strtod(reciprocal->c_str(), nullptr);
+  const double cond = std::strtod(condition->c_str(), nullptr);
   EXPECT_LT(rcond, 1e-12);
   EXPECT_GT(cond, 1e12 / 6.0);
   return cond;

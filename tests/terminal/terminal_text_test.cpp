@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +13,7 @@
 
 #include "pty_session.hpp"
 #include "run_tmbs.hpp"
+#include "text_scan.hpp"
 
 namespace tmbs::testing {
 namespace {
@@ -140,10 +140,10 @@ TEST(TerminalNumbers, ErrorsPrintWithFourSignificantDigits) {
   const std::vector<std::string> csv_rows = lines_of(csv.out);
   ASSERT_EQ(rows.size(), 4U) << text.out;
   ASSERT_EQ(csv_rows.size(), 4U) << csv.out;
-  const std::regex four_digits("-?[0-9]\\.[0-9]{3}e[+-][0-9]{2}");
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const std::string error = words(rows[k]).at(1);
-    EXPECT_TRUE(std::regex_match(error, four_digits)) << error;
+    // Four significant digits: [-]d.ddde±dd.
+    EXPECT_TRUE(has_shape(error.starts_with('-') ? error.substr(1) : error, "#.###e~##")) << error;
     // The CSV keeps every digit of the same number.
     const double exact = std::stod(csv_rows[k].substr(csv_rows[k].find(',') + 1));
     EXPECT_EQ(error, fmt::format("{:.3e}", exact));
