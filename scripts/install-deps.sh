@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libfmt-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev libtomlplusplus-dev nlohmann-json3-dev
-  gnuplot-nox clang libclang-rt-14-dev clang-format clang-tidy tmux help2man
+  gnuplot-nox clang libclang-rt-14-dev clang-format clang-tidy tmux help2man gfortran
   pybind11-dev python3-dev python3-numpy python3-pytest
 )
 missing=()

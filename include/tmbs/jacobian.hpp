@@ -35,6 +35,10 @@ struct RateMatrices {
 RateMatrices rate_matrices(const Geometry& geometry, const ActuatorState& state,
                            const Eigen::Vector3d& inertia_P, double mass);
 
+/// The LU estimate of 1 / cond_1 of a 6x6 matrix, as rate_matrices tests S with it (0 for an
+/// exactly singular matrix, whose estimate is NaN).
+double reciprocal_condition(const Matrix6d& matrix);
+
 /// The 2-norm condition number sigma_max / sigma_min of a 6x6 matrix (infinity if singular).
 double condition_number(const Matrix6d& matrix);
 

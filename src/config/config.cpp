@@ -250,31 +250,54 @@ Platform read_config(const toml::table& root, const TreeReader& reader, JointKey
   }
   if (circles != nullptr) {
     const std::string path = "geometry.circles";
-    reader.check_keys(
-        *circles, path,
-        {"base_radius", "platform_radius", "base_half_spacing", "platform_half_spacing",
-         "base_start_angle_deg", "platform_start_angle_deg"});
+    reader.check_keys(*circles, path,
+                      {"base_radius", "platform_radius", "base_half_spacing",
+                       "platform_half_spacing", "base_half_angle_deg", "platform_half_angle_deg",
+                       "base_start_angle_deg", "platform_start_angle_deg"});
     ConfigParameters parameters{};
     parameters.base_radius = reader.number(*circles, path, "base_radius");
     parameters.platform_radius = reader.number(*circles, path, "platform_radius");
-    parameters.base_half_spacing = reader.number(*circles, path, "base_half_spacing");
-    parameters.platform_half_spacing = reader.number(*circles, path, "platform_half_spacing");
     parameters.base_start_angle_deg = reader.number(*circles, path, "base_start_angle_deg");
     parameters.platform_start_angle_deg = reader.number(*circles, path, "platform_start_angle_deg");
     parameters.hgt = hgt;
     parameters.dneutral = dneutral;
-    const auto check_circle = [&](double radius, double half_spacing, const std::string& which) {
-      if (!(radius > 0.0)) {
-        reader.fail(circles->get(which + "_radius"), path + "." + which + "_radius",
-                    "must be positive");
+    // A pair by its half spacing [in] or its half angle [deg] (CONFIG's DELB, DELP), not both.
+    const auto read_pair = [&](const std::string& which, double radius, double& half_spacing,
+                               std::optional<double>& half_angle_deg) {
+      const std::string spacing_key = which + "_half_spacing";
+      const std::string angle_key = which + "_half_angle_deg";
+      const toml::node* spacing = circles->get(spacing_key);
+      const toml::node* angle = circles->get(angle_key);
+      if ((spacing == nullptr) == (angle == nullptr)) {
+        reader.fail(spacing != nullptr ? spacing : circles, path + "." + spacing_key,
+                    spacing == nullptr ? "missing (or give " + angle_key + ")"
+                                       : "give " + spacing_key + " or " + angle_key + ", not both");
       }
-      if (!(half_spacing >= 0.0 && half_spacing < radius)) {
-        reader.fail(circles->get(which + "_half_spacing"), path + "." + which + "_half_spacing",
-                    "must be at least 0 and less than " + which + "_radius");
+      if (spacing != nullptr) {
+        half_spacing = reader.number(*circles, path, spacing_key);
+        if (!(half_spacing >= 0.0 && half_spacing < radius)) {
+          reader.fail(spacing, path + "." + spacing_key,
+                      "must be at least 0 and less than " + which + "_radius");
+        }
+        return;
       }
+      half_angle_deg = reader.number(*circles, path, angle_key);
+      if (!(*half_angle_deg >= 0.0 && *half_angle_deg < 60.0)) {
+        reader.fail(angle, path + "." + angle_key,
+                    "must be at least 0 and less than 60 (the pairs are 120 deg apart)");
+      }
+      half_spacing = radius * sin_degrees(*half_angle_deg);  // for reference only
     };
-    check_circle(parameters.base_radius, parameters.base_half_spacing, "base");
-    check_circle(parameters.platform_radius, parameters.platform_half_spacing, "platform");
+    for (const char* which : {"base", "platform"}) {
+      const std::string key = std::string(which) + "_radius";
+      if (!(reader.number(*circles, path, key) > 0.0)) {
+        reader.fail(circles->get(key), path + "." + key, "must be positive");
+      }
+    }
+    read_pair("base", parameters.base_radius, parameters.base_half_spacing,
+              parameters.base_half_angle_deg);
+    read_pair("platform", parameters.platform_radius, parameters.platform_half_spacing,
+              parameters.platform_half_angle_deg);
     config.geometry = make_geometry(parameters);
     keys = {path + " (base joints)", path + " (platform joints)"};
   } else {

@@ -30,13 +30,20 @@ Matrix6d decoupling_matrix(const Matrix6d& S_inv, const Eigen::Vector3d& inertia
   return S_inv.transpose() * a.asDiagonal() * S_inv;  // Eq 40-43
 }
 
+double reciprocal_condition(const Matrix6d& matrix) {
+  const double estimate = Eigen::PartialPivLU<Matrix6d>(matrix).rcond();
+  // A zero pivot makes the estimate NaN: report it as 0, exactly singular.
+  return std::isfinite(estimate) ? estimate : 0.0;
+}
+
 RateMatrices rate_matrices(const Geometry& geometry, const ActuatorState& state,
                            const Eigen::Vector3d& inertia_P, double mass) {
   RateMatrices matrices;
   matrices.S = rate_matrix(geometry, state);
   const Eigen::PartialPivLU<Matrix6d> lu(matrices.S);
   const double reciprocal_condition = lu.rcond();
-  // A zero pivot makes the estimate NaN: report it as 0, exactly singular.
+  // A zero pivot makes the estimate NaN: report it as 0, exactly singular (as
+  // tmbs::reciprocal_condition, without a second factorization).
   matrices.reciprocal_condition = std::isfinite(reciprocal_condition) ? reciprocal_condition : 0.0;
   if (!(matrices.reciprocal_condition >= kMinReciprocalCondition)) {
     matrices.status = Status::kSingularMatrix;

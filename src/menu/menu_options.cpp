@@ -1,7 +1,8 @@
 // The menu's options 1 to 5, each one task of the original program (report Appendix B):
 // actuator lengths, the net force and torque, actuator rates, S and D with the CONTRAVES
 // menu, and the pose from lengths by Newton-Raphson (with tmbs's line on its certificate and
-// the other real assembly modes).
+// the other real assembly modes). The numbers are the listing's arithmetic
+// (listing_arithmetic.hpp), so that they print the listing's digits.
 
 #include <memory>
 #include <optional>
@@ -9,6 +10,7 @@
 
 #include <fmt/core.h>
 
+#include "listing_arithmetic.hpp"
 #include "menu_session.hpp"
 #include "tmbs/assemblies.hpp"
 #include "tmbs/forward_kinematics.hpp"
@@ -36,7 +38,7 @@ void Menu::option_wrench() {
   if (!state) {
     return;
   }
-  const PlatformWrench result = platform_wrench(geometry(), *state, answers_.force);
+  const PlatformWrench result = listing::wrench(geometry(), *state, answers_.force);
   if (!result.torque_P.allFinite() || !result.net_torque_P.allFinite() ||
       !result.net_force_B.allFinite()) {
     screens::overflow(out_);
@@ -45,7 +47,7 @@ void Menu::option_wrench() {
   }
   screens::wrench(out_, result);            // the menu program does not subtract the weight
   pause({PauseSpelling::kCapitals, 2, 0});  // FORMAT 444
-  screens::angular_accelerations(out_, angular_acceleration_P(result, mass()));
+  screens::angular_accelerations(out_, listing::angular_accelerations(result, mass().inertia_P));
 }
 
 /// Option 3: actuator rates from the platform rates (report section 5.5, Eq 16-20).
@@ -62,7 +64,7 @@ void Menu::option_rates() {
     pause(kOverflowPause);
     return;
   }
-  const ActuatorRates rates = actuator_rates(geometry(), *state, answers_.angvlp, answers_.v_BPo_B);
+  const ActuatorRates rates = listing::rates(geometry(), *state, answers_.angvlp, answers_.v_BPo_B);
   if (!rates.v_BPi_B.allFinite() || !rates.length_rate.allFinite()) {
     screens::overflow(out_);
     pause(kOverflowPause);
@@ -77,22 +79,27 @@ void Menu::option_rates() {
 
 /// Option 4: S, S inverse, D and the CONTRAVES MENU (report sections 5.6, 5.7, Eq 21-43).
 void Menu::option_contraves() {
-  const std::optional<ActuatorState> state = actuator(ask_orient());
+  const Pose pose = ask_orient();
+  const std::optional<ActuatorState> state = actuator(pose);
   if (!state) {
     return;
   }
-  const RateMatrices matrices =
-      rate_matrices(geometry(), *state, mass().inertia_P, mass().mass_menu);
-  screens::s_matrix(out_, matrices.S);
+  // SMATRIX, INVERSE_MATRIX and DMATRIX as the listing computes them. tmbs refuses S^-1 where
+  // S is singular: a zero pivot (the listing's TINY) or a reciprocal condition below
+  // kMinReciprocalCondition.
+  const Matrix6d S = listing::smatrix(geometry(), pose, *state);
+  screens::s_matrix(out_, S);
   pause({PauseSpelling::kSentence, 2, 0});  // FORMAT 21
-  if (matrices.status != Status::kOk) {
-    screens::s_singular(out_, condition_number(matrices.S), matrices.reciprocal_condition);
+  const listing::Inverse S_inv = listing::inverse_matrix(S);
+  const double rcond = reciprocal_condition(S);
+  if (S_inv.zero_pivot || !(rcond >= kMinReciprocalCondition) || !S_inv.inverse.allFinite()) {
+    screens::s_singular(out_, condition_number(S), rcond);
     pause(kOverflowPause);
     return;
   }
-  screens::s_inverse_matrix(out_, matrices.S_inv);
+  screens::s_inverse_matrix(out_, S_inv.inverse);
   pause({PauseSpelling::kCapitals, 2, 0});  // FORMAT 669 of SMATRIX
-  screens::d_matrix(out_, matrices.D);
+  screens::d_matrix(out_, listing::dmatrix(S_inv.inverse, mass().inertia_P, mass().mass_menu));
   pause({PauseSpelling::kSentence, 2, 0});  // FORMAT 700
   for (;;) {
     const int choice =
@@ -104,8 +111,7 @@ void Menu::option_contraves() {
     if (choice == 1) {
       ask_vector<6>(screens::ask_actuator_rates, answers_.ld, kActuatorRateFields,
                     "the six actuator rates");
-      const Vector6d platform_rates =
-          platform_rates_from_actuator_rates(matrices.S_inv, answers_.ld);
+      const Vector6d platform_rates = listing::degree_rates(S_inv.inverse, answers_.ld);
       answers_.angvlp = platform_rates.head<3>();  // ANGVLp(IACT,k) = RATE(k)
       if (platform_rates.allFinite()) {
         screens::degree_rates(out_, platform_rates);
@@ -120,7 +126,7 @@ void Menu::option_contraves() {
                     kLinearVelocityFields, "the translational rates");
       Vector6d platform_rates;
       platform_rates << answers_.angvlp, answers_.v_BPo_B;
-      answers_.ld = actuator_rates_from_platform_rates(matrices.S, platform_rates);  // RATES
+      answers_.ld = listing::actuator_rates(S, platform_rates);  // RATES
       if (answers_.ld.allFinite()) {
         screens::contraves_actuator_rates(out_, answers_.ld);
       } else {
@@ -148,10 +154,11 @@ void Menu::option_forward_kinematics() {
       out_of_range(mode, "1 or 2", "how the iterations are governed");
     }
   }
-  ForwardKinematicsOptions solve_options;
-  solve_options.record_iterates = true;
+  listing::SolveRules rules;
   if (mode == 1) {
-    const int limit = ask_integer(
+    // ITERATION starts at 1 and is compared with ITERLM (.LE.) after each update: a limit of
+    // N makes N + 1 updates, a limit of 0 one.
+    rules.iteration_limit = ask_integer(
         screens::ask_iteration_limit, answers_.iteration_limit, "the limit on iterations",
         "the limit on iterations", [](int answer) -> std::optional<std::string> {
           if (answer < 0 || answer > kMaxIterationLimit) {
@@ -160,49 +167,48 @@ void Menu::option_forward_kinematics() {
           }
           return std::nullopt;
         });
-    // ITERATION starts at 1 and is compared with ITERLM (.LE.) after each update: a limit of
-    // N makes N + 1 updates, a limit of 0 one.
-    solve_options.mode = IterationMode::kFixedCount;
-    solve_options.iteration_count = limit + 1;
   } else {
-    solve_options.mode = IterationMode::kTolerance;
+    rules.tolerance_mode = true;
     ask_vector<6>(screens::ask_epsilon, answers_.epsilon, kEpsilonFields, "the six epsilons");
-    solve_options.epsilon = answers_.epsilon;
-    solve_options.max_iterations = options_.tolerance_iteration_cap;
+    rules.epsilon = answers_.epsilon;
+    rules.iteration_cap = options_.tolerance_iteration_cap;
   }
-  if (!length_residuals(geometry(), original_initial_guess(answers_.length), answers_.length)
-           .allFinite()) {
+  const listing::TMatrix first =
+      listing::tmatrix(geometry(), answers_.length, listing::initial_guess(answers_.length));
+  if (!first.Fi.allFinite() || !first.T.allFinite()) {
     screens::overflow(out_);  // |L|^2 beyond double precision: no Newton-Raphson at all
     pause(kOverflowPause);
     return;
   }
-  const ForwardKinematicsResult result =
-      solve_forward_kinematics(geometry(), answers_.length, solve_options);
+  // The Newton-Raphson as the listing iterates it, always with at least one update (even from
+  // lengths never answered, zero), stopping where the listing would go on without end or from
+  // a zero pivot.
+  const listing::Solve solve = listing::solve(geometry(), answers_.length, rules);
   // The trace as the listing prints it: after update n (n = 1, 2, ...) in mode 2 one line
   // per element of w that moved by its epsilon or more, then, unless the iteration ends
   // there, the new w. The last iterate is the result's.
-  const int updates = result.iterations;
+  const int updates = solve.iterations;
   for (int n = 1; n <= updates; ++n) {
     const auto k = static_cast<std::size_t>(n);
     if (mode == 2) {
-      screens::exceeded_elements(out_, result.iterates[k] - result.iterates[k - 1],
-                                 solve_options.epsilon);
+      screens::exceeded_elements(out_, solve.iterates[k] - solve.iterates[k - 1], rules.epsilon);
     }
     if (n < updates) {
-      screens::iterate(out_, result.iterates[k]);
+      screens::iterate(out_, solve.iterates[k]);
     }
   }
-  // Fi comes from TMATRIX at the iterate the last update started from (the listing does not
-  // recompute it before the results); a solve that stopped without updating (a singular T,
-  // a non-finite step) last called TMATRIX at the printed w.
-  const bool stopped_before_update =
-      result.status == Status::kSingularMatrix || result.status == Status::kNonFinite;
-  const Vector6d& tmatrix_w = stopped_before_update || updates == 0
-                                  ? result.w
-                                  : result.iterates[static_cast<std::size_t>(updates - 1)];
-  screens::forward_kinematics_result(out_, answers_.length, updates, result.pose,
-                                     length_residuals(geometry(), tmatrix_w, answers_.length));
-  screens::forward_kinematics_failure(out_, result, solve_options.max_iterations);
+  ForwardKinematicsResult result;
+  result.status = solve.status;
+  result.iterations = updates;
+  result.w = solve.iterates.back();
+  result.pose = pose_from_unknowns(geometry(), result.w);
+  if (result.status == Status::kOk && !(result.w(5) > 0.0)) {
+    result.status = Status::kBelowBase;  // the mirror image of a pose across the base plane
+  }
+  // Fi as TMATRIX left it: at the iterate the last update started from (the listing does not
+  // recompute it before the results), or at the printed w when the next update was not made.
+  screens::forward_kinematics_result(out_, answers_.length, updates, result.pose, solve.Fi);
+  screens::forward_kinematics_failure(out_, result, rules.iteration_cap);
   // tmbs's line after the original's screens: the certificate of w and the other real modes
   // (the start system of the geometry is built at the first option 5).
   if (!assembly_solver_) {

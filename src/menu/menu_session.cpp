@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 #include <fmt/ostream.h>
 
+#include "listing_arithmetic.hpp"
 #include "menu_session.hpp"
 #include "tmbs/kinematics.hpp"
 
@@ -204,9 +205,10 @@ Pose Menu::ask_orient() {
   return Pose::from_vector(answers_.pose);
 }
 
-/// ACTUATOR at a pose; nullopt (after saying so) when its numbers overflow.
+/// ACTUATOR at a pose, in the listing's arithmetic; nullopt (after saying so) when its numbers
+/// overflow.
 std::optional<ActuatorState> Menu::actuator(const Pose& pose) {
-  ActuatorState state = actuator_state(geometry(), pose);
+  ActuatorState state = listing::actuator(geometry(), pose);
   if (!state.length.allFinite() || !state.l_BiPi_B.allFinite()) {
     screens::overflow(out_);
     pause(kOverflowPause);

@@ -141,7 +141,8 @@ class Menu {
   /// ASK_ORIENT, then ACTUATOR (which prints the swivel point and actuator vectors).
   Pose ask_orient();
 
-  /// ACTUATOR at a pose; nullopt (after saying so) when its numbers overflow.
+  /// ACTUATOR at a pose, in the listing's arithmetic; nullopt (after saying so) when its numbers
+  /// overflow.
   std::optional<ActuatorState> actuator(const Pose& pose);
 
   /// Option 1: actuator lengths at a pose (report section 5.3, Eq 6-9).

@@ -82,9 +82,9 @@ void forward_kinematics_failure(std::ostream& out, const ForwardKinematicsResult
       return;
     case Status::kSingularMatrix:
       fmt::print(out,
-                 "\n THE T MATRIX IS SINGULAR after {} iteration(s): no Newton-Raphson step\n"
-                 " can be taken from there. These lengths may not belong to any pose; the\n"
-                 " result above is the last iterate.\n",
+                 "\n THE T MATRIX IS SINGULAR at iteration {}: a pivot was zero, and the\n"
+                 " listing divides by 1E-20 in its place, so that update, the result above,\n"
+                 " is meaningless; tmbs stops there. These lengths may not belong to any pose.\n",
                  result.iterations);
       return;
     case Status::kNonFinite:

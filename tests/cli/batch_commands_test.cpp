@@ -571,11 +571,11 @@ TEST(Help, EverySubcommandHasAWorkedExample) {
 // --- configuration files ---------------------------------------------------------------------
 
 std::string scaled_tmbs_toml() {
-  // The TMBS scaled by two: radii, spacings, HGT and DNEUTRAL doubled.
+  // The TMBS scaled by two: radii, HGT and DNEUTRAL doubled, CONFIG's half angles kept.
   return "[geometry]\nhgt = 251.45999999999998\ndneutral = 320.0066\n"
          "[geometry.circles]\nbase_radius = 250.0\nplatform_radius = 200.0\n"
-         "base_half_spacing = 18.0\nplatform_half_spacing = 18.0\nbase_start_angle_deg = 0.0\n"
-         "platform_start_angle_deg = -60.0\n"
+         "base_half_angle_deg = 4.1288687\nplatform_half_angle_deg = 5.1636072\n"
+         "base_start_angle_deg = 0.0\nplatform_start_angle_deg = -60.0\n"
          "[mass]\ninertia = [59000.0, 59000.0, 118000.0]\nmass_menu = 468.75\n"
          "mass_dynamics = 192.0\ngravity = 386.40000000000003\n";
 }

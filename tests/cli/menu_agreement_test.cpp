@@ -98,7 +98,7 @@ TEST(MenuAgreement, Option2AndWrench) {
   ASSERT_EQ(menu.status, 0) << menu.err;
   const CsvTable wrench =
       parse_csv(run_tmbs("wrench -f csv --pose 0.349,0,0,0,0,0 --forces " + forces).out);
-  // " (PLATFORM CORDS)\n X=   118651.837279 Y= ... Z= ..."
+  // " (PLATFORM CORDS)\n X=   118651.838436 Y= ... Z= ..."
   const auto torque = tokens_after(menu.out, "(PLATFORM CORDS)", 6);
   const auto force = tokens_after(menu.out, "(BASE CORDS)", 6);
   ASSERT_EQ(torque.size(), 1u) << menu.out;

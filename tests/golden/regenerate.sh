@@ -3,7 +3,8 @@
 # Usage: tests/golden/regenerate.sh [build-dir] [case ...]   (default build/default, all cases)
 # Review the diff (git diff tests/golden) before committing: the transcripts are the
 # specification of the screens. menu_transcript_test then re-checks their numbers against
-# the core library and the report's Table 5-2, so a wrong transcript cannot pass.
+# the core library and the report's Table 5-2, and listing_test compares every case of the
+# default menu with the compiled listing (tests/listing), so a wrong transcript cannot pass.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-$here/../../build/default}"

@@ -329,8 +329,8 @@ TEST(ReviewConsistency, PlotLabelsFollowThePanelsRange) {
                                   joined(held) + " --end-time 0.5 --plot '" + png + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   const std::string script = read_file(kept);
-  EXPECT_TRUE(contains(script, "set ylabel 'length L_i - 160.00328676")) << script;
-  EXPECT_TRUE(contains(script, "(column(1+i) - 160.00328676")) << script;
+  EXPECT_TRUE(contains(script, "set ylabel 'length L_i - 160.0032866675")) << script;
+  EXPECT_TRUE(contains(script, "(column(1+i) - 160.0032866675")) << script;
   EXPECT_TRUE(contains(script, "set format y '%.6g'")) << script;
 }
 
@@ -352,8 +352,8 @@ TEST(ReviewConsistency, TrajectoryPlotLabelsFollowThePanelsRange) {
                 "' --plot '" + png + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   const std::string script = read_file(kept);
-  EXPECT_TRUE(contains(script, "set ylabel 'length L_i - 160.00328676")) << script;
-  EXPECT_TRUE(contains(script, "(column(1+i) - 160.00328676")) << script;
+  EXPECT_TRUE(contains(script, "set ylabel 'length L_i - 160.0032866675")) << script;
+  EXPECT_TRUE(contains(script, "(column(1+i) - 160.0032866675")) << script;
   // With stroke limits the lengths panel spans them: plain labels, limits at their values.
   const RunResult limited = run_shell(
       "PATH='" + folder + "':\"$PATH\" tmbs trajectory -f csv --stroke 130,190 --input '" + input +

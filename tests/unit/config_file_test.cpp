@@ -55,10 +55,17 @@ std::string with_geometry(const std::string& geometry_tables, const std::string&
          "mass_dynamics = 192.0\ngravity = 386.4\n";
 }
 
+/// CONFIG's parameters with 9 in half spacings: the exact asin(9 / R) half angles.
 const std::string kCircles =
     "[geometry.circles]\nbase_radius = 125.0\nplatform_radius = 100.0\n"
     "base_half_spacing = 9.0\nplatform_half_spacing = 9.0\nbase_start_angle_deg = 0.0\n"
     "platform_start_angle_deg = -60.0\n";
+
+/// CONFIG's parameters as the listing gives them: the literal half angles DELB and DELP.
+const std::string kListingCircles =
+    "[geometry.circles]\nbase_radius = 125.0\nplatform_radius = 100.0\n"
+    "base_half_angle_deg = 4.1288687\nplatform_half_angle_deg = 5.1636072\n"
+    "base_start_angle_deg = 0.0\nplatform_start_angle_deg = -60.0\n";
 
 std::string joints_table(const Matrix36d& base, const Matrix36d& platform) {
   const auto rows = [](const Matrix36d& joints) {
@@ -92,8 +99,30 @@ TEST(ConfigFile, JointCoordinatesGivenDirectlyAreReadExactly) {
   EXPECT_EQ(config.geometry.hgt, 125.73);
 }
 
+TEST(ConfigFile, HalfAnglesAreTheDefaultAndHalfSpacingsTheExactAsin) {
+  auto listing = parse_config(with_geometry(kListingCircles), "angles");
+  ASSERT_TRUE(listing.ok()) << listing.message();
+  EXPECT_EQ(listing.value().geometry.p_BoBi_B, tmbs_geometry().p_BoBi_B);
+  EXPECT_EQ(listing.value().geometry.p_PoPi_P, tmbs_geometry().p_PoPi_P);
+  auto spacing = parse_config(with_geometry(kCircles), "spacing");
+  ASSERT_TRUE(spacing.ok()) << spacing.message();
+  ConfigParameters parameters = tmbs_config_parameters();
+  parameters.base_half_angle_deg.reset();
+  parameters.platform_half_angle_deg.reset();
+  const Geometry exact = make_geometry(parameters);
+  EXPECT_EQ(spacing.value().geometry.p_BoBi_B, exact.p_BoBi_B);
+  EXPECT_EQ(spacing.value().geometry.p_PoPi_P, exact.p_PoPi_P);
+  // The literals put the joints 4.6e-8 in (base) and 1.9e-7 in (platform) from the exact
+  // 9 in spacing (docs/geometry.md): 125 in * 2.1e-8 deg and 100 in * 1.09e-7 deg in radians.
+  const double base_moved = (exact.p_BoBi_B - tmbs_geometry().p_BoBi_B).colwise().norm().maxCoeff();
+  const double platform_moved =
+      (exact.p_PoPi_P - tmbs_geometry().p_PoPi_P).colwise().norm().maxCoeff();
+  EXPECT_NEAR(base_moved, 4.63e-8, 0.01e-8);
+  EXPECT_NEAR(platform_moved, 1.905e-7, 0.001e-7);
+}
+
 TEST(ConfigFile, IntegersAreAcceptedAsNumbers) {
-  std::string text = with_geometry(kCircles);
+  std::string text = with_geometry(kListingCircles);
   text.replace(text.find("125.0"), 5, "125");
   auto parsed = parse_config(text, "i");
   ASSERT_TRUE(parsed.ok()) << parsed.message();
@@ -104,8 +133,8 @@ TEST(ConfigFile, ATmbsScaledByTwoHasExactlyTwiceTheLengths) {
   const std::string text =
       "[geometry]\nhgt = 251.45999999999998\ndneutral = 320.0066\n"
       "[geometry.circles]\nbase_radius = 250.0\nplatform_radius = 200.0\n"
-      "base_half_spacing = 18.0\nplatform_half_spacing = 18.0\nbase_start_angle_deg = 0.0\n"
-      "platform_start_angle_deg = -60.0\n"
+      "base_half_angle_deg = 4.1288687\nplatform_half_angle_deg = 5.1636072\n"
+      "base_start_angle_deg = 0.0\nplatform_start_angle_deg = -60.0\n"
       "[mass]\ninertia = [59000.0, 59000.0, 118000.0]\nmass_menu = 468.75\n"
       "mass_dynamics = 192.0\ngravity = 386.4\n";
   auto parsed = parse_config(text, "scaled");
@@ -169,6 +198,12 @@ TEST(ConfigFile, InvalidFilesAreRefusedWithTheKeyAndTheProblem) {
   std::string zero_spacing = with_geometry(kCircles);
   zero_spacing.replace(zero_spacing.find("platform_half_spacing = 9.0"), 27,
                        "platform_half_spacing = 0.0");
+  std::string both_forms = with_geometry(kCircles);
+  both_forms.insert(both_forms.find("base_start_angle_deg"), "base_half_angle_deg = 4.0\n");
+  std::string neither_form = with_geometry(kCircles);
+  neither_form.erase(neither_form.find("platform_half_spacing = 9.0\n"), 28);
+  std::string wide_angle = with_geometry(kListingCircles);
+  wide_angle.replace(wide_angle.find("5.1636072"), 9, "60.0");
 
   const Geometry tmbs = tmbs_geometry();
   Matrix36d coincident = tmbs.p_BoBi_B;
@@ -199,6 +234,14 @@ TEST(ConfigFile, InvalidFilesAreRefusedWithTheKeyAndTheProblem) {
        "key 'geometry.circles.base_half_spacing': must be at least 0 and less than base_radius"},
       {"zero spacing", zero_spacing,
        "geometry.circles (platform joints)': joints 1 and 2 coincide"},
+      {"half spacing and half angle", both_forms,
+       "key 'geometry.circles.base_half_spacing': give base_half_spacing or "
+       "base_half_angle_deg, not both"},
+      {"neither", neither_form,
+       "key 'geometry.circles.platform_half_spacing': missing (or give "
+       "platform_half_angle_deg)"},
+      {"half angle of 60 deg", wide_angle,
+       "key 'geometry.circles.platform_half_angle_deg': must be at least 0 and less than 60"},
       {"coincident joints", with_geometry(joints_table(coincident, tmbs.p_PoPi_P)),
        "key 'geometry.joints.base': joints 2 and 5 coincide"},
       {"collinear joints", with_geometry(joints_table(tmbs.p_BoBi_B, collinear)),

@@ -180,7 +180,9 @@ TEST(HoldCommand, NeutralPoseGivesSixEqualForcesThatHoldThePlatform) {
   const auto rest_rows = csv_rows(rest.out);
   for (std::size_t r = 1; r < rest_rows.size(); ++r) {
     for (std::size_t c = 1; c <= 6; ++c) {
-      EXPECT_NEAR(std::stod(rest_rows[r][c]), 160.00328676, 1e-8);
+      // The neutral length of CONFIG's literal DELB, DELP: 160.0032866675 in (9.3e-8 in below
+      // that of 9 in half spacings, 160.0032867603; docs/geometry.md).
+      EXPECT_NEAR(std::stod(rest_rows[r][c]), 160.0032866675, 1e-8);
     }
   }
   const RunResult bad = run_tmbs("hold --pose 0,0,0,1,2");

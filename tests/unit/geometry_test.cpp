@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "eigen_testing.hpp"
 
 namespace tmbs {
@@ -31,12 +34,51 @@ TEST(Geometry, JointsLieOnTheirCirclesAndPairsAreEighteenInchesApart) {
     EXPECT_NEAR(geometry.p_BoBi_B.col(i).norm(), 125.0, 1e-12);
     EXPECT_NEAR(geometry.p_PoPi_P.col(i).norm(), 100.0, 1e-12);
   }
-  // Pairs (1,2) of the platform and (6,1) of the base straddle their start angles by 9 in.
+  // Pairs (1,2) of the platform and (6,1) of the base straddle their start angles by DELP and
+  // DELB, CONFIG's literals for SIN-1(9/100) and SIN-1(9/125): 2 R sin(DELTA) apart to a few
+  // ulps, which is 18 in to the literals' 8 digits (18.00000037947 and 17.99999990757 in).
+  for (int k = 0; k < 3; ++k) {
+    const double platform_pair =
+        (geometry.p_PoPi_P.col(2 * k) - geometry.p_PoPi_P.col(2 * k + 1)).norm();
+    const double base_pair =
+        (geometry.p_BoBi_B.col(2 * k) - geometry.p_BoBi_B.col((2 * k + 5) % 6)).norm();
+    EXPECT_NEAR(platform_pair, 200.0 * sin_degrees(5.1636072), 1e-12);
+    EXPECT_NEAR(base_pair, 250.0 * sin_degrees(4.1288687), 1e-12);
+    EXPECT_NEAR(platform_pair, 18.0, 4e-7);
+    EXPECT_NEAR(base_pair, 18.0, 1e-7);
+  }
+}
+
+TEST(Geometry, HalfSpacingsGivePairsEighteenInchesApart) {
+  // The other form of CONFIG's parameters: 9 in half spacings, the exact asin(9 / R).
+  ConfigParameters parameters = tmbs_config_parameters();
+  parameters.base_half_angle_deg.reset();
+  parameters.platform_half_angle_deg.reset();
+  const Geometry geometry = make_geometry(parameters);
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR((geometry.p_PoPi_P.col(2 * k) - geometry.p_PoPi_P.col(2 * k + 1)).norm(), 18.0,
                 1e-12);
     EXPECT_NEAR((geometry.p_BoBi_B.col(2 * k) - geometry.p_BoBi_B.col((2 * k + 5) % 6)).norm(),
                 18.0, 1e-12);
+  }
+}
+
+TEST(Geometry, DegreeTrigonometryIsExactAtMultiplesOf30AndMirrorsExactly) {
+  EXPECT_EQ(cos_degrees(90.0), 0.0);
+  EXPECT_EQ(cos_degrees(-120.0), -0.5);
+  EXPECT_EQ(sin_degrees(-240.0), std::sqrt(3.0) / 2.0);
+  EXPECT_EQ(sin_degrees(180.0), 0.0);
+  EXPECT_EQ(cos_degrees(360.0 + 60.0), 0.5);
+  // Mirrored angles give mirrored values to the bit (the reduction is in degrees, exact).
+  for (const double x : {4.1288687, 55.8363928, 115.8711313, 124.1288687, 174.8363928}) {
+    EXPECT_EQ(cos_degrees(-x), cos_degrees(x)) << x;
+    EXPECT_EQ(sin_degrees(-x), -sin_degrees(x)) << x;
+  }
+  // cos and sin of the angle in radians, to the rounding of x pi / 180 (up to 2e-15 rad at
+  // 720 deg): the reduction in degrees is the more accurate.
+  for (double x = -720.0; x <= 720.0; x += 7.3) {
+    EXPECT_NEAR(cos_degrees(x), std::cos(x * std::numbers::pi / 180.0), 4e-15) << x;
+    EXPECT_NEAR(sin_degrees(x), std::sin(x * std::numbers::pi / 180.0), 4e-15) << x;
   }
 }
 

@@ -322,7 +322,9 @@ TEST(MenuSession, ASingularTIsReportedInWordsAndTheMenuGoesOn) {
   for (const std::string mode : {"1\n5\n", "2\n6*1e-9\n"}) {
     const Session s = run("5\n6*160\n" + mode + "6\n", false, false, collapsed_platform());
     EXPECT_EQ(s.status, 0);
-    EXPECT_NE(s.out.find("THE T MATRIX IS SINGULAR after 0 iteration(s)"), std::string::npos);
+    // The listing's update from it is made (LUDCMP's TINY for the zero pivots), then no other.
+    EXPECT_NE(s.out.find("ITERATION =     1"), std::string::npos);
+    EXPECT_NE(s.out.find("THE T MATRIX IS SINGULAR at iteration 1"), std::string::npos);
     EXPECT_EQ(count(s.out, "ENTER 1,2,3,4,5 or 6"), 2);
   }
 }
@@ -335,9 +337,11 @@ TEST(MenuSession, TheToleranceCapIsReported) {
   options.tolerance_iteration_cap = 3;
   EXPECT_EQ(run_menu(in, out, err, options), 0);
   EXPECT_NE(out.str().find("NOT MET IN 3 ITERATIONS"), std::string::npos);
-  // Lengths no pose has: every update moves all six elements by more than 1e-300, six lines
-  // each; the first two iterates are the trace, the third the result.
-  EXPECT_EQ(count(out.str(), " Iteration "), 3 * 6);
+  // A pure heave, never met to 1e-300 in three updates: each moves all six elements by more
+  // than 1e-300 but the first, whose X step is exactly zero (CONFIG's joints mirror exactly
+  // about the X axis; the compiled listing prints the same 17 lines), six lines each; the first
+  // two iterates are the trace, the third the result.
+  EXPECT_EQ(count(out.str(), " Iteration "), 3 * 6 - 1);
   EXPECT_EQ(count(out.str(), "\n w="), 2 + 1);
   EXPECT_LT(out.str().find("ITERATION ="), out.str().find("NOT MET IN 3 ITERATIONS"))
       << "the message follows the original's output";

@@ -384,8 +384,9 @@ TEST(MenuTranscript, ContravesDegreeRatesAgreeWithTheCore) {
 
 struct Option5Case {
   std::string case_name;
-  Pose pose;       // the pose whose lengths the script gives (to 1e-10 in, computed apart from
-                   // tmbs from the spec's formulas; they round to Table 5-2's lengths)
+  Pose pose;       // the pose whose lengths the script gives (to 1e-10 in on the TMBS of 9 in
+                   // half spacings, computed apart from tmbs from the spec's formulas; they
+                   // round to Table 5-2's lengths; within 2e-7 in on CONFIG's literal angles)
   bool converged;  // whether the printed result must be the pose
 };
 
@@ -395,7 +396,7 @@ std::vector<Option5Case> option5_cases() {
       {"option5_neutral", Pose::neutral(), true},
       {"option5_count_converging", pose_of(0.349, 0, 0, 0, 0, 0), true},
       {"option5_tolerance_roll", pose_of(0.349, 0, 0, 0, 0, 0), true},
-      {"option5_tolerance_cap", pose_of(0.349, 0, 0, 0, 0, 0), true},
+      {"option5_tolerance_exact_zero", pose_of(0.349, 0, 0, 0, 0, 0), true},
       {"option5_tolerance_heave", pose_of(0, 0, 0, 0, 0, 30), true},
       {"input_split_lines", pose_of(0.349, 0, 0, 0, 0, 0), true},
       {"input_several_per_line", pose_of(0.349, 0, 0, 0, 0, 0), true},
@@ -424,8 +425,11 @@ TEST(MenuTranscript, Option5RecoversThePoseOfTheLengths) {
     const Vector6d true_length = actuator_lengths(geometry, c.pose);
     EXPECT_EIGEN_NEAR(printed_length, true_length, kHalfUlpF12_4 + kParseSlack);
     if (c.converged) {
-      // The script gives the lengths to 1e-10 in, so the pose is exact to its printing.
-      EXPECT_EIGEN_NEAR(printed_pose, c.pose.to_vector(), kHalfUlpF_6 + kParseSlack);
+      // The scripts give the lengths of the poses to 1e-10 in on the TMBS of 9 in half
+      // spacings, which are within 2e-7 in of those on CONFIG's literal DELB and DELP
+      // (docs/geometry.md), and the pose follows them at most one for one in inches (less in
+      // radians: |Pp| = 100 in per radian): the pose to its printing and 2e-7.
+      EXPECT_EIGEN_NEAR(printed_pose, c.pose.to_vector(), kHalfUlpF_6 + 2e-7 + kParseSlack);
       // Round trip through the core: each printed coordinate is off by half an ulp, and a
       // length moves at most |Pp| = 100 in per radian and 1 in per inch.
       const Vector6d length_back = actuator_lengths(geometry, Pose::from_vector(printed_pose));
@@ -523,7 +527,7 @@ TEST(MenuTranscript, Option5SaysWhetherThePoseIsCertifiedAndCountsTheOtherModes)
 }
 
 TEST(MenuTranscript, Option5ReportsWhatDidNotConverge) {
-  const std::vector<std::string> cap = read_transcript("option5_tolerance_cap");
+  const std::vector<std::string> exact_zero = read_transcript("option5_tolerance_exact_zero");
   const std::vector<std::string> no_pose = read_transcript("option5_no_pose");
   auto contains = [](const std::vector<std::string>& lines, const std::string& text) {
     for (const std::string& line : lines) {
@@ -533,7 +537,13 @@ TEST(MenuTranscript, Option5ReportsWhatDidNotConverge) {
     }
     return false;
   };
-  EXPECT_TRUE(contains(cap, "NOT MET IN 100 ITERATIONS"));
+  // Epsilons of 1e-300, below round-off, are met all the same once every Fi = LGUESS**2 - L**2
+  // is exactly zero: the step is then exactly zero, and the listing (and tmbs) stop there.
+  EXPECT_FALSE(contains(exact_zero, "NOT MET"));
+  EXPECT_TRUE(contains(exact_zero, " ITERATION =    12"));
+  EXPECT_TRUE(contains(exact_zero,
+                       " Fi=   0.0000E+00  0.0000E+00  0.0000E+00  0.0000E+00  0.0000E+00  "
+                       "0.0000E+00"));
   EXPECT_TRUE(contains(no_pose, "NOT MET IN 100 ITERATIONS"));
   // The 100th update of lengths no pose has still moves every element by its epsilon or
   // more: the six lines of the listing's FORMAT, one per element, just before the result.
@@ -570,7 +580,12 @@ TEST(MenuTranscript, Option5CountModeMakesLimitPlusOneUpdatesAndPrintsTheResidua
     int limit;
   };
   const std::vector<CountCase> cases = {
-      {"option5_count_short", actuator_lengths(geometry, pose_of(0.349, 0, 0, 0, 0, 0)), 2},
+      // The lengths as the script gives them (Table 5-2's to 1e-10 in, of 9 in half spacings).
+      {"option5_count_short",
+       (Vector6d() << 136.6019114815, 137.9424687235, 157.9222368633, 162.7489838512,
+        186.1055703972, 180.8851625398)
+           .finished(),
+       2},
       {"option5_count_zero", Vector6d::Constant(160.0), 0},
   };
   for (const auto& [case_name, length, limit] : cases) {

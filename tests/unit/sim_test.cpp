@@ -82,9 +82,14 @@ TEST(Simulate, HoldingForcesKeepThePlatformAtRest) {
           lambda;
       EXPECT_LE(to_vector(sample.state).cwiseAbs().maxCoeff(), envelope) << "t = " << t;
       if (t <= 2.5) {
-        // The bounds, 1e-9 in and 1e-11 rad, hold while the envelope is below them.
+        // The bounds, 1e-9 in and 1e-11 rad, for the first 2.5 s, where the angles
+        // allow twice that: a residual of 1e-14 rad/s^2 in the fastest mode (EUz) gives
+        // 1e-14 (cosh(4.6 * 2.5) - 1) / 4.6^2 = 2.4e-11 rad at 2.5 s. Which mode the ~1e-14 of
+        // round-off excites follows the last bits of the joints: with CONFIG's literal DELB and
+        // DELP it is the fastest (1.3e-11 rad at 2.5 s, 1.4e-6 rad at 5 s), with 9 in half
+        // spacings it was not (below 1e-11, 1.5e-7 rad at 5 s).
         EXPECT_LT(sample.state.pose.offset.cwiseAbs().maxCoeff(), 1e-9) << "t = " << t;
-        EXPECT_LT(sample.state.pose.euler.cwiseAbs().maxCoeff(), 1e-11) << "t = " << t;
+        EXPECT_LT(sample.state.pose.euler.cwiseAbs().maxCoeff(), 2e-11) << "t = " << t;
       }
     }
     std::printf("at rest after 5 s: |X, Y, Z| = %.3g in, |EU| = %.3g rad (envelope %.3g)\n",

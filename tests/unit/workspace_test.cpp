@@ -325,11 +325,13 @@ TEST(PureWrenches, ThePayloadIsWhatHoldCanCarryAtTheForceLimit) {
   ASSERT_EQ(hold.status, Status::kOk);
   // 6e4 lb to a relative 1e-12 (a 6x6 solve with cond(W) ~ 1e2).
   EXPECT_NEAR(hold.force_lb.cwiseAbs().maxCoeff(), 60000.0, 60000.0 * 1e-12);
-  EXPECT_EQ(result.payload_limit.actuator, [&] {
-    Eigen::Index i = 0;
-    hold.force_lb.cwiseAbs().maxCoeff(&i);
-    return static_cast<int>(i);
-  }());
+  // The actuator named is one at the limit. At this pose (X only) actuators 1 and 6 are mirror
+  // images, and CONFIG's joints, computed in degrees, mirror exactly: their forces tie to
+  // round-off, and either may be the one named.
+  ASSERT_GE(result.payload_limit.actuator, 0);
+  ASSERT_LT(result.payload_limit.actuator, 6);
+  EXPECT_NEAR(std::abs(hold.force_lb(result.payload_limit.actuator)),
+              hold.force_lb.cwiseAbs().maxCoeff(), 60000.0 * 1e-12);
 }
 
 TEST(PureWrenches, RefuseBadLimits) {
