@@ -35,7 +35,9 @@ C ======================================================================
 C
 C OCR 1621-1657: the declarations are garbled; the arrays are read from
 C their uses below (each subscripted name is declared with the
-C dimensions of its subroutine's dummy argument).
+C dimensions of its subroutine's dummy argument). COM_Ux, COM_X, COM_Y
+C (1627, 1630) and ANGVLb (1638) are declared there and never used:
+C left out. "HXR" (1640) is WXRp, WXRb of option 3.
       REAL BASBAS(6,3),PLAPLA(6,3)
       REAL Pb(3),TRANS(3,3),R_TRANS(3,3)
       REAL ACTLEN(6),ACTVEC(6,3),TOACTp(6,3)
