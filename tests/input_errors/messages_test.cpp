@@ -112,11 +112,7 @@ TEST(Messages, ATinyPlatformIsNamedWithItsMasses) {
     ASSERT_NE(at, std::string::npos);
     text.replace(at + 1, text.find('\n', at + 1) - at - 1, key + " = 0.001");
   }
-  for (const std::string key : {"base_half_spacing", "platform_half_spacing"}) {
-    const std::size_t at = text.find("\n" + key + " =");
-    ASSERT_NE(at, std::string::npos);
-    text.replace(at + 1, text.find('\n', at + 1) - at - 1, key + " = 0.0002");
-  }
+  // The pairs keep CONFIG's half angles (DELB, DELP): the joints shrink with the radii.
   const std::string config = write_file("tiny.toml", text);
   const RunResult run = run_tmbs("--config '" + config + "' lengths --pose 0,0,0,0,0,0");
   EXPECT_EQ(run.status, 2);

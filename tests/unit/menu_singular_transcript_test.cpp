@@ -12,10 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "../../src/menu/listing_arithmetic.hpp"  // the menu's own SMATRIX (internal)
 #include "singular_screen.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
+#include "tmbs/menu/menu.hpp"  // links the menu library, whose SMATRIX this checks
 
 namespace tmbs {
 namespace {
@@ -57,8 +59,15 @@ TEST(MenuSingularTranscript, OptionFourAtEuzNinetyDegreesShowsSAndTheSingularScr
   // Half a unit of F9.4's last digit, and a little for the parse.
   EXPECT_LE((printed - core.S).cwiseAbs().maxCoeff(), 0.5e-4 + 1e-12);
   const double condition = testing::expect_singular_s_screen(out);
-  // The printed condition number is the core's to E10.3's three digits.
-  const double expected = condition_number(core.S);
+  // S is singular in exact arithmetic: its condition number is that of its rounding errors, and
+  // so of the order of its sums. The printed one is that of the S the menu computes (SMATRIX in
+  // the listing's order, which the core does not follow) to E10.3's three digits.
+  const Matrix6d menu_S =
+      menu::listing::smatrix(geometry, pose, menu::listing::actuator(geometry, pose));
+  // The two orders of the same sums of products agree to a few of their ulps (1e-12 relative
+  // is a hundred times that and far below the printed 1e-4).
+  EXPECT_LE((menu_S - core.S).cwiseAbs().maxCoeff(), 1e-12 * core.S.cwiseAbs().maxCoeff());
+  const double expected = condition_number(menu_S);
   EXPECT_NEAR(condition, expected, 0.5e-3 * std::pow(10.0, std::ceil(std::log10(expected))));
   EXPECT_EQ(out.find("S INVERSE"), std::string::npos);
   EXPECT_EQ(out.find("D-MATRIX"), std::string::npos);
