@@ -66,23 +66,21 @@ Result<ActuatorLimits> length_limits(const ActuatorLimits& limits, const std::st
 }
 
 void add_stroke_column(std::vector<Column>& columns, const ActuatorLimits& limits) {
-  if (limits.min_length || limits.max_length) {
+  if (has_length_limit(limits)) {
     columns.push_back({"within_stroke", "", 0});
   }
 }
 
-bool put_stroke(CellCursor& cells, const ActuatorLimits& limits, const Vector6d& length,
-                std::string& message) {
-  if (!limits.min_length && !limits.max_length) {
-    return true;
+std::string stroke_problem(const ActuatorLimits& limits, const Vector6d& length) {
+  if (!has_length_limit(limits)) {
+    return {};
   }
   const LimitViolations violations =
       check_limits(limits, length, Vector6d::Zero(), Vector6d::Zero(), Vector6d::Zero());
-  cells.put(!violations.any());
   if (!violations.any()) {
-    return true;
+    return {};
   }
-  message = "outside the stroke:";
+  std::string message = "outside the stroke:";
   for (int i = 0; i < kActuatorCount; ++i) {
     for (const LimitKind kind : {LimitKind::kMinLength, LimitKind::kMaxLength}) {
       if (violations.violates(i, kind)) {
@@ -94,6 +92,20 @@ bool put_stroke(CellCursor& cells, const ActuatorLimits& limits, const Vector6d&
       }
     }
   }
+  return message;
+}
+
+bool put_stroke(CellCursor& cells, const ActuatorLimits& limits, const Vector6d& length,
+                std::string& message) {
+  if (!has_length_limit(limits)) {
+    return true;
+  }
+  std::string problem = stroke_problem(limits, length);
+  cells.put(problem.empty());
+  if (problem.empty()) {
+    return true;
+  }
+  message = std::move(problem);
   return false;
 }
 
@@ -147,6 +159,13 @@ int run_rows(std::string_view command, const CommonOptions& options,
   if (options.degrees) {
     io::show_in_degrees(result_columns);
   }
+  // A result column named as an input column echoes it: a narrow text table leaves it out
+  // before the answer (the lengths of `lengths`, the pose of `pose`).
+  for (Column& column : result_columns) {
+    column.text_echo = std::ranges::any_of(groups, [&column](const InputGroup& group) {
+      return std::ranges::find(group.columns, column.name) != group.columns.end();
+    });
+  }
   result_columns.push_back({"status", "", 0});
   // No header repeats a name: a passed-through column named as a result (or as an earlier
   // passed-through one) becomes in_<name>, then in2_<name>, in3_<name>, ...
@@ -154,8 +173,8 @@ int run_rows(std::string_view command, const CommonOptions& options,
   std::vector<Column> columns;
   columns.reserve(input->passthrough_titles().size() + result_columns.size());
   for (const std::string& title : input->passthrough_titles()) {
-    columns.push_back(
-        {unique_name(io::column_name(title)), std::string(io::column_unit(title)), 0});
+    columns.push_back({unique_name(io::column_name(title)), std::string(io::column_unit(title)), 0,
+                       false, 1.0, true});
   }
   const std::size_t passthrough_count = columns.size();
   columns.insert(columns.end(), result_columns.begin(), result_columns.end());

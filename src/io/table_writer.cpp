@@ -189,19 +189,21 @@ void TableWriter::append_text_row(const std::string_view* texts) {
 }
 
 std::vector<std::size_t> TableWriter::fit_text_width() {
-  std::vector<std::size_t> kept(shown_.size());
-  std::iota(kept.begin(), kept.end(), std::size_t{0});
   const std::size_t limit = keep_columns ? 0 : text_width_limit(out_);
-  const auto width = [&] {  // the columns' widths and the spaces between them
-    return std::accumulate(kept.begin(), kept.end(), kept.size() - 1,
-                           [&](std::size_t sum, std::size_t i) { return sum + text_widths_[i]; });
-  };
-  const bool status_last = !kept.empty() && columns_[shown_.back()].name == "status";
-  const std::size_t all = kept.size();
-  while (limit > 0 && kept.size() > (status_last ? 2 : 1) && width() > limit) {
-    kept.erase(kept.end() - (status_last ? 2 : 1));
-  }
-  if (kept.size() < all) {
+  const std::vector<std::size_t> kept = text_columns_within(columns_, shown_, text_widths_, limit);
+  if (kept.size() < shown_.size()) {
+    std::string left_out;
+    for (std::size_t k = 0, next = 0; k < shown_.size(); ++k) {
+      if (next < kept.size() && kept[next] == k) {
+        ++next;
+      } else {
+        left_out += (left_out.empty() ? "" : ", ") + columns_[shown_[k]].name;
+      }
+    }
+    message(
+        "tmbs: {} of the {} columns fit in {} characters (COLUMNS or the terminal's width), "
+        "without {}; --columns NAME,... chooses them, --format csv writes every one",
+        kept.size(), shown_.size(), limit, left_out);
     // (kept is increasing: each column moves to its new place, or stays)
     for (std::size_t k = 0; k < kept.size(); ++k) {
       shown_[k] = shown_[kept[k]];
@@ -209,10 +211,6 @@ std::vector<std::size_t> TableWriter::fit_text_width() {
     }
     shown_.resize(kept.size());
     text_widths_.resize(kept.size());
-    message(
-        "tmbs: {} of the {} columns fit in {} characters (COLUMNS or the terminal's width); "
-        "--columns NAME,... chooses them, --format csv writes every one",
-        kept.size(), all, limit);
   }
   return kept;
 }

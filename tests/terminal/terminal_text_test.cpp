@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -79,13 +80,16 @@ TEST(TerminalTables, FitTheWidthThatCOLUMNSGivesWithANoteOfTheColumnsShown) {
       EXPECT_LE(widest(fitted.out), static_cast<std::size_t>(width)) << table << "\n" << fitted.out;
       const std::vector<std::string> lines = lines_of(fitted.out);
       ASSERT_EQ(lines.size(), all_columns.size()) << table;
-      // The columns kept are the first ones (and status, the last), with the same cells.
+      // The cells kept are the full table's, in its order (which ones: column_priority_test),
+      // and a last status stays.
       const std::vector<std::string> kept = words(lines[1]);
       const std::vector<std::string> every = words(all_columns[1]);
       const bool status_last = words(all_columns[0]).back() == "status";
-      const std::size_t leading = kept.size() - (status_last && kept.size() < every.size());
-      for (std::size_t k = 0; k < leading; ++k) {
-        EXPECT_EQ(kept[k], every[k]) << table << " at " << width;
+      auto next = every.begin();
+      for (const std::string& cell : kept) {
+        next = std::find(next, every.end(), cell);
+        ASSERT_NE(next, every.end()) << table << " at " << width << ": " << cell;
+        ++next;
       }
       if (status_last) {
         EXPECT_EQ(kept.back(), every.back()) << table;

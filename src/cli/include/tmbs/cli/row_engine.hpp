@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tmbs/cli/commands.hpp"
+#include "tmbs/cli/length_limits.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/io/batch_input.hpp"
@@ -35,10 +36,6 @@ inline constexpr std::array<std::string_view, 6> kPoseColumns = {"EUx", "EUy", "
                                                                  "X",   "Y",   "Z"};
 inline constexpr std::array<std::string_view, 6> kLengthColumns = {"L1", "L2", "L3",
                                                                    "L4", "L5", "L6"};
-
-/// The status of a row whose pose overflows the lengths (offsets beyond about 1e154 in): the
-/// same words for every command (the core's check, tmbs/validity.hpp).
-inline constexpr std::string_view kLengthsNotFinite = "the lengths are not finite numbers";
 
 /// Options every batch command has.
 struct CommonOptions {
@@ -101,16 +98,10 @@ void add_columns(std::vector<Column>& columns, std::span<const std::string_view>
 /// EUx, EUy, EUz [rad], X, Y, Z [in].
 std::vector<Column> pose_columns();
 
-/// The length limits a computing command checks its rows against: min_length and max_length
-/// of `limits` (the configuration's [limits] or [geometry.stroke]), replaced by `stroke`
-/// (--stroke MIN,MAX) when it is not empty; an Error for a bad --stroke.
-Result<ActuatorLimits> length_limits(const ActuatorLimits& limits, const std::string& stroke = {});
-
 /// Where a length limit is given, the per-row flag `within_stroke`.
 void add_stroke_column(std::vector<Column>& columns, const ActuatorLimits& limits);
 /// Puts the flag (where a length limit is given); false, with `message` naming the lengths
-/// outside ("outside the stroke: L6 = 190.2 > max_length 190 in"), when the row is not within.
-/// A length on its limit is within it.
+/// outside (stroke_problem), when the row is not within. A length on its limit is within it.
 bool put_stroke(CellCursor& cells, const ActuatorLimits& limits, const Vector6d& length,
                 std::string& message);
 

@@ -27,13 +27,16 @@ bool parse_output_format(std::string_view name, OutputFormat& format);
 /// such as residuals, errors and bounds that span many orders of magnitude: 3 decimals, four
 /// significant digits as in 7.870e-01, is the rule for them; CSV and JSON keep every digit), and
 /// the factor its numbers are written with (180/pi for an angle computed in radians and shown in
-/// degrees; else 1).
+/// degrees; else 1), and whether it echoes the input (the pose `lengths` was given, the lengths
+/// `pose` was given, a passed-through column): a text table too wide for the terminal leaves
+/// those out first, keeping the answer.
 struct Column {
   std::string name;
   std::string unit;
   int text_decimals = 6;
   bool text_exponent = false;
   double scale = 1.0;
+  bool text_echo = false;
 };
 
 /// A cell that has no value by design (a limit the command was not given, the level of a
@@ -50,6 +53,16 @@ using Cell = std::variant<double, long long, bool, std::string_view, NoValue>;
 /// is a terminal, else 0 (no limit: a pipe or a file gets every column).
 std::size_t text_width_limit(std::FILE* out);
 
+/// The shown columns (positions `shown` in `columns`, `widths` [characters] each) that a text
+/// table keeps within `limit` characters (0: no limit), a space between columns: a last status
+/// column always, and at least one other; the echoes of the input (Column::text_echo) are left
+/// out first, then the answer's own columns, each from the right. Returns the positions in
+/// `shown` of the columns kept, increasing.
+std::vector<std::size_t> text_columns_within(const std::vector<Column>& columns,
+                                             const std::vector<std::size_t>& shown,
+                                             const std::vector<std::size_t>& widths,
+                                             std::size_t limit);
+
 /// Turns off the fitting of text tables to text_width_limit for the rest of the process (a
 /// command whose --columns names the columns: they are written as asked).
 void keep_text_columns();
@@ -59,8 +72,8 @@ void keep_text_columns();
 /// the same in every format. Text is aligned: each column as wide as its title, 12
 /// characters, or the widest of its values in the first kTextProbeRows rows (or the rows
 /// before the first flush), whichever is wider; so those rows are held back until then. A text
-/// table wider than text_width_limit(out) loses columns from the right (a last status column
-/// stays) until it fits, with a note on stderr saying how many are shown.
+/// table wider than text_width_limit(out) loses columns (text_columns_within) until it fits, with
+/// a note on stderr saying how many are shown and naming those left out.
 class TableWriter {
  public:
   /// Rows whose text widths set the columns' widths.
