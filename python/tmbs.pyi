@@ -38,9 +38,14 @@ class Platform:
     def gravity(self) -> float: ...  # [in/s^2]
 
 def lengths(poses: ArrayLike6, platform: Optional[Platform] = None, *,
-            degrees: bool = False) -> npt.NDArray[np.float64]:
+            degrees: bool = False,
+            stroke: Optional[Union[Tuple[float, float], Sequence[float], str]] = None
+            ) -> Union[npt.NDArray[np.float64], dict[str, Any]]:
     """(N, 6) or (6,) poses EUx, EUy, EUz [rad, or deg with degrees=True], X, Y, Z [in] to
-    actuator lengths L1..L6 [in] (report Eq 6-9), the numbers of `tmbs lengths` to the bit."""
+    actuator lengths L1..L6 [in] (report Eq 6-9), the numbers of `tmbs lengths` to the bit.
+    Where a length limit applies (stroke (MIN, MAX) [in], or the platform's [limits] or
+    [geometry.stroke]), a dict instead: lengths, within_stroke (bool per row) and status
+    ("ok", or the command's status of a row outside the stroke)."""
 
 class ForwardResult(TypedDict, total=False):
     """tmbs.forward's result; each entry is a scalar (a str for start and status) for a (6,)
@@ -65,7 +70,8 @@ class ForwardResult(TypedDict, total=False):
 def forward(lengths: ArrayLike6, platform: Optional[Platform] = None, warm: bool = True,
             tolerance: Union[float, ArrayLike6] = 1e-12, max_iterations: int = 100,
             iterations: Optional[int] = None, solver: str = "fast",
-            initial_guess: Optional[ArrayLike6] = None, certify: bool = True) -> ForwardResult:
+            initial_guess: Optional[ArrayLike6] = None, certify: bool = True, *,
+            degrees: bool = False) -> ForwardResult:
     """Lengths L1..L6 [in] to poses [rad, in] by Newton-Raphson, as `tmbs pose`: the core's row
     policy (a warm start only where proven continuous with the previous row's pose), each pose
     certified by Krawczyk's interval test (warm rows by a box shared with the rows before)."""
@@ -84,24 +90,28 @@ class AssemblyMode(TypedDict):
     distance: float  # |(X, Y, Z)| + r_P * rotation angle [in]
     status: str  # "ok", or the message of `tmbs assemblies`
 
-def assemblies(lengths: ArrayLike6,
-               platform: Optional[Platform] = None) -> Union[List[AssemblyMode],
-                                                             List[List[AssemblyMode]]]:
+def assemblies(lengths: ArrayLike6, platform: Optional[Platform] = None, *,
+               degrees: bool = False) -> Union[List[AssemblyMode], List[List[AssemblyMode]]]:
     """Every real assembly mode of six lengths L1..L6 [in], as `tmbs assemblies`: a list of
     dicts for a (6,) input, a list of such lists for (N, 6)."""
 
+# Every function that takes or returns angles has degrees=False: True reads and writes them in
+# deg (angular rates deg/s, accelerations deg/s^2), as the commands' --degrees.
+
 def wrench(poses: ArrayLike6, forces: ArrayLike6, platform: Optional[Platform] = None,
-           weight: bool = False) -> dict[str, Any]:
+           weight: bool = False, *, degrees: bool = False) -> dict[str, Any]:
     """Net force [lb] (base frame), torque [in lb] (platform frame), angular acceleration."""
 
-def rates(poses: ArrayLike6, rates: ArrayLike6,
-          platform: Optional[Platform] = None) -> dict[str, Any]:
+def rates(poses: ArrayLike6, rates: ArrayLike6, platform: Optional[Platform] = None, *,
+          degrees: bool = False) -> dict[str, Any]:
     """Swivel point velocities and actuator rates LD1..LD6 [in/s] from platform rates."""
 
-def jacobian(pose: ArrayLike6, platform: Optional[Platform] = None) -> dict[str, Any]:
+def jacobian(pose: ArrayLike6, platform: Optional[Platform] = None, *,
+             degrees: bool = False) -> dict[str, Any]:
     """S, S_inv, D, cond_S, D_eigenvalues and status at one pose or at N poses."""
 
-def hold(pose: Optional[ArrayLike6] = None, platform: Optional[Platform] = None) -> dict[str, Any]:
+def hold(pose: Optional[ArrayLike6] = None, platform: Optional[Platform] = None, *,
+         degrees: bool = False) -> dict[str, Any]:
     """The six forces Q [lb] that hold the platform at rest at a pose, with L and DL [in]."""
 
 def simulate(*, forces: Optional[ArrayLike6] = None, end_time: float = 5.0,
@@ -110,7 +120,7 @@ def simulate(*, forces: Optional[ArrayLike6] = None, end_time: float = 5.0,
              integrator: str = "dopri5", step: float = 1e-3, rtol: float = 1e-10,
              atol: float = 1e-10, max_euy: float = 89.9,
              stroke: Optional[Tuple[float, float]] = None, d_matrix: bool = False,
-             platform: Optional[Platform] = None) -> dict[str, Any]:
+             platform: Optional[Platform] = None, degrees: bool = False) -> dict[str, Any]:
     """The report's dynamics run: arrays keyed by the CSV column names, status, stop_time."""
 
 Limits = Union[Tuple[float, float], Sequence[float], str]  # (MIN, MAX), or the option's text
@@ -131,8 +141,8 @@ def workspace(*, pose: Optional[ArrayLike6] = None, stroke: Optional[Limits] = N
               max_speed: Optional[float] = None, force: Optional[Limits] = None,
               slices: bool = False, levels: Optional[Union[Sequence[float], str]] = None,
               rays: Optional[int] = None, grid: Optional[int] = None,
-              cells: Optional[int] = None,
-              platform: Optional[Platform] = None) -> dict[str, Any]:
+              cells: Optional[int] = None, platform: Optional[Platform] = None,
+              degrees: bool = False) -> dict[str, Any]:
     """`tmbs workspace`'s data sheet keyed by its CSV column names (dof, min, max [rad or in],
     speed [rad/s or in/s], force_min, force_max [in lb or lb], ...); with slices=True also
     slices: the --slices table with boundary, u, v and condition arrays per slice."""
@@ -147,7 +157,7 @@ def servo(*, step: Optional[DofCommand] = None, sine: Optional[DofCommand] = Non
           force: Optional[Limits] = None, end_time: float = 2.0, interval: float = 0.005,
           rtol: float = 1e-10, atol: float = 1e-10, from_hz: float = 0.5, to_hz: float = 50.0,
           points: int = 25, amplitude: float = 0.01, config: Optional[str] = None,
-          platform: Optional[Platform] = None) -> dict[str, Any]:
+          platform: Optional[Platform] = None, degrees: bool = False) -> dict[str, Any]:
     """`tmbs servo`: arrays keyed by the CSV column names (simulate's, CMD_L, ERR [in], Q [lb]),
     status and stop_time [s]; for a sweep frequency [Hz], gain [dB], phase [deg], to_<dof> [dB],
     status, bandwidth [Hz] (refined between the two points that bracket it; NaN when none do)

@@ -2,10 +2,12 @@
 
 #include "arrays.hpp"
 
+#include <algorithm>
 #include <cstdint>
-#include <numbers>
 
 #include <fmt/format.h>
+
+#include "tmbs/io/units.hpp"
 
 namespace tmbs::python {
 
@@ -78,7 +80,8 @@ Rows6::Rows6(const py::handle& object, const char* function, const char* argumen
   data_ = static_cast<const double*>(array_.data());
 }
 
-py::object angles_from_degrees(const py::object& object, bool degrees, const char* function,
+py::object angles_from_degrees(const py::object& object, bool degrees,
+                               const std::array<std::string_view, 6>& columns, const char* function,
                                const char* argument) {
   if (!degrees || object.is_none()) {
     return object;
@@ -87,13 +90,28 @@ py::object angles_from_degrees(const py::object& object, bool degrees, const cha
   py::array_t<double> out = new_rows(rows.rows(), 6, rows.single());
   double* data = out.mutable_data();
   for (py::ssize_t n = 0; n < rows.rows(); ++n) {
-    Vector6d row = rows.row(n);
-    row.head<3>() *= std::numbers::pi / 180.0;
-    for (int j = 0; j < 6; ++j) {
-      data[n * 6 + j] = row(j);
-    }
+    const std::span<double, 6> row(data + n * 6, 6);
+    const Vector6d given = rows.row(n);
+    std::copy(given.begin(), given.end(), row.begin());
+    io::option_in_tmbs_units(row, columns, true, argument);
   }
   return out;
+}
+
+void angles_to_degrees(py::array_t<double>& array, bool degrees,
+                       std::span<const std::string_view> columns) {
+  if (!degrees) {
+    return;
+  }
+  const double scale = io::angle_output_scale(true);
+  const py::ssize_t width = array.ndim() == 0 ? 1 : array.shape(array.ndim() - 1);
+  double* data = array.mutable_data();
+  for (py::ssize_t k = 0; k < array.size(); ++k) {
+    const auto column = static_cast<std::size_t>(k % width);
+    if (columns.empty() || io::is_angular(io::quantity_of_column(columns[column]))) {
+      data[k] *= scale;
+    }
+  }
 }
 
 py::array_t<double> new_rows(py::ssize_t rows, py::ssize_t columns, bool single) {

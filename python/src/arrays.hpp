@@ -1,7 +1,10 @@
 // NumPy arrays of six numbers a row, in and out of the tmbs Python module.
 #pragma once
 
+#include <array>
+#include <span>
 #include <string>
+#include <string_view>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -52,11 +55,27 @@ class Rows6 {
 /// A new C-contiguous float64 array of shape (rows, columns), or (columns,) when `single`.
 py::array_t<double> new_rows(py::ssize_t rows, py::ssize_t columns, bool single);
 
-/// With `degrees`: a new float64 array of the rows of `object` ((N, 6) or (6,)) with the first
-/// three numbers of each row (EUx, EUy, EUz; WX, WY, WZ; WDX, WDY, WDZ) from degrees to
-/// radians; without: `object` itself. None stays None.
-py::object angles_from_degrees(const py::object& object, bool degrees, const char* function,
+/// The columns of the rows the functions read: a pose, platform rates, accelerations.
+inline constexpr std::array<std::string_view, 6> kPoseColumns = {"EUx", "EUy", "EUz",
+                                                                 "X",   "Y",   "Z"};
+inline constexpr std::array<std::string_view, 6> kRateColumns = {"WX", "WY", "WZ",
+                                                                 "VX", "VY", "VZ"};
+inline constexpr std::array<std::string_view, 6> kAccelerationColumns = {"WDX", "WDY", "WDZ",
+                                                                         "AX",  "AY",  "AZ"};
+
+/// With `degrees`: a new float64 array of the rows of `object` ((N, 6) or (6,)), whose columns
+/// are `columns`, with the angular ones (EUx, EUy, EUz; WX, WY, WZ; WDX, WDY, WDZ) from degrees
+/// to radians by the conversion of the commands' options (io::option_in_tmbs_units, as
+/// --degrees); without: `object` itself. None stays None.
+py::object angles_from_degrees(const py::object& object, bool degrees,
+                               const std::array<std::string_view, 6>& columns, const char* function,
                                const char* argument);
+
+/// With `degrees`: the angular columns of `array` ((N, 6) or (6,) rows of `columns`, or (N, 3)
+/// or (3,) rows of angular quantities alone when `columns` is empty) from radians to degrees by
+/// the factor of the commands' output (io::angle_output_scale); without: unchanged.
+void angles_to_degrees(py::array_t<double>& array, bool degrees,
+                       std::span<const std::string_view> columns);
 
 /// The platform argument: None is the report's TMBS.
 const Platform& platform_or_default(const py::object& platform);

@@ -30,7 +30,13 @@ R = Rz(EUz) Ry(EUy) Rx(EUx), offsets of the platform origin from neutral, base f
 arrays of any layout are read without a copy.
 platform: a tmbs.Platform (default: the report's TMBS).
 degrees: True for EUx, EUy, EUz in degrees (as `tmbs lengths --degrees`).
-Returns (N, 6) or (6,) lengths L1..L6 [in]. A non-finite pose gives non-finite lengths.
+stroke: (MIN, MAX) length limits [in] (or the option's text "130,190"), over the platform's
+[limits] or [geometry.stroke], as `tmbs lengths --stroke`.
+Returns (N, 6) or (6,) lengths L1..L6 [in] where no length limit applies (no stroke given and
+none in the platform). Where one applies, a dict: lengths (that array), within_stroke (bool
+per row; a length on its limit is within it) and status (per row "ok", or as the command's
+status column: the lengths outside, "outside the stroke: L6 = 190.2 > max_length 190 in", or
+that they are not finite). A non-finite pose gives non-finite lengths.
 
 Example: tmbs.lengths([0.349, 0, 0, 0, 0, 0]) -> [136.6019..., 137.9424..., ...])";
 
@@ -51,6 +57,8 @@ when it converged.
 solver: "fast" (default) or "faithful" (the menu's, update for update; the same pose to 1e-12).
 initial_guess: (6,) pose [rad, in] of every cold solve (default: zero angles and offsets with
 VERT the mean length).
+degrees: True for the angles of initial_guess and of the returned pose in degrees (as `tmbs
+pose --degrees`; tolerance stays in rad, as --tolerance does).
 certify: run Krawczyk's interval test on every pose (default True, as the command does; about
 1.6 us a cold or restarted row, about 0.15 us a warm row of a 1 kHz trajectory, whose rows
 share one box); False leaves out certified, unique_within and error_bound.
@@ -88,14 +96,16 @@ nearest (the mode tmbs.forward reaches from its default initial guess), distance
 |(X, Y, Z)| + r_P * rotation angle [in]) and status ("ok" when every homotopy path was
 tracked, else the command's message). Lengths that no pose can have, or without a real mode,
 give, as the command does, one entry with mode 0, a NaN pose and the message in status. For
-(N, 6), a list of such lists. The geometry's start system (about 0.1 s) is computed once per
+(N, 6), a list of such lists. degrees: True for the poses' angles in degrees (as `tmbs
+assemblies --degrees`). The geometry's start system (about 0.1 s) is computed once per
 thread and geometry.)";
 
 inline constexpr const char* kWrenchDoc =
     R"(Net force and torque from actuator forces (report Eq 11-15), as `tmbs wrench`.
 
 poses: (N, 6) or (6,) [rad, in]; forces: (N, 6) or (6,) Q1..Q6 [lb] (one row for every pose,
-or one row per pose). weight: subtract mass_dynamics * gravity from FZ (Eq 12).
+or one row per pose). weight: subtract mass_dynamics * gravity from FZ (Eq 12). degrees: True
+for the poses' angles in degrees and angular_acceleration in deg/s^2 (as --degrees).
 Returns a dict: force (N, 3) FX, FY, FZ [lb] in the base frame, torque (N, 3) TX, TY, TZ
 [in lb] in the platform frame, angular_acceleration (N, 3) T / I [rad/s^2], status.)";
 
@@ -103,15 +113,17 @@ inline constexpr const char* kRatesDoc =
     R"(Actuator rates from platform rates (report Eq 16-20), as `tmbs rates`.
 
 poses: (N, 6) or (6,) [rad, in]; rates: (N, 6) or (6,) WX, WY, WZ [rad/s] (platform frame),
-VX, VY, VZ [in/s] (base frame).
+VX, VY, VZ [in/s] (base frame). degrees: True for the poses' angles in degrees and WX, WY, WZ
+in deg/s (as --degrees).
 Returns a dict: swivel_velocity (N, 6, 3) SV1..SV6 [in/s] (base frame), length_rate (N, 6)
 LD1..LD6 [in/s], status.)";
 
 inline constexpr const char* kJacobianDoc =
     R"(S, S^-1 and D at poses (report Eq 21-43), as `tmbs jacobian`.
 
-pose: (6,) or (N, 6) [rad, in]. platform: a tmbs.Platform (D uses its mass_dynamics, as the
-dynamics and `tmbs jacobian` do; the menu's option 4 uses mass_menu).
+pose: (6,) or (N, 6) [rad, in] (degrees: True for the angles in degrees, as --degrees; S, S^-1
+and D stay per radian). platform: a tmbs.Platform (D uses its mass_dynamics, as the dynamics
+and `tmbs jacobian` do; the menu's option 4 uses mass_menu).
 Returns a dict: S, S_inv, D ((6, 6) or (N, 6, 6); S_inv and D NaN where S is singular),
 cond_S (2-norm condition number of S), D_eigenvalues (ascending), D_mass (the mass of D
 [lb s^2/in]), status.)";
@@ -119,7 +131,8 @@ cond_S (2-norm condition number of S), D_eigenvalues (ascending), D_mass (the ma
 inline constexpr const char* kHoldDoc =
     R"(The six forces that hold the platform at rest at a pose (Eq 12-15), as `tmbs hold`.
 
-pose: (6,) [rad, in] (default neutral). platform: a tmbs.Platform (mass_dynamics, gravity).
+pose: (6,) [rad, in] (default neutral; degrees: True for its angles in degrees, as --degrees).
+platform: a tmbs.Platform (mass_dynamics, gravity).
 Returns a dict: Q (6,) [lb], L (6,) [in], DL (6,) = L - DNEUTRAL [in], status.)";
 
 inline constexpr const char* kSimulateDoc =
@@ -129,7 +142,9 @@ Keyword arguments as the command's options: forces (Q1..Q6 [lb], default the rep
 end_time [s] (5), interval [s] (0.05), pose (initial, [rad, in]), rates (initial WX, WY, WZ
 [rad/s] platform frame, VX, VY, VZ [in/s] base frame), gyroscopic (True), integrator
 ("dopri5" or "rk4"), step (rk4's largest step [s], 1e-3), rtol, atol (1e-10), max_euy [deg]
-(89.9), stroke ((min, max) [in] or None), d_matrix (False), platform.
+(89.9), stroke ((min, max) [in] or None), d_matrix (False), platform, degrees (True: the
+pose's angles, the rates' WX, WY, WZ and the returned angles and angular rates in deg, deg/s and
+deg/s^2, as --degrees).
 Returns a dict of arrays keyed by the CSV column names of `tmbs simulate --format csv`
 (T, L1.., EUx.., ...; D_STATUS a list of strings), and status: "ok", or the message of
 the stop (the reports before it are returned), with stop_time [s].)";
@@ -174,7 +189,9 @@ Keyword arguments as the command's options: pose (6,) EUx, EUy, EUz [rad], X, Y,
 force (MIN, MAX) actuator force [lb] (positive pushes: the actuator extends against the
 load); slices; levels (Z1, Z2, ... heights of the X-Y slices [in], default 5 across the heave excursion); rays per slice (256);
 grid nodes per side of a slice (41); cells per face of the volume's cube (32); platform (a
-tmbs.Platform; its [limits] apply under the options). At least one limit is needed.
+tmbs.Platform; its [limits] apply under the options); degrees (True: the pose's angles and the
+rows EUx..EUz, min, max and speed, in deg and deg/s, as --degrees). At least one limit is
+needed.
 Returns a dict keyed by the CSV column names of `tmbs workspace --format csv`: dof, unit,
 min, max [rad or in], min_limit, max_limit (what stops each, e.g. "L3 max_length"), speed
 [rad/s or in/s], speed_unit, speed_limit, force_min, force_max [lb or in lb] (with the
@@ -205,7 +222,9 @@ wn / 2 pi [Hz] (5); damping: zeta (0.7); actuator: "ideal", "lag" or "hydraulic"
 config, a TOML file with the [actuator] table); actuator_bandwidth: lag's corner [Hz] (20);
 force: saturation (MIN, MAX) [lb]; end_time [s] (2); interval: communication interval [s]
 (0.005); rtol, atol (1e-10); config: the configuration file (--config: the platform and its
-[actuator] table) or platform: a tmbs.Platform, not both.
+[actuator] table) or platform: a tmbs.Platform, not both. degrees: True for the angles given
+(step's, sine's and the sweep's amplitude in EUx..EUz, the command's poses) and returned in
+deg, deg/s and deg/s^2, as --degrees.
 Returns a dict of arrays keyed by the CSV column names of `tmbs servo --format csv`: those of
 tmbs.simulate, CMD_L1..6 commanded lengths [in], ERR1..ERR6 length errors [in], Q1..Q6 applied
 forces [lb]; status ("ok", or why the run left the model: the reports before it are

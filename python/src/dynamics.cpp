@@ -11,6 +11,7 @@
 #include "tables.hpp"
 #include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/cli/simulate_options.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::python {
@@ -21,7 +22,7 @@ py::dict simulate(const py::object& forces, double end_time, double interval,
                   const py::object& pose, const py::object& rates, bool gyroscopic,
                   const std::string& integrator, double step, double rtol, double atol,
                   double max_euy, const py::object& stroke, bool d_matrix,
-                  const py::object& platform_object) {
+                  const py::object& platform_object, bool degrees) {
   // The command's arguments, read and checked by the command's own code.
   cli::SimulateArguments arguments;
   const auto text = [](const py::object& value, const char* name, std::size_t count) {
@@ -40,13 +41,18 @@ py::dict simulate(const py::object& forces, double end_time, double interval,
   arguments.max_euy_deg = max_euy;
   arguments.no_gyroscopic = !gyroscopic;
   arguments.with_d = d_matrix;
+  arguments.degrees = degrees;  // pose's angles, rates' WX..WZ and the output in deg, deg/s
   Platform platform = platform_or_default(platform_object);
   sim::SimulationOptions options;
   if (auto valid = cli::simulation_options(arguments, platform, options); !valid) {
     throw py::value_error("tmbs.simulate: " + valid.message());
   }
 
-  TableCollector table(cli::simulate_columns(options.with_decoupling));
+  std::vector<io::Column> columns = cli::simulate_columns(options.with_decoupling);
+  if (degrees) {
+    io::show_in_degrees(columns);
+  }
+  TableCollector table(std::move(columns));
   sim::SimulationResult result;
   {
     py::gil_scoped_release release;
@@ -71,7 +77,8 @@ void bind_dynamics(py::module_& module) {
              py::arg("rates") = py::none(), py::arg("gyroscopic") = true,
              py::arg("integrator") = "dopri5", py::arg("step") = 1e-3, py::arg("rtol") = 1e-10,
              py::arg("atol") = 1e-10, py::arg("max_euy") = 89.9, py::arg("stroke") = py::none(),
-             py::arg("d_matrix") = false, py::arg("platform") = py::none(), kSimulateDoc);
+             py::arg("d_matrix") = false, py::arg("platform") = py::none(),
+             py::arg("degrees") = false, kSimulateDoc);
 }
 
 }  // namespace tmbs::python

@@ -13,8 +13,10 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "tables.hpp"
 #include "tmbs/assemblies.hpp"
 #include "tmbs/batch.hpp"
+#include "tmbs/cli/length_limits.hpp"
 #include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/dynamics.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
@@ -39,24 +41,58 @@ void put_row(py::array_t<double>& array, py::ssize_t row,
   }
 }
 
+/// A row's entry of a result: the array for (N, 6) input, its one element for (6,).
+template <typename T>
+py::object entry(bool single, const py::array_t<T>& array) {
+  return single ? py::cast(array.at(0)) : py::object(array);
+}
+
 /// Poses to lengths through the batched core, read in place and written into the result (no
-/// copy, no allocation but the result's).
-py::array_t<double> lengths(const py::object& poses_given, const py::object& platform_object,
-                            bool degrees) {
-  const py::object poses_object = angles_from_degrees(poses_given, degrees, "lengths", "poses");
+/// copy, no allocation but the result's); where a length limit applies (stroke, or the
+/// platform's), each row checked against it as `tmbs lengths` checks it.
+py::object lengths(const py::object& poses_given, const py::object& platform_object, bool degrees,
+                   const py::object& stroke) {
+  const py::object poses_object =
+      angles_from_degrees(poses_given, degrees, kPoseColumns, "lengths", "poses");
   const Rows6 poses(poses_object, "lengths", "poses");
-  const Geometry& geometry = platform_or_default(platform_object).geometry;
+  const Platform& platform = platform_or_default(platform_object);
+  const Result<ActuatorLimits> limits = cli::length_limits(
+      platform.limits,
+      stroke.is_none() ? std::string() : option_text(stroke, "lengths", "stroke", 2));
+  if (!limits) {
+    throw py::value_error("tmbs.lengths: " + limits.message());
+  }
   py::array_t<double> out = new_rows(poses.rows(), 6, poses.single());
   const std::span<double> lengths_out(out.mutable_data(), static_cast<std::size_t>(out.size()));
   Status status = Status::kOk;
   {
     py::gil_scoped_release release;
-    status = actuator_lengths_batch(geometry, poses.view(), lengths_out);
+    status = actuator_lengths_batch(platform.geometry, poses.view(), lengths_out);
   }
   if (status != Status::kOk) {  // the sizes agree by construction
     throw std::logic_error("tmbs.lengths: the result does not match the poses");
   }
-  return out;
+  if (!cli::has_length_limit(*limits)) {
+    return out;
+  }
+  const py::ssize_t n = poses.rows();
+  py::array_t<bool> within(std::vector<py::ssize_t>{n});
+  py::list status_list(n);
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const Vector6d length = Eigen::Map<const Vector6d>(out.data() + k * 6);
+    const std::string problem = cli::stroke_problem(*limits, length);
+    within.mutable_data()[k] = problem.empty();
+    // As the command's status: non-finite lengths first, then the stroke.
+    status_list[static_cast<std::size_t>(k)] = !length.allFinite()
+                                                   ? py::str(std::string(cli::kLengthsNotFinite))
+                                               : problem.empty() ? py::str("ok")
+                                                                 : py::str(problem);
+  }
+  py::dict result;
+  result["lengths"] = out;
+  result["within_stroke"] = entry(poses.single(), within);
+  result["status"] = poses.single() ? py::object(status_list[0]) : py::object(status_list);
+  return result;
 }
 
 /// One number or six: the tolerance of every unknown, or of each (EUx, EUy, EUz, X, Y, VERT).
@@ -86,18 +122,12 @@ Vector6d tolerance_of(const py::object& tolerance) {
   return epsilon;
 }
 
-/// A row's entry of a result: the array for (N, 6) input, its one element for (6,).
-template <typename T>
-py::object entry(bool single, const py::array_t<T>& array) {
-  return single ? py::cast(array.at(0)) : py::object(array);
-}
-
 /// Lengths to poses by Newton-Raphson, as `tmbs pose` solves them: the same row policy
 /// (cli::PoseRowSolver over the core's solve_pose_row), certificate and messages.
 py::dict forward(const py::object& lengths_object, const py::object& platform_object, bool warm,
                  const py::object& tolerance, int max_iterations,
                  const py::object& iterations_object, const std::string& solver_name,
-                 const py::object& initial_guess, bool certify) {
+                 const py::object& initial_guess, bool certify, bool degrees) {
   const Rows6 lengths_in(lengths_object, "forward", "lengths");
   const Geometry& geometry = platform_or_default(platform_object).geometry;
   ForwardKinematicsOptions options;
@@ -122,7 +152,9 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   }
   std::optional<Vector6d> initial_w;
   if (!initial_guess.is_none()) {
-    const Rows6 guess(initial_guess, "forward", "initial_guess");
+    const Rows6 guess(
+        angles_from_degrees(initial_guess, degrees, kPoseColumns, "forward", "initial_guess"),
+        "forward", "initial_guess");
     if (!guess.single()) {
       throw py::value_error("tmbs.forward: initial_guess must be one pose, shape (6,)");
     }
@@ -202,6 +234,7 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   for (const auto& [k, message] : failures) {
     status_list[static_cast<std::size_t>(k)] = py::str(message);
   }
+  angles_to_degrees(pose, degrees, kPoseColumns);
   py::dict out;
   out["pose"] = pose;
   out["iterations"] = entry(single, iterations);
@@ -218,11 +251,12 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
 }
 
 /// A mode as a dict, with the status of its row as `tmbs assemblies` writes it.
-py::dict mode_dict(int number, const AssemblyMode& mode, const std::string& status) {
+py::dict mode_dict(int number, const AssemblyMode& mode, const std::string& status, bool degrees) {
   py::dict out;
   out["mode"] = number;
   py::array_t<double> pose(6);
   put_row(pose, 0, mode.pose.to_vector());
+  angles_to_degrees(pose, degrees, kPoseColumns);
   out["pose"] = pose;
   out["residual"] = mode.residual;
   out["cond_S"] = mode.cond_S;
@@ -240,7 +274,8 @@ py::dict mode_dict(int number, const AssemblyMode& mode, const std::string& stat
 
 /// Every real assembly mode, as `tmbs assemblies` lists them: one dict per mode; lengths
 /// without a real mode give the command's failed row (mode 0, NaN pose, the message).
-py::object assemblies(const py::object& lengths_object, const py::object& platform_object) {
+py::object assemblies(const py::object& lengths_object, const py::object& platform_object,
+                      bool degrees) {
   const Rows6 lengths_in(lengths_object, "assemblies", "lengths");
   const Geometry& geometry = platform_or_default(platform_object).geometry;
   const auto count = static_cast<std::size_t>(lengths_in.rows());
@@ -271,11 +306,11 @@ py::object assemblies(const py::object& lengths_object, const py::object& platfo
       none.residual = kNaN;
       none.cond_S = kNaN;
       none.distance = kNaN;
-      list.append(mode_dict(0, none, failure));
+      list.append(mode_dict(0, none, failure, degrees));
     }
     const std::string status = failure.empty() ? std::string("ok") : failure;
     for (int k = 0; k < modes.count; ++k) {
-      list.append(mode_dict(k + 1, modes.modes[static_cast<std::size_t>(k)], status));
+      list.append(mode_dict(k + 1, modes.modes[static_cast<std::size_t>(k)], status, degrees));
     }
     rows.append(list);
   }
@@ -286,13 +321,14 @@ py::object assemblies(const py::object& lengths_object, const py::object& platfo
 
 void bind_kinematics(py::module_& module) {
   module.def("lengths", &lengths, py::arg("poses"), py::arg("platform") = py::none(), py::kw_only(),
-             py::arg("degrees") = false, kLengthsDoc);
+             py::arg("degrees") = false, py::arg("stroke") = py::none(), kLengthsDoc);
   module.def("forward", &forward, py::arg("lengths"), py::arg("platform") = py::none(),
              py::arg("warm") = true, py::arg("tolerance") = 1e-12, py::arg("max_iterations") = 100,
              py::arg("iterations") = py::none(), py::arg("solver") = "fast",
-             py::arg("initial_guess") = py::none(), py::arg("certify") = true, kForwardDoc);
+             py::arg("initial_guess") = py::none(), py::arg("certify") = true, py::kw_only(),
+             py::arg("degrees") = false, kForwardDoc);
   module.def("assemblies", &assemblies, py::arg("lengths"), py::arg("platform") = py::none(),
-             kAssembliesDoc);
+             py::kw_only(), py::arg("degrees") = false, kAssembliesDoc);
 }
 
 }  // namespace tmbs::python

@@ -23,10 +23,6 @@ namespace tmbs::python {
 
 namespace {
 
-constexpr std::array<const char*, 6> kPoseNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
-constexpr std::array<const char*, 6> kRateNames = {"WX", "WY", "WZ", "VX", "VY", "VZ"};
-constexpr std::array<const char*, 6> kAccelerationNames = {"WDX", "WDY", "WDZ", "AX", "AY", "AZ"};
-
 /// An optional (N, 6) argument with N rows.
 std::optional<Rows6> rows_of(const py::object& object, const char* argument, py::ssize_t rows) {
   if (object.is_none()) {
@@ -47,10 +43,12 @@ py::dict trajectory(const py::object& times, const py::object& poses_given,
                     const py::object& force, int smooth, bool from_poses, bool gyroscopic,
                     bool degrees) {
   // degrees=True: EUx..EUz, WX..WZ and WDX..WDZ in degrees, in and out.
-  const py::object poses = angles_from_degrees(poses_given, degrees, "trajectory", "poses");
-  const py::object rates = angles_from_degrees(rates_given, degrees, "trajectory", "rates");
-  const py::object accelerations =
-      angles_from_degrees(accelerations_given, degrees, "trajectory", "accelerations");
+  const py::object poses =
+      angles_from_degrees(poses_given, degrees, kPoseColumns, "trajectory", "poses");
+  const py::object rates =
+      angles_from_degrees(rates_given, degrees, kRateColumns, "trajectory", "rates");
+  const py::object accelerations = angles_from_degrees(
+      accelerations_given, degrees, kAccelerationColumns, "trajectory", "accelerations");
   const auto t = py::array_t<double, py::array::forcecast>::ensure(times);
   if (!t || t.ndim() != 1) {
     PyErr_Clear();
@@ -107,7 +105,7 @@ py::dict trajectory(const py::object& times, const py::object& poses_given,
       table.add(cells);
     };
     // As the command reads a number: a non-finite one is an input error.
-    const auto finite = [&](py::ssize_t row, const char* name, double value) {
+    const auto finite = [&](py::ssize_t row, std::string_view name, double value) {
       if (std::isfinite(value)) {
         return true;
       }
@@ -118,12 +116,12 @@ py::dict trajectory(const py::object& times, const py::object& poses_given,
       const Vector6d pose = pose_rows.row(k);
       bool ok = finite(k, "T", time(k));
       for (int j = 0; j < 6 && ok; ++j) {
-        ok = finite(k, kPoseNames[static_cast<std::size_t>(j)], pose(j));
+        ok = finite(k, kPoseColumns[static_cast<std::size_t>(j)], pose(j));
       }
       cli::ExactMotion exact;
       for (const auto& [given, names, first] :
-           {std::tuple{&rate_rows, &kRateNames, 0},
-            std::tuple{&acceleration_rows, &kAccelerationNames, 2}}) {
+           {std::tuple{&rate_rows, &kRateColumns, 0},
+            std::tuple{&acceleration_rows, &kAccelerationColumns, 2}}) {
         if (!*given || !engine.exact_used()[static_cast<std::size_t>(first)]) {
           continue;
         }
@@ -158,8 +156,9 @@ py::dict trajectory(const py::object& times, const py::object& poses_given,
 py::dict workspace(const py::object& pose, const py::object& stroke,
                    std::optional<double> max_speed, const py::object& force, bool slices,
                    const py::object& levels, std::optional<int> rays, std::optional<int> grid,
-                   std::optional<int> cells, const py::object& platform_object) {
+                   std::optional<int> cells, const py::object& platform_object, bool degrees) {
   cli::WorkspaceOptions options;
+  options.degrees = degrees;  // the pose's angles and the sheet's angular rows in deg, deg/s
   if (!pose.is_none()) {
     options.pose = option_text(pose, "workspace", "pose", 6);
   }
@@ -252,7 +251,7 @@ void bind_motion(py::module_& module) {
              py::arg("force") = py::none(), py::arg("slices") = false,
              py::arg("levels") = py::none(), py::arg("rays") = py::none(),
              py::arg("grid") = py::none(), py::arg("cells") = py::none(),
-             py::arg("platform") = py::none(), kWorkspaceDoc);
+             py::arg("platform") = py::none(), py::arg("degrees") = false, kWorkspaceDoc);
 }
 
 }  // namespace tmbs::python

@@ -13,6 +13,7 @@
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/servo_options.hpp"
 #include "tmbs/config/config.hpp"
+#include "tmbs/io/units.hpp"
 #include "tmbs/sim/servo.hpp"
 
 namespace tmbs::python {
@@ -21,7 +22,7 @@ namespace {
 
 /// The trajectory of command=: a dict with T and the pose columns (what tmbs.simulate,
 /// tmbs.trajectory and tmbs.servo return) or a pair (T (N,), poses (N, 6)).
-sim::ServoCommand command_samples(const py::object& command) {
+sim::ServoCommand command_samples(const py::object& command, bool degrees) {
   py::object times;
   py::object poses;
   if (py::isinstance<py::dict>(command)) {
@@ -52,7 +53,8 @@ sim::ServoCommand command_samples(const py::object& command) {
     PyErr_Clear();
     throw py::value_error("tmbs.servo: command's T must be a 1-D array of times [s]");
   }
-  const Rows6 rows(poses, "servo", "command's poses");
+  const Rows6 rows(angles_from_degrees(poses, degrees, kPoseColumns, "servo", "command's poses"),
+                   "servo", "command's poses");
   if (rows.single() || rows.rows() != t.shape(0)) {
     throw py::value_error(fmt::format(
         "tmbs.servo: command's poses must have shape (N, 6) for the {} times of T", t.shape(0)));
@@ -70,8 +72,10 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
                bool integral, double frequency, double damping, const std::string& actuator,
                double actuator_bandwidth, const py::object& force, double end_time, double interval,
                double rtol, double atol, double from_hz, double to_hz, int points, double amplitude,
-               const py::object& config, const py::object& platform_object) {
+               const py::object& config, const py::object& platform_object, bool degrees) {
   cli::ServoArguments a;
+  // Angles in deg (step, sine, amplitude, command and the output), as --degrees.
+  a.degrees = degrees;
   if (!step.is_none()) {
     a.step = dof_option_text(step, "servo", "step");
   }
@@ -81,7 +85,7 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
   if (py::isinstance<py::str>(command)) {
     a.command_file = command.cast<std::string>();
   } else if (!command.is_none()) {
-    a.command_samples = command_samples(command);
+    a.command_samples = command_samples(command, degrees);
   }
   if (!sweep.is_none()) {
     a.sweep = sweep.cast<std::string>();
@@ -156,7 +160,11 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
     return out;
   }
 
-  TableCollector table(cli::servo_columns());
+  std::vector<io::Column> columns = cli::servo_columns();
+  if (degrees) {
+    io::show_in_degrees(columns);
+  }
+  TableCollector table(std::move(columns));
   sim::SimulationResult result;
   {
     py::gil_scoped_release release;
@@ -188,7 +196,7 @@ void bind_servo(py::module_& module) {
              py::arg("end_time") = 2.0, py::arg("interval") = 0.005, py::arg("rtol") = 1e-10,
              py::arg("atol") = 1e-10, py::arg("from_hz") = 0.5, py::arg("to_hz") = 50.0,
              py::arg("points") = 25, py::arg("amplitude") = 0.01, py::arg("config") = py::none(),
-             py::arg("platform") = py::none(), kServoDoc);
+             py::arg("platform") = py::none(), py::arg("degrees") = false, kServoDoc);
 }
 
 }  // namespace tmbs::python

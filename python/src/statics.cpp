@@ -38,8 +38,9 @@ py::object status_object(const std::vector<std::string>& status, bool single) {
 }
 
 py::dict wrench(const py::object& poses_object, const py::object& forces_object,
-                const py::object& platform_object, bool weight) {
-  const Rows6 poses(poses_object, "wrench", "poses");
+                const py::object& platform_object, bool weight, bool degrees) {
+  const Rows6 poses(angles_from_degrees(poses_object, degrees, kPoseColumns, "wrench", "poses"),
+                    "wrench", "poses");
   const Rows6 forces(forces_object, "wrench", "forces");
   check_pairing(poses, forces, "wrench", "forces");
   const Platform& platform = platform_or_default(platform_object);
@@ -71,6 +72,7 @@ py::dict wrench(const py::object& poses_object, const py::object& forces_object,
               : "the force or torque is not a finite number";
     }
   }
+  angles_to_degrees(acceleration, degrees, {});  // [deg/s^2]
   py::dict out;
   out["force"] = force;
   out["torque"] = torque;
@@ -80,9 +82,11 @@ py::dict wrench(const py::object& poses_object, const py::object& forces_object,
 }
 
 py::dict rates(const py::object& poses_object, const py::object& rates_object,
-               const py::object& platform_object) {
-  const Rows6 poses(poses_object, "rates", "poses");
-  const Rows6 rates_in(rates_object, "rates", "rates");
+               const py::object& platform_object, bool degrees) {
+  const Rows6 poses(angles_from_degrees(poses_object, degrees, kPoseColumns, "rates", "poses"),
+                    "rates", "poses");
+  const Rows6 rates_in(angles_from_degrees(rates_object, degrees, kRateColumns, "rates", "rates"),
+                       "rates", "rates");
   check_pairing(poses, rates_in, "rates", "rates");
   const Geometry& geometry = platform_or_default(platform_object).geometry;
   const bool single = poses.single() && rates_in.single();
@@ -116,8 +120,9 @@ py::dict rates(const py::object& poses_object, const py::object& rates_object,
   return out;
 }
 
-py::dict jacobian(const py::object& poses_object, const py::object& platform_object) {
-  const Rows6 poses(poses_object, "jacobian", "pose");
+py::dict jacobian(const py::object& poses_object, const py::object& platform_object, bool degrees) {
+  const Rows6 poses(angles_from_degrees(poses_object, degrees, kPoseColumns, "jacobian", "pose"),
+                    "jacobian", "pose");
   const Platform& platform = platform_or_default(platform_object);
   const py::ssize_t n = poses.rows();
   const auto matrices_array = [&] {
@@ -175,10 +180,11 @@ py::dict jacobian(const py::object& poses_object, const py::object& platform_obj
   return out;
 }
 
-py::dict hold(const py::object& pose_object, const py::object& platform_object) {
+py::dict hold(const py::object& pose_object, const py::object& platform_object, bool degrees) {
   Vector6d pose_vector = Vector6d::Zero();
   if (!pose_object.is_none()) {
-    const Rows6 pose(pose_object, "hold", "pose");
+    const Rows6 pose(angles_from_degrees(pose_object, degrees, kPoseColumns, "hold", "pose"),
+                     "hold", "pose");
     if (!pose.single()) {
       throw py::value_error("tmbs.hold: pose must have shape (6,)");
     }
@@ -219,13 +225,14 @@ py::dict hold(const py::object& pose_object, const py::object& platform_object) 
 
 void bind_statics(py::module_& module) {
   module.def("wrench", &wrench, py::arg("poses"), py::arg("forces"),
-             py::arg("platform") = py::none(), py::arg("weight") = false, kWrenchDoc);
+             py::arg("platform") = py::none(), py::arg("weight") = false, py::kw_only(),
+             py::arg("degrees") = false, kWrenchDoc);
   module.def("rates", &rates, py::arg("poses"), py::arg("rates"), py::arg("platform") = py::none(),
-             kRatesDoc);
+             py::kw_only(), py::arg("degrees") = false, kRatesDoc);
   module.def("jacobian", &jacobian, py::arg("pose"), py::arg("platform") = py::none(),
-             kJacobianDoc);
+             py::kw_only(), py::arg("degrees") = false, kJacobianDoc);
   module.def("hold", &hold, py::arg("pose") = py::none(), py::arg("platform") = py::none(),
-             kHoldDoc);
+             py::kw_only(), py::arg("degrees") = false, kHoldDoc);
 }
 
 }  // namespace tmbs::python
