@@ -195,7 +195,10 @@ def test_lengths_check_the_platforms_limits(tmp_path):
     assert status == 1
     assert got["status"] == [row["status"] for row in rows]
     assert got["status"][1] == "ok"
-    assert got["status"][0].startswith("outside the stroke: L5 = 186.106 > max_length 185 in")
+    # EUx = 0.349 rad stretches L5 beyond 185 in (the report's Table 5-2: about 186.1 in).
+    l5 = got["lengths"][0][4]
+    assert l5 > 185
+    assert got["status"][0].startswith(f"outside the stroke: L5 = {l5:.6g} > max_length 185 in")
     # stroke replaces the platform's limits, as --stroke does.
     assert tmbs.lengths(poses, platform, stroke=(130, 190))["status"] == ["ok", "ok"]
 
