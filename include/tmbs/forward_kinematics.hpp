@@ -38,7 +38,8 @@ Matrix6d residual_jacobian(const Geometry& geometry, const Vector6d& w);
 /// How the iterations are governed (the menu's "1) Number of Iterations, 2) An Epsilon").
 enum class IterationMode {
   kFixedCount,  ///< perform exactly `iteration_count` updates
-  kTolerance,   ///< iterate until |w_new - w_old| < epsilon_k for every k, or the cap
+  kTolerance,   ///< iterate until |w_new - w_old| < epsilon_k for every k, or the round-off
+                ///< floor (stop_at_round_off), or the cap
 };
 
 /// Options of the Newton-Raphson solve.
@@ -48,7 +49,18 @@ struct ForwardKinematicsOptions {
   Vector6d epsilon = Vector6d::Constant(1e-12);  // per unknown, in kTolerance mode (> 0)
   int max_iterations = 100;                      // cap in kTolerance mode (>= 1)
   bool record_iterates = false;                  // keep every iterate (allocates)
+  // kTolerance mode: also stop (status kOk) at the round-off floor, when an update fails to
+  // shrink (kStallRatio) and F at the new iterate is within its own rounding error
+  // (residual_within_round_off): near a singular T the updates are round-off times cond(T)
+  // there and never fall below a small epsilon. The menu's option 5 turns this off (the
+  // listing iterates to the cap).
+  bool stop_at_round_off = true;
 };
+
+/// An update that shrinks by less than this against the previous one (each measured in units
+/// of epsilon, the largest |step_k| / epsilon_k) has stopped converging quadratically: a
+/// Newton iteration converging shrinks its update far faster, a chord update by 50 or more.
+inline constexpr double kStallRatio = 0.25;
 
 /// The arguments of a lengths-to-pose solve, checked as both solvers check them: kNonFinite
 /// for a non-finite length, guess or (tolerance mode) epsilon; kInvalidArgument for a negative
@@ -96,6 +108,18 @@ struct ForwardKinematicsResult {
   Vector6d inverse_row_sums = kNanVector;  // row sums of |T^-1| of that T (NaN when singular)
   std::vector<Vector6d> iterates;          // w_0 (the guess), w_1, ... when record_iterates
 };
+
+/// A bound of the rounding error of the computed residuals F_i = |L_i(w)|^2 - L_i^2 at w
+/// (report Eq 46, 52) [in^2]: 32 eps |L_i| (|L_i| + |p_BoBi_B| + |p_PoPi_P| + |(X, Y, VERT)|),
+/// twice the first-order bound of the operations (L_i(w) = R Pp + t - Bb to about 5 eps of
+/// |Pp| + |t| + |Bb| per component, its square to 2 sqrt 3 |L_i| of that and 3 eps |L_i|^2, and
+/// L_i^2 and the difference to 2 eps L_i^2).
+Vector6d residual_round_off(const Geometry& geometry, const Vector6d& w, const Vector6d& length);
+
+/// Whether every |F_i| of `residual` is within residual_round_off at w: no update computed from
+/// it carries information beyond round-off (the iterate is at the round-off floor).
+bool residual_within_round_off(const Geometry& geometry, const Vector6d& w, const Vector6d& length,
+                               const Vector6d& residual);
 
 /// Pose from actuator lengths by Newton-Raphson, w <- w - T^-1 F (report Eq 50), from a given
 /// initial guess of the unknowns. Never loops forever; a singular T or a non-finite iterate

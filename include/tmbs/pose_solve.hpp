@@ -50,7 +50,8 @@ LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length);
 /// Which start gave a row's answer.
 enum class SolveStart {
   kCold,       ///< from the initial guess (first row, or asked for)
-  kWarm,       ///< from the previous row's pose, proven continuous with it
+  kWarm,       ///< from the previous row's pose: proven continuous with it (Branch::kKept),
+               ///< or not proven where the solve from the initial guess finds no pose
   kRestarted,  ///< a warm start was tried and not proven: solved again from the initial guess
 };
 
@@ -63,6 +64,30 @@ constexpr const char* describe(SolveStart start) {
       return "warm";
     case SolveStart::kRestarted:
       return "restarted";
+  }
+  return "unknown";
+}
+
+/// How a row's pose stands to the previous solved row's (the assembly mode, or branch).
+enum class Branch {
+  kNone,      ///< no previous row to compare with (a cold row) or no pose
+  kKept,      ///< warm: proven the solution nearest the previous pose (the same mode)
+  kUnproven,  ///< restarted: not proven to be the previous pose's mode, nor proven another
+  kChanged,   ///< restarted, with det S of the other sign than at the previous pose: another
+              ///< assembly mode (or the motion crossed a singular pose)
+};
+
+/// "", "kept", "unproven" or "changed".
+constexpr const char* describe(Branch branch) {
+  switch (branch) {
+    case Branch::kNone:
+      return "";
+    case Branch::kKept:
+      return "kept";
+    case Branch::kUnproven:
+      return "unproven";
+    case Branch::kChanged:
+      return "changed";
   }
   return "unknown";
 }
@@ -103,18 +128,26 @@ using LengthsSolver = ForwardKinematicsResult (*)(const Geometry& geometry, cons
 struct PoseRow {
   ForwardKinematicsResult result;  // the solve (w and pose with canonical angles when solved)
   SolveStart start = SolveStart::kCold;
-  LengthCheck check;       // the lengths' check; no solve when it found a problem
-  bool converged = false;  // the final step and residual met the tolerance (every mode)
-  bool solved = false;     // converged, above the base plane, lengths valid: a pose
-  int iterations = 0;      // updates of every solve of the row (warm and cold), also in result
+  Branch branch = Branch::kNone;  // against the previous solved row (rows with one)
+  LengthCheck check;              // the lengths' check; no solve when it found a problem
+  bool converged = false;         // the final step and residual met the tolerance (every mode)
+  bool solved = false;            // converged, above the base plane, lengths valid: a pose
+  int iterations = 0;  // updates of every solve of the row (warm and cold), also in result
 };
 
 /// One row of lengths to a pose (report Eq 45-76). With a previous row's w (previous_w not
 /// null), a warm solve from it is accepted only when it converges and the previous pose lies
 /// well inside the Kantorovich uniqueness ball of its result (2 d + existence < uniqueness:
 /// the result is then the root nearest the previous pose); otherwise the row is solved cold
-/// from cold_w (kRestarted). `converged` requires the last step below epsilon and every
-/// |F_i| <= kResidualTolerance * |L_i|^2 in both iteration modes.
+/// from cold_w (kRestarted), unless that solve does not converge where the warm one did: then
+/// the warm result is kept, its branch kUnproven. `converged` requires, in both iteration modes,
+/// every |F_i| <= kResidualTolerance * L_i^2 (the lengths reproduced) and either the last step and
+/// the next
+/// (-T^-1 F) below epsilon or F within its own rounding error (residual_within_round_off: the
+/// round-off floor, about cond(T) eps |w|, which a near-singular T puts above a small
+/// epsilon). `branch`: kKept for a proven warm row; for any other row after a previous one
+/// kChanged where det S has the other sign than at the previous pose, else kUnproven; kNone
+/// for a cold row or a row without a pose.
 PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, const Vector6d& length,
                        const Vector6d& cold_w, const Vector6d* previous_w,
                        const ForwardKinematicsOptions& options, LengthsSolver solver);

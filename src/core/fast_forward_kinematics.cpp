@@ -324,6 +324,7 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
   Elimination elimination;
   Vector6d elimination_w = result.w;  // where the T of `elimination` was taken
   evaluate(joints, result.w, length_squared, limit > 0, system);
+  double previous_progress = std::numeric_limits<double>::infinity();  // no update yet
   while (result.iterations < limit) {
     Vector6d step;
     // In the tolerance mode, a chord update where it provably contracts and T(w) is provably
@@ -364,9 +365,24 @@ ForwardKinematicsResult solve_forward_kinematics_fast(const Geometry& geometry,
     if (options.record_iterates) {
       result.iterates.push_back(result.w);
     }
-    const bool converged = tolerance_mode && (step.array().abs() < options.epsilon.array()).all();
+    bool converged = tolerance_mode && (step.array().abs() < options.epsilon.array()).all();
+    bool evaluated = false;
+    if (!converged && tolerance_mode && options.stop_at_round_off) {
+      // As solve_forward_kinematics: an update that fails to shrink (in units of epsilon) at a
+      // residual within its rounding error is round-off. F alone is evaluated to decide (rare:
+      // a converging Newton or chord update shrinks far faster).
+      const double progress = (step.array().abs() / options.epsilon.array()).maxCoeff();
+      if (progress >= kStallRatio * previous_progress) {
+        evaluate(joints, result.w, length_squared, false, system);
+        evaluated = true;
+        converged = residual_within_round_off(geometry, result.w, length, residual_vector(system));
+      }
+      previous_progress = progress;
+    }
     const bool last = converged || result.iterations == limit;
-    evaluate(joints, result.w, length_squared, !last, system);
+    if (!evaluated || !last) {
+      evaluate(joints, result.w, length_squared, !last, system);
+    }
     if (converged) {
       result.status = Status::kOk;
     }

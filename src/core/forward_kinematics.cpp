@@ -42,6 +42,21 @@ Matrix6d residual_jacobian(const Geometry& geometry, const Vector6d& w) {
   return T;
 }
 
+Vector6d residual_round_off(const Geometry& geometry, const Vector6d& w, const Vector6d& length) {
+  const double offset = w.tail<3>().norm();
+  const Vector6d joints = geometry.p_BoBi_B.colwise().norm().transpose() +
+                          geometry.p_PoPi_P.colwise().norm().transpose();
+  const Vector6d magnitude = length.cwiseAbs();
+  return (32.0 * std::numeric_limits<double>::epsilon()) *
+         magnitude.cwiseProduct(magnitude + joints + Vector6d::Constant(offset));
+}
+
+bool residual_within_round_off(const Geometry& geometry, const Vector6d& w, const Vector6d& length,
+                               const Vector6d& residual) {
+  // false for a NaN residual or bound.
+  return (residual.array().abs() <= residual_round_off(geometry, w, length).array()).all();
+}
+
 Vector6d original_initial_guess(const Vector6d& length) {
   Vector6d w = Vector6d::Zero();
   w(5) = length.mean();
@@ -77,6 +92,7 @@ ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const
   const int limit = tolerance_mode ? options.max_iterations : options.iteration_count;
   result.status = tolerance_mode ? Status::kNotConverged : Status::kOk;
   Vector6d residual = length_residuals(geometry, result.w, length);
+  double previous_progress = std::numeric_limits<double>::infinity();  // no update yet
   while (result.iterations < limit) {
     const Eigen::PartialPivLU<Matrix6d> lu(residual_jacobian(geometry, result.w));
     if (!(lu.rcond() >= kMinResidualJacobianRcond)) {
@@ -99,6 +115,17 @@ ForwardKinematicsResult solve_forward_kinematics(const Geometry& geometry, const
     if (tolerance_mode && (step.array().abs() < options.epsilon.array()).all()) {
       result.status = Status::kOk;
       break;
+    }
+    if (tolerance_mode && options.stop_at_round_off) {
+      // The update in units of epsilon; one that fails to shrink at a residual within its
+      // rounding error is round-off (the round-off floor, about cond(T) eps |w|).
+      const double progress = (step.array().abs() / options.epsilon.array()).maxCoeff();
+      if (progress >= kStallRatio * previous_progress &&
+          residual_within_round_off(geometry, result.w, length, residual)) {
+        result.status = Status::kOk;
+        break;
+      }
+      previous_progress = progress;
     }
   }
   // The lengths are those of the mirror image of a pose across the base plane too: a solution

@@ -8,6 +8,8 @@
 #include <new>
 #include <numbers>
 
+#include <Eigen/LU>
+
 namespace tmbs {
 namespace {
 
@@ -17,8 +19,13 @@ double joint_radius(const Geometry& geometry) {
   return radius > 0.0 && std::isfinite(radius) ? radius : 1.0;
 }
 
-/// The last update and the one the residual still asks for are both below epsilon.
-[[gnu::always_inline]] inline bool meets_tolerance(const ForwardKinematicsResult& result,
+/// The row's test of a solve (see solve_pose_row): it reproduces its lengths (every |F_i| <=
+/// kResidualTolerance L_i^2), and either the last update and the one the residual still asks
+/// for are both below epsilon, or the residual is within its own rounding error (the
+/// round-off floor, where the updates are round-off times cond(T) and need not fall below a
+/// small epsilon: the iterate is as close to the root as the arithmetic can tell).
+[[gnu::always_inline]] inline bool meets_tolerance(const Geometry& geometry, const Vector6d& length,
+                                                   const ForwardKinematicsResult& result,
                                                    const ForwardKinematicsOptions& options) {
   const bool solve_ok = result.status == Status::kOk || result.status == Status::kBelowBase;
   // The twelve comparisons without a branch each (false for NaN).
@@ -27,7 +34,19 @@ double joint_radius(const Geometry& geometry) {
     below &= std::abs(result.last_step(i)) < options.epsilon(i);
     below &= std::abs(result.next_step(i)) < options.epsilon(i);
   }
-  return solve_ok && result.iterations > 0 && below;
+  const bool reproduced =
+      (result.residual.array().abs() <= kResidualTolerance * length.array().square()).all();
+  return solve_ok && result.iterations > 0 && reproduced &&
+         (below || residual_within_round_off(geometry, result.w, length, result.residual));
+}
+
+/// The sign of det S at unknowns w: det T (T = dF/dw, report Eq 53-76) times the sign of
+/// cos EUy (det T = det(dF/d omega) det E, det E = cos EUy for the Euler-angle rates), so that
+/// both spellings of a rotation give the same sign. +1 or -1; 0 where T is singular.
+int determinant_sign(const Geometry& geometry, const Vector6d& w) {
+  const Eigen::PartialPivLU<Matrix6d> lu(residual_jacobian(geometry, w));
+  const double det = lu.determinant() * std::cos(w(1));
+  return det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
 }
 
 /// scaled_distance, inlined into the row policy.
@@ -293,7 +312,7 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
     return row;
   }
   row.iterations = row.result.iterations;
-  bool converged = meets_tolerance(row.result, options);
+  bool converged = meets_tolerance(geometry, length, row.result, options);
   if (warm) {
     bool accepted = false;
     if (converged && row.result.status == Status::kOk) {
@@ -305,15 +324,35 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
                  continuity_proven(setup.joint_radius, length, row.result, d);
     }
     if (!accepted) {
-      row.start = SolveStart::kRestarted;
-      row.result = solver(geometry, length, cold_w, options);
-      row.iterations += row.result.iterations;
-      converged = meets_tolerance(row.result, options);
+      ForwardKinematicsResult cold = solver(geometry, length, cold_w, options);
+      row.iterations += cold.iterations;
+      const bool cold_converged = meets_tolerance(geometry, length, cold, options);
+      // The cold pose, unless the cold solve found none (or one below the base) and the warm
+      // one did: a pose not
+      // proven to continue the previous one (its branch unproven) rather than none.
+      if ((cold_converged && cold.status == Status::kOk) ||
+          !(converged && row.result.status == Status::kOk)) {
+        row.start = SolveStart::kRestarted;
+        row.result = std::move(cold);
+        converged = cold_converged;
+      }
     }
+    row.branch = accepted ? Branch::kKept : Branch::kUnproven;
   }
   row.result.iterations = row.iterations;
   row.converged = converged;
   row.solved = converged && row.result.status == Status::kOk;
+  if (!row.solved) {
+    row.branch = Branch::kNone;
+  } else if (row.branch == Branch::kUnproven) {
+    // Not proven continuous with the previous pose: across a singularity of S from it (det S
+    // of the other sign) it is certainly not the previous row's assembly mode, or the motion
+    // crossed a singular pose, where the lengths cannot tell the modes apart.
+    const int sign = determinant_sign(geometry, row.result.w);
+    if (sign != 0 && sign != determinant_sign(geometry, *previous_w)) {
+      row.branch = Branch::kChanged;
+    }
+  }
   if (row.solved) {
     row.result.w.head<3>() = canonical_euler(row.result.w.head<3>());
     row.result.pose = pose_from_unknowns(geometry, row.result.w);

@@ -93,6 +93,7 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   columns.push_back({"converged", "", 0});
   add_certificate_columns(columns);
   columns.push_back({"start", "", 0});
+  columns.push_back({"branch", "", 0});
   const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
   add_stroke_column(columns, *stroke);
 
@@ -116,6 +117,11 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
         cells.put(row.converged);
         put_certificate(cells, report_certificate(answer.certificate));
         cells.put(std::string_view(describe(row.start)));
+        if (row.branch == Branch::kNone) {
+          cells.put(io::kNoValue);
+        } else {
+          cells.put(std::string_view(describe(row.branch)));
+        }
         const bool within = put_stroke(cells, *stroke, length, message);
         if (!row.solved) {
           message = pose_row_failure(row, length);
