@@ -53,7 +53,8 @@ class ForwardResult(TypedDict, total=False):
     pose: npt.NDArray[np.float64]  # (N, 6) or (6,): EUx, EUy, EUz [rad], X, Y, Z [in]; NaN: no pose
     iterations: Union[npt.NDArray[np.int64], int]  # updates of every solve of the row
     residual: Union[npt.NDArray[np.float64], float]  # max |F_i| [in^2]
-    converged: Union[npt.NDArray[np.bool_], bool]  # last update and the next below tolerance
+    converged: Union[npt.NDArray[np.bool_], bool]  # lengths reproduced, updates below tolerance
+    # (or the residual at its round-off floor)
     certified: Union[npt.NDArray[np.bool_], bool]  # Krawczyk: the only solution in a box
     # uniqueness, not error: the half-width [in] (angles: / r_P [rad]) of a box around the
     # pose holding exactly one solution: for warm rows, the largest such box inside the box
@@ -65,6 +66,9 @@ class ForwardResult(TypedDict, total=False):
     # certified
     error_bound: Union[npt.NDArray[np.float64], float]
     start: Union[List[str], str]  # "cold", "warm" or "restarted"
+    # against the previous row's assembly mode: "kept" (proven continuous), "changed" (det S
+    # of the other sign), "unproven", or "" (a cold row, or no pose)
+    branch: Union[List[str], str]
     status: Union[List[str], str]  # "ok" or why the row has no pose
 
 def forward(lengths: ArrayLike6, platform: Optional[Platform] = None, warm: bool = True,

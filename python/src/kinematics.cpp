@@ -179,8 +179,9 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   py::array_t<bool> certified(certificate_shape);
   py::array_t<double> unique_within(certificate_shape);
   py::array_t<double> error_bound(certificate_shape);
-  std::vector<std::uint8_t> start(static_cast<std::size_t>(n));  // SolveStart
-  std::vector<std::pair<py::ssize_t, std::string>> failures;     // the failed rows and why
+  std::vector<std::uint8_t> start(static_cast<std::size_t>(n));   // SolveStart
+  std::vector<std::uint8_t> branch(static_cast<std::size_t>(n));  // Branch
+  std::vector<std::pair<py::ssize_t, std::string>> failures;      // the failed rows and why
   {
     py::gil_scoped_release release;
     double* pose_data = pose.mutable_data();
@@ -212,6 +213,7 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
         error_data[k] = reported.certified ? reported.error_bound : kNaN;
       }
       start[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.start);
+      branch[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.branch);
       if (!row.solved) {
         failures.emplace_back(k, cli::pose_row_failure(row, length));
       }
@@ -223,13 +225,20 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   const std::array<py::str, 3> start_names = {py::str(describe(SolveStart::kCold)),
                                               py::str(describe(SolveStart::kWarm)),
                                               py::str(describe(SolveStart::kRestarted))};
+  // Each Branch in its order; "" where `tmbs pose` leaves the cell empty (Branch::kNone).
+  const std::array<py::str, 4> branch_names = {
+      py::str(describe(Branch::kNone)), py::str(describe(Branch::kKept)),
+      py::str(describe(Branch::kUnproven)), py::str(describe(Branch::kChanged))};
   py::list status_list(n);
   py::list start_list(n);
+  py::list branch_list(n);
   // Filled in place (the lists are new, their items empty): one new reference a row each.
   for (py::ssize_t k = 0; k < n; ++k) {
     const py::str& start_name = start_names[start[static_cast<std::size_t>(k)]];
     PyList_SET_ITEM(status_list.ptr(), k, ok.inc_ref().ptr());
     PyList_SET_ITEM(start_list.ptr(), k, start_name.inc_ref().ptr());
+    const py::str& branch_name = branch_names[branch[static_cast<std::size_t>(k)]];
+    PyList_SET_ITEM(branch_list.ptr(), k, branch_name.inc_ref().ptr());
   }
   for (const auto& [k, message] : failures) {
     status_list[static_cast<std::size_t>(k)] = py::str(message);
@@ -246,6 +255,7 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
     out["error_bound"] = entry(single, error_bound);
   }
   out["start"] = single ? py::object(start_list[0]) : py::object(start_list);
+  out["branch"] = single ? py::object(branch_list[0]) : py::object(branch_list);
   out["status"] = single ? py::object(status_list[0]) : py::object(status_list);
   return out;
 }

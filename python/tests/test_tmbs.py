@@ -103,7 +103,7 @@ def test_wrong_types_are_refused_by_name(bad):
 
 
 POSE_COLUMNS = ["iterations", "residual", "converged", "certified", "unique_within",
-                "error_bound", "start", "status"]
+                "error_bound", "start", "branch", "status"]
 
 
 def certificate_column(rows, name):
@@ -123,6 +123,7 @@ def assert_forward_matches_pose(got, rows):
     assert list(got["converged"]) == [row["converged"] == "true" for row in rows]
     assert list(got["certified"]) == [row["certified"] == "true" for row in rows]
     assert got["start"] == [row["start"] for row in rows]
+    assert got["branch"] == [row["branch"] for row in rows]
     assert got["status"] == [row["status"] for row in rows]
 
 

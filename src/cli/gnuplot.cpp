@@ -117,6 +117,12 @@ std::string read_head(const std::string& path) {
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) {
     text.pop_back();
   }
+  // Nor blank lines before the first (gnuplot starts an error with one): no leading "; ".
+  std::size_t first = 0;
+  while (first < text.size() && std::isspace(static_cast<unsigned char>(text[first]))) {
+    ++first;
+  }
+  text.erase(0, first);
   // One line for a message: each line break (and the blanks around it) becomes "; ".
   std::string line;
   for (std::size_t i = 0; i < text.size(); ++i) {

@@ -138,9 +138,13 @@ Example (report Table 5-2):
 Over rows, a solve from the previous row's pose is kept only where the Kantorovich test
 proves it the solution nearest that pose (a trajectory); otherwise the row is solved from
 the initial guess. Output: the pose (canonical angles), the iterations, the residual
-max |F_i| [in^2], converged (the last step and the next both below the tolerance),
-certified (Krawczyk's interval test passed), its two numbers, start (cold, warm, restarted)
+max |F_i| [in^2], converged (the lengths reproduced to 1e-12 L^2 and the last step and
+the next both below the tolerance, or the residual at its round-off floor), certified
+(Krawczyk's interval test passed), its two numbers, start (cold, warm, restarted), branch
 and status; a row without a pose is marked in the status column, exit status 1.
+branch: how the pose stands to the previous row's assembly mode: kept (warm, proven
+continuous), changed (det S of the other sign: another mode, or a singular pose crossed),
+unproven (not proven either way), empty for a cold row.
 The certificate's numbers say different things (r_P: the platform's joint radius):
   unique_within [in]  no other pose has these lengths within this of the pose (in X, Y, Z;
                       unique_within / r_P [rad] in the angles). For a warm row the largest
@@ -154,9 +158,9 @@ The certificate's numbers say different things (r_P: the platform's joint radius
 A certificate that cannot be computed leaves both empty with certified no; the row keeps
 its pose.)";
 
-/// Text on a terminal without --columns: the pose, how it was found and the status.
-constexpr std::array<std::string_view, 9> kPoseTerminalColumns = {
-    "EUx", "EUy", "EUz", "X", "Y", "Z", "iterations", "residual", "status"};
+/// Text on a terminal without --columns: the pose, how it was found, its branch and the status.
+constexpr std::array<std::string_view, 10> kPoseTerminalColumns = {
+    "EUx", "EUy", "EUz", "X", "Y", "Z", "iterations", "residual", "branch", "status"};
 
 }  // namespace
 
