@@ -328,8 +328,8 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
       row.iterations += cold.iterations;
       const bool cold_converged = meets_tolerance(geometry, length, cold, options);
       // The cold pose, unless the cold solve found none (or one below the base) and the warm
-      // one did: a pose not
-      // proven to continue the previous one (its branch unproven) rather than none.
+      // one did: a pose not proven to continue the previous one (its branch unproven) rather
+      // than none.
       if ((cold_converged && cold.status == Status::kOk) ||
           !(converged && row.result.status == Status::kOk)) {
         row.start = SolveStart::kRestarted;
