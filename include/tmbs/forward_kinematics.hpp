@@ -52,8 +52,7 @@ struct ForwardKinematicsOptions {
   // kTolerance mode: also stop (status kOk) at the round-off floor, when an update fails to
   // shrink (kStallRatio) and F at the new iterate is within its own rounding error
   // (residual_within_round_off): near a singular T the updates are round-off times cond(T)
-  // there and never fall below a small epsilon. The menu's option 5 turns this off (the
-  // listing iterates to the cap).
+  // there and never fall below a small epsilon. false: the epsilons or the cap alone.
   bool stop_at_round_off = true;
 };
 
