@@ -8,6 +8,7 @@
 
 #include <complex>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -50,6 +51,7 @@ struct HydraulicParameters {
   double valve_bandwidth_hz = 0.0;     // the spool's first-order bandwidth [Hz]
   double force_gain_per_lb = 0.0;      // Kf, spool command per lb of force error [1/lb]
   double force_limit_lb = std::numeric_limits<double>::infinity();  // |Q_cmd| limit [lb]
+  std::optional<double> mid_stroke_length_in;  // L_mid; none: mid_stroke_lengths' default [in]
 };
 
 /// Everything the closed loop needs besides the platform.

@@ -9,21 +9,21 @@
 
 namespace tmbs::config {
 
-Result<HydraulicParameters> load_actuator_table(const std::string& path) {
+Result<HydraulicParameters> load_actuator_table(const std::string& path, std::string_view purpose) {
   if (path.empty()) {
-    return Error{
-        "--actuator hydraulic needs a configuration file with an [actuator] table (--config "
-        "FILE; data/hydraulic-example.toml has textbook values)"};
+    return Error{std::string(purpose) +
+                 " needs a configuration file with an [actuator] table (--config FILE; "
+                 "data/hydraulic-example.toml has textbook values)"};
   }
   try {
     const toml::table root = toml::parse_file(path);
     const toml::table* table = root["actuator"].as_table();
     if (table == nullptr) {
-      return Error{path + ": --actuator hydraulic needs an [actuator] table"};
+      return Error{path + ": " + std::string(purpose) + " needs an [actuator] table"};
     }
     HydraulicParameters h;
-    // In the order of kActuatorKeys.
-    const std::array<double*, kActuatorKeys.size()> values = {
+    // In the order of kActuatorKeys (the required ones).
+    const std::array<double*, kRequiredActuatorKeys> values = {
         &h.piston_area_in2,    &h.supply_pressure_psi,   &h.bulk_modulus_psi,
         &h.total_volume_in3,   &h.leakage_in3_per_s_psi, &h.valve_gain,
         &h.valve_bandwidth_hz, &h.force_gain_per_lb,     &h.force_limit_lb};
@@ -41,6 +41,9 @@ Result<HydraulicParameters> load_actuator_table(const std::string& path) {
       const std::string name(kActuatorKeys[k]);
       const toml::node* node = table->get(name);
       if (node == nullptr) {
+        if (k >= kRequiredActuatorKeys) {
+          continue;
+        }
         return Error{path + ": actuator." + name + ": missing key"};
       }
       const std::optional<double> value = node->value<double>();
@@ -48,7 +51,15 @@ Result<HydraulicParameters> load_actuator_table(const std::string& path) {
         return Error{path + ":" + std::to_string(node->source().begin.line) + ": actuator." + name +
                      ": expected a finite number"};
       }
-      *values[k] = *value;
+      if (k < kRequiredActuatorKeys) {
+        *values[k] = *value;
+      } else if (name == "mid_stroke_length") {
+        if (!(*value > 0.0)) {
+          return Error{path + ":" + std::to_string(node->source().begin.line) +
+                       ": actuator.mid_stroke_length: expected a positive length [in]"};
+        }
+        h.mid_stroke_length_in = *value;
+      }
     }
     return h;
   } catch (const toml::parse_error& error) {

@@ -74,7 +74,7 @@ TEST(HelpCommand, RefusesWhatItCannotShow) {
 
 TEST(HelpTexts, EveryCommandEndsWithAnExampleAndListsTheFormats) {
   for (const char* command : {"lengths", "wrench", "rates", "jacobian", "pose", "simulate", "hold",
-                              "menu", "workspace"}) {
+                              "menu", "workspace", "hydraulics"}) {
     const RunResult help = run_tmbs(std::string(command) + " --help");
     ASSERT_EQ(help.status, 0) << command;
     const std::size_t example = help.out.rfind("Example");

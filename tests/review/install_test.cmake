@@ -28,7 +28,7 @@ if(NOT status EQUAL 0 OR NOT lengths MATCHES "L1 \\[in\\]")
   message(FATAL_ERROR "the installed tmbs does not run: ${status} ${lengths}")
 endif()
 file(READ ${prefix}/share/man/man1/tmbs.1 man_page)
-foreach(command menu lengths wrench rates jacobian pose assemblies simulate hold trajectory servo
+foreach(command menu lengths wrench rates jacobian pose assemblies simulate hold trajectory servo hydraulics
                 workspace draw)
   if(NOT man_page MATCHES "\\.SS tmbs ${command}\n")
     message(FATAL_ERROR "the man page has no section for tmbs ${command}")

@@ -4,6 +4,7 @@
 /// `tmbs servo --actuator hydraulic` (data/hydraulic-example.toml has textbook values).
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -12,15 +13,20 @@
 
 namespace tmbs::config {
 
-/// The keys of the [actuator] table. Every command that reads a configuration file checks
-/// them (parse_config: no other key, each a finite number), though only servo --actuator
-/// hydraulic uses them.
-inline constexpr std::array<std::string_view, 9> kActuatorKeys = {
+/// The keys of the [actuator] table: the first kRequiredActuatorKeys required, the rest
+/// optional. Every command that reads a configuration file checks them (parse_config: no
+/// other key, each a finite number), though only servo --actuator hydraulic and hydraulics
+/// use them.
+inline constexpr std::array<std::string_view, 10> kActuatorKeys = {
     "piston_area", "supply_pressure",    "bulk_modulus", "total_volume", "leakage",
-    "valve_gain",  "valve_bandwidth_hz", "force_gain",   "force_limit"};
+    "valve_gain",  "valve_bandwidth_hz", "force_gain",   "force_limit",  "mid_stroke_length"};
+inline constexpr std::size_t kRequiredActuatorKeys = 9;
 
-/// The hydraulic parameters of the [actuator] table of the file at `path` (every key required,
-/// finite numbers; unknown keys refused), or an Error naming the file, line and key.
-Result<HydraulicParameters> load_actuator_table(const std::string& path);
+/// The hydraulic parameters of the [actuator] table of the file at `path` (the required keys
+/// given, every key a finite number, mid_stroke_length positive; unknown keys refused), or an
+/// Error naming the file, line and key. `purpose` begins the message of a missing file or
+/// table ("--actuator hydraulic", "tmbs hydraulics").
+Result<HydraulicParameters> load_actuator_table(const std::string& path,
+                                                std::string_view purpose = "--actuator hydraulic");
 
 }  // namespace tmbs::config

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// The oil columns of a hydraulic platform with its valves blocked: each leg's two chambers,
+/// whose volumes follow the piston, make it a spring of stiffness beta A^2 (1/V1 + 1/V2), and
+/// the platform on those six springs has six modes (the generalised eigenproblem of
+/// K = S^T diag(k) S against M = diag(Ix, Iy, Iz, m, m, m), in the rates S maps: the angular
+/// velocity in the platform frame, the linear velocity in the base frame, report Eq 35-38).
+/// Eigen only, fixed-size, no I/O.
+
+#include <Eigen/Core>
+
+#include "tmbs/geometry.hpp"
+#include "tmbs/notation.hpp"
+#include "tmbs/pose.hpp"
+#include "tmbs/servo.hpp"
+#include "tmbs/status.hpp"
+
+namespace tmbs {
+
+/// Each leg's length with its piston at mid-stroke, L_mid [in]: HydraulicParameters'
+/// mid_stroke_length_in when given, else the middle of the geometry's stroke limits, else the
+/// leg's length at the neutral pose (Eq 6-9).
+Vector6d mid_stroke_lengths(const Geometry& geometry, const HydraulicParameters& hydraulic);
+
+/// The oil of the six legs at a set of lengths.
+struct LegOil {
+  Status status = Status::kOk;  // kOutsideStroke: a chamber volume <= 0 (an end of stroke)
+  Vector6d piston_in;           // L - L_mid, the piston from mid-stroke [in]
+  Vector6d volume_a_in3;        // V1 = Vt / 2 + A (L - L_mid), grows as the leg extends [in^3]
+  Vector6d volume_b_in3;        // V2 = Vt / 2 - A (L - L_mid) [in^3]
+  Vector6d k_leg_lb_per_in;     // beta A^2 (1/V1 + 1/V2) (NaN where a chamber is empty) [lb/in]
+};
+
+/// The chamber volumes and the oil stiffness of each leg with the valves blocked: the two
+/// chambers in series, each a spring beta A^2 / V (4 beta A^2 / Vt at mid-stroke).
+LegOil leg_oil(const HydraulicParameters& hydraulic, const Vector6d& mid_stroke_length_in,
+               const Vector6d& length_in);
+
+/// The six oil-column modes at a pose.
+struct OilColumnModes {
+  Status status = Status::kOk;  // kOutsideStroke (an end of stroke), kSingularMatrix (S),
+                                // kNonFinite (the lengths), kNotConverged (the eigensolver)
+  LegOil legs;                  // the chambers and stiffness at the pose
+  Vector6d length_in;           // L (Eq 6-9) [in]
+  Vector6d frequency_hz;        // sqrt(eigenvalue) / 2 pi, ascending [Hz]
+  Matrix6d shape;               // column j: mode j in (wx, wy, wz, VX, VY, VZ), phi^T M phi = 1
+  Matrix6d energy_share;        // column j: M_ii phi_i^2, signed as phi_i, largest positive
+};
+
+/// The modes of the platform on its oil columns (K phi = omega^2 M phi, K = S^T diag(k) S,
+/// M = diag(I, m) with MassProperties::mass_dynamics). The oil's stiffness alone: the legs'
+/// preload (the weight's geometric stiffness, of order Q / L) is left out. A repeated frequency
+/// (within 1e-6 of the largest eigenvalue) has no unique modes: its basis is the one whose
+/// energy-weighted coordinate index sum_i i M_ii phi_i^2 is stationary, in ascending order.
+OilColumnModes oil_column_modes(const Geometry& geometry, const MassProperties& mass,
+                                const HydraulicParameters& hydraulic, const Pose& pose);
+
+}  // namespace tmbs

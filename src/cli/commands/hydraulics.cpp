@@ -1,0 +1,195 @@
+// tmbs hydraulics: the six oil-column modes of the platform with its valves blocked (the legs
+// as springs of oil, the [actuator] table's cylinders), over one pose or the rows of a CSV file.
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/row_engine.hpp"
+#include "tmbs/config/actuator.hpp"
+#include "tmbs/hydraulics.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+struct HydraulicsOptions {
+  CommonOptions common;
+  std::string pose;
+};
+
+/// The shares of a mode's energy, one per coordinate (rotations about the platform's axes,
+/// translations along the base's), named as the pose's coordinates.
+constexpr std::array<std::string_view, 6> kShareNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
+
+/// The result cells of a row, in order: the pose, the frequencies, the shares mode by mode,
+/// the pistons, the chambers, the legs' stiffness, then the optional within_stroke flag and
+/// the status.
+constexpr std::size_t kFrequencyCell = 6;
+constexpr std::size_t kShareCell = kFrequencyCell + 6;
+constexpr std::size_t kPistonCell = kShareCell + 36;
+constexpr std::size_t kVolumeACell = kPistonCell + 6;
+constexpr std::size_t kVolumeBCell = kVolumeACell + 6;
+constexpr std::size_t kStiffnessCell = kVolumeBCell + 6;
+
+/// A number of the row, or "-" where it has none (a failed row's NaN).
+std::string cell_text(const RowView& row, std::size_t k, const char* format_spec) {
+  const double value = std::get<double>(row.results[k]);
+  return std::isfinite(value) ? fmt::format(fmt::runtime(format_spec), value) : std::string("-");
+}
+
+/// The text layout of one row: the pose, a line per mode, a line per leg and the status.
+void hydraulics_text_block(fmt::memory_buffer& out, const RowView& row) {
+  const auto number = [&row](std::size_t k) { return std::get<double>(row.results[k]); };
+  for (std::size_t p = 0; p < row.passthrough.size(); ++p) {
+    fmt::format_to(std::back_inserter(out), "{} = {}  ", row.passthrough_columns[p].name,
+                   std::get<std::string_view>(row.passthrough[p]));
+  }
+  fmt::format_to(std::back_inserter(out),
+                 "EUx = {:.6f}  EUy = {:.6f}  EUz = {:.6f} [{}]  X = {:.4f}  Y = {:.4f}  "
+                 "Z = {:.4f} [in]\n",
+                 number(0), number(1), number(2), row.result_columns[0].unit, number(3), number(4),
+                 number(5));
+  fmt::format_to(std::back_inserter(out),
+                 "OIL-COLUMN MODES, VALVES BLOCKED (shares of the mode's energy)\n"
+                 "mode  frequency [Hz]     EUx     EUy     EUz       X       Y       Z\n");
+  for (std::size_t j = 0; j < 6; ++j) {
+    fmt::format_to(std::back_inserter(out), "{:>4}  {:>14}", j + 1,
+                   cell_text(row, kFrequencyCell + j, "{:.4f}"));
+    for (std::size_t i = 0; i < 6; ++i) {
+      fmt::format_to(std::back_inserter(out), "  {:>6}",
+                     cell_text(row, kShareCell + 6 * j + i, "{:.3f}"));
+    }
+    out.push_back('\n');
+  }
+  fmt::format_to(std::back_inserter(out),
+                 "leg  L - L_mid [in]  V1 [in^3]  V2 [in^3]  oil stiffness [lb/in]\n");
+  for (std::size_t i = 0; i < 6; ++i) {
+    fmt::format_to(
+        std::back_inserter(out), "{:>3}  {:>14}  {:>9}  {:>9}  {:>21}\n", i + 1,
+        cell_text(row, kPistonCell + i, "{:.4f}"), cell_text(row, kVolumeACell + i, "{:.2f}"),
+        cell_text(row, kVolumeBCell + i, "{:.2f}"), cell_text(row, kStiffnessCell + i, "{:.1f}"));
+  }
+  fmt::format_to(std::back_inserter(out), "status: {}\n\n",
+                 std::get<std::string_view>(row.results.back()));
+}
+
+/// The message of a row without modes.
+std::string failure_message(const OilColumnModes& modes) {
+  if (modes.status == Status::kOutsideStroke) {
+    for (int i = 0; i < kActuatorCount; ++i) {
+      const bool empty_a = !(modes.legs.volume_a_in3(i) > 0.0);
+      if (empty_a || !(modes.legs.volume_b_in3(i) > 0.0)) {
+        return fmt::format(
+            "end of stroke: leg {}'s chamber {} has volume {:.6g} in^3 (L{} - L_mid = {:.6g} in; "
+            "no oil column)",
+            i + 1, empty_a ? "V1" : "V2",
+            empty_a ? modes.legs.volume_a_in3(i) : modes.legs.volume_b_in3(i), i + 1,
+            modes.legs.piston_in(i));
+      }
+    }
+  }
+  if (modes.status == Status::kSingularMatrix) {
+    return "S is singular: the oil columns do not hold the platform (no modes)";
+  }
+  if (modes.status == Status::kNonFinite && !modes.length_in.allFinite()) {
+    return std::string(kLengthsNotFinite);
+  }
+  return fmt::format("no modes: {}", describe(modes.status));
+}
+
+int run_hydraulics(const CommandContext& context, const HydraulicsOptions& options) {
+  const Result<HydraulicParameters> hydraulic =
+      config::load_actuator_table(context.config_path, "the command");
+  if (!hydraulic) {
+    return usage_error("hydraulics", hydraulic.message());
+  }
+  auto pose = parse_optional_six(options.pose, "--pose");
+  if (!pose) {
+    return usage_error("hydraulics", pose.message());
+  }
+  // Without --pose and --input the neutral pose (as hold), not standard input.
+  std::optional<Vector6d> pose_given = *pose;
+  if (!pose_given && options.common.input.empty()) {
+    pose_given = Vector6d::Zero();
+  }
+  const std::array<InputGroup, 1> groups = {InputGroup{kPoseColumns, "--pose", pose_given}};
+  const Geometry& geometry = context.platform.geometry;
+  const MassProperties& mass = context.platform.mass;
+  std::vector<Column> columns = pose_columns();
+  for (int j = 1; j <= 6; ++j) {
+    columns.push_back({fmt::format("f{}", j), "Hz", 4});
+  }
+  for (int j = 1; j <= 6; ++j) {
+    for (const std::string_view name : kShareNames) {
+      columns.push_back({fmt::format("M{}_{}", j, name), "", 4});
+    }
+  }
+  for (const char* prefix : {"XP", "V1_", "V2_", "KOIL"}) {
+    const bool piston = prefix[0] == 'X';
+    const bool stiffness = prefix[0] == 'K';
+    for (int i = 1; i <= kActuatorCount; ++i) {
+      columns.push_back({fmt::format("{}{}", prefix, i),
+                         piston ? "in" : (stiffness ? "lb/in" : "in^3"), piston ? 4 : 1});
+    }
+  }
+  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
+  add_stroke_column(columns, *stroke);
+  const HydraulicParameters& h = *hydraulic;
+  return run_rows(
+      "hydraulics", options.common, groups, std::move(columns),
+      [&geometry, &mass, &h, &stroke](std::span<const Vector6d> in, CellCursor& cells,
+                                      std::string& message) {
+        const OilColumnModes modes = oil_column_modes(geometry, mass, h, Pose::from_vector(in[0]));
+        cells.put_vector(in[0]);
+        cells.put_vector(modes.frequency_hz);
+        for (int j = 0; j < 6; ++j) {
+          cells.put_vector(modes.energy_share.col(j));
+        }
+        cells.put_vector(modes.legs.piston_in);
+        cells.put_vector(modes.legs.volume_a_in3);
+        cells.put_vector(modes.legs.volume_b_in3);
+        cells.put_vector(modes.legs.k_leg_lb_per_in);
+        const bool within = put_stroke(cells, *stroke, modes.length_in, message);
+        if (modes.status != Status::kOk) {
+          message = failure_message(modes);
+          return false;
+        }
+        return within;
+      },
+      hydraulics_text_block);
+}
+
+constexpr const char* kHydraulicsExample = R"(
+Example:
+  tmbs hydraulics --config data/hydraulic-example.toml
+  tmbs hydraulics --config data/hydraulic-example.toml --pose 0,0,0,0,0,20 --format json
+The legs as springs of oil with the valves blocked: each leg's chambers V1,2 = Vt/2 +- A (L -
+L_mid) (actuator.mid_stroke_length, default the middle of the stroke limits, else the leg's
+neutral length) give it the stiffness KOIL = beta A^2 (1/V1 + 1/V2) [lb/in]; f1..f6 [Hz] are
+the modes of S^T diag(KOIL) S against diag(Ix, Iy, Iz, m, m, m) (mass_dynamics), ascending.
+Mj_EUx..Mj_Z: mode j's shares of its energy in the rotations about the platform's axes and
+the translations along X, Y, Z (they sum to 1 in magnitude; the sign is the coordinate's
+phase against the largest). XP = L - L_mid [in], V1_, V2_ [in^3].
+A row where a chamber is empty (an end of stroke) or S is singular fails (status 1). Without
+an [actuator] table the command is refused (status 2).)";
+
+}  // namespace
+
+void add_hydraulics_command(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<HydraulicsOptions>();
+  auto* command = app.add_subcommand(
+      "hydraulics",
+      "The oil-column modes with the valves blocked: frequencies, mode shapes and each leg's "
+      "oil stiffness at a pose ([actuator] table of --config)");
+  command->add_option("-p,--pose", options->pose, "EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
+  add_common_options(command, options->common, context);
+  command->footer(kHydraulicsExample);
+  command->callback([&context, options] {
+    context.run = [options](const CommandContext& ctx) { return run_hydraulics(ctx, *options); };
+  });
+}
+
+}  // namespace tmbs::cli

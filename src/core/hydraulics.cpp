@@ -1,0 +1,143 @@
+#include "tmbs/hydraulics.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <Eigen/Eigenvalues>
+
+#include "tmbs/jacobian.hpp"
+#include "tmbs/kinematics.hpp"
+#include "tmbs/validity.hpp"
+
+namespace tmbs {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Eigenvalues closer than this share of the largest are taken as one repeated value: the
+/// TMBS's pairs at neutral differ by round-off (1e-14), and a gap of 1e-6 still fixes the
+/// eigenvectors to about eps / 1e-6 = 2e-10.
+constexpr double kRepeatedShare = 1e-6;
+
+/// The basis of a repeated eigenvalue's columns [first, first + count) of `y` (the modes
+/// scaled by M^1/2) that makes sum_i i y_i^2 stationary, in ascending order of it. The block's
+/// weighted index (between 1 and 6) is diagonalised within a 6x6 matrix whose other diagonal
+/// entries, 100 and up, keep their eigenvectors out of the block.
+void settle_repeated(Matrix6d& y, int first, int count) {
+  Vector6d index;
+  index << 1.0, 2.0, 3.0, 4.0, 5.0, 6.0;
+  const Matrix6d weighted_all = y.transpose() * index.asDiagonal() * y;
+  Matrix6d weighted = Matrix6d::Zero();
+  for (int k = 0; k < 6; ++k) {
+    weighted(k, k) = 100.0 + k;
+  }
+  weighted.block(first, first, count, count) = weighted_all.block(first, first, count, count);
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> solver(weighted);
+  Matrix6d rotation = Matrix6d::Identity();
+  rotation.block(first, first, count, count) = solver.eigenvectors().block(first, 0, count, count);
+  y = y * rotation;
+}
+
+}  // namespace
+
+Vector6d mid_stroke_lengths(const Geometry& geometry, const HydraulicParameters& hydraulic) {
+  if (hydraulic.mid_stroke_length_in) {
+    return Vector6d::Constant(*hydraulic.mid_stroke_length_in);
+  }
+  if (geometry.stroke) {
+    return Vector6d::Constant(0.5 * (geometry.stroke->min_length + geometry.stroke->max_length));
+  }
+  return actuator_state(geometry, Pose::neutral()).length;
+}
+
+LegOil leg_oil(const HydraulicParameters& hydraulic, const Vector6d& mid_stroke_length_in,
+               const Vector6d& length_in) {
+  LegOil oil;
+  const double area = hydraulic.piston_area_in2;
+  const double beta = hydraulic.bulk_modulus_psi;
+  oil.piston_in = length_in - mid_stroke_length_in;
+  oil.volume_a_in3 = (0.5 * hydraulic.total_volume_in3 + area * oil.piston_in.array()).matrix();
+  oil.volume_b_in3 = (0.5 * hydraulic.total_volume_in3 - area * oil.piston_in.array()).matrix();
+  for (int i = 0; i < kActuatorCount; ++i) {
+    const double v1 = oil.volume_a_in3(i);
+    const double v2 = oil.volume_b_in3(i);
+    if (!std::isfinite(v1) || !std::isfinite(v2)) {
+      oil.status = Status::kNonFinite;
+      oil.k_leg_lb_per_in(i) = kNaN;
+    } else if (!(v1 > 0.0 && v2 > 0.0)) {
+      if (oil.status == Status::kOk) {
+        oil.status = Status::kOutsideStroke;
+      }
+      oil.k_leg_lb_per_in(i) = kNaN;
+    } else {
+      oil.k_leg_lb_per_in(i) = beta * area * area * (1.0 / v1 + 1.0 / v2);
+    }
+  }
+  return oil;
+}
+
+OilColumnModes oil_column_modes(const Geometry& geometry, const MassProperties& mass,
+                                const HydraulicParameters& hydraulic, const Pose& pose) {
+  OilColumnModes modes;
+  modes.frequency_hz.setConstant(kNaN);
+  modes.shape.setConstant(kNaN);
+  modes.energy_share.setConstant(kNaN);
+  const ActuatorState state = actuator_state(geometry, pose);
+  modes.length_in = state.length;
+  modes.legs = leg_oil(hydraulic, mid_stroke_lengths(geometry, hydraulic), state.length);
+  if (actuator_state_status(state) != Status::kOk) {
+    modes.status = Status::kNonFinite;
+    return modes;
+  }
+  if (modes.legs.status != Status::kOk) {
+    modes.status = modes.legs.status;
+    return modes;
+  }
+  const RateMatrices matrices = rate_matrices(geometry, state, mass.inertia_P, mass.mass_dynamics);
+  if (matrices.status != Status::kOk) {
+    modes.status = matrices.status;
+    return modes;
+  }
+  // M^-1/2 K M^-1/2 y = omega^2 y with phi = M^-1/2 y: symmetric, so the modes come out
+  // M-orthonormal and y_i^2 = M_ii phi_i^2 is each coordinate's share of the mode's energy.
+  Vector6d mass_diagonal;
+  mass_diagonal << mass.inertia_P, Eigen::Vector3d::Constant(mass.mass_dynamics);
+  const Vector6d inverse_root = mass_diagonal.cwiseSqrt().cwiseInverse();
+  const Matrix6d scaled_S = matrices.S * inverse_root.asDiagonal();
+  const Matrix6d A = scaled_S.transpose() * modes.legs.k_leg_lb_per_in.asDiagonal() * scaled_S;
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> solver(A);
+  if (solver.info() != Eigen::Success || !solver.eigenvalues().allFinite()) {
+    modes.status = Status::kNotConverged;
+    return modes;
+  }
+  const Vector6d eigenvalues = solver.eigenvalues();
+  Matrix6d y = solver.eigenvectors();
+  const double gap = kRepeatedShare * eigenvalues.cwiseAbs().maxCoeff();
+  for (int first = 0; first < 6;) {
+    int count = 1;
+    while (first + count < 6 &&
+           eigenvalues(first + count) - eigenvalues(first + count - 1) <= gap) {
+      ++count;
+    }
+    if (count > 1) {
+      settle_repeated(y, first, count);
+    }
+    first += count;
+  }
+  for (int j = 0; j < 6; ++j) {
+    Eigen::Index largest = 0;
+    y.col(j).cwiseAbs().maxCoeff(&largest);
+    if (y(largest, j) < 0.0) {
+      y.col(j) = -y.col(j);
+    }
+    // K is positive definite where S is regular and every k > 0: the eigenvalues are > 0.
+    modes.frequency_hz(j) = std::sqrt(eigenvalues(j)) / (2.0 * std::numbers::pi);
+    modes.shape.col(j) = inverse_root.cwiseProduct(y.col(j));
+    modes.energy_share.col(j) = y.col(j).cwiseProduct(y.col(j).cwiseAbs());
+  }
+  modes.status = modes.frequency_hz.allFinite() ? Status::kOk : Status::kNonFinite;
+  return modes;
+}
+
+}  // namespace tmbs
