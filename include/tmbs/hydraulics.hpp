@@ -17,6 +17,25 @@
 
 namespace tmbs {
 
+/// The pressure no load pressure exceeds: HydraulicParameters' relief_pressure_psi when given,
+/// else the supply pressure [psi].
+double relief_pressure(const HydraulicParameters& hydraulic);
+
+/// The valve's flow at a spool position (unit stroke) and load pressure PL [in^3/s]: the signed
+/// square-root law Q = Kv x sqrt(|Ps - sign(x) PL|) sign(Ps - sign(x) PL), which reverses
+/// (oil pushed back into the supply) where the load pressure exceeds the supply side.
+double valve_flow(const HydraulicParameters& hydraulic, double spool, double load_pressure_psi);
+
+/// The load pressure the relief valves leave of a pressure state: clamped to +/- the relief
+/// pressure [psi].
+double relieved_load_pressure(const HydraulicParameters& hydraulic, double pressure_state_psi);
+
+/// The rate of the pressure state [psi/s] from the oil's rate 4 beta / Vt (Q - A L' - Ctp PL):
+/// at or beyond the relief pressure the relief valve passes the flow that would raise it, and
+/// a state beyond it returns to it at the spool's bandwidth.
+double relieved_pressure_rate(const HydraulicParameters& hydraulic, double pressure_state_psi,
+                              double oil_rate_psi_per_s);
+
 /// Each leg's length with its piston at mid-stroke, L_mid [in]: HydraulicParameters'
 /// mid_stroke_length_in when given, else the middle of the geometry's stroke limits, else the
 /// leg's length at the neutral pose (Eq 6-9).

@@ -52,6 +52,7 @@ struct HydraulicParameters {
   double force_gain_per_lb = 0.0;      // Kf, spool command per lb of force error [1/lb]
   double force_limit_lb = std::numeric_limits<double>::infinity();  // |Q_cmd| limit [lb]
   std::optional<double> mid_stroke_length_in;  // L_mid; none: mid_stroke_lengths' default [in]
+  std::optional<double> relief_pressure_psi;   // |PL| limit; none: supply_pressure_psi [psi]
 };
 
 /// Everything the closed loop needs besides the platform.

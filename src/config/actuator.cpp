@@ -59,6 +59,13 @@ Result<HydraulicParameters> load_actuator_table(const std::string& path, std::st
                        ": actuator.mid_stroke_length: expected a positive length [in]"};
         }
         h.mid_stroke_length_in = *value;
+      } else if (name == "relief_pressure") {
+        if (!(*value >= h.supply_pressure_psi)) {
+          return Error{path + ":" + std::to_string(node->source().begin.line) +
+                       ": actuator.relief_pressure: expected a pressure at or above "
+                       "supply_pressure [psi]"};
+        }
+        h.relief_pressure_psi = *value;
       }
     }
     return h;

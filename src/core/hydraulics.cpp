@@ -1,5 +1,6 @@
 #include "tmbs/hydraulics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -40,6 +41,34 @@ void settle_repeated(Matrix6d& y, int first, int count) {
 }
 
 }  // namespace
+
+double relief_pressure(const HydraulicParameters& hydraulic) {
+  return hydraulic.relief_pressure_psi.value_or(hydraulic.supply_pressure_psi);
+}
+
+double valve_flow(const HydraulicParameters& hydraulic, double spool, double load_pressure_psi) {
+  const double sign = spool > 0.0 ? 1.0 : (spool < 0.0 ? -1.0 : 0.0);
+  const double drop = hydraulic.supply_pressure_psi - sign * load_pressure_psi;
+  return hydraulic.valve_gain * spool * std::copysign(std::sqrt(std::abs(drop)), drop);
+}
+
+double relieved_load_pressure(const HydraulicParameters& hydraulic, double pressure_state_psi) {
+  const double relief = relief_pressure(hydraulic);
+  return std::clamp(pressure_state_psi, -relief, relief);
+}
+
+double relieved_pressure_rate(const HydraulicParameters& hydraulic, double pressure_state_psi,
+                              double oil_rate_psi_per_s) {
+  const double relief = relief_pressure(hydraulic);
+  const double beyond = std::abs(pressure_state_psi) - relief;
+  if (beyond < 0.0) {
+    return oil_rate_psi_per_s;
+  }
+  const double outward = std::copysign(1.0, pressure_state_psi);
+  const double w_valve = 2.0 * std::numbers::pi * hydraulic.valve_bandwidth_hz;
+  // Only the rate that lowers |PL| remains, with the return of a state beyond the relief.
+  return std::min(outward * oil_rate_psi_per_s, 0.0) * outward - outward * w_valve * beyond;
+}
 
 Vector6d mid_stroke_lengths(const Geometry& geometry, const HydraulicParameters& hydraulic) {
   if (hydraulic.mid_stroke_length_in) {

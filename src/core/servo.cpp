@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 
 #include "tmbs/euler.hpp"
+#include "tmbs/hydraulics.hpp"
 #include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
@@ -121,6 +122,10 @@ const char* servo_parameters_error(const ServoParameters& parameters) {
     }
     if (!(h.force_limit_lb > 0.0)) {
       return "the hydraulic force limit must be positive";
+    }
+    if (h.relief_pressure_psi && !(std::isfinite(*h.relief_pressure_psi) &&
+                                   *h.relief_pressure_psi >= h.supply_pressure_psi)) {
+      return "the relief pressure must be a finite number at or above the supply pressure";
     }
   }
   return "";
@@ -279,19 +284,21 @@ ServoEvaluation servo_evaluate(const Geometry& geometry, const MassProperties& m
       const double w_valve = kTwoPi * h.valve_bandwidth_hz;
       const double stiffness = 4.0 * h.bulk_modulus_psi / h.total_volume_in3;
       for (int i = 0; i < kActuatorCount; ++i) {
-        const double pressure = x(kServoActuatorOffset + i);  // PL [psi]
-        const double spool = x(kServoSpoolOffset + i);        // x, unit stroke
+        // The load pressure PL the relief valves leave of the pressure state [psi].
+        const double pressure_state = x(kServoActuatorOffset + i);
+        const double pressure = relieved_load_pressure(h, pressure_state);
+        const double spool = x(kServoSpoolOffset + i);  // x, unit stroke
         out.force_lb(i) = area * pressure;
         // The force loop: the spool is commanded in proportion to the force error.
         const double spool_command =
             std::clamp(h.force_gain_per_lb * (saturated(i) - out.force_lb(i)), -1.0, 1.0);
         out.derivative(kServoSpoolOffset + i) = w_valve * (spool_command - spool);
-        // Q = Kv x sqrt(Ps - sign(x) PL); PL' = 4 beta / Vt (Q - A LD - Ctp PL).
-        const double sign = spool > 0.0 ? 1.0 : (spool < 0.0 ? -1.0 : 0.0);
-        const double drop = std::max(0.0, h.supply_pressure_psi - sign * pressure);
-        const double flow = h.valve_gain * spool * std::sqrt(drop);
-        out.derivative(kServoActuatorOffset + i) =
-            stiffness * (flow - area * out.length_rate(i) - h.leakage_in3_per_s_psi * pressure);
+        // Q = Kv x sqrt(|Ps - sign(x) PL|) sign(Ps - sign(x) PL);
+        // PL' = 4 beta / Vt (Q - A LD - Ctp PL), held at the relief pressure.
+        const double flow = valve_flow(h, spool, pressure);
+        out.derivative(kServoActuatorOffset + i) = relieved_pressure_rate(
+            h, pressure_state,
+            stiffness * (flow - area * out.length_rate(i) - h.leakage_in3_per_s_psi * pressure));
       }
       break;
     }
