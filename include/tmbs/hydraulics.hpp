@@ -7,6 +7,8 @@
 /// velocity in the platform frame, the linear velocity in the base frame, report Eq 35-38).
 /// Eigen only, fixed-size, no I/O.
 
+#include <array>
+
 #include <Eigen/Core>
 
 #include "tmbs/geometry.hpp"
@@ -73,5 +75,31 @@ struct OilColumnModes {
 /// energy-weighted coordinate index sum_i i M_ii phi_i^2 is stationary, in ascending order.
 OilColumnModes oil_column_modes(const Geometry& geometry, const MassProperties& mass,
                                 const HydraulicParameters& hydraulic, const Pose& pose);
+
+/// What limits a sinusoidal motion of one degree of freedom.
+enum class SineLimit {
+  kStroke,     ///< the excursion: the stroke limits, or the cylinder's own (a chamber empties)
+  kValveFlow,  ///< the velocity: the valve's rated flow Kv sqrt(Ps) over A |dL/dq| omega
+  kForce,      ///< the acceleration: the hold force and the inverse dynamics against min(A Ps,
+               ///< force_limit)
+};
+
+/// The largest sinusoidal amplitude of each degree of freedom (EUx, EUy, EUz [rad], X, Y, Z
+/// [in]) at one frequency, linearised about a pose at rest, and what limits it.
+struct SineEnvelope {
+  Status status = Status::kOk;  // kOutsideStroke (no excursion left), kSingularMatrix, ...
+  Vector6d stroke_amplitude;    // min_i (room_i / |dL_i/dq|)
+  Vector6d flow_amplitude;      // min_i (Kv sqrt(Ps) / A) / (|dL_i/dq| omega)
+  Vector6d force_amplitude;     // min_i (F_max - |Q_hold_i|) / (|dQ_i/dq''| omega^2)
+  Vector6d amplitude;           // the smallest of the three
+  std::array<SineLimit, 6> limit{};
+};
+
+/// The envelope of q_j(t) = a sin(2 pi f t) about a pose at rest, one degree of freedom j at a
+/// time (Euler-angle rates through the inverse of Eq 84, leg rates through S, Eq 23; forces by
+/// the inverse dynamics, whose velocity products, of order a^2 omega^2, are left out).
+SineEnvelope sine_envelope(const Geometry& geometry, const MassProperties& mass,
+                           const HydraulicParameters& hydraulic, const Pose& pose,
+                           double frequency_hz);
 
 }  // namespace tmbs

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
 #include "tmbs/validity.hpp"
@@ -167,6 +168,87 @@ OilColumnModes oil_column_modes(const Geometry& geometry, const MassProperties& 
   }
   modes.status = modes.frequency_hz.allFinite() ? Status::kOk : Status::kNonFinite;
   return modes;
+}
+
+SineEnvelope sine_envelope(const Geometry& geometry, const MassProperties& mass,
+                           const HydraulicParameters& hydraulic, const Pose& pose,
+                           double frequency_hz) {
+  SineEnvelope envelope;
+  for (Vector6d* amplitude : {&envelope.stroke_amplitude, &envelope.flow_amplitude,
+                              &envelope.force_amplitude, &envelope.amplitude}) {
+    amplitude->setConstant(kNaN);
+  }
+  if (!(frequency_hz > 0.0) || !std::isfinite(frequency_hz)) {
+    envelope.status = Status::kInvalidArgument;
+    return envelope;
+  }
+  const DynamicsModel model;
+  const InverseDynamicsResult hold =
+      inverse_dynamics(geometry, mass, model, PlatformMotion::at_rest(pose));
+  if (hold.status != Status::kOk) {
+    envelope.status = hold.status;
+    return envelope;
+  }
+  const ActuatorState& state = hold.actuators;
+  const Matrix6d S = rate_matrix(geometry, state);
+  // The room each leg has for an excursion either way [in].
+  Vector6d room;
+  if (geometry.stroke) {
+    room = (state.length.array() - geometry.stroke->min_length)
+               .min(geometry.stroke->max_length - state.length.array())
+               .matrix();
+  } else {
+    const Vector6d piston = state.length - mid_stroke_lengths(geometry, hydraulic);
+    room = (0.5 * hydraulic.total_volume_in3 / hydraulic.piston_area_in2 - piston.array().abs())
+               .matrix();
+  }
+  if (!(room.minCoeff() > 0.0)) {
+    envelope.status = Status::kOutsideStroke;
+    return envelope;
+  }
+  const double omega = 2.0 * std::numbers::pi * frequency_hz;
+  const double rated_speed = hydraulic.valve_gain * std::sqrt(hydraulic.supply_pressure_psi) /
+                             hydraulic.piston_area_in2;  // [in/s]
+  const double force_max =
+      std::min(hydraulic.piston_area_in2 * hydraulic.supply_pressure_psi, hydraulic.force_limit_lb);
+  for (int j = 0; j < 6; ++j) {
+    // Unit rate and unit acceleration of coordinate j at rest.
+    CommandedMotion rate = CommandedMotion::at_rest(pose);
+    CommandedMotion accel = CommandedMotion::at_rest(pose);
+    if (j < 3) {
+      rate.euler_rate(j) = 1.0;
+      accel.euler_accel(j) = 1.0;
+    } else {
+      rate.offset_rate(j - 3) = 1.0;
+      accel.offset_accel(j - 3) = 1.0;
+    }
+    Eigen::Vector3d w_BP_P;
+    Eigen::Vector3d wd_unused;
+    commanded_angular_motion(rate, w_BP_P, wd_unused);
+    Vector6d platform_rates;
+    platform_rates << w_BP_P, rate.offset_rate;
+    const Vector6d leg_rate = (S * platform_rates).cwiseAbs();  // |dL/dq| [in/rad, in/in]
+    Eigen::Vector3d w_zero;
+    Eigen::Vector3d wd_BP_P;
+    commanded_angular_motion(accel, w_zero, wd_BP_P);
+    PlatformMotion motion = PlatformMotion::at_rest(pose);
+    motion.wd_BP_P = wd_BP_P;
+    motion.a_BPo_B = accel.offset_accel;
+    const Vector6d leg_force =
+        (inverse_dynamics(geometry, mass, model, motion).force_lb - hold.force_lb).cwiseAbs();
+    const Vector6d force_room = (force_max - hold.force_lb.array().abs()).matrix();
+    envelope.stroke_amplitude(j) = (room.array() / leg_rate.array()).minCoeff();
+    envelope.flow_amplitude(j) = (rated_speed / (omega * leg_rate.array())).minCoeff();
+    envelope.force_amplitude(j) =
+        (force_room.array().max(0.0) / (omega * omega * leg_force.array())).minCoeff();
+    const Eigen::Vector3d candidates(envelope.stroke_amplitude(j), envelope.flow_amplitude(j),
+                                     envelope.force_amplitude(j));
+    Eigen::Index smallest = 0;
+    envelope.amplitude(j) = candidates.minCoeff(&smallest);
+    envelope.limit[static_cast<std::size_t>(j)] = static_cast<SineLimit>(smallest);
+  }
+  envelope.status = envelope.amplitude.allFinite() ? Status::kOk : Status::kNonFinite;
+  return envelope;
 }
 
 }  // namespace tmbs

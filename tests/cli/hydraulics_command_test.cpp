@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -162,6 +163,45 @@ TEST(HydraulicsCommand, EveryCommandChecksTheMidStrokeKey) {
       << run.err;
   const std::string good = example_with("mid_good.toml", "mid_stroke_length = 160.0");
   EXPECT_EQ(run_tmbs("lengths --pose 0,0,0,0,0,0 --config '" + good + "'").status, 0);
+}
+
+TEST(HydraulicsCommand, AtAFrequencyEachDegreeOfFreedomHasItsLargestSineAndItsLimit) {
+  const RunResult run = run_tmbs("hydraulics --config '" + kExample + "' --at 10 --format csv");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const CsvTable table = parse_csv(run.out);
+  ASSERT_EQ(table.rows.size(), 1u);
+  // Heave at 10 Hz: the valve's rated flow Kv sqrt(Ps) over A (HGT / L) 2 pi 10, the same for
+  // the six legs of the three-fold TMBS (round-off: 1e-12 relative).
+  const Geometry geometry = tmbs_geometry();
+  const Eigen::Vector3d v =
+      Eigen::Vector3d(0, 0, geometry.hgt) + geometry.p_PoPi_P.col(0) - geometry.p_BoBi_B.col(0);
+  const double flow =
+      25.0 * std::sqrt(3000.0) / kArea / (2 * std::numbers::pi * 10.0 * v.z() / v.norm());
+  EXPECT_NEAR(table.number(0, "FLOW_Z"), flow, 1e-12 * flow);
+  EXPECT_NEAR(table.number(0, "AMP_Z"), flow, 1e-12 * flow);
+  EXPECT_EQ(table.text(0, "LIMIT_Z"), "valve flow");
+  EXPECT_EQ(table.text(0, "status"), "ok");
+  // Each amplitude the smallest of its three limits, in a word.
+  for (const char* dof : {"EUx", "EUy", "EUz", "X", "Y", "Z"}) {
+    const std::string d(dof);
+    const double stroke = table.number(0, "STROKE_" + d);
+    const double valve = table.number(0, "FLOW_" + d);
+    const double force = table.number(0, "FORCE_" + d);
+    EXPECT_EQ(table.number(0, "AMP_" + d), std::min({stroke, valve, force})) << d;
+    const std::string word = table.text(0, "LIMIT_" + d);
+    EXPECT_EQ(word, stroke <= std::min(valve, force) ? "stroke"
+                    : valve <= force                 ? "valve flow"
+                                                     : "force")
+        << d;
+  }
+  const RunResult text =
+      run_tmbs("hydraulics --config '" + kExample + "' --at 10 --format text --degrees");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_TRUE(contains(text.out, fmt::format("Z    in    {:>10.4g}", flow))) << text.out;
+  EXPECT_TRUE(contains(text.out, "EUx  deg")) << text.out;
+  const RunResult bad = run_tmbs("hydraulics --config '" + kExample + "' --at 0");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_TRUE(contains(bad.err, "--at must be a positive frequency")) << bad.err;
 }
 
 }  // namespace

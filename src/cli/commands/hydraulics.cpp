@@ -18,6 +18,7 @@ namespace {
 struct HydraulicsOptions {
   CommonOptions common;
   std::string pose;
+  std::optional<double> at_hz;  // --at: the envelope at this frequency [Hz]
 };
 
 /// The shares of a mode's energy, one per coordinate (rotations about the platform's axes,
@@ -100,6 +101,94 @@ std::string failure_message(const OilColumnModes& modes) {
   return fmt::format("no modes: {}", describe(modes.status));
 }
 
+constexpr std::string_view limit_word(SineLimit limit) {
+  switch (limit) {
+    case SineLimit::kStroke:
+      return "stroke";
+    case SineLimit::kValveFlow:
+      return "valve flow";
+    case SineLimit::kForce:
+      return "force";
+  }
+  return "unknown";
+}
+
+/// The columns of --at after the pose: the frequency, then per degree of freedom the
+/// amplitude, its three limits and the word of the smallest.
+void add_envelope_columns(std::vector<Column>& columns) {
+  columns.push_back({"frequency", "Hz", 4});
+  for (std::size_t d = 0; d < 6; ++d) {
+    const char* unit = d < 3 ? "rad" : "in";
+    const int decimals = d < 3 ? 6 : 4;
+    for (const char* prefix : {"AMP_", "STROKE_", "FLOW_", "FORCE_"}) {
+      columns.push_back({fmt::format("{}{}", prefix, kShareNames[d]), unit, decimals});
+    }
+    columns.push_back({fmt::format("LIMIT_{}", kShareNames[d]), "", 0});
+  }
+}
+
+/// The text layout of an --at row: the pose, the frequency and a line per degree of freedom.
+void envelope_text_block(fmt::memory_buffer& out, const RowView& row) {
+  const auto number = [&row](std::size_t k) { return std::get<double>(row.results[k]); };
+  fmt::format_to(std::back_inserter(out),
+                 "EUx = {:.6f}  EUy = {:.6f}  EUz = {:.6f} [{}]  X = {:.4f}  Y = {:.4f}  "
+                 "Z = {:.4f} [in]\n",
+                 number(0), number(1), number(2), row.result_columns[0].unit, number(3), number(4),
+                 number(5));
+  fmt::format_to(std::back_inserter(out),
+                 "LARGEST SINE AT {:.4g} Hz, ONE DEGREE OF FREEDOM AT A TIME\n"
+                 "dof  unit   amplitude      stroke  valve flow       force  limited by\n",
+                 number(6));
+  for (std::size_t d = 0; d < 6; ++d) {
+    const std::size_t k = 7 + 5 * d;
+    fmt::format_to(std::back_inserter(out), "{:<3}  {:<4}  {:>10}  {:>10}  {:>10}  {:>10}  {}\n",
+                   kShareNames[d], row.result_columns[k].unit, cell_text(row, k, "{:.4g}"),
+                   cell_text(row, k + 1, "{:.4g}"), cell_text(row, k + 2, "{:.4g}"),
+                   cell_text(row, k + 3, "{:.4g}"), std::get<std::string_view>(row.results[k + 4]));
+  }
+  fmt::format_to(std::back_inserter(out), "status: {}\n\n",
+                 std::get<std::string_view>(row.results.back()));
+}
+
+int run_envelope(const CommandContext& context, const HydraulicsOptions& options,
+                 const HydraulicParameters& h, std::span<const InputGroup> groups) {
+  const double frequency_hz = *options.at_hz;
+  if (!(frequency_hz > 0.0) || !std::isfinite(frequency_hz)) {
+    return usage_error(
+        "hydraulics", fmt::format("--at must be a positive frequency [Hz] (got {})", frequency_hz));
+  }
+  const Geometry& geometry = context.platform.geometry;
+  const MassProperties& mass = context.platform.mass;
+  std::vector<Column> columns = pose_columns();
+  add_envelope_columns(columns);
+  return run_rows(
+      "hydraulics", options.common, groups, std::move(columns),
+      [&geometry, &mass, &h, frequency_hz](std::span<const Vector6d> in, CellCursor& cells,
+                                           std::string& message) {
+        const SineEnvelope envelope =
+            sine_envelope(geometry, mass, h, Pose::from_vector(in[0]), frequency_hz);
+        cells.put_vector(in[0]);
+        cells.put(frequency_hz);
+        const bool ok = envelope.status == Status::kOk;
+        for (std::size_t d = 0; d < 6; ++d) {
+          const auto j = static_cast<Eigen::Index>(d);
+          cells.put(envelope.amplitude(j));
+          cells.put(envelope.stroke_amplitude(j));
+          cells.put(envelope.flow_amplitude(j));
+          cells.put(envelope.force_amplitude(j));
+          cells.put(ok ? limit_word(envelope.limit[d]) : std::string_view("-"));
+        }
+        if (!ok) {
+          message = envelope.status == Status::kOutsideStroke
+                        ? std::string("end of stroke: a leg has no excursion left at the pose")
+                        : fmt::format("no envelope: {}", describe(envelope.status));
+          return false;
+        }
+        return true;
+      },
+      envelope_text_block);
+}
+
 int run_hydraulics(const CommandContext& context, const HydraulicsOptions& options) {
   const Result<HydraulicParameters> hydraulic =
       config::load_actuator_table(context.config_path, "the command");
@@ -116,6 +205,9 @@ int run_hydraulics(const CommandContext& context, const HydraulicsOptions& optio
     pose_given = Vector6d::Zero();
   }
   const std::array<InputGroup, 1> groups = {InputGroup{kPoseColumns, "--pose", pose_given}};
+  if (options.at_hz) {
+    return run_envelope(context, options, *hydraulic, groups);
+  }
   const Geometry& geometry = context.platform.geometry;
   const MassProperties& mass = context.platform.mass;
   std::vector<Column> columns = pose_columns();
@@ -174,7 +266,12 @@ Mj_EUx..Mj_Z: mode j's shares of its energy in the rotations about the platform'
 the translations along X, Y, Z (they sum to 1 in magnitude; the sign is the coordinate's
 phase against the largest). XP = L - L_mid [in], V1_, V2_ [in^3].
 A row where a chamber is empty (an end of stroke) or S is singular fails (status 1). Without
-an [actuator] table the command is refused (status 2).)";
+an [actuator] table the command is refused (status 2).
+--at F: per degree of freedom the largest amplitude a of a sin(2 pi F t) about the pose (AMP_,
+rad or in), the smallest of STROKE_ (the stroke limits' room, or the cylinder's Vt/(2A)),
+FLOW_ (the rated flow Kv sqrt(Ps) over A |dL/dq| 2 pi F) and FORCE_ (min(A Ps, force_limit)
+less the hold force, over the inverse dynamics' |dQ/dq''| (2 pi F)^2), and LIMIT_, its word.
+  tmbs hydraulics --config data/hydraulic-example.toml --at 10)";
 
 }  // namespace
 
@@ -185,6 +282,9 @@ void add_hydraulics_command(CLI::App& app, CommandContext& context) {
       "The oil-column modes with the valves blocked: frequencies, mode shapes and each leg's "
       "oil stiffness at a pose ([actuator] table of --config)");
   command->add_option("-p,--pose", options->pose, "EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
+  command->add_option("--at", options->at_hz,
+                      "Instead of the modes: the largest sine of each degree of freedom at this "
+                      "frequency [Hz] and what limits it (stroke, valve flow, force)");
   add_common_options(command, options->common, context);
   command->footer(kHydraulicsExample);
   command->callback([&context, options] {
