@@ -78,7 +78,7 @@ OilColumnModes oil_column_modes(const Geometry& geometry, const MassProperties& 
 
 /// What limits a sinusoidal motion of one degree of freedom.
 enum class SineLimit {
-  kStroke,     ///< the excursion: the stroke limits, or the cylinder's own (a chamber empties)
+  kStroke,     ///< the excursion: the cylinder's own (a chamber empties), the stroke limits
   kValveFlow,  ///< the velocity: the valve's rated flow Kv sqrt(Ps) over A |dL/dq| omega
   kForce,      ///< the acceleration: the hold force and the inverse dynamics against min(A Ps,
                ///< force_limit)

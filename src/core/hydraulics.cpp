@@ -191,15 +191,16 @@ SineEnvelope sine_envelope(const Geometry& geometry, const MassProperties& mass,
   }
   const ActuatorState& state = hold.actuators;
   const Matrix6d S = rate_matrix(geometry, state);
-  // The room each leg has for an excursion either way [in].
-  Vector6d room;
+  // The room each leg has for an excursion either way [in]: before a chamber empties, and
+  // within the stroke limits where they are given.
+  const Vector6d piston = state.length - mid_stroke_lengths(geometry, hydraulic);
+  Vector6d room =
+      (0.5 * hydraulic.total_volume_in3 / hydraulic.piston_area_in2 - piston.array().abs())
+          .matrix();
   if (geometry.stroke) {
-    room = (state.length.array() - geometry.stroke->min_length)
+    room = room.array()
+               .min(state.length.array() - geometry.stroke->min_length)
                .min(geometry.stroke->max_length - state.length.array())
-               .matrix();
-  } else {
-    const Vector6d piston = state.length - mid_stroke_lengths(geometry, hydraulic);
-    room = (0.5 * hydraulic.total_volume_in3 / hydraulic.piston_area_in2 - piston.array().abs())
                .matrix();
   }
   if (!(room.minCoeff() > 0.0)) {

@@ -80,6 +80,14 @@ TEST(SineEnvelope, TheFlowLimitFallsAsOneOverTheFrequencyTheForceLimitAsItsSquar
                 1e-13 * at_1.force_amplitude(j));
     EXPECT_EQ(at_4.stroke_amplitude(j), at_1.stroke_amplitude(j));
   }
+  // Stroke limits closer than the cylinder's 30 in bound the excursion: 10 in of room either
+  // way about the neutral length (exact differences of the same lengths).
+  Geometry limited = geometry;
+  const double neutral = actuator_state(geometry, Pose::neutral()).length(0);
+  limited.stroke = StrokeLimits{neutral - 10.0, neutral + 10.0};
+  const SineEnvelope within = sine_envelope(limited, mass, h, Pose::neutral(), 1.0);
+  EXPECT_NEAR(within.stroke_amplitude(5), at_1.stroke_amplitude(5) / 3.0,
+              1e-12 * at_1.stroke_amplitude(5));
   // At 0.05 Hz the stroke limits heave.
   EXPECT_EQ(sine_envelope(geometry, mass, h, Pose::neutral(), 0.05).limit[5], SineLimit::kStroke);
   EXPECT_EQ(sine_envelope(geometry, mass, h, Pose::neutral(), 0.0).status,

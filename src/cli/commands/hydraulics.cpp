@@ -268,7 +268,7 @@ phase against the largest). XP = L - L_mid [in], V1_, V2_ [in^3].
 A row where a chamber is empty (an end of stroke) or S is singular fails (status 1). Without
 an [actuator] table the command is refused (status 2).
 --at F: per degree of freedom the largest amplitude a of a sin(2 pi F t) about the pose (AMP_,
-rad or in), the smallest of STROKE_ (the stroke limits' room, or the cylinder's Vt/(2A)),
+rad or in), the smallest of STROKE_ (the cylinder's Vt/(2A) and the stroke limits' room),
 FLOW_ (the rated flow Kv sqrt(Ps) over A |dL/dq| 2 pi F) and FORCE_ (min(A Ps, force_limit)
 less the hold force, over the inverse dynamics' |dQ/dq''| (2 pi F)^2), and LIMIT_, its word.
   tmbs hydraulics --config data/hydraulic-example.toml --at 10)";
