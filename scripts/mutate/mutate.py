@@ -19,6 +19,8 @@ rewritten; not counted as killed), `no-build` (the mutant does not compile: rewr
 killed / (killed + survived).
 
 Usage: scripts/mutate/mutate.py [--list FILE] [--all] [--every-killer] [--no-baseline] [PATTERN ...]
+       scripts/mutate/mutate.py --check   (only: is every mutant's snippet in the sources exactly
+       once? No build; the test suite runs it as layout.mutants_apply, so the list cannot go stale)
   PATTERN selects mutants by name (shell wildcards: `core.*`); none selects them all.
   `make mutate MUTANTS='core.* menu.e10'` runs this with those patterns.
 The unmutated suite is run first (once per state of the sources) to make sure it passes.
@@ -294,8 +296,25 @@ def main():
                         "do not kill is reported `not-first`, neither killed nor survived)")
     parser.add_argument("--no-baseline", action="store_true",
                         help="skip the check that the unmutated suite passes")
+    parser.add_argument("--check", action="store_true",
+                        help="only check that each mutant's snippet occurs exactly once in the "
+                        "sources (no copy, no build); exit status 1 if any is stale")
     args = parser.parse_args()
     mutants = parse_mutants(args.list)
+    if args.check:
+        stale = []
+        for mutant in mutants:
+            try:
+                with open(os.path.join(ROOT, mutant["file"]), encoding="utf-8") as stream:
+                    count = stream.read().count(mutant["from"])
+            except FileNotFoundError:
+                count = 0
+            if count != 1:
+                stale.append(f"{mutant['name']}: snippet found {count} times in {mutant['file']}")
+        for line in stale:
+            print(f"mutate: stale: {line}")
+        print(f"mutate: {len(mutants)} mutants, {len(stale)} stale")
+        return 1 if stale else 0
     patterns = [p for arg in args.patterns for p in arg.split()]
     if patterns:
         # In the order of the patterns (the first that matches), so that a run can put the
