@@ -15,10 +15,19 @@ namespace fuzz {
 
 struct JsonTable {
   bool valid = false;          // JSON, UTF-8, an array of objects of scalars
-  bool ok_rows_finite = true;  // no row with "status": "ok" holds null or a non-finite number
+  bool ok_rows_finite = true;  // no row with "status": "ok" holds a non-finite number or a
+                               // null other than a cell empty by design (empty_by_design)
   bool unique_keys = true;     // no object repeats a key
   std::size_t rows = 0;        // objects in the array
 };
+
+/// The cells a row can leave empty (null) and still be "ok": `pose`'s certificate that could
+/// not be computed (`unique_within`, `error_bound`, with `certified` false) and the branch of a
+/// row that has none to compare with (`branch` on a cold row). Every other null on an ok row is
+/// a number that should have been there.
+inline bool empty_by_design(std::string_view key) {
+  return key == "unique_within" || key == "error_bound" || key == "branch";
+}
 
 class JsonTableChecker {
  public:
@@ -84,7 +93,8 @@ class JsonTableChecker {
         }
         ok_status = ok_status || (key == "status" && value == "ok");
       } else if (word("null")) {
-        not_finite = true;
+        // An empty cell: only the cells that are empty by design on an ok row may be.
+        not_finite = not_finite || !empty_by_design(key);
       } else if (!word("true") && !word("false")) {
         double number = 0.0;
         if (!number_value(number)) {
