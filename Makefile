@@ -18,6 +18,9 @@ test: deps
 	cmake --workflow --preset default
 
 # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer (CI runs it).
+# The sanitizer builds (asan, fuzz) compile at -O1 with line tables only: the level the
+# sanitizers are documented for, with the file:line stack traces they print, in half the
+# compile time of -O2 -g.
 test-sanitize: deps
 	cmake --workflow --preset asan
 
