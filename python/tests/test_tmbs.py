@@ -451,15 +451,17 @@ def test_help_reads_like_the_command_help():
 
 
 def test_the_readme_example_runs(tmp_path):
-    # The examples of README "Python", as written there, run in a scratch folder (it may write
-    # its plot there).
+    # The examples of README "Python" and of docs/python.md, as written there, run in a scratch
+    # folder (they may write a plot there).
     with open(os.path.join(SOURCE_DIR, "README.md"), encoding="utf-8") as readme:
         text = readme.read()
     section = text[text.index("\n## Python\n"):]
     end = section.find("\n## ", 1)
     section = section if end < 0 else section[:end]
+    with open(os.path.join(SOURCE_DIR, "docs", "python.md"), encoding="utf-8") as document:
+        section += document.read()
     blocks = section.split("```python\n")[1:]
-    assert len(blocks) >= 2
+    assert len(blocks) >= 3
     # The module this suite imports, also when PYTHONPATH was given relative to another folder.
     path = os.pathsep.join(filter(None, [os.path.dirname(os.path.abspath(tmbs.__file__)),
                                          os.environ.get("PYTHONPATH")]))
@@ -474,3 +476,4 @@ def test_the_readme_example_runs(tmp_path):
     assert "largest |pose - forward(lengths(pose))|" in stdout
     assert "'restarted': 0" in stdout
     assert "heave step: Z(1 s) = 1.000000 in, status ok" in stdout
+    assert "rows outside the limits: 31" in stdout

@@ -1,6 +1,7 @@
 # The layout's rules, checked on the sources themselves: the index of the report's equations
 # covers Eq 1-84 and names only functions that exist, no source file under src/ grows past
-# 450 lines, no source includes <regex>, and every mutant of `make mutate` still applies.
+# 450 lines, no source includes <regex>, every path the documents name exists, and every mutant
+# of `make mutate` still applies.
 add_test(NAME layout.equation_index
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/equations_index.cmake)
@@ -11,10 +12,13 @@ add_test(NAME layout.source_file_size
 # No source includes <regex> (no_regex.cmake says why).
 add_test(NAME layout.no_regex COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                                       ${CMAKE_CURRENT_SOURCE_DIR}/no_regex.cmake)
+# Every path the documents name exists (doc_paths.cmake).
+add_test(NAME layout.doc_paths COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths.cmake)
 # Every mutant of `make mutate` still applies: its snippet is in the sources exactly once.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME layout.mutants_apply
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate/mutate.py --check)
 set_tests_properties(layout.equation_index layout.source_file_size layout.no_regex
-                     layout.mutants_apply
+                     layout.doc_paths layout.mutants_apply
                      PROPERTIES LABELS layout)

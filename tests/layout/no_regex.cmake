@@ -1,5 +1,5 @@
 # The layout's rule: no source includes <regex>. GCC 12's <regex> does not compile warning-free
-# under the sanitizers' -O2 (-Wmaybe-uninitialized inside std::function), and the suite builds
+# under the sanitizers (-Wmaybe-uninitialized inside std::function), and the suite builds
 # with -Werror there; tests scan printed text with tests/support/text_scan.hpp instead.
 # cmake -DSOURCE_DIR=<repository> -P no_regex.cmake
 cmake_minimum_required(VERSION 3.25)

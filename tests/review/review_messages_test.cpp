@@ -433,11 +433,11 @@ TEST(ReviewConsistency, DecouplingMatrixMassIsTheDynamicsMass) {
               config.find("dynamics-mass") != std::string::npos)
         << config;
   }
-  const std::string readme = read_file(std::string(TMBS_SOURCE_DIR) + "/README.md");
+  const std::string readme = read_file(std::string(TMBS_SOURCE_DIR) + "/docs/dynamics.md");
   EXPECT_TRUE(contains(readme,
                        "`--d-matrix`: `ok` or `singular`, and D = S^-T diag(I, m, m, m) "
                        "S^-1 with m = mass_dynamics"))
-      << "the README's simulate columns say which mass D uses";
+      << "docs/dynamics.md's simulate columns say which mass D uses";
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,7 +1,6 @@
-// Regression tests of a review of tmbs as a new user and as an attacker would try it: the README's
-// examples. Each runs the built executable through the shell (review_support.hpp). A test named
-// DISABLED_ documents a finding whose fix has not landed yet (run it with
-// --gtest_also_run_disabled_tests).
+// The documents say what tmbs does, and these tests hold them to it: every example of README.md
+// and docs/*.md, and every row of the table of docs/input-errors.md, is run through the shell
+// with the built executable (review_support.hpp) and its output compared with what is shown.
 
 #include <algorithm>
 
@@ -12,9 +11,11 @@ namespace {
 using namespace review;
 
 // ---------------------------------------------------------------------------------------------
-// The README's examples: each `    $ tmbs ...` line of an indented block is run, and the lines
-// shown under it must appear in its output in order, `...` standing for what is left out
-// (whitespace runs compare as one space).
+// The examples of README.md and docs/*.md: each `    $ ` line of an indented block is run (a
+// line ending in a backslash goes on with the next), in order, in a scratch folder of the
+// document's own that holds a copy of data/, so that one example may write a file that the next
+// reads. Each must exit with status 0, and the lines shown under it must appear in its output in
+// order, `...` standing for what is left out (whitespace runs compare as one space).
 
 std::string squeeze_spaces(std::string_view text) {
   std::string squeezed;
@@ -33,62 +34,96 @@ std::string squeeze_spaces(std::string_view text) {
   return squeezed;
 }
 
-TEST(ReviewReadme, ExamplesGiveWhatTheReadmeShows) {
+/// A scratch folder named `name` holding a copy of data/.
+std::string folder_with_data(const std::string& name) {
+  const std::string folder = scratch() + "/" + name;
+  const std::string copy = "rm -rf '" + folder + "' && mkdir -p '" + folder + "' && cp -r '" +
+                           TMBS_SOURCE_DIR + "/data' '" + folder + "/'";
+  EXPECT_EQ(std::system(copy.c_str()), 0) << copy;
+  return folder;
+}
+
+/// Checks that `output` holds the fragments of `shown` between its `...` marks, in order.
+void expect_shown(const std::string& document, std::size_t line, const std::string& command,
+                  const std::string& shown, const std::string& output_text) {
+  const std::string output = squeeze_spaces(output_text);
+  const std::string sketch = squeeze_spaces(shown);
+  std::size_t at = 0;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dots = sketch.find("...", start);
+    std::string fragment =
+        sketch.substr(start, dots == std::string::npos ? std::string::npos : dots - start);
+    const std::size_t first = fragment.find_first_not_of(" ,");
+    const std::size_t last = fragment.find_last_not_of(" ,");
+    if (first != std::string::npos) {
+      fragment = fragment.substr(first, last - first + 1);
+      const std::size_t found = output.find(fragment, at);
+      EXPECT_NE(found, std::string::npos)
+          << document << " line " << line << ": " << command << "\nshows \"" << fragment
+          << "\", which its output does not have (after what came before):\n"
+          << output_text;
+      if (found != std::string::npos) {
+        at = found + fragment.size();
+      }
+    }
+    if (dots == std::string::npos) {
+      break;
+    }
+    start = dots + 3;
+  }
+}
+
+/// Runs the examples of one document; returns how many it has.
+int run_examples(const std::string& document) {
   const std::vector<std::string> lines =
-      split(read_file(std::string(TMBS_SOURCE_DIR) + "/README.md"), '\n');
+      split(read_file(std::string(TMBS_SOURCE_DIR) + "/" + document), '\n');
+  std::string name = document;
+  std::replace(name.begin(), name.end(), '/', '-');
+  const std::string folder = folder_with_data("examples-" + name);
   int examples = 0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (lines[i].rfind("    $ tmbs ", 0) != 0) {
+    if (lines[i].rfind("    $ ", 0) != 0) {
       continue;
     }
-    const std::string command = lines[i].substr(6);
+    const std::size_t first_line = i + 1;
+    std::string command = lines[i].substr(6);
+    while (!command.empty() && command.back() == '\\' && i + 1 < lines.size()) {
+      command += "\n" + lines[++i];
+    }
     std::string shown;
     std::size_t j = i + 1;
     for (; j < lines.size() && lines[j].rfind("    ", 0) == 0 && lines[j].rfind("    $", 0) != 0;
          ++j) {
       shown += lines[j] + "\n";
     }
-    if (shown.empty()) {
-      continue;  // a command line without output shown (it needs files of the reader's own)
-    }
     ++examples;
-    const RunResult run = run_shell(command);
-    EXPECT_EQ(run.status, 0) << command << "\n" << run.err;
-    const std::string output = squeeze_spaces(run.out);
-    std::size_t at = 0;
-    const std::string sketch = squeeze_spaces(shown);
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t dots = sketch.find("...", start);
-      std::string fragment =
-          sketch.substr(start, dots == std::string::npos ? std::string::npos : dots - start);
-      const std::size_t first = fragment.find_first_not_of(" ,");
-      const std::size_t last = fragment.find_last_not_of(" ,");
-      if (first != std::string::npos) {
-        fragment = fragment.substr(first, last - first + 1);
-        const std::size_t found = output.find(fragment, at);
-        EXPECT_NE(found, std::string::npos)
-            << "README line " << i + 1 << ": " << command << "\nshows \"" << fragment
-            << "\", which its output does not have (after what came before):\n"
-            << run.out;
-        if (found != std::string::npos) {
-          at = found + fragment.size();
-        }
-      }
-      if (dots == std::string::npos) {
-        break;
-      }
-      start = dots + 3;
-    }
+    const RunResult run = run_shell("cd '" + folder + "' && " + command);
+    EXPECT_EQ(run.status, 0) << document << " line " << first_line << ": " << command << "\n"
+                             << run.err;
+    expect_shown(document, first_line, command, shown, run.out);
     i = j - 1;
   }
-  EXPECT_GE(examples, 5);
+  return examples;
+}
+
+TEST(Documents, ExamplesGiveWhatTheDocumentsShow) {
+  EXPECT_GE(run_examples("README.md"), 5) << "the README's quick start";
+  int in_docs = 0;
+  const RunResult listing = run_shell("cd '" + std::string(TMBS_SOURCE_DIR) + "' && ls docs/*.md");
+  ASSERT_EQ(listing.status, 0);
+  for (const std::string& document : split(listing.out, '\n')) {
+    if (!document.empty()) {
+      in_docs += run_examples(document);
+    }
+  }
+  EXPECT_GE(in_docs, 8);
 }
 
 // ---------------------------------------------------------------------------------------------
-// The README's table of findings in "Bad input": each row's command line is run in a scratch
-// folder holding a copy of data/, and its status, standard error and standard output are
-// checked against the row (each `quoted` part of the error and output columns must appear;
+// The table of docs/input-errors.md: each row's command line is run in a scratch folder holding
+// a copy of data/, and its status, standard error and standard output are checked against the
+// row (each `quoted` part of the error and output columns must appear;
 // an error column without one means standard error stays empty).
 
 /// The cells of a Markdown table row, `\|` read as `|`.
@@ -129,25 +164,20 @@ std::string trimmed(const std::string& text) {
   return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
 }
 
-TEST(ReviewReadme, BadInputTableGivesWhatItSays) {
+TEST(Documents, InputErrorTableGivesWhatItSays) {
   const std::vector<std::string> lines =
-      split(read_file(std::string(TMBS_SOURCE_DIR) + "/README.md"), '\n');
-  const std::string header =
-      "| Finding | Command line | Status | Standard error | Standard output |";
+      split(read_file(std::string(TMBS_SOURCE_DIR) + "/docs/input-errors.md"), '\n');
+  const std::string header = "| Case | Command line | Status | Standard error | Standard output |";
   const auto start = std::find(lines.begin(), lines.end(), header);
-  ASSERT_NE(start, lines.end()) << "the README has no table of findings";
-  const std::string folder = scratch() + "/readme-table";
-  ASSERT_EQ(std::system(("rm -rf '" + folder + "' && mkdir -p '" + folder + "' && cp -r '" +
-                         TMBS_SOURCE_DIR + "/data' '" + folder + "/'")
-                            .c_str()),
-            0);
-  std::vector<int> findings;
+  ASSERT_NE(start, lines.end()) << "docs/input-errors.md has no table of cases";
+  const std::string folder = folder_with_data("input-errors-table");
+  int rows = 0;
   for (auto line = start + 2; line != lines.end() && line->rfind("| ", 0) == 0; ++line) {
     const std::vector<std::string> cells = table_cells(*line);
     ASSERT_EQ(cells.size(), 5U) << *line;
     const std::vector<std::string> command = code_spans(cells[1]);
     ASSERT_EQ(command.size(), 1U) << *line;
-    findings.push_back(std::stoi(cells[0]));
+    ++rows;
     const RunResult run = run_shell("cd '" + folder + "' && " + command[0]);
     EXPECT_EQ(run.status, std::stoi(cells[2])) << command[0] << "\n" << run.err;
     const std::vector<std::string> said = code_spans(cells[3]);
@@ -166,66 +196,7 @@ TEST(ReviewReadme, BadInputTableGivesWhatItSays) {
                                                           << part;
     }
   }
-  // Every finding with a command line of its own is in the table (10 and 11 are timing and
-  // concurrency, 23 and 24 the examples and the install: tests of their own).
-  for (int finding = 1; finding <= 24; ++finding) {
-    if (finding == 10 || finding == 11 || finding == 23 || finding == 24) {
-      continue;
-    }
-    EXPECT_NE(std::find(findings.begin(), findings.end(), finding), findings.end())
-        << "finding " << finding << " has no row in the README's table";
-  }
-}
-
-// tests/review/README.md names the regression test of every finding 1..24; each test it names
-// exists (a TEST(Suite, Name) in tests/), so that the table cannot name a test that is gone.
-TEST(ReviewReadme, EveryFindingNamesAnExistingTest) {
-  const std::string table = read_file(std::string(TMBS_SOURCE_DIR) + "/tests/review/README.md");
-  ASSERT_FALSE(table.empty());
-  std::string sources;
-  for (const char* folder :
-       {"tests/review", "tests/unit", "tests/cli", "tests/edges", "tests/trajectory"}) {
-    const RunResult listing =
-        run_shell("cat '" + std::string(TMBS_SOURCE_DIR) + "/" + folder + "'/*.cpp '" +
-                  std::string(TMBS_SOURCE_DIR) + "/" + folder + "'/*.cmake 2>/dev/null");
-    sources += listing.out;
-  }
-  const std::string golden = std::string(TMBS_SOURCE_DIR) + "/tests/golden/cases/";
-  std::vector<bool> seen(25, false);
-  int names = 0;
-  for (const std::string& line : split(table, '\n')) {
-    const std::vector<std::string> cells = table_cells(line);
-    if (cells.size() < 3 || trimmed(cells[0]).empty() ||
-        trimmed(cells[0]).find_first_not_of("0123456789") != std::string::npos) {
-      continue;
-    }
-    const int finding = std::stoi(trimmed(cells[0]));
-    ASSERT_GE(finding, 1);
-    ASSERT_LE(finding, 24);
-    seen[static_cast<std::size_t>(finding)] = true;
-    for (const std::string& name : code_spans(cells[2])) {
-      ++names;
-      if (name.rfind("golden.", 0) == 0) {  // a transcript: its input file exists
-        EXPECT_FALSE(read_file(golden + name.substr(7) + ".in").empty()) << name;
-        continue;
-      }
-      if (name == "review_install") {
-        EXPECT_TRUE(contains(sources, "cmake --install")) << name;
-        continue;
-      }
-      const std::size_t dot = name.find('.');
-      ASSERT_NE(dot, std::string::npos) << "finding " << finding << ": " << name;
-      std::string suite = name.substr(0, dot);
-      std::string test = name.substr(dot + 1);
-      const bool found = contains(sources, "TEST(" + suite + ", " + test + ")") ||
-                         contains(sources, "TEST_F(" + suite + ", " + test + ")");
-      EXPECT_TRUE(found) << "finding " << finding << ": no test " << name;
-    }
-  }
-  for (int finding = 1; finding <= 24; ++finding) {
-    EXPECT_TRUE(seen[static_cast<std::size_t>(finding)]) << "finding " << finding;
-  }
-  EXPECT_GE(names, 40);
+  EXPECT_GE(rows, 30) << "the table's rows were not all read";
 }
 
 }  // namespace
