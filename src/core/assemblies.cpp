@@ -147,42 +147,54 @@ bool same_pose(const Geometry& geometry, const Pose& pose, const Eigen::Matrix3d
          (platform_origin_B(geometry, pose) - p_BoPo_B).norm() <= relative * length_scale;
 }
 
-}  // namespace
-
-AssemblySolver::AssemblySolver(const Geometry& geometry, std::uint64_t seed) {
-  auto system = std::make_shared<StartSystem>();
-  system->geometry = geometry;
-  if (geometry.p_BoBi_B.allFinite() && geometry.p_PoPi_P.allFinite() &&
-      std::isfinite(geometry.hgt) && geometry.hgt > 0.0) {
-    build_start_system(*system, seed);
-  }
-  start_ = std::move(system);
+/// The tracker's settings of the first attempts along the straight segment.
+TrackSettings normal_settings() {
+  TrackSettings normal;
+  // The step follows RK4's local error (3e-3 relative as the first correction, a tenth of the
+  // largest accepted), the corrector may take six contracting iterations and stops when
+  // Newton's quadratic convergence puts the next update below the tolerance: over the
+  // benchmarks' poses and Dietmaier's case this makes 30% fewer evaluations than doubling the
+  // step after each success (most rejections were predictors landing beyond 3e-2) and four
+  // iterations confirmed by a fifth, and the retries lose no path.
+  normal.step_target = 3e-3;
+  normal.max_corrections = 6;
+  normal.estimate_convergence = true;
+  // A rejected step is retried at 0.9 of the length its first correction asks for (0.9 of
+  // its own when the corrector did not contract): Dietmaier's case makes 51.7 evaluations a
+  // path instead of 62.7 (2.9 rejected steps instead of 5.0), the TMBS 31.8 instead of 32.1
+  // (over the 10,000 random poses, retries included), and the retries lose no path there or
+  // over 5,000 random sets of lengths of each. (Halving the step retried a step clipped at
+  // t = 1 unchanged.) The alternating 100/300 lengths of the tests lose two paths to the
+  // retries at some fractions (0.6, 0.75, 0.8, 0.88, 0.92, not 0.65, 0.7, 0.85, 0.9, 0.95,
+  // nor halving): the careful retry, run alone, lands on the same conjugate-less endpoints.
+  normal.retry_fraction = 0.9;
+  // The corrector meets 1e-6 (relative) on the steps before t = 1 and the full 1e-9 on the
+  // last: distinct paths are O(1e-3) apart, so 1e-6 keeps each step on its path, and the next
+  // step's first correction (the step's gauge, 3e-3) hardly sees it. Fewer corrector
+  // iterations; the same modes over the 10,000 random TMBS poses, Dietmaier's 40, and no
+  // path lost over 5,000 random sets of lengths of each geometry.
+  normal.path_tolerance = 1e-6;
+  return normal;
 }
 
-const Geometry& AssemblySolver::geometry() const { return start_->geometry; }
-int AssemblySolver::root_count() const { return start_->count; }
-bool AssemblySolver::ready() const { return start_->ready; }
+/// The tracker's settings of the retries: steps ten times smaller and a closer predictor.
+TrackSettings careful_settings() {
+  TrackSettings careful;
+  careful.initial_step = 0.002;
+  careful.max_step = 0.01;
+  careful.max_first_correction = 1e-6;
+  careful.successes_to_grow = 3;
+  careful.max_steps = 40000;
+  return careful;
+}
 
-AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
-  const StartSystem& system = *start_;
-  const Geometry& geometry = system.geometry;
-  AssemblyModes result;
-  if (!system.ready) {
-    result.status = AssemblyStatus::kNoStartSystem;
-    return result;
-  }
-  if (!length.allFinite() || !(length.minCoeff() > 0.0)) {
-    result.status = AssemblyStatus::kInvalidLengths;
-    return result;
-  }
+/// Tracks every path of the start system to the lengths' parameters `lambda1`, in stages
+/// (mirror pairs, then path by path, then carefully, then through the detour), each stage
+/// retrying the paths the one before left bad; counts the path failures, the lost paths and
+/// the mirrored endpoints into `result`.
+Endpoints track_endpoints(const AssemblySolver::StartSystem& system, const Vector6c& lambda1,
+                          AssemblyModes& result) {
   const int count = system.count;
-  result.paths = count;
-  Vector6c lambda1;
-  for (int i = 0; i < 6; ++i) {
-    const double scaled = length(i) / system.scale;
-    lambda1(i) = scaled * scaled;
-  }
-
   Endpoints endpoints;
   // Tracks root k along the segment; with `mirror`, root k's partner's endpoint is the mirror
   // of its endpoint (StartSystem::mirror).
@@ -204,35 +216,12 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
       ++result.path_failures;
     }
   };
+  const TrackSettings normal = normal_settings();
+  const TrackSettings careful = careful_settings();
   std::fill(endpoints.bad.begin(), endpoints.bad.begin() + count, true);
   int bad = count;
   // First attempt, for a planar geometry: one path of each mirror pair along the straight
   // segment, its partner's endpoint the mirror of its own.
-  // The step follows RK4's local error (3e-3 relative as the first correction, a tenth of the
-  // largest accepted), the corrector may take six contracting iterations and stops when
-  // Newton's quadratic convergence puts the next update below the tolerance: over the
-  // benchmarks' poses and Dietmaier's case this makes 30% fewer evaluations than doubling the
-  // step after each success (most rejections were predictors landing beyond 3e-2) and four
-  // iterations confirmed by a fifth, and the retries lose no path.
-  TrackSettings normal;
-  normal.step_target = 3e-3;
-  normal.max_corrections = 6;
-  normal.estimate_convergence = true;
-  // A rejected step is retried at 0.9 of the length its first correction asks for (0.9 of
-  // its own when the corrector did not contract): Dietmaier's case makes 51.7 evaluations a
-  // path instead of 62.7 (2.9 rejected steps instead of 5.0), the TMBS 31.8 instead of 32.1
-  // (over the 10,000 random poses, retries included), and the retries lose no path there or
-  // over 5,000 random sets of lengths of each. (Halving the step retried a step clipped at
-  // t = 1 unchanged.) The alternating 100/300 lengths of the tests lose two paths to the
-  // retries at some fractions (0.6, 0.75, 0.8, 0.88, 0.92, not 0.65, 0.7, 0.85, 0.9, 0.95,
-  // nor halving): the careful retry, run alone, lands on the same conjugate-less endpoints.
-  normal.retry_fraction = 0.9;
-  // The corrector meets 1e-6 (relative) on the steps before t = 1 and the full 1e-9 on the
-  // last: distinct paths are O(1e-3) apart, so 1e-6 keeps each step on its path, and the next
-  // step's first correction (the step's gauge, 3e-3) hardly sees it. Fewer corrector
-  // iterations; the same modes over the 10,000 random TMBS poses, Dietmaier's 40, and no
-  // path lost over 5,000 random sets of lengths of each geometry.
-  normal.path_tolerance = 1e-6;
   if (system.symmetric) {
     for (int k = 0; k < count; ++k) {
       if (system.mirror[static_cast<std::size_t>(k)] >= k) {
@@ -256,12 +245,6 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
     bad = check_endpoints(count, endpoints);
   }
   // Next: the bad paths again with steps ten times smaller and a closer predictor.
-  TrackSettings careful;
-  careful.initial_step = 0.002;
-  careful.max_step = 0.01;
-  careful.max_first_correction = 1e-6;
-  careful.successes_to_grow = 3;
-  careful.max_steps = 40000;
   if (bad > 0) {
     for (int k = 0; k < count; ++k) {
       if (endpoints.bad[static_cast<std::size_t>(k)]) {
@@ -286,8 +269,14 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
   result.paths_lost = bad;
   result.mirrored = static_cast<int>(
       std::count(endpoints.mirrored.begin(), endpoints.mirrored.begin() + count, true));
+  return endpoints;
+}
 
-  // Real endpoints, polished and verified.
+/// The real endpoints, polished and verified, as assembly modes of `result`, nearest first.
+void collect_real_modes(const AssemblySolver::StartSystem& system, const Vector6d& length,
+                        const Endpoints& endpoints, AssemblyModes& result) {
+  const Geometry& geometry = system.geometry;
+  const int count = system.count;
   const double length_scale = length.maxCoeff();
   for (int k = 0; k < count; ++k) {
     const auto index = static_cast<std::size_t>(k);
@@ -337,7 +326,11 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
   }
   std::sort(result.modes.begin(), result.modes.begin() + result.count,
             [](const AssemblyMode& a, const AssemblyMode& b) { return a.distance < b.distance; });
+}
 
+/// Marks the mode a cold `tmbs pose` solve finds (`nearest`), or counts it as missed.
+void match_newton_mode(const Geometry& geometry, const Vector6d& length, AssemblyModes& result) {
+  const double length_scale = length.maxCoeff();
   // The mode `tmbs pose --cold` returns (its row policy with the fast solver and default
   // options). A converged solve that matches no mode is a missed root. 1e-6: the Newton-Raphson
   // pose is converged to 1e-12 in w, the modes to round-off.
@@ -358,7 +351,10 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
       result.modes_missed = 1;
     }
   }
-  // Each mode's certificate: Krawczyk's test in a box around it.
+}
+
+/// Each mode's certificate: Krawczyk's test in a box around it.
+void certify_modes(const Geometry& geometry, const Vector6d& length, AssemblyModes& result) {
   for (int j = 0; j < result.count; ++j) {
     AssemblyMode& mode = result.modes[static_cast<std::size_t>(j)];
     const Certificate certificate = certify_pose(geometry, length, mode.pose);
@@ -366,6 +362,45 @@ AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
     mode.certified_radius = certificate.radius;
     mode.error_bound = certificate.error_bound;
   }
+}
+
+}  // namespace
+
+AssemblySolver::AssemblySolver(const Geometry& geometry, std::uint64_t seed) {
+  auto system = std::make_shared<StartSystem>();
+  system->geometry = geometry;
+  if (geometry.p_BoBi_B.allFinite() && geometry.p_PoPi_P.allFinite() &&
+      std::isfinite(geometry.hgt) && geometry.hgt > 0.0) {
+    build_start_system(*system, seed);
+  }
+  start_ = std::move(system);
+}
+
+const Geometry& AssemblySolver::geometry() const { return start_->geometry; }
+int AssemblySolver::root_count() const { return start_->count; }
+bool AssemblySolver::ready() const { return start_->ready; }
+
+AssemblyModes AssemblySolver::solve(const Vector6d& length) const {
+  const StartSystem& system = *start_;
+  AssemblyModes result;
+  if (!system.ready) {
+    result.status = AssemblyStatus::kNoStartSystem;
+    return result;
+  }
+  if (!length.allFinite() || !(length.minCoeff() > 0.0)) {
+    result.status = AssemblyStatus::kInvalidLengths;
+    return result;
+  }
+  result.paths = system.count;
+  Vector6c lambda1;
+  for (int i = 0; i < 6; ++i) {
+    const double scaled = length(i) / system.scale;
+    lambda1(i) = scaled * scaled;
+  }
+  const Endpoints endpoints = track_endpoints(system, lambda1, result);
+  collect_real_modes(system, length, endpoints, result);
+  match_newton_mode(system.geometry, length, result);
+  certify_modes(system.geometry, length, result);
   if (result.paths_lost > 0 || result.modes_missed > 0) {
     result.status = AssemblyStatus::kIncomplete;
   }
