@@ -125,11 +125,10 @@ void pair_mirror_roots(StartSystem& system) {
   system.symmetric = true;
 }
 
-}  // namespace
-
-/// The start system: chart, start parameters, and the roots by a total-degree homotopy and
-/// monodromy loops.
-void build_start_system(StartSystem& system, std::uint64_t seed) {
+/// The chart and the start parameters: the quadrics of the six legs, the Study quadric and the
+/// normalisation in P^7, their restriction to a random affine chart (N, z_p), and the random
+/// start and detour parameters lambda0 and detour.
+void set_up_start_parameters(StartSystem& system, Random& random) {
   const Geometry& geometry = system.geometry;
   system.scale = std::max({geometry.p_BoBi_B.cwiseAbs().maxCoeff(),
                            geometry.p_PoPi_P.cwiseAbs().maxCoeff(), geometry.hgt});
@@ -142,7 +141,6 @@ void build_start_system(StartSystem& system, std::uint64_t seed) {
     M.rightCols<4>() = 2.0 * Eigen::Matrix4d::Identity();
     system.A[static_cast<std::size_t>(i)] = M.transpose() * M;
   }
-  Random random(seed);
   for (int k = 0; k < 8; ++k) {
     system.z_p(k) = random.complex();
     for (int j = 0; j < 7; ++j) {
@@ -183,7 +181,11 @@ void build_start_system(StartSystem& system, std::uint64_t seed) {
     system.lambda0(i) = random.complex();
     system.detour(i) = random.complex();
   }
+}
 
+/// The roots of the start parameters by a total-degree homotopy from the 2^7 roots of
+/// y_k^2 = 1; false when there are more than a system of this form can have.
+bool total_degree_roots(StartSystem& system, Random& random) {
   // Total degree: H = gamma (1 - t) G + t F with G_k = y_k^2 - 1, 2^7 start roots +-1.
   const Complex gamma = random.unit();
   const auto total_degree = [&](const Vector7c& at, double t, Vector7c& H, Jacobian7& H_y,
@@ -223,11 +225,17 @@ void build_start_system(StartSystem& system, std::uint64_t seed) {
       continue;
     }
     if (system.count == kMaxAssemblyModes) {
-      return;  // more than 40 finite roots: not a system of this form
+      return false;  // more than 40 finite roots: not a system of this form
     }
     system.roots[static_cast<std::size_t>(system.count++)] = y;
   }
 
+  return true;
+}
+
+/// The roots the total-degree run missed, by monodromy loops; false when there are more than a
+/// system of this form can have.
+bool monodromy_roots(StartSystem& system, Random& random) {
   // Monodromy: loops lambda0 -> a -> b -> lambda0 permute the roots; a new endpoint is a
   // root the total-degree run missed. Stop after two loops in a row that add nothing.
   int quiet_loops = 0;
@@ -254,12 +262,25 @@ void build_start_system(StartSystem& system, std::uint64_t seed) {
         continue;
       }
       if (system.count == kMaxAssemblyModes) {
-        return;
+        return false;
       }
       system.roots[static_cast<std::size_t>(system.count++)] = y;
       added = true;
     }
     quiet_loops = added ? 0 : quiet_loops + 1;
+  }
+  return true;
+}
+
+}  // namespace
+
+/// The start system: chart, start parameters, and the roots by a total-degree homotopy and
+/// monodromy loops.
+void build_start_system(StartSystem& system, std::uint64_t seed) {
+  Random random(seed);
+  set_up_start_parameters(system, random);
+  if (!total_degree_roots(system, random) || !monodromy_roots(system, random)) {
+    return;
   }
   pair_mirror_roots(system);
   system.ready = system.count > 0;
