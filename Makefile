@@ -14,6 +14,8 @@ build: deps
 run: build
 	@./build/default/tmbs
 
+# Both test presets run two tests at a time (the machines have two cores; each test has a
+# scratch folder of its own).
 test: deps
 	cmake --workflow --preset default
 
