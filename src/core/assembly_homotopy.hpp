@@ -282,6 +282,16 @@ Vector8c normalized_point(const StartSystem& system, const Vector7c& y);
 /// quaternion p, so g = p e / 2 goes to (M p) phi(e) / 2 = -phi(g).
 Vector8c mirror_point(const Vector8c& u);
 
+/// Real pose (R_BP, p_BoPo_B [in]) of a real point z = (e, g) of P^7 (scaled units).
+void pose_of_point(const Vector8d& z, double scale, Eigen::Matrix3d& R_BP,
+                   Eigen::Vector3d& p_BoPo_B);
+
+/// Newton-Raphson on |l_i|^2 = L_i^2 in (rotation vector, translation), polishing a real root
+/// (report Eq 46, 52 with R_BP updated by exp(w^) instead of Euler angles); the residual
+/// max | |l_i| - L_i | [in] at the end.
+double polish_real(const Geometry& geometry, const Vector6d& length, Eigen::Matrix3d& R_BP,
+                   Eigen::Vector3d& p_BoPo_B);
+
 /// The start system of a geometry (system.geometry set): its chart, start parameters and
 /// generic roots; system.ready tells whether it was found.
 void build_start_system(StartSystem& system, std::uint64_t seed);
