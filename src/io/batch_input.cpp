@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -33,6 +35,70 @@ std::string missing_column(const CsvHeader& header, std::string_view name,
     text += fmt::format(" (the header has \"{}\": did you mean {}?)", header.title(*near), name);
   }
   return text;
+}
+
+/// Where a group of six columns is in the header, and how each converts to tmbs's units.
+struct GroupColumns {
+  std::array<std::size_t, 6> column{};
+  std::array<UnitScale, 6> scale{};
+  std::array<bool, 6> implicit_radians{};  // an angle column without a unit, without --degrees
+};
+
+/// The columns of `group` in `header` (marked in `used`), none when the header has none of them
+/// and the group's option gives the values, or what is wrong: a column missing, repeated, with
+/// a unit tmbs does not read, or given both as columns and by the option.
+Result<std::optional<GroupColumns>> group_columns(const CsvHeader& header, const InputGroup& group,
+                                                  const std::string& source, bool degrees,
+                                                  std::vector<bool>& used) {
+  std::size_t found = 0;
+  for (const std::string_view name : group.columns) {
+    found += header.find(name) ? std::size_t{1} : std::size_t{0};
+  }
+  if (found == 0) {
+    if (!group.value) {
+      return Error{fmt::format("input {}: {} (columns {} are needed, or {}); found: {}",
+                               source_name(source),
+                               missing_column(header, group.columns.front(), group.columns),
+                               fmt::join(group.columns, ","), group.option, titles_of(header))};
+    }
+    return std::optional<GroupColumns>();
+  }
+  if (group.value) {
+    std::vector<std::string_view> present;
+    for (const std::string_view name : group.columns) {
+      if (header.find(name)) {
+        present.push_back(name);
+      }
+    }
+    return Error{fmt::format("input {} has {} {} and {} is given too: give one or the other",
+                             source_name(source), present.size() == 1 ? "column" : "columns",
+                             fmt::join(present, ","), group.option)};
+  }
+  GroupColumns columns;
+  for (std::size_t k = 0; k < 6; ++k) {
+    const std::string_view name = group.columns[k];
+    const auto column = header.find(name);
+    if (!column) {
+      return Error{fmt::format("input {}: {}", source_name(source),
+                               missing_column(header, name, group.columns))};
+    }
+    if (header.count(name) > 1) {
+      return Error{
+          fmt::format("input {}: column {} appears more than once", source_name(source), name)};
+    }
+    // A unit tmbs knows for the quantity is converted; any other is refused.
+    const std::string_view unit = column_unit(header.title(*column));
+    const Quantity quantity = quantity_of_column(name);
+    const Result<UnitScale> scale = input_scale(quantity, unit, degrees, header.title(*column));
+    if (!scale) {
+      return Error{fmt::format("input {}: {}", source_name(source), scale.message())};
+    }
+    columns.scale[k] = *scale;
+    columns.implicit_radians[k] = quantity == Quantity::kAngle && unit.empty() && !degrees;
+    columns.column[k] = *column;
+    used[*column] = true;
+  }
+  return std::optional<GroupColumns>(columns);
 }
 
 }  // namespace
@@ -93,56 +159,17 @@ Result<std::unique_ptr<BatchInput>> BatchInput::open(const std::string& path,
   const CsvHeader& header = input->header_;
   std::vector<bool> used(header.size(), false);
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    const InputGroup& group = groups[g];
-    std::size_t found = 0;
-    for (const std::string_view name : group.columns) {
-      found += header.find(name) ? std::size_t{1} : std::size_t{0};
+    const Result<std::optional<GroupColumns>> columns =
+        group_columns(header, groups[g], source, degrees, used);
+    if (!columns) {
+      return columns.error();
     }
-    if (found == 0) {
-      if (!group.value) {
-        return Error{fmt::format("input {}: {} (columns {} are needed, or {}); found: {}",
-                                 source_name(source),
-                                 missing_column(header, group.columns.front(), group.columns),
-                                 fmt::join(group.columns, ","), group.option, titles_of(header))};
-      }
-      continue;
+    if (*columns) {
+      input->group_columns_[g] = (*columns)->column;
+      input->group_scales_[g] = (*columns)->scale;
+      input->group_implicit_radians_[g] = (*columns)->implicit_radians;
+      input->group_from_file_[g] = true;
     }
-    if (group.value) {
-      std::vector<std::string_view> present;
-      for (const std::string_view name : group.columns) {
-        if (header.find(name)) {
-          present.push_back(name);
-        }
-      }
-      return Error{fmt::format("input {} has {} {} and {} is given too: give one or the other",
-                               source_name(source), present.size() == 1 ? "column" : "columns",
-                               fmt::join(present, ","), group.option)};
-    }
-    for (std::size_t k = 0; k < 6; ++k) {
-      const std::string_view name = group.columns[k];
-      const auto column = header.find(name);
-      if (!column) {
-        return Error{fmt::format("input {}: {}", source_name(source),
-                                 missing_column(header, name, group.columns))};
-      }
-      if (header.count(name) > 1) {
-        return Error{
-            fmt::format("input {}: column {} appears more than once", source_name(source), name)};
-      }
-      // A unit tmbs knows for the quantity is converted; any other is refused.
-      const std::string_view unit = column_unit(header.title(*column));
-      const Quantity quantity = quantity_of_column(name);
-      const Result<UnitScale> scale = input_scale(quantity, unit, degrees, header.title(*column));
-      if (!scale) {
-        return Error{fmt::format("input {}: {}", source_name(source), scale.message())};
-      }
-      input->group_scales_[g][k] = *scale;
-      input->group_implicit_radians_[g][k] =
-          quantity == Quantity::kAngle && unit.empty() && !degrees;
-      input->group_columns_[g][k] = *column;
-      used[*column] = true;
-    }
-    input->group_from_file_[g] = true;
   }
   for (std::size_t column = 0; column < header.size(); ++column) {
     if (!used[column]) {
