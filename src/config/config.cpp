@@ -64,6 +64,80 @@ void read_limits(const toml::table& table, const TreeReader& reader, Platform& c
   config.limits = merge_limits(config.limits, limits);
 }
 
+/// CONFIG's parameters from [geometry.circles]: the two radii, the start angles and each pair's
+/// half spacing [in] or half angle [deg] (not both).
+ConfigParameters read_circles(const toml::table& circles_table, const TreeReader& reader,
+                              double hgt, double dneutral) {
+  const toml::table* circles = &circles_table;
+  const std::string path = "geometry.circles";
+  reader.check_keys(*circles, path,
+                    {"base_radius", "platform_radius", "base_half_spacing", "platform_half_spacing",
+                     "base_half_angle_deg", "platform_half_angle_deg", "base_start_angle_deg",
+                     "platform_start_angle_deg"});
+  ConfigParameters parameters{};
+  parameters.base_radius = reader.number(*circles, path, "base_radius");
+  parameters.platform_radius = reader.number(*circles, path, "platform_radius");
+  parameters.base_start_angle_deg = reader.number(*circles, path, "base_start_angle_deg");
+  parameters.platform_start_angle_deg = reader.number(*circles, path, "platform_start_angle_deg");
+  parameters.hgt = hgt;
+  parameters.dneutral = dneutral;
+  // A pair by its half spacing [in] or its half angle [deg] (CONFIG's DELB, DELP), not both.
+  const auto read_pair = [&](const std::string& which, double radius, double& half_spacing,
+                             std::optional<double>& half_angle_deg) {
+    const std::string spacing_key = which + "_half_spacing";
+    const std::string angle_key = which + "_half_angle_deg";
+    const toml::node* spacing = circles->get(spacing_key);
+    const toml::node* angle = circles->get(angle_key);
+    if ((spacing == nullptr) == (angle == nullptr)) {
+      reader.fail(spacing != nullptr ? spacing : circles, path + "." + spacing_key,
+                  spacing == nullptr ? "missing (or give " + angle_key + ")"
+                                     : "give " + spacing_key + " or " + angle_key + ", not both");
+    }
+    if (spacing != nullptr) {
+      half_spacing = reader.number(*circles, path, spacing_key);
+      if (!(half_spacing >= 0.0 && half_spacing < radius)) {
+        reader.fail(spacing, path + "." + spacing_key,
+                    "must be at least 0 and less than " + which + "_radius");
+      }
+      return;
+    }
+    half_angle_deg = reader.number(*circles, path, angle_key);
+    if (!(*half_angle_deg >= 0.0 && *half_angle_deg < 60.0)) {
+      reader.fail(angle, path + "." + angle_key,
+                  "must be at least 0 and less than 60 (the pairs are 120 deg apart)");
+    }
+    half_spacing = radius * sin_degrees(*half_angle_deg);  // for reference only
+  };
+  for (const char* which : {"base", "platform"}) {
+    const std::string key = std::string(which) + "_radius";
+    if (!(reader.number(*circles, path, key) > 0.0)) {
+      reader.fail(circles->get(key), path + "." + key, "must be positive");
+    }
+  }
+  read_pair("base", parameters.base_radius, parameters.base_half_spacing,
+            parameters.base_half_angle_deg);
+  read_pair("platform", parameters.platform_radius, parameters.platform_half_spacing,
+            parameters.platform_half_angle_deg);
+  return parameters;
+}
+
+/// The [mass] table: inertia [in lb s^2], mass_menu and mass_dynamics [lb s^2/in], gravity
+/// [in/s^2].
+MassProperties read_mass(const toml::table& root, const TreeReader& reader) {
+  MassProperties properties{};  // every field is read below
+  const toml::table& mass = reader.table(root, "", "mass", nullptr);
+  reader.check_keys(mass, "mass", {"inertia", "mass_menu", "mass_dynamics", "gravity"});
+  const toml::node* inertia = mass.get("inertia");
+  if (inertia == nullptr) {
+    reader.fail(&mass, "mass.inertia", "missing");
+  }
+  properties.inertia_P = reader.vector3(*inertia, "mass.inertia");
+  properties.mass_menu = reader.number(mass, "mass", "mass_menu");
+  properties.mass_dynamics = reader.number(mass, "mass", "mass_dynamics");
+  properties.gravity = reader.number(mass, "mass", "gravity");
+  return properties;
+}
+
 Platform read_config(const toml::table& root, const TreeReader& reader, JointKeys& keys) {
   reader.check_keys(root, "", {"geometry", "mass", "limits", "actuator"});
   // [actuator] serves servo --actuator hydraulic only, but every command checks the file whole.
@@ -89,55 +163,7 @@ Platform read_config(const toml::table& root, const TreeReader& reader, JointKey
   }
   if (circles != nullptr) {
     const std::string path = "geometry.circles";
-    reader.check_keys(*circles, path,
-                      {"base_radius", "platform_radius", "base_half_spacing",
-                       "platform_half_spacing", "base_half_angle_deg", "platform_half_angle_deg",
-                       "base_start_angle_deg", "platform_start_angle_deg"});
-    ConfigParameters parameters{};
-    parameters.base_radius = reader.number(*circles, path, "base_radius");
-    parameters.platform_radius = reader.number(*circles, path, "platform_radius");
-    parameters.base_start_angle_deg = reader.number(*circles, path, "base_start_angle_deg");
-    parameters.platform_start_angle_deg = reader.number(*circles, path, "platform_start_angle_deg");
-    parameters.hgt = hgt;
-    parameters.dneutral = dneutral;
-    // A pair by its half spacing [in] or its half angle [deg] (CONFIG's DELB, DELP), not both.
-    const auto read_pair = [&](const std::string& which, double radius, double& half_spacing,
-                               std::optional<double>& half_angle_deg) {
-      const std::string spacing_key = which + "_half_spacing";
-      const std::string angle_key = which + "_half_angle_deg";
-      const toml::node* spacing = circles->get(spacing_key);
-      const toml::node* angle = circles->get(angle_key);
-      if ((spacing == nullptr) == (angle == nullptr)) {
-        reader.fail(spacing != nullptr ? spacing : circles, path + "." + spacing_key,
-                    spacing == nullptr ? "missing (or give " + angle_key + ")"
-                                       : "give " + spacing_key + " or " + angle_key + ", not both");
-      }
-      if (spacing != nullptr) {
-        half_spacing = reader.number(*circles, path, spacing_key);
-        if (!(half_spacing >= 0.0 && half_spacing < radius)) {
-          reader.fail(spacing, path + "." + spacing_key,
-                      "must be at least 0 and less than " + which + "_radius");
-        }
-        return;
-      }
-      half_angle_deg = reader.number(*circles, path, angle_key);
-      if (!(*half_angle_deg >= 0.0 && *half_angle_deg < 60.0)) {
-        reader.fail(angle, path + "." + angle_key,
-                    "must be at least 0 and less than 60 (the pairs are 120 deg apart)");
-      }
-      half_spacing = radius * sin_degrees(*half_angle_deg);  // for reference only
-    };
-    for (const char* which : {"base", "platform"}) {
-      const std::string key = std::string(which) + "_radius";
-      if (!(reader.number(*circles, path, key) > 0.0)) {
-        reader.fail(circles->get(key), path + "." + key, "must be positive");
-      }
-    }
-    read_pair("base", parameters.base_radius, parameters.base_half_spacing,
-              parameters.base_half_angle_deg);
-    read_pair("platform", parameters.platform_radius, parameters.platform_half_spacing,
-              parameters.platform_half_angle_deg);
-    config.geometry = make_geometry(parameters);
+    config.geometry = make_geometry(read_circles(*circles, reader, hgt, dneutral));
     keys = {path + " (base joints)", path + " (platform joints)"};
   } else {
     const std::string path = "geometry.joints";
@@ -159,16 +185,7 @@ Platform read_config(const toml::table& root, const TreeReader& reader, JointKey
     read_limits(*limits, reader, config);
   }
 
-  const toml::table& mass = reader.table(root, "", "mass", nullptr);
-  reader.check_keys(mass, "mass", {"inertia", "mass_menu", "mass_dynamics", "gravity"});
-  const toml::node* inertia = mass.get("inertia");
-  if (inertia == nullptr) {
-    reader.fail(&mass, "mass.inertia", "missing");
-  }
-  config.mass.inertia_P = reader.vector3(*inertia, "mass.inertia");
-  config.mass.mass_menu = reader.number(mass, "mass", "mass_menu");
-  config.mass.mass_dynamics = reader.number(mass, "mass", "mass_dynamics");
-  config.mass.gravity = reader.number(mass, "mass", "gravity");
+  config.mass = read_mass(root, reader);
   return config;
 }
 
