@@ -72,3 +72,5 @@ endforeach()
 
 # The certification test also checks the core's private enclosure of Krawczyk's operator.
 target_include_directories(certification_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+# The stored start roots' test reads the core's private header of the assembly homotopy.
+target_include_directories(stored_start_roots_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)

@@ -114,10 +114,13 @@ struct AssemblyModes {
 };
 
 /// All real assembly modes of one geometry; the start system is computed once, here.
+/// The seed of the random start parameters of AssemblySolver's homotopy.
+inline constexpr std::uint64_t kAssemblySeed = 20260613;
+
 class AssemblySolver {
  public:
   /// Builds the start system of the geometry (about 100 paths; deterministic for a seed).
-  explicit AssemblySolver(const Geometry& geometry, std::uint64_t seed = 20260613);
+  explicit AssemblySolver(const Geometry& geometry, std::uint64_t seed = kAssemblySeed);
 
   /// Every real pose with these actuator lengths [in] (report Eq 46 for all roots at once).
   AssemblyModes solve(const Vector6d& length) const;

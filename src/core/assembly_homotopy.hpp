@@ -292,9 +292,23 @@ void pose_of_point(const Vector8d& z, double scale, Eigen::Matrix3d& R_BP,
 double polish_real(const Geometry& geometry, const Vector6d& length, Eigen::Matrix3d& R_BP,
                    Eigen::Vector3d& p_BoPo_B);
 
+/// Where build_start_system takes the generic roots from.
+enum class StartRoots {
+  kStoredWhereKnown,  ///< the stored roots of the report's TMBS (stored_start_roots), else computed
+  kComputed,          ///< always by the total-degree homotopy and the monodromy loops
+};
+
 /// The start system of a geometry (system.geometry set): its chart, start parameters and
 /// generic roots; system.ready tells whether it was found.
-void build_start_system(StartSystem& system, std::uint64_t seed);
+void build_start_system(StartSystem& system, std::uint64_t seed,
+                        StartRoots roots = StartRoots::kStoredWhereKnown);
+
+/// For the report's TMBS (tmbs_geometry(), bit for bit) and the default seed, with the chart
+/// and start parameters set up: the generic roots as build_start_system computes them, from a
+/// table (assembly_stored_roots.cpp), each checked to solve the system at lambda0 and to be
+/// regular. False, and the system's roots untouched, for any other geometry or seed, or when
+/// a stored root does not check out (then they are computed).
+bool stored_start_roots(StartSystem& system, std::uint64_t seed);
 
 }  // namespace detail
 }  // namespace tmbs

@@ -276,10 +276,11 @@ bool monodromy_roots(StartSystem& system, Random& random) {
 
 /// The start system: chart, start parameters, and the roots by a total-degree homotopy and
 /// monodromy loops.
-void build_start_system(StartSystem& system, std::uint64_t seed) {
+void build_start_system(StartSystem& system, std::uint64_t seed, StartRoots roots) {
   Random random(seed);
   set_up_start_parameters(system, random);
-  if (!total_degree_roots(system, random) || !monodromy_roots(system, random)) {
+  const bool stored = roots == StartRoots::kStoredWhereKnown && stored_start_roots(system, seed);
+  if (!stored && (!total_degree_roots(system, random) || !monodromy_roots(system, random))) {
     return;
   }
   pair_mirror_roots(system);

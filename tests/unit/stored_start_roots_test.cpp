@@ -1,0 +1,92 @@
+// The stored generic roots of the report's TMBS (src/core/assembly_stored_roots.cpp) are the
+// roots build_start_system computes, bit for bit, in the same order, so that a run that takes
+// them gives the same assembly modes as one that computes them; and they are taken for that
+// geometry and seed only.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "assembly_homotopy.hpp"
+#include "tmbs/geometry.hpp"
+
+namespace tmbs {
+namespace {
+
+using System = AssemblySolver::StartSystem;
+
+/// The system of `geometry` with its roots stored where known, or computed.
+System start_system(const Geometry& geometry, std::uint64_t seed, detail::StartRoots roots) {
+  System system;
+  system.geometry = geometry;
+  detail::build_start_system(system, seed, roots);
+  return system;
+}
+
+/// The rows of the stored table for these roots, in hexadecimal floating point (exact).
+std::string table_of(const System& system) {
+  std::string text = "constexpr int kStoredRootCount = " + std::to_string(system.count) + ";\n";
+  for (int k = 0; k < system.count; ++k) {
+    text += "    {";
+    for (int c = 0; c < 7; ++c) {
+      const auto& y = system.roots[static_cast<std::size_t>(k)];
+      char cell[80];
+      std::snprintf(cell, sizeof cell, "%s%a, %a", c == 0 ? "" : ", ", y(c).real(), y(c).imag());
+      text += cell;
+    }
+    text += "},\n";
+  }
+  return text;
+}
+
+TEST(StoredStartRoots, AreTheRootsTheTmbsSystemComputesBitForBit) {
+  const System computed =
+      start_system(tmbs_geometry(), kAssemblySeed, detail::StartRoots::kComputed);
+  ASSERT_TRUE(computed.ready);
+  ASSERT_EQ(computed.count, 28);  // the TMBS with its symmetric joints (a general 6-6 has 40)
+  System stored = computed;       // the same chart and start parameters, its roots cleared
+  stored.count = 0;
+  stored.roots = {};
+  ASSERT_TRUE(detail::stored_start_roots(stored, kAssemblySeed))
+      << "no stored roots, or a stored root does not solve the system; the table is:\n"
+      << table_of(computed);
+  ASSERT_EQ(stored.count, computed.count) << table_of(computed);
+  for (int k = 0; k < computed.count; ++k) {
+    for (int c = 0; c < 7; ++c) {
+      // Bit for bit: == on doubles, since any difference would change the tracked paths' last
+      // digits and so the printed modes.
+      const auto index = static_cast<std::size_t>(k);
+      ASSERT_EQ(stored.roots[index](c), computed.roots[index](c))
+          << "root " << k << ", coordinate " << c << "; the table is:\n"
+          << table_of(computed);
+    }
+  }
+  // The whole system built with the stored roots is the computed one: mirror pairs too.
+  const System built =
+      start_system(tmbs_geometry(), kAssemblySeed, detail::StartRoots::kStoredWhereKnown);
+  EXPECT_EQ(built.ready, computed.ready);
+  EXPECT_EQ(built.symmetric, computed.symmetric);
+  EXPECT_EQ(built.mirror, computed.mirror);
+  EXPECT_EQ(built.count, computed.count);
+}
+
+TEST(StoredStartRoots, AreTakenForTheTmbsAndTheDefaultSeedOnly) {
+  System other_seed =
+      start_system(tmbs_geometry(), kAssemblySeed + 1, detail::StartRoots::kComputed);
+  EXPECT_FALSE(detail::stored_start_roots(other_seed, kAssemblySeed + 1));
+  // A platform a hundredth of an inch higher: another geometry, whose roots are computed.
+  Geometry higher = tmbs_geometry();
+  higher.hgt += 0.01;
+  System other_geometry = start_system(higher, kAssemblySeed, detail::StartRoots::kComputed);
+  EXPECT_FALSE(detail::stored_start_roots(other_geometry, kAssemblySeed));
+  EXPECT_TRUE(other_geometry.ready);
+  // With the TMBS's joints but the chart of another seed, the stored roots solve nothing: even
+  // when asked for the default seed, they are refused, not taken.
+  System mismatched = other_seed;
+  EXPECT_FALSE(detail::stored_start_roots(mismatched, kAssemblySeed));
+  EXPECT_EQ(mismatched.count, other_seed.count);
+}
+
+}  // namespace
+}  // namespace tmbs
