@@ -1,7 +1,5 @@
-# Input-error tests: GoogleTest cases that run the built tmbs on bad, huge, non-finite and odd
-# input (headers, numbers, configuration files, options, long runs) and check what it writes,
-# its messages and its exit status.
-find_package(nlohmann_json 3 REQUIRED)
-file(GLOB TMBS_INPUT_ERROR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-tmbs_add_test(input_errors_test SOURCES ${TMBS_INPUT_ERROR_TESTS} LIBRARIES tmbs::io
-              nlohmann_json::nlohmann_json)
+# Input errors: the built tmbs (and the menu and readers in-process) on bad, absurd, huge,
+# non-finite and odd input (headers, numbers, configuration files, options, long runs,
+# singular and unreachable poses) and inputs exactly on the boundary of what is accepted:
+# what it writes, its messages, its exit status and its peak memory.
+tmbs_add_subject_tests()

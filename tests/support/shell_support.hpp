@@ -1,8 +1,7 @@
 #pragma once
-// Support of the regression tests of a review of tmbs as a new user and as an attacker would
-// try it: running the built executable through the shell and reading its tables. Each test
-// executable (review_*_test.cpp) checks a group of findings: its exit status, its messages
-// and its rows.
+// Support of the tests that run the built executable through the shell as a user (and an
+// attacker) would, and check its exit status, its messages and its rows: the command line
+// with `tmbs` naming the built executable, and the tables it writes read back.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,7 +22,7 @@
 
 #include "run_tmbs.hpp"
 
-namespace review {
+namespace shell {
 
 using tmbs::testing::read_file;
 using tmbs::testing::RunResult;
@@ -146,4 +145,4 @@ inline bool contains(const std::string& text, const std::string& part) {
 
 inline constexpr const char* kNeutral = "0,0,0,0,0,0";
 
-}  // namespace review
+}  // namespace shell

@@ -15,11 +15,11 @@
 #include <string>
 #include <string_view>
 
-#include "review_support.hpp"
+#include "shell_support.hpp"
 
 namespace {
 
-using namespace review;
+using namespace shell;
 
 /// The descriptor the shell gives tmbs as its standard output (`>&9`: dash takes one digit).
 constexpr int kOutputFd = 9;

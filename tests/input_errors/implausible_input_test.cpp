@@ -3,11 +3,11 @@
 // test named DISABLED_ documents a finding whose fix has not landed yet (run it with
 // --gtest_also_run_disabled_tests).
 
-#include "review_support.hpp"
+#include "shell_support.hpp"
 
 namespace {
 
-using namespace review;
+using namespace shell;
 
 // ---------------------------------------------------------------------------------------------
 // Crashes

@@ -1,14 +1,14 @@
 // The documents say what tmbs does, and these tests hold them to it: every example of README.md
 // and docs/*.md, and every row of the table of docs/input-errors.md, is run through the shell
-// with the built executable (review_support.hpp) and its output compared with what is shown.
+// with the built executable (shell_support.hpp) and its output compared with what is shown.
 
 #include <algorithm>
 
-#include "review_support.hpp"
+#include "shell_support.hpp"
 
 namespace {
 
-using namespace review;
+using namespace shell;
 
 // ---------------------------------------------------------------------------------------------
 // The examples of README.md and docs/*.md: each `    $ ` line of an indented block is run (a

@@ -4,11 +4,11 @@
 // (run it with
 // --gtest_also_run_disabled_tests).
 
-#include "review_support.hpp"
+#include "shell_support.hpp"
 
 namespace {
 
-using namespace review;
+using namespace shell;
 
 std::string fmt_pose(double eux, double euy, double euz, double x, double y, double z) {
   std::string text = " --pose ";

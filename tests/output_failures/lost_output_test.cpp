@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <chrono>
 
-#include "review_support.hpp"
+#include "shell_support.hpp"
 
 namespace {
 
-using namespace review;
+using namespace shell;
 
 // ---------------------------------------------------------------------------------------------
 // Lost output

@@ -1,0 +1,4 @@
+# The batch commands through the executable: their numbers against the core, the command
+# words, help and conventions, column choice, consistency between commands, the bounds on long
+# runs, and that no row marked ok holds a non-finite number.
+tmbs_add_subject_tests()
