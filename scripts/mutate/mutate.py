@@ -20,7 +20,7 @@ killed / (killed + survived).
 
 Usage: scripts/mutate/mutate.py [--list FILE] [--all] [--every-killer] [--no-baseline] [PATTERN ...]
        scripts/mutate/mutate.py --check   (only: is every mutant's snippet in the sources exactly
-       once? No build; the test suite runs it as layout.mutants_apply, so the list cannot go stale)
+       once, and every test executable its `first` names a test source? No build; the test suite runs it as layout.mutants_apply, so the list cannot go stale)
   PATTERN selects mutants by name (shell wildcards: `core.*`); none selects them all.
   `make mutate MUTANTS='core.* menu.e10'` runs this with those patterns.
 The unmutated suite is run first (once per state of the sources) to make sure it passes.
@@ -182,6 +182,13 @@ def find_executable(target):
     return None
 
 
+def test_source_exists(name):
+    """Whether a GoogleTest executable of that name is built: tests/<subject>/<name>.cpp."""
+    tests = os.path.join(ROOT, "tests")
+    return any(os.path.isfile(os.path.join(tests, subject, name + ".cpp"))
+               for subject in os.listdir(tests))
+
+
 def quick_tests(first, log, every_killer=False):
     """The mutant's `first` tests: GoogleTest executables (names ending in _test: built and
     run directly, with the tmbs executable) and ctest regexes (run after building tmbs).
@@ -311,6 +318,9 @@ def main():
                 count = 0
             if count != 1:
                 stale.append(f"{mutant['name']}: snippet found {count} times in {mutant['file']}")
+            for item in mutant.get("first", "").split():
+                if item.endswith("_test") and not test_source_exists(item):
+                    stale.append(f"{mutant['name']}: first names {item}, no tests/*/{item}.cpp")
         for line in stale:
             print(f"mutate: stale: {line}")
         print(f"mutate: {len(mutants)} mutants, {len(stale)} stale")

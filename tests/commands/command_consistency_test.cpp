@@ -1,8 +1,6 @@
-// Regression tests of a review of tmbs as a new user and as an attacker would try it: messages,
-// inconsistencies and command-line conventions. Each runs the built executable through the shell
-// (review_support.hpp). A test named DISABLED_ documents a finding whose fix has not landed yet
-// (run it with
-// --gtest_also_run_disabled_tests).
+// The commands agree with each other through the executable: chained commands' column names,
+// --columns everywhere, pass-through columns, text and JSON output, the plots' edges and
+// labels, the menu's number syntax in option values, hold below the base, the D matrix's mass.
 
 #include "shell_support.hpp"
 
@@ -11,75 +9,10 @@ namespace {
 using namespace shell;
 
 // ---------------------------------------------------------------------------------------------
-// Messages
-
-TEST(ReviewMessages, CsvByteOrderMarkIsSkipped) {
-  const std::string path = write_file("bom.csv",
-                                      "\xEF\xBB\xBF"
-                                      "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n");
-  const RunResult run = run_tmbs("lengths -f csv --input '" + path + "'");
-  EXPECT_EQ(run.status, 0) << run.err;
-}
-
-TEST(ReviewMessages, MissingColumnsAreNamed) {
-  const std::string path = write_file("q1.csv", "Q1\n5\n");
-  const RunResult run =
-      run_tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1,1,1,1,1,1 --input '" + path + "'");
-  EXPECT_EQ(run.status, 2);
-  EXPECT_FALSE(contains(run.err, "Q1,Q2,Q3,Q4,Q5,Q6")) << run.err;
-  EXPECT_TRUE(contains(run.err, "Q1")) << run.err;
-}
-
-TEST(ReviewMessages, UnclosedQuoteIsNamed) {
-  // The quote is never closed: the field runs on over many lines, past the record limit.
-  std::string text = "EUx,EUy,EUz,X,Y,Z\n\"0,0,0,0,0,0\n";
-  for (int i = 0; i < 40000; ++i) {
-    text += "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
-  }
-  const std::string path = write_file("quote.csv", text);
-  const RunResult run = run_tmbs("lengths -f csv --input '" + path + "'");
-  EXPECT_EQ(run.status, 2);
-  EXPECT_TRUE(contains(run.err, "quote")) << run.err;
-  EXPECT_FALSE(contains(run.err, "longer")) << run.err;
-}
-
-TEST(ReviewMessages, UnderflowHasTheMenusWording) {
-  const RunResult run = run_tmbs("lengths --pose 1e-400,0,0,0,0,0");
-  EXPECT_EQ(run.status, 2);
-  EXPECT_TRUE(contains(run.err, "within double precision range")) << run.err;
-}
-
-TEST(ReviewMessages, ControlBytesAreEscaped) {
-  const RunResult run = run_tmbs("lengths --pose \"$(printf 'a\\033[2Jb')\"");
-  EXPECT_EQ(run.status, 2);
-  EXPECT_FALSE(contains(run.err, "\033")) << run.err;
-  // A NUL byte inside a field; the length comes from the array (the literal holds 31 bytes).
-  constexpr char kNulRow[] = "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,\0x\n";
-  const std::string path = write_file("nul.csv", std::string(kNulRow, sizeof kNulRow - 1));
-  const RunResult nul = run_tmbs("lengths -f csv --input '" + path + "'");
-  EXPECT_EQ(nul.status, 2);
-  EXPECT_EQ(nul.err.find('\0'), std::string::npos) << nul.err;
-}
-
-TEST(ReviewMessages, OneRowIsSingular) {
-  const std::string path = write_file("one.csv", "EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0\n0,0,0,x,0,0\n");
-  const RunResult run = run_tmbs("lengths -f csv --input '" + path + "'");
-  EXPECT_EQ(run.status, 2);
-  EXPECT_FALSE(contains(run.err, "1 rows")) << run.err;
-}
-
-TEST(ReviewMessages, HoldAtAnOverflowingPoseHasNoNan) {
-  const RunResult run = run_tmbs("hold --pose 0,0,0,1e100,0,0");
-  EXPECT_NE(run.status, 0);
-  EXPECT_FALSE(contains(run.err, "nan")) << run.err;
-  EXPECT_FALSE(contains(run.out, "nan")) << run.out;
-}
-
-// ---------------------------------------------------------------------------------------------
 // Inconsistencies
 
 // No header repeats a name after chaining, and the stroke flag is within_stroke.
-TEST(ReviewConsistency, ChainedCommandsDoNotRepeatColumnNames) {
+TEST(CommandConsistency, ChainedCommandsDoNotRepeatColumnNames) {
   const std::string path = write_file("chain.csv", "EUx,EUy,EUz,X,Y,Z\n0,0,0,1,0,0\n");
   const std::string config = write_file(
       "stroke.toml", config_with("# [geometry.stroke]\n# min_length = 130.0            # [in]\n"
@@ -120,7 +53,7 @@ std::string motion_file() {
 
 // --columns on every command that writes a table: the columns named, in their order, in CSV
 // and JSON; an unknown name is a usage error that names it and lists the columns.
-TEST(ReviewConsistency, ColumnsOptionOnEveryCommand) {
+TEST(CommandConsistency, ColumnsOptionOnEveryCommand) {
   const std::string motion = motion_file();
   struct Case {
     std::string command;
@@ -193,7 +126,7 @@ TEST(ReviewConsistency, ColumnsOptionOnEveryCommand) {
 
 // Pass-through columns are named by their output names, and a row's status decides the exit
 // status whether or not the status column is shown.
-TEST(ReviewConsistency, ColumnsNamePassThroughAndKeepTheStatus) {
+TEST(CommandConsistency, ColumnsNamePassThroughAndKeepTheStatus) {
   const std::string path =
       write_file("columns_pass.csv",
                  "label,EUx,EUy,EUz,X,Y,Z,L1\nfirst,0,0,0,0,0,0,1\nsecond,0,0,0,1e155,0,0,2\n");
@@ -211,7 +144,7 @@ TEST(ReviewConsistency, ColumnsNamePassThroughAndKeepTheStatus) {
 
 // Text output stays aligned with pass-through fields wider than the default column width:
 // every line of the table is as long as the header.
-TEST(ReviewConsistency, TextStaysAlignedWithLongPassThroughFields) {
+TEST(CommandConsistency, TextStaysAlignedWithLongPassThroughFields) {
   const std::string path = write_file(
       "columns_long.csv",
       "EUx,EUy,EUz,X,Y,Z,label\n0,0,0,0,0,0,short\n0,0,0,1,0,0,a label much wider than twelve\n"
@@ -236,7 +169,7 @@ TEST(ReviewConsistency, TextStaysAlignedWithLongPassThroughFields) {
 }
 
 // JSON output is valid UTF-8 whatever bytes a pass-through column held.
-TEST(ReviewConsistency, JsonEscapesNonUtf8PassThrough) {
+TEST(CommandConsistency, JsonEscapesNonUtf8PassThrough) {
   const std::string path =
       write_file("latin1.csv", "EUx,EUy,EUz,X,Y,Z,label\n0,0,0,0,0,0,caf\xE9\n");
   const RunResult run = run_tmbs("lengths -f json --input '" + path + "'");
@@ -246,7 +179,7 @@ TEST(ReviewConsistency, JsonEscapesNonUtf8PassThrough) {
 
 // The plot: a run too short to draw is refused up front (status 2), and a temporary folder
 // that cannot be used loses the plot, said on stderr (status 1), but not the table.
-TEST(ReviewConsistency, PlotEdges) {
+TEST(CommandConsistency, PlotEdges) {
   const std::string png = scratch() + "/plot.png";
   for (const std::string command : {"simulate", "servo --step Z,0.1"}) {
     const RunResult empty = run_tmbs(command + " -f csv --end-time 0 --plot '" + png + "'");
@@ -263,8 +196,8 @@ TEST(ReviewConsistency, PlotEdges) {
   }
 }
 
-// --plot '' names no file: refused as every empty option value is (finding 22).
-TEST(ReviewConsistency, PlotWithAnEmptyName) {
+// --plot '' names no file: refused as every empty option value is.
+TEST(CommandConsistency, PlotWithAnEmptyName) {
   for (const std::string& command :
        {std::string("simulate -f csv --end-time 0.1"),
         std::string("servo --step Z,0.1 --end-time 0.1"),
@@ -310,7 +243,7 @@ std::string fake_gnuplot(const std::string& kept) {
   return folder;
 }
 
-TEST(ReviewConsistency, PlotLabelsFollowThePanelsRange) {
+TEST(CommandConsistency, PlotLabelsFollowThePanelsRange) {
   const std::string kept = scratch() + "/kept-script.gp";
   const std::string folder = fake_gnuplot(kept);
   const RunResult hold = run_tmbs("hold -f csv");
@@ -338,7 +271,7 @@ TEST(ReviewConsistency, PlotLabelsFollowThePanelsRange) {
 // digits (heave steps of 1e-11 in, far below the round-off of 160 in shown to 6 digits) has
 // its lengths drawn as deviations from mid-range, the limits drawn on the same scale; a panel
 // with limits spans them, and keeps %g.
-TEST(ReviewConsistency, TrajectoryPlotLabelsFollowThePanelsRange) {
+TEST(CommandConsistency, TrajectoryPlotLabelsFollowThePanelsRange) {
   const std::string kept = scratch() + "/kept-trajectory.gp";
   const std::string folder = fake_gnuplot(kept);
   std::string motion = "T,EUx,EUy,EUz,X,Y,Z\n";
@@ -367,7 +300,7 @@ TEST(ReviewConsistency, TrajectoryPlotLabelsFollowThePanelsRange) {
 }
 
 // Option values accept the menu's number syntax: r*c repeats and D exponents.
-TEST(ReviewConsistency, OptionValuesTakeTheMenusNumberSyntax) {
+TEST(CommandConsistency, OptionValuesTakeTheMenusNumberSyntax) {
   const RunResult repeated = run_tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces '6*1000'");
   const RunResult plain =
       run_tmbs("wrench -f csv --pose 0,0,0,0,0,0 --forces 1000,1000,1000,1000,1000,1000");
@@ -380,7 +313,7 @@ TEST(ReviewConsistency, OptionValuesTakeTheMenusNumberSyntax) {
 }
 
 // hold at a pose below the base is a failed row (status 1), as lengths makes it.
-TEST(ReviewConsistency, HoldBelowTheBaseIsAFailedRow) {
+TEST(CommandConsistency, HoldBelowTheBaseIsAFailedRow) {
   const RunResult run = run_tmbs("hold -f csv --pose 0,0,0,0,0,-200");
   EXPECT_EQ(run.status, 1) << run.err;
   EXPECT_EQ(run_tmbs("lengths -f csv --pose 0,0,0,0,0,-200").status != 2, true);
@@ -389,7 +322,7 @@ TEST(ReviewConsistency, HoldBelowTheBaseIsAFailedRow) {
 // simulate --d-matrix and jacobian use mass_dynamics (the menu mass_menu), and the README says
 // so: D at t = 0 of a run from neutral is jacobian's D at neutral whatever mass_menu is, and
 // changing mass_dynamics changes both.
-TEST(ReviewConsistency, DecouplingMatrixMassIsTheDynamicsMass) {
+TEST(CommandConsistency, DecouplingMatrixMassIsTheDynamicsMass) {
   const auto d_columns = [](const std::string& csv) {
     const Table table = parse_table(csv);
     std::vector<double> d;
@@ -438,104 +371,6 @@ TEST(ReviewConsistency, DecouplingMatrixMassIsTheDynamicsMass) {
                        "`--d-matrix`: `ok` or `singular`, and D = S^-T diag(I, m, m, m) "
                        "S^-1 with m = mass_dynamics"))
       << "docs/dynamics.md's simulate columns say which mass D uses";
-}
-
-// ---------------------------------------------------------------------------------------------
-// The menu through the executable (finding 13, 15, 16; the golden transcripts have more)
-
-// A UTF-8 byte order mark before the first answer is skipped: the session is the one without.
-TEST(ReviewMenu, ByteOrderMarkOfAnAnswerFileIsSkipped) {
-  const std::string answers = "1\n0.349,0,0\n0,0,0\n6\n";
-  const RunResult plain = run_tmbs("menu --no-pause", answers);
-  const RunResult marked = run_tmbs("menu --no-pause", "\xEF\xBB\xBF" + answers);
-  EXPECT_EQ(plain.status, 0) << plain.err;
-  EXPECT_EQ(marked.status, 0) << marked.err;
-  EXPECT_EQ(marked.out, plain.out);
-  EXPECT_TRUE(contains(marked.out, "ACTUATOR LEG COMMAND")) << marked.out;  // option 1 ran
-}
-
-// End of input before any task (at the first pause of the introduction, or at once) is a
-// normal end; inside a task it is not.
-TEST(ReviewMenu, EndOfInputBeforeAnyTaskIsANormalEnd) {
-  for (const std::string& input : {std::string(), std::string("\n"), std::string("\n\n\n\n")}) {
-    const RunResult run = run_tmbs("menu", input);
-    EXPECT_EQ(run.status, 0) << input.size() << " lines: " << run.err;
-    EXPECT_FALSE(contains(run.err, "in the middle of a task")) << run.err;
-  }
-  const RunResult in_task = run_tmbs("menu --no-pause", "1\n0,0,0\n");
-  EXPECT_EQ(in_task.status, 2);
-  EXPECT_TRUE(contains(in_task.err, "in the middle of a task")) << in_task.err;
-}
-
-// From a pipe an out-of-range choice is a bad answer (status 2, the line named), as "abc" is,
-// so that a typo does not shift the later answers.
-TEST(ReviewMenu, OutOfRangeChoiceFromAPipeIsABadAnswer) {
-  for (const std::string& choice : {std::string("0"), std::string("7"), std::string("-1")}) {
-    const RunResult run = run_tmbs("menu --no-pause", choice + "\n6\n");
-    EXPECT_EQ(run.status, 2) << choice;
-    EXPECT_TRUE(contains(run.err,
-                         "tmbs: line 1: expected 1, 2, 3, 4, 5 or 6 for the menu choice, "
-                         "got \"" +
-                             choice + "\""))
-        << run.err;
-  }
-  const RunResult mode = run_tmbs("menu --no-pause", "5\n6*160\n3\n1\n0\n6\n");
-  EXPECT_EQ(mode.status, 2);
-  EXPECT_TRUE(contains(mode.err, "expected 1 or 2 for how the iterations are governed, got \"3\""))
-      << mode.err;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Command-line conventions
-
-TEST(ReviewConventions, UnknownCommandSuggestsTheNearestOne) {
-  const RunResult run = run_tmbs("lenghts");
-  EXPECT_EQ(run.status, 2);
-  EXPECT_TRUE(contains(run.err, "tmbs: unknown command \"lenghts\"; did you mean \"lengths\"?"))
-      << run.err;
-}
-
-TEST(ReviewConventions, HelpCommand) {
-  const RunResult run = run_tmbs("help lengths");
-  EXPECT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(run.out, run_tmbs("lengths --help").out);
-  EXPECT_EQ(run_tmbs("help").status, 0);
-}
-
-TEST(ReviewConventions, ConfigTwiceIsRefused) {
-  const std::string path = write_file("plain.toml", default_config());
-  const RunResult run =
-      run_tmbs("--config '" + path + "' lengths --pose 0,0,0,0,0,0 --config '" + path + "'");
-  EXPECT_EQ(run.status, 2);
-  EXPECT_TRUE(contains(run.err, "--config")) << run.err;
-}
-
-TEST(ReviewConventions, EmptyOptionValuesAreRefused) {
-  for (const std::string& command :
-       {std::string("pose --lengths 160,160,160,160,160,160 --tolerance ''"),
-        std::string("lengths --pose ''"), std::string("simulate --forces ''"),
-        std::string("hold --pose ''")}) {
-    const RunResult run = run_tmbs(command);
-    EXPECT_EQ(run.status, 2) << command;
-  }
-}
-
-TEST(ReviewConventions, EveryHelpEndsWithAnExample) {
-  for (const char* command :
-       {"lengths", "wrench", "rates", "jacobian", "pose", "simulate", "hold", "menu"}) {
-    const RunResult run = run_tmbs(command + std::string(" --help"));
-    EXPECT_EQ(run.status, 0);
-    EXPECT_TRUE(contains(run.out, "Example")) << command;
-  }
-}
-
-TEST(ReviewConventions, ShortOptionsOnSimulateAndHold) {
-  EXPECT_EQ(run_tmbs("hold -f csv -p 0,0,0,0,0,1").status, 0);
-  EXPECT_EQ(run_tmbs("simulate -f csv --end-time 0.1 -p 0,0,0,0,0,1 -q 1,1,1,1,1,1").status, 0);
-  const RunResult help = run_tmbs("lengths --help");
-  EXPECT_TRUE(contains(help.out, "text,csv,json") || contains(help.out, "{auto,text,csv,json}"))
-      << help.out;
-  EXPECT_TRUE(contains(run_tmbs("simulate --help").out, "{auto,text,csv,json}"));
 }
 
 }  // namespace

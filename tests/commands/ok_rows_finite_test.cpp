@@ -1,8 +1,5 @@
-// Regression tests of a review of tmbs as a new user and as an attacker would try it: the property
-// that no row marked ok holds a non-finite number. Each runs the built executable through the shell
-// (review_support.hpp). A test named DISABLED_ documents a finding whose fix has not landed yet
-// (run it with
-// --gtest_also_run_disabled_tests).
+// The property that no row marked ok holds a non-finite number, over random input to every
+// command. Each runs the built executable through the shell (shell_support.hpp).
 
 #include "shell_support.hpp"
 
@@ -22,7 +19,7 @@ std::string fmt_pose(double eux, double euy, double euz, double x, double y, dou
 // ---------------------------------------------------------------------------------------------
 // Property: no command writes inf, nan or null in a row marked ok, over random input.
 
-TEST(ReviewProperty, NoOkRowHasANonFiniteNumber) {
+TEST(OkRowsFinite, NoOkRowHasANonFiniteNumber) {
   std::string poses = "EUx,EUy,EUz,X,Y,Z,Q1,Q2,Q3,Q4,Q5,Q6,WX,WY,WZ,VX,VY,VZ\n";
   unsigned state = 12345U;
   const auto next = [&state] {
@@ -89,7 +86,7 @@ TEST(ReviewProperty, NoOkRowHasANonFiniteNumber) {
 // limit not given, the payload's excursions, the volume's level) an empty CSV field and JSON
 // null, both in the same cells. Checked against the CSV and JSON of the same run: a nan, an
 // inf or a null in an ok row, or a null where CSV has a number, fails.
-TEST(ReviewProperty, WorkspaceOkRowsHaveNoNonFiniteNumber) {
+TEST(OkRowsFinite, WorkspaceOkRowsHaveNoNonFiniteNumber) {
   unsigned state = 2024U;
   const auto next = [&state] {
     state = state * 1664525U + 1013904223U;
@@ -154,7 +151,7 @@ TEST(ReviewProperty, WorkspaceOkRowsHaveNoNonFiniteNumber) {
 // trajectory over random motions (X and Y offsets from tiny to 1e15 in, angles and Z within
 // 0.1, times that rise by random steps) and servo over random steps: trajectory's rows marked ok
 // hold only finite numbers; servo's rows (no status column: a run stops instead) hold none at all.
-TEST(ReviewProperty, TrajectoryAndServoRowsHaveNoNonFiniteNumber) {
+TEST(OkRowsFinite, TrajectoryAndServoRowsHaveNoNonFiniteNumber) {
   unsigned state = 777U;
   int ok_rows = 0;
   const auto next = [&state] {

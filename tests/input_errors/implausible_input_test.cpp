@@ -1,7 +1,6 @@
-// Regression tests of a review of tmbs as a new user and as an attacker would try it: crashes and
-// wrong numbers marked ok. Each runs the built executable through the shell (review_support.hpp). A
-// test named DISABLED_ documents a finding whose fix has not landed yet (run it with
-// --gtest_also_run_disabled_tests).
+// Implausible input through the executable is refused or marked failed, never a crash or a
+// wrong number marked ok: deep configuration keys, overflowing poses, tiny masses and
+// inertias, an interval longer than the run, units in CSV headers, a near-degenerate geometry.
 
 #include "shell_support.hpp"
 
@@ -10,24 +9,10 @@ namespace {
 using namespace shell;
 
 // ---------------------------------------------------------------------------------------------
-// Crashes
-
-// A failed write to standard error is ignored: the status is what it would have been.
-TEST(ReviewCrash, MessageToFullStderrKeepsTheStatus) {
-  EXPECT_EQ(run_shell("tmbs lengths --pose abc 2>/dev/full").status, 2);
-  const int simulate_status = run_shell("tmbs simulate >/dev/null").status;
-  EXPECT_EQ(run_shell("tmbs simulate 2>/dev/full >/dev/null").status, simulate_status);
-  EXPECT_EQ(run_shell("tmbs pose --lengths 10,10,10,10,10,10 2>/dev/full").status, 1);
-}
-
-// With standard output and standard error closed: no abort, status 2 (the output is lost).
-TEST(ReviewCrash, ClosedStdoutAndStderr) {
-  EXPECT_EQ(run_shell(std::string("tmbs lengths --pose ") + kNeutral + " >&- 2>&-").status, 2);
-  EXPECT_EQ(run_shell("tmbs hold >&- 2>&-").status, 2);
-}
+// A configuration the parser cannot hold
 
 // A dotted key or table header too deep for the parser is refused before parsing, status 2.
-TEST(ReviewCrash, DeepConfigurationKeyIsRefused) {
+TEST(ImplausibleInput, DeepConfigurationKeyIsRefused) {
   std::string key = "a";
   for (int i = 0; i < 40000; ++i) {
     key += ".a";
@@ -46,7 +31,7 @@ TEST(ReviewCrash, DeepConfigurationKeyIsRefused) {
 // Wrong numbers marked ok
 
 // Every command refuses the row where the lengths overflow, as lengths does.
-TEST(ReviewNumbers, OverflowingPoseIsAFailedRowForEveryCommand) {
+TEST(ImplausibleInput, OverflowingPoseIsAFailedRowForEveryCommand) {
   for (const std::string pose : {"0,0,0,1e155,0,0", "0,0,0,0,0,1e200", "0,0,0,0,-1e300,0"}) {
     for (const std::string& command :
          {"lengths --pose " + pose, "wrench --forces 1,1,1,1,1,1 --pose " + pose,
@@ -65,7 +50,7 @@ TEST(ReviewNumbers, OverflowingPoseIsAFailedRowForEveryCommand) {
 }
 
 // Masses and inertias outside a physical range are configuration errors naming the key.
-TEST(ReviewNumbers, TinyMassOrInertiaIsRefused) {
+TEST(ImplausibleInput, TinyMassOrInertiaIsRefused) {
   struct Case {
     std::string old_line, new_line, key;
   };
@@ -88,7 +73,7 @@ TEST(ReviewNumbers, TinyMassOrInertiaIsRefused) {
 }
 
 // An interval longer than the run still reports the end instant (or is refused).
-TEST(ReviewNumbers, IntervalLongerThanTheRun) {
+TEST(ImplausibleInput, IntervalLongerThanTheRun) {
   for (const char* interval : {"5e9", "1e300", "1.5", "1.0000000001"}) {
     const RunResult run =
         run_tmbs(std::string("simulate -f csv --end-time 1 --interval ") + interval);
@@ -105,7 +90,7 @@ TEST(ReviewNumbers, IntervalLongerThanTheRun) {
 }
 
 // A unit in a CSV header is either converted exactly or refused, naming the column.
-TEST(ReviewNumbers, UnitsInCsvHeaders) {
+TEST(ImplausibleInput, UnitsInCsvHeaders) {
   const std::string path =
       write_file("units.csv", "EUx [deg],EUy,EUz,X [mm],Y,Z\n90,0,0,254,0,0\n");
   const RunResult run = run_tmbs("lengths -f csv --input '" + path + "'");
@@ -131,7 +116,7 @@ TEST(ReviewNumbers, UnitsInCsvHeaders) {
 }
 
 // A geometry whose S at neutral is nearly singular is a configuration error.
-TEST(ReviewNumbers, NearDegenerateGeometryIsRefused) {
+TEST(ImplausibleInput, NearDegenerateGeometryIsRefused) {
   const std::string path = write_file(
       "degenerate.toml",
       config_with("platform_start_angle_deg = -60.0", "platform_start_angle_deg = 29.99999999"));

@@ -1,5 +1,4 @@
-// Regression tests of a review of tmbs as a new user and as an attacker would try it: output that
-// fails part-way (finding 8). Each command runs through the executable with its standard output
+// Output that fails part-way. Each command runs through the executable with its standard output
 // on a memfd sealed at N bytes (F_SEAL_GROW: a write past N fails with EPERM, as a full disk
 // fails with ENOSPC), for a range of N below the size of its whole output.
 
@@ -88,7 +87,7 @@ struct Case {
 // status 2 and `tmbs <command>: cannot write the output: <reason>`, what reached the output is
 // the start of the whole output, and no message counts more rows than the output has lines
 // after its first (the header, or JSON's "["). Against the run on an output without a limit.
-TEST(ReviewOutput, WritesFailingAfterNBytesStopEveryCommand) {
+TEST(WriteFailure, WritesFailingAfterNBytesStopEveryCommand) {
   const std::string trajectory = write_file(
       "still.csv", "T,EUx,EUy,EUz,X,Y,Z\n0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n0.02,0,0,0,0,0,0\n");
   const std::vector<Case> cases = {
