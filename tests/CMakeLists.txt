@@ -83,10 +83,14 @@ function(tmbs_add_test name)
     target_compile_definitions(${name} PRIVATE TMBS_EXECUTABLE="$<TARGET_FILE:tmbs>")
     add_dependencies(${name} tmbs)
   endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   if(ARG_LABELS)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    # The labels, set by a script ctest reads after the discovered tests (gtest_discover_tests's
+    # PROPERTIES would split a list of labels into properties of their own).
+    set(script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    file(WRITE ${script} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} "
+                         "PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
   endif()
 endfunction()
 
