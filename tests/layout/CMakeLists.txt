@@ -1,7 +1,8 @@
 # The layout's rules, checked on the sources themselves: the index of the report's equations
-# covers Eq 1-84 and names only functions that exist, no source file under src/ grows past
-# 450 lines, no source includes <regex>, every path the documents name exists, and every mutant
-# of `make mutate` still applies.
+# covers Eq 1-84 and names only functions that exist, no C++ source file under src/, tests/,
+# bench/, fuzz/ or python/src/ grows past 450 lines, no source includes <regex>, every path the
+# documents name exists, and every mutant of `make mutate` still applies and names test
+# executables that exist.
 add_test(NAME layout.equation_index
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/equations_index.cmake)

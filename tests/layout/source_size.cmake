@@ -1,10 +1,18 @@
-# The layout's rule: no source file under src/ is over 450 lines (a file that grows past it
-# is split along its seams). cmake -DSOURCE_DIR=<repository> -DLIMIT=450 [-DPENDING=a;b]
-# -P source_size.cmake. PENDING names files (relative to the repository) whose split is under
-# way: they are reported, not failed, and a PENDING file that is within the limit fails (the
-# list must shrink as the splits land).
+# The layout's rule: no source file of tmbs is over 450 lines (a file that grows past it is
+# split along its seams): the C++ under src/, tests/, bench/, fuzz/ and python/src/.
+# tests/listing is left out: it is the report's listing rebuilt and the sessions it is run
+# on, kept as they are (tests/listing/README.md).
+# cmake -DSOURCE_DIR=<repository> -DLIMIT=450 [-DPENDING=a;b] -P source_size.cmake. PENDING
+# names files (relative to the repository) whose split is under way: they are reported, not
+# failed, and a PENDING file that is within the limit fails (the list must shrink as the
+# splits land).
 cmake_minimum_required(VERSION 3.25)
-file(GLOB_RECURSE sources ${SOURCE_DIR}/src/*.cpp ${SOURCE_DIR}/src/*.hpp)
+set(patterns)
+foreach(folder IN ITEMS src tests bench fuzz python/src)
+  list(APPEND patterns ${SOURCE_DIR}/${folder}/*.cpp ${SOURCE_DIR}/${folder}/*.hpp)
+endforeach()
+file(GLOB_RECURSE sources ${patterns})
+list(FILTER sources EXCLUDE REGEX "^${SOURCE_DIR}/tests/listing/")
 set(too_long)
 foreach(source IN LISTS sources)
   file(READ ${source} content)
@@ -26,4 +34,5 @@ if(too_long)
   message(FATAL_ERROR "source file size: ${listing}")
 endif()
 list(LENGTH sources total)
-message(STATUS "${total} source files under src/: none over ${LIMIT} lines but those pending")
+message(STATUS "${total} source files under src/, tests/, bench/, fuzz/ and python/src/: none "
+               "over ${LIMIT} lines but those pending")
