@@ -35,4 +35,4 @@ if [ ${#failed[@]} -ne 0 ]; then
   echo "fuzz: FAILED: ${failed[*]} (reproducers in $build/artifacts/)" >&2
   exit 1
 fi
-echo "fuzz: all ${#targets[@]} targets ran ${seconds} s each without a finding"
+echo "fuzz: all ${#targets[@]} targets ran ${seconds} s each without a crash or a failed check"

@@ -82,7 +82,7 @@ TEST(DataSheet, APayloadThatCannotBeHeldIsAFailedRowWithItsReason) {
       EXPECT_NE(text.out.find("Payload held at rest: none:"), std::string::npos) << text.out;
     }
   }
-  // The example: -50,615 lb was printed as a payload with status ok.
+  // A force range whose payload comes out negative (-50,615 lb): not a payload with status ok.
   const RunResult example = run_tmbs("workspace -f csv --stroke 130,190 --force -30000,5000");
   EXPECT_EQ(example.status, 1);
   EXPECT_EQ(parse_csv(example.out).text(sheet_row(parse_csv(example.out), "payload"), "force_max"),

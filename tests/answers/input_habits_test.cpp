@@ -91,7 +91,7 @@ TEST(ColumnNames, MatchInAnyCase) {
                                      write_file("case.csv", motion_csv(motion, header)));
     EXPECT_EQ(servo.status, 0) << servo.err;
   }
-  // The case: eux for EUx.
+  // A name in lower case: eux for EUx.
   const RunResult lower = run_tmbs("lengths -f csv -i -", "eux,euy,euz,x,y,z\n0.349,0,0,0,0,0\n");
   EXPECT_EQ(lower.status, 0) << lower.err;
   EXPECT_EQ(parse_csv(lower.out).text(0, "status"), "ok");

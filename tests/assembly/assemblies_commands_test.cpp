@@ -188,7 +188,8 @@ TEST(Assemblies, TmbsModesComeInMirrorPairsAndTheGeneratingPoseIsTheNearest) {
     }
     EXPECT_EQ(2 * above, static_cast<int>(rows.rows.size()));
     // The generating pose is a mode, and the one tmbs pose --cold returns (Newton-Raphson from
-    // the initial guess converges to it for these moderate poses: tests/cli/pose_policy_test).
+    // the initial guess converges to it for these moderate poses:
+    // tests/forward_kinematics/pose_policy_test).
     const Pose pose = Pose::from_vector(generating[static_cast<std::size_t>(k)]);
     EXPECT_EQ(rows_with_pose(rows, geometry, rotation_BP(pose.euler),
                              platform_origin_B(geometry, pose), 1e-9, 1e-7),

@@ -76,7 +76,7 @@ TEST(SweepBandwidth, IsRefinedToOnePercentOfTheLoopsOwnForAnyNumberOfPoints) {
     EXPECT_EQ(parse_csv(result.out).rows.size(), static_cast<std::size_t>(c.points));
     const double bandwidth = printed_bandwidth(result.err);
     // 1 %: what the sweep promises (its bracket is 0.2 %; the simulated loop is the linear
-    // design to about 1e-3 of the gain, tests/unit/servo_sim_test.cpp).
+    // design to about 1e-3 of the gain, tests/control/servo_sim_test.cpp).
     EXPECT_NEAR(bandwidth, expected, 0.01 * expected)
         << c.actuator << " --points " << c.points << ": " << result.err;
   }

@@ -82,7 +82,7 @@ TEST(Simulate, HoldingForcesKeepThePlatformAtRest) {
           lambda;
       EXPECT_LE(to_vector(sample.state).cwiseAbs().maxCoeff(), envelope) << "t = " << t;
       if (t <= 2.5) {
-        // The bounds, 1e-9 in and 1e-11 rad, for the first 2.5 s, where the angles
+        // The required bounds, 1e-9 in and 1e-11 rad, for the first 2.5 s, where the angles
         // allow twice that: a residual of 1e-14 rad/s^2 in the fastest mode (EUz) gives
         // 1e-14 (cosh(4.6 * 2.5) - 1) / 4.6^2 = 2.4e-11 rad at 2.5 s. Which mode the ~1e-14 of
         // round-off excites follows the last bits of the joints: with CONFIG's literal DELB and
@@ -272,7 +272,7 @@ TEST(Simulate, ReportRunConvergesAcrossIntegratorsAndTolerances) {
   ASSERT_EQ(rk4_coarse.size(), 3u);
   ASSERT_EQ(rk4_fine.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
-    // The bound: 1e-8 relative, on each state component (scaled by 1 where a
+    // The required bound: 1e-8 relative, on each state component (scaled by 1 where a
     // component is smaller than 1 rad or 1 in, so near-zero components are not divided by 0).
     const Vector12d scale = tight[k].state.cwiseAbs().cwiseMax(1.0);
     for (const auto* other : {&loose, &rk4_coarse, &rk4_fine}) {

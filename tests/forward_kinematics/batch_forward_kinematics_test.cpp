@@ -24,7 +24,7 @@ constexpr std::uint64_t kSeed = 20261212;
 /// Poses uniform within +/-0.35 rad and +/-30 in of neutral (the benchmark's set).
 using testing::random_poses;
 
-// The bound between the two solvers: both stop when every update is below 1e-12, and
+// The required bound between the two solvers: both stop when every update is below 1e-12, and
 // Newton's quadratic convergence leaves each within round-off of the same root.
 constexpr double kSolverAgreement = 1e-12;
 // Pose recovered from its own lengths: the lengths carry ~3e-14 in of rounding, amplified by

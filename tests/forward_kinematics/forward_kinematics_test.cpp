@@ -64,7 +64,7 @@ TEST(ForwardKinematics, RoundTripRecoversRandomPosesAndLengths) {
   std::cout << "5000 poses: max iterations " << max_iterations << ", max errors "
             << max_angle_error_rad << " rad, " << max_offset_error_in << " in, lengths "
             << max_length_error_in << " in\n";
-  // The bounds: the solve is quadratically convergent, so once the step is below
+  // The required bounds: the solve is quadratically convergent, so once the step is below
   // 1e-13 the error is round-off of the 160 in lengths (~1e-13 in, ~1e-15 rad).
   EXPECT_LT(max_offset_error_in, 1e-9);
   EXPECT_LT(max_angle_error_rad, 1e-11);

@@ -108,7 +108,7 @@ TEST(SinCosBatch, RefusesSpansOfDifferentSizes) {
   EXPECT_EQ(cos_angle, std::vector<double>(5, -7.0));
 }
 
-// The bound. Rounding alone: sin/cos within 3e-16 move a joint at 100 in by 3e-14 in,
+// The required bound. Rounding alone: sin/cos within 3e-16 move a joint at 100 in by 3e-14 in,
 // and some ten roundings of numbers up to ~250 in add ~10 * 2.8e-14 = 3e-13 in at worst.
 constexpr double kLengthToleranceIn = 1e-12;
 

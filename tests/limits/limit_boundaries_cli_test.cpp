@@ -1,7 +1,7 @@
 // The limits' boundaries as a user meets them: a limit set exactly to a value `tmbs
 // trajectory` or `tmbs lengths` printed (shortest round-trip digits: the same double) is met,
 // not crossed, and the next double inside it is crossed, on that row and actuator alone.
-// Independent of tests/unit/limits_test (which calls check_limits on made-up vectors).
+// Independent of tests/limits/limits_test (which calls check_limits on made-up vectors).
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The y axes of the plots: tick labels that tell neighbouring ticks apart whatever the range
-// (review finding 20: a panel whose values span a few ulps had every label alike).
+// (a panel whose values span a few ulps must not have every label alike).
 #include <cmath>
 #include <limits>
 #include <random>

@@ -67,8 +67,9 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
     }
     solve.epsilon = *epsilon;
   }
-  // Both solvers give the same pose to 1e-12 (tests/unit/batch_forward_kinematics_test.cpp);
-  // the faithful one is the menu's, update for update.
+  // Both solvers give the same pose to 1e-12
+  // (tests/forward_kinematics/batch_forward_kinematics_test.cpp); the faithful one is the menu's,
+  // update for update.
   const LengthsSolver solver = options.solver == "faithful"
                                    ? LengthsSolver{&solve_forward_kinematics}
                                    : LengthsSolver{&solve_forward_kinematics_fast};
