@@ -1,7 +1,5 @@
 # The layout's rule: no source file of tmbs is over 450 lines (a file that grows past it is
 # split along its seams): the C++ under src/, tests/, bench/, fuzz/ and python/src/.
-# tests/listing is left out: it is the report's listing rebuilt and the sessions it is run
-# on, kept as they are (tests/listing/README.md).
 # cmake -DSOURCE_DIR=<repository> -DLIMIT=450 [-DPENDING=a;b] -P source_size.cmake. PENDING
 # names files (relative to the repository) whose split is under way: they are reported, not
 # failed, and a PENDING file that is within the limit fails (the list must shrink as the
@@ -12,7 +10,6 @@ foreach(folder IN ITEMS src tests bench fuzz python/src)
   list(APPEND patterns ${SOURCE_DIR}/${folder}/*.cpp ${SOURCE_DIR}/${folder}/*.hpp)
 endforeach()
 file(GLOB_RECURSE sources ${patterns})
-list(FILTER sources EXCLUDE REGEX "^${SOURCE_DIR}/tests/listing/")
 set(too_long)
 foreach(source IN LISTS sources)
   file(READ ${source} content)
