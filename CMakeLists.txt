@@ -27,13 +27,15 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # Libraries, each with its own include root (src/<lib>/include/tmbs/<lib>/; the core's is
-# include/tmbs/) and an ALIAS tmbs::<lib>. Dependencies point down: cli -> config, io, sim,
-# menu -> core (and common, the Result<T> error type).
+# include/tmbs/) and an ALIAS tmbs::<lib>. Dependencies point down: cli -> app, menu;
+# app -> config, io, sim; all -> core (and common, the Result<T> error type). The Python
+# module binds app and the core.
 add_subdirectory(src/core)
 add_subdirectory(src/common)
 add_subdirectory(src/io)
 add_subdirectory(src/config)
 add_subdirectory(src/sim)
+add_subdirectory(src/app)
 add_subdirectory(src/menu)
 add_subdirectory(src/cli)
 # cmake --install: tmbs, its man page, bash and zsh completions, data/*.toml.

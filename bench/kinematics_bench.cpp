@@ -10,9 +10,9 @@
 
 #include "allocation_counter.hpp"
 #include "fixtures.hpp"
+#include "tmbs/app/pose_rows.hpp"
 #include "tmbs/batch.hpp"
 #include "tmbs/certification.hpp"
-#include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
@@ -324,7 +324,7 @@ BENCHMARK(BM_SharedCertificate)
     ->Args({4000, 1})
     ->Args({500, 4});
 
-/// The rows of tmbs.forward and `tmbs pose` without Python or I/O: cli::PoseRowSolver (fast
+/// The rows of tmbs.forward and `tmbs pose` without Python or I/O: app::PoseRowSolver (fast
 /// solver, warm) along the trajectory of python/bench_tmbs.py, certified or not (argument).
 void BM_PoseRowsTrajectory(benchmark::State& state) {
   const Geometry geometry = tmbs_geometry();
@@ -333,7 +333,7 @@ void BM_PoseRowsTrajectory(benchmark::State& state) {
     lengths.push_back(actuator_lengths(geometry, pose));
   }
   const bool certify = state.range(0) != 0;
-  std::optional<cli::PoseRowSolver> rows;
+  std::optional<app::PoseRowSolver> rows;
   std::size_t n = 0;
   std::int64_t warm_rows = 0;
   std::int64_t certified = 0;
@@ -345,7 +345,7 @@ void BM_PoseRowsTrajectory(benchmark::State& state) {
         rows.emplace(geometry, ForwardKinematicsOptions{},
                      LengthsSolver{&solve_forward_kinematics_fast}, true, std::nullopt, certify);
       }
-      const cli::PoseRowAnswer answer = rows->solve(lengths[n]);
+      const app::PoseRowAnswer answer = rows->solve(lengths[n]);
       benchmark::DoNotOptimize(answer.row.result.w.data());
       warm_rows += answer.row.start == SolveStart::kWarm ? 1 : 0;
       certified += answer.certificate.certified ? 1 : 0;

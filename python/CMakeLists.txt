@@ -34,7 +34,7 @@ if(CMAKE_BUILD_TYPE MATCHES "^(Release|MinSizeRel)$")
 endif()
 set_target_properties(tmbs_python PROPERTIES OUTPUT_NAME tmbs
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(tmbs_python PRIVATE tmbs::core tmbs::config tmbs::sim tmbs::cli
+target_link_libraries(tmbs_python PRIVATE tmbs::app tmbs::core tmbs::config tmbs::sim
                                           tmbs_warnings)
 # pybind11's headers are third-party: no project warnings from them.
 target_include_directories(tmbs_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS} ${Python_INCLUDE_DIRS})

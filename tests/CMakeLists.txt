@@ -33,14 +33,14 @@ endfunction()
 
 # tmbs_test_links(<source> <out-var>): the narrowest libraries a test source needs, read from
 # its includes and those of the test headers it includes (tmbs_test_text): "tmbs/<lib>/..."
-# links tmbs::<lib> (cli, config, io, menu, sim), anything else the core alone; <fmt/...> links
-# fmt, <nlohmann/...> nlohmann_json. A source that runs the executable (it names
+# links tmbs::<lib> (app, cli, config, io, menu, sim), anything else the core alone; <fmt/...>
+# links fmt, <nlohmann/...> nlohmann_json. A source that runs the executable (it names
 # TMBS_EXECUTABLE or includes run_tmbs.hpp) gets TMBS_EXECUTABLE defined and depends on the
 # tmbs target.
 function(tmbs_test_links source out_libraries out_runs_tmbs)
   tmbs_test_text(${source} text)
   set(libraries tmbs::core)
-  foreach(lib IN ITEMS common io config sim menu cli)
+  foreach(lib IN ITEMS common io config sim app menu cli)
     if(text MATCHES "#include \"tmbs/${lib}/")
       list(APPEND libraries tmbs::${lib})
     endif()

@@ -2,6 +2,7 @@
 // by the command's CSV column names.
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <pybind11/stl.h>
@@ -9,8 +10,8 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "tables.hpp"
-#include "tmbs/cli/dynamics_output.hpp"
-#include "tmbs/cli/simulate_options.hpp"
+#include "tmbs/app/dynamics_output.hpp"
+#include "tmbs/app/simulate_options.hpp"
 #include "tmbs/io/units.hpp"
 #include "tmbs/sim/simulate.hpp"
 
@@ -23,15 +24,19 @@ py::dict simulate(const py::object& forces, double end_time, double interval,
                   const std::string& integrator, double step, double rtol, double atol,
                   double max_euy, const py::object& stroke, bool d_matrix,
                   const py::object& platform_object, bool degrees) {
-  // The command's arguments, read and checked by the command's own code.
-  cli::SimulateArguments arguments;
-  const auto text = [](const py::object& value, const char* name, std::size_t count) {
-    return value.is_none() ? std::string() : option_text(value, "simulate", name, count);
-  };
-  arguments.forces = text(forces, "forces", 6);
-  arguments.pose = text(pose, "pose", 6);
-  arguments.rates = text(rates, "rates", 6);
-  arguments.stroke = text(stroke, "stroke", 2);
+  // The command's options, checked by the code the command checks them with.
+  app::SimulateSettings arguments;
+  for (const auto& [value, name, option, to] :
+       {std::tuple{&forces, "forces", "--forces", &arguments.forces},
+        std::tuple{&pose, "pose", "--pose", &arguments.pose},
+        std::tuple{&rates, "rates", "--rates", &arguments.rates}}) {
+    if (!value->is_none()) {
+      *to = six_numbers(*value, "simulate", name, option);
+    }
+  }
+  if (!stroke.is_none()) {
+    arguments.stroke = number_pair(stroke, "simulate", "stroke", "--stroke");
+  }
   arguments.integrator = integrator;
   arguments.end_time_s = end_time;
   arguments.interval_s = interval;
@@ -44,11 +49,11 @@ py::dict simulate(const py::object& forces, double end_time, double interval,
   arguments.degrees = degrees;  // pose's angles, rates' WX..WZ and the output in deg, deg/s
   Platform platform = platform_or_default(platform_object);
   sim::SimulationOptions options;
-  if (auto valid = cli::simulation_options(arguments, platform, options); !valid) {
+  if (auto valid = app::simulation_options(arguments, platform, options); !valid) {
     throw py::value_error("tmbs.simulate: " + valid.message());
   }
 
-  std::vector<io::Column> columns = cli::simulate_columns(options.with_decoupling);
+  std::vector<io::Column> columns = app::simulate_columns(options.with_decoupling);
   if (degrees) {
     io::show_in_degrees(columns);
   }
@@ -58,7 +63,7 @@ py::dict simulate(const py::object& forces, double end_time, double interval,
     py::gil_scoped_release release;
     std::vector<io::Cell> cells;
     result = sim::simulate(platform, options, [&](const sim::Sample& sample) {
-      cli::simulate_cells(sample, options.with_decoupling, cells);
+      app::simulate_cells(sample, options.with_decoupling, cells);
       table.add(cells);
     });
   }

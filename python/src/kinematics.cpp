@@ -14,12 +14,11 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "tables.hpp"
+#include "tmbs/app/length_limits.hpp"
+#include "tmbs/app/pose_rows.hpp"
 #include "tmbs/assemblies.hpp"
 #include "tmbs/batch.hpp"
-#include "tmbs/cli/length_limits.hpp"
-#include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/dynamics.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/jacobian.hpp"
 #include "tmbs/kinematics.hpp"
@@ -56,9 +55,11 @@ py::object lengths(const py::object& poses_given, const py::object& platform_obj
       angles_from_degrees(poses_given, degrees, kPoseColumns, "lengths", "poses");
   const Rows6 poses(poses_object, "lengths", "poses");
   const Platform& platform = platform_or_default(platform_object);
-  const Result<ActuatorLimits> limits = cli::length_limits(
-      platform.limits,
-      stroke.is_none() ? std::string() : option_text(stroke, "lengths", "stroke", 2));
+  std::optional<app::GivenPair> given;
+  if (!stroke.is_none()) {
+    given = given_pair(stroke, "lengths", "stroke", "--stroke");
+  }
+  const Result<ActuatorLimits> limits = app::length_limits(platform.limits, given);
   if (!limits) {
     throw py::value_error("tmbs.lengths: " + limits.message());
   }
@@ -72,7 +73,7 @@ py::object lengths(const py::object& poses_given, const py::object& platform_obj
   if (status != Status::kOk) {  // the sizes agree by construction
     throw std::logic_error("tmbs.lengths: the result does not match the poses");
   }
-  if (!cli::has_length_limit(*limits)) {
+  if (!app::has_length_limit(*limits)) {
     return out;
   }
   const py::ssize_t n = poses.rows();
@@ -80,11 +81,11 @@ py::object lengths(const py::object& poses_given, const py::object& platform_obj
   py::list status_list(n);
   for (py::ssize_t k = 0; k < n; ++k) {
     const Vector6d length = Eigen::Map<const Vector6d>(out.data() + k * 6);
-    const std::string problem = cli::stroke_problem(*limits, length);
+    const std::string problem = app::stroke_problem(*limits, length);
     within.mutable_data()[k] = problem.empty();
     // As the command's status: non-finite lengths first, then the stroke.
     status_list[static_cast<std::size_t>(k)] = !length.allFinite()
-                                                   ? py::str(std::string(cli::kLengthsNotFinite))
+                                                   ? py::str(std::string(app::kLengthsNotFinite))
                                                : problem.empty() ? py::str("ok")
                                                                  : py::str(problem);
   }
@@ -95,7 +96,8 @@ py::object lengths(const py::object& poses_given, const py::object& platform_obj
   return result;
 }
 
-/// One number or six: the tolerance of every unknown, or of each (EUx, EUy, EUz, X, Y, VERT).
+/// One number or six: the tolerance of every unknown, or of each (EUx, EUy, EUz, X, Y, VERT)
+/// (app::forward_solve checks the numbers).
 Vector6d tolerance_of(const py::object& tolerance) {
   const auto values = py::array_t<double, py::array::forcecast>::ensure(tolerance);
   if (!values) {
@@ -115,40 +117,29 @@ Vector6d tolerance_of(const py::object& tolerance) {
         "numbers",
         values.size()));
   }
-  if (!(epsilon.array() > 0.0).all() || !epsilon.allFinite()) {
-    throw py::value_error(fmt::format("tmbs.forward: tolerance must be positive and finite, got {}",
-                                      std::string(py::str(tolerance))));
-  }
   return epsilon;
 }
 
 /// Lengths to poses by Newton-Raphson, as `tmbs pose` solves them: the same row policy
-/// (cli::PoseRowSolver over the core's solve_pose_row), certificate and messages.
+/// (app::PoseRowSolver over the core's solve_pose_row), certificate and messages, the options
+/// checked as the command checks them (app::forward_solve).
 py::dict forward(const py::object& lengths_object, const py::object& platform_object, bool warm,
                  const py::object& tolerance, int max_iterations,
                  const py::object& iterations_object, const std::string& solver_name,
                  const py::object& initial_guess, bool certify, bool degrees) {
   const Rows6 lengths_in(lengths_object, "forward", "lengths");
   const Geometry& geometry = platform_or_default(platform_object).geometry;
-  ForwardKinematicsOptions options;
-  options.epsilon = tolerance_of(tolerance);
-  if (max_iterations < 1 || max_iterations > 1000000) {
-    throw py::value_error(
-        fmt::format("tmbs.forward: max_iterations must lie in 1..1000000, got {}", max_iterations));
-  }
-  options.max_iterations = max_iterations;
-  if (solver_name != "fast" && solver_name != "faithful") {
-    throw py::value_error(fmt::format(
-        "tmbs.forward: solver must be \"fast\" or \"faithful\", got \"{}\"", solver_name));
-  }
+  app::ForwardSettings settings;
+  settings.tolerance = tolerance_of(tolerance);
+  settings.tolerance_given = py::str(tolerance);
+  settings.max_iterations = max_iterations;
+  settings.solver = solver_name;
   if (!iterations_object.is_none()) {
-    const int count = iterations_object.cast<int>();
-    if (count < 0 || count > 1000000) {
-      throw py::value_error(
-          fmt::format("tmbs.forward: iterations must lie in 0..1000000, got {}", count));
-    }
-    options.mode = IterationMode::kFixedCount;
-    options.iteration_count = count;
+    settings.iterations = iterations_object.cast<int>();
+  }
+  const Result<app::ForwardSolve> solve = app::forward_solve(settings);
+  if (!solve) {
+    throw py::value_error("tmbs.forward: " + solve.message());
   }
   std::optional<Vector6d> initial_w;
   if (!initial_guess.is_none()) {
@@ -163,10 +154,6 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
     }
     initial_w = unknowns_from_pose(geometry, Pose::from_vector(guess.row(0)));
   }
-  // Both solvers give the same pose to 1e-12; the faithful one is the menu's.
-  const LengthsSolver solver = solver_name == "faithful"
-                                   ? LengthsSolver{&solve_forward_kinematics}
-                                   : LengthsSolver{&solve_forward_kinematics_fast};
   const py::ssize_t n = lengths_in.rows();
   const bool single = lengths_in.single();
   py::array_t<double> pose = new_rows(n, 6, single);
@@ -191,10 +178,10 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
     bool* certified_data = certified.mutable_data();
     double* unique_data = unique_within.mutable_data();
     double* error_data = error_bound.mutable_data();
-    cli::PoseRowSolver rows(geometry, options, solver, warm, initial_w, certify);
+    app::PoseRowSolver rows(geometry, solve->options, solve->solver, warm, initial_w, certify);
     for (py::ssize_t k = 0; k < n; ++k) {
       const Vector6d length = lengths_in.row(k);
-      const cli::PoseRowAnswer answer = rows.solve(length);
+      const app::PoseRowAnswer answer = rows.solve(length);
       const PoseRow& row = answer.row;
       // No pose for a failed row: its last iterate is not a solution.
       const Vector6d pose_vector =
@@ -207,7 +194,7 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
       converged_data[k] = row.converged;
       if (certify) {
         // As `tmbs pose` reports it; NaN where the CSV cell is empty.
-        const cli::ReportedCertificate reported = cli::report_certificate(answer.certificate);
+        const app::ReportedCertificate reported = app::report_certificate(answer.certificate);
         certified_data[k] = reported.certified;
         unique_data[k] = reported.certified ? reported.unique_within : kNaN;
         error_data[k] = reported.certified ? reported.error_bound : kNaN;
@@ -215,7 +202,7 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
       start[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.start);
       branch[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.branch);
       if (!row.solved) {
-        failures.emplace_back(k, cli::pose_row_failure(row, length));
+        failures.emplace_back(k, app::pose_row_failure(row, length));
       }
     }
   }
@@ -271,8 +258,8 @@ py::dict mode_dict(int number, const AssemblyMode& mode, const std::string& stat
   out["residual"] = mode.residual;
   out["cond_S"] = mode.cond_S;
   out["above_base"] = mode.above_base;
-  const cli::ReportedCertificate reported =
-      cli::report_certificate(mode.certified, mode.certified_radius, mode.error_bound);
+  const app::ReportedCertificate reported =
+      app::report_certificate(mode.certified, mode.certified_radius, mode.error_bound);
   out["certified"] = reported.certified;
   out["unique_within"] = reported.certified ? reported.unique_within : kNaN;
   out["error_bound"] = reported.certified ? reported.error_bound : kNaN;
@@ -308,7 +295,7 @@ py::object assemblies(const py::object& lengths_object, const py::object& platfo
   for (std::size_t row = 0; row < count; ++row) {
     const AssemblyModes& modes = solved[row];
     const std::string failure =
-        cli::assemblies_failure(checks[row], modes, lengths_in.row(static_cast<py::ssize_t>(row)));
+        app::assemblies_failure(checks[row], modes, lengths_in.row(static_cast<py::ssize_t>(row)));
     py::list list;
     if (modes.count == 0) {
       AssemblyMode none;

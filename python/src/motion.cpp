@@ -1,7 +1,7 @@
 // trajectory and workspace in the tmbs Python module: `tmbs trajectory` on arrays of samples
 // and `tmbs workspace`'s data sheet and slices, as dicts keyed by the commands' CSV column
-// names. The options are read and checked, and the rows computed, by the commands' own code
-// (tmbs/cli/trajectory_engine.hpp, tmbs/cli/workspace_report.hpp).
+// names. The options are checked, and the rows computed, by the code the commands use
+// (tmbs/app/trajectory_engine.hpp, tmbs/app/workspace.hpp).
 
 #include <cmath>
 #include <optional>
@@ -15,8 +15,8 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "tables.hpp"
-#include "tmbs/cli/trajectory_engine.hpp"
-#include "tmbs/cli/workspace_report.hpp"
+#include "tmbs/app/trajectory_engine.hpp"
+#include "tmbs/app/workspace.hpp"
 #include "tmbs/io/units.hpp"
 
 namespace tmbs::python {
@@ -63,12 +63,12 @@ py::dict trajectory(const py::object& times, const py::object& poses_given,
   const std::optional<Rows6> rate_rows = rows_of(rates, "rates", n);
   const std::optional<Rows6> acceleration_rows = rows_of(accelerations, "accelerations", n);
 
-  cli::TrajectoryArguments arguments;
+  app::TrajectorySettings arguments;
   if (!stroke.is_none()) {
-    arguments.stroke = option_text(stroke, "trajectory", "stroke", 2);
+    arguments.stroke = number_pair(stroke, "trajectory", "stroke", "--stroke");
   }
   if (!force.is_none()) {
-    arguments.force = option_text(force, "trajectory", "force", 2);
+    arguments.force = number_pair(force, "trajectory", "force", "--force");
   }
   arguments.max_speed = max_speed;
   arguments.max_acceleration = max_acceleration;
@@ -76,32 +76,32 @@ py::dict trajectory(const py::object& times, const py::object& poses_given,
   arguments.from_poses = from_poses;
   arguments.no_gyroscopic = !gyroscopic;
   const Platform& platform = platform_or_default(platform_object);
-  const Result<ActuatorLimits> limits = cli::trajectory_limits(arguments, platform);
+  const Result<ActuatorLimits> limits = app::trajectory_limits(arguments, platform);
   if (!limits) {
     throw py::value_error("tmbs.trajectory: " + limits.message());
   }
   const bool exact_rates = rate_rows.has_value();
   const bool exact_accelerations = acceleration_rows.has_value();
-  cli::TrajectoryEngine engine(
+  app::TrajectoryEngine engine(
       platform, *limits, arguments,
       {exact_rates, exact_rates, exact_accelerations, exact_accelerations});
   if (auto checked = engine.check(); !checked) {
     throw py::value_error("tmbs.trajectory: " + checked.message());
   }
 
-  std::vector<io::Column> columns = cli::result_columns();
+  std::vector<io::Column> columns = app::result_columns();
   if (degrees) {
     io::show_in_degrees(columns);
   }
   TableCollector table(std::move(columns));
-  TableCollector summary(cli::summary_columns());
+  TableCollector summary(app::summary_columns());
   std::string error;
   {
     py::gil_scoped_release release;
     const auto time = t.unchecked<1>();
     std::vector<io::Cell> cells(table.columns().size());
-    const cli::TrajectoryRowHandler handler = [&](const cli::TrajectoryRow& row) {
-      cli::result_cells(row, cells.data());
+    const app::TrajectoryRowHandler handler = [&](const app::TrajectoryRow& row) {
+      app::result_cells(row, cells.data());
       table.add(cells);
     };
     // As the command reads a number: a non-finite one is an input error.
@@ -118,7 +118,7 @@ py::dict trajectory(const py::object& times, const py::object& poses_given,
       for (int j = 0; j < 6 && ok; ++j) {
         ok = finite(k, kPoseColumns[static_cast<std::size_t>(j)], pose(j));
       }
-      cli::ExactMotion exact;
+      app::ExactMotion exact;
       for (const auto& [given, names, first] :
            {std::tuple{&rate_rows, &kRateColumns, 0},
             std::tuple{&acceleration_rows, &kAccelerationColumns, 2}}) {
@@ -157,21 +157,21 @@ py::dict workspace(const py::object& pose, const py::object& stroke,
                    std::optional<double> max_speed, const py::object& force, bool slices,
                    const py::object& levels, std::optional<int> rays, std::optional<int> grid,
                    std::optional<int> cells, const py::object& platform_object, bool degrees) {
-  cli::WorkspaceOptions options;
+  app::WorkspaceSettings options;
   options.degrees = degrees;  // the pose's angles and the sheet's angular rows in deg, deg/s
   if (!pose.is_none()) {
-    options.pose = option_text(pose, "workspace", "pose", 6);
+    options.pose = six_numbers(pose, "workspace", "pose", "--pose");
   }
   if (!stroke.is_none()) {
-    options.stroke = option_text(stroke, "workspace", "stroke", 2);
+    options.stroke = given_pair(stroke, "workspace", "stroke", "--stroke");
   }
   options.max_speed = max_speed;
   if (!force.is_none()) {
-    options.force = option_text(force, "workspace", "force", 2);
+    options.force = given_pair(force, "workspace", "force", "--force");
   }
   options.slices = slices;
   if (!levels.is_none()) {
-    options.levels = option_text(levels, "workspace", "levels", 0);
+    options.levels = option_numbers(levels, "workspace", "levels", 0, "--levels", app::kMaxLevels);
   }
   for (const auto& [value, name, field] :
        {std::tuple{rays, "--rays", &options.rays}, std::tuple{grid, "--grid", &options.grid},
@@ -182,17 +182,17 @@ py::dict workspace(const py::object& pose, const py::object& stroke,
     }
   }
   const Platform& platform = platform_or_default(platform_object);
-  Result<cli::WorkspaceReport> report = Error{""};
-  TableCollector sheet(cli::sheet_columns());
-  TableCollector slice_table(cli::slice_columns());
+  Result<app::WorkspaceReport> report = Error{""};
+  TableCollector sheet(app::sheet_columns());
+  TableCollector slice_table(app::slice_columns());
   {
     py::gil_scoped_release release;
-    report = cli::compute_workspace(platform, options);
+    report = app::compute_workspace(platform, options);
     if (report && report->failure.empty()) {
-      cli::sheet_rows(report->sheet,
+      app::sheet_rows(report->sheet,
                       [&sheet](const std::vector<io::Cell>& row) { sheet.add(row); });
       if (slices) {
-        cli::slice_rows(report->slices, report->volume,
+        app::slice_rows(report->slices, report->volume,
                         [&slice_table](const std::vector<io::Cell>& row) { slice_table.add(row); });
       }
     }
@@ -210,7 +210,7 @@ py::dict workspace(const py::object& pose, const py::object& stroke,
     py::list u;
     py::list v;
     py::list condition;
-    for (const cli::TracedSlice& traced : report->slices) {
+    for (const app::TracedSlice& traced : report->slices) {
       const auto& points = traced.slice.boundary;
       py::array_t<double> xy({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
       auto view = xy.mutable_unchecked<2>();

@@ -1,6 +1,6 @@
 // servo in the tmbs Python module: the run of `tmbs servo` (or its --sweep), its reports as
-// arrays keyed by the command's CSV column names. The options are read and checked by the
-// command's own code (tmbs/cli/servo_options.hpp).
+// arrays keyed by the command's CSV column names. The options are checked by the code the
+// command checks them with (tmbs/app/servo_options.hpp).
 
 #include <string>
 #include <vector>
@@ -10,8 +10,7 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "tables.hpp"
-#include "tmbs/cli/commands.hpp"
-#include "tmbs/cli/servo_options.hpp"
+#include "tmbs/app/servo_options.hpp"
 #include "tmbs/config/config.hpp"
 #include "tmbs/io/units.hpp"
 #include "tmbs/sim/servo.hpp"
@@ -73,14 +72,17 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
                double actuator_bandwidth, const py::object& force, double end_time, double interval,
                double rtol, double atol, double from_hz, double to_hz, int points, double amplitude,
                const py::object& config, const py::object& platform_object, bool degrees) {
-  cli::ServoArguments a;
+  app::ServoSettings a;
   // Angles in deg (step, sine, amplitude, command and the output), as --degrees.
   a.degrees = degrees;
+  if (!force.is_none()) {
+    a.force = number_pair(force, "servo", "force", "--force");
+  }
   if (!step.is_none()) {
-    a.step = dof_option_text(step, "servo", "step");
+    a.step = dof_values(step, "servo", "step", "--step", 1);
   }
   if (!sine.is_none()) {
-    a.sine = dof_option_text(sine, "servo", "sine");
+    a.sine = dof_values(sine, "servo", "sine", "--sine", 2);
   }
   if (py::isinstance<py::str>(command)) {
     a.command_file = command.cast<std::string>();
@@ -88,7 +90,7 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
     a.command_samples = command_samples(command, degrees);
   }
   if (!sweep.is_none()) {
-    a.sweep = sweep.cast<std::string>();
+    a.sweep = app::read_dof_values(sweep.cast<std::string>(), "--sweep", 0);
   }
   a.control = control;
   if (!feedforward.is_none()) {
@@ -99,9 +101,6 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
   a.damping = damping;
   a.actuator = actuator;
   a.actuator_bandwidth_hz = actuator_bandwidth;
-  if (!force.is_none()) {
-    a.force = option_text(force, "servo", "force", 2);
-  }
   a.end_time_s = end_time;
   a.interval_s = interval;
   a.rtol = rtol;
@@ -111,41 +110,42 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
   a.points = points;
   a.amplitude = amplitude;
 
-  // The command's context: --config gives the platform and the [actuator] table.
-  cli::CommandContext context;
+  // As --config: the file gives the platform and the [actuator] table.
+  std::string config_path;
+  Platform platform;
   if (!config.is_none()) {
     if (!platform_object.is_none()) {
       throw py::value_error(
           "tmbs.servo: give platform or config, not both (config is the file of both the "
           "platform and its [actuator] table)");
     }
-    context.config_path = config.cast<std::string>();
-    Result<Platform> loaded = config::load_config_file(context.config_path);
+    config_path = config.cast<std::string>();
+    Result<Platform> loaded = config::load_config_file(config_path);
     if (!loaded) {
       throw ConfigFileError(loaded.message());
     }
-    context.platform = std::move(loaded).value();
+    platform = std::move(loaded).value();
   } else {
-    context.platform = platform_or_default(platform_object);
+    platform = platform_or_default(platform_object);
   }
   sim::ServoOptions options;
-  if (auto valid = cli::servo_options(context, a, options); !valid) {
+  if (auto valid = app::servo_options(platform, config_path, a, options); !valid) {
     throw py::value_error("tmbs.servo: " + valid.message());
   }
 
-  if (!a.sweep.empty()) {
-    const Result<sim::SweepOptions> sweep_of = cli::sweep_options(a);
+  if (a.sweep) {
+    const Result<sim::SweepOptions> sweep_of = app::sweep_options(a);
     if (!sweep_of) {
       throw py::value_error("tmbs.servo: " + sweep_of.message());
     }
-    TableCollector table(cli::sweep_columns(sweep_of->dof));
+    TableCollector table(app::sweep_columns(sweep_of->dof));
     sim::SweepResult result;
     {
       py::gil_scoped_release release;
-      result = sim::sweep(context.platform, options, *sweep_of);
+      result = sim::sweep(platform, options, *sweep_of);
       std::vector<io::Cell> cells;
       for (const sim::SweepPoint& point : result.points) {
-        cli::sweep_cells(point, sweep_of->dof, cells);
+        app::sweep_cells(point, sweep_of->dof, cells);
         table.add(cells);
       }
     }
@@ -156,11 +156,11 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
     }
     py::dict out = table.to_dict();
     out["bandwidth"] = result.bandwidth_hz;
-    out["summary"] = cli::describe_bandwidth(result, *sweep_of);
+    out["summary"] = app::describe_bandwidth(result, *sweep_of);
     return out;
   }
 
-  std::vector<io::Column> columns = cli::servo_columns();
+  std::vector<io::Column> columns = app::servo_columns();
   if (degrees) {
     io::show_in_degrees(columns);
   }
@@ -169,8 +169,8 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
   {
     py::gil_scoped_release release;
     std::vector<io::Cell> cells;
-    result = sim::run_servo(context.platform, options, [&](const sim::ServoSample& sample) {
-      cli::servo_cells(sample, cells);
+    result = sim::run_servo(platform, options, [&](const sim::ServoSample& sample) {
+      app::servo_cells(sample, cells);
       table.add(cells);
     });
   }

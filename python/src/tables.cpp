@@ -4,10 +4,14 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+
+#include "tmbs/app/option_numbers.hpp"
+#include "tmbs/io/numbers.hpp"
 
 namespace tmbs::python {
 
@@ -132,10 +136,30 @@ py::dict TableCollector::to_dict() const {
   return out;
 }
 
-std::string option_text(const py::handle& value, const char* function, const char* argument,
-                        std::size_t count) {
+std::vector<double> option_numbers(const py::handle& value, const char* function,
+                                   const char* argument, std::size_t count, std::string_view option,
+                                   std::size_t capacity, std::string* given) {
+  std::vector<double> values;
   if (py::isinstance<py::str>(value)) {
-    return value.cast<std::string>();
+    const auto text = value.cast<std::string>();
+    if (given != nullptr) {
+      *given = text;
+    }
+    if (count > 0) {
+      values.resize(count);
+      if (auto parsed = io::parse_values(text, option, values); !parsed) {
+        throw py::value_error(fmt::format("tmbs.{}: {}", function, parsed.message()));
+      }
+      return values;
+    }
+    // One place more than `capacity`, so that too many are counted and refused.
+    values.resize(capacity + 1);
+    const Result<std::size_t> read = io::parse_number_list(text, option, values);
+    if (!read) {
+      throw py::value_error(fmt::format("tmbs.{}: {}", function, read.message()));
+    }
+    values.resize(std::min(*read, values.size()));
+    return values;
   }
   const auto numbers = py::array_t<double, py::array::forcecast>::ensure(value);
   if (!numbers || numbers.ndim() > 1 ||
@@ -148,16 +172,43 @@ std::string option_text(const py::handle& value, const char* function, const cha
     throw py::value_error(fmt::format("tmbs.{}: {} must be {} number{} (or the option's text)",
                                       function, argument, count, count == 1 ? "" : "s"));
   }
-  std::string text;
   for (py::ssize_t k = 0; k < numbers.size(); ++k) {
-    text += fmt::format("{}{}", k == 0 ? "" : ",", numbers.at(k));
+    values.push_back(numbers.at(k));
   }
-  return text;
+  if (auto readable = app::check_option_numbers(values, option); !readable) {
+    throw py::value_error(fmt::format("tmbs.{}: {}", function, readable.message()));
+  }
+  return values;
 }
 
-std::string dof_option_text(const py::handle& value, const char* function, const char* argument) {
+app::GivenPair given_pair(const py::handle& value, const char* function, const char* argument,
+                          std::string_view option) {
+  app::GivenPair pair;
+  const std::vector<double> values =
+      option_numbers(value, function, argument, 2, option, 0, &pair.given);
+  pair.values = {values[0], values[1]};
+  return pair;
+}
+
+std::array<double, 2> number_pair(const py::handle& value, const char* function,
+                                  const char* argument, std::string_view option) {
+  return given_pair(value, function, argument, option).values;
+}
+
+Vector6d six_numbers(const py::handle& value, const char* function, const char* argument,
+                     std::string_view option) {
+  const std::vector<double> values = option_numbers(value, function, argument, 6, option);
+  return Eigen::Map<const Vector6d>(values.data());
+}
+
+app::DofValues dof_values(const py::handle& value, const char* function, const char* argument,
+                          std::string_view option, std::size_t count) {
   if (py::isinstance<py::str>(value)) {
-    return value.cast<std::string>();
+    Result<app::DofValues> read = app::read_dof_values(value.cast<std::string>(), option, count);
+    if (!read) {
+      throw py::value_error(fmt::format("tmbs.{}: {}", function, read.message()));
+    }
+    return std::move(*read);
   }
   if (!py::isinstance<py::sequence>(value) || py::len(value) < 1 ||
       !py::isinstance<py::str>(value[py::int_(0)])) {
@@ -167,15 +218,15 @@ std::string dof_option_text(const py::handle& value, const char* function, const
         function, argument));
   }
   const auto items = py::reinterpret_borrow<py::sequence>(value);
-  std::string text = items[0].cast<std::string>();
+  app::DofValues given{items[0].cast<std::string>(), {}};
   for (std::size_t k = 1; k < items.size(); ++k) {
     try {
-      text += fmt::format(",{}", items[k].cast<double>());
+      given.values.push_back(items[k].cast<double>());
     } catch (const py::cast_error&) {
       throw py::value_error(fmt::format("tmbs.{}: {}[{}] must be a number", function, argument, k));
     }
   }
-  return text;
+  return given;
 }
 
 }  // namespace tmbs::python

@@ -1,14 +1,19 @@
 // The tables of the tmbs commands (their columns and the cells of each row) as dicts of NumPy
-// arrays, and Python arguments as the text of the commands' options.
+// arrays, and Python arguments as the numbers of the commands' options.
 #pragma once
 
+#include <array>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
 #include <pybind11/pybind11.h>
 
+#include "tmbs/app/length_limits.hpp"
+#include "tmbs/app/servo_options.hpp"
 #include "tmbs/io/table_writer.hpp"
+#include "tmbs/notation.hpp"
 
 namespace tmbs::python {
 
@@ -48,14 +53,32 @@ class TableCollector {
   std::size_t rows_ = 0;
 };
 
-/// An option's value as the command reads it: a str is passed as given (the command's own
-/// syntax, e.g. "130,190"); numbers (a sequence or array of `count` of them) are written in
-/// shortest round-trip form separated by commas, so that the command reads the same doubles.
-/// ValueError naming `function` and `argument` when the count is wrong (`count` 0: any).
-std::string option_text(const py::handle& value, const char* function, const char* argument,
-                        std::size_t count);
+/// An option's numbers: a str is read as the command reads the text of `option` ("130,190",
+/// with its messages); numbers (a sequence or array of `count` of them; `count` 0: any, at most
+/// `capacity` read from a str) are taken as they are, each held to the command line's rule
+/// (app::check_option_numbers). ValueError naming `function` and `argument` when the count is
+/// wrong; `given`, when not null, receives the str (empty for numbers).
+std::vector<double> option_numbers(const py::handle& value, const char* function,
+                                   const char* argument, std::size_t count, std::string_view option,
+                                   std::size_t capacity = 0, std::string* given = nullptr);
 
-/// "DOF,NUMBER,...": a str as given, or a tuple (dof name, numbers...) written so.
-std::string dof_option_text(const py::handle& value, const char* function, const char* argument);
+/// MIN and MAX (of stroke or force) as option_numbers reads them, with the str they were read
+/// from for the messages.
+app::GivenPair given_pair(const py::handle& value, const char* function, const char* argument,
+                          std::string_view option);
+
+/// The same two numbers without the str.
+std::array<double, 2> number_pair(const py::handle& value, const char* function,
+                                  const char* argument, std::string_view option);
+
+/// Six numbers (a pose, forces, rates) as option_numbers reads them.
+Vector6d six_numbers(const py::handle& value, const char* function, const char* argument,
+                     std::string_view option);
+
+/// A degree of freedom and `count` numbers: a tuple (dof name, numbers...), or a str read as
+/// the text of `option` ("Z,1"). ValueError naming `function` and `argument` for another kind
+/// of value, with the command's message for a bad dof or count.
+app::DofValues dof_values(const py::handle& value, const char* function, const char* argument,
+                          std::string_view option, std::size_t count);
 
 }  // namespace tmbs::python

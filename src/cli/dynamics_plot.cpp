@@ -13,7 +13,7 @@
 
 #include <fmt/format.h>
 
-#include "tmbs/cli/units.hpp"
+#include "tmbs/app/units.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 
@@ -221,7 +221,7 @@ void PlotData::add(const sim::Sample& sample) {
   for (int i = 0; i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
     values[13 + k] = report.offset(i);
-    values[16 + k] = report.euler(i) * kDegPerRad;
+    values[16 + k] = report.euler(i) * app::kDegPerRad;
   }
   file_.write_values(values);
 }

@@ -46,53 +46,21 @@ std::vector<Column> pose_columns() {
   return columns;
 }
 
-Result<ActuatorLimits> length_limits(const ActuatorLimits& limits, const std::string& stroke) {
-  ActuatorLimits lengths;
-  lengths.min_length = limits.min_length;
-  lengths.max_length = limits.max_length;
-  if (!stroke.empty()) {
-    std::array<double, 2> pair{};
-    if (auto parsed = io::parse_values(stroke, "--stroke", pair); !parsed) {
-      return parsed.error();
-    }
-    if (!(std::isfinite(pair[1]) && pair[0] > 0.0 && pair[0] < pair[1])) {
-      return Error{
-          fmt::format("--stroke must be MIN,MAX with 0 < MIN < MAX [in] (got {})", stroke)};
-    }
-    lengths.min_length = pair[0];
-    lengths.max_length = pair[1];
-  }
-  return lengths;
-}
-
 void add_stroke_column(std::vector<Column>& columns, const ActuatorLimits& limits) {
   if (has_length_limit(limits)) {
     columns.push_back({"within_stroke", "", 0});
   }
 }
 
-std::string stroke_problem(const ActuatorLimits& limits, const Vector6d& length) {
-  if (!has_length_limit(limits)) {
-    return {};
+void put_certificate(CellCursor& cells, const app::ReportedCertificate& certificate) {
+  cells.put(certificate.certified);
+  if (certificate.certified) {
+    cells.put(certificate.unique_within);
+    cells.put(certificate.error_bound);
+  } else {
+    cells.put(io::kNoValue);
+    cells.put(io::kNoValue);
   }
-  const LimitViolations violations =
-      check_limits(limits, length, Vector6d::Zero(), Vector6d::Zero(), Vector6d::Zero());
-  if (!violations.any()) {
-    return {};
-  }
-  std::string message = "outside the stroke:";
-  for (int i = 0; i < kActuatorCount; ++i) {
-    for (const LimitKind kind : {LimitKind::kMinLength, LimitKind::kMaxLength}) {
-      if (violations.violates(i, kind)) {
-        const double limit =
-            kind == LimitKind::kMinLength ? *limits.min_length : *limits.max_length;
-        fmt::format_to(std::back_inserter(message), "{} L{} = {:.6g} {} {} {:.6g} in",
-                       message.back() == ':' ? "" : ";", i + 1, length(i), limit_comparison(kind),
-                       limit_name(kind), limit);
-      }
-    }
-  }
-  return message;
 }
 
 bool put_stroke(CellCursor& cells, const ActuatorLimits& limits, const Vector6d& length,
@@ -109,6 +77,17 @@ bool put_stroke(CellCursor& cells, const ActuatorLimits& limits, const Vector6d&
   return false;
 }
 
+Result<std::optional<app::GivenPair>> parse_stroke_option(const std::string& text) {
+  if (text.empty()) {
+    return std::optional<app::GivenPair>();
+  }
+  app::GivenPair stroke{{}, text};
+  if (auto parsed = io::parse_values(text, "--stroke", stroke.values); !parsed) {
+    return parsed.error();
+  }
+  return std::optional<app::GivenPair>(stroke);
+}
+
 Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
                                                    std::string_view option) {
   if (text.empty()) {
@@ -119,25 +98,6 @@ Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
     return parsed.error();
   }
   return std::optional<Vector6d>(*parsed);
-}
-
-std::string length_problem_message(const LengthCheck& check, const Vector6d& length) {
-  const auto name = [](int i) { return fmt::format("L{}", i + 1); };
-  switch (check.problem) {
-    case LengthProblem::kNone:
-      return {};
-    case LengthProblem::kNonFinite:
-      return fmt::format("no pose: {} is not a finite number", name(check.actuator));
-    case LengthProblem::kNotPositive:
-      return fmt::format("no pose: {} = {} is not positive", name(check.actuator),
-                         length(check.actuator));
-    case LengthProblem::kUnreachable:
-      return fmt::format(
-          "no pose: {} - {} = {:.6g} in exceeds {:.6g} in, the distance its joints allow",
-          name(check.actuator), name(check.other), length(check.actuator) - length(check.other),
-          check.limit);
-  }
-  return "no pose: the lengths were refused";
 }
 
 int run_rows(std::string_view command, const CommonOptions& options,

@@ -5,10 +5,11 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <string_view>
 
 #include <fmt/format.h>
 
-#include "tmbs/cli/units.hpp"
+#include "tmbs/app/units.hpp"
 #include "tmbs/io/numbers.hpp"
 
 namespace tmbs::cli {
@@ -46,22 +47,23 @@ std::string no_motion_panel(const std::array<double, 2>& range, double threshold
 }  // namespace
 
 std::string servo_command_title(const ServoArguments& arguments) {
+  const app::ServoSettings& settings = arguments.settings;
   std::string command = "hold at neutral";
   if (!arguments.step.empty()) {
     command = "--step " + arguments.step;
   } else if (!arguments.sine.empty()) {
     command = "--sine " + arguments.sine;
-  } else if (!arguments.command_file.empty()) {
-    command = "--command " + arguments.command_file;
-  } else if (arguments.command_samples) {
+  } else if (!settings.command_file.empty()) {
+    command = "--command " + settings.command_file;
+  } else if (settings.command_samples) {
     command = "a commanded trajectory";
   }
   if (!arguments.sweep.empty()) {
     command = "--sweep " + arguments.sweep;
   }
   return fmt::format("tmbs servo {}: --control {}, --actuator {}, wn/2pi {:g} Hz, zeta {:g}{}",
-                     command, arguments.control, arguments.actuator, arguments.frequency_hz,
-                     arguments.damping,
+                     command, settings.control, settings.actuator, settings.frequency_hz,
+                     settings.damping,
                      arguments.force.empty() ? "" : ", --force " + arguments.force);
 }
 
@@ -71,9 +73,9 @@ void ServoPlot::add(const sim::ServoSample& sample, const sim::ServoCommand& com
   const Pose commanded = sim::commanded_motion(command, sample.time_s).pose;
   for (int k = 0; k < 3; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    values[1 + i] = commanded.euler(k) * kDegPerRad;
+    values[1 + i] = commanded.euler(k) * app::kDegPerRad;
     values[4 + i] = commanded.offset(k);
-    values[7 + i] = sample.report.euler(k) * kDegPerRad;
+    values[7 + i] = sample.report.euler(k) * app::kDegPerRad;
     values[10 + i] = sample.report.offset(k);
   }
   for (int k = 0; k < kActuatorCount; ++k) {
@@ -205,7 +207,11 @@ std::string bode_script(const sim::SweepResult& result, int dof, PlotFormat form
       const double db = point.response_db[static_cast<std::size_t>(j)];
       const bool floor = j == dof || !(db > sim::kResponseFloorDb);
       coupled = coupled || !floor;
-      script += floor ? std::string(" NaN") : " " + shortest(db);
+      // Appended in two steps: GCC 12 at -O3 sees a false overlap in " " + shortest(db).
+      script += floor ? std::string_view(" NaN") : std::string_view(" ");
+      if (!floor) {
+        script += shortest(db);
+      }
     }
     script += "\n";
   }

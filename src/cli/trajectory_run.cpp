@@ -15,9 +15,9 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/app/trajectory_engine.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
-#include "tmbs/cli/trajectory_engine.hpp"
 #include "tmbs/cli/trajectory_report.hpp"
 #include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/io/csv_reader.hpp"
@@ -29,6 +29,15 @@
 
 namespace tmbs::cli {
 namespace {
+
+using app::ExactMotion;
+using app::kTrajectoryTerminalColumns;
+using app::limits_note;
+using app::result_cells;
+using app::result_columns;
+using app::TrajectoryEngine;
+using app::TrajectoryRow;
+using app::TrajectoryRowHandler;
 
 constexpr std::string_view kCommand = "trajectory";
 
@@ -187,7 +196,7 @@ Result<void> TrajectoryRun::open() {
                       "three or none",
                       kExactColumns[g][0], kExactColumns[g][1], kExactColumns[g][2])};
     }
-    if (found == 3 && !arguments_.from_poses) {
+    if (found == 3 && !arguments_.settings.from_poses) {
       for (std::size_t k = 0; k < 3; ++k) {
         const Result<io::UnitScale> scale = scale_of(kExactColumns[g][k], columns[k]);
         if (!scale) {
@@ -229,7 +238,7 @@ Result<void> TrajectoryRun::open() {
     writer_ = std::make_unique<io::TableWriter>(stdout, table_.format, std::move(columns),
                                                 std::move(*shown));
   }
-  engine_.emplace(platform_, limits_, arguments_, exact_given);
+  engine_.emplace(platform_, limits_, arguments_.settings, exact_given);
   // Only a summary that is written (--summary, a terminal's stderr, a plot's title) needs the
   // peaks of every row.
   engine_->set_summary_collecting(!writer_ || ::isatty(STDERR_FILENO) == 1 ||

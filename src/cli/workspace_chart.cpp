@@ -10,8 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/app/units.hpp"
 #include "tmbs/cli/command_support.hpp"
-#include "tmbs/cli/units.hpp"
 #include "tmbs/cli/workspace_report.hpp"
 
 namespace tmbs::cli {
@@ -82,7 +82,7 @@ std::string sheet_chart_script(const Sheet& sheet, PictureFormat format, const s
   std::array<std::string, 6> low_hit;
   std::array<std::string, 6> high_hit;
   // The rotations in degrees, the translations in inches.
-  const auto scale = [](int k) { return k < 3 ? kDegPerRad : 1.0; };
+  const auto scale = [](int k) { return k < 3 ? app::kDegPerRad : 1.0; };
   if (sheet.excursion) {
     for (int k = 0; k < 6; ++k) {
       const auto i = static_cast<std::size_t>(k);

@@ -12,136 +12,21 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/app/units.hpp"
 #include "tmbs/cli/command_support.hpp"
-#include "tmbs/cli/units.hpp"
 #include "tmbs/cli/workspace_report.hpp"
 #include "tmbs/io/table_writer.hpp"
 
 namespace tmbs::cli {
 namespace {
 
+using app::kDofNames;
+using app::kDofWords;
+using app::limit_text;
 using io::Cell;
 using io::Column;
 
-// What a row has no value for (a limit not given, the payload's excursions): no number.
-constexpr io::NoValue kNone = io::kNoValue;
-constexpr std::array<const char*, 6> kDofNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
-constexpr std::array<const char*, 6> kDofWords = {"roll", "pitch", "yaw", "surge", "sway", "heave"};
-
-std::string limit_text(const LimitHit& hit) {
-  if (hit.actuator >= 0) {
-    return fmt::format("L{} {}", hit.actuator + 1, bound_name(hit.bound));
-  }
-  if (hit.bound == WorkspaceBound::kNone) {
-    return "";
-  }
-  return bound_name(hit.bound);
-}
-
-constexpr std::string_view kCannotHold =
-    "the actuators cannot hold the platform's weight within the force limits";
-
 }  // namespace
-
-std::string payload_status(const Sheet& sheet) {
-  if (!sheet.wrench || sheet.wrench->status != Status::kOk) {
-    return "singular wrench map";
-  }
-  const double payload = sheet.wrench->payload_lb;
-  if (!(payload > 0.0)) {
-    return fmt::format(
-        "no payload: the force limits hold at most {:.0f} lb here, not the platform's own {:.0f} "
-        "lb ({}; a positive force pushes, the actuator extending against the load)",
-        payload + sheet.weight_lb, sheet.weight_lb, limit_text(sheet.wrench->payload_limit));
-  }
-  return "ok";
-}
-
-std::vector<Column> sheet_columns() {
-  return {{"dof", ""},
-          {"unit", ""},
-          {"min", "", 6},
-          {"max", "", 6},
-          {"min_limit", ""},
-          {"max_limit", ""},
-          {"speed", "", 6},
-          {"speed_unit", ""},
-          {"speed_limit", ""},
-          {"force_min", "", 3},
-          {"force_max", "", 3},
-          {"force_unit", ""},
-          {"force_min_limit", ""},
-          {"force_max_limit", ""},
-          {"force_min_no_weight", "", 3},
-          {"force_max_no_weight", "", 3},
-          {"status", ""}};
-}
-
-void sheet_rows(const Sheet& sheet, const RowSink& sink) {
-  std::vector<std::string> texts;  // the limit texts, alive until each row is written
-  for (int k = 0; k < 6; ++k) {
-    const auto index = static_cast<std::size_t>(k);
-    const bool angle = k < 3;
-    texts.clear();
-    texts.reserve(5);
-    std::vector<Cell> cells;
-    const bool degrees = angle && sheet.degrees;
-    const double scale = degrees ? kDegPerRad : 1.0;  // --degrees: the angles' rows in deg
-    cells.emplace_back(std::string_view(kDofNames[index]));
-    cells.emplace_back(std::string_view(degrees ? "deg" : angle ? "rad" : "in"));
-    if (sheet.excursion) {
-      const Excursion& e = sheet.excursion->dof[index];
-      texts.push_back(limit_text(e.min_limit));
-      texts.push_back(limit_text(e.max_limit));
-      cells.emplace_back(e.min * scale);
-      cells.emplace_back(e.max * scale);
-      cells.emplace_back(std::string_view(texts[0]));
-      cells.emplace_back(std::string_view(texts[1]));
-    } else {
-      cells.insert(cells.end(), 4, kNone);
-    }
-    if (sheet.speed) {
-      texts.push_back(limit_text(sheet.speed->limit[index]));
-      cells.emplace_back(sheet.speed->speed(k) * scale);
-      cells.emplace_back(std::string_view(degrees ? "deg/s" : angle ? "rad/s" : "in/s"));
-      cells.emplace_back(std::string_view(texts.back()));
-    } else {
-      cells.insert(cells.end(), 3, kNone);
-    }
-    // The force or torque the actuators can apply with the platform's weight held, then
-    // about zero force (without the weight).
-    bool held = true;
-    if (sheet.wrench) {
-      const PureWrenches& w = *sheet.wrench;
-      held = std::isfinite(w.held_min(k)) && std::isfinite(w.held_max(k));
-      texts.push_back(limit_text(w.held_min_limit[index]));
-      texts.push_back(limit_text(w.held_max_limit[index]));
-      cells.emplace_back(held ? Cell(w.held_min(k)) : Cell(kNone));
-      cells.emplace_back(held ? Cell(w.held_max(k)) : Cell(kNone));
-      cells.emplace_back(std::string_view(angle ? "in lb" : "lb"));
-      cells.emplace_back(std::string_view(texts[texts.size() - 2]));
-      cells.emplace_back(std::string_view(texts.back()));
-      cells.emplace_back(w.min(k));
-      cells.emplace_back(w.max(k));
-    } else {
-      cells.insert(cells.end(), 7, kNone);
-    }
-    const bool singular = sheet.wrench && sheet.wrench->status != Status::kOk;
-    const std::string_view status = singular ? std::string_view("singular wrench map")
-                                    : held   ? std::string_view("ok")
-                                             : kCannotHold;
-    cells.emplace_back(status);
-    sink(cells);
-  }
-  if (sheet.wrench) {
-    const std::string limit = limit_text(sheet.wrench->payload_limit);
-    const std::string status = payload_status(sheet);
-    sink({std::string_view("payload"), std::string_view("lb"), kNone, kNone, kNone, kNone, kNone,
-          kNone, kNone, kNone, status == "ok" ? Cell(sheet.wrench->payload_lb) : Cell(kNone),
-          std::string_view("lb"), kNone, std::string_view(limit), kNone, kNone,
-          std::string_view(status)});
-  }
-}
 
 /// The rows of the table (CSV, JSON, or text with --columns): one per degree of freedom, then
 /// the payload.
@@ -184,23 +69,24 @@ void print_sheet(std::string& text, const Sheet& sheet) {
   fmt::format_to(out,
                  "Motion base data sheet at the pose EUx {:.3f}, EUy {:.3f}, EUz {:.3f} deg, "
                  "X {:.3f}, Y {:.3f}, Z {:.3f} in\n",
-                 q(0) * kDegPerRad, q(1) * kDegPerRad, q(2) * kDegPerRad, q(3), q(4), q(5));
+                 q(0) * app::kDegPerRad, q(1) * app::kDegPerRad, q(2) * app::kDegPerRad, q(3), q(4),
+                 q(5));
   text += "Limits:";
   if (sheet.limits.stroke) {
     fmt::format_to(out, " stroke {:.2f} .. {:.2f} in ({:.4f} .. {:.4f} m);",
                    sheet.limits.stroke->min_length, sheet.limits.stroke->max_length,
-                   sheet.limits.stroke->min_length * kMetrePerInch,
-                   sheet.limits.stroke->max_length * kMetrePerInch);
+                   sheet.limits.stroke->min_length * app::kMetrePerInch,
+                   sheet.limits.stroke->max_length * app::kMetrePerInch);
   }
   if (sheet.limits.max_speed) {
     fmt::format_to(out, " actuator speed {:.2f} in/s ({:.4f} m/s);", *sheet.limits.max_speed,
-                   *sheet.limits.max_speed * kMetrePerInch);
+                   *sheet.limits.max_speed * app::kMetrePerInch);
   }
   if (sheet.limits.force) {
     fmt::format_to(out, " actuator force {:.0f} .. {:.0f} lb ({:.2f} .. {:.2f} kN);",
                    sheet.limits.force->min_force, sheet.limits.force->max_force,
-                   sheet.limits.force->min_force * kNewtonPerPound / 1000.0,
-                   sheet.limits.force->max_force * kNewtonPerPound / 1000.0);
+                   sheet.limits.force->min_force * app::kNewtonPerPound / 1000.0,
+                   sheet.limits.force->max_force * app::kNewtonPerPound / 1000.0);
   }
   text.back() = '\n';
   text += '\n';
@@ -217,10 +103,10 @@ void print_sheet(std::string& text, const Sheet& sheet) {
       const Excursion& e = sheet.excursion->dof[index];
       for (const auto& [value, hit] :
            {std::pair{e.min, e.min_limit}, std::pair{e.max, e.max_limit}}) {
-        row.push_back(angle ? fmt::format("{:+.3f} deg", value * kDegPerRad)
+        row.push_back(angle ? fmt::format("{:+.3f} deg", value * app::kDegPerRad)
                             : fmt::format("{:+.3f} in", value));
         row.push_back(angle ? fmt::format("{:+.5f} rad", value)
-                            : fmt::format("{:+.4f} m", value * kMetrePerInch));
+                            : fmt::format("{:+.4f} m", value * app::kMetrePerInch));
         row.push_back(limit_text(hit));
       }
     } else {
@@ -228,10 +114,10 @@ void print_sheet(std::string& text, const Sheet& sheet) {
     }
     if (sheet.speed) {
       const double v = sheet.speed->speed(k);
-      row.push_back(angle ? fmt::format("{:.2f} deg/s", v * kDegPerRad)
+      row.push_back(angle ? fmt::format("{:.2f} deg/s", v * app::kDegPerRad)
                           : fmt::format("{:.2f} in/s", v));
       row.push_back(angle ? fmt::format("{:.4f} rad/s", v)
-                          : fmt::format("{:.4f} m/s", v * kMetrePerInch));
+                          : fmt::format("{:.4f} m/s", v * app::kMetrePerInch));
     } else {
       row.insert(row.end(), {"-", ""});
     }
@@ -242,10 +128,10 @@ void print_sheet(std::string& text, const Sheet& sheet) {
         row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", lo, hi)
                             : fmt::format("{:.0f} .. {:.0f} lb", lo, hi));
         row.push_back(angle ? fmt::format("{:.1f} .. {:.1f} kN m",
-                                          lo * kNewtonMetrePerInchPound / 1000.0,
-                                          hi * kNewtonMetrePerInchPound / 1000.0)
-                            : fmt::format("{:.1f} .. {:.1f} kN", lo * kNewtonPerPound / 1000.0,
-                                          hi * kNewtonPerPound / 1000.0));
+                                          lo * app::kNewtonMetrePerInchPound / 1000.0,
+                                          hi * app::kNewtonMetrePerInchPound / 1000.0)
+                            : fmt::format("{:.1f} .. {:.1f} kN", lo * app::kNewtonPerPound / 1000.0,
+                                          hi * app::kNewtonPerPound / 1000.0));
       } else {
         row.insert(row.end(), {"cannot hold the weight", ""});
       }
@@ -267,7 +153,7 @@ void print_sheet(std::string& text, const Sheet& sheet) {
       fmt::format_to(out,
                      "\nPayload held at rest: {:.0f} lb ({:.2f} kN) beyond the platform's own "
                      "{:.0f} lb ({}).\n",
-                     payload, payload * kNewtonPerPound / 1000.0, sheet.weight_lb,
+                     payload, payload * app::kNewtonPerPound / 1000.0, sheet.weight_lb,
                      limit_text(sheet.wrench->payload_limit));
     }
   }

@@ -13,70 +13,20 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/app/units.hpp"
 #include "tmbs/cli/command_support.hpp"
-#include "tmbs/cli/units.hpp"
 #include "tmbs/cli/workspace_report.hpp"
 #include "tmbs/io/table_writer.hpp"
 
 namespace tmbs::cli {
 namespace {
 
+using app::plane_axis_names;
+using app::plane_name;
 using io::Cell;
 using io::Column;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-const char* plane_name(SlicePlane plane) {
-  switch (plane) {
-    case SlicePlane::kXY:
-      return "XY";
-    case SlicePlane::kXZ:
-      return "XZ";
-    case SlicePlane::kYZ:
-      return "YZ";
-  }
-  return "?";
-}
-
-std::array<const char*, 3> plane_axis_names(SlicePlane plane) {
-  switch (plane) {
-    case SlicePlane::kXY:
-      return {"X", "Y", "Z"};
-    case SlicePlane::kXZ:
-      return {"X", "Z", "Y"};
-    case SlicePlane::kYZ:
-      return {"Y", "Z", "X"};
-  }
-  return {"X", "Y", "Z"};
-}
-
 }  // namespace
-
-std::vector<Column> slice_columns() {
-  return {{"plane", ""},           {"level", "in", 3},      {"size", "", 3},
-          {"size_error", "", 3},   {"size_unit", ""},       {"min_cond_S", "", 4},
-          {"min_cond_X", "in", 3}, {"min_cond_Y", "in", 3}, {"min_cond_Z", "in", 3},
-          {"samples", ""},         {"status", ""}};
-}
-
-void slice_rows(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
-                const RowSink& sink) {
-  for (const TracedSlice& traced : slices) {
-    const bool ok = traced.slice.status == Status::kOk;
-    sink({std::string_view(plane_name(traced.slice.plane)), traced.level,
-          ok ? traced.slice.area : kNaN, ok ? traced.slice.area_error : kNaN,
-          std::string_view("in^2"), traced.grid.min_condition, traced.grid.min_condition_at.x(),
-          traced.grid.min_condition_at.y(), traced.grid.min_condition_at.z(),
-          static_cast<long long>(traced.grid.inside_nodes),
-          std::string_view(ok ? "ok" : "centre outside the workspace")});
-  }
-  const bool ok = volume.status == Status::kOk;
-  sink({std::string_view("volume"), io::kNoValue, volume.volume, volume.volume_error,
-        std::string_view("in^3"), volume.min_condition, volume.min_condition_at.x(),
-        volume.min_condition_at.y(), volume.min_condition_at.z(),
-        static_cast<long long>(volume.rays),
-        ok ? std::string_view("ok") : describe(volume.status)});
-}
 
 void write_slice_table(std::span<const TracedSlice> slices, const WorkspaceVolume& volume,
                        io::OutputFormat format, std::vector<std::size_t> shown) {
@@ -102,7 +52,7 @@ void print_slices(std::string& text, std::span<const TracedSlice> slices,
     fmt::format_to(
         out, "{:<14} {:<40} {:<18.4f} {:.2f}, {:.2f}, {:.2f} in\n", name,
         fmt::format("{:.1f} +/- {:.1f} in^2 ({:.4f} m^2)", traced.slice.area,
-                    traced.slice.area_error, traced.slice.area * kSquareMetrePerSquareInch),
+                    traced.slice.area_error, traced.slice.area * app::kSquareMetrePerSquareInch),
         traced.grid.min_condition, traced.grid.min_condition_at.x(),
         traced.grid.min_condition_at.y(), traced.grid.min_condition_at.z());
   }
@@ -111,9 +61,9 @@ void print_slices(std::string& text, std::span<const TracedSlice> slices,
                    "\nVolume at this orientation: {:.0f} +/- {:.0f} in^3 ({:.4f} +/- {:.4f} m^3), "
                    "from {} rays;\ncond S over its sampled points {:.4f} (at {:.2f}, {:.2f}, "
                    "{:.2f} in) .. {:.4f}.\n",
-                   volume.volume, volume.volume_error, volume.volume * kCubicMetrePerCubicInch,
-                   volume.volume_error * kCubicMetrePerCubicInch, volume.rays, volume.min_condition,
-                   volume.min_condition_at.x(), volume.min_condition_at.y(),
+                   volume.volume, volume.volume_error, volume.volume * app::kCubicMetrePerCubicInch,
+                   volume.volume_error * app::kCubicMetrePerCubicInch, volume.rays,
+                   volume.min_condition, volume.min_condition_at.x(), volume.min_condition_at.y(),
                    volume.min_condition_at.z(), volume.max_condition);
   } else {
     fmt::format_to(out, "\nVolume: {}\n", describe(volume.status));

@@ -10,9 +10,9 @@
 
 #include "dietmaier.hpp"
 #include "random_poses.hpp"
+#include "tmbs/app/pose_rows.hpp"
 #include "tmbs/assemblies.hpp"
 #include "tmbs/certification.hpp"
-#include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/kinematics.hpp"
@@ -265,12 +265,12 @@ TEST(SharedCertificate, PoseRowsShareTheBoxOnlyBetweenWarmRows) {
   const std::vector<Pose> jump = testing::random_poses(5, testing::test_seed(), 0.5, 30.0);
   poses.insert(poses.begin() + 250, jump.begin(), jump.end());  // rows that restart
   for (const bool warm : {true, false}) {
-    cli::PoseRowSolver rows(geometry, ForwardKinematicsOptions{}, &solve_forward_kinematics_fast,
+    app::PoseRowSolver rows(geometry, ForwardKinematicsOptions{}, &solve_forward_kinematics_fast,
                             warm, std::nullopt, true);
     int warm_rows = 0;
     for (const Pose& pose : poses) {
       const Vector6d length = actuator_lengths(geometry, pose);
-      const cli::PoseRowAnswer answer = rows.solve(length);
+      const app::PoseRowAnswer answer = rows.solve(length);
       ASSERT_TRUE(answer.row.solved);
       ASSERT_TRUE(answer.certificate.certified);
       const Vector6d& w = answer.row.result.w;

@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_tmbs.hpp"
-#include "tmbs/cli/dynamics_output.hpp"
+#include "tmbs/app/dynamics_output.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/platform.hpp"
 #include "tmbs/sim/simulate.hpp"
@@ -58,7 +58,7 @@ TEST(SimulateCommand, CsvAndJsonCarryEveryNumberExactly) {
   const RunResult csv = run_tmbs("simulate --format csv --end-time 0.5 --d-matrix");
   ASSERT_EQ(csv.status, 0) << csv.err;
   const auto rows = csv_rows(csv.out);
-  const std::vector<io::Column> columns = simulate_columns(true);
+  const std::vector<io::Column> columns = app::simulate_columns(true);
   ASSERT_EQ(rows.size(), 11u + 1u);  // header and t = 0, 0.05, ..., 0.5
   ASSERT_EQ(rows[0].size(), columns.size());
   EXPECT_EQ(rows[0][0], "T [s]");
@@ -72,7 +72,7 @@ TEST(SimulateCommand, CsvAndJsonCarryEveryNumberExactly) {
   std::vector<std::vector<io::Cell>> expected;
   sim::simulate(default_platform(), options, [&](const sim::Sample& sample) {
     std::vector<io::Cell> cells;
-    simulate_cells(sample, true, cells);
+    app::simulate_cells(sample, true, cells);
     expected.push_back(cells);
   });
   ASSERT_EQ(expected.size(), 11u);

@@ -7,9 +7,9 @@
 #include <limits>
 #include <memory>
 
+#include "tmbs/app/pose_rows.hpp"
 #include "tmbs/assemblies.hpp"
 #include "tmbs/cli/command_support.hpp"
-#include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/pose_solve.hpp"
 
@@ -38,7 +38,7 @@ std::vector<Column> assemblies_columns() {
   columns.push_back({"residual", "in", 3, true});
   columns.push_back({"cond_S", "", 2});
   columns.push_back({"above_base", "", 0});
-  add_certificate_columns(columns);
+  app::add_certificate_columns(columns);
   columns.push_back({"nearest", "", 0});
   columns.push_back({"path_failures", "", 0});
   return columns;
@@ -67,7 +67,7 @@ int run_assemblies(const CommandContext& context, const AssembliesOptions& optio
       [state](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
         const AssemblyModes& modes = state->modes;
         cells.put_vector(in[0]);
-        message = assemblies_failure(state->check, modes, in[0]);
+        message = app::assemblies_failure(state->check, modes, in[0]);
         if (modes.count == 0) {
           constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
           cells.put(0LL);
@@ -75,7 +75,7 @@ int run_assemblies(const CommandContext& context, const AssembliesOptions& optio
           cells.put(kNaN);
           cells.put(kNaN);
           cells.put(false);
-          put_certificate(cells, ReportedCertificate{});
+          put_certificate(cells, app::ReportedCertificate{});
           cells.put(false);
           cells.put(static_cast<long long>(modes.path_failures));
           return false;
@@ -86,8 +86,8 @@ int run_assemblies(const CommandContext& context, const AssembliesOptions& optio
         cells.put(mode.residual);
         cells.put(mode.cond_S);
         cells.put(mode.above_base);
-        put_certificate(
-            cells, report_certificate(mode.certified, mode.certified_radius, mode.error_bound));
+        put_certificate(cells, app::report_certificate(mode.certified, mode.certified_radius,
+                                                       mode.error_bound));
         cells.put(mode.nearest);
         cells.put(static_cast<long long>(modes.path_failures));
         return message.empty();

@@ -16,11 +16,11 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/app/units.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/draw_scene.hpp"
 #include "tmbs/cli/gnuplot.hpp"
-#include "tmbs/cli/units.hpp"
 #include "tmbs/io/batch_input.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
@@ -51,10 +51,11 @@ std::string title_number(double value) {
 }
 
 std::string pose_title(const Pose& pose) {
-  return fmt::format(
-      "EUx {}  EUy {}  EUz {} deg,  X {}  Y {}  Z {} in", title_number(pose.euler.x() * kDegPerRad),
-      title_number(pose.euler.y() * kDegPerRad), title_number(pose.euler.z() * kDegPerRad),
-      title_number(pose.offset.x()), title_number(pose.offset.y()), title_number(pose.offset.z()));
+  return fmt::format("EUx {}  EUy {}  EUz {} deg,  X {}  Y {}  Z {} in",
+                     title_number(pose.euler.x() * app::kDegPerRad),
+                     title_number(pose.euler.y() * app::kDegPerRad),
+                     title_number(pose.euler.z() * app::kDegPerRad), title_number(pose.offset.x()),
+                     title_number(pose.offset.y()), title_number(pose.offset.z()));
 }
 
 Result<std::array<double, 2>> parse_pair(const std::string& text, std::string_view option) {

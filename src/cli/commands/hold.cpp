@@ -12,9 +12,9 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/app/dynamics_output.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
-#include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/dynamics.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
@@ -41,7 +41,7 @@ int run_hold(const CommandContext& context, const HoldArguments& arguments) {
   if (!format) {
     return usage_error("hold", format.message());
   }
-  std::vector<io::Column> columns = hold_columns();
+  std::vector<io::Column> columns = app::hold_columns();
   if (arguments.degrees) {
     io::show_in_degrees(columns);
   }
@@ -79,7 +79,7 @@ int run_hold(const CommandContext& context, const HoldArguments& arguments) {
     return kExitSomeRowsFailed;
   }
   io::TableWriter writer(stdout, *format, columns, std::move(*shown));
-  writer.write_row(hold_cells(hold));
+  writer.write_row(app::hold_cells(hold));
   writer.finish();
   if (writer.failed()) {
     return usage_error(

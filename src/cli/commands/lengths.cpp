@@ -29,7 +29,11 @@ int run_lengths(const CommandContext& context, const LengthsOptions& options) {
   add_columns(columns,
               std::array<std::string_view, 6>{"CMD1", "CMD2", "CMD3", "CMD4", "CMD5", "CMD6"}, "in",
               4);
-  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits, options.stroke);
+  const auto given = parse_stroke_option(options.stroke);
+  if (!given) {
+    return usage_error("lengths", given.message());
+  }
+  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits, *given);
   if (!stroke) {
     return usage_error("lengths", stroke.message());
   }

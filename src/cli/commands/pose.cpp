@@ -7,10 +7,9 @@
 #include <limits>
 #include <memory>
 
+#include "tmbs/app/pose_rows.hpp"
 #include "tmbs/cli/command_support.hpp"
-#include "tmbs/cli/pose_rows.hpp"
 #include "tmbs/cli/row_engine.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/units.hpp"
@@ -54,25 +53,23 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
     return usage_error("pose", lengths.message());
   }
   const std::array<InputGroup, 1> groups = {InputGroup{kLengthColumns, "--lengths", *lengths}};
-  ForwardKinematicsOptions solve;
-  solve.max_iterations = options.max_iterations;
+  app::ForwardSettings settings;
+  settings.max_iterations = options.max_iterations;
   if (options.iterations >= 0) {
-    solve.mode = IterationMode::kFixedCount;
-    solve.iteration_count = options.iterations;
+    settings.iterations = options.iterations;
   }
   if (!options.tolerance.empty()) {
     auto epsilon = parse_tolerance(options.tolerance);
     if (!epsilon) {
       return usage_error("pose", epsilon.message());
     }
-    solve.epsilon = *epsilon;
+    settings.tolerance = *epsilon;
   }
-  // Both solvers give the same pose to 1e-12
-  // (tests/forward_kinematics/batch_forward_kinematics_test.cpp); the faithful one is the menu's,
-  // update for update.
-  const LengthsSolver solver = options.solver == "faithful"
-                                   ? LengthsSolver{&solve_forward_kinematics}
-                                   : LengthsSolver{&solve_forward_kinematics_fast};
+  settings.solver = options.solver;
+  const Result<app::ForwardSolve> solve = app::forward_solve(settings);
+  if (!solve) {
+    return usage_error("pose", solve.message());
+  }
   const Geometry& geometry = context.platform.geometry;
   std::optional<Vector6d> initial_w;
   if (!options.initial_guess.empty()) {
@@ -92,7 +89,7 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   columns.push_back({"iterations", "", 0});
   columns.push_back({"residual", "in^2", 3, true});
   columns.push_back({"converged", "", 0});
-  add_certificate_columns(columns);
+  app::add_certificate_columns(columns);
   columns.push_back({"start", "", 0});
   columns.push_back({"branch", "", 0});
   const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
@@ -100,12 +97,13 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
 
   // Rows: a warm start from the previous row's pose where the core proves the result the root
   // nearest it (a trajectory), otherwise the cold start; --cold: always the cold start.
-  PoseRowSolver rows(geometry, solve, solver, !options.cold, initial_w, /*certify=*/true);
+  app::PoseRowSolver rows(geometry, solve->options, solve->solver, !options.cold, initial_w,
+                          /*certify=*/true);
   return run_rows(
       "pose", options.common, groups, std::move(columns),
       [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
         const Vector6d& length = in[0];
-        const PoseRowAnswer answer = rows.solve(length);
+        const app::PoseRowAnswer answer = rows.solve(length);
         const PoseRow& row = answer.row;
         const ForwardKinematicsResult& result = row.result;
         cells.put_vector(length);
@@ -116,7 +114,7 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
         cells.put(static_cast<long long>(row.iterations));
         cells.put(result.residual.cwiseAbs().maxCoeff());
         cells.put(row.converged);
-        put_certificate(cells, report_certificate(answer.certificate));
+        put_certificate(cells, app::report_certificate(answer.certificate));
         cells.put(std::string_view(describe(row.start)));
         if (row.branch == Branch::kNone) {
           cells.put(io::kNoValue);
@@ -125,7 +123,7 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
         }
         const bool within = put_stroke(cells, *stroke, length, message);
         if (!row.solved) {
-          message = pose_row_failure(row, length);
+          message = app::pose_row_failure(row, length);
           return false;
         }
         return within;

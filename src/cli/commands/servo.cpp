@@ -17,12 +17,13 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/app/dynamics_output.hpp"
+#include "tmbs/app/servo_options.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
-#include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/cli/run_limits.hpp"
-#include "tmbs/cli/servo_options.hpp"
+#include "tmbs/cli/servo_arguments.hpp"
 #include "tmbs/cli/servo_plot.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/io/csv_reader.hpp"
@@ -42,13 +43,13 @@ constexpr std::array<std::string_view, 13> kServoTerminalColumns = {
     "T", "EUx", "EUy", "EUz", "X", "Y", "Z", "ERR1", "ERR2", "ERR3", "ERR4", "ERR5", "ERR6"};
 
 int run_sweep(const CommandContext& context, const ServoArguments& arguments,
-              sim::ServoOptions& options, io::OutputFormat format,
-              std::optional<PlotFormat> plot_format) {
-  const Result<sim::SweepOptions> sweep = sweep_options(arguments);
+              const app::ServoSettings& settings, sim::ServoOptions& options,
+              io::OutputFormat format, std::optional<PlotFormat> plot_format) {
+  const Result<sim::SweepOptions> sweep = app::sweep_options(settings);
   if (!sweep) {
     return usage_error("servo", sweep.message());
   }
-  const std::vector<io::Column> columns = sweep_columns(sweep->dof);
+  const std::vector<io::Column> columns = app::sweep_columns(sweep->dof);
   Result<std::vector<std::size_t>> shown =
       choose_columns("servo", arguments.columns, columns, format);
   if (!shown) {
@@ -71,7 +72,7 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
     io::TableWriter writer(stdout, format, columns, std::move(*shown));
     std::vector<io::Cell> cells;
     for (const sim::SweepPoint& point : result.points) {
-      sweep_cells(point, sweep->dof, cells);
+      app::sweep_cells(point, sweep->dof, cells);
       if (point.status != Status::kOk) {
         status = kExitSomeRowsFailed;
       }
@@ -83,7 +84,7 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
                                               std::strerror(writer.error_number())));
     }
   }
-  const std::string bandwidth = describe_bandwidth(result, *sweep);
+  const std::string bandwidth = app::describe_bandwidth(result, *sweep);
   tmbs::io::message("tmbs servo: {} ({})", bandwidth,
                     sim::kDofNames[static_cast<std::size_t>(sweep->dof)]);
   if (format == io::OutputFormat::kText) {
@@ -110,8 +111,10 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   if (!format) {
     return usage_error("servo", format.message());
   }
+  const app::ServoSettings settings = servo_settings(arguments);
   sim::ServoOptions options;
-  if (auto valid = servo_options(context, arguments, options); !valid) {
+  if (auto valid = app::servo_options(context.platform, context.config_path, settings, options);
+      !valid) {
     return usage_error("servo", valid.message());
   }
   // A sweep draws its Bode diagram (any sweep has points); a run, its time history.
@@ -123,10 +126,10 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   }
   const std::optional<PlotFormat> plot_format = *plot_request;
   if (!arguments.sweep.empty()) {
-    return run_sweep(context, arguments, options, *format, plot_format);
+    return run_sweep(context, arguments, settings, options, *format, plot_format);
   }
-  std::vector<io::Column> columns = servo_columns();
-  if (arguments.degrees) {
+  std::vector<io::Column> columns = app::servo_columns();
+  if (settings.degrees) {
     io::show_in_degrees(columns);
   }
   Result<std::vector<std::size_t>> shown =
@@ -174,7 +177,7 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
       return !writer.failed();
     };
     result = sim::run_servo(context.platform, options, [&](const sim::ServoSample& s) {
-      servo_cells(s, cells);
+      app::servo_cells(s, cells);
       if (terminal) {
         progress.clear_line();  // the row goes to the same terminal
       }
@@ -236,39 +239,47 @@ void add_servo_command(CLI::App& app, CommandContext& context) {
                     "A step at t = 0: DOF,AMPLITUDE (DOF one of EUx, EUy, EUz "
                     "[rad], X, Y, Z [in])");
   servo->add_option("--sine", a.sine, "A sine DOF,AMPLITUDE,FREQUENCY [Hz]");
-  servo->add_option("--command", a.command_file,
+  servo->add_option("--command", a.settings.command_file,
                     "A trajectory: CSV with T and EUx, EUy, EUz, X, Y, Z (cubic interpolation; "
                     "header units such as T [ms], X [mm], EUx [deg] converted)");
-  servo->add_option("--control", a.control, "decoupled (D of the current pose) or decentralized")
+  servo
+      ->add_option("--control", a.settings.control,
+                   "decoupled (D of the current pose) or decentralized")
       ->capture_default_str();
-  servo->add_option("--feedforward", a.feedforward,
+  servo->add_option("--feedforward", a.settings.feedforward,
                     "motion (inverse dynamics of the command) or weight (default motion; weight "
                     "for --sweep, so that it measures the feedback loop)");
-  servo->add_flag("--integral", a.integral, "Add an integral term Ki = 0.1 wn^3");
-  servo->add_option("--frequency", a.frequency_hz, "Loop frequency wn / 2 pi [Hz]")
+  servo->add_flag("--integral", a.settings.integral, "Add an integral term Ki = 0.1 wn^3");
+  servo->add_option("--frequency", a.settings.frequency_hz, "Loop frequency wn / 2 pi [Hz]")
       ->capture_default_str();
-  servo->add_option("--damping", a.damping, "Damping ratio zeta")->capture_default_str();
+  servo->add_option("--damping", a.settings.damping, "Damping ratio zeta")->capture_default_str();
   servo
-      ->add_option("--actuator", a.actuator,
+      ->add_option("--actuator", a.settings.actuator,
                    "ideal, lag or hydraulic (needs the [actuator] table of --config)")
       ->capture_default_str();
-  servo->add_option("--actuator-bandwidth", a.actuator_bandwidth_hz, "lag: corner frequency [Hz]")
+  servo
+      ->add_option("--actuator-bandwidth", a.settings.actuator_bandwidth_hz,
+                   "lag: corner frequency [Hz]")
       ->capture_default_str();
   servo->add_option("--force", a.force, "Force saturation MIN,MAX [lb]");
-  servo->add_option("--end-time", a.end_time_s, "End time [s]")->capture_default_str();
-  servo->add_option("--interval", a.interval_s, "Communication interval [s]")
+  servo->add_option("--end-time", a.settings.end_time_s, "End time [s]")->capture_default_str();
+  servo->add_option("--interval", a.settings.interval_s, "Communication interval [s]")
       ->capture_default_str();
-  servo->add_option("--rtol", a.rtol, "Relative tolerance per step")->capture_default_str();
-  servo->add_option("--atol", a.atol, "Absolute tolerance per step")->capture_default_str();
+  servo->add_option("--rtol", a.settings.rtol, "Relative tolerance per step")
+      ->capture_default_str();
+  servo->add_option("--atol", a.settings.atol, "Absolute tolerance per step")
+      ->capture_default_str();
   servo->add_option("--sweep", a.sweep, "Sweep the frequency response in this dof");
   servo->add_flag("--large-output", a.large_output,
                   "Write a table estimated over 100 MB (refused without it)");
-  servo->add_option("--from", a.from_hz, "Sweep: first frequency [Hz]")->capture_default_str();
-  servo->add_option("--to", a.to_hz, "Sweep: last frequency [Hz]")->capture_default_str();
-  servo->add_option("--points", a.points, "Sweep: frequencies, log-spaced")->capture_default_str();
-  servo->add_option("--amplitude", a.amplitude, "Sweep: sine amplitude [rad or in]")
+  servo->add_option("--from", a.settings.from_hz, "Sweep: first frequency [Hz]")
       ->capture_default_str();
-  add_degrees_option(servo, a.degrees);
+  servo->add_option("--to", a.settings.to_hz, "Sweep: last frequency [Hz]")->capture_default_str();
+  servo->add_option("--points", a.settings.points, "Sweep: frequencies, log-spaced")
+      ->capture_default_str();
+  servo->add_option("--amplitude", a.settings.amplitude, "Sweep: sine amplitude [rad or in]")
+      ->capture_default_str();
+  add_degrees_option(servo, a.settings.degrees);
   add_format_option(servo, a.format);
   add_columns_option(servo, a.columns);
   add_config_option(servo, context);

@@ -12,16 +12,17 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "tmbs/app/dynamics_output.hpp"
+#include "tmbs/app/simulate_options.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
-#include "tmbs/cli/dynamics_output.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/cli/run_limits.hpp"
-#include "tmbs/cli/simulate_options.hpp"
 #include "tmbs/dynamics.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
@@ -37,13 +38,50 @@ namespace {
 constexpr std::array<std::string_view, 13> kSimulateTerminalColumns = {
     "T", "EUx", "EUy", "EUz", "X", "Y", "Z", "L1", "L2", "L3", "L4", "L5", "L6"};
 
+/// The options of `tmbs simulate` as CLI11 parses them, before validation.
+struct SimulateArguments {
+  app::SimulateSettings settings;  // the numbers, the flags and the integrator's name
+  std::string forces;              // -q,--forces Q1,...,Q6
+  std::string pose;                // --pose EUx,EUy,EUz,X,Y,Z
+  std::string rates;               // --rates WX,WY,WZ,VX,VY,VZ
+  std::string stroke;              // --stroke MIN,MAX
+  std::string format = "auto";
+  std::string columns;  // --columns (choose_columns)
+  std::string plot;
+  bool force = false;  // --force, --large-output: write a table estimated over kMaxTableBytes
+};
+
+/// The settings of `arguments` with the texts of the forces, the pose, the rates and the
+/// stroke read (what cannot be read kept for the checks to report in their order).
+app::SimulateSettings simulate_settings(const SimulateArguments& arguments) {
+  app::SimulateSettings settings = arguments.settings;
+  for (const auto& [text, option, to] :
+       {std::tuple{&arguments.forces, "--forces", &settings.forces},
+        std::tuple{&arguments.pose, "--pose", &settings.pose},
+        std::tuple{&arguments.rates, "--rates", &settings.rates}}) {
+    if (!text->empty()) {
+      *to = io::parse_vector6(*text, option);
+    }
+  }
+  if (!arguments.stroke.empty()) {
+    std::array<double, 2> limits{};
+    if (auto parsed = io::parse_values(arguments.stroke, "--stroke", std::span<double>(limits));
+        !parsed) {
+      settings.stroke = parsed.error();
+    } else {
+      settings.stroke = limits;
+    }
+  }
+  return settings;
+}
+
 int run_simulate(const CommandContext& context, const SimulateArguments& arguments) {
   const Result<io::OutputFormat> format = choose_format(arguments.format);
   if (!format) {
     return usage_error("simulate", format.message());
   }
   const Result<std::optional<PlotFormat>> plot_request =
-      time_history_plot(arguments.plot, arguments.end_time_s);
+      time_history_plot(arguments.plot, arguments.settings.end_time_s);
   if (!plot_request) {
     return usage_error("simulate", plot_request.message());
   }
@@ -53,12 +91,12 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   if (context.max_simulate_steps) {
     options.max_steps = *context.max_simulate_steps;
   }
-  if (auto valid = simulation_options(arguments, config, options); !valid) {
+  if (auto valid = app::simulation_options(simulate_settings(arguments), config, options); !valid) {
     return usage_error("simulate", valid.message());
   }
 
-  std::vector<io::Column> columns = simulate_columns(options.with_decoupling);
-  if (arguments.degrees) {
+  std::vector<io::Column> columns = app::simulate_columns(options.with_decoupling);
+  if (arguments.settings.degrees) {
     io::show_in_degrees(columns);
   }
   Result<std::vector<std::size_t>> shown =
@@ -107,7 +145,7 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
       return !writer.failed();
     };
     result = sim::simulate(config, options, [&](const sim::Sample& sample) {
-      simulate_cells(sample, options.with_decoupling, cells);
+      app::simulate_cells(sample, options.with_decoupling, cells);
       if (terminal) {
         progress.clear_line();  // the row goes to the same terminal
       }
@@ -182,39 +220,39 @@ void add_simulate_command(CLI::App& app, CommandContext& context) {
   SimulateArguments& s = *simulate_arguments;
   simulate->add_option("-q,--forces", s.forces,
                        "Actuator forces Q1,...,Q6 [lb] (default 16735.55 x 5, 14735.55)");
-  simulate->add_option("--end-time", s.end_time_s, "End time [s]")->capture_default_str();
-  simulate->add_option("--interval", s.interval_s, "Communication interval [s]")
+  simulate->add_option("--end-time", s.settings.end_time_s, "End time [s]")->capture_default_str();
+  simulate->add_option("--interval", s.settings.interval_s, "Communication interval [s]")
       ->capture_default_str();
   simulate->add_option("-p,--pose", s.pose,
                        "Initial pose EUx,EUy,EUz [rad],X,Y,Z [in] (default neutral)");
   simulate->add_option("--rates", s.rates,
                        "Initial rates WX,WY,WZ [rad/s, platform frame],VX,VY,VZ [in/s, base "
                        "frame] (default at rest)");
-  add_degrees_option(simulate, s.degrees);
-  simulate->add_flag("--no-gyroscopic", s.no_gyroscopic,
+  add_degrees_option(simulate, s.settings.degrees);
+  simulate->add_flag("--no-gyroscopic", s.settings.no_gyroscopic,
                      "Leave out the gyroscopic products (Iy - Iz) wy wz ... (Eq 79)");
   simulate
-      ->add_option("--integrator", s.integrator,
+      ->add_option("--integrator", s.settings.integrator,
                    "dopri5 (adaptive Dormand-Prince 5(4), error-controlled) or rk4 "
                    "(fixed-step Runge-Kutta 4)")
       ->capture_default_str();
-  simulate->add_option("--rtol", s.rtol, "dopri5: relative tolerance per step")
+  simulate->add_option("--rtol", s.settings.rtol, "dopri5: relative tolerance per step")
       ->capture_default_str();
-  simulate->add_option("--atol", s.atol, "dopri5: absolute tolerance per step")
+  simulate->add_option("--atol", s.settings.atol, "dopri5: absolute tolerance per step")
       ->capture_default_str();
   simulate
-      ->add_option("--step", s.step_s,
+      ->add_option("--step", s.settings.step_s,
                    "rk4: largest step [s]; the step used divides the interval evenly")
       ->capture_default_str();
   simulate
-      ->add_option("--max-euy", s.max_euy_deg,
+      ->add_option("--max-euy", s.settings.max_euy_deg,
                    "Stop when |EUy| reaches this angle [deg] (Euler rates are singular "
                    "at 90)")
       ->capture_default_str();
   simulate->add_option("--stroke", s.stroke,
                        "Stop when an actuator length leaves MIN,MAX [in] (default: the "
                        "configuration's limits, if any)");
-  simulate->add_flag("--d-matrix", s.with_d, "Add the decoupling matrix D (Eq 40-43)");
+  simulate->add_flag("--d-matrix", s.settings.with_d, "Add the decoupling matrix D (Eq 40-43)");
   simulate->add_flag("--force,--large-output", s.force,
                      "Write a table estimated over 100 MB (refused without it)");
   add_format_option(simulate, s.format);

@@ -6,12 +6,13 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <tuple>
 
 #include <fmt/format.h>
 
+#include "tmbs/app/trajectory_engine.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
-#include "tmbs/cli/trajectory_engine.hpp"
 #include "tmbs/cli/trajectory_report.hpp"
 #include "tmbs/cli/trajectory_run.hpp"
 #include "tmbs/io/numbers.hpp"
@@ -21,6 +22,23 @@ namespace tmbs::cli {
 namespace {
 
 constexpr std::string_view kCommand = "trajectory";
+
+/// The settings of `arguments` with the texts of --stroke and --force read, or what is wrong.
+Result<app::TrajectorySettings> trajectory_settings(const TrajectoryArguments& arguments) {
+  app::TrajectorySettings settings = arguments.settings;
+  for (const auto& [text, option, to] :
+       {std::tuple{&arguments.stroke, "--stroke", &settings.stroke},
+        std::tuple{&arguments.force, "--force", &settings.force}}) {
+    if (!text->empty()) {
+      std::array<double, 2> pair{};
+      if (auto parsed = io::parse_values(*text, option, pair); !parsed) {
+        return parsed.error();
+      }
+      *to = pair;
+    }
+  }
+  return settings;
+}
 
 }  // namespace
 
@@ -57,16 +75,17 @@ void add_trajectory_command(CLI::App& app, CommandContext& context) {
   add_columns_option(command, arguments->columns);
   add_config_option(command, context);
   command->add_option("--stroke", arguments->stroke, "Length limits MIN,MAX [in]");
-  command->add_option("--max-speed", arguments->max_speed, "Largest |LD| [in/s]");
-  command->add_option("--max-acceleration", arguments->max_acceleration, "Largest |LDD| [in/s^2]");
+  command->add_option("--max-speed", arguments->settings.max_speed, "Largest |LD| [in/s]");
+  command->add_option("--max-acceleration", arguments->settings.max_acceleration,
+                      "Largest |LDD| [in/s^2]");
   command->add_option("--force", arguments->force, "Force limits MIN,MAX [lb]");
-  command->add_option("--smooth", arguments->smooth,
+  command->add_option("--smooth", arguments->settings.smooth,
                       "Derive rates and accelerations from a cubic fitted by least squares to "
                       "the 2N+1 samples around each row (for measured, noisy poses)");
-  command->add_flag("--from-poses", arguments->from_poses,
+  command->add_flag("--from-poses", arguments->settings.from_poses,
                     "Derive the rates and accelerations from the poses even where the input "
                     "has their columns");
-  command->add_flag("--no-gyroscopic", arguments->no_gyroscopic,
+  command->add_flag("--no-gyroscopic", arguments->settings.no_gyroscopic,
                     "Drop the gyroscopic products w x (I w) (Eq 79 instead of Eq 78)");
   command->add_flag("--summary", arguments->summary,
                     "Instead of rows, the peaks of L, LD, LDD, Q and P per actuator with their "
@@ -81,14 +100,18 @@ void add_trajectory_command(CLI::App& app, CommandContext& context) {
       if (!format) {
         return usage_error(kCommand, format.message());
       }
-      const Result<ActuatorLimits> limits = trajectory_limits(*arguments, ctx.platform);
+      const Result<app::TrajectorySettings> settings = trajectory_settings(*arguments);
+      if (!settings) {
+        return usage_error(kCommand, settings.message());
+      }
+      const Result<ActuatorLimits> limits = app::trajectory_limits(*settings, ctx.platform);
       if (!limits) {
         return usage_error(kCommand, limits.message());
       }
       TableChoice table{*format, {}};
       if (arguments->summary) {
         Result<std::vector<std::size_t>> shown =
-            choose_columns(kCommand, arguments->columns, summary_columns(), *format);
+            choose_columns(kCommand, arguments->columns, app::summary_columns(), *format);
         if (!shown) {
           return usage_error(kCommand, shown.message());
         }

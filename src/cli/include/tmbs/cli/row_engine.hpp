@@ -16,8 +16,9 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "tmbs/app/length_limits.hpp"
+#include "tmbs/app/pose_rows.hpp"
 #include "tmbs/cli/commands.hpp"
-#include "tmbs/cli/length_limits.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/io/batch_input.hpp"
@@ -27,6 +28,12 @@
 #include "tmbs/pose_solve.hpp"
 
 namespace tmbs::cli {
+
+// The length limits and the statuses of the rows, as the application layer defines them.
+using app::has_length_limit;
+using app::kLengthsNotFinite;
+using app::length_limits;
+using app::stroke_problem;
 
 using io::Cell;
 using io::Column;
@@ -105,13 +112,16 @@ void add_stroke_column(std::vector<Column>& columns, const ActuatorLimits& limit
 bool put_stroke(CellCursor& cells, const ActuatorLimits& limits, const Vector6d& length,
                 std::string& message);
 
+/// The certificate's cells (app::add_certificate_columns): yes/no and the two numbers, or no
+/// values (an empty CSV field, JSON null, "-") when not certified.
+void put_certificate(CellCursor& cells, const app::ReportedCertificate& certificate);
+
+/// --stroke MIN,MAX read (empty text: not given).
+Result<std::optional<app::GivenPair>> parse_stroke_option(const std::string& text);
+
 /// Six numbers of an option, if it was given (empty text: none).
 Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
                                                    std::string_view option);
-
-/// The message of a row whose lengths check_lengths refused ("no pose: L3 = -160 is not
-/// positive", naming the length or the pair of legs); empty when the check found no problem.
-std::string length_problem_message(const LengthCheck& check, const Vector6d& length);
 
 /// For a command that writes several result rows per input row (one per assembly mode): the
 /// number of result rows of an input row (at least 1); `row` is then called that many times.

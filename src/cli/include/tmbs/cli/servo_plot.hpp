@@ -9,7 +9,7 @@
 #include <string>
 
 #include "tmbs/cli/dynamics_plot.hpp"
-#include "tmbs/cli/servo_options.hpp"
+#include "tmbs/cli/servo_arguments.hpp"
 #include "tmbs/sim/servo.hpp"
 
 namespace tmbs::cli {

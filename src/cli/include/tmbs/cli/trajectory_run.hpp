@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tmbs/app/trajectory_engine.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/limits.hpp"
 #include "tmbs/platform.hpp"
@@ -17,16 +18,12 @@ namespace tmbs::cli {
 
 /// The options of `tmbs trajectory`.
 struct TrajectoryArguments {
+  app::TrajectorySettings settings;  // the limits' numbers, --smooth and the flags
   std::string input;
   std::string format = "auto";
   std::string columns;  // --columns (choose_columns)
-  std::string stroke;
-  std::string force;
-  std::optional<double> max_speed;
-  std::optional<double> max_acceleration;
-  int smooth = 0;
-  bool from_poses = false;
-  bool no_gyroscopic = false;
+  std::string stroke;   // --stroke MIN,MAX
+  std::string force;    // --force MIN,MAX
   bool summary = false;
   bool degrees = false;  // --degrees: the pose's angles (and WX.., WDX..) in degrees
   std::string plot;

@@ -12,15 +12,35 @@
 
 #include "tmbs/assemblies.hpp"
 #include "tmbs/certification.hpp"
+#include "tmbs/common/result.hpp"
 #include "tmbs/forward_kinematics.hpp"
 #include "tmbs/geometry.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/notation.hpp"
 #include "tmbs/pose_solve.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::app {
 
-class CellCursor;  // row_engine.hpp
+/// How `tmbs pose` and tmbs.forward solve their rows, as given.
+struct ForwardSettings {
+  Vector6d tolerance = Vector6d::Constant(1e-12);  // of each unknown (EUx, EUy, EUz, X, Y, VERT)
+  std::string tolerance_given;    // the tolerance as the front end was given it, for the message
+  int max_iterations = 100;       // the cap in tolerance mode
+  std::string solver = "fast";    // fast: the vectorised Newton-Raphson; faithful: the menu's,
+                                  // update for update (the same pose to 1e-12)
+  std::optional<int> iterations;  // exactly this many updates
+};
+
+/// The core's options and solver of the rows.
+struct ForwardSolve {
+  ForwardKinematicsOptions options;
+  LengthsSolver solver;
+};
+
+/// The options and the solver of `settings`, or what is wrong with them: the tolerance not
+/// positive and finite, max_iterations outside 1..1000000, the solver not fast or faithful,
+/// iterations outside 0..1000000 (in that order).
+Result<ForwardSolve> forward_solve(const ForwardSettings& settings);
 
 /// One row's answer: the core's row and, for a solved row, its certificate.
 struct PoseRowAnswer {
@@ -77,9 +97,9 @@ inline ReportedCertificate report_certificate(const Certificate& certificate) {
 /// [in], error_bound [in].
 void add_certificate_columns(std::vector<io::Column>& columns);
 
-/// Their cells: yes/no and the two numbers, or no values (an empty CSV field, JSON null, "-")
-/// when not certified.
-void put_certificate(CellCursor& cells, const ReportedCertificate& certificate);
+/// The message of a row whose lengths check_lengths refused ("no pose: L3 = -160 is not
+/// positive", naming the length or the pair of legs); empty when the check found no problem.
+std::string length_problem_message(const LengthCheck& check, const Vector6d& length);
 
 /// Empty for a solved row; otherwise why it has no pose ("no pose: L2 = -1 is not positive",
 /// "no pose: did not converge after 100 iterations", ...).
@@ -92,4 +112,4 @@ std::string pose_row_failure(const PoseRow& row, const Vector6d& length);
 std::string assemblies_failure(const LengthCheck& check, const AssemblyModes& modes,
                                const Vector6d& length);
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

@@ -13,8 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "tmbs/cli/trajectory_report.hpp"
-#include "tmbs/cli/trajectory_run.hpp"
+#include "tmbs/app/trajectory_summary.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/io/table_writer.hpp"
@@ -22,11 +21,22 @@
 #include "tmbs/platform.hpp"
 #include "tmbs/sampled_motion.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::app {
 
-/// The limits of the configuration (`platform.limits`) with those of --stroke, --force,
-/// --max-speed and --max-acceleration over them, or what is wrong with them.
-Result<ActuatorLimits> trajectory_limits(const TrajectoryArguments& arguments,
+/// The options of `tmbs trajectory` and tmbs.trajectory that shape its rows, as given.
+struct TrajectorySettings {
+  std::optional<std::array<double, 2>> stroke;  // MIN, MAX length [in]
+  std::optional<std::array<double, 2>> force;   // MIN, MAX force [lb]
+  std::optional<double> max_speed;              // largest |LD| [in/s]
+  std::optional<double> max_acceleration;       // largest |LDD| [in/s^2]
+  int smooth = 0;              // N: rates and accelerations of a cubic fitted to 2N+1 samples
+  bool from_poses = false;     // derive the rates and accelerations even where they are given
+  bool no_gyroscopic = false;  // drop w x (I w) (Eq 79 instead of Eq 78)
+};
+
+/// The limits of the configuration (`platform.limits`) with those of the stroke, force,
+/// max_speed and max_acceleration given over them, or what is wrong with them.
+Result<ActuatorLimits> trajectory_limits(const TrajectorySettings& settings,
                                          const Platform& platform);
 
 /// The exact parts of a sample's motion, in the order of the optional input columns: w_BP_P
@@ -61,9 +71,9 @@ void result_cells(const TrajectoryRow& row, io::Cell* cells);
 class TrajectoryEngine {
  public:
   /// `exact_given`: which of the four parts of ExactMotion every sample gives (ignored with
-  /// --from-poses).
+  /// from_poses).
   TrajectoryEngine(const Platform& platform, const ActuatorLimits& limits,
-                   const TrajectoryArguments& arguments, std::array<bool, 4> exact_given);
+                   const TrajectorySettings& settings, std::array<bool, 4> exact_given);
 
   /// What is wrong with the arguments (--smooth out of range); check before the samples.
   Result<void> check() const;
@@ -118,4 +128,4 @@ class TrajectoryEngine {
   long long outside_rows_ = 0;
 };
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

@@ -9,7 +9,7 @@
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/sim/simulate.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::app {
 
 /// The columns of a simulation report: T, L1..L6, DL1..DL6, LD1..LD6, EUx..EUz, EUxD..EUzD,
 /// X Y Z, VX VY VZ, AX AY AZ, WX WY WZ, WDX WDY WDZ, WXB WYB WZB, WDXB WDYB WDZB, E0..E3,
@@ -25,4 +25,4 @@ std::vector<io::Column> hold_columns();
 /// The cells of `tmbs hold`.
 std::vector<io::Cell> hold_cells(const HoldForces& hold);
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

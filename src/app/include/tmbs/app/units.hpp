@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-namespace tmbs::cli {
+namespace tmbs::app {
 
 inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 inline constexpr double kMetrePerInch = 0.0254;
@@ -13,4 +13,4 @@ inline constexpr double kNewtonMetrePerInchPound = 0.1129848290276167;  // lbf i
 inline constexpr double kSquareMetrePerSquareInch = kMetrePerInch * kMetrePerInch;
 inline constexpr double kCubicMetrePerCubicInch = kSquareMetrePerSquareInch * kMetrePerInch;
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

@@ -1,6 +1,6 @@
 // The rows of tmbs trajectory from the samples of a motion (see trajectory_engine.hpp).
 
-#include "tmbs/cli/trajectory_engine.hpp"
+#include "tmbs/app/trajectory_engine.hpp"
 
 #include <array>
 #include <cmath>
@@ -12,26 +12,18 @@
 
 #include "tmbs/io/numbers.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::app {
 
-Result<ActuatorLimits> trajectory_limits(const TrajectoryArguments& arguments,
+Result<ActuatorLimits> trajectory_limits(const TrajectorySettings& arguments,
                                          const Platform& platform) {
   ActuatorLimits options;
-  if (!arguments.stroke.empty()) {
-    std::array<double, 2> stroke{};
-    if (auto parsed = io::parse_values(arguments.stroke, "--stroke", stroke); !parsed) {
-      return parsed.error();
-    }
-    options.min_length = stroke[0];
-    options.max_length = stroke[1];
+  if (arguments.stroke) {
+    options.min_length = (*arguments.stroke)[0];
+    options.max_length = (*arguments.stroke)[1];
   }
-  if (!arguments.force.empty()) {
-    std::array<double, 2> force{};
-    if (auto parsed = io::parse_values(arguments.force, "--force", force); !parsed) {
-      return parsed.error();
-    }
-    options.min_force = force[0];
-    options.max_force = force[1];
+  if (arguments.force) {
+    options.min_force = (*arguments.force)[0];
+    options.max_force = (*arguments.force)[1];
   }
   options.max_speed = arguments.max_speed;
   options.max_acceleration = arguments.max_acceleration;
@@ -91,7 +83,7 @@ void result_cells(const TrajectoryRow& row, io::Cell* cells) {
 }
 
 TrajectoryEngine::TrajectoryEngine(const Platform& platform, const ActuatorLimits& limits,
-                                   const TrajectoryArguments& arguments,
+                                   const TrajectorySettings& arguments,
                                    std::array<bool, 4> exact_given)
     : platform_(platform),
       limits_(limits),
@@ -279,4 +271,4 @@ void TrajectoryEngine::hand_out(long long index, const PlatformMotion& derived,
   handler(row);
 }
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

@@ -1,15 +1,52 @@
 // The rows of `tmbs pose` and tmbs.forward: the core's row policy, the certificate and the
 // message of a row without a pose.
 
-#include "tmbs/cli/pose_rows.hpp"
+#include "tmbs/app/pose_rows.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
-#include "tmbs/cli/row_engine.hpp"
+#include "tmbs/fast_forward_kinematics.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::app {
+
+Result<ForwardSolve> forward_solve(const ForwardSettings& settings) {
+  ForwardSolve solve;
+  ForwardKinematicsOptions& options = solve.options;
+  if (!(settings.tolerance.array() > 0.0).all() || !settings.tolerance.allFinite()) {
+    return Error{fmt::format("tolerance must be positive and finite, got {}",
+                             settings.tolerance_given.empty()
+                                 ? fmt::format("{}", fmt::join(settings.tolerance, ", "))
+                                 : settings.tolerance_given)};
+  }
+  options.epsilon = settings.tolerance;
+  if (settings.max_iterations < 1 || settings.max_iterations > 1000000) {
+    return Error{
+        fmt::format("max_iterations must lie in 1..1000000, got {}", settings.max_iterations)};
+  }
+  options.max_iterations = settings.max_iterations;
+  // Both solvers give the same pose to 1e-12
+  // (tests/forward_kinematics/batch_forward_kinematics_test.cpp); the faithful one is the menu's,
+  // update for update.
+  if (settings.solver == "fast") {
+    solve.solver = &solve_forward_kinematics_fast;
+  } else if (settings.solver == "faithful") {
+    solve.solver = &solve_forward_kinematics;
+  } else {
+    return Error{
+        fmt::format("solver must be \"fast\" or \"faithful\", got \"{}\"", settings.solver)};
+  }
+  if (settings.iterations) {
+    if (*settings.iterations < 0 || *settings.iterations > 1000000) {
+      return Error{fmt::format("iterations must lie in 0..1000000, got {}", *settings.iterations)};
+    }
+    options.mode = IterationMode::kFixedCount;
+    options.iteration_count = *settings.iterations;
+  }
+  return solve;
+}
 
 PoseRowSolver::PoseRowSolver(const Geometry& geometry, const ForwardKinematicsOptions& options,
                              LengthsSolver solver, bool warm,
@@ -55,15 +92,23 @@ void add_certificate_columns(std::vector<io::Column>& columns) {
   columns.push_back({"error_bound", "in", 3, true});
 }
 
-void put_certificate(CellCursor& cells, const ReportedCertificate& certificate) {
-  cells.put(certificate.certified);
-  if (certificate.certified) {
-    cells.put(certificate.unique_within);
-    cells.put(certificate.error_bound);
-  } else {
-    cells.put(io::kNoValue);
-    cells.put(io::kNoValue);
+std::string length_problem_message(const LengthCheck& check, const Vector6d& length) {
+  const auto name = [](int i) { return fmt::format("L{}", i + 1); };
+  switch (check.problem) {
+    case LengthProblem::kNone:
+      return {};
+    case LengthProblem::kNonFinite:
+      return fmt::format("no pose: {} is not a finite number", name(check.actuator));
+    case LengthProblem::kNotPositive:
+      return fmt::format("no pose: {} = {} is not positive", name(check.actuator),
+                         length(check.actuator));
+    case LengthProblem::kUnreachable:
+      return fmt::format(
+          "no pose: {} - {} = {:.6g} in exceeds {:.6g} in, the distance its joints allow",
+          name(check.actuator), name(check.other), length(check.actuator) - length(check.other),
+          check.limit);
   }
+  return "no pose: the lengths were refused";
 }
 
 std::string pose_row_failure(const PoseRow& row, const Vector6d& length) {
@@ -108,4 +153,4 @@ std::string assemblies_failure(const LengthCheck& check, const AssemblyModes& mo
   return std::string(describe(modes.status));
 }
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

@@ -1,10 +1,10 @@
-#include "tmbs/cli/dynamics_output.hpp"
+#include "tmbs/app/dynamics_output.hpp"
 
 #include <string>
 
 #include <fmt/format.h>
 
-namespace tmbs::cli {
+namespace tmbs::app {
 namespace {
 
 void add_numbered(std::vector<io::Column>& columns, const char* prefix, int count, const char* unit,
@@ -110,4 +110,4 @@ std::vector<io::Cell> hold_cells(const HoldForces& hold) {
   return cells;
 }
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

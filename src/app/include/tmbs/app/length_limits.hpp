@@ -4,6 +4,8 @@
 /// check their rows against: --stroke, else min_length and max_length of the configuration's
 /// [limits] or [geometry.stroke]; a row with a length outside them is not ok.
 
+#include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -11,16 +13,27 @@
 #include "tmbs/limits.hpp"
 #include "tmbs/notation.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::app {
 
 /// The status of a row whose pose overflows the lengths (offsets beyond about 1e154 in): the
 /// same words for every command (the core's check, tmbs/validity.hpp).
 inline constexpr std::string_view kLengthsNotFinite = "the lengths are not finite numbers";
 
+/// Two numbers a front end was given (MIN and MAX of --stroke or --force), and, for a message
+/// that refuses them, the text they were read from ("130,190"; empty: the numbers are written).
+struct GivenPair {
+  std::array<double, 2> values{};
+  std::string given;
+};
+
+/// The pair as given: its text, else its numbers in shortest round-trip form ("130,190").
+std::string given_text(const GivenPair& pair);
+
 /// The length limits a computing command checks its rows against: min_length and max_length
 /// of `limits` (the configuration's [limits] or [geometry.stroke]), replaced by `stroke`
-/// (--stroke MIN,MAX) when it is not empty; an Error for a bad --stroke.
-Result<ActuatorLimits> length_limits(const ActuatorLimits& limits, const std::string& stroke = {});
+/// (--stroke MIN,MAX) when given; an Error unless 0 < MIN < MAX and MAX is finite.
+Result<ActuatorLimits> length_limits(const ActuatorLimits& limits,
+                                     const std::optional<GivenPair>& stroke = {});
 
 /// Whether `limits` gives a length limit (then a row says whether it is within_stroke).
 inline bool has_length_limit(const ActuatorLimits& limits) {
@@ -32,4 +45,4 @@ inline bool has_length_limit(const ActuatorLimits& limits) {
 /// length on its limit is within it) or no length limit is given.
 std::string stroke_problem(const ActuatorLimits& limits, const Vector6d& length);
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

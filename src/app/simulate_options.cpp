@@ -1,6 +1,6 @@
 // tmbs simulate's options from its arguments (the command line's or the Python module's).
 
-#include "tmbs/cli/simulate_options.hpp"
+#include "tmbs/app/simulate_options.hpp"
 
 #include <array>
 #include <cmath>
@@ -9,54 +9,48 @@
 
 #include <fmt/format.h>
 
-#include "tmbs/io/numbers.hpp"
 #include "tmbs/io/units.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::app {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 }  // namespace
 
-Result<void> simulation_options(const SimulateArguments& arguments, Platform& config,
+Result<void> simulation_options(const SimulateSettings& arguments, Platform& config,
                                 sim::SimulationOptions& options) {
-  if (!arguments.forces.empty()) {
-    if (auto parsed = io::parse_values(arguments.forces, "--forces",
-                                       std::span<double>(options.force_lb.data(), 6));
-        !parsed) {
-      return parsed.error();
+  if (arguments.forces) {
+    if (!*arguments.forces) {
+      return arguments.forces->error();
     }
+    options.force_lb = **arguments.forces;
   }
-  if (!arguments.pose.empty()) {
-    Vector6d pose;
-    if (auto parsed = io::parse_values(arguments.pose, "--pose", std::span<double>(pose.data(), 6));
-        !parsed) {
-      return parsed.error();
+  if (arguments.pose) {
+    if (!*arguments.pose) {
+      return arguments.pose->error();
     }
+    Vector6d pose = **arguments.pose;
     io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), arguments.degrees,
                                   "--pose");
     options.initial.pose = Pose::from_vector(pose);
   }
-  if (!arguments.rates.empty()) {
-    Vector6d rates;
-    if (auto parsed =
-            io::parse_values(arguments.rates, "--rates", std::span<double>(rates.data(), 6));
-        !parsed) {
-      return parsed.error();
+  if (arguments.rates) {
+    if (!*arguments.rates) {
+      return arguments.rates->error();
     }
+    Vector6d rates = **arguments.rates;
     constexpr std::array<std::string_view, 6> kRateNames = {"WX", "WY", "WZ", "VX", "VY", "VZ"};
     io::option_in_tmbs_units(std::span<double>(rates.data(), 6), kRateNames, arguments.degrees,
                              "--rates");
     options.initial.w_BP_P = rates.head<3>();
     options.initial.v_BPo_B = rates.tail<3>();
   }
-  if (!arguments.stroke.empty()) {
-    double limits[2];
-    if (auto parsed = io::parse_values(arguments.stroke, "--stroke", std::span<double>(limits, 2));
-        !parsed) {
-      return parsed.error();
+  if (arguments.stroke) {
+    if (!*arguments.stroke) {
+      return arguments.stroke->error();
     }
+    const std::array<double, 2>& limits = **arguments.stroke;
     if (!(limits[0] > 0.0 && limits[0] < limits[1])) {
       return Error{
           fmt::format("--stroke MIN,MAX needs 0 < MIN < MAX (got {},{})", limits[0], limits[1])};
@@ -90,4 +84,4 @@ Result<void> simulation_options(const SimulateArguments& arguments, Platform& co
   return success();
 }
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

@@ -1,6 +1,7 @@
 // tmbs servo's options: the command (step, sine, a command file or a sweep), the controller,
-// the actuator model and the limits, from the command-line arguments and the configuration.
+// the actuator model and the limits, from the options given and the configuration.
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -11,8 +12,9 @@
 
 #include <fmt/format.h>
 
-#include "tmbs/cli/dynamics_output.hpp"
-#include "tmbs/cli/servo_options.hpp"
+#include "tmbs/app/dynamics_output.hpp"
+#include "tmbs/app/option_numbers.hpp"
+#include "tmbs/app/servo_options.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/io/csv_reader.hpp"
 #include "tmbs/io/messages.hpp"
@@ -20,7 +22,7 @@
 #include "tmbs/io/units.hpp"
 #include "tmbs/servo.hpp"
 
-namespace tmbs::cli {
+namespace tmbs::app {
 namespace {
 
 /// The trajectory of --command FILE: T and the six pose columns (names in any case; the
@@ -126,37 +128,67 @@ double angle_input_scale(bool degrees, int dof) {
 
 }  // namespace
 
-Result<int> parse_dof_values(const std::string& text, const char* option,
-                             std::span<double> values) {
-  const auto comma = text.find(',');
-  const std::string name = text.substr(0, comma);
-  const int dof = sim::dof_index(name);
+Result<int> dof_index(std::string_view name, std::string_view option) {
+  const int dof = sim::dof_index(std::string(name));
   if (dof < 0) {
     return Error{
         fmt::format("{} needs a degree of freedom EUx, EUy, EUz, X, Y or Z first (got "
                     "\"{}\")",
                     option, name)};
   }
-  if (values.empty()) {
-    if (comma != std::string::npos) {
-      return Error{fmt::format("{} takes only a degree of freedom (got \"{}\")", option, text)};
-    }
+  return dof;
+}
+
+Result<int> dof_values(const DofValues& given, std::string_view option, std::size_t count) {
+  const Result<int> dof = dof_index(given.dof, option);
+  if (!dof) {
     return dof;
   }
-  if (comma == std::string::npos) {
-    return Error{
-        fmt::format("{} needs {} number(s) after the degree of freedom", option, values.size())};
+  if (count == 0 && !given.values.empty()) {
+    return Error{fmt::format("{} takes only a degree of freedom (got {} number(s) after it)",
+                             option, given.values.size())};
   }
-  if (auto parsed = io::parse_values(text.substr(comma + 1), option, values); !parsed) {
-    return parsed.error();
+  if (count > 0 && given.values.empty()) {
+    return Error{fmt::format("{} needs {} number(s) after the degree of freedom", option, count)};
+  }
+  if (given.values.size() != count) {
+    return Error{
+        fmt::format("{}: expected {} numbers, found {}", option, count, given.values.size())};
+  }
+  if (auto numbers = check_option_numbers(given.values, option); !numbers) {
+    return numbers.error();
   }
   return dof;
 }
 
-Result<void> servo_options(const CommandContext& context, const ServoArguments& a,
-                           sim::ServoOptions& options) {
-  const int forms = static_cast<int>(!a.step.empty()) + static_cast<int>(!a.sine.empty()) +
-                    static_cast<int>(!a.command_file.empty()) + static_cast<int>(!a.sweep.empty()) +
+Result<DofValues> read_dof_values(const std::string& text, std::string_view option,
+                                  std::size_t count) {
+  const auto comma = text.find(',');
+  DofValues given{text.substr(0, comma), {}};
+  if (auto dof = dof_index(given.dof, option); !dof) {
+    return dof.error();
+  }
+  if (count == 0) {
+    if (comma != std::string::npos) {
+      return Error{fmt::format("{} takes only a degree of freedom (got \"{}\")", option, text)};
+    }
+    return given;
+  }
+  if (comma == std::string::npos) {
+    return given;  // no numbers: dof_values says how many it needs
+  }
+  given.values.resize(count);
+  if (auto parsed = io::parse_values(text.substr(comma + 1), option, given.values); !parsed) {
+    return parsed.error();
+  }
+  return given;
+}
+
+Result<void> servo_options(const Platform& platform, const std::string& config_path,
+                           const ServoSettings& a, sim::ServoOptions& options) {
+  const int forms = static_cast<int>(a.step.has_value()) + static_cast<int>(a.sine.has_value()) +
+                    static_cast<int>(!a.command_file.empty()) +
+                    static_cast<int>(a.sweep.has_value()) +
                     static_cast<int>(a.command_samples.has_value());
   if (forms > 1) {
     return Error{"give one of --step, --sine, --command and --sweep"};
@@ -171,7 +203,7 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
         fmt::format("--control must be decoupled or decentralized (got \"{}\")", a.control)};
   }
   const std::string feedforward =
-      a.feedforward.empty() ? (a.sweep.empty() ? "motion" : "weight") : a.feedforward;
+      a.feedforward.empty() ? (a.sweep ? "weight" : "motion") : a.feedforward;
   if (feedforward == "motion") {
     p.feedforward = Feedforward::kMotion;
   } else if (feedforward == "weight") {
@@ -189,7 +221,7 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
     p.actuator = ActuatorType::kLag;
   } else if (a.actuator == "hydraulic") {
     p.actuator = ActuatorType::kHydraulic;
-    Result<HydraulicParameters> h = config::load_actuator_table(context.config_path);
+    Result<HydraulicParameters> h = config::load_actuator_table(config_path);
     if (!h) {
       return h.error();
     }
@@ -199,16 +231,16 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
         fmt::format("--actuator must be ideal, lag or hydraulic (got \"{}\")", a.actuator)};
   }
   // The configuration's [limits] force bounds saturate every actuator model; --force wins.
-  if (const ActuatorLimits& configured = context.platform.limits;
+  if (const ActuatorLimits& configured = platform.limits;
       configured.min_force || configured.max_force) {
     p.force_min_lb = configured.min_force.value_or(p.force_min_lb);
     p.force_max_lb = configured.max_force.value_or(p.force_max_lb);
   }
-  if (!a.force.empty()) {
-    double limits[2];
-    if (auto parsed = io::parse_values(a.force, "--force", std::span<double>(limits, 2)); !parsed) {
-      return parsed.error();
+  if (a.force) {
+    if (!*a.force) {
+      return a.force->error();
     }
+    const std::array<double, 2>& limits = **a.force;
     if (!(limits[0] < limits[1])) {
       return Error{
           fmt::format("--force MIN,MAX needs MIN < MAX (got {},{})", limits[0], limits[1])};
@@ -220,25 +252,31 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
     return Error{error};
   }
   sim::ServoCommand& c = options.command;
-  if (!a.step.empty()) {
-    double amplitude = 0.0;
-    Result<int> dof = parse_dof_values(a.step, "--step", std::span<double>(&amplitude, 1));
+  if (a.step) {
+    if (!*a.step) {
+      return a.step->error();
+    }
+    const DofValues& step = **a.step;
+    Result<int> dof = dof_values(step, "--step", 1);
     if (!dof) {
       return dof.error();
     }
     c.kind = sim::ServoCommand::Kind::kStep;
     c.dof = *dof;
-    c.amplitude = amplitude * angle_input_scale(a.degrees, *dof);
-  } else if (!a.sine.empty()) {
-    double values[2];
-    Result<int> dof = parse_dof_values(a.sine, "--sine", std::span<double>(values, 2));
+    c.amplitude = step.values[0] * angle_input_scale(a.degrees, *dof);
+  } else if (a.sine) {
+    if (!*a.sine) {
+      return a.sine->error();
+    }
+    const DofValues& sine = **a.sine;
+    Result<int> dof = dof_values(sine, "--sine", 2);
     if (!dof) {
       return dof.error();
     }
     c.kind = sim::ServoCommand::Kind::kSine;
     c.dof = *dof;
-    c.amplitude = values[0] * angle_input_scale(a.degrees, *dof);
-    c.frequency_hz = values[1];
+    c.amplitude = sine.values[0] * angle_input_scale(a.degrees, *dof);
+    c.frequency_hz = sine.values[1];
   } else if (!a.command_file.empty()) {
     c.kind = sim::ServoCommand::Kind::kTrajectory;
     if (auto read = read_command_file(a.command_file, a.degrees, c); !read) {
@@ -255,15 +293,21 @@ Result<void> servo_options(const CommandContext& context, const ServoArguments& 
   options.communication_interval_s = a.interval_s;
   options.relative_tolerance = a.rtol;
   options.absolute_tolerance = a.atol;
-  if (auto error = sim::validate_servo(context.platform, options); !error.empty()) {
+  if (auto error = sim::validate_servo(platform, options); !error.empty()) {
     return Error{error};
   }
   return success();
 }
 
-Result<sim::SweepOptions> sweep_options(const ServoArguments& arguments) {
+Result<sim::SweepOptions> sweep_options(const ServoSettings& arguments) {
   sim::SweepOptions sweep;
-  Result<int> dof = parse_dof_values(arguments.sweep, "--sweep", std::span<double>());
+  if (!arguments.sweep) {
+    return Error{"--sweep: no degree of freedom given"};
+  }
+  if (!*arguments.sweep) {
+    return arguments.sweep->error();
+  }
+  Result<int> dof = dof_values(**arguments.sweep, "--sweep", 0);
   if (!dof) {
     return dof.error();
   }
@@ -371,4 +415,4 @@ std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepO
                      sweep.to_hz);
 }
 
-}  // namespace tmbs::cli
+}  // namespace tmbs::app

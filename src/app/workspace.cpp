@@ -1,0 +1,218 @@
+// tmbs workspace's computation: the limits in force (each option over the configuration's),
+// the data sheet at a pose and the constant-orientation slices with the volume.
+
+#include <array>
+#include <cmath>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "tmbs/app/workspace.hpp"
+#include "tmbs/io/units.hpp"
+
+namespace tmbs::app {
+namespace {
+
+Result<WorkspaceLimits> resolve_limits(const Platform& platform, const WorkspaceSettings& options) {
+  WorkspaceLimits limits;
+  limits.stroke = platform.geometry.stroke;  // [geometry.stroke], or [limits]' two lengths
+  // The configuration's [limits] first; each option below replaces its limit.
+  const ActuatorLimits& configured = platform.limits;
+  limits.max_speed = configured.max_speed;
+  if (configured.min_force || configured.max_force) {
+    if (!(configured.min_force && configured.max_force)) {
+      return Error{
+          "the configuration's [limits] gives only one of min_force and max_force: the force "
+          "limits need both (or --force MIN,MAX)"};
+    }
+    if (!(*configured.min_force <= 0.0 && *configured.max_force > 0.0)) {
+      return Error{fmt::format(
+          "the configuration's [limits] min_force = {} and max_force = {} lb: the workspace "
+          "needs min_force <= 0 < max_force (a positive force pushes: the actuator extends "
+          "against the load), or --force MIN,MAX",
+          *configured.min_force, *configured.max_force)};
+    }
+    limits.force = ForceLimits{*configured.min_force, *configured.max_force};
+  }
+  if (options.stroke) {
+    if (!*options.stroke) {
+      return options.stroke->error();
+    }
+    const std::array<double, 2>& pair = (*options.stroke)->values;
+    if (!(pair[0] > 0.0 && pair[0] < pair[1])) {
+      return Error{fmt::format("--stroke must be MIN,MAX with 0 < MIN < MAX [in] (got {})",
+                               given_text(**options.stroke))};
+    }
+    limits.stroke = StrokeLimits{pair[0], pair[1]};
+  }
+  if (options.max_speed) {
+    if (!(std::isfinite(*options.max_speed) && *options.max_speed > 0.0)) {
+      return Error{
+          fmt::format("--max-speed must be a positive number [in/s] (got {})", *options.max_speed)};
+    }
+    limits.max_speed = *options.max_speed;
+  }
+  if (options.force) {
+    if (!*options.force) {
+      return options.force->error();
+    }
+    const std::array<double, 2>& pair = (*options.force)->values;
+    if (!(pair[0] <= 0.0 && pair[1] > 0.0)) {
+      return Error{fmt::format(
+          "--force must be MIN,MAX with MIN <= 0 < MAX [lb] (a positive force pushes: the "
+          "actuator extends against the load; got {})",
+          given_text(**options.force))};
+    }
+    limits.force = ForceLimits{pair[0], pair[1]};
+  }
+  if (!limits.stroke && !limits.max_speed && !limits.force) {
+    return Error{
+        "no limits given: use --stroke MIN,MAX [in], --max-speed V [in/s] or --force MIN,MAX "
+        "[lb], or give them in the configuration's [limits] (or the stroke in [geometry.stroke])"};
+  }
+  return limits;
+}
+
+}  // namespace
+
+Result<Sheet> workspace_sheet(const Platform& platform, const WorkspaceSettings& options) {
+  const auto limits = resolve_limits(platform, options);
+  if (!limits) {
+    return limits.error();
+  }
+  Sheet sheet;
+  sheet.limits = *limits;
+  sheet.degrees = options.degrees;
+  if (options.pose) {
+    if (!*options.pose) {
+      return options.pose->error();
+    }
+    Vector6d pose = **options.pose;
+    io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), options.degrees, "--pose");
+    sheet.pose = Pose::from_vector(pose);
+  } else {
+    sheet.pose = Pose::neutral();
+  }
+  if (!(platform.geometry.hgt + sheet.pose.offset.z() > 0.0)) {
+    return Error{"the pose puts the platform origin at or below the base plane"};
+  }
+  if (options.slices && !sheet.limits.stroke) {
+    return Error{"--slices needs stroke limits (--stroke MIN,MAX)"};
+  }
+  if (options.levels && !options.slices) {
+    return Error{"--levels gives the heights of the slices: give --slices too"};
+  }
+  if (!options.slice_settings_given.empty() && !options.slices) {
+    return Error{fmt::format("{} shapes the slices and the volume: give --slices too",
+                             fmt::join(options.slice_settings_given, ", "))};
+  }
+  return sheet;
+}
+
+Result<WorkspaceReport> compute_workspace(const Platform& platform,
+                                          const WorkspaceSettings& options, Sheet checked) {
+  if (options.rays < 8 || options.rays > 100000 || options.rays % 2 != 0) {
+    return Error{fmt::format("--rays must be even, 8..100000 (got {})", options.rays)};
+  }
+  if (options.grid < 2 || options.grid > 1000) {
+    return Error{fmt::format("--grid must be 2..1000 (got {})", options.grid)};
+  }
+  if (options.cells < 4 || options.cells > 256 || options.cells % 2 != 0) {
+    return Error{fmt::format("--cells must be even, 4..256 (got {})", options.cells)};
+  }
+  WorkspaceReport report;
+  Sheet& sheet = report.sheet;
+  sheet = std::move(checked);
+  const Geometry& geometry = platform.geometry;
+  const MassProperties& mass = platform.mass;
+  if (sheet.limits.stroke) {
+    sheet.excursion = excursions(geometry, *sheet.limits.stroke, sheet.pose);
+    if (sheet.excursion->status == Status::kOutsideStroke) {
+      return Error{fmt::format("the pose is outside the stroke {} .. {} in",
+                               sheet.limits.stroke->min_length, sheet.limits.stroke->max_length)};
+    }
+    if (sheet.excursion->status != Status::kOk) {
+      report.failure = fmt::format("the excursions failed: {}", describe(sheet.excursion->status));
+      return report;
+    }
+  }
+  if (sheet.limits.max_speed) {
+    sheet.speed = speeds(geometry, sheet.pose, *sheet.limits.max_speed);
+  }
+  sheet.weight_lb = mass.mass_dynamics * mass.gravity;
+  if (sheet.limits.force) {
+    sheet.wrench =
+        pure_wrenches(geometry, sheet.pose, *sheet.limits.force, mass.mass_dynamics, mass.gravity);
+  }
+  // Finite options can still overflow here (--force -1e308,1e308, --max-speed at a pose
+  // 1e200 in away): a sheet is written only of finite numbers.
+  if (sheet.speed && (sheet.speed->status != Status::kOk || !sheet.speed->speed.allFinite())) {
+    report.failure =
+        fmt::format("the speeds are not finite numbers at this pose for --max-speed {:g} in/s",
+                    *sheet.limits.max_speed);
+    return report;
+  }
+  if (sheet.wrench && sheet.wrench->status != Status::kSingularMatrix &&
+      (!sheet.wrench->max.allFinite() || !sheet.wrench->min.allFinite() ||
+       !std::isfinite(sheet.wrench->payload_lb))) {
+    report.failure = fmt::format(
+        "the forces and the payload are not finite numbers for --force {:g},{:g} lb at this pose",
+        sheet.limits.force->min_force, sheet.limits.force->max_force);
+    return report;
+  }
+  // The slices: X-Y at several heights, X-Z and Y-Z through the pose, and the volume.
+  std::vector<TracedSlice>& slices = report.slices;
+  if (options.slices) {
+    std::vector<double> levels;
+    if (options.levels) {
+      if (!*options.levels) {
+        return options.levels->error();
+      }
+      if ((*options.levels)->size() > kMaxLevels) {
+        return Error{fmt::format("--levels: at most {} heights", kMaxLevels)};
+      }
+      levels = **options.levels;
+    } else {
+      const Excursion& heave = sheet.excursion->dof[5];
+      for (int k = 0; k < 5; ++k) {
+        levels.push_back(heave.min + (k + 0.5) / 5.0 * (heave.max - heave.min));
+      }
+    }
+    const Eigen::Vector3d& euler = sheet.pose.euler;
+    const Eigen::Vector3d& offset = sheet.pose.offset;
+    for (const double z : levels) {
+      TracedSlice traced;
+      traced.level = z;
+      traced.slice =
+          trace_slice(geometry, *sheet.limits.stroke, euler,
+                      Eigen::Vector3d(offset.x(), offset.y(), z), SlicePlane::kXY, options.rays);
+      traced.grid = slice_grid(geometry, *sheet.limits.stroke, euler, traced.slice, options.grid);
+      slices.push_back(std::move(traced));
+    }
+    for (const SlicePlane plane : {SlicePlane::kXZ, SlicePlane::kYZ}) {
+      TracedSlice traced;
+      traced.level = plane == SlicePlane::kXZ ? offset.y() : offset.x();
+      traced.slice =
+          trace_slice(geometry, *sheet.limits.stroke, euler, offset, plane, options.rays);
+      traced.grid = slice_grid(geometry, *sheet.limits.stroke, euler, traced.slice, options.grid);
+      slices.push_back(std::move(traced));
+    }
+    report.volume = workspace_volume(geometry, *sheet.limits.stroke, euler, offset, options.cells);
+  }
+
+  return report;
+}
+
+Result<WorkspaceReport> compute_workspace(const Platform& platform,
+                                          const WorkspaceSettings& settings) {
+  Result<Sheet> sheet = workspace_sheet(platform, settings);
+  if (!sheet) {
+    return sheet.error();
+  }
+  return compute_workspace(platform, settings, std::move(*sheet));
+}
+
+}  // namespace tmbs::app

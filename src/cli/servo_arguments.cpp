@@ -1,0 +1,36 @@
+// tmbs servo's option texts read into the application's settings.
+
+#include "tmbs/cli/servo_arguments.hpp"
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <tuple>
+
+#include "tmbs/io/numbers.hpp"
+
+namespace tmbs::cli {
+
+app::ServoSettings servo_settings(const ServoArguments& arguments) {
+  app::ServoSettings settings = arguments.settings;
+  if (!arguments.force.empty()) {
+    std::array<double, 2> limits{};
+    if (auto parsed = io::parse_values(arguments.force, "--force", std::span<double>(limits));
+        !parsed) {
+      settings.force = parsed.error();
+    } else {
+      settings.force = limits;
+    }
+  }
+  for (const auto& [text, option, count, to] :
+       {std::tuple{&arguments.step, "--step", std::size_t{1}, &settings.step},
+        std::tuple{&arguments.sine, "--sine", std::size_t{2}, &settings.sine},
+        std::tuple{&arguments.sweep, "--sweep", std::size_t{0}, &settings.sweep}}) {
+    if (!text->empty()) {
+      *to = app::read_dof_values(*text, option, count);
+    }
+  }
+  return settings;
+}
+
+}  // namespace tmbs::cli
