@@ -100,6 +100,113 @@ Result<std::optional<Vector6d>> parse_optional_six(const std::string& text,
   return std::optional<Vector6d>(*parsed);
 }
 
+namespace {
+
+/// The table's columns: the input's passed-through columns, then `result_columns` (in degrees
+/// where asked, each marked when it echoes an input column) and status, which it gains;
+/// `passthrough_count` is set to the number of passed-through columns.
+std::vector<Column> table_columns(const io::BatchInput& input, std::span<const InputGroup> groups,
+                                  bool degrees, std::vector<Column>& result_columns,
+                                  std::size_t& passthrough_count) {
+  if (degrees) {
+    io::show_in_degrees(result_columns);
+  }
+  // A result column named as an input column echoes it: a narrow text table leaves it out
+  // before the answer (the lengths of `lengths`, the pose of `pose`).
+  for (Column& column : result_columns) {
+    column.text_echo = std::ranges::any_of(groups, [&column](const InputGroup& group) {
+      return std::ranges::find(group.columns, column.name) != group.columns.end();
+    });
+  }
+  result_columns.push_back({"status", "", 0});
+  // No header repeats a name: a passed-through column named as a result (or as an earlier
+  // passed-through one) becomes in_<name>, then in2_<name>, in3_<name>, ...
+  UniqueColumnNames unique_name(result_columns);
+  std::vector<Column> columns;
+  columns.reserve(input.passthrough_titles().size() + result_columns.size());
+  for (const std::string& title : input.passthrough_titles()) {
+    columns.push_back({unique_name(io::column_name(title)), std::string(io::column_unit(title)), 0,
+                       false, 1.0, true});
+  }
+  passthrough_count = columns.size();
+  columns.insert(columns.end(), result_columns.begin(), result_columns.end());
+  return columns;
+}
+
+/// The results of a row by `row` into `cells` after the passed-through ones: whether the row
+/// is ok (`message` saying why not: a row is ok only when every number in it is finite), or
+/// nothing when the row did not fill its columns.
+std::optional<bool> row_results(const RowFunction& row, std::span<const Vector6d> values,
+                                const std::vector<Column>& result_columns,
+                                std::size_t passthrough_count, std::vector<Cell>& cells,
+                                std::string& message) {
+  CellCursor cursor(cells.data() + passthrough_count, cells.data() + cells.size() - 1);
+  bool ok = row(values, cursor, message);
+  if (!cursor.complete()) {
+    return std::nullopt;
+  }
+  for (std::size_t c = passthrough_count; ok && c + 1 < cells.size(); ++c) {
+    if (const double* value = std::get_if<double>(&cells[c]); value && !std::isfinite(*value)) {
+      ok = false;
+      message =
+          fmt::format("{} is not a finite number", result_columns[c - passthrough_count].name);
+    }
+  }
+  return ok;
+}
+
+/// Writes a row as the command's text block, which formats the numbers itself: in the
+/// columns' units (degrees). False when the write failed (errno says why).
+bool write_text_block(const TextBlockFunction& text_block, const std::vector<Column>& block_columns,
+                      std::size_t passthrough_count, std::vector<Cell>& cells,
+                      fmt::memory_buffer& block) {
+  for (std::size_t c = passthrough_count; c + 1 < cells.size(); ++c) {
+    if (double* value = std::get_if<double>(&cells[c])) {
+      *value *= block_columns[c].scale;
+    }
+  }
+  block.clear();
+  const std::span<const Cell> all(cells);
+  text_block(block, RowView{std::span(block_columns).first(passthrough_count),
+                            all.first(passthrough_count), all.subspan(passthrough_count),
+                            std::span(block_columns).subspan(passthrough_count)});
+  return io::write_whole(stdout, std::string_view(block.data(), block.size()));
+}
+
+/// The exit status of a failed write (the table's end, or the output's flush), or nothing
+/// when the output is complete; `table` is empty where text blocks were written.
+std::optional<int> finish_table(std::string_view command, std::optional<io::TableWriter>& table) {
+  if (table) {
+    table->finish();
+    if (table->failed()) {
+      return usage_error(command, fmt::format("cannot write the output: {}",
+                                              std::strerror(table->error_number())));
+    }
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error(command, written.message());
+  }
+  return std::nullopt;
+}
+
+/// The exit status of input that cannot be read on: the rows before it are written first (if
+/// they could not be, that is the failure to report, with no count of rows that never reached
+/// the output), then what is wrong with the input.
+int input_failed(std::string_view command, const std::string& input_name,
+                 const io::BatchInput& input, std::size_t rows,
+                 std::optional<io::TableWriter>& table) {
+  if (const std::optional<int> failed = finish_table(command, table)) {
+    return *failed;
+  }
+  tmbs::io::message(
+      "tmbs {}: input {}: {} ({} {} written before it)", command,
+      input_name.empty() || input_name == "-" ? std::string("standard input") : input_name,
+      input.error(), rows, rows == 1 ? "row" : "rows");
+  return kExitUsage;
+}
+
+}  // namespace
+
 int run_rows(std::string_view command, const CommonOptions& options,
              std::span<const InputGroup> groups, std::vector<Column> result_columns,
              const RowFunction& row, const TextBlockFunction& text_block,
@@ -116,28 +223,9 @@ int run_rows(std::string_view command, const CommonOptions& options,
   }
   const std::unique_ptr<io::BatchInput> input = std::move(*opened);
 
-  if (options.degrees) {
-    io::show_in_degrees(result_columns);
-  }
-  // A result column named as an input column echoes it: a narrow text table leaves it out
-  // before the answer (the lengths of `lengths`, the pose of `pose`).
-  for (Column& column : result_columns) {
-    column.text_echo = std::ranges::any_of(groups, [&column](const InputGroup& group) {
-      return std::ranges::find(group.columns, column.name) != group.columns.end();
-    });
-  }
-  result_columns.push_back({"status", "", 0});
-  // No header repeats a name: a passed-through column named as a result (or as an earlier
-  // passed-through one) becomes in_<name>, then in2_<name>, in3_<name>, ...
-  UniqueColumnNames unique_name(result_columns);
-  std::vector<Column> columns;
-  columns.reserve(input->passthrough_titles().size() + result_columns.size());
-  for (const std::string& title : input->passthrough_titles()) {
-    columns.push_back({unique_name(io::column_name(title)), std::string(io::column_unit(title)), 0,
-                       false, 1.0, true});
-  }
-  const std::size_t passthrough_count = columns.size();
-  columns.insert(columns.end(), result_columns.begin(), result_columns.end());
+  std::size_t passthrough_count = 0;
+  std::vector<Column> columns =
+      table_columns(*input, groups, options.degrees, result_columns, passthrough_count);
   Result<std::vector<std::size_t>> shown =
       choose_columns(command, options.columns, columns, format, options.terminal_columns);
   if (!shown) {
@@ -170,23 +258,7 @@ int run_rows(std::string_view command, const CommonOptions& options,
       break;
     }
     if (status == io::BatchInput::Status::kError) {
-      // The rows before it are written first; if they could not be, that is the failure to
-      // report (no count of rows that never reached the output).
-      if (!blocks) {
-        table->finish();
-        if (table->failed()) {
-          return write_failure(table->error_number());
-        }
-      }
-      if (auto written = io::finish_output(stdout); !written) {
-        return usage_error(command, written.message());
-      }
-      tmbs::io::message("tmbs {}: input {}: {} ({} {} written before it)", command,
-                        options.input.empty() || options.input == "-"
-                            ? std::string("standard input")
-                            : options.input,
-                        input->error(), rows, rows == 1 ? "row" : "rows");
-      return kExitUsage;
+      return input_failed(command, options.input, *input, rows, table);
     }
     ++rows;
     // A failed row upstream has no values to count its results by: one row.
@@ -206,22 +278,12 @@ int run_rows(std::string_view command, const CommonOptions& options,
           cells[c] = std::numeric_limits<double>::quiet_NaN();
         }
         message = input->error();
+      } else if (const std::optional<bool> computed =
+                     row_results(row, values, result_columns, passthrough_count, cells, message)) {
+        ok = *computed;
       } else {
-        CellCursor cursor(cells.data() + passthrough_count, cells.data() + cells.size() - 1);
-        ok = row(values, cursor, message);
-        if (!cursor.complete()) {
-          tmbs::io::message("tmbs {}: internal error: a row does not match the columns", command);
-          return kExitUsage;
-        }
-        // A row is ok only when every number in it is finite.
-        for (std::size_t c = passthrough_count; ok && c + 1 < cells.size(); ++c) {
-          if (const double* value = std::get_if<double>(&cells[c]);
-              value && !std::isfinite(*value)) {
-            ok = false;
-            message = fmt::format("{} is not a finite number",
-                                  result_columns[c - passthrough_count].name);
-          }
-        }
+        tmbs::io::message("tmbs {}: internal error: a row does not match the columns", command);
+        return kExitUsage;
       }
       cells.back() = ok ? std::string_view("ok") : std::string_view(message);
       if (!ok) {
@@ -231,18 +293,7 @@ int run_rows(std::string_view command, const CommonOptions& options,
         ++failed_rows;
       }
       if (blocks) {
-        // A text block formats the numbers itself: in the columns' units (degrees).
-        for (std::size_t c = passthrough_count; c + 1 < cells.size(); ++c) {
-          if (double* value = std::get_if<double>(&cells[c])) {
-            *value *= block_columns[c].scale;
-          }
-        }
-        block.clear();
-        const std::span<const Cell> all(cells);
-        text_block(block, RowView{std::span(block_columns).first(passthrough_count),
-                                  all.first(passthrough_count), all.subspan(passthrough_count),
-                                  std::span(block_columns).subspan(passthrough_count)});
-        if (!io::write_whole(stdout, std::string_view(block.data(), block.size()))) {
+        if (!write_text_block(text_block, block_columns, passthrough_count, cells, block)) {
           return write_failure(errno);
         }
       } else {
@@ -253,14 +304,8 @@ int run_rows(std::string_view command, const CommonOptions& options,
       }
     }
   }
-  if (!blocks) {
-    table->finish();
-    if (table->failed()) {
-      return write_failure(table->error_number());
-    }
-  }
-  if (auto written = io::finish_output(stdout); !written) {
-    return usage_error(command, written.message());
+  if (const std::optional<int> failed = finish_table(command, table)) {
+    return *failed;
   }
   if (failed_rows > 0) {
     if (input->line() == 0) {
