@@ -66,6 +66,122 @@ Result<std::array<double, 2>> parse_pair(const std::string& text, std::string_vi
   return values;
 }
 
+/// The frames to draw and their titles: the pose of --pose (neutral without it), or every
+/// --every'th row of --input (a row an upstream command failed is not drawn, and stderr says
+/// so); what is wrong with them.
+Result<void> read_frames(const DrawOptions& options, bool animate, std::vector<Pose>& poses,
+                         std::vector<std::string>& titles) {
+  if (options.input.empty()) {
+    Vector6d q = Vector6d::Zero();
+    if (!options.pose.empty()) {
+      auto parsed = io::parse_vector6(options.pose, "--pose");
+      if (!parsed) {
+        return parsed.error();
+      }
+      q = *parsed;
+      io::pose_option_in_tmbs_units(std::span<double, 6>(q.data(), 6), options.degrees, "--pose");
+    }
+    poses.push_back(Pose::from_vector(q));
+    titles.push_back(pose_title(poses.back()));
+    return success();
+  }
+  const std::array<io::InputGroup, 1> groups = {
+      io::InputGroup{{"EUx", "EUy", "EUz", "X", "Y", "Z"}, "--pose", std::nullopt}};
+  auto input = io::BatchInput::open(options.input, groups, options.degrees);
+  if (!input) {
+    return input.error();
+  }
+  // A T column (a trajectory's time) puts the time on each frame.
+  std::optional<std::size_t> time_column;
+  for (std::size_t k = 0; k < (*input)->passthrough_titles().size(); ++k) {
+    const std::string& name = (*input)->passthrough_titles()[k];
+    if (name == "T" || name == "t" || name.starts_with("T [")) {
+      time_column = k;
+    }
+  }
+  std::array<Vector6d, 1> values;
+  long long row = 0;
+  long long failed_rows = 0;
+  for (;;) {
+    const auto status = (*input)->next(values);
+    if (status == io::BatchInput::Status::kEnd) {
+      break;
+    }
+    if (status == io::BatchInput::Status::kError) {
+      return Error{(*input)->error()};
+    }
+    if (status == io::BatchInput::Status::kFailedRow) {
+      ++failed_rows;
+      continue;
+    }
+    if (row++ % options.every != 0) {
+      continue;
+    }
+    if (poses.size() == kMaxFrames) {
+      return Error{fmt::format("more than {} frames: use --every to draw fewer rows", kMaxFrames)};
+    }
+    poses.push_back(Pose::from_vector(values[0]));
+    std::string when = fmt::format("row {}", row);
+    if (time_column) {
+      const std::string_view field = (*input)->passthrough()[*time_column];
+      double t = 0.0;
+      if (io::parse_number(field, t) == io::NumberParse::kOk) {
+        when = fmt::format("t = {:.3f} s, row {}", t, row);
+      }
+    }
+    titles.push_back(fmt::format("{}:  {}", when, pose_title(poses.back())));
+  }
+  if (failed_rows > 0) {
+    tmbs::io::message("tmbs draw: {} failed {} of the input not drawn", failed_rows,
+                      failed_rows == 1 ? "row" : "rows");
+  }
+  if (poses.empty()) {
+    return Error{fmt::format("{} has no rows to draw", options.input)};
+  }
+  if (!animate && poses.size() > 1) {
+    return Error{"--output draws one pose: give --animate FILE.gif for the rows of --input"};
+  }
+  return success();
+}
+
+/// The scene of the frames: its half width and top over every frame and the colour range of
+/// the actuators (their margin to `stroke`, else their lengths); a pose that cannot be drawn
+/// is refused.
+Result<DrawPicture> frame_scene(const Geometry& geometry, const std::vector<Pose>& poses,
+                                const std::vector<std::string>& titles,
+                                const std::optional<StrokeLimits>& stroke) {
+  DrawPicture picture;
+  const double platform_radius = geometry.p_PoPi_P.colwise().norm().maxCoeff();
+  double half_width = geometry.p_BoBi_B.colwise().norm().maxCoeff();
+  double top = 0.0;
+  double least = std::numeric_limits<double>::infinity();
+  double most = -least;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const ActuatorState state = actuator_state(geometry, poses[k]);
+    if (const std::string why = undrawable_pose(geometry, poses[k], state); !why.empty()) {
+      return Error{fmt::format("cannot draw {}: the pose {}", titles[k], why)};
+    }
+    half_width = std::max(half_width, state.p_BoPo_B.head<2>().norm() + 1.4 * platform_radius);
+    top = std::max(top, state.p_BoPo_B.z() + 1.4 * platform_radius);
+    for (int i = 0; i < kActuatorCount; ++i) {
+      const double value = actuator_color_value(stroke, state.length(i));
+      least = std::min(least, value);
+      most = std::max(most, value);
+    }
+  }
+  picture.half_width = 1.1 * half_width;
+  picture.top = top;
+  picture.stroke = stroke;
+  if (stroke) {  // from the least margin (0 or below) to the middle of the stroke
+    picture.color_min = std::min(0.0, least);
+    picture.color_max = 0.5 * (stroke->max_length - stroke->min_length);
+  } else {  // the lengths, widened by an inch: a pose with six equal lengths has a range
+    picture.color_min = least - 1.0;
+    picture.color_max = most + 1.0;
+  }
+  return picture;
+}
+
 int run_draw(const CommandContext& context, const DrawOptions& options) {
   const Geometry& geometry = context.platform.geometry;
   const bool animate = !options.animate.empty();
@@ -130,118 +246,21 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
   // The poses: one from --pose, or every --every'th row of --input.
   std::vector<Pose> poses;
   std::vector<std::string> titles;
-  if (options.input.empty()) {
-    Vector6d q = Vector6d::Zero();
-    if (!options.pose.empty()) {
-      auto parsed = io::parse_vector6(options.pose, "--pose");
-      if (!parsed) {
-        return usage_error("draw", parsed.message());
-      }
-      q = *parsed;
-      io::pose_option_in_tmbs_units(std::span<double, 6>(q.data(), 6), options.degrees, "--pose");
-    }
-    poses.push_back(Pose::from_vector(q));
-    titles.push_back(pose_title(poses.back()));
-  } else {
-    const std::array<io::InputGroup, 1> groups = {
-        io::InputGroup{{"EUx", "EUy", "EUz", "X", "Y", "Z"}, "--pose", std::nullopt}};
-    auto input = io::BatchInput::open(options.input, groups, options.degrees);
-    if (!input) {
-      return usage_error("draw", input.message());
-    }
-    // A T column (a trajectory's time) puts the time on each frame.
-    std::optional<std::size_t> time_column;
-    for (std::size_t k = 0; k < (*input)->passthrough_titles().size(); ++k) {
-      const std::string& name = (*input)->passthrough_titles()[k];
-      if (name == "T" || name == "t" || name.starts_with("T [")) {
-        time_column = k;
-      }
-    }
-    std::array<Vector6d, 1> values;
-    long long row = 0;
-    long long failed_rows = 0;
-    for (;;) {
-      const auto status = (*input)->next(values);
-      if (status == io::BatchInput::Status::kEnd) {
-        break;
-      }
-      if (status == io::BatchInput::Status::kError) {
-        return usage_error("draw", (*input)->error());
-      }
-      if (status == io::BatchInput::Status::kFailedRow) {
-        // A row an upstream command failed has no pose: it is not drawn, and stderr says so.
-        ++failed_rows;
-        continue;
-      }
-      if (row++ % options.every != 0) {
-        continue;
-      }
-      if (poses.size() == kMaxFrames) {
-        return usage_error("draw", fmt::format("more than {} frames: use --every to draw fewer "
-                                               "rows",
-                                               kMaxFrames));
-      }
-      poses.push_back(Pose::from_vector(values[0]));
-      std::string when = fmt::format("row {}", row);
-      if (time_column) {
-        const std::string_view field = (*input)->passthrough()[*time_column];
-        double t = 0.0;
-        if (io::parse_number(field, t) == io::NumberParse::kOk) {
-          when = fmt::format("t = {:.3f} s, row {}", t, row);
-        }
-      }
-      titles.push_back(fmt::format("{}:  {}", when, pose_title(poses.back())));
-    }
-    if (failed_rows > 0) {
-      tmbs::io::message("tmbs draw: {} failed {} of the input not drawn", failed_rows,
-                        failed_rows == 1 ? "row" : "rows");
-    }
-    if (poses.empty()) {
-      return usage_error("draw", fmt::format("{} has no rows to draw", options.input));
-    }
-    if (!animate && poses.size() > 1) {
-      return usage_error("draw",
-                         "--output draws one pose: give --animate FILE.gif for the rows "
-                         "of --input");
-    }
+  if (auto read = read_frames(options, animate, poses, titles); !read) {
+    return usage_error("draw", read.message());
   }
-
   // The scene's extent and colour range over every frame; a pose that cannot be drawn is
   // refused before any file is made.
-  DrawPicture picture;
-  const double platform_radius = geometry.p_PoPi_P.colwise().norm().maxCoeff();
-  double half_width = geometry.p_BoBi_B.colwise().norm().maxCoeff();
-  double top = 0.0;
-  double least = std::numeric_limits<double>::infinity();
-  double most = -least;
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    const ActuatorState state = actuator_state(geometry, poses[k]);
-    if (const std::string why = undrawable_pose(geometry, poses[k], state); !why.empty()) {
-      return usage_error("draw", fmt::format("cannot draw {}: the pose {}", titles[k], why));
-    }
-    half_width = std::max(half_width, state.p_BoPo_B.head<2>().norm() + 1.4 * platform_radius);
-    top = std::max(top, state.p_BoPo_B.z() + 1.4 * platform_radius);
-    for (int i = 0; i < kActuatorCount; ++i) {
-      const double value = actuator_color_value(stroke, state.length(i));
-      least = std::min(least, value);
-      most = std::max(most, value);
-    }
+  Result<DrawPicture> scene = frame_scene(geometry, poses, titles, stroke);
+  if (!scene) {
+    return usage_error("draw", scene.message());
   }
+  DrawPicture& picture = *scene;
   picture.format = *format;
   picture.width = static_cast<int>(width_value);
   picture.height = static_cast<int>(height_value);
   picture.delay = options.delay;
-  picture.half_width = 1.1 * half_width;
-  picture.top = top;
-  picture.stroke = stroke;
   picture.view = view ? *view : default_view(geometry, actuator_state(geometry, Pose::neutral()));
-  if (stroke) {  // from the least margin (0 or below) to the middle of the stroke
-    picture.color_min = std::min(0.0, least);
-    picture.color_max = 0.5 * (stroke->max_length - stroke->min_length);
-  } else {  // the lengths, widened by an inch: a pose with six equal lengths has a range
-    picture.color_min = least - 1.0;
-    picture.color_max = most + 1.0;
-  }
   const std::string script = draw_script(geometry, poses, titles, picture);
   if (auto drawn = run_gnuplot(script, path); !drawn) {
     tmbs::io::message("tmbs draw: {}", drawn.message());
