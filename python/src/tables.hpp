@@ -75,9 +75,10 @@ std::array<double, 2> number_pair(const py::handle& value, const char* function,
 Vector6d six_numbers(const py::handle& value, const char* function, const char* argument,
                      std::string_view option);
 
-/// A degree of freedom and `count` numbers: a tuple (dof name, numbers...), or a str read as
-/// the text of `option` ("Z,1"). ValueError naming `function` and `argument` for another kind
-/// of value, with the command's message for a bad dof or count.
+/// A degree of freedom and its numbers: a tuple (dof name, numbers...), or a str read as the
+/// text of `option` with `count` numbers ("Z,1"; ValueError with the command's message when it
+/// does not read). ValueError naming `function` and `argument` for another kind of value; the
+/// dof and the count of a tuple are checked with the options (app::dof_values).
 app::DofValues dof_values(const py::handle& value, const char* function, const char* argument,
                           std::string_view option, std::size_t count);
 
