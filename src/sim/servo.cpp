@@ -76,9 +76,9 @@ class ClosedLoop {
   LengthCommand constant_command_;
 };
 
-std::string check_positive(double value, const char* name) {
+Result<void> check_positive(double value, const char* name) {
   if (!std::isfinite(value) || !(value > 0.0)) {
-    return fmt::format("{} must be a positive finite number (got {})", name, value);
+    return Error{fmt::format("{} must be a positive finite number (got {})", name, value)};
   }
   return {};
 }
@@ -203,55 +203,57 @@ CommandedMotion commanded_motion(const ServoCommand& command, double t) {
   return motion;
 }
 
-std::string validate_servo(const Platform& config, const ServoOptions& options) {
-  if (const std::string error = servo_parameters_error(options.servo); !error.empty()) {
-    return error;
+Result<void> validate_servo(const Platform& config, const ServoOptions& options) {
+  if (const std::string_view error = servo_parameters_error(options.servo); !error.empty()) {
+    return Error{std::string(error)};
   }
   if (!std::isfinite(options.end_time_s) || options.end_time_s < 0.0) {
-    return fmt::format("the end time must be a finite number >= 0 s (got {})", options.end_time_s);
+    return Error{
+        fmt::format("the end time must be a finite number >= 0 s (got {})", options.end_time_s)};
   }
   if (auto error =
           check_positive(options.communication_interval_s, "the communication interval [s]");
-      !error.empty()) {
+      !error) {
     return error;
   }
   if (options.end_time_s / options.communication_interval_s > kMaxReports) {
-    return fmt::format("end time / communication interval = {} reports; at most {} are allowed",
-                       options.end_time_s / options.communication_interval_s, kMaxReports);
+    return Error{
+        fmt::format("end time / communication interval = {} reports; at most {} are allowed",
+                    options.end_time_s / options.communication_interval_s, kMaxReports)};
   }
-  if (auto error = check_positive(options.relative_tolerance, "the relative tolerance");
-      !error.empty()) {
+  if (auto error = check_positive(options.relative_tolerance, "the relative tolerance"); !error) {
     return error;
   }
-  if (auto error = check_positive(options.absolute_tolerance, "the absolute tolerance");
-      !error.empty()) {
+  if (auto error = check_positive(options.absolute_tolerance, "the absolute tolerance"); !error) {
     return error;
   }
   const ServoCommand& c = options.command;
   if (c.kind == ServoCommand::Kind::kStep || c.kind == ServoCommand::Kind::kSine) {
     if (c.dof < 0 || c.dof > 5) {
-      return "the degree of freedom must be one of EUx, EUy, EUz, X, Y, Z";
+      return Error{"the degree of freedom must be one of EUx, EUy, EUz, X, Y, Z"};
     }
     if (!std::isfinite(c.amplitude)) {
-      return "the amplitude must be a finite number";
+      return Error{"the amplitude must be a finite number"};
     }
   }
   if (c.kind == ServoCommand::Kind::kSine &&
       !(std::isfinite(c.frequency_hz) && c.frequency_hz > 0.0)) {
-    return fmt::format("the sine frequency must be a positive finite number [Hz] (got {})",
-                       c.frequency_hz);
+    return Error{fmt::format("the sine frequency must be a positive finite number [Hz] (got {})",
+                             c.frequency_hz)};
   }
   if (c.kind == ServoCommand::Kind::kTrajectory) {
     if (c.time_s.empty() || c.time_s.size() != c.pose.size()) {
-      return "the command trajectory has no rows";
+      return Error{"the command trajectory has no rows"};
     }
     for (std::size_t i = 0; i < c.time_s.size(); ++i) {
       if (!std::isfinite(c.time_s[i]) || !c.pose[i].allFinite()) {
-        return fmt::format("command row {}: the time and the pose must be finite numbers", i + 1);
+        return Error{
+            fmt::format("command row {}: the time and the pose must be finite numbers", i + 1)};
       }
       if (i > 0 && !(c.time_s[i] > c.time_s[i - 1])) {
-        return fmt::format("command row {}: the times must increase strictly (T = {} after {})",
-                           i + 1, c.time_s[i], c.time_s[i - 1]);
+        return Error{
+            fmt::format("command row {}: the times must increase strictly (T = {} after {})", i + 1,
+                        c.time_s[i], c.time_s[i - 1])};
       }
     }
   }
@@ -262,11 +264,11 @@ std::string validate_servo(const Platform& config, const ServoOptions& options) 
         length_command(config.geometry, config.mass, options.servo, CommandedMotion::at_rest(pose));
     const Status state = check_state(config.geometry, options.limits, PlatformState::at_rest(pose));
     if (command.status != Status::kOk || state != Status::kOk) {
-      return fmt::format(
+      return Error{fmt::format(
           "the commanded pose ({}, {}, {}, {}, {}, {}) at t = {} s is outside the model: {}",
           pose.euler.x(), pose.euler.y(), pose.euler.z(), pose.offset.x(), pose.offset.y(),
           pose.offset.z(), time_s,
-          describe(command.status != Status::kOk ? command.status : state));
+          describe(command.status != Status::kOk ? command.status : state))};
     }
   }
   return servo_start_error(config, options);

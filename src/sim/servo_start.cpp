@@ -38,11 +38,11 @@ double fastest_servo_rate(const Platform& config, const ServoParameters& paramet
   return fastest;
 }
 
-std::string servo_start_error(const Platform& config, const ServoOptions& options) {
+Result<void> servo_start_error(const Platform& config, const ServoOptions& options) {
   const ServoParameters& p = options.servo;
   const ServoController controller = make_servo_controller(config.geometry, config.mass, p);
   if (controller.status != Status::kOk) {
-    return fmt::format("no closed loop at neutral: {}", describe(controller.status));
+    return Error{fmt::format("no closed loop at neutral: {}", describe(controller.status))};
   }
   // The run starts from the loop's equilibrium at neutral, where the actuators carry the
   // platform's weight: forces they cannot give leave no equilibrium to start from.
@@ -53,22 +53,22 @@ std::string servo_start_error(const Platform& config, const ServoOptions& option
   for (int i = 0; i < 6; ++i) {
     const double hold_lb = controller.hold_neutral_lb(i);
     if (hold_lb < p.force_min_lb || hold_lb > p.force_max_lb) {
-      return fmt::format(
+      return Error{fmt::format(
           "actuator {} holds the platform at neutral with {:.6g} lb, outside the force limits "
           "[{:.6g}, {:.6g}] lb: the loop has no equilibrium to start from",
-          i + 1, hold_lb, p.force_min_lb, p.force_max_lb);
+          i + 1, hold_lb, p.force_min_lb, p.force_max_lb)};
     }
     if (hydraulic && !(std::abs(hold_lb) < pressure_limit_lb)) {
-      return fmt::format(
+      return Error{fmt::format(
           "actuator {} holds the platform at neutral with {:.6g} lb, but supply_pressure x "
           "piston_area gives at most {:.6g} lb: the loop has no equilibrium to start from",
-          i + 1, hold_lb, pressure_limit_lb);
+          i + 1, hold_lb, pressure_limit_lb)};
     }
     if (hydraulic && !(std::abs(hold_lb) < p.hydraulic.force_limit_lb)) {
-      return fmt::format(
+      return Error{fmt::format(
           "actuator {} holds the platform at neutral with {:.6g} lb, beyond the force limit of "
           "{:.6g} lb: the loop has no equilibrium to start from",
-          i + 1, hold_lb, p.hydraulic.force_limit_lb);
+          i + 1, hold_lb, p.hydraulic.force_limit_lb)};
     }
   }
   // A first-order actuator or spool has its own pole at 2 pi x its bandwidth, whatever the
@@ -85,26 +85,27 @@ std::string servo_start_error(const Platform& config, const ServoOptions& option
   for (const OwnRate& bound : own) {
     const double steps = options.end_time_s * bound.rate_per_s / kStabilityLimit;
     if (!(steps <= static_cast<double>(options.max_steps))) {
-      return fmt::format(
+      return Error{fmt::format(
           "the run needs at least {:.3g} integration steps (end time x {}, {:.3g} /s, / {}); "
           "at most {} are allowed: a shorter --end-time or a lower bandwidth",
-          steps, bound.what, bound.rate_per_s, kStabilityLimit, options.max_steps);
+          steps, bound.what, bound.rate_per_s, kStabilityLimit, options.max_steps)};
     }
   }
   const double fastest = fastest_servo_rate(config, p);
   if (!std::isfinite(fastest)) {
-    return "the closed loop has no equilibrium at neutral to start from (its linearisation "
-           "failed)";
+    return Error{
+        "the closed loop has no equilibrium at neutral to start from (its linearisation "
+        "failed)"};
   }
   // An explicit step cannot be longer than kStabilityLimit / the fastest rate: a lower bound
   // on the steps, checked against the cap before the run rather than reached after hours.
   const double steps = options.end_time_s * fastest / kStabilityLimit;
   if (!(steps <= static_cast<double>(options.max_steps))) {
-    return fmt::format(
+    return Error{fmt::format(
         "the run needs at least {:.3g} integration steps (end time x the loop's fastest rate "
         "at neutral, {:.3g} /s, / {}); at most {} are allowed: a shorter --end-time, or a lower "
         "loop frequency, actuator or valve bandwidth",
-        steps, fastest, kStabilityLimit, options.max_steps);
+        steps, fastest, kStabilityLimit, options.max_steps)};
   }
   return {};
 }

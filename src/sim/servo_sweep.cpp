@@ -17,24 +17,24 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-std::string validate_sweep(const SweepOptions& sweep) {
+Result<void> validate_sweep(const SweepOptions& sweep) {
   if (sweep.dof < 0 || sweep.dof > 5) {
-    return "the swept degree of freedom must be one of EUx, EUy, EUz, X, Y, Z";
+    return Error{"the swept degree of freedom must be one of EUx, EUy, EUz, X, Y, Z"};
   }
   if (!std::isfinite(sweep.from_hz) || !std::isfinite(sweep.to_hz) || !(sweep.from_hz > 0.0) ||
       !(sweep.to_hz >= sweep.from_hz)) {
-    return fmt::format("the sweep needs 0 < --from <= --to, finite [Hz] (got {} and {})",
-                       sweep.from_hz, sweep.to_hz);
+    return Error{fmt::format("the sweep needs 0 < --from <= --to, finite [Hz] (got {} and {})",
+                             sweep.from_hz, sweep.to_hz)};
   }
   if (sweep.points < 1 || sweep.points > 1000) {
-    return fmt::format("the number of sweep points must be 1..1000 (got {})", sweep.points);
+    return Error{fmt::format("the number of sweep points must be 1..1000 (got {})", sweep.points)};
   }
   if (!std::isfinite(sweep.amplitude) || !(sweep.amplitude > 0.0)) {
-    return fmt::format("the sweep amplitude must be a positive finite number (got {})",
-                       sweep.amplitude);
+    return Error{fmt::format("the sweep amplitude must be a positive finite number (got {})",
+                             sweep.amplitude)};
   }
   if (sweep.fit_cycles < 1 || sweep.samples_per_cycle < 8) {
-    return "the sweep needs at least one fitted cycle and 8 samples per cycle";
+    return Error{"the sweep needs at least one fitted cycle and 8 samples per cycle"};
   }
   return {};
 }
@@ -42,25 +42,27 @@ std::string validate_sweep(const SweepOptions& sweep) {
 namespace {
 
 /// The settling time of the linearised loop at neutral (9.2 / its slowest decay rate) [s], or
-/// a message: the loop cannot be linearised, or is not stable.
-std::string settle_time(const Platform& config, const ServoOptions& base, double& settle_s) {
+/// an Error: the loop cannot be linearised, or is not stable.
+Result<void> settle_time(const Platform& config, const ServoOptions& base, double& settle_s) {
   const ServoController controller =
       make_servo_controller(config.geometry, config.mass, base.servo);
   if (controller.status != Status::kOk) {
-    return fmt::format("no closed loop at neutral ({})", describe(controller.status));
+    return Error{fmt::format("no closed loop at neutral ({})", describe(controller.status))};
   }
   const ServoLinearization lin =
       linearize_servo(config.geometry, config.mass, controller, Pose::neutral());
   if (lin.status != Status::kOk) {
-    return fmt::format("the closed loop has no equilibrium at neutral ({})", describe(lin.status));
+    return Error{
+        fmt::format("the closed loop has no equilibrium at neutral ({})", describe(lin.status))};
   }
   double slowest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < lin.size; ++i) {
     slowest = std::min(slowest, -lin.poles(i).real());
   }
   if (!(slowest > 0.0)) {
-    return "the closed loop is not stable at neutral (a pole of its linearisation has a real "
-           "part >= 0): nothing settles";
+    return Error{
+        "the closed loop is not stable at neutral (a pole of its linearisation has a real "
+        "part >= 0): nothing settles"};
   }
   settle_s = 9.2 / slowest;
   return {};
@@ -80,13 +82,13 @@ double settle_cycles(double settle_s, double f_hz) {
 
 }  // namespace
 
-std::string sweep_error(const Platform& config, const ServoOptions& base,
-                        const SweepOptions& sweep) {
-  if (std::string error = validate_sweep(sweep); !error.empty()) {
+Result<void> sweep_error(const Platform& config, const ServoOptions& base,
+                         const SweepOptions& sweep) {
+  if (auto error = validate_sweep(sweep); !error) {
     return error;
   }
   double settle_s = 0.0;
-  if (std::string error = settle_time(config, base, settle_s); !error.empty()) {
+  if (auto error = settle_time(config, base, settle_s); !error) {
     return error;
   }
   // Every point reports samples_per_cycle times a cycle over its settling and fitted cycles:
@@ -97,11 +99,11 @@ std::string sweep_error(const Platform& config, const ServoOptions& base,
     reports += (settle_cycles(settle_s, f) + sweep.fit_cycles) * sweep.samples_per_cycle;
   }
   if (!(reports <= kMaxReports)) {
-    return fmt::format(
+    return Error{fmt::format(
         "the sweep needs about {:.3g} reports ({} a cycle over the {:.3g} s the loop takes to "
         "settle and {} fitted cycles, up to {:.6g} Hz); at most {:.3g} are allowed: lower --to "
         "or --points",
-        reports, sweep.samples_per_cycle, settle_s, sweep.fit_cycles, sweep.to_hz, kMaxReports);
+        reports, sweep.samples_per_cycle, settle_s, sweep.fit_cycles, sweep.to_hz, kMaxReports)};
   }
   return {};
 }
@@ -111,14 +113,14 @@ SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepO
   out.bandwidth_hz = kNaN;
   out.bracket_lo_hz = kNaN;
   out.bracket_hi_hz = kNaN;
-  out.error = sweep_error(config, base, sweep);
-  if (!out.error.empty()) {
+  if (const Result<void> error = sweep_error(config, base, sweep); !error) {
     out.status = Status::kInvalidArgument;
+    out.error = error.message();
     return out;
   }
-  if (std::string error = settle_time(config, base, out.settle_time_s); !error.empty()) {
+  if (const Result<void> error = settle_time(config, base, out.settle_time_s); !error) {
     out.status = Status::kInvalidArgument;
-    out.error = error;
+    out.error = error.message();
     return out;
   }
   // One frequency: the sine from rest, the transient skipped, the response fitted over whole

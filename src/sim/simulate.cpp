@@ -215,9 +215,9 @@ void run_runge_kutta4(const Platform& config, const SimulationOptions& options,
   result.stop_time_s = options.end_time_s;
 }
 
-std::string check_finite_positive(double value, const char* name) {
+Result<void> check_finite_positive(double value, const char* name) {
   if (!std::isfinite(value) || !(value > 0.0)) {
-    return fmt::format("{} must be a positive finite number (got {})", name, value);
+    return Error{fmt::format("{} must be a positive finite number (got {})", name, value)};
   }
   return {};
 }
@@ -230,75 +230,78 @@ Vector6d report_forces_lb() {
   return force_lb;
 }
 
-std::string validate(const Platform& config, const SimulationOptions& options) {
+Result<void> validate(const Platform& config, const SimulationOptions& options) {
   if (!options.force_lb.allFinite()) {
-    return "the actuator forces must be finite numbers";
+    return Error{"the actuator forces must be finite numbers"};
   }
   if (!std::isfinite(options.end_time_s) || options.end_time_s < 0.0) {
-    return fmt::format("the end time must be a finite number >= 0 s (got {})", options.end_time_s);
+    return Error{
+        fmt::format("the end time must be a finite number >= 0 s (got {})", options.end_time_s)};
   }
   if (auto error =
           check_finite_positive(options.communication_interval_s, "the communication interval [s]");
-      !error.empty()) {
+      !error) {
     return error;
   }
   if (options.end_time_s / options.communication_interval_s > kMaxReports) {
-    return fmt::format("end time / communication interval = {} reports; at most {} are allowed",
-                       options.end_time_s / options.communication_interval_s, kMaxReports);
+    return Error{
+        fmt::format("end time / communication interval = {} reports; at most {} are allowed",
+                    options.end_time_s / options.communication_interval_s, kMaxReports)};
   }
   if (options.integrator == Integrator::kDormandPrince) {
     if (auto error = check_finite_positive(options.relative_tolerance, "the relative tolerance");
-        !error.empty()) {
+        !error) {
       return error;
     }
     if (auto error = check_finite_positive(options.absolute_tolerance, "the absolute tolerance");
-        !error.empty()) {
+        !error) {
       return error;
     }
     // Below a few ulps no step can meet the tolerance.
     if (options.relative_tolerance < 1e-15 && options.absolute_tolerance < 1e-15) {
-      return "the relative or the absolute tolerance must be at least 1e-15";
+      return Error{"the relative or the absolute tolerance must be at least 1e-15"};
     }
   } else {
     if (auto error = check_finite_positive(options.rk4_max_step_s, "the Runge-Kutta step [s]");
-        !error.empty()) {
+        !error) {
       return error;
     }
   }
   if (!to_vector(options.initial).allFinite()) {
-    return "the initial pose and rates must be finite numbers";
+    return Error{"the initial pose and rates must be finite numbers"};
   }
   if (!std::isfinite(options.limits.max_abs_euler_y_rad) ||
       !(options.limits.max_abs_euler_y_rad > 0.0) ||
       !(options.limits.max_abs_euler_y_rad < 0.5 * std::numbers::pi)) {
-    return "the limit on |EUy| must lie strictly between 0 and 90 deg";
+    return Error{"the limit on |EUy| must lie strictly between 0 and 90 deg"};
   }
   if (options.max_steps < 1) {
-    return "the step cap must be at least 1";
+    return Error{"the step cap must be at least 1"};
   }
   if (const double steps = estimated_steps(config, options);
       !(steps <= static_cast<double>(options.max_steps))) {
-    return fmt::format(
+    return Error{fmt::format(
         "the run needs at least {:.3g} integration steps ({}); at most {} are allowed", steps,
         options.integrator == Integrator::kRungeKutta4 &&
                 steps <= options.end_time_s / options.rk4_max_step_s * 1.000001
             ? "end time / step"
             : "end time x initial rotation rate / 0.1 rad",
-        options.max_steps);
+        options.max_steps)};
   }
   const MassProperties& mass = config.mass;
   if (!std::isfinite(mass.mass_dynamics) || !(mass.mass_dynamics > 0.0) ||
       !mass.inertia_P.allFinite() || !(mass.inertia_P.array() > 0.0).all() ||
       !std::isfinite(mass.gravity)) {
-    return "the mass properties must be finite, with positive mass and inertias";
+    return Error{"the mass properties must be finite, with positive mass and inertias"};
   }
   // Finite forces and state can still overflow in the accelerations (Q = 1e308 lb).
   const StateDerivative start =
       state_derivative(config.geometry, mass, options.model, options.force_lb, options.initial);
   if (!start.wd_BP_P.allFinite() || !start.a_BPo_B.allFinite() || !start.net_force_B.allFinite() ||
       !start.net_torque_P.allFinite() || !start.euler_rate.allFinite()) {
-    return "the forces and the initial state give accelerations that are not finite numbers "
-           "(forces or rates too large)";
+    return Error{
+        "the forces and the initial state give accelerations that are not finite numbers "
+        "(forces or rates too large)"};
   }
   return {};
 }
@@ -319,7 +322,7 @@ SimulationResult simulate(const Platform& config, const SimulationOptions& optio
                           const ReportObserver& observer) {
   SimulationResult result;
   result.last_valid_state = options.initial;
-  if (!validate(config, options).empty()) {
+  if (!validate(config, options)) {
     result.status = Status::kInvalidArgument;
     return result;
   }

@@ -372,25 +372,25 @@ TEST(Simulate, InvalidOptionsAndStatesAreRefusedWithAMessage) {
   const Platform config = default_platform();
   SimulationOptions options;
   options.communication_interval_s = 0.0;
-  EXPECT_NE(validate(config, options).find("communication interval"), std::string::npos);
+  EXPECT_NE(validate(config, options).message().find("communication interval"), std::string::npos);
   EXPECT_EQ(run(config, options).size(), 0u);
   options = SimulationOptions{};
   options.end_time_s = std::nan("");
-  EXPECT_NE(validate(config, options).find("end time"), std::string::npos);
+  EXPECT_NE(validate(config, options).message().find("end time"), std::string::npos);
   options = SimulationOptions{};
   options.relative_tolerance = -1.0;
-  EXPECT_NE(validate(config, options).find("relative tolerance"), std::string::npos);
+  EXPECT_NE(validate(config, options).message().find("relative tolerance"), std::string::npos);
   options = SimulationOptions{};
   options.integrator = Integrator::kRungeKutta4;
   options.rk4_max_step_s = 1e-12;
-  EXPECT_NE(validate(config, options).find("steps"), std::string::npos);
+  EXPECT_NE(validate(config, options).message().find("steps"), std::string::npos);
   options = SimulationOptions{};
   options.end_time_s = 1e9;
   options.communication_interval_s = 1e-3;
-  EXPECT_NE(validate(config, options).find("reports"), std::string::npos);
+  EXPECT_NE(validate(config, options).message().find("reports"), std::string::npos);
   options = SimulationOptions{};
   options.force_lb(2) = std::numeric_limits<double>::infinity();
-  EXPECT_NE(validate(config, options).find("forces"), std::string::npos);
+  EXPECT_NE(validate(config, options).message().find("forces"), std::string::npos);
 
   // An initial state outside the model: no reports, the reason, t = 0.
   options = SimulationOptions{};

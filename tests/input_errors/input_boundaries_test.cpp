@@ -27,10 +27,11 @@ TEST(InputBoundaries, AnEulerLimitOfExactlyNinetyDegreesIsRefused) {
   const Platform platform = default_platform();
   sim::SimulationOptions options;
   options.limits.max_abs_euler_y_rad = 0.5 * std::numbers::pi;
-  EXPECT_EQ(sim::validate(platform, options),
-            "the limit on |EUy| must lie strictly between 0 and 90 deg");
+  const Result<void> refused = sim::validate(platform, options);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.message(), "the limit on |EUy| must lie strictly between 0 and 90 deg");
   options.limits.max_abs_euler_y_rad = std::nextafter(0.5 * std::numbers::pi, 0.0);
-  EXPECT_EQ(sim::validate(platform, options), "");
+  EXPECT_TRUE(sim::validate(platform, options));
   // The command line says the same in degrees.
   const RunResult run = run_tmbs("simulate --max-euy 90 --end-time 0.1");
   EXPECT_EQ(run.status, 2);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tmbs/common/result.hpp"
 #include "tmbs/dynamics.hpp"
 #include "tmbs/platform.hpp"
 #include "tmbs/servo.hpp"
@@ -54,18 +55,18 @@ struct ServoOptions {
   std::function<bool(double t_s, long long step_count)> progress;
 };
 
-/// An empty string if the run is well defined, else a message naming what is wrong (its
+/// Success if the run is well defined, else an Error naming what is wrong (its
 /// options, the commanded poses it visits, servo_start_error).
-std::string validate_servo(const Platform& config, const ServoOptions& options);
+Result<void> validate_servo(const Platform& config, const ServoOptions& options);
 
 /// The largest |pole| of the loop linearised at neutral [1/s] (NaN without a linearisation).
 double fastest_servo_rate(const Platform& config, const ServoParameters& parameters);
 
-/// An empty string if the run can start, else why not: a hold force at neutral outside the
+/// Success if the run can start, else why not: a hold force at neutral outside the
 /// force limits (--force, the hydraulic force limit, supply_pressure x piston_area), or more
 /// integration steps than the cap, at least end time x fastest_servo_rate / 3.3 (the
 /// explicit integrator's stability limit).
-std::string servo_start_error(const Platform& config, const ServoOptions& options);
+Result<void> servo_start_error(const Platform& config, const ServoOptions& options);
 
 /// One report of a closed-loop run.
 struct ServoSample {
@@ -134,8 +135,8 @@ struct SweepResult {
   std::string error;  // kInvalidArgument: why there is no sweep (sweep_error)
 };
 
-/// An empty string if the sweep is well defined, else what is wrong.
-std::string validate_sweep(const SweepOptions& sweep);
+/// Success if the sweep is well defined, else what is wrong.
+Result<void> validate_sweep(const SweepOptions& sweep);
 
 /// The closed-loop frequency response in one dof: at each log-spaced frequency a sine of the
 /// given amplitude from the equilibrium, the transient skipped (9.2 / the slowest decay rate of
@@ -143,11 +144,11 @@ std::string validate_sweep(const SweepOptions& sweep);
 /// where the -3 dB bandwidth is (BandwidthPlace), refined where two points bracket it.
 SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep);
 
-/// An empty string if `sweep` can run on `config` from `base`, else what is wrong: its options
+/// Success if `sweep` can run on `config` from `base`, else what is wrong: its options
 /// (validate_sweep), a closed loop that is not stable at neutral (nothing settles), or more
 /// reports over all its points than one run may make (kMaxReports: a point's reports grow
 /// with its frequency times the settling time).
-std::string sweep_error(const Platform& config, const ServoOptions& base,
-                        const SweepOptions& sweep);
+Result<void> sweep_error(const Platform& config, const ServoOptions& base,
+                         const SweepOptions& sweep);
 
 }  // namespace tmbs::sim

@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "tmbs/common/result.hpp"
 #include "tmbs/dynamics.hpp"
 #include "tmbs/notation.hpp"
 #include "tmbs/platform.hpp"
@@ -58,8 +59,8 @@ inline constexpr double kMaxRotationPerStepRad = 0.1;
 /// platform's joint radius) over kMaxRotationPerStepRad.
 double estimated_steps(const Platform& config, const SimulationOptions& options);
 
-/// An empty string if the options are valid, else a message naming what is wrong.
-std::string validate(const Platform& config, const SimulationOptions& options);
+/// Success if the options are valid, else an Error naming what is wrong.
+Result<void> validate(const Platform& config, const SimulationOptions& options);
 
 /// One report: the instant, the state and the quantities of Figure 5-5.
 struct Sample {
