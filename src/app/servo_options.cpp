@@ -293,10 +293,7 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
   options.communication_interval_s = a.interval_s;
   options.relative_tolerance = a.rtol;
   options.absolute_tolerance = a.atol;
-  if (auto error = sim::validate_servo(platform, options); !error.empty()) {
-    return Error{error};
-  }
-  return success();
+  return sim::validate_servo(platform, options);
 }
 
 Result<sim::SweepOptions> sweep_options(const ServoSettings& arguments) {
@@ -316,8 +313,8 @@ Result<sim::SweepOptions> sweep_options(const ServoSettings& arguments) {
   sweep.to_hz = arguments.to_hz;
   sweep.points = arguments.points;
   sweep.amplitude = arguments.amplitude * angle_input_scale(arguments.degrees, *dof);
-  if (auto error = sim::validate_sweep(sweep); !error.empty()) {
-    return Error{error};
+  if (auto error = sim::validate_sweep(sweep); !error) {
+    return error.error();
   }
   return sweep;
 }

@@ -78,10 +78,7 @@ Result<void> simulation_options(const SimulateSettings& arguments, Platform& con
   options.limits.max_abs_euler_y_rad = arguments.max_euy_deg * kRadPerDeg;
   options.model.gyroscopic = !arguments.no_gyroscopic;
   options.with_decoupling = arguments.with_d;
-  if (auto error = sim::validate(config, options); !error.empty()) {
-    return Error{error};
-  }
-  return success();
+  return sim::validate(config, options);
 }
 
 }  // namespace tmbs::app

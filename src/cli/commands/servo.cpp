@@ -57,9 +57,8 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
   }
   // Refused before any row: options out of range, a loop that does not settle, a sweep beyond
   // the report budget of one run.
-  if (const std::string error = sim::sweep_error(context.platform, options, *sweep);
-      !error.empty()) {
-    return usage_error("servo", fmt::format("no sweep: {}", error));
+  if (const Result<void> error = sim::sweep_error(context.platform, options, *sweep); !error) {
+    return usage_error("servo", fmt::format("no sweep: {}", error.message()));
   }
   const sim::SweepResult result = sim::sweep(context.platform, options, *sweep);
   if (result.status == Status::kInvalidArgument || result.points.empty()) {
