@@ -278,7 +278,7 @@ SimulationResult run_servo(const Platform& config, const ServoOptions& options,
                            const ServoObserver& observer) {
   SimulationResult result;
   result.last_valid_state = PlatformState::at_rest(Pose::neutral());
-  if (!validate_servo(config, options).empty()) {
+  if (!validate_servo(config, options)) {
     result.status = Status::kInvalidArgument;
     return result;
   }
