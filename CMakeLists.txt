@@ -26,8 +26,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# Libraries, each with its own include root (src/<lib>/include/tmbs/<lib>/; the core's is
-# include/tmbs/) and an ALIAS tmbs::<lib>. Dependencies point down: cli -> app, menu;
+# Libraries, each with its public headers in include/tmbs/<lib>/ (the core's in its areas,
+# include/tmbs/<area>/) and an ALIAS tmbs::<lib>. Dependencies point down: cli -> app, menu;
 # app -> config, io, sim; all -> core (and common, the Result<T> error type). The Python
 # module binds app and the core.
 add_subdirectory(src/core)

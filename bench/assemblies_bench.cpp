@@ -9,7 +9,7 @@
 #include "allocation_counter.hpp"
 #include "dietmaier.hpp"
 #include "fixtures.hpp"
-#include "tmbs/assemblies.hpp"
+#include "tmbs/assembly/assemblies.hpp"
 
 namespace tmbs::bench {
 namespace {

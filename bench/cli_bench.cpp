@@ -20,8 +20,8 @@
 #include <unistd.h>
 
 #include "fixtures.hpp"
-#include "tmbs/batch.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/fast/batch.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs::bench {
 namespace {

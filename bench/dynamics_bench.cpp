@@ -1,13 +1,13 @@
 // One derivative of the equations of motion, and the report's dynamics run over 0.4 s end to
 // end (the simulation library, reports at every 0.05 s communication instant).
 
-#if __has_include("tmbs/dynamics.hpp") && __has_include("sim/simulate.hpp")
+#if __has_include("tmbs/motion/dynamics.hpp") && __has_include("sim/simulate.hpp")
 
 #include <benchmark/benchmark.h>
 
 #include "allocation_counter.hpp"
-#include "tmbs/dynamics.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/platform.hpp"
+#include "tmbs/motion/dynamics.hpp"
 #include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::bench {

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "random_poses.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/geometry.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/model/pose.hpp"
 
 namespace tmbs::bench {
 

@@ -11,13 +11,13 @@
 #include "allocation_counter.hpp"
 #include "fixtures.hpp"
 #include "tmbs/app/pose_rows.hpp"
-#include "tmbs/batch.hpp"
-#include "tmbs/certification.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose_solve.hpp"
+#include "tmbs/certify/certification.hpp"
+#include "tmbs/certify/pose_solve.hpp"
+#include "tmbs/fast/batch.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs::bench {
 namespace {

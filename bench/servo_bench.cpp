@@ -1,13 +1,13 @@
 // The closed loop: one evaluation of its vector field, and a 3 s heave step of 1 in with the
 // decoupled law and ideal actuators reported at 1 kHz (3001 reports) end to end.
 
-#if __has_include("tmbs/servo.hpp") && __has_include("tmbs/sim/servo.hpp")
+#if __has_include("tmbs/control/servo.hpp") && __has_include("tmbs/sim/servo.hpp")
 
 #include <benchmark/benchmark.h>
 
 #include "allocation_counter.hpp"
-#include "tmbs/platform.hpp"
-#include "tmbs/servo.hpp"
+#include "tmbs/control/servo.hpp"
+#include "tmbs/model/platform.hpp"
 #include "tmbs/sim/servo.hpp"
 
 namespace tmbs::bench {

@@ -8,9 +8,9 @@
 #include <cstdint>
 
 #include "allocation_counter.hpp"
-#include "tmbs/inverse_dynamics.hpp"
-#include "tmbs/limits.hpp"
-#include "tmbs/sampled_motion.hpp"
+#include "tmbs/model/limits.hpp"
+#include "tmbs/motion/inverse_dynamics.hpp"
+#include "tmbs/motion/sampled_motion.hpp"
 
 namespace tmbs::bench {
 namespace {

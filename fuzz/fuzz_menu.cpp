@@ -9,7 +9,7 @@
 #include <string>
 
 #include "tmbs/menu/menu.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace {
 

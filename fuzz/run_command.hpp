@@ -20,7 +20,7 @@
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/io/output.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace fuzz {
 

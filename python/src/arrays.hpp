@@ -9,9 +9,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include "tmbs/batch.hpp"
-#include "tmbs/notation.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/fast/batch.hpp"
+#include "tmbs/model/notation.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs::python {
 

@@ -16,14 +16,14 @@
 #include "tables.hpp"
 #include "tmbs/app/length_limits.hpp"
 #include "tmbs/app/pose_rows.hpp"
-#include "tmbs/assemblies.hpp"
-#include "tmbs/batch.hpp"
-#include "tmbs/dynamics.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose_solve.hpp"
-#include "tmbs/statics.hpp"
+#include "tmbs/assembly/assemblies.hpp"
+#include "tmbs/certify/pose_solve.hpp"
+#include "tmbs/fast/batch.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/kinematics/statics.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 namespace tmbs::python {
 

@@ -11,10 +11,10 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "tmbs/dynamics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/statics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/kinematics/statics.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 namespace tmbs::python {
 

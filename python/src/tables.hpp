@@ -13,7 +13,7 @@
 #include "tmbs/app/length_limits.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/io/table_writer.hpp"
-#include "tmbs/notation.hpp"
+#include "tmbs/model/notation.hpp"
 
 namespace tmbs::python {
 

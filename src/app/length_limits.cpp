@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs::app {
 

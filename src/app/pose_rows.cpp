@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "tmbs/fast_forward_kinematics.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
 
 namespace tmbs::app {
 

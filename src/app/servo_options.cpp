@@ -16,11 +16,11 @@
 #include "tmbs/app/option_numbers.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/config/actuator.hpp"
+#include "tmbs/control/servo.hpp"
 #include "tmbs/io/csv_reader.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/units.hpp"
-#include "tmbs/servo.hpp"
 
 namespace tmbs::app {
 namespace {

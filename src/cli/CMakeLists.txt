@@ -7,7 +7,7 @@ file(GLOB TMBS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 list(FILTER TMBS_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(tmbs_cli STATIC ${TMBS_CLI_SOURCES})
 add_library(tmbs::cli ALIAS tmbs_cli)
-target_include_directories(tmbs_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(tmbs_cli PUBLIC ${PROJECT_SOURCE_DIR}/include
                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tmbs_cli PUBLIC tmbs::app tmbs::core tmbs::common tmbs::config tmbs::io
                                       tmbs::sim tmbs::menu CLI11::CLI11 fmt::fmt

@@ -17,7 +17,7 @@
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/units.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs::cli {
 

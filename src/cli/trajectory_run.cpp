@@ -19,13 +19,13 @@
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/cli/trajectory_report.hpp"
-#include "tmbs/inverse_dynamics.hpp"
 #include "tmbs/io/csv_reader.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/units.hpp"
-#include "tmbs/sampled_motion.hpp"
+#include "tmbs/motion/inverse_dynamics.hpp"
+#include "tmbs/motion/sampled_motion.hpp"
 
 namespace tmbs::cli {
 namespace {

@@ -5,6 +5,6 @@ find_package(tomlplusplus 3 REQUIRED)
 file(GLOB TMBS_CONFIG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tmbs_config STATIC ${TMBS_CONFIG_SOURCES})
 add_library(tmbs::config ALIAS tmbs_config)
-target_include_directories(tmbs_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tmbs_config PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_config PUBLIC tmbs::core tmbs::common
                                   PRIVATE tomlplusplus::tomlplusplus fmt::fmt tmbs_warnings)

@@ -16,7 +16,7 @@
 
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/config/toml_depth.hpp"
-#include "tmbs/validity.hpp"
+#include "tmbs/model/validity.hpp"
 #include "tree_reader.hpp"
 
 namespace tmbs::config {

@@ -12,7 +12,7 @@
 
 #include <toml++/toml.h>
 
-#include "tmbs/notation.hpp"
+#include "tmbs/model/notation.hpp"
 
 namespace tmbs::config::detail {
 

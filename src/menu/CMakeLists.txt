@@ -4,5 +4,5 @@
 file(GLOB TMBS_MENU_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tmbs_menu STATIC ${TMBS_MENU_SOURCES})
 add_library(tmbs::menu ALIAS tmbs_menu)
-target_include_directories(tmbs_menu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tmbs_menu PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_menu PUBLIC tmbs::core fmt::fmt PRIVATE tmbs::io tmbs_warnings)

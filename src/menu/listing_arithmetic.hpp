@@ -12,12 +12,12 @@
 
 #include <Eigen/Core>
 
-#include "tmbs/geometry.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/notation.hpp"
-#include "tmbs/pose.hpp"
-#include "tmbs/statics.hpp"
-#include "tmbs/status.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/kinematics/statics.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/model/notation.hpp"
+#include "tmbs/model/pose.hpp"
+#include "tmbs/model/status.hpp"
 
 namespace tmbs::menu::listing {
 

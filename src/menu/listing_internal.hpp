@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 
 #include "listing_arithmetic.hpp"
-#include "tmbs/geometry.hpp"
-#include "tmbs/notation.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/model/notation.hpp"
 
 namespace tmbs::menu::listing::detail {
 

@@ -12,11 +12,11 @@
 
 #include "listing_arithmetic.hpp"
 #include "menu_session.hpp"
-#include "tmbs/assemblies.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/statics.hpp"
+#include "tmbs/assembly/assemblies.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/kinematics/statics.hpp"
 
 namespace tmbs::menu::detail {
 

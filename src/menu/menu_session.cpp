@@ -12,7 +12,7 @@
 
 #include "listing_arithmetic.hpp"
 #include "menu_session.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs::menu::detail {
 

@@ -13,12 +13,12 @@
 #include <string>
 #include <string_view>
 
-#include "tmbs/assemblies.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/assembly/assemblies.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 #include "tmbs/menu/list_directed.hpp"
 #include "tmbs/menu/menu.hpp"
 #include "tmbs/menu/screens.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/model/pose.hpp"
 
 namespace tmbs::menu::detail {
 /// Thrown inside the menu to end it with an exit status (end of input, bad input from a pipe).

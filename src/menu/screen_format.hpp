@@ -11,9 +11,9 @@
 #include <fmt/ostream.h>
 #include <Eigen/Core>
 
-#include "tmbs/geometry.hpp"
 #include "tmbs/menu/fortran_format.hpp"
-#include "tmbs/notation.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/model/notation.hpp"
 
 namespace tmbs::menu::screens::detail {
 

@@ -6,7 +6,7 @@
 #include <fmt/ostream.h>
 
 #include "screen_format.hpp"
-#include "tmbs/jacobian.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
 #include "tmbs/menu/fortran_format.hpp"
 
 namespace tmbs::menu::screens {

@@ -5,7 +5,7 @@ find_package(Boost 1.74 REQUIRED)
 file(GLOB TMBS_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tmbs_sim STATIC ${TMBS_SIM_SOURCES})
 add_library(tmbs::sim ALIAS tmbs_sim)
-target_include_directories(tmbs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tmbs_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_sim PUBLIC tmbs::core tmbs::common
                                PRIVATE Boost::headers fmt::fmt tmbs_warnings)
 target_compile_features(tmbs_sim PUBLIC cxx_std_20)

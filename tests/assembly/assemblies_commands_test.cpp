@@ -14,8 +14,8 @@
 
 #include "cli_support.hpp"
 #include "dietmaier.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/pose.hpp"
 
 namespace tmbs::cli::testing {
 namespace {

@@ -1,6 +1,6 @@
 // The assembly modes' certificates, a pose among the modes in any spelling, and bad lengths.
 
-#include "tmbs/assemblies.hpp"
+#include "tmbs/assembly/assemblies.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,14 +16,14 @@
 #include "dietmaier.hpp"
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/canonical_angles.hpp"
-#include "tmbs/certification.hpp"
+#include "tmbs/certify/certification.hpp"
+#include "tmbs/certify/pose_solve.hpp"
 #include "tmbs/config/config.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose_solve.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/canonical_angles.hpp"
 
 namespace tmbs {
 namespace {

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "random_poses.hpp"
-#include "tmbs/assemblies.hpp"
-#include "tmbs/geometry.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/assembly/assemblies.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
 
 namespace tmbs {
 namespace {

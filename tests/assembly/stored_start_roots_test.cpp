@@ -1,5 +1,5 @@
-// The stored generic roots of the report's TMBS (src/core/assembly_stored_roots.cpp) are the
-// roots build_start_system computes, bit for bit, in the same order, so that a run that takes
+// The stored generic roots of the report's TMBS (src/core/assembly/assembly_stored_roots.cpp) are
+// the roots build_start_system computes, bit for bit, in the same order, so that a run that takes
 // them gives the same assembly modes as one that computes them; and they are taken for that
 // geometry and seed only.
 
@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "assembly_homotopy.hpp"
-#include "tmbs/geometry.hpp"
+#include "assembly/assembly_homotopy.hpp"
+#include "tmbs/model/geometry.hpp"
 
 namespace tmbs {
 namespace {

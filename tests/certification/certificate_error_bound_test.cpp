@@ -14,7 +14,7 @@
 #include <Eigen/Dense>
 
 #include "cli_support.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs::cli::testing {
 namespace {

@@ -10,10 +10,10 @@
 #include <limits>
 
 #include "random_poses.hpp"
-#include "tmbs/certification.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/geometry.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/certify/certification.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
 
 namespace tmbs {
 namespace {

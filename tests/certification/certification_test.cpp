@@ -2,22 +2,22 @@
 // it proves holds the pose that generated the lengths, and it refuses boxes around points
 // that are not solutions.
 
-#include "tmbs/certification.hpp"
-#include "tmbs/canonical_angles.hpp"
+#include "tmbs/certify/certification.hpp"
+#include "tmbs/model/canonical_angles.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <numbers>
 
-#include "certification_internal.hpp"
+#include "certify/certification_internal.hpp"
 
 #include "dietmaier.hpp"
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs {
 namespace {

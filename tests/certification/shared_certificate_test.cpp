@@ -11,11 +11,11 @@
 #include "dietmaier.hpp"
 #include "random_poses.hpp"
 #include "tmbs/app/pose_rows.hpp"
-#include "tmbs/assemblies.hpp"
-#include "tmbs/certification.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/assembly/assemblies.hpp"
+#include "tmbs/certify/certification.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs {
 namespace {

@@ -14,10 +14,10 @@
 #include "cli_support.hpp"
 #include "eigen_testing.hpp"
 #include "tmbs/config/config.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/statics.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/kinematics/statics.hpp"
 
 namespace tmbs::cli::testing {
 

@@ -13,7 +13,7 @@
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/run_limits.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs::cli {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "eigen_testing.hpp"
 #include "tmbs/config/config.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs::config {
 namespace {

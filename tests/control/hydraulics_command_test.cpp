@@ -16,7 +16,7 @@
 #include "random_poses.hpp"
 #include "text_scan.hpp"
 #include "tmbs/config/actuator.hpp"
-#include "tmbs/hydraulics.hpp"
+#include "tmbs/control/hydraulics.hpp"
 
 namespace tmbs::cli::testing {
 namespace {

@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 
 #include "run_tmbs.hpp"
-#include "tmbs/geometry.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <vector>
 
-#include "tmbs/servo.hpp"
+#include "tmbs/control/servo.hpp"
 #include "tmbs/sim/servo.hpp"
 
 namespace tmbs::sim {

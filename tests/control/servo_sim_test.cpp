@@ -9,9 +9,9 @@
 #include <Eigen/Dense>
 
 #include "eigen_testing.hpp"
-#include "tmbs/dynamics.hpp"
-#include "tmbs/platform.hpp"
-#include "tmbs/servo.hpp"
+#include "tmbs/control/servo.hpp"
+#include "tmbs/model/platform.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 namespace tmbs::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "tmbs/servo.hpp"
+#include "tmbs/control/servo.hpp"
 
 #include <cmath>
 #include <complex>
@@ -9,8 +9,8 @@
 #include <Eigen/Eigenvalues>
 
 #include "eigen_testing.hpp"
-#include "tmbs/dynamics.hpp"
-#include "tmbs/geometry.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 namespace tmbs {
 namespace {

@@ -13,9 +13,9 @@
 #include <string>
 
 #include "cli_support.hpp"
-#include "tmbs/geometry.hpp"
 #include "tmbs/io/csv_reader.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
 
 namespace tmbs::cli::testing {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tmbs/hydraulics.hpp"
+#include "tmbs/control/hydraulics.hpp"
 
 namespace tmbs {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tmbs/hydraulics.hpp"
-#include "tmbs/servo.hpp"
+#include "tmbs/control/hydraulics.hpp"
+#include "tmbs/control/servo.hpp"
 
 namespace tmbs {
 namespace {

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tmbs/dynamics.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/platform.hpp"
+#include "tmbs/motion/dynamics.hpp"
 #include "tmbs/sim/simulate.hpp"
 
 namespace {

@@ -18,7 +18,7 @@
 #include "run_tmbs.hpp"
 #include "tmbs/app/dynamics_output.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/platform.hpp"
 #include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::cli {

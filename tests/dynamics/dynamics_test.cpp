@@ -1,4 +1,4 @@
-#include "tmbs/dynamics.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 #include <cmath>
 #include <random>
@@ -8,8 +8,8 @@
 #include <Eigen/Geometry>
 
 #include "eigen_testing.hpp"
-#include "tmbs/euler.hpp"
-#include "tmbs/statics.hpp"
+#include "tmbs/kinematics/euler.hpp"
+#include "tmbs/kinematics/statics.hpp"
 
 namespace tmbs {
 namespace {

@@ -1,4 +1,4 @@
-#include "tmbs/inverse_dynamics.hpp"
+#include "tmbs/motion/inverse_dynamics.hpp"
 
 #include <cmath>
 #include <limits>
@@ -10,9 +10,9 @@
 #include "analytic_motion.hpp"
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/dynamics.hpp"
-#include "tmbs/euler.hpp"
-#include "tmbs/statics.hpp"
+#include "tmbs/kinematics/euler.hpp"
+#include "tmbs/kinematics/statics.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 namespace tmbs {
 namespace {

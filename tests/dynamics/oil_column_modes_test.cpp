@@ -12,7 +12,7 @@
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
 #include "reference_kinematics.hpp"
-#include "tmbs/hydraulics.hpp"
+#include "tmbs/control/hydraulics.hpp"
 
 namespace tmbs {
 namespace {

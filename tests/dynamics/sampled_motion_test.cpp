@@ -1,4 +1,4 @@
-#include "tmbs/sampled_motion.hpp"
+#include "tmbs/motion/sampled_motion.hpp"
 
 #include <array>
 #include <cmath>

@@ -8,8 +8,8 @@
 #include <Eigen/Eigenvalues>
 
 #include "eigen_testing.hpp"
-#include "tmbs/dynamics.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/platform.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 namespace tmbs::sim {
 namespace {

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <cstddef>
 
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs {
 namespace {

@@ -1,7 +1,7 @@
 // The fast lengths-to-pose path against the faithful Newton-Raphson and against the poses the
 // lengths came from, over the fixed-seed random set.
 
-#include "tmbs/fast_forward_kinematics.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/batch.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/fast/batch.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs {
 namespace {

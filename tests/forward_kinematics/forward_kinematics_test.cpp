@@ -1,4 +1,4 @@
-#include "tmbs/forward_kinematics.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs {
 namespace {

@@ -14,8 +14,8 @@
 
 #include "cli_support.hpp"
 #include "singular_sweeps.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs::cli::testing {
 namespace {

@@ -1,8 +1,8 @@
 // The row policy of lengths to pose: checks on the lengths, honest convergence, and a warm
 // start that never changes the answer of a row that does not continue the previous one.
 
-#include "tmbs/pose_solve.hpp"
-#include "tmbs/canonical_angles.hpp"
+#include "tmbs/certify/pose_solve.hpp"
+#include "tmbs/model/canonical_angles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +14,8 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs {
 namespace {

@@ -8,11 +8,11 @@
 #include <numbers>
 
 #include "singular_sweeps.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/platform.hpp"
-#include "tmbs/pose_solve.hpp"
+#include "tmbs/certify/pose_solve.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs {
 namespace {

@@ -14,12 +14,12 @@
 #include <fmt/format.h>
 
 #include "cli_support.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/geometry.hpp"
+#include "tmbs/certify/pose_solve.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
 #include "tmbs/io/csv_reader.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose_solve.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
 
 namespace tmbs::cli::testing {
 namespace {

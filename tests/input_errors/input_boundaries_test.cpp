@@ -14,10 +14,10 @@
 
 #include "cli_support.hpp"
 #include "tmbs/cli/run_limits.hpp"
-#include "tmbs/geometry.hpp"
 #include "tmbs/io/csv_reader.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/model/platform.hpp"
 #include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::cli::testing {

@@ -15,7 +15,7 @@
 #include "tmbs/app/pose_rows.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/app/workspace.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs::app {
 namespace {

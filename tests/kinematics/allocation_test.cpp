@@ -10,13 +10,13 @@
 #include <new>
 #include <vector>
 
-#include "tmbs/batch.hpp"
-#include "tmbs/euler.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/statics.hpp"
+#include "tmbs/fast/batch.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
+#include "tmbs/kinematics/euler.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/kinematics/statics.hpp"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define TMBS_SANITIZED_ALLOCATOR 1

@@ -1,7 +1,7 @@
 // The batched fast paths against the scalar core: sin_cos_batch against std::sin and std::cos,
 // actuator_lengths_batch against actuator_lengths, over fixed-seed random inputs.
 
-#include "tmbs/batch.hpp"
+#include "tmbs/fast/batch.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs {
 namespace {

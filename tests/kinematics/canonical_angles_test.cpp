@@ -9,8 +9,8 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/canonical_angles.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/model/canonical_angles.hpp"
+#include "tmbs/model/pose.hpp"
 
 namespace tmbs {
 namespace {

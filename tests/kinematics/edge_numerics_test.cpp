@@ -12,12 +12,12 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/euler.hpp"
-#include "tmbs/fast_forward_kinematics.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/fast/fast_forward_kinematics.hpp"
+#include "tmbs/kinematics/euler.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/pose.hpp"
 
 namespace tmbs {
 namespace {

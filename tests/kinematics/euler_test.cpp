@@ -1,4 +1,4 @@
-#include "tmbs/euler.hpp"
+#include "tmbs/kinematics/euler.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/model/pose.hpp"
 
 namespace tmbs {
 namespace {

@@ -1,4 +1,4 @@
-#include "tmbs/geometry.hpp"
+#include "tmbs/model/geometry.hpp"
 
 #include <gtest/gtest.h>
 

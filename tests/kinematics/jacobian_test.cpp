@@ -1,4 +1,4 @@
-#include "tmbs/jacobian.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
 #include "reference_kinematics.hpp"
-#include "tmbs/statics.hpp"
+#include "tmbs/kinematics/statics.hpp"
 
 namespace tmbs {
 namespace {

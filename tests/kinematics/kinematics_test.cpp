@@ -1,4 +1,4 @@
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 #include <gtest/gtest.h>
 

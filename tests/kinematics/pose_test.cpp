@@ -1,4 +1,4 @@
-#include "tmbs/pose.hpp"
+#include "tmbs/model/pose.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "tmbs/statics.hpp"
+#include "tmbs/kinematics/statics.hpp"
 
 #include <gtest/gtest.h>
 

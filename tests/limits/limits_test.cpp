@@ -1,4 +1,4 @@
-#include "tmbs/limits.hpp"
+#include "tmbs/model/limits.hpp"
 
 #include <limits>
 

@@ -1,14 +1,14 @@
-#include "tmbs/validity.hpp"
+#include "tmbs/model/validity.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "tmbs/dynamics.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/pose.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 namespace tmbs {
 namespace {

@@ -29,10 +29,10 @@
 #include "oracle_process.hpp"
 #include "run_tmbs.hpp"
 #include "sessions.hpp"
-#include "tmbs/assemblies.hpp"
-#include "tmbs/geometry.hpp"
+#include "tmbs/assembly/assemblies.hpp"
 #include "tmbs/menu/menu.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs::listing_testing {
 namespace {

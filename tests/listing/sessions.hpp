@@ -19,8 +19,8 @@
 #include <fmt/format.h>
 
 #include "session_writer.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs::listing_testing {
 

@@ -15,9 +15,9 @@
 
 #include <gtest/gtest.h>
 
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs::menu::session_testing {
 

@@ -14,10 +14,10 @@
 
 #include "../../src/menu/listing_arithmetic.hpp"  // the menu's own SMATRIX (internal)
 #include "singular_screen.hpp"
-#include "tmbs/geometry.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 #include "tmbs/menu/menu.hpp"  // links the menu library, whose SMATRIX this checks
+#include "tmbs/model/geometry.hpp"
 
 namespace tmbs {
 namespace {

@@ -13,13 +13,13 @@
 #include <gtest/gtest.h>
 
 #include "eigen_testing.hpp"
-#include "tmbs/assemblies.hpp"
-#include "tmbs/euler.hpp"
-#include "tmbs/forward_kinematics.hpp"
-#include "tmbs/geometry.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/assembly/assemblies.hpp"
+#include "tmbs/kinematics/euler.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/model/pose.hpp"
 
 namespace tmbs::transcript_testing {
 

@@ -17,8 +17,8 @@
 #include "picture_support.hpp"
 #include "run_tmbs.hpp"
 #include "tmbs/cli/draw_scene.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/platform.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/platform.hpp"
 
 namespace tmbs::pictures::testing {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "tmbs/inverse_dynamics.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/model/pose.hpp"
+#include "tmbs/motion/inverse_dynamics.hpp"
 
 namespace tmbs::testing {
 

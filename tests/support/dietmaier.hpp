@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "tmbs/geometry.hpp"
-#include "tmbs/notation.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/model/notation.hpp"
 
 namespace tmbs::testing {
 

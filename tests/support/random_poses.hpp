@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tmbs/pose.hpp"
+#include "tmbs/model/pose.hpp"
 
 namespace tmbs::testing {
 

@@ -3,8 +3,8 @@
 
 #include <Eigen/Geometry>
 
-#include "tmbs/geometry.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
 
 namespace tmbs::testing {
 

@@ -10,11 +10,11 @@
 
 #include <Eigen/LU>
 
-#include "tmbs/assemblies.hpp"
-#include "tmbs/geometry.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/pose.hpp"
+#include "tmbs/assembly/assemblies.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/model/pose.hpp"
 
 namespace tmbs::testing {
 

@@ -11,9 +11,9 @@
 #include <fmt/format.h>
 
 #include "cli_support.hpp"
-#include "tmbs/geometry.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/workspace.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/model/geometry.hpp"
+#include "tmbs/workspace/workspace.hpp"
 
 namespace tmbs::cli::testing {
 namespace {

@@ -2,7 +2,7 @@
 // Support of the workspace tests: an independent reference for the lengths and for whether
 // a pose is inside the stroke.
 
-#include "tmbs/workspace.hpp"
+#include "tmbs/workspace/workspace.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +16,8 @@
 #include "eigen_testing.hpp"
 #include "random_poses.hpp"
 #include "reference_kinematics.hpp"
-#include "tmbs/dynamics.hpp"
-#include "tmbs/jacobian.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 namespace tmbs::workspace_testing {
 

@@ -8,10 +8,10 @@
 #include <memory>
 
 #include "tmbs/app/pose_rows.hpp"
-#include "tmbs/assemblies.hpp"
+#include "tmbs/assembly/assemblies.hpp"
+#include "tmbs/certify/pose_solve.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
-#include "tmbs/pose_solve.hpp"
 
 namespace tmbs::cli {
 namespace {

@@ -25,7 +25,7 @@
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/units.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs::cli {
 namespace {

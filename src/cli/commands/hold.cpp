@@ -15,12 +15,12 @@
 #include "tmbs/app/dynamics_output.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/commands.hpp"
-#include "tmbs/dynamics.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/io/units.hpp"
+#include "tmbs/motion/dynamics.hpp"
 
 namespace tmbs::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/config/actuator.hpp"
-#include "tmbs/hydraulics.hpp"
+#include "tmbs/control/hydraulics.hpp"
 
 namespace tmbs::cli {
 namespace {

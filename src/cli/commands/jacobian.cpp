@@ -8,8 +8,8 @@
 
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
-#include "tmbs/jacobian.hpp"
-#include "tmbs/kinematics.hpp"
+#include "tmbs/kinematics/jacobian.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
 
 namespace tmbs::cli {
 namespace {

@@ -4,9 +4,9 @@
 #include <array>
 #include <memory>
 
-#include "tmbs/batch.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
+#include "tmbs/fast/batch.hpp"
 
 namespace tmbs::cli {
 namespace {

@@ -10,9 +10,9 @@
 #include "tmbs/app/pose_rows.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
-#include "tmbs/forward_kinematics.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/units.hpp"
+#include "tmbs/kinematics/forward_kinematics.hpp"
 
 namespace tmbs::cli {
 namespace {

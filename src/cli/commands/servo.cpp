@@ -26,13 +26,13 @@
 #include "tmbs/cli/servo_arguments.hpp"
 #include "tmbs/cli/servo_plot.hpp"
 #include "tmbs/config/actuator.hpp"
+#include "tmbs/control/servo.hpp"
 #include "tmbs/io/csv_reader.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/io/units.hpp"
-#include "tmbs/servo.hpp"
 #include "tmbs/sim/servo.hpp"
 
 namespace tmbs::cli {

@@ -23,12 +23,12 @@
 #include "tmbs/cli/commands.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/cli/run_limits.hpp"
-#include "tmbs/dynamics.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/io/units.hpp"
+#include "tmbs/motion/dynamics.hpp"
 #include "tmbs/sim/simulate.hpp"
 
 namespace tmbs::cli {

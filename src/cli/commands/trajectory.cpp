@@ -16,7 +16,7 @@
 #include "tmbs/cli/trajectory_report.hpp"
 #include "tmbs/cli/trajectory_run.hpp"
 #include "tmbs/io/numbers.hpp"
-#include "tmbs/limits.hpp"
+#include "tmbs/model/limits.hpp"
 
 namespace tmbs::cli {
 namespace {

@@ -27,7 +27,7 @@
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/io/units.hpp"
-#include "tmbs/workspace.hpp"
+#include "tmbs/workspace/workspace.hpp"
 
 namespace tmbs::cli {
 namespace {

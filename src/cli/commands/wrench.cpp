@@ -6,9 +6,9 @@
 
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
-#include "tmbs/kinematics.hpp"
-#include "tmbs/statics.hpp"
-#include "tmbs/validity.hpp"
+#include "tmbs/kinematics/kinematics.hpp"
+#include "tmbs/kinematics/statics.hpp"
+#include "tmbs/model/validity.hpp"
 
 namespace tmbs::cli {
 namespace {

@@ -1,0 +1,34 @@
+#pragma once
+/// \file
+/// The [actuator] table of a configuration file: the servo valve and cylinder of
+/// `tmbs servo --actuator hydraulic` (data/hydraulic-example.toml has textbook values).
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "tmbs/common/result.hpp"
+#include "tmbs/control/servo.hpp"
+
+namespace tmbs::config {
+
+/// The keys of the [actuator] table: the first kRequiredActuatorKeys required, the rest
+/// optional. Every command that reads a configuration file checks them (parse_config: no
+/// other key, each a finite number), though only servo --actuator hydraulic and hydraulics
+/// use them.
+inline constexpr std::array<std::string_view, 11> kActuatorKeys = {
+    "piston_area", "supply_pressure",   "bulk_modulus",       "total_volume",
+    "leakage",     "valve_gain",        "valve_bandwidth_hz", "force_gain",
+    "force_limit", "mid_stroke_length", "relief_pressure"};
+inline constexpr std::size_t kRequiredActuatorKeys = 9;
+
+/// The hydraulic parameters of the [actuator] table of the file at `path` (the required keys
+/// given, every key a finite number, mid_stroke_length positive, relief_pressure at or above
+/// supply_pressure; unknown keys refused), or an
+/// Error naming the file, line and key. `purpose` begins the message of a missing file or
+/// table ("--actuator hydraulic", "tmbs hydraulics").
+Result<HydraulicParameters> load_actuator_table(const std::string& path,
+                                                std::string_view purpose = "--actuator hydraulic");
+
+}  // namespace tmbs::config
