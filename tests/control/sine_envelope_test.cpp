@@ -6,23 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "hydraulic_example.hpp"
 #include "tmbs/control/hydraulics.hpp"
 
 namespace tmbs {
 namespace {
 
-HydraulicParameters example_hydraulics() {
-  HydraulicParameters h;
-  h.piston_area_in2 = 50.0;
-  h.supply_pressure_psi = 3000.0;
-  h.bulk_modulus_psi = 100000.0;
-  h.total_volume_in3 = 3000.0;
-  h.valve_gain = 25.0;
-  h.valve_bandwidth_hz = 100.0;
-  h.force_gain_per_lb = 2.0e-5;
-  h.force_limit_lb = 150000.0;
-  return h;
-}
+using testing::example_hydraulics;
 
 TEST(SineEnvelope, HeaveAndYawAtNeutralAreTheirClosedForms) {
   const Geometry geometry = tmbs_geometry();

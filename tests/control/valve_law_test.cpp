@@ -4,30 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include "hydraulic_example.hpp"
 #include "tmbs/control/hydraulics.hpp"
 #include "tmbs/control/servo.hpp"
 
 namespace tmbs {
 namespace {
 
-HydraulicParameters valve() {
-  HydraulicParameters h;
-  h.piston_area_in2 = 50.0;
-  h.supply_pressure_psi = 3000.0;
-  h.bulk_modulus_psi = 100000.0;
-  h.total_volume_in3 = 3000.0;
-  h.valve_gain = 25.0;
-  h.valve_bandwidth_hz = 100.0;
-  h.force_gain_per_lb = 2.0e-5;
-  h.force_limit_lb = 150000.0;
-  return h;
-}
-
 // One sqrt and two products: within a few ulps of the closed form (1e-15 relative, margin).
 constexpr double kRelative = 1e-14;
 
 TEST(ValveLaw, TheFlowIsTheSignedSquareRootOfTheDrop) {
-  const HydraulicParameters h = valve();
+  const HydraulicParameters h = testing::example_hydraulics();
   // Below the supply: Kv x sqrt(Ps - sign(x) PL), either way.
   EXPECT_NEAR(valve_flow(h, 0.5, 1000.0), 12.5 * std::sqrt(2000.0), kRelative * 600);
   EXPECT_NEAR(valve_flow(h, -0.5, -1000.0), -12.5 * std::sqrt(2000.0), kRelative * 600);
@@ -41,7 +29,7 @@ TEST(ValveLaw, TheFlowIsTheSignedSquareRootOfTheDrop) {
 }
 
 TEST(ValveLaw, TheReliefHoldsTheLoadPressure) {
-  HydraulicParameters h = valve();
+  HydraulicParameters h = testing::example_hydraulics();
   EXPECT_EQ(relief_pressure(h), 3000.0);
   EXPECT_EQ(relieved_load_pressure(h, 3500.0), 3000.0);
   EXPECT_EQ(relieved_load_pressure(h, -3500.0), -3000.0);
@@ -65,7 +53,7 @@ TEST(ValveLaw, TheReliefHoldsTheLoadPressure) {
 TEST(ValveLaw, AReliefBelowTheSupplyIsNoClosedLoop) {
   ServoParameters p;
   p.actuator = ActuatorType::kHydraulic;
-  p.hydraulic = valve();
+  p.hydraulic = testing::example_hydraulics();
   EXPECT_STREQ(servo_parameters_error(p), "");
   p.hydraulic.relief_pressure_psi = 2500.0;
   EXPECT_STREQ(servo_parameters_error(p),

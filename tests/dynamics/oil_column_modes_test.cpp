@@ -10,27 +10,13 @@
 #include <Eigen/Geometry>
 
 #include "eigen_testing.hpp"
+#include "hydraulic_example.hpp"
 #include "random_poses.hpp"
 #include "reference_kinematics.hpp"
 #include "tmbs/control/hydraulics.hpp"
 
 namespace tmbs {
 namespace {
-
-/// data/hydraulic-example.toml's cylinder.
-HydraulicParameters example_hydraulics() {
-  HydraulicParameters h;
-  h.piston_area_in2 = 50.0;
-  h.supply_pressure_psi = 3000.0;
-  h.bulk_modulus_psi = 100000.0;
-  h.total_volume_in3 = 3000.0;
-  h.leakage_in3_per_s_psi = 0.001;
-  h.valve_gain = 25.0;
-  h.valve_bandwidth_hz = 100.0;
-  h.force_gain_per_lb = 2.0e-5;
-  h.force_limit_lb = 150000.0;
-  return h;
-}
 
 struct ReferenceModes {
   Vector6d frequency_hz;
@@ -111,7 +97,7 @@ void expect_modes_match(const OilColumnModes& modes, const ReferenceModes& refer
 TEST(OilColumnModes, TheExampleHydraulicsAtNeutralHaveTheModesOfTheIndependentModel) {
   const Geometry geometry = tmbs_geometry();
   const MassProperties mass = tmbs_mass_properties();
-  const HydraulicParameters h = example_hydraulics();
+  const HydraulicParameters h = testing::example_hydraulics(true);
   const OilColumnModes modes = oil_column_modes(geometry, mass, h, Pose::neutral());
   ASSERT_EQ(modes.status, Status::kOk);
   // At mid-stroke (the default L_mid is the neutral length) every leg is 4 beta A^2 / Vt.
@@ -148,7 +134,7 @@ TEST(OilColumnModes, TheExampleHydraulicsAtNeutralHaveTheModesOfTheIndependentMo
 TEST(OilColumnModes, GeneratedPosesAwayFromMidStrokeMatchTheIndependentModel) {
   const Geometry geometry = tmbs_geometry();
   const MassProperties mass = tmbs_mass_properties();
-  HydraulicParameters h = example_hydraulics();
+  HydraulicParameters h = testing::example_hydraulics(true);
   // Within +/-0.2 rad and 12 in the pistons stay inside +/-30 in of mid-stroke, the stroke of
   // Vt / (2 A); two mid-strokes: the neutral length, and 8 in longer.
   const double l_neutral = actuator_state(geometry, Pose::neutral()).length(0);
@@ -173,7 +159,7 @@ TEST(OilColumnModes, GeneratedPosesAwayFromMidStrokeMatchTheIndependentModel) {
 TEST(OilColumnModes, AnEmptyChamberIsAnEndOfStrokeWithoutNumbers) {
   const Geometry geometry = tmbs_geometry();
   const MassProperties mass = tmbs_mass_properties();
-  const HydraulicParameters h = example_hydraulics();
+  const HydraulicParameters h = testing::example_hydraulics(true);
   // Z = +40 in lengthens every leg by about 40 x 0.79 = 31 in, past Vt / (2 A) = 30 in.
   Pose pose = Pose::neutral();
   pose.offset.z() = 40.0;
@@ -195,7 +181,7 @@ TEST(OilColumnModes, AnEmptyChamberIsAnEndOfStrokeWithoutNumbers) {
 
 TEST(OilColumnModes, TheMidStrokeDefaultsToTheMiddleOfTheStrokeThenTheNeutralLength) {
   Geometry geometry = tmbs_geometry();
-  HydraulicParameters h = example_hydraulics();
+  HydraulicParameters h = testing::example_hydraulics(true);
   const Vector6d neutral = actuator_state(geometry, Pose::neutral()).length;
   EXPECT_EIGEN_NEAR(mid_stroke_lengths(geometry, h), neutral, 0.0);
   geometry.stroke = StrokeLimits{130.0, 190.0};
