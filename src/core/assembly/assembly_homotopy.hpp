@@ -292,6 +292,11 @@ void pose_of_point(const Vector8d& z, double scale, Eigen::Matrix3d& R_BP,
 double polish_real(const Geometry& geometry, const Vector6d& length, Eigen::Matrix3d& R_BP,
                    Eigen::Vector3d& p_BoPo_B);
 
+/// Whether y is a regular root at the start parameters: finite, solving the system to
+/// round-off (|F| <= 1e-10 (1 + |y|^2)), off e = 0 and with a well-conditioned Jacobian, as
+/// every root build_start_system keeps.
+bool regular_point(const StartSystem& system, const Vector7c& y);
+
 /// Where build_start_system takes the generic roots from.
 enum class StartRoots {
   kStoredWhereKnown,  ///< the stored roots of the report's TMBS (stored_start_roots), else computed
@@ -305,9 +310,9 @@ void build_start_system(StartSystem& system, std::uint64_t seed,
 
 /// For the report's TMBS (tmbs_geometry(), bit for bit) and the default seed, with the chart
 /// and start parameters set up: the generic roots as build_start_system computes them, from a
-/// table (assembly_stored_roots.cpp), each checked to solve the system at lambda0 and to be
-/// regular. False, and the system's roots untouched, for any other geometry or seed, or when
-/// a stored root does not check out (then they are computed).
+/// table (assembly_stored_roots.cpp), each checked by regular_point. False, and the system's
+/// roots untouched, for any other geometry or seed, or when a stored root does not check out
+/// (then they are computed).
 bool stored_start_roots(StartSystem& system, std::uint64_t seed);
 
 }  // namespace detail

@@ -68,21 +68,9 @@ bool contains(const std::array<Vector7c, kMaxAssemblyModes>& roots, int count, c
   return false;
 }
 
-/// Whether a root at the start parameters is finite and nonsingular (not on e = 0).
+/// Whether a root at the start parameters is finite and nonsingular (not on e = 0), polished.
 bool regular_root(const StartSystem& system, Vector7c& y) {
-  if (!polish(system, system.lambda0, y)) {
-    return false;
-  }
-  const Vector8c z = system.z_p + system.N * y;
-  Vector7c F;
-  Jacobian7 J;
-  Complex ee;
-  evaluate(system, system.lambda0, y, F, J, ee);
-  const double rcond = Eigen::PartialPivLU<Matrix7c>(J.matrix()).rcond();
-  // rcond 1e-9: far above the ~1e-16 of the singular endpoints on e = 0, far below the
-  // ~1e-3 of generic roots; |e| / |z| 1e-5 separates e = 0 from poses the same way.
-  return y.allFinite() && rcond > 1e-9 && z.head<4>().norm() > 1e-5 * z.norm() &&
-         F.norm() <= 1e-10 * (1.0 + y.squaredNorm());
+  return polish(system, system.lambda0, y) && regular_point(system, y);
 }
 
 /// Pairs each root with its mirror when the geometry is planar (StartSystem::mirror).
@@ -273,6 +261,19 @@ bool monodromy_roots(StartSystem& system, Random& random) {
 }
 
 }  // namespace
+
+bool regular_point(const StartSystem& system, const Vector7c& y) {
+  const Vector8c z = system.z_p + system.N * y;
+  Vector7c F;
+  Jacobian7 J;
+  Complex ee;
+  evaluate(system, system.lambda0, y, F, J, ee);
+  const double rcond = Eigen::PartialPivLU<Matrix7c>(J.matrix()).rcond();
+  // rcond 1e-9: far above the ~1e-16 of the singular endpoints on e = 0, far below the
+  // ~1e-3 of generic roots; |e| / |z| 1e-5 separates e = 0 from poses the same way.
+  return y.allFinite() && rcond > 1e-9 && z.head<4>().norm() > 1e-5 * z.norm() &&
+         F.norm() <= 1e-10 * (1.0 + y.squaredNorm());
+}
 
 /// The start system: chart, start parameters, and the roots by a total-degree homotopy and
 /// monodromy loops.

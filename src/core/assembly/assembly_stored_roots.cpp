@@ -6,8 +6,6 @@
 
 #include <array>
 
-#include <Eigen/LU>
-
 #include "assembly/assembly_homotopy.hpp"
 #include "tmbs/model/geometry.hpp"
 
@@ -131,26 +129,12 @@ constexpr std::array<std::array<double, 14>, kStoredRootCount> kStoredRoots = {{
      -0x1.af882455a1d4ap-2, -0x1.d6e6036d8110ap-1},
 }};
 
-/// Whether y solves the system at lambda0 to round-off (1e-10 of the scaled quadrics, whose
-/// terms are O(1); the stored roots are polished to ~1e-14) and is regular: finite, off
-/// e = 0, with the Jacobian's reciprocal condition above regular_root's 1e-9.
-bool holds(const StartSystem& system, const Vector7c& y) {
-  Vector7c F;
-  Jacobian7 J;
-  Complex ee;
-  evaluate(system, system.lambda0, y, F, J, ee);
-  const Vector8c z = system.z_p + system.N * y;
-  return y.allFinite() && F.allFinite() && F.cwiseAbs().maxCoeff() <= 1e-10 &&
-         Eigen::PartialPivLU<Matrix7c>(J.matrix()).rcond() > 1e-9 &&
-         z.head<4>().norm() > 1e-5 * z.norm();
-}
-
 }  // namespace
 
 bool stored_start_roots(StartSystem& system, std::uint64_t seed) {
   static const Geometry report_tmbs = tmbs_geometry();
   const Geometry& geometry = system.geometry;
-  if (seed != kAssemblySeed || kStoredRootCount == 0 || geometry.p_BoBi_B != report_tmbs.p_BoBi_B ||
+  if (seed != kAssemblySeed || geometry.p_BoBi_B != report_tmbs.p_BoBi_B ||
       geometry.p_PoPi_P != report_tmbs.p_PoPi_P || geometry.hgt != report_tmbs.hgt) {
     return false;
   }
@@ -162,7 +146,7 @@ bool stored_start_roots(StartSystem& system, std::uint64_t seed) {
       y(c) =
           Complex(row[static_cast<std::size_t>(2 * c)], row[static_cast<std::size_t>(2 * c + 1)]);
     }
-    if (!holds(system, y)) {
+    if (!regular_point(system, y)) {
       return false;
     }
   }
