@@ -2,9 +2,7 @@
 
 #include "tmbs/cli/servo_arguments.hpp"
 
-#include <array>
 #include <cstddef>
-#include <span>
 #include <tuple>
 
 #include "tmbs/io/numbers.hpp"
@@ -14,13 +12,7 @@ namespace tmbs::cli {
 app::ServoSettings servo_settings(const ServoArguments& arguments) {
   app::ServoSettings settings = arguments.settings;
   if (!arguments.force.empty()) {
-    std::array<double, 2> limits{};
-    if (auto parsed = io::parse_values(arguments.force, "--force", std::span<double>(limits));
-        !parsed) {
-      settings.force = parsed.error();
-    } else {
-      settings.force = limits;
-    }
+    settings.force = io::parse_pair(arguments.force, "--force");
   }
   for (const auto& [text, option, count, to] :
        {std::tuple{&arguments.step, "--step", std::size_t{1}, &settings.step},

@@ -262,4 +262,12 @@ Result<Vector6d> parse_vector6(std::string_view text, std::string_view option) {
   return values;
 }
 
+Result<std::array<double, 2>> parse_pair(std::string_view text, std::string_view option) {
+  std::array<double, 2> values{};
+  if (auto parsed = parse_values(text, option, std::span<double>(values)); !parsed) {
+    return parsed.error();
+  }
+  return values;
+}
+
 }  // namespace tmbs::io

@@ -11,6 +11,7 @@
 /// Both report a failure as a NumberParse with the same wording (describe_number_failure; the
 /// menu says it as "expected ..."). Doubles are written in their shortest round-trip form.
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -70,6 +71,8 @@ Result<std::size_t> parse_number_list(std::string_view text, std::string_view op
 Result<void> parse_values(std::string_view text, std::string_view option, std::span<double> values);
 /// Six numbers, e.g. a pose "EUx,EUy,EUz,X,Y,Z"; the message names the option.
 Result<Vector6d> parse_vector6(std::string_view text, std::string_view option);
+/// Two numbers, e.g. limits "MIN,MAX"; the message names the option.
+Result<std::array<double, 2>> parse_pair(std::string_view text, std::string_view option);
 
 /// Room write_shortest needs after `out` [chars]: its text is at most 24 characters
 /// ("-2.2250738585072014e-308"), and it may use the rest as scratch space.

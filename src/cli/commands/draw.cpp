@@ -58,14 +58,6 @@ std::string pose_title(const Pose& pose) {
                      title_number(pose.offset.y()), title_number(pose.offset.z()));
 }
 
-Result<std::array<double, 2>> parse_pair(const std::string& text, std::string_view option) {
-  std::array<double, 2> values{};
-  if (auto parsed = io::parse_values(text, option, std::span<double>(values)); !parsed) {
-    return parsed.error();
-  }
-  return values;
-}
-
 /// The frames to draw and their titles: the pose of --pose (neutral without it), or every
 /// --every'th row of --input (a row an upstream command failed is not drawn, and stderr says
 /// so); what is wrong with them.
@@ -211,7 +203,7 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
         "draw",
         fmt::format("--delay must be 1..1000 hundredths of a second (got {})", options.delay));
   }
-  const auto size = parse_pair(options.size, "--size");
+  const auto size = io::parse_pair(options.size, "--size");
   if (!size) {
     return usage_error("draw", size.message());
   }
@@ -222,7 +214,7 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
   }
   std::optional<DrawView> view;
   if (!options.view.empty()) {
-    const auto pair = parse_pair(options.view, "--view");
+    const auto pair = io::parse_pair(options.view, "--view");
     if (!pair) {
       return usage_error("draw", pair.message());
     }
@@ -233,7 +225,7 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
   }
   std::optional<StrokeLimits> stroke = geometry.stroke;
   if (!options.stroke.empty()) {
-    const auto pair = parse_pair(options.stroke, "--stroke");
+    const auto pair = io::parse_pair(options.stroke, "--stroke");
     if (!pair) {
       return usage_error("draw", pair.message());
     }

@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <span>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -64,13 +63,7 @@ app::SimulateSettings simulate_settings(const SimulateArguments& arguments) {
     }
   }
   if (!arguments.stroke.empty()) {
-    std::array<double, 2> limits{};
-    if (auto parsed = io::parse_values(arguments.stroke, "--stroke", std::span<double>(limits));
-        !parsed) {
-      settings.stroke = parsed.error();
-    } else {
-      settings.stroke = limits;
-    }
+    settings.stroke = io::parse_pair(arguments.stroke, "--stroke");
   }
   return settings;
 }
