@@ -1,6 +1,7 @@
-# The Python module `tmbs` (pybind11, NumPy arrays in and out), placed in <build>/python so
-# that `PYTHONPATH=build/default/python python3 -c "import tmbs"` works after the build, and
-# its pytest suite, run by ctest. Built when pybind11 and Python's development files are there
+# The Python package `tmbs` (python/tmbs: the functions, their arguments' checks and their
+# result types, in Python) over its compiled core `tmbs._core` (pybind11, NumPy arrays in and
+# out), placed in <build>/python/tmbs so that `PYTHONPATH=build/default/python python3 -c
+# "import tmbs"` works after the build, and its pytest suite, run by ctest. Built when pybind11 and Python's development files are there
 # (Debian: pybind11-dev, python3-dev, python3-numpy, python3-pytest).
 
 # Debian's interpreter (it has numpy and pytest from Debian's packages), unless one is given.
@@ -32,16 +33,22 @@ pybind11_add_module(tmbs_python MODULE NO_EXTRAS src/module.cpp src/arrays.cpp s
 if(CMAKE_BUILD_TYPE MATCHES "^(Release|MinSizeRel)$")
   pybind11_strip(tmbs_python)
 endif()
-set_target_properties(tmbs_python PROPERTIES OUTPUT_NAME tmbs
-                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+set_target_properties(tmbs_python PROPERTIES OUTPUT_NAME _core
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/tmbs)
+# tmbs.__version__, the version `tmbs --version` prints.
+target_compile_definitions(tmbs_python PRIVATE TMBS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tmbs_python PRIVATE tmbs::app tmbs::core tmbs::config tmbs::sim
                                           tmbs_warnings)
 # pybind11's headers are third-party: no project warnings from them.
 target_include_directories(tmbs_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS} ${Python_INCLUDE_DIRS})
-# The type stubs beside the module.
-add_custom_command(TARGET tmbs_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/tmbs.pyi
-          ${PROJECT_BINARY_DIR}/python/tmbs.pyi)
+# The package's Python files (and the core's type stubs) beside the core.
+file(GLOB tmbs_python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tmbs/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/tmbs/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/tmbs/py.typed)
+add_custom_target(tmbs_python_package ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/python/tmbs
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${tmbs_python_files}
+          ${PROJECT_BINARY_DIR}/python/tmbs
+  COMMENT "The tmbs Python package's files")
 add_dependencies(tmbs_python tmbs)
 
 # cmake --install: into the interpreter's site-packages under the install prefix (Debian's
@@ -63,8 +70,8 @@ print(relative)
   OUTPUT_VARIABLE tmbs_python_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(TMBS_PYTHON_INSTALL_DIR "${tmbs_python_platlib}" CACHE STRING
     "Where cmake --install puts the Python module (relative to the prefix)")
-install(TARGETS tmbs_python LIBRARY DESTINATION ${TMBS_PYTHON_INSTALL_DIR})
-install(FILES tmbs.pyi DESTINATION ${TMBS_PYTHON_INSTALL_DIR})
+install(TARGETS tmbs_python LIBRARY DESTINATION ${TMBS_PYTHON_INSTALL_DIR}/tmbs)
+install(FILES ${tmbs_python_files} DESTINATION ${TMBS_PYTHON_INSTALL_DIR}/tmbs)
 
 if(TMBS_BUILD_TESTS)
   execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy"

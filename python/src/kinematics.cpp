@@ -248,7 +248,8 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
 }
 
 /// A mode as a dict, with the status of its row as `tmbs assemblies` writes it.
-py::dict mode_dict(int number, const AssemblyMode& mode, const std::string& status, bool degrees) {
+py::dict mode_dict(int number, const AssemblyMode& mode, long long path_failures,
+                   const std::string& status, bool degrees) {
   py::dict out;
   out["mode"] = number;
   py::array_t<double> pose(6);
@@ -265,6 +266,7 @@ py::dict mode_dict(int number, const AssemblyMode& mode, const std::string& stat
   out["error_bound"] = reported.certified ? reported.error_bound : kNaN;
   out["nearest"] = mode.nearest;
   out["distance"] = mode.distance;
+  out["path_failures"] = path_failures;  // of the length set's homotopy paths
   out["status"] = status;
   return out;
 }
@@ -303,11 +305,12 @@ py::object assemblies(const py::object& lengths_object, const py::object& platfo
       none.residual = kNaN;
       none.cond_S = kNaN;
       none.distance = kNaN;
-      list.append(mode_dict(0, none, failure, degrees));
+      list.append(mode_dict(0, none, modes.path_failures, failure, degrees));
     }
     const std::string status = failure.empty() ? std::string("ok") : failure;
     for (int k = 0; k < modes.count; ++k) {
-      list.append(mode_dict(k + 1, modes.modes[static_cast<std::size_t>(k)], status, degrees));
+      list.append(mode_dict(k + 1, modes.modes[static_cast<std::size_t>(k)], modes.path_failures,
+                            status, degrees));
     }
     rows.append(list);
   }

@@ -1,5 +1,6 @@
-// The tmbs Python module: the core's kinematics and dynamics on NumPy arrays, with the names,
-// units and messages of the tmbs commands.
+// tmbs._core, the compiled core of the tmbs Python package: the core's kinematics and dynamics
+// on NumPy arrays, each function the computation of the tmbs command of the same name. The
+// package (python/tmbs) checks the arguments, documents them and shapes the results.
 
 #include <string>
 
@@ -8,6 +9,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "tmbs/app/length_limits.hpp"
 #include "tmbs/config/config.hpp"
 
 namespace tmbs::python {
@@ -86,12 +88,13 @@ void bind_platform(py::module_& module) {
 
 }  // namespace tmbs::python
 
-PYBIND11_MODULE(tmbs, module) {
+PYBIND11_MODULE(_core, module) {
   module.doc() =
-      "tmbs: kinematics and dynamics of the Turret Motion Base Simulator (a Stewart platform), "
-      "on NumPy arrays. Inches, seconds, pounds force, radians; a pose is EUx, EUy, EUz, X, Y, "
-      "Z (R = Rz Ry Rx; offsets of the platform origin from neutral, base frame). The functions "
-      "give the numbers of the tmbs commands of the same names.";
+      "The compiled core of the tmbs package: the functions of the tmbs commands on NumPy "
+      "arrays, their results as dicts keyed by the commands' CSV columns. Use the package "
+      "(import tmbs): it checks the arguments and gives the results as typed objects.";
+  module.attr("__version__") = TMBS_VERSION;
+  module.attr("LENGTHS_NOT_FINITE") = std::string(tmbs::app::kLengthsNotFinite);
   tmbs::python::bind_platform(module);
   tmbs::python::bind_kinematics(module);
   tmbs::python::bind_statics(module);

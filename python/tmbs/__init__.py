@@ -1,0 +1,30 @@
+"""tmbs: kinematics and dynamics of the Turret Motion Base Simulator (a Stewart platform), on
+NumPy arrays.
+
+Inches, seconds, pounds force and radians (degrees=True where a function takes or returns
+angles: deg, deg/s, deg/s^2). A pose is EUx, EUy, EUz, X, Y, Z: Euler angles with R = Rz(EUz)
+Ry(EUy) Rx(EUx) and the offsets of the platform origin from neutral in the base frame. Each
+function gives the numbers of the tmbs command of the same name, bit for bit, as a result
+object whose fields are NumPy arrays shaped for the data: (N, 6) for six numbers a row, (N,)
+for one, per-row status as an array of str of length N (for a single (6,) input the row axis is
+left out). result.columns() is the command's CSV table, so pandas.DataFrame(result.columns())
+is the table the command prints.
+
+Errors: TypeError for an argument of the wrong kind, ValueError for one that cannot be used,
+each naming the argument; tmbs.ConfigError (a ValueError) for a configuration file.
+"""
+
+from ._core import ConfigError, Platform, __version__
+from ._dynamics import Simulation, simulate
+from ._kinematics import Assemblies, Lengths, Poses, assemblies, forward, lengths
+from ._motion import Trajectory, TrajectorySummary, trajectory
+from ._servo import ServoRun, Sweep, servo
+from ._statics import Hold, Jacobian, Rates, Wrench, hold, jacobian, rates, wrench
+from ._table import Result
+from ._workspace import DataSheet, Slices, workspace
+
+__all__ = [
+    "Assemblies", "ConfigError", "DataSheet", "Hold", "Jacobian", "Lengths", "Platform",
+    "Poses", "Rates", "Result", "ServoRun", "Simulation", "Slices", "Sweep", "Trajectory",
+    "TrajectorySummary", "Wrench", "__version__", "assemblies", "forward", "hold", "jacobian",
+    "lengths", "rates", "servo", "simulate", "trajectory", "workspace", "wrench"]

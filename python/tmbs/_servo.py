@@ -1,0 +1,185 @@
+"""tmbs.servo: the platform under six closed actuator loops, or the loop's frequency response,
+as `tmbs servo`, with its results."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _arguments as check
+from . import _core
+from ._dynamics import _SERVO_FIELDS, Simulation, _run_fields, _simulation_fields
+from ._table import POSE, FloatArray, Result, StrArray, strings
+
+
+@dataclasses.dataclass(frozen=True, repr=False, eq=False)
+class ServoRun(Simulation):
+    """A closed-loop run (tmbs.servo with step, sine or command; the table of `tmbs servo`):
+    the fields of tmbs.Simulation and the loop's.
+
+    Attributes
+    ----------
+    CMD_L : ndarray, (N, 6)
+        The commanded lengths [in].
+    ERR : ndarray, (N, 6)
+        The length errors, commanded less achieved [in].
+    Q : ndarray, (N, 6)
+        The applied actuator forces [lb].
+    """
+
+    CMD_L: FloatArray = dataclasses.field(kw_only=True)  # noqa: N815
+    ERR: FloatArray = dataclasses.field(kw_only=True)
+    Q: FloatArray = dataclasses.field(kw_only=True)
+
+
+@dataclasses.dataclass(frozen=True, repr=False, eq=False)
+class Sweep(Result):
+    """The closed loop's frequency response in one degree of freedom (tmbs.servo with sweep;
+    the table of `tmbs servo --sweep`).
+
+    Attributes
+    ----------
+    dof : str
+        The degree of freedom swept, "EUx" .. "Z".
+    frequency : ndarray, (N,)
+        [Hz].
+    gain : ndarray, (N,)
+        Achieved over commanded amplitude in dof [dB].
+    phase : ndarray, (N,)
+        [deg].
+    response : ndarray, (N, 6)
+        The achieved amplitude in each of EUx, EUy, EUz, X, Y, Z over the commanded one [dB]
+        (the column of dof is gain; the others are the cross-coupling).
+    status : ndarray of str, (N,)
+        "ok", or why the frequency has no response.
+    bandwidth : float
+        The -3 dB frequency [Hz], refined between the two points that bracket it to 0.2 % by
+        more simulated frequencies; NaN when no two points bracket it.
+    summary : str
+        Where the bandwidth is: between points, below or above the sweep.
+    """
+
+    dof: str
+    frequency: FloatArray
+    gain: FloatArray
+    phase: FloatArray
+    response: FloatArray
+    status: StrArray
+    bandwidth: float
+    summary: str
+
+
+_CONTROLS = ("decoupled", "decentralized")
+_FEEDFORWARDS = ("motion", "weight")
+_ACTUATORS = ("ideal", "lag", "hydraulic")
+Command = Union[str, Tuple[Any, Any], Mapping[str, Any], Simulation, Result]
+
+
+def _command(value: object) -> object:
+    """A command motion: a path, (T, poses), a dict with T and EUx..Z, or a result with T and
+    pose (tmbs.simulate's, tmbs.servo's, tmbs.trajectory's)."""
+    if value is None or isinstance(value, (str, tuple, dict)):
+        return value
+    if hasattr(value, "T") and hasattr(value, "pose"):
+        return (getattr(value, "T"), getattr(value, "pose"))
+    raise TypeError("tmbs.servo: command must be a CSV file's path, (T, poses), a dict with T "
+                    "and EUx..Z or a result with T and pose, got " + check.kind_name(value))
+
+
+def _sweep(answer: Mapping[str, Any], dof: str) -> Sweep:
+    table = {name: answer[name] for name in answer if name not in ("bandwidth", "summary")}
+    gain = np.asarray(table["gain"], dtype=np.float64)
+    response = np.column_stack([gain if name == dof else np.asarray(table[f"to_{name}"])
+                                for name in POSE]).reshape(-1, 6)
+    return Sweep(table, dof, np.asarray(table["frequency"], dtype=np.float64), gain,
+                 np.asarray(table["phase"], dtype=np.float64), response,
+                 strings(table["status"]), float(answer["bandwidth"]), answer["summary"])
+
+
+def servo(*, step: Optional[Union[Tuple[str, float], str]] = None,
+          sine: Optional[Union[Tuple[str, float, float], str]] = None,
+          command: Optional[Command] = None, sweep: Optional[str] = None,
+          control: str = "decoupled", feedforward: Optional[str] = None, integral: bool = False,
+          frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
+          actuator_bandwidth: float = 20.0, force: Optional[check.Pair] = None,
+          end_time: float = 2.0, interval: float = 0.005, rtol: float = 1e-10,
+          atol: float = 1e-10, from_hz: float = 0.5, to_hz: float = 50.0, points: int = 25,
+          amplitude: float = 0.01, config: Optional[str] = None,
+          platform: Optional[_core.Platform] = None,
+          degrees: bool = False) -> Union[ServoRun, Sweep]:
+    """The platform dynamics under six closed actuator loops (the report's comprehensive model,
+    section 5.10.1), or the loop's frequency response, as `tmbs servo`.
+
+    Parameters
+    ----------
+    step : (str, float) or str, optional
+        (DOF, AMPLITUDE): a step at t = 0, DOF one of "EUx", "EUy", "EUz" [rad], "X", "Y",
+        "Z" [in] (or the text "Z,1").
+    sine : (str, float, float) or str, optional
+        (DOF, AMPLITUDE, FREQUENCY [Hz]).
+    command : str, (T, poses), dict or result, optional
+        A motion: a CSV file's path, (T (N,) [s], poses (N, 6) [rad, in]), a dict with T,
+        EUx..Z, or a result with T and pose (tmbs.simulate's, tmbs.trajectory's, tmbs.servo's);
+        cubic interpolation between the samples.
+    sweep : str, optional
+        DOF: the frequency response in it, from from_hz to to_hz [Hz] at points log-spaced
+        frequencies with amplitude [rad or in].
+    control : {"decoupled", "decentralized"}
+        Decoupled: the D matrix of the current pose; decentralized: six independent loops.
+    feedforward : {"motion", "weight"}, optional
+        The feedforward (default motion; weight for a sweep).
+    integral : bool
+        Integral action (Ki = 0.1 wn^3).
+    frequency, damping : float
+        The loop's wn / 2 pi [Hz] and zeta.
+    actuator : {"ideal", "lag", "hydraulic"}
+        The actuator model (hydraulic needs config with an [actuator] table).
+    actuator_bandwidth : float
+        The lag's corner [Hz].
+    force : (float, float) or str, optional
+        Saturation (MIN, MAX) [lb].
+    end_time, interval, rtol, atol : float
+        The run's end [s], the communication interval [s] and the integrator's tolerances.
+    from_hz, to_hz, amplitude : float
+        The sweep's band [Hz] and amplitude [rad or in].
+    points : int
+        The sweep's frequencies.
+    config : str, optional
+        A TOML file with the platform and its [actuator] table (not with platform).
+    platform : tmbs.Platform, optional
+        The motion base (default: the report's TMBS).
+    degrees : bool
+        The angles given (step's, sine's, the sweep's amplitude in EUx..EUz, the command's
+        poses) and returned in deg, deg/s and deg/s^2.
+
+    Returns
+    -------
+    ServoRun or Sweep
+        A Sweep for sweep, else a ServoRun.
+    """
+    name = "servo"
+    dof = None if sweep is None else check.text(sweep, name, "sweep")
+    answer = _core.servo(
+        step=check.dof_command(step, name, "step", 1),
+        sine=check.dof_command(sine, name, "sine", 2), command=_command(command), sweep=dof,
+        control=check.choice(control, name, "control", _CONTROLS),
+        feedforward=check.optional_choice(feedforward, name, "feedforward", _FEEDFORWARDS),
+        integral=check.boolean(integral, name, "integral"),
+        frequency=check.number(frequency, name, "frequency"),
+        damping=check.number(damping, name, "damping"),
+        actuator=check.choice(actuator, name, "actuator", _ACTUATORS),
+        actuator_bandwidth=check.number(actuator_bandwidth, name, "actuator_bandwidth"),
+        force=check.pair(force, name, "force"), end_time=check.number(end_time, name, "end_time"),
+        interval=check.number(interval, name, "interval"), rtol=check.number(rtol, name, "rtol"),
+        atol=check.number(atol, name, "atol"), from_hz=check.number(from_hz, name, "from_hz"),
+        to_hz=check.number(to_hz, name, "to_hz"), points=check.integer(points, name, "points"),
+        amplitude=check.number(amplitude, name, "amplitude"),
+        config=None if config is None else check.text(config, name, "config"),
+        platform=check.platform(platform, name), degrees=check.boolean(degrees, name, "degrees"))
+    if dof is not None:
+        return _sweep(answer, dof)
+    fields = _simulation_fields(answer)
+    fields.update(_run_fields(fields["_columns"], _SERVO_FIELDS))
+    return ServoRun(**fields)
