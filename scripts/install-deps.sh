@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev libfmt-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev libtomlplusplus-dev nlohmann-json3-dev
   gnuplot-nox clang libclang-rt-14-dev clang-format clang-tidy tmux help2man gfortran
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-mypy
 )
 missing=()
 for package in "${packages[@]}"; do

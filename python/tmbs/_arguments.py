@@ -10,14 +10,16 @@ same as the commands', worded for Python.
 from __future__ import annotations
 
 import numbers
-from typing import Any, Optional, Sequence, Tuple, Union
+from collections.abc import Sequence
+from typing import Any, Optional, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
 from . import _core
+from ._table import AnyArray
 
-FloatArray = npt.NDArray[np.float64]
+
 ArrayLike = Union[npt.ArrayLike, Sequence[float], Sequence[Sequence[float]]]
 Pair = Union[Tuple[float, float], Sequence[float], str]
 
@@ -33,7 +35,7 @@ def kind_name(value: object) -> str:
     return type(value).__name__
 
 
-def real_array(value: object, function: str, argument: str) -> np.ndarray:
+def real_array(value: object, function: str, argument: str) -> AnyArray:
     """The value as a NumPy array of real numbers, without a copy where it is one already."""
     if isinstance(value, (str, bytes)):
         raise TypeError(f"tmbs.{function}: {argument} must be an array of real numbers, "
@@ -49,7 +51,7 @@ def real_array(value: object, function: str, argument: str) -> np.ndarray:
     return array
 
 
-def rows6(value: object, function: str, argument: str) -> np.ndarray:
+def rows6(value: object, function: str, argument: str) -> AnyArray:
     """An (N, 6) or (6,) array of real numbers (NaN allowed: it gives NaN rows)."""
     array = real_array(value, function, argument)
     if not (array.ndim == 1 and array.shape[0] == 6) and not (array.ndim == 2
@@ -59,11 +61,11 @@ def rows6(value: object, function: str, argument: str) -> np.ndarray:
     return array
 
 
-def optional_rows6(value: object, function: str, argument: str) -> Optional[np.ndarray]:
+def optional_rows6(value: object, function: str, argument: str) -> Optional[AnyArray]:
     return None if value is None else rows6(value, function, argument)
 
 
-def one_row6(value: object, function: str, argument: str) -> np.ndarray:
+def one_row6(value: object, function: str, argument: str) -> AnyArray:
     """Six finite real numbers, shape (6,)."""
     array = real_array(value, function, argument)
     if array.shape != (6,):
@@ -74,7 +76,7 @@ def one_row6(value: object, function: str, argument: str) -> np.ndarray:
     return array
 
 
-def times(value: object, function: str, argument: str = "T") -> np.ndarray:
+def times(value: object, function: str, argument: str = "T") -> AnyArray:
     """A 1-D array of sample times [s]."""
     array = real_array(value, function, argument)
     if array.ndim != 1:

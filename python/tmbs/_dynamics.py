@@ -4,7 +4,8 @@ and `tmbs servo`, with their results."""
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Mapping, Optional, Tuple, Union
+from collections.abc import Mapping
+from typing import Any, Optional, Tuple
 
 import numpy as np
 

@@ -5,13 +5,14 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-from typing import Any, Optional, Sequence, Union
+from collections.abc import Sequence
+from typing import Any, Optional, Union
 
 import numpy as np
 
 from . import _arguments as check
 from . import _core
-from ._table import (POSE, BoolArray, FloatArray, IntArray, Result, StrArray, numbered, stack,
+from ._table import (POSE, AnyArray, BoolArray, FloatArray, IntArray, Result, StrArray, numbered,
                      strings)
 
 LENGTHS = numbered("L")
@@ -39,7 +40,7 @@ class Lengths(Result):
     """
 
     L: FloatArray
-    _poses: np.ndarray = dataclasses.field(repr=False)
+    _poses: AnyArray = dataclasses.field(repr=False)
     _dneutral: float = dataclasses.field(repr=False)
     _checked: Optional[dict[str, Any]] = dataclasses.field(repr=False)
 
@@ -69,7 +70,7 @@ class Lengths(Result):
         out.update({name: lengths[:, j] for j, name in enumerate(LENGTHS)})
         out.update({f"CMD{j + 1}": lengths[:, j] - self._dneutral for j in range(6)})
         if self._checked is not None:
-            out["within_stroke"] = np.atleast_1d(self.within_stroke)
+            out["within_stroke"] = np.atleast_1d(self._checked["within_stroke"])
         out["status"] = list(np.atleast_1d(self.status))
         return out
 
@@ -154,7 +155,7 @@ class Poses(Result):
     certified: Optional[Union[BoolArray, bool]]
     unique_within: Optional[Union[FloatArray, float]]
     error_bound: Optional[Union[FloatArray, float]]
-    _lengths: np.ndarray = dataclasses.field(repr=False)
+    _lengths: AnyArray = dataclasses.field(repr=False)
 
     @functools.cached_property
     def start(self) -> Union[StrArray, str]:
@@ -243,7 +244,7 @@ def forward(lengths: check.ArrayLike, platform: Optional[_core.Platform] = None,
     """
     name = "forward"
     given = check.rows6(lengths, name, "lengths")
-    epsilon: Union[float, np.ndarray]
+    epsilon: Union[float, AnyArray]
     if isinstance(tolerance, (int, float, np.floating, np.integer)) and not isinstance(
             tolerance, (bool, np.bool_)):
         epsilon = check.number(tolerance, name, "tolerance")

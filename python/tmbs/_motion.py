@@ -4,13 +4,14 @@ data sheet, as `tmbs trajectory` and `tmbs workspace`, with their results."""
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Mapping, Optional, Sequence, Union
+from collections.abc import Mapping
+from typing import Any, Optional
 
 import numpy as np
 
 from . import _arguments as check
 from . import _core
-from ._table import (POSE, BoolArray, FloatArray, IntArray, Result, StrArray, numbered, stack,
+from ._table import (POSE, FloatArray, IntArray, Result, StrArray, numbered, stack,
                      strings)
 
 _TRAJECTORY_FIELDS = {"pose": POSE, "L": numbered("L"), "CMD": numbered("CMD"),

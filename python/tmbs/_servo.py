@@ -4,7 +4,8 @@ as `tmbs servo`, with its results."""
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Mapping, Optional, Sequence, Tuple, Union
+from collections.abc import Mapping
+from typing import Any, Optional, Tuple, Union
 
 import numpy as np
 
@@ -29,9 +30,9 @@ class ServoRun(Simulation):
         The applied actuator forces [lb].
     """
 
-    CMD_L: FloatArray = dataclasses.field(kw_only=True)  # noqa: N815
-    ERR: FloatArray = dataclasses.field(kw_only=True)
-    Q: FloatArray = dataclasses.field(kw_only=True)
+    CMD_L: FloatArray  # noqa: N815
+    ERR: FloatArray
+    Q: FloatArray
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)

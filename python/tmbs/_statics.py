@@ -4,20 +4,21 @@
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Optional, Sequence, Union
+from collections.abc import Sequence
+from typing import Any, Optional, Union
 
 import numpy as np
 
 from . import _arguments as check
 from . import _core
-from ._table import POSE, RATES, FloatArray, Result, StrArray, numbered, strings
+from ._table import POSE, RATES, AnyArray, FloatArray, Result, StrArray, numbered, strings
 
 
-def _rows(array: np.ndarray, width: int) -> np.ndarray:
+def _rows(array: AnyArray, width: int) -> AnyArray:
     return np.asarray(array, dtype=np.float64).reshape(-1, width)
 
 
-def _named(names: Sequence[str], array: np.ndarray) -> dict[str, Any]:
+def _named(names: Sequence[str], array: AnyArray) -> dict[str, Any]:
     """Columns named `names` from an array whose last axes hold len(names) numbers a row."""
     rows = _rows(array, len(names))
     return {name: rows[:, j] for j, name in enumerate(names)}

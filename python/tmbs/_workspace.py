@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Mapping, Optional, Sequence, Union
+from collections.abc import Mapping, Sequence
+from typing import Any, Optional, Union
 
 import numpy as np
 
 from . import _arguments as check
 from . import _core
-from ._table import POSE, FloatArray, IntArray, Result, StrArray, strings
+from ._table import FloatArray, IntArray, Result, StrArray, strings
 
 _TEXTS = ("dof", "unit", "min_limit", "max_limit", "speed_unit", "speed_limit", "force_unit",
           "force_min_limit", "force_max_limit", "status")
