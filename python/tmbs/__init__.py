@@ -18,7 +18,7 @@ from ._core import ConfigError, Platform, __version__
 from ._dynamics import Simulation, simulate
 from ._kinematics import Assemblies, Lengths, Poses, assemblies, forward, lengths
 from ._motion import Trajectory, TrajectorySummary, trajectory
-from ._servo import ServoRun, Sweep, servo
+from ._servo import ServoRun, Sweep, servo, sweep
 from ._statics import Hold, Jacobian, Rates, Wrench, hold, jacobian, rates, wrench
 from ._table import Result
 from ._workspace import DataSheet, Slices, workspace
@@ -27,4 +27,4 @@ __all__ = [
     "Assemblies", "ConfigError", "DataSheet", "Hold", "Jacobian", "Lengths", "Platform",
     "Poses", "Rates", "Result", "ServoRun", "Simulation", "Slices", "Sweep", "Trajectory",
     "TrajectorySummary", "Wrench", "__version__", "assemblies", "forward", "hold", "jacobian",
-    "lengths", "rates", "servo", "simulate", "trajectory", "workspace", "wrench"]
+    "lengths", "rates", "servo", "simulate", "sweep", "trajectory", "workspace", "wrench"]

@@ -1,5 +1,5 @@
-"""tmbs.servo: the platform under six closed actuator loops, or the loop's frequency response,
-as `tmbs servo`, with its results."""
+"""tmbs.servo and tmbs.sweep: the platform under six closed actuator loops, and the loop's
+frequency response, as `tmbs servo`, with their results."""
 
 from __future__ import annotations
 
@@ -17,11 +17,15 @@ from ._table import POSE, FloatArray, Result, StrArray, strings
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
 class ServoRun(Simulation):
-    """A closed-loop run (tmbs.servo with step, sine or command; the table of `tmbs servo`):
+    """A closed-loop run (tmbs.servo; the table of `tmbs servo`):
     the fields of tmbs.Simulation and the loop's.
 
     Attributes
     ----------
+    T, L, DL, LD, pose, euler_rates, rates, accelerations, omega_base, omega_dot_base
+        As tmbs.Simulation's.
+    euler_parameters, quaternion, D, D_status, outcome, stop_time
+        As tmbs.Simulation's.
     CMD_L : ndarray, (N, 6)
         The commanded lengths [in].
     ERR : ndarray, (N, 6)
@@ -37,8 +41,8 @@ class ServoRun(Simulation):
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
 class Sweep(Result):
-    """The closed loop's frequency response in one degree of freedom (tmbs.servo with sweep;
-    the table of `tmbs servo --sweep`).
+    """The closed loop's frequency response in one degree of freedom (tmbs.sweep; the table of
+    `tmbs servo --sweep`).
 
     Attributes
     ----------
@@ -75,6 +79,7 @@ class Sweep(Result):
 _CONTROLS = ("decoupled", "decentralized")
 _FEEDFORWARDS = ("motion", "weight")
 _ACTUATORS = ("ideal", "lag", "hydraulic")
+_DOF_NAMES = ("EUx", "EUy", "EUz", "X", "Y", "Z")
 Command = Union[str, Tuple[Any, Any], Mapping[str, Any], Simulation, Result]
 
 
@@ -99,19 +104,57 @@ def _sweep(answer: Mapping[str, Any], dof: str) -> Sweep:
                  strings(table["status"]), float(answer["bandwidth"]), answer["summary"])
 
 
+_LOOP_DOC = """control : {"decoupled", "decentralized"}
+        Decoupled: the D matrix of the current pose; decentralized: six independent loops.
+    feedforward : {"motion", "weight"}, optional
+        The feedforward (default: motion for a run, weight for a sweep).
+    integral : bool
+        Integral action (Ki = 0.1 wn^3).
+    frequency, damping : float
+        The loop's wn / 2 pi [Hz] and zeta.
+    actuator : {"ideal", "lag", "hydraulic"}
+        The actuator model (hydraulic needs config with an [actuator] table).
+    actuator_bandwidth : float
+        The lag's corner [Hz].
+    force : (float, float) or str, optional
+        Saturation (MIN, MAX) [lb].
+    rtol, atol : float
+        The integrator's tolerances.
+    config : str, optional
+        A TOML file with the platform and its [actuator] table (not with platform).
+    platform : tmbs.Platform, optional
+        The motion base (default: the report's TMBS)."""
+
+
+def _loop(name: str, control: object, feedforward: object, integral: object, frequency: object,
+          damping: object, actuator: object, actuator_bandwidth: object, force: object,
+          rtol: object, atol: object, config: object, platform: object,
+          degrees: object) -> dict[str, Any]:
+    """The loop's settings, checked, as the core's keywords."""
+    return dict(
+        control=check.choice(control, name, "control", _CONTROLS),
+        feedforward=check.optional_choice(feedforward, name, "feedforward", _FEEDFORWARDS),
+        integral=check.boolean(integral, name, "integral"),
+        frequency=check.number(frequency, name, "frequency"),
+        damping=check.number(damping, name, "damping"),
+        actuator=check.choice(actuator, name, "actuator", _ACTUATORS),
+        actuator_bandwidth=check.number(actuator_bandwidth, name, "actuator_bandwidth"),
+        force=check.pair(force, name, "force"), rtol=check.number(rtol, name, "rtol"),
+        atol=check.number(atol, name, "atol"),
+        config=None if config is None else check.text(config, name, "config"),
+        platform=check.platform(platform, name), degrees=check.boolean(degrees, name, "degrees"))
+
+
 def servo(*, step: Optional[Union[Tuple[str, float], str]] = None,
           sine: Optional[Union[Tuple[str, float, float], str]] = None,
-          command: Optional[Command] = None, sweep: Optional[str] = None,
+          command: Optional[Command] = None, end_time: float = 2.0, interval: float = 0.005,
           control: str = "decoupled", feedforward: Optional[str] = None, integral: bool = False,
           frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
           actuator_bandwidth: float = 20.0, force: Optional[check.Pair] = None,
-          end_time: float = 2.0, interval: float = 0.005, rtol: float = 1e-10,
-          atol: float = 1e-10, from_hz: float = 0.5, to_hz: float = 50.0, points: int = 25,
-          amplitude: float = 0.01, config: Optional[str] = None,
-          platform: Optional[_core.Platform] = None,
-          degrees: bool = False) -> Union[ServoRun, Sweep]:
+          rtol: float = 1e-10, atol: float = 1e-10, config: Optional[str] = None,
+          platform: Optional[_core.Platform] = None, degrees: bool = False) -> ServoRun:
     """The platform dynamics under six closed actuator loops (the report's comprehensive model,
-    section 5.10.1), or the loop's frequency response, as `tmbs servo`.
+    section 5.10.1), as `tmbs servo` with --step, --sine or --command.
 
     Parameters
     ----------
@@ -124,63 +167,72 @@ def servo(*, step: Optional[Union[Tuple[str, float], str]] = None,
         A motion: a CSV file's path, (T (N,) [s], poses (N, 6) [rad, in]), a dict with T,
         EUx..Z, or a result with T and pose (tmbs.simulate's, tmbs.trajectory's, tmbs.servo's);
         cubic interpolation between the samples.
-    sweep : str, optional
-        DOF: the frequency response in it, from from_hz to to_hz [Hz] at points log-spaced
-        frequencies with amplitude [rad or in].
-    control : {"decoupled", "decentralized"}
-        Decoupled: the D matrix of the current pose; decentralized: six independent loops.
-    feedforward : {"motion", "weight"}, optional
-        The feedforward (default motion; weight for a sweep).
-    integral : bool
-        Integral action (Ki = 0.1 wn^3).
-    frequency, damping : float
-        The loop's wn / 2 pi [Hz] and zeta.
-    actuator : {"ideal", "lag", "hydraulic"}
-        The actuator model (hydraulic needs config with an [actuator] table).
-    actuator_bandwidth : float
-        The lag's corner [Hz].
-    force : (float, float) or str, optional
-        Saturation (MIN, MAX) [lb].
-    end_time, interval, rtol, atol : float
-        The run's end [s], the communication interval [s] and the integrator's tolerances.
-    from_hz, to_hz, amplitude : float
-        The sweep's band [Hz] and amplitude [rad or in].
-    points : int
-        The sweep's frequencies.
-    config : str, optional
-        A TOML file with the platform and its [actuator] table (not with platform).
-    platform : tmbs.Platform, optional
-        The motion base (default: the report's TMBS).
+    end_time, interval : float
+        The run's end [s] and the communication interval [s].
+    {loop}
     degrees : bool
-        The angles given (step's, sine's, the sweep's amplitude in EUx..EUz, the command's
-        poses) and returned in deg, deg/s and deg/s^2.
+        The angles given (step's, sine's, the command's poses) and returned in deg, deg/s and
+        deg/s^2.
 
     Returns
     -------
-    ServoRun or Sweep
-        A Sweep for sweep, else a ServoRun.
+    ServoRun
     """
     name = "servo"
-    dof = None if sweep is None else check.text(sweep, name, "sweep")
     answer = _core.servo(
         step=check.dof_command(step, name, "step", 1),
-        sine=check.dof_command(sine, name, "sine", 2), command=_command(command), sweep=dof,
-        control=check.choice(control, name, "control", _CONTROLS),
-        feedforward=check.optional_choice(feedforward, name, "feedforward", _FEEDFORWARDS),
-        integral=check.boolean(integral, name, "integral"),
-        frequency=check.number(frequency, name, "frequency"),
-        damping=check.number(damping, name, "damping"),
-        actuator=check.choice(actuator, name, "actuator", _ACTUATORS),
-        actuator_bandwidth=check.number(actuator_bandwidth, name, "actuator_bandwidth"),
-        force=check.pair(force, name, "force"), end_time=check.number(end_time, name, "end_time"),
-        interval=check.number(interval, name, "interval"), rtol=check.number(rtol, name, "rtol"),
-        atol=check.number(atol, name, "atol"), from_hz=check.number(from_hz, name, "from_hz"),
-        to_hz=check.number(to_hz, name, "to_hz"), points=check.integer(points, name, "points"),
-        amplitude=check.number(amplitude, name, "amplitude"),
-        config=None if config is None else check.text(config, name, "config"),
-        platform=check.platform(platform, name), degrees=check.boolean(degrees, name, "degrees"))
-    if dof is not None:
-        return _sweep(answer, dof)
+        sine=check.dof_command(sine, name, "sine", 2), command=_command(command),
+        end_time=check.number(end_time, name, "end_time"),
+        interval=check.number(interval, name, "interval"),
+        **_loop(name, control, feedforward, integral, frequency, damping, actuator,
+                actuator_bandwidth, force, rtol, atol, config, platform, degrees))
     fields = _simulation_fields(answer)
     fields.update(_run_fields(fields["_columns"], _SERVO_FIELDS))
     return ServoRun(**fields)
+
+
+def sweep(dof: str, *, from_hz: float = 0.5, to_hz: float = 50.0, points: int = 25,
+          amplitude: float = 0.01, control: str = "decoupled", feedforward: Optional[str] = None,
+          integral: bool = False, frequency: float = 5.0, damping: float = 0.7,
+          actuator: str = "ideal", actuator_bandwidth: float = 20.0,
+          force: Optional[check.Pair] = None, rtol: float = 1e-10, atol: float = 1e-10,
+          config: Optional[str] = None, platform: Optional[_core.Platform] = None,
+          degrees: bool = False) -> Sweep:
+    """The closed loop's frequency response in one degree of freedom, as `tmbs servo --sweep`:
+    a sine at each frequency, simulated to its steady state and fitted.
+
+    Parameters
+    ----------
+    dof : {"EUx", "EUy", "EUz", "X", "Y", "Z"}
+        The degree of freedom commanded.
+    from_hz, to_hz : float
+        The band [Hz].
+    points : int
+        The frequencies, log-spaced.
+    amplitude : float
+        The commanded amplitude [rad or in; deg with degrees=True].
+    {loop}
+    degrees : bool
+        amplitude in deg for EUx..EUz.
+
+    Returns
+    -------
+    Sweep
+    """
+    name = "sweep"
+    swept = check.choice(dof, name, "dof", _DOF_NAMES)
+    try:
+        answer = _core.servo(
+            sweep=swept, from_hz=check.number(from_hz, name, "from_hz"),
+            to_hz=check.number(to_hz, name, "to_hz"),
+            points=check.integer(points, name, "points"),
+            amplitude=check.number(amplitude, name, "amplitude"),
+            **_loop(name, control, feedforward, integral, frequency, damping, actuator,
+                    actuator_bandwidth, force, rtol, atol, config, platform, degrees))
+    except ValueError as error:  # the core names the command it shares, tmbs servo
+        raise ValueError(str(error).replace("tmbs.servo:", "tmbs.sweep:", 1)) from None
+    return _sweep(answer, swept)
+
+
+servo.__doc__ = (servo.__doc__ or "").replace("{loop}", _LOOP_DOC)
+sweep.__doc__ = (sweep.__doc__ or "").replace("{loop}", _LOOP_DOC)
