@@ -267,11 +267,11 @@ void BM_CertifySolution(benchmark::State& state) {
 }
 BENCHMARK(BM_CertifySolution);
 
-/// The 1 kHz trajectory of python/bench_tmbs.py (10,000 rows).
+/// The 1 kHz trajectory of python/benchmarks/bench_tmbs.py (10,000 rows).
 /// The certificate shared by neighbouring rows (SharedCertificate) along the 1 kHz trajectory
-/// of python/bench_tmbs.py (10,000 rows: angles to 0.2 rad, offsets to 10 in, VERT 8 sin 3t),
-/// each row's unknowns those of its generating pose. Arguments: the first box's radius
-/// [1e-5 r_P, 1e-3 in for the TMBS], the number of sizes tried (each twice the last).
+/// of python/benchmarks/bench_tmbs.py (10,000 rows: angles to 0.2 rad, offsets to 10 in, VERT 8 sin
+/// 3t), each row's unknowns those of its generating pose. Arguments: the first box's radius [1e-5
+/// r_P, 1e-3 in for the TMBS], the number of sizes tried (each twice the last).
 std::vector<Pose> python_bench_trajectory() {
   std::vector<Pose> poses;
   for (int k = 0; k < 10000; ++k) {
@@ -325,7 +325,8 @@ BENCHMARK(BM_SharedCertificate)
     ->Args({500, 4});
 
 /// The rows of tmbs.forward and `tmbs pose` without Python or I/O: app::PoseRowSolver (fast
-/// solver, warm) along the trajectory of python/bench_tmbs.py, certified or not (argument).
+/// solver, warm) along the trajectory of python/benchmarks/bench_tmbs.py, certified or not
+/// (argument).
 void BM_PoseRowsTrajectory(benchmark::State& state) {
   const Geometry geometry = tmbs_geometry();
   std::vector<Vector6d> lengths;

@@ -9,6 +9,7 @@ same as the commands', worded for Python.
 
 from __future__ import annotations
 
+import math
 import numbers
 from collections.abc import Sequence
 from typing import Any, Optional, Tuple, Union
@@ -71,7 +72,7 @@ def one_row6(value: object, function: str, argument: str) -> AnyArray:
     if array.shape != (6,):
         raise ValueError(f"tmbs.{function}: {argument} must be six numbers, shape (6,), got "
                          f"{array.shape}")
-    if not np.all(np.isfinite(array)):
+    if not all(map(math.isfinite, array.tolist())):  # six numbers: faster than np.isfinite
         raise ValueError(f"tmbs.{function}: {argument} must be finite, got {array.tolist()}")
     return array
 
@@ -95,6 +96,8 @@ def boolean(value: object, function: str, argument: str) -> bool:
 
 def integer(value: object, function: str, argument: str) -> int:
     """An integer (a NumPy integer too); not a bool, a float or a string."""
+    if type(value) is int:
+        return value
     if isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_)):
         return int(value)
     raise TypeError(f"tmbs.{function}: {argument} must be an integer, got {kind_name(value)} "
@@ -107,11 +110,13 @@ def optional_integer(value: object, function: str, argument: str) -> Optional[in
 
 def number(value: object, function: str, argument: str) -> float:
     """A finite real number; not a bool, a complex or a string."""
+    if type(value) is float and math.isfinite(value):  # the common case, without the ABCs
+        return value
     if (not isinstance(value, numbers.Real)) or isinstance(value, (bool, np.bool_)):
         raise TypeError(f"tmbs.{function}: {argument} must be a real number, got "
                         f"{kind_name(value)} {value!r}")
     result = float(value)
-    if not np.isfinite(result):
+    if not math.isfinite(result):
         raise ValueError(f"tmbs.{function}: {argument} must be a finite number, got {result}")
     return result
 

@@ -1,6 +1,6 @@
 """Times of the tmbs Python module (not a test: speed is measured, never asserted).
 
-    PYTHONPATH=build/default/python /usr/bin/python3 python/bench_tmbs.py
+    PYTHONPATH=build/default/python /usr/bin/python3 python/benchmarks/bench_tmbs.py
 
 Each time is the median of several runs of the call after one untimed run; wall clock
 (time.perf_counter) and the process's CPU time (time.process_time) are both given, with the
@@ -50,11 +50,11 @@ def main():
     report("tmbs.lengths, the same poses F-contiguous", lambda: tmbs.lengths(fortran),
            len(poses), "ns")
 
-    lengths = tmbs.lengths(trajectory(10.0, 1000.0))  # 10,000 rows at 1 kHz
+    lengths = tmbs.lengths(trajectory(10.0, 1000.0)).L  # 10,000 rows at 1 kHz
     warm = tmbs.forward(lengths)
-    starts = {name: warm["start"].count(name) for name in ("cold", "warm", "restarted")}
-    print(f"  (trajectory rows: {starts}, mean iterations {warm['iterations'].mean():.2f}, "
-          f"all certified: {bool(warm['certified'].all())})")
+    starts = {name: int((warm.start == name).sum()) for name in ("cold", "warm", "restarted")}
+    print(f"  (trajectory rows: {starts}, mean iterations {warm.iterations.mean():.2f}, "
+          f"all certified: {bool(warm.certified.all())})")
     report("tmbs.forward warm, 10,000 rows of a 1 kHz trajectory", lambda: tmbs.forward(lengths),
            len(lengths), "us", repeats=5)
     report("tmbs.forward warm, the same rows, certify=False",
@@ -62,12 +62,12 @@ def main():
     report("tmbs.forward cold (warm=False), the same rows",
            lambda: tmbs.forward(lengths, warm=False), len(lengths), "us", repeats=5)
     # One call for one row, as a 1 kHz loop would make it: from the previous pose (the guess).
-    previous, row = warm["pose"][499], lengths[500]
+    previous, row = warm.pose[499], lengths[500]
     report("tmbs.forward, one (6,) row from the previous pose, certify=False",
            lambda: tmbs.forward(row, initial_guess=previous, certify=False), 1, "us", repeats=2001)
     report("tmbs.forward, one (6,) row from the previous pose, certified",
            lambda: tmbs.forward(row, initial_guess=previous), 1, "us", repeats=2001)
-    random_lengths = tmbs.lengths(poses[:10_000])
+    random_lengths = tmbs.lengths(poses[:10_000]).L
     report("tmbs.forward, 10,000 random rows (no trajectory)",
            lambda: tmbs.forward(random_lengths), len(random_lengths), "us", repeats=5)
     print("load average %.2f %.2f %.2f" % os.getloadavg())
