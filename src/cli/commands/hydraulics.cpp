@@ -3,14 +3,21 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "tmbs/app/hydraulic_envelope.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/control/hydraulics.hpp"
+#include "tmbs/io/messages.hpp"
+#include "tmbs/io/output.hpp"
+#include "tmbs/io/table_writer.hpp"
+#include "tmbs/io/units.hpp"
+#include "tmbs/sim/servo.hpp"
 
 namespace tmbs::cli {
 namespace {
@@ -19,6 +26,8 @@ struct HydraulicsOptions {
   CommonOptions common;
   std::string pose;
   std::optional<double> at_hz;  // --at: the envelope at this frequency [Hz]
+  std::string envelope_dof;     // --envelope: the envelope of this degree of freedom
+  app::EnvelopeSettings envelope;
 };
 
 /// The shares of a mode's energy, one per coordinate (rotations about the platform's axes,
@@ -101,18 +110,6 @@ std::string failure_message(const OilColumnModes& modes) {
   return fmt::format("no modes: {}", describe(modes.status));
 }
 
-constexpr std::string_view limit_word(SineLimit limit) {
-  switch (limit) {
-    case SineLimit::kStroke:
-      return "stroke";
-    case SineLimit::kValveFlow:
-      return "valve flow";
-    case SineLimit::kForce:
-      return "force";
-  }
-  return "unknown";
-}
-
 /// The columns of --at after the pose: the frequency, then per degree of freedom the
 /// amplitude, its three limits and the word of the smallest.
 void add_envelope_columns(std::vector<Column>& columns) {
@@ -176,7 +173,7 @@ int run_envelope(const CommandContext& context, const HydraulicsOptions& options
           cells.put(envelope.stroke_amplitude(j));
           cells.put(envelope.flow_amplitude(j));
           cells.put(envelope.force_amplitude(j));
-          cells.put(ok ? limit_word(envelope.limit[d]) : std::string_view("-"));
+          cells.put(ok ? app::limit_word(envelope.limit[d]) : std::string_view("-"));
         }
         if (!ok) {
           message = envelope.status == Status::kOutsideStroke
@@ -187,6 +184,66 @@ int run_envelope(const CommandContext& context, const HydraulicsOptions& options
         return true;
       },
       envelope_text_block);
+}
+
+/// --envelope DOF: the envelope over the band at one pose, a row per frequency, and its regimes
+/// (after the table, and on stderr).
+int run_frequency_envelope(const CommandContext& context, const HydraulicsOptions& options,
+                           const HydraulicParameters& h, const Vector6d& pose_given) {
+  app::EnvelopeSettings settings = options.envelope;
+  settings.dof = sim::dof_index(options.envelope_dof);
+  if (settings.dof < 0) {
+    return usage_error("hydraulics",
+                       fmt::format("--envelope must name a degree of freedom, EUx, EUy, EUz, X, Y "
+                                   "or Z (got \"{}\")",
+                                   options.envelope_dof));
+  }
+  if (auto checked = app::check_envelope(settings, "--from", "--to", "--points"); !checked) {
+    return usage_error("hydraulics", checked.message());
+  }
+  const Result<io::OutputFormat> format = choose_format(options.common.format);
+  if (!format) {
+    return usage_error("hydraulics", format.message());
+  }
+  const bool degrees = options.common.degrees;
+  const std::vector<io::Column> columns = app::envelope_columns(settings.dof, degrees);
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("hydraulics", options.common.columns, columns, *format);
+  if (!shown) {
+    return usage_error("hydraulics", shown.message());
+  }
+  Vector6d pose_vector = pose_given;  // --pose in tmbs's units (its angles in deg with --degrees)
+  io::pose_option_in_tmbs_units(std::span<double, 6>(pose_vector.data(), 6), degrees, "--pose");
+  const Pose pose = Pose::from_vector(pose_vector);
+  int status = kExitOk;
+  {
+    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
+    std::vector<io::Cell> cells;
+    for (const double frequency_hz : app::envelope_frequencies(settings)) {
+      const SineEnvelope envelope =
+          sine_envelope(context.platform.geometry, context.platform.mass, h, pose, frequency_hz);
+      app::envelope_cells(envelope, settings.dof, frequency_hz, cells);
+      if (envelope.status != Status::kOk) {
+        status = kExitSomeRowsFailed;
+      }
+      writer.write_row(cells);
+    }
+    writer.finish();
+    if (writer.failed()) {
+      return usage_error("hydraulics", fmt::format("cannot write the output: {}",
+                                                   std::strerror(writer.error_number())));
+    }
+  }
+  const std::string regimes = app::describe_regimes(
+      app::envelope_laws(context.platform, h, pose, settings.dof), settings.dof, degrees);
+  tmbs::io::message("tmbs hydraulics: {}", regimes);
+  if (*format == io::OutputFormat::kText) {
+    fmt::print("{}\n", regimes);
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error("hydraulics", written.message());
+  }
+  return status;
 }
 
 int run_hydraulics(const CommandContext& context, const HydraulicsOptions& options) {
@@ -205,6 +262,14 @@ int run_hydraulics(const CommandContext& context, const HydraulicsOptions& optio
     pose_given = Vector6d::Zero();
   }
   const std::array<InputGroup, 1> groups = {InputGroup{kPoseColumns, "--pose", pose_given}};
+  if (!options.envelope_dof.empty()) {
+    if (options.at_hz || !options.common.input.empty()) {
+      return usage_error("hydraulics",
+                         "--envelope is of one pose (--pose), not with --at or "
+                         "--input");
+    }
+    return run_frequency_envelope(context, options, *hydraulic, *pose_given);
+  }
   if (options.at_hz) {
     return run_envelope(context, options, *hydraulic, groups);
   }
@@ -271,7 +336,13 @@ an [actuator] table the command is refused (status 2).
 rad or in), the smallest of STROKE_ (the cylinder's Vt/(2A) and the stroke limits' room),
 FLOW_ (the rated flow Kv sqrt(Ps) over A |dL/dq| 2 pi F) and FORCE_ (min(A Ps, force_limit)
 less the hold force, over the inverse dynamics' |dQ/dq''| (2 pi F)^2), and LIMIT_, its word.
-  tmbs hydraulics --config data/hydraulic-example.toml --at 10)";
+  tmbs hydraulics --config data/hydraulic-example.toml --at 10
+--envelope DOF: the same limits of one degree of freedom over --from..--to [Hz] (--points,
+log-spaced), at the pose: a row per frequency with the amplitude, its velocity a 2 pi f and
+acceleration a (2 pi f)^2, the three limits and the word of the smallest; then the regimes
+and their crossover frequencies (the stroke is constant, the flow's amplitude falls as 1/f,
+the force's as 1/f^2).
+  tmbs hydraulics --config data/hydraulic-example.toml --envelope Z --from 0.1 --to 100)";
 
 }  // namespace
 
@@ -285,6 +356,17 @@ void add_hydraulics_command(CLI::App& app, CommandContext& context) {
   command->add_option("--at", options->at_hz,
                       "Instead of the modes: the largest sine of each degree of freedom at this "
                       "frequency [Hz] and what limits it (stroke, valve flow, force)");
+  command->add_option("--envelope", options->envelope_dof,
+                      "Instead of the modes: the envelope of sinusoidal motion in this degree of "
+                      "freedom (EUx, EUy, EUz, X, Y or Z) over --from..--to, and its regimes");
+  command->add_option("--from", options->envelope.from_hz, "The envelope's lowest frequency [Hz]")
+      ->capture_default_str();
+  command->add_option("--to", options->envelope.to_hz, "The envelope's highest frequency [Hz]")
+      ->capture_default_str();
+  command
+      ->add_option("--points", options->envelope.points,
+                   "The envelope's frequencies, log-spaced, both ends included")
+      ->capture_default_str();
   add_common_options(command, options->common, context);
   command->footer(kHydraulicsExample);
   command->callback([&context, options] {
