@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/io/units.hpp"
 
 namespace tmbs::app {
@@ -108,7 +109,7 @@ std::vector<io::Column> envelope_columns(int dof, bool degrees) {
   return columns;
 }
 
-void envelope_cells(const SineEnvelope& envelope, int dof, double frequency_hz,
+void envelope_cells(const SineEnvelope& envelope, int dof, double frequency_hz, std::string& status,
                     std::vector<io::Cell>& cells) {
   const auto j = static_cast<Eigen::Index>(dof);
   const double omega = kTwoPi * frequency_hz;
@@ -119,13 +120,8 @@ void envelope_cells(const SineEnvelope& envelope, int dof, double frequency_hz,
                 envelope.force_amplitude(j)});
   cells.emplace_back(ok ? limit_word(envelope.limit[static_cast<std::size_t>(dof)])
                         : std::string_view("-"));
-  if (ok) {
-    cells.emplace_back(std::string_view("ok"));
-  } else if (envelope.status == Status::kOutsideStroke) {
-    cells.emplace_back(std::string("end of stroke: a leg has no excursion left at the pose"));
-  } else {
-    cells.emplace_back(fmt::format("no envelope: {}", describe(envelope.status)));
-  }
+  status = ok ? std::string("ok") : sine_limits_failure(envelope);
+  cells.emplace_back(std::string_view(status));
 }
 
 std::string describe_regimes(const EnvelopeLaws& laws, int dof, bool degrees) {

@@ -143,6 +143,20 @@ TEST(HydraulicEnvelope, TheCommandsRowsAreTheClosedFormsAndTheAtRowsOfTheirFrequ
   EXPECT_TRUE(contains(run.err, app::describe_regimes(laws, 5, false))) << run.err;
 }
 
+TEST(HydraulicEnvelope, AnEndOfStrokeGivesFailedRowsThatSayWhy) {
+  // 40 in of heave: a chamber of every leg is empty (the cylinder's 30 in either way).
+  const RunResult run = run_tmbs("hydraulics --config '" + kExample +
+                                 "' --envelope Z --points 3 --pose 0,0,0,0,0,40 --format csv");
+  EXPECT_EQ(run.status, 1) << run.err;
+  const CsvTable table = parse_csv(run.out);
+  ASSERT_EQ(table.rows.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(table.text(k, "status"), "end of stroke: a leg has no excursion left at the pose");
+    EXPECT_EQ(table.text(k, "limit"), "-");
+  }
+  EXPECT_TRUE(contains(run.err, "Z: no envelope at the pose")) << run.err;
+}
+
 TEST(HydraulicEnvelope, DegreesAndBadSettings) {
   const std::string command = "hydraulics --config '" + kExample + "' --envelope EUx";
   const RunResult radians = run_tmbs(command + " --points 3 --format csv");

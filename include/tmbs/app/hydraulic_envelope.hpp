@@ -54,8 +54,8 @@ EnvelopeLaws envelope_laws(const Platform& platform, const HydraulicParameters& 
 /// word and the status; angular units for EUx..EUz (in degrees with `degrees`).
 std::vector<io::Column> envelope_columns(int dof, bool degrees);
 
-/// One row of that table at a frequency.
-void envelope_cells(const SineEnvelope& envelope, int dof, double frequency_hz,
+/// One row of that table at a frequency; its status cell refers to `status` (which holds it).
+void envelope_cells(const SineEnvelope& envelope, int dof, double frequency_hz, std::string& status,
                     std::vector<io::Cell>& cells);
 
 /// The regimes in words, e.g. "stroke below 0.6211 Hz (0.5 in), valve flow to 7.834 Hz

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tmbs/app/hydraulic_envelope.hpp"
+#include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/config/actuator.hpp"
@@ -43,6 +44,16 @@ constexpr std::size_t kPistonCell = kShareCell + 36;
 constexpr std::size_t kVolumeACell = kPistonCell + 6;
 constexpr std::size_t kVolumeBCell = kVolumeACell + 6;
 constexpr std::size_t kStiffnessCell = kVolumeBCell + 6;
+
+/// Puts the cells an application-layer function gives (a row's cells of its columns).
+template <typename Fill, typename... Arguments>
+void put_all(CellCursor& cells, Fill fill, const Arguments&... arguments) {
+  thread_local std::vector<io::Cell> row;
+  fill(arguments..., row);
+  for (const io::Cell& cell : row) {
+    cells.put(cell);
+  }
+}
 
 /// A number of the row, or "-" where it has none (a failed row's NaN).
 std::string cell_text(const RowView& row, std::size_t k, const char* format_spec) {
@@ -86,44 +97,6 @@ void hydraulics_text_block(fmt::memory_buffer& out, const RowView& row) {
                  std::get<std::string_view>(row.results.back()));
 }
 
-/// The message of a row without modes.
-std::string failure_message(const OilColumnModes& modes) {
-  if (modes.status == Status::kOutsideStroke) {
-    for (int i = 0; i < kActuatorCount; ++i) {
-      const bool empty_a = !(modes.legs.volume_a_in3(i) > 0.0);
-      if (empty_a || !(modes.legs.volume_b_in3(i) > 0.0)) {
-        return fmt::format(
-            "end of stroke: leg {}'s chamber {} has volume {:.6g} in^3 (L{} - L_mid = {:.6g} in; "
-            "no oil column)",
-            i + 1, empty_a ? "V1" : "V2",
-            empty_a ? modes.legs.volume_a_in3(i) : modes.legs.volume_b_in3(i), i + 1,
-            modes.legs.piston_in(i));
-      }
-    }
-  }
-  if (modes.status == Status::kSingularMatrix) {
-    return "S is singular: the oil columns do not hold the platform (no modes)";
-  }
-  if (modes.status == Status::kNonFinite && !modes.length_in.allFinite()) {
-    return std::string(kLengthsNotFinite);
-  }
-  return fmt::format("no modes: {}", describe(modes.status));
-}
-
-/// The columns of --at after the pose: the frequency, then per degree of freedom the
-/// amplitude, its three limits and the word of the smallest.
-void add_envelope_columns(std::vector<Column>& columns) {
-  columns.push_back({"frequency", "Hz", 4});
-  for (std::size_t d = 0; d < 6; ++d) {
-    const char* unit = d < 3 ? "rad" : "in";
-    const int decimals = d < 3 ? 6 : 4;
-    for (const char* prefix : {"AMP_", "STROKE_", "FLOW_", "FORCE_"}) {
-      columns.push_back({fmt::format("{}{}", prefix, kShareNames[d]), unit, decimals});
-    }
-    columns.push_back({fmt::format("LIMIT_{}", kShareNames[d]), "", 0});
-  }
-}
-
 /// The text layout of an --at row: the pose, the frequency and a line per degree of freedom.
 void envelope_text_block(fmt::memory_buffer& out, const RowView& row) {
   const auto number = [&row](std::size_t k) { return std::get<double>(row.results[k]); };
@@ -157,7 +130,9 @@ int run_envelope(const CommandContext& context, const HydraulicsOptions& options
   const Geometry& geometry = context.platform.geometry;
   const MassProperties& mass = context.platform.mass;
   std::vector<Column> columns = pose_columns();
-  add_envelope_columns(columns);
+  for (Column& column : app::sine_limit_columns()) {
+    columns.push_back(std::move(column));
+  }
   return run_rows(
       "hydraulics", options.common, groups, std::move(columns),
       [&geometry, &mass, &h, frequency_hz](std::span<const Vector6d> in, CellCursor& cells,
@@ -165,20 +140,9 @@ int run_envelope(const CommandContext& context, const HydraulicsOptions& options
         const SineEnvelope envelope =
             sine_envelope(geometry, mass, h, Pose::from_vector(in[0]), frequency_hz);
         cells.put_vector(in[0]);
-        cells.put(frequency_hz);
-        const bool ok = envelope.status == Status::kOk;
-        for (std::size_t d = 0; d < 6; ++d) {
-          const auto j = static_cast<Eigen::Index>(d);
-          cells.put(envelope.amplitude(j));
-          cells.put(envelope.stroke_amplitude(j));
-          cells.put(envelope.flow_amplitude(j));
-          cells.put(envelope.force_amplitude(j));
-          cells.put(ok ? app::limit_word(envelope.limit[d]) : std::string_view("-"));
-        }
-        if (!ok) {
-          message = envelope.status == Status::kOutsideStroke
-                        ? std::string("end of stroke: a leg has no excursion left at the pose")
-                        : fmt::format("no envelope: {}", describe(envelope.status));
+        put_all(cells, app::sine_limit_cells, envelope, frequency_hz);
+        if (envelope.status != Status::kOk) {
+          message = app::sine_limits_failure(envelope);
           return false;
         }
         return true;
@@ -219,10 +183,11 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
   {
     io::TableWriter writer(stdout, *format, columns, std::move(*shown));
     std::vector<io::Cell> cells;
+    std::string row_status;
     for (const double frequency_hz : app::envelope_frequencies(settings)) {
       const SineEnvelope envelope =
           sine_envelope(context.platform.geometry, context.platform.mass, h, pose, frequency_hz);
-      app::envelope_cells(envelope, settings.dof, frequency_hz, cells);
+      app::envelope_cells(envelope, settings.dof, frequency_hz, row_status, cells);
       if (envelope.status != Status::kOk) {
         status = kExitSomeRowsFailed;
       }
@@ -276,21 +241,8 @@ int run_hydraulics(const CommandContext& context, const HydraulicsOptions& optio
   const Geometry& geometry = context.platform.geometry;
   const MassProperties& mass = context.platform.mass;
   std::vector<Column> columns = pose_columns();
-  for (int j = 1; j <= 6; ++j) {
-    columns.push_back({fmt::format("f{}", j), "Hz", 4});
-  }
-  for (int j = 1; j <= 6; ++j) {
-    for (const std::string_view name : kShareNames) {
-      columns.push_back({fmt::format("M{}_{}", j, name), "", 4});
-    }
-  }
-  for (const char* prefix : {"XP", "V1_", "V2_", "KOIL"}) {
-    const bool piston = prefix[0] == 'X';
-    const bool stiffness = prefix[0] == 'K';
-    for (int i = 1; i <= kActuatorCount; ++i) {
-      columns.push_back({fmt::format("{}{}", prefix, i),
-                         piston ? "in" : (stiffness ? "lb/in" : "in^3"), piston ? 4 : 1});
-    }
+  for (Column& column : app::oil_mode_columns()) {
+    columns.push_back(std::move(column));
   }
   const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
   add_stroke_column(columns, *stroke);
@@ -301,17 +253,10 @@ int run_hydraulics(const CommandContext& context, const HydraulicsOptions& optio
                                       std::string& message) {
         const OilColumnModes modes = oil_column_modes(geometry, mass, h, Pose::from_vector(in[0]));
         cells.put_vector(in[0]);
-        cells.put_vector(modes.frequency_hz);
-        for (int j = 0; j < 6; ++j) {
-          cells.put_vector(modes.energy_share.col(j));
-        }
-        cells.put_vector(modes.legs.piston_in);
-        cells.put_vector(modes.legs.volume_a_in3);
-        cells.put_vector(modes.legs.volume_b_in3);
-        cells.put_vector(modes.legs.k_leg_lb_per_in);
+        put_all(cells, app::oil_mode_cells, modes);
         const bool within = put_stroke(cells, *stroke, modes.length_in, message);
         if (modes.status != Status::kOk) {
-          message = failure_message(modes);
+          message = app::oil_modes_failure(modes);
           return false;
         }
         return within;
