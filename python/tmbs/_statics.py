@@ -204,10 +204,13 @@ def jacobian(pose: check.ArrayLike, platform: Optional[_core.Platform] = None, *
                             answer[name]))
     table["cond_S"] = np.atleast_1d(answer["cond_S"])
     table.update(_named(numbered("DE"), answer["D_eigenvalues"]))
-    table["D_mass"] = np.atleast_1d(answer["D_mass"])
+    # The core gives the platform's mass once; the command writes it on every row.
+    mass = float(answer["D_mass"])
+    d_mass: Union[FloatArray, float] = mass if given.ndim == 1 else np.full(given.shape[0], mass)
+    table["D_mass"] = np.atleast_1d(d_mass)
     table["status"] = _status_column(answer["status"])
     return Jacobian(table, answer["S"], answer["S_inv"], answer["D"], answer["cond_S"],
-                    answer["D_eigenvalues"], answer["D_mass"], _status(answer["status"]))
+                    answer["D_eigenvalues"], d_mass, _status(answer["status"]))
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
