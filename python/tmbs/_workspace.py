@@ -208,5 +208,7 @@ def workspace(*, pose: Optional[check.ArrayLike] = None, stroke: Optional[check.
         cells=check.optional_integer(cells, name, "cells"),
         platform=check.platform(platform, name), degrees=check.boolean(degrees, name, "degrees"))
     table = {key: value for key, value in answer.items() if key != "slices"}
+    # The command's text columns as text: "" where the command leaves a cell empty.
+    table.update({key: _texts(table[key], len(table["dof"])) for key in _TEXTS if key in table})
     sliced = _slices(answer["slices"]) if "slices" in answer else None
     return DataSheet(table, slices=sliced, **_sheet_fields(table))
