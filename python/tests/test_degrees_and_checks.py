@@ -30,16 +30,16 @@ def test_lengths_in_degrees_match_radians(seed):
     poses = generated_poses(20, seed)
     # Degrees to radians rounds once (1 ulp of the angle); lengths of ~150 in move by at most
     # ~100 in/rad: far inside 1e-12 relative.
-    np.testing.assert_allclose(tmbs.lengths(in_degrees(poses), degrees=True),
-                               tmbs.lengths(poses), rtol=1e-12, atol=0)
-    np.testing.assert_allclose(tmbs.lengths(in_degrees(poses[0]), degrees=True),
-                               tmbs.lengths(poses[0]), rtol=1e-12, atol=0)
+    np.testing.assert_allclose(tmbs.lengths(in_degrees(poses), degrees=True).L,
+                               tmbs.lengths(poses).L, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(tmbs.lengths(in_degrees(poses[0]), degrees=True).L,
+                               tmbs.lengths(poses[0]).L, rtol=1e-12, atol=0)
     # The same numbers as the command with --degrees.
     rows, status = run_cli(["lengths", "--degrees", "--input", "-"],
                            csv_text(POSE, in_degrees(poses)))
     assert status == 0
     got = tmbs.lengths(in_degrees(poses), degrees=True)
-    np.testing.assert_allclose([float(row["L3"]) for row in rows], got[:, 2], rtol=1e-15)
+    np.testing.assert_allclose([float(row["L3"]) for row in rows], got.L[:, 2], rtol=1e-15)
 
 
 def motion(n=40):
@@ -55,10 +55,10 @@ def test_trajectory_in_degrees_matches_radians_in_and_out():
     t, poses = motion()
     radians = tmbs.trajectory(t, poses)
     degrees = tmbs.trajectory(t, in_degrees(poses), degrees=True)
-    for name in ("L1", "LD4", "LDD6", "Q2", "P5"):
-        np.testing.assert_allclose(degrees[name], radians[name], rtol=1e-12, atol=1e-9,
-                                   err_msg=name)
-    np.testing.assert_allclose(degrees["EUx"], np.degrees(radians["EUx"]), rtol=1e-15)
+    for name in ("L", "LD", "LDD", "Q", "P"):
+        np.testing.assert_allclose(getattr(degrees, name), getattr(radians, name), rtol=1e-12,
+                                   atol=1e-9, err_msg=name)
+    np.testing.assert_allclose(degrees.pose[:, 0], np.degrees(radians.pose[:, 0]), rtol=1e-15)
     # Exact rates in deg/s.
     rates = np.zeros((len(t), 6))
     rates[:, 0] = 0.2
@@ -68,24 +68,23 @@ def test_trajectory_in_degrees_matches_radians_in_and_out():
     in_rad = tmbs.trajectory(t, poses, rates, accelerations)
     in_deg = tmbs.trajectory(t, in_degrees(poses), in_degrees(rates), in_degrees(accelerations),
                              degrees=True)
-    np.testing.assert_allclose(in_deg["Q3"], in_rad["Q3"], rtol=1e-12)
+    np.testing.assert_allclose(in_deg.Q, in_rad.Q, rtol=1e-12)
 
 
 def test_trajectory_without_limits_is_unchecked():
     t, poses = motion()
     free = tmbs.trajectory(t, poses)
-    assert set(free["status"]) == {"unchecked"}
-    assert np.isnan(free["summary"]["share_within"]).all()
-    assert set(free["summary"]["checked"]) == {"none"}
+    assert set(free.status) == {"unchecked"}
+    assert np.isnan(free.summary.share_within).all()
+    assert set(free.summary.checked) == {"none"}
     # Some limits: ok rows, and the summary names them.
-    lengths = np.column_stack([free[f"L{i}"] for i in range(1, 7)])
-    stroke = (lengths.min(), lengths.max())  # exactly on the extremes: within
+    stroke = (free.L.min(), free.L.max())  # exactly on the extremes: within
     checked = tmbs.trajectory(t, poses, stroke=stroke)
-    assert set(checked["status"]) == {"ok"}
-    summary = checked["summary"]
-    run = summary["quantity"].index("all")
-    assert summary["share_within"][run] == 1.0
-    assert summary["checked"][run] == "min_length,max_length"
+    assert set(checked.status) == {"ok"}
+    summary = checked.summary
+    run = list(summary.quantity).index("all")
+    assert summary.share_within[run] == 1.0
+    assert summary.checked[run] == "min_length,max_length"
     # The command agrees.
     rows, status = run_cli(["trajectory", "--input", "-", "--summary"],
                            csv_text(["T", *POSE], np.column_stack([t, poses])))
@@ -99,9 +98,10 @@ def test_jacobian_names_the_mass_of_d():
     rows, status = run_cli(["jacobian", "--input", "-"], csv_text(POSE, poses))
     assert status == 0
     # The platform's mass (mass_dynamics), as the command writes it in D_mass.
-    assert got["D_mass"] == 192.0
+    np.testing.assert_array_equal(got.D_mass, [192.0] * len(poses))
     assert all(float(row["D_mass"]) == 192.0 for row in rows)
-    s_inv = got["S_inv"]
+    np.testing.assert_array_equal(got.columns()["D_mass"], [float(row["D_mass"]) for row in rows])
+    s_inv = got.S_inv
     diagonal = np.diag([59000.0, 59000.0, 118000.0, 192.0, 192.0, 192.0])
     expected = np.einsum("nki,kl,nlj->nij", s_inv, diagonal, s_inv)
-    np.testing.assert_allclose(got["D"], expected, rtol=1e-10, atol=1e-9)
+    np.testing.assert_allclose(got.D, expected, rtol=1e-10, atol=1e-9)
