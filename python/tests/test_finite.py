@@ -22,24 +22,26 @@ def test_trajectory_overflowing_exact_rates_fail_their_row(column, value):
     rates[2, column] = value
     got = tmbs.trajectory(t, poses, rates)
     # No limits given: the computed rows are unchecked, the overflowing one failed.
-    assert list(got["status"][:2]) == ["unchecked", "unchecked"]
-    assert got["status"][2] not in ("ok", "unchecked")
-    assert "not a finite number" in got["status"][2]
+    assert list(got.status[:2]) == ["unchecked", "unchecked"]
+    assert got.status[2] not in ("ok", "unchecked")
+    assert "not a finite number" in got.status[2]
     # The row's overflowed numbers are NaN (no infinity is written), at least one of them.
-    values = [got[f"{group}{i}"][2] for group in ("LD", "LDD", "Q", "P") for i in range(1, 7)]
-    assert not any(np.isinf(v) for v in values)
-    assert any(np.isnan(v) for v in values)
+    values = np.concatenate([got.LD[2], got.LDD[2], got.Q[2], got.P[2]])
+    assert not np.isinf(values).any()
+    assert np.isnan(values).any()
     rows, status = run_cli(["trajectory", "--input", "-"],
                            csv_text(["T", *POSE, *RATES], np.column_stack([t, poses, rates])))
     assert status == 1
-    assert rows[2]["status"] == got["status"][2]
+    assert rows[2]["status"] == got.status[2] == got.columns()["status"][2]
 
 
 @pytest.mark.parametrize("options", [{"force": (-1e308, 1e308)},
                                      {"max_speed": 10, "pose": [0, 0, 0, 1e200, 0, 0]}])
 def test_workspace_overflowing_options_are_refused(options):
-    # Breaks when the data sheet gives inf speeds, forces or payload as numbers.
-    with pytest.raises(RuntimeError, match="not finite numbers"):
+    # Breaks when the data sheet gives inf speeds, forces or payload as numbers. The message
+    # names the setting that overflows.
+    named = "force = " if "force" in options else "max_speed = "
+    with pytest.raises(ValueError, match=f"not finite numbers .*{named}"):
         tmbs.workspace(**options)
 
 
