@@ -39,28 +39,27 @@ def close(got, expected, scale=1.0, name=""):
 @pytest.mark.parametrize("seed", [11, 12])
 def test_forward_and_assemblies_in_degrees(seed):
     poses = generated(8, seed)
-    lengths = tmbs.lengths(poses)
+    lengths = tmbs.lengths(poses).L
     radians = tmbs.forward(lengths)
     degrees = tmbs.forward(lengths, degrees=True)
-    close(degrees["pose"], in_degrees(radians["pose"]), 10.0)
-    assert degrees["status"] == radians["status"]
+    close(degrees.pose, in_degrees(radians.pose), 10.0)
+    assert list(degrees.status) == list(radians.status) == ["ok"] * len(poses)
     # The initial guess in degrees too: the same solves.
     guess = np.array([0.05, -0.02, 0.1, 1.0, -1.0, 0.0])
     guess[5] = np.mean(lengths[0])
     from_guess = tmbs.forward(lengths, warm=False, initial_guess=guess)
     from_guess_deg = tmbs.forward(lengths, warm=False, initial_guess=in_degrees(guess),
                                   degrees=True)
-    close(from_guess_deg["pose"], in_degrees(from_guess["pose"]), 10.0)
-    assert list(from_guess_deg["iterations"]) == list(from_guess["iterations"])
+    close(from_guess_deg.pose, in_degrees(from_guess.pose), 10.0)
+    assert list(from_guess_deg.iterations) == list(from_guess.iterations)
     # As `tmbs pose --degrees`.
     rows, status = run_cli(["pose", "--degrees", "--input", "-"], csv_text(LENGTHS, lengths))
     assert status == 0
-    close(column(rows, POSE), degrees["pose"], 10.0)
+    close(column(rows, POSE), degrees.pose, 10.0)
     modes_rad = tmbs.assemblies(lengths[0])
     modes_deg = tmbs.assemblies(lengths[0], degrees=True)
-    assert len(modes_deg) == len(modes_rad) > 0
-    for got, expected in zip(modes_deg, modes_rad):
-        close(got["pose"], in_degrees(expected["pose"]), 100.0, "assemblies")
+    assert len(modes_deg.mode) == len(modes_rad.mode) > 0
+    close(modes_deg.pose, in_degrees(modes_rad.pose), 100.0, "assemblies")
 
 
 @pytest.mark.parametrize("seed", [21, 22])
@@ -70,36 +69,36 @@ def test_wrench_rates_jacobian_and_hold_in_degrees(seed):
     rates = generated(10, seed + 200, angle=0.5, offset=5.0)
     w_rad = tmbs.wrench(poses, forces)
     w_deg = tmbs.wrench(in_degrees(poses), forces, degrees=True)
-    close(w_deg["force"], w_rad["force"], 1e5, "force")
-    close(w_deg["torque"], w_rad["torque"], 1e7, "torque")
+    close(w_deg.force, w_rad.force, 1e5, "force")
+    close(w_deg.torque, w_rad.torque, 1e7, "torque")
     # The angular accelerations in deg/s^2.
-    close(w_deg["angular_acceleration"], np.degrees(w_rad["angular_acceleration"]), 1e3)
+    close(w_deg.angular_acceleration, np.degrees(w_rad.angular_acceleration), 1e3)
     rows, status = run_cli(["wrench", "--degrees", "--input", "-"],
                            csv_text(POSE + ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"],
                                     np.column_stack([in_degrees(poses), forces])))
     assert status == 0
-    close(column(rows, ["ANGACX", "ANGACY", "ANGACZ"]), w_deg["angular_acceleration"], 1e3)
+    close(column(rows, ["ANGACX", "ANGACY", "ANGACZ"]), w_deg.angular_acceleration, 1e3)
 
     r_rad = tmbs.rates(poses, rates)
     r_deg = tmbs.rates(in_degrees(poses), in_degrees(rates), degrees=True)
-    close(r_deg["length_rate"], r_rad["length_rate"], 10.0, "length_rate")
-    close(r_deg["swivel_velocity"], r_rad["swivel_velocity"], 10.0, "swivel_velocity")
+    close(r_deg.LD, r_rad.LD, 10.0, "LD")
+    close(r_deg.swivel_velocity, r_rad.swivel_velocity, 10.0, "swivel_velocity")
     rows, status = run_cli(["rates", "--degrees", "--input", "-"],
                            csv_text(POSE + RATES,
                                     np.column_stack([in_degrees(poses), in_degrees(rates)])))
     assert status == 0
-    close(column(rows, [f"LD{i}" for i in range(1, 7)]), r_deg["length_rate"], 10.0)
+    close(column(rows, [f"LD{i}" for i in range(1, 7)]), r_deg.LD, 10.0)
 
     j_rad = tmbs.jacobian(poses)
     j_deg = tmbs.jacobian(in_degrees(poses), degrees=True)
     for name, scale in (("S", 200.0), ("S_inv", 1.0), ("D", 1e3), ("cond_S", 10.0)):
-        close(j_deg[name], j_rad[name], scale, name)
+        close(getattr(j_deg, name), getattr(j_rad, name), scale, name)
 
     h_rad = tmbs.hold(poses[0])
     h_deg = tmbs.hold(in_degrees(poses[0]), degrees=True)
     for name, scale in (("Q", 1e5), ("L", 200.0), ("DL", 200.0)):
-        close(h_deg[name], h_rad[name], scale, name)
-    assert h_deg["status"] == h_rad["status"] == "ok"
+        close(getattr(h_deg, name), getattr(h_rad, name), scale, name)
+    assert h_deg.status == h_rad.status == "ok"
 
 
 def angular_columns(command):
@@ -118,24 +117,30 @@ def test_simulate_and_servo_in_degrees():
                             degrees=True)
     angular = angular_columns(["simulate", "--end-time", "0.05"])
     assert {"EUx", "EUyD", "WX", "WDZ", "WDZB"} <= angular
-    for name, value in radians.items():
+    in_deg = degrees.columns()
+    for name, value in radians.columns().items():
         if not isinstance(value, np.ndarray) or value.dtype != np.float64:
             continue
         expected = np.degrees(value) if name in angular else value
         # The integrator's steps do not depend on the units given: the same run, converted.
-        close(degrees[name], expected, max(1.0, float(np.nanmax(np.abs(expected)))), name)
+        close(in_deg[name], expected, max(1.0, float(np.nanmax(np.abs(expected)))), name)
+    # The fields hold the same numbers: the pose's angles and the angular rates converted.
+    close(degrees.pose[:, :3], np.degrees(radians.pose[:, :3]), 10.0, "pose")
+    close(degrees.rates[:, :3], np.degrees(radians.rates[:, :3]), 10.0, "rates")
+    close(degrees.L, radians.L, 200.0, "L")
+    assert degrees.outcome == radians.outcome == "ok"
 
     step_rad = tmbs.servo(step=("EUx", 0.01), end_time=0.02)
     step_deg = tmbs.servo(step=("EUx", np.degrees(0.01)), end_time=0.02, degrees=True)
-    close(step_deg["EUx"], np.degrees(step_rad["EUx"]), 1.0, "EUx")
-    close(step_deg["ERR1"], step_rad["ERR1"], 1.0, "ERR1")
+    close(step_deg.pose[:, 0], np.degrees(step_rad.pose[:, 0]), 1.0, "EUx")
+    close(step_deg.ERR, step_rad.ERR, 1.0, "ERR")
     t = np.linspace(0.0, 0.05, 11)
     poses = np.zeros((11, 6))
     poses[:, 1] = 0.02 * t / 0.05
     command_rad = tmbs.servo(command=(t, poses), end_time=0.04)
     command_deg = tmbs.servo(command=(t, in_degrees(poses)), end_time=0.04, degrees=True)
-    close(command_deg["EUy"], np.degrees(command_rad["EUy"]), 1.0, "EUy")
-    close(command_deg["Q3"], command_rad["Q3"], 1e5, "Q3")
+    close(command_deg.pose[:, 1], np.degrees(command_rad.pose[:, 1]), 1.0, "EUy")
+    close(command_deg.Q, command_rad.Q, 1e5, "Q")
 
 
 def test_workspace_in_degrees():
@@ -143,44 +148,56 @@ def test_workspace_in_degrees():
     radians = tmbs.workspace(stroke=(130, 190), max_speed=10, pose=pose)
     degrees = tmbs.workspace(stroke=(130, 190), max_speed=10, pose=in_degrees(pose),
                              degrees=True)
-    angle = [dof in ("EUx", "EUy", "EUz") for dof in radians["dof"]]
+    angle = [dof in ("EUx", "EUy", "EUz") for dof in radians.dof]
     for name in ("min", "max", "speed"):
-        expected = np.where(angle, np.degrees(radians[name]), radians[name])
-        close(degrees[name], expected, 100.0, name)
-    assert [u for u, a in zip(degrees["unit"], angle) if a] == ["deg"] * 3
-    assert [u for u, a in zip(degrees["speed_unit"], angle) if a] == ["deg/s"] * 3
+        expected = np.where(angle, np.degrees(getattr(radians, name)), getattr(radians, name))
+        close(getattr(degrees, name), expected, 100.0, name)
+    assert [u for u, a in zip(degrees.unit, angle) if a] == ["deg"] * 3
+    assert [u for u, a in zip(degrees.speed_unit, angle) if a] == ["deg/s"] * 3
+    assert [u for u, a in zip(degrees.columns()["speed_unit"], angle) if a] == ["deg/s"] * 3
 
 
 # --- tmbs.lengths's stroke check, as `tmbs lengths` ---------------------------------------------
 
-def test_lengths_without_a_length_limit_is_the_array():
+def test_lengths_without_a_length_limit_check_nothing():
     poses = generated(5, 31)
-    assert isinstance(tmbs.lengths(poses), np.ndarray)
+    poses[3, 1] = np.nan
+    got = tmbs.lengths(poses)
+    # No limit applies: nothing was checked, and the table has no within_stroke column.
+    assert got.within_stroke is None and "within_stroke" not in got.columns()
+    assert got.L.shape == (5, 6) and got.L.dtype == np.float64
+    # A row is ok when its lengths are finite numbers, as `tmbs lengths` says.
+    assert list(got.status) == ["ok", "ok", "ok", "the lengths are not finite numbers", "ok"]
+    assert np.isnan(got.L[3]).all() and np.isfinite(got.L[[0, 1, 2, 4]]).all()
+    single = tmbs.lengths(poses[0])
+    assert single.within_stroke is None and single.status == "ok"
+    np.testing.assert_array_equal(single.L, got.L[0])
 
 
 @pytest.mark.parametrize("seed", [41, 42, 43])
 def test_lengths_check_the_stroke_as_the_command(seed):
     poses = generated(30, seed, angle=0.3, offset=25.0)
-    plain = tmbs.lengths(poses)
+    plain = tmbs.lengths(poses).L
     # Limits inside the lengths' range, so that some rows are outside; one row exactly on them.
     low, high = np.quantile(plain, [0.1, 0.9])
     stroke = (float(low), float(high))
     checked = tmbs.lengths(poses, stroke=stroke)
-    np.testing.assert_array_equal(checked["lengths"], plain)
+    np.testing.assert_array_equal(checked.L, plain)
     within = ((plain >= low) & (plain <= high)).all(axis=1)
     assert 0 < within.sum() < len(poses)
-    np.testing.assert_array_equal(checked["within_stroke"], within)
-    assert [s == "ok" for s in checked["status"]] == list(within)
+    np.testing.assert_array_equal(checked.within_stroke, within)
+    assert [s == "ok" for s in checked.status] == list(within)
     rows, status = run_cli(["lengths", "--input", "-", "--stroke", f"{low!r},{high!r}"],
                            csv_text(POSE, poses))
     assert status == 1  # a row outside the stroke fails
-    assert [row["status"] for row in rows] == checked["status"]
+    assert [row["status"] for row in rows] == list(checked.status)
     assert [row["within_stroke"] == "true" for row in rows] == list(within)
+    assert list(checked.columns()["within_stroke"]) == list(within)
     # A row whose lengths are exactly on the limits is within them.
     on = tmbs.lengths(poses[0], stroke=(float(plain[0].min()), float(plain[0].max())))
-    assert on["within_stroke"] and on["status"] == "ok"
+    assert on.within_stroke and on.status == "ok"
     # The option's text, as the command reads it.
-    assert tmbs.lengths(poses, stroke=f"{low!r},{high!r}")["status"] == checked["status"]
+    assert list(tmbs.lengths(poses, stroke=f"{low!r},{high!r}").status) == list(checked.status)
 
 
 def test_lengths_check_the_platforms_limits(tmp_path):
@@ -193,18 +210,20 @@ def test_lengths_check_the_platforms_limits(tmp_path):
     rows, status = run_cli(["--config", str(config), "lengths", "--input", "-"],
                            csv_text(POSE, poses))
     assert status == 1
-    assert got["status"] == [row["status"] for row in rows]
-    assert got["status"][1] == "ok"
+    assert list(got.status) == [row["status"] for row in rows]
+    assert got.status[1] == "ok"
+    assert list(got.within_stroke) == [False, True]
     # EUx = 0.349 rad stretches L5 beyond 185 in (the report's Table 5-2: about 186.1 in).
-    l5 = got["lengths"][0][4]
+    l5 = got.L[0][4]
     assert l5 > 185
-    assert got["status"][0].startswith(f"outside the stroke: L5 = {l5:.6g} > max_length 185 in")
+    assert got.status[0].startswith(f"outside the stroke: L5 = {l5:.6g} > max_length 185 in")
     # stroke replaces the platform's limits, as --stroke does.
-    assert tmbs.lengths(poses, platform, stroke=(130, 190))["status"] == ["ok", "ok"]
+    assert list(tmbs.lengths(poses, platform, stroke=(130, 190)).status) == ["ok", "ok"]
 
 
 def test_lengths_refuse_a_bad_stroke():
+    # The range is the core's check, in the command's words.
     with pytest.raises(ValueError, match="tmbs.lengths: --stroke must be MIN,MAX"):
         tmbs.lengths(np.zeros(6), stroke=(190, 130))
-    with pytest.raises(ValueError, match="tmbs.lengths: stroke must be 2 numbers"):
+    with pytest.raises(ValueError, match=r"tmbs.lengths: stroke must be two numbers \(MIN, MAX\)"):
         tmbs.lengths(np.zeros(6), stroke=(130, 150, 190))
