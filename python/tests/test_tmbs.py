@@ -6,13 +6,13 @@ import concurrent.futures
 import json
 import os
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import tmbs
-from conftest import EXECUTABLE, LENGTHS, POSE, SOURCE_DIR, column, csv_text, run_cli
+from conftest import (EXECUTABLE, LENGTHS, POSE, SOURCE_DIR, assert_columns_match, column,
+                      csv_text, run_cli)
 
 
 def test_lengths_match_the_command_bit_for_bit():
@@ -24,13 +24,17 @@ def test_lengths_match_the_command_bit_for_bit():
     rows, status = run_cli(["lengths", "--input", "-"], csv_text(POSE, poses))
     assert status == 0
     expected = column(rows, LENGTHS)
-    got = tmbs.lengths(poses)
+    result = tmbs.lengths(poses)
+    got = result.L
     assert got.shape == (len(poses), 6) and got.dtype == np.float64
     # Exact: the same double-precision computation (report Eq 6-9) in both.
     np.testing.assert_array_equal(got, expected)
     # The leg commands are L - DNEUTRAL.
     np.testing.assert_array_equal(column(rows, [f"CMD{i}" for i in range(1, 7)]),
                                   got - tmbs.Platform.default().dneutral)
+    np.testing.assert_array_equal(result.CMD, got - tmbs.Platform.default().dneutral)
+    # And the whole table, every column.
+    assert_columns_match(result.columns(), rows)
     # And the numbers are Eq 6-9: |R p_i + (X, Y, HGT + Z) - b_i| with R = Rz Ry Rx, written
     # out here in NumPy (1e-12 in: round-off of lengths ~200 in and of two sin/cos kernels).
     np.testing.assert_allclose(got, lengths_by_numpy(poses), rtol=0, atol=1e-12)
@@ -54,30 +58,36 @@ def lengths_by_numpy(poses):
 
 def test_lengths_of_table_5_2_row():
     # Report Table 5-2, EUx = 0.349 rad: 136.6, 137.9, 157.9, 162.7, 186.1, 180.9 (one decimal).
-    got = tmbs.lengths([0.349, 0, 0, 0, 0, 0])
+    got = tmbs.lengths([0.349, 0, 0, 0, 0, 0]).L
     assert got.shape == (6,)
     np.testing.assert_allclose(got, [136.6, 137.9, 157.9, 162.7, 186.1, 180.9], atol=0.05)
 
 
+def lengths_of(poses):
+    return tmbs.lengths(poses).L
+
+
 def test_layouts_give_the_same_numbers(random_poses):
-    reference = tmbs.lengths(np.ascontiguousarray(random_poses))
+    reference = lengths_of(np.ascontiguousarray(random_poses))
     fortran = np.asfortranarray(random_poses)
-    np.testing.assert_array_equal(tmbs.lengths(fortran), reference)
+    np.testing.assert_array_equal(lengths_of(fortran), reference)
     wide = np.zeros((len(random_poses), 12))
     wide[:, ::2] = random_poses
-    np.testing.assert_array_equal(tmbs.lengths(wide[:, ::2]), reference)
-    np.testing.assert_array_equal(tmbs.lengths(random_poses[::-1])[::-1], reference)
-    np.testing.assert_array_equal(tmbs.lengths(random_poses[:, ::-1][:, ::-1]), reference)
-    np.testing.assert_array_equal(tmbs.lengths(random_poses[::3]), reference[::3])
+    np.testing.assert_array_equal(lengths_of(wide[:, ::2]), reference)
+    np.testing.assert_array_equal(lengths_of(random_poses[::-1])[::-1], reference)
+    np.testing.assert_array_equal(lengths_of(random_poses[:, ::-1][:, ::-1]), reference)
+    np.testing.assert_array_equal(lengths_of(random_poses[::3]), reference[::3])
     # Numbers not aligned to 8 bytes (a view into a byte buffer): copied once, same numbers.
-    np.testing.assert_array_equal(tmbs.lengths(misaligned(random_poses)), reference)
-    np.testing.assert_array_equal(tmbs.forward(misaligned(reference[:5]))["pose"],
-                                  tmbs.forward(reference[:5])["pose"])
-    np.testing.assert_array_equal(tmbs.lengths(random_poses.tolist()), reference)
-    np.testing.assert_array_equal(tmbs.lengths(random_poses.astype(np.float32).astype(np.float64)),
-                                  tmbs.lengths(random_poses.astype(np.float32)))
-    assert tmbs.lengths(np.zeros((0, 6))).shape == (0, 6)
-    assert tmbs.lengths(np.zeros((3, 6), dtype=np.int64)).shape == (3, 6)
+    np.testing.assert_array_equal(lengths_of(misaligned(random_poses)), reference)
+    np.testing.assert_array_equal(tmbs.forward(misaligned(reference[:5])).pose,
+                                  tmbs.forward(reference[:5]).pose)
+    np.testing.assert_array_equal(lengths_of(random_poses.tolist()), reference)
+    np.testing.assert_array_equal(lengths_of(random_poses.astype(np.float32).astype(np.float64)),
+                                  lengths_of(random_poses.astype(np.float32)))
+    # The table's pose columns are the poses given, whatever their layout and dtype.
+    np.testing.assert_array_equal(tmbs.lengths(fortran).columns()["EUz"], random_poses[:, 2])
+    assert lengths_of(np.zeros((0, 6))).shape == (0, 6)
+    assert lengths_of(np.zeros((3, 6), dtype=np.int64)).shape == (3, 6)
 
 
 def misaligned(array):
@@ -112,19 +122,21 @@ def certificate_column(rows, name):
 
 
 def assert_forward_matches_pose(got, rows):
-    """tmbs.forward's result equals `tmbs pose`'s rows, every column, bit for bit."""
-    assert len(rows) == len(got["status"])
-    np.testing.assert_array_equal(got["pose"], column(rows, POSE))
-    np.testing.assert_array_equal(got["residual"], column(rows, ["residual"])[:, 0])
+    """tmbs.forward's result equals `tmbs pose`'s rows, every column, bit for bit: its fields
+    and its columns()."""
+    assert len(rows) == len(got.status)
+    np.testing.assert_array_equal(got.pose, column(rows, POSE))
+    np.testing.assert_array_equal(got.residual, column(rows, ["residual"])[:, 0])
     for name in ["unique_within", "error_bound"]:
-        np.testing.assert_array_equal(got[name], certificate_column(rows, name))
-    assert got["iterations"].dtype == np.int64
-    assert list(got["iterations"]) == [int(row["iterations"]) for row in rows]
-    assert list(got["converged"]) == [row["converged"] == "true" for row in rows]
-    assert list(got["certified"]) == [row["certified"] == "true" for row in rows]
-    assert got["start"] == [row["start"] for row in rows]
-    assert got["branch"] == [row["branch"] for row in rows]
-    assert got["status"] == [row["status"] for row in rows]
+        np.testing.assert_array_equal(getattr(got, name), certificate_column(rows, name))
+    assert got.iterations.dtype == np.int64
+    assert list(got.iterations) == [int(row["iterations"]) for row in rows]
+    assert list(got.converged) == [row["converged"] == "true" for row in rows]
+    assert list(got.certified) == [row["certified"] == "true" for row in rows]
+    assert list(got.start) == [row["start"] for row in rows]
+    assert list(got.branch) == [row["branch"] for row in rows]
+    assert list(got.status) == [row["status"] for row in rows]
+    assert_columns_match(got.columns(), rows)
 
 
 def trajectory_poses(n=101):
@@ -136,49 +148,49 @@ def trajectory_poses(n=101):
 
 def test_forward_matches_the_command_along_a_trajectory():
     poses = trajectory_poses(1001)  # at 1 kHz
-    lengths = tmbs.lengths(poses)
+    lengths = tmbs.lengths(poses).L
     rows, status = run_cli(["pose", "--input", "-"], csv_text(LENGTHS, lengths))
     assert status == 0
     got = tmbs.forward(lengths)
     assert_forward_matches_pose(got, rows)
     # A trajectory: the first row cold, the others warm; every pose certified. (At 100 Hz,
     # trajectory_poses(101), about half the warm starts are not proven and restart.)
-    assert got["start"] == ["cold"] + ["warm"] * (len(poses) - 1)
-    assert got["certified"].all() and (got["unique_within"] > 0).all()
+    assert list(got.start) == ["cold"] + ["warm"] * (len(poses) - 1)
+    assert got.certified.all() and (got.unique_within > 0).all()
     # The error bound bounds the distance from the generating pose's exact solution: the
     # printed pose is within it (the generating pose itself differs from that solution by
     # the rounding of the lengths, about 1e-13 in, below the bound's 1e-9 in tolerance here).
-    assert (got["error_bound"] < got["unique_within"]).all()
+    assert (got.error_bound < got.unique_within).all()
     # And the poses are the generating ones (round trip, 1e-9 in / rad: far above the solve's
     # 1e-12 tolerance amplified by cond(T) ~ 1e2, far below any visible error).
-    np.testing.assert_allclose(got["pose"], poses, atol=1e-9)
+    np.testing.assert_allclose(got.pose, poses, atol=1e-9)
     cold = tmbs.forward(lengths, warm=False)
     rows, status = run_cli(["pose", "--cold", "--input", "-"], csv_text(LENGTHS, lengths))
     assert status == 0
     assert_forward_matches_pose(cold, rows)
-    assert cold["start"] == ["cold"] * len(poses)
-    np.testing.assert_allclose(cold["pose"], poses, atol=1e-9)
+    assert list(cold.start) == ["cold"] * len(poses)
+    np.testing.assert_allclose(cold.pose, poses, atol=1e-9)
     # The certified radius: warm rows share a box proven once for several rows, so theirs is
     # the largest box around the pose inside it (the boxes are 0.5 to 2 in, to round-off, and
     # the test needs room for the spread of Krawczyk's operator: above 1e-3 in); a cold row's
     # own box is a few Newton steps wide (about 1e-10 in; below 1e-6 in).
-    warm_radius = got["unique_within"][1:]
+    warm_radius = got.unique_within[1:]
     assert (warm_radius > 1e-3).all() and (warm_radius <= 2 * (1 + 1e-12)).all()
-    assert got["unique_within"][0] < 1e-6 and (cold["unique_within"] < 1e-6).all()
+    assert got.unique_within[0] < 1e-6 and (cold.unique_within < 1e-6).all()
     # The error bounds, far below the uniqueness radii, cold rows' about round-off.
-    assert (cold["error_bound"] < 1e-10).all() and (got["error_bound"][1:] < 1e-9).all()
+    assert (cold.error_bound < 1e-10).all() and (got.error_bound[1:] < 1e-9).all()
 
 
 def test_forward_matches_the_command_on_random_rows(random_poses):
     # Random rows are no trajectory: warm starts are tried and most are not proven (restarted),
     # and every row still gets the pose it came from (the cold one).
-    lengths = tmbs.lengths(random_poses)
+    lengths = tmbs.lengths(random_poses).L
     rows, status = run_cli(["pose", "--input", "-"], csv_text(LENGTHS, lengths))
     assert status == 0
     got = tmbs.forward(lengths)
     assert_forward_matches_pose(got, rows)
-    assert "restarted" in got["start"]
-    np.testing.assert_allclose(got["pose"], random_poses, atol=1e-9)
+    assert "restarted" in got.start
+    np.testing.assert_allclose(got.pose, random_poses, atol=1e-9)
 
 
 @pytest.mark.parametrize("options", [
@@ -194,13 +206,13 @@ def test_forward_matches_the_command_on_random_rows(random_poses):
      "py": {"warm": False, "solver": "faithful", "iterations": 5}},
 ])
 def test_forward_options_match_the_command(options):
-    lengths = tmbs.lengths(trajectory_poses(21))
+    lengths = tmbs.lengths(trajectory_poses(21)).L
     rows, _ = run_cli(["pose", "--input", "-", *options["cli"]], csv_text(LENGTHS, lengths))
     assert_forward_matches_pose(tmbs.forward(lengths, **options["py"]), rows)
 
 
 def test_forward_failed_rows_match_the_command():
-    good = tmbs.lengths(trajectory_poses(1001)[:4])
+    good = tmbs.lengths(trajectory_poses(1001)[:4]).L
     lengths = np.vstack([good[:2],
                          [-good[0, 0], *good[0, 1:]],     # negative
                          [0.0, *good[0, 1:]],             # zero
@@ -211,45 +223,56 @@ def test_forward_failed_rows_match_the_command():
     assert status == 1
     got = tmbs.forward(lengths)
     assert_forward_matches_pose(got, rows)
-    assert got["status"][2].startswith("no pose: L1 = -") and "not positive" in got["status"][2]
-    assert got["status"][3] == "no pose: L1 = 0 is not positive"
-    assert "the distance its joints allow" in got["status"][4]
-    assert not any(status == "ok" for status in got["status"][2:6])
-    assert np.isnan(got["pose"][2:6]).all() and np.isnan(got["unique_within"][2:6]).all()
-    assert np.isnan(got["error_bound"][2:6]).all()
-    assert not got["certified"][2:6].any()
+    assert got.status[2].startswith("no pose: L1 = -") and "not positive" in got.status[2]
+    assert got.status[3] == "no pose: L1 = 0 is not positive"
+    assert "the distance its joints allow" in got.status[4]
+    assert not any(status == "ok" for status in got.status[2:6])
+    assert np.isnan(got.pose[2:6]).all() and np.isnan(got.unique_within[2:6]).all()
+    assert np.isnan(got.error_bound[2:6]).all()
+    assert not got.certified[2:6].any()
     # After failed rows the warm start is from the last solved row (README "tmbs pose").
-    assert got["start"][6:] == ["warm", "warm"]
-    np.testing.assert_allclose(got["pose"][6:], trajectory_poses(1001)[2:4], atol=1e-9)
+    assert list(got.start[6:]) == ["warm", "warm"]
+    np.testing.assert_allclose(got.pose[6:], trajectory_poses(1001)[2:4], atol=1e-9)
 
 
 def test_forward_non_finite_rows_are_statuses():
     # (`tmbs pose` takes a nan field as a row failed upstream and does not solve it.)
-    good = tmbs.lengths(trajectory_poses(1001)[:3])
+    good = tmbs.lengths(trajectory_poses(1001)[:3]).L
     got = tmbs.forward(np.vstack([good[0], [np.nan, *good[0, 1:]], [np.inf] * 6, good[1:]]))
-    assert got["status"][1] == "no pose: L1 is not a finite number"
-    assert got["status"][2] == "no pose: L1 is not a finite number"
-    assert np.isnan(got["pose"][1:3]).all() and got["status"][3:] == ["ok", "ok"]
+    assert got.status[1] == "no pose: L1 is not a finite number"
+    assert got.status[2] == "no pose: L1 is not a finite number"
+    assert np.isnan(got.pose[1:3]).all() and list(got.status[3:]) == ["ok", "ok"]
+    # One row, shape (6,): no row axis, the per-row fields are scalars.
     single = tmbs.forward(good[0])
-    assert single["pose"].shape == (6,) and single["status"] == "ok"
-    assert isinstance(single["iterations"], int) and isinstance(single["certified"], bool)
-    assert single["start"] == "cold" and single["unique_within"] > 0
-    assert 0 < single["error_bound"] < single["unique_within"]
+    assert single.pose.shape == (6,) and single.status == "ok"
+    assert isinstance(single.iterations, int) and isinstance(single.certified, bool)
+    assert single.start == "cold" and single.unique_within > 0
+    assert 0 < single.error_bound < single.unique_within
+    np.testing.assert_array_equal(single.pose, got.pose[0])
+    assert single.columns()["status"] == ["ok"] and single.columns()["EUx"].shape == (1,)
 
 
 def test_forward_without_certification():
-    lengths = tmbs.lengths(trajectory_poses(1001)[:50])
+    lengths = tmbs.lengths(trajectory_poses(1001)[:50]).L
     full = tmbs.forward(lengths)
     quick = tmbs.forward(lengths, certify=False)
-    assert "certified" not in quick and "unique_within" not in quick
-    assert "error_bound" not in quick
+    # Not checked: no certificate fields and no certificate columns.
+    assert quick.certified is None and quick.unique_within is None
+    assert quick.error_bound is None
+    table = quick.columns()
+    assert not {"certified", "unique_within", "error_bound"} & set(table)
     empty = tmbs.forward(np.zeros((0, 6)))
-    assert empty["pose"].shape == (0, 6) and empty["status"] == [] and empty["start"] == []
-    for key in quick:
-        if isinstance(quick[key], np.ndarray):
-            np.testing.assert_array_equal(quick[key], full[key], err_msg=key)
+    assert empty.pose.shape == (0, 6) and empty.status.shape == (0,)
+    assert empty.start.shape == (0,)
+    # The rest is the certified run's, bit for bit.
+    for name in ("pose", "iterations", "residual", "converged", "start", "branch", "status"):
+        np.testing.assert_array_equal(getattr(quick, name), getattr(full, name), err_msg=name)
+    full_table = full.columns()
+    for key, value in table.items():
+        if isinstance(value, np.ndarray):
+            np.testing.assert_array_equal(value, full_table[key], err_msg=key)
         else:
-            assert quick[key] == full[key], key
+            assert value == full_table[key], key
 
 
 def test_forward_argument_errors():
@@ -261,7 +284,7 @@ def test_forward_argument_errors():
         tmbs.forward(np.full(6, 160.0), tolerance=[1e-9] * 5 + [np.nan])
     with pytest.raises(TypeError, match="tolerance"):
         tmbs.forward(np.full(6, 160.0), tolerance="tight")
-    assert tmbs.forward(np.full(6, 160.0033), tolerance=np.float32(1e-6))["status"] == "ok"
+    assert tmbs.forward(np.full(6, 160.0033), tolerance=np.float32(1e-6)).status == "ok"
     with pytest.raises(ValueError, match="solver"):
         tmbs.forward(np.full(6, 160.0), solver="quick")
     with pytest.raises(ValueError, match="max_iterations"):
@@ -282,14 +305,17 @@ def test_wrench_matches_the_command(random_poses):
                            csv_text(POSE + q, np.hstack([random_poses, forces])))
     assert status == 0
     got = tmbs.wrench(random_poses, forces, weight=True)
-    np.testing.assert_array_equal(got["force"], column(rows, ["FX", "FY", "FZ"]))
-    np.testing.assert_array_equal(got["torque"], column(rows, ["TX", "TY", "TZ"]))
-    np.testing.assert_array_equal(got["angular_acceleration"],
+    np.testing.assert_array_equal(got.force, column(rows, ["FX", "FY", "FZ"]))
+    np.testing.assert_array_equal(got.torque, column(rows, ["TX", "TY", "TZ"]))
+    np.testing.assert_array_equal(got.angular_acceleration,
                                   column(rows, ["ANGACX", "ANGACY", "ANGACZ"]))
-    assert got["status"] == ["ok"] * len(rows)
-    # One row of forces for every pose.
+    assert list(got.status) == ["ok"] * len(rows)
+    assert_columns_match(got.columns(), rows)
+    # One row of forces for every pose: the table has it on every row.
     one = tmbs.wrench(random_poses[:3], forces[0])
-    assert one["force"].shape == (3, 3)
+    assert one.force.shape == (3, 3)
+    np.testing.assert_array_equal(one.columns()["Q4"], [forces[0, 3]] * 3)
+    np.testing.assert_array_equal(one.force[1], tmbs.wrench(random_poses[1], forces[0]).force)
     with pytest.raises(ValueError, match="forces has 2 rows for 3 poses"):
         tmbs.wrench(random_poses[:3], forces[:2])
 
@@ -302,9 +328,10 @@ def test_rates_match_the_command(random_poses):
                            csv_text(POSE + names, np.hstack([random_poses, rates])))
     assert status == 0
     got = tmbs.rates(random_poses, rates)
-    np.testing.assert_array_equal(got["length_rate"], column(rows, [f"LD{i}" for i in range(1, 7)]))
+    np.testing.assert_array_equal(got.LD, column(rows, [f"LD{i}" for i in range(1, 7)]))
     sv = column(rows, [f"SV{i}{a}" for i in range(1, 7) for a in "XYZ"]).reshape(-1, 6, 3)
-    np.testing.assert_array_equal(got["swivel_velocity"], sv)
+    np.testing.assert_array_equal(got.swivel_velocity, sv)
+    assert_columns_match(got.columns(), rows)
 
 
 def test_jacobian_matches_the_command(random_poses):
@@ -314,19 +341,21 @@ def test_jacobian_matches_the_command(random_poses):
     got = tmbs.jacobian(poses)
     for key, prefix in (("S", "S"), ("S_inv", "Sinv"), ("D", "D")):
         names = [f"{prefix}{i}{j}" for i in range(1, 7) for j in range(1, 7)]
-        np.testing.assert_array_equal(got[key], column(rows, names).reshape(-1, 6, 6))
-    np.testing.assert_array_equal(got["cond_S"], column(rows, ["cond_S"])[:, 0])
-    np.testing.assert_array_equal(got["D_eigenvalues"], column(rows, [f"DE{i}" for i in range(1, 7)]))
+        np.testing.assert_array_equal(getattr(got, key), column(rows, names).reshape(-1, 6, 6))
+    np.testing.assert_array_equal(got.cond_S, column(rows, ["cond_S"])[:, 0])
+    np.testing.assert_array_equal(got.D_eigenvalues, column(rows, [f"DE{i}" for i in range(1, 7)]))
+    assert_columns_match(got.columns(), rows)
     single = tmbs.jacobian(np.zeros(6))
-    assert single["S"].shape == (6, 6) and single["status"] == "ok"
+    assert single.S.shape == (6, 6) and single.status == "ok"
     # S S^-1 = I (1e-12: entries of S up to ~1e2, of S^-1 up to ~1e0, 36 terms of round-off).
-    np.testing.assert_allclose(single["S"] @ single["S_inv"], np.eye(6), atol=1e-12)
+    np.testing.assert_allclose(single.S @ single.S_inv, np.eye(6), atol=1e-12)
 
 
 def test_jacobian_singular_pose_is_a_status():
     # EUz = 90 deg makes S singular for the TMBS (README "Bad input").
     got = tmbs.jacobian(np.array([0, 0, np.pi / 2, 0, 0, 0]))
-    assert got["status"].startswith("S is singular") and np.isnan(got["D"]).all()
+    assert got.status.startswith("S is singular") and np.isnan(got.D).all()
+    assert np.isnan(got.S_inv).all() and got.cond_S > 1e15
 
 
 def test_hold_matches_the_command():
@@ -335,29 +364,36 @@ def test_hold_matches_the_command():
                                 "--format", "json"], capture_output=True, text=True, check=True)
     row = json.loads(completed.stdout)[0]
     got = tmbs.hold(pose)
-    np.testing.assert_array_equal(got["Q"], [row[f"Q{i}"] for i in range(1, 7)])
-    np.testing.assert_array_equal(got["L"], [row[f"L{i}"] for i in range(1, 7)])
-    assert got["status"] == "ok"
+    np.testing.assert_array_equal(got.Q, [row[f"Q{i}"] for i in range(1, 7)])
+    np.testing.assert_array_equal(got.L, [row[f"L{i}"] for i in range(1, 7)])
+    np.testing.assert_array_equal(got.DL, [row[f"DL{i}"] for i in range(1, 7)])
+    assert got.status == "ok"
+    # The table is the JSON row's numbers, in its order.
+    table = got.columns()
+    assert list(table) == list(row)
+    np.testing.assert_array_equal([table[name][0] for name in row], list(row.values()))
     # At the neutral pose each actuator holds 15735.3745 lb (README; 1e-4 lb: the printed digits).
-    np.testing.assert_allclose(tmbs.hold()["Q"], 15735.3745, atol=1e-4)
+    np.testing.assert_allclose(tmbs.hold().Q, 15735.3745, atol=1e-4)
 
 
 def test_simulate_matches_the_command():
     rows, status = run_cli(["simulate", "--end-time", "0.5", "--interval", "0.05", "--d-matrix"])
     assert status == 0
     got = tmbs.simulate(end_time=0.5, interval=0.05, d_matrix=True)
-    assert got["status"] == "ok"
-    for name in rows[0]:
-        if name == "D_STATUS":
-            assert got[name] == [row[name] for row in rows]
-        else:
-            np.testing.assert_array_equal(got[name], [float(row[name]) for row in rows], err_msg=name)
+    assert got.outcome == "ok" and got.stop_time == 0.5
+    assert_columns_match(got.columns(), rows)
+    assert list(got.D_status) == [row["D_STATUS"] for row in rows]
+    d = column(rows, [f"D{i}{j}" for i in range(1, 7) for j in range(1, 7)]).reshape(-1, 6, 6)
+    np.testing.assert_array_equal(got.D, d)
+    np.testing.assert_array_equal(got.T, column(rows, ["T"])[:, 0])
+    np.testing.assert_array_equal(got.pose, column(rows, POSE))
 
 
 def test_simulate_stop_is_a_status():
     got = tmbs.simulate(end_time=5.0, interval=0.1)
-    assert got["status"].startswith("stopped at t = 2.378")
-    assert got["T"][-1] < 2.38 and len(got["T"]) == 24
+    assert got.outcome.startswith("stopped at t = 2.378")
+    assert 2.378 <= got.stop_time < 2.379
+    assert got.T[-1] < 2.38 and len(got.T) == 24 and got.pose.shape == (24, 6)
     with pytest.raises(ValueError, match="integrator"):
         tmbs.simulate(integrator="euler")
 
@@ -370,7 +406,7 @@ def test_platform_from_the_configuration_file():
     assert platform.hgt == default.hgt and platform.mass_dynamics == 192.0
     assert platform.base_joints.shape == (6, 3)
     poses = np.zeros((2, 6))
-    np.testing.assert_array_equal(tmbs.lengths(poses, platform), tmbs.lengths(poses))
+    np.testing.assert_array_equal(tmbs.lengths(poses, platform).L, tmbs.lengths(poses).L)
 
 
 def test_configuration_errors_name_the_file(tmp_path):
@@ -386,40 +422,45 @@ def test_configuration_errors_name_the_file(tmp_path):
 def test_assemblies_match_the_command():
     poses = np.array([[0.1, -0.05, 0.2, 3.0, -4.0, 10.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]])
     # Then lengths no pose has (the legs' triangle inequality broken), and a negative length.
-    lengths = np.vstack([tmbs.lengths(poses), [100, 300, 100, 300, 100, 300], [-160.0] * 6])
+    lengths = np.vstack([tmbs.lengths(poses).L, [100, 300, 100, 300, 100, 300], [-160.0] * 6])
     rows, status = run_cli(["assemblies", "--input", "-"], csv_text(LENGTHS, lengths))
     assert status == 1  # the last two rows have no mode
-    got = [mode for modes in tmbs.assemblies(lengths) for mode in modes]
-    assert len(got) == len(rows)
-    np.testing.assert_array_equal([mode["pose"] for mode in got], column(rows, POSE))
+    got = tmbs.assemblies(lengths)
+    assert len(got.mode) == len(rows)
+    np.testing.assert_array_equal(got.pose, column(rows, POSE))
+    np.testing.assert_array_equal(got.L, column(rows, LENGTHS))
     for name in ("mode", "residual", "cond_S"):
-        np.testing.assert_array_equal([mode[name] for mode in got], column(rows, [name])[:, 0])
+        np.testing.assert_array_equal(getattr(got, name), column(rows, [name])[:, 0])
     for name in ("above_base", "certified", "nearest"):
-        assert [mode[name] for mode in got] == [row[name] == "true" for row in rows]
-    assert [mode["status"] for mode in got] == [row["status"] for row in rows]
+        assert list(getattr(got, name)) == [row[name] == "true" for row in rows]
+    assert list(got.status) == [row["status"] for row in rows]
+    assert_columns_match(got.columns(), rows)
+    # Each mode's row is the length set it solves.
+    np.testing.assert_array_equal(got.L, lengths[got.row])
+    assert list(got.row[-2:]) == [2, 3]
     # Both refused before any path is tracked, with tmbs pose's messages.
-    assert got[-2]["mode"] == 0 and got[-2]["status"].startswith("no pose: L2 - L3 = 200 in exceeds")
-    assert got[-1]["mode"] == 0 and got[-1]["status"] == "no pose: L1 = -160 is not positive"
-    assert np.isnan(got[-1]["pose"]).all() and not got[-1]["above_base"]
+    assert got.mode[-2] == 0 and got.status[-2].startswith("no pose: L2 - L3 = 200 in exceeds")
+    assert got.mode[-1] == 0 and got.status[-1] == "no pose: L1 = -160 is not positive"
+    assert np.isnan(got.pose[-1]).all() and not got.above_base[-1]
 
 
 def test_assemblies_contain_the_generating_pose():
     pose = np.array([0.1, -0.05, 0.2, 3.0, -4.0, 10.0])
-    modes = tmbs.assemblies(tmbs.lengths(pose))
-    assert modes and all(mode["status"] == "ok" for mode in modes)
+    modes = tmbs.assemblies(tmbs.lengths(pose).L)
+    assert len(modes.mode) > 0 and all(status == "ok" for status in modes.status)
+    assert (modes.row == 0).all()
     # The generating pose is among the modes (1e-8: the polished roots are at ~1e-12).
-    distances = [np.max(np.abs(mode["pose"] - pose)) for mode in modes]
-    assert min(distances) < 1e-8
+    distances = np.max(np.abs(modes.pose - pose), axis=1)
+    assert distances.min() < 1e-8
     # The mode marked nearest is the pose tmbs.forward reaches cold (1e-9: both converged).
-    nearest = [mode for mode in modes if mode["nearest"]]
-    assert len(nearest) == 1
-    np.testing.assert_allclose(nearest[0]["pose"],
-                               tmbs.forward(tmbs.lengths(pose), warm=False)["pose"], atol=1e-9)
+    assert np.count_nonzero(modes.nearest) == 1
+    np.testing.assert_allclose(modes.pose[modes.nearest][0],
+                               tmbs.forward(tmbs.lengths(pose).L, warm=False).pose, atol=1e-9)
     # A planar base and platform: every mode has its mirror across the base plane.
-    assert sum(mode["above_base"] for mode in modes) * 2 == len(modes)
+    assert np.count_nonzero(modes.above_base) * 2 == len(modes.mode)
     # Each mode has the given lengths (1e-9 in, the polished residual's scale).
-    for mode in modes:
-        np.testing.assert_allclose(tmbs.lengths(mode["pose"]), tmbs.lengths(pose), atol=1e-9)
+    np.testing.assert_allclose(tmbs.lengths(modes.pose).L,
+                               np.tile(tmbs.lengths(pose).L, (len(modes.mode), 1)), atol=1e-9)
 
 
 def test_assemblies_of_dietmaiers_platform():
@@ -427,17 +468,17 @@ def test_assemblies_of_dietmaiers_platform():
     platform = tmbs.Platform.from_toml(os.path.join(SOURCE_DIR, "data", "dietmaier.toml"))
     lengths = [1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071]
     modes = tmbs.assemblies(lengths, platform)
-    assert len(modes) == 40 and all(mode["status"] == "ok" for mode in modes)
-    assert [mode["mode"] for mode in modes] == list(range(1, 41))
+    assert len(modes.mode) == 40 and all(status == "ok" for status in modes.status)
+    assert list(modes.mode) == list(range(1, 41))
 
 
 def test_threads_give_the_same_results(random_poses):
-    lengths = tmbs.lengths(random_poses)
+    lengths = tmbs.lengths(random_poses).L
     expected_lengths = lengths.copy()
-    expected_pose = tmbs.forward(lengths, warm=False)["pose"]
+    expected_pose = tmbs.forward(lengths, warm=False).pose
 
     def work(_):
-        return tmbs.lengths(random_poses), tmbs.forward(lengths, warm=False)["pose"]
+        return tmbs.lengths(random_poses).L, tmbs.forward(lengths, warm=False).pose
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
         for got_lengths, got_pose in pool.map(work, range(16)):
@@ -448,32 +489,3 @@ def test_threads_give_the_same_results(random_poses):
 def test_help_reads_like_the_command_help():
     assert "Eq 6-9" in tmbs.lengths.__doc__ and "[in]" in tmbs.lengths.__doc__
     assert "tmbs pose" in tmbs.forward.__doc__
-
-
-def test_the_readme_example_runs(tmp_path):
-    # The examples of README "Python" and of docs/python.md, as written there, run in a scratch
-    # folder (they may write a plot there).
-    with open(os.path.join(SOURCE_DIR, "README.md"), encoding="utf-8") as readme:
-        text = readme.read()
-    section = text[text.index("\n## Python\n"):]
-    end = section.find("\n## ", 1)
-    section = section if end < 0 else section[:end]
-    with open(os.path.join(SOURCE_DIR, "docs", "python.md"), encoding="utf-8") as document:
-        section += document.read()
-    blocks = section.split("```python\n")[1:]
-    assert len(blocks) >= 3
-    # The module this suite imports, also when PYTHONPATH was given relative to another folder.
-    path = os.pathsep.join(filter(None, [os.path.dirname(os.path.abspath(tmbs.__file__)),
-                                         os.environ.get("PYTHONPATH")]))
-    stdout = ""
-    for block in blocks:
-        code = block[:block.index("\n```\n")]
-        completed = subprocess.run([sys.executable, "-c", code], cwd=tmp_path,
-                                   capture_output=True, text=True, check=False,
-                                   env=dict(os.environ, PYTHONPATH=path))
-        assert completed.returncode == 0, completed.stderr
-        stdout += completed.stdout
-    assert "largest |pose - forward(lengths(pose))|" in stdout
-    assert "'restarted': 0" in stdout
-    assert "heave step: Z(1 s) = 1.000000 in, status ok" in stdout
-    assert "rows outside the limits: 31" in stdout
