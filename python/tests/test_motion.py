@@ -12,33 +12,10 @@ import numpy as np
 import pytest
 
 import tmbs
-from conftest import EXECUTABLE, POSE, SOURCE_DIR, csv_text, run_cli
+from conftest import EXECUTABLE, POSE, SOURCE_DIR, assert_columns_match, csv_text, run_cli
 
 RATES = ["WX", "WY", "WZ", "VX", "VY", "VZ"]
 ACCELERATIONS = ["WDX", "WDY", "WDZ", "AX", "AY", "AZ"]
-
-
-def assert_columns_match(got, rows, skip=()):
-    """Every CSV column of `rows` equals got[name]: numbers bit for bit (NaN as NaN, an empty
-    field as NaN), words as strings, true/false as bools."""
-    assert rows, "the command wrote no rows"
-    for name in rows[0]:
-        if name in skip:
-            continue
-        assert name in got, name
-        fields = [row[name] for row in rows]
-        value = got[name]
-        if isinstance(value, list):
-            assert value == fields, name
-        elif value.dtype == np.bool_:
-            assert list(value) == [field == "true" for field in fields], name
-        elif value.dtype == np.int64:
-            assert list(value) == [int(field) for field in fields], name
-        else:
-            assert value.dtype == np.float64 and value.shape == (len(rows),), name
-            # An empty field is a cell without a value by design: NaN here.
-            numbers = [float(field) if field != "" else float("nan") for field in fields]
-            np.testing.assert_array_equal(value, numbers, err_msg=name)
 
 
 def sine_motion(n=201, rate=100.0):
@@ -71,18 +48,18 @@ def test_trajectory_matches_the_command(options):
                            csv_text(["T", *POSE], np.column_stack([t, poses])))
     assert status in (0, 1)
     got = tmbs.trajectory(t, poses, **options["py"])
-    assert_columns_match(got, rows)
-    assert got["L1"].shape == (len(t),) and got["Q6"].dtype == np.float64
+    assert_columns_match(got.columns(), rows)
+    assert got.L.shape == (len(t), 6) and got.Q.dtype == np.float64
     # The summary as `--summary` writes it.
     summary, summary_status = run_cli(["trajectory", "--input", "-", "--summary",
                                        *options["cli"]],
                                       csv_text(["T", *POSE], np.column_stack([t, poses])))
     assert summary_status == status
-    assert_columns_match(got["summary"], summary)
+    assert_columns_match(got.summary.columns(), summary)
     # Exit status 1 exactly when some row is outside the limits; no limit: every row unchecked.
-    assert (status == 1) == any(s not in ("ok", "unchecked") for s in got["status"])
+    assert (status == 1) == any(s not in ("ok", "unchecked") for s in got.status)
     limited = any(o in options["cli"] for o in ("--stroke", "--force", "--max-speed"))
-    assert (not limited) == all(s == "unchecked" for s in got["status"])
+    assert (not limited) == all(s == "unchecked" for s in got.status)
 
 
 def test_trajectory_with_the_exact_columns_of_simulate():
@@ -90,27 +67,29 @@ def test_trajectory_with_the_exact_columns_of_simulate():
     # command line (`tmbs simulate -f csv | tmbs trajectory --input -`).
     sim = tmbs.simulate(end_time=0.5, interval=0.01)
     names = ["T", *POSE, *RATES, *ACCELERATIONS]
-    table = np.column_stack([sim[name] for name in names])
+    columns = sim.columns()
+    table = np.column_stack([columns[name] for name in names])
+    # The fields are those columns: pose EUx..Z, rates WX..VZ, accelerations WDX..AZ.
+    np.testing.assert_array_equal(table, np.column_stack([sim.T, sim.pose, sim.rates,
+                                                          sim.accelerations]))
     rows, status = run_cli(["trajectory", "--input", "-", "--force", "-1e6,1e6"],
                            csv_text(names, table))
     assert status == 0
-    poses = np.column_stack([sim[name] for name in POSE])
-    rates = np.column_stack([sim[name] for name in RATES])
-    accelerations = np.column_stack([sim[name] for name in ACCELERATIONS])
-    got = tmbs.trajectory(sim["T"], poses, rates, accelerations, force=(-1e6, 1e6))
-    assert_columns_match(got, rows)
+    got = tmbs.trajectory(sim.T, sim.pose, sim.rates, sim.accelerations, force=(-1e6, 1e6))
+    assert_columns_match(got.columns(), rows)
     # The inverse problem gives back simulate's constant forces (1e-6 lb of ~1.6e4: the
     # round trip is 3e-13 relative, README "tmbs trajectory").
-    np.testing.assert_allclose(got["Q1"], 16735.55, rtol=1e-9)
-    np.testing.assert_allclose(got["Q6"], 14735.55, rtol=1e-9)
+    np.testing.assert_allclose(got.Q[:, 0], 16735.55, rtol=1e-9)
+    np.testing.assert_allclose(got.Q[:, 5], 14735.55, rtol=1e-9)
     # Only the rates given: the accelerations are derived, as with only WX..VZ in the file.
     rows, _ = run_cli(["trajectory", "--input", "-"],
-                      csv_text(["T", *POSE, *RATES], np.column_stack([sim["T"], poses, rates])))
-    assert_columns_match(tmbs.trajectory(sim["T"], poses, rates), rows)
+                      csv_text(["T", *POSE, *RATES], np.column_stack([sim.T, sim.pose,
+                                                                      sim.rates])))
+    assert_columns_match(tmbs.trajectory(sim.T, sim.pose, sim.rates).columns(), rows)
     # from_poses ignores them.
-    derived = tmbs.trajectory(sim["T"], poses)
-    ignored = tmbs.trajectory(sim["T"], poses, rates, accelerations, from_poses=True)
-    np.testing.assert_array_equal(ignored["Q1"], derived["Q1"])
+    derived = tmbs.trajectory(sim.T, sim.pose)
+    ignored = tmbs.trajectory(sim.T, sim.pose, sim.rates, sim.accelerations, from_poses=True)
+    np.testing.assert_array_equal(ignored.Q, derived.Q)
 
 
 def test_trajectory_layouts_and_dtypes():
@@ -122,9 +101,9 @@ def test_trajectory_layouts_and_dtypes():
                                  (list(t), poses.tolist()),
                                  (np.repeat(t, 2)[::2], poses)]:
         got = tmbs.trajectory(given_t, given_poses)
-        for name in ("L1", "LD3", "LDD6", "Q2", "P5"):
-            np.testing.assert_array_equal(got[name], reference[name], err_msg=name)
-        assert got["status"] == reference["status"]
+        for name in ("pose", "L", "CMD", "LD", "LDD", "Q", "P", "status"):
+            np.testing.assert_array_equal(getattr(got, name), getattr(reference, name),
+                                          err_msg=name)
 
 
 @pytest.mark.parametrize("args, message", [
@@ -182,8 +161,7 @@ def test_trajectory_bad_input_is_refused_with_the_row():
     one = tmbs.trajectory(t[:1], poses[:1], np.zeros((1, 6)), np.zeros((1, 6)))
     # At rest the forces are hold's (1e-9 relative: the same equilibrium by Newton-Euler
     # through the wrench map and by the statics, each to round-off of forces ~1.6e4 lb).
-    np.testing.assert_allclose([one[f"Q{i}"][0] for i in range(1, 7)],
-                               tmbs.hold(poses[0])["Q"], rtol=1e-9)
+    np.testing.assert_allclose(one.Q[0], tmbs.hold(poses[0]).Q, rtol=1e-9)
 
 
 # --- workspace --------------------------------------------------------------------------------
@@ -204,18 +182,19 @@ def test_workspace_matches_the_command(options):
     rows, status = run_cli(["workspace", *options["cli"]])
     assert status == 0
     got = tmbs.workspace(**options["py"])
-    assert_columns_match(got, rows)
-    assert got["dof"][:6] == POSE
+    table = got.columns()
+    assert_columns_match(table, rows)
+    assert list(got.dof[:6]) == POSE and got.dof[6] == "payload"
     # JSON too (null for NaN and for a cell without a value: NaN or "" here).
     completed = subprocess.run([EXECUTABLE, "workspace", *options["cli"], "--format", "json"],
                                capture_output=True, text=True, check=True)
     for k, row in enumerate(json.loads(completed.stdout)):
         for name, value in row.items():
             if isinstance(value, float):
-                assert got[name][k] == value, name
+                assert table[name][k] == value, name
             elif value is None:
-                assert got[name][k] == "" if isinstance(got[name], list) else \
-                    np.isnan(got[name][k]), name
+                assert table[name][k] == "" if isinstance(table[name], list) else \
+                    np.isnan(table[name][k]), name
 
 
 def test_workspace_slices_match_the_command():
@@ -225,16 +204,18 @@ def test_workspace_slices_match_the_command():
     assert status == 0
     got = tmbs.workspace(stroke=(130, 190), slices=True, levels=[-10, 0, 12], rays=64, grid=9,
                          cells=8)
-    slices = got["slices"]
-    assert_columns_match(slices, rows)
-    assert slices["plane"] == ["XY", "XY", "XY", "XZ", "YZ", "volume"]
-    assert len(slices["boundary"]) == 5 and slices["boundary"][0].shape == (64, 2)
-    assert slices["condition"][0].shape == (9, 9)
+    slices = got.slices
+    assert_columns_match(slices.columns(), rows)
+    assert list(slices.plane) == ["XY", "XY", "XY", "XZ", "YZ", "volume"]
+    np.testing.assert_array_equal(slices.level[:3], [-10, 0, 12])
+    assert len(slices.boundary) == 5 and slices.boundary[0].shape == (64, 2)
+    assert slices.condition[0].shape == (9, 9)
+    assert slices.u[0].shape == (9,) and slices.v[0].shape == (9,)
     # The smallest cond S of a slice is the smallest of its grid (NaN outside).
     for k in range(5):
-        assert np.nanmin(slices["condition"][k]) == slices["min_cond_S"][k]
+        assert np.nanmin(slices.condition[k]) == slices.min_cond_S[k]
     # The sheet comes with the slices.
-    assert_columns_match(got, run_cli(["workspace", "--stroke", "130,190"])[0])
+    assert_columns_match(got.columns(), run_cli(["workspace", "--stroke", "130,190"])[0])
 
 
 @pytest.mark.parametrize("cli, py", [
@@ -256,9 +237,10 @@ def test_workspace_bad_options_have_the_commands_message(cli, py):
 
 
 def test_workspace_wrong_shapes():
-    with pytest.raises(ValueError, match="tmbs.workspace: pose must be 6 numbers"):
+    with pytest.raises(ValueError, match=r"tmbs.workspace: pose must be six numbers, shape \(6,\)"):
         tmbs.workspace(stroke=(130, 190), pose=np.zeros(5))
-    with pytest.raises(ValueError, match="tmbs.workspace: stroke must be 2 numbers"):
+    with pytest.raises(ValueError,
+                       match=r"tmbs.workspace: stroke must be two numbers \(MIN, MAX\)"):
         tmbs.workspace(stroke=(130, 150, 190))
 
 
@@ -268,7 +250,11 @@ def test_workspace_reads_the_platforms_limits(tmp_path):
         config.write_text(source.read() + "\n[limits]\nmin_length = 135\nmax_length = 185\n")
     rows, status = run_cli(["--config", str(config), "workspace"])
     assert status == 0
-    assert_columns_match(tmbs.workspace(platform=tmbs.Platform.from_toml(str(config))), rows)
+    got = tmbs.workspace(platform=tmbs.Platform.from_toml(str(config)))
+    assert_columns_match(got.columns(), rows)
+    # The platform's stroke limits stop the excursions: the fields have the table's numbers.
+    np.testing.assert_array_equal(got.max[:6], got.columns()["max"])
+    assert np.isfinite(got.max[:6]).all() and list(got.status[:6]) == ["ok"] * 6
 
 
 # --- servo ------------------------------------------------------------------------------------
@@ -290,23 +276,22 @@ def test_servo_matches_the_command(options):
     rows, status = run_cli(["servo", *options["cli"], *timing])
     assert status == 0
     got = tmbs.servo(**options["py"], end_time=0.3, interval=0.01)
-    assert got["status"] == "ok" and got["stop_time"] == pytest.approx(0.3)
-    assert_columns_match(got, rows)
-    assert got["T"].shape == (31,)
+    assert got.outcome == "ok" and got.stop_time == pytest.approx(0.3)
+    assert_columns_match(got.columns(), rows)
+    assert got.T.shape == (31,) and got.CMD_L.shape == (31, 6)
 
 
 def test_servo_columns_hold_what_their_names_say():
     got = tmbs.servo(step=("Z", 1.0), end_time=1.0, interval=0.01)
     # The commanded lengths of a 1 in heave step are the lengths of that pose (1e-9 in: the
     # same Eq 6-9 of lengths ~160 in, by the servo's inverse kinematics and tmbs.lengths).
-    commanded = np.column_stack([got[f"CMD_L{i}"] for i in range(1, 7)])
-    np.testing.assert_allclose(commanded[1:], np.tile(tmbs.lengths([0, 0, 0, 0, 0, 1.0]),
+    commanded = got.CMD_L
+    np.testing.assert_allclose(commanded[1:], np.tile(tmbs.lengths([0, 0, 0, 0, 0, 1.0]).L,
                                                       (len(commanded) - 1, 1)), atol=1e-9)
     # ERR = CMD_L - L, and the decoupled loop has settled Z to 1 in by t = 1 s (1e-6 in; its
     # error decays as e^(-22 t)).
-    for i in range(1, 7):
-        np.testing.assert_allclose(got[f"ERR{i}"], got[f"CMD_L{i}"] - got[f"L{i}"], atol=1e-9)
-    assert abs(got["Z"][-1] - 1.0) < 1e-6
+    np.testing.assert_allclose(got.ERR, got.CMD_L - got.L, atol=1e-9)
+    assert abs(got.pose[-1, 5] - 1.0) < 1e-6
 
 
 def test_servo_command_trajectory_matches_the_file(tmp_path):
@@ -319,7 +304,10 @@ def test_servo_command_trajectory_matches_the_file(tmp_path):
     for command in [(t, poses), {"T": t, **{name: poses[:, k] for k, name in enumerate(POSE)}},
                     str(path)]:
         got = tmbs.servo(command=command, end_time=0.5, interval=0.02)
-        assert_columns_match(got, rows)
+        assert_columns_match(got.columns(), rows)
+    # A result with T and pose is a command too: a trajectory of the same samples.
+    got = tmbs.servo(command=tmbs.trajectory(t, poses), end_time=0.5, interval=0.02)
+    assert_columns_match(got.columns(), rows)
 
 
 def test_servo_hydraulic_from_the_configuration():
@@ -330,7 +318,7 @@ def test_servo_hydraulic_from_the_configuration():
     assert status in (0, 1)
     got = tmbs.servo(step=("Z", 0.5), actuator="hydraulic", config=config, end_time=0.05,
                      interval=0.005)
-    assert_columns_match(got, rows)
+    assert_columns_match(got.columns(), rows)
     with pytest.raises(ValueError, match="not both"):
         tmbs.servo(step=("Z", 0.5), config=config, platform=tmbs.Platform.default())
 
@@ -341,19 +329,21 @@ def test_servo_sweep_matches_the_command():
                                capture_output=True, text=True, check=False)
     assert completed.returncode == 0
     rows, _ = run_cli(["servo", *cli])
-    got = tmbs.servo(sweep="Z", from_hz=1, to_hz=8, points=3)
-    assert_columns_match(got, rows)
-    assert got["summary"] in completed.stderr
-    assert np.isnan(got["bandwidth"]) or 1 <= got["bandwidth"] <= 8
+    got = tmbs.sweep("Z", from_hz=1, to_hz=8, points=3)
+    assert_columns_match(got.columns(), rows)
+    assert got.summary in completed.stderr
+    assert np.isnan(got.bandwidth) or 1 <= got.bandwidth <= 8
+    # The response's Z column is the gain; the others are the command's to_EUx .. to_Y.
+    np.testing.assert_array_equal(got.response[:, 5], got.gain)
+    np.testing.assert_array_equal(got.response[:, 1], got.columns()["to_EUy"])
+    assert got.dof == "Z" and list(got.status) == ["ok"] * 3
 
 
 @pytest.mark.parametrize("cli, py", [
     (["--step", "Q,1"], {"step": ("Q", 1)}),
     (["--step", "Z,1", "--sine", "Z,1,1"], {"step": ("Z", 1), "sine": ("Z", 1, 1)}),
-    (["--control", "ideal"], {"control": "ideal"}),
     (["--actuator", "hydraulic"], {"actuator": "hydraulic"}),
     (["--force", "5,1"], {"force": (5, 1)}),
-    (["--sweep", "Z", "--from", "10", "--to", "1"], {"sweep": "Z", "from_hz": 10, "to_hz": 1}),
     (["--interval", "0"], {"interval": 0}),
 ])
 def test_servo_bad_options_have_the_commands_message(cli, py):
@@ -363,19 +353,47 @@ def test_servo_bad_options_have_the_commands_message(cli, py):
     assert str(raised.value) == "tmbs.servo: " + expected
 
 
+def test_sweep_bad_band_has_the_commands_message():
+    expected = cli_message(["servo", "--sweep", "Z", "--from", "10", "--to", "1"])
+    with pytest.raises(ValueError) as raised:
+        tmbs.sweep("Z", from_hz=10, to_hz=1)
+    assert str(raised.value) == "tmbs.sweep: " + expected
+
+
+@pytest.mark.parametrize("function, cli, keyword, word", [
+    (tmbs.servo, ["servo", "--control", "ideal"], "control", "ideal"),
+    (tmbs.servo, ["servo", "--actuator", "magic"], "actuator", "magic"),
+    (tmbs.simulate, ["simulate", "--integrator", "euler"], "integrator", "euler"),
+    (tmbs.sweep, ["servo", "--sweep", "Q"], "dof", "Q"),
+])
+def test_a_wrong_word_is_named_with_the_commands_words(function, cli, keyword, word):
+    # The package checks the words: its message names the argument, the word given and the
+    # words the command accepts (those its message lists).
+    expected = cli_message(cli)
+    with pytest.raises(ValueError) as raised:
+        function(**{keyword: word})
+    message = str(raised.value)
+    assert message.startswith(f"tmbs.{function.__name__}: {keyword} must be one of "), message
+    assert repr(word) in message
+    allowed = message.split(" must be one of ")[1].split(", got ")[0]
+    for accepted in allowed.replace('"', "").split(", "):
+        assert accepted in expected, (accepted, expected)
+
+
 def test_servo_wrong_command_shapes():
     with pytest.raises(ValueError, match=r"command's poses must have shape \(N, 6\) for the 3"):
         tmbs.servo(command=(np.arange(3.0), np.zeros((4, 6))))
     with pytest.raises(ValueError, match="command has no column EUz"):
         tmbs.servo(command={"T": [0.0], "EUx": [0.0], "EUy": [0.0]})
-    with pytest.raises(ValueError, match="step must be"):
+    with pytest.raises(TypeError, match="tmbs.servo: step's DOF must be a string, got float"):
         tmbs.servo(step=(1.0, 2.0))
+    with pytest.raises(TypeError, match=r"tmbs.servo: step must be a tuple \(DOF, AMPLITUDE\)"):
+        tmbs.servo(step=("Z", 1.0, 2.0))
 
 
 # --- simulate through the command's option code ------------------------------------------------
 
 @pytest.mark.parametrize("cli, py", [
-    (["--integrator", "euler"], {"integrator": "euler"}),
     (["--max-euy", "95"], {"max_euy": 95}),
     (["--stroke", "190,130"], {"stroke": (190, 130)}),
     (["--interval", "-1"], {"interval": -1}),
@@ -395,7 +413,10 @@ def test_simulate_options_match_the_command():
     got = tmbs.simulate(end_time=0.2, interval=0.02,
                         forces=[16000, 16100, 16200, 16300, 16400, 14000],
                         pose=[0.01, 0, 0, 0, 0, 1], rates=[0, 0.1, 0, 1, 0, 0], integrator="rk4")
-    assert_columns_match(got, rows)
+    assert_columns_match(got.columns(), rows)
+    # The initial state given is the first report's.
+    np.testing.assert_array_equal(got.pose[0], [0.01, 0, 0, 0, 0, 1])
+    np.testing.assert_array_equal(got.rates[0], [0, 0.1, 0, 1, 0, 0])
 
 
 # --- threads ----------------------------------------------------------------------------------
@@ -404,9 +425,9 @@ def test_the_new_functions_give_the_same_results_from_threads():
     t, poses = sine_motion(200)
 
     def work(_):
-        return (tmbs.trajectory(t, poses, force=(0, 17000))["Q3"],
-                tmbs.workspace(stroke=(130, 190), max_speed=10)["max"],
-                tmbs.servo(step=("Z", 1), end_time=0.1, interval=0.01)["ERR2"])
+        return (tmbs.trajectory(t, poses, force=(0, 17000)).Q,
+                tmbs.workspace(stroke=(130, 190), max_speed=10).max,
+                tmbs.servo(step=("Z", 1), end_time=0.1, interval=0.01).ERR)
 
     expected = work(None)
     with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
