@@ -24,6 +24,14 @@ def _named(names: Sequence[str], array: AnyArray) -> dict[str, Any]:
     return {name: rows[:, j] for j, name in enumerate(names)}
 
 
+def _none_for_no_poses(poses: AnyArray, second: AnyArray) -> AnyArray:
+    """The second argument's rows for no poses: none. (The core pairs a single row with every
+    pose, and for no poses computes one row at a pose that is not there.)"""
+    if poses.ndim == 2 and poses.shape[0] == 0 and _rows(second, 6).shape[0] == 1:
+        return np.zeros((0, 6))
+    return second
+
+
 def _status(value: Union[str, Sequence[str]]) -> Union[StrArray, str]:
     return value if isinstance(value, str) else strings(value)
 
@@ -77,11 +85,12 @@ def wrench(poses: check.ArrayLike, forces: check.ArrayLike,
     Wrench
     """
     given = check.rows6(poses, "wrench", "poses")
-    q = check.rows6(forces, "wrench", "forces")
+    q = _none_for_no_poses(given, check.rows6(forces, "wrench", "forces"))
     answer = _core.wrench(given, q, check.platform(platform, "wrench"),
                           check.boolean(weight, "wrench", "weight"),
                           degrees=check.boolean(degrees, "wrench", "degrees"))
-    count = max(_rows(given, 6).shape[0], _rows(q, 6).shape[0])
+    # The rows computed: one per pose (a single row of forces serves every pose, none too).
+    count = _rows(answer["force"], 3).shape[0]
     table = _named(POSE, np.broadcast_to(_rows(given, 6), (count, 6)))
     table.update(_named(numbered("Q"), np.broadcast_to(_rows(q, 6), (count, 6))))
     table.update(_named(("FX", "FY", "FZ"), answer["force"]))
@@ -131,10 +140,11 @@ def rates(poses: check.ArrayLike, rates: check.ArrayLike,
     Rates
     """
     given = check.rows6(poses, "rates", "poses")
-    velocity = check.rows6(rates, "rates", "rates")
+    velocity = _none_for_no_poses(given, check.rows6(rates, "rates", "rates"))
     answer = _core.rates(given, velocity, check.platform(platform, "rates"),
                          degrees=check.boolean(degrees, "rates", "degrees"))
-    count = max(_rows(given, 6).shape[0], _rows(velocity, 6).shape[0])
+    # The rows computed: one per pose (a single row of rates serves every pose, none too).
+    count = _rows(answer["length_rate"], 6).shape[0]
     table = _named(POSE, np.broadcast_to(_rows(given, 6), (count, 6)))
     table.update(_named(RATES, np.broadcast_to(_rows(velocity, 6), (count, 6))))
     swivel = [f"SV{i}{axis}" for i in range(1, 7) for axis in "XYZ"]
