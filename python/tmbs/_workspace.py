@@ -124,8 +124,9 @@ def _sheet_fields(table: Mapping[str, Any]) -> dict[str, Any]:
     for name in _NUMBERS:
         columns[name] = list(np.asarray(table[name], dtype=np.float64))
     angular = [unit in _ANGULAR_UNITS for unit in columns["unit"]]
-    columns["speed_unit"] = [given or f"{unit}/s" for given, unit in
-                             zip(columns["speed_unit"], columns["unit"])]
+    # The payload row has no speed, so no speed unit.
+    columns["speed_unit"] = [given or ("" if dof == "payload" else f"{unit}/s") for given, unit, dof
+                             in zip(columns["speed_unit"], columns["unit"], columns["dof"])]
     columns["force_unit"] = [given or ("in lb" if is_angular else "lb") for given, is_angular
                              in zip(columns["force_unit"], angular)]
     if "payload" not in columns["dof"]:
