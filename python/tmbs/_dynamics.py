@@ -12,7 +12,7 @@ import numpy as np
 from . import _arguments as check
 from . import _core
 from ._table import (ACCELERATIONS, POSE, RATES, FloatArray, Result, StrArray, numbered, stack,
-                     strings)
+                     strings, text_column)
 
 # The fields of a run's table and the columns each stacks, in the command's order.
 _RUN_FIELDS: dict[str, Tuple[str, ...]] = {
@@ -86,6 +86,8 @@ class Simulation(Result):
 
 def _simulation_fields(answer: Mapping[str, Any]) -> dict[str, Any]:
     table = {name: answer[name] for name in answer if name not in _RUN_LEVEL}
+    if "D_STATUS" in table:
+        table["D_STATUS"] = text_column(table["D_STATUS"])
     fields = _run_fields(table, _RUN_FIELDS)
     fields["T"] = np.asarray(table["T"], dtype=np.float64)
     fields["D"] = (stack(table, _D_COLUMNS).reshape(-1, 6, 6) if "D11" in table else None)

@@ -12,7 +12,7 @@ import numpy as np
 from . import _arguments as check
 from . import _core
 from ._table import (POSE, FloatArray, IntArray, Result, StrArray, numbered, stack,
-                     strings)
+                     strings, text_column)
 
 _TRAJECTORY_FIELDS = {"pose": POSE, "L": numbered("L"), "CMD": numbered("CMD"),
                       "LD": numbered("LD"), "LDD": numbered("LDD"), "Q": numbered("Q"),
@@ -161,6 +161,7 @@ def trajectory(T: check.ArrayLike, poses: check.ArrayLike,
         gyroscopic=check.boolean(gyroscopic, name, "gyroscopic"),
         degrees=check.boolean(degrees, name, "degrees"))
     table = {key: value for key, value in answer.items() if key != "summary"}
+    table["status"] = text_column(table["status"])
     fields = {key: stack(table, names).reshape(-1, 6) for key, names in _TRAJECTORY_FIELDS.items()}
     return Trajectory(table, np.asarray(table["T"], dtype=np.float64), status=strings(
         table["status"]), summary=_summary(answer["summary"]), **fields)

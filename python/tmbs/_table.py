@@ -37,6 +37,16 @@ def strings(values: Union[Sequence[str], str, npt.NDArray[Any]]) -> StrArray:
     return np.array(["" if value is None else str(value) for value in values], dtype=np.str_)
 
 
+def text_column(value: Any) -> list[str]:
+    """A core's text column as the command's texts. A column without rows, or whose cells are
+    all empty, comes from the core as numbers (an empty or an all-NaN array): "" each."""
+    if isinstance(value, str):
+        return [value]
+    if isinstance(value, np.ndarray):
+        return [""] * len(value)
+    return ["" if item is None else str(item) for item in value]
+
+
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
 class Result:
     """The base of the tmbs results: read-only fields (NumPy arrays shaped for the data) and
