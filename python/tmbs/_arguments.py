@@ -62,6 +62,22 @@ def rows6(value: object, function: str, argument: str) -> AnyArray:
     return array
 
 
+def finite_rows(value: object, function: str, argument: str, columns: Sequence[str]) -> AnyArray:
+    """(N, 6) or (6,) rows whose numbers are all finite (the samples of a motion); the first
+    that is not is named by the argument, its row and its column."""
+    array = rows6(value, function, argument)
+    if array.ndim == 2 and not np.isfinite(array).all():
+        row, column = (int(k) for k in np.argwhere(~np.isfinite(array))[0])
+        raise ValueError(f"tmbs.{function}: {argument}, row {row}: {columns[column]} = "
+                         f"{float(array[row, column])} is not a finite number")
+    return array
+
+
+def optional_finite_rows(value: object, function: str, argument: str,
+                         columns: Sequence[str]) -> Optional[AnyArray]:
+    return None if value is None else finite_rows(value, function, argument, columns)
+
+
 def optional_rows6(value: object, function: str, argument: str) -> Optional[AnyArray]:
     return None if value is None else rows6(value, function, argument)
 

@@ -11,8 +11,8 @@ import numpy as np
 
 from . import _arguments as check
 from . import _core
-from ._table import (POSE, FloatArray, IntArray, Result, StrArray, numbered, stack,
-                     strings, text_column)
+from ._table import (ACCELERATIONS, POSE, RATES, FloatArray, IntArray, Result, StrArray,
+                     numbered, stack, strings, text_column)
 
 _TRAJECTORY_FIELDS = {"pose": POSE, "L": numbered("L"), "CMD": numbered("CMD"),
                       "LD": numbered("LD"), "LDD": numbered("LDD"), "Q": numbered("Q"),
@@ -150,9 +150,10 @@ def trajectory(T: check.ArrayLike, poses: check.ArrayLike,
     """
     name = "trajectory"
     answer = _core.trajectory(
-        check.times(T, name), check.rows6(poses, name, "poses"),
-        check.optional_rows6(rates, name, "rates"),
-        check.optional_rows6(accelerations, name, "accelerations"),
+        check.times(T, name),
+        check.finite_rows(poses, name, "poses", POSE),
+        check.optional_finite_rows(rates, name, "rates", RATES),
+        check.optional_finite_rows(accelerations, name, "accelerations", ACCELERATIONS),
         check.platform(platform, name), stroke=check.pair(stroke, name, "stroke"),
         max_speed=check.optional_number(max_speed, name, "max_speed"),
         max_acceleration=check.optional_number(max_acceleration, name, "max_acceleration"),
