@@ -36,6 +36,14 @@ def kind_name(value: object) -> str:
     return type(value).__name__
 
 
+def shown(value: object) -> str:
+    """A value for a message: its kind, and its repr where short (never an array's numbers)."""
+    if isinstance(value, np.ndarray):
+        return f"an array of dtype {value.dtype} and shape {value.shape}"
+    text = repr(value)
+    return f"{type(value).__name__} {text if len(text) <= 60 else text[:56] + ' ...'}"
+
+
 def real_array(value: object, function: str, argument: str) -> AnyArray:
     """The value as a NumPy array of real numbers, without a copy where it is one already."""
     if isinstance(value, (str, bytes)):
@@ -82,6 +90,15 @@ def optional_rows6(value: object, function: str, argument: str) -> Optional[AnyA
     return None if value is None else rows6(value, function, argument)
 
 
+def pose6(value: object, function: str, argument: str) -> AnyArray:
+    """Six real numbers, shape (6,) (NaN allowed: the status says why there is no result)."""
+    array = real_array(value, function, argument)
+    if array.shape != (6,):
+        raise ValueError(f"tmbs.{function}: {argument} must be six numbers, shape (6,), got "
+                         f"{array.shape}")
+    return array
+
+
 def one_row6(value: object, function: str, argument: str) -> AnyArray:
     """Six finite real numbers, shape (6,)."""
     array = real_array(value, function, argument)
@@ -107,7 +124,7 @@ def boolean(value: object, function: str, argument: str) -> bool:
     if isinstance(value, (bool, np.bool_)):
         return bool(value)
     raise TypeError(f"tmbs.{function}: {argument} must be True or False, got "
-                    f"{kind_name(value)} {value!r}")
+                    f"{shown(value)}")
 
 
 def integer(value: object, function: str, argument: str) -> int:
@@ -116,8 +133,7 @@ def integer(value: object, function: str, argument: str) -> int:
         return value
     if isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_)):
         return int(value)
-    raise TypeError(f"tmbs.{function}: {argument} must be an integer, got {kind_name(value)} "
-                    f"{value!r}")
+    raise TypeError(f"tmbs.{function}: {argument} must be an integer, got {shown(value)}")
 
 
 def optional_integer(value: object, function: str, argument: str) -> Optional[int]:
@@ -130,7 +146,7 @@ def number(value: object, function: str, argument: str) -> float:
         return value
     if (not isinstance(value, numbers.Real)) or isinstance(value, (bool, np.bool_)):
         raise TypeError(f"tmbs.{function}: {argument} must be a real number, got "
-                        f"{kind_name(value)} {value!r}")
+                        f"{shown(value)}")
     result = float(value)
     if not math.isfinite(result):
         raise ValueError(f"tmbs.{function}: {argument} must be a finite number, got {result}")
@@ -144,8 +160,7 @@ def optional_number(value: object, function: str, argument: str) -> Optional[flo
 def text(value: object, function: str, argument: str) -> str:
     if isinstance(value, str):
         return value
-    raise TypeError(f"tmbs.{function}: {argument} must be a string, got {kind_name(value)} "
-                    f"{value!r}")
+    raise TypeError(f"tmbs.{function}: {argument} must be a string, got {shown(value)}")
 
 
 def choice(value: object, function: str, argument: str, allowed: Sequence[str]) -> str:
@@ -207,6 +222,6 @@ def dof_command(value: object, function: str, argument: str,
     if not isinstance(value, (tuple, list)) or len(value) != count + 1:
         numbers_named = "AMPLITUDE" if count == 1 else "AMPLITUDE, FREQUENCY"
         raise TypeError(f"tmbs.{function}: {argument} must be a tuple (DOF, {numbers_named}) "
-                        f"with DOF one of {_DOFS}, got {value!r}")
+                        f"with DOF one of {_DOFS}, got {shown(value)}")
     dof = text(value[0], function, f"{argument}'s DOF")
     return (dof, *(number(v, function, argument) for v in value[1:]))
