@@ -213,7 +213,7 @@ def test_hold(kind):
     pose = rows_of(kind)
     if kind != "one":
         # One pose only, as `tmbs hold --pose`.
-        with pytest.raises(ValueError, match=r"^tmbs.hold: pose must have shape \(6,\)"):
+        with pytest.raises(ValueError, match=r"^tmbs.hold: pose must be six numbers, shape \(6,\)"):
             tmbs.hold(pose)
         return
     got = tmbs.hold(pose)

@@ -262,7 +262,7 @@ def hold(pose: Optional[check.ArrayLike] = None, platform: Optional[_core.Platfo
     -------
     Hold
     """
-    given = None if pose is None else check.rows6(pose, "hold", "pose")
+    given = None if pose is None else check.pose6(pose, "hold", "pose")
     answer = _core.hold(given, check.platform(platform, "hold"),
                         degrees=check.boolean(degrees, "hold", "degrees"))
     table = _named(numbered("Q"), answer["Q"])
