@@ -113,6 +113,11 @@ WRONG = {
                "object array": np.array([0.0, None], dtype=object), "number": 5.0,
                "wrong shape": [[0.0, 1.0]], "nan": [NAN], "empty": []},
 }
+# A large array where it does not belong: the message shows its kind and shape, not its numbers.
+# (A long 1-D array is a valid T or levels.)
+for kind in set(WRONG) - {"times", "levels"}:
+    WRONG[kind]["large array"] = np.zeros(900)  # NumPy summarizes from 1000 on
+
 # The arguments whose case needs another to be read (levels: only with slices).
 NEEDS = {("workspace", "levels"): {"slices": True}, ("servo", "sine"): {"step": None},
          ("servo", "command"): {"step": None}}
