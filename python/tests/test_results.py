@@ -4,6 +4,7 @@ bit for bit) or, for the columns that echo the input, the input; columns() the c
 bit for bit; a short repr; read-only fields."""
 
 import dataclasses
+import functools
 
 import numpy as np
 import pytest
@@ -80,9 +81,12 @@ def assert_common(result, cli_args, stdin_text=None):
     assert_columns_match(result.columns(), rows, names)
     text = repr(result)
     assert len(text) < 400 and "array(" not in text and "\n" not in text, text
-    for field in dataclasses.fields(result):
+    # The fields and the computed ones (properties: Lengths.CMD, Poses.status, ...).
+    computed = [name for name, value in vars(type(result)).items()
+                if isinstance(value, (property, functools.cached_property))]
+    for name in [field.name for field in dataclasses.fields(result)] + computed:
         with pytest.raises(dataclasses.FrozenInstanceError):
-            setattr(result, field.name, None)
+            setattr(result, name, None)
     # The table is a copy: changing it leaves the result's.
     table = result.columns()
     table.clear()
