@@ -4,6 +4,8 @@ platform, a wrong shape, a NaN. Each is a TypeError or a ValueError whose messag
 argument as Python spells it, in Python's words (no command-line "--" option, no pybind11
 "Unable to cast"), short (no array dump)."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -142,7 +144,7 @@ def test_a_wrong_argument_is_named_in_pythons_words(function, argument, label):
     error = message_of(function, argument, value)
     message = str(error)
     assert message.startswith(f"tmbs.{function}: "), message
-    assert argument in message.split(": ", 1)[1], message
+    assert re.search(rf"\b{argument}\b", message.split(": ", 1)[1]), message
     assert "--" not in message and "Unable to cast" not in message, message
     assert len(message) < 300, message
     # A value of the wrong kind is a TypeError (a NaN where an int or a bool goes is a
