@@ -47,10 +47,29 @@ def assert_field(value, rows, trailing, kind, name):
         assert value.dtype == DTYPES[kind], (name, value.dtype)
 
 
-def assert_fields(result, spec, rows):
-    """Every field of `spec` (name: (trailing shape, dtype kind)) and no other per-row field."""
+# The fields that are not per row: the run's, the matrices of a choice, the slices' grids.
+NOT_PER_ROW = {"Simulation": {"D", "D_status", "outcome", "stop_time"},
+               "ServoRun": {"D", "D_status", "outcome", "stop_time"},
+               "Sweep": {"dof", "bandwidth", "summary"}, "Trajectory": {"summary"},
+               "DataSheet": {"slices"}, "Slices": {"boundary", "u", "v", "condition"}}
+
+
+def public_fields(result):
+    """A result's fields and computed fields (properties: Lengths.CMD, Poses.status, ...)."""
+    computed = [name for name, value in vars(type(result)).items()
+                if isinstance(value, (property, functools.cached_property))]
+    return [field.name for field in dataclasses.fields(result)
+            if not field.name.startswith("_")] + computed
+
+
+def assert_fields(result, spec, rows, partial=False):
+    """Every field of `spec` (name: (trailing shape, dtype kind)) and, unless partial, no
+    other per-row field."""
     for name, (trailing, kind) in spec.items():
         assert_field(getattr(result, name), rows, trailing, kind, name)
+    if not partial:
+        others = set(public_fields(result)) - set(spec)
+        assert others <= NOT_PER_ROW.get(type(result).__name__, set()), others
 
 
 def assert_represented(table, expected):
@@ -81,10 +100,7 @@ def assert_common(result, cli_args, stdin_text=None):
     assert_columns_match(result.columns(), rows, names)
     text = repr(result)
     assert len(text) < 400 and "array(" not in text and "\n" not in text, text
-    # The fields and the computed ones (properties: Lengths.CMD, Poses.status, ...).
-    computed = [name for name, value in vars(type(result)).items()
-                if isinstance(value, (property, functools.cached_property))]
-    for name in [field.name for field in dataclasses.fields(result)] + computed:
+    for name in ["_columns", *public_fields(result)]:
         with pytest.raises(dataclasses.FrozenInstanceError):
             setattr(result, name, None)
     # The table is a copy: changing it leaves the result's.
@@ -135,7 +151,7 @@ def test_forward(kind):
     quick = tmbs.forward(lengths, certify=False)
     assert quick.certified is None and quick.unique_within is None and quick.error_bound is None
     assert_fields(quick, {name: POSES_SPEC[name] for name in ("pose", "iterations", "status")},
-                  axis(kind))
+                  axis(kind), partial=True)
 
 
 ASSEMBLIES_SPEC = {"row": ((), "i"), "L": ((6,), "f"), "mode": ((), "i"), "pose": ((6,), "f"),
@@ -278,7 +294,7 @@ def test_simulate(kind, d_matrix):
     count = {"none": 0, "one": 1, "many": 5}[kind]
     assert_fields(got, RUN_SPEC, count)
     if d_matrix:
-        assert_fields(got, {"D": ((6, 6), "f"), "D_status": ((), "U")}, count)
+        assert_fields(got, {"D": ((6, 6), "f"), "D_status": ((), "U")}, count, partial=True)
     else:
         assert got.D is None and got.D_status is None
     # The run-level values: how the run ended and when.
