@@ -29,7 +29,7 @@ message(STATUS "tmbs: the Python module is built for ${Python_EXECUTABLE}")
 # module is stripped as pybind11 otherwise does.
 pybind11_add_module(tmbs_python MODULE NO_EXTRAS src/module.cpp src/arrays.cpp src/tables.cpp
                     src/kinematics.cpp src/statics.cpp src/dynamics.cpp src/motion.cpp
-                    src/servo.cpp)
+                    src/servo.cpp src/hydraulics.cpp)
 if(CMAKE_BUILD_TYPE MATCHES "^(Release|MinSizeRel)$")
   pybind11_strip(tmbs_python)
 endif()

@@ -23,6 +23,7 @@ void bind_statics(py::module_& module);
 void bind_dynamics(py::module_& module);
 void bind_motion(py::module_& module);
 void bind_servo(py::module_& module);
+void bind_hydraulics(py::module_& module);
 
 inline constexpr const char* kLengthsDoc =
     "The core of tmbs.lengths (python/tmbs), the numbers of `tmbs lengths` keyed by its CSV "
@@ -67,5 +68,17 @@ inline constexpr const char* kWorkspaceDoc =
 inline constexpr const char* kServoDoc =
     "The core of tmbs.servo (python/tmbs), the numbers of `tmbs servo` keyed by its CSV "
     "columns. Call tmbs.servo: it checks the arguments and documents them.";
+
+inline constexpr const char* kHydraulicsDoc =
+    "The core of tmbs.hydraulics (python/tmbs), the numbers of `tmbs hydraulics` keyed by its "
+    "CSV columns. Call tmbs.hydraulics: it checks the arguments and documents them.";
+
+inline constexpr const char* kSineLimitsDoc =
+    "The core of tmbs.sine_limits (python/tmbs), the numbers of `tmbs hydraulics --at` keyed by "
+    "its CSV columns. Call tmbs.sine_limits: it checks the arguments and documents them.";
+
+inline constexpr const char* kEnvelopeDoc =
+    "The core of tmbs.envelope (python/tmbs), the numbers of `tmbs hydraulics --envelope` keyed "
+    "by its CSV columns. Call tmbs.envelope: it checks the arguments and documents them.";
 
 }  // namespace tmbs::python

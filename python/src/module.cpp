@@ -101,4 +101,5 @@ PYBIND11_MODULE(_core, module) {
   tmbs::python::bind_dynamics(module);
   tmbs::python::bind_motion(module);
   tmbs::python::bind_servo(module);
+  tmbs::python::bind_hydraulics(module);
 }

@@ -22,15 +22,17 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The rows of a second argument: one row for every pose, or one row per pose.
-void check_pairing(const Rows6& first, const Rows6& second, const char* function,
-                   const char* argument) {
+/// The rows of a call on poses and a second argument: one row of the second for every pose,
+/// or one row per pose (none when there are no poses, never a row read past the arrays).
+py::ssize_t paired_rows(const Rows6& first, const Rows6& second, const char* function,
+                        const char* argument) {
   if (second.rows() != 1 && second.rows() != first.rows()) {
     throw py::value_error(
         fmt::format("tmbs.{}: {} has {} rows for {} poses (give one row, or "
                     "one per pose)",
                     function, argument, second.rows(), first.rows()));
   }
+  return first.rows() == 0 ? 0 : std::max(first.rows(), second.rows());
 }
 
 py::object status_object(const std::vector<std::string>& status, bool single) {
@@ -42,10 +44,9 @@ py::dict wrench(const py::object& poses_object, const py::object& forces_object,
   const Rows6 poses(angles_from_degrees(poses_object, degrees, kPoseColumns, "wrench", "poses"),
                     "wrench", "poses");
   const Rows6 forces(forces_object, "wrench", "forces");
-  check_pairing(poses, forces, "wrench", "forces");
+  const py::ssize_t n = paired_rows(poses, forces, "wrench", "forces");
   const Platform& platform = platform_or_default(platform_object);
   const bool single = poses.single() && forces.single();
-  const py::ssize_t n = std::max(poses.rows(), forces.rows());
   py::array_t<double> force = new_rows(n, 3, single);
   py::array_t<double> torque = new_rows(n, 3, single);
   py::array_t<double> acceleration = new_rows(n, 3, single);
@@ -87,10 +88,9 @@ py::dict rates(const py::object& poses_object, const py::object& rates_object,
                     "rates", "poses");
   const Rows6 rates_in(angles_from_degrees(rates_object, degrees, kRateColumns, "rates", "rates"),
                        "rates", "rates");
-  check_pairing(poses, rates_in, "rates", "rates");
+  const py::ssize_t n = paired_rows(poses, rates_in, "rates", "rates");
   const Geometry& geometry = platform_or_default(platform_object).geometry;
   const bool single = poses.single() && rates_in.single();
-  const py::ssize_t n = std::max(poses.rows(), rates_in.rows());
   py::array_t<double> swivel = single ? py::array_t<double>({py::ssize_t{6}, py::ssize_t{3}})
                                       : py::array_t<double>({n, py::ssize_t{6}, py::ssize_t{3}});
   py::array_t<double> length_rate = new_rows(n, 6, single);

@@ -1,0 +1,105 @@
+"""tmbs.hydraulics, tmbs.sine_limits and tmbs.envelope against `tmbs hydraulics` (its modes,
+--at and --envelope) bit for bit, their fields against the columns, heave's closed forms (the
+symmetric TMBS at neutral: every leg moves HGT / L per inch of heave), and their errors."""
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+import tmbs
+from conftest import SOURCE_DIR, assert_columns_match, cli_table, csv_text
+
+CONFIG = os.path.join(SOURCE_DIR, "data", "hydraulic-example.toml")
+DOFS = ["EUx", "EUy", "EUz", "X", "Y", "Z"]
+POSE_COLUMNS = DOFS
+
+
+def test_modes_are_the_commands_at_neutral_and_at_rows():
+    got = tmbs.hydraulics(config=CONFIG)
+    names, rows, status = cli_table(["hydraulics", "--config", CONFIG])
+    assert status == 0
+    assert_columns_match(got.columns(), rows, names)
+    assert got.frequency.shape == (6,) and got.shares.shape == (6, 6)
+    # The example's legs at mid-stroke: 4 beta A^2 / Vt = 4e5 * 2500 / 3000 lb/in.
+    np.testing.assert_allclose(got.stiffness, 4 * 1e5 * 50.0**2 / 3000.0, rtol=1e-12)
+    assert got.status == "ok" and got.within_stroke is None
+    poses = np.array([[0.05, -0.02, 0.1, 3.0, -2.0, 5.0], [0.0, 0.0, 0.0, 0.0, 0.0, 40.0]])
+    many = tmbs.hydraulics(poses, config=CONFIG)
+    names, rows, status = cli_table(["hydraulics", "--config", CONFIG, "--input", "-"],
+                                    csv_text(POSE_COLUMNS, poses))
+    assert status == 1  # the second row is at an end of stroke
+    assert_columns_match(many.columns(), rows, names)
+    assert many.frequency.shape == (2, 6) and many.shares.shape == (2, 6, 6)
+    # Field j of the shares is the mode's row of columns Mj_EUx..Mj_Z.
+    np.testing.assert_array_equal(many.shares[:, 2, 5], many.columns()["M3_Z"])
+    assert many.status[0] == "ok" and many.status[1].startswith("end of stroke")
+
+
+def test_sine_limits_are_the_commands_and_heaves_closed_form():
+    got = tmbs.sine_limits(10.0, config=CONFIG)
+    names, rows, status = cli_table(["hydraulics", "--config", CONFIG, "--at", "10"])
+    assert status == 0
+    assert_columns_match(got.columns(), rows, names)
+    # Heave at 10 Hz, limited by the valves: Kv sqrt(Ps) / A over (HGT / L) 2 pi 10 [in].
+    platform = tmbs.Platform.default()
+    leg = np.array([0.0, 0.0, platform.hgt]) + platform.platform_joints[0] - \
+        platform.base_joints[0]
+    rated = 25.0 * math.sqrt(3000.0) / 50.0
+    flow_in = rated / (2 * math.pi * 10.0 * leg[2] / np.linalg.norm(leg))
+    assert math.isclose(got.flow[5], flow_in, rel_tol=1e-12)
+    assert got.amplitude[5] == got.flow[5] and got.limit[5] == "valve flow"
+    np.testing.assert_array_equal(got.amplitude, np.minimum(np.minimum(got.stroke, got.flow),
+                                                            got.force))
+
+
+def test_the_envelope_is_the_commands_and_its_regimes_meet_where_the_limits_do():
+    got = tmbs.envelope("Z", config=CONFIG, from_hz=0.1, to_hz=100.0, points=13)
+    names, rows, status = cli_table(["hydraulics", "--config", CONFIG, "--envelope", "Z",
+                                     "--from", "0.1", "--to", "100", "--points", "13"])
+    assert status == 0
+    assert_columns_match(got.columns(), rows, names)
+    assert got.frequency.shape == (13,) and got.limit.shape == (13,)
+    # The flow's amplitude is its velocity over omega, the force's its acceleration over
+    # omega^2: where two laws meet is a crossover (the same quotients: 1e-12 relative).
+    omega = 2 * math.pi * got.frequency
+    velocity = got.flow[0] * omega[0]
+    acceleration = got.force[0] * omega[0] ** 2
+    assert math.isclose(got.stroke_to_flow_hz, velocity / got.stroke[0] / (2 * math.pi),
+                        rel_tol=1e-12)
+    assert math.isclose(got.flow_to_force_hz, acceleration / velocity / (2 * math.pi),
+                        rel_tol=1e-12)
+    below = got.frequency < got.stroke_to_flow_hz
+    above = got.frequency > got.flow_to_force_hz
+    assert set(got.limit[below]) == {"stroke"} and set(got.limit[above]) == {"force"}
+    assert set(got.limit[~below & ~above]) == {"valve flow"}
+    assert got.regimes.startswith("Z: stroke below 0.1453 Hz")
+
+
+def test_degrees_read_and_write_the_angles():
+    radians = tmbs.sine_limits(5.0, [0.01, 0, 0, 0, 0, 0], config=CONFIG)
+    degrees = tmbs.sine_limits(5.0, [math.degrees(0.01), 0, 0, 0, 0, 0], config=CONFIG,
+                               degrees=True)
+    np.testing.assert_allclose(degrees.amplitude[:3], np.degrees(radians.amplitude[:3]),
+                               rtol=1e-12)
+    np.testing.assert_allclose(degrees.amplitude[3:], radians.amplitude[3:], rtol=1e-12)
+
+
+@pytest.mark.parametrize("call, error, words", [
+    (lambda: tmbs.hydraulics(config=os.path.join(SOURCE_DIR, "data", "tmbs.toml")),
+     tmbs.ConfigError, "[actuator]"),
+    (lambda: tmbs.hydraulics(config=5), TypeError, "config"),
+    (lambda: tmbs.hydraulics(), TypeError, "config"),
+    (lambda: tmbs.sine_limits(0.0, config=CONFIG), ValueError, "frequency"),
+    (lambda: tmbs.sine_limits("10", config=CONFIG), TypeError, "frequency"),
+    (lambda: tmbs.envelope("Q", config=CONFIG), ValueError, "dof"),
+    (lambda: tmbs.envelope("Z", config=CONFIG, from_hz=10.0, to_hz=1.0), ValueError, "to_hz"),
+    (lambda: tmbs.envelope("Z", config=CONFIG, points=0), ValueError, "points"),
+    (lambda: tmbs.envelope("Z", config=CONFIG, points=2.5), TypeError, "points"),
+    (lambda: tmbs.envelope("Z", config=CONFIG, pose=[0, 0, 0]), ValueError, "pose"),
+])
+def test_bad_arguments_say_what_is_wrong(call, error, words):
+    with pytest.raises(error) as raised:
+        call()
+    assert words in str(raised.value) and "--" not in str(raised.value)

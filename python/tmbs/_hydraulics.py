@@ -1,0 +1,243 @@
+"""tmbs.hydraulics, tmbs.sine_limits and tmbs.envelope: the oil columns of a hydraulic platform
+(`tmbs hydraulics`: the modes with the valves blocked, --at and --envelope), with their
+results."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, Optional, Union
+
+import numpy as np
+
+from . import _arguments as check
+from . import _core
+from ._table import BoolArray, FloatArray, Result, StrArray, numbered, stack, strings
+
+_DOFS = ("EUx", "EUy", "EUz", "X", "Y", "Z")
+
+
+def _per_row(value: Any, single: bool) -> Any:
+    """A per-row field: the rows, or its one row's value for a (6,) input."""
+    return value[0] if single else value
+
+
+@dataclasses.dataclass(frozen=True, repr=False, eq=False)
+class OilColumns(Result):
+    """The oil-column modes with the valves blocked (tmbs.hydraulics; the table of `tmbs
+    hydraulics`): each leg a spring of oil, beta A^2 (1/V1 + 1/V2), and the platform's six
+    modes on them. Per-row fields have N rows (no row axis for one (6,) pose).
+
+    Attributes
+    ----------
+    frequency : ndarray, (N, 6)
+        f1..f6 [Hz], ascending.
+    shares : ndarray, (N, 6, 6)
+        shares[n, j, d]: mode j's share of its energy in coordinate d (EUx, EUy, EUz, X, Y, Z),
+        signed as the coordinate's phase (Mj_EUx..Mj_Z).
+    piston : ndarray, (N, 6)
+        XP1..XP6 = L - L_mid [in].
+    V1, V2 : ndarray, (N, 6)
+        The chambers' volumes [in^3].
+    stiffness : ndarray, (N, 6)
+        KOIL1..KOIL6, each leg's oil stiffness [lb/in].
+    within_stroke : ndarray of bool, (N,), or None
+        The lengths within the platform's stroke limits (None: it has none, nothing checked).
+    status : ndarray of str, (N,)
+        "ok", or why the row has no modes (an end of stroke, a singular S).
+    """
+
+    frequency: FloatArray
+    shares: FloatArray
+    piston: FloatArray
+    V1: FloatArray
+    V2: FloatArray
+    stiffness: FloatArray
+    within_stroke: Optional[Union[BoolArray, bool]]
+    status: Union[StrArray, str]
+
+
+@dataclasses.dataclass(frozen=True, repr=False, eq=False)
+class SineLimits(Result):
+    """The largest sine of each degree of freedom at one frequency (tmbs.sine_limits; the
+    table of `tmbs hydraulics --at`), linearised about each pose at rest.
+
+    Attributes
+    ----------
+    frequency : float
+        [Hz].
+    amplitude : ndarray, (N, 6)
+        The largest amplitude of EUx, EUy, EUz [rad] and X, Y, Z [in] (AMP_), the smallest of:
+    stroke, flow, force : ndarray, (N, 6)
+        The stroke's, the valves' flow's and the force's (STROKE_, FLOW_, FORCE_).
+    limit : ndarray of str, (N, 6)
+        "stroke", "valve flow" or "force" ("-" on a failed row).
+    status : ndarray of str, (N,)
+    """
+
+    frequency: float
+    amplitude: FloatArray
+    stroke: FloatArray
+    flow: FloatArray
+    force: FloatArray
+    limit: StrArray
+    status: Union[StrArray, str]
+
+
+@dataclasses.dataclass(frozen=True, repr=False, eq=False)
+class Envelope(Result):
+    """The performance envelope of sinusoidal motion in one degree of freedom (tmbs.envelope;
+    the table of `tmbs hydraulics --envelope`), a row per frequency.
+
+    Attributes
+    ----------
+    dof : str
+    frequency : ndarray, (K,)
+        [Hz], log-spaced.
+    amplitude, velocity, acceleration : ndarray, (K,)
+        The largest amplitude [rad or in], a 2 pi f [/s] and a (2 pi f)^2 [/s^2].
+    stroke, flow, force : ndarray, (K,)
+        The three limits' amplitudes.
+    limit : ndarray of str, (K,)
+        The smallest's word.
+    status : ndarray of str, (K,)
+    regimes : str
+        The regimes and their crossovers in words.
+    stroke_to_flow_hz, flow_to_force_hz : float
+        Where the stroke gives way to the flow and the flow to the force [Hz] (equal when the
+        flow never limits).
+    """
+
+    dof: str
+    frequency: FloatArray
+    amplitude: FloatArray
+    velocity: FloatArray
+    acceleration: FloatArray
+    stroke: FloatArray
+    flow: FloatArray
+    force: FloatArray
+    limit: StrArray
+    status: StrArray
+    regimes: str
+    stroke_to_flow_hz: float
+    flow_to_force_hz: float
+
+
+def _config(config: object, function: str) -> str:
+    return check.text(config, function, "config")
+
+
+def hydraulics(poses: Optional[check.ArrayLike] = None, *, config: str,
+               degrees: bool = False) -> OilColumns:
+    """The oil-column modes of a hydraulic platform with its valves blocked, as `tmbs
+    hydraulics`: the modes of S^T diag(KOIL) S against diag(Ix, Iy, Iz, m, m, m).
+
+    Parameters
+    ----------
+    poses : array_like, (N, 6) or (6,), optional
+        EUx, EUy, EUz [rad], X, Y, Z [in] (default: neutral).
+    config : str
+        A TOML file with the platform and its [actuator] table (data/hydraulic-example.toml).
+    degrees : bool
+        The poses' angles in degrees.
+
+    Returns
+    -------
+    OilColumns
+    """
+    name = "hydraulics"
+    given = check.optional_rows6(poses, name, "poses")
+    answer = _core.hydraulics(given, _config(config, name),
+                              degrees=check.boolean(degrees, name, "degrees"))
+    single = given is None or given.ndim == 1
+    shares = np.stack([stack(answer, [f"M{j}_{d}" for d in _DOFS]) for j in range(1, 7)], axis=1)
+    fields = {"frequency": stack(answer, numbered("f")), "shares": shares,
+              "piston": stack(answer, numbered("XP")), "V1": stack(answer, numbered("V1_")),
+              "V2": stack(answer, numbered("V2_")), "stiffness": stack(answer, numbered("KOIL"))}
+    within = answer.get("within_stroke")
+    return OilColumns(dict(answer), **{key: _per_row(value, single) for key, value in
+                                      fields.items()},
+                      within_stroke=None if within is None else _per_row(np.asarray(within),
+                                                                         single),
+                      status=_per_row(strings(answer["status"]), single))
+
+
+def sine_limits(frequency: float, poses: Optional[check.ArrayLike] = None, *, config: str,
+                degrees: bool = False) -> SineLimits:
+    """The largest sine of each degree of freedom at a frequency and what limits it, as `tmbs
+    hydraulics --at`: the stroke (the cylinder's Vt/(2A) and the stroke limits' room over
+    |dL/dq|), the valves' flow (Kv sqrt(Ps) over A |dL/dq| 2 pi f) and the force (min(A Ps,
+    force_limit) less the hold force, over the inverse dynamics' |dQ/dq''| (2 pi f)^2).
+
+    Parameters
+    ----------
+    frequency : float
+        [Hz].
+    poses : array_like, (N, 6) or (6,), optional
+        EUx, EUy, EUz [rad], X, Y, Z [in] (default: neutral).
+    config : str
+        A TOML file with the platform and its [actuator] table.
+    degrees : bool
+        The poses' angles, and the rotations' amplitudes, in degrees.
+
+    Returns
+    -------
+    SineLimits
+    """
+    name = "sine_limits"
+    given = check.optional_rows6(poses, name, "poses")
+    answer = _core.sine_limits(check.number(frequency, name, "frequency"), given,
+                               _config(config, name),
+                               degrees=check.boolean(degrees, name, "degrees"))
+    single = given is None or given.ndim == 1
+    fields = {key: stack(answer, [f"{prefix}_{d}" for d in _DOFS]) for key, prefix in
+              (("amplitude", "AMP"), ("stroke", "STROKE"), ("flow", "FLOW"),
+               ("force", "FORCE"))}
+    limit = np.column_stack([strings(answer[f"LIMIT_{d}"]) for d in _DOFS]).reshape(-1, 6)
+    return SineLimits(dict(answer), float(frequency),
+                      **{key: _per_row(value, single) for key, value in fields.items()},
+                      limit=_per_row(limit, single),
+                      status=_per_row(strings(answer["status"]), single))
+
+
+_ENVELOPE_RUN = ("regimes", "stroke_to_flow_hz", "flow_to_force_hz")
+
+
+def envelope(dof: str, *, config: str, from_hz: float = 0.1, to_hz: float = 100.0,
+             points: int = 31, pose: Optional[check.ArrayLike] = None,
+             degrees: bool = False) -> Envelope:
+    """The performance envelope of sinusoidal motion in one degree of freedom over a band, as
+    `tmbs hydraulics --envelope`: per frequency the largest amplitude and what limits it, and
+    the regimes' crossovers in closed form (the stroke's amplitude is constant, the flow's
+    falls as 1/f, the force's as 1/f^2).
+
+    Parameters
+    ----------
+    dof : {"EUx", "EUy", "EUz", "X", "Y", "Z"}
+    config : str
+        A TOML file with the platform and its [actuator] table.
+    from_hz, to_hz : float
+        The band [Hz].
+    points : int
+        The frequencies, log-spaced, both ends included.
+    pose : array_like (6,), optional
+        The pose at rest (default: neutral) [rad, in].
+    degrees : bool
+        The pose's angles, and a rotation's amplitudes, in degrees.
+
+    Returns
+    -------
+    Envelope
+    """
+    name = "envelope"
+    swept = check.choice(dof, name, "dof", _DOFS)
+    answer = _core.envelope(
+        swept, check.number(from_hz, name, "from_hz"), check.number(to_hz, name, "to_hz"),
+        check.integer(points, name, "points"),
+        None if pose is None else check.one_row6(pose, name, "pose"), _config(config, name),
+        degrees=check.boolean(degrees, name, "degrees"))
+    table = {key: value for key, value in answer.items() if key not in _ENVELOPE_RUN}
+    numbers = {key: np.asarray(table[key], dtype=np.float64) for key in
+               ("frequency", "amplitude", "velocity", "acceleration", "stroke", "flow", "force")}
+    return Envelope(table, swept, limit=strings(table["limit"]), status=strings(table["status"]),
+                    regimes=answer["regimes"], stroke_to_flow_hz=answer["stroke_to_flow_hz"],
+                    flow_to_force_hz=answer["flow_to_force_hz"], **numbers)
