@@ -81,4 +81,8 @@ inline constexpr const char* kEnvelopeDoc =
     "The core of tmbs.envelope (python/tmbs), the numbers of `tmbs hydraulics --envelope` keyed "
     "by its CSV columns. Call tmbs.envelope: it checks the arguments and documents them.";
 
+inline constexpr const char* kSizeDoc =
+    "The core of tmbs.size (python/tmbs), the numbers of `tmbs hydraulics --size` keyed by its "
+    "CSV columns. Call tmbs.size: it checks the arguments and documents them.";
+
 }  // namespace tmbs::python

@@ -173,6 +173,43 @@ py::dict envelope(const std::string& dof, double from_hz, double to_hz, int poin
   return out;
 }
 
+py::dict size(const std::string& dof_name, double amplitude, double frequency_hz,
+              const py::object& pose_object, double mode_ratio, const std::string& config,
+              bool degrees) {
+  const int dof = sim::dof_index(dof_name);
+  if (dof < 0) {
+    throw py::value_error(
+        fmt::format("tmbs.size: dof must be one of EUx, EUy, EUz, X, Y, Z (got \"{}\")", dof_name));
+  }
+  if (!(amplitude > 0.0) || !(frequency_hz > 0.0) || !(mode_ratio > 0.0)) {
+    throw py::value_error(fmt::format(
+        "tmbs.size: amplitude, frequency and mode_ratio must be positive (got {}, {}, {})",
+        amplitude, frequency_hz, mode_ratio));
+  }
+  const Hydraulics h = hydraulics_of(config, "size");
+  const Rows6 rows = poses_of(pose_object, degrees, "size");
+  if (!rows.single()) {
+    throw py::value_error("tmbs.size: pose must be one pose, shape (6,)");
+  }
+  // The amplitude in tmbs's units (a rotation's given in deg with degrees).
+  const double amplitude_rad_or_in =
+      dof < 3 && degrees ? amplitude / io::angle_output_scale(true) : amplitude;
+  const Vector6d pose = rows.row(0);
+  const HydraulicSizing sizing =
+      size_hydraulics(h.platform.geometry, h.platform.mass, h.hydraulic, Pose::from_vector(pose),
+                      dof, amplitude_rad_or_in, frequency_hz, mode_ratio);
+  std::vector<io::Column> columns = with_pose(app::sizing_columns(dof), degrees);
+  columns.push_back({"status", "", 0});
+  TableCollector table(std::move(columns));
+  std::vector<io::Cell> cells;
+  app::sizing_cells(sizing, dof, amplitude_rad_or_in, frequency_hz, cells);
+  add_row(table, pose, cells, std::nullopt,
+          sizing.status == Status::kOk ? std::string("ok") : app::sizing_failure(sizing));
+  py::dict out = table.to_dict();
+  out["summary"] = app::describe_sizing(sizing, dof, amplitude_rad_or_in, frequency_hz, degrees);
+  return out;
+}
+
 }  // namespace
 
 void bind_hydraulics(py::module_& module) {
@@ -183,6 +220,9 @@ void bind_hydraulics(py::module_& module) {
   module.def("envelope", &envelope, py::arg("dof"), py::arg("from_hz"), py::arg("to_hz"),
              py::arg("points"), py::arg("pose"), py::arg("config"), py::kw_only(),
              py::arg("degrees") = false, kEnvelopeDoc);
+  module.def("size", &size, py::arg("dof"), py::arg("amplitude"), py::arg("frequency"),
+             py::arg("pose"), py::arg("mode_ratio"), py::arg("config"), py::kw_only(),
+             py::arg("degrees") = false, kSizeDoc);
 }
 
 }  // namespace tmbs::python

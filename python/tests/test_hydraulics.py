@@ -77,6 +77,30 @@ def test_the_envelope_is_the_commands_and_its_regimes_meet_where_the_limits_do()
     assert got.regimes.startswith("Z: stroke below 0.1453 Hz")
 
 
+def test_the_sizing_is_the_commands_and_reaches_its_target():
+    got = tmbs.size("Z", 1.0, 10.0, config=CONFIG)
+    names, rows, status = cli_table(["hydraulics", "--config", CONFIG, "--size", "Z,1,10"])
+    assert status == 0
+    assert_columns_match(got.columns(), rows, names)
+    assert got.status == "ok" and got.summary.startswith("Z 1 in at 10 Hz takes pistons of")
+    # The flow the valves rate, Kv sqrt(Ps), is the legs' speed times the piston area.
+    assert math.isclose(got.rated_flow, got.valve_gain * math.sqrt(got.supply_pressure),
+                        rel_tol=1e-15)
+    assert math.isclose(got.rated_flow, got.piston_area * got.leg_speed, rel_tol=1e-12)
+    # With the example's 30 in cylinders the oil columns set the area at 10 Hz: the lowest
+    # mode at 3 x 10 Hz (the eigensolver's round-off, 1e-10), the stroke kept.
+    assert got.area_set_by == "oil column"
+    assert math.isclose(got.lowest_mode, 30.0, rel_tol=1e-10)
+    assert got.leg_stroke == 30.0 and got.supply_pressure < 3000.0
+    # 20 in of heave at 1 Hz: the force at the supply pressure sets it, A Ps = leg_force.
+    slow = tmbs.size("Z", 20.0, 1.0, config=CONFIG)
+    assert slow.area_set_by == "force" and slow.supply_pressure == 3000.0
+    assert math.isclose(slow.piston_area * slow.supply_pressure, slow.leg_force, rel_tol=1e-12)
+    roll = tmbs.size("EUx", 1.5, 10.0, config=CONFIG, degrees=True)
+    assert roll.columns()["amplitude"][0] == 1.5
+    assert math.isclose(roll.lowest_mode, 30.0, rel_tol=1e-10)
+
+
 def test_degrees_read_and_write_the_angles():
     radians = tmbs.sine_limits(5.0, [0.01, 0, 0, 0, 0, 0], config=CONFIG)
     degrees = tmbs.sine_limits(5.0, [math.degrees(0.01), 0, 0, 0, 0, 0], config=CONFIG,
@@ -98,6 +122,9 @@ def test_degrees_read_and_write_the_angles():
     (lambda: tmbs.envelope("Z", config=CONFIG, points=0), ValueError, "points"),
     (lambda: tmbs.envelope("Z", config=CONFIG, points=2.5), TypeError, "points"),
     (lambda: tmbs.envelope("Z", config=CONFIG, pose=[0, 0, 0]), ValueError, "pose"),
+    (lambda: tmbs.size("Z", -1.0, 10.0, config=CONFIG), ValueError, "amplitude"),
+    (lambda: tmbs.size("Z", 1.0, 10.0, config=CONFIG, mode_ratio="3"), TypeError,
+     "mode_ratio"),
 ])
 def test_bad_arguments_say_what_is_wrong(call, error, words):
     with pytest.raises(error) as raised:

@@ -16,7 +16,8 @@ each naming the argument; tmbs.ConfigError (a ValueError) for a configuration fi
 
 from ._core import ConfigError, Platform, __version__
 from ._dynamics import Simulation, simulate
-from ._hydraulics import Envelope, OilColumns, SineLimits, envelope, hydraulics, sine_limits
+from ._hydraulics import (Envelope, OilColumns, SineLimits, Sizing, envelope, hydraulics, size,
+                          sine_limits)
 from ._kinematics import Assemblies, Lengths, Poses, assemblies, forward, lengths
 from ._motion import Trajectory, TrajectorySummary, trajectory
 from ._servo import ServoRun, Sweep, servo, sweep
@@ -27,7 +28,7 @@ from ._workspace import DataSheet, Slices, workspace
 __all__ = [
     "Assemblies", "ConfigError", "DataSheet", "Envelope", "Hold", "Jacobian", "Lengths",
     "OilColumns", "Platform", "Poses", "Rates", "Result", "ServoRun", "Simulation",
-    "SineLimits", "Slices", "Sweep", "Trajectory", "TrajectorySummary", "Wrench",
+    "SineLimits", "Sizing", "Slices", "Sweep", "Trajectory", "TrajectorySummary", "Wrench",
     "__version__", "assemblies", "envelope", "forward", "hold", "hydraulics", "jacobian",
-    "lengths", "rates", "servo", "simulate", "sine_limits", "sweep", "trajectory",
+    "lengths", "rates", "servo", "simulate", "sine_limits", "size", "sweep", "trajectory",
     "workspace", "wrench"]

@@ -241,3 +241,98 @@ def envelope(dof: str, *, config: str, from_hz: float = 0.1, to_hz: float = 100.
     return Envelope(table, swept, limit=strings(table["limit"]), status=strings(table["status"]),
                     regimes=answer["regimes"], stroke_to_flow_hz=answer["stroke_to_flow_hz"],
                     flow_to_force_hz=answer["flow_to_force_hz"], **numbers)
+
+
+@dataclasses.dataclass(frozen=True, repr=False, eq=False)
+class Sizing(Result):
+    """What hydraulics it takes to run a sine (tmbs.size; the table of `tmbs hydraulics
+    --size`): the configuration's cylinders, valves and supply sized so that the degree of
+    freedom reaches the amplitude at the frequency about the pose, with the lowest oil-column
+    mode at mode_ratio times the frequency or above.
+
+    Attributes
+    ----------
+    piston_area : float
+        A [in^2].
+    supply_pressure : float
+        Ps [psi] (at most the configuration's).
+    valve_gain : float
+        Kv [in^3/(s sqrt(psi))]; rated_flow = Kv sqrt(Ps) [in^3/s].
+    rated_flow : float
+    total_volume : float
+        Vt [in^3], chambers that just hold the stroke.
+    force_limit : float
+        [lb], at least leg_force.
+    leg_stroke, leg_speed, leg_force : float
+        What each leg needs: room either way [in], speed [in/s], force [lb].
+    lowest_mode : float
+        The sized oil columns' lowest mode [Hz].
+    area_set_by : str
+        "oil column" or "force" ("-" without a sizing).
+    status : str
+        "ok", or why there is no sizing (stroke limits too narrow for the amplitude).
+    summary : str
+        The sizing in a sentence.
+    """
+
+    piston_area: float
+    supply_pressure: float
+    valve_gain: float
+    rated_flow: float
+    total_volume: float
+    force_limit: float
+    leg_stroke: float
+    leg_speed: float
+    leg_force: float
+    lowest_mode: float
+    area_set_by: str
+    status: str
+    summary: str
+
+
+_SIZING_NUMBERS = ("piston_area", "supply_pressure", "valve_gain", "rated_flow",
+                   "total_volume", "force_limit", "leg_stroke", "leg_speed", "leg_force",
+                   "lowest_mode")
+
+
+def size(dof: str, amplitude: float, frequency: float, *, config: str,
+         pose: Optional[check.ArrayLike] = None, mode_ratio: float = 3.0,
+         degrees: bool = False) -> Sizing:
+    """The hydraulics that run q_dof(t) = amplitude sin(2 pi frequency t) about a pose, as
+    `tmbs hydraulics --size`: the configuration's oil, leakage, valve bandwidth and force gain
+    kept, its supply pressure the highest allowed; chambers that just hold the stroke; the
+    piston area that puts the lowest oil-column mode at mode_ratio times the frequency, or
+    that carries the force at the supply pressure, whichever is larger; then the supply
+    pressure and the valve gain that reach the force and the speed.
+
+    Parameters
+    ----------
+    dof : {"EUx", "EUy", "EUz", "X", "Y", "Z"}
+    amplitude : float
+        [rad or in; deg with degrees=True].
+    frequency : float
+        [Hz].
+    config : str
+        A TOML file with the platform and its [actuator] table.
+    pose : array_like (6,), optional
+        The pose at rest [rad, in] (default: neutral).
+    mode_ratio : float
+        The lowest oil-column mode over the frequency.
+    degrees : bool
+        A rotation's amplitude and the pose's angles in degrees.
+
+    Returns
+    -------
+    Sizing
+    """
+    name = "size"
+    answer = _core.size(
+        check.choice(dof, name, "dof", _DOFS), check.number(amplitude, name, "amplitude"),
+        check.number(frequency, name, "frequency"),
+        None if pose is None else check.one_row6(pose, name, "pose"),
+        check.number(mode_ratio, name, "mode_ratio"), _config(config, name),
+        degrees=check.boolean(degrees, name, "degrees"))
+    table = {key: value for key, value in answer.items() if key != "summary"}
+    numbers = {key: float(table[key][0]) for key in _SIZING_NUMBERS}
+    return Sizing(table, area_set_by=table["area_set_by"][0], status=table["status"][0],
+                  summary=answer["summary"], **numbers)

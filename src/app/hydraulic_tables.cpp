@@ -3,6 +3,9 @@
 #include "tmbs/app/hydraulic_tables.hpp"
 
 #include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -112,6 +115,73 @@ std::string sine_limits_failure(const SineEnvelope& envelope) {
   return envelope.status == Status::kOutsideStroke
              ? std::string("end of stroke: a leg has no excursion left at the pose")
              : fmt::format("no envelope: {}", describe(envelope.status));
+}
+
+std::vector<io::Column> sizing_columns(int dof) {
+  return {{"dof", "", 0},
+          {"amplitude", dof < 3 ? "rad" : "in", dof < 3 ? 6 : 4},
+          {"frequency", "Hz", 4},
+          {"piston_area", "in^2", 3},
+          {"supply_pressure", "psi", 1},
+          {"valve_gain", "in^3/(s sqrt(psi))", 4},
+          {"rated_flow", "in^3/s", 2},
+          {"total_volume", "in^3", 1},
+          {"force_limit", "lb", 1},
+          {"leg_stroke", "in", 4},
+          {"leg_speed", "in/s", 4},
+          {"leg_force", "lb", 1},
+          {"lowest_mode", "Hz", 4},
+          {"area_set_by", "", 0}};
+}
+
+void sizing_cells(const HydraulicSizing& sizing, int dof, double amplitude, double frequency_hz,
+                  std::vector<io::Cell>& cells) {
+  const HydraulicParameters& h = sizing.hydraulic;
+  const bool ok = sizing.status == Status::kOk;
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const auto number = [ok, none](double value) { return ok ? value : none; };
+  cells.assign({std::string_view(kShareNames[static_cast<std::size_t>(dof)]), amplitude,
+                frequency_hz, number(h.piston_area_in2), number(h.supply_pressure_psi),
+                number(h.valve_gain), number(h.valve_gain * std::sqrt(h.supply_pressure_psi)),
+                number(h.total_volume_in3), number(h.force_limit_lb), number(sizing.leg_stroke_in),
+                number(sizing.leg_speed_in_s), number(sizing.leg_force_lb),
+                number(sizing.lowest_mode_hz)});
+  cells.emplace_back(!ok                                          ? std::string_view("-")
+                     : sizing.area_bound == AreaBound::kOilColumn ? std::string_view("oil column")
+                                                                  : std::string_view("force"));
+}
+
+std::string sizing_failure(const HydraulicSizing& sizing) {
+  switch (sizing.status) {
+    case Status::kOutsideStroke:
+      return "the stroke limits do not allow the amplitude at the pose (no cylinder widens them)";
+    case Status::kInvalidArgument:
+      return "the amplitude and the frequency must be positive";
+    default:
+      return fmt::format("no sizing: {}", describe(sizing.status));
+  }
+}
+
+std::string describe_sizing(const HydraulicSizing& sizing, int dof, double amplitude,
+                            double frequency_hz, bool degrees) {
+  const bool angular = dof < 3;
+  const double shown = angular && degrees ? amplitude * 180.0 / std::numbers::pi : amplitude;
+  const char* unit = angular ? (degrees ? "deg" : "rad") : "in";
+  const std::string what =
+      fmt::format("{} {:.4g} {} at {:.4g} Hz", kShareNames[static_cast<std::size_t>(dof)], shown,
+                  unit, frequency_hz);
+  if (sizing.status != Status::kOk) {
+    return fmt::format("{}: {}", what, sizing_failure(sizing));
+  }
+  const HydraulicParameters& h = sizing.hydraulic;
+  return fmt::format(
+      "{} takes pistons of {:.4g} in^2 at {:.4g} psi, valves of {:.4g} in^3/s rated flow "
+      "(Kv {:.4g}) and chambers of {:.4g} in^3 (a {:.4g} in stroke each way), each leg {:.4g} lb "
+      "and {:.4g} in/s; the lowest oil-column mode {:.4g} Hz ({} set the area)",
+      what, h.piston_area_in2, h.supply_pressure_psi,
+      h.valve_gain * std::sqrt(h.supply_pressure_psi), h.valve_gain, h.total_volume_in3,
+      sizing.leg_stroke_in, sizing.leg_force_lb, sizing.leg_speed_in_s, sizing.lowest_mode_hz,
+      sizing.area_bound == AreaBound::kOilColumn ? "the oil columns" : "the force");
 }
 
 }  // namespace tmbs::app

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tmbs/control/hydraulic_sizing.hpp"
 #include "tmbs/control/hydraulics.hpp"
 #include "tmbs/io/table_writer.hpp"
 
@@ -34,5 +35,24 @@ void sine_limit_cells(const SineEnvelope& envelope, double frequency_hz,
 
 /// Why a row has no sines.
 std::string sine_limits_failure(const SineEnvelope& envelope);
+
+/// The columns of a sizing (after the pose's): dof, amplitude (rad or in), frequency [Hz], the
+/// sized piston_area [in^2], supply_pressure [psi], valve_gain [in^3/(s sqrt(psi))], rated_flow
+/// (Kv sqrt(Ps)) [in^3/s], total_volume [in^3] and force_limit [lb], what the legs need
+/// (leg_stroke [in], leg_speed [in/s], leg_force [lb]), the lowest oil-column mode [Hz] and
+/// what set the area (area_set_by: "oil column" or "force").
+std::vector<io::Column> sizing_columns(int dof);
+
+/// A sizing's cells of those columns (the amplitude in tmbs's units: the writer scales it).
+void sizing_cells(const HydraulicSizing& sizing, int dof, double amplitude, double frequency_hz,
+                  std::vector<io::Cell>& cells);
+
+/// Why a sizing has no answer.
+std::string sizing_failure(const HydraulicSizing& sizing);
+
+/// The sizing in a sentence, e.g. "Z 1 in at 10 Hz takes a piston of 96.3 in^2 at 2210 psi,
+/// ...".
+std::string describe_sizing(const HydraulicSizing& sizing, int dof, double amplitude,
+                            double frequency_hz, bool degrees);
 
 }  // namespace tmbs::app

@@ -76,6 +76,21 @@ struct OilColumnModes {
 OilColumnModes oil_column_modes(const Geometry& geometry, const MassProperties& mass,
                                 const HydraulicParameters& hydraulic, const Pose& pose);
 
+/// What a sinusoidal motion of each degree of freedom asks of the legs, linearised about a pose
+/// at rest: per unit rate and unit acceleration of coordinate j (EUx, EUy, EUz [rad], X, Y, Z
+/// [in]; Euler-angle rates through the inverse of Eq 84, leg rates through S, Eq 23), the legs'
+/// |dL/dq| and the inverse dynamics' |dQ/dq''| (its velocity products, of order a^2 omega^2,
+/// left out), and the forces that hold the platform there.
+struct SineDemand {
+  Status status = Status::kOk;  // the inverse dynamics' at rest (kSingularMatrix, ...)
+  Vector6d length_in = Vector6d::Zero();
+  Vector6d hold_force_lb = Vector6d::Zero();
+  Matrix6d leg_rate = Matrix6d::Zero();   // column j: |dL_i/dq_j| [in/rad or in/in]
+  Matrix6d leg_force = Matrix6d::Zero();  // column j: |dQ_i/dq_j''| [lb s^2/rad or lb s^2/in]
+};
+
+SineDemand sine_demand(const Geometry& geometry, const MassProperties& mass, const Pose& pose);
+
 /// What limits a sinusoidal motion of one degree of freedom.
 enum class SineLimit {
   kStroke,     ///< the excursion: the cylinder's own (a chamber empties), the stroke limits

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 
 #include "tmbs/app/hydraulic_envelope.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
+#include "tmbs/app/servo_options.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/config/actuator.hpp"
@@ -28,6 +30,8 @@ struct HydraulicsOptions {
   std::string pose;
   std::optional<double> at_hz;  // --at: the envelope at this frequency [Hz]
   std::string envelope_dof;     // --envelope: the envelope of this degree of freedom
+  std::string size;             // --size DOF,AMPLITUDE,FREQUENCY: the hydraulics it takes
+  double mode_ratio = 3.0;      // --mode-ratio: the lowest oil-column mode over the frequency
   app::EnvelopeSettings envelope;
 };
 
@@ -211,6 +215,80 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
   return status;
 }
 
+/// --size DOF,AMPLITUDE,FREQUENCY: the hydraulics that run that sine at the pose, one row and
+/// a sentence (after the table, and on stderr).
+int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
+               const HydraulicParameters& h, const Vector6d& pose_given) {
+  const Result<app::DofValues> given = app::read_dof_values(options.size, "--size", 2);
+  if (!given) {
+    return usage_error("hydraulics", given.message());
+  }
+  const Result<int> dof = app::dof_values(*given, "--size", 2);
+  if (!dof) {
+    return usage_error("hydraulics", dof.message());
+  }
+  const bool degrees = options.common.degrees;
+  const double amplitude = given->values[0] * (*dof < 3 && degrees ? std::numbers::pi / 180 : 1);
+  const double frequency_hz = given->values[1];
+  if (!(amplitude > 0.0) || !(frequency_hz > 0.0)) {
+    return usage_error("hydraulics", "--size needs a positive AMPLITUDE and FREQUENCY [Hz]");
+  }
+  if (!(options.mode_ratio > 0.0) || !std::isfinite(options.mode_ratio)) {
+    return usage_error("hydraulics", fmt::format("--mode-ratio must be a positive number (got {})",
+                                                 options.mode_ratio));
+  }
+  const Result<io::OutputFormat> format = choose_format(options.common.format);
+  if (!format) {
+    return usage_error("hydraulics", format.message());
+  }
+  std::vector<io::Column> columns = pose_columns();
+  for (io::Column& column : app::sizing_columns(*dof)) {
+    columns.push_back(std::move(column));
+  }
+  columns.push_back({"status", "", 0});
+  if (degrees) {
+    io::show_in_degrees(columns);
+  }
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("hydraulics", options.common.columns, columns, *format);
+  if (!shown) {
+    return usage_error("hydraulics", shown.message());
+  }
+  Vector6d pose_vector = pose_given;  // --pose in tmbs's units (its angles in deg with --degrees)
+  io::pose_option_in_tmbs_units(std::span<double, 6>(pose_vector.data(), 6), degrees, "--pose");
+  const HydraulicSizing sizing = size_hydraulics(context.platform.geometry, context.platform.mass,
+                                                 h, Pose::from_vector(pose_vector), *dof, amplitude,
+                                                 frequency_hz, options.mode_ratio);
+  const std::string status =
+      sizing.status == Status::kOk ? std::string("ok") : app::sizing_failure(sizing);
+  {
+    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
+    std::vector<io::Cell> cells;
+    for (int j = 0; j < 6; ++j) {
+      cells.emplace_back(pose_vector(j));
+    }
+    std::vector<io::Cell> sized;
+    app::sizing_cells(sizing, *dof, amplitude, frequency_hz, sized);
+    cells.insert(cells.end(), sized.begin(), sized.end());
+    cells.emplace_back(std::string_view(status));
+    writer.write_row(cells);
+    writer.finish();
+    if (writer.failed()) {
+      return usage_error("hydraulics", fmt::format("cannot write the output: {}",
+                                                   std::strerror(writer.error_number())));
+    }
+  }
+  const std::string sentence = app::describe_sizing(sizing, *dof, amplitude, frequency_hz, degrees);
+  tmbs::io::message("tmbs hydraulics: {}", sentence);
+  if (*format == io::OutputFormat::kText) {
+    fmt::print("{}\n", sentence);
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error("hydraulics", written.message());
+  }
+  return sizing.status == Status::kOk ? kExitOk : kExitSomeRowsFailed;
+}
+
 int run_hydraulics(const CommandContext& context, const HydraulicsOptions& options) {
   const Result<HydraulicParameters> hydraulic =
       config::load_actuator_table(context.config_path, "the command");
@@ -227,6 +305,14 @@ int run_hydraulics(const CommandContext& context, const HydraulicsOptions& optio
     pose_given = Vector6d::Zero();
   }
   const std::array<InputGroup, 1> groups = {InputGroup{kPoseColumns, "--pose", pose_given}};
+  if (!options.size.empty()) {
+    if (options.at_hz || !options.envelope_dof.empty() || !options.common.input.empty()) {
+      return usage_error("hydraulics",
+                         "--size is of one pose (--pose), not with --at, "
+                         "--envelope or --input");
+    }
+    return run_sizing(context, options, *hydraulic, *pose_given);
+  }
   if (!options.envelope_dof.empty()) {
     if (options.at_hz || !options.common.input.empty()) {
       return usage_error("hydraulics",
@@ -287,7 +373,14 @@ log-spaced), at the pose: a row per frequency with the amplitude, its velocity a
 acceleration a (2 pi f)^2, the three limits and the word of the smallest; then the regimes
 and their crossover frequencies (the stroke is constant, the flow's amplitude falls as 1/f,
 the force's as 1/f^2).
-  tmbs hydraulics --config data/hydraulic-example.toml --envelope Z --from 0.1 --to 100)";
+  tmbs hydraulics --config data/hydraulic-example.toml --envelope Z --from 0.1 --to 100
+--size DOF,AMPLITUDE,FREQUENCY: what it takes to run that sine at the pose, keeping the
+file's oil, leakage, valve bandwidth, force gain and cylinder stroke (Vt/(2A), longer where
+the sine needs more), its supply pressure the highest allowed: the piston area that puts the
+lowest oil-column mode at --mode-ratio (3) times the frequency or that carries the force at
+the supply pressure, whichever is larger, then the supply pressure leg_force / A and the
+valve gain A leg_speed / sqrt(Ps).
+  tmbs hydraulics --config data/hydraulic-example.toml --size Z,1,10)";
 
 }  // namespace
 
@@ -311,6 +404,13 @@ void add_hydraulics_command(CLI::App& app, CommandContext& context) {
   command
       ->add_option("--points", options->envelope.points,
                    "The envelope's frequencies, log-spaced, both ends included")
+      ->capture_default_str();
+  command->add_option("--size", options->size,
+                      "Instead of the modes: the piston area, supply pressure, valve gain and "
+                      "chambers that run DOF,AMPLITUDE,FREQUENCY [rad or in, Hz] at the pose");
+  command
+      ->add_option("--mode-ratio", options->mode_ratio,
+                   "--size: the lowest oil-column mode at this multiple of the frequency")
       ->capture_default_str();
   add_common_options(command, options->common, context);
   command->footer(kHydraulicsExample);

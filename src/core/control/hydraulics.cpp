@@ -170,48 +170,18 @@ OilColumnModes oil_column_modes(const Geometry& geometry, const MassProperties& 
   return modes;
 }
 
-SineEnvelope sine_envelope(const Geometry& geometry, const MassProperties& mass,
-                           const HydraulicParameters& hydraulic, const Pose& pose,
-                           double frequency_hz) {
-  SineEnvelope envelope;
-  for (Vector6d* amplitude : {&envelope.stroke_amplitude, &envelope.flow_amplitude,
-                              &envelope.force_amplitude, &envelope.amplitude}) {
-    amplitude->setConstant(kNaN);
-  }
-  if (!(frequency_hz > 0.0) || !std::isfinite(frequency_hz)) {
-    envelope.status = Status::kInvalidArgument;
-    return envelope;
-  }
+SineDemand sine_demand(const Geometry& geometry, const MassProperties& mass, const Pose& pose) {
+  SineDemand demand;
   const DynamicsModel model;
   const InverseDynamicsResult hold =
       inverse_dynamics(geometry, mass, model, PlatformMotion::at_rest(pose));
+  demand.status = hold.status;
   if (hold.status != Status::kOk) {
-    envelope.status = hold.status;
-    return envelope;
+    return demand;
   }
-  const ActuatorState& state = hold.actuators;
-  const Matrix6d S = rate_matrix(geometry, state);
-  // The room each leg has for an excursion either way [in]: before a chamber empties, and
-  // within the stroke limits where they are given.
-  const Vector6d piston = state.length - mid_stroke_lengths(geometry, hydraulic);
-  Vector6d room =
-      (0.5 * hydraulic.total_volume_in3 / hydraulic.piston_area_in2 - piston.array().abs())
-          .matrix();
-  if (geometry.stroke) {
-    room = room.array()
-               .min(state.length.array() - geometry.stroke->min_length)
-               .min(geometry.stroke->max_length - state.length.array())
-               .matrix();
-  }
-  if (!(room.minCoeff() > 0.0)) {
-    envelope.status = Status::kOutsideStroke;
-    return envelope;
-  }
-  const double omega = 2.0 * std::numbers::pi * frequency_hz;
-  const double rated_speed = hydraulic.valve_gain * std::sqrt(hydraulic.supply_pressure_psi) /
-                             hydraulic.piston_area_in2;  // [in/s]
-  const double force_max =
-      std::min(hydraulic.piston_area_in2 * hydraulic.supply_pressure_psi, hydraulic.force_limit_lb);
+  demand.length_in = hold.actuators.length;
+  demand.hold_force_lb = hold.force_lb;
+  const Matrix6d S = rate_matrix(geometry, hold.actuators);
   for (int j = 0; j < 6; ++j) {
     // Unit rate and unit acceleration of coordinate j at rest.
     CommandedMotion rate = CommandedMotion::at_rest(pose);
@@ -228,20 +198,65 @@ SineEnvelope sine_envelope(const Geometry& geometry, const MassProperties& mass,
     commanded_angular_motion(rate, w_BP_P, wd_unused);
     Vector6d platform_rates;
     platform_rates << w_BP_P, rate.offset_rate;
-    const Vector6d leg_rate = (S * platform_rates).cwiseAbs();  // |dL/dq| [in/rad, in/in]
+    demand.leg_rate.col(j) = (S * platform_rates).cwiseAbs();
     Eigen::Vector3d w_zero;
     Eigen::Vector3d wd_BP_P;
     commanded_angular_motion(accel, w_zero, wd_BP_P);
     PlatformMotion motion = PlatformMotion::at_rest(pose);
     motion.wd_BP_P = wd_BP_P;
     motion.a_BPo_B = accel.offset_accel;
-    const Vector6d leg_force =
+    demand.leg_force.col(j) =
         (inverse_dynamics(geometry, mass, model, motion).force_lb - hold.force_lb).cwiseAbs();
-    const Vector6d force_room = (force_max - hold.force_lb.array().abs()).matrix();
-    envelope.stroke_amplitude(j) = (room.array() / leg_rate.array()).minCoeff();
-    envelope.flow_amplitude(j) = (rated_speed / (omega * leg_rate.array())).minCoeff();
+  }
+  return demand;
+}
+
+SineEnvelope sine_envelope(const Geometry& geometry, const MassProperties& mass,
+                           const HydraulicParameters& hydraulic, const Pose& pose,
+                           double frequency_hz) {
+  SineEnvelope envelope;
+  for (Vector6d* amplitude : {&envelope.stroke_amplitude, &envelope.flow_amplitude,
+                              &envelope.force_amplitude, &envelope.amplitude}) {
+    amplitude->setConstant(kNaN);
+  }
+  if (!(frequency_hz > 0.0) || !std::isfinite(frequency_hz)) {
+    envelope.status = Status::kInvalidArgument;
+    return envelope;
+  }
+  const SineDemand demand = sine_demand(geometry, mass, pose);
+  if (demand.status != Status::kOk) {
+    envelope.status = demand.status;
+    return envelope;
+  }
+  // The room each leg has for an excursion either way [in]: before a chamber empties, and
+  // within the stroke limits where they are given.
+  const Vector6d piston = demand.length_in - mid_stroke_lengths(geometry, hydraulic);
+  Vector6d room =
+      (0.5 * hydraulic.total_volume_in3 / hydraulic.piston_area_in2 - piston.array().abs())
+          .matrix();
+  if (geometry.stroke) {
+    room = room.array()
+               .min(demand.length_in.array() - geometry.stroke->min_length)
+               .min(geometry.stroke->max_length - demand.length_in.array())
+               .matrix();
+  }
+  if (!(room.minCoeff() > 0.0)) {
+    envelope.status = Status::kOutsideStroke;
+    return envelope;
+  }
+  const double omega = 2.0 * std::numbers::pi * frequency_hz;
+  const double rated_speed = hydraulic.valve_gain * std::sqrt(hydraulic.supply_pressure_psi) /
+                             hydraulic.piston_area_in2;  // [in/s]
+  const double force_max =
+      std::min(hydraulic.piston_area_in2 * hydraulic.supply_pressure_psi, hydraulic.force_limit_lb);
+  const Vector6d force_room = (force_max - demand.hold_force_lb.array().abs()).matrix();
+  for (int j = 0; j < 6; ++j) {
+    const auto leg_rate = demand.leg_rate.col(j).array();
+    const auto leg_force = demand.leg_force.col(j).array();
+    envelope.stroke_amplitude(j) = (room.array() / leg_rate).minCoeff();
+    envelope.flow_amplitude(j) = (rated_speed / (omega * leg_rate)).minCoeff();
     envelope.force_amplitude(j) =
-        (force_room.array().max(0.0) / (omega * omega * leg_force.array())).minCoeff();
+        (force_room.array().max(0.0) / (omega * omega * leg_force)).minCoeff();
     const Eigen::Vector3d candidates(envelope.stroke_amplitude(j), envelope.flow_amplitude(j),
                                      envelope.force_amplitude(j));
     Eigen::Index smallest = 0;
