@@ -214,24 +214,24 @@ DrawView default_view(const Geometry& geometry, const ActuatorState& state) {
   return best;
 }
 
-std::string undrawable_pose(const Geometry& geometry, const Pose& pose,
-                            const ActuatorState& state) {
+Result<void> check_drawable_pose(const Geometry& geometry, const Pose& pose,
+                                 const ActuatorState& state) {
   if (!pose.euler.allFinite() || !pose.offset.allFinite() || !state.p_BoPi_B.allFinite() ||
       !state.length.allFinite()) {
-    return "is not finite";
+    return Error{"is not finite"};
   }
   const double size = geometry.p_BoBi_B.colwise().norm().maxCoeff() + geometry.hgt;
   const double farthest = state.p_BoPi_B.colwise().norm().maxCoeff();
   if (!(farthest <= kDrawReach * size)) {
-    return fmt::format(
+    return Error{fmt::format(
         "puts a platform joint {:.4g} in from the base's origin, beyond the {:g} in ({:g} times "
         "the base's radius plus the neutral height) that a picture shows",
-        farthest, kDrawReach * size, kDrawReach);
+        farthest, kDrawReach * size, kDrawReach)};
   }
   if (!(geometry.hgt + pose.offset.z() > 0.0)) {
-    return "puts the platform at or below the base plane";
+    return Error{"puts the platform at or below the base plane"};
   }
-  return {};
+  return success();
 }
 
 }  // namespace tmbs::cli

@@ -132,13 +132,13 @@ PlotDataFile::~PlotDataFile() {
   }
 }
 
-std::string PlotDataFile::open(std::string_view stem) {
+Result<void> PlotDataFile::open(std::string_view stem) {
   std::string path = fmt::format("{}/{}-XXXXXX", temp_directory(), stem);
   const int fd = ::mkstemp(path.data());
   if (fd < 0) {
     open_error_ = fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
                               std::strerror(errno));
-    return open_error_;
+    return Error{open_error_};
   }
   path_ = std::move(path);
   remember_temporary(path_);
@@ -146,9 +146,9 @@ std::string PlotDataFile::open(std::string_view stem) {
   if (file_ == nullptr) {
     ::close(fd);
     open_error_ = fmt::format("cannot write the temporary file {}", path_);
-    return open_error_;
+    return Error{open_error_};
   }
-  return {};
+  return success();
 }
 
 void PlotDataFile::write_line(std::string_view line) {
@@ -161,16 +161,16 @@ void PlotDataFile::write_line(std::string_view line) {
   ++rows_;
 }
 
-std::string PlotDataFile::close() {
+Result<void> PlotDataFile::close() {
   if (file_ == nullptr) {
-    return open_error_.empty() ? std::string("the plot data file is not open") : open_error_;
+    return Error{open_error_.empty() ? std::string("the plot data file is not open") : open_error_};
   }
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
   if (!closed || write_failed_) {
-    return fmt::format("cannot write the temporary file {}", path_);
+    return Error{fmt::format("cannot write the temporary file {}", path_)};
   }
-  return {};
+  return success();
 }
 
 void PlotDataFile::write_values(std::span<const double> values) {
@@ -252,26 +252,25 @@ Result<std::optional<PlotFormat>> time_history_plot(const std::string& path, dou
 
 bool draw_time_history(PlotData& data, std::string_view command, const std::string& path,
                        PlotFormat format, const std::string& title) {
-  std::string error = data.close();
-  if (error.empty()) {
-    error = render_plot(data, path, format, title);
+  Result<void> drawn = data.close();
+  if (drawn) {
+    drawn = render_plot(data, path, format, title);
   }
-  if (!error.empty()) {
+  if (!drawn) {
     tmbs::io::message("tmbs {}: no plot written to {}: {}; the table was written", command, path,
-                      error);
+                      drawn.message());
     return false;
   }
   return true;
 }
 
-std::string render_plot(const PlotData& data, const std::string& output_path, PlotFormat format,
-                        const std::string& title) {
+Result<void> render_plot(const PlotData& data, const std::string& output_path, PlotFormat format,
+                         const std::string& title) {
   if (data.rows() < 2) {
-    return fmt::format("a time history needs at least two reports to draw (the run gave {})",
-                       data.rows());
+    return Error{fmt::format("a time history needs at least two reports to draw (the run gave {})",
+                             data.rows())};
   }
-  const Result<void> drawn = run_gnuplot(gnuplot_script(data, format, title), output_path);
-  return drawn ? std::string() : drawn.message();
+  return run_gnuplot(gnuplot_script(data, format, title), output_path);
 }
 
 }  // namespace tmbs::cli

@@ -174,18 +174,16 @@ std::string ServoPlot::script(PlotFormat format, const std::string& title, doubl
   return script;
 }
 
-std::string ServoPlot::render(const std::string& output_path, PlotFormat format,
-                              const std::string& title, double force_min_lb, double force_max_lb) {
-  if (std::string error = file_.close(); !error.empty()) {
-    return error;
+Result<void> ServoPlot::render(const std::string& output_path, PlotFormat format,
+                               const std::string& title, double force_min_lb, double force_max_lb) {
+  if (Result<void> closed = file_.close(); !closed) {
+    return closed;
   }
   if (file_.rows() < 2) {
-    return fmt::format("a time history needs at least two reports to draw (the run gave {})",
-                       file_.rows());
+    return Error{fmt::format("a time history needs at least two reports to draw (the run gave {})",
+                             file_.rows())};
   }
-  const Result<void> drawn =
-      run_gnuplot(script(format, title, force_min_lb, force_max_lb), output_path);
-  return drawn ? std::string() : drawn.message();
+  return run_gnuplot(script(format, title, force_min_lb, force_max_lb), output_path);
 }
 
 std::string bode_script(const sim::SweepResult& result, int dof, PlotFormat format,
@@ -252,10 +250,9 @@ std::string bode_script(const sim::SweepResult& result, int dof, PlotFormat form
   return script;
 }
 
-std::string render_bode(const sim::SweepResult& result, int dof, const std::string& output_path,
-                        PlotFormat format, const std::string& title) {
-  const Result<void> drawn = run_gnuplot(bode_script(result, dof, format, title), output_path);
-  return drawn ? std::string() : drawn.message();
+Result<void> render_bode(const sim::SweepResult& result, int dof, const std::string& output_path,
+                         PlotFormat format, const std::string& title) {
+  return run_gnuplot(bode_script(result, dof, format, title), output_path);
 }
 
 }  // namespace tmbs::cli

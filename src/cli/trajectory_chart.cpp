@@ -199,18 +199,16 @@ std::string summary_chart_script(const TrajectorySummary& summary, PictureFormat
   return script;
 }
 
-std::string render_summary_chart(const TrajectorySummary& summary, const std::string& output_path,
-                                 const std::string& title) {
+Result<void> render_summary_chart(const TrajectorySummary& summary, const std::string& output_path,
+                                  const std::string& title) {
   const std::optional<PictureFormat> format = picture_format_of(output_path);
   if (!format || *format == PictureFormat::kGif) {
-    return "the chart needs a .png or .svg file";
+    return Error{"the chart needs a .png or .svg file"};
   }
   if (summary.rows() == 0) {
-    return "there is nothing to plot (no rows)";
+    return Error{"there is nothing to plot (no rows)"};
   }
-  const Result<void> drawn =
-      run_gnuplot(summary_chart_script(summary, *format, title), output_path);
-  return drawn ? std::string() : drawn.message();
+  return run_gnuplot(summary_chart_script(summary, *format, title), output_path);
 }
 
 }  // namespace tmbs::cli

@@ -34,13 +34,13 @@ void TrajectoryPlot::add(double time_s, const InverseDynamicsResult& result, boo
   file_.write_values(values);  // and each column's range, for the tick labels
 }
 
-std::string TrajectoryPlot::render(const std::string& output_path, const ActuatorLimits& limits,
-                                   const std::string& title) {
-  if (std::string error = file_.close(); !error.empty()) {
-    return error;
+Result<void> TrajectoryPlot::render(const std::string& output_path, const ActuatorLimits& limits,
+                                    const std::string& title) {
+  if (Result<void> closed = file_.close(); !closed) {
+    return closed;
   }
   if (file_.rows() == 0) {
-    return "there is nothing to plot (no rows)";
+    return Error{"there is nothing to plot (no rows)"};
   }
   std::string script;
   auto out = std::back_inserter(script);
@@ -151,8 +151,7 @@ std::string TrajectoryPlot::render(const std::string& output_path, const Actuato
     script += "\n";
   }
   script += "unset multiplot\nset output\n";
-  const Result<void> drawn = run_gnuplot(script, output_path);
-  return drawn ? std::string() : drawn.message();
+  return run_gnuplot(script, output_path);
 }
 
 }  // namespace tmbs::cli

@@ -339,8 +339,8 @@ int TrajectoryRun::run() {
                          fmt::format("--plot needs a file name ending in .png or .svg (got \"{}\")",
                                      arguments_.plot));
     }
-    if (std::string error = plot_.open(); !error.empty()) {
-      return usage_error(kCommand, "--plot: " + error);
+    if (auto opened = plot_.open(); !opened) {
+      return usage_error(kCommand, "--plot: " + opened.message());
     }
   }
   if (auto opened = open(); !opened) {
@@ -413,12 +413,12 @@ int TrajectoryRun::run() {
             : fmt::format("tmbs trajectory: {} rows from {} s to {} s, {} outside the limits", rows,
                           engine_->summary().first_time(), engine_->summary().last_time(),
                           bad_rows);
-    const std::string error = arguments_.summary
-                                  ? render_summary_chart(engine_->summary(), arguments_.plot, title)
-                                  : plot_.render(arguments_.plot, limits_, title);
-    if (!error.empty()) {
+    const Result<void> drawn =
+        arguments_.summary ? render_summary_chart(engine_->summary(), arguments_.plot, title)
+                           : plot_.render(arguments_.plot, limits_, title);
+    if (!drawn) {
       fmt::print(stderr, "tmbs trajectory: no plot written to {}: {}; the table was written\n",
-                 arguments_.plot, error);
+                 arguments_.plot, drawn.message());
       exit_status = kExitSomeRowsFailed;
     }
   }

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "tmbs/cli/gnuplot.hpp"
+#include "tmbs/common/result.hpp"
 #include "tmbs/kinematics/kinematics.hpp"
 #include "tmbs/model/geometry.hpp"
 #include "tmbs/model/pose.hpp"
@@ -50,9 +51,10 @@ DrawView default_view(const Geometry& geometry, const ActuatorState& state);
 /// multiple of the platform's size (the base's radius plus the neutral height).
 inline constexpr double kDrawReach = 10.0;
 
-/// Why a pose cannot be drawn (not finite; the platform at or below the base plane; a joint
-/// beyond kDrawReach), or "" when it can.
-std::string undrawable_pose(const Geometry& geometry, const Pose& pose, const ActuatorState& state);
+/// Success when a pose can be drawn, else an Error saying why not (not finite; the platform at
+/// or below the base plane; a joint beyond kDrawReach).
+Result<void> check_drawable_pose(const Geometry& geometry, const Pose& pose,
+                                 const ActuatorState& state);
 
 /// What the picture shows beyond the poses: the terminal, the view, the extent of the axes, and
 /// what the actuators' colours say (the length, or the margin to the stroke when it is known,

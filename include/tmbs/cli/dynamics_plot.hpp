@@ -37,8 +37,8 @@ class PlotDataFile {
   PlotDataFile& operator=(const PlotDataFile&) = delete;
   ~PlotDataFile();
 
-  /// Creates the file, named after `stem`; an empty string, or what failed.
-  std::string open(std::string_view stem);
+  /// Creates the file, named after `stem`, or an Error saying what failed.
+  Result<void> open(std::string_view stem);
   /// Appends one line (with its line break); a failed write is remembered for close().
   void write_line(std::string_view line);
   /// Appends one line of numbers (shortest round-trip form, blank-separated) and widens each
@@ -47,8 +47,8 @@ class PlotDataFile {
   /// The smallest and largest finite values of the columns [first, first + count) (0-based,
   /// as passed to write_values) so far; NaNs when there are none.
   std::array<double, 2> range(std::size_t first, std::size_t count) const;
-  /// Flushes and closes the file; an empty string, or what failed.
-  std::string close();
+  /// Flushes and closes the file, or an Error saying what failed (a failed open() or write).
+  Result<void> close();
 
   bool is_open() const { return file_ != nullptr; }
   const std::string& path() const { return path_; }
@@ -67,12 +67,12 @@ class PlotDataFile {
 /// The plotted columns of every report, streamed to a temporary file as the run goes.
 class PlotData {
  public:
-  /// Creates the temporary file; an empty string, or a message saying what failed.
-  std::string open() { return file_.open("tmbs-plot-data"); }
+  /// Creates the temporary file, or an Error saying what failed.
+  Result<void> open() { return file_.open("tmbs-plot-data"); }
   /// Appends t, L1..L6, LD1..LD6, X, Y, Z, EUx, EUy, EUz [deg] of one report.
   void add(const sim::Sample& sample);
-  /// Flushes and closes the file; an empty string, or a message saying what failed.
-  std::string close() { return file_.close(); }
+  /// Flushes and closes the file, or an Error saying what failed.
+  Result<void> close() { return file_.close(); }
 
   const std::string& path() const { return file_.path(); }
   long long rows() const { return file_.rows(); }
@@ -101,10 +101,10 @@ Result<std::optional<PlotFormat>> time_history_plot(const std::string& path, dou
 bool draw_time_history(PlotData& data, std::string_view command, const std::string& path,
                        PlotFormat format, const std::string& title);
 
-/// Runs gnuplot on the data into `output_path`; an empty string, or a message saying what
-/// failed (fewer than two reports, gnuplot missing from PATH, its exit status and messages,
-/// an empty picture). Each panel's tick labels have the digits its range needs.
-std::string render_plot(const PlotData& data, const std::string& output_path, PlotFormat format,
-                        const std::string& title);
+/// Runs gnuplot on the data into `output_path`, or an Error saying what failed (fewer than two
+/// reports, gnuplot missing from PATH, its exit status and messages, an empty picture). Each
+/// panel's tick labels have the digits its range needs.
+Result<void> render_plot(const PlotData& data, const std::string& output_path, PlotFormat format,
+                         const std::string& title);
 
 }  // namespace tmbs::cli

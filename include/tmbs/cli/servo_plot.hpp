@@ -10,6 +10,7 @@
 
 #include "tmbs/cli/dynamics_plot.hpp"
 #include "tmbs/cli/servo_arguments.hpp"
+#include "tmbs/common/result.hpp"
 #include "tmbs/sim/servo.hpp"
 
 namespace tmbs::cli {
@@ -28,11 +29,13 @@ std::string servo_command_title(const ServoArguments& arguments);
 /// actual pose (EUx, EUy, EUz [deg], X, Y, Z [in]), ERR1..6 [in] and Q1..6 [lb].
 class ServoPlot {
  public:
-  std::string open() { return file_.open("tmbs-servo-plot"); }
+  /// Creates the temporary file, or an Error saying what failed.
+  Result<void> open() { return file_.open("tmbs-servo-plot"); }
   void add(const sim::ServoSample& sample, const sim::ServoCommand& command);
-  /// Draws the picture; an empty string, or what failed.
-  std::string render(const std::string& output_path, PlotFormat format, const std::string& title,
-                     double force_min_lb, double force_max_lb);
+  /// Draws the picture, or an Error saying what failed (a failed open() or write, fewer than
+  /// two reports, gnuplot).
+  Result<void> render(const std::string& output_path, PlotFormat format, const std::string& title,
+                      double force_min_lb, double force_max_lb);
   /// The script render() hands gnuplot.
   std::string script(PlotFormat format, const std::string& title, double force_min_lb,
                      double force_max_lb) const;
@@ -46,8 +49,8 @@ class ServoPlot {
 std::string bode_script(const sim::SweepResult& result, int dof, PlotFormat format,
                         const std::string& title);
 
-/// Draws it into `output_path`; an empty string, or what failed.
-std::string render_bode(const sim::SweepResult& result, int dof, const std::string& output_path,
-                        PlotFormat format, const std::string& title);
+/// Draws it into `output_path`, or an Error saying what failed (gnuplot).
+Result<void> render_bode(const sim::SweepResult& result, int dof, const std::string& output_path,
+                         PlotFormat format, const std::string& title);
 
 }  // namespace tmbs::cli

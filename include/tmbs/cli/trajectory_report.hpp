@@ -6,6 +6,7 @@
 
 #include "tmbs/app/trajectory_summary.hpp"
 #include "tmbs/cli/dynamics_plot.hpp"
+#include "tmbs/common/result.hpp"
 #include "tmbs/model/limits.hpp"
 #include "tmbs/motion/inverse_dynamics.hpp"
 
@@ -20,13 +21,14 @@ using app::TrajectorySummary;
 /// rows outside them shaded.
 class TrajectoryPlot {
  public:
-  /// Creates the temporary file; an empty string, or what failed.
-  std::string open() { return file_.open("tmbs-trajectory-plot"); }
+  /// Creates the temporary file, or an Error saying what failed.
+  Result<void> open() { return file_.open("tmbs-trajectory-plot"); }
   /// Appends t, L1..L6, LD1..LD6, Q1..Q6, P1..P6 and 1 when the row violates a limit.
   void add(double time_s, const InverseDynamicsResult& result, bool violates);
-  /// Draws the picture; an empty string, or what failed (gnuplot missing, its exit status).
-  std::string render(const std::string& output_path, const ActuatorLimits& limits,
-                     const std::string& title);
+  /// Draws the picture, or an Error saying what failed (no rows, gnuplot missing, its exit
+  /// status).
+  Result<void> render(const std::string& output_path, const ActuatorLimits& limits,
+                      const std::string& title);
 
  private:
   PlotDataFile file_;
@@ -39,8 +41,9 @@ class TrajectoryPlot {
 std::string summary_chart_script(const TrajectorySummary& summary, PictureFormat format,
                                  const std::string& title);
 
-/// Draws that chart into `output_path`; an empty string, or what failed.
-std::string render_summary_chart(const TrajectorySummary& summary, const std::string& output_path,
-                                 const std::string& title);
+/// Draws that chart into `output_path`, or an Error saying what failed (not a .png or .svg
+/// file, no rows, gnuplot).
+Result<void> render_summary_chart(const TrajectorySummary& summary, const std::string& output_path,
+                                  const std::string& title);
 
 }  // namespace tmbs::cli

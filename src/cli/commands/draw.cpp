@@ -150,8 +150,8 @@ Result<DrawPicture> frame_scene(const Geometry& geometry, const std::vector<Pose
   double most = -least;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const ActuatorState state = actuator_state(geometry, poses[k]);
-    if (const std::string why = undrawable_pose(geometry, poses[k], state); !why.empty()) {
-      return Error{fmt::format("cannot draw {}: the pose {}", titles[k], why)};
+    if (const Result<void> drawable = check_drawable_pose(geometry, poses[k], state); !drawable) {
+      return Error{fmt::format("cannot draw {}: the pose {}", titles[k], drawable.message())};
     }
     half_width = std::max(half_width, state.p_BoPo_B.head<2>().norm() + 1.4 * platform_radius);
     top = std::max(top, state.p_BoPo_B.z() + 1.4 * platform_radius);

@@ -93,12 +93,12 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
     return usage_error("servo", written.message());
   }
   if (plot_format) {
-    const std::string error =
+    const Result<void> drawn =
         render_bode(result, sweep->dof, arguments.plot, *plot_format,
                     fmt::format("{}\n{}", servo_command_title(arguments), bandwidth));
-    if (!error.empty()) {
+    if (!drawn) {
       tmbs::io::message("tmbs servo: no plot written to {}: {}; the table was written",
-                        arguments.plot, error);
+                        arguments.plot, drawn.message());
       status = kExitSomeRowsFailed;
     }
   }
@@ -145,7 +145,8 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   }
   ServoPlot plot_data;
   if (plot_format) {
-    plot_data.open();  // a failure is said after the table (render), which is written
+    // A failure is said after the table (render), which is written.
+    static_cast<void>(plot_data.open());
   }
   int status = kExitOk;
   sim::SimulationResult result;
@@ -207,12 +208,12 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
                       sim::describe_stop(result, stop_options), result.report_count);
   }
   if (plot_format) {
-    const std::string error =
+    const Result<void> drawn =
         plot_data.render(arguments.plot, *plot_format, servo_command_title(arguments),
                          options.servo.force_min_lb, options.servo.force_max_lb);
-    if (!error.empty()) {
+    if (!drawn) {
       tmbs::io::message("tmbs servo: no plot written to {}: {}; the table was written",
-                        arguments.plot, error);
+                        arguments.plot, drawn.message());
       status = kExitSomeRowsFailed;
     }
   }

@@ -106,7 +106,8 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
   }
   PlotData plot_data;
   if (plot_format) {
-    plot_data.open();  // a failure is said after the table (draw_time_history), which is written
+    // A failure is said after the table (draw_time_history), which is written.
+    static_cast<void>(plot_data.open());
   }
   int status = kExitOk;
   sim::SimulationResult result;
