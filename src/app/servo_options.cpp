@@ -248,8 +248,8 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
     p.force_min_lb = limits[0];
     p.force_max_lb = limits[1];
   }
-  if (const std::string error = servo_parameters_error(p); !error.empty()) {
-    return Error{error};
+  if (Result<void> checked = servo_parameters_error(p); !checked) {
+    return checked;
   }
   sim::ServoCommand& c = options.command;
   if (a.step) {

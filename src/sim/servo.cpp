@@ -204,8 +204,8 @@ CommandedMotion commanded_motion(const ServoCommand& command, double t) {
 }
 
 Result<void> validate_servo(const Platform& config, const ServoOptions& options) {
-  if (const std::string_view error = servo_parameters_error(options.servo); !error.empty()) {
-    return Error{std::string(error)};
+  if (Result<void> checked = servo_parameters_error(options.servo); !checked) {
+    return checked;
   }
   if (!std::isfinite(options.end_time_s) || options.end_time_s < 0.0) {
     return Error{

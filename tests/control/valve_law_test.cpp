@@ -54,10 +54,10 @@ TEST(ValveLaw, AReliefBelowTheSupplyIsNoClosedLoop) {
   ServoParameters p;
   p.actuator = ActuatorType::kHydraulic;
   p.hydraulic = testing::example_hydraulics();
-  EXPECT_STREQ(servo_parameters_error(p), "");
+  EXPECT_TRUE(servo_parameters_error(p).ok());
   p.hydraulic.relief_pressure_psi = 2500.0;
-  EXPECT_STREQ(servo_parameters_error(p),
-               "the relief pressure must be a finite number at or above the supply pressure");
+  EXPECT_EQ(servo_parameters_error(p).message(),
+            "the relief pressure must be a finite number at or above the supply pressure");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "tmbs/common/result.hpp"
 #include "tmbs/model/geometry.hpp"
 #include "tmbs/model/notation.hpp"
 #include "tmbs/model/pose.hpp"
@@ -70,9 +71,9 @@ struct ServoParameters {
   DynamicsModel model;  // gyroscopic terms of the platform
 };
 
-/// An empty string when the parameters describe a closed loop, else what is wrong (no I/O:
-/// the caller prints it).
-const char* servo_parameters_error(const ServoParameters& parameters);
+/// Success when the parameters describe a closed loop, else an Error saying what is wrong (no
+/// I/O: the caller prints it).
+Result<void> servo_parameters_error(const ServoParameters& parameters);
 
 /// Kp = wn^2, Kd = 2 zeta wn, Ki = 0.1 wn^3 (zero without the integral) [1/s^2, 1/s, 1/s^3].
 struct ServoGains {

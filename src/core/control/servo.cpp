@@ -94,20 +94,20 @@ BoundedMatrix field_jacobian(const Geometry& geometry, const MassProperties& mas
 
 }  // namespace
 
-const char* servo_parameters_error(const ServoParameters& parameters) {
+Result<void> servo_parameters_error(const ServoParameters& parameters) {
   if (!positive_finite(parameters.natural_frequency_hz)) {
-    return "the loop frequency must be a positive finite number [Hz]";
+    return Error{"the loop frequency must be a positive finite number [Hz]"};
   }
   if (!positive_finite(parameters.damping)) {
-    return "the damping ratio must be a positive finite number";
+    return Error{"the damping ratio must be a positive finite number"};
   }
   if (parameters.actuator == ActuatorType::kLag &&
       !positive_finite(parameters.actuator_bandwidth_hz)) {
-    return "the actuator bandwidth must be a positive finite number [Hz]";
+    return Error{"the actuator bandwidth must be a positive finite number [Hz]"};
   }
   if (std::isnan(parameters.force_min_lb) || std::isnan(parameters.force_max_lb) ||
       !(parameters.force_min_lb < parameters.force_max_lb)) {
-    return "the force limits must be numbers with MIN below MAX";
+    return Error{"the force limits must be numbers with MIN below MAX"};
   }
   if (parameters.actuator == ActuatorType::kHydraulic) {
     const HydraulicParameters& h = parameters.hydraulic;
@@ -115,20 +115,20 @@ const char* servo_parameters_error(const ServoParameters& parameters) {
         !positive_finite(h.bulk_modulus_psi) || !positive_finite(h.total_volume_in3) ||
         !positive_finite(h.valve_gain) || !positive_finite(h.valve_bandwidth_hz) ||
         !positive_finite(h.force_gain_per_lb)) {
-      return "the hydraulic parameters must be positive finite numbers";
+      return Error{"the hydraulic parameters must be positive finite numbers"};
     }
     if (!std::isfinite(h.leakage_in3_per_s_psi) || h.leakage_in3_per_s_psi < 0.0) {
-      return "the hydraulic leakage must be a finite number >= 0";
+      return Error{"the hydraulic leakage must be a finite number >= 0"};
     }
     if (!(h.force_limit_lb > 0.0)) {
-      return "the hydraulic force limit must be positive";
+      return Error{"the hydraulic force limit must be positive"};
     }
     if (h.relief_pressure_psi && !(std::isfinite(*h.relief_pressure_psi) &&
                                    *h.relief_pressure_psi >= h.supply_pressure_psi)) {
-      return "the relief pressure must be a finite number at or above the supply pressure";
+      return Error{"the relief pressure must be a finite number at or above the supply pressure"};
     }
   }
-  return "";
+  return success();
 }
 
 ServoGains servo_gains(const ServoParameters& parameters) {
