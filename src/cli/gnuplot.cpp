@@ -290,21 +290,11 @@ bool picture_is_complete(PictureFormat format, std::string_view bytes) {
   return false;
 }
 
-Result<void> run_gnuplot(const std::string& script, const std::string& output_path) {
-  const std::optional<PictureFormat> format = picture_format_of(output_path);
-  if (!format) {
-    return Error{fmt::format("{} is not a .png, .svg or .gif file", output_path)};
-  }
-  struct stat existing {};
-  if (::stat(output_path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
-    return Error{
-        fmt::format("{} is not a regular file (a picture is only written to a file)", output_path)};
-  }
-  const std::string gnuplot = find_on_path("gnuplot");
-  if (gnuplot.empty()) {
-    return Error{"gnuplot was not found on PATH (Debian package gnuplot-nox)"};
-  }
-  // The picture is drawn into a temporary file in the output's directory, then renamed.
+namespace {
+
+/// Creates the file gnuplot draws into, next to `output_path` (in its directory, named after
+/// it), with the mode a new file would get, and names it to the signal handler; its path.
+Result<std::string> create_picture_file(const std::string& output_path) {
   const auto slash = output_path.rfind('/');
   const std::string directory =
       slash == std::string::npos ? std::string(".") : output_path.substr(0, slash + 1);
@@ -320,21 +310,25 @@ Result<void> run_gnuplot(const std::string& script, const std::string& output_pa
   ::fchmod(picture_fd, 0666 & ~mask);
   ::close(picture_fd);
   remember_temporary(picture_path);
-  struct PictureGuard {
-    std::string path;
-    ~PictureGuard() {
-      if (!path.empty()) {
-        std::remove(path.c_str());
-        forget_temporary(path);
-      }
+  return picture_path;
+}
+
+/// Removes the picture being drawn when it goes out of scope, unless its path was cleared
+/// (once renamed onto the output).
+struct PictureGuard {
+  std::string path;
+  ~PictureGuard() {
+    if (!path.empty()) {
+      std::remove(path.c_str());
+      forget_temporary(path);
     }
-  } picture{picture_path};
-  TempFile script_file("tmbs-gnuplot-script");
-  TempFile messages("tmbs-gnuplot-messages");
-  if (script_file.path.empty() || messages.path.empty()) {
-    return Error{fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
-                             std::strerror(errno))};
   }
+};
+
+/// Writes the line naming the picture (tmbs_output) and the script to the script file, and
+/// closes it.
+Result<void> write_script(TempFile& script_file, const std::string& picture_path,
+                          const std::string& script) {
   const std::string preamble =
       fmt::format("tmbs_output = {}\n", gnuplot_single_quoted(picture_path));
   if (!write_all(script_file.fd, preamble) || !write_all(script_file.fd, script) ||
@@ -344,6 +338,13 @@ Result<void> run_gnuplot(const std::string& script, const std::string& output_pa
                              std::strerror(errno))};
   }
   script_file.fd = -1;
+  return success();
+}
+
+/// Runs gnuplot on the script and waits for it; an Error, with its messages, when it cannot be
+/// run or fails.
+Result<void> run_child(const std::string& gnuplot, const std::string& script_path,
+                       const TempFile& messages) {
   // gnuplot's messages (errors, and the gif terminal's frame count) go to a file, shown only
   // when it fails.
   posix_spawn_file_actions_t actions;
@@ -351,7 +352,7 @@ Result<void> run_gnuplot(const std::string& script, const std::string& output_pa
   posix_spawn_file_actions_adddup2(&actions, messages.fd, STDERR_FILENO);
   posix_spawn_file_actions_adddup2(&actions, messages.fd, STDOUT_FILENO);
   std::string arg0 = "gnuplot";
-  std::string arg1 = script_file.path;
+  std::string arg1 = script_path;
   char* argv[] = {arg0.data(), arg1.data(), nullptr};
   pid_t pid = 0;
   const int spawned = ::posix_spawn(&pid, gnuplot.c_str(), &actions, nullptr, argv, environ);
@@ -369,6 +370,12 @@ Result<void> run_gnuplot(const std::string& script, const std::string& output_pa
                              WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1,
                              read_head(messages.path))};
   }
+  return success();
+}
+
+/// Reads the picture gnuplot drew; an Error when it is empty or not a whole picture.
+Result<void> check_picture(PictureFormat format, const std::string& picture_path,
+                           const std::string& output_path, const std::string& messages_path) {
   std::string bytes;
   if (std::FILE* drawn = std::fopen(picture_path.c_str(), "rb")) {
     char buffer[65536];
@@ -380,16 +387,57 @@ Result<void> run_gnuplot(const std::string& script, const std::string& output_pa
   }
   if (bytes.empty()) {
     return Error{
-        fmt::format("gnuplot wrote no picture to {}: {}", output_path, read_head(messages.path))};
+        fmt::format("gnuplot wrote no picture to {}: {}", output_path, read_head(messages_path))};
   }
-  if (!picture_is_complete(*format, bytes)) {
+  if (!picture_is_complete(format, bytes)) {
     return Error{fmt::format("the picture for {} is incomplete ({} bytes: a short write): {}",
-                             output_path, bytes.size(), read_head(messages.path))};
+                             output_path, bytes.size(), read_head(messages_path))};
   }
-  if (::rename(picture_path.c_str(), output_path.c_str()) != 0) {
+  return success();
+}
+
+}  // namespace
+
+Result<void> run_gnuplot(const std::string& script, const std::string& output_path) {
+  const std::optional<PictureFormat> format = picture_format_of(output_path);
+  if (!format) {
+    return Error{fmt::format("{} is not a .png, .svg or .gif file", output_path)};
+  }
+  struct stat existing {};
+  if (::stat(output_path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
+    return Error{
+        fmt::format("{} is not a regular file (a picture is only written to a file)", output_path)};
+  }
+  const std::string gnuplot = find_on_path("gnuplot");
+  if (gnuplot.empty()) {
+    return Error{"gnuplot was not found on PATH (Debian package gnuplot-nox)"};
+  }
+  // The picture is drawn into a temporary file in the output's directory, then renamed.
+  const Result<std::string> picture_path = create_picture_file(output_path);
+  if (!picture_path) {
+    return picture_path.error();
+  }
+  PictureGuard picture{*picture_path};
+  TempFile script_file("tmbs-gnuplot-script");
+  TempFile messages("tmbs-gnuplot-messages");
+  if (script_file.path.empty() || messages.path.empty()) {
+    return Error{fmt::format("cannot create a temporary file in {}: {}", temp_directory(),
+                             std::strerror(errno))};
+  }
+  if (Result<void> written = write_script(script_file, *picture_path, script); !written) {
+    return written;
+  }
+  if (Result<void> ran = run_child(gnuplot, script_file.path, messages); !ran) {
+    return ran;
+  }
+  if (Result<void> drawn = check_picture(*format, *picture_path, output_path, messages.path);
+      !drawn) {
+    return drawn;
+  }
+  if (::rename(picture_path->c_str(), output_path.c_str()) != 0) {
     return Error{fmt::format("cannot write {}: {}", output_path, std::strerror(errno))};
   }
-  forget_temporary(picture_path);
+  forget_temporary(*picture_path);
   picture.path.clear();
   return success();
 }

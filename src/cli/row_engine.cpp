@@ -205,6 +205,71 @@ int input_failed(std::string_view command, const std::string& input_name,
   return kExitUsage;
 }
 
+/// Fills the cells of one output row: the passed-through fields, the results by `row` (NaN for
+/// a row that failed upstream, `status`), and the status, "ok" or `message`. Whether the row is
+/// ok, or nothing when the row did not fill its columns.
+std::optional<bool> fill_row(const io::BatchInput& input, io::BatchInput::Status status,
+                             const RowFunction& row, std::span<const Vector6d> values,
+                             const std::vector<Column>& result_columns,
+                             std::size_t passthrough_count, std::vector<Cell>& cells,
+                             std::string& message) {
+  const auto passthrough = input.passthrough();
+  for (std::size_t p = 0; p < passthrough_count; ++p) {
+    cells[p] = passthrough[p];
+  }
+  message.clear();
+  bool ok = false;
+  if (status == io::BatchInput::Status::kFailedRow) {
+    // A row that failed upstream: passed on as failed, with no results.
+    for (std::size_t c = passthrough_count; c + 1 < cells.size(); ++c) {
+      cells[c] = std::numeric_limits<double>::quiet_NaN();
+    }
+    message = input.error();
+  } else if (const std::optional<bool> computed =
+                 row_results(row, values, result_columns, passthrough_count, cells, message)) {
+    ok = *computed;
+  } else {
+    return std::nullopt;
+  }
+  cells.back() = ok ? std::string_view("ok") : std::string_view(message);
+  return ok;
+}
+
+/// Writes a row's cells, as the command's text block (`blocks`) or to the table; the errno of
+/// a failed write (a broken pipe or a full disk stops the work), or nothing.
+std::optional<int> write_cells(bool blocks, const TextBlockFunction& text_block,
+                               const std::vector<Column>& block_columns,
+                               std::size_t passthrough_count, std::vector<Cell>& cells,
+                               fmt::memory_buffer& block, std::optional<io::TableWriter>& table) {
+  if (blocks) {
+    if (!write_text_block(text_block, block_columns, passthrough_count, cells, block)) {
+      return errno;
+    }
+  } else {
+    table->write_row(cells.data());
+    if (table->failed()) {
+      return table->error_number();
+    }
+  }
+  return std::nullopt;
+}
+
+/// The exit status of rows that were all written: 1, saying how many failed and the first's
+/// line (or the one message of a single value given by an option), when some did; else 0.
+int rows_status(std::string_view command, const io::BatchInput& input, const std::string& message,
+                std::size_t rows, std::size_t failed_rows, std::size_t first_failed_line) {
+  if (failed_rows > 0) {
+    if (input.line() == 0) {
+      tmbs::io::message("tmbs {}: {}", command, message);
+    } else {
+      tmbs::io::message("tmbs {}: {} of {} {} failed (the first on line {}); see the status column",
+                        command, failed_rows, rows, rows == 1 ? "row" : "rows", first_failed_line);
+    }
+    return kExitSomeRowsFailed;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int run_rows(std::string_view command, const CommonOptions& options,
@@ -248,10 +313,6 @@ int run_rows(std::string_view command, const CommonOptions& options,
   if (!blocks) {
     table.emplace(stdout, format, std::move(columns), std::move(*shown));
   }
-  const auto write_failure = [&](int error_number) {
-    return usage_error(command,
-                       fmt::format("cannot write the output: {}", std::strerror(error_number)));
-  };
   for (;;) {
     const io::BatchInput::Status status = input->next(values);
     if (status == io::BatchInput::Status::kEnd) {
@@ -266,57 +327,29 @@ int run_rows(std::string_view command, const CommonOptions& options,
                                     ? std::max<std::size_t>(count(values), 1)
                                     : 1;
     for (std::size_t repeat = 0; repeat < repeats; ++repeat) {
-      const auto passthrough = input->passthrough();
-      for (std::size_t p = 0; p < passthrough_count; ++p) {
-        cells[p] = passthrough[p];
-      }
-      message.clear();
-      bool ok = false;
-      if (status == io::BatchInput::Status::kFailedRow) {
-        // A row that failed upstream: passed on as failed, with no results.
-        for (std::size_t c = passthrough_count; c + 1 < cells.size(); ++c) {
-          cells[c] = std::numeric_limits<double>::quiet_NaN();
-        }
-        message = input->error();
-      } else if (const std::optional<bool> computed =
-                     row_results(row, values, result_columns, passthrough_count, cells, message)) {
-        ok = *computed;
-      } else {
+      const std::optional<bool> ok =
+          fill_row(*input, status, row, values, result_columns, passthrough_count, cells, message);
+      if (!ok) {
         tmbs::io::message("tmbs {}: internal error: a row does not match the columns", command);
         return kExitUsage;
       }
-      cells.back() = ok ? std::string_view("ok") : std::string_view(message);
-      if (!ok) {
+      if (!*ok) {
         if (failed_rows == 0) {
           first_failed_line = input->line();
         }
         ++failed_rows;
       }
-      if (blocks) {
-        if (!write_text_block(text_block, block_columns, passthrough_count, cells, block)) {
-          return write_failure(errno);
-        }
-      } else {
-        table->write_row(cells.data());
-        if (table->failed()) {  // a broken pipe or a full disk stops the work
-          return write_failure(table->error_number());
-        }
+      if (const std::optional<int> error_number = write_cells(
+              blocks, text_block, block_columns, passthrough_count, cells, block, table)) {
+        return usage_error(
+            command, fmt::format("cannot write the output: {}", std::strerror(*error_number)));
       }
     }
   }
   if (const std::optional<int> failed = finish_table(command, table)) {
     return *failed;
   }
-  if (failed_rows > 0) {
-    if (input->line() == 0) {
-      tmbs::io::message("tmbs {}: {}", command, message);
-    } else {
-      tmbs::io::message("tmbs {}: {} of {} {} failed (the first on line {}); see the status column",
-                        command, failed_rows, rows, rows == 1 ? "row" : "rows", first_failed_line);
-    }
-    return kExitSomeRowsFailed;
-  }
-  return kExitOk;
+  return rows_status(command, *input, message, rows, failed_rows, first_failed_line);
 }
 
 }  // namespace tmbs::cli

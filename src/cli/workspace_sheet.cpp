@@ -8,6 +8,7 @@
 #include <iterator>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -61,9 +62,8 @@ void append_aligned(std::string& text, const std::vector<std::vector<std::string
   }
 }
 
-}  // namespace
-
-void print_sheet(std::string& text, const Sheet& sheet) {
+/// The sheet's first lines: the pose and the limits.
+void append_sheet_head(std::string& text, const Sheet& sheet) {
   auto out = std::back_inserter(text);
   const Vector6d q = sheet.pose.to_vector();
   fmt::format_to(out,
@@ -90,61 +90,64 @@ void print_sheet(std::string& text, const Sheet& sheet) {
   }
   text.back() = '\n';
   text += '\n';
-  std::vector<std::vector<std::string>> rows;
-  rows.push_back({"degree", "excursion -", "(SI)", "stopped by", "excursion +", "(SI)",
-                  "stopped by", "speed", "(SI)", "force/torque, weight held", "(SI)",
-                  "without the weight"});
-  for (int k = 0; k < 6; ++k) {
-    const auto index = static_cast<std::size_t>(k);
-    const bool angle = k < 3;
-    std::vector<std::string> row;
-    row.push_back(fmt::format("{} {}", kDofWords[index], kDofNames[index]));
-    if (sheet.excursion) {
-      const Excursion& e = sheet.excursion->dof[index];
-      for (const auto& [value, hit] :
-           {std::pair{e.min, e.min_limit}, std::pair{e.max, e.max_limit}}) {
-        row.push_back(angle ? fmt::format("{:+.3f} deg", value * app::kDegPerRad)
-                            : fmt::format("{:+.3f} in", value));
-        row.push_back(angle ? fmt::format("{:+.5f} rad", value)
-                            : fmt::format("{:+.4f} m", value * app::kMetrePerInch));
-        row.push_back(limit_text(hit));
-      }
-    } else {
-      row.insert(row.end(), {"-", "", "", "-", "", ""});
+}
+
+/// The cells of degree of freedom k: its excursions and what stops them, its speed, its
+/// largest pure torque or force with the weight held and without it.
+std::vector<std::string> dof_row(const Sheet& sheet, int k) {
+  const auto index = static_cast<std::size_t>(k);
+  const bool angle = k < 3;
+  std::vector<std::string> row;
+  row.push_back(fmt::format("{} {}", kDofWords[index], kDofNames[index]));
+  if (sheet.excursion) {
+    const Excursion& e = sheet.excursion->dof[index];
+    for (const auto& [value, hit] :
+         {std::pair{e.min, e.min_limit}, std::pair{e.max, e.max_limit}}) {
+      row.push_back(angle ? fmt::format("{:+.3f} deg", value * app::kDegPerRad)
+                          : fmt::format("{:+.3f} in", value));
+      row.push_back(angle ? fmt::format("{:+.5f} rad", value)
+                          : fmt::format("{:+.4f} m", value * app::kMetrePerInch));
+      row.push_back(limit_text(hit));
     }
-    if (sheet.speed) {
-      const double v = sheet.speed->speed(k);
-      row.push_back(angle ? fmt::format("{:.2f} deg/s", v * app::kDegPerRad)
-                          : fmt::format("{:.2f} in/s", v));
-      row.push_back(angle ? fmt::format("{:.4f} rad/s", v)
-                          : fmt::format("{:.4f} m/s", v * app::kMetrePerInch));
-    } else {
-      row.insert(row.end(), {"-", ""});
-    }
-    if (sheet.wrench && sheet.wrench->status == Status::kOk) {
-      const double lo = sheet.wrench->held_min(k);
-      const double hi = sheet.wrench->held_max(k);
-      if (std::isfinite(lo) && std::isfinite(hi)) {
-        row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", lo, hi)
-                            : fmt::format("{:.0f} .. {:.0f} lb", lo, hi));
-        row.push_back(angle ? fmt::format("{:.1f} .. {:.1f} kN m",
-                                          lo * app::kNewtonMetrePerInchPound / 1000.0,
-                                          hi * app::kNewtonMetrePerInchPound / 1000.0)
-                            : fmt::format("{:.1f} .. {:.1f} kN", lo * app::kNewtonPerPound / 1000.0,
-                                          hi * app::kNewtonPerPound / 1000.0));
-      } else {
-        row.insert(row.end(), {"cannot hold the weight", ""});
-      }
-      const double free_lo = sheet.wrench->min(k);
-      const double free_hi = sheet.wrench->max(k);
-      row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", free_lo, free_hi)
-                          : fmt::format("{:.0f} .. {:.0f} lb", free_lo, free_hi));
-    } else {
-      row.push_back(sheet.wrench ? "singular wrench map" : "-");
-    }
-    rows.push_back(std::move(row));
+  } else {
+    row.insert(row.end(), {"-", "", "", "-", "", ""});
   }
-  append_aligned(text, rows);
+  if (sheet.speed) {
+    const double v = sheet.speed->speed(k);
+    row.push_back(angle ? fmt::format("{:.2f} deg/s", v * app::kDegPerRad)
+                        : fmt::format("{:.2f} in/s", v));
+    row.push_back(angle ? fmt::format("{:.4f} rad/s", v)
+                        : fmt::format("{:.4f} m/s", v * app::kMetrePerInch));
+  } else {
+    row.insert(row.end(), {"-", ""});
+  }
+  if (sheet.wrench && sheet.wrench->status == Status::kOk) {
+    const double lo = sheet.wrench->held_min(k);
+    const double hi = sheet.wrench->held_max(k);
+    if (std::isfinite(lo) && std::isfinite(hi)) {
+      row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", lo, hi)
+                          : fmt::format("{:.0f} .. {:.0f} lb", lo, hi));
+      row.push_back(angle ? fmt::format("{:.1f} .. {:.1f} kN m",
+                                        lo * app::kNewtonMetrePerInchPound / 1000.0,
+                                        hi * app::kNewtonMetrePerInchPound / 1000.0)
+                          : fmt::format("{:.1f} .. {:.1f} kN", lo * app::kNewtonPerPound / 1000.0,
+                                        hi * app::kNewtonPerPound / 1000.0));
+    } else {
+      row.insert(row.end(), {"cannot hold the weight", ""});
+    }
+    const double free_lo = sheet.wrench->min(k);
+    const double free_hi = sheet.wrench->max(k);
+    row.push_back(angle ? fmt::format("{:.0f} .. {:.0f} in lb", free_lo, free_hi)
+                        : fmt::format("{:.0f} .. {:.0f} lb", free_lo, free_hi));
+  } else {
+    row.push_back(sheet.wrench ? "singular wrench map" : "-");
+  }
+  return row;
+}
+
+/// The payload held at rest (when the wrench map is regular) and what the sheet's numbers mean.
+void append_sheet_foot(std::string& text, const Sheet& sheet) {
+  auto out = std::back_inserter(text);
   if (sheet.wrench && sheet.wrench->status == Status::kOk) {
     const double payload = sheet.wrench->payload_lb;
     if (const std::string status = payload_status(sheet); status != "ok") {
@@ -163,6 +166,21 @@ void print_sheet(std::string& text, const Sheet& sheet) {
       "(angular rates\nabout the platform's axes); the largest pure torque or force within the "
       "actuator forces,\nwith the platform's weight held and without it (about zero force; a "
       "positive actuator force\npushes, the actuator extending against the load).\n";
+}
+
+}  // namespace
+
+void print_sheet(std::string& text, const Sheet& sheet) {
+  append_sheet_head(text, sheet);
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({"degree", "excursion -", "(SI)", "stopped by", "excursion +", "(SI)",
+                  "stopped by", "speed", "(SI)", "force/torque, weight held", "(SI)",
+                  "without the weight"});
+  for (int k = 0; k < 6; ++k) {
+    rows.push_back(dof_row(sheet, k));
+  }
+  append_aligned(text, rows);
+  append_sheet_foot(text, sheet);
 }
 
 }  // namespace tmbs::cli

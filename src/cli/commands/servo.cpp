@@ -105,6 +105,64 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
   return status;
 }
 
+/// Runs the closed loops, writing a row per report as it goes (and adding it to `plot_data`
+/// when there is a plot); the result, or an Error when a write failed, which stops the run.
+Result<sim::SimulationResult> write_servo_run(const Platform& platform, sim::ServoOptions& options,
+                                              io::OutputFormat format,
+                                              const std::vector<io::Column>& columns,
+                                              std::vector<std::size_t> shown,
+                                              const std::optional<PlotFormat>& plot_format,
+                                              ServoPlot& plot_data) {
+  sim::SimulationResult result;
+  {
+    io::TableWriter writer(stdout, format, columns, std::move(shown));
+    RunProgress progress("servo", options.end_time_s);
+    long long rows_written = 0;
+    std::vector<io::Cell> cells;
+    // As simulate: rows reach the output at least once a second of run time (a pipe's reader
+    // sees them as the run goes), and each row at once on a terminal, under the progress
+    // line; a failed write stops the run.
+    const bool terminal = ::isatty(::fileno(stdout)) == 1;
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point last_flush = Clock::now();
+    const auto flush_due = [&] {
+      const Clock::time_point now = Clock::now();
+      if (now - last_flush >= std::chrono::seconds(1)) {
+        last_flush = now;
+        return true;
+      }
+      return false;
+    };
+    options.progress = [&](double t_s, long long step_count) {
+      if ((step_count & 63) == 0 && flush_due()) {
+        writer.flush();
+      }
+      progress.update(t_s, step_count, rows_written);
+      return !writer.failed();
+    };
+    result = sim::run_servo(platform, options, [&](const sim::ServoSample& s) {
+      app::servo_cells(s, cells);
+      if (terminal) {
+        progress.clear_line();  // the row goes to the same terminal
+      }
+      writer.write_row(cells);
+      ++rows_written;
+      if (terminal || flush_due()) {
+        writer.flush();
+      }
+      if (plot_format) {
+        plot_data.add(s, options.command);
+      }
+    });
+    writer.finish();
+    if (writer.failed()) {
+      return Error{
+          fmt::format("cannot write the output: {}", std::strerror(writer.error_number()))};
+    }
+  }
+  return result;
+}
+
 int run_servo(const CommandContext& context, const ServoArguments& arguments) {
   const Result<io::OutputFormat> format = choose_format(arguments.format);
   if (!format) {
@@ -149,53 +207,12 @@ int run_servo(const CommandContext& context, const ServoArguments& arguments) {
     static_cast<void>(plot_data.open());
   }
   int status = kExitOk;
-  sim::SimulationResult result;
-  {
-    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
-    RunProgress progress("servo", options.end_time_s);
-    long long rows_written = 0;
-    std::vector<io::Cell> cells;
-    // As simulate: rows reach the output at least once a second of run time (a pipe's reader
-    // sees them as the run goes), and each row at once on a terminal, under the progress
-    // line; a failed write stops the run.
-    const bool terminal = ::isatty(::fileno(stdout)) == 1;
-    using Clock = std::chrono::steady_clock;
-    Clock::time_point last_flush = Clock::now();
-    const auto flush_due = [&] {
-      const Clock::time_point now = Clock::now();
-      if (now - last_flush >= std::chrono::seconds(1)) {
-        last_flush = now;
-        return true;
-      }
-      return false;
-    };
-    options.progress = [&](double t_s, long long step_count) {
-      if ((step_count & 63) == 0 && flush_due()) {
-        writer.flush();
-      }
-      progress.update(t_s, step_count, rows_written);
-      return !writer.failed();
-    };
-    result = sim::run_servo(context.platform, options, [&](const sim::ServoSample& s) {
-      app::servo_cells(s, cells);
-      if (terminal) {
-        progress.clear_line();  // the row goes to the same terminal
-      }
-      writer.write_row(cells);
-      ++rows_written;
-      if (terminal || flush_due()) {
-        writer.flush();
-      }
-      if (plot_format) {
-        plot_data.add(s, options.command);
-      }
-    });
-    writer.finish();
-    if (writer.failed()) {
-      return usage_error("servo", fmt::format("cannot write the output: {}",
-                                              std::strerror(writer.error_number())));
-    }
+  const Result<sim::SimulationResult> run = write_servo_run(
+      context.platform, options, *format, columns, std::move(*shown), plot_format, plot_data);
+  if (!run) {
+    return usage_error("servo", run.message());
   }
+  const sim::SimulationResult& result = *run;
   if (auto written = io::finish_output(stdout); !written) {
     return usage_error("servo", written.message());
   }

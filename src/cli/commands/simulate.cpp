@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -68,53 +69,17 @@ app::SimulateSettings simulate_settings(const SimulateArguments& arguments) {
   return settings;
 }
 
-int run_simulate(const CommandContext& context, const SimulateArguments& arguments) {
-  const Result<io::OutputFormat> format = choose_format(arguments.format);
-  if (!format) {
-    return usage_error("simulate", format.message());
-  }
-  const Result<std::optional<PlotFormat>> plot_request =
-      time_history_plot(arguments.plot, arguments.settings.end_time_s);
-  if (!plot_request) {
-    return usage_error("simulate", plot_request.message());
-  }
-  const std::optional<PlotFormat> plot_format = *plot_request;
-  Platform config = context.platform;
-  sim::SimulationOptions options;
-  if (context.max_simulate_steps) {
-    options.max_steps = *context.max_simulate_steps;
-  }
-  if (auto valid = app::simulation_options(simulate_settings(arguments), config, options); !valid) {
-    return usage_error("simulate", valid.message());
-  }
-
-  std::vector<io::Column> columns = app::simulate_columns(options.with_decoupling);
-  if (arguments.settings.degrees) {
-    io::show_in_degrees(columns);
-  }
-  Result<std::vector<std::size_t>> shown =
-      choose_columns("simulate", arguments.columns, columns, *format, kSimulateTerminalColumns);
-  if (!shown) {
-    return usage_error("simulate", shown.message());
-  }
-  if (auto size = check_table_size(
-          estimated_report_count(options.end_time_s, options.communication_interval_s),
-          shown->empty() ? columns.size() : shown->size(), *format, arguments.force, "--force",
-          context.max_table_bytes.value_or(kMaxTableBytes));
-      !size) {
-    return usage_error("simulate", size.message());
-  }
-  PlotData plot_data;
-  if (plot_format) {
-    // A failure is said after the table (draw_time_history), which is written.
-    static_cast<void>(plot_data.open());
-  }
-  int status = kExitOk;
+/// Runs the simulation, writing a row per report as it goes (and adding it to `plot_data` when
+/// there is a plot); the result, or an Error when a write failed, which stops the run.
+Result<sim::SimulationResult> write_simulation(
+    const Platform& config, sim::SimulationOptions& options, io::OutputFormat format,
+    const std::vector<io::Column>& columns, std::vector<std::size_t> shown,
+    const std::optional<PlotFormat>& plot_format, PlotData& plot_data) {
   sim::SimulationResult result;
   bool write_failed = false;
   int write_error = 0;
   {
-    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
+    io::TableWriter writer(stdout, format, columns, std::move(shown));
     RunProgress progress("simulate", options.end_time_s);
     long long rows_written = 0;
     std::vector<io::Cell> cells;
@@ -157,29 +122,89 @@ int run_simulate(const CommandContext& context, const SimulateArguments& argumen
     write_error = writer.error_number();
   }
   if (write_failed) {
-    return usage_error("simulate",
-                       fmt::format("cannot write the output: {}", std::strerror(write_error)));
+    return Error{fmt::format("cannot write the output: {}", std::strerror(write_error))};
   }
+  return result;
+}
+
+/// Says why a run stopped before its end time, and what it wrote.
+void report_stop(const sim::SimulationResult& result, const sim::SimulationOptions& options) {
+  if (result.report_count == 0) {
+    tmbs::io::message("tmbs simulate: {}", sim::describe_stop(result, options));
+  } else {
+    tmbs::io::message("tmbs simulate: {}; {} {} written, the last at t = {} s",
+                      sim::describe_stop(result, options), result.report_count,
+                      result.report_count == 1 ? "report" : "reports", result.last_report_time_s);
+  }
+}
+
+/// The plot's title: the forces, and why the run stopped when it did before its end time.
+std::string simulate_plot_title(const sim::SimulationResult& result,
+                                const sim::SimulationOptions& options) {
+  return result.status == Status::kOk
+             ? fmt::format("tmbs simulate: Q = {} lb", fmt::join(options.force_lb, ", "))
+             : fmt::format("tmbs simulate: Q = {} lb\n{}", fmt::join(options.force_lb, ", "),
+                           sim::describe_stop(result, options));
+}
+
+int run_simulate(const CommandContext& context, const SimulateArguments& arguments) {
+  const Result<io::OutputFormat> format = choose_format(arguments.format);
+  if (!format) {
+    return usage_error("simulate", format.message());
+  }
+  const Result<std::optional<PlotFormat>> plot_request =
+      time_history_plot(arguments.plot, arguments.settings.end_time_s);
+  if (!plot_request) {
+    return usage_error("simulate", plot_request.message());
+  }
+  const std::optional<PlotFormat> plot_format = *plot_request;
+  Platform config = context.platform;
+  sim::SimulationOptions options;
+  if (context.max_simulate_steps) {
+    options.max_steps = *context.max_simulate_steps;
+  }
+  if (auto valid = app::simulation_options(simulate_settings(arguments), config, options); !valid) {
+    return usage_error("simulate", valid.message());
+  }
+
+  std::vector<io::Column> columns = app::simulate_columns(options.with_decoupling);
+  if (arguments.settings.degrees) {
+    io::show_in_degrees(columns);
+  }
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("simulate", arguments.columns, columns, *format, kSimulateTerminalColumns);
+  if (!shown) {
+    return usage_error("simulate", shown.message());
+  }
+  if (auto size = check_table_size(
+          estimated_report_count(options.end_time_s, options.communication_interval_s),
+          shown->empty() ? columns.size() : shown->size(), *format, arguments.force, "--force",
+          context.max_table_bytes.value_or(kMaxTableBytes));
+      !size) {
+    return usage_error("simulate", size.message());
+  }
+  PlotData plot_data;
+  if (plot_format) {
+    // A failure is said after the table (draw_time_history), which is written.
+    static_cast<void>(plot_data.open());
+  }
+  int status = kExitOk;
+  const Result<sim::SimulationResult> run = write_simulation(
+      config, options, *format, columns, std::move(*shown), plot_format, plot_data);
+  if (!run) {
+    return usage_error("simulate", run.message());
+  }
+  const sim::SimulationResult& result = *run;
   if (auto written = io::finish_output(stdout); !written) {
     return usage_error("simulate", written.message());
   }
   if (result.status != Status::kOk) {
     status = kExitSomeRowsFailed;
-    if (result.report_count == 0) {
-      tmbs::io::message("tmbs simulate: {}", sim::describe_stop(result, options));
-    } else {
-      tmbs::io::message("tmbs simulate: {}; {} {} written, the last at t = {} s",
-                        sim::describe_stop(result, options), result.report_count,
-                        result.report_count == 1 ? "report" : "reports", result.last_report_time_s);
-    }
+    report_stop(result, options);
   }
   if (plot_format) {
-    const std::string title =
-        result.status == Status::kOk
-            ? fmt::format("tmbs simulate: Q = {} lb", fmt::join(options.force_lb, ", "))
-            : fmt::format("tmbs simulate: Q = {} lb\n{}", fmt::join(options.force_lb, ", "),
-                          sim::describe_stop(result, options));
-    if (!draw_time_history(plot_data, "simulate", arguments.plot, *plot_format, title)) {
+    if (!draw_time_history(plot_data, "simulate", arguments.plot, *plot_format,
+                           simulate_plot_title(result, options))) {
       status = kExitSomeRowsFailed;
     }
   }
