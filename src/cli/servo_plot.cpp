@@ -86,49 +86,43 @@ void ServoPlot::add(const sim::ServoSample& sample, const sim::ServoCommand& com
   file_.write_values(values);
 }
 
-std::string ServoPlot::script(PlotFormat format, const std::string& title, double force_min_lb,
-                              double force_max_lb) const {
-  std::string script;
+namespace {
+
+/// Appends the panel of degree of freedom k: the commanded against the actual pose, or "no
+/// motion" when both stay within kNoMotionDeg or kNoMotionIn.
+void append_dof_panel(std::string& script, const PlotDataFile& file, std::size_t k) {
   auto out = std::back_inserter(script);
-  script += format == PlotFormat::kPng
-                ? "set terminal pngcairo size 1500,1100 enhanced font 'sans,10'\n"
-                : "set terminal svg size 1500,1100 enhanced font 'sans,10' background 'white'\n";
-  script += "set output tmbs_output\n";
-  fmt::format_to(out, "data = {}\n", gnuplot_single_quoted(file_.path()));
-  script += "set grid\nset xlabel 'time t [s]'\nset key outside right top vertical font ',9'\n";
-  script += kLineTypes;
-  fmt::format_to(out, "set multiplot layout 3,3 title {} font ',12' noenhanced\n",
-                 plot_double_quoted(title));
-  for (std::size_t k = 0; k < 6; ++k) {
-    const char* unit = k < 3 ? "deg" : "in";
-    const int command_column = static_cast<int>(k) + 2;  // gnuplot's, 1-based
-    const int actual_column = command_column + 6;
-    std::array<double, 2> range = file_.range(1 + k, 1);
-    const std::array<double, 2> actual = file_.range(7 + k, 1);
-    range = {std::min(range[0], actual[0]), std::max(range[1], actual[1])};
-    if (std::isnan(actual[0])) {
-      range = actual;
-    }
-    fmt::format_to(out, "set title '{} commanded and actual' noenhanced\nset ylabel '{} [{}]'\n",
-                   sim::kDofNames[k], sim::kDofNames[k], unit);
-    const std::string still = no_motion_panel(
-        range, k < 3 ? kNoMotionDeg : kNoMotionIn, unit,
-        fmt::format("data using 1:{} with lines lc rgb '#aaaaaa' title 'command, actual'",
-                    actual_column));
-    if (!still.empty()) {
-      script += still;
-      continue;
-    }
-    const YAxisScale scale = y_axis_scale(range[0], range[1]);
-    const std::string offset = offset_suffix(scale);
-    script += gnuplot_y_format(scale);
-    fmt::format_to(out,
-                   "set ylabel '{}{} [{}]'\nplot data using 1:(column({}){}) with lines lt 7 "
-                   "title 'command', data using 1:(column({}){}) with lines lt 1 title 'actual'\n",
-                   sim::kDofNames[k], offset, unit, command_column, offset, actual_column, offset);
+  const char* unit = k < 3 ? "deg" : "in";
+  const int command_column = static_cast<int>(k) + 2;  // gnuplot's, 1-based
+  const int actual_column = command_column + 6;
+  std::array<double, 2> range = file.range(1 + k, 1);
+  const std::array<double, 2> actual = file.range(7 + k, 1);
+  range = {std::min(range[0], actual[0]), std::max(range[1], actual[1])};
+  if (std::isnan(actual[0])) {
+    range = actual;
   }
-  // The length errors and the forces, one curve per actuator.
-  const std::array<double, 2> errors = file_.range(13, 6);
+  fmt::format_to(out, "set title '{} commanded and actual' noenhanced\nset ylabel '{} [{}]'\n",
+                 sim::kDofNames[k], sim::kDofNames[k], unit);
+  const std::string still = no_motion_panel(
+      range, k < 3 ? kNoMotionDeg : kNoMotionIn, unit,
+      fmt::format("data using 1:{} with lines lc rgb '#aaaaaa' title 'command, actual'",
+                  actual_column));
+  if (!still.empty()) {
+    script += still;
+    return;
+  }
+  const YAxisScale scale = y_axis_scale(range[0], range[1]);
+  const std::string offset = offset_suffix(scale);
+  script += gnuplot_y_format(scale);
+  fmt::format_to(out,
+                 "set ylabel '{}{} [{}]'\nplot data using 1:(column({}){}) with lines lt 7 "
+                 "title 'command', data using 1:(column({}){}) with lines lt 1 title 'actual'\n",
+                 sim::kDofNames[k], offset, unit, command_column, offset, actual_column, offset);
+}
+
+/// Appends the panel of the length errors, one curve per actuator, or "no motion".
+void append_error_panel(std::string& script, const PlotDataFile& file) {
+  const std::array<double, 2> errors = file.range(13, 6);
   script += "set title 'Length errors e_i = L_{cmd,i} - L_i'\nset ylabel 'error [in]'\n";
   const std::string still = no_motion_panel(
       errors, kNoMotionIn, "in",
@@ -140,7 +134,14 @@ std::string ServoPlot::script(PlotFormat format, const std::string& title, doubl
     script +=
         "plot for [i=1:6] data using 1:(column(13+i)) with lines lt i title sprintf('ERR%d', i)\n";
   }
-  std::array<double, 2> forces = file_.range(19, 6);
+}
+
+/// Appends the panel of the applied forces, one curve per actuator, with the saturation as
+/// labelled, dashed lines where it is finite.
+void append_force_panel(std::string& script, const PlotDataFile& file, double force_min_lb,
+                        double force_max_lb) {
+  auto out = std::back_inserter(script);
+  std::array<double, 2> forces = file.range(19, 6);
   std::string limits;
   script += "set title 'Applied forces Q_i'\nunset label\n";
   for (const double bound : {force_min_lb, force_max_lb}) {
@@ -170,6 +171,29 @@ std::string ServoPlot::script(PlotFormat format, const std::string& title, doubl
                  "set ylabel 'force{} [lb]'\nplot for [i=1:6] data using 1:(column(19+i){}) with "
                  "lines lt i title sprintf('Q%d', i){}\n",
                  offset, offset, limits);
+}
+
+}  // namespace
+
+std::string ServoPlot::script(PlotFormat format, const std::string& title, double force_min_lb,
+                              double force_max_lb) const {
+  std::string script;
+  auto out = std::back_inserter(script);
+  script += format == PlotFormat::kPng
+                ? "set terminal pngcairo size 1500,1100 enhanced font 'sans,10'\n"
+                : "set terminal svg size 1500,1100 enhanced font 'sans,10' background 'white'\n";
+  script += "set output tmbs_output\n";
+  fmt::format_to(out, "data = {}\n", gnuplot_single_quoted(file_.path()));
+  script += "set grid\nset xlabel 'time t [s]'\nset key outside right top vertical font ',9'\n";
+  script += kLineTypes;
+  fmt::format_to(out, "set multiplot layout 3,3 title {} font ',12' noenhanced\n",
+                 plot_double_quoted(title));
+  for (std::size_t k = 0; k < 6; ++k) {
+    append_dof_panel(script, file_, k);
+  }
+  // The length errors and the forces, one curve per actuator.
+  append_error_panel(script, file_);
+  append_force_panel(script, file_, force_min_lb, force_max_lb);
   script += "unset multiplot\nset output\n";
   return script;
 }

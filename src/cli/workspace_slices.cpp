@@ -70,49 +70,39 @@ void print_slices(std::string& text, std::span<const TracedSlice> slices,
   }
 }
 
-/// The contour plots of cond S over each slice with its traced boundary.
-std::string slices_script(std::span<const TracedSlice> slices, PictureFormat format,
-                          const std::string& title) {
-  const int columns = slices.size() > 4 ? 3 : 2;
-  const int rows = static_cast<int>((slices.size() + static_cast<std::size_t>(columns) - 1) /
-                                    static_cast<std::size_t>(columns));
-  std::string script = gnuplot_terminal(format, 420 * columns, 380 * rows + 40);
+namespace {
+
+/// Appends the datablocks of slice n: $boundary<n>, the traced boundary closed on its first
+/// point, and $grid<n>, cond S over the grid (NaN outside the workspace).
+void append_slice_data(std::string& script, std::size_t n, const TracedSlice& traced) {
   auto out = std::back_inserter(script);
-  script += "set output tmbs_output\n";
-  std::size_t n = 0;
-  for (const TracedSlice& traced : slices) {
-    ++n;
-    fmt::format_to(out, "$boundary{} << EOD\n", n);
-    for (const Eigen::Vector2d& point : traced.slice.boundary) {
-      fmt::format_to(out, "{:.6f} {:.6f}\n", point.x(), point.y());
-    }
-    if (!traced.slice.boundary.empty()) {
-      fmt::format_to(out, "{:.6f} {:.6f}\n", traced.slice.boundary.front().x(),
-                     traced.slice.boundary.front().y());
-    }
-    fmt::format_to(out, "EOD\n$grid{} << EOD\n", n);
-    const std::size_t count = traced.grid.u.size();
-    for (std::size_t row = 0; row < traced.grid.v.size(); ++row) {
-      for (std::size_t column = 0; column < count; ++column) {
-        const double c = traced.grid.condition[row * count + column];
-        if (std::isnan(c)) {
-          fmt::format_to(out, "{:.6f} {:.6f} NaN\n", traced.grid.u[column], traced.grid.v[row]);
-        } else {
-          fmt::format_to(out, "{:.6f} {:.6f} {:.6f}\n", traced.grid.u[column], traced.grid.v[row],
-                         c);
-        }
+  fmt::format_to(out, "$boundary{} << EOD\n", n);
+  for (const Eigen::Vector2d& point : traced.slice.boundary) {
+    fmt::format_to(out, "{:.6f} {:.6f}\n", point.x(), point.y());
+  }
+  if (!traced.slice.boundary.empty()) {
+    fmt::format_to(out, "{:.6f} {:.6f}\n", traced.slice.boundary.front().x(),
+                   traced.slice.boundary.front().y());
+  }
+  fmt::format_to(out, "EOD\n$grid{} << EOD\n", n);
+  const std::size_t count = traced.grid.u.size();
+  for (std::size_t row = 0; row < traced.grid.v.size(); ++row) {
+    for (std::size_t column = 0; column < count; ++column) {
+      const double c = traced.grid.condition[row * count + column];
+      if (std::isnan(c)) {
+        fmt::format_to(out, "{:.6f} {:.6f} NaN\n", traced.grid.u[column], traced.grid.v[row]);
+      } else {
+        fmt::format_to(out, "{:.6f} {:.6f} {:.6f}\n", traced.grid.u[column], traced.grid.v[row], c);
       }
-      script += "\n";
     }
-    script += "EOD\n";
+    script += "\n";
   }
-  // Contour lines of cond S, computed by gnuplot into tables before the plots.
-  script += "set contour base\nunset surface\nset cntrparam levels auto 8\nset view map\n";
-  for (std::size_t k = 1; k <= slices.size(); ++k) {
-    fmt::format_to(out, "set table $contour{}\nsplot $grid{} using 1:2:3 with lines\nunset table\n",
-                   k, k);
-  }
-  // One x, y and colour scale for every slice, so that the slices compare at a glance.
+  script += "EOD\n";
+}
+
+/// Appends the x, y and colour ranges that hold every slice's grid, boundary and cond S.
+void append_common_ranges(std::string& script, std::span<const TracedSlice> slices) {
+  auto out = std::back_inserter(script);
   double low = std::numeric_limits<double>::infinity();
   double high = -low;
   double least = low;
@@ -141,6 +131,32 @@ std::string slices_script(std::span<const TracedSlice> slices, PictureFormat for
   if (least < most) {
     fmt::format_to(out, "set cbrange [{:.6f}:{:.6f}]\n", least, most);
   }
+}
+
+}  // namespace
+
+/// The contour plots of cond S over each slice with its traced boundary.
+std::string slices_script(std::span<const TracedSlice> slices, PictureFormat format,
+                          const std::string& title) {
+  const int columns = slices.size() > 4 ? 3 : 2;
+  const int rows = static_cast<int>((slices.size() + static_cast<std::size_t>(columns) - 1) /
+                                    static_cast<std::size_t>(columns));
+  std::string script = gnuplot_terminal(format, 420 * columns, 380 * rows + 40);
+  auto out = std::back_inserter(script);
+  script += "set output tmbs_output\n";
+  std::size_t n = 0;
+  for (const TracedSlice& traced : slices) {
+    ++n;
+    append_slice_data(script, n, traced);
+  }
+  // Contour lines of cond S, computed by gnuplot into tables before the plots.
+  script += "set contour base\nunset surface\nset cntrparam levels auto 8\nset view map\n";
+  for (std::size_t k = 1; k <= slices.size(); ++k) {
+    fmt::format_to(out, "set table $contour{}\nsplot $grid{} using 1:2:3 with lines\nunset table\n",
+                   k, k);
+  }
+  // One x, y and colour scale for every slice, so that the slices compare at a glance.
+  append_common_ranges(script, slices);
   script +=
       "unset contour\nset surface\nset size ratio -1\nset key outside below horizontal "
       "font ',8'\n"

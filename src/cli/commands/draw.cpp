@@ -174,6 +174,53 @@ Result<DrawPicture> frame_scene(const Geometry& geometry, const std::vector<Pose
   return picture;
 }
 
+/// --size WIDTH,HEIGHT: two whole numbers of pixels in 100..4000.
+Result<std::array<double, 2>> picture_size(const std::string& text) {
+  const auto size = io::parse_pair(text, "--size");
+  if (!size) {
+    return size.error();
+  }
+  const auto [width_value, height_value] = *size;
+  if (!(width_value >= 100 && width_value <= 4000 && height_value >= 100 && height_value <= 4000) ||
+      width_value != std::floor(width_value) || height_value != std::floor(height_value)) {
+    return Error{"--size must be two whole numbers of pixels in 100..4000"};
+  }
+  return *size;
+}
+
+/// --view ROT_X,ROT_Z [deg], when given.
+Result<std::optional<DrawView>> view_option(const std::string& text) {
+  std::optional<DrawView> view;
+  if (!text.empty()) {
+    const auto pair = io::parse_pair(text, "--view");
+    if (!pair) {
+      return pair.error();
+    }
+    if (!((*pair)[0] >= 0.0 && (*pair)[0] <= 180.0 && (*pair)[1] >= 0.0 && (*pair)[1] <= 360.0)) {
+      return Error{"--view must be ROT_X in 0..180 and ROT_Z in 0..360 [deg]"};
+    }
+    view = DrawView{(*pair)[0], (*pair)[1]};
+  }
+  return view;
+}
+
+/// --stroke MIN,MAX [in] when given, else the configuration's stroke.
+Result<std::optional<StrokeLimits>> stroke_option(const std::string& text,
+                                                  const std::optional<StrokeLimits>& configured) {
+  std::optional<StrokeLimits> stroke = configured;
+  if (!text.empty()) {
+    const auto pair = io::parse_pair(text, "--stroke");
+    if (!pair) {
+      return pair.error();
+    }
+    if (!((*pair)[0] > 0.0 && (*pair)[0] < (*pair)[1])) {
+      return Error{"--stroke must be MIN,MAX with 0 < MIN < MAX [in]"};
+    }
+    stroke = StrokeLimits{(*pair)[0], (*pair)[1]};
+  }
+  return stroke;
+}
+
 int run_draw(const CommandContext& context, const DrawOptions& options) {
   const Geometry& geometry = context.platform.geometry;
   const bool animate = !options.animate.empty();
@@ -203,36 +250,18 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
         "draw",
         fmt::format("--delay must be 1..1000 hundredths of a second (got {})", options.delay));
   }
-  const auto size = io::parse_pair(options.size, "--size");
+  const Result<std::array<double, 2>> size = picture_size(options.size);
   if (!size) {
     return usage_error("draw", size.message());
   }
   const auto [width_value, height_value] = *size;
-  if (!(width_value >= 100 && width_value <= 4000 && height_value >= 100 && height_value <= 4000) ||
-      width_value != std::floor(width_value) || height_value != std::floor(height_value)) {
-    return usage_error("draw", "--size must be two whole numbers of pixels in 100..4000");
+  const Result<std::optional<DrawView>> view = view_option(options.view);
+  if (!view) {
+    return usage_error("draw", view.message());
   }
-  std::optional<DrawView> view;
-  if (!options.view.empty()) {
-    const auto pair = io::parse_pair(options.view, "--view");
-    if (!pair) {
-      return usage_error("draw", pair.message());
-    }
-    if (!((*pair)[0] >= 0.0 && (*pair)[0] <= 180.0 && (*pair)[1] >= 0.0 && (*pair)[1] <= 360.0)) {
-      return usage_error("draw", "--view must be ROT_X in 0..180 and ROT_Z in 0..360 [deg]");
-    }
-    view = DrawView{(*pair)[0], (*pair)[1]};
-  }
-  std::optional<StrokeLimits> stroke = geometry.stroke;
-  if (!options.stroke.empty()) {
-    const auto pair = io::parse_pair(options.stroke, "--stroke");
-    if (!pair) {
-      return usage_error("draw", pair.message());
-    }
-    if (!((*pair)[0] > 0.0 && (*pair)[0] < (*pair)[1])) {
-      return usage_error("draw", "--stroke must be MIN,MAX with 0 < MIN < MAX [in]");
-    }
-    stroke = StrokeLimits{(*pair)[0], (*pair)[1]};
+  const Result<std::optional<StrokeLimits>> stroke = stroke_option(options.stroke, geometry.stroke);
+  if (!stroke) {
+    return usage_error("draw", stroke.message());
   }
 
   // The poses: one from --pose, or every --every'th row of --input.
@@ -243,7 +272,7 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
   }
   // The scene's extent and colour range over every frame; a pose that cannot be drawn is
   // refused before any file is made.
-  Result<DrawPicture> scene = frame_scene(geometry, poses, titles, stroke);
+  Result<DrawPicture> scene = frame_scene(geometry, poses, titles, *stroke);
   if (!scene) {
     return usage_error("draw", scene.message());
   }
@@ -252,7 +281,7 @@ int run_draw(const CommandContext& context, const DrawOptions& options) {
   picture.width = static_cast<int>(width_value);
   picture.height = static_cast<int>(height_value);
   picture.delay = options.delay;
-  picture.view = view ? *view : default_view(geometry, actuator_state(geometry, Pose::neutral()));
+  picture.view = *view ? **view : default_view(geometry, actuator_state(geometry, Pose::neutral()));
   const std::string script = draw_script(geometry, poses, titles, picture);
   if (auto drawn = run_gnuplot(script, path); !drawn) {
     tmbs::io::message("tmbs draw: {}", drawn.message());

@@ -47,12 +47,8 @@ Result<Vector6d> parse_tolerance(const std::string& text) {
   return epsilon;
 }
 
-int run_pose(const CommandContext& context, const PoseOptions& options) {
-  auto lengths = parse_optional_six(options.lengths, "--lengths");
-  if (!lengths) {
-    return usage_error("pose", lengths.message());
-  }
-  const std::array<InputGroup, 1> groups = {InputGroup{kLengthColumns, "--lengths", *lengths}};
+/// The solver's settings of the options: the iteration counts, --tolerance and --solver.
+Result<app::ForwardSettings> forward_settings(const PoseOptions& options) {
   app::ForwardSettings settings;
   settings.max_iterations = options.max_iterations;
   if (options.iterations >= 0) {
@@ -61,12 +57,42 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   if (!options.tolerance.empty()) {
     auto epsilon = parse_tolerance(options.tolerance);
     if (!epsilon) {
-      return usage_error("pose", epsilon.message());
+      return epsilon.error();
     }
     settings.tolerance = *epsilon;
   }
   settings.solver = options.solver;
-  const Result<app::ForwardSolve> solve = app::forward_solve(settings);
+  return settings;
+}
+
+/// The columns of a row: the lengths, the pose, the solve (iterations, residual, converged,
+/// the certificate, start and branch) and, with a stroke, whether the lengths are within it.
+std::vector<Column> pose_row_columns(const ActuatorLimits& stroke) {
+  std::vector<Column> columns;
+  add_columns(columns, kLengthColumns, "in", 4);
+  std::vector<Column> pose = pose_columns();
+  columns.insert(columns.end(), pose.begin(), pose.end());
+  columns.push_back({"iterations", "", 0});
+  columns.push_back({"residual", "in^2", 3, true});
+  columns.push_back({"converged", "", 0});
+  app::add_certificate_columns(columns);
+  columns.push_back({"start", "", 0});
+  columns.push_back({"branch", "", 0});
+  add_stroke_column(columns, stroke);
+  return columns;
+}
+
+int run_pose(const CommandContext& context, const PoseOptions& options) {
+  auto lengths = parse_optional_six(options.lengths, "--lengths");
+  if (!lengths) {
+    return usage_error("pose", lengths.message());
+  }
+  const std::array<InputGroup, 1> groups = {InputGroup{kLengthColumns, "--lengths", *lengths}};
+  const Result<app::ForwardSettings> settings = forward_settings(options);
+  if (!settings) {
+    return usage_error("pose", settings.message());
+  }
+  const Result<app::ForwardSolve> solve = app::forward_solve(*settings);
   if (!solve) {
     return usage_error("pose", solve.message());
   }
@@ -82,18 +108,8 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
     initial_w = unknowns_from_pose(geometry, Pose::from_vector(*guess));
   }
 
-  std::vector<Column> columns;
-  add_columns(columns, kLengthColumns, "in", 4);
-  std::vector<Column> pose = pose_columns();
-  columns.insert(columns.end(), pose.begin(), pose.end());
-  columns.push_back({"iterations", "", 0});
-  columns.push_back({"residual", "in^2", 3, true});
-  columns.push_back({"converged", "", 0});
-  app::add_certificate_columns(columns);
-  columns.push_back({"start", "", 0});
-  columns.push_back({"branch", "", 0});
   const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
-  add_stroke_column(columns, *stroke);
+  std::vector<Column> columns = pose_row_columns(*stroke);
 
   // Rows: a warm start from the previous row's pose where the core proves the result the root
   // nearest it (a trajectory), otherwise the cold start; --cold: always the cold start.

@@ -65,6 +65,66 @@ app::WorkspaceSettings workspace_settings(const WorkspaceOptions& options) {
   return settings;
 }
 
+/// Writes the report: the data sheet (and the slices) as text for people (`as_text`), else the
+/// slices' or the sheet's table.
+void write_report(const WorkspaceReport& report, bool slices_asked, bool as_text,
+                  io::OutputFormat format, std::vector<std::size_t> shown) {
+  if (as_text) {
+    std::string text;
+    print_sheet(text, report.sheet);
+    if (slices_asked) {
+      print_slices(text, report.slices, report.volume);
+    }
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) {
+      io::note_write_failure(stdout, errno);
+    }
+  } else if (slices_asked) {
+    write_slice_table(report.slices, report.volume, format, std::move(shown));
+  } else {
+    write_sheet_table(report.sheet, format, std::move(shown));
+  }
+}
+
+/// The script of --plot: the slices, or the data sheet as a chart, titled with the pose.
+std::string plot_script(const WorkspaceReport& report, bool slices_asked, PictureFormat format) {
+  const Sheet& sheet = report.sheet;
+  const Vector6d q = sheet.pose.to_vector();
+  // The slices need the stroke (checked with the options); the sheet shows what is given.
+  return slices_asked
+             ? slices_script(report.slices, format,
+                             fmt::format("Constant-orientation workspace, EUx {:.2f} EUy {:.2f} "
+                                         "EUz {:.2f} deg, stroke {:.1f} .. {:.1f} in",
+                                         q(0) * app::kDegPerRad, q(1) * app::kDegPerRad,
+                                         q(2) * app::kDegPerRad, sheet.limits.stroke->min_length,
+                                         sheet.limits.stroke->max_length))
+             : sheet_chart_script(sheet, format,
+                                  fmt::format("The data sheet at EUx {:.2f} EUy {:.2f} EUz {:.2f} "
+                                              "deg, X {:.2f} Y {:.2f} Z {:.2f} in",
+                                              q(0) * app::kDegPerRad, q(1) * app::kDegPerRad,
+                                              q(2) * app::kDegPerRad, q(3), q(4), q(5)));
+}
+
+/// Says which slices failed and whether the volume did; whether any of them failed.
+bool report_failed_slices(const std::vector<TracedSlice>& slices, const WorkspaceVolume& volume,
+                          bool slices_asked) {
+  // A slice whose centre is outside the workspace (or a failed volume) is a failed row.
+  std::size_t failed_slices = 0;
+  for (const TracedSlice& traced : slices) {
+    failed_slices += traced.slice.status == Status::kOk ? 0 : 1;
+  }
+  if (failed_slices > 0) {
+    tmbs::io::message(
+        "tmbs workspace: {} of {} slices failed: their centre is outside the "
+        "workspace (see --levels and --pose)",
+        failed_slices, slices.size());
+  }
+  const bool volume_failed = slices_asked && volume.status != Status::kOk;
+  if (volume_failed) {
+    tmbs::io::message("tmbs workspace: the volume failed: {}", describe(volume.status));
+  }
+  return failed_slices > 0 || volume_failed;
+}
+
 int run_workspace(const CommandContext& context, const WorkspaceOptions& options) {
   const Result<io::OutputFormat> format = choose_format(options.format);
   if (!format) {
@@ -100,65 +160,24 @@ int run_workspace(const CommandContext& context, const WorkspaceOptions& options
     return kExitSomeRowsFailed;
   }
   const Sheet& sheet = computed->sheet;
-  const std::vector<TracedSlice>& slices = computed->slices;
-  const WorkspaceVolume& volume = computed->volume;
   // A singular wrench map, or force limits that cannot hold the platform: failed rows.
   const bool wrench_failed = sheet.wrench && payload_status(sheet) != "ok";
-  if (*format == io::OutputFormat::kText && options.columns.empty()) {
-    std::string text;
-    print_sheet(text, sheet);
-    if (slices_asked) {
-      print_slices(text, slices, volume);
-    }
-    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) {
-      io::note_write_failure(stdout, errno);
-    }
-  } else if (slices_asked) {
-    write_slice_table(slices, volume, *format, std::move(*shown));
-  } else {
-    write_sheet_table(sheet, *format, std::move(*shown));
-  }
+  write_report(*computed, slices_asked,
+               *format == io::OutputFormat::kText && options.columns.empty(), *format,
+               std::move(*shown));
   // A failed write of the table or the text, with its reason.
   if (auto written = io::finish_output(stdout); !written) {
     return usage_error("workspace", written.message());
   }
   if (plot_format) {
-    const Vector6d q = sheet.pose.to_vector();
-    // The slices need the stroke (checked with the options); the sheet shows what is given.
-    const std::string script =
-        slices_asked
-            ? slices_script(slices, *plot_format,
-                            fmt::format("Constant-orientation workspace, EUx {:.2f} EUy {:.2f} "
-                                        "EUz {:.2f} deg, stroke {:.1f} .. {:.1f} in",
-                                        q(0) * app::kDegPerRad, q(1) * app::kDegPerRad,
-                                        q(2) * app::kDegPerRad, sheet.limits.stroke->min_length,
-                                        sheet.limits.stroke->max_length))
-            : sheet_chart_script(sheet, *plot_format,
-                                 fmt::format("The data sheet at EUx {:.2f} EUy {:.2f} EUz {:.2f} "
-                                             "deg, X {:.2f} Y {:.2f} Z {:.2f} in",
-                                             q(0) * app::kDegPerRad, q(1) * app::kDegPerRad,
-                                             q(2) * app::kDegPerRad, q(3), q(4), q(5)));
+    const std::string script = plot_script(*computed, slices_asked, *plot_format);
     if (auto drawn = run_gnuplot(script, options.plot); !drawn) {
       tmbs::io::message("tmbs workspace: {}", drawn.message());
       return kExitSomeRowsFailed;
     }
   }
-  // A slice whose centre is outside the workspace (or a failed volume) is a failed row.
-  std::size_t failed_slices = 0;
-  for (const TracedSlice& traced : slices) {
-    failed_slices += traced.slice.status == Status::kOk ? 0 : 1;
-  }
-  if (failed_slices > 0) {
-    tmbs::io::message(
-        "tmbs workspace: {} of {} slices failed: their centre is outside the "
-        "workspace (see --levels and --pose)",
-        failed_slices, slices.size());
-  }
-  const bool volume_failed = slices_asked && volume.status != Status::kOk;
-  if (volume_failed) {
-    tmbs::io::message("tmbs workspace: the volume failed: {}", describe(volume.status));
-  }
-  return wrench_failed || failed_slices > 0 || volume_failed ? kExitSomeRowsFailed : kExitOk;
+  const bool slices_failed = report_failed_slices(computed->slices, computed->volume, slices_asked);
+  return wrench_failed || slices_failed ? kExitSomeRowsFailed : kExitOk;
 }
 
 constexpr const char* kWorkspaceExample = R"(
