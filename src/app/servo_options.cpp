@@ -248,8 +248,9 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
     p.force_min_lb = limits[0];
     p.force_max_lb = limits[1];
   }
-  if (Result<void> checked = servo_parameters_error(p); !checked) {
-    return checked;
+  if (const ServoParameterProblem problem = servo_parameter_problem(p);
+      problem != ServoParameterProblem::kNone) {
+    return Error{std::string(describe(problem))};
   }
   sim::ServoCommand& c = options.command;
   if (a.step) {

@@ -204,8 +204,9 @@ CommandedMotion commanded_motion(const ServoCommand& command, double t) {
 }
 
 Result<void> validate_servo(const Platform& config, const ServoOptions& options) {
-  if (Result<void> checked = servo_parameters_error(options.servo); !checked) {
-    return checked;
+  if (const ServoParameterProblem problem = servo_parameter_problem(options.servo);
+      problem != ServoParameterProblem::kNone) {
+    return Error{std::string(describe(problem))};
   }
   if (!std::isfinite(options.end_time_s) || options.end_time_s < 0.0) {
     return Error{

@@ -203,18 +203,21 @@ TEST(ServoLinearization, RestIsAnEquilibriumOfEveryLoop) {
 
 TEST(ServoParameters, BadValuesAreNamed) {
   ServoParameters p;
-  EXPECT_TRUE(servo_parameters_error(p).ok());
+  EXPECT_EQ(servo_parameter_problem(p), ServoParameterProblem::kNone);
   p.natural_frequency_hz = 0.0;
-  EXPECT_NE(servo_parameters_error(p).message().find("frequency"), std::string::npos);
+  EXPECT_EQ(servo_parameter_problem(p), ServoParameterProblem::kLoopFrequency);
+  EXPECT_NE(describe(servo_parameter_problem(p)).find("frequency"), std::string::npos);
   p = ServoParameters{};
   p.force_min_lb = 10.0;
   p.force_max_lb = 5.0;
-  EXPECT_NE(servo_parameters_error(p).message().find("force limits"), std::string::npos);
+  EXPECT_EQ(servo_parameter_problem(p), ServoParameterProblem::kForceLimits);
+  EXPECT_NE(describe(servo_parameter_problem(p)).find("force limits"), std::string::npos);
   p = ServoParameters{};
   p.actuator = ActuatorType::kHydraulic;  // no table given: all zero
-  EXPECT_NE(servo_parameters_error(p).message().find("hydraulic"), std::string::npos);
+  EXPECT_EQ(servo_parameter_problem(p), ServoParameterProblem::kHydraulicParameters);
+  EXPECT_NE(describe(servo_parameter_problem(p)).find("hydraulic"), std::string::npos);
   p = hydraulic_example();
-  EXPECT_TRUE(servo_parameters_error(p).ok());
+  EXPECT_EQ(servo_parameter_problem(p), ServoParameterProblem::kNone);
 }
 
 }  // namespace

@@ -54,9 +54,10 @@ TEST(ValveLaw, AReliefBelowTheSupplyIsNoClosedLoop) {
   ServoParameters p;
   p.actuator = ActuatorType::kHydraulic;
   p.hydraulic = testing::example_hydraulics();
-  EXPECT_TRUE(servo_parameters_error(p).ok());
+  EXPECT_EQ(servo_parameter_problem(p), ServoParameterProblem::kNone);
   p.hydraulic.relief_pressure_psi = 2500.0;
-  EXPECT_EQ(servo_parameters_error(p).message(),
+  EXPECT_EQ(servo_parameter_problem(p), ServoParameterProblem::kReliefPressure);
+  EXPECT_EQ(describe(servo_parameter_problem(p)),
             "the relief pressure must be a finite number at or above the supply pressure");
 }
 

@@ -21,10 +21,15 @@ add_test(NAME layout.doc_paths COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_S
 add_test(NAME layout.front_end_includes
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/front_end_includes.cmake)
+# The core includes nothing above it: no common, io, ..., fmt or stdio (core_includes.cmake).
+add_test(NAME layout.core_includes
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/core_includes.cmake)
 # Every mutant of `make mutate` still applies: its snippet is in the sources exactly once.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME layout.mutants_apply
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate/mutate.py --check)
 set_tests_properties(layout.equation_index layout.source_file_size layout.no_regex
-                     layout.doc_paths layout.front_end_includes layout.mutants_apply
+                     layout.doc_paths layout.front_end_includes layout.core_includes
+                     layout.mutants_apply
                      PROPERTIES LABELS layout)

@@ -9,10 +9,10 @@
 #include <complex>
 #include <limits>
 #include <optional>
+#include <string_view>
 
 #include <Eigen/Core>
 
-#include "tmbs/common/result.hpp"
 #include "tmbs/model/geometry.hpp"
 #include "tmbs/model/notation.hpp"
 #include "tmbs/model/pose.hpp"
@@ -71,9 +71,24 @@ struct ServoParameters {
   DynamicsModel model;  // gyroscopic terms of the platform
 };
 
-/// Success when the parameters describe a closed loop, else an Error saying what is wrong (no
-/// I/O: the caller prints it).
-Result<void> servo_parameters_error(const ServoParameters& parameters);
+/// What keeps parameters from describing a closed loop.
+enum class ServoParameterProblem {
+  kNone,                 ///< they describe one
+  kLoopFrequency,        ///< natural_frequency_hz not positive and finite
+  kDamping,              ///< damping not positive and finite
+  kActuatorBandwidth,    ///< a lag actuator's bandwidth not positive and finite
+  kForceLimits,          ///< the saturation's MIN not below its MAX (or a NaN)
+  kHydraulicParameters,  ///< a hydraulic actuator's area, pressure, oil, volume, valve or gain
+  kHydraulicLeakage,     ///< its leakage negative or not finite
+  kHydraulicForceLimit,  ///< its force limit not positive
+  kReliefPressure,       ///< its relief pressure not finite or below the supply pressure
+};
+
+/// The first problem of the parameters, or kNone.
+ServoParameterProblem servo_parameter_problem(const ServoParameters& parameters);
+
+/// A problem in words, e.g. "the damping ratio must be a positive finite number".
+std::string_view describe(ServoParameterProblem problem);
 
 /// Kp = wn^2, Kd = 2 zeta wn, Ki = 0.1 wn^3 (zero without the integral) [1/s^2, 1/s, 1/s^3].
 struct ServoGains {

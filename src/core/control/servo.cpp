@@ -94,20 +94,21 @@ BoundedMatrix field_jacobian(const Geometry& geometry, const MassProperties& mas
 
 }  // namespace
 
-Result<void> servo_parameters_error(const ServoParameters& parameters) {
+ServoParameterProblem servo_parameter_problem(const ServoParameters& parameters) {
+  using Problem = ServoParameterProblem;
   if (!positive_finite(parameters.natural_frequency_hz)) {
-    return Error{"the loop frequency must be a positive finite number [Hz]"};
+    return Problem::kLoopFrequency;
   }
   if (!positive_finite(parameters.damping)) {
-    return Error{"the damping ratio must be a positive finite number"};
+    return Problem::kDamping;
   }
   if (parameters.actuator == ActuatorType::kLag &&
       !positive_finite(parameters.actuator_bandwidth_hz)) {
-    return Error{"the actuator bandwidth must be a positive finite number [Hz]"};
+    return Problem::kActuatorBandwidth;
   }
   if (std::isnan(parameters.force_min_lb) || std::isnan(parameters.force_max_lb) ||
       !(parameters.force_min_lb < parameters.force_max_lb)) {
-    return Error{"the force limits must be numbers with MIN below MAX"};
+    return Problem::kForceLimits;
   }
   if (parameters.actuator == ActuatorType::kHydraulic) {
     const HydraulicParameters& h = parameters.hydraulic;
@@ -115,20 +116,44 @@ Result<void> servo_parameters_error(const ServoParameters& parameters) {
         !positive_finite(h.bulk_modulus_psi) || !positive_finite(h.total_volume_in3) ||
         !positive_finite(h.valve_gain) || !positive_finite(h.valve_bandwidth_hz) ||
         !positive_finite(h.force_gain_per_lb)) {
-      return Error{"the hydraulic parameters must be positive finite numbers"};
+      return Problem::kHydraulicParameters;
     }
     if (!std::isfinite(h.leakage_in3_per_s_psi) || h.leakage_in3_per_s_psi < 0.0) {
-      return Error{"the hydraulic leakage must be a finite number >= 0"};
+      return Problem::kHydraulicLeakage;
     }
     if (!(h.force_limit_lb > 0.0)) {
-      return Error{"the hydraulic force limit must be positive"};
+      return Problem::kHydraulicForceLimit;
     }
     if (h.relief_pressure_psi && !(std::isfinite(*h.relief_pressure_psi) &&
                                    *h.relief_pressure_psi >= h.supply_pressure_psi)) {
-      return Error{"the relief pressure must be a finite number at or above the supply pressure"};
+      return Problem::kReliefPressure;
     }
   }
-  return success();
+  return Problem::kNone;
+}
+
+std::string_view describe(ServoParameterProblem problem) {
+  switch (problem) {
+    case ServoParameterProblem::kNone:
+      return "the parameters describe a closed loop";
+    case ServoParameterProblem::kLoopFrequency:
+      return "the loop frequency must be a positive finite number [Hz]";
+    case ServoParameterProblem::kDamping:
+      return "the damping ratio must be a positive finite number";
+    case ServoParameterProblem::kActuatorBandwidth:
+      return "the actuator bandwidth must be a positive finite number [Hz]";
+    case ServoParameterProblem::kForceLimits:
+      return "the force limits must be numbers with MIN below MAX";
+    case ServoParameterProblem::kHydraulicParameters:
+      return "the hydraulic parameters must be positive finite numbers";
+    case ServoParameterProblem::kHydraulicLeakage:
+      return "the hydraulic leakage must be a finite number >= 0";
+    case ServoParameterProblem::kHydraulicForceLimit:
+      return "the hydraulic force limit must be positive";
+    case ServoParameterProblem::kReliefPressure:
+      return "the relief pressure must be a finite number at or above the supply pressure";
+  }
+  return "unknown problem";
 }
 
 ServoGains servo_gains(const ServoParameters& parameters) {
