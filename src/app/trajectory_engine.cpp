@@ -43,13 +43,16 @@ std::string limits_note(const ActuatorLimits& limits) {
            "MIN,MAX [in], --max-speed V [in/s], --max-acceleration A [in/s^2], --force MIN,MAX "
            "[lb] or a [limits] table in the configuration (--config FILE)";
   }
-  const std::optional<double>* values[kLimitKindCount] = {
-      &limits.min_length,       &limits.max_length, &limits.max_speed,
-      &limits.max_acceleration, &limits.min_force,  &limits.max_force};
   std::vector<std::string_view> checked;
   std::vector<std::string_view> unchecked;
   for (int k = 0; k < kLimitKindCount; ++k) {
-    (values[k]->has_value() ? checked : unchecked).push_back(limit_name(static_cast<LimitKind>(k)));
+    const auto kind = static_cast<LimitKind>(k);
+    const bool hydraulic = kind == LimitKind::kValveFlow || kind == LimitKind::kSupplyPressure;
+    if (limit_given(limits, kind)) {
+      checked.push_back(limit_name(kind));
+    } else if (!hydraulic) {  // the hydraulics' limits exist with an [actuator] table only
+      unchecked.push_back(limit_name(kind));
+    }
   }
   if (unchecked.empty()) {
     return {};

@@ -39,42 +39,29 @@ double quantity_value(const InverseDynamicsResult& result, int quantity, int i) 
 
 /// Whether actuator i of a row violates a limit on this quantity (P has none).
 bool quantity_violated(const LimitViolations& violations, int quantity, int i) {
-  switch (static_cast<TrajectoryQuantity>(quantity)) {
-    case TrajectoryQuantity::kLength:
-      return violations.violates(i, LimitKind::kMinLength) ||
-             violations.violates(i, LimitKind::kMaxLength);
-    case TrajectoryQuantity::kRate:
-      return violations.violates(i, LimitKind::kMaxSpeed);
-    case TrajectoryQuantity::kAccel:
-      return violations.violates(i, LimitKind::kMaxAcceleration);
-    case TrajectoryQuantity::kForce:
-      return violations.violates(i, LimitKind::kMinForce) ||
-             violations.violates(i, LimitKind::kMaxForce);
-    case TrajectoryQuantity::kPower:
-      return false;
+  for (int k = 0; k < kLimitKindCount; ++k) {
+    const auto kind = static_cast<LimitKind>(k);
+    if (limit_quantity(kind) == kQuantityNames[static_cast<std::size_t>(quantity)] &&
+        violations.violates(i, kind)) {
+      return true;
+    }
   }
   return false;
 }
 
-/// The names of the limits given on a quantity ("min_length,max_length", "max_speed").
-std::string_view checked_names(const ActuatorLimits& limits, int quantity) {
-  switch (static_cast<TrajectoryQuantity>(quantity)) {
-    case TrajectoryQuantity::kLength:
-      return limits.min_length && limits.max_length ? "min_length,max_length"
-             : limits.min_length                    ? "min_length"
-                                                    : "max_length";
-    case TrajectoryQuantity::kRate:
-      return "max_speed";
-    case TrajectoryQuantity::kAccel:
-      return "max_acceleration";
-    case TrajectoryQuantity::kForce:
-      return limits.min_force && limits.max_force ? "min_force,max_force"
-             : limits.min_force                   ? "min_force"
-                                                  : "max_force";
-    case TrajectoryQuantity::kPower:
-      return "none";
+/// The names of the limits given on a quantity ("min_length,max_length", "max_speed,valve_flow"),
+/// empty when none is.
+std::string checked_names(const ActuatorLimits& limits, int quantity) {
+  std::string names;
+  for (int k = 0; k < kLimitKindCount; ++k) {
+    const auto kind = static_cast<LimitKind>(k);
+    if (limit_quantity(kind) == kQuantityNames[static_cast<std::size_t>(quantity)] &&
+        limit_given(limits, kind)) {
+      names += (names.empty() ? "" : ",");
+      names += limit_name(kind);
+    }
   }
-  return "none";
+  return names;
 }
 
 }  // namespace
@@ -91,8 +78,15 @@ std::array<double, 2> quantity_bounds(const ActuatorLimits& limits, int quantity
     case TrajectoryQuantity::kAccel:
       return {limits.max_acceleration ? -*limits.max_acceleration : kNone,
               value(limits.max_acceleration)};
-    case TrajectoryQuantity::kForce:
-      return {value(limits.min_force), value(limits.max_force)};
+    case TrajectoryQuantity::kForce: {
+      std::array<double, 2> bounds = {value(limits.min_force), value(limits.max_force)};
+      if (const auto& h = limits.hydraulic) {  // the supply pressure's, A Ps either way
+        const double stall_lb = h->piston_area_in2 * h->supply_pressure_psi;
+        bounds[0] = std::isnan(bounds[0]) ? -stall_lb : std::max(bounds[0], -stall_lb);
+        bounds[1] = std::isnan(bounds[1]) ? stall_lb : std::min(bounds[1], stall_lb);
+      }
+      return bounds;
+    }
     case TrajectoryQuantity::kPower:
       return {kNone, kNone};
   }
@@ -191,11 +185,11 @@ void TrajectorySummary::add(double time_s, const InverseDynamicsResult& result,
 }
 
 TrajectorySummary::TrajectorySummary(const ActuatorLimits& limits) : limits_(limits) {
-  const std::optional<double>* values[kLimitKindCount] = {
-      &limits.min_length,       &limits.max_length, &limits.max_speed,
-      &limits.max_acceleration, &limits.min_force,  &limits.max_force};
+  for (int q = 0; q < kTrajectoryQuantityCount; ++q) {
+    quantity_checked_[static_cast<std::size_t>(q)] = checked_names(limits, q);
+  }
   for (int k = 0; k < kLimitKindCount; ++k) {
-    if (values[k]->has_value()) {
+    if (limit_given(limits, static_cast<LimitKind>(k))) {
       all_checked_ += (all_checked_.empty() ? "" : ",");
       all_checked_ += limit_name(static_cast<LimitKind>(k));
     }
@@ -253,10 +247,11 @@ void TrajectorySummary::table_rows(const std::function<void(const io::Cell*)>& s
       cells[c++] = peak.violating_rows;
       cells[c++] = peak.violating_rows > 0 ? or_none(peak.first_violation_t) : kNone;
       // A quantity without a limit has no share within it (not 1: nothing was checked).
-      const bool limited = !std::isnan(bounds[0]) || !std::isnan(bounds[1]);
+      const std::string& checked = quantity_checked_[static_cast<std::size_t>(q)];
+      const bool limited = !checked.empty();
       cells[c++] = limited ? io::Cell(1.0 - static_cast<double>(peak.violating_rows) / rows)
                            : io::Cell(kNone);
-      cells[c++] = limited ? checked_names(limits_, q) : std::string_view("none");
+      cells[c++] = limited ? std::string_view(checked) : std::string_view("none");
       sink(cells.data());
     }
   }

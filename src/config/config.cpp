@@ -138,6 +138,24 @@ MassProperties read_mass(const toml::table& root, const TreeReader& reader) {
   return properties;
 }
 
+/// The limits the [actuator] table sets on a leg's flow and load pressure (valve_flow,
+/// supply_pressure), where it gives the piston area, the supply pressure and the valve gain.
+std::optional<HydraulicLimits> hydraulic_limits(const toml::table& root, const TreeReader& reader) {
+  const toml::table* actuator = reader.optional_table(root, "", "actuator");
+  if (actuator == nullptr) {
+    return std::nullopt;
+  }
+  const toml::node* area = actuator->get("piston_area");
+  const toml::node* supply = actuator->get("supply_pressure");
+  const toml::node* gain = actuator->get("valve_gain");
+  if (area == nullptr || supply == nullptr || gain == nullptr) {
+    return std::nullopt;
+  }
+  return HydraulicLimits{reader.number_of(*area, "actuator.piston_area"),
+                         reader.number_of(*supply, "actuator.supply_pressure"),
+                         reader.number_of(*gain, "actuator.valve_gain")};
+}
+
 Platform read_config(const toml::table& root, const TreeReader& reader, JointKeys& keys) {
   reader.check_keys(root, "", {"geometry", "mass", "limits", "actuator"});
   // [actuator] serves servo --actuator hydraulic only, but every command checks the file whole.
@@ -184,6 +202,7 @@ Platform read_config(const toml::table& root, const TreeReader& reader, JointKey
   if (const toml::table* limits = reader.optional_table(root, "", "limits")) {
     read_limits(*limits, reader, config);
   }
+  config.limits.hydraulic = hydraulic_limits(root, reader);
 
   config.mass = read_mass(root, reader);
   return config;

@@ -72,6 +72,7 @@ class TrajectorySummary {
   };
   ActuatorLimits limits_;
   std::string all_checked_;  // the names of the limits given, "min_length,max_speed,..."
+  std::array<std::string, kTrajectoryQuantityCount> quantity_checked_;  // per quantity, or ""
   std::array<std::array<Peak, kActuatorCount>, kTrajectoryQuantityCount> peaks_{};
   long long rows_ = 0;
   long long rows_within_ = 0;

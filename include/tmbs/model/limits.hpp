@@ -14,19 +14,28 @@
 
 namespace tmbs {
 
+/// What the hydraulics allow a leg (the [actuator] table): its flow, by the valve's law at the
+/// leg's load pressure, and its load pressure, at most the supply's.
+struct HydraulicLimits {
+  double piston_area_in2 = 0.0;      // A [in^2]
+  double supply_pressure_psi = 0.0;  // Ps [psi]
+  double valve_gain = 0.0;           // Kv, flow per unit spool per sqrt(psi) [in^3/(s sqrt(psi))]
+};
+
 /// Limits of the six actuators (the same for each); a limit that is not set is not checked.
 struct ActuatorLimits {
-  std::optional<double> min_length;        // shortest allowed length L [in]
-  std::optional<double> max_length;        // longest allowed length L [in]
-  std::optional<double> max_speed;         // largest allowed |LD| [in/s]
-  std::optional<double> max_acceleration;  // largest allowed |LDD| [in/s^2]
-  std::optional<double> min_force;         // smallest allowed force Q (negative: pulling) [lb]
-  std::optional<double> max_force;         // largest allowed force Q [lb]
+  std::optional<double> min_length;          // shortest allowed length L [in]
+  std::optional<double> max_length;          // longest allowed length L [in]
+  std::optional<double> max_speed;           // largest allowed |LD| [in/s]
+  std::optional<double> max_acceleration;    // largest allowed |LDD| [in/s^2]
+  std::optional<double> min_force;           // smallest allowed force Q (negative: pulling) [lb]
+  std::optional<double> max_force;           // largest allowed force Q [lb]
+  std::optional<HydraulicLimits> hydraulic;  // valve_flow and supply_pressure
 
   /// Whether no limit is set.
   bool empty() const {
     return !min_length && !max_length && !max_speed && !max_acceleration && !min_force &&
-           !max_force;
+           !max_force && !hydraulic;
   }
 };
 
@@ -44,6 +53,7 @@ enum class LimitsError {
   kNotPositive,        ///< max_speed or max_acceleration is not positive, or a length is not
   kLengthsNotOrdered,  ///< min_length is not below max_length
   kForcesNotOrdered,   ///< min_force is not below max_force
+  kHydraulic,          ///< the hydraulic limits' area, pressure or valve gain is not positive
 };
 
 /// kNone, or the first reason the limits cannot be used.
@@ -60,8 +70,13 @@ enum class LimitKind : std::uint8_t {
   kMaxAcceleration,
   kMinForce,
   kMaxForce,
+  kValveFlow,       ///< |LD| beyond Kv sqrt(Ps - sign(LD) Q / A) / A: the valve's flow at the load
+  kSupplyPressure,  ///< |Q| / A beyond Ps
 };
-inline constexpr int kLimitKindCount = 6;
+inline constexpr int kLimitKindCount = 8;
+
+/// Whether `limits` sets a limit of this kind.
+bool limit_given(const ActuatorLimits& limits, LimitKind kind);
 
 /// The limit's name as the configuration's [limits] table spells it ("min_length", ...).
 std::string_view limit_name(LimitKind kind);
@@ -103,8 +118,10 @@ struct LimitViolations {
 
 /// The limits violated by lengths L, rates LD (report Eq 20-23), accelerations LDD and forces Q:
 /// L < min_length, L > max_length, |LD| > max_speed, |LDD| > max_acceleration, Q < min_force,
-/// Q > max_force. A value on its limit is within it; a NaN value violates every limit set on
-/// its quantity.
+/// Q > max_force; with hydraulic limits |LD| > Kv sqrt(max(0, Ps - sign(LD) Q / A)) / A (the
+/// speed the valve's flow gives at the leg's load pressure, Q positive pushing) and |Q| / A >
+/// Ps. A value on its limit is within it; a NaN value violates every limit set on its
+/// quantity.
 LimitViolations check_limits(const ActuatorLimits& limits, const Vector6d& length_in,
                              const Vector6d& length_rate_in_s, const Vector6d& length_accel_in_s2,
                              const Vector6d& force_lb);

@@ -1,5 +1,6 @@
 #include "tmbs/model/limits.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tmbs {
@@ -26,6 +27,9 @@ ActuatorLimits merge_limits(const ActuatorLimits& base, const ActuatorLimits& ov
   take(merged.max_acceleration, override_limits.max_acceleration);
   take(merged.min_force, override_limits.min_force);
   take(merged.max_force, override_limits.max_force);
+  if (override_limits.hydraulic) {
+    merged.hydraulic = override_limits.hydraulic;
+  }
   return merged;
 }
 
@@ -49,6 +53,12 @@ LimitsError validate_limits(const ActuatorLimits& limits) {
   if (limits.min_force && limits.max_force && !(*limits.min_force < *limits.max_force)) {
     return LimitsError::kForcesNotOrdered;
   }
+  if (const auto& h = limits.hydraulic;
+      h && !(h->piston_area_in2 > 0.0 && std::isfinite(h->piston_area_in2) &&
+             h->supply_pressure_psi > 0.0 && std::isfinite(h->supply_pressure_psi) &&
+             h->valve_gain > 0.0 && std::isfinite(h->valve_gain))) {
+    return LimitsError::kHydraulic;
+  }
   return LimitsError::kNone;
 }
 
@@ -64,6 +74,8 @@ std::string_view describe(LimitsError error) {
       return "min_length must be below max_length";
     case LimitsError::kForcesNotOrdered:
       return "min_force must be below max_force";
+    case LimitsError::kHydraulic:
+      return "the piston area, supply pressure and valve gain must be positive finite numbers";
   }
   return "unknown limits error";
 }
@@ -82,8 +94,33 @@ std::string_view limit_name(LimitKind kind) {
       return "min_force";
     case LimitKind::kMaxForce:
       return "max_force";
+    case LimitKind::kValveFlow:
+      return "valve_flow";
+    case LimitKind::kSupplyPressure:
+      return "supply_pressure";
   }
   return "unknown";
+}
+
+bool limit_given(const ActuatorLimits& limits, LimitKind kind) {
+  switch (kind) {
+    case LimitKind::kMinLength:
+      return limits.min_length.has_value();
+    case LimitKind::kMaxLength:
+      return limits.max_length.has_value();
+    case LimitKind::kMaxSpeed:
+      return limits.max_speed.has_value();
+    case LimitKind::kMaxAcceleration:
+      return limits.max_acceleration.has_value();
+    case LimitKind::kMinForce:
+      return limits.min_force.has_value();
+    case LimitKind::kMaxForce:
+      return limits.max_force.has_value();
+    case LimitKind::kValveFlow:
+    case LimitKind::kSupplyPressure:
+      return limits.hydraulic.has_value();
+  }
+  return false;
 }
 
 std::string_view limit_quantity(LimitKind kind) {
@@ -92,11 +129,13 @@ std::string_view limit_quantity(LimitKind kind) {
     case LimitKind::kMaxLength:
       return "L";
     case LimitKind::kMaxSpeed:
+    case LimitKind::kValveFlow:
       return "LD";
     case LimitKind::kMaxAcceleration:
       return "LDD";
     case LimitKind::kMinForce:
     case LimitKind::kMaxForce:
+    case LimitKind::kSupplyPressure:
       return "Q";
   }
   return "?";
@@ -133,6 +172,23 @@ LimitViolations check_limits(const ActuatorLimits& limits, const Vector6d& lengt
     }
     if (limits.max_force && !(force_lb(i) <= *limits.max_force)) {
       flag(i, LimitKind::kMaxForce);
+    }
+    if (const auto& h = limits.hydraulic) {
+      // The valve's flow at the leg's load pressure, in the direction the leg moves: against
+      // a pushing load when it extends (and with it when it retracts).
+      const double load_pressure_psi = force_lb(i) / h->piston_area_in2;
+      const double rate = length_rate_in_s(i);
+      const double sign = rate > 0.0 ? 1.0 : (rate < 0.0 ? -1.0 : 0.0);
+      const double speed_in_s =
+          h->valve_gain *
+          std::sqrt(std::max(0.0, h->supply_pressure_psi - sign * load_pressure_psi)) /
+          h->piston_area_in2;
+      if (!(std::abs(rate) <= speed_in_s)) {
+        flag(i, LimitKind::kValveFlow);
+      }
+      if (!(std::abs(load_pressure_psi) <= h->supply_pressure_psi)) {
+        flag(i, LimitKind::kSupplyPressure);
+      }
     }
   }
   return violations;
