@@ -26,16 +26,17 @@ py::dict simulate(const py::object& forces, double end_time, double interval,
                   const py::object& platform_object, bool degrees) {
   // The command's options, checked by the code the command checks them with.
   app::SimulateSettings arguments;
-  for (const auto& [value, name, option, to] :
-       {std::tuple{&forces, "forces", "--forces", &arguments.forces},
-        std::tuple{&pose, "pose", "--pose", &arguments.pose},
-        std::tuple{&rates, "rates", "--rates", &arguments.rates}}) {
+  arguments.spelling = app::Spelling::python();
+  for (const auto& [value, setting, to] :
+       {std::tuple{&forces, app::Setting::kForces, &arguments.forces},
+        std::tuple{&pose, app::Setting::kPose, &arguments.pose},
+        std::tuple{&rates, app::Setting::kRates, &arguments.rates}}) {
     if (!value->is_none()) {
-      *to = six_numbers(*value, "simulate", name, option);
+      *to = six_numbers(*value, "simulate", setting);
     }
   }
   if (!stroke.is_none()) {
-    arguments.stroke = number_pair(stroke, "simulate", "stroke", "--stroke");
+    arguments.stroke = number_pair(stroke, "simulate", app::Setting::kStroke);
   }
   arguments.integrator = integrator;
   arguments.end_time_s = end_time;

@@ -17,6 +17,7 @@
 #include "tmbs/app/hydraulic_envelope.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/app/length_limits.hpp"
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/config/config.hpp"
 #include "tmbs/io/units.hpp"
@@ -39,7 +40,8 @@ Hydraulics hydraulics_of(const std::string& config, const char* function) {
     throw ConfigFileError(fmt::format("tmbs.{}: {}", function, platform.message()));
   }
   Result<HydraulicParameters> hydraulic =
-      config::load_actuator_table(config, fmt::format("tmbs.{}", function));
+      config::load_actuator_table(config, fmt::format("tmbs.{}", function),
+                                  app::Spelling::python().usage(app::Setting::kConfig));
   if (!hydraulic) {
     throw ConfigFileError(fmt::format("tmbs.{}: {}", function, hydraulic.message()));
   }

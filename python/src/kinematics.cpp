@@ -57,9 +57,10 @@ py::object lengths(const py::object& poses_given, const py::object& platform_obj
   const Platform& platform = platform_or_default(platform_object);
   std::optional<app::GivenPair> given;
   if (!stroke.is_none()) {
-    given = given_pair(stroke, "lengths", "stroke", "--stroke");
+    given = given_pair(stroke, "lengths", app::Setting::kStroke);
   }
-  const Result<ActuatorLimits> limits = app::length_limits(platform.limits, given);
+  const Result<ActuatorLimits> limits =
+      app::length_limits(platform.limits, given, app::Spelling::python());
   if (!limits) {
     throw py::value_error("tmbs.lengths: " + limits.message());
   }

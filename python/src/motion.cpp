@@ -64,11 +64,12 @@ py::dict trajectory(const py::object& times, const py::object& poses_given,
   const std::optional<Rows6> acceleration_rows = rows_of(accelerations, "accelerations", n);
 
   app::TrajectorySettings arguments;
+  arguments.spelling = app::Spelling::python();
   if (!stroke.is_none()) {
-    arguments.stroke = number_pair(stroke, "trajectory", "stroke", "--stroke");
+    arguments.stroke = number_pair(stroke, "trajectory", app::Setting::kStroke);
   }
   if (!force.is_none()) {
-    arguments.force = number_pair(force, "trajectory", "force", "--force");
+    arguments.force = number_pair(force, "trajectory", app::Setting::kForce);
   }
   arguments.max_speed = max_speed;
   arguments.max_acceleration = max_acceleration;
@@ -158,27 +159,29 @@ py::dict workspace(const py::object& pose, const py::object& stroke,
                    const py::object& levels, std::optional<int> rays, std::optional<int> grid,
                    std::optional<int> cells, const py::object& platform_object, bool degrees) {
   app::WorkspaceSettings options;
+  options.spelling = app::Spelling::python();
   options.degrees = degrees;  // the pose's angles and the sheet's angular rows in deg, deg/s
   if (!pose.is_none()) {
-    options.pose = six_numbers(pose, "workspace", "pose", "--pose");
+    options.pose = six_numbers(pose, "workspace", app::Setting::kPose);
   }
   if (!stroke.is_none()) {
-    options.stroke = given_pair(stroke, "workspace", "stroke", "--stroke");
+    options.stroke = given_pair(stroke, "workspace", app::Setting::kStroke);
   }
   options.max_speed = max_speed;
   if (!force.is_none()) {
-    options.force = given_pair(force, "workspace", "force", "--force");
+    options.force = given_pair(force, "workspace", app::Setting::kForce);
   }
   options.slices = slices;
   if (!levels.is_none()) {
-    options.levels = option_numbers(levels, "workspace", "levels", 0, "--levels", app::kMaxLevels);
+    options.levels = option_numbers(levels, "workspace", app::Setting::kLevels, 0, app::kMaxLevels);
   }
-  for (const auto& [value, name, field] :
-       {std::tuple{rays, "--rays", &options.rays}, std::tuple{grid, "--grid", &options.grid},
-        std::tuple{cells, "--cells", &options.cells}}) {
+  for (const auto& [value, setting, field] :
+       {std::tuple{rays, app::Setting::kRays, &options.rays},
+        std::tuple{grid, app::Setting::kGrid, &options.grid},
+        std::tuple{cells, app::Setting::kCells, &options.cells}}) {
     if (value) {
       *field = *value;
-      options.slice_settings_given.emplace_back(name);
+      options.slice_settings_given.push_back(setting);
     }
   }
   const Platform& platform = platform_or_default(platform_object);

@@ -73,16 +73,17 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
                double rtol, double atol, double from_hz, double to_hz, int points, double amplitude,
                const py::object& config, const py::object& platform_object, bool degrees) {
   app::ServoSettings a;
+  a.spelling = app::Spelling::python();
   // Angles in deg (step, sine, amplitude, command and the output), as --degrees.
   a.degrees = degrees;
   if (!force.is_none()) {
-    a.force = number_pair(force, "servo", "force", "--force");
+    a.force = number_pair(force, "servo", app::Setting::kForce);
   }
   if (!step.is_none()) {
-    a.step = dof_values(step, "servo", "step", "--step", 1);
+    a.step = dof_values(step, "servo", app::Setting::kStep, 1);
   }
   if (!sine.is_none()) {
-    a.sine = dof_values(sine, "servo", "sine", "--sine", 2);
+    a.sine = dof_values(sine, "servo", app::Setting::kSine, 2);
   }
   if (py::isinstance<py::str>(command)) {
     a.command_file = command.cast<std::string>();
@@ -90,7 +91,8 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
     a.command_samples = command_samples(command, degrees);
   }
   if (!sweep.is_none()) {
-    a.sweep = app::read_dof_values(sweep.cast<std::string>(), "--sweep", 0);
+    a.sweep =
+        app::read_dof_values(sweep.cast<std::string>(), a.spelling.name(app::Setting::kSweep), 0);
   }
   a.control = control;
   if (!feedforward.is_none()) {
@@ -150,13 +152,17 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
       }
     }
     if (result.status == Status::kInvalidArgument || result.points.empty()) {
-      throw py::value_error(
-          fmt::format("tmbs.servo: no sweep: the closed loop is not stable at neutral ({})",
-                      describe(result.status)));
+      // The sweep's own reason where it gives one (too many reports: its settings named as
+      // Python spells them), else the loop's.
+      throw py::value_error(fmt::format(
+          "tmbs.servo: no sweep: {}",
+          !result.error.empty() ? result.error
+                                : fmt::format("the closed loop is not stable at neutral ({})",
+                                              describe(result.status))));
     }
     py::dict out = table.to_dict();
     out["bandwidth"] = result.bandwidth_hz;
-    out["summary"] = app::describe_bandwidth(result, *sweep_of);
+    out["summary"] = app::describe_bandwidth(result, *sweep_of, a.spelling);
     return out;
   }
 

@@ -137,8 +137,9 @@ py::dict TableCollector::to_dict() const {
 }
 
 std::vector<double> option_numbers(const py::handle& value, const char* function,
-                                   const char* argument, std::size_t count, std::string_view option,
-                                   std::size_t capacity, std::string* given) {
+                                   app::Setting setting, std::size_t count, std::size_t capacity,
+                                   std::string* given) {
+  const std::string_view argument = app::Spelling::python().name(setting);
   std::vector<double> values;
   if (py::isinstance<py::str>(value)) {
     const auto text = value.cast<std::string>();
@@ -147,14 +148,14 @@ std::vector<double> option_numbers(const py::handle& value, const char* function
     }
     if (count > 0) {
       values.resize(count);
-      if (auto parsed = io::parse_values(text, option, values); !parsed) {
+      if (auto parsed = io::parse_values(text, argument, values); !parsed) {
         throw py::value_error(fmt::format("tmbs.{}: {}", function, parsed.message()));
       }
       return values;
     }
     // One place more than `capacity`, so that too many are counted and refused.
     values.resize(capacity + 1);
-    const Result<std::size_t> read = io::parse_number_list(text, option, values);
+    const Result<std::size_t> read = io::parse_number_list(text, argument, values);
     if (!read) {
       throw py::value_error(fmt::format("tmbs.{}: {}", function, read.message()));
     }
@@ -175,36 +176,34 @@ std::vector<double> option_numbers(const py::handle& value, const char* function
   for (py::ssize_t k = 0; k < numbers.size(); ++k) {
     values.push_back(numbers.at(k));
   }
-  if (auto readable = app::check_option_numbers(values, option); !readable) {
+  if (auto readable = app::check_option_numbers(values, argument); !readable) {
     throw py::value_error(fmt::format("tmbs.{}: {}", function, readable.message()));
   }
   return values;
 }
 
-app::GivenPair given_pair(const py::handle& value, const char* function, const char* argument,
-                          std::string_view option) {
+app::GivenPair given_pair(const py::handle& value, const char* function, app::Setting setting) {
   app::GivenPair pair;
-  const std::vector<double> values =
-      option_numbers(value, function, argument, 2, option, 0, &pair.given);
+  const std::vector<double> values = option_numbers(value, function, setting, 2, 0, &pair.given);
   pair.values = {values[0], values[1]};
   return pair;
 }
 
 std::array<double, 2> number_pair(const py::handle& value, const char* function,
-                                  const char* argument, std::string_view option) {
-  return given_pair(value, function, argument, option).values;
+                                  app::Setting setting) {
+  return given_pair(value, function, setting).values;
 }
 
-Vector6d six_numbers(const py::handle& value, const char* function, const char* argument,
-                     std::string_view option) {
-  const std::vector<double> values = option_numbers(value, function, argument, 6, option);
+Vector6d six_numbers(const py::handle& value, const char* function, app::Setting setting) {
+  const std::vector<double> values = option_numbers(value, function, setting, 6);
   return Eigen::Map<const Vector6d>(values.data());
 }
 
-app::DofValues dof_values(const py::handle& value, const char* function, const char* argument,
-                          std::string_view option, std::size_t count) {
+app::DofValues dof_values(const py::handle& value, const char* function, app::Setting setting,
+                          std::size_t count) {
+  const std::string_view argument = app::Spelling::python().name(setting);
   if (py::isinstance<py::str>(value)) {
-    Result<app::DofValues> read = app::read_dof_values(value.cast<std::string>(), option, count);
+    Result<app::DofValues> read = app::read_dof_values(value.cast<std::string>(), argument, count);
     if (!read) {
       throw py::value_error(fmt::format("tmbs.{}: {}", function, read.message()));
     }

@@ -12,6 +12,7 @@
 
 #include "tmbs/app/length_limits.hpp"
 #include "tmbs/app/servo_options.hpp"
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/model/notation.hpp"
 
@@ -53,33 +54,33 @@ class TableCollector {
   std::size_t rows_ = 0;
 };
 
-/// An option's numbers: a str is read as the command reads the text of `option` ("130,190",
-/// with its messages); numbers (a sequence or array of `count` of them; `count` 0: any, at most
+/// The numbers of `setting`, named as Python spells it (app::Spelling::python(): the keyword
+/// argument): a str is read as the command reads the text of the option ("130,190", with its
+/// messages); numbers (a sequence or array of `count` of them; `count` 0: any, at most
 /// `capacity` read from a str) are taken as they are, each held to the command line's rule
-/// (app::check_option_numbers). ValueError naming `function` and `argument` when the count is
+/// (app::check_option_numbers). ValueError naming `function` and the setting when the count is
 /// wrong; `given`, when not null, receives the str (empty for numbers).
 std::vector<double> option_numbers(const py::handle& value, const char* function,
-                                   const char* argument, std::size_t count, std::string_view option,
+                                   app::Setting setting, std::size_t count,
                                    std::size_t capacity = 0, std::string* given = nullptr);
 
 /// MIN and MAX (of stroke or force) as option_numbers reads them, with the str they were read
 /// from for the messages.
-app::GivenPair given_pair(const py::handle& value, const char* function, const char* argument,
-                          std::string_view option);
+app::GivenPair given_pair(const py::handle& value, const char* function, app::Setting setting);
 
 /// The same two numbers without the str.
 std::array<double, 2> number_pair(const py::handle& value, const char* function,
-                                  const char* argument, std::string_view option);
+                                  app::Setting setting);
 
 /// Six numbers (a pose, forces, rates) as option_numbers reads them.
-Vector6d six_numbers(const py::handle& value, const char* function, const char* argument,
-                     std::string_view option);
+Vector6d six_numbers(const py::handle& value, const char* function, app::Setting setting);
 
 /// A degree of freedom and its numbers: a tuple (dof name, numbers...), or a str read as the
-/// text of `option` with `count` numbers ("Z,1"; ValueError with the command's message when it
-/// does not read). ValueError naming `function` and `argument` for another kind of value; the
-/// dof and the count of a tuple are checked with the options (app::dof_values).
-app::DofValues dof_values(const py::handle& value, const char* function, const char* argument,
-                          std::string_view option, std::size_t count);
+/// text of the option with `count` numbers ("Z,1"; ValueError with the command's message, in
+/// Python's words, when it does not read). ValueError naming `function` and the setting for
+/// another kind of value; the dof and the count of a tuple are checked with the options
+/// (app::dof_values).
+app::DofValues dof_values(const py::handle& value, const char* function, app::Setting setting,
+                          std::size_t count);
 
 }  // namespace tmbs::python

@@ -12,20 +12,29 @@
 
 namespace tmbs::app {
 
-std::string given_text(const GivenPair& pair) {
-  return pair.given.empty() ? fmt::format("{},{}", pair.values[0], pair.values[1]) : pair.given;
+std::string given_text(const GivenPair& pair, const Spelling& spelling) {
+  return pair.given.empty()
+             ? spelling.pair(fmt::format("{}", pair.values[0]), fmt::format("{}", pair.values[1]))
+             : pair.given;
 }
 
-Result<ActuatorLimits> length_limits(const ActuatorLimits& limits,
-                                     const std::optional<GivenPair>& stroke) {
+ActuatorLimits length_limits(const ActuatorLimits& limits) {
   ActuatorLimits lengths;
   lengths.min_length = limits.min_length;
   lengths.max_length = limits.max_length;
+  return lengths;
+}
+
+Result<ActuatorLimits> length_limits(const ActuatorLimits& limits,
+                                     const std::optional<GivenPair>& stroke,
+                                     const Spelling& spelling) {
+  ActuatorLimits lengths = length_limits(limits);
   if (stroke) {
     const auto& [min, max] = stroke->values;
     if (!(std::isfinite(max) && min > 0.0 && min < max)) {
-      return Error{fmt::format("--stroke must be MIN,MAX with 0 < MIN < MAX [in] (got {})",
-                               given_text(*stroke))};
+      return Error{fmt::format("{} must be {} with 0 < MIN < MAX [in] (got {})",
+                               spelling.name(Setting::kStroke), spelling.value(Setting::kStroke),
+                               given_text(*stroke, spelling))};
     }
     lengths.min_length = min;
     lengths.max_length = max;

@@ -27,12 +27,14 @@ namespace {
 
 /// The trajectory of --command FILE: T and the six pose columns (names in any case; the
 /// header's units converted, tmbs/io/units.hpp; angles without a unit in degrees with
-/// --degrees).
-Result<void> read_command_file(const std::string& path, bool degrees, sim::ServoCommand& command) {
+/// --degrees); the messages name the file as `spelling` gives the command.
+Result<void> read_command_file(const std::string& path, bool degrees, const Spelling& spelling,
+                               sim::ServoCommand& command) {
   std::FILE* file = path == "-" ? stdin : std::fopen(path.c_str(), "r");
   if (file == nullptr) {
-    return Error{fmt::format("--command: cannot open \"{}\"", path)};
+    return Error{fmt::format("{}: cannot open \"{}\"", spelling.name(Setting::kCommand), path)};
   }
+  const std::string where = spelling.given(Setting::kCommand, path);
   io::CsvReader reader(file);
   Result<void> outcome = success();
   io::CsvHeader header;
@@ -46,7 +48,7 @@ Result<void> read_command_file(const std::string& path, bool degrees, sim::Servo
       break;
     }
     if (status == io::CsvReadStatus::kError) {
-      outcome = Error{fmt::format("--command {}: {}", path, reader.error())};  // it names the line
+      outcome = Error{fmt::format("{}: {}", where, reader.error())};  // it names the line
       break;
     }
     if (!have_header) {
@@ -56,12 +58,11 @@ Result<void> read_command_file(const std::string& path, bool degrees, sim::Servo
         const auto found = header.find(names[i]);
         if (!found) {
           const auto near = header.nearest(names[i], names);
-          outcome = Error{
-              fmt::format("--command {}: no column {}{} (the file needs T, EUx, EUy, EUz, X, Y, Z)",
-                          path, names[i],
-                          near ? fmt::format(" (the header has \"{}\": did you mean {}?)",
-                                             header.title(*near), names[i])
-                               : std::string())};
+          outcome = Error{fmt::format(
+              "{}: no column {}{} (the file needs T, EUx, EUy, EUz, X, Y, Z)", where, names[i],
+              near ? fmt::format(" (the header has \"{}\": did you mean {}?)", header.title(*near),
+                                 names[i])
+                   : std::string())};
           break;
         }
         const std::string_view unit = io::column_unit(header.title(*found));
@@ -69,7 +70,7 @@ Result<void> read_command_file(const std::string& path, bool degrees, sim::Servo
         const Result<io::UnitScale> scale =
             io::input_scale(quantity, unit, degrees, header.title(*found));
         if (!scale) {
-          outcome = Error{fmt::format("--command {}: {}", path, scale.message())};
+          outcome = Error{fmt::format("{}: {}", where, scale.message())};
           break;
         }
         columns[i] = *found;
@@ -84,8 +85,8 @@ Result<void> read_command_file(const std::string& path, bool degrees, sim::Servo
     }
     const auto fields = reader.fields();
     if (fields.size() != header.size()) {
-      outcome = Error{fmt::format("--command {}: line {}: {} fields, the header has {}", path,
-                                  reader.line(), fields.size(), header.size())};
+      outcome = Error{fmt::format("{}: line {}: {} fields, the header has {}", where, reader.line(),
+                                  fields.size(), header.size())};
       break;
     }
     double values[7];
@@ -93,15 +94,14 @@ Result<void> read_command_file(const std::string& path, bool degrees, sim::Servo
       double value = 0.0;
       const io::NumberParse parsed = io::parse_number(fields[columns[i]], value);
       if (parsed != io::NumberParse::kOk) {
-        outcome = Error{fmt::format("--command {}: line {}, column {}: {}", path, reader.line(),
+        outcome = Error{fmt::format("{}: line {}, column {}: {}", where, reader.line(),
                                     header.title(columns[i]),
                                     io::describe_number_failure(parsed, fields[columns[i]]))};
         break;
       }
       values[i] = scales[i](value);
       if (implicit_radians[i] && io::radians_note_due(values[i])) {
-        io::note_angle_in_radians(values[i],
-                                  fmt::format("--command {}: line {}", path, reader.line()));
+        io::note_angle_in_radians(values[i], fmt::format("{}: line {}", where, reader.line()));
       }
     }
     if (!outcome) {
@@ -116,7 +116,7 @@ Result<void> read_command_file(const std::string& path, bool degrees, sim::Servo
     std::fclose(file);
   }
   if (outcome && command.time_s.empty()) {
-    outcome = Error{fmt::format("--command {}: no rows", path)};
+    outcome = Error{fmt::format("{}: no rows", where)};
   }
   return outcome;
 }
@@ -186,12 +186,15 @@ Result<DofValues> read_dof_values(const std::string& text, std::string_view opti
 
 Result<void> servo_options(const Platform& platform, const std::string& config_path,
                            const ServoSettings& a, sim::ServoOptions& options) {
+  const Spelling& spelling = a.spelling;
   const int forms = static_cast<int>(a.step.has_value()) + static_cast<int>(a.sine.has_value()) +
                     static_cast<int>(!a.command_file.empty()) +
                     static_cast<int>(a.sweep.has_value()) +
                     static_cast<int>(a.command_samples.has_value());
   if (forms > 1) {
-    return Error{"give one of --step, --sine, --command and --sweep"};
+    return Error{fmt::format("give one of {}, {}, {} and {}", spelling.name(Setting::kStep),
+                             spelling.name(Setting::kSine), spelling.name(Setting::kCommand),
+                             spelling.name(Setting::kSweep))};
   }
   ServoParameters& p = options.servo;
   if (a.control == "decoupled") {
@@ -199,8 +202,8 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
   } else if (a.control == "decentralized") {
     p.scheme = ControlScheme::kDecentralized;
   } else {
-    return Error{
-        fmt::format("--control must be decoupled or decentralized (got \"{}\")", a.control)};
+    return Error{fmt::format("{} must be decoupled or decentralized (got \"{}\")",
+                             spelling.name(Setting::kControl), a.control)};
   }
   const std::string feedforward =
       a.feedforward.empty() ? (a.sweep ? "weight" : "motion") : a.feedforward;
@@ -209,7 +212,8 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
   } else if (feedforward == "weight") {
     p.feedforward = Feedforward::kWeight;
   } else {
-    return Error{fmt::format("--feedforward must be motion or weight (got \"{}\")", feedforward)};
+    return Error{fmt::format("{} must be motion or weight (got \"{}\")",
+                             spelling.name(Setting::kFeedforward), feedforward)};
   }
   p.integral = a.integral;
   p.natural_frequency_hz = a.frequency_hz;
@@ -221,14 +225,16 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
     p.actuator = ActuatorType::kLag;
   } else if (a.actuator == "hydraulic") {
     p.actuator = ActuatorType::kHydraulic;
-    Result<HydraulicParameters> h = config::load_actuator_table(config_path);
+    Result<HydraulicParameters> h =
+        config::load_actuator_table(config_path, spelling.given(Setting::kActuator, "hydraulic"),
+                                    spelling.usage(Setting::kConfig));
     if (!h) {
       return h.error();
     }
     p.hydraulic = *h;
   } else {
-    return Error{
-        fmt::format("--actuator must be ideal, lag or hydraulic (got \"{}\")", a.actuator)};
+    return Error{fmt::format("{} must be ideal, lag or hydraulic (got \"{}\")",
+                             spelling.name(Setting::kActuator), a.actuator)};
   }
   // The configuration's [limits] force bounds saturate every actuator model; --force wins.
   if (const ActuatorLimits& configured = platform.limits;
@@ -243,7 +249,8 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
     const std::array<double, 2>& limits = **a.force;
     if (!(limits[0] < limits[1])) {
       return Error{
-          fmt::format("--force MIN,MAX needs MIN < MAX (got {},{})", limits[0], limits[1])};
+          fmt::format("{} needs MIN < MAX (got {})", spelling.usage(Setting::kForce),
+                      spelling.pair(fmt::format("{}", limits[0]), fmt::format("{}", limits[1])))};
     }
     p.force_min_lb = limits[0];
     p.force_max_lb = limits[1];
@@ -258,7 +265,7 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
       return a.step->error();
     }
     const DofValues& step = **a.step;
-    Result<int> dof = dof_values(step, "--step", 1);
+    Result<int> dof = dof_values(step, spelling.name(Setting::kStep), 1);
     if (!dof) {
       return dof.error();
     }
@@ -270,7 +277,7 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
       return a.sine->error();
     }
     const DofValues& sine = **a.sine;
-    Result<int> dof = dof_values(sine, "--sine", 2);
+    Result<int> dof = dof_values(sine, spelling.name(Setting::kSine), 2);
     if (!dof) {
       return dof.error();
     }
@@ -280,32 +287,36 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
     c.frequency_hz = sine.values[1];
   } else if (!a.command_file.empty()) {
     c.kind = sim::ServoCommand::Kind::kTrajectory;
-    if (auto read = read_command_file(a.command_file, a.degrees, c); !read) {
+    if (auto read = read_command_file(a.command_file, a.degrees, spelling, c); !read) {
       return read;
     }
   } else if (a.command_samples) {
     c = *a.command_samples;
     c.kind = sim::ServoCommand::Kind::kTrajectory;
     if (c.time_s.empty()) {
-      return Error{"--command: no rows"};
+      return Error{fmt::format("{}: no rows", spelling.name(Setting::kCommand))};
     }
   }
   options.end_time_s = a.end_time_s;
   options.communication_interval_s = a.interval_s;
   options.relative_tolerance = a.rtol;
   options.absolute_tolerance = a.atol;
+  options.names = {spelling.name(Setting::kEndTime), spelling.name(Setting::kActuatorBandwidth)};
   return sim::validate_servo(platform, options);
 }
 
 Result<sim::SweepOptions> sweep_options(const ServoSettings& arguments) {
+  const Spelling& spelling = arguments.spelling;
   sim::SweepOptions sweep;
+  sweep.names = {spelling.name(Setting::kSweepFrom), spelling.name(Setting::kSweepTo),
+                 spelling.name(Setting::kSweepPoints)};
   if (!arguments.sweep) {
-    return Error{"--sweep: no degree of freedom given"};
+    return Error{fmt::format("{}: no degree of freedom given", spelling.name(Setting::kSweep))};
   }
   if (!*arguments.sweep) {
     return arguments.sweep->error();
   }
-  Result<int> dof = dof_values(**arguments.sweep, "--sweep", 0);
+  Result<int> dof = dof_values(**arguments.sweep, spelling.name(Setting::kSweep), 0);
   if (!dof) {
     return dof.error();
   }
@@ -380,7 +391,8 @@ void sweep_cells(const sim::SweepPoint& point, int dof, std::vector<io::Cell>& c
   cells.emplace_back(ok ? std::string_view("ok") : describe(point.status));
 }
 
-std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepOptions& sweep) {
+std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepOptions& sweep,
+                               const Spelling& spelling) {
   const auto gain_at = [&](std::size_t k) {
     return fmt::format("{:.2f} dB at {:.4g} Hz", result.points[k].gain_db,
                        result.points[k].frequency_hz);
@@ -393,19 +405,19 @@ std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepO
           result.bandwidth_hz, result.bracket_lo_hz, result.bracket_hi_hz, result.refinements);
     case sim::BandwidthPlace::kBelowRange:
       return fmt::format(
-          "the -3 dB bandwidth is below the sweep: {} already (sweep from a "
-          "lower --from)",
-          gain_at(0));
+          "the -3 dB bandwidth is below the sweep: {} already (sweep from a lower {})", gain_at(0),
+          spelling.name(Setting::kSweepFrom));
     case sim::BandwidthPlace::kAboveRange:
       return fmt::format(
-          "the -3 dB bandwidth is above the sweep: {} at the last frequency "
-          "(sweep to a higher --to)",
-          gain_at(result.points.size() - 1));
+          "the -3 dB bandwidth is above the sweep: {} at the last frequency (sweep to a higher "
+          "{})",
+          gain_at(result.points.size() - 1), spelling.name(Setting::kSweepTo));
     case sim::BandwidthPlace::kTooFewPoints:
       return fmt::format(
-          "too few points to bracket the -3 dB bandwidth: one frequency, {} "
-          "(give --points 2 or more and --from below --to)",
-          gain_at(0));
+          "too few points to bracket the -3 dB bandwidth: one frequency, {} (give {} or more "
+          "and {} below {})",
+          gain_at(0), spelling.given(Setting::kSweepPoints, "2"),
+          spelling.name(Setting::kSweepFrom), spelling.name(Setting::kSweepTo));
     case sim::BandwidthPlace::kNone:
       break;
   }

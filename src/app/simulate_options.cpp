@@ -20,6 +20,7 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 Result<void> simulation_options(const SimulateSettings& arguments, Platform& config,
                                 sim::SimulationOptions& options) {
+  const Spelling& spelling = arguments.spelling;
   if (arguments.forces) {
     if (!*arguments.forces) {
       return arguments.forces->error();
@@ -32,7 +33,7 @@ Result<void> simulation_options(const SimulateSettings& arguments, Platform& con
     }
     Vector6d pose = **arguments.pose;
     io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), arguments.degrees,
-                                  "--pose");
+                                  spelling.name(Setting::kPose));
     options.initial.pose = Pose::from_vector(pose);
   }
   if (arguments.rates) {
@@ -42,7 +43,7 @@ Result<void> simulation_options(const SimulateSettings& arguments, Platform& con
     Vector6d rates = **arguments.rates;
     constexpr std::array<std::string_view, 6> kRateNames = {"WX", "WY", "WZ", "VX", "VY", "VZ"};
     io::option_in_tmbs_units(std::span<double>(rates.data(), 6), kRateNames, arguments.degrees,
-                             "--rates");
+                             spelling.name(Setting::kRates));
     options.initial.w_BP_P = rates.head<3>();
     options.initial.v_BPo_B = rates.tail<3>();
   }
@@ -53,7 +54,8 @@ Result<void> simulation_options(const SimulateSettings& arguments, Platform& con
     const std::array<double, 2>& limits = **arguments.stroke;
     if (!(limits[0] > 0.0 && limits[0] < limits[1])) {
       return Error{
-          fmt::format("--stroke MIN,MAX needs 0 < MIN < MAX (got {},{})", limits[0], limits[1])};
+          fmt::format("{} needs 0 < MIN < MAX (got {})", spelling.usage(Setting::kStroke),
+                      spelling.pair(fmt::format("{}", limits[0]), fmt::format("{}", limits[1])))};
     }
     config.geometry.stroke = StrokeLimits{limits[0], limits[1]};
   }
@@ -62,8 +64,8 @@ Result<void> simulation_options(const SimulateSettings& arguments, Platform& con
   } else if (arguments.integrator == "rk4") {
     options.integrator = sim::Integrator::kRungeKutta4;
   } else {
-    return Error{
-        fmt::format("--integrator must be dopri5 or rk4 (got \"{}\")", arguments.integrator)};
+    return Error{fmt::format("{} must be dopri5 or rk4 (got \"{}\")",
+                             spelling.name(Setting::kIntegrator), arguments.integrator)};
   }
   options.end_time_s = arguments.end_time_s;
   options.communication_interval_s = arguments.interval_s;
@@ -72,8 +74,8 @@ Result<void> simulation_options(const SimulateSettings& arguments, Platform& con
   options.rk4_max_step_s = arguments.step_s;
   if (!std::isfinite(arguments.max_euy_deg) || !(arguments.max_euy_deg > 0.0) ||
       !(arguments.max_euy_deg < 90.0)) {
-    return Error{fmt::format("--max-euy must lie strictly between 0 and 90 deg (got {})",
-                             arguments.max_euy_deg)};
+    return Error{fmt::format("{} must lie strictly between 0 and 90 deg (got {})",
+                             spelling.name(Setting::kMaxEuy), arguments.max_euy_deg)};
   }
   options.limits.max_abs_euler_y_rad = arguments.max_euy_deg * kRadPerDeg;
   options.model.gyroscopic = !arguments.no_gyroscopic;

@@ -37,11 +37,14 @@ Result<ActuatorLimits> trajectory_limits(const TrajectorySettings& arguments,
   return limits;
 }
 
-std::string limits_note(const ActuatorLimits& limits) {
+std::string limits_note(const ActuatorLimits& limits, const Spelling& spelling) {
   if (limits.empty()) {
-    return "no limits were given, so no row was checked (status unchecked): give --stroke "
-           "MIN,MAX [in], --max-speed V [in/s], --max-acceleration A [in/s^2], --force MIN,MAX "
-           "[lb] or a [limits] table in the configuration (--config FILE)";
+    return fmt::format(
+        "no limits were given, so no row was checked (status unchecked): give {} [in], {} "
+        "[in/s], {} [in/s^2], {} [lb] or a [limits] table in the configuration ({})",
+        spelling.usage(Setting::kStroke), spelling.usage(Setting::kMaxSpeed),
+        spelling.usage(Setting::kMaxAcceleration), spelling.usage(Setting::kForce),
+        spelling.usage(Setting::kConfig));
   }
   const std::optional<double>* values[kLimitKindCount] = {
       &limits.min_length,       &limits.max_length, &limits.max_speed,
@@ -89,7 +92,8 @@ TrajectoryEngine::TrajectoryEngine(const Platform& platform, const ActuatorLimit
       limits_(limits),
       model_{!arguments.no_gyroscopic},
       summary_(limits),
-      smooth_(arguments.smooth) {
+      smooth_(arguments.smooth),
+      spelling_(arguments.spelling) {
   bool all_exact = !arguments.from_poses;
   for (std::size_t g = 0; g < exact_given.size(); ++g) {
     exact_used_[g] = exact_given[g] && !arguments.from_poses;
@@ -110,11 +114,13 @@ Result<void> TrajectoryEngine::check() const {
   // 0 is the interpolating scheme; a negative half window is no window (and ignored by the
   // scheme choice above even with all the rates exact).
   if (smooth_ < 0) {
-    return Error{fmt::format("--smooth {}: the half window must be 2 to {} samples (or 0: none)",
-                             smooth_, kMaxHalfWindow)};
+    return Error{fmt::format("{}: the half window must be 2 to {} samples (or 0: none)",
+                             spelling_.given(Setting::kSmooth, fmt::format("{}", smooth_)),
+                             kMaxHalfWindow)};
   }
   if (differentiator_ && differentiator_->scheme_error() != SampleError::kNone) {
-    return Error{fmt::format("--smooth {}: the half window must be 2 to {} samples", smooth_,
+    return Error{fmt::format("{}: the half window must be 2 to {} samples",
+                             spelling_.given(Setting::kSmooth, fmt::format("{}", smooth_)),
                              kMaxHalfWindow)};
   }
   return success();

@@ -17,6 +17,7 @@ namespace tmbs::app {
 namespace {
 
 Result<WorkspaceLimits> resolve_limits(const Platform& platform, const WorkspaceSettings& options) {
+  const Spelling& spelling = options.spelling;
   WorkspaceLimits limits;
   limits.stroke = platform.geometry.stroke;  // [geometry.stroke], or [limits]' two lengths
   // The configuration's [limits] first; each option below replaces its limit.
@@ -24,16 +25,17 @@ Result<WorkspaceLimits> resolve_limits(const Platform& platform, const Workspace
   limits.max_speed = configured.max_speed;
   if (configured.min_force || configured.max_force) {
     if (!(configured.min_force && configured.max_force)) {
-      return Error{
+      return Error{fmt::format(
           "the configuration's [limits] gives only one of min_force and max_force: the force "
-          "limits need both (or --force MIN,MAX)"};
+          "limits need both (or {})",
+          spelling.usage(Setting::kForce))};
     }
     if (!(*configured.min_force <= 0.0 && *configured.max_force > 0.0)) {
       return Error{fmt::format(
           "the configuration's [limits] min_force = {} and max_force = {} lb: the workspace "
           "needs min_force <= 0 < max_force (a positive force pushes: the actuator extends "
-          "against the load), or --force MIN,MAX",
-          *configured.min_force, *configured.max_force)};
+          "against the load), or {}",
+          *configured.min_force, *configured.max_force, spelling.usage(Setting::kForce))};
     }
     limits.force = ForceLimits{*configured.min_force, *configured.max_force};
   }
@@ -43,15 +45,16 @@ Result<WorkspaceLimits> resolve_limits(const Platform& platform, const Workspace
     }
     const std::array<double, 2>& pair = (*options.stroke)->values;
     if (!(pair[0] > 0.0 && pair[0] < pair[1])) {
-      return Error{fmt::format("--stroke must be MIN,MAX with 0 < MIN < MAX [in] (got {})",
-                               given_text(**options.stroke))};
+      return Error{fmt::format("{} must be {} with 0 < MIN < MAX [in] (got {})",
+                               spelling.name(Setting::kStroke), spelling.value(Setting::kStroke),
+                               given_text(**options.stroke, spelling))};
     }
     limits.stroke = StrokeLimits{pair[0], pair[1]};
   }
   if (options.max_speed) {
     if (!(std::isfinite(*options.max_speed) && *options.max_speed > 0.0)) {
-      return Error{
-          fmt::format("--max-speed must be a positive number [in/s] (got {})", *options.max_speed)};
+      return Error{fmt::format("{} must be a positive number [in/s] (got {})",
+                               spelling.name(Setting::kMaxSpeed), *options.max_speed)};
     }
     limits.max_speed = *options.max_speed;
   }
@@ -62,18 +65,44 @@ Result<WorkspaceLimits> resolve_limits(const Platform& platform, const Workspace
     const std::array<double, 2>& pair = (*options.force)->values;
     if (!(pair[0] <= 0.0 && pair[1] > 0.0)) {
       return Error{fmt::format(
-          "--force must be MIN,MAX with MIN <= 0 < MAX [lb] (a positive force pushes: the "
-          "actuator extends against the load; got {})",
-          given_text(**options.force))};
+          "{} must be {} with MIN <= 0 < MAX [lb] (a positive force pushes: the actuator "
+          "extends against the load; got {})",
+          spelling.name(Setting::kForce), spelling.value(Setting::kForce),
+          given_text(**options.force, spelling))};
     }
     limits.force = ForceLimits{pair[0], pair[1]};
   }
   if (!limits.stroke && !limits.max_speed && !limits.force) {
     return Error{
-        "no limits given: use --stroke MIN,MAX [in], --max-speed V [in/s] or --force MIN,MAX "
-        "[lb], or give them in the configuration's [limits] (or the stroke in [geometry.stroke])"};
+        fmt::format("no limits given: use {} [in], {} [in/s] or {} [lb], or give them in the "
+                    "configuration's [limits] (or the stroke in [geometry.stroke])",
+                    spelling.usage(Setting::kStroke), spelling.usage(Setting::kMaxSpeed),
+                    spelling.usage(Setting::kForce))};
   }
   return limits;
+}
+
+/// What is wrong with the settings of the slices given the limits in force: slices without
+/// stroke limits, or levels, rays, grid or cells without slices.
+Result<void> check_slice_settings(const WorkspaceSettings& options, const WorkspaceLimits& limits) {
+  const Spelling& spelling = options.spelling;
+  if (options.slices && !limits.stroke) {
+    return Error{fmt::format("{} needs stroke limits ({})", spelling.usage(Setting::kSlices),
+                             spelling.usage(Setting::kStroke))};
+  }
+  if (options.levels && !options.slices) {
+    return Error{fmt::format("{} gives the heights of the slices: give {} too",
+                             spelling.name(Setting::kLevels), spelling.usage(Setting::kSlices))};
+  }
+  if (!options.slice_settings_given.empty() && !options.slices) {
+    std::vector<std::string_view> names;
+    for (const Setting setting : options.slice_settings_given) {
+      names.push_back(spelling.name(setting));
+    }
+    return Error{fmt::format("{} shapes the slices and the volume: give {} too",
+                             fmt::join(names, ", "), spelling.usage(Setting::kSlices))};
+  }
+  return success();
 }
 
 }  // namespace
@@ -91,7 +120,8 @@ Result<Sheet> workspace_sheet(const Platform& platform, const WorkspaceSettings&
       return options.pose->error();
     }
     Vector6d pose = **options.pose;
-    io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), options.degrees, "--pose");
+    io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), options.degrees,
+                                  options.spelling.name(Setting::kPose));
     sheet.pose = Pose::from_vector(pose);
   } else {
     sheet.pose = Pose::neutral();
@@ -99,29 +129,26 @@ Result<Sheet> workspace_sheet(const Platform& platform, const WorkspaceSettings&
   if (!(platform.geometry.hgt + sheet.pose.offset.z() > 0.0)) {
     return Error{"the pose puts the platform origin at or below the base plane"};
   }
-  if (options.slices && !sheet.limits.stroke) {
-    return Error{"--slices needs stroke limits (--stroke MIN,MAX)"};
-  }
-  if (options.levels && !options.slices) {
-    return Error{"--levels gives the heights of the slices: give --slices too"};
-  }
-  if (!options.slice_settings_given.empty() && !options.slices) {
-    return Error{fmt::format("{} shapes the slices and the volume: give --slices too",
-                             fmt::join(options.slice_settings_given, ", "))};
+  if (auto slices = check_slice_settings(options, sheet.limits); !slices) {
+    return slices.error();
   }
   return sheet;
 }
 
 Result<WorkspaceReport> compute_workspace(const Platform& platform,
                                           const WorkspaceSettings& options, Sheet checked) {
+  const Spelling& spelling = options.spelling;
   if (options.rays < 8 || options.rays > 100000 || options.rays % 2 != 0) {
-    return Error{fmt::format("--rays must be even, 8..100000 (got {})", options.rays)};
+    return Error{fmt::format("{} must be even, 8..100000 (got {})", spelling.name(Setting::kRays),
+                             options.rays)};
   }
   if (options.grid < 2 || options.grid > 1000) {
-    return Error{fmt::format("--grid must be 2..1000 (got {})", options.grid)};
+    return Error{
+        fmt::format("{} must be 2..1000 (got {})", spelling.name(Setting::kGrid), options.grid)};
   }
   if (options.cells < 4 || options.cells > 256 || options.cells % 2 != 0) {
-    return Error{fmt::format("--cells must be even, 4..256 (got {})", options.cells)};
+    return Error{fmt::format("{} must be even, 4..256 (got {})", spelling.name(Setting::kCells),
+                             options.cells)};
   }
   WorkspaceReport report;
   Sheet& sheet = report.sheet;
@@ -150,17 +177,19 @@ Result<WorkspaceReport> compute_workspace(const Platform& platform,
   // Finite options can still overflow here (--force -1e308,1e308, --max-speed at a pose
   // 1e200 in away): a sheet is written only of finite numbers.
   if (sheet.speed && (sheet.speed->status != Status::kOk || !sheet.speed->speed.allFinite())) {
-    report.failure =
-        fmt::format("the speeds are not finite numbers at this pose for --max-speed {:g} in/s",
-                    *sheet.limits.max_speed);
+    report.failure = fmt::format(
+        "the speeds are not finite numbers at this pose for {} in/s",
+        spelling.given(Setting::kMaxSpeed, fmt::format("{:g}", *sheet.limits.max_speed)));
     return report;
   }
   if (sheet.wrench && sheet.wrench->status != Status::kSingularMatrix &&
       (!sheet.wrench->max.allFinite() || !sheet.wrench->min.allFinite() ||
        !std::isfinite(sheet.wrench->payload_lb))) {
     report.failure = fmt::format(
-        "the forces and the payload are not finite numbers for --force {:g},{:g} lb at this pose",
-        sheet.limits.force->min_force, sheet.limits.force->max_force);
+        "the forces and the payload are not finite numbers for {} lb at this pose",
+        spelling.given(Setting::kForce,
+                       spelling.pair(fmt::format("{:g}", sheet.limits.force->min_force),
+                                     fmt::format("{:g}", sheet.limits.force->max_force))));
     return report;
   }
   // The slices: X-Y at several heights, X-Z and Y-Z through the pose, and the volume.
@@ -172,7 +201,8 @@ Result<WorkspaceReport> compute_workspace(const Platform& platform,
         return options.levels->error();
       }
       if ((*options.levels)->size() > kMaxLevels) {
-        return Error{fmt::format("--levels: at most {} heights", kMaxLevels)};
+        return Error{
+            fmt::format("{}: at most {} heights", spelling.name(Setting::kLevels), kMaxLevels)};
       }
       levels = **options.levels;
     } else {

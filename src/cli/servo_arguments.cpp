@@ -14,12 +14,12 @@ app::ServoSettings servo_settings(const ServoArguments& arguments) {
   if (!arguments.force.empty()) {
     settings.force = io::parse_pair(arguments.force, "--force");
   }
-  for (const auto& [text, option, count, to] :
-       {std::tuple{&arguments.step, "--step", std::size_t{1}, &settings.step},
-        std::tuple{&arguments.sine, "--sine", std::size_t{2}, &settings.sine},
-        std::tuple{&arguments.sweep, "--sweep", std::size_t{0}, &settings.sweep}}) {
+  for (const auto& [text, setting, count, to] :
+       {std::tuple{&arguments.step, app::Setting::kStep, std::size_t{1}, &settings.step},
+        std::tuple{&arguments.sine, app::Setting::kSine, std::size_t{2}, &settings.sine},
+        std::tuple{&arguments.sweep, app::Setting::kSweep, std::size_t{0}, &settings.sweep}}) {
     if (!text->empty()) {
-      *to = app::read_dof_values(*text, option, count);
+      *to = app::read_dof_values(*text, settings.spelling.name(setting), count);
     }
   }
   return settings;

@@ -229,7 +229,7 @@ int TrajectoryRun::run() {
   if (writer_ && ::isatty(STDERR_FILENO) == 1 && rows > 0) {
     engine_->summary().write(stderr, io::OutputFormat::kText);
   }
-  if (const std::string note = limits_note(limits_); !note.empty()) {
+  if (const std::string note = limits_note(limits_, arguments_.settings.spelling); !note.empty()) {
     fmt::print(stderr, "tmbs trajectory: {}\n", note);
   }
   if (plot_format_ && !draw_plot(rows, bad_rows)) {

@@ -9,11 +9,11 @@
 
 namespace tmbs::config {
 
-Result<HydraulicParameters> load_actuator_table(const std::string& path, std::string_view purpose) {
+Result<HydraulicParameters> load_actuator_table(const std::string& path, std::string_view purpose,
+                                                std::string_view config_usage) {
   if (path.empty()) {
-    return Error{std::string(purpose) +
-                 " needs a configuration file with an [actuator] table (--config FILE; "
-                 "data/hydraulic-example.toml has textbook values)"};
+    return Error{std::string(purpose) + " needs a configuration file with an [actuator] table (" +
+                 std::string(config_usage) + "; data/hydraulic-example.toml has textbook values)"};
   }
   try {
     const toml::table root = toml::parse_file(path);

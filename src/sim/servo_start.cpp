@@ -6,6 +6,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -75,11 +76,11 @@ Result<void> servo_start_error(const Platform& config, const ServoOptions& optio
   // rest of the loop: a bound that holds even where the loop cannot be linearised.
   struct OwnRate {
     double rate_per_s;
-    const char* what;
+    std::string what;
   };
   const OwnRate own[] = {
       {p.actuator == ActuatorType::kLag ? 2.0 * std::numbers::pi * p.actuator_bandwidth_hz : 0.0,
-       "2 pi x the actuator bandwidth (--actuator-bandwidth)"},
+       fmt::format("2 pi x the actuator bandwidth ({})", options.names.actuator_bandwidth)},
       {hydraulic ? 2.0 * std::numbers::pi * p.hydraulic.valve_bandwidth_hz : 0.0,
        "2 pi x the valve bandwidth (valve_bandwidth_hz)"}};
   for (const OwnRate& bound : own) {
@@ -87,8 +88,9 @@ Result<void> servo_start_error(const Platform& config, const ServoOptions& optio
     if (!(steps <= static_cast<double>(options.max_steps))) {
       return Error{fmt::format(
           "the run needs at least {:.3g} integration steps (end time x {}, {:.3g} /s, / {}); "
-          "at most {} are allowed: a shorter --end-time or a lower bandwidth",
-          steps, bound.what, bound.rate_per_s, kStabilityLimit, options.max_steps)};
+          "at most {} are allowed: a shorter {} or a lower bandwidth",
+          steps, bound.what, bound.rate_per_s, kStabilityLimit, options.max_steps,
+          options.names.end_time)};
     }
   }
   const double fastest = fastest_servo_rate(config, p);
@@ -103,9 +105,9 @@ Result<void> servo_start_error(const Platform& config, const ServoOptions& optio
   if (!(steps <= static_cast<double>(options.max_steps))) {
     return Error{fmt::format(
         "the run needs at least {:.3g} integration steps (end time x the loop's fastest rate "
-        "at neutral, {:.3g} /s, / {}); at most {} are allowed: a shorter --end-time, or a lower "
+        "at neutral, {:.3g} /s, / {}); at most {} are allowed: a shorter {}, or a lower "
         "loop frequency, actuator or valve bandwidth",
-        steps, fastest, kStabilityLimit, options.max_steps)};
+        steps, fastest, kStabilityLimit, options.max_steps, options.names.end_time)};
   }
   return {};
 }

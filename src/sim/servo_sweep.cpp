@@ -23,8 +23,8 @@ Result<void> validate_sweep(const SweepOptions& sweep) {
   }
   if (!std::isfinite(sweep.from_hz) || !std::isfinite(sweep.to_hz) || !(sweep.from_hz > 0.0) ||
       !(sweep.to_hz >= sweep.from_hz)) {
-    return Error{fmt::format("the sweep needs 0 < --from <= --to, finite [Hz] (got {} and {})",
-                             sweep.from_hz, sweep.to_hz)};
+    return Error{fmt::format("the sweep needs 0 < {} <= {}, finite [Hz] (got {} and {})",
+                             sweep.names.from, sweep.names.to, sweep.from_hz, sweep.to_hz)};
   }
   if (sweep.points < 1 || sweep.points > 1000) {
     return Error{fmt::format("the number of sweep points must be 1..1000 (got {})", sweep.points)};
@@ -101,9 +101,10 @@ Result<void> sweep_error(const Platform& config, const ServoOptions& base,
   if (!(reports <= kMaxReports)) {
     return Error{fmt::format(
         "the sweep needs about {:.3g} reports ({} a cycle over the {:.3g} s the loop takes to "
-        "settle and {} fitted cycles, up to {:.6g} Hz); at most {:.3g} are allowed: lower --to "
-        "or --points",
-        reports, sweep.samples_per_cycle, settle_s, sweep.fit_cycles, sweep.to_hz, kMaxReports)};
+        "settle and {} fitted cycles, up to {:.6g} Hz); at most {:.3g} are allowed: lower {} "
+        "or {}",
+        reports, sweep.samples_per_cycle, settle_s, sweep.fit_cycles, sweep.to_hz, kMaxReports,
+        sweep.names.to, sweep.names.points)};
   }
   return {};
 }

@@ -102,7 +102,8 @@ TEST(HydraulicsCommand, APistonAwayFromMidStrokeIsTheSeriesPairOfItsChambers) {
 }
 
 TEST(HydraulicsCommand, GeneratedPosesPrintTheCoresModesToTheLastDigit) {
-  const Result<HydraulicParameters> h = config::load_actuator_table(kExample);
+  const Result<HydraulicParameters> h =
+      config::load_actuator_table(kExample, "the test", "--config FILE");
   ASSERT_TRUE(h) << h.message();
   for (const Pose& pose : random_poses(4, test_seed(), 0.2, 10.0)) {
     const Vector6d q = pose.to_vector();

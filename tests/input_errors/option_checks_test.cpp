@@ -22,17 +22,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const Spelling kCommandLine = Spelling::command_line();
 
 // Breaks when a refused stroke loses what was given: the front end's text, else its numbers.
 TEST(OptionChecks, AStrokeNeedsZeroBelowMinBelowMax) {
   const ActuatorLimits none;
-  const Result<ActuatorLimits> numbers = length_limits(none, GivenPair{{190.0, 130.0}, ""});
+  const Result<ActuatorLimits> numbers =
+      length_limits(none, GivenPair{{190.0, 130.0}, ""}, kCommandLine);
   ASSERT_FALSE(numbers);
   EXPECT_EQ(numbers.message(), "--stroke must be MIN,MAX with 0 < MIN < MAX [in] (got 190,130)");
-  const Result<ActuatorLimits> text = length_limits(none, GivenPair{{190.0, 130.0}, "190.0, 130"});
+  const Result<ActuatorLimits> text =
+      length_limits(none, GivenPair{{190.0, 130.0}, "190.0, 130"}, kCommandLine);
   ASSERT_FALSE(text);
   EXPECT_EQ(text.message(), "--stroke must be MIN,MAX with 0 < MIN < MAX [in] (got 190.0, 130)");
-  const Result<ActuatorLimits> kept = length_limits(none, GivenPair{{130.0, 190.0}, ""});
+  const Result<ActuatorLimits> kept =
+      length_limits(none, GivenPair{{130.0, 190.0}, ""}, kCommandLine);
   ASSERT_TRUE(kept);
   EXPECT_EQ(kept->min_length, 130.0);
   EXPECT_EQ(kept->max_length, 190.0);

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/model/limits.hpp"
 #include "tmbs/model/notation.hpp"
@@ -26,14 +27,20 @@ struct GivenPair {
   std::string given;
 };
 
-/// The pair as given: its text, else its numbers in shortest round-trip form ("130,190").
-std::string given_text(const GivenPair& pair);
+/// The pair as given: its text, else its numbers in shortest round-trip form as `spelling`
+/// writes a pair ("130,190", "(130, 190)").
+std::string given_text(const GivenPair& pair, const Spelling& spelling);
 
 /// The length limits a computing command checks its rows against: min_length and max_length
 /// of `limits` (the configuration's [limits] or [geometry.stroke]), replaced by `stroke`
-/// (--stroke MIN,MAX) when given; an Error unless 0 < MIN < MAX and MAX is finite.
+/// (--stroke MIN,MAX, stroke=(MIN, MAX)) when given; an Error, naming the stroke as
+/// `spelling` does, unless 0 < MIN < MAX and MAX is finite.
 Result<ActuatorLimits> length_limits(const ActuatorLimits& limits,
-                                     const std::optional<GivenPair>& stroke = {});
+                                     const std::optional<GivenPair>& stroke,
+                                     const Spelling& spelling);
+
+/// The length limits of `limits` alone (no stroke given: nothing to refuse).
+ActuatorLimits length_limits(const ActuatorLimits& limits);
 
 /// Whether `limits` gives a length limit (then a row says whether it is within_stroke).
 inline bool has_length_limit(const ActuatorLimits& limits) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tmbs/app/given.hpp"
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/model/platform.hpp"
@@ -49,19 +50,20 @@ struct ServoSettings {
   bool degrees = false;  // angles (step, sine, amplitude, the command file) in degrees
   /// The trajectory as samples (T and the poses) instead of a command file (the Python module).
   std::optional<sim::ServoCommand> command_samples;
+  Spelling spelling = Spelling::command_line();  // how the messages name the settings
 };
 
 /// The index of degree of freedom `name` (0..5 for EUx..Z), or what is wrong; `option` names
-/// the option in the message.
+/// the setting in the message, as the front end spells it (Spelling::name).
 Result<int> dof_index(std::string_view name, std::string_view option);
 
 /// The index of `given.dof` with exactly `count` numbers, each one the command line reads
 /// (app::check_option_numbers), or what is wrong.
 Result<int> dof_values(const DofValues& given, std::string_view option, std::size_t count);
 
-/// The text "DOF,NUMBER[,NUMBER]" of `option` (--step Z,0.5; the Python module passes a str
-/// so) with `count` numbers (0: the dof alone), or what is wrong with it. The dof's name is
-/// checked first; a text without numbers leaves them to dof_values to ask for.
+/// The text "DOF,NUMBER[,NUMBER]" of `option` (--step Z,0.5; step="Z,0.5" in Python) with `count`
+/// numbers (0: the dof alone), or what is wrong with it. The dof's name is checked first; a text
+/// without numbers leaves them to dof_values to ask for.
 Result<DofValues> read_dof_values(const std::string& text, std::string_view option,
                                   std::size_t count);
 
@@ -86,7 +88,9 @@ std::vector<io::Column> sweep_columns(int dof);
 void sweep_cells(const sim::SweepPoint& point, int dof, std::vector<io::Cell>& cells);
 
 /// Where the bandwidth is: "-3 dB bandwidth 5.05 Hz (refined between ...)", below the sweep,
-/// above it, too few points to bracket it, or none for a failed point.
-std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepOptions& sweep);
+/// above it, too few points to bracket it (the settings to change named as `spelling` does),
+/// or none for a failed point.
+std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepOptions& sweep,
+                               const Spelling& spelling);
 
 }  // namespace tmbs::app

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tmbs/app/given.hpp"
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/model/platform.hpp"
 #include "tmbs/sim/simulate.hpp"
@@ -30,6 +31,7 @@ struct SimulateSettings {
   bool no_gyroscopic = false;
   bool with_d = false;
   bool degrees = false;  // the pose's angles and the rates' WX..WZ (and the output) in degrees
+  Spelling spelling = Spelling::command_line();  // how the messages name the settings
 };
 
 /// The forces, initial state, integrator ... of the settings, or what is wrong with them; the

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/app/trajectory_summary.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/io/table_writer.hpp"
@@ -32,6 +33,7 @@ struct TrajectorySettings {
   int smooth = 0;              // N: rates and accelerations of a cubic fitted to 2N+1 samples
   bool from_poses = false;     // derive the rates and accelerations even where they are given
   bool no_gyroscopic = false;  // drop w x (I w) (Eq 79 instead of Eq 78)
+  Spelling spelling = Spelling::command_line();  // how the messages name the settings
 };
 
 /// The limits of the configuration (`platform.limits`) with those of the stroke, force,
@@ -48,9 +50,10 @@ using ExactMotion = std::array<Eigen::Vector3d, 4>;
 /// The status of a row with forces when no limit was given: nothing was checked.
 inline constexpr std::string_view kUncheckedStatus = "unchecked";
 
-/// The stderr note of a run: "no limits were given ... give --stroke ..." when none was,
-/// "checked min_length, max_length; not checked (not given): ..." when some were, "" when all.
-std::string limits_note(const ActuatorLimits& limits);
+/// The stderr note of a run: "no limits were given ... give --stroke ..." (the settings named
+/// as `spelling` does) when none was, "checked min_length, max_length; not checked (not
+/// given): ..." when some were, "" when all.
+std::string limits_note(const ActuatorLimits& limits, const Spelling& spelling);
 
 struct TrajectoryRow {
   long long index = 0;  // the sample's number from 0
@@ -119,6 +122,7 @@ class TrajectoryEngine {
   std::array<bool, 4> exact_used_{};
   std::optional<MotionDifferentiator> differentiator_;
   int smooth_ = 0;
+  Spelling spelling_;
   std::vector<Sample> samples_;  // a ring of one window, by sample index
   long long sample_count_ = 0;
   double last_time_s_ = 0.0;

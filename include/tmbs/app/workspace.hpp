@@ -12,6 +12,7 @@
 
 #include "tmbs/app/given.hpp"
 #include "tmbs/app/length_limits.hpp"
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/model/platform.hpp"
@@ -31,10 +32,11 @@ struct WorkspaceSettings {
   int rays = 256;
   int grid = 41;
   int cells = 32;
-  /// The options that shape the slices and were given (--levels, --rays, --grid, --cells):
-  /// refused without slices, where nothing would use them.
-  std::vector<std::string> slice_settings_given;
+  /// The settings that shape the slices and were given (rays, grid, cells): refused without
+  /// slices, where nothing would use them.
+  std::vector<Setting> slice_settings_given;
   bool degrees = false;  // the pose's angles, and the table's angular rows, in deg
+  Spelling spelling = Spelling::command_line();  // how the messages name the settings
 };
 
 /// At most this many levels.

@@ -27,8 +27,9 @@ inline constexpr std::size_t kRequiredActuatorKeys = 9;
 /// given, every key a finite number, mid_stroke_length positive, relief_pressure at or above
 /// supply_pressure; unknown keys refused), or an
 /// Error naming the file, line and key. `purpose` begins the message of a missing file or
-/// table ("--actuator hydraulic", "tmbs hydraulics").
-Result<HydraulicParameters> load_actuator_table(const std::string& path,
-                                                std::string_view purpose = "--actuator hydraulic");
+/// table ("--actuator hydraulic", "the command"); `config_usage` says how to give the file
+/// ("--config FILE", "config=FILE"), as the front end spells it (app::Spelling).
+Result<HydraulicParameters> load_actuator_table(const std::string& path, std::string_view purpose,
+                                                std::string_view config_usage);
 
 }  // namespace tmbs::config

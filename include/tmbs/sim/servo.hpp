@@ -8,6 +8,7 @@
 #include <array>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tmbs/common/result.hpp"
@@ -39,6 +40,13 @@ struct ServoCommand {
 /// trajectory by cubic Hermite interpolation (Catmull-Rom slopes; held before and after).
 CommandedMotion commanded_motion(const ServoCommand& command, double t);
 
+/// The names of the settings a run's messages mention, as the front end spells them
+/// (app::servo_options fills them from its app::Spelling: "--end-time", "end_time").
+struct ServoSettingNames {
+  std::string_view end_time;
+  std::string_view actuator_bandwidth;
+};
+
 /// A closed-loop run.
 struct ServoOptions {
   ServoParameters servo;
@@ -50,6 +58,7 @@ struct ServoOptions {
   ValidityLimits limits;
   long long max_steps = 50'000'000;
   bool full_report = true;  // compute the DynamicsReport of every sample
+  ServoSettingNames names;  // for the messages
   /// Called after every integration step with the time reached and the steps taken; a false
   /// return stops the run (SimulationResult::cancelled), as simulate's.
   std::function<bool(double t_s, long long step_count)> progress;
@@ -63,9 +72,9 @@ Result<void> validate_servo(const Platform& config, const ServoOptions& options)
 double fastest_servo_rate(const Platform& config, const ServoParameters& parameters);
 
 /// Success if the run can start, else why not: a hold force at neutral outside the
-/// force limits (--force, the hydraulic force limit, supply_pressure x piston_area), or more
-/// integration steps than the cap, at least end time x fastest_servo_rate / 3.3 (the
-/// explicit integrator's stability limit).
+/// force limits (the force setting, the hydraulic force limit, supply_pressure x piston_area), or
+/// more integration steps than the cap, at least end time x fastest_servo_rate / 3.3 (the explicit
+/// integrator's stability limit).
 Result<void> servo_start_error(const Platform& config, const ServoOptions& options);
 
 /// One report of a closed-loop run.
@@ -98,6 +107,14 @@ struct SweepPoint {
   Status status = Status::kOk;
 };
 
+/// The names of the settings a sweep's messages mention, as the front end spells them
+/// (app::sweep_options fills them from its app::Spelling: "--from", "from_hz").
+struct SweepSettingNames {
+  std::string_view from;
+  std::string_view to;
+  std::string_view points;
+};
+
 /// A frequency sweep.
 struct SweepOptions {
   int dof = 5;
@@ -107,13 +124,14 @@ struct SweepOptions {
   double amplitude = 0.01;  // [rad or in]
   int fit_cycles = 4;       // whole cycles fitted after settling
   int samples_per_cycle = 64;
+  SweepSettingNames names;  // for the messages
 };
 
 /// Where a sweep found the -3 dB bandwidth (the first frequency where the gain falls below
 /// -3 dB).
 enum class BandwidthPlace {
   kNone,          ///< a point failed: nothing is claimed
-  kTooFewPoints,  ///< one frequency (--points 1 or --from = --to) brackets nothing
+  kTooFewPoints,  ///< one frequency (one point, or from = to) brackets nothing
   kBelowRange,    ///< below -3 dB already at the first frequency
   kAboveRange,    ///< at or above -3 dB at every frequency
   kBetween,       ///< between two points, refined there

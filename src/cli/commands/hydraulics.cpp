@@ -12,6 +12,7 @@
 #include "tmbs/app/hydraulic_envelope.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/app/servo_options.hpp"
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/config/actuator.hpp"
@@ -291,7 +292,8 @@ int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
 
 int run_hydraulics(const CommandContext& context, const HydraulicsOptions& options) {
   const Result<HydraulicParameters> hydraulic =
-      config::load_actuator_table(context.config_path, "the command");
+      config::load_actuator_table(context.config_path, "the command",
+                                  app::Spelling::command_line().usage(app::Setting::kConfig));
   if (!hydraulic) {
     return usage_error("hydraulics", hydraulic.message());
   }

@@ -33,7 +33,8 @@ int run_lengths(const CommandContext& context, const LengthsOptions& options) {
   if (!given) {
     return usage_error("lengths", given.message());
   }
-  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits, *given);
+  const Result<ActuatorLimits> stroke =
+      length_limits(context.platform.limits, *given, app::Spelling::command_line());
   if (!stroke) {
     return usage_error("lengths", stroke.message());
   }

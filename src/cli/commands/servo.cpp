@@ -83,7 +83,7 @@ int run_sweep(const CommandContext& context, const ServoArguments& arguments,
                                               std::strerror(writer.error_number())));
     }
   }
-  const std::string bandwidth = app::describe_bandwidth(result, *sweep);
+  const std::string bandwidth = app::describe_bandwidth(result, *sweep, settings.spelling);
   tmbs::io::message("tmbs servo: {} ({})", bandwidth,
                     sim::kDofNames[static_cast<std::size_t>(sweep->dof)]);
   if (format == io::OutputFormat::kText) {

@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -231,9 +232,11 @@ void add_workspace_command(CLI::App& app, CommandContext& context) {
   add_config_option(command, context);
   command->footer(kWorkspaceExample);
   command->callback([&context, options, rays, grid, cells] {
-    for (const CLI::Option* given : {rays, grid, cells}) {
+    for (const auto& [given, setting] :
+         {std::pair{rays, app::Setting::kRays}, std::pair{grid, app::Setting::kGrid},
+          std::pair{cells, app::Setting::kCells}}) {
       if (given->count() > 0) {
-        options->settings.slice_settings_given.push_back(given->get_name());
+        options->settings.slice_settings_given.push_back(setting);
       }
     }
     context.run = [options](const CommandContext& ctx) { return run_workspace(ctx, *options); };
