@@ -222,8 +222,8 @@ def test_lengths_check_the_platforms_limits(tmp_path):
 
 
 def test_lengths_refuse_a_bad_stroke():
-    # The range is the core's check, in the command's words.
-    with pytest.raises(ValueError, match="tmbs.lengths: --stroke must be MIN,MAX"):
+    # The range is the core's check, in Python's words.
+    with pytest.raises(ValueError, match=r"tmbs.lengths: stroke must be \(MIN, MAX\)"):
         tmbs.lengths(np.zeros(6), stroke=(190, 130))
     with pytest.raises(ValueError, match=r"tmbs.lengths: stroke must be two numbers \(MIN, MAX\)"):
         tmbs.lengths(np.zeros(6), stroke=(130, 150, 190))

@@ -40,7 +40,7 @@ def test_trajectory_overflowing_exact_rates_fail_their_row(column, value):
 def test_workspace_overflowing_options_are_refused(options):
     # Breaks when the data sheet gives inf speeds, forces or payload as numbers. The message
     # names the setting that overflows.
-    named = "force = " if "force" in options else "max_speed = "
+    named = "force=" if "force" in options else "max_speed="
     with pytest.raises(ValueError, match=f"not finite numbers .*{named}"):
         tmbs.workspace(**options)
 
@@ -49,5 +49,5 @@ def test_workspace_overflowing_options_are_refused(options):
 def test_workspace_slice_options_need_slices(name):
     # Breaks when rays, grid, cells or levels are ignored without slices=True.
     value = [0.0] if name == "levels" else 16
-    with pytest.raises(ValueError, match="give --slices too"):
+    with pytest.raises(ValueError, match="give slices=True too"):
         tmbs.workspace(stroke=(130, 190), **{name: value})

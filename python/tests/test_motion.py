@@ -126,16 +126,25 @@ def cli_message(args, stdin_text=None):
     return completed.stderr.strip().split(": ", 1)[1]
 
 
-@pytest.mark.parametrize("cli, py", [
-    (["--stroke", "190,130"], {"stroke": (190, 130)}),
-    (["--force", "5,1"], {"force": (5, 1)}),
-    (["--max-speed", "-1"], {"max_speed": -1}),
-    (["--smooth", "1"], {"smooth": 1}),
+def in_python_words(message, words):
+    """The command's message with the settings it names (pairs of the command line's words and
+    the Python module's) as the Python module names them."""
+    for cli, py in words:
+        assert cli in message, message
+        message = message.replace(cli, py)
+    return message
+
+
+@pytest.mark.parametrize("cli, py, words", [
+    (["--stroke", "190,130"], {"stroke": (190, 130)}, []),
+    (["--force", "5,1"], {"force": (5, 1)}, []),
+    (["--max-speed", "-1"], {"max_speed": -1}, []),
+    (["--smooth", "1"], {"smooth": 1}, [("--smooth 1", "smooth=1")]),
 ])
-def test_trajectory_bad_options_have_the_commands_message(cli, py):
+def test_trajectory_bad_options_have_the_commands_message(cli, py, words):
     t, poses = sine_motion(20)
     text = csv_text(["T", *POSE], np.column_stack([t, poses]))
-    expected = cli_message(["trajectory", "--input", "-", *cli], text)
+    expected = in_python_words(cli_message(["trajectory", "--input", "-", *cli], text), words)
     with pytest.raises(ValueError) as raised:
         tmbs.trajectory(t, poses, **py)
     assert str(raised.value) == "tmbs.trajectory: " + expected
@@ -218,19 +227,24 @@ def test_workspace_slices_match_the_command():
     assert_columns_match(got.columns(), run_cli(["workspace", "--stroke", "130,190"])[0])
 
 
-@pytest.mark.parametrize("cli, py", [
-    ([], {}),
-    (["--stroke", "190,130"], {"stroke": (190, 130)}),
-    (["--force", "1,2"], {"force": (1, 2)}),
+@pytest.mark.parametrize("cli, py, words", [
+    ([], {}, [("--stroke MIN,MAX", "stroke=(MIN, MAX)"), ("--max-speed V", "max_speed=V"),
+              ("--force MIN,MAX", "force=(MIN, MAX)")]),
+    (["--stroke", "190,130"], {"stroke": (190, 130)},
+     [("--stroke must be MIN,MAX", "stroke must be (MIN, MAX)"), ("got 190,130", "got (190, 130)")]),
+    (["--force", "1,2"], {"force": (1, 2)},
+     [("--force must be MIN,MAX", "force must be (MIN, MAX)"), ("got 1,2", "got (1, 2)")]),
     (["--stroke", "130,190", "--slices", "--rays", "7"],
-     {"stroke": (130, 190), "slices": True, "rays": 7}),
-    (["--stroke", "130,190", "--rays", "64"], {"stroke": (130, 190), "rays": 64}),
-    (["--max-speed", "1", "--slices"], {"max_speed": 1, "slices": True}),
+     {"stroke": (130, 190), "slices": True, "rays": 7}, [("--rays", "rays")]),
+    (["--stroke", "130,190", "--rays", "64"], {"stroke": (130, 190), "rays": 64},
+     [("--rays", "rays"), ("give --slices", "give slices=True")]),
+    (["--max-speed", "1", "--slices"], {"max_speed": 1, "slices": True},
+     [("--slices", "slices=True"), ("--stroke MIN,MAX", "stroke=(MIN, MAX)")]),
     (["--stroke", "130,190", "--pose", "0,0,0,0,0,60"], {"stroke": (130, 190),
-                                                        "pose": [0, 0, 0, 0, 0, 60]}),
+                                                        "pose": [0, 0, 0, 0, 0, 60]}, []),
 ])
-def test_workspace_bad_options_have_the_commands_message(cli, py):
-    expected = cli_message(["workspace", *cli])
+def test_workspace_bad_options_have_the_commands_message(cli, py, words):
+    expected = in_python_words(cli_message(["workspace", *cli]), words)
     with pytest.raises(ValueError) as raised:
         tmbs.workspace(**py)
     assert str(raised.value) == "tmbs.workspace: " + expected
@@ -339,22 +353,26 @@ def test_servo_sweep_matches_the_command():
     assert got.dof == "Z" and list(got.status) == ["ok"] * 3
 
 
-@pytest.mark.parametrize("cli, py", [
-    (["--step", "Q,1"], {"step": ("Q", 1)}),
-    (["--step", "Z,1", "--sine", "Z,1,1"], {"step": ("Z", 1), "sine": ("Z", 1, 1)}),
-    (["--actuator", "hydraulic"], {"actuator": "hydraulic"}),
-    (["--force", "5,1"], {"force": (5, 1)}),
-    (["--interval", "0"], {"interval": 0}),
+@pytest.mark.parametrize("cli, py, words", [
+    (["--step", "Q,1"], {"step": ("Q", 1)}, [("--step", "step")]),
+    (["--step", "Z,1", "--sine", "Z,1,1"], {"step": ("Z", 1), "sine": ("Z", 1, 1)},
+     [("--step, --sine, --command and --sweep", "step, sine, command and sweep")]),
+    (["--actuator", "hydraulic"], {"actuator": "hydraulic"},
+     [("--actuator hydraulic", 'actuator="hydraulic"'), ("--config FILE", "config=FILE")]),
+    (["--force", "5,1"], {"force": (5, 1)},
+     [("--force MIN,MAX", "force=(MIN, MAX)"), ("got 5,1", "got (5, 1)")]),
+    (["--interval", "0"], {"interval": 0}, []),
 ])
-def test_servo_bad_options_have_the_commands_message(cli, py):
-    expected = cli_message(["servo", *cli])
+def test_servo_bad_options_have_the_commands_message(cli, py, words):
+    expected = in_python_words(cli_message(["servo", *cli]), words)
     with pytest.raises(ValueError) as raised:
         tmbs.servo(**py)
     assert str(raised.value) == "tmbs.servo: " + expected
 
 
 def test_sweep_bad_band_has_the_commands_message():
-    expected = cli_message(["servo", "--sweep", "Z", "--from", "10", "--to", "1"])
+    expected = in_python_words(cli_message(["servo", "--sweep", "Z", "--from", "10", "--to", "1"]),
+                               [("--from <= --to", "from_hz <= to_hz")])
     with pytest.raises(ValueError) as raised:
         tmbs.sweep("Z", from_hz=10, to_hz=1)
     assert str(raised.value) == "tmbs.sweep: " + expected
@@ -393,13 +411,14 @@ def test_servo_wrong_command_shapes():
 
 # --- simulate through the command's option code ------------------------------------------------
 
-@pytest.mark.parametrize("cli, py", [
-    (["--max-euy", "95"], {"max_euy": 95}),
-    (["--stroke", "190,130"], {"stroke": (190, 130)}),
-    (["--interval", "-1"], {"interval": -1}),
+@pytest.mark.parametrize("cli, py, words", [
+    (["--max-euy", "95"], {"max_euy": 95}, [("--max-euy", "max_euy")]),
+    (["--stroke", "190,130"], {"stroke": (190, 130)},
+     [("--stroke MIN,MAX", "stroke=(MIN, MAX)"), ("got 190,130", "got (190, 130)")]),
+    (["--interval", "-1"], {"interval": -1}, []),
 ])
-def test_simulate_bad_options_have_the_commands_message(cli, py):
-    expected = cli_message(["simulate", *cli])
+def test_simulate_bad_options_have_the_commands_message(cli, py, words):
+    expected = in_python_words(cli_message(["simulate", *cli]), words)
     with pytest.raises(ValueError) as raised:
         tmbs.simulate(**py)
     assert str(raised.value) == "tmbs.simulate: " + expected
