@@ -101,7 +101,8 @@ Result<void> read_command_file(const std::string& path, bool degrees, const Spel
       }
       values[i] = scales[i](value);
       if (implicit_radians[i] && io::radians_note_due(values[i])) {
-        io::note_angle_in_radians(values[i], fmt::format("{}: line {}", where, reader.line()));
+        io::note_angle_in_radians(values[i], fmt::format("{}: line {}", where, reader.line()),
+                                  spelling.usage(Setting::kDegrees));
       }
     }
     if (!outcome) {

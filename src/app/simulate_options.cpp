@@ -33,7 +33,7 @@ Result<void> simulation_options(const SimulateSettings& arguments, Platform& con
     }
     Vector6d pose = **arguments.pose;
     io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), arguments.degrees,
-                                  spelling.name(Setting::kPose));
+                                  spelling.name(Setting::kPose), spelling.usage(Setting::kDegrees));
     options.initial.pose = Pose::from_vector(pose);
   }
   if (arguments.rates) {
@@ -43,7 +43,7 @@ Result<void> simulation_options(const SimulateSettings& arguments, Platform& con
     Vector6d rates = **arguments.rates;
     constexpr std::array<std::string_view, 6> kRateNames = {"WX", "WY", "WZ", "VX", "VY", "VZ"};
     io::option_in_tmbs_units(std::span<double>(rates.data(), 6), kRateNames, arguments.degrees,
-                             spelling.name(Setting::kRates));
+                             spelling.name(Setting::kRates), spelling.usage(Setting::kDegrees));
     options.initial.w_BP_P = rates.head<3>();
     options.initial.v_BPo_B = rates.tail<3>();
   }

@@ -121,7 +121,8 @@ Result<Sheet> workspace_sheet(const Platform& platform, const WorkspaceSettings&
     }
     Vector6d pose = **options.pose;
     io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), options.degrees,
-                                  options.spelling.name(Setting::kPose));
+                                  options.spelling.name(Setting::kPose),
+                                  options.spelling.usage(Setting::kDegrees));
     sheet.pose = Pose::from_vector(pose);
   } else {
     sheet.pose = Pose::neutral();

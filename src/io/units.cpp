@@ -169,34 +169,36 @@ void show_in_degrees(std::span<Column> columns) {
 double angle_output_scale(bool degrees) { return degrees ? 180.0 / std::numbers::pi : 1.0; }
 
 void option_in_tmbs_units(std::span<double> values, std::span<const std::string_view> names,
-                          bool degrees, std::string_view option) {
+                          bool degrees, std::string_view option, std::string_view degrees_usage) {
   for (std::size_t k = 0; k < values.size() && k < names.size(); ++k) {
     const Quantity quantity = quantity_of_column(names[k]);
     if (degrees && is_angular(quantity)) {
       values[k] *= kRadPerDeg;
     } else if (quantity == Quantity::kAngle) {
-      note_angle_in_radians(values[k], option);
+      note_angle_in_radians(values[k], option, degrees_usage);
     }
   }
 }
 
-void pose_option_in_tmbs_units(std::span<double, 6> pose, bool degrees, std::string_view option) {
+void pose_option_in_tmbs_units(std::span<double, 6> pose, bool degrees, std::string_view option,
+                               std::string_view degrees_usage) {
   constexpr std::array<std::string_view, 6> kPoseNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
-  option_in_tmbs_units(pose, kPoseNames, degrees, option);
+  option_in_tmbs_units(pose, kPoseNames, degrees, option, degrees_usage);
 }
 
 bool radians_note_due(double angle_rad) {
   return std::abs(angle_rad) > 2.0 * std::numbers::pi && !g_radians_noted.load();
 }
 
-void note_angle_in_radians(double angle_rad, std::string_view where) {
+void note_angle_in_radians(double angle_rad, std::string_view where,
+                           std::string_view degrees_usage) {
   if (!(std::abs(angle_rad) > 2.0 * std::numbers::pi) || g_radians_noted.exchange(true)) {
     return;
   }
   message(
-      "tmbs: {}: an angle of {} rad is above 2 pi in magnitude: angles are in radians; use "
-      "--degrees for degrees",
-      where, angle_rad);
+      "tmbs: {}: an angle of {} rad is above 2 pi in magnitude: angles are in radians; use {} "
+      "for degrees",
+      where, angle_rad, degrees_usage);
 }
 
 }  // namespace tmbs::io

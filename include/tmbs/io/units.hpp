@@ -65,15 +65,19 @@ double angle_output_scale(bool degrees);
 
 /// Writes "tmbs: <where>: an angle of <value> rad is above 2 pi in magnitude: angles are in
 /// radians; use --degrees for degrees" to standard error, once per run (the first such angle),
-/// when |angle_rad| > 2 pi. For the angles tmbs reads as radians without a unit that says so.
-void note_angle_in_radians(double angle_rad, std::string_view where);
+/// when |angle_rad| > 2 pi. For the angles tmbs reads as radians without a unit that says so;
+/// `degrees_usage` is how the front end asks for degrees ("degrees=True" in Python).
+void note_angle_in_radians(double angle_rad, std::string_view where,
+                           std::string_view degrees_usage = "--degrees");
 /// An option's values, named as the columns `names` (EUx, EUy, EUz, X, Y, Z; WX, .., VZ):
 /// with `degrees` the angular ones taken from degrees to radians, without it each angle
-/// beyond 2 pi noted (note_angle_in_radians, naming `option`).
+/// beyond 2 pi noted (note_angle_in_radians, naming `option` and `degrees_usage`).
 void option_in_tmbs_units(std::span<double> values, std::span<const std::string_view> names,
-                          bool degrees, std::string_view option);
+                          bool degrees, std::string_view option,
+                          std::string_view degrees_usage = "--degrees");
 /// The same for a pose option EUx, EUy, EUz [rad or deg], X, Y, Z [in].
-void pose_option_in_tmbs_units(std::span<double, 6> pose, bool degrees, std::string_view option);
+void pose_option_in_tmbs_units(std::span<double, 6> pose, bool degrees, std::string_view option,
+                               std::string_view degrees_usage = "--degrees");
 
 /// Whether note_angle_in_radians would write for this angle (to spare making `where`).
 bool radians_note_due(double angle_rad);
