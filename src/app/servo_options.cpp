@@ -185,6 +185,54 @@ Result<DofValues> read_dof_values(const std::string& text, std::string_view opti
   return given;
 }
 
+namespace {
+
+/// The command of `a` (a step, a sine, a command file or its samples) into `c`, or what is
+/// wrong with it.
+Result<void> servo_command(const ServoSettings& a, sim::ServoCommand& c) {
+  const Spelling& spelling = a.spelling;
+  if (a.step) {
+    if (!*a.step) {
+      return a.step->error();
+    }
+    const DofValues& step = **a.step;
+    Result<int> dof = dof_values(step, spelling.name(Setting::kStep), 1);
+    if (!dof) {
+      return dof.error();
+    }
+    c.kind = sim::ServoCommand::Kind::kStep;
+    c.dof = *dof;
+    c.amplitude = step.values[0] * angle_input_scale(a.degrees, *dof);
+  } else if (a.sine) {
+    if (!*a.sine) {
+      return a.sine->error();
+    }
+    const DofValues& sine = **a.sine;
+    Result<int> dof = dof_values(sine, spelling.name(Setting::kSine), 2);
+    if (!dof) {
+      return dof.error();
+    }
+    c.kind = sim::ServoCommand::Kind::kSine;
+    c.dof = *dof;
+    c.amplitude = sine.values[0] * angle_input_scale(a.degrees, *dof);
+    c.frequency_hz = sine.values[1];
+  } else if (!a.command_file.empty()) {
+    c.kind = sim::ServoCommand::Kind::kTrajectory;
+    if (auto read = read_command_file(a.command_file, a.degrees, spelling, c); !read) {
+      return read;
+    }
+  } else if (a.command_samples) {
+    c = *a.command_samples;
+    c.kind = sim::ServoCommand::Kind::kTrajectory;
+    if (c.time_s.empty()) {
+      return Error{fmt::format("{}: no rows", spelling.name(Setting::kCommand))};
+    }
+  }
+  return success();
+}
+
+}  // namespace
+
 Result<void> servo_options(const Platform& platform, const std::string& config_path,
                            const ServoSettings& a, sim::ServoOptions& options) {
   const Spelling& spelling = a.spelling;
@@ -260,43 +308,8 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
       problem != ServoParameterProblem::kNone) {
     return Error{std::string(describe(problem))};
   }
-  sim::ServoCommand& c = options.command;
-  if (a.step) {
-    if (!*a.step) {
-      return a.step->error();
-    }
-    const DofValues& step = **a.step;
-    Result<int> dof = dof_values(step, spelling.name(Setting::kStep), 1);
-    if (!dof) {
-      return dof.error();
-    }
-    c.kind = sim::ServoCommand::Kind::kStep;
-    c.dof = *dof;
-    c.amplitude = step.values[0] * angle_input_scale(a.degrees, *dof);
-  } else if (a.sine) {
-    if (!*a.sine) {
-      return a.sine->error();
-    }
-    const DofValues& sine = **a.sine;
-    Result<int> dof = dof_values(sine, spelling.name(Setting::kSine), 2);
-    if (!dof) {
-      return dof.error();
-    }
-    c.kind = sim::ServoCommand::Kind::kSine;
-    c.dof = *dof;
-    c.amplitude = sine.values[0] * angle_input_scale(a.degrees, *dof);
-    c.frequency_hz = sine.values[1];
-  } else if (!a.command_file.empty()) {
-    c.kind = sim::ServoCommand::Kind::kTrajectory;
-    if (auto read = read_command_file(a.command_file, a.degrees, spelling, c); !read) {
-      return read;
-    }
-  } else if (a.command_samples) {
-    c = *a.command_samples;
-    c.kind = sim::ServoCommand::Kind::kTrajectory;
-    if (c.time_s.empty()) {
-      return Error{fmt::format("{}: no rows", spelling.name(Setting::kCommand))};
-    }
+  if (auto command = servo_command(a, options.command); !command) {
+    return command;
   }
   options.end_time_s = a.end_time_s;
   options.communication_interval_s = a.interval_s;

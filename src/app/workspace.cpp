@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,29 +17,40 @@
 namespace tmbs::app {
 namespace {
 
+/// The force limits of the configuration's [limits] (none when it gives neither), or why the
+/// workspace cannot use them; the messages name the force setting as `spelling` does.
+Result<std::optional<ForceLimits>> configured_force(const ActuatorLimits& configured,
+                                                    const Spelling& spelling) {
+  if (!configured.min_force && !configured.max_force) {
+    return std::optional<ForceLimits>();
+  }
+  if (!(configured.min_force && configured.max_force)) {
+    return Error{fmt::format(
+        "the configuration's [limits] gives only one of min_force and max_force: the force "
+        "limits need both (or {})",
+        spelling.usage(Setting::kForce))};
+  }
+  if (!(*configured.min_force <= 0.0 && *configured.max_force > 0.0)) {
+    return Error{fmt::format(
+        "the configuration's [limits] min_force = {} and max_force = {} lb: the workspace "
+        "needs min_force <= 0 < max_force (a positive force pushes: the actuator extends "
+        "against the load), or {}",
+        *configured.min_force, *configured.max_force, spelling.usage(Setting::kForce))};
+  }
+  return std::optional<ForceLimits>(ForceLimits{*configured.min_force, *configured.max_force});
+}
+
 Result<WorkspaceLimits> resolve_limits(const Platform& platform, const WorkspaceSettings& options) {
   const Spelling& spelling = options.spelling;
   WorkspaceLimits limits;
   limits.stroke = platform.geometry.stroke;  // [geometry.stroke], or [limits]' two lengths
   // The configuration's [limits] first; each option below replaces its limit.
-  const ActuatorLimits& configured = platform.limits;
-  limits.max_speed = configured.max_speed;
-  if (configured.min_force || configured.max_force) {
-    if (!(configured.min_force && configured.max_force)) {
-      return Error{fmt::format(
-          "the configuration's [limits] gives only one of min_force and max_force: the force "
-          "limits need both (or {})",
-          spelling.usage(Setting::kForce))};
-    }
-    if (!(*configured.min_force <= 0.0 && *configured.max_force > 0.0)) {
-      return Error{fmt::format(
-          "the configuration's [limits] min_force = {} and max_force = {} lb: the workspace "
-          "needs min_force <= 0 < max_force (a positive force pushes: the actuator extends "
-          "against the load), or {}",
-          *configured.min_force, *configured.max_force, spelling.usage(Setting::kForce))};
-    }
-    limits.force = ForceLimits{*configured.min_force, *configured.max_force};
+  limits.max_speed = platform.limits.max_speed;
+  const Result<std::optional<ForceLimits>> force = configured_force(platform.limits, spelling);
+  if (!force) {
+    return force.error();
   }
+  limits.force = *force;
   if (options.stroke) {
     if (!*options.stroke) {
       return options.stroke->error();
@@ -105,6 +117,25 @@ Result<void> check_slice_settings(const WorkspaceSettings& options, const Worksp
   return success();
 }
 
+/// What is wrong with the counts of the slices: rays (even, 8..100000), grid (2..1000), cells
+/// (even, 4..256).
+Result<void> check_slice_counts(const WorkspaceSettings& options) {
+  const Spelling& spelling = options.spelling;
+  if (options.rays < 8 || options.rays > 100000 || options.rays % 2 != 0) {
+    return Error{fmt::format("{} must be even, 8..100000 (got {})", spelling.name(Setting::kRays),
+                             options.rays)};
+  }
+  if (options.grid < 2 || options.grid > 1000) {
+    return Error{
+        fmt::format("{} must be 2..1000 (got {})", spelling.name(Setting::kGrid), options.grid)};
+  }
+  if (options.cells < 4 || options.cells > 256 || options.cells % 2 != 0) {
+    return Error{fmt::format("{} must be even, 4..256 (got {})", spelling.name(Setting::kCells),
+                             options.cells)};
+  }
+  return success();
+}
+
 }  // namespace
 
 Result<Sheet> workspace_sheet(const Platform& platform, const WorkspaceSettings& options) {
@@ -139,17 +170,8 @@ Result<Sheet> workspace_sheet(const Platform& platform, const WorkspaceSettings&
 Result<WorkspaceReport> compute_workspace(const Platform& platform,
                                           const WorkspaceSettings& options, Sheet checked) {
   const Spelling& spelling = options.spelling;
-  if (options.rays < 8 || options.rays > 100000 || options.rays % 2 != 0) {
-    return Error{fmt::format("{} must be even, 8..100000 (got {})", spelling.name(Setting::kRays),
-                             options.rays)};
-  }
-  if (options.grid < 2 || options.grid > 1000) {
-    return Error{
-        fmt::format("{} must be 2..1000 (got {})", spelling.name(Setting::kGrid), options.grid)};
-  }
-  if (options.cells < 4 || options.cells > 256 || options.cells % 2 != 0) {
-    return Error{fmt::format("{} must be even, 4..256 (got {})", spelling.name(Setting::kCells),
-                             options.cells)};
+  if (auto counts = check_slice_counts(options); !counts) {
+    return counts.error();
   }
   WorkspaceReport report;
   Sheet& sheet = report.sheet;
