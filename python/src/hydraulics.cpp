@@ -144,12 +144,13 @@ py::dict sine_limits(double frequency_hz, const py::object& poses, const std::st
 
 py::dict envelope(const std::string& dof, double from_hz, double to_hz, int points,
                   const py::object& pose_object, const std::string& config, bool degrees) {
-  app::EnvelopeSettings settings{sim::dof_index(dof), from_hz, to_hz, points};
+  app::EnvelopeSettings settings{sim::dof_index(dof), from_hz, to_hz, points,
+                                 app::Spelling::python()};
   if (settings.dof < 0) {
     throw py::value_error(
         fmt::format("tmbs.envelope: dof must be one of EUx, EUy, EUz, X, Y, Z (got \"{}\")", dof));
   }
-  if (auto checked = app::check_envelope(settings, "from_hz", "to_hz", "points"); !checked) {
+  if (auto checked = app::check_envelope(settings); !checked) {
     throw py::value_error("tmbs.envelope: " + checked.message());
   }
   const Hydraulics h = hydraulics_of(config, "envelope");

@@ -35,21 +35,26 @@ std::string_view limit_word(SineLimit limit) {
   return "unknown";
 }
 
-Result<void> check_envelope(const EnvelopeSettings& settings, std::string_view from,
-                            std::string_view to, std::string_view points) {
+Result<void> check_envelope(const EnvelopeSettings& settings) {
+  const Spelling& spelling = settings.spelling;
+  const std::string_view from = spelling.name(Setting::kFromHz);
+  const std::string_view to = spelling.name(Setting::kToHz);
+  const std::string_view points = spelling.name(Setting::kPoints);
   if (!(settings.from_hz > 0.0) || !std::isfinite(settings.from_hz)) {
     return Error{
         fmt::format("{} must be a positive frequency [Hz] (got {})", from, settings.from_hz)};
   }
   if (!(settings.to_hz >= settings.from_hz) || !std::isfinite(settings.to_hz)) {
-    return Error{fmt::format("{} must be a frequency [Hz] at or above {} {} (got {})", to, from,
-                             settings.from_hz, settings.to_hz)};
+    return Error{fmt::format("{} must be a frequency [Hz] at or above {} (got {})", to,
+                             spelling.given(Setting::kFromHz, fmt::format("{}", settings.from_hz)),
+                             settings.to_hz)};
   }
   if (settings.points < 1 || settings.points > kMaxPoints) {
     return Error{fmt::format("{} must be 1 to {} (got {})", points, kMaxPoints, settings.points)};
   }
   if (settings.points == 1 && settings.to_hz != settings.from_hz) {
-    return Error{fmt::format("{} 1 needs {} equal to {}: one frequency", points, to, from)};
+    return Error{fmt::format("{} needs {} equal to {}: one frequency",
+                             spelling.given(Setting::kPoints, "1"), to, from)};
   }
   return {};
 }

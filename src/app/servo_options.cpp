@@ -322,8 +322,8 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
 Result<sim::SweepOptions> sweep_options(const ServoSettings& arguments) {
   const Spelling& spelling = arguments.spelling;
   sim::SweepOptions sweep;
-  sweep.names = {spelling.name(Setting::kSweepFrom), spelling.name(Setting::kSweepTo),
-                 spelling.name(Setting::kSweepPoints)};
+  sweep.names = {spelling.name(Setting::kFromHz), spelling.name(Setting::kToHz),
+                 spelling.name(Setting::kPoints)};
   if (!arguments.sweep) {
     return Error{fmt::format("{}: no degree of freedom given", spelling.name(Setting::kSweep))};
   }
@@ -420,18 +420,18 @@ std::string describe_bandwidth(const sim::SweepResult& result, const sim::SweepO
     case sim::BandwidthPlace::kBelowRange:
       return fmt::format(
           "the -3 dB bandwidth is below the sweep: {} already (sweep from a lower {})", gain_at(0),
-          spelling.name(Setting::kSweepFrom));
+          spelling.name(Setting::kFromHz));
     case sim::BandwidthPlace::kAboveRange:
       return fmt::format(
           "the -3 dB bandwidth is above the sweep: {} at the last frequency (sweep to a higher "
           "{})",
-          gain_at(result.points.size() - 1), spelling.name(Setting::kSweepTo));
+          gain_at(result.points.size() - 1), spelling.name(Setting::kToHz));
     case sim::BandwidthPlace::kTooFewPoints:
       return fmt::format(
           "too few points to bracket the -3 dB bandwidth: one frequency, {} (give {} or more "
           "and {} below {})",
-          gain_at(0), spelling.given(Setting::kSweepPoints, "2"),
-          spelling.name(Setting::kSweepFrom), spelling.name(Setting::kSweepTo));
+          gain_at(0), spelling.given(Setting::kPoints, "2"), spelling.name(Setting::kFromHz),
+          spelling.name(Setting::kToHz));
     case sim::BandwidthPlace::kNone:
       break;
   }

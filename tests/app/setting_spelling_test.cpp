@@ -7,6 +7,7 @@
 #include <array>
 #include <string>
 
+#include "tmbs/app/hydraulic_envelope.hpp"
 #include "tmbs/app/length_limits.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/app/simulate_options.hpp"
@@ -29,13 +30,13 @@ TEST(SettingSpelling, EachFrontEndJoinsNameAndValueItsWay) {
   EXPECT_EQ(kPython.usage(Setting::kStroke), "stroke=(MIN, MAX)");
   EXPECT_EQ(kCommandLine.usage(Setting::kSlices), "--slices");
   EXPECT_EQ(kPython.usage(Setting::kSlices), "slices=True");
-  EXPECT_EQ(kCommandLine.given(Setting::kSweepPoints, "2"), "--points 2");
-  EXPECT_EQ(kPython.given(Setting::kSweepPoints, "2"), "points=2");
+  EXPECT_EQ(kCommandLine.given(Setting::kPoints, "2"), "--points 2");
+  EXPECT_EQ(kPython.given(Setting::kPoints, "2"), "points=2");
   EXPECT_EQ(kCommandLine.given(Setting::kActuator, "hydraulic"), "--actuator hydraulic");
   EXPECT_EQ(kPython.given(Setting::kActuator, "hydraulic"), "actuator=\"hydraulic\"");
   EXPECT_EQ(kCommandLine.pair("130", "190"), "130,190");
   EXPECT_EQ(kPython.pair("130", "190"), "(130, 190)");
-  EXPECT_EQ(kPython.name(Setting::kSweepFrom), "from_hz");
+  EXPECT_EQ(kPython.name(Setting::kFromHz), "from_hz");
   EXPECT_EQ(kPython.name(Setting::kEndTime), "end_time");
 }
 
@@ -111,6 +112,23 @@ TEST(SettingSpelling, ServoAndTheChecksUnderItNameTheSettings) {
   sweep.spelling = kPython;
   EXPECT_EQ(sweep_options(sweep).message(),
             "the sweep needs 0 < from_hz <= to_hz, finite [Hz] (got 10 and 1)");
+}
+
+// Breaks when the band of an envelope is named otherwise than its front end spells it.
+TEST(SettingSpelling, TheEnvelopeNamesItsBand) {
+  EnvelopeSettings band;
+  band.from_hz = 10.0;
+  band.to_hz = 5.0;
+  EXPECT_EQ(check_envelope(band).message(),
+            "--to must be a frequency [Hz] at or above --from 10 (got 5)");
+  band.spelling = kPython;
+  EXPECT_EQ(check_envelope(band).message(),
+            "to_hz must be a frequency [Hz] at or above from_hz=10 (got 5)");
+  EnvelopeSettings one;
+  one.points = 1;
+  EXPECT_EQ(check_envelope(one).message(), "--points 1 needs --to equal to --from: one frequency");
+  one.spelling = kPython;
+  EXPECT_EQ(check_envelope(one).message(), "points=1 needs to_hz equal to from_hz: one frequency");
 }
 
 // Breaks when a trajectory's smoothing or its note on the limits names the command line's

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/control/hydraulics.hpp"
 #include "tmbs/io/table_writer.hpp"
@@ -20,13 +21,13 @@ struct EnvelopeSettings {
   int dof = 5;
   double from_hz = 0.1;
   double to_hz = 100.0;
-  int points = 31;  // log-spaced, both ends included
+  int points = 31;                               // log-spaced, both ends included
+  Spelling spelling = Spelling::command_line();  // how the messages name the settings
 };
 
 /// The settings checked: 0 < from_hz <= to_hz, finite; 1 <= points <= 10000 (one point only
-/// when from_hz == to_hz). The messages name the settings as `from`, `to` and `points` say.
-Result<void> check_envelope(const EnvelopeSettings& settings, std::string_view from,
-                            std::string_view to, std::string_view points);
+/// when from_hz == to_hz). The messages name the settings as their spelling does.
+Result<void> check_envelope(const EnvelopeSettings& settings);
 
 /// The frequencies of the band, log-spaced, from_hz and to_hz exact [Hz].
 std::vector<double> envelope_frequencies(const EnvelopeSettings& settings);

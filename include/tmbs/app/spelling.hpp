@@ -38,9 +38,9 @@ enum class Setting {
   kStep,
   kSine,
   kSweep,
-  kSweepFrom,
-  kSweepTo,
-  kSweepPoints,
+  kFromHz,  // the band of a sweep or an envelope: its lowest frequency,
+  kToHz,    // its highest,
+  kPoints,  // and how many frequencies
   kEndTime,
   kSmooth,
   kConfig,

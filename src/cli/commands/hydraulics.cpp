@@ -167,7 +167,7 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
                                    "or Z (got \"{}\")",
                                    options.envelope_dof));
   }
-  if (auto checked = app::check_envelope(settings, "--from", "--to", "--points"); !checked) {
+  if (auto checked = app::check_envelope(settings); !checked) {
     return usage_error("hydraulics", checked.message());
   }
   const Result<io::OutputFormat> format = choose_format(options.common.format);
