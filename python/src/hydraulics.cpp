@@ -17,6 +17,7 @@
 #include "tmbs/app/hydraulic_envelope.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/app/length_limits.hpp"
+#include "tmbs/app/spelling.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/config/config.hpp"
 #include "tmbs/io/units.hpp"
@@ -39,7 +40,8 @@ Hydraulics hydraulics_of(const std::string& config, const char* function) {
     throw ConfigFileError(fmt::format("tmbs.{}: {}", function, platform.message()));
   }
   Result<HydraulicParameters> hydraulic =
-      config::load_actuator_table(config, fmt::format("tmbs.{}", function));
+      config::load_actuator_table(config, fmt::format("tmbs.{}", function),
+                                  app::Spelling::python().usage(app::Setting::kConfig));
   if (!hydraulic) {
     throw ConfigFileError(fmt::format("tmbs.{}: {}", function, hydraulic.message()));
   }
@@ -142,12 +144,13 @@ py::dict sine_limits(double frequency_hz, const py::object& poses, const std::st
 
 py::dict envelope(const std::string& dof, double from_hz, double to_hz, int points,
                   const py::object& pose_object, const std::string& config, bool degrees) {
-  app::EnvelopeSettings settings{sim::dof_index(dof), from_hz, to_hz, points};
+  app::EnvelopeSettings settings{sim::dof_index(dof), from_hz, to_hz, points,
+                                 app::Spelling::python()};
   if (settings.dof < 0) {
     throw py::value_error(
         fmt::format("tmbs.envelope: dof must be one of EUx, EUy, EUz, X, Y, Z (got \"{}\")", dof));
   }
-  if (auto checked = app::check_envelope(settings, "from_hz", "to_hz", "points"); !checked) {
+  if (auto checked = app::check_envelope(settings); !checked) {
     throw py::value_error("tmbs.envelope: " + checked.message());
   }
   const Hydraulics h = hydraulics_of(config, "envelope");
