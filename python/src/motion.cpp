@@ -204,7 +204,9 @@ py::dict workspace(const py::object& pose, const py::object& stroke,
     throw py::value_error("tmbs.workspace: " + report.message());
   }
   if (!report->failure.empty()) {
-    throw std::runtime_error("tmbs.workspace: " + report->failure);
+    // Settings whose sheet cannot be computed at this pose (overflows, a failed excursion):
+    // a value the call cannot use.
+    throw py::value_error("tmbs.workspace: " + report->failure);
   }
   py::dict out = sheet.to_dict();
   if (slices) {

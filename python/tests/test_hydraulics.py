@@ -101,6 +101,27 @@ def test_the_sizing_is_the_commands_and_reaches_its_target():
     assert math.isclose(roll.lowest_mode, 30.0, rel_tol=1e-10)
 
 
+def test_a_trajectory_on_the_hydraulic_platform_checks_the_valves_and_the_supply():
+    # 0.5 in of heave at 10 Hz: near the peaks of speed the legs push against the platform's
+    # inertia, and the valves' flow at that load pressure is short of the speed.
+    t = np.arange(0.0, 0.5 + 1e-9, 0.0025)
+    poses = np.zeros((t.size, 6))
+    poses[:, 5] = 0.5 * np.sin(2 * np.pi * 10 * t)
+    got = tmbs.trajectory(t, poses, platform=tmbs.Platform.from_toml(CONFIG))
+    names, rows, status = cli_table(["trajectory", "--config", CONFIG, "--input", "-"],
+                                    csv_text(["T"] + POSE_COLUMNS, np.column_stack([t, poses])))
+    assert status == 1
+    assert_columns_match(got.columns(), rows, names)
+    # The rows the valves cannot follow, from the result's own rates and forces.
+    speed = 25.0 * np.sqrt(np.maximum(0.0, 3000.0 - np.sign(got.LD) * got.Q / 50.0)) / 50.0
+    short = (np.abs(got.LD) > speed).any(axis=1)
+    assert short.any()
+    assert list(got.status != "ok") == list(short)
+    assert all("valve_flow" in text for text in got.status[short])
+    checked = dict(zip(got.summary.quantity, got.summary.checked))
+    assert checked["LD"] == "valve_flow" and checked["Q"] == "supply_pressure"
+
+
 def test_degrees_read_and_write_the_angles():
     radians = tmbs.sine_limits(5.0, [0.01, 0, 0, 0, 0, 0], config=CONFIG)
     degrees = tmbs.sine_limits(5.0, [math.degrees(0.01), 0, 0, 0, 0, 0], config=CONFIG,

@@ -208,15 +208,7 @@ def workspace(*, pose: Optional[check.ArrayLike] = None, stroke: Optional[check.
         grid=check.optional_integer(grid, name, "grid"),
         cells=check.optional_integer(cells, name, "cells"),
         platform=check.platform(platform, name), degrees=check.boolean(degrees, name, "degrees"))
-    try:
-        answer = _core.workspace(**settings)
-    except RuntimeError as error:
-        # The core's RuntimeError: finite settings whose sheet overflows at this pose (force
-        # near the largest double, max_speed at a pose 1e200 in away), a ValueError of them,
-        # named as Python spells them.
-        message = str(error).replace("--max-speed ", "max_speed = ").replace("--force ",
-                                                                              "force = ")
-        raise ValueError(message) from None
+    answer = _core.workspace(**settings)
     table = {key: value for key, value in answer.items() if key != "slices"}
     # The command's text columns as text: "" where the command leaves a cell empty.
     table.update({key: _texts(table[key], len(table["dof"])) for key in _TEXTS if key in table})

@@ -132,7 +132,7 @@ void sheet_rows(const Sheet& sheet, const RowSink& sink) {
     // The force or torque the actuators can apply with the platform's weight held, then
     // about zero force (without the weight).
     bool held = true;
-    if (sheet.wrench) {
+    if (sheet.wrench && sheet.wrench->status == Status::kOk) {
       const PureWrenches& w = *sheet.wrench;
       held = std::isfinite(w.held_min(k)) && std::isfinite(w.held_max(k));
       texts.push_back(limit_text(w.held_min_limit[index]));
@@ -144,6 +144,10 @@ void sheet_rows(const Sheet& sheet, const RowSink& sink) {
       cells.emplace_back(std::string_view(texts.back()));
       cells.emplace_back(w.min(k));
       cells.emplace_back(w.max(k));
+    } else if (sheet.wrench) {  // a singular wrench map: no numbers, the unit of the row
+      cells.insert(cells.end(), 2, kNone);
+      cells.emplace_back(std::string_view(angle ? "in lb" : "lb"));
+      cells.insert(cells.end(), 4, kNone);
     } else {
       cells.insert(cells.end(), 7, kNone);
     }

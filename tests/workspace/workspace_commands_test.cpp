@@ -228,6 +228,27 @@ TEST(Draw, PngHasTheRequestedSizeAndAGifAnimatesEveryRow) {
   EXPECT_EQ(count_of(animation, std::string("\x21\xF9\x04", 3)), 4u);
 }
 
+TEST(WorkspaceCommand, ASingularWrenchMapHasNoForceNumbersAndTheSameSheetEachRun) {
+  // 1e200 in away the wrench map is singular: the sheet's force cells have no value (not the
+  // numbers a refused computation never wrote), the units stay, and two runs agree.
+  const std::string command = "workspace --force -1e308,1e308 --pose 0,0,0,1e200,0,0 --format csv";
+  const RunResult first = run_tmbs(command);
+  const RunResult second = run_tmbs(command);
+  EXPECT_EQ(first.out, second.out);
+  const CsvTable table = parse_csv(first.out);
+  ASSERT_EQ(table.rows.size(), 7u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    for (const char* column :
+         {"force_min", "force_max", "force_min_no_weight", "force_max_no_weight"}) {
+      EXPECT_EQ(table.text(k, column), "") << k << " " << column;
+    }
+    EXPECT_EQ(table.text(k, "force_unit"), k < 3 ? "in lb" : "lb");
+    EXPECT_EQ(table.text(k, "status"), "singular wrench map");
+  }
+  EXPECT_EQ(table.text(6, "dof"), "payload");
+  EXPECT_EQ(table.text(6, "status"), "singular wrench map");
+}
+
 TEST(Draw, RefusesWhatItCannotDraw) {
   EXPECT_EQ(run_tmbs("draw").status, 2);
   EXPECT_EQ(run_tmbs("draw --output x.txt").status, 2);

@@ -91,9 +91,11 @@ Speeds speeds(const Geometry& geometry, const Pose& pose, double max_speed) {
 
 PureWrenches pure_wrenches(const Geometry& geometry, const Pose& pose, const ForceLimits& limits,
                            double mass, double gravity) {
-  PureWrenches result;
+  PureWrenches result;  // every number NaN until computed (a refused or singular case has none)
   result.max.setConstant(kNaN);
   result.min.setConstant(kNaN);
+  result.held_max.setConstant(kNaN);
+  result.held_min.setConstant(kNaN);
   result.force_per_unit.setConstant(kNaN);
   result.payload_lb = kNaN;
   if (!pose.to_vector().allFinite() || !std::isfinite(limits.min_force) ||
