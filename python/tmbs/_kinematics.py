@@ -16,6 +16,7 @@ from ._table import (POSE, AnyArray, BoolArray, FloatArray, IntArray, Result, St
                      strings)
 
 LENGTHS = numbered("L")
+_DEFAULT_DNEUTRAL = _core.Platform.default().dneutral  # the report's TMBS
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
@@ -108,10 +109,12 @@ def lengths(poses: check.ArrayLike, platform: Optional[_core.Platform] = None, *
     degrees = check.boolean(degrees, "lengths", "degrees")
     limits = check.pair(stroke, "lengths", "stroke")
     answer = _core.lengths(given, chosen, degrees=degrees, stroke=limits)
-    base = chosen if chosen is not None else _core.Platform.default()
+    dneutral = chosen.dneutral if chosen is not None else _DEFAULT_DNEUTRAL
     if isinstance(answer, dict):
-        return Lengths({}, answer["lengths"], given, base.dneutral, answer)
-    return Lengths({}, answer, given, base.dneutral, None)
+        return Lengths._build(_columns={}, L=answer["lengths"], _poses=given,
+                              _dneutral=dneutral, _checked=answer)
+    return Lengths._build(_columns={}, L=answer, _poses=given, _dneutral=dneutral,
+                          _checked=None)
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
@@ -245,8 +248,8 @@ def forward(lengths: check.ArrayLike, platform: Optional[_core.Platform] = None,
     name = "forward"
     given = check.rows6(lengths, name, "lengths")
     epsilon: Union[float, AnyArray]
-    if isinstance(tolerance, (int, float, np.floating, np.integer)) and not isinstance(
-            tolerance, (bool, np.bool_)):
+    if type(tolerance) is float or (isinstance(tolerance, (int, np.floating, np.integer))
+                                    and not isinstance(tolerance, (bool, np.bool_))):
         epsilon = check.number(tolerance, name, "tolerance")
     else:
         epsilon = check.real_array(tolerance, name, "tolerance")
@@ -258,9 +261,11 @@ def forward(lengths: check.ArrayLike, platform: Optional[_core.Platform] = None,
         check.optional_integer(iterations, name, "iterations"),
         check.choice(solver, name, "solver", _SOLVERS), guess,
         check.boolean(certify, name, "certify"), degrees=check.boolean(degrees, name, "degrees"))
-    return Poses(answer, answer["pose"], answer["iterations"], answer["residual"],
-                 answer["converged"], answer.get("certified"), answer.get("unique_within"),
-                 answer.get("error_bound"), given)
+    return Poses._build(_columns=answer, pose=answer["pose"], iterations=answer["iterations"],
+                        residual=answer["residual"], converged=answer["converged"],
+                        certified=answer.get("certified"),
+                        unique_within=answer.get("unique_within"),
+                        error_bound=answer.get("error_bound"), _lengths=given)
 
 
 _MODE_NUMBERS = ("residual", "cond_S", "unique_within", "error_bound", "distance")

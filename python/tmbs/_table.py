@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Mapping, Sequence
-from typing import Any, Union
+from typing import Any, TypeVar, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -47,12 +47,23 @@ def text_column(value: Any) -> list[str]:
     return ["" if item is None else str(item) for item in value]
 
 
+_R = TypeVar("_R", bound="Result")
+
+
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
 class Result:
     """The base of the tmbs results: read-only fields (NumPy arrays shaped for the data) and
     columns(), the table of the tmbs command of the same name."""
 
     _columns: dict[str, Any] = dataclasses.field(repr=False)
+
+    @classmethod
+    def _build(cls: type[_R], **fields: Any) -> _R:
+        """An instance from its fields by name, without the frozen dataclass's __init__ (one
+        object.__setattr__ a field): for the results of the calls made a row at a time."""
+        result = object.__new__(cls)
+        result.__dict__.update(fields)
+        return result
 
     def columns(self) -> dict[str, Any]:
         """The command's CSV columns, keyed by their names without units, in the command's
