@@ -253,8 +253,8 @@ def forward(lengths: check.ArrayLike, platform: Optional[_core.Platform] = None,
         epsilon = check.number(tolerance, name, "tolerance")
     else:
         epsilon = check.real_array(tolerance, name, "tolerance")
-    guess = None if initial_guess is None else check.one_row6(initial_guess, name,
-                                                              "initial_guess")
+    # Real numbers of a row's shape; the core says when it is not one pose or not finite.
+    guess = None if initial_guess is None else check.rows6(initial_guess, name, "initial_guess")
     answer = _core.forward(
         given, check.platform(platform, name), check.boolean(warm, name, "warm"), epsilon,
         check.integer(max_iterations, name, "max_iterations"),
