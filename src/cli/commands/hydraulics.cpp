@@ -155,6 +155,26 @@ int run_envelope(const CommandContext& context, const HydraulicsOptions& options
       envelope_text_block);
 }
 
+/// --pose in tmbs's units (its angles given in deg with --degrees).
+Vector6d pose_in_tmbs_units(const Vector6d& pose_given, bool degrees) {
+  Vector6d pose = pose_given;
+  io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), degrees, "--pose");
+  return pose;
+}
+
+/// After a one-table answer: its line in words on stderr (and after the table in text), the
+/// output finished; `status`, or 2 when the output could not be written.
+int finish_with_line(const std::string& line, io::OutputFormat format, int status) {
+  tmbs::io::message("tmbs hydraulics: {}", line);
+  if (format == io::OutputFormat::kText) {
+    fmt::print("{}\n", line);
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error("hydraulics", written.message());
+  }
+  return status;
+}
+
 /// --envelope DOF: the envelope over the band at one pose, a row per frequency, and its regimes
 /// (after the table, and on stderr).
 int run_frequency_envelope(const CommandContext& context, const HydraulicsOptions& options,
@@ -181,9 +201,7 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
   if (!shown) {
     return usage_error("hydraulics", shown.message());
   }
-  Vector6d pose_vector = pose_given;  // --pose in tmbs's units (its angles in deg with --degrees)
-  io::pose_option_in_tmbs_units(std::span<double, 6>(pose_vector.data(), 6), degrees, "--pose");
-  const Pose pose = Pose::from_vector(pose_vector);
+  const Pose pose = Pose::from_vector(pose_in_tmbs_units(pose_given, degrees));
   int status = kExitOk;
   {
     io::TableWriter writer(stdout, *format, columns, std::move(*shown));
@@ -206,14 +224,7 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
   }
   const std::string regimes = app::describe_regimes(
       app::envelope_laws(context.platform, h, pose, settings.dof), settings.dof, degrees);
-  tmbs::io::message("tmbs hydraulics: {}", regimes);
-  if (*format == io::OutputFormat::kText) {
-    fmt::print("{}\n", regimes);
-  }
-  if (auto written = io::finish_output(stdout); !written) {
-    return usage_error("hydraulics", written.message());
-  }
-  return status;
+  return finish_with_line(regimes, *format, status);
 }
 
 /// --size DOF,AMPLITUDE,FREQUENCY: the hydraulics that run that sine at the pose, one row and
@@ -255,8 +266,7 @@ int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
   if (!shown) {
     return usage_error("hydraulics", shown.message());
   }
-  Vector6d pose_vector = pose_given;  // --pose in tmbs's units (its angles in deg with --degrees)
-  io::pose_option_in_tmbs_units(std::span<double, 6>(pose_vector.data(), 6), degrees, "--pose");
+  const Vector6d pose_vector = pose_in_tmbs_units(pose_given, degrees);
   const HydraulicSizing sizing = size_hydraulics(context.platform.geometry, context.platform.mass,
                                                  h, Pose::from_vector(pose_vector), *dof, amplitude,
                                                  frequency_hz, options.mode_ratio);
@@ -279,15 +289,8 @@ int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
                                                    std::strerror(writer.error_number())));
     }
   }
-  const std::string sentence = app::describe_sizing(sizing, *dof, amplitude, frequency_hz, degrees);
-  tmbs::io::message("tmbs hydraulics: {}", sentence);
-  if (*format == io::OutputFormat::kText) {
-    fmt::print("{}\n", sentence);
-  }
-  if (auto written = io::finish_output(stdout); !written) {
-    return usage_error("hydraulics", written.message());
-  }
-  return sizing.status == Status::kOk ? kExitOk : kExitSomeRowsFailed;
+  return finish_with_line(app::describe_sizing(sizing, *dof, amplitude, frequency_hz, degrees),
+                          *format, sizing.status == Status::kOk ? kExitOk : kExitSomeRowsFailed);
 }
 
 int run_hydraulics(const CommandContext& context, const HydraulicsOptions& options) {
