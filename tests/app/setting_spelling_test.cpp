@@ -50,7 +50,8 @@ TEST(SettingSpelling, ARefusedStrokeIsNamedByItsFrontEnd) {
   Platform platform = default_platform();
   sim::SimulationOptions options;
   SimulateSettings simulate;
-  simulate.stroke = std::array<double, 2>{190.0, 130.0};
+  // As a front end gives it: the pair read (emplaced, the way the option readers fill it).
+  simulate.stroke.emplace(std::array<double, 2>{190.0, 130.0});
   EXPECT_EQ(simulation_options(simulate, platform, options).message(),
             "--stroke MIN,MAX needs 0 < MIN < MAX (got 190,130)");
   simulate.spelling = kPython;
