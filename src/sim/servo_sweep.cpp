@@ -109,6 +109,131 @@ Result<void> sweep_error(const Platform& config, const ServoOptions& base,
   return {};
 }
 
+namespace {
+
+/// The reports of a point at frequency f_hz: samples_per_cycle times its settling and fitted
+/// cycles.
+double point_reports(const SweepOptions& sweep, double settle_s, double f_hz) {
+  return (settle_cycles(settle_s, f_hz) + sweep.fit_cycles) * sweep.samples_per_cycle;
+}
+
+/// One frequency: the sine from rest, the transient skipped, the response fitted over whole
+/// cycles (phase unwrapped against previous_phase).
+SweepPoint measure_point(const Platform& config, const ServoOptions& base,
+                         const SweepOptions& sweep, double settle_s, double f,
+                         double previous_phase) {
+  const double period = 1.0 / f;
+  // At most kMaxReports / samples_per_cycle cycles (sweep_error, and the refinements'
+  // budget below): the casts below are exact.
+  const double skipped_cycles = settle_cycles(settle_s, f);
+  ServoOptions options = base;
+  options.full_report = false;
+  options.command.kind = ServoCommand::Kind::kSine;
+  options.command.dof = sweep.dof;
+  options.command.amplitude = sweep.amplitude;
+  options.command.frequency_hz = f;
+  options.communication_interval_s = period / sweep.samples_per_cycle;
+  options.end_time_s = (skipped_cycles + sweep.fit_cycles) * period;
+  const long long first = static_cast<long long>(skipped_cycles) * sweep.samples_per_cycle;
+  const long long count = static_cast<long long>(sweep.fit_cycles) * sweep.samples_per_cycle;
+  std::array<std::complex<double>, 6> sums{};
+  long long index = 0;
+  long long used = 0;
+  const SimulationResult run = run_servo(config, options, [&](const ServoSample& s) {
+    if (index >= first && index < first + count) {
+      const Vector6d pose = s.state.pose.to_vector();
+      const std::complex<double> phasor =
+          std::exp(std::complex<double>(0.0, -2.0 * std::numbers::pi * f * s.time_s));
+      for (std::size_t j = 0; j < 6; ++j) {
+        sums[j] += pose(static_cast<int>(j)) * phasor;
+      }
+      ++used;
+    }
+    ++index;
+  });
+  SweepPoint point;
+  point.frequency_hz = f;
+  if (run.status != Status::kOk || used != count) {
+    point.status = run.status != Status::kOk ? run.status : Status::kNotConverged;
+    point.gain_db = point.phase_deg = kNaN;
+    point.response_db.fill(kNaN);
+    return point;
+  }
+  // The complex amplitude of A sin(w t) is -i A; H = c / (-i A).
+  const std::complex<double> command_amplitude(0.0, -sweep.amplitude);
+  for (std::size_t j = 0; j < 6; ++j) {
+    const std::complex<double> c = 2.0 * sums[j] / static_cast<double>(count);
+    // Below 1e-12 of the amplitude the response is round-off: reported as the floor.
+    const double ratio = std::abs(c) / sweep.amplitude;
+    point.response_db[j] = ratio > 1e-12 ? 20.0 * std::log10(ratio) : kResponseFloorDb;
+    if (static_cast<int>(j) == sweep.dof) {
+      const std::complex<double> H = c / command_amplitude;
+      point.gain_db = 20.0 * std::log10(std::abs(H));
+      double phase = std::arg(H) * 180.0 / std::numbers::pi;
+      phase -= 360.0 * std::round((phase - previous_phase) / 360.0);  // unwrap
+      point.phase_deg = phase;
+    }
+  }
+  return point;
+}
+
+/// The -3 dB crossing between out.points[k - 1] (at or above -3 dB) and out.points[k] (below),
+/// refined within reports_left: out's bandwidth and bracket, or its status and place when a
+/// refinement fails.
+void refine_bandwidth(const Platform& config, const ServoOptions& base, const SweepOptions& sweep,
+                      std::size_t k, double reports_left, SweepResult& out) {
+  // The Illinois variant of regula falsi on g(ln f) + 3 = 0 between the two points (g the
+  // gain [dB]), each new frequency simulated as a sweep point is, until the bracket is within
+  // kBracketRatio (0.2 %): the crossing then lies within it, and the log interpolation across
+  // it is within 0.2 % of the crossing of the simulated response.
+  constexpr double kBracketRatio = 1.002;
+  constexpr int kMostRefinements = 24;
+  double x_lo = std::log(out.points[k - 1].frequency_hz);
+  double x_hi = std::log(out.points[k].frequency_hz);
+  double g_lo = out.points[k - 1].gain_db + 3.0;  // >= 0
+  double g_hi = out.points[k].gain_db + 3.0;      // < 0
+  int side = 0;                                   // the end kept last time: -1 low, +1 high
+  while (x_hi - x_lo > std::log(kBracketRatio) && out.refinements < kMostRefinements) {
+    double x = (x_lo * g_hi - x_hi * g_lo) / (g_hi - g_lo);
+    // Not too near an end, so that the bracket shrinks from both sides.
+    const double margin = 0.05 * (x_hi - x_lo);
+    x = std::clamp(x, x_lo + margin, x_hi - margin);
+    if (!(point_reports(sweep, out.settle_time_s, std::exp(x)) <= reports_left)) {
+      break;  // no more reports: the bracket so far (the message names it)
+    }
+    reports_left -= point_reports(sweep, out.settle_time_s, std::exp(x));
+    const SweepPoint point = measure_point(config, base, sweep, out.settle_time_s, std::exp(x),
+                                           out.points[k - 1].phase_deg);
+    ++out.refinements;
+    if (point.status != Status::kOk) {
+      out.status = point.status;
+      out.place = BandwidthPlace::kNone;
+      return;
+    }
+    const double g = point.gain_db + 3.0;
+    if (g >= 0.0) {
+      x_lo = x;
+      g_lo = g;
+      if (side == -1) {
+        g_hi *= 0.5;  // Illinois: the end kept twice counts half
+      }
+      side = -1;
+    } else {
+      x_hi = x;
+      g_hi = g;
+      if (side == +1) {
+        g_lo *= 0.5;
+      }
+      side = +1;
+    }
+  }
+  out.bandwidth_hz = std::exp(x_lo + (x_hi - x_lo) * std::clamp(g_lo / (g_lo - g_hi), 0.0, 1.0));
+  out.bracket_lo_hz = std::exp(x_lo);
+  out.bracket_hi_hz = std::exp(x_hi);
+}
+
+}  // namespace
+
 SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepOptions& sweep) {
   SweepResult out;
   out.bandwidth_hz = kNaN;
@@ -124,73 +249,14 @@ SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepO
     out.error = error.message();
     return out;
   }
-  // One frequency: the sine from rest, the transient skipped, the response fitted over whole
-  // cycles (phase unwrapped against previous_phase).
-  const auto measure = [&](double f, double previous_phase) {
-    const double period = 1.0 / f;
-    // At most kMaxReports / samples_per_cycle cycles (sweep_error, and the refinements'
-    // budget below): the casts below are exact.
-    const double skipped_cycles = settle_cycles(out.settle_time_s, f);
-    ServoOptions options = base;
-    options.full_report = false;
-    options.command.kind = ServoCommand::Kind::kSine;
-    options.command.dof = sweep.dof;
-    options.command.amplitude = sweep.amplitude;
-    options.command.frequency_hz = f;
-    options.communication_interval_s = period / sweep.samples_per_cycle;
-    options.end_time_s = (skipped_cycles + sweep.fit_cycles) * period;
-    const long long first = static_cast<long long>(skipped_cycles) * sweep.samples_per_cycle;
-    const long long count = static_cast<long long>(sweep.fit_cycles) * sweep.samples_per_cycle;
-    std::array<std::complex<double>, 6> sums{};
-    long long index = 0;
-    long long used = 0;
-    const SimulationResult run = run_servo(config, options, [&](const ServoSample& s) {
-      if (index >= first && index < first + count) {
-        const Vector6d pose = s.state.pose.to_vector();
-        const std::complex<double> phasor =
-            std::exp(std::complex<double>(0.0, -2.0 * std::numbers::pi * f * s.time_s));
-        for (std::size_t j = 0; j < 6; ++j) {
-          sums[j] += pose(static_cast<int>(j)) * phasor;
-        }
-        ++used;
-      }
-      ++index;
-    });
-    SweepPoint point;
-    point.frequency_hz = f;
-    if (run.status != Status::kOk || used != count) {
-      point.status = run.status != Status::kOk ? run.status : Status::kNotConverged;
-      point.gain_db = point.phase_deg = kNaN;
-      point.response_db.fill(kNaN);
-      return point;
-    }
-    // The complex amplitude of A sin(w t) is -i A; H = c / (-i A).
-    const std::complex<double> command_amplitude(0.0, -sweep.amplitude);
-    for (std::size_t j = 0; j < 6; ++j) {
-      const std::complex<double> c = 2.0 * sums[j] / static_cast<double>(count);
-      // Below 1e-12 of the amplitude the response is round-off: reported as the floor.
-      const double ratio = std::abs(c) / sweep.amplitude;
-      point.response_db[j] = ratio > 1e-12 ? 20.0 * std::log10(ratio) : kResponseFloorDb;
-      if (static_cast<int>(j) == sweep.dof) {
-        const std::complex<double> H = c / command_amplitude;
-        point.gain_db = 20.0 * std::log10(std::abs(H));
-        double phase = std::arg(H) * 180.0 / std::numbers::pi;
-        phase -= 360.0 * std::round((phase - previous_phase) / 360.0);  // unwrap
-        point.phase_deg = phase;
-      }
-    }
-    return point;
-  };
-  // The reports of a point, and those left for the refinements within kMaxReports.
-  const auto reports_of = [&](double f) {
-    return (settle_cycles(out.settle_time_s, f) + sweep.fit_cycles) * sweep.samples_per_cycle;
-  };
+  // The reports left for the refinements within kMaxReports.
   double reports_left = kMaxReports;
   double previous_phase = 0.0;
   for (int k = 0; k < sweep.points; ++k) {
     const double f = point_frequency(sweep, k);
-    reports_left -= reports_of(f);
-    const SweepPoint point = measure(f, previous_phase);
+    reports_left -= point_reports(sweep, out.settle_time_s, f);
+    const SweepPoint point =
+        measure_point(config, base, sweep, out.settle_time_s, f, previous_phase);
     if (point.status == Status::kOk) {
       previous_phase = point.phase_deg;
     }
@@ -221,53 +287,7 @@ SweepResult sweep(const Platform& config, const ServoOptions& base, const SweepO
     return out;
   }
   out.place = BandwidthPlace::kBetween;
-  // The Illinois variant of regula falsi on g(ln f) + 3 = 0 between the two points (g the
-  // gain [dB]), each new frequency simulated as a sweep point is, until the bracket is within
-  // kBracketRatio (0.2 %): the crossing then lies within it, and the log interpolation across
-  // it is within 0.2 % of the crossing of the simulated response.
-  constexpr double kBracketRatio = 1.002;
-  constexpr int kMostRefinements = 24;
-  double x_lo = std::log(out.points[k - 1].frequency_hz);
-  double x_hi = std::log(out.points[k].frequency_hz);
-  double g_lo = out.points[k - 1].gain_db + 3.0;  // >= 0
-  double g_hi = out.points[k].gain_db + 3.0;      // < 0
-  int side = 0;                                   // the end kept last time: -1 low, +1 high
-  while (x_hi - x_lo > std::log(kBracketRatio) && out.refinements < kMostRefinements) {
-    double x = (x_lo * g_hi - x_hi * g_lo) / (g_hi - g_lo);
-    // Not too near an end, so that the bracket shrinks from both sides.
-    const double margin = 0.05 * (x_hi - x_lo);
-    x = std::clamp(x, x_lo + margin, x_hi - margin);
-    if (!(reports_of(std::exp(x)) <= reports_left)) {
-      break;  // no more reports: the bracket so far (the message names it)
-    }
-    reports_left -= reports_of(std::exp(x));
-    const SweepPoint point = measure(std::exp(x), out.points[k - 1].phase_deg);
-    ++out.refinements;
-    if (point.status != Status::kOk) {
-      out.status = point.status;
-      out.place = BandwidthPlace::kNone;
-      return out;
-    }
-    const double g = point.gain_db + 3.0;
-    if (g >= 0.0) {
-      x_lo = x;
-      g_lo = g;
-      if (side == -1) {
-        g_hi *= 0.5;  // Illinois: the end kept twice counts half
-      }
-      side = -1;
-    } else {
-      x_hi = x;
-      g_hi = g;
-      if (side == +1) {
-        g_lo *= 0.5;
-      }
-      side = +1;
-    }
-  }
-  out.bandwidth_hz = std::exp(x_lo + (x_hi - x_lo) * std::clamp(g_lo / (g_lo - g_hi), 0.0, 1.0));
-  out.bracket_lo_hz = std::exp(x_lo);
-  out.bracket_hi_hz = std::exp(x_hi);
+  refine_bandwidth(config, base, sweep, k, reports_left, out);
   return out;
 }
 
