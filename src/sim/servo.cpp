@@ -275,6 +275,146 @@ Result<void> validate_servo(const Platform& config, const ServoOptions& options)
   return servo_start_error(config, options);
 }
 
+namespace {
+
+/// The report at a communication instant: the sample (with the dynamics report when
+/// full_report), the counts and the last valid state in the result, and the observer's call.
+class ServoReporter {
+ public:
+  ServoReporter(const Platform& config, const ServoOptions& options,
+                const ServoController& controller, const ClosedLoop& loop,
+                const ServoObserver& observer, SimulationResult& result)
+      : config_(config),
+        options_(options),
+        controller_(controller),
+        loop_(loop),
+        observer_(observer),
+        result_(result) {}
+
+  void report(double t, const State& x) {
+    sample_.time_s = t;
+    sample_.state = platform_of(x);
+    sample_.x = to_eigen(x);
+    sample_.command = loop_.command_at(t);
+    sample_.loop =
+        servo_evaluate(config_.geometry, config_.mass, controller_, sample_.command, sample_.x);
+    if (options_.full_report) {
+      sample_.report = dynamics_report(config_.geometry, config_.mass, options_.servo.model,
+                                       sample_.loop.force_lb, sample_.state, false);
+    }
+    ++result_.report_count;
+    result_.last_report_time_s = t;
+    result_.last_valid_time_s = t;
+    result_.last_valid_state = sample_.state;
+    if (observer_) {
+      observer_(sample_);
+    }
+  }
+
+ private:
+  const Platform& config_;
+  const ServoOptions& options_;
+  const ServoController& controller_;
+  const ClosedLoop& loop_;
+  const ServoObserver& observer_;
+  SimulationResult& result_;
+  ServoSample sample_{};
+};
+
+/// Bisection for the first instant outside the model in (t_valid, t_invalid] on the dense
+/// output (as simulate), given the state at any instant of the bracket.
+template <typename StateAt>
+void locate_exit(const Platform& config, const ServoOptions& options, double t_valid,
+                 double t_invalid, Status status, const StateAt& state_at,
+                 SimulationResult& result) {
+  result.last_valid_state = platform_of(state_at(t_valid));
+  for (int i = 0; i < 200; ++i) {
+    const double width = t_invalid - t_valid;
+    if (!(width > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, t_invalid))) {
+      break;
+    }
+    const double t_mid = t_valid + 0.5 * width;
+    const State mid = state_at(t_mid);
+    const Status mid_status = check_state(config.geometry, options.limits, platform_of(mid));
+    if (mid_status == Status::kOk) {
+      t_valid = t_mid;
+      result.last_valid_state = platform_of(mid);
+    } else {
+      t_invalid = t_mid;
+      status = mid_status;
+    }
+  }
+  result.status = status;
+  result.stop_time_s = t_invalid;
+  result.last_valid_time_s = t_valid;
+}
+
+/// The closed loop integrated from x0 with Dormand-Prince 5(4) on its dense output: a report
+/// at each communication instant, and the stop rules of simulate.
+void integrate_servo(const Platform& config, const ServoOptions& options, const ClosedLoop& loop,
+                     const ReportInstants& instants, const ServoVector& x0, ServoReporter& reporter,
+                     SimulationResult& result) {
+  using Stepper = odeint::runge_kutta_dopri5<State>;
+  auto stepper = odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
+                                           options.communication_interval_s, Stepper());
+  stepper.initialize(to_array(x0), 0.0, std::min(options.communication_interval_s, 1e-3));
+  const auto state_at = [&stepper](double t) {
+    State x;
+    stepper.calc_state(t, x);
+    return x;
+  };
+  const auto check = [&](const State& x) {
+    return check_state(config.geometry, options.limits, platform_of(x));
+  };
+
+  reporter.report(0.0, to_array(x0));
+  long long next = 1;
+  while (next < instants.count()) {
+    if (result.step_count >= options.max_steps) {
+      result.status = Status::kNotConverged;
+      result.stop_time_s = stepper.current_time();
+      return;
+    }
+    try {
+      stepper.do_step(loop);
+    } catch (const std::exception&) {  // odeint: no step size meets the tolerances
+      result.status = Status::kNotConverged;
+      result.stop_time_s = stepper.current_time();
+      return;
+    }
+    ++result.step_count;
+    if (options.progress && !options.progress(stepper.current_time(), result.step_count)) {
+      result.cancelled = true;
+      result.status = Status::kNotConverged;
+      result.stop_time_s = stepper.current_time();
+      return;
+    }
+    const double t_current = stepper.current_time();
+    double t_valid = stepper.previous_time();
+    for (; next < instants.count() && instants.at(next) <= t_current; ++next) {
+      const double t = instants.at(next);
+      const State x = state_at(t);
+      if (const Status status = check(x); status != Status::kOk) {
+        locate_exit(config, options, t_valid, t, status, state_at, result);
+        return;
+      }
+      reporter.report(t, x);
+      t_valid = t;
+    }
+    if (next >= instants.count()) {
+      break;
+    }
+    if (const Status status = check(stepper.current_state()); status != Status::kOk) {
+      locate_exit(config, options, t_valid, t_current, status, state_at, result);
+      return;
+    }
+  }
+  result.status = Status::kOk;
+  result.stop_time_s = options.end_time_s;
+}
+
+}  // namespace
+
 SimulationResult run_servo(const Platform& config, const ServoOptions& options,
                            const ServoObserver& observer) {
   SimulationResult result;
@@ -298,108 +438,8 @@ SimulationResult run_servo(const Platform& config, const ServoOptions& options,
   }
   const ClosedLoop loop(config, options, controller);
   const ReportInstants instants(options.communication_interval_s, options.end_time_s);
-
-  ServoSample sample{};
-  const auto report = [&](double t, const State& x) {
-    sample.time_s = t;
-    sample.state = platform_of(x);
-    sample.x = to_eigen(x);
-    sample.command = loop.command_at(t);
-    sample.loop =
-        servo_evaluate(config.geometry, config.mass, controller, sample.command, sample.x);
-    if (options.full_report) {
-      sample.report = dynamics_report(config.geometry, config.mass, options.servo.model,
-                                      sample.loop.force_lb, sample.state, false);
-    }
-    ++result.report_count;
-    result.last_report_time_s = t;
-    result.last_valid_time_s = t;
-    result.last_valid_state = sample.state;
-    if (observer) {
-      observer(sample);
-    }
-  };
-
-  using Stepper = odeint::runge_kutta_dopri5<State>;
-  auto stepper = odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
-                                           options.communication_interval_s, Stepper());
-  stepper.initialize(to_array(x0), 0.0, std::min(options.communication_interval_s, 1e-3));
-  const auto state_at = [&stepper](double t) {
-    State x;
-    stepper.calc_state(t, x);
-    return x;
-  };
-  const auto check = [&](const State& x) {
-    return check_state(config.geometry, options.limits, platform_of(x));
-  };
-  // Bisection for the first instant outside the model on the dense output (as simulate).
-  const auto locate_exit = [&](double t_valid, double t_invalid, Status status) {
-    result.last_valid_state = platform_of(state_at(t_valid));
-    for (int i = 0; i < 200; ++i) {
-      const double width = t_invalid - t_valid;
-      if (!(width > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, t_invalid))) {
-        break;
-      }
-      const double t_mid = t_valid + 0.5 * width;
-      const State mid = state_at(t_mid);
-      const Status mid_status = check(mid);
-      if (mid_status == Status::kOk) {
-        t_valid = t_mid;
-        result.last_valid_state = platform_of(mid);
-      } else {
-        t_invalid = t_mid;
-        status = mid_status;
-      }
-    }
-    result.status = status;
-    result.stop_time_s = t_invalid;
-    result.last_valid_time_s = t_valid;
-  };
-
-  report(0.0, to_array(x0));
-  long long next = 1;
-  while (next < instants.count()) {
-    if (result.step_count >= options.max_steps) {
-      result.status = Status::kNotConverged;
-      result.stop_time_s = stepper.current_time();
-      return result;
-    }
-    try {
-      stepper.do_step(loop);
-    } catch (const std::exception&) {  // odeint: no step size meets the tolerances
-      result.status = Status::kNotConverged;
-      result.stop_time_s = stepper.current_time();
-      return result;
-    }
-    ++result.step_count;
-    if (options.progress && !options.progress(stepper.current_time(), result.step_count)) {
-      result.cancelled = true;
-      result.status = Status::kNotConverged;
-      result.stop_time_s = stepper.current_time();
-      return result;
-    }
-    const double t_current = stepper.current_time();
-    double t_valid = stepper.previous_time();
-    for (; next < instants.count() && instants.at(next) <= t_current; ++next) {
-      const double t = instants.at(next);
-      const State x = state_at(t);
-      if (const Status status = check(x); status != Status::kOk) {
-        locate_exit(t_valid, t, status);
-        return result;
-      }
-      report(t, x);
-      t_valid = t;
-    }
-    if (next >= instants.count()) {
-      break;
-    }
-    if (const Status status = check(stepper.current_state()); status != Status::kOk) {
-      locate_exit(t_valid, t_current, status);
-      return result;
-    }
-  }
-  result.status = Status::kOk;
-  result.stop_time_s = options.end_time_s;
+  ServoReporter reporter(config, options, controller, loop, observer, result);
+  integrate_servo(config, options, loop, instants, x0, reporter, result);
   return result;
 }
 
