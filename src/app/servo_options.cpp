@@ -1,11 +1,10 @@
-// tmbs servo's options: the command (step, sine, a command file or a sweep), the controller,
-// the actuator model and the limits, from the options given and the configuration.
+// tmbs servo's options: the controller, the actuator model and the limits, from the options
+// given and the configuration, with the command (servo_command.cpp) or a sweep; the columns
+// and cells of the tables.
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <numbers>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,117 +16,9 @@
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/control/servo.hpp"
-#include "tmbs/io/csv_reader.hpp"
-#include "tmbs/io/messages.hpp"
 #include "tmbs/io/numbers.hpp"
-#include "tmbs/io/units.hpp"
 
 namespace tmbs::app {
-namespace {
-
-/// The trajectory of --command FILE: T and the six pose columns (names in any case; the
-/// header's units converted, tmbs/io/units.hpp; angles without a unit in degrees with
-/// --degrees); the messages name the file as `spelling` gives the command.
-Result<void> read_command_file(const std::string& path, bool degrees, const Spelling& spelling,
-                               sim::ServoCommand& command) {
-  std::FILE* file = path == "-" ? stdin : std::fopen(path.c_str(), "r");
-  if (file == nullptr) {
-    return Error{fmt::format("{}: cannot open \"{}\"", spelling.name(Setting::kCommand), path)};
-  }
-  const std::string where = spelling.given(Setting::kCommand, path);
-  io::CsvReader reader(file);
-  Result<void> outcome = success();
-  io::CsvHeader header;
-  std::array<std::size_t, 7> columns{};
-  std::array<io::UnitScale, 7> scales{};
-  std::array<bool, 7> implicit_radians{};
-  bool have_header = false;
-  while (true) {
-    const io::CsvReadStatus status = reader.next();
-    if (status == io::CsvReadStatus::kEnd) {
-      break;
-    }
-    if (status == io::CsvReadStatus::kError) {
-      outcome = Error{fmt::format("{}: {}", where, reader.error())};  // it names the line
-      break;
-    }
-    if (!have_header) {
-      header = io::CsvHeader(reader.fields());
-      constexpr std::array<std::string_view, 7> names = {"T", "EUx", "EUy", "EUz", "X", "Y", "Z"};
-      for (std::size_t i = 0; i < 7; ++i) {
-        const auto found = header.find(names[i]);
-        if (!found) {
-          const auto near = header.nearest(names[i], names);
-          outcome = Error{fmt::format(
-              "{}: no column {}{} (the file needs T, EUx, EUy, EUz, X, Y, Z)", where, names[i],
-              near ? fmt::format(" (the header has \"{}\": did you mean {}?)", header.title(*near),
-                                 names[i])
-                   : std::string())};
-          break;
-        }
-        const std::string_view unit = io::column_unit(header.title(*found));
-        const io::Quantity quantity = io::quantity_of_column(names[i]);
-        const Result<io::UnitScale> scale =
-            io::input_scale(quantity, unit, degrees, header.title(*found));
-        if (!scale) {
-          outcome = Error{fmt::format("{}: {}", where, scale.message())};
-          break;
-        }
-        columns[i] = *found;
-        scales[i] = *scale;
-        implicit_radians[i] = quantity == io::Quantity::kAngle && unit.empty() && !degrees;
-      }
-      if (!outcome) {
-        break;
-      }
-      have_header = true;
-      continue;
-    }
-    const auto fields = reader.fields();
-    if (fields.size() != header.size()) {
-      outcome = Error{fmt::format("{}: line {}: {} fields, the header has {}", where, reader.line(),
-                                  fields.size(), header.size())};
-      break;
-    }
-    double values[7];
-    for (std::size_t i = 0; i < 7; ++i) {
-      double value = 0.0;
-      const io::NumberParse parsed = io::parse_number(fields[columns[i]], value);
-      if (parsed != io::NumberParse::kOk) {
-        outcome = Error{fmt::format("{}: line {}, column {}: {}", where, reader.line(),
-                                    header.title(columns[i]),
-                                    io::describe_number_failure(parsed, fields[columns[i]]))};
-        break;
-      }
-      values[i] = scales[i](value);
-      if (implicit_radians[i] && io::radians_note_due(values[i])) {
-        io::note_angle_in_radians(values[i], fmt::format("{}: line {}", where, reader.line()),
-                                  spelling.usage(Setting::kDegrees));
-      }
-    }
-    if (!outcome) {
-      break;
-    }
-    command.time_s.push_back(values[0]);
-    Vector6d pose;
-    pose << values[1], values[2], values[3], values[4], values[5], values[6];
-    command.pose.push_back(pose);
-  }
-  if (file != stdin) {
-    std::fclose(file);
-  }
-  if (outcome && command.time_s.empty()) {
-    outcome = Error{fmt::format("{}: no rows", where)};
-  }
-  return outcome;
-}
-
-/// For an amplitude in degree of freedom `dof` (0..2 the angles): pi/180 with --degrees.
-double angle_input_scale(bool degrees, int dof) {
-  return degrees && dof < 3 ? std::numbers::pi / 180.0 : 1.0;
-}
-
-}  // namespace
 
 Result<int> dof_index(std::string_view name, std::string_view option) {
   const int dof = sim::dof_index(std::string(name));
@@ -187,65 +78,9 @@ Result<DofValues> read_dof_values(const std::string& text, std::string_view opti
 
 namespace {
 
-/// The command of `a` (a step, a sine, a command file or its samples) into `c`, or what is
-/// wrong with it.
-Result<void> servo_command(const ServoSettings& a, sim::ServoCommand& c) {
+/// The control scheme, the feedforward and the gains of `a` into `p`, or what is wrong.
+Result<void> controller_parameters(const ServoSettings& a, ServoParameters& p) {
   const Spelling& spelling = a.spelling;
-  if (a.step) {
-    if (!*a.step) {
-      return a.step->error();
-    }
-    const DofValues& step = **a.step;
-    Result<int> dof = dof_values(step, spelling.name(Setting::kStep), 1);
-    if (!dof) {
-      return dof.error();
-    }
-    c.kind = sim::ServoCommand::Kind::kStep;
-    c.dof = *dof;
-    c.amplitude = step.values[0] * angle_input_scale(a.degrees, *dof);
-  } else if (a.sine) {
-    if (!*a.sine) {
-      return a.sine->error();
-    }
-    const DofValues& sine = **a.sine;
-    Result<int> dof = dof_values(sine, spelling.name(Setting::kSine), 2);
-    if (!dof) {
-      return dof.error();
-    }
-    c.kind = sim::ServoCommand::Kind::kSine;
-    c.dof = *dof;
-    c.amplitude = sine.values[0] * angle_input_scale(a.degrees, *dof);
-    c.frequency_hz = sine.values[1];
-  } else if (!a.command_file.empty()) {
-    c.kind = sim::ServoCommand::Kind::kTrajectory;
-    if (auto read = read_command_file(a.command_file, a.degrees, spelling, c); !read) {
-      return read;
-    }
-  } else if (a.command_samples) {
-    c = *a.command_samples;
-    c.kind = sim::ServoCommand::Kind::kTrajectory;
-    if (c.time_s.empty()) {
-      return Error{fmt::format("{}: no rows", spelling.name(Setting::kCommand))};
-    }
-  }
-  return success();
-}
-
-}  // namespace
-
-Result<void> servo_options(const Platform& platform, const std::string& config_path,
-                           const ServoSettings& a, sim::ServoOptions& options) {
-  const Spelling& spelling = a.spelling;
-  const int forms = static_cast<int>(a.step.has_value()) + static_cast<int>(a.sine.has_value()) +
-                    static_cast<int>(!a.command_file.empty()) +
-                    static_cast<int>(a.sweep.has_value()) +
-                    static_cast<int>(a.command_samples.has_value());
-  if (forms > 1) {
-    return Error{fmt::format("give one of {}, {}, {} and {}", spelling.name(Setting::kStep),
-                             spelling.name(Setting::kSine), spelling.name(Setting::kCommand),
-                             spelling.name(Setting::kSweep))};
-  }
-  ServoParameters& p = options.servo;
   if (a.control == "decoupled") {
     p.scheme = ControlScheme::kDecoupled;
   } else if (a.control == "decentralized") {
@@ -268,6 +103,14 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
   p.natural_frequency_hz = a.frequency_hz;
   p.damping = a.damping;
   p.actuator_bandwidth_hz = a.actuator_bandwidth_hz;
+  return success();
+}
+
+/// The actuator model of `a` (a hydraulic one's [actuator] table from `config_path`) and its
+/// force bounds (the configuration's [limits], then --force) into `p`, or what is wrong.
+Result<void> actuator_parameters(const Platform& platform, const std::string& config_path,
+                                 const ServoSettings& a, ServoParameters& p) {
+  const Spelling& spelling = a.spelling;
   if (a.actuator == "ideal") {
     p.actuator = ActuatorType::kIdeal;
   } else if (a.actuator == "lag") {
@@ -303,6 +146,30 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
     }
     p.force_min_lb = limits[0];
     p.force_max_lb = limits[1];
+  }
+  return success();
+}
+
+}  // namespace
+
+Result<void> servo_options(const Platform& platform, const std::string& config_path,
+                           const ServoSettings& a, sim::ServoOptions& options) {
+  const Spelling& spelling = a.spelling;
+  const int forms = static_cast<int>(a.step.has_value()) + static_cast<int>(a.sine.has_value()) +
+                    static_cast<int>(!a.command_file.empty()) +
+                    static_cast<int>(a.sweep.has_value()) +
+                    static_cast<int>(a.command_samples.has_value());
+  if (forms > 1) {
+    return Error{fmt::format("give one of {}, {}, {} and {}", spelling.name(Setting::kStep),
+                             spelling.name(Setting::kSine), spelling.name(Setting::kCommand),
+                             spelling.name(Setting::kSweep))};
+  }
+  ServoParameters& p = options.servo;
+  if (auto controller = controller_parameters(a, p); !controller) {
+    return controller;
+  }
+  if (auto actuator = actuator_parameters(platform, config_path, a, p); !actuator) {
+    return actuator;
   }
   if (const ServoParameterProblem problem = servo_parameter_problem(p);
       problem != ServoParameterProblem::kNone) {

@@ -1,7 +1,7 @@
 #pragma once
 // tmbs servo's options as given (by the command line, or by the Python module's keyword
 // arguments), their translation into the simulation's options, and the columns and cells of
-// its tables (src/app/servo_options.cpp).
+// its tables (src/app/servo_options.cpp; the command, src/app/servo_command.cpp).
 
 #include <array>
 #include <optional>
@@ -66,6 +66,17 @@ Result<int> dof_values(const DofValues& given, std::string_view option, std::siz
 /// without numbers leaves them to dof_values to ask for.
 Result<DofValues> read_dof_values(const std::string& text, std::string_view option,
                                   std::size_t count);
+
+// The command of a run (src/app/servo_command.cpp).
+
+/// For an amplitude in degree of freedom `dof` (0..2 the angles): pi/180 with `degrees`.
+double angle_input_scale(bool degrees, int dof);
+
+/// The command of `settings` (a step, a sine, a command file or its samples) into `command`,
+/// or what is wrong with it.
+Result<void> servo_command(const ServoSettings& settings, sim::ServoCommand& command);
+
+// The options of a run and of a sweep (src/app/servo_options.cpp).
 
 /// The options of a run, or what is wrong with them; `config_path` is the file of the
 /// [actuator] table of a hydraulic actuator (empty: the embedded defaults).
