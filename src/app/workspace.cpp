@@ -136,6 +136,52 @@ Result<void> check_slice_counts(const WorkspaceSettings& options) {
   return success();
 }
 
+/// The slices of a checked sheet into `report`: X-Y at several heights (--levels, or five
+/// across the heave excursion), X-Z and Y-Z through the pose, and the volume; or what is wrong
+/// with the heights.
+Result<void> trace_slices(const Geometry& geometry, const WorkspaceSettings& options,
+                          WorkspaceReport& report) {
+  const Spelling& spelling = options.spelling;
+  const Sheet& sheet = report.sheet;
+  std::vector<TracedSlice>& slices = report.slices;
+  std::vector<double> levels;
+  if (options.levels) {
+    if (!*options.levels) {
+      return options.levels->error();
+    }
+    if ((*options.levels)->size() > kMaxLevels) {
+      return Error{
+          fmt::format("{}: at most {} heights", spelling.name(Setting::kLevels), kMaxLevels)};
+    }
+    levels = **options.levels;
+  } else {
+    const Excursion& heave = sheet.excursion->dof[5];
+    for (int k = 0; k < 5; ++k) {
+      levels.push_back(heave.min + (k + 0.5) / 5.0 * (heave.max - heave.min));
+    }
+  }
+  const Eigen::Vector3d& euler = sheet.pose.euler;
+  const Eigen::Vector3d& offset = sheet.pose.offset;
+  for (const double z : levels) {
+    TracedSlice traced;
+    traced.level = z;
+    traced.slice =
+        trace_slice(geometry, *sheet.limits.stroke, euler,
+                    Eigen::Vector3d(offset.x(), offset.y(), z), SlicePlane::kXY, options.rays);
+    traced.grid = slice_grid(geometry, *sheet.limits.stroke, euler, traced.slice, options.grid);
+    slices.push_back(std::move(traced));
+  }
+  for (const SlicePlane plane : {SlicePlane::kXZ, SlicePlane::kYZ}) {
+    TracedSlice traced;
+    traced.level = plane == SlicePlane::kXZ ? offset.y() : offset.x();
+    traced.slice = trace_slice(geometry, *sheet.limits.stroke, euler, offset, plane, options.rays);
+    traced.grid = slice_grid(geometry, *sheet.limits.stroke, euler, traced.slice, options.grid);
+    slices.push_back(std::move(traced));
+  }
+  report.volume = workspace_volume(geometry, *sheet.limits.stroke, euler, offset, options.cells);
+  return success();
+}
+
 }  // namespace
 
 Result<Sheet> workspace_sheet(const Platform& platform, const WorkspaceSettings& options) {
@@ -216,44 +262,10 @@ Result<WorkspaceReport> compute_workspace(const Platform& platform,
     return report;
   }
   // The slices: X-Y at several heights, X-Z and Y-Z through the pose, and the volume.
-  std::vector<TracedSlice>& slices = report.slices;
   if (options.slices) {
-    std::vector<double> levels;
-    if (options.levels) {
-      if (!*options.levels) {
-        return options.levels->error();
-      }
-      if ((*options.levels)->size() > kMaxLevels) {
-        return Error{
-            fmt::format("{}: at most {} heights", spelling.name(Setting::kLevels), kMaxLevels)};
-      }
-      levels = **options.levels;
-    } else {
-      const Excursion& heave = sheet.excursion->dof[5];
-      for (int k = 0; k < 5; ++k) {
-        levels.push_back(heave.min + (k + 0.5) / 5.0 * (heave.max - heave.min));
-      }
+    if (auto traced = trace_slices(geometry, options, report); !traced) {
+      return traced.error();
     }
-    const Eigen::Vector3d& euler = sheet.pose.euler;
-    const Eigen::Vector3d& offset = sheet.pose.offset;
-    for (const double z : levels) {
-      TracedSlice traced;
-      traced.level = z;
-      traced.slice =
-          trace_slice(geometry, *sheet.limits.stroke, euler,
-                      Eigen::Vector3d(offset.x(), offset.y(), z), SlicePlane::kXY, options.rays);
-      traced.grid = slice_grid(geometry, *sheet.limits.stroke, euler, traced.slice, options.grid);
-      slices.push_back(std::move(traced));
-    }
-    for (const SlicePlane plane : {SlicePlane::kXZ, SlicePlane::kYZ}) {
-      TracedSlice traced;
-      traced.level = plane == SlicePlane::kXZ ? offset.y() : offset.x();
-      traced.slice =
-          trace_slice(geometry, *sheet.limits.stroke, euler, offset, plane, options.rays);
-      traced.grid = slice_grid(geometry, *sheet.limits.stroke, euler, traced.slice, options.grid);
-      slices.push_back(std::move(traced));
-    }
-    report.volume = workspace_volume(geometry, *sheet.limits.stroke, euler, offset, options.cells);
   }
 
   return report;
