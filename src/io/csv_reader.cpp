@@ -54,99 +54,113 @@ bool CsvReader::refill() {
   return true;
 }
 
+/// The end of a record: the first line break outside quotes (any line break, for a comment).
+struct CsvReader::RecordScan {
+  std::size_t line_breaks = 0;
+  bool in_quotes = false;
+  bool decided = false;  // whether the first non-blank character has been seen
+  bool comment = false;
+  bool blank = true;
+  std::size_t record_end = 0;
+
+  /// Of the bytes [scan, stop) of the record (no line break among them): the first non-blank
+  /// character, until one is seen, and the quotes (outside a comment).
+  void scan_segment(const char* data, std::size_t scan, std::size_t stop) {
+    if (!decided) {
+      for (std::size_t p = scan; p < stop; ++p) {
+        if (!is_space(data[p]) && data[p] != '\r') {
+          decided = true;
+          blank = false;
+          comment = data[p] == '#';
+          break;
+        }
+      }
+    }
+    if (!comment) {
+      const char* quote = data + scan;
+      const char* const segment_end = data + stop;
+      while (quote < segment_end &&
+             (quote = static_cast<const char*>(std::memchr(
+                  quote, '"', static_cast<std::size_t>(segment_end - quote)))) != nullptr) {
+        in_quotes = !in_quotes;
+        ++quote;
+      }
+    }
+  }
+};
+
+CsvReadStatus CsvReader::find_record_end(RecordScan& record) {
+  std::size_t scan = begin_;
+  for (;;) {
+    const void* found = scan < end_ ? std::memchr(data_ + scan, '\n', end_ - scan) : nullptr;
+    const std::size_t stop =
+        found != nullptr ? static_cast<std::size_t>(static_cast<const char*>(found) - data_) : end_;
+    if (at_stream_start_ && (end_ - begin_ >= 3 || eof_)) {
+      at_stream_start_ = false;
+      if (end_ - begin_ >= 3 && std::string_view(data_ + begin_, 3) == "\xEF\xBB\xBF") {
+        begin_ += 3;  // Excel's "CSV UTF-8" starts with a byte order mark: skip it
+        scan = begin_;
+      }
+    }
+    record.scan_segment(data_, scan, stop);
+    if (stop - begin_ > max_record_bytes_) {
+      record_line_ = next_line_;
+      // The record runs on because a quote is open.
+      if (record.in_quotes && record.line_breaks > 0) {
+        return fail("line " + std::to_string(next_line_) +
+                    ": a quoted field is not closed within " + std::to_string(max_record_bytes_) +
+                    " bytes");
+      }
+      return fail("line " + std::to_string(next_line_) + " is longer than " +
+                  std::to_string(max_record_bytes_) + " bytes");
+    }
+    if (found != nullptr) {
+      record.decided = true;
+      if (!record.in_quotes) {
+        record.record_end = stop;
+        return CsvReadStatus::kRecord;
+      }
+      ++record.line_breaks;
+      scan = stop + 1;
+      continue;
+    }
+    if (eof_) {
+      if (begin_ == end_) {
+        return CsvReadStatus::kEnd;
+      }
+      if (record.in_quotes) {
+        record_line_ = next_line_;
+        return fail("line " + std::to_string(next_line_) + ": a quoted field is not closed");
+      }
+      record.record_end = end_;
+      return CsvReadStatus::kRecord;
+    }
+    const std::size_t offset = begin_;
+    if (!refill()) {
+      record_line_ = next_line_;
+      return fail(error_);
+    }
+    scan = stop - offset;
+  }
+}
+
 CsvReadStatus CsvReader::next() {
   if (failed_) {
     return CsvReadStatus::kError;
   }
   for (;;) {
-    // Find the end of the record at begin_: the first line break outside quotes (any line
-    // break, for a comment).
-    std::size_t scan = begin_;
-    std::size_t line_breaks = 0;
-    bool in_quotes = false;
-    bool decided = false;  // whether the first non-blank character has been seen
-    bool comment = false;
-    bool blank = true;
-    std::size_t record_end = 0;
-    for (;;) {
-      const void* found = scan < end_ ? std::memchr(data_ + scan, '\n', end_ - scan) : nullptr;
-      const std::size_t stop =
-          found != nullptr ? static_cast<std::size_t>(static_cast<const char*>(found) - data_)
-                           : end_;
-      if (at_stream_start_ && (end_ - begin_ >= 3 || eof_)) {
-        at_stream_start_ = false;
-        if (end_ - begin_ >= 3 && std::string_view(data_ + begin_, 3) == "\xEF\xBB\xBF") {
-          begin_ += 3;  // Excel's "CSV UTF-8" starts with a byte order mark: skip it
-          scan = begin_;
-        }
-      }
-      if (!decided) {
-        for (std::size_t p = scan; p < stop; ++p) {
-          if (!is_space(data_[p]) && data_[p] != '\r') {
-            decided = true;
-            blank = false;
-            comment = data_[p] == '#';
-            break;
-          }
-        }
-      }
-      if (!comment) {
-        const char* quote = data_ + scan;
-        const char* const segment_end = data_ + stop;
-        while (quote < segment_end &&
-               (quote = static_cast<const char*>(std::memchr(
-                    quote, '"', static_cast<std::size_t>(segment_end - quote)))) != nullptr) {
-          in_quotes = !in_quotes;
-          ++quote;
-        }
-      }
-      if (stop - begin_ > max_record_bytes_) {
-        record_line_ = next_line_;
-        if (in_quotes && line_breaks > 0) {  // the record runs on because a quote is open
-          return fail("line " + std::to_string(next_line_) +
-                      ": a quoted field is not closed within " + std::to_string(max_record_bytes_) +
-                      " bytes");
-        }
-        return fail("line " + std::to_string(next_line_) + " is longer than " +
-                    std::to_string(max_record_bytes_) + " bytes");
-      }
-      if (found != nullptr) {
-        decided = true;
-        if (!in_quotes) {
-          record_end = stop;
-          break;
-        }
-        ++line_breaks;
-        scan = stop + 1;
-        continue;
-      }
-      if (eof_) {
-        if (begin_ == end_) {
-          return CsvReadStatus::kEnd;
-        }
-        if (in_quotes) {
-          record_line_ = next_line_;
-          return fail("line " + std::to_string(next_line_) + ": a quoted field is not closed");
-        }
-        record_end = end_;
-        break;
-      }
-      const std::size_t offset = begin_;
-      if (!refill()) {
-        record_line_ = next_line_;
-        return fail(error_);
-      }
-      scan = stop - offset;
+    RecordScan record;
+    if (const CsvReadStatus found = find_record_end(record); found != CsvReadStatus::kRecord) {
+      return found;
     }
-
-    const std::string_view record(data_ + begin_, record_end - begin_);
+    const std::string_view text(data_ + begin_, record.record_end - begin_);
     record_line_ = next_line_;
-    next_line_ += line_breaks + 1;
-    begin_ = record_end < end_ ? record_end + 1 : end_;
-    if (blank || comment) {
+    next_line_ += record.line_breaks + 1;
+    begin_ = record.record_end < end_ ? record.record_end + 1 : end_;
+    if (record.blank || record.comment) {
       continue;
     }
-    if (!split(record)) {
+    if (!split(text)) {
       return CsvReadStatus::kError;
     }
     return CsvReadStatus::kRecord;

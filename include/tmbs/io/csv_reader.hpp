@@ -49,6 +49,11 @@ class CsvReader {
   bool refill();
   CsvReadStatus fail(std::string message);
   bool split(std::string_view record);
+  /// The state of the search for the end of a record (csv_reader.cpp).
+  struct RecordScan;
+  /// Finds the end of the record at begin_ into `record`, refilling the buffer as needed:
+  /// kRecord, or kEnd or kError (fail()) when there is none.
+  CsvReadStatus find_record_end(RecordScan& record);
 
   std::FILE* file_ = nullptr;
   std::size_t max_record_bytes_;
