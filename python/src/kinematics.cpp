@@ -121,15 +121,11 @@ Vector6d tolerance_of(const py::object& tolerance) {
   return epsilon;
 }
 
-/// Lengths to poses by Newton-Raphson, as `tmbs pose` solves them: the same row policy
-/// (app::PoseRowSolver over the core's solve_pose_row), certificate and messages, the options
-/// checked as the command checks them (app::forward_solve).
-py::dict forward(const py::object& lengths_object, const py::object& platform_object, bool warm,
-                 const py::object& tolerance, int max_iterations,
-                 const py::object& iterations_object, const std::string& solver_name,
-                 const py::object& initial_guess, bool certify, bool degrees) {
-  const Rows6 lengths_in(lengths_object, "forward", "lengths");
-  const Geometry& geometry = platform_or_default(platform_object).geometry;
+/// The options and the solver of forward's arguments, checked as the command checks them
+/// (app::forward_solve).
+app::ForwardSolve forward_solve_of(const py::object& tolerance, int max_iterations,
+                                   const py::object& iterations_object,
+                                   const std::string& solver_name) {
   app::ForwardSettings settings;
   settings.tolerance = tolerance_of(tolerance);
   settings.tolerance_given = py::str(tolerance);
@@ -142,6 +138,12 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   if (!solve) {
     throw py::value_error("tmbs.forward: " + solve.message());
   }
+  return *solve;
+}
+
+/// The unknowns of forward's initial_guess (one finite pose), or none when it is None.
+std::optional<Vector6d> initial_unknowns(const Geometry& geometry, const py::object& initial_guess,
+                                         bool degrees) {
   std::optional<Vector6d> initial_w;
   if (!initial_guess.is_none()) {
     const Rows6 guess(
@@ -155,58 +157,80 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
     }
     initial_w = unknowns_from_pose(geometry, Pose::from_vector(guess.row(0)));
   }
+  return initial_w;
+}
+
+/// The columns of forward's result, an entry a row; the certificate's only when asked for (no
+/// memory to fault in otherwise).
+struct ForwardColumns {
+  ForwardColumns(py::ssize_t n, bool single, bool certify)
+      : pose(new_rows(n, 6, single)),
+        iterations(std::vector<py::ssize_t>{n}),
+        converged(std::vector<py::ssize_t>{n}),
+        residual(std::vector<py::ssize_t>{n}),
+        certified(std::vector<py::ssize_t>{certify ? n : 0}),
+        unique_within(std::vector<py::ssize_t>{certify ? n : 0}),
+        error_bound(std::vector<py::ssize_t>{certify ? n : 0}),
+        start(static_cast<std::size_t>(n)),
+        branch(static_cast<std::size_t>(n)) {}
+
+  py::array_t<double> pose;
+  py::array_t<long long> iterations;
+  py::array_t<bool> converged;
+  py::array_t<double> residual;
+  py::array_t<bool> certified;
+  py::array_t<double> unique_within;
+  py::array_t<double> error_bound;
+  std::vector<std::uint8_t> start;                            // SolveStart
+  std::vector<std::uint8_t> branch;                           // Branch
+  std::vector<std::pair<py::ssize_t, std::string>> failures;  // the failed rows and why
+};
+
+/// Every row of lengths_in solved into `c` (app::PoseRowSolver), without the GIL.
+void solve_forward_rows(const Rows6& lengths_in, const Geometry& geometry,
+                        const app::ForwardSolve& solve, bool warm,
+                        const std::optional<Vector6d>& initial_w, bool certify, ForwardColumns& c) {
   const py::ssize_t n = lengths_in.rows();
-  const bool single = lengths_in.single();
-  py::array_t<double> pose = new_rows(n, 6, single);
-  const std::vector<py::ssize_t> shape{n};
-  py::array_t<long long> iterations(shape);
-  py::array_t<bool> converged(shape);
-  py::array_t<double> residual(shape);
-  // The certificate's columns only when asked for (no memory to fault in otherwise).
-  const std::vector<py::ssize_t> certificate_shape{certify ? n : 0};
-  py::array_t<bool> certified(certificate_shape);
-  py::array_t<double> unique_within(certificate_shape);
-  py::array_t<double> error_bound(certificate_shape);
-  std::vector<std::uint8_t> start(static_cast<std::size_t>(n));   // SolveStart
-  std::vector<std::uint8_t> branch(static_cast<std::size_t>(n));  // Branch
-  std::vector<std::pair<py::ssize_t, std::string>> failures;      // the failed rows and why
-  {
-    py::gil_scoped_release release;
-    double* pose_data = pose.mutable_data();
-    long long* iteration_data = iterations.mutable_data();
-    bool* converged_data = converged.mutable_data();
-    double* residual_data = residual.mutable_data();
-    bool* certified_data = certified.mutable_data();
-    double* unique_data = unique_within.mutable_data();
-    double* error_data = error_bound.mutable_data();
-    app::PoseRowSolver rows(geometry, solve->options, solve->solver, warm, initial_w, certify);
-    for (py::ssize_t k = 0; k < n; ++k) {
-      const Vector6d length = lengths_in.row(k);
-      const app::PoseRowAnswer answer = rows.solve(length);
-      const PoseRow& row = answer.row;
-      // No pose for a failed row: its last iterate is not a solution.
-      const Vector6d pose_vector =
-          row.solved ? row.result.pose.to_vector() : Vector6d::Constant(kNaN);
-      for (int j = 0; j < 6; ++j) {
-        pose_data[k * 6 + j] = pose_vector(j);
-      }
-      iteration_data[k] = row.iterations;
-      residual_data[k] = row.result.residual.cwiseAbs().maxCoeff();
-      converged_data[k] = row.converged;
-      if (certify) {
-        // As `tmbs pose` reports it; NaN where the CSV cell is empty.
-        const app::ReportedCertificate reported = app::report_certificate(answer.certificate);
-        certified_data[k] = reported.certified;
-        unique_data[k] = reported.certified ? reported.unique_within : kNaN;
-        error_data[k] = reported.certified ? reported.error_bound : kNaN;
-      }
-      start[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.start);
-      branch[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.branch);
-      if (!row.solved) {
-        failures.emplace_back(k, app::pose_row_failure(row, length));
-      }
+  py::gil_scoped_release release;
+  double* pose_data = c.pose.mutable_data();
+  long long* iteration_data = c.iterations.mutable_data();
+  bool* converged_data = c.converged.mutable_data();
+  double* residual_data = c.residual.mutable_data();
+  bool* certified_data = c.certified.mutable_data();
+  double* unique_data = c.unique_within.mutable_data();
+  double* error_data = c.error_bound.mutable_data();
+  app::PoseRowSolver rows(geometry, solve.options, solve.solver, warm, initial_w, certify);
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const Vector6d length = lengths_in.row(k);
+    const app::PoseRowAnswer answer = rows.solve(length);
+    const PoseRow& row = answer.row;
+    // No pose for a failed row: its last iterate is not a solution.
+    const Vector6d pose_vector =
+        row.solved ? row.result.pose.to_vector() : Vector6d::Constant(kNaN);
+    for (int j = 0; j < 6; ++j) {
+      pose_data[k * 6 + j] = pose_vector(j);
+    }
+    iteration_data[k] = row.iterations;
+    residual_data[k] = row.result.residual.cwiseAbs().maxCoeff();
+    converged_data[k] = row.converged;
+    if (certify) {
+      // As `tmbs pose` reports it; NaN where the CSV cell is empty.
+      const app::ReportedCertificate reported = app::report_certificate(answer.certificate);
+      certified_data[k] = reported.certified;
+      unique_data[k] = reported.certified ? reported.unique_within : kNaN;
+      error_data[k] = reported.certified ? reported.error_bound : kNaN;
+    }
+    c.start[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.start);
+    c.branch[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.branch);
+    if (!row.solved) {
+      c.failures.emplace_back(k, app::pose_row_failure(row, length));
     }
   }
+}
+
+/// forward's result of the n solved rows in `c`: the arrays, and the start, branch and status
+/// of each row as strings.
+py::dict forward_result(ForwardColumns& c, py::ssize_t n, bool single, bool certify, bool degrees) {
   // The strings: one Python object for "ok" and for each start (in SolveStart's order), shared
   // by the rows.
   const py::str ok("ok");
@@ -222,30 +246,49 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   py::list branch_list(n);
   // Filled in place (the lists are new, their items empty): one new reference a row each.
   for (py::ssize_t k = 0; k < n; ++k) {
-    const py::str& start_name = start_names[start[static_cast<std::size_t>(k)]];
+    const py::str& start_name = start_names[c.start[static_cast<std::size_t>(k)]];
     PyList_SET_ITEM(status_list.ptr(), k, ok.inc_ref().ptr());
     PyList_SET_ITEM(start_list.ptr(), k, start_name.inc_ref().ptr());
-    const py::str& branch_name = branch_names[branch[static_cast<std::size_t>(k)]];
+    const py::str& branch_name = branch_names[c.branch[static_cast<std::size_t>(k)]];
     PyList_SET_ITEM(branch_list.ptr(), k, branch_name.inc_ref().ptr());
   }
-  for (const auto& [k, message] : failures) {
+  for (const auto& [k, message] : c.failures) {
     status_list[static_cast<std::size_t>(k)] = py::str(message);
   }
-  angles_to_degrees(pose, degrees, kPoseColumns);
+  angles_to_degrees(c.pose, degrees, kPoseColumns);
   py::dict out;
-  out["pose"] = pose;
-  out["iterations"] = entry(single, iterations);
-  out["converged"] = entry(single, converged);
-  out["residual"] = entry(single, residual);
+  out["pose"] = c.pose;
+  out["iterations"] = entry(single, c.iterations);
+  out["converged"] = entry(single, c.converged);
+  out["residual"] = entry(single, c.residual);
   if (certify) {
-    out["certified"] = entry(single, certified);
-    out["unique_within"] = entry(single, unique_within);
-    out["error_bound"] = entry(single, error_bound);
+    out["certified"] = entry(single, c.certified);
+    out["unique_within"] = entry(single, c.unique_within);
+    out["error_bound"] = entry(single, c.error_bound);
   }
   out["start"] = single ? py::object(start_list[0]) : py::object(start_list);
   out["branch"] = single ? py::object(branch_list[0]) : py::object(branch_list);
   out["status"] = single ? py::object(status_list[0]) : py::object(status_list);
   return out;
+}
+
+/// Lengths to poses by Newton-Raphson, as `tmbs pose` solves them: the same row policy
+/// (app::PoseRowSolver over the core's solve_pose_row), certificate and messages, the options
+/// checked as the command checks them (app::forward_solve).
+py::dict forward(const py::object& lengths_object, const py::object& platform_object, bool warm,
+                 const py::object& tolerance, int max_iterations,
+                 const py::object& iterations_object, const std::string& solver_name,
+                 const py::object& initial_guess, bool certify, bool degrees) {
+  const Rows6 lengths_in(lengths_object, "forward", "lengths");
+  const Geometry& geometry = platform_or_default(platform_object).geometry;
+  const app::ForwardSolve solve =
+      forward_solve_of(tolerance, max_iterations, iterations_object, solver_name);
+  const std::optional<Vector6d> initial_w = initial_unknowns(geometry, initial_guess, degrees);
+  const py::ssize_t n = lengths_in.rows();
+  const bool single = lengths_in.single();
+  ForwardColumns columns(n, single, certify);
+  solve_forward_rows(lengths_in, geometry, solve, warm, initial_w, certify, columns);
+  return forward_result(columns, n, single, certify, degrees);
 }
 
 /// A mode as a dict, with the status of its row as `tmbs assemblies` writes it.
