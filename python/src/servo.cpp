@@ -66,6 +66,90 @@ sim::ServoCommand command_samples(const py::object& command, bool degrees) {
   return samples;
 }
 
+/// The platform of a run, and config_path the file of its [actuator] table: as --config, the
+/// file gives both; else platform (or the default platform).
+Platform servo_platform(const py::object& config, const py::object& platform_object,
+                        std::string& config_path) {
+  Platform platform;
+  if (!config.is_none()) {
+    if (!platform_object.is_none()) {
+      throw py::value_error(
+          "tmbs.servo: give platform or config, not both (config is the file of both the "
+          "platform and its [actuator] table)");
+    }
+    config_path = config.cast<std::string>();
+    Result<Platform> loaded = config::load_config_file(config_path);
+    if (!loaded) {
+      throw ConfigFileError(loaded.message());
+    }
+    platform = std::move(loaded).value();
+  } else {
+    platform = platform_or_default(platform_object);
+  }
+  return platform;
+}
+
+/// The sweep of `a` (a.sweep given) through the closed loop of `options`: its points' table,
+/// the bandwidth and where it is.
+py::dict servo_sweep(const Platform& platform, const sim::ServoOptions& options,
+                     const app::ServoSettings& a) {
+  const Result<sim::SweepOptions> sweep_of = app::sweep_options(a);
+  if (!sweep_of) {
+    throw py::value_error("tmbs.servo: " + sweep_of.message());
+  }
+  TableCollector table(app::sweep_columns(sweep_of->dof));
+  sim::SweepResult result;
+  {
+    py::gil_scoped_release release;
+    result = sim::sweep(platform, options, *sweep_of);
+    std::vector<io::Cell> cells;
+    for (const sim::SweepPoint& point : result.points) {
+      app::sweep_cells(point, sweep_of->dof, cells);
+      table.add(cells);
+    }
+  }
+  if (result.status == Status::kInvalidArgument || result.points.empty()) {
+    // The sweep's own reason where it gives one (too many reports: its settings named as
+    // Python spells them), else the loop's.
+    throw py::value_error(fmt::format(
+        "tmbs.servo: no sweep: {}",
+        !result.error.empty() ? result.error
+                              : fmt::format("the closed loop is not stable at neutral ({})",
+                                            describe(result.status))));
+  }
+  py::dict out = table.to_dict();
+  out["bandwidth"] = result.bandwidth_hz;
+  out["summary"] = app::describe_bandwidth(result, *sweep_of, a.spelling);
+  return out;
+}
+
+/// The run of `options`: its reports' table (angles in deg with degrees), its status and its
+/// stop time.
+py::dict servo_run(const Platform& platform, const sim::ServoOptions& options, bool degrees) {
+  std::vector<io::Column> columns = app::servo_columns();
+  if (degrees) {
+    io::show_in_degrees(columns);
+  }
+  TableCollector table(std::move(columns));
+  sim::SimulationResult result;
+  {
+    py::gil_scoped_release release;
+    std::vector<io::Cell> cells;
+    result = sim::run_servo(platform, options, [&](const sim::ServoSample& sample) {
+      app::servo_cells(sample, cells);
+      table.add(cells);
+    });
+  }
+  py::dict out = table.to_dict();
+  sim::SimulationOptions stop_options;
+  stop_options.end_time_s = options.end_time_s;
+  stop_options.limits = options.limits;
+  out["status"] =
+      result.status == Status::kOk ? std::string("ok") : sim::describe_stop(result, stop_options);
+  out["stop_time"] = result.stop_time_s;
+  return out;
+}
+
 py::dict servo(const py::object& step, const py::object& sine, const py::object& command,
                const py::object& sweep, const std::string& control, const py::object& feedforward,
                bool integral, double frequency, double damping, const std::string& actuator,
@@ -114,80 +198,16 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
 
   // As --config: the file gives the platform and the [actuator] table.
   std::string config_path;
-  Platform platform;
-  if (!config.is_none()) {
-    if (!platform_object.is_none()) {
-      throw py::value_error(
-          "tmbs.servo: give platform or config, not both (config is the file of both the "
-          "platform and its [actuator] table)");
-    }
-    config_path = config.cast<std::string>();
-    Result<Platform> loaded = config::load_config_file(config_path);
-    if (!loaded) {
-      throw ConfigFileError(loaded.message());
-    }
-    platform = std::move(loaded).value();
-  } else {
-    platform = platform_or_default(platform_object);
-  }
+  const Platform platform = servo_platform(config, platform_object, config_path);
   sim::ServoOptions options;
   if (auto valid = app::servo_options(platform, config_path, a, options); !valid) {
     throw py::value_error("tmbs.servo: " + valid.message());
   }
 
   if (a.sweep) {
-    const Result<sim::SweepOptions> sweep_of = app::sweep_options(a);
-    if (!sweep_of) {
-      throw py::value_error("tmbs.servo: " + sweep_of.message());
-    }
-    TableCollector table(app::sweep_columns(sweep_of->dof));
-    sim::SweepResult result;
-    {
-      py::gil_scoped_release release;
-      result = sim::sweep(platform, options, *sweep_of);
-      std::vector<io::Cell> cells;
-      for (const sim::SweepPoint& point : result.points) {
-        app::sweep_cells(point, sweep_of->dof, cells);
-        table.add(cells);
-      }
-    }
-    if (result.status == Status::kInvalidArgument || result.points.empty()) {
-      // The sweep's own reason where it gives one (too many reports: its settings named as
-      // Python spells them), else the loop's.
-      throw py::value_error(fmt::format(
-          "tmbs.servo: no sweep: {}",
-          !result.error.empty() ? result.error
-                                : fmt::format("the closed loop is not stable at neutral ({})",
-                                              describe(result.status))));
-    }
-    py::dict out = table.to_dict();
-    out["bandwidth"] = result.bandwidth_hz;
-    out["summary"] = app::describe_bandwidth(result, *sweep_of, a.spelling);
-    return out;
+    return servo_sweep(platform, options, a);
   }
-
-  std::vector<io::Column> columns = app::servo_columns();
-  if (degrees) {
-    io::show_in_degrees(columns);
-  }
-  TableCollector table(std::move(columns));
-  sim::SimulationResult result;
-  {
-    py::gil_scoped_release release;
-    std::vector<io::Cell> cells;
-    result = sim::run_servo(platform, options, [&](const sim::ServoSample& sample) {
-      app::servo_cells(sample, cells);
-      table.add(cells);
-    });
-  }
-  py::dict out = table.to_dict();
-  sim::SimulationOptions stop_options;
-  stop_options.end_time_s = options.end_time_s;
-  stop_options.limits = options.limits;
-  out["status"] =
-      result.status == Status::kOk ? std::string("ok") : sim::describe_stop(result, stop_options);
-  out["stop_time"] = result.stop_time_s;
-  return out;
+  return servo_run(platform, options, degrees);
 }
 
 }  // namespace
