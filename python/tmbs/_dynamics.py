@@ -11,6 +11,8 @@ import numpy as np
 
 from . import _arguments as check
 from . import _core
+from ._arguments import ArrayLike, Pair
+from ._core import Platform
 from ._table import (ACCELERATIONS, POSE, RATES, FloatArray, Result, StrArray, numbered, stack,
                      strings, text_column)
 
@@ -101,12 +103,12 @@ def _simulation_fields(answer: Mapping[str, Any]) -> dict[str, Any]:
 _INTEGRATORS = ("dopri5", "rk4")
 
 
-def simulate(*, forces: Optional[check.ArrayLike] = None, end_time: float = 5.0,
-             interval: float = 0.05, pose: Optional[check.ArrayLike] = None,
-             rates: Optional[check.ArrayLike] = None, gyroscopic: bool = True,
+def simulate(*, forces: Optional[ArrayLike] = None, end_time: float = 5.0,
+             interval: float = 0.05, pose: Optional[ArrayLike] = None,
+             rates: Optional[ArrayLike] = None, gyroscopic: bool = True,
              integrator: str = "dopri5", step: float = 1e-3, rtol: float = 1e-10,
-             atol: float = 1e-10, max_euy: float = 89.9, stroke: Optional[check.Pair] = None,
-             d_matrix: bool = False, platform: Optional[_core.Platform] = None,
+             atol: float = 1e-10, max_euy: float = 89.9, stroke: Optional[Pair] = None,
+             d_matrix: bool = False, platform: Optional[Platform] = None,
              degrees: bool = False) -> Simulation:
     """The report's dynamics run (section 5.9), as `tmbs simulate`: constant actuator forces
     on the free platform.

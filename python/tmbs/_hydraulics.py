@@ -11,6 +11,7 @@ import numpy as np
 
 from . import _arguments as check
 from . import _core
+from ._arguments import ArrayLike
 from ._table import BoolArray, FloatArray, Result, StrArray, numbered, stack, strings
 
 _DOFS = ("EUx", "EUy", "EUz", "X", "Y", "Z")
@@ -126,7 +127,7 @@ def _config(config: object, function: str) -> str:
     return check.text(config, function, "config")
 
 
-def hydraulics(poses: Optional[check.ArrayLike] = None, *, config: str,
+def hydraulics(poses: Optional[ArrayLike] = None, *, config: str,
                degrees: bool = False) -> OilColumns:
     """The oil-column modes of a hydraulic platform with its valves blocked, as `tmbs
     hydraulics`: the modes of S^T diag(KOIL) S against diag(Ix, Iy, Iz, m, m, m).
@@ -161,7 +162,7 @@ def hydraulics(poses: Optional[check.ArrayLike] = None, *, config: str,
                       status=_per_row(strings(answer["status"]), single))
 
 
-def sine_limits(frequency: float, poses: Optional[check.ArrayLike] = None, *, config: str,
+def sine_limits(frequency: float, poses: Optional[ArrayLike] = None, *, config: str,
                 degrees: bool = False) -> SineLimits:
     """The largest sine of each degree of freedom at a frequency and what limits it, as `tmbs
     hydraulics --at`: the stroke (the cylinder's Vt/(2A) and the stroke limits' room over
@@ -203,7 +204,7 @@ _ENVELOPE_RUN = ("regimes", "stroke_to_flow_hz", "flow_to_force_hz")
 
 
 def envelope(dof: str, *, config: str, from_hz: float = 0.1, to_hz: float = 100.0,
-             points: int = 31, pose: Optional[check.ArrayLike] = None,
+             points: int = 31, pose: Optional[ArrayLike] = None,
              degrees: bool = False) -> Envelope:
     """The performance envelope of sinusoidal motion in one degree of freedom over a band, as
     `tmbs hydraulics --envelope`: per frequency the largest amplitude and what limits it, and
@@ -296,7 +297,7 @@ _SIZING_NUMBERS = ("piston_area", "supply_pressure", "valve_gain", "rated_flow",
 
 
 def size(dof: str, amplitude: float, frequency: float, *, config: str,
-         pose: Optional[check.ArrayLike] = None, mode_ratio: float = 3.0,
+         pose: Optional[ArrayLike] = None, mode_ratio: float = 3.0,
          degrees: bool = False) -> Sizing:
     """The hydraulics that run q_dof(t) = amplitude sin(2 pi frequency t) about a pose, as
     `tmbs hydraulics --size`: the configuration's oil, leakage, valve bandwidth and force gain

@@ -12,6 +12,8 @@ import numpy as np
 
 from . import _arguments as check
 from . import _core
+from ._arguments import ArrayLike, Pair
+from ._core import Platform
 from ._table import (POSE, AnyArray, BoolArray, FloatArray, IntArray, Result, StrArray, numbered,
                      strings)
 
@@ -76,8 +78,8 @@ class Lengths(Result):
         return out
 
 
-def lengths(poses: check.ArrayLike, platform: Optional[_core.Platform] = None, *,
-            degrees: bool = False, stroke: Optional[check.Pair] = None) -> Lengths:
+def lengths(poses: ArrayLike, platform: Optional[Platform] = None, *,
+            degrees: bool = False, stroke: Optional[Pair] = None) -> Lengths:
     """Actuator lengths at poses (report Eq 6-9), as `tmbs lengths`.
 
     Parameters
@@ -195,10 +197,10 @@ def _texts(value: Union[str, Sequence[str]]) -> Union[StrArray, str]:
 _SOLVERS = ("fast", "faithful")
 
 
-def forward(lengths: check.ArrayLike, platform: Optional[_core.Platform] = None, *,
-            warm: bool = True, tolerance: Union[float, check.ArrayLike] = 1e-12,
+def forward(lengths: ArrayLike, platform: Optional[Platform] = None, *,
+            warm: bool = True, tolerance: Union[float, ArrayLike] = 1e-12,
             max_iterations: int = 100, iterations: Optional[int] = None, solver: str = "fast",
-            initial_guess: Optional[check.ArrayLike] = None, certify: bool = True,
+            initial_guess: Optional[ArrayLike] = None, certify: bool = True,
             degrees: bool = False) -> Poses:
     """Poses from actuator lengths by Newton-Raphson (report Eq 45-76), as `tmbs pose`.
 
@@ -330,7 +332,7 @@ class Assemblies(Result):
     status: StrArray
 
 
-def assemblies(lengths: check.ArrayLike, platform: Optional[_core.Platform] = None, *,
+def assemblies(lengths: ArrayLike, platform: Optional[Platform] = None, *,
                degrees: bool = False) -> Assemblies:
     """Every real assembly mode of six lengths, as `tmbs assemblies` (a total-degree homotopy,
     each mode polished and certified).

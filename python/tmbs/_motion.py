@@ -11,6 +11,8 @@ import numpy as np
 
 from . import _arguments as check
 from . import _core
+from ._arguments import ArrayLike, Pair
+from ._core import Platform
 from ._table import (ACCELERATIONS, POSE, RATES, FloatArray, IntArray, Result, StrArray,
                      numbered, stack, strings, text_column)
 
@@ -106,12 +108,12 @@ def _summary(table: Mapping[str, Any]) -> TrajectorySummary:
     return TrajectorySummary(dict(table), **fields)
 
 
-def trajectory(T: check.ArrayLike, poses: check.ArrayLike,
-               rates: Optional[check.ArrayLike] = None,
-               accelerations: Optional[check.ArrayLike] = None,
-               platform: Optional[_core.Platform] = None, *,
-               stroke: Optional[check.Pair] = None, max_speed: Optional[float] = None,
-               max_acceleration: Optional[float] = None, force: Optional[check.Pair] = None,
+def trajectory(T: ArrayLike, poses: ArrayLike,
+               rates: Optional[ArrayLike] = None,
+               accelerations: Optional[ArrayLike] = None,
+               platform: Optional[Platform] = None, *,
+               stroke: Optional[Pair] = None, max_speed: Optional[float] = None,
+               max_acceleration: Optional[float] = None, force: Optional[Pair] = None,
                smooth: int = 0, from_poses: bool = False, gyroscopic: bool = True,
                degrees: bool = False) -> Trajectory:
     """Actuator lengths, rates, accelerations, forces and powers along a motion, each row

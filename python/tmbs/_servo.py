@@ -11,6 +11,8 @@ import numpy as np
 
 from . import _arguments as check
 from . import _core
+from ._arguments import Pair
+from ._core import Platform
 from ._dynamics import _SERVO_FIELDS, Simulation, _run_fields, _simulation_fields
 from ._table import POSE, FloatArray, Result, StrArray, strings
 
@@ -150,9 +152,9 @@ def servo(*, step: Optional[Union[Tuple[str, float], str]] = None,
           command: Optional[Command] = None, end_time: float = 2.0, interval: float = 0.005,
           control: str = "decoupled", feedforward: Optional[str] = None, integral: bool = False,
           frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
-          actuator_bandwidth: float = 20.0, force: Optional[check.Pair] = None,
+          actuator_bandwidth: float = 20.0, force: Optional[Pair] = None,
           rtol: float = 1e-10, atol: float = 1e-10, config: Optional[str] = None,
-          platform: Optional[_core.Platform] = None, degrees: bool = False) -> ServoRun:
+          platform: Optional[Platform] = None, degrees: bool = False) -> ServoRun:
     """The platform dynamics under six closed actuator loops (the report's comprehensive model,
     section 5.10.1), as `tmbs servo` with --step, --sine or --command.
 
@@ -195,8 +197,8 @@ def sweep(dof: str, *, from_hz: float = 0.5, to_hz: float = 50.0, points: int = 
           amplitude: float = 0.01, control: str = "decoupled", feedforward: Optional[str] = None,
           integral: bool = False, frequency: float = 5.0, damping: float = 0.7,
           actuator: str = "ideal", actuator_bandwidth: float = 20.0,
-          force: Optional[check.Pair] = None, rtol: float = 1e-10, atol: float = 1e-10,
-          config: Optional[str] = None, platform: Optional[_core.Platform] = None,
+          force: Optional[Pair] = None, rtol: float = 1e-10, atol: float = 1e-10,
+          config: Optional[str] = None, platform: Optional[Platform] = None,
           degrees: bool = False) -> Sweep:
     """The closed loop's frequency response in one degree of freedom, as `tmbs servo --sweep`:
     a sine at each frequency, simulated to its steady state and fitted.

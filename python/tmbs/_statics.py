@@ -11,6 +11,8 @@ import numpy as np
 
 from . import _arguments as check
 from . import _core
+from ._arguments import ArrayLike
+from ._core import Platform
 from ._table import POSE, RATES, AnyArray, FloatArray, Result, StrArray, numbered, strings
 
 
@@ -62,8 +64,8 @@ class Wrench(Result):
     status: Union[StrArray, str]
 
 
-def wrench(poses: check.ArrayLike, forces: check.ArrayLike,
-           platform: Optional[_core.Platform] = None, *, weight: bool = False,
+def wrench(poses: ArrayLike, forces: ArrayLike,
+           platform: Optional[Platform] = None, *, weight: bool = False,
            degrees: bool = False) -> Wrench:
     """Net force and torque on the platform from the actuator forces, as `tmbs wrench`.
 
@@ -120,8 +122,8 @@ class Rates(Result):
     status: Union[StrArray, str]
 
 
-def rates(poses: check.ArrayLike, rates: check.ArrayLike,
-          platform: Optional[_core.Platform] = None, *, degrees: bool = False) -> Rates:
+def rates(poses: ArrayLike, rates: ArrayLike,
+          platform: Optional[Platform] = None, *, degrees: bool = False) -> Rates:
     """Actuator rates LD1..LD6 from the platform's rates, as `tmbs rates`.
 
     Parameters
@@ -187,7 +189,7 @@ class Jacobian(Result):
     status: Union[StrArray, str]
 
 
-def jacobian(pose: check.ArrayLike, platform: Optional[_core.Platform] = None, *,
+def jacobian(pose: ArrayLike, platform: Optional[Platform] = None, *,
              degrees: bool = False) -> Jacobian:
     """S, S^-1 and D at poses, as `tmbs jacobian` (D with mass_dynamics, as the dynamics use
     it; the menu's option 4 uses mass_menu).
@@ -245,7 +247,7 @@ class Hold(Result):
     status: str
 
 
-def hold(pose: Optional[check.ArrayLike] = None, platform: Optional[_core.Platform] = None, *,
+def hold(pose: Optional[ArrayLike] = None, platform: Optional[Platform] = None, *,
          degrees: bool = False) -> Hold:
     """The six forces that hold the platform at rest at a pose, as `tmbs hold`.
 

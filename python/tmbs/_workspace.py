@@ -10,6 +10,8 @@ import numpy as np
 
 from . import _arguments as check
 from . import _core
+from ._arguments import ArrayLike, Pair
+from ._core import Platform
 from ._table import FloatArray, IntArray, Result, StrArray, strings
 
 _TEXTS = ("dof", "unit", "min_limit", "max_limit", "speed_unit", "speed_limit", "force_unit",
@@ -157,11 +159,11 @@ def _slices(table: Mapping[str, Any]) -> Slices:
     return Slices(columns, **fields)
 
 
-def workspace(*, pose: Optional[check.ArrayLike] = None, stroke: Optional[check.Pair] = None,
-              max_speed: Optional[float] = None, force: Optional[check.Pair] = None,
+def workspace(*, pose: Optional[ArrayLike] = None, stroke: Optional[Pair] = None,
+              max_speed: Optional[float] = None, force: Optional[Pair] = None,
               slices: bool = False, levels: Optional[Union[Sequence[float], str]] = None,
               rays: Optional[int] = None, grid: Optional[int] = None,
-              cells: Optional[int] = None, platform: Optional[_core.Platform] = None,
+              cells: Optional[int] = None, platform: Optional[Platform] = None,
               degrees: bool = False) -> DataSheet:
     """The motion base's data sheet at a pose, as `tmbs workspace`: the excursion of each
     degree of freedom within the stroke, the speed the actuator rate limit allows (from S,
