@@ -157,6 +157,29 @@ TEST(HydraulicEnvelope, AnEndOfStrokeGivesFailedRowsThatSayWhy) {
   EXPECT_TRUE(contains(run.err, "Z: no envelope at the pose")) << run.err;
 }
 
+TEST(HydraulicEnvelope, ThePlotIsAPictureOrSaysWhyNot) {
+  const std::string command = "hydraulics --config '" + kExample + "' --envelope Z --points 5";
+  const std::string png = scratch_dir() + "/envelope.png";
+  const RunResult drawn = run_tmbs(command + " --format csv --plot '" + png + "'");
+  ASSERT_EQ(drawn.status, 0) << drawn.err;
+  EXPECT_EQ(parse_csv(drawn.out).rows.size(), 5u);
+  const std::string picture = read_file(png);
+  ASSERT_GT(picture.size(), 1000u);
+  EXPECT_EQ(picture.substr(1, 3), "PNG");
+  // A folder that does not exist: the table is written, the plot's failure said, status 1.
+  const RunResult lost = run_tmbs(command + " --format csv --plot /nonexistent/folder/e.png");
+  EXPECT_EQ(lost.status, 1);
+  EXPECT_EQ(parse_csv(lost.out).rows.size(), 5u);
+  EXPECT_TRUE(contains(lost.err, "no plot written to /nonexistent/folder/e.png")) << lost.err;
+  EXPECT_TRUE(contains(lost.err, "the table was written")) << lost.err;
+  const RunResult text = run_tmbs(command + " --plot e.txt");
+  EXPECT_EQ(text.status, 2);
+  EXPECT_TRUE(contains(text.err, "--plot needs a file name ending in .png or .svg")) << text.err;
+  const RunResult alone = run_tmbs("hydraulics --config '" + kExample + "' --plot e.png");
+  EXPECT_EQ(alone.status, 2);
+  EXPECT_TRUE(contains(alone.err, "--plot draws the envelope")) << alone.err;
+}
+
 TEST(HydraulicEnvelope, DegreesAndBadSettings) {
   const std::string command = "hydraulics --config '" + kExample + "' --envelope EUx";
   const RunResult radians = run_tmbs(command + " --points 3 --format csv");

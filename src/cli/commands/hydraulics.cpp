@@ -14,6 +14,7 @@
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/app/spelling.hpp"
 #include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/hydraulics_answers.hpp"
 #include "tmbs/cli/row_engine.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/control/hydraulics.hpp"
@@ -25,16 +26,6 @@
 
 namespace tmbs::cli {
 namespace {
-
-struct HydraulicsOptions {
-  CommonOptions common;
-  std::string pose;
-  std::optional<double> at_hz;  // --at: the envelope at this frequency [Hz]
-  std::string envelope_dof;     // --envelope: the envelope of this degree of freedom
-  std::string size;             // --size DOF,AMPLITUDE,FREQUENCY: the hydraulics it takes
-  double mode_ratio = 3.0;      // --mode-ratio: the lowest oil-column mode over the frequency
-  app::EnvelopeSettings envelope;
-};
 
 /// The shares of a mode's energy, one per coordinate (rotations about the platform's axes,
 /// translations along the base's), named as the pose's coordinates.
@@ -155,144 +146,6 @@ int run_envelope(const CommandContext& context, const HydraulicsOptions& options
       envelope_text_block);
 }
 
-/// --pose in tmbs's units (its angles given in deg with --degrees).
-Vector6d pose_in_tmbs_units(const Vector6d& pose_given, bool degrees) {
-  Vector6d pose = pose_given;
-  io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), degrees, "--pose");
-  return pose;
-}
-
-/// After a one-table answer: its line in words on stderr (and after the table in text), the
-/// output finished; `status`, or 2 when the output could not be written.
-int finish_with_line(const std::string& line, io::OutputFormat format, int status) {
-  tmbs::io::message("tmbs hydraulics: {}", line);
-  if (format == io::OutputFormat::kText) {
-    fmt::print("{}\n", line);
-  }
-  if (auto written = io::finish_output(stdout); !written) {
-    return usage_error("hydraulics", written.message());
-  }
-  return status;
-}
-
-/// --envelope DOF: the envelope over the band at one pose, a row per frequency, and its regimes
-/// (after the table, and on stderr).
-int run_frequency_envelope(const CommandContext& context, const HydraulicsOptions& options,
-                           const HydraulicParameters& h, const Vector6d& pose_given) {
-  app::EnvelopeSettings settings = options.envelope;
-  settings.dof = sim::dof_index(options.envelope_dof);
-  if (settings.dof < 0) {
-    return usage_error("hydraulics",
-                       fmt::format("--envelope must name a degree of freedom, EUx, EUy, EUz, X, Y "
-                                   "or Z (got \"{}\")",
-                                   options.envelope_dof));
-  }
-  if (auto checked = app::check_envelope(settings); !checked) {
-    return usage_error("hydraulics", checked.message());
-  }
-  const Result<io::OutputFormat> format = choose_format(options.common.format);
-  if (!format) {
-    return usage_error("hydraulics", format.message());
-  }
-  const bool degrees = options.common.degrees;
-  const std::vector<io::Column> columns = app::envelope_columns(settings.dof, degrees);
-  Result<std::vector<std::size_t>> shown =
-      choose_columns("hydraulics", options.common.columns, columns, *format);
-  if (!shown) {
-    return usage_error("hydraulics", shown.message());
-  }
-  const Pose pose = Pose::from_vector(pose_in_tmbs_units(pose_given, degrees));
-  int status = kExitOk;
-  {
-    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
-    std::vector<io::Cell> cells;
-    std::string row_status;
-    for (const double frequency_hz : app::envelope_frequencies(settings)) {
-      const SineEnvelope envelope =
-          sine_envelope(context.platform.geometry, context.platform.mass, h, pose, frequency_hz);
-      app::envelope_cells(envelope, settings.dof, frequency_hz, row_status, cells);
-      if (envelope.status != Status::kOk) {
-        status = kExitSomeRowsFailed;
-      }
-      writer.write_row(cells);
-    }
-    writer.finish();
-    if (writer.failed()) {
-      return usage_error("hydraulics", fmt::format("cannot write the output: {}",
-                                                   std::strerror(writer.error_number())));
-    }
-  }
-  const std::string regimes = app::describe_regimes(
-      app::envelope_laws(context.platform, h, pose, settings.dof), settings.dof, degrees);
-  return finish_with_line(regimes, *format, status);
-}
-
-/// --size DOF,AMPLITUDE,FREQUENCY: the hydraulics that run that sine at the pose, one row and
-/// a sentence (after the table, and on stderr).
-int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
-               const HydraulicParameters& h, const Vector6d& pose_given) {
-  const Result<app::DofValues> given = app::read_dof_values(options.size, "--size", 2);
-  if (!given) {
-    return usage_error("hydraulics", given.message());
-  }
-  const Result<int> dof = app::dof_values(*given, "--size", 2);
-  if (!dof) {
-    return usage_error("hydraulics", dof.message());
-  }
-  const bool degrees = options.common.degrees;
-  const double amplitude = given->values[0] * (*dof < 3 && degrees ? std::numbers::pi / 180 : 1);
-  const double frequency_hz = given->values[1];
-  if (!(amplitude > 0.0) || !(frequency_hz > 0.0)) {
-    return usage_error("hydraulics", "--size needs a positive AMPLITUDE and FREQUENCY [Hz]");
-  }
-  if (!(options.mode_ratio > 0.0) || !std::isfinite(options.mode_ratio)) {
-    return usage_error("hydraulics", fmt::format("--mode-ratio must be a positive number (got {})",
-                                                 options.mode_ratio));
-  }
-  const Result<io::OutputFormat> format = choose_format(options.common.format);
-  if (!format) {
-    return usage_error("hydraulics", format.message());
-  }
-  std::vector<io::Column> columns = pose_columns();
-  for (io::Column& column : app::sizing_columns(*dof)) {
-    columns.push_back(std::move(column));
-  }
-  columns.push_back({"status", "", 0});
-  if (degrees) {
-    io::show_in_degrees(columns);
-  }
-  Result<std::vector<std::size_t>> shown =
-      choose_columns("hydraulics", options.common.columns, columns, *format);
-  if (!shown) {
-    return usage_error("hydraulics", shown.message());
-  }
-  const Vector6d pose_vector = pose_in_tmbs_units(pose_given, degrees);
-  const HydraulicSizing sizing = size_hydraulics(context.platform.geometry, context.platform.mass,
-                                                 h, Pose::from_vector(pose_vector), *dof, amplitude,
-                                                 frequency_hz, options.mode_ratio);
-  const std::string status =
-      sizing.status == Status::kOk ? std::string("ok") : app::sizing_failure(sizing);
-  {
-    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
-    std::vector<io::Cell> cells;
-    for (int j = 0; j < 6; ++j) {
-      cells.emplace_back(pose_vector(j));
-    }
-    std::vector<io::Cell> sized;
-    app::sizing_cells(sizing, *dof, amplitude, frequency_hz, sized);
-    cells.insert(cells.end(), sized.begin(), sized.end());
-    cells.emplace_back(std::string_view(status));
-    writer.write_row(cells);
-    writer.finish();
-    if (writer.failed()) {
-      return usage_error("hydraulics", fmt::format("cannot write the output: {}",
-                                                   std::strerror(writer.error_number())));
-    }
-  }
-  return finish_with_line(app::describe_sizing(sizing, *dof, amplitude, frequency_hz, degrees),
-                          *format, sizing.status == Status::kOk ? kExitOk : kExitSomeRowsFailed);
-}
-
 int run_hydraulics(const CommandContext& context, const HydraulicsOptions& options) {
   const Result<HydraulicParameters> hydraulic =
       config::load_actuator_table(context.config_path, "the command",
@@ -310,6 +163,9 @@ int run_hydraulics(const CommandContext& context, const HydraulicsOptions& optio
     pose_given = Vector6d::Zero();
   }
   const std::array<InputGroup, 1> groups = {InputGroup{kPoseColumns, "--pose", pose_given}};
+  if (!options.plot.empty() && options.envelope_dof.empty()) {
+    return usage_error("hydraulics", "--plot draws the envelope: give --envelope DOF");
+  }
   if (!options.size.empty()) {
     if (options.at_hz || !options.envelope_dof.empty() || !options.common.input.empty()) {
       return usage_error("hydraulics",
@@ -410,6 +266,8 @@ void add_hydraulics_command(CLI::App& app, CommandContext& context) {
       ->add_option("--points", options->envelope.points,
                    "The envelope's frequencies, log-spaced, both ends included")
       ->capture_default_str();
+  command->add_option("--plot", options->plot,
+                      "--envelope: draw it into this PNG or SVG file (log-log, its limits)");
   command->add_option("--size", options->size,
                       "Instead of the modes: the piston area, supply pressure, valve gain and "
                       "chambers that run DOF,AMPLITUDE,FREQUENCY [rad or in, Hz] at the pose");

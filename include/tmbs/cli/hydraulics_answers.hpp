@@ -1,0 +1,37 @@
+#pragma once
+/// \file
+/// The one-pose answers of `tmbs hydraulics`: the envelope of one degree of freedom over a band
+/// (--envelope, with its picture --plot) and what it would take to run a sine (--size), each a
+/// table and a line in words.
+
+#include <optional>
+#include <string>
+
+#include "tmbs/app/hydraulic_envelope.hpp"
+#include "tmbs/cli/command_support.hpp"
+#include "tmbs/cli/row_engine.hpp"
+
+namespace tmbs::cli {
+
+/// The options of `tmbs hydraulics`.
+struct HydraulicsOptions {
+  CommonOptions common;
+  std::string pose;
+  std::optional<double> at_hz;  // --at: the envelope at this frequency [Hz]
+  std::string envelope_dof;     // --envelope: the envelope of this degree of freedom
+  std::string size;             // --size DOF,AMPLITUDE,FREQUENCY: the hydraulics it takes
+  double mode_ratio = 3.0;      // --mode-ratio: the lowest oil-column mode over the frequency
+  std::string plot;             // --plot FILE.png|svg: the envelope's picture
+  app::EnvelopeSettings envelope;
+};
+
+/// --envelope DOF at `pose_given` (as --pose gives it): a row per frequency, then the regimes
+/// (after the table, and on stderr), and with --plot the picture. The exit status.
+int run_frequency_envelope(const CommandContext& context, const HydraulicsOptions& options,
+                           const HydraulicParameters& hydraulic, const Vector6d& pose_given);
+
+/// --size DOF,AMPLITUDE,FREQUENCY at `pose_given`: one row and a sentence. The exit status.
+int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
+               const HydraulicParameters& hydraulic, const Vector6d& pose_given);
+
+}  // namespace tmbs::cli

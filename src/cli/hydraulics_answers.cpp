@@ -1,0 +1,186 @@
+// The one-pose answers of tmbs hydraulics: the envelope of one degree of freedom over a band
+// (with its picture) and what hydraulics it would take to run a sine.
+
+#include "tmbs/cli/hydraulics_answers.hpp"
+
+#include <cstring>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "tmbs/app/hydraulic_tables.hpp"
+#include "tmbs/app/servo_options.hpp"
+#include "tmbs/cli/envelope_plot.hpp"
+#include "tmbs/control/hydraulic_sizing.hpp"
+#include "tmbs/io/messages.hpp"
+#include "tmbs/io/output.hpp"
+#include "tmbs/io/table_writer.hpp"
+#include "tmbs/io/units.hpp"
+#include "tmbs/sim/servo.hpp"
+
+namespace tmbs::cli {
+namespace {
+
+/// --pose in tmbs's units (its angles given in deg with --degrees).
+Vector6d pose_in_tmbs_units(const Vector6d& pose_given, bool degrees) {
+  Vector6d pose = pose_given;
+  io::pose_option_in_tmbs_units(std::span<double, 6>(pose.data(), 6), degrees, "--pose");
+  return pose;
+}
+
+/// After a one-table answer: its line in words on stderr (and after the table in text), the
+/// output finished; `status`, or 2 when the output could not be written.
+int finish_with_line(const std::string& line, io::OutputFormat format, int status) {
+  tmbs::io::message("tmbs hydraulics: {}", line);
+  if (format == io::OutputFormat::kText) {
+    fmt::print("{}\n", line);
+  }
+  if (auto written = io::finish_output(stdout); !written) {
+    return usage_error("hydraulics", written.message());
+  }
+  return status;
+}
+
+}  // namespace
+
+/// --envelope DOF: the envelope over the band at one pose, a row per frequency, and its regimes
+/// (after the table, and on stderr).
+int run_frequency_envelope(const CommandContext& context, const HydraulicsOptions& options,
+                           const HydraulicParameters& h, const Vector6d& pose_given) {
+  app::EnvelopeSettings settings = options.envelope;
+  settings.dof = sim::dof_index(options.envelope_dof);
+  if (settings.dof < 0) {
+    return usage_error("hydraulics",
+                       fmt::format("--envelope must name a degree of freedom, EUx, EUy, EUz, X, Y "
+                                   "or Z (got \"{}\")",
+                                   options.envelope_dof));
+  }
+  if (auto checked = app::check_envelope(settings); !checked) {
+    return usage_error("hydraulics", checked.message());
+  }
+  const Result<io::OutputFormat> format = choose_format(options.common.format);
+  if (!format) {
+    return usage_error("hydraulics", format.message());
+  }
+  const Result<std::optional<PlotFormat>> plot = plot_request_of(options.plot);
+  if (!plot) {
+    return usage_error("hydraulics", plot.message());
+  }
+  const bool degrees = options.common.degrees;
+  const std::vector<io::Column> columns = app::envelope_columns(settings.dof, degrees);
+  std::vector<EnvelopePoint> drawn;
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("hydraulics", options.common.columns, columns, *format);
+  if (!shown) {
+    return usage_error("hydraulics", shown.message());
+  }
+  const Pose pose = Pose::from_vector(pose_in_tmbs_units(pose_given, degrees));
+  int status = kExitOk;
+  {
+    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
+    std::vector<io::Cell> cells;
+    std::string row_status;
+    for (const double frequency_hz : app::envelope_frequencies(settings)) {
+      const SineEnvelope envelope =
+          sine_envelope(context.platform.geometry, context.platform.mass, h, pose, frequency_hz);
+      app::envelope_cells(envelope, settings.dof, frequency_hz, row_status, cells);
+      const auto j = static_cast<Eigen::Index>(settings.dof);
+      const double scale = settings.dof < 3 ? io::angle_output_scale(degrees) : 1.0;
+      drawn.push_back({frequency_hz, envelope.amplitude(j) * scale,
+                       envelope.stroke_amplitude(j) * scale, envelope.flow_amplitude(j) * scale,
+                       envelope.force_amplitude(j) * scale});
+      if (envelope.status != Status::kOk) {
+        status = kExitSomeRowsFailed;
+      }
+      writer.write_row(cells);
+    }
+    writer.finish();
+    if (writer.failed()) {
+      return usage_error("hydraulics", fmt::format("cannot write the output: {}",
+                                                   std::strerror(writer.error_number())));
+    }
+  }
+  const std::string regimes = app::describe_regimes(
+      app::envelope_laws(context.platform, h, pose, settings.dof), settings.dof, degrees);
+  status = finish_with_line(regimes, *format, status);
+  if (*plot && status != kExitUsage) {
+    const std::string unit = settings.dof < 3 ? (degrees ? "deg" : "rad") : "in";
+    const Result<void> drew = render_envelope(
+        drawn, options.envelope_dof, unit, options.plot, **plot,
+        fmt::format("tmbs hydraulics --envelope {}\n{}", options.envelope_dof, regimes));
+    if (!drew) {
+      tmbs::io::message("tmbs hydraulics: no plot written to {}: {}; the table was written",
+                        options.plot, drew.message());
+      status = kExitSomeRowsFailed;
+    }
+  }
+  return status;
+}
+
+/// --size DOF,AMPLITUDE,FREQUENCY: the hydraulics that run that sine at the pose, one row and
+/// a sentence (after the table, and on stderr).
+int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
+               const HydraulicParameters& h, const Vector6d& pose_given) {
+  const Result<app::DofValues> given = app::read_dof_values(options.size, "--size", 2);
+  if (!given) {
+    return usage_error("hydraulics", given.message());
+  }
+  const Result<int> dof = app::dof_values(*given, "--size", 2);
+  if (!dof) {
+    return usage_error("hydraulics", dof.message());
+  }
+  const bool degrees = options.common.degrees;
+  const double amplitude = given->values[0] * (*dof < 3 && degrees ? std::numbers::pi / 180 : 1);
+  const double frequency_hz = given->values[1];
+  if (!(amplitude > 0.0) || !(frequency_hz > 0.0)) {
+    return usage_error("hydraulics", "--size needs a positive AMPLITUDE and FREQUENCY [Hz]");
+  }
+  if (!(options.mode_ratio > 0.0) || !std::isfinite(options.mode_ratio)) {
+    return usage_error("hydraulics", fmt::format("--mode-ratio must be a positive number (got {})",
+                                                 options.mode_ratio));
+  }
+  const Result<io::OutputFormat> format = choose_format(options.common.format);
+  if (!format) {
+    return usage_error("hydraulics", format.message());
+  }
+  std::vector<io::Column> columns = pose_columns();
+  for (io::Column& column : app::sizing_columns(*dof)) {
+    columns.push_back(std::move(column));
+  }
+  columns.push_back({"status", "", 0});
+  if (degrees) {
+    io::show_in_degrees(columns);
+  }
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("hydraulics", options.common.columns, columns, *format);
+  if (!shown) {
+    return usage_error("hydraulics", shown.message());
+  }
+  const Vector6d pose_vector = pose_in_tmbs_units(pose_given, degrees);
+  const HydraulicSizing sizing = size_hydraulics(context.platform.geometry, context.platform.mass,
+                                                 h, Pose::from_vector(pose_vector), *dof, amplitude,
+                                                 frequency_hz, options.mode_ratio);
+  const std::string status =
+      sizing.status == Status::kOk ? std::string("ok") : app::sizing_failure(sizing);
+  {
+    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
+    std::vector<io::Cell> cells;
+    for (int j = 0; j < 6; ++j) {
+      cells.emplace_back(pose_vector(j));
+    }
+    std::vector<io::Cell> sized;
+    app::sizing_cells(sizing, *dof, amplitude, frequency_hz, sized);
+    cells.insert(cells.end(), sized.begin(), sized.end());
+    cells.emplace_back(std::string_view(status));
+    writer.write_row(cells);
+    writer.finish();
+    if (writer.failed()) {
+      return usage_error("hydraulics", fmt::format("cannot write the output: {}",
+                                                   std::strerror(writer.error_number())));
+    }
+  }
+  return finish_with_line(app::describe_sizing(sizing, *dof, amplitude, frequency_hz, degrees),
+                          *format, sizing.status == Status::kOk ? kExitOk : kExitSomeRowsFailed);
+}
+
+}  // namespace tmbs::cli
