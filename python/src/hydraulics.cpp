@@ -162,9 +162,10 @@ py::dict envelope(const std::string& dof, double from_hz, double to_hz, int poin
   TableCollector table(app::envelope_columns(settings.dof, degrees));
   std::vector<io::Cell> cells;
   std::string status;
+  // What the pose asks of the legs, once: only the limits' amplitudes depend on frequency.
+  const SineDemand demand = sine_demand(h.platform.geometry, h.platform.mass, pose);
   for (const double frequency_hz : app::envelope_frequencies(settings)) {
-    const SineEnvelope at =
-        sine_envelope(h.platform.geometry, h.platform.mass, h.hydraulic, pose, frequency_hz);
+    const SineEnvelope at = sine_envelope(h.platform.geometry, h.hydraulic, demand, frequency_hz);
     app::envelope_cells(at, settings.dof, frequency_hz, status, cells);
     table.add(cells);
   }

@@ -18,7 +18,7 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _core
-from ._table import AnyArray
+from ._table import POSE, AnyArray
 
 
 ArrayLike = Union[npt.ArrayLike, Sequence[float], Sequence[Sequence[float]]]
@@ -26,7 +26,7 @@ Pair = Union[Tuple[float, float], Sequence[float], str]
 
 # NumPy's kinds of real numbers: float, signed and unsigned integer.
 _REAL_KINDS = "fiu"
-_DOFS = '"EUx", "EUy", "EUz", "X", "Y", "Z"'
+_DOFS = ", ".join(f'"{name}"' for name in POSE)
 
 
 def kind_name(value: object) -> str:

@@ -12,9 +12,9 @@ import numpy as np
 from . import _arguments as check
 from . import _core
 from ._arguments import ArrayLike
-from ._table import BoolArray, FloatArray, Result, StrArray, numbered, stack, strings
+from ._table import POSE, BoolArray, FloatArray, Result, StrArray, numbered, stack, strings
 
-_DOFS = ("EUx", "EUy", "EUz", "X", "Y", "Z")
+_DOFS = POSE  # the degrees of freedom, named as the pose's coordinates
 
 
 def _per_row(value: Any, single: bool) -> Any:

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-from collections.abc import Sequence
 from typing import Any, Optional, Union
 
 import numpy as np
@@ -15,7 +14,7 @@ from . import _core
 from ._arguments import ArrayLike, Pair
 from ._core import Platform
 from ._table import (POSE, AnyArray, BoolArray, FloatArray, IntArray, Result, StrArray, numbered,
-                     strings)
+                     strings, text_column, texts)
 
 LENGTHS = numbered("L")
 _DEFAULT_DNEUTRAL = _core.Platform.default().dneutral  # the report's TMBS
@@ -164,15 +163,15 @@ class Poses(Result):
 
     @functools.cached_property
     def start(self) -> Union[StrArray, str]:
-        return _texts(self._columns["start"])
+        return texts(self._columns["start"])
 
     @functools.cached_property
     def branch(self) -> Union[StrArray, str]:
-        return _texts(self._columns["branch"])
+        return texts(self._columns["branch"])
 
     @functools.cached_property
     def status(self) -> Union[StrArray, str]:
-        return _texts(self._columns["status"])
+        return texts(self._columns["status"])
 
     def columns(self) -> dict[str, Any]:
         lengths_in = np.atleast_2d(np.asarray(self._lengths, dtype=np.float64))
@@ -184,14 +183,8 @@ class Poses(Result):
             if name in self._columns:
                 out[name] = np.atleast_1d(self._columns[name])
         for name in ("start", "branch", "status"):
-            value = self._columns[name]
-            out[name] = [value] if isinstance(value, str) else list(value)
+            out[name] = text_column(self._columns[name])
         return out
-
-
-def _texts(value: Union[str, Sequence[str]]) -> Union[StrArray, str]:
-    """A core's texts: a str stays one (a (6,) input), a list becomes an array of str."""
-    return value if isinstance(value, str) else strings(value)
 
 
 _SOLVERS = ("fast", "faithful")

@@ -81,7 +81,6 @@ class Sweep(Result):
 _CONTROLS = ("decoupled", "decentralized")
 _FEEDFORWARDS = ("motion", "weight")
 _ACTUATORS = ("ideal", "lag", "hydraulic")
-_DOF_NAMES = ("EUx", "EUy", "EUz", "X", "Y", "Z")
 Command = Union[str, Tuple[Any, Any], Mapping[str, Any], Simulation, Result]
 
 
@@ -222,7 +221,7 @@ def sweep(dof: str, *, from_hz: float = 0.5, to_hz: float = 50.0, points: int = 
     Sweep
     """
     name = "sweep"
-    swept = check.choice(dof, name, "dof", _DOF_NAMES)
+    swept = check.choice(dof, name, "dof", POSE)
     try:
         answer = _core.servo(
             sweep=swept, from_hz=check.number(from_hz, name, "from_hz"),

@@ -13,7 +13,8 @@ from . import _arguments as check
 from . import _core
 from ._arguments import ArrayLike
 from ._core import Platform
-from ._table import POSE, RATES, AnyArray, FloatArray, Result, StrArray, numbered, strings
+from ._table import (POSE, RATES, AnyArray, FloatArray, Result, StrArray, numbered, text_column,
+                     texts)
 
 
 def _rows(array: AnyArray, width: int) -> AnyArray:
@@ -32,14 +33,6 @@ def _none_for_no_poses(poses: AnyArray, second: AnyArray) -> AnyArray:
     if poses.ndim == 2 and poses.shape[0] == 0 and _rows(second, 6).shape[0] == 1:
         return np.zeros((0, 6))
     return second
-
-
-def _status(value: Union[str, Sequence[str]]) -> Union[StrArray, str]:
-    return value if isinstance(value, str) else strings(value)
-
-
-def _status_column(value: Union[str, Sequence[str]]) -> list[str]:
-    return [value] if isinstance(value, str) else list(value)
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
@@ -98,9 +91,9 @@ def wrench(poses: ArrayLike, forces: ArrayLike,
     table.update(_named(("FX", "FY", "FZ"), answer["force"]))
     table.update(_named(("TX", "TY", "TZ"), answer["torque"]))
     table.update(_named(("ANGACX", "ANGACY", "ANGACZ"), answer["angular_acceleration"]))
-    table["status"] = _status_column(answer["status"])
+    table["status"] = text_column(answer["status"])
     return Wrench(table, answer["force"], answer["torque"], answer["angular_acceleration"],
-                  _status(answer["status"]))
+                  texts(answer["status"]))
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
@@ -152,9 +145,9 @@ def rates(poses: ArrayLike, rates: ArrayLike,
     swivel = [f"SV{i}{axis}" for i in range(1, 7) for axis in "XYZ"]
     table.update(_named(swivel, answer["swivel_velocity"]))
     table.update(_named(numbered("LD"), answer["length_rate"]))
-    table["status"] = _status_column(answer["status"])
+    table["status"] = text_column(answer["status"])
     return Rates(table, answer["swivel_velocity"], answer["length_rate"],
-                 _status(answer["status"]))
+                 texts(answer["status"]))
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
@@ -220,9 +213,9 @@ def jacobian(pose: ArrayLike, platform: Optional[Platform] = None, *,
     mass = float(answer["D_mass"])
     d_mass: Union[FloatArray, float] = mass if given.ndim == 1 else np.full(given.shape[0], mass)
     table["D_mass"] = np.atleast_1d(d_mass)
-    table["status"] = _status_column(answer["status"])
+    table["status"] = text_column(answer["status"])
     return Jacobian(table, answer["S"], answer["S_inv"], answer["D"], answer["cond_S"],
-                    answer["D_eigenvalues"], d_mass, _status(answer["status"]))
+                    answer["D_eigenvalues"], d_mass, texts(answer["status"]))
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)

@@ -50,6 +50,11 @@ def text_column(value: Any) -> list[str]:
 _R = TypeVar("_R", bound="Result")
 
 
+def texts(value: Union[str, Sequence[str]]) -> Union[StrArray, str]:
+    """A core's per-row texts: a str stays one (a (6,) input), a list becomes an array of str."""
+    return value if isinstance(value, str) else strings(value)
+
+
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
 class Result:
     """The base of the tmbs results: read-only fields (NumPy arrays shaped for the data) and

@@ -12,7 +12,7 @@ from . import _arguments as check
 from . import _core
 from ._arguments import ArrayLike, Pair
 from ._core import Platform
-from ._table import FloatArray, IntArray, Result, StrArray, strings
+from ._table import FloatArray, IntArray, Result, StrArray, strings, text_column
 
 _TEXTS = ("dof", "unit", "min_limit", "max_limit", "speed_unit", "speed_limit", "force_unit",
           "force_min_limit", "force_max_limit", "status")
@@ -113,16 +113,8 @@ class DataSheet(Result):
     slices: Optional[Slices]
 
 
-def _texts(value: Any, rows: int) -> list[str]:
-    """A text column; an all-empty one comes from the core as NaN numbers."""
-    if isinstance(value, list):
-        return ["" if item is None else str(item) for item in value]
-    return [""] * rows
-
-
 def _sheet_fields(table: Mapping[str, Any]) -> dict[str, Any]:
-    rows = len(table["dof"])
-    columns: dict[str, list[Any]] = {name: _texts(table[name], rows) for name in _TEXTS}
+    columns: dict[str, list[Any]] = {name: text_column(table[name]) for name in _TEXTS}
     for name in _NUMBERS:
         columns[name] = list(np.asarray(table[name], dtype=np.float64))
     angular = [unit in _ANGULAR_UNITS for unit in columns["unit"]]
@@ -213,6 +205,6 @@ def workspace(*, pose: Optional[ArrayLike] = None, stroke: Optional[Pair] = None
     answer = _core.workspace(**settings)
     table = {key: value for key, value in answer.items() if key != "slices"}
     # The command's text columns as text: "" where the command leaves a cell empty.
-    table.update({key: _texts(table[key], len(table["dof"])) for key in _TEXTS if key in table})
+    table.update({key: text_column(table[key]) for key in _TEXTS if key in table})
     sliced = _slices(answer["slices"]) if "slices" in answer else None
     return DataSheet(table, slices=sliced, **_sheet_fields(table))

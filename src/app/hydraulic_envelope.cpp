@@ -10,6 +10,7 @@
 
 #include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/io/units.hpp"
+#include "tmbs/sim/servo.hpp"
 
 namespace tmbs::app {
 
@@ -17,7 +18,6 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr int kMaxPoints = 10000;
-constexpr std::array<const char*, 6> kDofNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
 
 const char* unit_of(int dof) { return dof < 3 ? "rad" : "in"; }
 
@@ -132,7 +132,7 @@ void envelope_cells(const SineEnvelope& envelope, int dof, double frequency_hz, 
 std::string describe_regimes(const EnvelopeLaws& laws, int dof, bool degrees) {
   const double scale = dof < 3 ? io::angle_output_scale(degrees) : 1.0;
   const std::string unit = dof < 3 && degrees ? "deg" : unit_of(dof);
-  const char* name = kDofNames[static_cast<std::size_t>(dof)];
+  const char* name = sim::kDofNames[static_cast<std::size_t>(dof)];
   if (laws.status != Status::kOk || !std::isfinite(laws.stroke_to_flow_hz) ||
       !std::isfinite(laws.flow_to_force_hz)) {
     return fmt::format("{}: no envelope at the pose", name);

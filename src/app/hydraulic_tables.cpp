@@ -12,14 +12,15 @@
 
 #include "tmbs/app/hydraulic_envelope.hpp"
 #include "tmbs/app/length_limits.hpp"
+#include "tmbs/sim/servo.hpp"
 
 namespace tmbs::app {
 
 namespace {
 
-/// The shares of a mode's energy, one per coordinate (rotations about the platform's axes,
-/// translations along the base's), named as the pose's coordinates.
-constexpr std::array<std::string_view, 6> kShareNames = {"EUx", "EUy", "EUz", "X", "Y", "Z"};
+/// The coordinates the tables name: a mode's energy shares (rotations about the platform's
+/// axes, translations along the base's) and the degrees of freedom, as the pose's.
+constexpr const std::array<const char*, 6>& kShareNames = sim::kDofNames;
 
 }  // namespace
 

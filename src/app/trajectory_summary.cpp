@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
 #include <limits>
 #include <string_view>
@@ -37,16 +38,21 @@ double quantity_value(const InverseDynamicsResult& result, int quantity, int i) 
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-/// Whether actuator i of a row violates a limit on this quantity (P has none).
-bool quantity_violated(const LimitViolations& violations, int quantity, int i) {
-  for (int k = 0; k < kLimitKindCount; ++k) {
-    const auto kind = static_cast<LimitKind>(k);
-    if (limit_quantity(kind) == kQuantityNames[static_cast<std::size_t>(quantity)] &&
-        violations.violates(i, kind)) {
-      return true;
+/// The limits on each quantity as LimitViolations bits (P has none): bit k for LimitKind k.
+const std::array<std::uint8_t, kTrajectoryQuantityCount>& quantity_kinds() {
+  static const std::array<std::uint8_t, kTrajectoryQuantityCount> kinds = [] {
+    std::array<std::uint8_t, kTrajectoryQuantityCount> bits{};
+    for (int k = 0; k < kLimitKindCount; ++k) {
+      const auto kind = static_cast<LimitKind>(k);
+      for (int q = 0; q < kTrajectoryQuantityCount; ++q) {
+        if (limit_quantity(kind) == kQuantityNames[static_cast<std::size_t>(q)]) {
+          bits[static_cast<std::size_t>(q)] |= static_cast<std::uint8_t>(1U << k);
+        }
+      }
     }
-  }
-  return false;
+    return bits;
+  }();
+  return kinds;
 }
 
 /// The names of the limits given on a quantity ("min_length,max_length", "max_speed,valve_flow"),
@@ -142,6 +148,7 @@ void TrajectorySummary::add(double time_s, const InverseDynamicsResult& result,
     return;
   }
   const bool within = result.status == Status::kOk && !violations.any();
+  const std::array<std::uint8_t, kTrajectoryQuantityCount>& kinds = quantity_kinds();
   for (int q = 0; q < kTrajectoryQuantityCount; ++q) {
     for (int i = 0; i < kActuatorCount; ++i) {
       Peak& peak = peaks_[static_cast<std::size_t>(q)][static_cast<std::size_t>(i)];
@@ -159,7 +166,8 @@ void TrajectorySummary::add(double time_s, const InverseDynamicsResult& result,
           peak.t_max = time_s;
         }
       }
-      if (quantity_violated(violations, q, i)) {
+      if ((violations.mask[static_cast<std::size_t>(i)] & kinds[static_cast<std::size_t>(q)]) !=
+          0) {
         if (peak.violating_rows == 0) {
           peak.first_violation_t = time_s;
         }

@@ -80,9 +80,11 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
     io::TableWriter writer(stdout, *format, columns, std::move(*shown));
     std::vector<io::Cell> cells;
     std::string row_status;
+    // What the pose asks of the legs, once: only the limits' amplitudes depend on frequency.
+    const SineDemand demand = sine_demand(context.platform.geometry, context.platform.mass, pose);
     for (const double frequency_hz : app::envelope_frequencies(settings)) {
       const SineEnvelope envelope =
-          sine_envelope(context.platform.geometry, context.platform.mass, h, pose, frequency_hz);
+          sine_envelope(context.platform.geometry, h, demand, frequency_hz);
       app::envelope_cells(envelope, settings.dof, frequency_hz, row_status, cells);
       const auto j = static_cast<Eigen::Index>(settings.dof);
       const double scale = settings.dof < 3 ? io::angle_output_scale(degrees) : 1.0;

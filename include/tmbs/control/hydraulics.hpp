@@ -117,4 +117,9 @@ SineEnvelope sine_envelope(const Geometry& geometry, const MassProperties& mass,
                            const HydraulicParameters& hydraulic, const Pose& pose,
                            double frequency_hz);
 
+/// The same from the pose's demand (sine_demand), which does not depend on the frequency: one
+/// demand serves every frequency of an envelope.
+SineEnvelope sine_envelope(const Geometry& geometry, const HydraulicParameters& hydraulic,
+                           const SineDemand& demand, double frequency_hz);
+
 }  // namespace tmbs

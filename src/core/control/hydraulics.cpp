@@ -214,6 +214,11 @@ SineDemand sine_demand(const Geometry& geometry, const MassProperties& mass, con
 SineEnvelope sine_envelope(const Geometry& geometry, const MassProperties& mass,
                            const HydraulicParameters& hydraulic, const Pose& pose,
                            double frequency_hz) {
+  return sine_envelope(geometry, hydraulic, sine_demand(geometry, mass, pose), frequency_hz);
+}
+
+SineEnvelope sine_envelope(const Geometry& geometry, const HydraulicParameters& hydraulic,
+                           const SineDemand& demand, double frequency_hz) {
   SineEnvelope envelope;
   for (Vector6d* amplitude : {&envelope.stroke_amplitude, &envelope.flow_amplitude,
                               &envelope.force_amplitude, &envelope.amplitude}) {
@@ -223,7 +228,6 @@ SineEnvelope sine_envelope(const Geometry& geometry, const MassProperties& mass,
     envelope.status = Status::kInvalidArgument;
     return envelope;
   }
-  const SineDemand demand = sine_demand(geometry, mass, pose);
   if (demand.status != Status::kOk) {
     envelope.status = demand.status;
     return envelope;
