@@ -92,12 +92,12 @@ Result<void> read_command_row(const io::CsvReader& reader, const io::CsvHeader& 
 /// header's units converted, tmbs/io/units.hpp; angles without a unit in degrees with
 /// --degrees); the messages name the file as `spelling` gives the command.
 Result<void> read_command_file(const std::string& path, bool degrees, const Spelling& spelling,
-                               sim::ServoCommand& command) {
+                               Setting setting, sim::ServoCommand& command) {
   std::FILE* file = path == "-" ? stdin : std::fopen(path.c_str(), "r");
   if (file == nullptr) {
-    return Error{fmt::format("{}: cannot open \"{}\"", spelling.name(Setting::kCommand), path)};
+    return Error{fmt::format("{}: cannot open \"{}\"", spelling.name(setting), path)};
   }
-  const std::string where = spelling.given(Setting::kCommand, path);
+  const std::string where = spelling.given(setting, path);
   io::CsvReader reader(file);
   Result<void> outcome = success();
   io::CsvHeader header;
@@ -139,6 +139,13 @@ Result<void> read_command_file(const std::string& path, bool degrees, const Spel
 
 }  // namespace
 
+Result<void> read_pose_file(const std::string& path, bool degrees, const Spelling& spelling,
+                            Setting setting, sim::ServoCommand& samples) {
+  samples = sim::ServoCommand{};
+  samples.kind = sim::ServoCommand::Kind::kTrajectory;
+  return read_command_file(path, degrees, spelling, setting, samples);
+}
+
 double angle_input_scale(bool degrees, int dof) {
   return degrees && dof < 3 ? std::numbers::pi / 180.0 : 1.0;
 }
@@ -174,7 +181,8 @@ Result<void> servo_command(const ServoSettings& a, sim::ServoCommand& c) {
     c.frequency_hz = sine.values[1];
   } else if (!a.command_file.empty()) {
     c.kind = sim::ServoCommand::Kind::kTrajectory;
-    if (auto read = read_command_file(a.command_file, a.degrees, spelling, c); !read) {
+    if (auto read = read_command_file(a.command_file, a.degrees, spelling, Setting::kCommand, c);
+        !read) {
       return read;
     }
   } else if (a.command_samples) {

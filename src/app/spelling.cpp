@@ -41,6 +41,7 @@ constexpr std::array<Word, kSettingCount> kCommandLineWords = {{
     {"--end-time", "S"},
     {"--smooth", "N"},
     {"--config", "FILE", true},
+    {"--target", "FILE", true},
     {"--degrees", ""},
 }};
 
@@ -74,6 +75,7 @@ constexpr std::array<Word, kSettingCount> kPythonWords = {{
     {"end_time", "S"},
     {"smooth", "N"},
     {"config", "FILE", true},
+    {"target", "(T, POSES)"},
     {"degrees", "True"},
 }};
 

@@ -13,11 +13,7 @@
 namespace tmbs::cli {
 namespace {
 
-std::string shortest(double value) {
-  fmt::memory_buffer number;
-  io::append_shortest(number, value);
-  return std::string(number.data(), number.size());
-}
+std::string shortest(double value) { return io::shortest_text(value); }
 
 bool drawable(const EnvelopePoint& point) {
   return point.frequency_hz > 0.0 && point.amplitude > 0.0 && std::isfinite(point.amplitude) &&

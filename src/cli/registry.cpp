@@ -22,6 +22,7 @@
   TMBS_COMMAND(hold)                \
   TMBS_COMMAND(trajectory)          \
   TMBS_COMMAND(servo)               \
+  TMBS_COMMAND(replay)              \
   TMBS_COMMAND(hydraulics)          \
   TMBS_COMMAND(workspace)           \
   TMBS_COMMAND(draw)

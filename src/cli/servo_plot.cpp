@@ -15,11 +15,7 @@
 namespace tmbs::cli {
 namespace {
 
-std::string shortest(double value) {
-  fmt::memory_buffer number;
-  io::append_shortest(number, value);
-  return std::string(number.data(), number.size());
-}
+std::string shortest(double value) { return io::shortest_text(value); }
 
 constexpr const char* kLineTypes =
     "set linetype 1 lc rgb '#1f77b4' lw 2\nset linetype 2 lc rgb '#ff7f0e' lw 2\n"

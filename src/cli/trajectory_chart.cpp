@@ -49,11 +49,7 @@ std::string_view text_of(const io::Cell& cell) {
       cell);
 }
 
-std::string shortest(double value) {
-  fmt::memory_buffer number;
-  io::append_shortest(number, value);
-  return std::string(number.data(), number.size());
-}
+std::string shortest(double value) { return io::shortest_text(value); }
 
 /// One actuator's row of the summary for one quantity.
 struct Bar {

@@ -146,4 +146,9 @@ void append_shortest(fmt::memory_buffer& buffer, double value) {
   buffer.resize(static_cast<std::size_t>(end - buffer.data()));
 }
 
+std::string shortest_text(double value) {
+  char text[kShortestRoom];
+  return std::string(text, write_shortest(text, value));
+}
+
 }  // namespace tmbs::io

@@ -150,7 +150,7 @@ Vector6d replay_error_scale(const std::vector<Vector6d>& target, double radius_i
   const Vector6d rms_arc = (sum_squares / std::max<double>(1.0, static_cast<double>(target.size())))
                                .cwiseSqrt()
                                .cwiseProduct(arc);
-  const double floor_arc = 0.01 * rms_arc.maxCoeff();
+  const double floor_arc = 0.1 * rms_arc.maxCoeff();
   return rms_arc.cwiseMax(floor_arc).cwiseQuotient(arc);
 }
 
@@ -173,6 +173,12 @@ ReplayResult replay(const Platform& platform, const ServoOptions& loop,
 
   std::vector<Vector6d> drive = target;
   std::vector<Vector6d> achieved;
+  // The drive and the response the next correction starts from: the latest, or the best
+  // when the latest was no better (then with half the gain: the inverse response is off
+  // there by more than the correction can bear).
+  std::vector<Vector6d> base_drive;
+  std::vector<Vector6d> base_achieved;
+  double gain = options.gain;
   double best_share = std::numeric_limits<double>::infinity();
   int stalls = 0;
   result.outcome = ReplayOutcome::kIterations;
@@ -182,11 +188,12 @@ ReplayResult replay(const Platform& platform, const ServoOptions& loop,
     } else if (index > 1) {
       std::vector<Vector6d> error(target.size());
       for (std::size_t s = 0; s < target.size(); ++s) {
-        error[s] = target[s] - achieved[s];
+        error[s] = target[s] - base_achieved[s];
       }
       const std::vector<Vector6d> correction = filter.apply(error, false);
+      drive = base_drive;
       for (std::size_t s = 0; s < target.size(); ++s) {
-        drive[s] += options.gain * correction[s];
+        drive[s] += gain * correction[s];
       }
     }
     ReplayIteration iteration;
@@ -213,16 +220,26 @@ ReplayResult replay(const Platform& platform, const ServoOptions& loop,
       }
       continue;  // the target itself as the command failed: the drives may not
     }
-    if (index > 0 && iteration.worst_share < best_share) {
-      stalls = iteration.worst_share < 0.99 * best_share ? 0 : stalls + 1;
+    if (iteration.worst_share < best_share) {
+      stalls = index < 2 || iteration.worst_share < 0.99 * best_share ? 0 : stalls + 1;
       best_share = iteration.worst_share;
       result.best = index;
       result.drive = drive;
       result.response = achieved;
+      base_drive = drive;
+      base_achieved = achieved;
+    } else if (index == 1) {  // the first drive is corrected even when the target was better
+      base_drive = drive;
+      base_achieved = achieved;
     } else if (index > 1) {
       ++stalls;
+      gain *= 0.5;
+      if (result.best > 0) {
+        base_drive = result.drive;
+        base_achieved = result.response;
+      }
     }
-    if (index > 0 && iteration.worst_share <= options.tolerance) {
+    if (iteration.worst_share <= options.tolerance) {
       result.outcome = ReplayOutcome::kReproduced;
       return result;
     }

@@ -1,4 +1,4 @@
-// The closed loop's frequency response identified by a zippered multisine (tmbs replay), and
+// The closed loop's frequency response identified by multisines (tmbs replay), and
 // one run of the loop along sampled commands.
 
 #include <algorithm>
@@ -20,28 +20,22 @@ namespace {
 
 using Complex = std::complex<double>;
 
-/// The excitation's samples over the whole run: line k = 1..lines excites degree of freedom
-/// (k - 1) mod 6 with Schroeder's phases among that degree of freedom's lines, faded in over
-/// the first period (with the mean pose) by a raised cosine.
+/// The excitation of degree of freedom `dof` over the whole run: every line k = 1..lines with
+/// Schroeder's phases (a crest factor near sqrt 2, so the loop stays near its linear regime)
+/// and equal amplitudes, about the mean pose; both faded in over the first period by a raised
+/// cosine.
 std::vector<Vector6d> multisine(const IdentificationOptions& options, std::size_t period_samples,
-                                int lines) {
+                                int lines, int dof) {
   const std::size_t count = period_samples * static_cast<std::size_t>(options.periods) + 1;
   std::vector<Vector6d> poses(count, Vector6d::Zero());
   const double n = static_cast<double>(period_samples);
-  for (int j = 0; j < 6; ++j) {
-    const int own_lines = (lines - j + 5) / 6;  // lines k = j + 1, j + 7, ... up to `lines`
-    if (own_lines == 0) {
-      continue;
-    }
-    const double amplitude = options.rms(j) * std::sqrt(2.0 / own_lines);
-    for (int m = 1; m <= own_lines; ++m) {
-      const int k = j + 1 + 6 * (m - 1);
-      const double phase = -std::numbers::pi * m * (m - 1) / own_lines;
-      for (std::size_t s = 0; s < count; ++s) {
-        // k s / n taken modulo 1 first keeps the argument small over long runs.
-        const double cycles = std::fmod(static_cast<double>(k) * static_cast<double>(s), n) / n;
-        poses[s](j) += amplitude * std::cos(2.0 * std::numbers::pi * cycles + phase);
-      }
+  const double amplitude = options.rms(dof) * std::sqrt(2.0 / lines);
+  for (int k = 1; k <= lines; ++k) {
+    const double phase = -std::numbers::pi * k * (k - 1) / lines;
+    for (std::size_t s = 0; s < count; ++s) {
+      // k s / n taken modulo 1 first keeps the argument small over long runs.
+      const double cycles = std::fmod(static_cast<double>(k) * static_cast<double>(s), n) / n;
+      poses[s](dof) += amplitude * std::cos(2.0 * std::numbers::pi * cycles + phase);
     }
   }
   for (std::size_t s = 0; s < count; ++s) {
@@ -56,38 +50,37 @@ std::vector<Vector6d> multisine(const IdentificationOptions& options, std::size_
 /// The spectrum of degree of freedom `dof` of `poses` over samples [first, first + n).
 std::vector<Complex> spectrum(Eigen::FFT<double>& fft, const std::vector<Vector6d>& poses,
                               std::size_t first, std::size_t n, int dof) {
-  std::vector<double> values(n);
+  std::vector<Complex> values(n);
   for (std::size_t s = 0; s < n; ++s) {
-    values[s] = poses[first + s](dof);
+    values[s] = Complex(poses[first + s](dof), 0.0);
   }
   std::vector<Complex> transformed;
   fft.fwd(transformed, values);
   return transformed;
 }
 
-/// Column j of H and its coherence at the lines of j, from the measured periods.
+/// Column j of H and its coherence at every line, from the measured periods of a run that
+/// excited j alone.
 void measure_column(Eigen::FFT<double>& fft, const std::vector<Vector6d>& command,
                     const std::vector<Vector6d>& achieved, std::size_t period_samples, int periods,
                     int lines, int j, FrequencyResponse& response) {
   const std::vector<Complex> input = spectrum(fft, command, period_samples, period_samples, j);
-  std::vector<std::vector<Complex>> outputs[6];
+  const double measured = periods - 1;
   for (int i = 0; i < 6; ++i) {
+    std::vector<std::vector<Complex>> outputs;
     for (int p = 1; p < periods; ++p) {
-      outputs[i].push_back(
+      outputs.push_back(
           spectrum(fft, achieved, period_samples * static_cast<std::size_t>(p), period_samples, i));
     }
-  }
-  const double measured = periods - 1;
-  for (int k = j + 1; k <= lines; k += 6) {
-    const auto line = static_cast<std::size_t>(k);
-    for (int i = 0; i < 6; ++i) {
+    for (int k = 1; k <= lines; ++k) {
+      const auto line = static_cast<std::size_t>(k);
       Complex mean{0.0, 0.0};
-      for (const auto& output : outputs[i]) {
+      for (const auto& output : outputs) {
         mean += output[line];
       }
       mean /= measured;
       double variance = 0.0;
-      for (const auto& output : outputs[i]) {
+      for (const auto& output : outputs) {
         variance += std::norm(output[line] - mean);
       }
       variance /= measured - 1.0;
@@ -99,38 +92,28 @@ void measure_column(Eigen::FFT<double>& fft, const std::vector<Vector6d>& comman
   }
 }
 
-/// Column j at the lines of the other degrees of freedom: linear between its own lines, held
-/// beyond the first and the last.
-void interpolate_column(int lines, int j, FrequencyResponse& response) {
-  const int first = j + 1;
-  const int last = first + 6 * ((lines - first) / 6);
-  for (int k = 1; k <= lines; ++k) {
-    if ((k - first) % 6 == 0 && k >= first) {
-      continue;
-    }
-    const auto at = static_cast<std::size_t>(k - 1);
-    if (k < first || k > last) {
-      const auto held = static_cast<std::size_t>((k < first ? first : last) - 1);
-      response.response[at].col(j) = response.response[held].col(j);
-      response.coherence[at].col(j) = response.coherence[held].col(j);
-      continue;
-    }
-    const int below = first + 6 * ((k - first) / 6);
-    const double w = (k - below) / 6.0;
-    const auto lo = static_cast<std::size_t>(below - 1);
-    const auto hi = lo + 6;
-    response.response[at].col(j) =
-        (1.0 - w) * response.response[lo].col(j) + w * response.response[hi].col(j);
-    response.coherence[at].col(j) =
-        (1.0 - w) * response.coherence[lo].col(j) + w * response.coherence[hi].col(j);
-  }
-}
-
 }  // namespace
 
 Matrix6cd FrequencyResponse::at(double f_hz) const {
   if (frequency_hz.empty()) {
     return Matrix6cd::Identity();
+  }
+  if (f_hz < frequency_hz.front() && frequency_hz.size() >= 2) {
+    // Below the first line, the response of a real loop near 0: its real part even in f,
+    // a + c f^2, its imaginary part odd, b f + d f^3, each fitted to the first two lines.
+    const double f1 = frequency_hz[0];
+    const double f2 = frequency_hz[1];
+    const Matrix6cd& H1 = response[0];
+    const Matrix6cd& H2 = response[1];
+    const Eigen::Matrix<double, 6, 6> c = (H2.real() - H1.real()) / (f2 * f2 - f1 * f1);
+    const Eigen::Matrix<double, 6, 6> a = H1.real() - c * (f1 * f1);
+    // Im H / f = b + d f^2 through the two lines.
+    const Eigen::Matrix<double, 6, 6> d = (H2.imag() / f2 - H1.imag() / f1) / (f2 * f2 - f1 * f1);
+    const Eigen::Matrix<double, 6, 6> b = H1.imag() / f1 - d * (f1 * f1);
+    Matrix6cd H;
+    H.real() = a + c * (f_hz * f_hz);
+    H.imag() = f_hz * (b + d * (f_hz * f_hz));
+    return H;
   }
   if (f_hz <= frequency_hz.front()) {
     return response.front();
@@ -158,10 +141,9 @@ Result<void> validate_identification(const IdentificationOptions& options) {
     return Error{
         fmt::format("the identification needs 3 to 100 periods (got {})", options.periods)};
   }
-  if (!(std::isfinite(options.band_hz) && options.band_hz * options.period_s >= 12.0)) {
+  if (!(std::isfinite(options.band_hz) && options.band_hz * options.period_s >= 2.0)) {
     return Error{fmt::format(
-        "the band ({} Hz) times the identification period ({} s) must give at least 12 lines, "
-        "two per degree of freedom",
+        "the band ({} Hz) times the identification period ({} s) must give at least two lines",
         options.band_hz, options.period_s)};
   }
   if (options.band_hz > 0.1 / dt) {
@@ -188,20 +170,6 @@ FrequencyResponse identify_response(const Platform& platform, const ServoOptions
       detail::fast_fft_length(static_cast<std::size_t>(std::lround(options.period_s / dt)));
   const double period_s = static_cast<double>(period_samples) * dt;
   const int lines = static_cast<int>(std::floor(options.band_hz * period_s * (1.0 + 1e-12)));
-  const std::vector<Vector6d> command = multisine(options, period_samples, lines);
-  std::vector<double> time_s(command.size());
-  for (std::size_t s = 0; s < time_s.size(); ++s) {
-    time_s[s] = static_cast<double>(s) * dt;
-  }
-  std::vector<Vector6d> achieved;
-  const SimulationResult run = replay_run(platform, loop, time_s, command, achieved);
-  status = run.status;
-  if (run.status != Status::kOk || achieved.size() != command.size()) {
-    if (status == Status::kOk) {
-      status = Status::kNotConverged;
-    }
-    return response;
-  }
   const auto line_count = static_cast<std::size_t>(lines);
   response.frequency_hz.resize(line_count);
   response.response.assign(line_count, Matrix6cd::Zero());
@@ -209,14 +177,25 @@ FrequencyResponse identify_response(const Platform& platform, const ServoOptions
   for (std::size_t k = 0; k < line_count; ++k) {
     response.frequency_hz[k] = static_cast<double>(k + 1) / period_s;
   }
-  response.band_hz = response.frequency_hz.back();
+  std::vector<double> time_s(period_samples * static_cast<std::size_t>(options.periods) + 1);
+  for (std::size_t s = 0; s < time_s.size(); ++s) {
+    time_s[s] = static_cast<double>(s) * dt;
+  }
   Eigen::FFT<double> fft;
+  std::vector<Vector6d> achieved;
   for (int j = 0; j < 6; ++j) {
+    const std::vector<Vector6d> command = multisine(options, period_samples, lines, j);
+    const SimulationResult run = replay_run(platform, loop, time_s, command, achieved);
+    status = run.status;
+    if (run.status != Status::kOk || achieved.size() != command.size()) {
+      if (status == Status::kOk) {
+        status = Status::kNotConverged;
+      }
+      return FrequencyResponse{};
+    }
     measure_column(fft, command, achieved, period_samples, options.periods, lines, j, response);
   }
-  for (int j = 0; j < 6; ++j) {
-    interpolate_column(lines, j, response);
-  }
+  response.band_hz = response.frequency_hz.back();
   return response;
 }
 

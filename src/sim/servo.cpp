@@ -10,6 +10,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "report_instants.hpp"
+#include "servo_motion.hpp"
 
 namespace tmbs::sim {
 namespace {
@@ -30,19 +31,6 @@ PlatformState platform_of(const State& x) {
   return state_from_vector(Eigen::Map<const Vector12d>(x.data()));
 }
 
-/// Sets one degree of freedom of a motion: value, rate and acceleration.
-void set_dof(CommandedMotion& motion, int dof, double value, double rate, double accel) {
-  if (dof < 3) {
-    motion.pose.euler(dof) = value;
-    motion.euler_rate(dof) = rate;
-    motion.euler_accel(dof) = accel;
-  } else {
-    motion.pose.offset(dof - 3) = value;
-    motion.offset_rate(dof - 3) = rate;
-    motion.offset_accel(dof - 3) = accel;
-  }
-}
-
 /// The closed loop in odeint's form; the command of a step or a hold is computed once.
 class ClosedLoop {
  public:
@@ -61,12 +49,19 @@ class ClosedLoop {
     return length_command(config_.geometry, config_.mass, options_.servo,
                           commanded_motion(options_.command, t));
   }
-  ServoEvaluation evaluate(const State& x, double t) const {
-    return servo_evaluate(config_.geometry, config_.mass, controller_, command_at(t), to_eigen(x));
-  }
+  /// The integrator's right-hand side: a trajectory's command on the segment pinned (every
+  /// stage of a step on the same cubic), else at t.
   void operator()(const State& x, State& dxdt, double t) const {
-    Eigen::Map<ServoVector>(dxdt.data()) = evaluate(x, t).derivative;
+    const LengthCommand command =
+        segment_ >= 0 ? length_command(config_.geometry, config_.mass, options_.servo,
+                                       detail::commanded_motion(options_.command, t, segment_))
+                      : command_at(t);
+    Eigen::Map<ServoVector>(dxdt.data()) =
+        servo_evaluate(config_.geometry, config_.mass, controller_, command, to_eigen(x))
+            .derivative;
   }
+  /// Pins the trajectory's segment the next steps are on (-1: none, the lookup at each t).
+  void pin_segment(long long segment) const { segment_ = segment; }
 
  private:
   const Platform& config_;
@@ -74,6 +69,7 @@ class ClosedLoop {
   const ServoController& controller_;
   bool constant_;
   LengthCommand constant_command_;
+  mutable long long segment_ = -1;
 };
 
 Result<void> check_positive(double value, const char* name) {
@@ -81,53 +77,6 @@ Result<void> check_positive(double value, const char* name) {
     return Error{fmt::format("{} must be a positive finite number (got {})", name, value)};
   }
   return {};
-}
-
-/// Points checked inside each stretch of a command between two known poses: a sine's range
-/// (the commanded degree of freedom moves along a line), a trajectory's cubic between two
-/// samples (fewer: a file may have millions of rows, and a cubic dips at most once).
-constexpr int kProbesPerSineRange = 16;
-constexpr int kProbesPerSampleInterval = 4;
-
-/// A commanded pose that a run visits, and the first instant it does [s].
-struct VisitedPose {
-  Pose pose;
-  double time_s;
-};
-
-/// The commanded poses a run visits over [0, end_time_s] (samples of them where it visits a
-/// continuum): a step its one pose, a sine the range of A sin(2 pi f t) it reaches by the end
-/// time, a trajectory its samples and its interpolation between them.
-std::vector<VisitedPose> visited_poses(const ServoCommand& c, double end_time_s) {
-  std::vector<VisitedPose> visited;
-  if (c.kind == ServoCommand::Kind::kHold || c.kind == ServoCommand::Kind::kStep) {
-    visited.push_back({commanded_motion(c, 0.0).pose, 0.0});
-  } else if (c.kind == ServoCommand::Kind::kSine) {
-    // The phase reached by the end time, and the extremes of sin over [0, phase].
-    const double w = 2.0 * std::numbers::pi * c.frequency_hz;
-    const double phase = w * end_time_s;
-    const double high = phase >= 0.5 * std::numbers::pi ? 1.0 : std::sin(phase);
-    const double low = phase >= 1.5 * std::numbers::pi ? -1.0 : std::min(0.0, std::sin(phase));
-    for (int k = 0; k <= kProbesPerSineRange; ++k) {
-      const double s = low + (high - low) * k / kProbesPerSineRange;
-      CommandedMotion m = CommandedMotion::at_rest(Pose::neutral());
-      set_dof(m, std::clamp(c.dof, 0, 5), c.amplitude * s, 0.0, 0.0);
-      const double first = s >= 0.0 ? std::asin(s) : std::numbers::pi - std::asin(s);
-      visited.push_back({m.pose, first / w});
-    }
-  } else {
-    for (std::size_t i = 0; i < c.time_s.size(); ++i) {
-      visited.push_back({Pose::from_vector(c.pose[i]), c.time_s[i]});
-      if (i + 1 < c.time_s.size() && c.time_s[i] < end_time_s) {
-        const double h = c.time_s[i + 1] - c.time_s[i];
-        for (int k = 1; k <= kProbesPerSampleInterval; ++k) {
-          const double t = c.time_s[i] + h * k / (kProbesPerSampleInterval + 1);
-          visited.push_back({commanded_motion(c, t).pose, t});
-        }
-      }
-    }
-  }
-  return visited;
 }
 
 }  // namespace
@@ -139,68 +88,6 @@ int dof_index(const std::string& name) {
     }
   }
   return -1;
-}
-
-CommandedMotion commanded_motion(const ServoCommand& command, double t) {
-  CommandedMotion motion = CommandedMotion::at_rest(Pose::neutral());
-  switch (command.kind) {
-    case ServoCommand::Kind::kHold:
-      break;
-    case ServoCommand::Kind::kStep:
-      set_dof(motion, command.dof, command.amplitude, 0.0, 0.0);
-      break;
-    case ServoCommand::Kind::kSine: {
-      const double w = 2.0 * std::numbers::pi * command.frequency_hz;
-      const double a = command.amplitude;
-      set_dof(motion, command.dof, a * std::sin(w * t), a * w * std::cos(w * t),
-              -a * w * w * std::sin(w * t));
-      break;
-    }
-    case ServoCommand::Kind::kTrajectory: {
-      const std::vector<double>& ts = command.time_s;
-      const std::vector<Vector6d>& ps = command.pose;
-      const std::size_t n = ts.size();
-      if (n == 0) {
-        break;
-      }
-      if (n == 1 || t <= ts.front() || t >= ts.back()) {
-        motion.pose = Pose::from_vector(t <= ts.front() ? ps.front() : ps.back());
-        break;
-      }
-      const auto upper = std::upper_bound(ts.begin(), ts.end(), t);
-      const std::size_t k = static_cast<std::size_t>(upper - ts.begin()) - 1;  // ts[k] <= t
-      const double h = ts[k + 1] - ts[k];
-      // Catmull-Rom slopes (one-sided at the ends, zero outside: the trajectory starts and
-      // ends at rest only if its data do).
-      const auto slope = [&](std::size_t i) -> Vector6d {
-        if (i == 0) {
-          return (ps[1] - ps[0]) / (ts[1] - ts[0]);
-        }
-        if (i == n - 1) {
-          return (ps[n - 1] - ps[n - 2]) / (ts[n - 1] - ts[n - 2]);
-        }
-        return (ps[i + 1] - ps[i - 1]) / (ts[i + 1] - ts[i - 1]);
-      };
-      const Vector6d m0 = slope(k) * h;
-      const Vector6d m1 = slope(k + 1) * h;
-      const double s = (t - ts[k]) / h;
-      const double s2 = s * s;
-      const double s3 = s2 * s;
-      const Vector6d value = (2 * s3 - 3 * s2 + 1) * ps[k] + (s3 - 2 * s2 + s) * m0 +
-                             (-2 * s3 + 3 * s2) * ps[k + 1] + (s3 - s2) * m1;
-      const Vector6d rate = ((6 * s2 - 6 * s) * ps[k] + (3 * s2 - 4 * s + 1) * m0 +
-                             (-6 * s2 + 6 * s) * ps[k + 1] + (3 * s2 - 2 * s) * m1) /
-                            h;
-      const Vector6d accel =
-          ((12 * s - 6) * ps[k] + (6 * s - 4) * m0 + (-12 * s + 6) * ps[k + 1] + (6 * s - 2) * m1) /
-          (h * h);
-      for (int i = 0; i < 6; ++i) {
-        set_dof(motion, i, value(i), rate(i), accel(i));
-      }
-      break;
-    }
-  }
-  return motion;
 }
 
 Result<void> validate_servo(const Platform& config, const ServoOptions& options) {
@@ -260,7 +147,7 @@ Result<void> validate_servo(const Platform& config, const ServoOptions& options)
   }
   // The commanded poses the loops will see must have lengths and a regular S: those the
   // command visits over [0, end time], and only those.
-  for (const auto& [pose, time_s] : visited_poses(c, options.end_time_s)) {
+  for (const auto& [pose, time_s] : detail::visited_poses(c, options.end_time_s)) {
     const LengthCommand command =
         length_command(config.geometry, config.mass, options.servo, CommandedMotion::at_rest(pose));
     const Status state = check_state(config.geometry, options.limits, PlatformState::at_rest(pose));
@@ -349,6 +236,55 @@ void locate_exit(const Platform& config, const ServoOptions& options, double t_v
   result.last_valid_time_s = t_valid;
 }
 
+/// A trajectory's samples as the ends of the integrator's steps: the cubic between two samples
+/// is smooth, but its acceleration (fed forward) jumps at each sample, and a step across a
+/// jump fails its error test until it is a few ulps long. So no step crosses a sample: the
+/// segment ahead is pinned for every stage of the step (ClosedLoop::pin_segment), the step is
+/// shortened to end on the next sample, and the integrator restarts there on the next segment.
+class SampleSteps {
+ public:
+  explicit SampleSteps(const ServoCommand& command)
+      : times_(command.kind == ServoCommand::Kind::kTrajectory && command.time_s.size() >= 2
+                   ? &command.time_s
+                   : nullptr) {}
+
+  /// Before a step: pins the segment of the stepper's time and restarts the stepper where the
+  /// segment changed or its next step would cross the segment's end.
+  template <typename Stepper>
+  void before_step(Stepper& stepper, const ClosedLoop& loop) {
+    if (times_ == nullptr) {
+      return;
+    }
+    const std::vector<double>& ts = *times_;
+    double t = stepper.current_time();
+    long long segment = -1;
+    if (t >= ts.front() && t < ts.back()) {
+      const auto upper = std::upper_bound(ts.begin(), ts.end(), t);
+      auto k = static_cast<std::size_t>(upper - ts.begin()) - 1;
+      // A time a few ulps short of a sample (a step ended on it in floating point) is on it.
+      if (ts[k + 1] - t <= 1e-9 * (ts[k + 1] - ts[k])) {
+        t = ts[++k];
+      }
+      segment = k + 1 < ts.size() ? static_cast<long long>(k) : -1;
+    }
+    double dt = stepper.current_time_step();
+    const bool crosses = segment >= 0 && t + dt > ts[static_cast<std::size_t>(segment) + 1];
+    if (crosses) {
+      dt = ts[static_cast<std::size_t>(segment) + 1] - t;
+    }
+    if (segment != segment_ || crosses) {
+      segment_ = segment;
+      loop.pin_segment(segment);
+      const State x = stepper.current_state();
+      stepper.initialize(x, t, dt);
+    }
+  }
+
+ private:
+  const std::vector<double>* times_;
+  long long segment_ = -2;  // none pinned yet
+};
+
 /// The closed loop integrated from x0 with Dormand-Prince 5(4) on its dense output: a report
 /// at each communication instant, and the stop rules of simulate.
 void integrate_servo(const Platform& config, const ServoOptions& options, const ClosedLoop& loop,
@@ -368,8 +304,10 @@ void integrate_servo(const Platform& config, const ServoOptions& options, const 
   };
 
   reporter.report(0.0, to_array(x0));
+  SampleSteps sample_steps(options.command);
   long long next = 1;
   while (next < instants.count()) {
+    sample_steps.before_step(stepper, loop);
     if (result.step_count >= options.max_steps) {
       result.status = Status::kNotConverged;
       result.stop_time_s = stepper.current_time();

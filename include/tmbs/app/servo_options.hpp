@@ -72,6 +72,12 @@ Result<DofValues> read_dof_values(const std::string& text, std::string_view opti
 /// For an amplitude in degree of freedom `dof` (0..2 the angles): pi/180 with `degrees`.
 double angle_input_scale(bool degrees, int dof);
 
+/// The samples of a CSV file of T and the six pose columns (as --command reads them: names in
+/// any case, the header's units converted, "-" standard input) into `samples`, or what is
+/// wrong; the messages name the file as `spelling` spells `setting`.
+Result<void> read_pose_file(const std::string& path, bool degrees, const Spelling& spelling,
+                            Setting setting, sim::ServoCommand& samples);
+
 /// The command of `settings` (a step, a sine, a command file or its samples) into `command`,
 /// or what is wrong with it.
 Result<void> servo_command(const ServoSettings& settings, sim::ServoCommand& command);

@@ -44,6 +44,7 @@ enum class Setting {
   kEndTime,
   kSmooth,
   kConfig,
+  kTarget,  // the motion tmbs replay reproduces
   kDegrees,
 };
 inline constexpr std::size_t kSettingCount = static_cast<std::size_t>(Setting::kDegrees) + 1;

@@ -86,5 +86,7 @@ char* write_shortest(char* out, double value);
 
 /// Appends a double in shortest round-trip form (write_shortest).
 void append_shortest(fmt::memory_buffer& buffer, double value);
+/// The same as a string ("0.1", "-2.5e-07", "inf").
+std::string shortest_text(double value);
 
 }  // namespace tmbs::io

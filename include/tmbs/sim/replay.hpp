@@ -31,8 +31,9 @@ struct FrequencyResponse {
   std::vector<Matrix6d> coherence;
   double band_hz = 0.0;  // the highest frequency identified [Hz]
 
-  /// H at frequency f by linear interpolation between the lines (the first line's value
-  /// below it); f must be at most band_hz.
+  /// H at frequency f: linear between the lines; below the first, a real part even in f and
+  /// an imaginary part odd (a + c f^2 + i (b f + d f^3), through the first two lines); the
+  /// last line's above the band.
   Matrix6cd at(double frequency_hz) const;
 };
 
@@ -41,22 +42,23 @@ struct IdentificationOptions {
   double sample_interval_s = 0.001;       // the command's samples and the reports [s]
   double band_hz = 10.0;                  // the highest line [Hz]
   double period_s = 12.0;                 // one period of the multisine: lines 1 / period apart [s]
-  int periods = 4;                        // the first settles, the others are measured (at least 3)
+  int periods = 3;                        // the first settles, the others are measured (at least 3)
   Vector6d mean_pose = Vector6d::Zero();  // the pose the excitation is about
   Vector6d rms = Vector6d::Zero();        // the excitation's RMS per degree of freedom
 };
 
-/// Success if an identification is well defined (periods, band below the Nyquist frequency,
-/// a positive RMS per degree of freedom), else what is wrong.
+/// Success if an identification is well defined (3 to 100 periods of 10 samples or more, two
+/// lines or more, a band of ten samples a cycle or more, a positive RMS per degree of
+/// freedom), else what is wrong.
 Result<void> validate_identification(const IdentificationOptions& options);
 
 /// The response of the loop of `loop` (its command and end time are replaced), identified by
-/// a zippered multisine: line k = 1, 2, ... of frequency k / period up to band_hz excites
-/// degree of freedom (k - 1) mod 6, with Schroeder's phases and equal amplitudes (a crest
-/// factor near sqrt 2, so the loop stays near its linear regime), all six in one run;
-/// H(:, j) at the lines of j is the spectrum of the achieved pose over that of the command,
-/// averaged over the measured periods, and interpolated to the lines between. The status of
-/// the run in `status` (not kOk: no response).
+/// six runs from rest at neutral: run j excites degree of freedom j alone by a multisine of
+/// every line k / period up to band_hz, with Schroeder's phases and equal amplitudes (a crest
+/// factor near sqrt 2, so the loop stays near its linear regime), about the mean pose, faded
+/// in over the first period; H(:, j) at each line is the spectrum of the achieved pose over
+/// that of the command, averaged over the measured periods (whole periods: no leakage). The
+/// status of a run that failed in `status` (not kOk: no response).
 FrequencyResponse identify_response(const Platform& platform, const ServoOptions& loop,
                                     const IdentificationOptions& options, Status& status);
 
@@ -78,7 +80,9 @@ struct ReplayOptions {
 };
 
 /// One iteration: index 0 is the target itself as the command (what the loop does without a
-/// replay), 1 the first drive (the inverse response of the target), then the corrections.
+/// replay; when it meets the tolerance, the replay ends there), 1 the first drive (the
+/// inverse response of the target), then the corrections, each of the latest drive by the
+/// inverse response of its error.
 struct ReplayIteration {
   int index = 0;
   Vector6d rms_error = Vector6d::Zero();   // RMS of target - response [rad or in]
@@ -92,15 +96,16 @@ struct ReplayIteration {
 /// A replay's result.
 struct ReplayResult {
   std::vector<ReplayIteration> iterations;
-  int best = -1;                   // the iteration whose drive is kept (1 or later), -1: none
-  std::vector<Vector6d> drive;     // the kept drive at the target's instants
-  std::vector<Vector6d> response;  // its response at the same instants
+  int best = -1;  // the iteration whose drive is kept (the lowest worst share; 0: the target
+                  // itself), -1: none reached the end
+  std::vector<Vector6d> drive;              // the kept drive at the target's instants
+  std::vector<Vector6d> response;           // its response at the same instants
   Vector6d error_scale = Vector6d::Zero();  // the denominators of the shares [rad or in]
   ReplayOutcome outcome = ReplayOutcome::kIterations;
 };
 
 /// The scale each degree of freedom's error is measured against: the target's RMS about
-/// neutral, or, where that is below it, 1 % of the largest RMS of all six (angles counted as
+/// neutral, or, where that is below it, 10 % of the largest RMS of all six (angles counted as
 /// arcs at `radius_in`, the platform's joint radius), so a degree of freedom the target keeps
 /// still is held to the motion of the others. All zero when the target never leaves neutral.
 Vector6d replay_error_scale(const std::vector<Vector6d>& target, double radius_in);
