@@ -69,6 +69,11 @@ inline constexpr const char* kServoDoc =
     "The core of tmbs.servo (python/tmbs), the numbers of `tmbs servo` keyed by its CSV "
     "columns. Call tmbs.servo: it checks the arguments and documents them.";
 
+inline constexpr const char* kReplayDoc =
+    "The core of tmbs.replay (python/tmbs), the iterations of `tmbs replay` keyed by its CSV "
+    "columns, the drive and the response. Call tmbs.replay: it checks the arguments and "
+    "documents them.";
+
 inline constexpr const char* kHydraulicsDoc =
     "The core of tmbs.hydraulics (python/tmbs), the numbers of `tmbs hydraulics` keyed by its "
     "CSV columns. Call tmbs.hydraulics: it checks the arguments and documents them.";

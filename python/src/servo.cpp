@@ -2,7 +2,9 @@
 // arrays keyed by the command's CSV column names. The options are checked by the code the
 // command checks them with (tmbs/app/servo_options.hpp).
 
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <pybind11/stl.h>
@@ -10,9 +12,11 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "tables.hpp"
+#include "tmbs/app/replay.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/config/config.hpp"
 #include "tmbs/io/units.hpp"
+#include "tmbs/sim/replay.hpp"
 #include "tmbs/sim/servo.hpp"
 
 namespace tmbs::python {
@@ -210,6 +214,142 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
   return servo_run(platform, options, degrees);
 }
 
+/// (N, 6) of `poses` (angles in deg with degrees).
+py::array_t<double> pose_rows(const std::vector<Vector6d>& poses, bool degrees) {
+  py::array_t<double> array = new_rows(static_cast<py::ssize_t>(poses.size()), 6, false);
+  auto out = array.mutable_unchecked<2>();
+  for (std::size_t n = 0; n < poses.size(); ++n) {
+    for (int j = 0; j < 6; ++j) {
+      out(static_cast<py::ssize_t>(n), j) = poses[n](j);
+    }
+  }
+  angles_to_degrees(array, degrees, kPoseColumns);
+  return array;
+}
+
+/// The limits of a drive or a response in the result: the words, the first row outside and
+/// its time (-1 and NaN when none), its status.
+void limits_fields(py::dict& out, const std::string& prefix, const Platform& platform,
+                   const ActuatorLimits& limits, const app::ReplaySettings& settings,
+                   const std::vector<double>& time_s, const std::vector<Vector6d>& poses) {
+  const Result<app::LimitFinding> finding =
+      app::first_limit_violation(platform, limits, settings, time_s, poses);
+  if (!finding) {
+    throw py::value_error(
+        fmt::format("tmbs.replay: the {} could not be checked: {}", prefix, finding.message()));
+  }
+  out[py::str(prefix + "_limits")] = app::describe_limits(*finding);
+  out[py::str(prefix + "_first_row")] = finding->row;
+  out[py::str(prefix + "_first_time")] =
+      finding->row >= 0 ? finding->time_s : std::numeric_limits<double>::quiet_NaN();
+  out[py::str(prefix + "_first_status")] = finding->what;
+  out[py::str(prefix + "_checked")] = finding->any_limit;
+}
+
+py::dict replay(const py::object& time, const py::object& target, double tolerance, double gain,
+                double gain_cap, int iterations, double band, double period,
+                const py::object& stroke, const py::object& max_speed,
+                const py::object& max_acceleration, const std::string& control,
+                const py::object& feedforward, bool integral, double frequency, double damping,
+                const std::string& actuator, double actuator_bandwidth, const py::object& force,
+                double rtol, double atol, const py::object& config,
+                const py::object& platform_object, bool degrees) {
+  app::ReplaySettings settings;
+  app::ServoSettings& a = settings.loop;
+  a.spelling = app::Spelling::python();
+  settings.limits.spelling = a.spelling;
+  a.degrees = degrees;
+  settings.target_samples = command_samples(py::make_tuple(time, target), degrees);
+  settings.tolerance = tolerance;
+  settings.gain = gain;
+  settings.gain_cap = gain_cap;
+  settings.iterations = iterations;
+  settings.band_hz = band;
+  settings.period_s = period;
+  if (!force.is_none()) {
+    a.force = number_pair(force, "replay", app::Setting::kForce);
+    settings.limits.force = **a.force;
+  }
+  if (!stroke.is_none()) {
+    settings.limits.stroke = number_pair(stroke, "replay", app::Setting::kStroke);
+  }
+  if (!max_speed.is_none()) {
+    settings.limits.max_speed = max_speed.cast<double>();
+  }
+  if (!max_acceleration.is_none()) {
+    settings.limits.max_acceleration = max_acceleration.cast<double>();
+  }
+  a.control = control;
+  if (!feedforward.is_none()) {
+    a.feedforward = feedforward.cast<std::string>();
+  }
+  a.integral = integral;
+  a.frequency_hz = frequency;
+  a.damping = damping;
+  a.actuator = actuator;
+  a.actuator_bandwidth_hz = actuator_bandwidth;
+  a.rtol = rtol;
+  a.atol = atol;
+  std::string config_path;
+  const Platform platform = servo_platform(config, platform_object, config_path);
+  const Result<app::ReplayTarget> target_of = app::replay_target(settings);
+  if (!target_of) {
+    throw py::value_error("tmbs.replay: " + target_of.message());
+  }
+  const Result<app::ReplayPlan> plan =
+      app::replay_plan(platform, config_path, settings, *target_of);
+  if (!plan) {
+    throw py::value_error("tmbs.replay: " + plan.message());
+  }
+  const Result<ActuatorLimits> limits = app::replay_limits(settings, platform);
+  if (!limits) {
+    throw py::value_error("tmbs.replay: " + limits.message());
+  }
+  Status status = Status::kOk;
+  sim::FrequencyResponse response;
+  sim::ReplayResult result;
+  TableCollector table(app::replay_columns());
+  {
+    py::gil_scoped_release release;
+    response = sim::identify_response(platform, plan->loop, plan->identification, status);
+    if (status == Status::kOk) {
+      result = sim::replay(platform, plan->loop, target_of->time_s, target_of->pose, response,
+                           plan->replay);
+      std::vector<io::Cell> cells;
+      for (const sim::ReplayIteration& iteration : result.iterations) {
+        app::replay_cells(iteration, iteration.index == result.best, plan->replay.tolerance, cells);
+        table.add(cells);
+      }
+    }
+  }
+  if (status != Status::kOk) {
+    throw py::value_error(fmt::format(
+        "tmbs.replay: the loop's response could not be identified: the multisine's run ended: {}",
+        describe(status)));
+  }
+  py::dict out = table.to_dict();
+  out["_T"] = py::array_t<double>(static_cast<py::ssize_t>(target_of->time_s.size()),
+                                  target_of->time_s.data());
+  out["_drive"] = pose_rows(result.drive, degrees);
+  out["_response"] = pose_rows(result.response, degrees);
+  out["_best"] = result.best;
+  out["_reproduced"] = result.outcome == sim::ReplayOutcome::kReproduced;
+  out["_summary"] = app::describe_outcome(result, plan->replay.tolerance);
+  out["_band"] = response.band_hz;
+  double coherence = 1.0;
+  for (const Matrix6d& c : response.coherence) {
+    coherence = std::min(coherence, c.diagonal().minCoeff());
+  }
+  out["_coherence"] = coherence;
+  for (const auto& [prefix, poses] : {std::pair{std::string("_drive"), &result.drive},
+                                      std::pair{std::string("_response"), &result.response}}) {
+    if (poses->size() == target_of->time_s.size()) {
+      limits_fields(out, prefix, platform, *limits, settings, target_of->time_s, *poses);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void bind_servo(py::module_& module) {
@@ -223,6 +363,16 @@ void bind_servo(py::module_& module) {
              py::arg("atol") = 1e-10, py::arg("from_hz") = 0.5, py::arg("to_hz") = 50.0,
              py::arg("points") = 25, py::arg("amplitude") = 0.01, py::arg("config") = py::none(),
              py::arg("platform") = py::none(), py::arg("degrees") = false, kServoDoc);
+  module.def("replay", &replay, py::arg("T"), py::arg("target"), py::kw_only(),
+             py::arg("tolerance") = 0.02, py::arg("gain") = 0.6, py::arg("gain_cap") = 10.0,
+             py::arg("iterations") = 8, py::arg("band") = 0.0, py::arg("period") = 12.0,
+             py::arg("stroke") = py::none(), py::arg("max_speed") = py::none(),
+             py::arg("max_acceleration") = py::none(), py::arg("control") = "decoupled",
+             py::arg("feedforward") = py::none(), py::arg("integral") = false,
+             py::arg("frequency") = 5.0, py::arg("damping") = 0.7, py::arg("actuator") = "ideal",
+             py::arg("actuator_bandwidth") = 20.0, py::arg("force") = py::none(),
+             py::arg("rtol") = 1e-7, py::arg("atol") = 1e-7, py::arg("config") = py::none(),
+             py::arg("platform") = py::none(), py::arg("degrees") = false, kReplayDoc);
 }
 
 }  // namespace tmbs::python

@@ -17,8 +17,8 @@ from conftest import EXECUTABLE, SOURCE_DIR
 
 PACKAGE_DIR = os.path.dirname(tmbs.__file__)
 CORE_FUNCTIONS = ["lengths", "forward", "assemblies", "wrench", "rates", "jacobian", "hold",
-                  "simulate", "trajectory", "workspace", "servo", "hydraulics", "sine_limits",
-                  "envelope", "size"]
+                  "simulate", "trajectory", "workspace", "servo", "replay", "hydraulics",
+                  "sine_limits", "envelope", "size"]
 # tmbs.sweep is the core's servo with a sweep.
 FUNCTIONS = CORE_FUNCTIONS + ["sweep"]
 

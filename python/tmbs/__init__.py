@@ -20,6 +20,7 @@ from ._hydraulics import (Envelope, OilColumns, SineLimits, Sizing, envelope, hy
                           sine_limits)
 from ._kinematics import Assemblies, Lengths, Poses, assemblies, forward, lengths
 from ._motion import Trajectory, TrajectorySummary, trajectory
+from ._replay import Replay, replay
 from ._servo import ServoRun, Sweep, servo, sweep
 from ._statics import Hold, Jacobian, Rates, Wrench, hold, jacobian, rates, wrench
 from ._table import Result
@@ -27,8 +28,8 @@ from ._workspace import DataSheet, Slices, workspace
 
 __all__ = [
     "Assemblies", "ConfigError", "DataSheet", "Envelope", "Hold", "Jacobian", "Lengths",
-    "OilColumns", "Platform", "Poses", "Rates", "Result", "ServoRun", "Simulation",
+    "OilColumns", "Platform", "Poses", "Rates", "Replay", "Result", "ServoRun", "Simulation",
     "SineLimits", "Sizing", "Slices", "Sweep", "Trajectory", "TrajectorySummary", "Wrench",
     "__version__", "assemblies", "envelope", "forward", "hold", "hydraulics", "jacobian",
-    "lengths", "rates", "servo", "simulate", "sine_limits", "size", "sweep", "trajectory",
-    "workspace", "wrench"]
+    "lengths", "rates", "replay", "servo", "simulate", "sine_limits", "size", "sweep",
+    "trajectory", "workspace", "wrench"]

@@ -81,6 +81,15 @@ def servo(*, step: Any = None, sine: Any = None, command: Any = None,
           rtol: float = 1e-10, atol: float = 1e-10, from_hz: float = 0.5, to_hz: float = 50.0,
           points: int = 25, amplitude: float = 0.01, config: Optional[str] = None,
           platform: Optional[Platform] = None, degrees: bool = False) -> dict[str, Any]: ...
+def replay(T: Array, target: Array, *, tolerance: float = 0.02, gain: float = 0.6,
+           gain_cap: float = 10.0, iterations: int = 8, band: float = 0.0, period: float = 12.0,
+           stroke: Pair = None, max_speed: Optional[float] = None,
+           max_acceleration: Optional[float] = None, control: str = "decoupled",
+           feedforward: Optional[str] = None, integral: bool = False, frequency: float = 5.0,
+           damping: float = 0.7, actuator: str = "ideal", actuator_bandwidth: float = 20.0,
+           force: Pair = None, rtol: float = 1e-07, atol: float = 1e-07,
+           config: Optional[str] = None, platform: Optional[Platform] = None,
+           degrees: bool = False) -> dict[str, Any]: ...
 def hydraulics(poses: Optional[Array], config: str, *,
                degrees: bool = False) -> dict[str, Any]: ...
 def sine_limits(frequency: float, poses: Optional[Array], config: str, *,

@@ -89,6 +89,10 @@ Result<LimitFinding> first_limit_violation(const Platform& platform, const Actua
 /// L6>max_length; 12 rows outside".
 std::string describe_limits(const LimitFinding& finding);
 
+/// The outcome in words: "reproduced within 2 %: iteration 1 kept: worst RMS error 0.743 % of
+/// the target (X); the target itself as the command: 37.3 % (Z)", or why not.
+std::string describe_outcome(const sim::ReplayResult& result, double tolerance);
+
 // The tables (src/app/replay_tables.cpp).
 
 /// The iterations' columns: iteration, drive, RMS_<dof>, PEAK_<dof>, SHARE_<dof>, worst,

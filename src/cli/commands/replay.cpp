@@ -104,43 +104,6 @@ double lowest_coherence(const sim::FrequencyResponse& response) {
   return lowest;
 }
 
-/// The outcome in words.
-std::string describe_outcome(const sim::ReplayResult& result, double tolerance) {
-  const auto worst_dof = [](const sim::ReplayIteration& iteration) {
-    int dof = 0;
-    iteration.share.maxCoeff(&dof);
-    return sim::kDofNames[static_cast<std::size_t>(dof)];
-  };
-  std::string kept = "no drive reached the end of the target";
-  if (result.best >= 0) {
-    const sim::ReplayIteration& best = result.iterations[static_cast<std::size_t>(result.best)];
-    kept = fmt::format("iteration {} kept: worst RMS error {:.3g} % of the target ({})", best.index,
-                       100.0 * best.worst_share, worst_dof(best));
-  }
-  std::string plain;
-  if (!result.iterations.empty() && result.iterations.front().status == Status::kOk) {
-    const sim::ReplayIteration& first = result.iterations.front();
-    plain = fmt::format("; the target itself as the command: {:.3g} % ({})",
-                        100.0 * first.worst_share, worst_dof(first));
-  }
-  switch (result.outcome) {
-    case sim::ReplayOutcome::kReproduced:
-      return fmt::format("reproduced within {:.3g} %: {}{}", 100.0 * tolerance, kept, plain);
-    case sim::ReplayOutcome::kStalled:
-      return fmt::format("not reproduced: the error stopped improving above {:.3g} %: {}{}",
-                         100.0 * tolerance, kept, plain);
-    case sim::ReplayOutcome::kIterations:
-      return fmt::format("not reproduced: the iterations ran out above {:.3g} %: {}{}",
-                         100.0 * tolerance, kept, plain);
-    case sim::ReplayOutcome::kLeftModel: {
-      const sim::ReplayIteration& last = result.iterations.back();
-      return fmt::format("not reproduced: the run of iteration {} stopped at t = {} s: {}; {}{}",
-                         last.index, last.stop_time_s, describe(last.status), kept, plain);
-    }
-  }
-  return kept;
-}
-
 /// Writes the drive and the response files that were asked for; false after saying why not.
 bool write_motion_files(const ReplayArguments& arguments, const app::ReplayTarget& target,
                         const sim::ReplayResult& result) {
@@ -234,7 +197,7 @@ int run_replay(const CommandContext& context, const ReplayArguments& arguments) 
     return usage_error(kCommand, written.message());
   }
   bool ok = result.outcome == sim::ReplayOutcome::kReproduced;
-  tmbs::io::message("tmbs replay: {}", describe_outcome(result, plan->replay.tolerance));
+  tmbs::io::message("tmbs replay: {}", app::describe_outcome(result, plan->replay.tolerance));
   for (const auto& [poses, what] :
        {std::pair{&result.drive, "drive"}, std::pair{&result.response, "response"}}) {
     if (poses->empty()) {
