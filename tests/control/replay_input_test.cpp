@@ -103,5 +103,23 @@ TEST(ReplayInput, AResponseModelIsReusedOnlyForItsLoop) {
                  "is not a response model of tmbs replay");
 }
 
+TEST(ReplayInput, ThePlotIsAPictureAndAFailedOneIsSaidAfterTheTable) {
+  const std::string target = write_file("plot-target.csv", small_target());
+  const std::string picture = scratch_dir() + "/replay.png";
+  const RunResult drawn =
+      run_tmbs(fmt::format("replay --target {} --plot {} --format csv", target, picture));
+  ASSERT_EQ(drawn.status, 0) << drawn.err;
+  const std::string bytes = read_file(picture);
+  ASSERT_GE(bytes.size(), 8U);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  const RunResult lost = run_tmbs(
+      fmt::format("replay --target {} --plot /nonexistent/dir/replay.png --format csv", target));
+  EXPECT_EQ(lost.status, 1) << lost.err;
+  EXPECT_NE(lost.err.find("no plot written to /nonexistent/dir/replay.png"), std::string::npos)
+      << lost.err;
+  EXPECT_EQ(lost.out, drawn.out);  // the table is written all the same
+  expect_refused(run_tmbs(fmt::format("replay --target {} --plot replay.pdf", target)), "plot");
+}
+
 }  // namespace
 }  // namespace tmbs::cli::testing
