@@ -55,8 +55,11 @@ Result<void> check_target_samples(const sim::ServoCommand& samples, const Spelli
           name, k + 1, samples.time_s[k], dt, expected)};
     }
   }
-  if (static_cast<double>(n) > sim::kMaxReports) {
-    return Error{fmt::format("{}: {} rows; at most {} are allowed", name, n, sim::kMaxReports)};
+  if (n > kMaxReplayRows) {
+    return Error{fmt::format(
+        "{}: {} rows; at most {} (the drive's spectra and the runs' poses are held in memory: "
+        "a longer sample interval or a shorter target)",
+        name, n, kMaxReplayRows)};
   }
   return success();
 }

@@ -83,7 +83,7 @@ class DriveFilter {
       }
       fft_.fwd(spectra[static_cast<std::size_t>(j)], values);
     }
-    std::vector<std::vector<Complex>> filtered(6, std::vector<Complex>(length_));
+    // In place, a bin at a time (all six read before any is written): one set of spectra.
     const std::size_t half = length_ / 2;
     for (std::size_t m = 0; m <= half; ++m) {
       Vector6cd X;
@@ -94,7 +94,7 @@ class DriveFilter {
                           : pass_outside ? X
                                          : Vector6cd::Zero();
       for (int j = 0; j < 6; ++j) {
-        auto& out = filtered[static_cast<std::size_t>(j)];
+        auto& out = spectra[static_cast<std::size_t>(j)];
         out[m] = Y(j);
         if (m != 0 && m != length_ - m) {
           out[length_ - m] = std::conj(Y(j));
@@ -104,7 +104,7 @@ class DriveFilter {
     std::vector<Vector6d> y(samples_, Vector6d::Zero());
     std::vector<Complex> back;
     for (int j = 0; j < 6; ++j) {
-      fft_.inv(back, filtered[static_cast<std::size_t>(j)]);
+      fft_.inv(back, spectra[static_cast<std::size_t>(j)]);
       for (std::size_t s = 0; s < samples_; ++s) {
         y[s](j) = back[s].real();
       }

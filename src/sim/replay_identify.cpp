@@ -146,6 +146,12 @@ Result<void> validate_identification(const IdentificationOptions& options) {
         "the band ({} Hz) times the identification period ({} s) must give at least two lines",
         options.band_hz, options.period_s)};
   }
+  if (options.periods * options.period_s / dt > 1e7) {
+    return Error{fmt::format(
+        "the identification's runs would take {} samples each; at most 1e7 (a longer sample "
+        "interval or a shorter period)",
+        options.periods * options.period_s / dt)};
+  }
   if (options.band_hz > 0.1 / dt) {
     return Error{fmt::format(
         "the band ({} Hz) must be at most a tenth of the sample rate ({} Hz): ten samples a cycle",

@@ -4,6 +4,7 @@
 /// settings of the identification and of the drive iteration, the limits of the drive and of
 /// the response, the tables of the iterations, and the response model's file.
 
+#include <cstddef>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -31,6 +32,10 @@ struct ReplaySettings {
   double period_s = 12.0;     // the identification's period [s]
   TrajectorySettings limits;  // stroke, force, max_speed, max_acceleration over the config's
 };
+
+/// The most rows a target may have: 1e6 (16 min at 1 kHz), whose spectra and runs take a few
+/// hundred MB.
+inline constexpr std::size_t kMaxReplayRows = 1'000'000;
 
 /// The target: equally spaced samples from T = 0.
 struct ReplayTarget {
