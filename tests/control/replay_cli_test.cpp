@@ -183,26 +183,29 @@ std::pair<double, std::string> replay_first_outside(const std::string& err,
   return {time_s, err.substr(status_begin, status_end - status_begin)};
 }
 
-TEST(ReplayCli, ATargetBeyondTheStrokeEndsWithTheFirstViolationWhereTrajectoryFindsIt) {
-  // 3 in of heave against a stroke of +-2 in about the neutral length (160.0 in): both the
-  // drive and its response leave the stroke, and the run says where first.
+TEST(ReplayCli, ATargetBeyondTheLimitsEndsWithTheFirstViolationWhereTrajectoryFindsIt) {
+  // 3 in of heave against a stroke of +-2 in about the neutral length (160.0 in), or against
+  // a speed of 5 in/s (the heave alone reaches about 20 in/s): both the drive and its
+  // response break the limit, and the run says where first.
   const std::string target_file = write_file("far.csv", near_bandwidth_target(3.0, 0.01));
-  const std::string drive_file = scratch("far-drive.csv");
-  const std::string response_file = scratch("far-response.csv");
-  const std::string limits = "--stroke 158,162";
-  const RunResult run =
-      run_tmbs(fmt::format("replay --target {} --feedforward weight {} --drive {} --response {} "
-                           "--format csv",
-                           target_file, limits, drive_file, response_file));
-  EXPECT_EQ(run.status, 1) << run.err;
-  for (const auto& [what, file] :
-       {std::pair{"drive", drive_file}, std::pair{"response", response_file}}) {
-    const auto [replay_t, replay_status] = replay_first_outside(run.err, what);
-    const auto [trajectory_t, trajectory_status] = trajectory_first_outside(file, limits);
-    ASSERT_GE(trajectory_t, 0.0) << what;
-    EXPECT_EQ(replay_t, trajectory_t) << what;  // the same row of the same samples
-    EXPECT_EQ(replay_status, trajectory_status) << what;
-    EXPECT_NE(replay_status.find("max_length"), std::string::npos) << replay_status;
+  for (const auto& [limits, limit_name] : {std::pair{std::string("--stroke 158,162"), "max_length"},
+                                           std::pair{std::string("--max-speed 5"), "max_speed"}}) {
+    const std::string drive_file = scratch("far-drive.csv");
+    const std::string response_file = scratch("far-response.csv");
+    const RunResult run =
+        run_tmbs(fmt::format("replay --target {} --feedforward weight {} --drive {} --response {} "
+                             "--format csv",
+                             target_file, limits, drive_file, response_file));
+    EXPECT_EQ(run.status, 1) << run.err;
+    for (const auto& [what, file] :
+         {std::pair{"drive", drive_file}, std::pair{"response", response_file}}) {
+      const auto [replay_t, replay_status] = replay_first_outside(run.err, what);
+      const auto [trajectory_t, trajectory_status] = trajectory_first_outside(file, limits);
+      ASSERT_GE(trajectory_t, 0.0) << what << " " << limits;
+      EXPECT_EQ(replay_t, trajectory_t) << what << " " << limits;  // the same row, same samples
+      EXPECT_EQ(replay_status, trajectory_status) << what << " " << limits;
+      EXPECT_NE(replay_status.find(limit_name), std::string::npos) << replay_status;
+    }
   }
 }
 
