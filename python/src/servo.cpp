@@ -93,6 +93,23 @@ Platform servo_platform(const py::object& config, const py::object& platform_obj
   return platform;
 }
 
+/// The loop's settings shared by tmbs.servo, tmbs.sweep and tmbs.replay, into `a`.
+void loop_settings(app::ServoSettings& a, const std::string& control, const py::object& feedforward,
+                   bool integral, double frequency, double damping, const std::string& actuator,
+                   double actuator_bandwidth, double rtol, double atol) {
+  a.control = control;
+  if (!feedforward.is_none()) {
+    a.feedforward = feedforward.cast<std::string>();
+  }
+  a.integral = integral;
+  a.frequency_hz = frequency;
+  a.damping = damping;
+  a.actuator = actuator;
+  a.actuator_bandwidth_hz = actuator_bandwidth;
+  a.rtol = rtol;
+  a.atol = atol;
+}
+
 /// The sweep of `a` (a.sweep given) through the closed loop of `options`: its points' table,
 /// the bandwidth and where it is.
 py::dict servo_sweep(const Platform& platform, const sim::ServoOptions& options,
@@ -182,19 +199,10 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
     a.sweep =
         app::read_dof_values(sweep.cast<std::string>(), a.spelling.name(app::Setting::kSweep), 0);
   }
-  a.control = control;
-  if (!feedforward.is_none()) {
-    a.feedforward = feedforward.cast<std::string>();
-  }
-  a.integral = integral;
-  a.frequency_hz = frequency;
-  a.damping = damping;
-  a.actuator = actuator;
-  a.actuator_bandwidth_hz = actuator_bandwidth;
+  loop_settings(a, control, feedforward, integral, frequency, damping, actuator, actuator_bandwidth,
+                rtol, atol);
   a.end_time_s = end_time;
   a.interval_s = interval;
-  a.rtol = rtol;
-  a.atol = atol;
   a.from_hz = from_hz;
   a.to_hz = to_hz;
   a.points = points;
@@ -279,17 +287,8 @@ py::dict replay(const py::object& time, const py::object& target, double toleran
   if (!max_acceleration.is_none()) {
     settings.limits.max_acceleration = max_acceleration.cast<double>();
   }
-  a.control = control;
-  if (!feedforward.is_none()) {
-    a.feedforward = feedforward.cast<std::string>();
-  }
-  a.integral = integral;
-  a.frequency_hz = frequency;
-  a.damping = damping;
-  a.actuator = actuator;
-  a.actuator_bandwidth_hz = actuator_bandwidth;
-  a.rtol = rtol;
-  a.atol = atol;
+  loop_settings(a, control, feedforward, integral, frequency, damping, actuator, actuator_bandwidth,
+                rtol, atol);
   std::string config_path;
   const Platform platform = servo_platform(config, platform_object, config_path);
   const Result<app::ReplayTarget> target_of = app::replay_target(settings);
