@@ -121,5 +121,23 @@ TEST(ReplayInput, ThePlotIsAPictureAndAFailedOneIsSaidAfterTheTable) {
   expect_refused(run_tmbs(fmt::format("replay --target {} --plot replay.pdf", target)), "plot");
 }
 
+TEST(ReplayInput, JsonCarriesTheNumbersOfTheCsv) {
+  const std::string target = write_file("json-target.csv", small_target());
+  const RunResult csv = run_tmbs(fmt::format("replay --target {} --format csv", target));
+  const RunResult json = run_tmbs(fmt::format("replay --target {} --format json", target));
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  ASSERT_EQ(json.status, 0) << json.err;
+  const CsvTable table = parse_csv(csv.out);
+  const nlohmann::json rows = nlohmann::json::parse(json.out);
+  ASSERT_EQ(rows.size(), table.rows.size());
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    for (const char* name : {"RMS_Z", "PEAK_Z", "SHARE_Z", "worst"}) {
+      EXPECT_EQ(rows[r][name].get<double>(), table.number(r, name)) << name;  // bit for bit
+    }
+    EXPECT_EQ(rows[r]["kept"].get<bool>(), table.text(r, "kept") == "true");
+    EXPECT_EQ(rows[r]["status"].get<std::string>(), table.text(r, "status"));
+  }
+}
+
 }  // namespace
 }  // namespace tmbs::cli::testing
