@@ -251,13 +251,19 @@ void add_replay_command(CLI::App& app, CommandContext& context) {
       ->add_option("--target", a.settings.target_file,
                    "The motion to reproduce: CSV with T (from 0, equally spaced) and EUx, EUy, "
                    "EUz, X, Y, Z (header units converted, as servo --command)")
-      ->required();
-  replay->add_option("--drive", a.drive_file, "Write the drive (T and the pose) to FILE (CSV)");
-  replay->add_option("--response", a.response_file,
-                     "Write the drive's response (T and the pose) to FILE (CSV)");
-  replay->add_option("--response-model", a.model_file,
-                     "Read the loop's response from FILE when it exists, else identify it and "
-                     "write it there");
+      ->required()
+      ->type_name("FILE");
+  replay->add_option("--drive", a.drive_file, "Write the drive (T and the pose) to FILE (CSV)")
+      ->type_name("FILE");
+  replay
+      ->add_option("--response", a.response_file,
+                   "Write the drive's response (T and the pose) to FILE (CSV)")
+      ->type_name("FILE");
+  replay
+      ->add_option("--response-model", a.model_file,
+                   "Read the loop's response from FILE when it exists, else identify it and "
+                   "write it there")
+      ->type_name("FILE");
   replay
       ->add_option("--tolerance", a.settings.tolerance,
                    "RMS error per dof as a share of the target's")
@@ -268,8 +274,10 @@ void add_replay_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   replay->add_option("--iterations", a.settings.iterations, "Corrections at most")
       ->capture_default_str();
-  replay->add_option("--band", a.settings.band_hz,
-                     "The band identified and corrected [Hz] (default: 1.5 x the target's)");
+  replay->add_option(
+      "--band", a.settings.band_hz,
+      "The band identified and corrected [Hz] (default: twice the frequency below which "
+      "all but (tolerance / 10)^2 of the target's power lies)");
   replay->add_option("--period", a.settings.period_s, "The identification's period [s]")
       ->capture_default_str();
   replay->add_option("--control", loop.control, "decoupled or decentralized")
