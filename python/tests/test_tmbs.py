@@ -179,14 +179,15 @@ def test_forward_matches_the_command_along_a_trajectory():
 
 
 def test_forward_matches_the_command_on_random_rows(random_poses):
-    # Random rows are no trajectory: warm starts are tried and most are not proven (restarted),
-    # and every row still gets the pose it came from (the cold one).
+    # Random rows are no trajectory: most lie too far from the previous row for a warm start
+    # to be proven and are solved cold without one, the rest try it and are restarted; every
+    # row still gets the pose it came from (the cold one).
     lengths = tmbs.lengths(random_poses).L
     rows, status = run_cli(["pose", "--input", "-"], csv_text(LENGTHS, lengths))
     assert status == 0
     got = tmbs.forward(lengths)
     assert_forward_matches_pose(got, rows)
-    assert "restarted" in got.start
+    assert (got.start == "cold").sum() > len(lengths) // 2
     np.testing.assert_allclose(got.pose, random_poses, atol=1e-9)
 
 

@@ -145,7 +145,9 @@ class Poses(Result):
         [in] The exact solution is within this of the returned pose in X, Y, Z (angles:
         / r_P [rad]), rounding included; NaN when not certified.
     start : ndarray of str, (N,)
-        "cold", "warm" or "restarted".
+        "cold" (no warm start tried: the first row, warm=False, or lengths too far from
+        the previous row's for one to be proven), "warm" or "restarted" (a warm start tried,
+        not proven, solved again from the initial guess).
     branch : ndarray of str, (N,)
         Against the previous row's assembly mode: "kept", "changed", "unproven", or "".
     status : ndarray of str, (N,)

@@ -63,18 +63,22 @@ PoseRowSolver::PoseRowSolver(const Geometry& geometry, const ForwardKinematicsOp
 PoseRowAnswer PoseRowSolver::solve(const Vector6d& length) {
   const Vector6d cold_start = initial_w_ ? *initial_w_ : original_initial_guess(length);
   PoseRowAnswer answer;
-  answer.row = solve_pose_row(geometry_, setup_, length, cold_start,
-                              warm_ && previous_w_ ? &*previous_w_ : nullptr, options_, solver_);
+  const bool after = warm_ && previous_w_;
+  answer.row =
+      solve_pose_row(geometry_, setup_, length, cold_start, after ? &*previous_w_ : nullptr,
+                     options_, solver_, after ? &previous_length_ : nullptr);
   if (answer.row.solved) {
     if (certify_ && answer.row.start == SolveStart::kWarm) {
       // A warm row, proven continuous with the last: the certificate shared along the run.
       answer.certificate = shared_.certify(length, answer.row.result.w);
     } else if (certify_) {
-      // A cold or restarted row: its own certificate, and the run's box is dropped.
+      // A cold or restarted row (also one too far from the last for a warm start): its own
+      // certificate, and the run's box is dropped.
       shared_.clear();
       answer.certificate = certify_solution(geometry_, length, answer.row.result.w);
     }
     previous_w_ = answer.row.result.w;
+    previous_length_ = length;
   }
   return answer;
 }

@@ -26,7 +26,10 @@ TEST(PosePolicy, TheTwoRowExampleGivesTheInputPoseOnBothRows) {
   const CsvTable table = parse_csv(result.out);
   ASSERT_EQ(table.rows.size(), 2U);
   EXPECT_EQ(table.text(0, "start"), "cold");
-  EXPECT_EQ(table.text(1, "start"), "restarted");
+  // The second row's lengths differ from the first's by more than any warm start could be
+  // proven across: solved from the initial guess without one, its branch against the first.
+  EXPECT_EQ(table.text(1, "start"), "cold");
+  EXPECT_EQ(table.text(1, "branch"), "unproven");
   for (std::size_t row = 0; row < 2; ++row) {
     for (const char* name : {"EUx", "EUy", "EUz", "X", "Y", "Z"}) {
       // Converged to 1e-12 steps from the lengths of the input pose (printed to 17 digits).

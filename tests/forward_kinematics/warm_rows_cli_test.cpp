@@ -2,7 +2,9 @@
 // from the previous row's pose ("warm") exactly when the test proves that solve continuous
 // with it, 2 d + existence radius < uniqueness radius (d the scaled distance between the
 // previous pose and the warm solution), recomputed here from the printed poses with the
-// library's radii; otherwise the row is solved again from the original guess ("restarted").
+// library's radii; otherwise the row is solved again from the original guess ("restarted"),
+// or, where the lengths jump too far for the test ever to pass (the first row of each path),
+// from the original guess without the warm attempt ("cold").
 // Rows whose steps grow geometrically cross the boundary of acceptance on every direction.
 
 #include <gtest/gtest.h>
@@ -83,7 +85,12 @@ TEST(WarmRows, ARowIsSolvedWarmExactlyWhereTheKantorovichTestProvesIt) {
     }
     const bool expected = proven_warm(
         geometry, printed_length, unknowns_from_pose(geometry, Pose::from_vector(previous_pose)));
-    EXPECT_EQ(table.text(row, "start"), expected ? "warm" : "restarted") << "row " << row;
+    const std::string& start = table.text(row, "start");
+    if (expected) {
+      EXPECT_EQ(start, "warm") << "row " << row;
+    } else {
+      EXPECT_TRUE(start == "restarted" || start == "cold") << "row " << row << ": " << start;
+    }
     (expected ? warm : restarted) += 1;
     // Either way the row's pose is the pose its lengths came from (1e-9: converged to 1e-12;
     // the lengths are printed to round-trip digits).

@@ -50,8 +50,9 @@ struct PoseRowAnswer {
 
 /// Rows of lengths to poses, in order. Keeps the geometry's row setup and the unknowns of the
 /// last solved row, the warm start of the next row (the first row is solved cold; a failed row
-/// leaves them, as a row that failed upstream, which `tmbs pose` never sees, must); allocates
-/// nothing per row.
+/// leaves them, as a row that failed upstream, which `tmbs pose` never sees, must); a row whose
+/// lengths are too far from that row's for a warm start to be proven is solved cold without
+/// trying one (solve_pose_row's previous_length); allocates nothing per row.
 class PoseRowSolver {
  public:
   /// `warm`: start from the previous solved row's pose where proven (else always cold);
@@ -76,6 +77,7 @@ class PoseRowSolver {
   bool certify_;
   std::optional<Vector6d> initial_w_;
   std::optional<Vector6d> previous_w_;
+  Vector6d previous_length_ = Vector6d::Zero();  // the lengths previous_w_ solved [in]
   SharedCertificate shared_;  // the box shared by the warm rows since the last cold one
 };
 

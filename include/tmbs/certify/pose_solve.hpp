@@ -49,7 +49,8 @@ LengthCheck check_lengths(const Geometry& geometry, const Vector6d& length);
 
 /// Which start gave a row's answer.
 enum class SolveStart {
-  kCold,       ///< from the initial guess (first row, or asked for)
+  kCold,       ///< from the initial guess, no warm start tried: the first row, asked for, or
+               ///< lengths too far from the previous row's for a warm start to be proven
   kWarm,       ///< from the previous row's pose: proven continuous with it (Branch::kKept),
                ///< or not proven where the solve from the initial guess finds no pose
   kRestarted,  ///< a warm start was tried and not proven: solved again from the initial guess
@@ -70,10 +71,10 @@ constexpr const char* describe(SolveStart start) {
 
 /// How a row's pose stands to the previous solved row's (the assembly mode, or branch).
 enum class Branch {
-  kNone,      ///< no previous row to compare with (a cold row) or no pose
+  kNone,      ///< no previous row to compare with (the first row, or cold asked for) or no pose
   kKept,      ///< warm: proven the solution nearest the previous pose (the same mode)
-  kUnproven,  ///< restarted: not proven to be the previous pose's mode, nor proven another
-  kChanged,   ///< restarted, with det S of the other sign than at the previous pose: another
+  kUnproven,  ///< after a previous row, not proven to be its mode, nor proven another
+  kChanged,   ///< after a previous row, with det S of the other sign than at its pose: another
               ///< assembly mode (or the motion crossed a singular pose)
 };
 
@@ -140,17 +141,23 @@ struct PoseRow {
 /// well inside the Kantorovich uniqueness ball of its result (2 d + existence < uniqueness:
 /// the result is then the root nearest the previous pose); otherwise the row is solved cold
 /// from cold_w (kRestarted), unless that solve does not converge where the warm one did: then
-/// the warm result is kept, its branch kUnproven. `converged` requires, in both iteration modes,
-/// every |F_i| <= kResidualTolerance * L_i^2 (the lengths reproduced) and either the last step and
-/// the next
+/// the warm result is kept, its branch kUnproven. With previous_length (the lengths previous_w
+/// solved), a row whose lengths are too far from them for the test to pass (|L_i - L'_i| above
+/// a bound from the geometry, decided before any solve: 21 to 24 in for the TMBS) is solved
+/// from cold_w only (kCold, its branch compared as a restarted row's); should that find no
+/// pose, the warm solve follows. The row is what it would be without previous_length but for
+/// `start` (kCold where it was kRestarted) and `iterations` (no warm solve's updates). `converged`
+/// requires, in both iteration modes, every |F_i| <= kResidualTolerance * L_i^2 (the lengths
+/// reproduced) and either the last step and the next
 /// (-T^-1 F) below epsilon or F within its own rounding error (residual_within_round_off: the
 /// round-off floor, about cond(T) eps |w|, which a near-singular T puts above a small
 /// epsilon). `branch`: kKept for a proven warm row; for any other row after a previous one
 /// kChanged where det S has the other sign than at the previous pose, else kUnproven; kNone
-/// for a cold row or a row without a pose.
+/// for a row without a previous one or without a pose.
 PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, const Vector6d& length,
                        const Vector6d& cold_w, const Vector6d* previous_w,
-                       const ForwardKinematicsOptions& options, LengthsSolver solver);
+                       const ForwardKinematicsOptions& options, LengthsSolver solver,
+                       const Vector6d* previous_length = nullptr);
 /// The same, building the setup (for one row; over many rows, make the setup once).
 PoseRow solve_pose_row(const Geometry& geometry, const Vector6d& length, const Vector6d& cold_w,
                        const Vector6d* previous_w, const ForwardKinematicsOptions& options,

@@ -152,14 +152,15 @@ Example (report Table 5-2):
   tmbs lengths --input poses.csv | tmbs pose --input -
 Over rows, a solve from the previous row's pose is kept only where the Kantorovich test
 proves it the solution nearest that pose (a trajectory); otherwise the row is solved from
-the initial guess. Output: the pose (canonical angles), the iterations, the residual
+the initial guess (restarted), without trying the warm start (cold) where the lengths are
+too far from the previous row's for the test to pass (21 to 24 in for the TMBS). Output: the pose (canonical angles), the iterations, the residual
 max |F_i| [in^2], converged (the lengths reproduced to 1e-12 L^2 and the last step and
 the next both below the tolerance, or the residual at its round-off floor), certified
 (Krawczyk's interval test passed), its two numbers, start (cold, warm, restarted), branch
 and status; a row without a pose is marked in the status column, exit status 1.
 branch: how the pose stands to the previous row's assembly mode: kept (warm, proven
 continuous), changed (det S of the other sign: another mode, or a singular pose crossed),
-unproven (not proven either way), empty for a cold row.
+unproven (not proven either way), empty for the first row and with --cold.
 The certificate's numbers say different things (r_P: the platform's joint radius):
   unique_within [in]  no other pose has these lengths within this of the pose (in X, Y, Z;
                       unique_within / r_P [rad] in the angles). For a warm row the largest

@@ -185,6 +185,39 @@ bool continuity_evident(double radius_P, const LengthRange& range, const Forward
   return beta_e > 0.0 && drift <= 0.4 && h <= 0.4 && dP * dP <= 0.98 * (1.0 - 2.0 * h);
 }
 
+/// Whether the lengths are too far from previous_length, the lengths of the previous row's
+/// unknowns w_prev, for the Kantorovich test of a warm solve to pass (decided before any
+/// solve, in a few operations): true only where continuity_proven (and so continuity_evident)
+/// would reject every converged result w1 of these lengths. In the scaled unknowns u (max
+/// norm, s = r_P >= |p_PoPi_P|, c = 3 + sqrt 3), |dl_i/du_k| <= |Pp_i| / s <= 1 for the angles
+/// and the offsets' columns are the identity, so ||l_i(w1)| - |l_i(w_prev)|| <= c d, d =
+/// |u(w1) - u(w_prev)|; both rows converged (|F_i| <= 1e-12 L_i^2), so d >= (max_i |L_i -
+/// L'_i| - slop) / c. Passing needs d P < root <= 1 with P = beta K >= beta_e K = g (radii_at).
+/// Lower bound of g: T_u(q) e_VERT = (2 l_iz(q))_i at q = jacobian_w, so ||T_u(q)^-1|| >=
+/// 1 / (2 max_i |l_i(q)|), and beta_e, twice the computed norm, is at least that (the doubling
+/// covers |Y T - I| <= 1/2, as radii_at presumes); |l_i(q)| <= M + c offset with M >= every
+/// length bound of radii_at, and drift < 1/2 asks offset < 1 / (2 g), so beta_e >= 1 / (2 M +
+/// c / g). K >= N + 18 c ball / s with N = A + 18 max L / s, A = 2 (12 + 6 sqrt 3), and ball >=
+/// 2 / (beta_e L0), L0 <= A + 18 M / s, so g >= beta_e N + Q, Q = 36 c / (s (A + 18 M / s)).
+/// Then (g - Q) (2 M + c / g) >= N gives g >= (N - c) / (2 M) + Q: a row with d_low g_low >=
+/// 1.0625 cannot pass, the margin far above the round-off of either computation (~1e-14).
+/// For the TMBS (s = 100 in): max |L_i - L'_i| above 21 in at L <= 160 in, 24 in at L <= 200 in.
+[[gnu::always_inline]] inline bool too_far_for_warm_start(double radius_P, const LengthRange& range,
+                                                          const Vector6d& length,
+                                                          const Vector6d& previous_length) {
+  const double s = radius_P;
+  const double sqrt3 = std::numbers::sqrt3;
+  const double c = 3.0 + sqrt3;
+  const double a = 2.0 * (12.0 + 6.0 * sqrt3);
+  const double gap = (length - previous_length).cwiseAbs().maxCoeff();
+  // Each row's |l_i| within 1e-12 L_i of its L_i, the previous lengths at most high + gap.
+  const double slop = 1e-9 * (2.0 * range.high + gap);
+  const double upper = range.high * (1.0 + 1e-9);  // M
+  const double g_low =
+      (a - c + 18.0 * range.high / s) / (2.0 * upper) + 36.0 * c / (s * (a + 18.0 * upper / s));
+  return (gap - slop) * g_low >= 1.0625 * c;  // false for NaN
+}
+
 /// The result of a row whose lengths check_lengths refused: no solve, the cold unknowns.
 ForwardKinematicsResult refused_result(const Geometry& geometry, const LengthCheck& check,
                                        const Vector6d& cold_w) {
@@ -196,6 +229,62 @@ ForwardKinematicsResult refused_result(const Geometry& geometry, const LengthChe
   result.residual = kNanVector;
   result.last_step.setZero();
   return result;
+}
+
+/// A warm row after its solve from the previous unknowns (row.result, `converged` its test):
+/// kept where the Kantorovich test proves it continuous with the previous pose, otherwise
+/// solved again from cold_w (kRestarted), unless that finds no pose where the warm one did.
+void settle_warm_row(const Geometry& geometry, const PoseRowSetup& setup, const LengthRange& range,
+                     const Vector6d& length, const Vector6d& cold_w, const Vector6d& previous_w,
+                     const ForwardKinematicsOptions& options, LengthsSolver solver, PoseRow& row,
+                     bool& converged) {
+  bool accepted = false;
+  if (converged && row.result.status == Status::kOk) {
+    // The warm result is the root nearest the previous pose when the previous pose is well
+    // inside its uniqueness ball: every other root is farther than uniqueness - d from the
+    // previous pose, this one within d + existence.
+    const double d = distance_scaled(setup.joint_radius, row.result.w, previous_w);
+    accepted = continuity_evident(setup.joint_radius, range, row.result, d) ||
+               continuity_proven(setup.joint_radius, length, row.result, d);
+  }
+  if (!accepted) {
+    ForwardKinematicsResult cold = solver(geometry, length, cold_w, options);
+    row.iterations += cold.iterations;
+    const bool cold_converged = meets_tolerance(geometry, length, cold, options);
+    // The cold pose, unless the cold solve found none (or one below the base) and the warm
+    // one did: a pose not proven to continue the previous one (its branch unproven) rather
+    // than none.
+    if ((cold_converged && cold.status == Status::kOk) ||
+        !(converged && row.result.status == Status::kOk)) {
+      row.start = SolveStart::kRestarted;
+      row.result = std::move(cold);
+      converged = cold_converged;
+    }
+  }
+  row.branch = accepted ? Branch::kKept : Branch::kUnproven;
+}
+
+/// A row too far from the previous one for a warm start to be proven (too_far_for_warm_start),
+/// after its solve from cold_w (row.result, kCold): its branch unproven. Where that found no
+/// pose, the warm solve is tried as settle_warm_row would have tried it first (it cannot be
+/// proven here), and the row is what settle_warm_row makes of the two: the warm pose where it
+/// has one (kWarm, unproven), else the cold result (kRestarted), with the updates of both.
+void settle_far_row(const Geometry& geometry, const Vector6d& length, const Vector6d& previous_w,
+                    const ForwardKinematicsOptions& options, LengthsSolver solver, PoseRow& row,
+                    bool& converged) {
+  row.branch = Branch::kUnproven;
+  if (converged && row.result.status == Status::kOk) {
+    return;
+  }
+  ForwardKinematicsResult warm = solver(geometry, length, previous_w, options);
+  row.iterations += warm.iterations;
+  if (meets_tolerance(geometry, length, warm, options) && warm.status == Status::kOk) {
+    row.start = SolveStart::kWarm;
+    row.result = std::move(warm);
+    converged = true;
+  } else {
+    row.start = SolveStart::kRestarted;
+  }
 }
 
 }  // namespace
@@ -287,14 +376,18 @@ KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& len
 
 PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, const Vector6d& length,
                        const Vector6d& cold_w, const Vector6d* previous_w,
-                       const ForwardKinematicsOptions& options, LengthsSolver solver) {
+                       const ForwardKinematicsOptions& options, LengthsSolver solver,
+                       const Vector6d* previous_length) {
   const LengthRange range = length_range(length);
   PoseRow row;
   if (!lengths_plain(setup, range)) {  // the check's default is kNone: most rows pass as they are
     row.check = check_lengths(setup, length);
   }
   const bool refused = row.check.problem != LengthProblem::kNone;
-  const bool warm = !refused && previous_w != nullptr;
+  const bool after = !refused && previous_w != nullptr;  // a row with a previous one
+  const bool far = after && previous_length != nullptr &&
+                   too_far_for_warm_start(setup.joint_radius, range, length, *previous_length);
+  const bool warm = after && !far;
   row.start = warm ? SolveStart::kWarm : SolveStart::kCold;
   // The first result is made in place (GCC clears the whole row before an aggregate
   // initialisation of it, and an assignment copies the result): the default result is
@@ -314,30 +407,10 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
   row.iterations = row.result.iterations;
   bool converged = meets_tolerance(geometry, length, row.result, options);
   if (warm) {
-    bool accepted = false;
-    if (converged && row.result.status == Status::kOk) {
-      // The warm result is the root nearest the previous pose when the previous pose is well
-      // inside its uniqueness ball: every other root is farther than uniqueness - d from the
-      // previous pose, this one within d + existence.
-      const double d = distance_scaled(setup.joint_radius, row.result.w, *previous_w);
-      accepted = continuity_evident(setup.joint_radius, range, row.result, d) ||
-                 continuity_proven(setup.joint_radius, length, row.result, d);
-    }
-    if (!accepted) {
-      ForwardKinematicsResult cold = solver(geometry, length, cold_w, options);
-      row.iterations += cold.iterations;
-      const bool cold_converged = meets_tolerance(geometry, length, cold, options);
-      // The cold pose, unless the cold solve found none (or one below the base) and the warm
-      // one did: a pose not proven to continue the previous one (its branch unproven) rather
-      // than none.
-      if ((cold_converged && cold.status == Status::kOk) ||
-          !(converged && row.result.status == Status::kOk)) {
-        row.start = SolveStart::kRestarted;
-        row.result = std::move(cold);
-        converged = cold_converged;
-      }
-    }
-    row.branch = accepted ? Branch::kKept : Branch::kUnproven;
+    settle_warm_row(geometry, setup, range, length, cold_w, *previous_w, options, solver, row,
+                    converged);
+  } else if (far) {
+    settle_far_row(geometry, length, *previous_w, options, solver, row, converged);
   }
   row.result.iterations = row.iterations;
   row.converged = converged;
