@@ -7,8 +7,10 @@
 
 #include "certify/certification_internal.hpp"
 #include "certify/interval.hpp"
+#include "certify/interval_lanes.hpp"
 #include "fast/lu_inverse.hpp"
 #include "fast/sin_cos_kernel.hpp"
+#include "fast/vector_clones.hpp"
 #include "tmbs/kinematics/forward_kinematics.hpp"
 
 namespace tmbs {
@@ -74,16 +76,29 @@ IntervalRotation rotation(const Interval (&s)[3], const Interval (&c)[3]) {
            {-sy, cy * sx, cy * cx}}};
 }
 
-/// start + |l_i(c)|^2 enclosed (Eq 46), the three squares added to `start` one by one (F(c) =
-/// -L_i^2 + |l_i(c)|^2 for Krawczyk's test at c, |l_i(c)|^2 alone for the shared certificate).
-Interval add_leg_square(const Geometry& geometry, const Vector6d& center_w,
-                        const IntervalRotation& rot, int i, Interval start) {
+/// Row a of a column-major 3x6 matrix (the joints) as lanes, lanes 6 and 7 zero.
+[[gnu::always_inline]] inline detail::IntervalLaneValues joint_row(const Matrix36d& m, int a) {
+  detail::IntervalLaneValues row = detail::broadcast(0.0);
+  for (int i = 0; i < kN; ++i) {
+    row[i] = m(a, i);
+  }
+  return row;
+}
+
+/// start + |l_i(c)|^2 enclosed (Eq 46) for the six legs in lanes, the three squares added to
+/// `start` one by one (F(c) = -L_i^2 + |l_i(c)|^2 for Krawczyk's test at c, |l_i(c)|^2 alone
+/// for the shared certificate); each lane the bits of the scalar intervals, leg by leg.
+[[gnu::always_inline]] inline detail::IntervalLanes add_leg_squares(const Geometry& geometry,
+                                                                    const Vector6d& center_w,
+                                                                    const IntervalRotation& rot,
+                                                                    detail::IntervalLanes start) {
+  using detail::IntervalLanes;
   for (int a = 0; a < 3; ++a) {
-    const Interval q = rot.r[a][0] * geometry.p_PoPi_P(0, i) +
-                       rot.r[a][1] * geometry.p_PoPi_P(1, i) +
-                       rot.r[a][2] * geometry.p_PoPi_P(2, i);
-    const Interval l =
-        q + Interval::point(center_w(3 + a)) - Interval::point(geometry.p_BoBi_B(a, i));  // Eq 46
+    const IntervalLanes q = joint_row(geometry.p_PoPi_P, 0) * IntervalLanes::all(rot.r[a][0]) +
+                            joint_row(geometry.p_PoPi_P, 1) * IntervalLanes::all(rot.r[a][1]) +
+                            joint_row(geometry.p_PoPi_P, 2) * IntervalLanes::all(rot.r[a][2]);
+    const IntervalLanes l = q + IntervalLanes::all(Interval::point(center_w(3 + a))) -
+                            IntervalLanes::points(joint_row(geometry.p_BoBi_B, a));  // Eq 46
     start = start + detail::square(l);
   }
   return start;
@@ -106,17 +121,25 @@ CenterTerms center_angles(const Vector6d& center_w) {
   return center;
 }
 
+TMBS_VECTOR_CLONES
 CenterTerms center_terms(const Geometry& geometry, const Vector6d& length, const Vector6d& center_w,
                          const Matrix6d& Y) {
   CenterTerms center = center_angles(center_w);
   const IntervalRotation rot = rotation(center.sin_w, center.cos_w);
+  detail::IntervalLaneValues lanes = detail::broadcast(0.0);
+  for (int i = 0; i < kN; ++i) {
+    lanes[i] = length(i);
+  }
+  const detail::IntervalLanes F = add_leg_squares(
+      geometry, center_w, rot, -detail::square(detail::IntervalLanes::points(lanes)));
+  const detail::IntervalLaneValues mid = 0.5 * (F.lo + F.hi);
+  const detail::IntervalLaneValues rad =
+      detail::lanes_max(detail::lanes_round_up(F.hi - mid), detail::lanes_round_up(mid - F.lo));
   Vector6d f_mid;  // F(c) within f_mid +- f_rad
   Vector6d f_rad;
   for (int i = 0; i < kN; ++i) {
-    const Interval F =
-        add_leg_square(geometry, center_w, rot, i, -detail::square(Interval::point(length(i))));
-    f_mid(i) = 0.5 * (F.lo + F.hi);
-    f_rad(i) = std::max(round_up(F.hi - f_mid(i)), round_up(f_mid(i) - F.lo));
+    f_mid(i) = mid[i];
+    f_rad(i) = rad[i];
   }
   const Matrix6d abs_Y = Y.cwiseAbs();
   detail::newton_enclosure(Y, abs_Y, 0x1p-1000 * (1.0 + abs_Y.maxCoeff()), f_mid, f_rad,
@@ -126,50 +149,60 @@ CenterTerms center_terms(const Geometry& geometry, const Vector6d& length, const
 
 /// T = dF/dw (Eq 53-76) enclosed over the box center_w +- half_width_w in midpoint-radius form,
 /// T(X) within mid +- rad, with the closed forms of the fast solver: dR/dEUx Pp = R (0, -pz, py),
-/// dR/dEUy Pp = (cz qz, sz qz, -(sz qy + cz qx)), dR/dEUz Pp = (-qy, qx, 0), q = R Pp. False
-/// when an enclosure is not finite.
+/// dR/dEUy Pp = (cz qz, sz qz, -(sz qy + cz qx)), dR/dEUz Pp = (-qy, qx, 0), q = R Pp. The six
+/// legs in the lanes of one vector (interval_lanes.hpp: each lane the bits of the scalar
+/// intervals, leg by leg). False when an enclosure is not finite.
+TMBS_VECTOR_CLONES
 bool jacobian_over_box(const Geometry& geometry, const Vector6d& center_w,
                        const Vector6d& half_width_w, const CenterTerms& center, Matrix6d& mid,
                        Matrix6d& rad) {
+  using detail::IntervalLanes;
   Interval s[3];
   Interval c[3];
   for (int k = 0; k < 3; ++k) {
     detail::sin_cos_about(center.sin_w[k], center.cos_w[k], half_width_w(k), s[k], c[k]);
   }
   const IntervalRotation rot = rotation(s, c);
-  const auto& r = rot.r;
-  Interval t[3];
+  IntervalLanes r[3][3];
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) {
+      r[a][b] = IntervalLanes::all(rot.r[a][b]);
+    }
+  }
+  IntervalLanes t[3];
   for (int k = 0; k < 3; ++k) {
-    t[k] = {round_down(center_w(3 + k) - half_width_w(3 + k)),
-            round_up(center_w(3 + k) + half_width_w(3 + k))};
+    t[k] = IntervalLanes::all({round_down(center_w(3 + k) - half_width_w(3 + k)),
+                               round_up(center_w(3 + k) + half_width_w(3 + k))});
   }
-  Interval T[kN][kN];  // T[i][j] = dF_i / dw_j
-  for (int i = 0; i < kN; ++i) {
-    const double px = geometry.p_PoPi_P(0, i);
-    const double py = geometry.p_PoPi_P(1, i);
-    const double pz = geometry.p_PoPi_P(2, i);
-    const Interval qx = r[0][0] * px + r[0][1] * py + r[0][2] * pz;
-    const Interval qy = r[1][0] * px + r[1][1] * py + r[1][2] * pz;
-    const Interval qz = r[2][0] * px + r[2][1] * py + r[2][2] * pz;
-    const Interval lx = qx + t[0] - Interval::point(geometry.p_BoBi_B(0, i));  // Eq 46
-    const Interval ly = qy + t[1] - Interval::point(geometry.p_BoBi_B(1, i));
-    const Interval lz = qz + t[2] - Interval::point(geometry.p_BoBi_B(2, i));
-    const Interval ax = r[0][2] * py - r[0][1] * pz;
-    const Interval ay = r[1][2] * py - r[1][1] * pz;
-    const Interval az = r[2][2] * py - r[2][1] * pz;
-    T[i][0] = 2.0 * (lx * ax + ly * ay + lz * az);
-    T[i][1] = 2.0 * (lx * (c[2] * qz) + ly * (s[2] * qz) - lz * (s[2] * qy + c[2] * qx));
-    T[i][2] = 2.0 * (ly * qx - lx * qy);
-    T[i][3] = 2.0 * lx;
-    T[i][4] = 2.0 * ly;
-    T[i][5] = 2.0 * lz;
-  }
-  for (int i = 0; i < kN; ++i) {
-    for (int j = 0; j < kN; ++j) {
-      // hi - m and m - lo are rounded to nearest; round_up moves each by at least one ulp.
-      const double m = 0.5 * (T[i][j].lo + T[i][j].hi);
-      mid(i, j) = m;
-      rad(i, j) = std::max(round_up(T[i][j].hi - m), round_up(m - T[i][j].lo));
+  const auto px = joint_row(geometry.p_PoPi_P, 0);
+  const auto py = joint_row(geometry.p_PoPi_P, 1);
+  const auto pz = joint_row(geometry.p_PoPi_P, 2);
+  const IntervalLanes qx = px * r[0][0] + py * r[0][1] + pz * r[0][2];
+  const IntervalLanes qy = px * r[1][0] + py * r[1][1] + pz * r[1][2];
+  const IntervalLanes qz = px * r[2][0] + py * r[2][1] + pz * r[2][2];
+  const IntervalLanes lx = qx + t[0] - IntervalLanes::points(joint_row(geometry.p_BoBi_B, 0));
+  const IntervalLanes ly = qy + t[1] - IntervalLanes::points(joint_row(geometry.p_BoBi_B, 1));
+  const IntervalLanes lz = qz + t[2] - IntervalLanes::points(joint_row(geometry.p_BoBi_B, 2));
+  const IntervalLanes ax = py * r[0][2] - pz * r[0][1];
+  const IntervalLanes ay = py * r[1][2] - pz * r[1][1];
+  const IntervalLanes az = py * r[2][2] - pz * r[2][1];
+  const IntervalLanes cz = IntervalLanes::all(c[2]);
+  const IntervalLanes sz = IntervalLanes::all(s[2]);
+  const IntervalLanes T[kN] = {// column j of T: dF_i / dw_j in lane i
+                               2.0 * (lx * ax + ly * ay + lz * az),
+                               2.0 * (lx * (cz * qz) + ly * (sz * qz) - lz * (sz * qy + cz * qx)),
+                               2.0 * (ly * qx - lx * qy),
+                               2.0 * lx,
+                               2.0 * ly,
+                               2.0 * lz};
+  for (int j = 0; j < kN; ++j) {
+    // hi - m and m - lo are rounded to nearest; round_up moves each by at least one ulp.
+    const detail::IntervalLaneValues m = 0.5 * (T[j].lo + T[j].hi);
+    const detail::IntervalLaneValues radius =
+        detail::lanes_max(detail::lanes_round_up(T[j].hi - m), detail::lanes_round_up(m - T[j].lo));
+    for (int i = 0; i < kN; ++i) {
+      mid(i, j) = m[i];
+      rad(i, j) = radius[i];
     }
   }
   return mid.allFinite() && rad.allFinite();
@@ -277,6 +310,7 @@ bool krawczyk_spread(const Geometry& geometry, const Vector6d& center_w,
          row_bounds(geometry, center_w, half_width_w, Y, center_angles(center_w), bound);
 }
 
+TMBS_VECTOR_CLONES
 bool center_squares(const Geometry& geometry, const Vector6d& center_w,
                     Interval (&squares)[kActuatorCount]) {
   if (!center_w.allFinite()) {
@@ -284,11 +318,12 @@ bool center_squares(const Geometry& geometry, const Vector6d& center_w,
   }
   const CenterTerms center = center_angles(center_w);
   const IntervalRotation rot = rotation(center.sin_w, center.cos_w);
+  const detail::IntervalLanes sum =
+      add_leg_squares(geometry, center_w, rot, detail::IntervalLanes::all(Interval::point(0.0)));
   bool finite = true;
   for (int i = 0; i < kN; ++i) {
-    const Interval sum = add_leg_square(geometry, center_w, rot, i, Interval::point(0.0));
-    squares[i] = sum;
-    finite = finite && std::isfinite(sum.lo) && std::isfinite(sum.hi);
+    squares[i] = {sum.lo[i], sum.hi[i]};
+    finite = finite && std::isfinite(sum.lo[i]) && std::isfinite(sum.hi[i]);
   }
   return finite;
 }
