@@ -5,7 +5,6 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,12 +12,9 @@
 #include <string>
 #include <vector>
 
-#include <string_view>
-
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include "command_timing.hpp"
 #include "fixtures.hpp"
 #include "tmbs/fast/batch.hpp"
 #include "tmbs/kinematics/kinematics.hpp"
@@ -101,39 +97,6 @@ class CsvFiles {
   std::filesystem::path directory_;
 };
 
-/// User and system CPU time of the terminated children so far [s].
-double children_cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_CHILDREN, &usage);
-  const auto seconds = [](const timeval& time) {
-    return static_cast<double>(time.tv_sec) + 1e-6 * static_cast<double>(time.tv_usec);
-  };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
-
-/// Rows of a CSV output whose last field (the status) is not "ok".
-long count_failed_rows(const std::filesystem::path& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
-    return -1;
-  }
-  long failed = 0;
-  bool header = true;
-  char line[1 << 16];
-  while (std::fgets(line, sizeof line, file) != nullptr) {
-    const std::string_view text(line);
-    if (header) {
-      header = false;
-      continue;
-    }
-    const std::size_t comma = text.rfind(',');
-    const std::string_view status = text.substr(comma == std::string_view::npos ? 0 : comma + 1);
-    failed += status.starts_with("ok") ? 0 : 1;
-  }
-  std::fclose(file);
-  return failed;
-}
-
 const CsvFiles& csv_files() {
   static const CsvFiles files;
   return files;
@@ -147,31 +110,7 @@ void run_command(benchmark::State& state, const std::string& arguments,
   const std::string command =
       fmt::format("'{}' {} --input '{}' --format csv > '{}'", TMBS_EXECUTABLE, arguments,
                   input.string(), files.output_path().string());
-  double child_cpu_s = 0.0;
-  for (auto _ : state) {
-    const double cpu_before = children_cpu_seconds();
-    const auto start = std::chrono::steady_clock::now();
-    const int status = std::system(command.c_str());
-    const auto stop = std::chrono::steady_clock::now();
-    // Exit status 1: some rows failed, each marked in its status column; the run is complete.
-    if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 1)) {
-      state.SkipWithError(("command failed: " + command).c_str());
-      break;
-    }
-    child_cpu_s += children_cpu_seconds() - cpu_before;
-    state.SetIterationTime(std::chrono::duration<double>(stop - start).count());
-  }
-  // The command's own CPU time (user + system): on a shared machine, what one core costs.
-  state.counters["child_cpu_s"] =
-      benchmark::Counter(child_cpu_s, benchmark::Counter::kAvgIterations);
-  state.counters["failed_rows"] = static_cast<double>(count_failed_rows(files.output_path()));
-  state.counters["rows"] = static_cast<double>(kCsvRows);
-  std::error_code error;
-  const auto size = std::filesystem::file_size(files.output_path(), error);
-  state.counters["output_MB"] = error ? 0.0 : static_cast<double>(size) / 1e6;
-  state.counters["per_row"] = benchmark::Counter(
-      static_cast<double>(kCsvRows),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  time_command(state, command, files.output_path(), kCsvRows);
 }
 
 void BM_Cli_Lengths_1M(benchmark::State& state) {

@@ -359,5 +359,31 @@ void BM_PoseRowsTrajectory(benchmark::State& state) {
 }
 BENCHMARK(BM_PoseRowsTrajectory)->Arg(0)->Arg(1);
 
+/// The same over the 10,000 random poses' lengths, no trajectory: every row after the first
+/// has a previous row, from which a warm start is either tried (and restarted) or, where the
+/// lengths are too far apart for one to be proven, not tried (cold); certified or not.
+void BM_PoseRowsScattered(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  const bool certify = state.range(0) != 0;
+  app::PoseRowSolver rows(set.geometry, ForwardKinematicsOptions{},
+                          LengthsSolver{&solve_forward_kinematics_fast}, true, std::nullopt,
+                          certify);
+  std::size_t n = 0;
+  std::int64_t restarted = 0;
+  std::int64_t count = 0;
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      const app::PoseRowAnswer answer = rows.solve(set.lengths[n]);
+      benchmark::DoNotOptimize(answer.row.result.w.data());
+      restarted += answer.row.start == SolveStart::kRestarted ? 1 : 0;
+      ++count;
+      n = n + 1 == set.lengths.size() ? 0 : n + 1;
+    }
+  }
+  state.counters["restarted_rows"] = static_cast<double>(restarted) / static_cast<double>(count);
+}
+BENCHMARK(BM_PoseRowsScattered)->Arg(0)->Arg(1);
+
 }  // namespace
 }  // namespace tmbs::bench
