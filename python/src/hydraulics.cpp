@@ -3,6 +3,7 @@
 // keyed by the command's CSV columns, from the application layer's tables.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -15,8 +16,10 @@
 #include "bindings.hpp"
 #include "tables.hpp"
 #include "tmbs/app/hydraulic_envelope.hpp"
+#include "tmbs/app/hydraulic_loop.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/app/length_limits.hpp"
+#include "tmbs/app/servo_options.hpp"
 #include "tmbs/app/spelling.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/config/config.hpp"
@@ -46,6 +49,39 @@ Hydraulics hydraulics_of(const std::string& config, const char* function) {
     throw ConfigFileError(fmt::format("tmbs.{}: {}", function, hydraulic.message()));
   }
   return {std::move(platform).value(), *hydraulic};
+}
+
+/// The closed loop's keyword arguments, as tmbs.servo's (the loop's frequency named
+/// loop_frequency beside a sine's frequency).
+struct LoopArguments {
+  std::string control;
+  py::object feedforward;
+  bool integral;
+  double frequency_hz;
+  double damping;
+  std::string actuator;
+  double actuator_bandwidth_hz;
+};
+
+/// The loop of `arguments` whose gain is measured (app::measured_loop), or a ValueError.
+ServoParameters loop_of(const Hydraulics& h, const std::string& config,
+                        const LoopArguments& arguments, const char* function) {
+  app::ServoSettings settings;
+  settings.spelling = app::Spelling::python();
+  settings.control = arguments.control;
+  if (!arguments.feedforward.is_none()) {
+    settings.feedforward = arguments.feedforward.cast<std::string>();
+  }
+  settings.integral = arguments.integral;
+  settings.frequency_hz = arguments.frequency_hz;
+  settings.damping = arguments.damping;
+  settings.actuator = arguments.actuator;
+  settings.actuator_bandwidth_hz = arguments.actuator_bandwidth_hz;
+  Result<ServoParameters> loop = app::measured_loop(h.platform, config, settings);
+  if (!loop) {
+    throw py::value_error(fmt::format("tmbs.{}: {}", function, loop.message()));
+  }
+  return *loop;
 }
 
 /// The pose's columns, then `results` (with degrees: in deg where angular).
@@ -119,31 +155,51 @@ py::dict hydraulics(const py::object& poses, const std::string& config, bool deg
 }
 
 py::dict sine_limits(double frequency_hz, const py::object& poses, const std::string& config,
-                     bool degrees) {
+                     bool degrees, const std::string& control, const py::object& feedforward,
+                     bool integral, double loop_frequency, double damping,
+                     const std::string& actuator, double actuator_bandwidth) {
   if (!(frequency_hz > 0.0) || !std::isfinite(frequency_hz)) {
     throw py::value_error(fmt::format(
         "tmbs.sine_limits: frequency must be a positive frequency [Hz] (got {})", frequency_hz));
   }
   const Hydraulics h = hydraulics_of(config, "sine_limits");
+  const ServoParameters loop = loop_of(
+      h, config,
+      {control, feedforward, integral, loop_frequency, damping, actuator, actuator_bandwidth},
+      "sine_limits");
   const Rows6 rows = poses_of(poses, degrees, "sine_limits");
   std::vector<io::Column> columns = with_pose(app::sine_limit_columns(), degrees);
+  for (io::Column& column : app::loop_gain_columns()) {
+    columns.push_back(std::move(column));
+  }
   columns.push_back({"status", "", 0});
   TableCollector table(std::move(columns));
   std::vector<io::Cell> cells;
+  const std::array<double, 1> frequencies = {frequency_hz};
   for (py::ssize_t k = 0; k < rows.rows(); ++k) {
     const Vector6d pose = rows.row(k);
     const SineEnvelope envelope = sine_envelope(h.platform.geometry, h.platform.mass, h.hydraulic,
                                                 Pose::from_vector(pose), frequency_hz);
+    const ServoCommandLinearization lin = app::pose_loop(h.platform, loop, Pose::from_vector(pose));
     app::sine_limit_cells(envelope, frequency_hz, cells);
-    add_row(
-        table, pose, cells, std::nullopt,
-        envelope.status == Status::kOk ? std::string("ok") : app::sine_limits_failure(envelope));
+    app::loop_gain_cells(servo_gain_phase(lin, frequencies)[0], cells);
+    // As the command's status: the limits' failure first, then the loop's.
+    const std::string loop_failure = app::loop_failure(lin);
+    add_row(table, pose, cells, std::nullopt,
+            envelope.status != Status::kOk ? app::sine_limits_failure(envelope)
+            : loop_failure.empty()         ? std::string("ok")
+                                           : loop_failure);
   }
-  return table.to_dict();
+  py::dict out = table.to_dict();
+  out["loop"] = app::describe_loop(loop);
+  return out;
 }
 
 py::dict envelope(const std::string& dof, double from_hz, double to_hz, int points,
-                  const py::object& pose_object, const std::string& config, bool degrees) {
+                  const py::object& pose_object, const std::string& config, bool degrees,
+                  const std::string& control, const py::object& feedforward, bool integral,
+                  double loop_frequency, double damping, const std::string& actuator,
+                  double actuator_bandwidth) {
   app::EnvelopeSettings settings{sim::dof_index(dof), from_hz, to_hz, points,
                                  app::Spelling::python()};
   if (settings.dof < 0) {
@@ -158,20 +214,30 @@ py::dict envelope(const std::string& dof, double from_hz, double to_hz, int poin
   if (!rows.single()) {
     throw py::value_error("tmbs.envelope: pose must be one pose, shape (6,)");
   }
+  const ServoParameters loop = loop_of(
+      h, config,
+      {control, feedforward, integral, loop_frequency, damping, actuator, actuator_bandwidth},
+      "envelope");
   const Pose pose = Pose::from_vector(rows.row(0));
   TableCollector table(app::envelope_columns(settings.dof, degrees));
   std::vector<io::Cell> cells;
   std::string status;
+  const std::vector<double> frequencies = app::envelope_frequencies(settings);
+  const ServoCommandLinearization lin = app::pose_loop(h.platform, loop, pose);
+  const std::vector<ServoGainPhase> loop_points = servo_gain_phase(lin, frequencies);
+  const std::string loop_failure = app::loop_failure(lin);
   // What the pose asks of the legs, once: only the limits' amplitudes depend on frequency.
   const SineDemand demand = sine_demand(h.platform.geometry, h.platform.mass, pose);
-  for (const double frequency_hz : app::envelope_frequencies(settings)) {
-    const SineEnvelope at = sine_envelope(h.platform.geometry, h.hydraulic, demand, frequency_hz);
-    app::envelope_cells(at, settings.dof, frequency_hz, status, cells);
+  for (std::size_t k = 0; k < frequencies.size(); ++k) {
+    const SineEnvelope at = sine_envelope(h.platform.geometry, h.hydraulic, demand, frequencies[k]);
+    app::envelope_cells(at, loop_points[k], loop_failure, settings.dof, frequencies[k], status,
+                        cells);
     table.add(cells);
   }
   const app::EnvelopeLaws laws = app::envelope_laws(h.platform, h.hydraulic, pose, settings.dof);
   py::dict out = table.to_dict();
   out["regimes"] = app::describe_regimes(laws, settings.dof, degrees);
+  out["loop_band"] = app::describe_loop_band(lin, loop, settings.dof, loop_points);
   out["stroke_to_flow_hz"] = laws.stroke_to_flow_hz;
   out["flow_to_force_hz"] = laws.flow_to_force_hz;
   return out;
@@ -220,10 +286,16 @@ void bind_hydraulics(py::module_& module) {
   module.def("hydraulics", &hydraulics, py::arg("poses"), py::arg("config"), py::kw_only(),
              py::arg("degrees") = false, kHydraulicsDoc);
   module.def("sine_limits", &sine_limits, py::arg("frequency"), py::arg("poses"), py::arg("config"),
-             py::kw_only(), py::arg("degrees") = false, kSineLimitsDoc);
+             py::kw_only(), py::arg("degrees") = false, py::arg("control") = "decoupled",
+             py::arg("feedforward") = py::none(), py::arg("integral") = false,
+             py::arg("loop_frequency") = 5.0, py::arg("damping") = 0.7,
+             py::arg("actuator") = "ideal", py::arg("actuator_bandwidth") = 20.0, kSineLimitsDoc);
   module.def("envelope", &envelope, py::arg("dof"), py::arg("from_hz"), py::arg("to_hz"),
              py::arg("points"), py::arg("pose"), py::arg("config"), py::kw_only(),
-             py::arg("degrees") = false, kEnvelopeDoc);
+             py::arg("degrees") = false, py::arg("control") = "decoupled",
+             py::arg("feedforward") = py::none(), py::arg("integral") = false,
+             py::arg("loop_frequency") = 5.0, py::arg("damping") = 0.7,
+             py::arg("actuator") = "ideal", py::arg("actuator_bandwidth") = 20.0, kEnvelopeDoc);
   module.def("size", &size, py::arg("dof"), py::arg("amplitude"), py::arg("frequency"),
              py::arg("pose"), py::arg("mode_ratio"), py::arg("config"), py::kw_only(),
              py::arg("degrees") = false, kSizeDoc);

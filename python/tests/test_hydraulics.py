@@ -77,6 +77,37 @@ def test_the_envelope_is_the_commands_and_its_regimes_meet_where_the_limits_do()
     assert got.regimes.startswith("Z: stroke below 0.1453 Hz")
 
 
+def test_the_closed_loop_is_the_commands_and_the_design_without_gravitys_stiffness(tmp_path):
+    # The example with gravity 1 in/s^2: the weight's stiffness against the loops, ~3 % of Kp
+    # at 386.4 in/s^2, is 386 times smaller, ~1e-4 of Kp: 5e-3 dB and 0.05 deg hold the rest.
+    weak = tmp_path / "weak.toml"
+    with open(CONFIG, encoding="utf-8") as example:
+        weak.write_text(example.read().replace("gravity = 386.40000000000003", "gravity = 1.0"))
+    pose = [0.05, -0.03, 0.1, 4.0, -2.0, 6.0]
+    got = tmbs.sine_limits(3.0, pose, config=str(weak), loop_frequency=4.0, damping=0.5,
+                           actuator="lag", actuator_bandwidth=15.0)
+    names, rows, status = cli_table(["hydraulics", "--config", str(weak), "--at", "3",
+                                     "--pose", ",".join(str(q) for q in pose), "--frequency",
+                                     "4", "--damping", "0.5", "--actuator", "lag",
+                                     "--actuator-bandwidth", "15"])
+    assert status == 0
+    assert_columns_match(got.columns(), rows, names)
+    wn, zeta, a, s = 2 * math.pi * 4.0, 0.5, 2 * math.pi * 15.0, 2j * math.pi * 3.0
+    design = a * wn**2 / (s**3 + a * s**2 + a * 2 * zeta * wn * s + a * wn**2)
+    np.testing.assert_allclose(got.gain, 20 * math.log10(abs(design)), atol=5e-3)
+    np.testing.assert_allclose(got.phase, math.degrees(np.angle(design)), atol=0.05)
+    assert got.loop == "decoupled, lag actuators of 15 Hz, 4 Hz, zeta 0.5, the weight fed forward"
+    band = tmbs.envelope("Z", config=CONFIG, from_hz=1.0, to_hz=20.0, points=9,
+                         actuator="hydraulic")
+    names, rows, status = cli_table(["hydraulics", "--config", CONFIG, "--envelope", "Z",
+                                     "--from", "1", "--to", "20", "--points", "9",
+                                     "--actuator", "hydraulic"])
+    assert status == 0
+    assert_columns_match(band.columns(), rows, names)
+    np.testing.assert_array_equal(band.loop, np.where(band.gain >= -3.0, "follows", "limits"))
+    assert "follows to -3 dB up to 2.321 Hz" in band.loop_band
+
+
 def test_the_sizing_is_the_commands_and_reaches_its_target():
     got = tmbs.size("Z", 1.0, 10.0, config=CONFIG)
     names, rows, status = cli_table(["hydraulics", "--config", CONFIG, "--size", "Z,1,10"])
@@ -143,6 +174,10 @@ def test_degrees_read_and_write_the_angles():
     (lambda: tmbs.envelope("Z", config=CONFIG, points=0), ValueError, "points"),
     (lambda: tmbs.envelope("Z", config=CONFIG, points=2.5), TypeError, "points"),
     (lambda: tmbs.envelope("Z", config=CONFIG, pose=[0, 0, 0]), ValueError, "pose"),
+    (lambda: tmbs.sine_limits(10.0, config=CONFIG, control="central"), ValueError, "control"),
+    (lambda: tmbs.envelope("Z", config=CONFIG, damping="0.7"), TypeError, "damping"),
+    (lambda: tmbs.envelope("Z", config=CONFIG, loop_frequency=-1.0), ValueError,
+     "loop frequency"),
     (lambda: tmbs.size("Z", -1.0, 10.0, config=CONFIG), ValueError, "amplitude"),
     (lambda: tmbs.size("Z", 1.0, 10.0, config=CONFIG, mode_ratio="3"), TypeError,
      "mode_ratio"),

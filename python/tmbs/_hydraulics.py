@@ -12,6 +12,7 @@ import numpy as np
 from . import _arguments as check
 from . import _core
 from ._arguments import ArrayLike
+from ._servo import _ACTUATORS, _CONTROLS, _FEEDFORWARDS
 from ._table import POSE, BoolArray, FloatArray, Result, StrArray, numbered, stack, strings
 
 _DOFS = POSE  # the degrees of freedom, named as the pose's coordinates
@@ -72,6 +73,12 @@ class SineLimits(Result):
         The stroke's, the valves' flow's and the force's (STROKE_, FLOW_, FORCE_).
     limit : ndarray of str, (N, 6)
         "stroke", "valve flow" or "force" ("-" on a failed row).
+    gain, phase : ndarray, (N, 6)
+        The closed loop's response to a small sine commanded in each degree of freedom,
+        linearised about the pose: 20 log10 |H| [dB] and arg H [deg] (GAIN_, PHASE_; NaN where
+        the loop is not stable).
+    loop : str
+        The closed loop in words.
     status : ndarray of str, (N,)
     """
 
@@ -81,6 +88,9 @@ class SineLimits(Result):
     flow: FloatArray
     force: FloatArray
     limit: StrArray
+    gain: FloatArray
+    phase: FloatArray
+    loop: str
     status: Union[StrArray, str]
 
 
@@ -100,9 +110,15 @@ class Envelope(Result):
         The three limits' amplitudes.
     limit : ndarray of str, (K,)
         The smallest's word.
+    gain, phase : ndarray, (K,)
+        The closed loop's gain [dB] and phase [deg], linearised about the pose.
+    loop : ndarray of str, (K,)
+        "limits" where the gain is below -3 dB, else "follows".
     status : ndarray of str, (K,)
     regimes : str
         The regimes and their crossovers in words.
+    loop_band : str
+        Where the loop's gain falls below -3 dB, in words.
     stroke_to_flow_hz, flow_to_force_hz : float
         Where the stroke gives way to the flow and the flow to the force [Hz] (equal when the
         flow never limits).
@@ -117,14 +133,46 @@ class Envelope(Result):
     flow: FloatArray
     force: FloatArray
     limit: StrArray
+    gain: FloatArray
+    phase: FloatArray
+    loop: StrArray
     status: StrArray
     regimes: str
+    loop_band: str
     stroke_to_flow_hz: float
     flow_to_force_hz: float
 
 
 def _config(config: object, function: str) -> str:
     return check.text(config, function, "config")
+
+
+_LOOP_PARAMETERS = """control : {"decoupled", "decentralized"}
+        The closed loop's law, as tmbs.sweep's.
+    feedforward : {"motion", "weight"}, optional
+        Its feedforward (default: weight, the feedback loop alone, as a sweep measures it).
+    integral : bool
+        Integral action (Ki = 0.1 wn^3).
+    loop_frequency, damping : float
+        The loop's wn / 2 pi [Hz] (tmbs.sweep's frequency) and zeta.
+    actuator : {"ideal", "lag", "hydraulic"}
+        The actuator model (hydraulic: the [actuator] table of config).
+    actuator_bandwidth : float
+        The lag's corner [Hz]."""
+
+
+def _loop(name: str, control: object, feedforward: object, integral: object,
+          loop_frequency: object, damping: object, actuator: object,
+          actuator_bandwidth: object) -> dict[str, Any]:
+    """The closed loop's settings, checked, as the core's keywords."""
+    return dict(
+        control=check.choice(control, name, "control", _CONTROLS),
+        feedforward=check.optional_choice(feedforward, name, "feedforward", _FEEDFORWARDS),
+        integral=check.boolean(integral, name, "integral"),
+        loop_frequency=check.number(loop_frequency, name, "loop_frequency"),
+        damping=check.number(damping, name, "damping"),
+        actuator=check.choice(actuator, name, "actuator", _ACTUATORS),
+        actuator_bandwidth=check.number(actuator_bandwidth, name, "actuator_bandwidth"))
 
 
 def hydraulics(poses: Optional[ArrayLike] = None, *, config: str,
@@ -163,11 +211,15 @@ def hydraulics(poses: Optional[ArrayLike] = None, *, config: str,
 
 
 def sine_limits(frequency: float, poses: Optional[ArrayLike] = None, *, config: str,
-                degrees: bool = False) -> SineLimits:
+                degrees: bool = False, control: str = "decoupled",
+                feedforward: Optional[str] = None, integral: bool = False,
+                loop_frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
+                actuator_bandwidth: float = 20.0) -> SineLimits:
     """The largest sine of each degree of freedom at a frequency and what limits it, as `tmbs
     hydraulics --at`: the stroke (the cylinder's Vt/(2A) and the stroke limits' room over
     |dL/dq|), the valves' flow (Kv sqrt(Ps) over A |dL/dq| 2 pi f) and the force (min(A Ps,
-    force_limit) less the hold force, over the inverse dynamics' |dQ/dq''| (2 pi f)^2).
+    force_limit) less the hold force, over the inverse dynamics' |dQ/dq''| (2 pi f)^2); and the
+    closed loop's gain and phase there.
 
     Parameters
     ----------
@@ -179,6 +231,7 @@ def sine_limits(frequency: float, poses: Optional[ArrayLike] = None, *, config: 
         A TOML file with the platform and its [actuator] table.
     degrees : bool
         The poses' angles, and the rotations' amplitudes, in degrees.
+    {loop}
 
     Returns
     -------
@@ -188,28 +241,35 @@ def sine_limits(frequency: float, poses: Optional[ArrayLike] = None, *, config: 
     given = check.optional_rows6(poses, name, "poses")
     answer = _core.sine_limits(check.number(frequency, name, "frequency"), given,
                                _config(config, name),
-                               degrees=check.boolean(degrees, name, "degrees"))
+                               degrees=check.boolean(degrees, name, "degrees"),
+                               **_loop(name, control, feedforward, integral, loop_frequency,
+                                       damping, actuator, actuator_bandwidth))
     single = given is None or given.ndim == 1
     fields = {key: stack(answer, [f"{prefix}_{d}" for d in _DOFS]) for key, prefix in
               (("amplitude", "AMP"), ("stroke", "STROKE"), ("flow", "FLOW"),
-               ("force", "FORCE"))}
+               ("force", "FORCE"), ("gain", "GAIN"), ("phase", "PHASE"))}
     limit = np.column_stack([strings(answer[f"LIMIT_{d}"]) for d in _DOFS]).reshape(-1, 6)
-    return SineLimits(dict(answer), float(frequency),
+    table = {key: value for key, value in answer.items() if key != "loop"}
+    return SineLimits(table, float(frequency),
                       **{key: _per_row(value, single) for key, value in fields.items()},
-                      limit=_per_row(limit, single),
+                      limit=_per_row(limit, single), loop=answer["loop"],
                       status=_per_row(strings(answer["status"]), single))
 
 
-_ENVELOPE_RUN = ("regimes", "stroke_to_flow_hz", "flow_to_force_hz")
+_ENVELOPE_RUN = ("regimes", "loop_band", "stroke_to_flow_hz", "flow_to_force_hz")
 
 
 def envelope(dof: str, *, config: str, from_hz: float = 0.1, to_hz: float = 100.0,
              points: int = 31, pose: Optional[ArrayLike] = None,
-             degrees: bool = False) -> Envelope:
+             degrees: bool = False, control: str = "decoupled",
+             feedforward: Optional[str] = None, integral: bool = False,
+             loop_frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
+             actuator_bandwidth: float = 20.0) -> Envelope:
     """The performance envelope of sinusoidal motion in one degree of freedom over a band, as
     `tmbs hydraulics --envelope`: per frequency the largest amplitude and what limits it, and
     the regimes' crossovers in closed form (the stroke's amplitude is constant, the flow's
-    falls as 1/f, the force's as 1/f^2).
+    falls as 1/f, the force's as 1/f^2); the closed loop's gain and phase, the fourth limit
+    where its gain is below -3 dB.
 
     Parameters
     ----------
@@ -224,6 +284,7 @@ def envelope(dof: str, *, config: str, from_hz: float = 0.1, to_hz: float = 100.
         The pose at rest (default: neutral) [rad, in].
     degrees : bool
         The pose's angles, and a rotation's amplitudes, in degrees.
+    {loop}
 
     Returns
     -------
@@ -235,13 +296,22 @@ def envelope(dof: str, *, config: str, from_hz: float = 0.1, to_hz: float = 100.
         swept, check.number(from_hz, name, "from_hz"), check.number(to_hz, name, "to_hz"),
         check.integer(points, name, "points"),
         None if pose is None else check.one_row6(pose, name, "pose"), _config(config, name),
-        degrees=check.boolean(degrees, name, "degrees"))
+        degrees=check.boolean(degrees, name, "degrees"),
+        **_loop(name, control, feedforward, integral, loop_frequency, damping, actuator,
+                actuator_bandwidth))
     table = {key: value for key, value in answer.items() if key not in _ENVELOPE_RUN}
     numbers = {key: np.asarray(table[key], dtype=np.float64) for key in
-               ("frequency", "amplitude", "velocity", "acceleration", "stroke", "flow", "force")}
-    return Envelope(table, swept, limit=strings(table["limit"]), status=strings(table["status"]),
-                    regimes=answer["regimes"], stroke_to_flow_hz=answer["stroke_to_flow_hz"],
+               ("frequency", "amplitude", "velocity", "acceleration", "stroke", "flow", "force",
+                "gain", "phase")}
+    return Envelope(table, swept, limit=strings(table["limit"]), loop=strings(table["loop"]),
+                    status=strings(table["status"]), regimes=answer["regimes"],
+                    loop_band=answer["loop_band"],
+                    stroke_to_flow_hz=answer["stroke_to_flow_hz"],
                     flow_to_force_hz=answer["flow_to_force_hz"], **numbers)
+
+
+sine_limits.__doc__ = (sine_limits.__doc__ or "").replace("{loop}", _LOOP_PARAMETERS)
+envelope.__doc__ = (envelope.__doc__ or "").replace("{loop}", _LOOP_PARAMETERS)
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "tmbs/app/hydraulic_loop.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/io/units.hpp"
 #include "tmbs/sim/servo.hpp"
@@ -106,6 +107,9 @@ std::vector<io::Column> envelope_columns(int dof, bool degrees) {
       {"flow", unit, decimals},
       {"force", unit, decimals},
       {"limit", "", 0},
+      {"gain", "dB", 4},
+      {"phase", "deg", 3},
+      {"loop", "", 0},
       {"status", "", 0},
   };
   if (degrees) {
@@ -114,8 +118,9 @@ std::vector<io::Column> envelope_columns(int dof, bool degrees) {
   return columns;
 }
 
-void envelope_cells(const SineEnvelope& envelope, int dof, double frequency_hz, std::string& status,
-                    std::vector<io::Cell>& cells) {
+void envelope_cells(const SineEnvelope& envelope, const ServoGainPhase& loop,
+                    const std::string& loop_failure, int dof, double frequency_hz,
+                    std::string& status, std::vector<io::Cell>& cells) {
   const auto j = static_cast<Eigen::Index>(dof);
   const double omega = kTwoPi * frequency_hz;
   const double amplitude = envelope.amplitude(j);
@@ -125,7 +130,10 @@ void envelope_cells(const SineEnvelope& envelope, int dof, double frequency_hz, 
                 envelope.force_amplitude(j)});
   cells.emplace_back(ok ? limit_word(envelope.limit[static_cast<std::size_t>(dof)])
                         : std::string_view("-"));
-  status = ok ? std::string("ok") : sine_limits_failure(envelope);
+  cells.emplace_back(loop.gain_db(j));
+  cells.emplace_back(loop.phase_deg(j));
+  cells.emplace_back(loop_word(loop.gain_db(j)));
+  status = !ok ? sine_limits_failure(envelope) : loop_failure.empty() ? "ok" : loop_failure;
   cells.emplace_back(std::string_view(status));
 }
 

@@ -152,6 +152,34 @@ Result<void> actuator_parameters(const Platform& platform, const std::string& co
 
 }  // namespace
 
+Result<void> loop_parameters(const Platform& platform, const std::string& config_path,
+                             const ServoSettings& settings, ServoParameters& parameters) {
+  if (auto controller = controller_parameters(settings, parameters); !controller) {
+    return controller;
+  }
+  if (auto actuator = actuator_parameters(platform, config_path, settings, parameters); !actuator) {
+    return actuator;
+  }
+  if (const ServoParameterProblem problem = servo_parameter_problem(parameters);
+      problem != ServoParameterProblem::kNone) {
+    return Error{std::string(describe(problem))};
+  }
+  return success();
+}
+
+Result<ServoParameters> measured_loop(const Platform& platform, const std::string& config_path,
+                                      const ServoSettings& settings) {
+  ServoSettings measured = settings;
+  if (measured.feedforward.empty()) {
+    measured.feedforward = "weight";  // as a sweep's: the feedback loop alone
+  }
+  ServoParameters parameters;
+  if (auto loop = loop_parameters(platform, config_path, measured, parameters); !loop) {
+    return loop.error();
+  }
+  return parameters;
+}
+
 Result<void> servo_options(const Platform& platform, const std::string& config_path,
                            const ServoSettings& a, sim::ServoOptions& options) {
   const Spelling& spelling = a.spelling;
@@ -164,16 +192,8 @@ Result<void> servo_options(const Platform& platform, const std::string& config_p
                              spelling.name(Setting::kSine), spelling.name(Setting::kCommand),
                              spelling.name(Setting::kSweep))};
   }
-  ServoParameters& p = options.servo;
-  if (auto controller = controller_parameters(a, p); !controller) {
-    return controller;
-  }
-  if (auto actuator = actuator_parameters(platform, config_path, a, p); !actuator) {
-    return actuator;
-  }
-  if (const ServoParameterProblem problem = servo_parameter_problem(p);
-      problem != ServoParameterProblem::kNone) {
-    return Error{std::string(describe(problem))};
+  if (auto loop = loop_parameters(platform, config_path, a, options.servo); !loop) {
+    return loop;
   }
   if (auto command = servo_command(a, options.command); !command) {
     return command;

@@ -4,10 +4,12 @@
 #include "tmbs/cli/hydraulics_answers.hpp"
 
 #include <cstring>
+#include <initializer_list>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "tmbs/app/hydraulic_loop.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/cli/envelope_plot.hpp"
@@ -28,17 +30,35 @@ Vector6d pose_in_tmbs_units(const Vector6d& pose_given, bool degrees) {
   return pose;
 }
 
-/// After a one-table answer: its line in words on stderr (and after the table in text), the
+/// After a one-table answer: its lines in words on stderr (and after the table in text), the
 /// output finished; `status`, or 2 when the output could not be written.
-int finish_with_line(const std::string& line, io::OutputFormat format, int status) {
-  tmbs::io::message("tmbs hydraulics: {}", line);
-  if (format == io::OutputFormat::kText) {
-    fmt::print("{}\n", line);
+int finish_with_lines(std::initializer_list<std::string> lines, io::OutputFormat format,
+                      int status) {
+  for (const std::string& line : lines) {
+    tmbs::io::message("tmbs hydraulics: {}", line);
+    if (format == io::OutputFormat::kText) {
+      fmt::print("{}\n", line);
+    }
   }
   if (auto written = io::finish_output(stdout); !written) {
     return usage_error("hydraulics", written.message());
   }
   return status;
+}
+
+/// --envelope's degree of freedom and band, checked.
+Result<app::EnvelopeSettings> envelope_settings(const HydraulicsOptions& options) {
+  app::EnvelopeSettings settings = options.envelope;
+  settings.dof = sim::dof_index(options.envelope_dof);
+  if (settings.dof < 0) {
+    return Error{fmt::format(
+        "--envelope must name a degree of freedom, EUx, EUy, EUz, X, Y or Z (got \"{}\")",
+        options.envelope_dof)};
+  }
+  if (auto checked = app::check_envelope(settings); !checked) {
+    return checked.error();
+  }
+  return settings;
 }
 
 }  // namespace
@@ -47,17 +67,11 @@ int finish_with_line(const std::string& line, io::OutputFormat format, int statu
 /// (after the table, and on stderr).
 int run_frequency_envelope(const CommandContext& context, const HydraulicsOptions& options,
                            const HydraulicParameters& h, const Vector6d& pose_given) {
-  app::EnvelopeSettings settings = options.envelope;
-  settings.dof = sim::dof_index(options.envelope_dof);
-  if (settings.dof < 0) {
-    return usage_error("hydraulics",
-                       fmt::format("--envelope must name a degree of freedom, EUx, EUy, EUz, X, Y "
-                                   "or Z (got \"{}\")",
-                                   options.envelope_dof));
+  const Result<app::EnvelopeSettings> band = envelope_settings(options);
+  if (!band) {
+    return usage_error("hydraulics", band.message());
   }
-  if (auto checked = app::check_envelope(settings); !checked) {
-    return usage_error("hydraulics", checked.message());
-  }
+  const app::EnvelopeSettings& settings = *band;
   const Result<io::OutputFormat> format = choose_format(options.common.format);
   if (!format) {
     return usage_error("hydraulics", format.message());
@@ -74,7 +88,16 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
   if (!shown) {
     return usage_error("hydraulics", shown.message());
   }
+  const Result<ServoParameters> loop =
+      app::measured_loop(context.platform, context.config_path, options.loop);
+  if (!loop) {
+    return usage_error("hydraulics", loop.message());
+  }
   const Pose pose = Pose::from_vector(pose_in_tmbs_units(pose_given, degrees));
+  const std::vector<double> frequencies = app::envelope_frequencies(settings);
+  const ServoCommandLinearization lin = app::pose_loop(context.platform, *loop, pose);
+  const std::vector<ServoGainPhase> loop_points = servo_gain_phase(lin, frequencies);
+  const std::string loop_failure = app::loop_failure(lin);
   int status = kExitOk;
   {
     io::TableWriter writer(stdout, *format, columns, std::move(*shown));
@@ -82,16 +105,18 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
     std::string row_status;
     // What the pose asks of the legs, once: only the limits' amplitudes depend on frequency.
     const SineDemand demand = sine_demand(context.platform.geometry, context.platform.mass, pose);
-    for (const double frequency_hz : app::envelope_frequencies(settings)) {
+    for (std::size_t k = 0; k < frequencies.size(); ++k) {
+      const double frequency_hz = frequencies[k];
       const SineEnvelope envelope =
           sine_envelope(context.platform.geometry, h, demand, frequency_hz);
-      app::envelope_cells(envelope, settings.dof, frequency_hz, row_status, cells);
+      app::envelope_cells(envelope, loop_points[k], loop_failure, settings.dof, frequency_hz,
+                          row_status, cells);
       const auto j = static_cast<Eigen::Index>(settings.dof);
       const double scale = settings.dof < 3 ? io::angle_output_scale(degrees) : 1.0;
       drawn.push_back({frequency_hz, envelope.amplitude(j) * scale,
                        envelope.stroke_amplitude(j) * scale, envelope.flow_amplitude(j) * scale,
                        envelope.force_amplitude(j) * scale});
-      if (envelope.status != Status::kOk) {
+      if (envelope.status != Status::kOk || !loop_failure.empty()) {
         status = kExitSomeRowsFailed;
       }
       writer.write_row(cells);
@@ -104,7 +129,8 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
   }
   const std::string regimes = app::describe_regimes(
       app::envelope_laws(context.platform, h, pose, settings.dof), settings.dof, degrees);
-  status = finish_with_line(regimes, *format, status);
+  status = finish_with_lines(
+      {regimes, app::describe_loop_band(lin, *loop, settings.dof, loop_points)}, *format, status);
   if (*plot && status != kExitUsage) {
     const std::string unit = settings.dof < 3 ? (degrees ? "deg" : "rad") : "in";
     const Result<void> drew = render_envelope(
@@ -113,7 +139,7 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
     if (!drew) {
       tmbs::io::message("tmbs hydraulics: no plot written to {}: {}; the table was written",
                         options.plot, drew.message());
-      status = kExitSomeRowsFailed;
+      return kExitSomeRowsFailed;
     }
   }
   return status;
@@ -181,8 +207,8 @@ int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
                                                    std::strerror(writer.error_number())));
     }
   }
-  return finish_with_line(app::describe_sizing(sizing, *dof, amplitude, frequency_hz, degrees),
-                          *format, sizing.status == Status::kOk ? kExitOk : kExitSomeRowsFailed);
+  return finish_with_lines({app::describe_sizing(sizing, *dof, amplitude, frequency_hz, degrees)},
+                           *format, sizing.status == Status::kOk ? kExitOk : kExitSomeRowsFailed);
 }
 
 }  // namespace tmbs::cli

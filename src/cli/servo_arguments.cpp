@@ -9,6 +9,30 @@
 
 namespace tmbs::cli {
 
+std::vector<CLI::Option*> add_loop_options(CLI::App* command, app::ServoSettings& settings,
+                                           std::string_view feedforward_help) {
+  return {
+      command
+          ->add_option("--control", settings.control,
+                       "decoupled (D of the current pose) or decentralized")
+          ->capture_default_str(),
+      command->add_option("--feedforward", settings.feedforward, std::string(feedforward_help)),
+      command->add_flag("--integral", settings.integral, "Add an integral term Ki = 0.1 wn^3"),
+      command->add_option("--frequency", settings.frequency_hz, "Loop frequency wn / 2 pi [Hz]")
+          ->capture_default_str(),
+      command->add_option("--damping", settings.damping, "Damping ratio zeta")
+          ->capture_default_str(),
+      command
+          ->add_option("--actuator", settings.actuator,
+                       "ideal, lag or hydraulic (needs the [actuator] table of --config)")
+          ->capture_default_str(),
+      command
+          ->add_option("--actuator-bandwidth", settings.actuator_bandwidth_hz,
+                       "lag: corner frequency [Hz]")
+          ->capture_default_str(),
+  };
+}
+
 app::ServoSettings servo_settings(const ServoArguments& arguments) {
   app::ServoSettings settings = arguments.settings;
   if (!arguments.force.empty()) {

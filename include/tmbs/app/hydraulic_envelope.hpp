@@ -11,6 +11,7 @@
 #include "tmbs/app/spelling.hpp"
 #include "tmbs/common/result.hpp"
 #include "tmbs/control/hydraulics.hpp"
+#include "tmbs/control/servo_response.hpp"
 #include "tmbs/io/table_writer.hpp"
 #include "tmbs/model/platform.hpp"
 
@@ -52,12 +53,16 @@ EnvelopeLaws envelope_laws(const Platform& platform, const HydraulicParameters& 
 
 /// The envelope's table: frequency [Hz], amplitude, velocity (amplitude * omega), acceleration
 /// (amplitude * omega^2), the stroke's, the flow's and the force's amplitudes, the limit's
-/// word and the status; angular units for EUx..EUz (in degrees with `degrees`).
+/// word, the closed loop's gain [dB] and phase [deg] and its word (loop_word), and the status;
+/// angular units for EUx..EUz (in degrees with `degrees`).
 std::vector<io::Column> envelope_columns(int dof, bool degrees);
 
-/// One row of that table at a frequency; its status cell refers to `status` (which holds it).
-void envelope_cells(const SineEnvelope& envelope, int dof, double frequency_hz, std::string& status,
-                    std::vector<io::Cell>& cells);
+/// One row of that table at a frequency, with the closed loop's point there (`loop_failure`
+/// empty, or why it has none: the row's status); its status cell refers to `status` (which
+/// holds it).
+void envelope_cells(const SineEnvelope& envelope, const ServoGainPhase& loop,
+                    const std::string& loop_failure, int dof, double frequency_hz,
+                    std::string& status, std::vector<io::Cell>& cells);
 
 /// The regimes in words, e.g. "stroke below 0.6211 Hz (0.5 in), valve flow to 7.834 Hz
 /// (27.1 in/s), force above (1340 in/s^2)", with the limits in the table's units.

@@ -89,6 +89,16 @@ Result<void> servo_command(const ServoSettings& settings, sim::ServoCommand& com
 Result<void> servo_options(const Platform& platform, const std::string& config_path,
                            const ServoSettings& settings, sim::ServoOptions& options);
 
+/// The closed loop of `settings` alone, without a command (the control law, the feedforward,
+/// the gains, the actuator model and its force bounds) into `parameters`, or what is wrong.
+Result<void> loop_parameters(const Platform& platform, const std::string& config_path,
+                             const ServoSettings& settings, ServoParameters& parameters);
+
+/// The loop whose frequency response is measured, as a sweep measures it: loop_parameters with
+/// the weight fed forward unless the settings name a feedforward.
+Result<ServoParameters> measured_loop(const Platform& platform, const std::string& config_path,
+                                      const ServoSettings& settings);
+
 /// The sweep of `settings.sweep`, from_hz, to_hz, points and amplitude, or what is wrong.
 Result<sim::SweepOptions> sweep_options(const ServoSettings& settings);
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tmbs/app/hydraulic_envelope.hpp"
+#include "tmbs/app/servo_options.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
 
@@ -23,6 +24,9 @@ struct HydraulicsOptions {
   double mode_ratio = 3.0;      // --mode-ratio: the lowest oil-column mode over the frequency
   std::string plot;             // --plot FILE.png|svg: the envelope's picture
   app::EnvelopeSettings envelope;
+  app::ServoSettings
+      loop;  // --control .. --actuator-bandwidth: the closed loop of --at, --envelope
+  bool loop_given = false;  // one of them was given
 };
 
 /// --envelope DOF at `pose_given` (as --pose gives it): a row per frequency, then the regimes

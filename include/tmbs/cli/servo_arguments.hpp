@@ -3,6 +3,10 @@
 // settings (tmbs/app/servo_options.hpp) (src/cli/servo_arguments.cpp).
 
 #include <string>
+#include <string_view>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "tmbs/app/servo_options.hpp"
 
@@ -20,6 +24,13 @@ struct ServoArguments {
   std::string plot;
   bool large_output = false;  // --large-output: write a table estimated over kMaxTableBytes
 };
+
+/// The closed loop's options, as tmbs servo takes them, onto `command`: --control,
+/// --feedforward (described by `feedforward_help`: what its default is there), --integral,
+/// --frequency, --damping, --actuator and --actuator-bandwidth, read into `settings`; the
+/// options added.
+std::vector<CLI::Option*> add_loop_options(CLI::App* command, app::ServoSettings& settings,
+                                           std::string_view feedforward_help);
 
 /// The settings of `arguments` with the texts read (what cannot be read kept for the checks to
 /// report in their order).

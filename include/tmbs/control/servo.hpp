@@ -182,6 +182,9 @@ ServoVector servo_rest_state(const Geometry& geometry, const MassProperties& mas
 /// The number of closed-loop states in use (12 + actuator states + integrals).
 int servo_state_count(const ServoParameters& parameters);
 
+/// The index in ServoVector of the k-th state in use (0 .. servo_state_count - 1), or -1.
+int servo_state_index(int k, const ServoParameters& parameters);
+
 /// The equilibrium of the closed loop holding a pose at rest, by Newton's method from
 /// servo_rest_state (exactly that state unless the hydraulic leakage needs a force error).
 Status servo_equilibrium(const Geometry& geometry, const MassProperties& mass,

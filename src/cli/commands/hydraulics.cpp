@@ -1,6 +1,7 @@
 // tmbs hydraulics: the six oil-column modes of the platform with its valves blocked (the legs
 // as springs of oil, the [actuator] table's cylinders), over one pose or the rows of a CSV file.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -10,14 +11,17 @@
 #include <string>
 
 #include "tmbs/app/hydraulic_envelope.hpp"
+#include "tmbs/app/hydraulic_loop.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/app/spelling.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/hydraulics_answers.hpp"
 #include "tmbs/cli/row_engine.hpp"
+#include "tmbs/cli/servo_arguments.hpp"
 #include "tmbs/config/actuator.hpp"
 #include "tmbs/control/hydraulics.hpp"
+#include "tmbs/control/servo_response.hpp"
 #include "tmbs/io/messages.hpp"
 #include "tmbs/io/output.hpp"
 #include "tmbs/io/table_writer.hpp"
@@ -49,6 +53,12 @@ void put_all(CellCursor& cells, Fill fill, const Arguments&... arguments) {
   for (const io::Cell& cell : row) {
     cells.put(cell);
   }
+}
+
+/// A point's closed-loop cells alone (app::loop_gain_cells appends).
+void loop_gain_row(const ServoGainPhase& point, std::vector<io::Cell>& cells) {
+  cells.clear();
+  app::loop_gain_cells(point, cells);
 }
 
 /// A number of the row, or "-" where it has none (a failed row's NaN).
@@ -93,8 +103,9 @@ void hydraulics_text_block(fmt::memory_buffer& out, const RowView& row) {
                  std::get<std::string_view>(row.results.back()));
 }
 
-/// The text layout of an --at row: the pose, the frequency and a line per degree of freedom.
-void envelope_text_block(fmt::memory_buffer& out, const RowView& row) {
+/// The text layout of an --at row: the pose, the frequency and a line per degree of freedom
+/// with its limits and the closed loop's (`loop`, in words) gain and phase.
+void envelope_text_block(fmt::memory_buffer& out, const RowView& row, const std::string& loop) {
   const auto number = [&row](std::size_t k) { return std::get<double>(row.results[k]); };
   fmt::format_to(std::back_inserter(out),
                  "EUx = {:.6f}  EUy = {:.6f}  EUz = {:.6f} [{}]  X = {:.4f}  Y = {:.4f}  "
@@ -103,14 +114,19 @@ void envelope_text_block(fmt::memory_buffer& out, const RowView& row) {
                  number(5));
   fmt::format_to(std::back_inserter(out),
                  "LARGEST SINE AT {:.4g} Hz, ONE DEGREE OF FREEDOM AT A TIME\n"
-                 "dof  unit   amplitude      stroke  valve flow       force  limited by\n",
-                 number(6));
+                 "CLOSED LOOP: {}\n"
+                 "dof  unit   amplitude      stroke  valve flow       force  limited by  "
+                 "loop gain [dB]  phase [deg]\n",
+                 number(6), loop);
   for (std::size_t d = 0; d < 6; ++d) {
     const std::size_t k = 7 + 5 * d;
-    fmt::format_to(std::back_inserter(out), "{:<3}  {:<4}  {:>10}  {:>10}  {:>10}  {:>10}  {}\n",
+    const std::size_t gain = 7 + 30 + d;
+    fmt::format_to(std::back_inserter(out),
+                   "{:<3}  {:<4}  {:>10}  {:>10}  {:>10}  {:>10}  {:<10}  {:>14}  {:>11}\n",
                    kShareNames[d], row.result_columns[k].unit, cell_text(row, k, "{:.4g}"),
                    cell_text(row, k + 1, "{:.4g}"), cell_text(row, k + 2, "{:.4g}"),
-                   cell_text(row, k + 3, "{:.4g}"), std::get<std::string_view>(row.results[k + 4]));
+                   cell_text(row, k + 3, "{:.4g}"), std::get<std::string_view>(row.results[k + 4]),
+                   cell_text(row, gain, "{:.3f}"), cell_text(row, gain + 6, "{:.2f}"));
   }
   fmt::format_to(std::back_inserter(out), "status: {}\n\n",
                  std::get<std::string_view>(row.results.back()));
@@ -123,27 +139,40 @@ int run_envelope(const CommandContext& context, const HydraulicsOptions& options
     return usage_error(
         "hydraulics", fmt::format("--at must be a positive frequency [Hz] (got {})", frequency_hz));
   }
-  const Geometry& geometry = context.platform.geometry;
-  const MassProperties& mass = context.platform.mass;
-  std::vector<Column> columns = pose_columns();
-  for (Column& column : app::sine_limit_columns()) {
-    columns.push_back(std::move(column));
+  const Result<ServoParameters> loop =
+      app::measured_loop(context.platform, context.config_path, options.loop);
+  if (!loop) {
+    return usage_error("hydraulics", loop.message());
   }
+  const Platform& platform = context.platform;
+  std::vector<Column> columns = pose_columns();
+  for (std::vector<Column> part : {app::sine_limit_columns(), app::loop_gain_columns()}) {
+    for (Column& column : part) {
+      columns.push_back(std::move(column));
+    }
+  }
+  const std::array<double, 1> frequencies = {frequency_hz};
   return run_rows(
       "hydraulics", options.common, groups, std::move(columns),
-      [&geometry, &mass, &h, frequency_hz](std::span<const Vector6d> in, CellCursor& cells,
+      [&platform, &h, &loop, &frequencies](std::span<const Vector6d> in, CellCursor& cells,
                                            std::string& message) {
+        const Pose pose = Pose::from_vector(in[0]);
         const SineEnvelope envelope =
-            sine_envelope(geometry, mass, h, Pose::from_vector(in[0]), frequency_hz);
+            sine_envelope(platform.geometry, platform.mass, h, pose, frequencies[0]);
+        const ServoCommandLinearization lin = app::pose_loop(platform, *loop, pose);
         cells.put_vector(in[0]);
-        put_all(cells, app::sine_limit_cells, envelope, frequency_hz);
+        put_all(cells, app::sine_limit_cells, envelope, frequencies[0]);
+        put_all(cells, loop_gain_row, servo_gain_phase(lin, frequencies)[0]);
         if (envelope.status != Status::kOk) {
           message = app::sine_limits_failure(envelope);
           return false;
         }
-        return true;
+        message = app::loop_failure(lin);
+        return message.empty();
       },
-      envelope_text_block);
+      [described = app::describe_loop(*loop)](fmt::memory_buffer& out, const RowView& row) {
+        envelope_text_block(out, row, described);
+      });
 }
 
 int run_hydraulics(const CommandContext& context, const HydraulicsOptions& options) {
@@ -165,6 +194,12 @@ int run_hydraulics(const CommandContext& context, const HydraulicsOptions& optio
   const std::array<InputGroup, 1> groups = {InputGroup{kPoseColumns, "--pose", pose_given}};
   if (!options.plot.empty() && options.envelope_dof.empty()) {
     return usage_error("hydraulics", "--plot draws the envelope: give --envelope DOF");
+  }
+  if (options.loop_given && !options.at_hz && options.envelope_dof.empty()) {
+    return usage_error("hydraulics",
+                       "--control, --feedforward, --integral, --frequency, --damping, --actuator "
+                       "and --actuator-bandwidth are the closed loop of --at and --envelope: give "
+                       "one of those");
   }
   if (!options.size.empty()) {
     if (options.at_hz || !options.envelope_dof.empty() || !options.common.input.empty()) {
@@ -229,11 +264,17 @@ rad or in), the smallest of STROKE_ (the cylinder's Vt/(2A) and the stroke limit
 FLOW_ (the rated flow Kv sqrt(Ps) over A |dL/dq| 2 pi F) and FORCE_ (min(A Ps, force_limit)
 less the hold force, over the inverse dynamics' |dQ/dq''| (2 pi F)^2), and LIMIT_, its word.
   tmbs hydraulics --config data/hydraulic-example.toml --at 10
+With --at and --envelope, the closed loop of tmbs servo (--control, --feedforward, --integral,
+its --frequency, --damping, --actuator, --actuator-bandwidth; the weight fed forward unless
+given --feedforward motion, as a sweep measures it): per degree of freedom its gain GAIN_ [dB]
+and phase PHASE_ [deg] to a small sine commanded in it, from the loop linearised at the pose.
+A loop that is not stable there fails the row.
 --envelope DOF: the same limits of one degree of freedom over --from..--to [Hz] (--points,
 log-spaced), at the pose: a row per frequency with the amplitude, its velocity a 2 pi f and
-acceleration a (2 pi f)^2, the three limits and the word of the smallest; then the regimes
-and their crossover frequencies (the stroke is constant, the flow's amplitude falls as 1/f,
-the force's as 1/f^2).
+acceleration a (2 pi f)^2, the three limits and the word of the smallest, the loop's gain,
+phase and word (loop: "limits" below -3 dB, else "follows"); then the regimes and their
+crossover frequencies (the stroke is constant, the flow's amplitude falls as 1/f, the force's
+as 1/f^2) and where the loop's gain falls below -3 dB.
   tmbs hydraulics --config data/hydraulic-example.toml --envelope Z --from 0.1 --to 100
 --size DOF,AMPLITUDE,FREQUENCY: what it takes to run that sine at the pose, keeping the
 file's oil, leakage, valve bandwidth, force gain and cylinder stroke (Vt/(2A), longer where
@@ -275,9 +316,15 @@ void add_hydraulics_command(CLI::App& app, CommandContext& context) {
       ->add_option("--mode-ratio", options->mode_ratio,
                    "--size: the lowest oil-column mode at this multiple of the frequency")
       ->capture_default_str();
+  const std::vector<CLI::Option*> loop = add_loop_options(
+      command, options->loop,
+      "--at, --envelope: motion (inverse dynamics of the command) or weight (default weight: "
+      "the feedback loop alone, as tmbs servo --sweep measures it)");
   add_common_options(command, options->common, context);
   command->footer(kHydraulicsExample);
-  command->callback([&context, options] {
+  command->callback([&context, options, loop] {
+    options->loop_given = std::any_of(
+        loop.begin(), loop.end(), [](const CLI::Option* option) { return option->count() > 0; });
     context.run = [options](const CommandContext& ctx) { return run_hydraulics(ctx, *options); };
   });
 }

@@ -259,25 +259,9 @@ void add_servo_command(CLI::App& app, CommandContext& context) {
   servo->add_option("--command", a.settings.command_file,
                     "A trajectory: CSV with T and EUx, EUy, EUz, X, Y, Z (cubic interpolation; "
                     "header units such as T [ms], X [mm], EUx [deg] converted)");
-  servo
-      ->add_option("--control", a.settings.control,
-                   "decoupled (D of the current pose) or decentralized")
-      ->capture_default_str();
-  servo->add_option("--feedforward", a.settings.feedforward,
-                    "motion (inverse dynamics of the command) or weight (default motion; weight "
-                    "for --sweep, so that it measures the feedback loop)");
-  servo->add_flag("--integral", a.settings.integral, "Add an integral term Ki = 0.1 wn^3");
-  servo->add_option("--frequency", a.settings.frequency_hz, "Loop frequency wn / 2 pi [Hz]")
-      ->capture_default_str();
-  servo->add_option("--damping", a.settings.damping, "Damping ratio zeta")->capture_default_str();
-  servo
-      ->add_option("--actuator", a.settings.actuator,
-                   "ideal, lag or hydraulic (needs the [actuator] table of --config)")
-      ->capture_default_str();
-  servo
-      ->add_option("--actuator-bandwidth", a.settings.actuator_bandwidth_hz,
-                   "lag: corner frequency [Hz]")
-      ->capture_default_str();
+  add_loop_options(servo, a.settings,
+                   "motion (inverse dynamics of the command) or weight (default motion; weight "
+                   "for --sweep, so that it measures the feedback loop)");
   servo->add_option("--force", a.force, "Force saturation MIN,MAX [lb]");
   servo->add_option("--end-time", a.settings.end_time_s, "End time [s]")->capture_default_str();
   servo->add_option("--interval", a.settings.interval_s, "Communication interval [s]")

@@ -50,32 +50,13 @@ double difference_step(int index, const ServoParameters& parameters) {
   return 1e-8;  // [in s]
 }
 
-/// Index of the k-th state in use (0 .. servo_state_count - 1) in ServoVector.
-int state_index(int k, const ServoParameters& parameters) {
-  int index = 0;
-  for (int i = 0; i < kServoStateSize; ++i) {
-    const bool used = i < kServoActuatorOffset ||
-                      (i < kServoSpoolOffset && parameters.actuator != ActuatorType::kIdeal) ||
-                      (i >= kServoSpoolOffset && i < kServoIntegralOffset &&
-                       parameters.actuator == ActuatorType::kHydraulic) ||
-                      (i >= kServoIntegralOffset && parameters.integral);
-    if (used) {
-      if (index == k) {
-        return i;
-      }
-      ++index;
-    }
-  }
-  return -1;
-}
-
 /// The Jacobian of the closed-loop field in the states in use, by central differences.
 BoundedMatrix field_jacobian(const Geometry& geometry, const MassProperties& mass,
                              const ServoController& controller, const LengthCommand& command,
                              const ServoVector& x, int size) {
   BoundedMatrix J(size, size);
   for (int col = 0; col < size; ++col) {
-    const int j = state_index(col, controller.parameters);
+    const int j = servo_state_index(col, controller.parameters);
     const double h = difference_step(j, controller.parameters);
     ServoVector plus = x;
     ServoVector minus = x;
@@ -85,7 +66,7 @@ BoundedMatrix field_jacobian(const Geometry& geometry, const MassProperties& mas
     const ServoVector f_minus =
         servo_evaluate(geometry, mass, controller, command, minus).derivative;
     for (int row = 0; row < size; ++row) {
-      const int i = state_index(row, controller.parameters);
+      const int i = servo_state_index(row, controller.parameters);
       J(row, col) = (f_plus(i) - f_minus(i)) / (2.0 * h);
     }
   }
@@ -222,19 +203,6 @@ ServoController make_servo_controller(const Geometry& geometry, const MassProper
     controller.status = hold.status;
   }
   return controller;
-}
-
-int servo_state_count(const ServoParameters& parameters) {
-  int count = kServoActuatorOffset;
-  if (parameters.actuator == ActuatorType::kLag) {
-    count += 6;
-  } else if (parameters.actuator == ActuatorType::kHydraulic) {
-    count += 12;
-  }
-  if (parameters.integral) {
-    count += 6;
-  }
-  return count;
 }
 
 ServoEvaluation servo_evaluate(const Geometry& geometry, const MassProperties& mass,
@@ -383,7 +351,7 @@ Status servo_equilibrium(const Geometry& geometry, const MassProperties& mass,
     BoundedVector r(size);
     const ServoVector f = servo_evaluate(geometry, mass, controller, command, y).derivative;
     for (int row = 0; row < size; ++row) {
-      r(row) = f(state_index(row, p));
+      r(row) = f(servo_state_index(row, p));
     }
     return r;
   };
@@ -406,7 +374,7 @@ Status servo_equilibrium(const Geometry& geometry, const MassProperties& mass,
     }
     const BoundedVector dx = lu.solve(r);
     for (int row = 0; row < size; ++row) {
-      x(state_index(row, p)) -= dx(row);
+      x(servo_state_index(row, p)) -= dx(row);
     }
   }
   const BoundedVector r = residual_of(x);
