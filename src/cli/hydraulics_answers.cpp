@@ -145,6 +145,66 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
   return status;
 }
 
+/// --workspace: the lowest oil-column mode over the grid about the pose, one row and a sentence
+/// (after the table, and on stderr).
+int run_workspace_modes(const CommandContext& context, const HydraulicsOptions& options,
+                        const HydraulicParameters& h, const Vector6d& pose_given) {
+  const bool degrees = options.common.degrees;
+  app::ModeGridSettings grid = options.grid;
+  if (!options.span.empty()) {
+    const Result<std::optional<Vector6d>> span = parse_optional_six(options.span, "--span");
+    if (!span) {
+      return usage_error("hydraulics", span.message());
+    }
+    grid.span = pose_in_tmbs_units(**span, degrees);
+  }
+  if (auto checked = app::check_mode_grid(grid, "--grid", "--span"); !checked) {
+    return usage_error("hydraulics", checked.message());
+  }
+  const Result<io::OutputFormat> format = choose_format(options.common.format);
+  if (!format) {
+    return usage_error("hydraulics", format.message());
+  }
+  std::vector<io::Column> columns = pose_columns();
+  columns.push_back({"frequency", "Hz", 4});
+  for (const char* name : sim::kDofNames) {
+    columns.push_back({fmt::format("M_{}", name), "", 4});
+  }
+  columns.insert(columns.end(), {{"checked", "", 0}, {"reachable", "", 0}, {"status", "", 0}});
+  if (degrees) {
+    io::show_in_degrees(columns);
+  }
+  Result<std::vector<std::size_t>> shown =
+      choose_columns("hydraulics", options.common.columns, columns, *format);
+  if (!shown) {
+    return usage_error("hydraulics", shown.message());
+  }
+  const Pose center = Pose::from_vector(pose_in_tmbs_units(pose_given, degrees));
+  const app::LowestOilMode lowest = app::lowest_oil_mode(context.platform, h, center, grid);
+  const bool ok = lowest.status == Status::kOk;
+  const std::string status = ok ? std::string("ok") : app::lowest_mode_failure(lowest);
+  {
+    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
+    std::vector<io::Cell> cells;
+    for (int j = 0; j < 6; ++j) {
+      cells.emplace_back(lowest.pose(j));
+    }
+    cells.emplace_back(lowest.frequency_hz);
+    for (int j = 0; j < 6; ++j) {
+      cells.emplace_back(lowest.shape(j));
+    }
+    cells.insert(cells.end(), {lowest.checked, lowest.reachable, std::string_view(status)});
+    writer.write_row(cells);
+    writer.finish();
+    if (writer.failed()) {
+      return usage_error("hydraulics", fmt::format("cannot write the output: {}",
+                                                   std::strerror(writer.error_number())));
+    }
+  }
+  return finish_with_lines({app::describe_lowest_mode(lowest, grid.points, degrees)}, *format,
+                           ok ? kExitOk : kExitSomeRowsFailed);
+}
+
 /// --size DOF,AMPLITUDE,FREQUENCY: the hydraulics that run that sine at the pose, one row and
 /// a sentence (after the table, and on stderr).
 int run_sizing(const CommandContext& context, const HydraulicsOptions& options,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tmbs/app/hydraulic_envelope.hpp"
+#include "tmbs/app/hydraulic_workspace.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
@@ -24,15 +25,23 @@ struct HydraulicsOptions {
   double mode_ratio = 3.0;      // --mode-ratio: the lowest oil-column mode over the frequency
   std::string plot;             // --plot FILE.png|svg: the envelope's picture
   app::EnvelopeSettings envelope;
-  app::ServoSettings
-      loop;  // --control .. --actuator-bandwidth: the closed loop of --at, --envelope
-  bool loop_given = false;  // one of them was given
+  bool workspace = false;      // --workspace: the lowest mode over a grid of poses
+  std::string span;            // --span EUx,EUy,EUz,X,Y,Z: the grid's half-widths
+  app::ModeGridSettings grid;  // --grid: its nodes per degree of freedom
+  bool grid_given = false;     // --grid was given
+  app::ServoSettings loop;     // --control .. --actuator-bandwidth: of --at, --envelope
+  bool loop_given = false;     // one of them was given
 };
 
 /// --envelope DOF at `pose_given` (as --pose gives it): a row per frequency, then the regimes
 /// (after the table, and on stderr), and with --plot the picture. The exit status.
 int run_frequency_envelope(const CommandContext& context, const HydraulicsOptions& options,
                            const HydraulicParameters& hydraulic, const Vector6d& pose_given);
+
+/// --workspace about `pose_given`: the lowest oil-column mode over the grid's reachable poses,
+/// one row and a sentence. The exit status.
+int run_workspace_modes(const CommandContext& context, const HydraulicsOptions& options,
+                        const HydraulicParameters& hydraulic, const Vector6d& pose_given);
 
 /// --size DOF,AMPLITUDE,FREQUENCY at `pose_given`: one row and a sentence. The exit status.
 int run_sizing(const CommandContext& context, const HydraulicsOptions& options,

@@ -175,6 +175,64 @@ int run_envelope(const CommandContext& context, const HydraulicsOptions& options
       });
 }
 
+/// Why the options do not make one question (an option of one answer given with another's),
+/// or success.
+Result<void> conflicting_options(const HydraulicsOptions& options) {
+  const bool input = !options.common.input.empty();
+  const bool envelope = !options.envelope_dof.empty();
+  if (!options.plot.empty() && !envelope) {
+    return Error{"--plot draws the envelope: give --envelope DOF"};
+  }
+  if (options.loop_given && !options.at_hz && !envelope) {
+    return Error{
+        "--control, --feedforward, --integral, --frequency, --damping, --actuator and "
+        "--actuator-bandwidth are the closed loop of --at and --envelope: give one of those"};
+  }
+  if (options.workspace && (options.at_hz || envelope || !options.size.empty() || input)) {
+    return Error{
+        "--workspace is of the grid about one pose (--pose), not with --at, --envelope, --size "
+        "or --input"};
+  }
+  if (!options.workspace && (!options.span.empty() || options.grid_given)) {
+    return Error{"--grid and --span are the grid of --workspace: give it"};
+  }
+  if (!options.size.empty() && (options.at_hz || envelope || input)) {
+    return Error{"--size is of one pose (--pose), not with --at, --envelope or --input"};
+  }
+  if (envelope && (options.at_hz || input)) {
+    return Error{"--envelope is of one pose (--pose), not with --at or --input"};
+  }
+  return success();
+}
+
+/// The modes with the valves blocked at each pose.
+int run_modes(const CommandContext& context, const HydraulicsOptions& options,
+              const HydraulicParameters& h, std::span<const InputGroup> groups) {
+  const Geometry& geometry = context.platform.geometry;
+  const MassProperties& mass = context.platform.mass;
+  std::vector<Column> columns = pose_columns();
+  for (Column& column : app::oil_mode_columns()) {
+    columns.push_back(std::move(column));
+  }
+  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
+  add_stroke_column(columns, *stroke);
+  return run_rows(
+      "hydraulics", options.common, groups, std::move(columns),
+      [&geometry, &mass, &h, &stroke](std::span<const Vector6d> in, CellCursor& cells,
+                                      std::string& message) {
+        const OilColumnModes modes = oil_column_modes(geometry, mass, h, Pose::from_vector(in[0]));
+        cells.put_vector(in[0]);
+        put_all(cells, app::oil_mode_cells, modes);
+        const bool within = put_stroke(cells, *stroke, modes.length_in, message);
+        if (modes.status != Status::kOk) {
+          message = app::oil_modes_failure(modes);
+          return false;
+        }
+        return within;
+      },
+      hydraulics_text_block);
+}
+
 int run_hydraulics(const CommandContext& context, const HydraulicsOptions& options) {
   const Result<HydraulicParameters> hydraulic =
       config::load_actuator_table(context.config_path, "the command",
@@ -192,58 +250,22 @@ int run_hydraulics(const CommandContext& context, const HydraulicsOptions& optio
     pose_given = Vector6d::Zero();
   }
   const std::array<InputGroup, 1> groups = {InputGroup{kPoseColumns, "--pose", pose_given}};
-  if (!options.plot.empty() && options.envelope_dof.empty()) {
-    return usage_error("hydraulics", "--plot draws the envelope: give --envelope DOF");
+  if (auto conflict = conflicting_options(options); !conflict) {
+    return usage_error("hydraulics", conflict.message());
   }
-  if (options.loop_given && !options.at_hz && options.envelope_dof.empty()) {
-    return usage_error("hydraulics",
-                       "--control, --feedforward, --integral, --frequency, --damping, --actuator "
-                       "and --actuator-bandwidth are the closed loop of --at and --envelope: give "
-                       "one of those");
+  if (options.workspace) {
+    return run_workspace_modes(context, options, *hydraulic, *pose_given);
   }
   if (!options.size.empty()) {
-    if (options.at_hz || !options.envelope_dof.empty() || !options.common.input.empty()) {
-      return usage_error("hydraulics",
-                         "--size is of one pose (--pose), not with --at, "
-                         "--envelope or --input");
-    }
     return run_sizing(context, options, *hydraulic, *pose_given);
   }
   if (!options.envelope_dof.empty()) {
-    if (options.at_hz || !options.common.input.empty()) {
-      return usage_error("hydraulics",
-                         "--envelope is of one pose (--pose), not with --at or "
-                         "--input");
-    }
     return run_frequency_envelope(context, options, *hydraulic, *pose_given);
   }
   if (options.at_hz) {
     return run_envelope(context, options, *hydraulic, groups);
   }
-  const Geometry& geometry = context.platform.geometry;
-  const MassProperties& mass = context.platform.mass;
-  std::vector<Column> columns = pose_columns();
-  for (Column& column : app::oil_mode_columns()) {
-    columns.push_back(std::move(column));
-  }
-  const Result<ActuatorLimits> stroke = length_limits(context.platform.limits);
-  add_stroke_column(columns, *stroke);
-  const HydraulicParameters& h = *hydraulic;
-  return run_rows(
-      "hydraulics", options.common, groups, std::move(columns),
-      [&geometry, &mass, &h, &stroke](std::span<const Vector6d> in, CellCursor& cells,
-                                      std::string& message) {
-        const OilColumnModes modes = oil_column_modes(geometry, mass, h, Pose::from_vector(in[0]));
-        cells.put_vector(in[0]);
-        put_all(cells, app::oil_mode_cells, modes);
-        const bool within = put_stroke(cells, *stroke, modes.length_in, message);
-        if (modes.status != Status::kOk) {
-          message = app::oil_modes_failure(modes);
-          return false;
-        }
-        return within;
-      },
-      hydraulics_text_block);
+  return run_modes(context, options, *hydraulic, groups);
 }
 
 constexpr const char* kHydraulicsExample = R"(
@@ -276,6 +298,11 @@ phase and word (loop: "limits" below -3 dB, else "follows"); then the regimes an
 crossover frequencies (the stroke is constant, the flow's amplitude falls as 1/f, the force's
 as 1/f^2) and where the loop's gain falls below -3 dB.
   tmbs hydraulics --config data/hydraulic-example.toml --envelope Z --from 0.1 --to 100
+--workspace: the lowest mode over a grid about the pose (--grid nodes per degree of freedom,
+from the pose less --span to the pose plus --span, or each degree of freedom's excursions
+within the stroke): its frequency, its shape M_EUx..M_Z and the pose where it is, and how many
+poses were checked and how many were reachable (within the cylinders' room and the stroke).
+  tmbs hydraulics --config data/hydraulic-example.toml --workspace --grid 7
 --size DOF,AMPLITUDE,FREQUENCY: what it takes to run that sine at the pose, keeping the
 file's oil, leakage, valve bandwidth, force gain and cylinder stroke (Vt/(2A), longer where
 the sine needs more), its supply pressure the highest allowed: the piston area that puts the
@@ -316,13 +343,24 @@ void add_hydraulics_command(CLI::App& app, CommandContext& context) {
       ->add_option("--mode-ratio", options->mode_ratio,
                    "--size: the lowest oil-column mode at this multiple of the frequency")
       ->capture_default_str();
+  command->add_flag("--workspace", options->workspace,
+                    "Instead of the modes at the pose: the lowest mode over a grid of reachable "
+                    "poses about it, its shape and where it is");
+  CLI::Option* grid = command
+                          ->add_option("--grid", options->grid.points,
+                                       "--workspace: nodes per degree of freedom (points^6 poses)")
+                          ->capture_default_str();
+  command->add_option("--span", options->span,
+                      "--workspace: the grid's half-widths EUx,EUy,EUz [rad],X,Y,Z [in] (default "
+                      "each degree of freedom's excursion within the stroke)");
   const std::vector<CLI::Option*> loop = add_loop_options(
       command, options->loop,
       "--at, --envelope: motion (inverse dynamics of the command) or weight (default weight: "
       "the feedback loop alone, as tmbs servo --sweep measures it)");
   add_common_options(command, options->common, context);
   command->footer(kHydraulicsExample);
-  command->callback([&context, options, loop] {
+  command->callback([&context, options, loop, grid] {
+    options->grid_given = grid->count() > 0;
     options->loop_given = std::any_of(
         loop.begin(), loop.end(), [](const CLI::Option* option) { return option->count() > 0; });
     context.run = [options](const CommandContext& ctx) { return run_hydraulics(ctx, *options); };
