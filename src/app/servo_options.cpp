@@ -124,9 +124,19 @@ Result<void> actuator_parameters(const Platform& platform, const std::string& co
       return h.error();
     }
     p.hydraulic = *h;
+    p.hydraulic.pressure_feedback_per_psi =
+        a.pressure_feedback.value_or(p.hydraulic.pressure_feedback_per_psi);
+    p.hydraulic.velocity_feedforward =
+        a.velocity_feedforward.value_or(p.hydraulic.velocity_feedforward);
   } else {
     return Error{fmt::format("{} must be ideal, lag or hydraulic (got \"{}\")",
                              spelling.name(Setting::kActuator), a.actuator)};
+  }
+  if (p.actuator != ActuatorType::kHydraulic && (a.pressure_feedback || a.velocity_feedforward)) {
+    return Error{fmt::format("{} and {} are of the hydraulic actuator: give {}",
+                             spelling.name(Setting::kPressureFeedback),
+                             spelling.name(Setting::kVelocityFeedforward),
+                             spelling.given(Setting::kActuator, "hydraulic"))};
   }
   // The configuration's [limits] force bounds saturate every actuator model; --force wins.
   if (const ActuatorLimits& configured = platform.limits;

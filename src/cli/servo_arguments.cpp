@@ -30,6 +30,13 @@ std::vector<CLI::Option*> add_loop_options(CLI::App* command, app::ServoSettings
           ->add_option("--actuator-bandwidth", settings.actuator_bandwidth_hz,
                        "lag: corner frequency [Hz]")
           ->capture_default_str(),
+      command->add_option("--pressure-feedback", settings.pressure_feedback,
+                          "hydraulic: the spool's load-pressure feedback [1/psi] (default the "
+                          "[actuator] table's pressure_feedback, else 0)"),
+      command->add_option("--velocity-feedforward", settings.velocity_feedforward,
+                          "hydraulic: the share of the piston's flow fed forward to the spool "
+                          "(default the [actuator] table's velocity_feedforward, else 0; 1: the "
+                          "leg is no longer a damper)"),
   };
 }
 

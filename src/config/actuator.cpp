@@ -66,6 +66,12 @@ Result<HydraulicParameters> load_actuator_table(const std::string& path, std::st
                        "supply_pressure [psi]"};
         }
         h.relief_pressure_psi = *value;
+      } else if (!(*value >= 0.0)) {
+        return Error{path + ":" + std::to_string(node->source().begin.line) + ": actuator." + name +
+                     ": expected a number >= 0"};
+      } else {
+        (name == "pressure_feedback" ? h.pressure_feedback_per_psi : h.velocity_feedforward) =
+            *value;
       }
     }
     return h;

@@ -42,8 +42,8 @@ ServoParameters hydraulic_example() {
   ServoParameters p;
   p.actuator = ActuatorType::kHydraulic;
   // The textbook values of data/hydraulic-example.toml.
-  p.hydraulic = {50.0,  3000.0, 1.0e5,    3000.0,       1.0e-3,      25.0,
-                 100.0, 2.0e-5, 150000.0, std::nullopt, std::nullopt};
+  p.hydraulic = {50.0,   3000.0,   1.0e5,        3000.0,       1.0e-3, 25.0, 100.0,
+                 2.0e-5, 150000.0, std::nullopt, std::nullopt, 0.0,    0.0};
   return p;
 }
 

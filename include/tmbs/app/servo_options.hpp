@@ -38,6 +38,10 @@ struct ServoSettings {
   double frequency_hz = 5.0;
   double damping = 0.7;
   double actuator_bandwidth_hz = 20.0;
+  // The hydraulic spool's load-pressure feedback [1/psi] and velocity feedforward; none: the
+  // [actuator] table's (HydraulicParameters::pressure_feedback_per_psi, velocity_feedforward).
+  std::optional<double> pressure_feedback;
+  std::optional<double> velocity_feedforward;
   double end_time_s = 2.0;
   double interval_s = 0.005;
   double rtol = 1e-10;

@@ -35,6 +35,8 @@ enum class Setting {
   kFeedforward,
   kActuator,
   kActuatorBandwidth,
+  kPressureFeedback,     // the hydraulic spool's load-pressure feedback,
+  kVelocityFeedforward,  // and its velocity feedforward
   kStep,
   kSine,
   kSweep,

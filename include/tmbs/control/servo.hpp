@@ -54,6 +54,12 @@ struct HydraulicParameters {
   double force_limit_lb = std::numeric_limits<double>::infinity();  // |Q_cmd| limit [lb]
   std::optional<double> mid_stroke_length_in;  // L_mid; none: mid_stroke_lengths' default [in]
   std::optional<double> relief_pressure_psi;   // |PL| limit; none: supply_pressure_psi [psi]
+  // The spool command beyond the force loop's Kf (Q_cmd - A PL): - K_dp PL, the load
+  // pressure fed back, and + k_v A L' / (Kv sqrt(Ps)), the piston's velocity fed forward as the
+  // opening whose rated flow follows it (k_v = 1: the force loop needs no force error to move
+  // the piston, and the leg is no longer a damper). Zero: the plain force loop.
+  double pressure_feedback_per_psi = 0.0;  // K_dp, spool per psi of load pressure [1/psi]
+  double velocity_feedforward = 0.0;       // k_v, share of the piston's flow fed forward
 };
 
 /// Everything the closed loop needs besides the platform.
@@ -82,6 +88,7 @@ enum class ServoParameterProblem {
   kHydraulicLeakage,     ///< its leakage negative or not finite
   kHydraulicForceLimit,  ///< its force limit not positive
   kReliefPressure,       ///< its relief pressure not finite or below the supply pressure
+  kSpoolGains,           ///< its pressure feedback or velocity feedforward negative or not finite
 };
 
 /// The first problem of the parameters, or kNone.

@@ -185,8 +185,9 @@ Result<void> conflicting_options(const HydraulicsOptions& options) {
   }
   if (options.loop_given && !options.at_hz && !envelope) {
     return Error{
-        "--control, --feedforward, --integral, --frequency, --damping, --actuator and "
-        "--actuator-bandwidth are the closed loop of --at and --envelope: give one of those"};
+        "--control, --feedforward, --integral, --frequency, --damping, --actuator, "
+        "--actuator-bandwidth, --pressure-feedback and --velocity-feedforward are the closed "
+        "loop of --at and --envelope: give one of those"};
   }
   if (options.workspace && (options.at_hz || envelope || !options.size.empty() || input)) {
     return Error{

@@ -109,6 +109,10 @@ ServoParameterProblem servo_parameter_problem(const ServoParameters& parameters)
                                    *h.relief_pressure_psi >= h.supply_pressure_psi)) {
       return Problem::kReliefPressure;
     }
+    if (!(std::isfinite(h.pressure_feedback_per_psi) && h.pressure_feedback_per_psi >= 0.0 &&
+          std::isfinite(h.velocity_feedforward) && h.velocity_feedforward >= 0.0)) {
+      return Problem::kSpoolGains;
+    }
   }
   return Problem::kNone;
 }
@@ -133,6 +137,8 @@ std::string_view describe(ServoParameterProblem problem) {
       return "the hydraulic force limit must be positive";
     case ServoParameterProblem::kReliefPressure:
       return "the relief pressure must be a finite number at or above the supply pressure";
+    case ServoParameterProblem::kSpoolGains:
+      return "the pressure feedback and the velocity feedforward must be finite numbers >= 0";
   }
   return "unknown problem";
 }
@@ -282,9 +288,17 @@ ServoEvaluation servo_evaluate(const Geometry& geometry, const MassProperties& m
         const double pressure = relieved_load_pressure(h, pressure_state);
         const double spool = x(kServoSpoolOffset + i);  // x, unit stroke
         out.force_lb(i) = area * pressure;
-        // The force loop: the spool is commanded in proportion to the force error.
-        const double spool_command =
-            std::clamp(h.force_gain_per_lb * (saturated(i) - out.force_lb(i)), -1.0, 1.0);
+        // The force loop: the spool is commanded in proportion to the force error, less the
+        // load pressure fed back, plus the opening that passes the piston's flow.
+        double spool_command = h.force_gain_per_lb * (saturated(i) - out.force_lb(i));
+        if (h.pressure_feedback_per_psi != 0.0) {
+          spool_command -= h.pressure_feedback_per_psi * pressure;
+        }
+        if (h.velocity_feedforward != 0.0) {
+          spool_command += h.velocity_feedforward * area * out.length_rate(i) /
+                           (h.valve_gain * std::sqrt(h.supply_pressure_psi));
+        }
+        spool_command = std::clamp(spool_command, -1.0, 1.0);
         out.derivative(kServoSpoolOffset + i) = w_valve * (spool_command - spool);
         // Q = Kv x sqrt(|Ps - sign(x) PL|) sign(Ps - sign(x) PL);
         // PL' = 4 beta / Vt (Q - A LD - Ctp PL), held at the relief pressure.
