@@ -73,6 +73,22 @@ BoundedMatrix field_jacobian(const Geometry& geometry, const MassProperties& mas
   return J;
 }
 
+/// The spool command of a hydraulic leg (unit stroke): in proportion to the force error
+/// [lb], less the load pressure [psi] fed back, plus the opening whose rated flow passes the
+/// piston's flow at the leg's rate [in/s]; within the spool's stroke.
+double spool_command_of(const HydraulicParameters& h, double force_error_lb, double pressure_psi,
+                        double length_rate) {
+  double command = h.force_gain_per_lb * force_error_lb;
+  if (h.pressure_feedback_per_psi != 0.0) {
+    command -= h.pressure_feedback_per_psi * pressure_psi;
+  }
+  if (h.velocity_feedforward != 0.0) {
+    command += h.velocity_feedforward * h.piston_area_in2 * length_rate /
+               (h.valve_gain * std::sqrt(h.supply_pressure_psi));
+  }
+  return std::clamp(command, -1.0, 1.0);
+}
+
 }  // namespace
 
 ServoParameterProblem servo_parameter_problem(const ServoParameters& parameters) {
@@ -288,17 +304,8 @@ ServoEvaluation servo_evaluate(const Geometry& geometry, const MassProperties& m
         const double pressure = relieved_load_pressure(h, pressure_state);
         const double spool = x(kServoSpoolOffset + i);  // x, unit stroke
         out.force_lb(i) = area * pressure;
-        // The force loop: the spool is commanded in proportion to the force error, less the
-        // load pressure fed back, plus the opening that passes the piston's flow.
-        double spool_command = h.force_gain_per_lb * (saturated(i) - out.force_lb(i));
-        if (h.pressure_feedback_per_psi != 0.0) {
-          spool_command -= h.pressure_feedback_per_psi * pressure;
-        }
-        if (h.velocity_feedforward != 0.0) {
-          spool_command += h.velocity_feedforward * area * out.length_rate(i) /
-                           (h.valve_gain * std::sqrt(h.supply_pressure_psi));
-        }
-        spool_command = std::clamp(spool_command, -1.0, 1.0);
+        const double spool_command =
+            spool_command_of(h, saturated(i) - out.force_lb(i), pressure, out.length_rate(i));
         out.derivative(kServoSpoolOffset + i) = w_valve * (spool_command - spool);
         // Q = Kv x sqrt(|Ps - sign(x) PL|) sign(Ps - sign(x) PL);
         // PL' = 4 beta / Vt (Q - A LD - Ctp PL), held at the relief pressure.
