@@ -280,16 +280,7 @@ void add_replay_command(CLI::App& app, CommandContext& context) {
       "all but (tolerance / 10)^2 of the target's power lies)");
   replay->add_option("--period", a.settings.period_s, "The identification's period [s]")
       ->capture_default_str();
-  replay->add_option("--control", loop.control, "decoupled or decentralized")
-      ->capture_default_str();
-  replay->add_option("--feedforward", loop.feedforward, "motion (default) or weight");
-  replay->add_flag("--integral", loop.integral, "Add an integral term Ki = 0.1 wn^3");
-  replay->add_option("--frequency", loop.frequency_hz, "Loop frequency [Hz]")
-      ->capture_default_str();
-  replay->add_option("--damping", loop.damping, "Damping ratio")->capture_default_str();
-  replay->add_option("--actuator", loop.actuator, "ideal, lag or hydraulic")->capture_default_str();
-  replay->add_option("--actuator-bandwidth", loop.actuator_bandwidth_hz, "lag: corner [Hz]")
-      ->capture_default_str();
+  add_loop_options(replay, loop, "motion (inverse dynamics of the command, the default) or weight");
   replay->add_option("--force", a.loop.force,
                      "Force saturation MIN,MAX [lb], also the force limit checked");
   replay->add_option("--stroke", a.stroke, "Length limits MIN,MAX [in]");
