@@ -33,8 +33,7 @@ struct FarRowCounts {
 
 void expect_same_row_but_start(const Geometry& geometry, const PoseRowSetup& setup,
                                const Vector6d& previous_w, const Vector6d& previous_length,
-                               const Vector6d& length, LengthsSolver solver,
-                               FarRowCounts& counts) {
+                               const Vector6d& length, LengthsSolver solver, FarRowCounts& counts) {
   const ForwardKinematicsOptions options;
   const Vector6d cold_w = original_initial_guess(length);
   const PoseRow tried =
