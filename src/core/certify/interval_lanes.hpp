@@ -13,10 +13,8 @@
 #include "certify/interval.hpp"
 
 // The lane vectors are passed only to functions that are always inlined, so no call ever uses
-// the ABI that GCC warns about.
-#if defined(__GNUC__) && !defined(__clang__)
+// the ABI that GCC and Clang warn about (Clang reads the GCC pragma too).
 #pragma GCC diagnostic ignored "-Wpsabi"
-#endif
 
 namespace tmbs::detail {
 
