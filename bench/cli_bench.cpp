@@ -86,12 +86,7 @@ class CsvFiles {
 
  private:
   static void write(const std::filesystem::path& path, const fmt::memory_buffer& text) {
-    std::FILE* file = std::fopen(path.c_str(), "wb");
-    if (file == nullptr || std::fwrite(text.data(), 1, text.size(), file) != text.size()) {
-      std::fprintf(stderr, "cannot write %s\n", path.c_str());
-      std::exit(2);
-    }
-    std::fclose(file);
+    write_input_file(path, std::string_view(text.data(), text.size()));
   }
 
   std::filesystem::path directory_;

@@ -82,4 +82,14 @@ inline void time_command(benchmark::State& state, const std::string& command,
                                                         benchmark::Counter::kInvert);
 }
 
+/// Writes `text` to `path` whole, or stops the benchmark process saying which file failed.
+inline void write_input_file(const std::filesystem::path& path, std::string_view text) {
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (file == nullptr || std::fwrite(text.data(), 1, text.size(), file) != text.size()) {
+    std::fprintf(stderr, "cannot write %s\n", path.c_str());
+    std::exit(2);
+  }
+  std::fclose(file);
+}
+
 }  // namespace tmbs::bench

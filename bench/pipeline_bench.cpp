@@ -70,12 +70,7 @@ class PipelineFiles {
       fmt::format_to(std::back_inserter(text), "{},{},{},{},{},{}\n", l(0), l(1), l(2), l(3), l(4),
                      l(5));
     }
-    std::FILE* file = std::fopen(path.c_str(), "wb");
-    if (file == nullptr || std::fwrite(text.data(), 1, text.size(), file) != text.size()) {
-      std::fprintf(stderr, "cannot write %s\n", path.c_str());
-      std::exit(2);
-    }
-    std::fclose(file);
+    write_input_file(path, std::string_view(text.data(), text.size()));
   }
 
   std::filesystem::path directory_;

@@ -335,11 +335,7 @@ py::dict replay(const py::object& time, const py::object& target, double toleran
   out["_reproduced"] = result.outcome == sim::ReplayOutcome::kReproduced;
   out["_summary"] = app::describe_outcome(result, plan->replay.tolerance);
   out["_band"] = response.band_hz;
-  double coherence = 1.0;
-  for (const Matrix6d& c : response.coherence) {
-    coherence = std::min(coherence, c.diagonal().minCoeff());
-  }
-  out["_coherence"] = coherence;
+  out["_coherence"] = response.lowest_coherence();
   for (const auto& [prefix, poses] : {std::pair{std::string("_drive"), &result.drive},
                                       std::pair{std::string("_response"), &result.response}}) {
     if (poses->size() == target_of->time_s.size()) {

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <unsupported/Eigen/FFT>
 
 #include "tmbs/sim/simulate.hpp"
 
@@ -93,57 +92,6 @@ Result<ReplayTarget> replay_target(const ReplaySettings& settings) {
   return target;
 }
 
-double target_band_hz(const ReplayTarget& target, double radius_in, double period_s,
-                      double tolerance) {
-  // The power left above the band leaves an RMS error of sqrt(its share) uncorrected: a
-  // tenth of the tolerance. Twice that frequency: the loop's second-order terms (a rotation
-  // times a translation) answer at sums of the target's frequencies.
-  const double unexplained = std::pow(0.1 * tolerance, 2);
-  const std::size_t n = target.pose.size();
-  const double dt = target.interval_s;
-  const double lowest = 2.0 / period_s;
-  const double highest = 0.1 / dt;
-  std::vector<double> power(n / 2 + 1, 0.0);
-  Eigen::FFT<double> fft;
-  std::vector<std::complex<double>> values(n);
-  std::vector<std::complex<double>> spectrum;
-  for (int j = 0; j < 6; ++j) {
-    const double arc = j < 3 ? radius_in : 1.0;
-    double mean = 0.0;
-    for (const Vector6d& pose : target.pose) {
-      mean += pose(j);
-    }
-    mean /= static_cast<double>(n);
-    for (std::size_t s = 0; s < n; ++s) {
-      // A Hann window keeps a record that does not return to its start from spreading power.
-      const double window = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(s) /
-                                                 static_cast<double>(n));
-      values[s] = {arc * (target.pose[s](j) - mean) * window, 0.0};
-    }
-    fft.fwd(spectrum, values);
-    for (std::size_t m = 1; m < power.size(); ++m) {
-      power[m] += std::norm(spectrum[m]);
-    }
-  }
-  double total = 0.0;
-  for (const double p : power) {
-    total += p;
-  }
-  if (!(total > 0.0)) {
-    return std::min(lowest, highest);
-  }
-  double below = 0.0;
-  std::size_t m = 1;
-  for (; m < power.size(); ++m) {
-    below += power[m];
-    if (below >= (1.0 - unexplained) * total) {
-      break;
-    }
-  }
-  const double f_hz = static_cast<double>(m) / (static_cast<double>(n) * dt);
-  return std::clamp(2.0 * f_hz, std::min(lowest, highest), highest);
-}
-
 Result<ReplayPlan> replay_plan(const Platform& platform, const std::string& config_path,
                                const ReplaySettings& settings, const ReplayTarget& target) {
   ReplayPlan plan;
@@ -185,7 +133,8 @@ Result<ReplayPlan> replay_plan(const Platform& platform, const std::string& conf
   id.period_s = settings.period_s;
   id.band_hz = settings.band_hz > 0.0
                    ? settings.band_hz
-                   : target_band_hz(target, radius_in, settings.period_s, settings.tolerance);
+                   : sim::target_band_hz(target.pose, target.interval_s, radius_in,
+                                         settings.period_s, settings.tolerance);
   Vector6d mean = Vector6d::Zero();
   for (const Vector6d& pose : target.pose) {
     mean += pose;

@@ -111,6 +111,11 @@ std::string plot_terminal(PlotFormat format) {
              : "set terminal svg size 1400,1000 enhanced font 'sans,11' background 'white'";
 }
 
+std::string plot_terminal(PlotFormat format, int width, int height) {
+  return gnuplot_terminal(format == PlotFormat::kPng ? PictureFormat::kPng : PictureFormat::kSvg,
+                          width, height);
+}
+
 std::optional<PlotFormat> plot_format_of(std::string_view path) {
   const std::optional<PictureFormat> format = picture_format_of(path);
   if (format == PictureFormat::kPng) {

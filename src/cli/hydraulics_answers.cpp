@@ -61,6 +61,30 @@ Result<app::EnvelopeSettings> envelope_settings(const HydraulicsOptions& options
   return settings;
 }
 
+/// The columns of a one-row answer as shown (angles in deg with --degrees), or what is wrong
+/// with --columns.
+Result<std::vector<std::size_t>> answer_columns(std::vector<io::Column>& columns,
+                                                const HydraulicsOptions& options,
+                                                io::OutputFormat format) {
+  if (options.common.degrees) {
+    io::show_in_degrees(columns);
+  }
+  return choose_columns("hydraulics", options.common.columns, columns, format);
+}
+
+/// Writes a one-row answer: kExitOk, or the usage error of a write that failed.
+int write_answer_row(const std::vector<io::Column>& columns, std::vector<std::size_t> shown,
+                     io::OutputFormat format, const std::vector<io::Cell>& cells) {
+  io::TableWriter writer(stdout, format, columns, std::move(shown));
+  writer.write_row(cells);
+  writer.finish();
+  if (writer.failed()) {
+    return usage_error("hydraulics", fmt::format("cannot write the output: {}",
+                                                 std::strerror(writer.error_number())));
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 /// --envelope DOF: the envelope over the band at one pose, a row per frequency, and its regimes
@@ -171,11 +195,7 @@ int run_workspace_modes(const CommandContext& context, const HydraulicsOptions& 
     columns.push_back({fmt::format("M_{}", name), "", 4});
   }
   columns.insert(columns.end(), {{"checked", "", 0}, {"reachable", "", 0}, {"status", "", 0}});
-  if (degrees) {
-    io::show_in_degrees(columns);
-  }
-  Result<std::vector<std::size_t>> shown =
-      choose_columns("hydraulics", options.common.columns, columns, *format);
+  Result<std::vector<std::size_t>> shown = answer_columns(columns, options, *format);
   if (!shown) {
     return usage_error("hydraulics", shown.message());
   }
@@ -183,23 +203,18 @@ int run_workspace_modes(const CommandContext& context, const HydraulicsOptions& 
   const app::LowestOilMode lowest = app::lowest_oil_mode(context.platform, h, center, grid);
   const bool ok = lowest.status == Status::kOk;
   const std::string status = ok ? std::string("ok") : app::lowest_mode_failure(lowest);
-  {
-    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
-    std::vector<io::Cell> cells;
-    for (int j = 0; j < 6; ++j) {
-      cells.emplace_back(lowest.pose(j));
-    }
-    cells.emplace_back(lowest.frequency_hz);
-    for (int j = 0; j < 6; ++j) {
-      cells.emplace_back(lowest.shape(j));
-    }
-    cells.insert(cells.end(), {lowest.checked, lowest.reachable, std::string_view(status)});
-    writer.write_row(cells);
-    writer.finish();
-    if (writer.failed()) {
-      return usage_error("hydraulics", fmt::format("cannot write the output: {}",
-                                                   std::strerror(writer.error_number())));
-    }
+  std::vector<io::Cell> cells;
+  for (int j = 0; j < 6; ++j) {
+    cells.emplace_back(lowest.pose(j));
+  }
+  cells.emplace_back(lowest.frequency_hz);
+  for (int j = 0; j < 6; ++j) {
+    cells.emplace_back(lowest.shape(j));
+  }
+  cells.insert(cells.end(), {lowest.checked, lowest.reachable, std::string_view(status)});
+  if (const int written = write_answer_row(columns, std::move(*shown), *format, cells);
+      written != kExitOk) {
+    return written;
   }
   return finish_with_lines({app::describe_lowest_mode(lowest, grid.points, degrees)}, *format,
                            ok ? kExitOk : kExitSomeRowsFailed);
@@ -236,11 +251,7 @@ int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
     columns.push_back(std::move(column));
   }
   columns.push_back({"status", "", 0});
-  if (degrees) {
-    io::show_in_degrees(columns);
-  }
-  Result<std::vector<std::size_t>> shown =
-      choose_columns("hydraulics", options.common.columns, columns, *format);
+  Result<std::vector<std::size_t>> shown = answer_columns(columns, options, *format);
   if (!shown) {
     return usage_error("hydraulics", shown.message());
   }
@@ -250,22 +261,17 @@ int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
                                                  frequency_hz, options.mode_ratio);
   const std::string status =
       sizing.status == Status::kOk ? std::string("ok") : app::sizing_failure(sizing);
-  {
-    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
-    std::vector<io::Cell> cells;
-    for (int j = 0; j < 6; ++j) {
-      cells.emplace_back(pose_vector(j));
-    }
-    std::vector<io::Cell> sized;
-    app::sizing_cells(sizing, *dof, amplitude, frequency_hz, sized);
-    cells.insert(cells.end(), sized.begin(), sized.end());
-    cells.emplace_back(std::string_view(status));
-    writer.write_row(cells);
-    writer.finish();
-    if (writer.failed()) {
-      return usage_error("hydraulics", fmt::format("cannot write the output: {}",
-                                                   std::strerror(writer.error_number())));
-    }
+  std::vector<io::Cell> cells;
+  for (int j = 0; j < 6; ++j) {
+    cells.emplace_back(pose_vector(j));
+  }
+  std::vector<io::Cell> sized;
+  app::sizing_cells(sizing, *dof, amplitude, frequency_hz, sized);
+  cells.insert(cells.end(), sized.begin(), sized.end());
+  cells.emplace_back(std::string_view(status));
+  if (const int written = write_answer_row(columns, std::move(*shown), *format, cells);
+      written != kExitOk) {
+    return written;
   }
   return finish_with_lines({app::describe_sizing(sizing, *dof, amplitude, frequency_hz, degrees)},
                            *format, sizing.status == Status::kOk ? kExitOk : kExitSomeRowsFailed);

@@ -25,10 +25,7 @@ std::size_t plot_stride(std::size_t samples) { return std::max<std::size_t>(1, s
 Result<void> render_replay(const std::string& output_path, PlotFormat format,
                            const app::ReplayTarget& target, const sim::ReplayResult& result,
                            const sim::ReplayOptions& options) {
-  std::string script = format == PlotFormat::kPng
-                           ? "set terminal pngcairo size 1400,1300 enhanced font 'sans,10'\n"
-                           : "set terminal svg size 1400,1300 enhanced font 'sans,10' "
-                             "background 'white'\n";
+  std::string script = plot_terminal(format, 1400, 1300);
   auto out = std::back_inserter(script);
   script += "set output tmbs_output\n$motion << EOD\n";
   const bool drawn =

@@ -175,9 +175,7 @@ std::string ServoPlot::script(PlotFormat format, const std::string& title, doubl
                               double force_max_lb) const {
   std::string script;
   auto out = std::back_inserter(script);
-  script += format == PlotFormat::kPng
-                ? "set terminal pngcairo size 1500,1100 enhanced font 'sans,10'\n"
-                : "set terminal svg size 1500,1100 enhanced font 'sans,10' background 'white'\n";
+  script += plot_terminal(format, 1500, 1100);
   script += "set output tmbs_output\n";
   fmt::format_to(out, "data = {}\n", gnuplot_single_quoted(file_.path()));
   script += "set grid\nset xlabel 'time t [s]'\nset key outside right top vertical font ',9'\n";

@@ -9,6 +9,7 @@
 #include <complex>
 #include <cstddef>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include <Eigen/SVD>
@@ -152,6 +153,62 @@ Vector6d replay_error_scale(const std::vector<Vector6d>& target, double radius_i
                                .cwiseProduct(arc);
   const double floor_arc = 0.1 * rms_arc.maxCoeff();
   return rms_arc.cwiseMax(floor_arc).cwiseQuotient(arc);
+}
+
+double target_band_hz(const std::vector<Vector6d>& target, double dt_s, double radius_in,
+                      double period_s, double tolerance) {
+  // The power left above the band leaves an RMS error of sqrt(its share) uncorrected: a
+  // tenth of the tolerance. Twice that frequency: the loop's second-order terms (a rotation
+  // times a translation) answer at sums of the target's frequencies.
+  const double unexplained = std::pow(0.1 * tolerance, 2);
+  const std::size_t n = target.size();
+  const double lowest = 2.0 / period_s;
+  const double highest = 0.1 / dt_s;
+  if (n < 2) {
+    return std::min(lowest, highest);
+  }
+  // A Hann window keeps a record that does not return to its start from spreading power, and
+  // lets it be padded with zeros to a length the FFT takes fast (a prime length is quadratic).
+  const std::size_t length = detail::fast_fft_length(n);
+  std::vector<double> power(length / 2 + 1, 0.0);
+  Eigen::FFT<double> fft;
+  std::vector<Complex> values(length);
+  std::vector<Complex> spectrum;
+  for (int j = 0; j < 6; ++j) {
+    const double arc = j < 3 ? radius_in : 1.0;
+    double mean = 0.0;
+    for (const Vector6d& pose : target) {
+      mean += pose(j);
+    }
+    mean /= static_cast<double>(n);
+    std::fill(values.begin(), values.end(), Complex(0.0, 0.0));
+    for (std::size_t s = 0; s < n; ++s) {
+      const double window = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(s) /
+                                                 static_cast<double>(n));
+      values[s] = {arc * (target[s](j) - mean) * window, 0.0};
+    }
+    fft.fwd(spectrum, values);
+    for (std::size_t m = 1; m < power.size(); ++m) {
+      power[m] += std::norm(spectrum[m]);
+    }
+  }
+  double total = 0.0;
+  for (const double p : power) {
+    total += p;
+  }
+  if (!(total > 0.0)) {
+    return std::min(lowest, highest);
+  }
+  double below = 0.0;
+  std::size_t m = 1;
+  for (; m < power.size(); ++m) {
+    below += power[m];
+    if (below >= (1.0 - unexplained) * total) {
+      break;
+    }
+  }
+  const double f_hz = static_cast<double>(m) / (static_cast<double>(length) * dt_s);
+  return std::clamp(2.0 * f_hz, std::min(lowest, highest), highest);
 }
 
 ReplayResult replay(const Platform& platform, const ServoOptions& loop,

@@ -128,6 +128,14 @@ Matrix6cd FrequencyResponse::at(double f_hz) const {
   return (1.0 - w) * response[lo] + w * response[hi];
 }
 
+double FrequencyResponse::lowest_coherence() const {
+  double lowest = 1.0;
+  for (const Matrix6d& c : coherence) {
+    lowest = std::min(lowest, c.diagonal().minCoeff());
+  }
+  return lowest;
+}
+
 Result<void> validate_identification(const IdentificationOptions& options) {
   const double dt = options.sample_interval_s;
   if (!(std::isfinite(dt) && dt > 0.0)) {

@@ -49,14 +49,6 @@ struct ReplayTarget {
 /// interval), a value that is not finite, a target that never leaves neutral.
 Result<ReplayTarget> replay_target(const ReplaySettings& settings);
 
-/// The band a target needs [Hz]: twice the frequency below which all but (tolerance /
-/// 10)^2 of its motion's power lies (angles as arcs at the joint radius; the power above it
-/// leaves an RMS error of a tenth of the tolerance; the loop's second-order terms answer at
-/// sums of its frequencies), at least two lines of the identification period, at most a
-/// tenth of its sample rate.
-double target_band_hz(const ReplayTarget& target, double radius_in, double period_s,
-                      double tolerance);
-
 /// What a replay runs: the loop's options, the identification's and the iteration's, checked.
 struct ReplayPlan {
   sim::ServoOptions loop;

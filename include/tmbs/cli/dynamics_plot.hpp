@@ -27,6 +27,9 @@ std::optional<PlotFormat> plot_format_of(std::string_view path);
 std::string plot_double_quoted(std::string_view text);
 /// The `set terminal` line of a picture format (1400 x 1000, white background).
 std::string plot_terminal(PlotFormat format);
+/// The `set terminal` line (and its line break) of a picture format at a size in pixels, as
+/// gnuplot_terminal writes it (font sans 10, white background).
+std::string plot_terminal(PlotFormat format, int width, int height);
 
 /// A temporary file of plot rows, written line by line as a run goes and removed when it is
 /// destroyed (the data of gnuplot's `plot` commands).

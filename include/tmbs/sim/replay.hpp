@@ -31,6 +31,9 @@ struct FrequencyResponse {
   std::vector<Matrix6d> coherence;
   double band_hz = 0.0;  // the highest frequency identified [Hz]
 
+  /// The lowest coherence of the diagonal over the lines (1 when there are none).
+  double lowest_coherence() const;
+
   /// H at frequency f: linear between the lines; below the first, a real part even in f and
   /// an imaginary part odd (a + c f^2 + i (b f + d f^3), through the first two lines); the
   /// last line's above the band.
@@ -109,6 +112,14 @@ struct ReplayResult {
 /// arcs at `radius_in`, the platform's joint radius), so a degree of freedom the target keeps
 /// still is held to the motion of the others. All zero when the target never leaves neutral.
 Vector6d replay_error_scale(const std::vector<Vector6d>& target, double radius_in);
+
+/// The band a target needs [Hz]: twice the frequency below which all but (tolerance /
+/// 10)^2 of its motion's power lies (angles as arcs at the joint radius; the power above it
+/// leaves an RMS error of a tenth of the tolerance; the loop's second-order terms answer at
+/// sums of its frequencies), at least two lines of the identification period, at most a
+/// tenth of the sample rate 1 / dt_s.
+double target_band_hz(const std::vector<Vector6d>& target, double dt_s, double radius_in,
+                      double period_s, double tolerance);
 
 /// Called after each iteration; a false return stops the replay (outcome kIterations).
 using ReplayProgress = std::function<bool(const ReplayIteration&)>;

@@ -95,15 +95,6 @@ Result<sim::FrequencyResponse> loop_response(const Platform& platform, const app
   return response;
 }
 
-/// The lowest coherence of the response's diagonal over its lines.
-double lowest_coherence(const sim::FrequencyResponse& response) {
-  double lowest = 1.0;
-  for (const Matrix6d& coherence : response.coherence) {
-    lowest = std::min(lowest, coherence.diagonal().minCoeff());
-  }
-  return lowest;
-}
-
 /// Writes the drive and the response files that were asked for; false after saying why not.
 bool write_motion_files(const ReplayArguments& arguments, const app::ReplayTarget& target,
                         const sim::ReplayResult& result) {
@@ -169,7 +160,7 @@ int run_replay(const CommandContext& context, const ReplayArguments& arguments) 
     return usage_error(kCommand, response.message());
   }
   tmbs::io::message("tmbs replay: the loop's response up to {:.6g} Hz {}; lowest coherence {:.4f}",
-                    response->band_hz, source, lowest_coherence(*response));
+                    response->band_hz, source, response->lowest_coherence());
   const bool terminal = ::isatty(::fileno(stderr)) == 1;
   const sim::ReplayResult result =
       sim::replay(context.platform, plan->loop, target->time_s, target->pose, *response,
