@@ -219,6 +219,26 @@ void apply_option_conventions(CLI::App& app) {
   }
 }
 
+std::size_t command_word_index(const CLI::App& app, const std::vector<std::string>& args) {
+  // The first argument that is neither a top-level option nor its value.
+  std::size_t at = 1;
+  while (at < args.size() && args[at].size() > 1 && args[at].front() == '-' && args[at] != "--") {
+    const CLI::Option* option = app.get_option_no_throw(args[at]);
+    const bool value_follows = option != nullptr && option->get_expected_min() > 0 &&
+                               args[at].find('=') == std::string::npos;
+    at += value_follows ? 2 : 1;
+  }
+  return at;
+}
+
+std::string_view command_word(const CLI::App& app, const std::vector<std::string>& args) {
+  const std::size_t at = command_word_index(app, args);
+  if (at >= args.size() || args[at].starts_with('-')) {
+    return {};
+  }
+  return args[at];
+}
+
 std::optional<int> prepare_arguments(const CLI::App& app, std::vector<std::string>& args) {
   // `--name=` (an empty value CLI11 would call missing) is refused as `--name ''` is.
   for (std::size_t k = 1; k < args.size() && args[k] != "--"; ++k) {
@@ -228,14 +248,7 @@ std::optional<int> prepare_arguments(const CLI::App& app, std::vector<std::strin
       return kExitUsage;
     }
   }
-  // The command word: the first argument that is neither a top-level option nor its value.
-  std::size_t at = 1;
-  while (at < args.size() && args[at].size() > 1 && args[at].front() == '-' && args[at] != "--") {
-    const CLI::Option* option = app.get_option_no_throw(args[at]);
-    const bool value_follows = option != nullptr && option->get_expected_min() > 0 &&
-                               args[at].find('=') == std::string::npos;
-    at += value_follows ? 2 : 1;
-  }
+  const std::size_t at = command_word_index(app, args);
   if (at >= args.size() || args[at].starts_with('-') || is_command(app, args[at])) {
     return std::nullopt;  // no command word, or a known one: CLI11 goes on
   }

@@ -32,13 +32,12 @@ int main(int argc, char** argv) {
       "  tmbs lengths --pose 0.349,0,0,0,0,0\n"
       "\n"  // (help2man joins the lines of a paragraph: each example is one)
       "  printf '1\\n0.349,0,0\\n0,0,0\\n6\\n' | tmbs menu --no-pause");
-  tmbs::cli::add_commands(app, context);
-  tmbs::cli::apply_option_conventions(app);
-
   std::vector<std::string> args(argv, argv + argc);
   if (args.empty()) {
     args.emplace_back("tmbs");
   }
+  tmbs::cli::add_commands(app, context, tmbs::cli::command_word(app, args));
+  tmbs::cli::apply_option_conventions(app);
   if (const auto stop = tmbs::cli::prepare_arguments(app, args)) {
     return *stop;
   }

@@ -40,4 +40,18 @@ void add_commands(CLI::App& app, CommandContext& context) {
 #undef TMBS_ADD_COMMAND
 }
 
+void add_commands(CLI::App& app, CommandContext& context, std::string_view word) {
+  // A run takes one command (main's require_subcommand(0, 1)): once it is parsed, CLI11 takes
+  // no later word for another, so the others are not needed (tests/commands/
+  // command_registration_test.cpp compares the parses).
+#define TMBS_ADD_NAMED_COMMAND(name)    \
+  if (word == #name) {                  \
+    add_##name##_command(app, context); \
+    return;                             \
+  }
+  TMBS_COMMANDS(TMBS_ADD_NAMED_COMMAND)
+#undef TMBS_ADD_NAMED_COMMAND
+  add_commands(app, context);
+}
+
 }  // namespace tmbs::cli

@@ -39,6 +39,12 @@ std::string_view option_placeholder(std::string_view long_name);
 /// with its messages (`"1e-400" is not a number within double precision range`).
 void apply_option_conventions(CLI::App& app);
 
+/// The command word of `args` (args[0] the program): the first argument that is neither an
+/// option of `app`'s top level nor its value; empty when there is none (or only "--" and what
+/// follows). command_word_index is its index (args.size() when there is none).
+std::size_t command_word_index(const CLI::App& app, const std::vector<std::string>& args);
+std::string_view command_word(const CLI::App& app, const std::vector<std::string>& args);
+
 /// Looks at the command word of `args` (args[0] the program) before CLI11 parses them:
 /// `help` becomes `--help` (`tmbs help`, the same text as `tmbs --help`) or `<command> --help`
 /// (`tmbs help lengths`); an unknown command is reported with the nearest known one, and

@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
@@ -30,6 +31,11 @@ struct CommandContext {
 
 /// Registers every subcommand of tmbs on `app` (src/cli/registry.cpp).
 void add_commands(CLI::App& app, CommandContext& context);
+
+/// The same for a run whose command word is `word` (command_word): that command alone, which
+/// spares a one-off command the set-up of a dozen others' options; every command when `word`
+/// names none (`tmbs`, `tmbs --help`, `tmbs help ...`, a mistyped command).
+void add_commands(CLI::App& app, CommandContext& context, std::string_view word);
 
 /// The interactive menu with default options, for `tmbs` without a subcommand.
 int run_default_menu(const CommandContext& context);
