@@ -10,6 +10,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "report_instants.hpp"
+#include "run_records.hpp"
 #include "servo_motion.hpp"
 
 namespace tmbs::sim {
@@ -189,10 +190,7 @@ class ServoReporter {
       sample_.report = dynamics_report(config_.geometry, config_.mass, options_.servo.model,
                                        sample_.loop.force_lb, sample_.state, false);
     }
-    ++result_.report_count;
-    result_.last_report_time_s = t;
-    result_.last_valid_time_s = t;
-    result_.last_valid_state = sample_.state;
+    record_report(result_, t, sample_.state);
     if (observer_) {
       observer_(sample_);
     }
@@ -208,32 +206,18 @@ class ServoReporter {
   ServoSample sample_{};
 };
 
-/// Bisection for the first instant outside the model in (t_valid, t_invalid] on the dense
-/// output (as simulate), given the state at any instant of the bracket.
+/// The first instant outside the model in (t_valid, t_invalid] on the dense output
+/// (record_exit), given the loop's state at any instant of the bracket.
 template <typename StateAt>
 void locate_exit(const Platform& config, const ServoOptions& options, double t_valid,
                  double t_invalid, Status status, const StateAt& state_at,
                  SimulationResult& result) {
-  result.last_valid_state = platform_of(state_at(t_valid));
-  for (int i = 0; i < 200; ++i) {
-    const double width = t_invalid - t_valid;
-    if (!(width > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, t_invalid))) {
-      break;
-    }
-    const double t_mid = t_valid + 0.5 * width;
-    const State mid = state_at(t_mid);
-    const Status mid_status = check_state(config.geometry, options.limits, platform_of(mid));
-    if (mid_status == Status::kOk) {
-      t_valid = t_mid;
-      result.last_valid_state = platform_of(mid);
-    } else {
-      t_invalid = t_mid;
-      status = mid_status;
-    }
-  }
-  result.status = status;
-  result.stop_time_s = t_invalid;
-  result.last_valid_time_s = t_valid;
+  record_exit(
+      t_valid, t_invalid, status, [&](double t) { return platform_of(state_at(t)); },
+      [&](const PlatformState& state) {
+        return check_state(config.geometry, options.limits, state);
+      },
+      result);
 }
 
 /// A trajectory's samples as the ends of the integrator's steps: the cubic between two samples

@@ -10,6 +10,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "report_instants.hpp"
+#include "run_records.hpp"
 
 namespace tmbs::sim {
 namespace {
@@ -46,33 +47,17 @@ class EquationsOfMotion {
   const SimulationOptions& options_;
 };
 
-/// Bisection for the first instant outside the model in (t_valid, t_invalid], given the
-/// state at any instant of the bracket. Stops when the bracket is a few ulps wide.
+/// The first instant outside the model in (t_valid, t_invalid] (record_exit).
 template <typename StateAt>
 void locate_exit(const Platform& config, const SimulationOptions& options, double t_valid,
                  double t_invalid, Status invalid_status, const StateAt& state_at,
                  SimulationResult& result) {
-  Status status = invalid_status;
-  result.last_valid_state = state_at(t_valid);
-  for (int i = 0; i < 200; ++i) {
-    const double width = t_invalid - t_valid;
-    if (!(width > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, t_invalid))) {
-      break;
-    }
-    const double t_mid = t_valid + 0.5 * width;
-    const PlatformState mid = state_at(t_mid);
-    const Status mid_status = check_state(config.geometry, options.limits, mid);
-    if (mid_status == Status::kOk) {
-      t_valid = t_mid;
-      result.last_valid_state = mid;
-    } else {
-      t_invalid = t_mid;
-      status = mid_status;
-    }
-  }
-  result.status = status;
-  result.stop_time_s = t_invalid;
-  result.last_valid_time_s = t_valid;
+  record_exit(
+      t_valid, t_invalid, invalid_status, state_at,
+      [&](const PlatformState& state) {
+        return check_state(config.geometry, options.limits, state);
+      },
+      result);
 }
 
 class Reporter {
@@ -86,10 +71,7 @@ class Reporter {
     sample_.state = state;
     sample_.report = dynamics_report(config_.geometry, config_.mass, options_.model,
                                      options_.force_lb, state, options_.with_decoupling);
-    ++result_.report_count;
-    result_.last_report_time_s = t;
-    result_.last_valid_time_s = t;
-    result_.last_valid_state = state;
+    record_report(result_, t, state);
     if (observer_) {
       observer_(sample_);
     }
