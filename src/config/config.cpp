@@ -273,13 +273,13 @@ Result<void> validate(const Platform& platform, const JointKeys& keys) {
           "keys 'mass.inertia', 'mass.mass_menu', 'mass.mass_dynamics' with '{}' (r = {:.6g} "
           "in): {}",
           keys.platform, std::sqrt(platform.geometry.p_PoPi_P.colwise().squaredNorm().mean()),
-          describe(RangeDefect::kMassRatio))};
+          describe(PlatformFault::kMassRatio))};
     case PlatformFault::kGravityRange:
       return Error{key + fmt::format("must lie between {} and {:g} in/s^2 (got {:g}; the TMBS's "
                                      "is 32.2 * 12 = 386.4)",
                                      kMinGravity, kMaxGravity, platform.mass.gravity)};
     case PlatformFault::kIllConditionedAtNeutral:
-      return Error{key + std::string(describe(RangeDefect::kNeutralCondition))};
+      return Error{key + std::string(describe(PlatformFault::kIllConditionedAtNeutral))};
     case PlatformFault::kSingularAtNeutral:
       return Error{key +
                    "the rate matrix S is singular at the neutral pose (no six actuators can hold "

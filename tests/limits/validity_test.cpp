@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -21,33 +22,36 @@ Geometry geometry_with_platform_angle(double platform_start_angle_deg) {
 
 TEST(Validity, TheReportsPlatformPasses) {
   const Geometry geometry = tmbs_geometry();
-  EXPECT_EQ(check_mass_properties(geometry, tmbs_mass_properties()).defect, RangeDefect::kNone);
-  EXPECT_EQ(check_neutral_pose(geometry).defect, RangeDefect::kNone);
+  EXPECT_EQ(check_mass_properties(geometry, tmbs_mass_properties()).fault, PlatformFault::kNone);
+  EXPECT_EQ(check_neutral_pose(geometry).fault, PlatformFault::kNone);
 }
 
 TEST(Validity, MassesAndMomentsMustBePositiveNormalNumbers) {
   const Geometry geometry = tmbs_geometry();
+  constexpr std::array<PlatformField, 3> kMoments = {
+      PlatformField::kInertiaX, PlatformField::kInertiaY, PlatformField::kInertiaZ};
   const double denormal = std::numeric_limits<double>::denorm_min() * 2000.0;  // 1e-320
   for (const double bad : {denormal, 0.0, -1.0, std::numeric_limits<double>::infinity(),
                            std::numeric_limits<double>::quiet_NaN()}) {
     for (int k = 0; k < 3; ++k) {
       MassProperties mass = tmbs_mass_properties();
       mass.inertia_P(k) = bad;
-      const RangeCheck check = check_mass_properties(geometry, mass);
-      EXPECT_EQ(check.defect, RangeDefect::kInertiaNotNormal) << bad;
-      EXPECT_EQ(check.index, k);
+      const PlatformCheck check = check_mass_properties(geometry, mass);
+      EXPECT_EQ(check.fault, PlatformFault::kNotNormal) << bad;
+      EXPECT_EQ(check.field, kMoments[static_cast<std::size_t>(k)]);
     }
     MassProperties mass = tmbs_mass_properties();
     mass.mass_dynamics = bad;
-    EXPECT_EQ(check_mass_properties(geometry, mass).defect, RangeDefect::kMassNotNormal);
-    EXPECT_EQ(check_mass_properties(geometry, mass).index, 1);
+    EXPECT_EQ(check_mass_properties(geometry, mass).fault, PlatformFault::kNotNormal);
+    EXPECT_EQ(check_mass_properties(geometry, mass).field, PlatformField::kMassDynamics);
     mass = tmbs_mass_properties();
     mass.mass_menu = bad;
-    EXPECT_EQ(check_mass_properties(geometry, mass).index, 0);
+    EXPECT_EQ(check_mass_properties(geometry, mass).field, PlatformField::kMassMenu);
   }
   MassProperties mass = tmbs_mass_properties();
   mass.gravity = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(check_mass_properties(geometry, mass).defect, RangeDefect::kGravityNotFinite);
+  EXPECT_EQ(check_mass_properties(geometry, mass).fault, PlatformFault::kNonFinite);
+  EXPECT_EQ(check_mass_properties(geometry, mass).field, PlatformField::kGravity);
 }
 
 TEST(Validity, TheRatioOfMomentsAndMassesIsBounded) {
@@ -56,29 +60,29 @@ TEST(Validity, TheRatioOfMomentsAndMassesIsBounded) {
   // (every platform joint is 100 in from Po, Table 1).
   MassProperties mass = tmbs_mass_properties();
   mass.inertia_P(2) = 1e300;
-  const RangeCheck check = check_mass_properties(geometry, mass);
-  EXPECT_EQ(check.defect, RangeDefect::kMassRatio);
+  const PlatformCheck check = check_mass_properties(geometry, mass);
+  EXPECT_EQ(check.fault, PlatformFault::kMassRatio);
   // Both sides of the bound: a ratio just inside passes, just outside fails.
   const double smallest = 59000.0;
   mass = tmbs_mass_properties();
   mass.inertia_P(2) = smallest * kMaxPlatformCondition * (1.0 - 1e-9);
-  EXPECT_EQ(check_mass_properties(geometry, mass).defect, RangeDefect::kNone);
+  EXPECT_EQ(check_mass_properties(geometry, mass).fault, PlatformFault::kNone);
   mass.inertia_P(2) = smallest * kMaxPlatformCondition * (1.0 + 1e-9);
-  EXPECT_EQ(check_mass_properties(geometry, mass).defect, RangeDefect::kMassRatio);
+  EXPECT_EQ(check_mass_properties(geometry, mass).fault, PlatformFault::kMassRatio);
   // A tiny mass: its m r^2 is the smallest entry.
   mass = tmbs_mass_properties();
   mass.mass_dynamics = 1e-300;
-  EXPECT_EQ(check_mass_properties(geometry, mass).defect, RangeDefect::kMassRatio);
+  EXPECT_EQ(check_mass_properties(geometry, mass).fault, PlatformFault::kMassRatio);
 }
 
 TEST(Validity, ANearlySingularGeometryIsRefusedAtTheNeutralPose) {
   // With the platform pairs at 30 deg from the base pairs the legs cross in a singular
   // arrangement; cond(S) grows as 1 / (30 deg - angle), a simple pole.
-  const RangeCheck near = check_neutral_pose(geometry_with_platform_angle(29.99999999));
-  EXPECT_EQ(near.defect, RangeDefect::kNeutralCondition);
+  const PlatformCheck near = check_neutral_pose(geometry_with_platform_angle(29.99999999));
+  EXPECT_EQ(near.fault, PlatformFault::kIllConditionedAtNeutral);
   EXPECT_GT(near.value, kMaxPlatformCondition);
-  EXPECT_EQ(check_neutral_pose(geometry_with_platform_angle(30.0 - 1e-3)).defect,
-            RangeDefect::kNone);
+  EXPECT_EQ(check_neutral_pose(geometry_with_platform_angle(30.0 - 1e-3)).fault,
+            PlatformFault::kNone);
   // The pole: cond * distance is constant to first order (the next term is O(distance)).
   const Geometry g2 = geometry_with_platform_angle(30.0 - 1e-2);
   const Geometry g4 = geometry_with_platform_angle(30.0 - 1e-4);
@@ -86,7 +90,7 @@ TEST(Validity, ANearlySingularGeometryIsRefusedAtTheNeutralPose) {
   const double c4 = condition_number(rate_matrix(g4, actuator_state(g4, Pose::neutral())));
   // Relative agreement to 1%: the first-order term over a step of 1e-2 deg out of 60 deg.
   EXPECT_NEAR(c2 * 1e-2 / (c4 * 1e-4), 1.0, 1e-2);
-  EXPECT_EQ(check_neutral_pose(g4).defect, RangeDefect::kNeutralCondition);
+  EXPECT_EQ(check_neutral_pose(g4).fault, PlatformFault::kIllConditionedAtNeutral);
 }
 
 TEST(Validity, ActuatorStateStatusCatchesEveryNonFiniteIntermediate) {
@@ -109,7 +113,7 @@ TEST(Validity, ActuatorStateStatusCatchesEveryNonFiniteIntermediate) {
   Geometry touching = geometry;
   touching.p_PoPi_P.col(3) = geometry.p_BoBi_B.col(3) - Eigen::Vector3d(0.0, 0.0, geometry.hgt);
   EXPECT_EQ(actuator_state_status(actuator_state(touching, Pose::neutral())), Status::kNonFinite);
-  EXPECT_EQ(check_neutral_pose(touching).defect, RangeDefect::kZeroNeutralLength);
+  EXPECT_EQ(check_neutral_pose(touching).fault, PlatformFault::kZeroLengthAtNeutral);
 }
 
 TEST(Validity, HoldForcesAtAnOverflowingPoseOrWeightAreAStatus) {

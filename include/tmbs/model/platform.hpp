@@ -69,8 +69,13 @@ struct PlatformCheck {
   PlatformField field = PlatformField::kNone;
   int joint_a = 0;  // kJointsCoincide: the two joints, 1-based
   int joint_b = 0;
+  double value = 0.0;  // the value at fault (kMassRatio: the ratio; kIllConditionedAtNeutral:
+                       // cond_2(S); kNotNormal, kNonFinite of gravity: the number)
   constexpr bool ok() const { return fault == PlatformFault::kNone; }
 };
+
+/// A short English description of a fault, for messages (without the field it is in).
+std::string_view describe(PlatformFault fault);
 
 /// Joints closer than this fraction of the largest joint radius count as coincident, and a
 /// joint set whose second singular value (after centring) is below this fraction of its first

@@ -100,25 +100,47 @@ PlatformCheck check_platform(const Platform& platform) {
     return {PlatformFault::kSingularAtNeutral, PlatformField::kGeometry};
   }
   // The physical range (validity.hpp): normal doubles, a bounded ratio, a well-conditioned S.
-  const RangeCheck range = check_mass_properties(geometry, mass);
-  switch (range.defect) {
-    case RangeDefect::kInertiaNotNormal: {
-      constexpr PlatformField kFields[] = {PlatformField::kInertiaX, PlatformField::kInertiaY,
-                                           PlatformField::kInertiaZ};
-      return {PlatformFault::kNotNormal, kFields[static_cast<std::size_t>(range.index)]};
-    }
-    case RangeDefect::kMassNotNormal:
-      return {PlatformFault::kNotNormal,
-              range.index == 0 ? PlatformField::kMassMenu : PlatformField::kMassDynamics};
-    case RangeDefect::kMassRatio:
-      return {PlatformFault::kMassRatio, PlatformField::kNone};
-    default:
-      break;
+  if (const PlatformCheck range = check_mass_properties(geometry, mass);
+      range.fault == PlatformFault::kNotNormal || range.fault == PlatformFault::kMassRatio) {
+    return range;
   }
-  if (check_neutral_pose(geometry).defect == RangeDefect::kNeutralCondition) {
-    return {PlatformFault::kIllConditionedAtNeutral, PlatformField::kGeometry};
+  if (const PlatformCheck neutral_range = check_neutral_pose(geometry);
+      neutral_range.fault == PlatformFault::kIllConditionedAtNeutral) {
+    return neutral_range;
   }
   return {};
+}
+
+std::string_view describe(PlatformFault fault) {
+  switch (fault) {
+    case PlatformFault::kNone:
+      return "ok";
+    case PlatformFault::kNonFinite:
+      return "a number is not finite";
+    case PlatformFault::kNotPositive:
+      return "a length, mass or inertia must be positive";
+    case PlatformFault::kJointsCoincide:
+      return "two joints coincide";
+    case PlatformFault::kJointsCollinear:
+      return "the six joints are collinear";
+    case PlatformFault::kStrokeOrder:
+      return "min_length must be less than max_length";
+    case PlatformFault::kZeroLengthAtNeutral:
+      return "an actuator has zero length at the neutral pose";
+    case PlatformFault::kSingularAtNeutral:
+      return "the rate matrix S is singular at the neutral pose";
+    case PlatformFault::kNotNormal:
+      return "a mass or moment of inertia must be a positive normal number";
+    case PlatformFault::kMassRatio:
+      return "the moments of inertia and the masses (as m r^2) differ by more than the factor "
+             "1e7 that double precision can carry through D";
+    case PlatformFault::kIllConditionedAtNeutral:
+      return "the rate matrix S at the neutral pose has a condition number above 1e7 (the "
+             "geometry is nearly singular)";
+    case PlatformFault::kGravityRange:
+      return "gravity outside the range a motion base can have";
+  }
+  return "unknown fault";
 }
 
 }  // namespace tmbs

@@ -14,20 +14,28 @@ bool positive_normal(double value) { return value > 0.0 && std::isnormal(value);
 
 }  // namespace
 
-RangeCheck check_mass_properties(const Geometry& geometry, const MassProperties& mass) {
+PlatformCheck check_mass_properties(const Geometry& geometry, const MassProperties& mass) {
+  constexpr std::array<PlatformField, 3> kMoments = {
+      PlatformField::kInertiaX, PlatformField::kInertiaY, PlatformField::kInertiaZ};
   for (int k = 0; k < 3; ++k) {
     if (!positive_normal(mass.inertia_P(k))) {
-      return {RangeDefect::kInertiaNotNormal, k, mass.inertia_P(k)};
+      return {.fault = PlatformFault::kNotNormal,
+              .field = kMoments[static_cast<std::size_t>(k)],
+              .value = mass.inertia_P(k)};
     }
   }
   const std::array<double, 2> masses = {mass.mass_menu, mass.mass_dynamics};
   for (int k = 0; k < 2; ++k) {
     if (!positive_normal(masses[static_cast<std::size_t>(k)])) {
-      return {RangeDefect::kMassNotNormal, k, masses[static_cast<std::size_t>(k)]};
+      return {.fault = PlatformFault::kNotNormal,
+              .field = k == 0 ? PlatformField::kMassMenu : PlatformField::kMassDynamics,
+              .value = masses[static_cast<std::size_t>(k)]};
     }
   }
   if (!std::isfinite(mass.gravity)) {
-    return {RangeDefect::kGravityNotFinite, 0, mass.gravity};
+    return {.fault = PlatformFault::kNonFinite,
+            .field = PlatformField::kGravity,
+            .value = mass.gravity};
   }
   // Eq 40-43: A = diag(Ix, Iy, Iz, m, m, m) meets S^-1, whose angular and linear columns
   // differ by the joint radius r; in the same units the entries are I_k and m r^2.
@@ -42,19 +50,21 @@ RangeCheck check_mass_properties(const Geometry& geometry, const MassProperties&
   }
   const double ratio = largest / smallest;
   if (!(ratio <= kMaxPlatformCondition)) {
-    return {RangeDefect::kMassRatio, 0, ratio};
+    return {.fault = PlatformFault::kMassRatio, .value = ratio};
   }
   return {};
 }
 
-RangeCheck check_neutral_pose(const Geometry& geometry) {
+PlatformCheck check_neutral_pose(const Geometry& geometry) {
   const ActuatorState neutral = actuator_state(geometry, Pose::neutral());
   if (actuator_state_status(neutral) != Status::kOk) {
-    return {RangeDefect::kZeroNeutralLength, 0, 0.0};
+    return {.fault = PlatformFault::kZeroLengthAtNeutral, .field = PlatformField::kGeometry};
   }
   const double condition = condition_number(rate_matrix(geometry, neutral));
   if (!(condition <= kMaxPlatformCondition)) {
-    return {RangeDefect::kNeutralCondition, 0, condition};
+    return {.fault = PlatformFault::kIllConditionedAtNeutral,
+            .field = PlatformField::kGeometry,
+            .value = condition};
   }
   return {};
 }
