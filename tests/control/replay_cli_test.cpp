@@ -193,8 +193,10 @@ TEST(ReplayCli, ATargetBeyondTheLimitsEndsWithTheFirstViolationWhereTrajectoryFi
     const std::string drive_file = scratch("far-drive.csv");
     const std::string response_file = scratch("far-response.csv");
     const RunResult run =
-        run_tmbs(fmt::format("replay --target {} --feedforward weight {} --drive {} --response {} "
-                             "--format csv",
+        // (Identified with lines 0.25 Hz apart, --period 4: the limits are checked on whatever
+        // drive the iteration keeps, and a third of the default period's runs suffices.)
+        run_tmbs(fmt::format("replay --target {} --feedforward weight {} --period 4 --drive {} "
+                             "--response {} --format csv",
                              target_file, limits, drive_file, response_file));
     EXPECT_EQ(run.status, 1) << run.err;
     for (const auto& [what, file] :

@@ -103,6 +103,10 @@ IdentificationOptions small_excitation(double band_hz) {
   IdentificationOptions options;
   options.sample_interval_s = 0.002;
   options.band_hz = band_hz;
+  // Lines 0.25 Hz apart (40 up to 10 Hz): the identity of H and the linearisation holds at
+  // every line whatever their spacing, and a period of 4 s is 20 time constants of the
+  // slowest loop here (5 Hz, damping 0.7: 1 / (zeta wn) = 45 ms), so the first settles.
+  options.period_s = 4.0;
   // 0.05 in and 0.5 mrad (0.05 in of arc) RMS: small against the platform's dimensions.
   options.rms << 5e-4, 5e-4, 5e-4, 0.05, 0.05, 0.05;
   return options;
@@ -115,7 +119,7 @@ void expect_identified_is_linearised(const ServoOptions& loop, double band_hz, d
       identify_response(platform, loop, small_excitation(band_hz), status);
   ASSERT_EQ(status, Status::kOk);
   ASSERT_FALSE(identified.frequency_hz.empty());
-  EXPECT_NEAR(identified.band_hz, band_hz, 1.0 / 12.0);
+  EXPECT_NEAR(identified.band_hz, band_hz, 1.0 / small_excitation(band_hz).period_s);
   const Linearisation lin = linearise(platform, loop.servo);
   double worst = 0.0;
   for (std::size_t k = 0; k < identified.frequency_hz.size(); ++k) {
