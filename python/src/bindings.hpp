@@ -86,6 +86,11 @@ inline constexpr const char* kEnvelopeDoc =
     "The core of tmbs.envelope (python/tmbs), the numbers of `tmbs hydraulics --envelope` keyed "
     "by its CSV columns. Call tmbs.envelope: it checks the arguments and documents them.";
 
+inline constexpr const char* kWorkspaceModesDoc =
+    "The core of tmbs.hydraulics(workspace=True) (python/tmbs), the numbers of `tmbs hydraulics "
+    "--workspace` keyed by its CSV columns. Call tmbs.hydraulics: it checks the arguments and "
+    "documents them.";
+
 inline constexpr const char* kSizeDoc =
     "The core of tmbs.size (python/tmbs), the numbers of `tmbs hydraulics --size` keyed by its "
     "CSV columns. Call tmbs.size: it checks the arguments and documents them.";

@@ -17,7 +17,9 @@
 #include "tables.hpp"
 #include "tmbs/app/hydraulic_envelope.hpp"
 #include "tmbs/app/hydraulic_loop.hpp"
+#include "tmbs/app/hydraulic_sizing_answer.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
+#include "tmbs/app/hydraulic_workspace.hpp"
 #include "tmbs/app/length_limits.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/app/spelling.hpp"
@@ -61,6 +63,8 @@ struct LoopArguments {
   double damping;
   std::string actuator;
   double actuator_bandwidth_hz;
+  py::object pressure_feedback;     // None: the [actuator] table's [1/psi]
+  py::object velocity_feedforward;  // None: the table's
 };
 
 /// The loop of `arguments` whose gain is measured (app::measured_loop), or a ValueError.
@@ -77,6 +81,12 @@ ServoParameters loop_of(const Hydraulics& h, const std::string& config,
   settings.damping = arguments.damping;
   settings.actuator = arguments.actuator;
   settings.actuator_bandwidth_hz = arguments.actuator_bandwidth_hz;
+  if (!arguments.pressure_feedback.is_none()) {
+    settings.pressure_feedback = arguments.pressure_feedback.cast<double>();
+  }
+  if (!arguments.velocity_feedforward.is_none()) {
+    settings.velocity_feedforward = arguments.velocity_feedforward.cast<double>();
+  }
   Result<ServoParameters> loop = app::measured_loop(h.platform, config, settings);
   if (!loop) {
     throw py::value_error(fmt::format("tmbs.{}: {}", function, loop.message()));
@@ -154,19 +164,57 @@ py::dict hydraulics(const py::object& poses, const std::string& config, bool deg
   return table.to_dict();
 }
 
+/// tmbs hydraulics --workspace: the lowest oil-column mode over the grid about one pose.
+py::dict workspace_modes(const py::object& pose_object, const std::string& config, bool degrees,
+                         int grid, const py::object& span) {
+  const Hydraulics h = hydraulics_of(config, "hydraulics");
+  const Rows6 rows = poses_of(pose_object, degrees, "hydraulics");
+  if (!rows.single()) {
+    throw py::value_error("tmbs.hydraulics: workspace=True takes one pose, shape (6,)");
+  }
+  app::ModeGridSettings settings;
+  settings.points = grid;
+  if (!span.is_none()) {
+    const Rows6 spans = poses_of(span, degrees, "hydraulics");
+    if (!spans.single()) {
+      throw py::value_error("tmbs.hydraulics: span must be six half-widths, shape (6,)");
+    }
+    settings.span = spans.row(0);
+  }
+  if (auto checked = app::check_mode_grid(settings, "grid", "span"); !checked) {
+    throw py::value_error("tmbs.hydraulics: " + checked.message());
+  }
+  app::LowestOilMode lowest;
+  {
+    py::gil_scoped_release release;
+    lowest =
+        app::lowest_oil_mode(h.platform, h.hydraulic, Pose::from_vector(rows.row(0)), settings);
+  }
+  TableCollector table(with_pose(app::lowest_mode_columns(), degrees));
+  const std::string status = app::lowest_mode_status(lowest);
+  std::vector<io::Cell> cells;
+  app::lowest_mode_cells(lowest, status, cells);
+  table.add(cells);
+  py::dict out = table.to_dict();
+  out["summary"] = app::describe_lowest_mode(lowest, settings.points, degrees);
+  return out;
+}
+
 py::dict sine_limits(double frequency_hz, const py::object& poses, const std::string& config,
                      bool degrees, const std::string& control, const py::object& feedforward,
                      bool integral, double loop_frequency, double damping,
-                     const std::string& actuator, double actuator_bandwidth) {
+                     const std::string& actuator, double actuator_bandwidth,
+                     const py::object& pressure_feedback, const py::object& velocity_feedforward) {
   if (!(frequency_hz > 0.0) || !std::isfinite(frequency_hz)) {
     throw py::value_error(fmt::format(
         "tmbs.sine_limits: frequency must be a positive frequency [Hz] (got {})", frequency_hz));
   }
   const Hydraulics h = hydraulics_of(config, "sine_limits");
-  const ServoParameters loop = loop_of(
-      h, config,
-      {control, feedforward, integral, loop_frequency, damping, actuator, actuator_bandwidth},
-      "sine_limits");
+  const ServoParameters loop =
+      loop_of(h, config,
+              {control, feedforward, integral, loop_frequency, damping, actuator,
+               actuator_bandwidth, pressure_feedback, velocity_feedforward},
+              "sine_limits");
   const Rows6 rows = poses_of(poses, degrees, "sine_limits");
   std::vector<io::Column> columns = with_pose(app::sine_limit_columns(), degrees);
   for (io::Column& column : app::loop_gain_columns()) {
@@ -199,7 +247,8 @@ py::dict envelope(const std::string& dof, double from_hz, double to_hz, int poin
                   const py::object& pose_object, const std::string& config, bool degrees,
                   const std::string& control, const py::object& feedforward, bool integral,
                   double loop_frequency, double damping, const std::string& actuator,
-                  double actuator_bandwidth) {
+                  double actuator_bandwidth, const py::object& pressure_feedback,
+                  const py::object& velocity_feedforward) {
   app::EnvelopeSettings settings{sim::dof_index(dof), from_hz, to_hz, points,
                                  app::Spelling::python()};
   if (settings.dof < 0) {
@@ -214,10 +263,11 @@ py::dict envelope(const std::string& dof, double from_hz, double to_hz, int poin
   if (!rows.single()) {
     throw py::value_error("tmbs.envelope: pose must be one pose, shape (6,)");
   }
-  const ServoParameters loop = loop_of(
-      h, config,
-      {control, feedforward, integral, loop_frequency, damping, actuator, actuator_bandwidth},
-      "envelope");
+  const ServoParameters loop =
+      loop_of(h, config,
+              {control, feedforward, integral, loop_frequency, damping, actuator,
+               actuator_bandwidth, pressure_feedback, velocity_feedforward},
+              "envelope");
   const Pose pose = Pose::from_vector(rows.row(0));
   TableCollector table(app::envelope_columns(settings.dof, degrees));
   std::vector<io::Cell> cells;
@@ -245,11 +295,15 @@ py::dict envelope(const std::string& dof, double from_hz, double to_hz, int poin
 
 py::dict size(const std::string& dof_name, double amplitude, double frequency_hz,
               const py::object& pose_object, double mode_ratio, const std::string& config,
-              bool degrees) {
+              bool degrees, double dead_volume) {
   const int dof = sim::dof_index(dof_name);
   if (dof < 0) {
     throw py::value_error(
         fmt::format("tmbs.size: dof must be one of EUx, EUy, EUz, X, Y, Z (got \"{}\")", dof_name));
+  }
+  if (!(dead_volume >= 0.0) || !std::isfinite(dead_volume)) {
+    throw py::value_error(
+        fmt::format("tmbs.size: dead_volume must be a number >= 0 (got {})", dead_volume));
   }
   if (!(amplitude > 0.0) || !(frequency_hz > 0.0) || !(mode_ratio > 0.0)) {
     throw py::value_error(fmt::format(
@@ -265,18 +319,27 @@ py::dict size(const std::string& dof_name, double amplitude, double frequency_hz
   const double amplitude_rad_or_in =
       dof < 3 && degrees ? amplitude / io::angle_output_scale(true) : amplitude;
   const Vector6d pose = rows.row(0);
-  const HydraulicSizing sizing =
-      size_hydraulics(h.platform.geometry, h.platform.mass, h.hydraulic, Pose::from_vector(pose),
-                      dof, amplitude_rad_or_in, frequency_hz, mode_ratio);
-  std::vector<io::Column> columns = with_pose(app::sizing_columns(dof), degrees);
+  const app::SizingAnswer answer =
+      app::size_and_check(h.platform, h.hydraulic, Pose::from_vector(pose),
+                          {dof, amplitude_rad_or_in, frequency_hz, mode_ratio, dead_volume});
+  std::vector<io::Column> columns = app::sizing_columns(dof);
+  for (io::Column& column : app::sizing_check_columns(dof)) {
+    columns.push_back(std::move(column));
+  }
+  columns = with_pose(std::move(columns), degrees);
   columns.push_back({"status", "", 0});
   TableCollector table(std::move(columns));
   std::vector<io::Cell> cells;
-  app::sizing_cells(sizing, dof, amplitude_rad_or_in, frequency_hz, cells);
-  add_row(table, pose, cells, std::nullopt,
-          sizing.status == Status::kOk ? std::string("ok") : app::sizing_failure(sizing));
+  app::sizing_cells(answer.sizing, dof, amplitude_rad_or_in, frequency_hz, cells);
+  app::sizing_check_cells(answer, cells);
+  add_row(table, pose, cells, std::nullopt, app::sizing_status(answer));
   py::dict out = table.to_dict();
-  out["summary"] = app::describe_sizing(sizing, dof, amplitude_rad_or_in, frequency_hz, degrees);
+  out["summary"] =
+      app::describe_sizing(answer.sizing, dof, amplitude_rad_or_in, frequency_hz, degrees);
+  out["check"] = answer.sizing.status == Status::kOk
+                     ? app::describe_sizing_check(answer, dof, degrees)
+                     : std::string();
+  out["confirmed"] = answer.confirmed();
   return out;
 }
 
@@ -289,16 +352,24 @@ void bind_hydraulics(py::module_& module) {
              py::kw_only(), py::arg("degrees") = false, py::arg("control") = "decoupled",
              py::arg("feedforward") = py::none(), py::arg("integral") = false,
              py::arg("loop_frequency") = 5.0, py::arg("damping") = 0.7,
-             py::arg("actuator") = "ideal", py::arg("actuator_bandwidth") = 20.0, kSineLimitsDoc);
+             py::arg("actuator") = "ideal", py::arg("actuator_bandwidth") = 20.0,
+             py::arg("pressure_feedback") = py::none(),
+             py::arg("velocity_feedforward") = py::none(), kSineLimitsDoc);
   module.def("envelope", &envelope, py::arg("dof"), py::arg("from_hz"), py::arg("to_hz"),
              py::arg("points"), py::arg("pose"), py::arg("config"), py::kw_only(),
              py::arg("degrees") = false, py::arg("control") = "decoupled",
              py::arg("feedforward") = py::none(), py::arg("integral") = false,
              py::arg("loop_frequency") = 5.0, py::arg("damping") = 0.7,
-             py::arg("actuator") = "ideal", py::arg("actuator_bandwidth") = 20.0, kEnvelopeDoc);
+             py::arg("actuator") = "ideal", py::arg("actuator_bandwidth") = 20.0,
+             py::arg("pressure_feedback") = py::none(),
+             py::arg("velocity_feedforward") = py::none(), kEnvelopeDoc);
+  module.def("workspace_modes", &workspace_modes, py::arg("pose"), py::arg("config"), py::kw_only(),
+             py::arg("degrees") = false, py::arg("grid") = 5, py::arg("span") = py::none(),
+             kWorkspaceModesDoc);
   module.def("size", &size, py::arg("dof"), py::arg("amplitude"), py::arg("frequency"),
              py::arg("pose"), py::arg("mode_ratio"), py::arg("config"), py::kw_only(),
-             py::arg("degrees") = false, kSizeDoc);
+             py::arg("degrees") = false, py::arg("dead_volume") = kDefaultDeadVolumeRatio,
+             kSizeDoc);
 }
 
 }  // namespace tmbs::python

@@ -96,7 +96,8 @@ Platform servo_platform(const py::object& config, const py::object& platform_obj
 /// The loop's settings shared by tmbs.servo, tmbs.sweep and tmbs.replay, into `a`.
 void loop_settings(app::ServoSettings& a, const std::string& control, const py::object& feedforward,
                    bool integral, double frequency, double damping, const std::string& actuator,
-                   double actuator_bandwidth, double rtol, double atol) {
+                   double actuator_bandwidth, double rtol, double atol,
+                   const py::object& pressure_feedback, const py::object& velocity_feedforward) {
   a.control = control;
   if (!feedforward.is_none()) {
     a.feedforward = feedforward.cast<std::string>();
@@ -106,6 +107,13 @@ void loop_settings(app::ServoSettings& a, const std::string& control, const py::
   a.damping = damping;
   a.actuator = actuator;
   a.actuator_bandwidth_hz = actuator_bandwidth;
+  // The spool's gains, typed as the [actuator] table's (None: the table's own).
+  if (!pressure_feedback.is_none()) {
+    a.pressure_feedback = pressure_feedback.cast<double>();
+  }
+  if (!velocity_feedforward.is_none()) {
+    a.velocity_feedforward = velocity_feedforward.cast<double>();
+  }
   a.rtol = rtol;
   a.atol = atol;
 }
@@ -176,7 +184,8 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
                bool integral, double frequency, double damping, const std::string& actuator,
                double actuator_bandwidth, const py::object& force, double end_time, double interval,
                double rtol, double atol, double from_hz, double to_hz, int points, double amplitude,
-               const py::object& config, const py::object& platform_object, bool degrees) {
+               const py::object& config, const py::object& platform_object, bool degrees,
+               const py::object& pressure_feedback, const py::object& velocity_feedforward) {
   app::ServoSettings a;
   a.spelling = app::Spelling::python();
   // Angles in deg (step, sine, amplitude, command and the output), as --degrees.
@@ -200,7 +209,7 @@ py::dict servo(const py::object& step, const py::object& sine, const py::object&
         app::read_dof_values(sweep.cast<std::string>(), a.spelling.name(app::Setting::kSweep), 0);
   }
   loop_settings(a, control, feedforward, integral, frequency, damping, actuator, actuator_bandwidth,
-                rtol, atol);
+                rtol, atol, pressure_feedback, velocity_feedforward);
   a.end_time_s = end_time;
   a.interval_s = interval;
   a.from_hz = from_hz;
@@ -261,7 +270,8 @@ py::dict replay(const py::object& time, const py::object& target, double toleran
                 const py::object& feedforward, bool integral, double frequency, double damping,
                 const std::string& actuator, double actuator_bandwidth, const py::object& force,
                 double rtol, double atol, const py::object& config,
-                const py::object& platform_object, bool degrees) {
+                const py::object& platform_object, bool degrees,
+                const py::object& pressure_feedback, const py::object& velocity_feedforward) {
   app::ReplaySettings settings;
   app::ServoSettings& a = settings.loop;
   a.spelling = app::Spelling::python();
@@ -288,7 +298,7 @@ py::dict replay(const py::object& time, const py::object& target, double toleran
     settings.limits.max_acceleration = max_acceleration.cast<double>();
   }
   loop_settings(a, control, feedforward, integral, frequency, damping, actuator, actuator_bandwidth,
-                rtol, atol);
+                rtol, atol, pressure_feedback, velocity_feedforward);
   std::string config_path;
   const Platform platform = servo_platform(config, platform_object, config_path);
   const Result<app::ReplayTarget> target_of = app::replay_target(settings);
@@ -357,7 +367,9 @@ void bind_servo(py::module_& module) {
              py::arg("end_time") = 2.0, py::arg("interval") = 0.005, py::arg("rtol") = 1e-10,
              py::arg("atol") = 1e-10, py::arg("from_hz") = 0.5, py::arg("to_hz") = 50.0,
              py::arg("points") = 25, py::arg("amplitude") = 0.01, py::arg("config") = py::none(),
-             py::arg("platform") = py::none(), py::arg("degrees") = false, kServoDoc);
+             py::arg("platform") = py::none(), py::arg("degrees") = false,
+             py::arg("pressure_feedback") = py::none(),
+             py::arg("velocity_feedforward") = py::none(), kServoDoc);
   module.def("replay", &replay, py::arg("T"), py::arg("target"), py::kw_only(),
              py::arg("tolerance") = 0.02, py::arg("gain") = 0.6, py::arg("gain_cap") = 10.0,
              py::arg("iterations") = 8, py::arg("band") = 0.0, py::arg("period") = 12.0,
@@ -367,7 +379,9 @@ void bind_servo(py::module_& module) {
              py::arg("frequency") = 5.0, py::arg("damping") = 0.7, py::arg("actuator") = "ideal",
              py::arg("actuator_bandwidth") = 20.0, py::arg("force") = py::none(),
              py::arg("rtol") = 1e-7, py::arg("atol") = 1e-7, py::arg("config") = py::none(),
-             py::arg("platform") = py::none(), py::arg("degrees") = false, kReplayDoc);
+             py::arg("platform") = py::none(), py::arg("degrees") = false,
+             py::arg("pressure_feedback") = py::none(),
+             py::arg("velocity_feedforward") = py::none(), kReplayDoc);
 }
 
 }  // namespace tmbs::python

@@ -105,7 +105,7 @@ def test_the_closed_loop_is_the_commands_and_the_design_without_gravitys_stiffne
     assert status == 0
     assert_columns_match(band.columns(), rows, names)
     np.testing.assert_array_equal(band.loop, np.where(band.gain >= -3.0, "follows", "limits"))
-    assert "follows to -3 dB up to 2.321 Hz" in band.loop_band
+    assert "follows to -3 dB up to 2.324 Hz" in band.loop_band
 
 
 def test_the_sizing_is_the_commands_and_reaches_its_target():
@@ -114,19 +114,33 @@ def test_the_sizing_is_the_commands_and_reaches_its_target():
     assert status == 0
     assert_columns_match(got.columns(), rows, names)
     assert got.status == "ok" and got.summary.startswith("Z 1 in at 10 Hz takes pistons of")
-    # The flow the valves rate, Kv sqrt(Ps), is the legs' speed times the piston area.
+    # The flow the valves rate, Kv sqrt(Ps), passes the legs' speed through the third of the
+    # supply the peak load pressure (two thirds of it) leaves.
     assert math.isclose(got.rated_flow, got.valve_gain * math.sqrt(got.supply_pressure),
                         rel_tol=1e-15)
-    assert math.isclose(got.rated_flow, got.piston_area * got.leg_speed, rel_tol=1e-12)
+    assert math.isclose(got.rated_flow * math.sqrt(1.0 / 3.0), got.piston_area * got.leg_speed,
+                        rel_tol=1e-12)
     # With the example's 30 in cylinders the oil columns set the area at 10 Hz: the lowest
-    # mode at 3 x 10 Hz (the eigensolver's round-off, 1e-10), the stroke kept.
+    # mode at 3 x 10 Hz (the eigensolver's round-off, 1e-10), the stroke kept, the chambers
+    # the swept volume and a fifth of it again.
     assert got.area_set_by == "oil column"
     assert math.isclose(got.lowest_mode, 30.0, rel_tol=1e-10)
     assert got.leg_stroke == 30.0 and got.supply_pressure < 3000.0
-    # 20 in of heave at 1 Hz: the force at the supply pressure sets it, A Ps = leg_force.
+    assert math.isclose(got.total_volume, 2 * got.piston_area * got.leg_stroke * 1.2,
+                        rel_tol=1e-12)
+    bare = tmbs.size("Z", 1.0, 10.0, config=CONFIG, dead_volume=0.0)
+    assert math.isclose(got.piston_area / bare.piston_area, 1.2, rel_tol=1e-9)
+    # The simulated check: the command's numbers, the amplitude within 5 %, the pressure below
+    # the relief, the flow below the rated.
+    assert got.confirmed and got.sim_check == "confirmed"
+    assert abs(got.sim_amplitude - 1.0) <= 0.05
+    assert got.sim_peak_pressure < got.supply_pressure and got.sim_peak_flow < got.rated_flow
+    assert "the sizing is confirmed" in got.check
+    # 20 in of heave at 1 Hz: the force at two thirds of the supply pressure sets it.
     slow = tmbs.size("Z", 20.0, 1.0, config=CONFIG)
     assert slow.area_set_by == "force" and slow.supply_pressure == 3000.0
-    assert math.isclose(slow.piston_area * slow.supply_pressure, slow.leg_force, rel_tol=1e-12)
+    assert math.isclose(slow.piston_area * slow.supply_pressure * 2.0 / 3.0, slow.leg_force,
+                        rel_tol=1e-12)
     roll = tmbs.size("EUx", 1.5, 10.0, config=CONFIG, degrees=True)
     assert roll.columns()["amplitude"][0] == 1.5
     assert math.isclose(roll.lowest_mode, 30.0, rel_tol=1e-10)

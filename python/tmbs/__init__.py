@@ -16,19 +16,20 @@ each naming the argument; tmbs.ConfigError (a ValueError) for a configuration fi
 
 from ._core import ConfigError, Platform, __version__
 from ._dynamics import Simulation, simulate
-from ._hydraulics import (Envelope, OilColumns, SineLimits, Sizing, envelope, hydraulics, size,
-                          sine_limits)
+from ._hydraulics import (Envelope, LowestOilMode, OilColumns, SineLimits, envelope,
+                          hydraulics, sine_limits)
 from ._kinematics import Assemblies, Lengths, Poses, assemblies, forward, lengths
 from ._motion import Trajectory, TrajectorySummary, trajectory
 from ._replay import Replay, replay
 from ._servo import ServoRun, Sweep, servo, sweep
+from ._sizing import Sizing, size
 from ._statics import Hold, Jacobian, Rates, Wrench, hold, jacobian, rates, wrench
 from ._table import Result
 from ._workspace import DataSheet, Slices, workspace
 
 __all__ = [
     "Assemblies", "ConfigError", "DataSheet", "Envelope", "Hold", "Jacobian", "Lengths",
-    "OilColumns", "Platform", "Poses", "Rates", "Replay", "Result", "ServoRun", "Simulation",
+    "LowestOilMode", "OilColumns", "Platform", "Poses", "Rates", "Replay", "Result", "ServoRun", "Simulation",
     "SineLimits", "Sizing", "Slices", "Sweep", "Trajectory", "TrajectorySummary", "Wrench",
     "__version__", "assemblies", "envelope", "forward", "hold", "hydraulics", "jacobian",
     "lengths", "rates", "replay", "servo", "simulate", "sine_limits", "size", "sweep",

@@ -80,7 +80,9 @@ def servo(*, step: Any = None, sine: Any = None, command: Any = None,
           force: Pair = None, end_time: float = 2.0, interval: float = 0.005,
           rtol: float = 1e-10, atol: float = 1e-10, from_hz: float = 0.5, to_hz: float = 50.0,
           points: int = 25, amplitude: float = 0.01, config: Optional[str] = None,
-          platform: Optional[Platform] = None, degrees: bool = False) -> dict[str, Any]: ...
+          platform: Optional[Platform] = None, degrees: bool = False,
+          pressure_feedback: Optional[float] = None,
+          velocity_feedforward: Optional[float] = None) -> dict[str, Any]: ...
 def replay(T: Array, target: Array, *, tolerance: float = 0.02, gain: float = 0.6,
            gain_cap: float = 10.0, iterations: int = 8, band: float = 0.0, period: float = 12.0,
            stroke: Pair = None, max_speed: Optional[float] = None,
@@ -89,18 +91,24 @@ def replay(T: Array, target: Array, *, tolerance: float = 0.02, gain: float = 0.
            damping: float = 0.7, actuator: str = "ideal", actuator_bandwidth: float = 20.0,
            force: Pair = None, rtol: float = 1e-07, atol: float = 1e-07,
            config: Optional[str] = None, platform: Optional[Platform] = None,
-           degrees: bool = False) -> dict[str, Any]: ...
+           degrees: bool = False, pressure_feedback: Optional[float] = None,
+           velocity_feedforward: Optional[float] = None) -> dict[str, Any]: ...
 def hydraulics(poses: Optional[Array], config: str, *,
                degrees: bool = False) -> dict[str, Any]: ...
 def sine_limits(frequency: float, poses: Optional[Array], config: str, *,
                 degrees: bool = False, control: str = "decoupled",
                 feedforward: Optional[str] = None, integral: bool = False,
                 loop_frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
-                actuator_bandwidth: float = 20.0) -> dict[str, Any]: ...
+                actuator_bandwidth: float = 20.0, pressure_feedback: Optional[float] = None,
+                velocity_feedforward: Optional[float] = None) -> dict[str, Any]: ...
+def workspace_modes(pose: Optional[Array], config: str, *, degrees: bool = False,
+                    grid: int = 5, span: Optional[Array] = None) -> dict[str, Any]: ...
 def envelope(dof: str, from_hz: float, to_hz: float, points: int, pose: Optional[Array],
              config: str, *, degrees: bool = False, control: str = "decoupled",
              feedforward: Optional[str] = None, integral: bool = False,
              loop_frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
-             actuator_bandwidth: float = 20.0) -> dict[str, Any]: ...
+             actuator_bandwidth: float = 20.0, pressure_feedback: Optional[float] = None,
+             velocity_feedforward: Optional[float] = None) -> dict[str, Any]: ...
 def size(dof: str, amplitude: float, frequency: float, pose: Optional[Array],
-         mode_ratio: float, config: str, *, degrees: bool = False) -> dict[str, Any]: ...
+         mode_ratio: float, config: str, *, degrees: bool = False,
+         dead_volume: float = 0.2) -> dict[str, Any]: ...

@@ -59,6 +59,36 @@ class OilColumns(Result):
 
 
 @dataclasses.dataclass(frozen=True, repr=False, eq=False)
+class LowestOilMode(Result):
+    """The lowest oil-column mode over a grid of reachable poses (tmbs.hydraulics with
+    workspace=True; the row of `tmbs hydraulics --workspace`).
+
+    Attributes
+    ----------
+    pose : ndarray, (6,)
+        Where the lowest mode is (the first such node) [rad, in; deg with degrees=True].
+    frequency : float
+        Its frequency [Hz] (NaN without a reachable pose).
+    shape : ndarray, (6,)
+        Its shares of the energy in EUx, EUy, EUz, X, Y, Z (M_EUx..M_Z).
+    checked, reachable : int
+        The grid's poses, and those within the stroke (with modes).
+    status : str
+        "ok", or why there is no lowest mode.
+    summary : str
+        The answer in a sentence, as the command's.
+    """
+
+    pose: FloatArray
+    frequency: float
+    shape: FloatArray
+    checked: int
+    reachable: int
+    status: str
+    summary: str
+
+
+@dataclasses.dataclass(frozen=True, repr=False, eq=False)
 class SineLimits(Result):
     """The largest sine of each degree of freedom at one frequency (tmbs.sine_limits; the
     table of `tmbs hydraulics --at`), linearised about each pose at rest.
@@ -158,14 +188,21 @@ _LOOP_PARAMETERS = """control : {"decoupled", "decentralized"}
     actuator : {"ideal", "lag", "hydraulic"}
         The actuator model (hydraulic: the [actuator] table of config).
     actuator_bandwidth : float
-        The lag's corner [Hz]."""
+        The lag's corner [Hz].
+    pressure_feedback, velocity_feedforward : float, optional
+        The hydraulic spool's load-pressure feedback [1/psi] and velocity feedforward (the
+        [actuator] table's keys of those names; default: the table's)."""
 
 
 def _loop(name: str, control: object, feedforward: object, integral: object,
           loop_frequency: object, damping: object, actuator: object,
-          actuator_bandwidth: object) -> dict[str, Any]:
+          actuator_bandwidth: object, pressure_feedback: object = None,
+          velocity_feedforward: object = None) -> dict[str, Any]:
     """The closed loop's settings, checked, as the core's keywords."""
     return dict(
+        pressure_feedback=check.optional_number(pressure_feedback, name, "pressure_feedback"),
+        velocity_feedforward=check.optional_number(velocity_feedforward, name,
+                                                   "velocity_feedforward"),
         control=check.choice(control, name, "control", _CONTROLS),
         feedforward=check.optional_choice(feedforward, name, "feedforward", _FEEDFORWARDS),
         integral=check.boolean(integral, name, "integral"),
@@ -175,8 +212,9 @@ def _loop(name: str, control: object, feedforward: object, integral: object,
         actuator_bandwidth=check.number(actuator_bandwidth, name, "actuator_bandwidth"))
 
 
-def hydraulics(poses: Optional[ArrayLike] = None, *, config: str,
-               degrees: bool = False) -> OilColumns:
+def hydraulics(poses: Optional[ArrayLike] = None, *, config: str, degrees: bool = False,
+               workspace: bool = False, grid: int = 5,
+               span: Optional[ArrayLike] = None) -> Union[OilColumns, LowestOilMode]:
     """The oil-column modes of a hydraulic platform with its valves blocked, as `tmbs
     hydraulics`: the modes of S^T diag(KOIL) S against diag(Ix, Iy, Iz, m, m, m).
 
@@ -188,12 +226,35 @@ def hydraulics(poses: Optional[ArrayLike] = None, *, config: str,
         A TOML file with the platform and its [actuator] table (data/hydraulic-example.toml).
     degrees : bool
         The poses' angles in degrees.
+    workspace : bool
+        Instead of the modes at the poses: the lowest mode over a grid about one pose, as `tmbs
+        hydraulics --workspace` (poses then one pose, default neutral).
+    grid : int
+        workspace: nodes per degree of freedom (1 to 11; grid^6 poses).
+    span : array_like (6,), optional
+        workspace: the grid's half-widths [rad, in] (default: each degree of freedom's
+        excursions within the stroke).
 
     Returns
     -------
-    OilColumns
+    OilColumns, or LowestOilMode with workspace=True
     """
     name = "hydraulics"
+    if check.boolean(workspace, name, "workspace"):
+        found = _core.workspace_modes(
+            None if poses is None else check.one_row6(poses, name, "poses"),
+            _config(config, name), degrees=check.boolean(degrees, name, "degrees"),
+            grid=check.integer(grid, name, "grid"),
+            span=None if span is None else check.one_row6(span, name, "span"))
+        table = {key: value for key, value in found.items() if key != "summary"}
+        return LowestOilMode(
+            table, pose=stack(table, list(_DOFS)).reshape(6),
+            frequency=float(table["frequency"][0]),
+            shape=stack(table, [f"M_{d}" for d in _DOFS]).reshape(6),
+            checked=int(table["checked"][0]), reachable=int(table["reachable"][0]),
+            status=strings(table["status"])[0], summary=found["summary"])
+    if grid != 5 or span is not None:
+        raise ValueError("tmbs.hydraulics: grid and span are the grid of workspace=True")
     given = check.optional_rows6(poses, name, "poses")
     answer = _core.hydraulics(given, _config(config, name),
                               degrees=check.boolean(degrees, name, "degrees"))
@@ -214,7 +275,8 @@ def sine_limits(frequency: float, poses: Optional[ArrayLike] = None, *, config: 
                 degrees: bool = False, control: str = "decoupled",
                 feedforward: Optional[str] = None, integral: bool = False,
                 loop_frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
-                actuator_bandwidth: float = 20.0) -> SineLimits:
+                actuator_bandwidth: float = 20.0, pressure_feedback: Optional[float] = None,
+                velocity_feedforward: Optional[float] = None) -> SineLimits:
     """The largest sine of each degree of freedom at a frequency and what limits it, as `tmbs
     hydraulics --at`: the stroke (the cylinder's Vt/(2A) and the stroke limits' room over
     |dL/dq|), the valves' flow (Kv sqrt(Ps) over A |dL/dq| 2 pi f) and the force (min(A Ps,
@@ -243,7 +305,8 @@ def sine_limits(frequency: float, poses: Optional[ArrayLike] = None, *, config: 
                                _config(config, name),
                                degrees=check.boolean(degrees, name, "degrees"),
                                **_loop(name, control, feedforward, integral, loop_frequency,
-                                       damping, actuator, actuator_bandwidth))
+                                       damping, actuator, actuator_bandwidth, pressure_feedback,
+                                       velocity_feedforward))
     single = given is None or given.ndim == 1
     fields = {key: stack(answer, [f"{prefix}_{d}" for d in _DOFS]) for key, prefix in
               (("amplitude", "AMP"), ("stroke", "STROKE"), ("flow", "FLOW"),
@@ -264,7 +327,8 @@ def envelope(dof: str, *, config: str, from_hz: float = 0.1, to_hz: float = 100.
              degrees: bool = False, control: str = "decoupled",
              feedforward: Optional[str] = None, integral: bool = False,
              loop_frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
-             actuator_bandwidth: float = 20.0) -> Envelope:
+             actuator_bandwidth: float = 20.0, pressure_feedback: Optional[float] = None,
+             velocity_feedforward: Optional[float] = None) -> Envelope:
     """The performance envelope of sinusoidal motion in one degree of freedom over a band, as
     `tmbs hydraulics --envelope`: per frequency the largest amplitude and what limits it, and
     the regimes' crossovers in closed form (the stroke's amplitude is constant, the flow's
@@ -298,7 +362,7 @@ def envelope(dof: str, *, config: str, from_hz: float = 0.1, to_hz: float = 100.
         None if pose is None else check.one_row6(pose, name, "pose"), _config(config, name),
         degrees=check.boolean(degrees, name, "degrees"),
         **_loop(name, control, feedforward, integral, loop_frequency, damping, actuator,
-                actuator_bandwidth))
+                actuator_bandwidth, pressure_feedback, velocity_feedforward))
     table = {key: value for key, value in answer.items() if key not in _ENVELOPE_RUN}
     numbers = {key: np.asarray(table[key], dtype=np.float64) for key in
                ("frequency", "amplitude", "velocity", "acceleration", "stroke", "flow", "force",
@@ -312,98 +376,3 @@ def envelope(dof: str, *, config: str, from_hz: float = 0.1, to_hz: float = 100.
 
 sine_limits.__doc__ = (sine_limits.__doc__ or "").replace("{loop}", _LOOP_PARAMETERS)
 envelope.__doc__ = (envelope.__doc__ or "").replace("{loop}", _LOOP_PARAMETERS)
-
-
-@dataclasses.dataclass(frozen=True, repr=False, eq=False)
-class Sizing(Result):
-    """What hydraulics it takes to run a sine (tmbs.size; the table of `tmbs hydraulics
-    --size`): the configuration's cylinders, valves and supply sized so that the degree of
-    freedom reaches the amplitude at the frequency about the pose, with the lowest oil-column
-    mode at mode_ratio times the frequency or above.
-
-    Attributes
-    ----------
-    piston_area : float
-        A [in^2].
-    supply_pressure : float
-        Ps [psi] (at most the configuration's).
-    valve_gain : float
-        Kv [in^3/(s sqrt(psi))]; rated_flow = Kv sqrt(Ps) [in^3/s].
-    rated_flow : float
-    total_volume : float
-        Vt [in^3], chambers that just hold the stroke.
-    force_limit : float
-        [lb], at least leg_force.
-    leg_stroke, leg_speed, leg_force : float
-        What each leg needs: room either way [in], speed [in/s], force [lb].
-    lowest_mode : float
-        The sized oil columns' lowest mode [Hz].
-    area_set_by : str
-        "oil column" or "force" ("-" without a sizing).
-    status : str
-        "ok", or why there is no sizing (stroke limits too narrow for the amplitude).
-    summary : str
-        The sizing in a sentence.
-    """
-
-    piston_area: float
-    supply_pressure: float
-    valve_gain: float
-    rated_flow: float
-    total_volume: float
-    force_limit: float
-    leg_stroke: float
-    leg_speed: float
-    leg_force: float
-    lowest_mode: float
-    area_set_by: str
-    status: str
-    summary: str
-
-
-_SIZING_NUMBERS = ("piston_area", "supply_pressure", "valve_gain", "rated_flow",
-                   "total_volume", "force_limit", "leg_stroke", "leg_speed", "leg_force",
-                   "lowest_mode")
-
-
-def size(dof: str, amplitude: float, frequency: float, *, config: str,
-         pose: Optional[ArrayLike] = None, mode_ratio: float = 3.0,
-         degrees: bool = False) -> Sizing:
-    """The hydraulics that run q_dof(t) = amplitude sin(2 pi frequency t) about a pose, as
-    `tmbs hydraulics --size`: the configuration's oil, leakage, valve bandwidth and force gain
-    kept, its supply pressure the highest allowed; chambers that just hold the stroke; the
-    piston area that puts the lowest oil-column mode at mode_ratio times the frequency, or
-    that carries the force at the supply pressure, whichever is larger; then the supply
-    pressure and the valve gain that reach the force and the speed.
-
-    Parameters
-    ----------
-    dof : {"EUx", "EUy", "EUz", "X", "Y", "Z"}
-    amplitude : float
-        [rad or in; deg with degrees=True].
-    frequency : float
-        [Hz].
-    config : str
-        A TOML file with the platform and its [actuator] table.
-    pose : array_like (6,), optional
-        The pose at rest [rad, in] (default: neutral).
-    mode_ratio : float
-        The lowest oil-column mode over the frequency.
-    degrees : bool
-        A rotation's amplitude and the pose's angles in degrees.
-
-    Returns
-    -------
-    Sizing
-    """
-    name = "size"
-    answer = _core.size(
-        check.choice(dof, name, "dof", _DOFS), check.number(amplitude, name, "amplitude"),
-        check.number(frequency, name, "frequency"),
-        None if pose is None else check.one_row6(pose, name, "pose"),
-        check.number(mode_ratio, name, "mode_ratio"), _config(config, name),
-        degrees=check.boolean(degrees, name, "degrees"))
-    table = {key: value for key, value in answer.items() if key != "summary"}
-    numbers = {key: float(table[key][0]) for key in _SIZING_NUMBERS}
-    return Sizing(table, area_set_by=table["area_set_by"][0], status=table["status"][0],
-                  summary=answer["summary"], **numbers)

@@ -111,7 +111,8 @@ def replay(T: Any, target: Any, *, tolerance: float = 0.02, gain: float = 0.6,
            actuator: str = "ideal", actuator_bandwidth: float = 20.0,
            force: Optional[Pair] = None, rtol: float = 1e-7, atol: float = 1e-7,
            config: Optional[str] = None, platform: Optional[Platform] = None,
-           degrees: bool = False) -> Replay:
+           degrees: bool = False, pressure_feedback: Optional[float] = None,
+           velocity_feedforward: Optional[float] = None) -> Replay:
     """The drive that makes the closed loop reproduce `target`, as `tmbs replay`: the loop's
     response identified by multisines, the first drive through its regularised inverse, then
     corrections until the tolerance; the drive and its response checked against the limits.
@@ -148,7 +149,8 @@ def replay(T: Any, target: Any, *, tolerance: float = 0.02, gain: float = 0.6,
     """
     name = "replay"
     loop = _loop(name, control, feedforward, integral, frequency, damping, actuator,
-                 actuator_bandwidth, force, rtol, atol, config, platform, degrees)
+                 actuator_bandwidth, force, rtol, atol, config, platform, degrees,
+                 pressure_feedback, velocity_feedforward)
     answer = _core.replay(
         check.times(T, name), check.finite_rows(target, name, "target", POSE),
         tolerance=check.number(tolerance, name, "tolerance"),

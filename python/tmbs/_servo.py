@@ -117,6 +117,9 @@ _LOOP_DOC = """control : {"decoupled", "decentralized"}
         The actuator model (hydraulic needs config with an [actuator] table).
     actuator_bandwidth : float
         The lag's corner [Hz].
+    pressure_feedback, velocity_feedforward : float, optional
+        The hydraulic spool's load-pressure feedback [1/psi] and velocity feedforward (the
+        [actuator] table's keys of those names; default: the table's).
     force : (float, float) or str, optional
         Saturation (MIN, MAX) [lb].
     rtol, atol : float
@@ -130,9 +133,13 @@ _LOOP_DOC = """control : {"decoupled", "decentralized"}
 def _loop(name: str, control: object, feedforward: object, integral: object, frequency: object,
           damping: object, actuator: object, actuator_bandwidth: object, force: object,
           rtol: object, atol: object, config: object, platform: object,
-          degrees: object) -> dict[str, Any]:
+          degrees: object, pressure_feedback: object = None,
+          velocity_feedforward: object = None) -> dict[str, Any]:
     """The loop's settings, checked, as the core's keywords."""
     return dict(
+        pressure_feedback=check.optional_number(pressure_feedback, name, "pressure_feedback"),
+        velocity_feedforward=check.optional_number(velocity_feedforward, name,
+                                                   "velocity_feedforward"),
         control=check.choice(control, name, "control", _CONTROLS),
         feedforward=check.optional_choice(feedforward, name, "feedforward", _FEEDFORWARDS),
         integral=check.boolean(integral, name, "integral"),
@@ -153,7 +160,9 @@ def servo(*, step: Optional[Union[Tuple[str, float], str]] = None,
           frequency: float = 5.0, damping: float = 0.7, actuator: str = "ideal",
           actuator_bandwidth: float = 20.0, force: Optional[Pair] = None,
           rtol: float = 1e-10, atol: float = 1e-10, config: Optional[str] = None,
-          platform: Optional[Platform] = None, degrees: bool = False) -> ServoRun:
+          platform: Optional[Platform] = None, degrees: bool = False,
+          pressure_feedback: Optional[float] = None,
+          velocity_feedforward: Optional[float] = None) -> ServoRun:
     """The platform dynamics under six closed actuator loops (the report's comprehensive model,
     section 5.10.1), as `tmbs servo` with --step, --sine or --command.
 
@@ -186,7 +195,8 @@ def servo(*, step: Optional[Union[Tuple[str, float], str]] = None,
         end_time=check.number(end_time, name, "end_time"),
         interval=check.number(interval, name, "interval"),
         **_loop(name, control, feedforward, integral, frequency, damping, actuator,
-                actuator_bandwidth, force, rtol, atol, config, platform, degrees))
+                actuator_bandwidth, force, rtol, atol, config, platform, degrees,
+                pressure_feedback, velocity_feedforward))
     fields = _simulation_fields(answer)
     fields.update(_run_fields(fields["_columns"], _SERVO_FIELDS))
     return ServoRun(**fields)
@@ -198,7 +208,8 @@ def sweep(dof: str, *, from_hz: float = 0.5, to_hz: float = 50.0, points: int = 
           actuator: str = "ideal", actuator_bandwidth: float = 20.0,
           force: Optional[Pair] = None, rtol: float = 1e-10, atol: float = 1e-10,
           config: Optional[str] = None, platform: Optional[Platform] = None,
-          degrees: bool = False) -> Sweep:
+          degrees: bool = False, pressure_feedback: Optional[float] = None,
+          velocity_feedforward: Optional[float] = None) -> Sweep:
     """The closed loop's frequency response in one degree of freedom, as `tmbs servo --sweep`:
     a sine at each frequency, simulated to its steady state and fitted.
 
@@ -229,7 +240,8 @@ def sweep(dof: str, *, from_hz: float = 0.5, to_hz: float = 50.0, points: int = 
             points=check.integer(points, name, "points"),
             amplitude=check.number(amplitude, name, "amplitude"),
             **_loop(name, control, feedforward, integral, frequency, damping, actuator,
-                    actuator_bandwidth, force, rtol, atol, config, platform, degrees))
+                    actuator_bandwidth, force, rtol, atol, config, platform, degrees,
+                    pressure_feedback, velocity_feedforward))
     except ValueError as error:  # the core names the command it shares, tmbs servo
         raise ValueError(str(error).replace("tmbs.servo:", "tmbs.sweep:", 1)) from None
     return _sweep(answer, swept)

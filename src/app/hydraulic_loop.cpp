@@ -112,6 +112,24 @@ std::string describe_loop_band(const ServoCommandLinearization& lin,
     return fmt::format("{} limits from the first frequency ({:.2f} dB at {:.4g} Hz)", what,
                        points.front().gain_db(j), points.front().frequency_hz);
   }
+  return fmt::format("{} follows to -3 dB up to {:.4g} Hz, limits above", what,
+                     loop_band_hz(lin, dof, points));
+}
+
+double loop_band_hz(const ServoCommandLinearization& lin, int dof,
+                    const std::vector<ServoGainPhase>& points) {
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  if (!loop_failure(lin).empty() || points.empty()) {
+    return none;
+  }
+  const auto j = static_cast<Eigen::Index>(dof);
+  std::size_t k = 0;
+  while (k < points.size() && points[k].gain_db(j) >= kLoopLimitDb) {
+    ++k;
+  }
+  if (k == 0 || k == points.size()) {
+    return none;
+  }
   // Bisection in log f between the points that bracket the first crossing: 60 halvings of a
   // ratio of at most 1e5 leave it to round-off.
   double lo = points[k - 1].frequency_hz;
@@ -120,7 +138,7 @@ std::string describe_loop_band(const ServoCommandLinearization& lin,
     const double mid = std::sqrt(lo * hi);
     (gain_at(lin, dof, mid) >= kLoopLimitDb ? lo : hi) = mid;
   }
-  return fmt::format("{} follows to -3 dB up to {:.4g} Hz, limits above", what, std::sqrt(lo * hi));
+  return std::sqrt(lo * hi);
 }
 
 }  // namespace tmbs::app

@@ -150,4 +150,29 @@ std::string describe_lowest_mode(const LowestOilMode& lowest, int points, bool d
       degrees ? "deg" : "rad", lowest.pose(3), lowest.pose(4), lowest.pose(5));
 }
 
+std::vector<io::Column> lowest_mode_columns() {
+  std::vector<io::Column> columns = {{"frequency", "Hz", 4}};
+  for (const char* name : sim::kDofNames) {
+    columns.push_back({fmt::format("M_{}", name), "", 4});
+  }
+  columns.insert(columns.end(), {{"checked", "", 0}, {"reachable", "", 0}, {"status", "", 0}});
+  return columns;
+}
+
+std::string lowest_mode_status(const LowestOilMode& lowest) {
+  return lowest.status == Status::kOk ? std::string("ok") : lowest_mode_failure(lowest);
+}
+
+void lowest_mode_cells(const LowestOilMode& lowest, std::string_view status,
+                       std::vector<io::Cell>& cells) {
+  for (int j = 0; j < 6; ++j) {
+    cells.emplace_back(lowest.pose(j));
+  }
+  cells.emplace_back(lowest.frequency_hz);
+  for (int j = 0; j < 6; ++j) {
+    cells.emplace_back(lowest.shape(j));
+  }
+  cells.insert(cells.end(), {lowest.checked, lowest.reachable, status});
+}
+
 }  // namespace tmbs::app

@@ -3,13 +3,15 @@
 
 #include "tmbs/cli/hydraulics_answers.hpp"
 
+#include <array>
 #include <cstring>
-#include <initializer_list>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "tmbs/app/hydraulic_loop.hpp"
+#include "tmbs/app/hydraulic_sizing_answer.hpp"
 #include "tmbs/app/hydraulic_tables.hpp"
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/cli/envelope_plot.hpp"
@@ -32,8 +34,7 @@ Vector6d pose_in_tmbs_units(const Vector6d& pose_given, bool degrees) {
 
 /// After a one-table answer: its lines in words on stderr (and after the table in text), the
 /// output finished; `status`, or 2 when the output could not be written.
-int finish_with_lines(std::initializer_list<std::string> lines, io::OutputFormat format,
-                      int status) {
+int finish_with_lines(std::span<const std::string> lines, io::OutputFormat format, int status) {
   for (const std::string& line : lines) {
     tmbs::io::message("tmbs hydraulics: {}", line);
     if (format == io::OutputFormat::kText) {
@@ -139,7 +140,7 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
       const double scale = settings.dof < 3 ? io::angle_output_scale(degrees) : 1.0;
       drawn.push_back({frequency_hz, envelope.amplitude(j) * scale,
                        envelope.stroke_amplitude(j) * scale, envelope.flow_amplitude(j) * scale,
-                       envelope.force_amplitude(j) * scale});
+                       envelope.force_amplitude(j) * scale, loop_points[k].gain_db(j)});
       if (envelope.status != Status::kOk || !loop_failure.empty()) {
         status = kExitSomeRowsFailed;
       }
@@ -153,13 +154,19 @@ int run_frequency_envelope(const CommandContext& context, const HydraulicsOption
   }
   const std::string regimes = app::describe_regimes(
       app::envelope_laws(context.platform, h, pose, settings.dof), settings.dof, degrees);
-  status = finish_with_lines(
-      {regimes, app::describe_loop_band(lin, *loop, settings.dof, loop_points)}, *format, status);
+  const std::array<std::string, 2> lines = {
+      regimes, app::describe_loop_band(lin, *loop, settings.dof, loop_points)};
+  status = finish_with_lines(lines, *format, status);
   if (*plot && status != kExitUsage) {
     const std::string unit = settings.dof < 3 ? (degrees ? "deg" : "rad") : "in";
+    // The loop beside the hydraulics' limits when one is given (--control, ...).
+    const EnvelopeLoop drawn_loop{options.loop_given,
+                                  app::loop_band_hz(lin, settings.dof, loop_points),
+                                  app::describe_loop(*loop)};
     const Result<void> drew = render_envelope(
         drawn, options.envelope_dof, unit, options.plot, **plot,
-        fmt::format("tmbs hydraulics --envelope {}\n{}", options.envelope_dof, regimes));
+        fmt::format("tmbs hydraulics --envelope {}\n{}", options.envelope_dof, regimes),
+        drawn_loop);
     if (!drew) {
       tmbs::io::message("tmbs hydraulics: no plot written to {}: {}; the table was written",
                         options.plot, drew.message());
@@ -190,11 +197,9 @@ int run_workspace_modes(const CommandContext& context, const HydraulicsOptions& 
     return usage_error("hydraulics", format.message());
   }
   std::vector<io::Column> columns = pose_columns();
-  columns.push_back({"frequency", "Hz", 4});
-  for (const char* name : sim::kDofNames) {
-    columns.push_back({fmt::format("M_{}", name), "", 4});
+  for (io::Column& column : app::lowest_mode_columns()) {
+    columns.push_back(std::move(column));
   }
-  columns.insert(columns.end(), {{"checked", "", 0}, {"reachable", "", 0}, {"status", "", 0}});
   Result<std::vector<std::size_t>> shown = answer_columns(columns, options, *format);
   if (!shown) {
     return usage_error("hydraulics", shown.message());
@@ -202,22 +207,16 @@ int run_workspace_modes(const CommandContext& context, const HydraulicsOptions& 
   const Pose center = Pose::from_vector(pose_in_tmbs_units(pose_given, degrees));
   const app::LowestOilMode lowest = app::lowest_oil_mode(context.platform, h, center, grid);
   const bool ok = lowest.status == Status::kOk;
-  const std::string status = ok ? std::string("ok") : app::lowest_mode_failure(lowest);
+  const std::string status = app::lowest_mode_status(lowest);
   std::vector<io::Cell> cells;
-  for (int j = 0; j < 6; ++j) {
-    cells.emplace_back(lowest.pose(j));
-  }
-  cells.emplace_back(lowest.frequency_hz);
-  for (int j = 0; j < 6; ++j) {
-    cells.emplace_back(lowest.shape(j));
-  }
-  cells.insert(cells.end(), {lowest.checked, lowest.reachable, std::string_view(status)});
+  app::lowest_mode_cells(lowest, status, cells);
   if (const int written = write_answer_row(columns, std::move(*shown), *format, cells);
       written != kExitOk) {
     return written;
   }
-  return finish_with_lines({app::describe_lowest_mode(lowest, grid.points, degrees)}, *format,
-                           ok ? kExitOk : kExitSomeRowsFailed);
+  const std::array<std::string, 1> lines = {
+      app::describe_lowest_mode(lowest, grid.points, degrees)};
+  return finish_with_lines(lines, *format, ok ? kExitOk : kExitSomeRowsFailed);
 }
 
 /// --size DOF,AMPLITUDE,FREQUENCY: the hydraulics that run that sine at the pose, one row and
@@ -246,8 +245,15 @@ int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
   if (!format) {
     return usage_error("hydraulics", format.message());
   }
+  if (!(options.dead_volume >= 0.0) || !std::isfinite(options.dead_volume)) {
+    return usage_error("hydraulics", fmt::format("--dead-volume must be a number >= 0 (got {})",
+                                                 options.dead_volume));
+  }
   std::vector<io::Column> columns = pose_columns();
   for (io::Column& column : app::sizing_columns(*dof)) {
+    columns.push_back(std::move(column));
+  }
+  for (io::Column& column : app::sizing_check_columns(*dof)) {
     columns.push_back(std::move(column));
   }
   columns.push_back({"status", "", 0});
@@ -256,25 +262,29 @@ int run_sizing(const CommandContext& context, const HydraulicsOptions& options,
     return usage_error("hydraulics", shown.message());
   }
   const Vector6d pose_vector = pose_in_tmbs_units(pose_given, degrees);
-  const HydraulicSizing sizing = size_hydraulics(context.platform.geometry, context.platform.mass,
-                                                 h, Pose::from_vector(pose_vector), *dof, amplitude,
-                                                 frequency_hz, options.mode_ratio);
-  const std::string status =
-      sizing.status == Status::kOk ? std::string("ok") : app::sizing_failure(sizing);
+  const app::SizingAnswer answer =
+      app::size_and_check(context.platform, h, Pose::from_vector(pose_vector),
+                          {*dof, amplitude, frequency_hz, options.mode_ratio, options.dead_volume});
+  const std::string status = app::sizing_status(answer);
   std::vector<io::Cell> cells;
   for (int j = 0; j < 6; ++j) {
     cells.emplace_back(pose_vector(j));
   }
   std::vector<io::Cell> sized;
-  app::sizing_cells(sizing, *dof, amplitude, frequency_hz, sized);
+  app::sizing_cells(answer.sizing, *dof, amplitude, frequency_hz, sized);
+  app::sizing_check_cells(answer, sized);
   cells.insert(cells.end(), sized.begin(), sized.end());
   cells.emplace_back(std::string_view(status));
   if (const int written = write_answer_row(columns, std::move(*shown), *format, cells);
       written != kExitOk) {
     return written;
   }
-  return finish_with_lines({app::describe_sizing(sizing, *dof, amplitude, frequency_hz, degrees)},
-                           *format, sizing.status == Status::kOk ? kExitOk : kExitSomeRowsFailed);
+  std::vector<std::string> lines = {
+      app::describe_sizing(answer.sizing, *dof, amplitude, frequency_hz, degrees)};
+  if (answer.sizing.status == Status::kOk) {
+    lines.push_back(app::describe_sizing_check(answer, *dof, degrees));
+  }
+  return finish_with_lines(lines, *format, answer.confirmed() ? kExitOk : kExitSomeRowsFailed);
 }
 
 }  // namespace tmbs::cli

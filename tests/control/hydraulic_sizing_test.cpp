@@ -1,7 +1,9 @@
 // What hydraulics it takes to run a sine (size_hydraulics, `tmbs hydraulics --size`): the sized
-// cylinders, valves and supply, put back into the envelope, reach the amplitude exactly (the
-// flow and the force at it, the stroke at it or above: at it where the sine needs more than
-// the given cylinders' stroke), and their oil-column
+// cylinders, valves and supply, put back into the envelope with the supply derated to the
+// sizing's margins (the force at two thirds of it, the flow through the third left), reach the
+// amplitude exactly (the stroke at it or above: at it where the sine needs more than the given
+// cylinders' stroke and there is no dead volume), the chambers hold the swept volume and the
+// dead volume, and their oil-column
 // modes, computed here again from S^T diag(k) S against diag(I, m) with each leg's stiffness
 // written out, put the lowest at the asked multiple of the frequency or above; over generated
 // degrees of freedom, amplitudes, frequencies and poses. Then the command's row and its
@@ -71,25 +73,42 @@ TEST(HydraulicSizing, TheSizedHydraulicsReachTheAmplitudeWithTheModeAboveTheFreq
     const double amplitude = (dof < 3 ? 0.02 : 2.0) * std::pow(0.025, unit(generator));
     const double frequency_hz = std::pow(20.0, unit(generator));
     const double ratio = 2.0 + 2.0 * unit(generator);
-    const HydraulicSizing sizing =
-        size_hydraulics(geometry, mass, given, pose, dof, amplitude, frequency_hz, ratio);
+    const double dead_ratio = case_index % 3 == 0 ? 0.0 : 0.5 * unit(generator);
+    const HydraulicSizing sizing = size_hydraulics(geometry, mass, given, pose, dof, amplitude,
+                                                   frequency_hz, ratio, dead_ratio);
     ASSERT_EQ(sizing.status, Status::kOk) << dof << " " << amplitude << " " << frequency_hz;
     const SineEnvelope reached =
         sine_envelope(geometry, mass, sizing.hydraulic, pose, frequency_hz);
     ASSERT_EQ(reached.status, Status::kOk);
-    // Each limit at the amplitude or above, the smallest at it: the same products and
-    // quotients in another order, 1e-12 relative.
+    // The sized supply keeps a margin: the leg's force at two thirds of it, the leg's speed
+    // through the valve at the third left. The envelope of the supply derated to those shares
+    // reaches the amplitude exactly (the same products and quotients in another order, 1e-12
+    // relative), the full supply's at it or above.
+    HydraulicParameters at_force = sizing.hydraulic;
+    at_force.supply_pressure_psi *= kSizingLoadPressureShare;
+    HydraulicParameters at_flow = sizing.hydraulic;
+    at_flow.supply_pressure_psi *= 1.0 - kSizingLoadPressureShare;
+    const SineEnvelope force_reached = sine_envelope(geometry, mass, at_force, pose, frequency_hz);
+    const SineEnvelope flow_reached = sine_envelope(geometry, mass, at_flow, pose, frequency_hz);
+    ASSERT_EQ(force_reached.status, Status::kOk);
+    ASSERT_EQ(flow_reached.status, Status::kOk);
     const double tolerance = 1e-12 * amplitude;
-    EXPECT_NEAR(reached.amplitude(dof), amplitude, tolerance);
+    EXPECT_GE(reached.amplitude(dof), amplitude - tolerance);
     EXPECT_GE(reached.stroke_amplitude(dof), amplitude - tolerance);
     const double given_half_stroke = given.total_volume_in3 / (2 * given.piston_area_in2);
     EXPECT_GE(sizing.leg_stroke_in, given_half_stroke);
     if (sizing.leg_stroke_in > given_half_stroke) {
       ++stroke_bound;
-      EXPECT_NEAR(reached.stroke_amplitude(dof), amplitude, tolerance);
+      if (dead_ratio == 0.0) {  // the envelope counts Vt / (2 A) as the cylinder's room
+        EXPECT_NEAR(reached.stroke_amplitude(dof), amplitude, tolerance);
+      }
     }
-    EXPECT_NEAR(reached.flow_amplitude(dof), amplitude, tolerance);
-    EXPECT_NEAR(reached.force_amplitude(dof), amplitude, tolerance);
+    EXPECT_NEAR(flow_reached.flow_amplitude(dof), amplitude, tolerance);
+    EXPECT_NEAR(force_reached.force_amplitude(dof), amplitude, tolerance);
+    // The chambers: the swept volume and the dead volume's share of it again.
+    const double swept = 2.0 * sizing.hydraulic.piston_area_in2 * sizing.leg_stroke_in;
+    EXPECT_NEAR(sizing.hydraulic.total_volume_in3, swept * (1.0 + dead_ratio), 1e-12 * swept);
+    EXPECT_NEAR(sizing.dead_volume_in3, swept * dead_ratio, 1e-9 * swept);
     // The modes (the eigensolver's round-off: 1e-10 relative) at the ratio or above, at it
     // where the oil columns set the area; the supply at the given one or below, at it where
     // the force set the area.
@@ -103,6 +122,8 @@ TEST(HydraulicSizing, TheSizedHydraulicsReachTheAmplitudeWithTheModeAboveTheFreq
     } else {
       ++force_bound;
       EXPECT_NEAR(sizing.hydraulic.supply_pressure_psi, given.supply_pressure_psi, 1e-9);
+      EXPECT_NEAR(sizing.hydraulic.piston_area_in2 * sizing.hydraulic.supply_pressure_psi,
+                  sizing.leg_force_lb / kSizingLoadPressureShare, 1e-9 * sizing.leg_force_lb);
     }
     // What the file gives that the sizing keeps.
     EXPECT_EQ(sizing.hydraulic.bulk_modulus_psi, given.bulk_modulus_psi);

@@ -116,9 +116,10 @@ TEST(ServoHeaveStep, DecoupledOvershootAndSettlingAreTheSecondOrderDesign) {
       settle_design = t;
     }
   }
-  // The tolerance: (1) the loop is the design with the open loop's heave stiffness mu = k / m
-  // (README: k = 6 Q (L^2 - HGT^2) / L^3) subtracted from Kp, which raises zeta by
-  // zeta mu / (2 Kp); the overshoot moves by |dOS/dzeta| times that. (2) The terms quadratic in
+  // The tolerance: (1) the open loop's heave stiffness mu = k / m (README: k = 6 Q (L^2 -
+  // HGT^2) / L^3), which the weight fed forward at the actual pose takes away (at the commanded
+  // pose it was subtracted from Kp, raising zeta by zeta mu / (2 Kp)): the overshoot's move by
+  // |dOS/dzeta| times that is kept as a bound. (2) The terms quadratic in
   // the velocity (S' [w; v], of order v^2 / L) that the feedforward of a step leaves: relative
   // to the loop's acceleration Kp dL they change the response by at most v_max^2 / (L Kp dL).
   const Platform config = default_platform();

@@ -146,10 +146,13 @@ TEST(ServoLinearization, OpenLoopGrowthRatesAreTheReadmeValues) {
   }
 }
 
-TEST(ServoLinearization, DecoupledPolesAreTheDesignShiftedByTheOpenLoopStiffness) {
+TEST(ServoLinearization, DecoupledPolesAreTheDesignWithTheWeightHeldAtTheActualPose) {
   // Linearised at rest, the D-weighted law gives each length mode delta L'' = -Kp dL - Kd dL'
-  // + mu dL with mu = lambda^2 an eigenvalue of the open loop's stiffness: the closed-loop
-  // poles are the roots of s^2 + Kd s + Kp - lambda^2.
+  // + mu dL, with mu = lambda^2 an eigenvalue of the open loop's stiffness (the open loop's
+  // growth rates above), only where the weight is fed forward at the commanded pose: fed
+  // forward at the actual pose, as the law does, its forces follow the pose and take that
+  // stiffness away, and every pole is a root of the design s^2 + Kd s + Kp (before, the roots
+  // of s^2 + Kd s + Kp - lambda^2: -21.99 +/- 21.96 .. 22.41 i at 5 Hz).
   const Geometry geometry = tmbs_geometry();
   const MassProperties mass = tmbs_mass_properties();
   const auto lambda = open_loop_eigenvalues();
@@ -161,16 +164,20 @@ TEST(ServoLinearization, DecoupledPolesAreTheDesignShiftedByTheOpenLoopStiffness
     ASSERT_EQ(lin.status, Status::kOk);
     ASSERT_EQ(lin.size, 12);
     const ServoGains k = controller.gains;
+    double shifted = std::numeric_limits<double>::infinity();
     for (int i = 0; i < lin.size; ++i) {
       const std::complex<double> s = lin.poles(i);
-      double best = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < 12; ++j) {
-        best = std::min(best, std::abs(s * s + k.kd * s + k.kp - lambda(j) * lambda(j)));
-      }
       // Central differences of step 1e-6 on fields of ~1e3 per unit: ~1e-6 relative of Kp.
-      EXPECT_LT(best, 1e-5 * k.kp) << "pole " << s << " at " << frequency << " Hz";
+      EXPECT_LT(std::abs(s * s + k.kd * s + k.kp), 1e-5 * k.kp)
+          << "pole " << s << " at " << frequency << " Hz";
       EXPECT_LT(s.real(), 0.0);
+      for (int j = 0; j < 12; ++j) {
+        shifted = std::min(shifted, std::abs(s * s + k.kd * s + k.kp - lambda(j) * lambda(j)));
+      }
     }
+    // And the poles are not those of the commanded pose's weight: the smallest lambda^2 is
+    // 1.08^2, far above the differences' round-off.
+    EXPECT_GT(shifted, 1.0) << frequency << " Hz";
   }
 }
 

@@ -46,7 +46,8 @@ HeaveLeg heave_leg(const Geometry& geometry, double z) {
 ///   m Z'' = 6 A s(Z) PL - m g, with s = dL/dZ,
 ///   PL' = 4 beta / Vt (Kv x sqrt(Ps - PL) - A s Z' - Ctp PL),
 ///   x' = wv (Kf (Q_cmd - A PL) - K_dp PL + k_v A s Z' / (Kv sqrt(Ps)) - x),
-///   Q_cmd = Q_hold + c(Z) (Kp (L0 - L(Z)) - Kd s Z'), c = m / (6 s^2) (D on equal lengths).
+///   Q_cmd = Q_hold(Z) + c(Z) (Kp (L0 - L(Z)) - Kd s Z'), c = m / (6 s^2) (D on equal lengths),
+///   Q_hold(Z) = m g / (6 s(Z)), the weight held at the actual pose.
 Eigen::Vector4cd heave_poles(const HydraulicParameters& h, const ServoParameters& p) {
   const Geometry geometry = tmbs_geometry();
   const MassProperties mass = tmbs_mass_properties();
@@ -55,14 +56,14 @@ Eigen::Vector4cd heave_poles(const HydraulicParameters& h, const ServoParameters
   const double kp = wn * wn;
   const double kd = 2 * p.damping * wn;
   const double l0 = heave_leg(geometry, 0).length;
-  const double q_hold = m * mass.gravity / (6 * heave_leg(geometry, 0).slope);
+  const auto q_hold_of = [&](const HeaveLeg& leg) { return m * mass.gravity / (6 * leg.slope); };
   const auto c_of = [m](const HeaveLeg& leg) { return m / (6 * leg.slope * leg.slope); };
   // The equilibrium's droop Z0 by the secant method on the spool's balance.
   const auto state_at = [&](double z, double& pl, double& x) {
     const HeaveLeg leg = heave_leg(geometry, z);
     pl = m * mass.gravity / (6 * h.piston_area_in2 * leg.slope);
     x = h.leakage_in3_per_s_psi * pl / (h.valve_gain * std::sqrt(h.supply_pressure_psi - pl));
-    const double q_cmd = q_hold + c_of(leg) * kp * (l0 - leg.length);
+    const double q_cmd = q_hold_of(leg) + c_of(leg) * kp * (l0 - leg.length);
     return h.force_gain_per_lb * (q_cmd - h.piston_area_in2 * pl) -
            h.pressure_feedback_per_psi * pl - x;
   };
@@ -85,6 +86,7 @@ Eigen::Vector4cd heave_poles(const HydraulicParameters& h, const ServoParameters
   const HeaveLeg leg = heave_leg(geometry, z1);
   const double c = c_of(leg);
   const double dc = -2 * m * leg.curvature / (6 * leg.slope * leg.slope * leg.slope);
+  const double dq_hold = -m * mass.gravity * leg.curvature / (6 * leg.slope * leg.slope);
   const double a = h.piston_area_in2;
   const double oil = 4 * h.bulk_modulus_psi / h.total_volume_in3;
   const double drop = std::sqrt(h.supply_pressure_psi - pl);
@@ -94,7 +96,8 @@ Eigen::Vector4cd heave_poles(const HydraulicParameters& h, const ServoParameters
   A << 0, 1, 0, 0,                                                  //
       6 * a / m * leg.curvature * pl, 0, 6 * a / m * leg.slope, 0,  //
       0, -oil * a * leg.slope, -oil * (h.valve_gain * x / (2 * drop) + h.leakage_in3_per_s_psi),
-      oil * h.valve_gain * drop, wv * kf * (dc * kp * (l0 - leg.length) - c * kp * leg.slope),
+      oil * h.valve_gain * drop,
+      wv * kf * (dq_hold + dc * kp * (l0 - leg.length) - c * kp * leg.slope),
       wv * (-kf * c * kd * leg.slope + h.velocity_feedforward * a * leg.slope /
                                            (h.valve_gain * std::sqrt(h.supply_pressure_psi))),
       wv * (-kf * a - h.pressure_feedback_per_psi), -wv;

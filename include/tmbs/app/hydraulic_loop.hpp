@@ -42,6 +42,11 @@ std::string_view loop_word(double gain_db);
 /// linearised response in log f), in words: "Z: the closed loop (decoupled, ...) follows to
 /// -3 dB up to 5.046 Hz, limits above", or that it follows over the band, or limits from its
 /// first frequency.
+/// The frequency [Hz] of that first -3 dB crossing, or NaN where there is none within the band
+/// (the loop follows over it, limits from its first frequency, or is not linearised).
+double loop_band_hz(const ServoCommandLinearization& lin, int dof,
+                    const std::vector<ServoGainPhase>& points);
+
 std::string describe_loop_band(const ServoCommandLinearization& lin,
                                const ServoParameters& parameters, int dof,
                                const std::vector<ServoGainPhase>& points);

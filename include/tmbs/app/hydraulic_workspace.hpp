@@ -8,9 +8,12 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "tmbs/common/result.hpp"
 #include "tmbs/control/hydraulics.hpp"
+#include "tmbs/io/table_writer.hpp"
 #include "tmbs/model/platform.hpp"
 
 namespace tmbs::app {
@@ -54,6 +57,18 @@ struct LowestOilMode {
 /// 6-9 for the lengths, the modes of oil_column_modes).
 LowestOilMode lowest_oil_mode(const Platform& platform, const HydraulicParameters& hydraulic,
                               const Pose& center, const ModeGridSettings& settings);
+
+/// The answer's columns after the pose's (where the lowest mode is): frequency [Hz], its shape
+/// M_EUx..M_Z, checked and reachable (the grid's poses, those with modes), then status.
+std::vector<io::Column> lowest_mode_columns();
+
+/// The status column's text: "ok", or why there is no lowest mode.
+std::string lowest_mode_status(const LowestOilMode& lowest);
+
+/// The answer's cells of the pose's and those columns, `status` (lowest_mode_status, kept by
+/// the caller: a cell refers to it) last.
+void lowest_mode_cells(const LowestOilMode& lowest, std::string_view status,
+                       std::vector<io::Cell>& cells);
 
 /// Why there is no lowest mode.
 std::string lowest_mode_failure(const LowestOilMode& lowest);

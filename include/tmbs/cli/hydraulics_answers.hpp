@@ -12,6 +12,7 @@
 #include "tmbs/app/servo_options.hpp"
 #include "tmbs/cli/command_support.hpp"
 #include "tmbs/cli/row_engine.hpp"
+#include "tmbs/control/hydraulic_sizing.hpp"
 
 namespace tmbs::cli {
 
@@ -23,7 +24,8 @@ struct HydraulicsOptions {
   std::string envelope_dof;     // --envelope: the envelope of this degree of freedom
   std::string size;             // --size DOF,AMPLITUDE,FREQUENCY: the hydraulics it takes
   double mode_ratio = 3.0;      // --mode-ratio: the lowest oil-column mode over the frequency
-  std::string plot;             // --plot FILE.png|svg: the envelope's picture
+  double dead_volume = kDefaultDeadVolumeRatio;  // --dead-volume: dead over swept volume
+  std::string plot;                              // --plot FILE.png|svg: the envelope's picture
   app::EnvelopeSettings envelope;
   bool workspace = false;      // --workspace: the lowest mode over a grid of poses
   std::string span;            // --span EUx,EUy,EUz,X,Y,Z: the grid's half-widths

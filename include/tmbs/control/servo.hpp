@@ -24,7 +24,8 @@ namespace tmbs {
 
 /// How the six actuator force commands are formed from the length errors.
 enum class ControlScheme {
-  kDecoupled,      ///< Q = Q_ff + D(L) (Kp e + Kd e' [+ Ki int e]): D of the current pose
+  kDecoupled,      ///< Q = Q_ff + D(L) (Kp e + Kd e' [+ Ki int e]): D of the current pose,
+                   ///< the weight's part of Q_ff held at the current pose
   kDecentralized,  ///< Q = Q_w + diag(D at neutral) (Kp e - Kd L' [+ Ki int e])
 };
 
@@ -133,10 +134,15 @@ struct LengthCommand {
   Vector6d length;              // L_cmd (Eq 6-9) [in]
   Vector6d length_rate;         // L'_cmd = S [w; v] (Eq 23) [in/s]
   Vector6d force_ff_lb;         // Q_ff of the decoupled law [lb]
+  Vector6d weight_ff_lb;        // the weight's part of Q_ff: the forces that hold the
+                                // commanded pose at rest, S_cmd^-T [0; m g e_z] [lb]
 };
 
 /// L_cmd, L'_cmd and Q_ff of a commanded motion (Eq 6-9, 23; inverse_dynamics of
-/// inverse_dynamics.hpp, or at rest, the hold forces, with Feedforward::kWeight).
+/// inverse_dynamics.hpp, or at rest, the hold forces, with Feedforward::kWeight), and the
+/// weight's part of Q_ff, which the decoupled law replaces by the forces that hold the ACTUAL
+/// pose (servo_evaluate), so that a pose error does not turn the weight into a force across
+/// the other degrees of freedom (a roll error into sway).
 LengthCommand length_command(const Geometry& geometry, const MassProperties& mass,
                              const ServoParameters& parameters, const CommandedMotion& motion);
 

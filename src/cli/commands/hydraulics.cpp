@@ -297,7 +297,9 @@ log-spaced), at the pose: a row per frequency with the amplitude, its velocity a
 acceleration a (2 pi f)^2, the three limits and the word of the smallest, the loop's gain,
 phase and word (loop: "limits" below -3 dB, else "follows"); then the regimes and their
 crossover frequencies (the stroke is constant, the flow's amplitude falls as 1/f, the force's
-as 1/f^2) and where the loop's gain falls below -3 dB.
+as 1/f^2) and where the loop's gain falls below -3 dB. --plot FILE.png|svg draws it; given a
+loop option (--control, --actuator, ...) the picture has the loop's -3 dB limit, what it
+delivers of the envelope and a mark where it limits.
   tmbs hydraulics --config data/hydraulic-example.toml --envelope Z --from 0.1 --to 100
 --workspace: the lowest mode over a grid about the pose (--grid nodes per degree of freedom,
 from the pose less --span to the pose plus --span, or each degree of freedom's excursions
@@ -309,7 +311,13 @@ file's oil, leakage, valve bandwidth, force gain and cylinder stroke (Vt/(2A), l
 the sine needs more), its supply pressure the highest allowed: the piston area that puts the
 lowest oil-column mode at --mode-ratio (3) times the frequency or that carries the force at
 the supply pressure, whichever is larger, then the supply pressure leg_force / A and the
-valve gain A leg_speed / sqrt(Ps).
+valve gain A leg_speed / sqrt(Ps); the chambers hold the swept volume 2 A leg_stroke and
+--dead-volume (0.2) of it again (lines, manifold, the chambers' ends). Then the check: the
+sized cylinders simulated under tmbs servo's default loop (decoupled, the motion fed forward,
+5 Hz, zeta 0.7), the sine from rest at neutral, fitted over 4 cycles after the transient:
+sim_amplitude, sim_peak_pressure (against the relief), sim_peak_flow (against rated_flow) and
+sim_check. The status is ok, and the exit status 0, only when the simulation reaches the
+amplitude within 5 % without the relief opening or a valve passing more than its rated flow.
   tmbs hydraulics --config data/hydraulic-example.toml --size Z,1,10)";
 
 }  // namespace
@@ -336,13 +344,20 @@ void add_hydraulics_command(CLI::App& app, CommandContext& context) {
                    "The envelope's frequencies, log-spaced, both ends included")
       ->capture_default_str();
   command->add_option("--plot", options->plot,
-                      "--envelope: draw it into this PNG or SVG file (log-log, its limits)");
+                      "--envelope: draw it into this PNG or SVG file (log-log, its limits; with "
+                      "a loop option, the loop's -3 dB limit and where it limits)");
   command->add_option("--size", options->size,
                       "Instead of the modes: the piston area, supply pressure, valve gain and "
-                      "chambers that run DOF,AMPLITUDE,FREQUENCY [rad or in, Hz] at the pose");
+                      "chambers that run DOF,AMPLITUDE,FREQUENCY [rad or in, Hz] at the pose, "
+                      "and the sized cylinders' simulated check");
   command
       ->add_option("--mode-ratio", options->mode_ratio,
                    "--size: the lowest oil-column mode at this multiple of the frequency")
+      ->capture_default_str();
+  command
+      ->add_option("--dead-volume", options->dead_volume,
+                   "--size: the oil beyond the swept volume (lines, manifold, the chambers' "
+                   "ends) as a share of the swept volume")
       ->capture_default_str();
   command->add_flag("--workspace", options->workspace,
                     "Instead of the modes at the pose: the lowest mode over a grid of reachable "

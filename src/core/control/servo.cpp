@@ -20,8 +20,6 @@ namespace {
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool positive_finite(double value) { return std::isfinite(value) && value > 0.0; }
-
 /// The decoupling D u = S^-T diag(I, m) S^-1 u without forming D (Eq 40-43).
 Vector6d decoupling_times(const Eigen::PartialPivLU<Matrix6d>& lu, const MassProperties& mass,
                           const Vector6d& u) {
@@ -89,75 +87,15 @@ double spool_command_of(const HydraulicParameters& h, double force_error_lb, dou
   return std::clamp(command, -1.0, 1.0);
 }
 
+/// The forces that hold the weight at the pose whose S the LU factorises: S^T Q = [0; m g e_z]
+/// (Eq 12, 15; m is mass_dynamics).
+Vector6d weight_hold_forces(const Eigen::PartialPivLU<Matrix6d>& lu, const MassProperties& mass) {
+  Vector6d weight = Vector6d::Zero();
+  weight(5) = mass.mass_dynamics * mass.gravity;
+  return lu.transpose().solve(weight);
+}
+
 }  // namespace
-
-ServoParameterProblem servo_parameter_problem(const ServoParameters& parameters) {
-  using Problem = ServoParameterProblem;
-  if (!positive_finite(parameters.natural_frequency_hz)) {
-    return Problem::kLoopFrequency;
-  }
-  if (!positive_finite(parameters.damping)) {
-    return Problem::kDamping;
-  }
-  if (parameters.actuator == ActuatorType::kLag &&
-      !positive_finite(parameters.actuator_bandwidth_hz)) {
-    return Problem::kActuatorBandwidth;
-  }
-  if (std::isnan(parameters.force_min_lb) || std::isnan(parameters.force_max_lb) ||
-      !(parameters.force_min_lb < parameters.force_max_lb)) {
-    return Problem::kForceLimits;
-  }
-  if (parameters.actuator == ActuatorType::kHydraulic) {
-    const HydraulicParameters& h = parameters.hydraulic;
-    if (!positive_finite(h.piston_area_in2) || !positive_finite(h.supply_pressure_psi) ||
-        !positive_finite(h.bulk_modulus_psi) || !positive_finite(h.total_volume_in3) ||
-        !positive_finite(h.valve_gain) || !positive_finite(h.valve_bandwidth_hz) ||
-        !positive_finite(h.force_gain_per_lb)) {
-      return Problem::kHydraulicParameters;
-    }
-    if (!std::isfinite(h.leakage_in3_per_s_psi) || h.leakage_in3_per_s_psi < 0.0) {
-      return Problem::kHydraulicLeakage;
-    }
-    if (!(h.force_limit_lb > 0.0)) {
-      return Problem::kHydraulicForceLimit;
-    }
-    if (h.relief_pressure_psi && !(std::isfinite(*h.relief_pressure_psi) &&
-                                   *h.relief_pressure_psi >= h.supply_pressure_psi)) {
-      return Problem::kReliefPressure;
-    }
-    if (!(std::isfinite(h.pressure_feedback_per_psi) && h.pressure_feedback_per_psi >= 0.0 &&
-          std::isfinite(h.velocity_feedforward) && h.velocity_feedforward >= 0.0)) {
-      return Problem::kSpoolGains;
-    }
-  }
-  return Problem::kNone;
-}
-
-std::string_view describe(ServoParameterProblem problem) {
-  switch (problem) {
-    case ServoParameterProblem::kNone:
-      return "the parameters describe a closed loop";
-    case ServoParameterProblem::kLoopFrequency:
-      return "the loop frequency must be a positive finite number [Hz]";
-    case ServoParameterProblem::kDamping:
-      return "the damping ratio must be a positive finite number";
-    case ServoParameterProblem::kActuatorBandwidth:
-      return "the actuator bandwidth must be a positive finite number [Hz]";
-    case ServoParameterProblem::kForceLimits:
-      return "the force limits must be numbers with MIN below MAX";
-    case ServoParameterProblem::kHydraulicParameters:
-      return "the hydraulic parameters must be positive finite numbers";
-    case ServoParameterProblem::kHydraulicLeakage:
-      return "the hydraulic leakage must be a finite number >= 0";
-    case ServoParameterProblem::kHydraulicForceLimit:
-      return "the hydraulic force limit must be positive";
-    case ServoParameterProblem::kReliefPressure:
-      return "the relief pressure must be a finite number at or above the supply pressure";
-    case ServoParameterProblem::kSpoolGains:
-      return "the pressure feedback and the velocity feedforward must be finite numbers >= 0";
-  }
-  return "unknown problem";
-}
 
 ServoGains servo_gains(const ServoParameters& parameters) {
   const double wn = kTwoPi * parameters.natural_frequency_hz;
@@ -201,6 +139,11 @@ LengthCommand length_command(const Geometry& geometry, const MassProperties& mas
   const InverseDynamicsResult ff = inverse_dynamics(geometry, mass, parameters.model, platform);
   command.force_ff_lb = ff.force_lb;
   command.status = ff.status;
+  if (parameters.feedforward == Feedforward::kWeight) {
+    command.weight_ff_lb = ff.force_lb;
+  } else {
+    command.weight_ff_lb = weight_hold_forces(Eigen::PartialPivLU<Matrix6d>(S), mass);
+  }
   if (command.status == Status::kOk &&
       (!command.length.allFinite() || !command.length_rate.allFinite())) {
     command.status = Status::kNonFinite;
@@ -260,6 +203,10 @@ ServoEvaluation servo_evaluate(const Geometry& geometry, const MassProperties& m
         p.feedforward == Feedforward::kMotion ? out.error_rate : Vector6d(-out.length_rate);
     const Vector6d u = k.kp * out.error + k.kd * rate_term + k.ki * integral;
     force_command = command.force_ff_lb + decoupling_times(lu, mass, u);
+    // The weight fed forward at the actual pose: S^T Q_w = [0; m g e_z] exactly there, so that
+    // a pose error does not leave the commanded pose's hold forces pushing the platform across
+    // the other degrees of freedom (a roll error into sway).
+    force_command += weight_hold_forces(lu, mass) - command.weight_ff_lb;
   } else {
     const Vector6d u = k.kp * out.error - k.kd * out.length_rate + k.ki * integral;
     force_command = controller.hold_neutral_lb + controller.effective_mass.cwiseProduct(u);
