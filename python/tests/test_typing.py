@@ -18,9 +18,10 @@ from conftest import EXECUTABLE, SOURCE_DIR
 PACKAGE_DIR = os.path.dirname(tmbs.__file__)
 CORE_FUNCTIONS = ["lengths", "forward", "assemblies", "wrench", "rates", "jacobian", "hold",
                   "simulate", "trajectory", "workspace", "servo", "replay", "hydraulics",
-                  "sine_limits", "envelope", "size"]
-# tmbs.sweep is the core's servo with a sweep.
-FUNCTIONS = CORE_FUNCTIONS + ["sweep"]
+                  "sine_limits", "envelope", "size", "workspace_modes"]
+# tmbs.sweep is the core's servo with a sweep; tmbs.hydraulics(workspace=True) is the core's
+# workspace_modes.
+FUNCTIONS = [name for name in CORE_FUNCTIONS if name != "workspace_modes"] + ["sweep"]
 
 
 def run_python(args, cwd):
