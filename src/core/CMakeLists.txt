@@ -29,6 +29,7 @@ endif()
 # recovery of infinities and NaNs (a library call per product without this flag).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/assembly/assemblies.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/assembly/assembly_geometry_path.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/assembly/assembly_homotopy.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/assembly/assembly_start_system.cpp
                               PROPERTIES COMPILE_OPTIONS -fcx-fortran-rules)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <iostream>
 #include <string>
 
 #include "assembly/assembly_homotopy.hpp"
@@ -15,6 +16,7 @@ namespace tmbs {
 namespace {
 
 using System = AssemblySolver::StartSystem;
+using detail::Vector7c;
 
 /// The system of `geometry` with its roots stored where known, or computed.
 System start_system(const Geometry& geometry, std::uint64_t seed, detail::StartRoots roots) {
@@ -25,8 +27,8 @@ System start_system(const Geometry& geometry, std::uint64_t seed, detail::StartR
 }
 
 /// The rows of the stored table for these roots, in hexadecimal floating point (exact).
-std::string table_of(const System& system) {
-  std::string text = "constexpr int kStoredRootCount = " + std::to_string(system.count) + ";\n";
+std::string table_of(const System& system, const std::string& count_name = "kStoredRootCount") {
+  std::string text = "constexpr int " + count_name + " = " + std::to_string(system.count) + ";\n";
   for (int k = 0; k < system.count; ++k) {
     text += "    {";
     for (int c = 0; c < 7; ++c) {
@@ -86,6 +88,50 @@ TEST(StoredStartRoots, AreTakenForTheTmbsAndTheDefaultSeedOnly) {
   System mismatched = other_seed;
   EXPECT_FALSE(detail::stored_start_roots(mismatched, kAssemblySeed));
   EXPECT_EQ(mismatched.count, other_seed.count);
+}
+
+/// The generic complex geometry's system with its roots computed afresh.
+System computed_generic_system() {
+  System system;
+  detail::build_generic_system(system, kAssemblySeed, detail::StartRoots::kComputed);
+  return system;
+}
+
+// The stored roots of the generic complex geometry are the 40 it has, as a fresh construction
+// finds them (the same set: 1e-10 relative, far above the round-off ~1e-13 of roots computed
+// on another machine and far below the O(1) distance of distinct roots), each once.
+TEST(StoredStartRoots, GenericTableIsTheGenericSystemsRootsComputedAfresh) {
+  const System computed = computed_generic_system();
+  ASSERT_TRUE(computed.ready);
+  ASSERT_EQ(computed.count, 40);  // a general 6-6 geometry's 40 (Husty 1996)
+  System stored;
+  detail::build_generic_system(stored, kAssemblySeed, detail::StartRoots::kStoredWhereKnown);
+  ASSERT_TRUE(stored.ready) << "a stored root does not solve the system; the table is:\n"
+                            << table_of(computed, "kGenericRootCount");
+  ASSERT_EQ(stored.count, computed.count) << table_of(computed, "kGenericRootCount");
+  EXPECT_EQ(stored.z_p, computed.z_p);
+  EXPECT_EQ(stored.lambda0, computed.lambda0);
+  for (int k = 0; k < computed.count; ++k) {
+    const Vector7c& y = computed.roots[static_cast<std::size_t>(k)];
+    int matches = 0;
+    for (int j = 0; j < stored.count; ++j) {
+      matches += (stored.roots[static_cast<std::size_t>(j)] - y).norm() <= 1e-10 * (1.0 + y.norm());
+    }
+    EXPECT_EQ(matches, 1) << "computed root " << k << "; the table is:\n"
+                          << table_of(computed, "kGenericRootCount");
+  }
+  // Another seed has another chart: no stored roots.
+  System other;
+  detail::build_generic_system(other, kAssemblySeed + 1, detail::StartRoots::kStoredWhereKnown);
+  EXPECT_FALSE(other.ready);
+}
+
+// The generator of the table of src/core/assembly/assembly_generic_roots.cpp (its header says
+// how to run it).
+TEST(StoredStartRoots, DISABLED_PrintsTheGenericTable) {
+  const System computed = computed_generic_system();
+  ASSERT_TRUE(computed.ready);
+  std::cout << table_of(computed, "kGenericRootCount");
 }
 
 }  // namespace

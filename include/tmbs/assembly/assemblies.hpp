@@ -119,8 +119,13 @@ inline constexpr std::uint64_t kAssemblySeed = 20260613;
 
 class AssemblySolver {
  public:
-  /// Builds the start system of the geometry (about 100 paths; deterministic for a seed).
+  struct StartSystem;
+
+  /// Builds the start system of the geometry (deterministic for a seed).
   explicit AssemblySolver(const Geometry& geometry, std::uint64_t seed = kAssemblySeed);
+  /// A solver over a start system built elsewhere (the core's tests build them with each of
+  /// the start roots' sources).
+  explicit AssemblySolver(std::shared_ptr<const StartSystem> start);
 
   /// Every real pose with these actuator lengths [in] (report Eq 46 for all roots at once).
   AssemblyModes solve(const Vector6d& length) const;
@@ -131,8 +136,6 @@ class AssemblySolver {
   int root_count() const;
   /// Whether the start system was computed (false: every solve returns kNoStartSystem).
   bool ready() const;
-
-  struct StartSystem;
 
  private:
   std::shared_ptr<const StartSystem> start_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -310,6 +311,9 @@ AssemblySolver::AssemblySolver(const Geometry& geometry, std::uint64_t seed) {
   }
   start_ = std::move(system);
 }
+
+AssemblySolver::AssemblySolver(std::shared_ptr<const StartSystem> start)
+    : start_(std::move(start)) {}
 
 const Geometry& AssemblySolver::geometry() const { return start_->geometry; }
 int AssemblySolver::root_count() const { return start_->count; }

@@ -35,18 +35,15 @@ namespace {
          __builtin_shufflevector(quads[0], quads[1], 4, 5, 6, 7, 12, 13, 14, 15);
 }
 
-}  // namespace
-
-TMBS_VECTOR_CLONES
-void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c& y, Vector7c& F,
-              Jacobian7& J, Complex& ee) {
-  // Half-gradients P_i y + q_i of the eight quadrics (the last, D's, is K y + q_7), lane c
-  // of half_re[i] the real part of component c (lane 7 is 0): P y lane-wise over 64 rows.
-  Row8 half_re[8];
-  Row8 half_im[8];
+/// The half-gradients P_i y + q_i of a chart's eight quadrics, lane c of half_re[i] the real
+/// part of component c (lane 7 is 0), and lane i of quadric_re the real part of
+/// y . (P_i y + 2 q_i), the quadric's value less r_i: P y lane-wise over 64 rows.
+[[gnu::always_inline]] inline void quadric_parts(const ChartQuadrics& quadrics, const Vector7c& y,
+                                                 Row8 (&half_re)[8], Row8 (&half_im)[8],
+                                                 Row8& quadric_re, Row8& quadric_im) {
   for (int i = 0; i < 8; ++i) {
-    __builtin_memcpy(&half_re[i], system.q_re[static_cast<std::size_t>(i)].data(), sizeof(Row8));
-    __builtin_memcpy(&half_im[i], system.q_im[static_cast<std::size_t>(i)].data(), sizeof(Row8));
+    __builtin_memcpy(&half_re[i], quadrics.q_re[static_cast<std::size_t>(i)].data(), sizeof(Row8));
+    __builtin_memcpy(&half_im[i], quadrics.q_im[static_cast<std::size_t>(i)].data(), sizeof(Row8));
   }
   Row8 y_re = {};
   Row8 y_im = {};
@@ -59,33 +56,36 @@ void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c&
       Row8 column_re;
       Row8 column_im;
       const auto offset = static_cast<std::size_t>(64 * j + 8 * i);
-      __builtin_memcpy(&column_re, system.P_re.data() + offset, sizeof(Row8));
-      __builtin_memcpy(&column_im, system.P_im.data() + offset, sizeof(Row8));
+      __builtin_memcpy(&column_re, quadrics.P_re.data() + offset, sizeof(Row8));
+      __builtin_memcpy(&column_im, quadrics.P_im.data() + offset, sizeof(Row8));
       half_re[i] += column_re * yr - column_im * yi;
       half_im[i] += column_re * yi + column_im * yr;
     }
   }
-  // z^T Q_i z = y . (P_i y + 2 q_i) + r_i, all eight at once.
+  // z^T Q_i z - r_i = y . (P_i y + 2 q_i), all eight at once.
   Row8 product_re[8];
   Row8 product_im[8];
   for (int i = 0; i < 8; ++i) {
     Row8 q_re;
     Row8 q_im;
-    __builtin_memcpy(&q_re, system.q_re[static_cast<std::size_t>(i)].data(), sizeof(Row8));
-    __builtin_memcpy(&q_im, system.q_im[static_cast<std::size_t>(i)].data(), sizeof(Row8));
+    __builtin_memcpy(&q_re, quadrics.q_re[static_cast<std::size_t>(i)].data(), sizeof(Row8));
+    __builtin_memcpy(&q_im, quadrics.q_im[static_cast<std::size_t>(i)].data(), sizeof(Row8));
     const Row8 a_re = half_re[i] + q_re;
     const Row8 a_im = half_im[i] + q_im;
     product_re[i] = y_re * a_re - y_im * a_im;
     product_im[i] = y_re * a_im + y_im * a_re;
   }
-  Row8 quadric_re;
-  Row8 quadric_im;
   lane_sums(product_re, quadric_re);
   lane_sums(product_im, quadric_im);
-  const auto quadric = [&](int i) {
-    return Complex(quadric_re[i] + system.r(i).real(), quadric_im[i] + system.r(i).imag());
-  };
-  ee = quadric(7);
+}
+
+/// F (legs less lambda_i e . e, then Study's quadric) and its Jacobian 2 (half_i - lambda_i
+/// half_7) from the half-gradients and the quadrics' values.
+[[gnu::always_inline]] inline void legs_and_study(const Vector6c& lambda, const Row8 (&half_re)[8],
+                                                  const Row8 (&half_im)[8],
+                                                  const std::array<Complex, 8>& quadric,
+                                                  Vector7c& F, Jacobian7& J) {
+  const Complex ee = quadric[7];
   for (int i = 0; i < 7; ++i) {
     const double l_re = i < 6 ? lambda(i).real() : 0.0;
     const double l_im = i < 6 ? lambda(i).imag() : 0.0;
@@ -93,8 +93,64 @@ void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c&
     const Row8 row_im = 2.0 * (half_im[i] - (l_re * half_im[7] + l_im * half_re[7]));
     __builtin_memcpy(J.re[i], &row_re, sizeof(Row8));
     __builtin_memcpy(J.im[i], &row_im, sizeof(Row8));
-    F(i) = i < 6 ? quadric(i) - lambda(i) * ee : quadric(i);
+    F(i) = i < 6 ? quadric[static_cast<std::size_t>(i)] - lambda(i) * ee
+                 : quadric[static_cast<std::size_t>(i)];
   }
+}
+
+}  // namespace
+
+TMBS_VECTOR_CLONES
+void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c& y, Vector7c& F,
+              Jacobian7& J, Complex& ee) {
+  Row8 half_re[8];
+  Row8 half_im[8];
+  Row8 quadric_re;
+  Row8 quadric_im;
+  quadric_parts(system.quadrics, y, half_re, half_im, quadric_re, quadric_im);
+  std::array<Complex, 8> quadric;
+  for (int i = 0; i < 8; ++i) {
+    quadric[static_cast<std::size_t>(i)] = Complex(quadric_re[i] + system.quadrics.r(i).real(),
+                                                   quadric_im[i] + system.quadrics.r(i).imag());
+  }
+  ee = quadric[7];
+  legs_and_study(lambda, half_re, half_im, quadric, F, J);
+}
+
+TMBS_VECTOR_CLONES
+void evaluate_path(const GeometryPath& path, const Vector6c& lambda, const Vector7c& y, Complex s,
+                   Complex ds_dt, Vector7c& H, Jacobian7& H_y, Vector7c& H_t) {
+  // Each coefficient set's half-gradients and values, then the polynomial in s,
+  // constant + s (linear + s quadratic), and its derivative (linear + 2 s quadratic) ds/dt.
+  Row8 half_re[3][8];
+  Row8 half_im[3][8];
+  Row8 value_re[3];
+  Row8 value_im[3];
+  quadric_parts(path.constant, y, half_re[0], half_im[0], value_re[0], value_im[0]);
+  quadric_parts(path.linear, y, half_re[1], half_im[1], value_re[1], value_im[1]);
+  quadric_parts(path.quadratic, y, half_re[2], half_im[2], value_re[2], value_im[2]);
+  const double s_re = s.real();
+  const double s_im = s.imag();
+  Row8 at_re[8];
+  Row8 at_im[8];
+  for (int i = 0; i < 8; ++i) {
+    const Row8 inner_re = half_re[1][i] + (s_re * half_re[2][i] - s_im * half_im[2][i]);
+    const Row8 inner_im = half_im[1][i] + (s_re * half_im[2][i] + s_im * half_re[2][i]);
+    at_re[i] = half_re[0][i] + (s_re * inner_re - s_im * inner_im);
+    at_im[i] = half_im[0][i] + (s_re * inner_im + s_im * inner_re);
+  }
+  std::array<Complex, 8> quadric;
+  for (int i = 0; i < 8; ++i) {
+    const auto value = [&](int k) {
+      const ChartQuadrics& set = k == 0 ? path.constant : k == 1 ? path.linear : path.quadratic;
+      return Complex(value_re[k][i] + set.r(i).real(), value_im[k][i] + set.r(i).imag());
+    };
+    quadric[static_cast<std::size_t>(i)] = value(0) + s * (value(1) + s * value(2));
+    if (i < 7) {
+      H_t(i) = (value(1) + 2.0 * s * value(2)) * ds_dt;
+    }
+  }
+  legs_and_study(lambda, at_re, at_im, quadric, H, H_y);
 }
 
 namespace {

@@ -10,6 +10,7 @@
 #include <complex>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 
 #include <Eigen/Core>
 
@@ -24,8 +25,46 @@ using Vector7c = Eigen::Matrix<Complex, 7, 1>;
 using Vector8c = Eigen::Matrix<Complex, 8, 1>;
 using Matrix7c = Eigen::Matrix<Complex, 7, 7>;
 using Matrix87c = Eigen::Matrix<Complex, 8, 7>;
+using Matrix8c = Eigen::Matrix<Complex, 8, 8>;
 using Vector8d = Eigen::Matrix<double, 8, 1>;
 using Matrix8d = Eigen::Matrix<double, 8, 8>;
+
+/// SplitMix64: a portable, seeded source of the random complex data of the homotopies.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : state_(seed) {}
+  /// Uniform in [-1, 1).
+  double uniform() {
+    state_ += 0x9E3779B97F4A7C15ULL;
+    std::uint64_t z = state_;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
+  }
+  Complex complex() { return {uniform(), uniform()}; }
+  /// On the unit circle.
+  Complex unit() {
+    const double angle = std::numbers::pi * uniform();
+    return {std::cos(angle), std::sin(angle)};
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+/// The eight quadrics z^T Q_i z of P^7 (i = 0..5 the legs' A_i, 6 Study's quadric, 7 D) in
+/// the chart z = z_p + N y: y^T P_i y + 2 q_i . y + r_i with P_i = N^T Q_i N, q_i = N^T Q_i z_p,
+/// r_i = z_p^T Q_i z_p. In split form for the evaluation: column j of P_i in
+/// P_re[64 j + 8 i ..] (real parts) and P_im (8 i + 7 is 0); q_re[i][c] = Re q_i(c)
+/// (q_re[i][7] = 0).
+struct ChartQuadrics {
+  std::array<double, 64 * 7> P_re{};
+  std::array<double, 64 * 7> P_im{};
+  std::array<std::array<double, 8>, 8> q_re{};
+  std::array<std::array<double, 8>, 8> q_im{};
+  Vector8c r = Vector8c::Zero();
+};
 
 /// dF/dy in split form, the layout solve_in_place eliminates in: row i's real parts in
 /// re[i][0..6], its imaginary parts in im[i][0..6]; lane 7 is 0.
@@ -58,20 +97,10 @@ struct AssemblySolver::StartSystem {
   Geometry geometry;
   double scale = 1.0;            // the system's unit of length [in]
   double platform_radius = 0.0;  // mean |p_PoPi_P|, for the sort key [in]
-  std::array<Matrix8d, 6> A;     // z^T A_i z = |e x_i - X_i e + 2 g|^2 (scaled)
   Vector8c z_p;                  // the affine chart z = z_p + N y of P^7
   Matrix87c N;
-  // In the chart: rows 7i..7i+6 of P are P_i = N^T Q_i N (i = 0..5 the legs' A_i, 6 Study's
-  // quadric, 7 D), column i of q is N^T Q_i z_p, r(i) = z_p^T Q_i z_p.
-  Eigen::Matrix<Complex, 56, 7> P;
-  Eigen::Matrix<Complex, 7, 8> q;
-  Eigen::Matrix<Complex, 8, 1> r;
-  // The same in split form for the evaluation: column j of P in P_re[64 j ..], P_im, quadric
-  // i's rows at 8 i .. 8 i + 6 (8 i + 7 is 0); q_re[i][c] = Re q(c, i) (q_re[i][7] = 0).
-  std::array<double, 64 * 7> P_re{};
-  std::array<double, 64 * 7> P_im{};
-  std::array<std::array<double, 8>, 8> q_re{};
-  std::array<std::array<double, 8>, 8> q_im{};
+  // The quadrics in the chart, the legs' z^T A_i z = |e x_i - X_i e + 2 g|^2 (scaled).
+  detail::ChartQuadrics quadrics;
   Vector6c lambda0;  // the start parameters: random complex L_i^2 (scaled)
   Vector6c detour;   // a second random complex parameter point, for retries
   int count = 0;     // finite nonsingular roots at lambda0
@@ -101,10 +130,30 @@ Complex bilinear(const Eigen::Matrix<Complex, N, 1>& a, const Eigen::Matrix<Comp
 /// The seven quadrics F(y; lambda) (six legs, Study's quadric), their Jacobian dF/dy, and
 /// e . e (the derivative of leg equation i with respect to lambda_i is -e . e). In the chart
 /// z = z_p + N y each quadric z^T Q z is y^T P y + 2 q . y + r with P = N^T Q N, q = N^T Q z_p,
-/// r = z_p^T Q z_p, precomputed: one 56 x 7 product per evaluation, in real arithmetic on the
-/// split parts of P (StartSystem::P_re, P_im) and vectorised across the 56 rows.
+/// r = z_p^T Q z_p, precomputed (ChartQuadrics): one 56 x 7 product per evaluation, in real
+/// arithmetic on the split parts of P and vectorised across the 56 rows.
 void evaluate(const StartSystem& system, const Vector6c& lambda, const Vector7c& y, Vector7c& F,
               Jacobian7& J, Complex& ee);
+
+/// The quadrics of P^7 in a chart (ChartQuadrics): Q[i] for i = 0..7.
+ChartQuadrics chart_quadrics(const Vector8c& z_p, const Matrix87c& N,
+                             const std::array<Matrix8c, 8>& Q);
+
+/// The complex line of geometries G(s) = (1 - s) G_0 + s G_1 at fixed parameters: each leg's
+/// M_i is linear in its joints, so A_i(s) = M_i(s)^T M_i(s) is quadratic in s, and so are the
+/// quadrics in the chart: constant + s linear + s^2 quadratic (Study's quadric and D in
+/// `constant` only).
+struct GeometryPath {
+  ChartQuadrics constant;
+  ChartQuadrics linear;
+  ChartQuadrics quadratic;
+};
+
+/// The homotopy of a geometry path at parameters lambda: H(y, t) = F(y; G(s(t)), lambda) at the
+/// point s = s(t) of the complex line of geometries through G_0 (s = 0) and G_1 (s = 1), dH/dy
+/// and dH/dt = dF/ds ds/dt (three quadric evaluations, one per coefficient set).
+void evaluate_path(const GeometryPath& path, const Vector6c& lambda, const Vector7c& y, Complex s,
+                   Complex ds_dt, Vector7c& H, Jacobian7& H_y, Vector7c& H_t);
 
 /// Solves A x = b (b becomes x) by Gaussian elimination with partial pivoting on
 /// |re|^2 + |im|^2 (Eigen's PartialPivLU pivots on |.|, a hypot call per entry). The rows of
@@ -297,16 +346,87 @@ double polish_real(const Geometry& geometry, const Vector6d& length, Eigen::Matr
 /// every root build_start_system keeps.
 bool regular_point(const StartSystem& system, const Vector7c& y);
 
+/// Whether a root is already among the first `count` of a list (relative distance below 1e-7:
+/// roots are accurate to ~1e-13 when nonsingular, and distinct generic roots lie O(1) apart).
+bool contains(const std::array<Vector7c, kMaxAssemblyModes>& roots, int count, const Vector7c& y);
+
 /// Where build_start_system takes the generic roots from.
 enum class StartRoots {
-  kStoredWhereKnown,  ///< the stored roots of the report's TMBS (stored_start_roots), else computed
-  kComputed,          ///< always by the total-degree homotopy and the monodromy loops
+  /// The stored roots of the report's TMBS (stored_start_roots); for another geometry at the
+  /// default seed, the stored roots of the generic complex geometry carried along the
+  /// geometry path (geometry_path_roots); else, or when those fail, computed.
+  kStoredWhereKnown,
+  /// Along the geometry path (the TMBS too), else computed.
+  kGeometryPath,
+  kComputed,  ///< always by the total-degree homotopy and the monodromy loops
 };
 
 /// The start system of a geometry (system.geometry set): its chart, start parameters and
 /// generic roots; system.ready tells whether it was found.
 void build_start_system(StartSystem& system, std::uint64_t seed,
                         StartRoots roots = StartRoots::kStoredWhereKnown);
+
+using Vector3c = Eigen::Matrix<Complex, 3, 1>;
+using Matrix36c = Eigen::Matrix<Complex, 3, 6>;
+using Matrix48c = Eigen::Matrix<Complex, 4, 8>;
+
+/// The generic complex geometry from which the geometry paths start: every coordinate of the
+/// base joints (columns of X_B) and of the platform joints (x_P) uniform in the unit square of
+/// C, in scaled units, drawn from Random(~seed) (another stream than the seed's chart).
+struct GenericJoints {
+  Matrix36c X_B;
+  Matrix36c x_P;
+};
+GenericJoints generic_joints(std::uint64_t seed);
+
+/// Leg i's M_i = [Rq(x_i) - Lq(X_i), 2 I], so that z^T M_i^T M_i z = |e x_i - X_i e + 2 g|^2
+/// (the bilinear form, unconjugated, for complex joints).
+Matrix48c leg_matrix(const Vector3c& x_P, const Vector3c& X_B);
+
+/// The system of the generic complex geometry at a seed: the seed's chart and start
+/// parameters (as build_start_system draws them), the legs' A_i = M_i^T M_i (complex
+/// symmetric) of generic_joints, and its generic roots: the stored ones (stored_generic_roots,
+/// kStoredWhereKnown: none without them) or computed by the total-degree homotopy and the
+/// monodromy loops (kComputed). system.ready tells whether they were found; system.geometry
+/// is unused (zero), the scale 1.
+void build_generic_system(StartSystem& system, std::uint64_t seed, StartRoots roots);
+
+/// For the default seed, with the generic geometry's chart and start parameters set up: its
+/// 40 roots from a table (assembly_generic_roots.cpp), each checked by regular_point. False,
+/// and the system's roots untouched, for another seed or when a stored root does not check
+/// out.
+bool stored_generic_roots(StartSystem& system, std::uint64_t seed);
+
+/// The path of geometries from the generic joints (t = 0, the system `generic` of
+/// build_generic_system) to system.geometry (t = 1, scaled), in the chart of both: with
+/// D_i = M_i(1) - M_i(0), A_i(t) = A_i(0) + t (M_i(0)^T D_i + D_i^T M_i(0)) + t^2 D_i^T D_i.
+GeometryPath geometry_path(const StartSystem& generic, const GenericJoints& joints,
+                           const StartSystem& system);
+
+/// What geometry_path_roots did.
+struct GeometryPathReport {
+  int paths = 0;        // stored roots, each tracked along every arc
+  int arcs = 0;         // 1: the segment; 2: an arc too (fewer roots than paths on the first)
+  int roots = 0;        // distinct finite regular endpoints: the roots found
+  int retried = 0;      // paths tracked again carefully (their endpoints shared)
+  int singular = 0;     // trackings that did not end at a regular root, retries included
+  int evaluations = 0;  // of the homotopy
+};
+
+/// The generic roots of a real geometry (system's chart and start parameters set up for the
+/// default seed): the generic geometry's stored roots tracked along the line of geometries
+/// from it (s = 0) to system.geometry (s = 1, scaled) at the start parameters; the finite
+/// regular endpoints (regular_point) are the roots (Morgan and Sommese's coefficient-parameter
+/// homotopy: every isolated root ends a path, and the complex start geometry keeps the real
+/// segment off the discriminant with probability one). Paths that share a regular endpoint (a
+/// nonsingular root ends one path only: one jumped) are tracked again carefully. The segment
+/// gives a general geometry its 40 roots, the most there are; with fewer (a degenerate
+/// geometry, whose other paths end singular: on e = 0 or at a multiple root; or a lost path),
+/// every path is tracked along the arc s = t + i t (1 - t) too and the roots are the union of
+/// both. False, and the roots untouched, when the stored roots are not available or paths
+/// still share an endpoint (build_start_system then computes the roots).
+bool geometry_path_roots(StartSystem& system, std::uint64_t seed,
+                         GeometryPathReport* report = nullptr);
 
 /// For the report's TMBS (tmbs_geometry(), bit for bit) and the default seed, with the chart
 /// and start parameters set up: the generic roots as build_start_system computes them, from a

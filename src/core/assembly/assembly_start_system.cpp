@@ -1,10 +1,11 @@
-// The start system of a geometry's assembly modes: the chart and the quadrics of Study's
-// parameters, random complex start parameters, and their generic roots by a total-degree
-// homotopy and monodromy loops (once per geometry, in AssemblySolver's constructor).
+// The start system of a geometry's assembly modes (once per geometry, in AssemblySolver's
+// constructor): the chart and the quadrics of Study's parameters, random complex start
+// parameters, and their generic roots: stored (the report's TMBS), carried along the path of
+// geometries from the generic complex geometry's stored roots (assembly_geometry_path.cpp), or
+// by a total-degree homotopy and monodromy loops; and the generic complex geometry's system.
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <Eigen/LU>
 
@@ -13,33 +14,10 @@
 namespace tmbs::detail {
 namespace {
 
-/// SplitMix64: a portable, seeded source of the random complex data of the homotopies.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  /// Uniform in [-1, 1).
-  double uniform() {
-    state_ += 0x9E3779B97F4A7C15ULL;
-    std::uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
-  }
-  Complex complex() { return {uniform(), uniform()}; }
-  /// On the unit circle.
-  Complex unit() {
-    const double angle = std::numbers::pi * uniform();
-    return {std::cos(angle), std::sin(angle)};
-  }
-
- private:
-  std::uint64_t state_;
-};
-
 /// Left multiplication by the pure quaternion (0, p): Lq(p) q = p q.
-Eigen::Matrix4d left_multiplication(const Eigen::Vector3d& p) {
-  Eigen::Matrix4d L;
+template <typename Scalar>
+Eigen::Matrix<Scalar, 4, 4> left_multiplication(const Eigen::Matrix<Scalar, 3, 1>& p) {
+  Eigen::Matrix<Scalar, 4, 4> L;
   L << 0, -p(0), -p(1), -p(2),  //
       p(0), 0, -p(2), p(1),     //
       p(1), p(2), 0, -p(0),     //
@@ -48,24 +26,14 @@ Eigen::Matrix4d left_multiplication(const Eigen::Vector3d& p) {
 }
 
 /// Right multiplication by the pure quaternion (0, q): Rq(q) p = p q.
-Eigen::Matrix4d right_multiplication(const Eigen::Vector3d& q) {
-  Eigen::Matrix4d R;
+template <typename Scalar>
+Eigen::Matrix<Scalar, 4, 4> right_multiplication(const Eigen::Matrix<Scalar, 3, 1>& q) {
+  Eigen::Matrix<Scalar, 4, 4> R;
   R << 0, -q(0), -q(1), -q(2),  //
       q(0), 0, q(2), -q(1),     //
       q(1), -q(2), 0, q(0),     //
       q(2), q(1), -q(0), 0;
   return R;
-}
-
-/// Whether a root is already in a list (relative distance below 1e-7: roots are accurate to
-/// ~1e-13 when nonsingular, and distinct generic roots lie O(1) apart).
-bool contains(const std::array<Vector7c, kMaxAssemblyModes>& roots, int count, const Vector7c& y) {
-  for (int k = 0; k < count; ++k) {
-    if ((roots[static_cast<std::size_t>(k)] - y).norm() <= 1e-7 * (1.0 + y.norm())) {
-      return true;
-    }
-  }
-  return false;
 }
 
 /// Whether a root at the start parameters is finite and nonsingular (not on e = 0), polished.
@@ -113,62 +81,51 @@ void pair_mirror_roots(StartSystem& system) {
   system.symmetric = true;
 }
 
-/// The chart and the start parameters: the quadrics of the six legs, the Study quadric and the
+/// The chart and the start parameters: the legs' quadrics A[i] with the Study quadric and the
 /// normalisation in P^7, their restriction to a random affine chart (N, z_p), and the random
 /// start and detour parameters lambda0 and detour.
-void set_up_start_parameters(StartSystem& system, Random& random) {
-  const Geometry& geometry = system.geometry;
-  system.scale = std::max({geometry.p_BoBi_B.cwiseAbs().maxCoeff(),
-                           geometry.p_PoPi_P.cwiseAbs().maxCoeff(), geometry.hgt});
-  system.platform_radius = geometry.p_PoPi_P.colwise().norm().mean();
-  for (int i = 0; i < 6; ++i) {
-    const Eigen::Vector3d x = geometry.p_PoPi_P.col(i) / system.scale;
-    const Eigen::Vector3d X = geometry.p_BoBi_B.col(i) / system.scale;
-    Eigen::Matrix<double, 4, 8> M;
-    M.leftCols<4>() = right_multiplication(x) - left_multiplication(X);
-    M.rightCols<4>() = 2.0 * Eigen::Matrix4d::Identity();
-    system.A[static_cast<std::size_t>(i)] = M.transpose() * M;
-  }
+void set_up_chart(StartSystem& system, Random& random, const std::array<Matrix8c, 6>& A) {
   for (int k = 0; k < 8; ++k) {
     system.z_p(k) = random.complex();
     for (int j = 0; j < 7; ++j) {
       system.N(k, j) = random.complex();
     }
   }
-  for (int i = 0; i < 8; ++i) {
-    Matrix8d Q = Matrix8d::Zero();
-    if (i < 6) {
-      Q = system.A[static_cast<std::size_t>(i)];
-    } else if (i == 6) {  // Study: e . g = z^T [0 I/2; I/2 0] z
-      Q.topRightCorner<4, 4>() = 0.5 * Eigen::Matrix4d::Identity();
-      Q.bottomLeftCorner<4, 4>() = 0.5 * Eigen::Matrix4d::Identity();
-    } else {  // D: e . e
-      Q.topLeftCorner<4, 4>() = Eigen::Matrix4d::Identity();
-    }
-    const Eigen::Matrix<Complex, 8, 8> Qc = Q.cast<Complex>();
-    system.P.block<7, 7>(7 * i, 0) = system.N.transpose() * Qc * system.N;
-    system.q.col(i) = system.N.transpose() * Qc * system.z_p;
-    system.r(i) = (system.z_p.transpose() * Qc * system.z_p)(0, 0);
+  std::array<Matrix8c, 8> Q;
+  for (int i = 0; i < 6; ++i) {
+    Q[static_cast<std::size_t>(i)] = A[static_cast<std::size_t>(i)];
   }
-  for (int j = 0; j < 7; ++j) {
-    for (int i = 0; i < 8; ++i) {
-      for (int c = 0; c < 7; ++c) {
-        const auto index = static_cast<std::size_t>(64 * j + 8 * i + c);
-        system.P_re[index] = system.P(7 * i + c, j).real();
-        system.P_im[index] = system.P(7 * i + c, j).imag();
-      }
-    }
-  }
-  for (int i = 0; i < 8; ++i) {
-    for (int c = 0; c < 7; ++c) {
-      system.q_re[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)] = system.q(c, i).real();
-      system.q_im[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)] = system.q(c, i).imag();
-    }
-  }
+  Matrix8d study = Matrix8d::Zero();  // e . g = z^T [0 I/2; I/2 0] z
+  study.topRightCorner<4, 4>() = 0.5 * Eigen::Matrix4d::Identity();
+  study.bottomLeftCorner<4, 4>() = 0.5 * Eigen::Matrix4d::Identity();
+  Matrix8d D = Matrix8d::Zero();  // e . e
+  D.topLeftCorner<4, 4>() = Eigen::Matrix4d::Identity();
+  Q[6] = study.cast<Complex>();
+  Q[7] = D.cast<Complex>();
+  system.quadrics = chart_quadrics(system.z_p, system.N, Q);
   for (int i = 0; i < 6; ++i) {
     system.lambda0(i) = random.complex();
     system.detour(i) = random.complex();
   }
+}
+
+/// The scale, the legs' quadrics of the (real) geometry, the chart and the start parameters.
+void set_up_start_parameters(StartSystem& system, Random& random) {
+  const Geometry& geometry = system.geometry;
+  system.scale = std::max({geometry.p_BoBi_B.cwiseAbs().maxCoeff(),
+                           geometry.p_PoPi_P.cwiseAbs().maxCoeff(), geometry.hgt});
+  system.platform_radius = geometry.p_PoPi_P.colwise().norm().mean();
+  std::array<Matrix8c, 6> A;
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d x = geometry.p_PoPi_P.col(i) / system.scale;
+    const Eigen::Vector3d X = geometry.p_BoBi_B.col(i) / system.scale;
+    Eigen::Matrix<double, 4, 8> M;
+    M.leftCols<4>() = right_multiplication(x) - left_multiplication(X);
+    M.rightCols<4>() = 2.0 * Eigen::Matrix4d::Identity();
+    const Matrix8d A_i = M.transpose() * M;
+    A[static_cast<std::size_t>(i)] = A_i.cast<Complex>();
+  }
+  set_up_chart(system, random, A);
 }
 
 /// The roots of the start parameters by a total-degree homotopy from the 2^7 roots of
@@ -262,6 +219,15 @@ bool monodromy_roots(StartSystem& system, Random& random) {
 
 }  // namespace
 
+bool contains(const std::array<Vector7c, kMaxAssemblyModes>& roots, int count, const Vector7c& y) {
+  for (int k = 0; k < count; ++k) {
+    if ((roots[static_cast<std::size_t>(k)] - y).norm() <= 1e-7 * (1.0 + y.norm())) {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool regular_point(const StartSystem& system, const Vector7c& y) {
   const Vector8c z = system.z_p + system.N * y;
   Vector7c F;
@@ -275,12 +241,75 @@ bool regular_point(const StartSystem& system, const Vector7c& y) {
          F.norm() <= 1e-10 * (1.0 + y.squaredNorm());
 }
 
-/// The start system: chart, start parameters, and the roots by a total-degree homotopy and
-/// monodromy loops.
+ChartQuadrics chart_quadrics(const Vector8c& z_p, const Matrix87c& N,
+                             const std::array<Matrix8c, 8>& Q) {
+  ChartQuadrics quadrics;
+  for (int i = 0; i < 8; ++i) {
+    const Matrix8c& Qc = Q[static_cast<std::size_t>(i)];
+    const Matrix7c P = N.transpose() * Qc * N;
+    const Vector7c q = N.transpose() * Qc * z_p;
+    quadrics.r(i) = (z_p.transpose() * Qc * z_p)(0, 0);
+    for (int c = 0; c < 7; ++c) {
+      for (int j = 0; j < 7; ++j) {
+        const auto index = static_cast<std::size_t>(64 * j + 8 * i + c);
+        quadrics.P_re[index] = P(c, j).real();
+        quadrics.P_im[index] = P(c, j).imag();
+      }
+      quadrics.q_re[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)] = q(c).real();
+      quadrics.q_im[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)] = q(c).imag();
+    }
+  }
+  return quadrics;
+}
+
+Matrix48c leg_matrix(const Vector3c& x_P, const Vector3c& X_B) {
+  Matrix48c M;
+  M.leftCols<4>() = right_multiplication(x_P) - left_multiplication(X_B);
+  M.rightCols<4>() = 2.0 * Eigen::Matrix4cd::Identity();
+  return M;
+}
+
+GenericJoints generic_joints(std::uint64_t seed) {
+  Random random(~seed);
+  GenericJoints joints;
+  for (int i = 0; i < 6; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      joints.X_B(k, i) = random.complex();
+      joints.x_P(k, i) = random.complex();
+    }
+  }
+  return joints;
+}
+
+void build_generic_system(StartSystem& system, std::uint64_t seed, StartRoots roots) {
+  system.geometry.p_BoBi_B.setZero();
+  system.geometry.p_PoPi_P.setZero();
+  system.geometry.hgt = 1.0;
+  system.geometry.dneutral = 1.0;
+  system.scale = 1.0;
+  const GenericJoints joints = generic_joints(seed);
+  std::array<Matrix8c, 6> A;
+  for (int i = 0; i < 6; ++i) {
+    const Matrix48c M = leg_matrix(joints.x_P.col(i), joints.X_B.col(i));
+    A[static_cast<std::size_t>(i)] = M.transpose() * M;
+  }
+  Random random(seed);
+  set_up_chart(system, random, A);
+  system.count = 0;
+  const bool found = roots != StartRoots::kComputed
+                         ? stored_generic_roots(system, seed)
+                         : total_degree_roots(system, random) && monodromy_roots(system, random);
+  system.ready = found && system.count > 0;
+}
+
+/// The start system: chart, start parameters, and the roots: stored, along the geometry path,
+/// or by a total-degree homotopy and monodromy loops.
 void build_start_system(StartSystem& system, std::uint64_t seed, StartRoots roots) {
   Random random(seed);
   set_up_start_parameters(system, random);
-  const bool stored = roots == StartRoots::kStoredWhereKnown && stored_start_roots(system, seed);
+  const bool stored =
+      (roots == StartRoots::kStoredWhereKnown && stored_start_roots(system, seed)) ||
+      (roots != StartRoots::kComputed && geometry_path_roots(system, seed));
   if (!stored && (!total_degree_roots(system, random) || !monodromy_roots(system, random))) {
     return;
   }
