@@ -14,10 +14,23 @@
 /// (Husty 1996, Wampler 1996); the other 88 lie on e = 0, g . g = 0, which no pose reaches.
 /// The lengths enter only as the linear parameters L_i^2, which makes a parameter homotopy
 /// the natural route:
-/// - once per geometry (AssemblySolver's constructor), a total-degree homotopy with the gamma
-///   trick solves the system for random complex L_i^2, keeping the finite nonsingular
-///   endpoints, and monodromy loops (tracking them around random loops in the parameters)
-///   add any root the first run missed, until two loops in a row find nothing new;
+/// - once per geometry (AssemblySolver's constructor), the generic roots: the finite
+///   nonsingular roots of the system for random complex L_i^2 (the start parameters). For the
+///   default seed they come from stored tables: the report's TMBS's own roots; for any other
+///   geometry, the 40 roots of a generic complex geometry G_0 (complex joints drawn with the
+///   seed) at the same start parameters, carried to the geometry G_1 along the complex line
+///   G(s) = (1 - s) G_0 + s G_1 of geometries (Morgan and Sommese's coefficient-parameter
+///   homotopy: every isolated root of G_1 ends one of the 40 paths, and a generic complex G_0
+///   keeps the real segment 0 <= s <= 1 off the discriminant with probability one, where a
+///   real start geometry would not). Each leg's quadric is quadratic in s, so an evaluation of
+///   the homotopy is three of the system's. Paths that share an endpoint are tracked again
+///   carefully; a geometry with fewer than 40 roots (the TMBS's 28: the other paths end
+///   singular, on e = 0 or at a multiple root) has every path tracked along a second arc of
+///   the line, s = t + i t (1 - t), and keeps the union of both. For another seed, or when
+///   that fails, a total-degree homotopy with the gamma trick solves the system, keeping the
+///   finite nonsingular endpoints, and monodromy loops (tracking them around random loops in
+///   the parameters) add any root the first run missed, until two loops in a row find
+///   nothing new (128 paths and the loops: 8 times the work of the 40 paths);
 /// - per set of lengths (AssemblySolver::solve), the straight segment from those complex
 ///   parameters to the real L_i^2 carries each start root to a target root (a real segment
 ///   misses the complex-codimension-one discriminant with probability one), tracked by an
@@ -121,7 +134,8 @@ class AssemblySolver {
  public:
   struct StartSystem;
 
-  /// Builds the start system of the geometry (deterministic for a seed).
+  /// Builds the start system of the geometry (deterministic for a seed: about 40 paths for the
+  /// default seed, 128 and the monodromy loops for another).
   explicit AssemblySolver(const Geometry& geometry, std::uint64_t seed = kAssemblySeed);
   /// A solver over a start system built elsewhere (the core's tests build them with each of
   /// the start roots' sources).

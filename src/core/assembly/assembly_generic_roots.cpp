@@ -1,13 +1,15 @@
-// The 40 roots of the generic complex geometry (generic_joints) at the chart and start
-// parameters of the default seed, stored: geometry_path_roots carries them to any other
-// geometry along the straight path of geometries, which makes the start system of a new
-// geometry 40 paths instead of the 128 of a total-degree homotopy and the monodromy loops.
-// The table holds them as build_generic_system computes them (StartRoots::kComputed),
-// in hexadecimal floating point. The assemblies tests compute them afresh and compare the
-// sets; the table is printed by
+// The 40 roots of the generic complex geometry (generic_joints: complex joints drawn from the
+// seed's complement) at the chart and start parameters of the default seed, stored:
+// geometry_path_roots carries them to any other geometry along the line of geometries, which
+// makes the start system of a new geometry 40 paths instead of the 128 of a total-degree
+// homotopy and the monodromy loops. The table holds them as build_generic_system computes them
+// (StartRoots::kComputed: that route, with complex symmetric A_i), in hexadecimal floating
+// point. The assemblies tests compute them afresh and compare the sets
+// (tests/assembly/stored_start_roots_test.cpp), whose disabled test PrintsTheGenericTable is
+// the generator: after a change of the chart, the seed or the generic joints, run
 //   build/default/tests/assembly/stored_start_roots_test --gtest_also_run_disabled_tests
-//       --gtest_filter='*PrintsTheGenericTable'
-// (tests/assembly/stored_start_roots_test.cpp), to paste here when the sets differ.
+//   --gtest_filter='*PrintsTheGenericTable'
+// and paste its output over kGenericRootCount and kGenericRoots below.
 
 #include <array>
 
