@@ -121,6 +121,51 @@ bool write_motion_files(const ReplayArguments& arguments, const app::ReplayTarge
   return ok;
 }
 
+/// The table of the iterations on standard output, the kept one marked; an Error when it
+/// could not be written.
+Result<void> write_iterations(io::OutputFormat format, const std::vector<io::Column>& columns,
+                              std::vector<std::size_t> shown, const sim::ReplayResult& result,
+                              double tolerance) {
+  {
+    io::TableWriter writer(stdout, format, columns, std::move(shown));
+    std::vector<io::Cell> cells;
+    for (const sim::ReplayIteration& iteration : result.iterations) {
+      app::replay_cells(iteration, iteration.index == result.best, tolerance, cells);
+      writer.write_row(cells);
+    }
+    writer.finish();
+    if (writer.failed()) {
+      return Error{
+          fmt::format("cannot write the output: {}", std::strerror(writer.error_number()))};
+    }
+  }
+  return io::finish_output(stdout);
+}
+
+/// The kept drive and its response checked against the limits, each finding said on standard
+/// error; whether both were checked and are within them.
+bool within_limits(const Platform& platform, const ActuatorLimits& limits,
+                   const app::ReplaySettings& settings, const std::vector<double>& time_s,
+                   const sim::ReplayResult& result) {
+  bool ok = true;
+  for (const auto& [poses, what] :
+       {std::pair{&result.drive, "drive"}, std::pair{&result.response, "response"}}) {
+    if (poses->empty()) {
+      continue;
+    }
+    const Result<app::LimitFinding> finding =
+        app::first_limit_violation(platform, limits, settings, time_s, *poses);
+    if (!finding) {
+      tmbs::io::message("tmbs replay: the {} could not be checked: {}", what, finding.message());
+      ok = false;
+      continue;
+    }
+    ok = ok && finding->row < 0;
+    tmbs::io::message("tmbs replay: the {}: {}", what, app::describe_limits(*finding));
+  }
+  return ok;
+}
+
 int run_replay(const CommandContext& context, const ReplayArguments& arguments) {
   const Result<io::OutputFormat> format = choose_format(arguments.loop.format);
   if (!format) {
@@ -171,39 +216,14 @@ int run_replay(const CommandContext& context, const ReplayArguments& arguments) 
                     }
                     return true;
                   });
-  {
-    io::TableWriter writer(stdout, *format, columns, std::move(*shown));
-    std::vector<io::Cell> cells;
-    for (const sim::ReplayIteration& iteration : result.iterations) {
-      app::replay_cells(iteration, iteration.index == result.best, plan->replay.tolerance, cells);
-      writer.write_row(cells);
-    }
-    writer.finish();
-    if (writer.failed()) {
-      return usage_error(kCommand, fmt::format("cannot write the output: {}",
-                                               std::strerror(writer.error_number())));
-    }
-  }
-  if (auto written = io::finish_output(stdout); !written) {
+  if (const Result<void> written =
+          write_iterations(*format, columns, std::move(*shown), result, plan->replay.tolerance);
+      !written) {
     return usage_error(kCommand, written.message());
   }
   bool ok = result.outcome == sim::ReplayOutcome::kReproduced;
   tmbs::io::message("tmbs replay: {}", app::describe_outcome(result, plan->replay.tolerance));
-  for (const auto& [poses, what] :
-       {std::pair{&result.drive, "drive"}, std::pair{&result.response, "response"}}) {
-    if (poses->empty()) {
-      continue;
-    }
-    const Result<app::LimitFinding> finding =
-        app::first_limit_violation(context.platform, *limits, *settings, target->time_s, *poses);
-    if (!finding) {
-      tmbs::io::message("tmbs replay: the {} could not be checked: {}", what, finding.message());
-      ok = false;
-      continue;
-    }
-    ok = ok && finding->row < 0;
-    tmbs::io::message("tmbs replay: the {}: {}", what, app::describe_limits(*finding));
-  }
+  ok = within_limits(context.platform, *limits, *settings, target->time_s, result) && ok;
   ok = write_motion_files(arguments, *target, result) && ok;
   if (*plot_format) {
     const Result<void> drawn =
