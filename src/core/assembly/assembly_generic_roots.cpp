@@ -189,21 +189,7 @@ bool stored_generic_roots(StartSystem& system, std::uint64_t seed) {
   if (seed != kAssemblySeed) {
     return false;
   }
-  std::array<Vector7c, kMaxAssemblyModes> roots;
-  for (int k = 0; k < kGenericRootCount; ++k) {
-    const auto& row = kGenericRoots[static_cast<std::size_t>(k)];
-    Vector7c& y = roots[static_cast<std::size_t>(k)];
-    for (int c = 0; c < 7; ++c) {
-      y(c) =
-          Complex(row[static_cast<std::size_t>(2 * c)], row[static_cast<std::size_t>(2 * c + 1)]);
-    }
-    if (!regular_point(system, y)) {
-      return false;
-    }
-  }
-  system.roots = roots;
-  system.count = kGenericRootCount;
-  return true;
+  return load_stored_roots(system, kGenericRoots);
 }
 
 }  // namespace tmbs::detail

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <span>
 
 #include <Eigen/Core>
 
@@ -434,6 +435,10 @@ bool geometry_path_roots(StartSystem& system, std::uint64_t seed,
 /// roots untouched, for any other geometry or seed, or when a stored root does not check out
 /// (then they are computed).
 bool stored_start_roots(StartSystem& system, std::uint64_t seed);
+
+/// The roots of a stored table (each row y_0 .. y_6 as real and imaginary parts) as the
+/// system's, each checked by regular_point; false, and the roots untouched, if one is not.
+bool load_stored_roots(StartSystem& system, std::span<const std::array<double, 14>> table);
 
 }  // namespace detail
 }  // namespace tmbs

@@ -138,10 +138,17 @@ bool stored_start_roots(StartSystem& system, std::uint64_t seed) {
       geometry.p_PoPi_P != report_tmbs.p_PoPi_P || geometry.hgt != report_tmbs.hgt) {
     return false;
   }
+  return load_stored_roots(system, kStoredRoots);
+}
+
+bool load_stored_roots(StartSystem& system, std::span<const std::array<double, 14>> table) {
+  if (table.size() > static_cast<std::size_t>(kMaxAssemblyModes)) {
+    return false;
+  }
   std::array<Vector7c, kMaxAssemblyModes> roots;
-  for (int k = 0; k < kStoredRootCount; ++k) {
-    const auto& row = kStoredRoots[static_cast<std::size_t>(k)];
-    Vector7c& y = roots[static_cast<std::size_t>(k)];
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    const std::array<double, 14>& row = table[k];
+    Vector7c& y = roots[k];
     for (int c = 0; c < 7; ++c) {
       y(c) =
           Complex(row[static_cast<std::size_t>(2 * c)], row[static_cast<std::size_t>(2 * c + 1)]);
@@ -151,7 +158,7 @@ bool stored_start_roots(StartSystem& system, std::uint64_t seed) {
     }
   }
   system.roots = roots;
-  system.count = kStoredRootCount;
+  system.count = static_cast<int>(table.size());
   return true;
 }
 
