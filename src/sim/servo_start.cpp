@@ -21,20 +21,29 @@ constexpr double kStabilityLimit = 3.3;
 
 }  // namespace
 
-double fastest_servo_rate(const Platform& config, const ServoParameters& parameters) {
+std::optional<ServoLinearization> linearize_servo_at_neutral(const Platform& config,
+                                                             const ServoParameters& parameters) {
   const ServoController controller =
       make_servo_controller(config.geometry, config.mass, parameters);
   if (controller.status != Status::kOk) {
-    return std::numeric_limits<double>::quiet_NaN();
+    return std::nullopt;
   }
-  const ServoLinearization lin =
+  ServoLinearization lin =
       linearize_servo(config.geometry, config.mass, controller, Pose::neutral());
   if (lin.status != Status::kOk) {
+    return std::nullopt;
+  }
+  return lin;
+}
+
+double fastest_servo_rate(const Platform& config, const ServoParameters& parameters) {
+  const std::optional<ServoLinearization> lin = linearize_servo_at_neutral(config, parameters);
+  if (!lin) {
     return std::numeric_limits<double>::quiet_NaN();
   }
   double fastest = 0.0;
-  for (int i = 0; i < lin.size; ++i) {
-    fastest = std::max(fastest, std::abs(lin.poles(i)));
+  for (int i = 0; i < lin->size; ++i) {
+    fastest = std::max(fastest, std::abs(lin->poles(i)));
   }
   return fastest;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -20,18 +21,13 @@ constexpr int kReportsPerCycle = 64;
 /// 9.2 / the slowest decay rate of the loop linearised at neutral [s] (e^-9.2 = 1e-4), or NaN
 /// when the loop has no stable linearisation there.
 double settle_time_s(const Platform& config, const ServoParameters& loop) {
-  const ServoController controller = make_servo_controller(config.geometry, config.mass, loop);
-  if (controller.status != Status::kOk) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  const ServoLinearization lin =
-      linearize_servo(config.geometry, config.mass, controller, Pose::neutral());
-  if (lin.status != Status::kOk) {
+  const std::optional<ServoLinearization> lin = linearize_servo_at_neutral(config, loop);
+  if (!lin) {
     return std::numeric_limits<double>::quiet_NaN();
   }
   double slowest = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < lin.size; ++i) {
-    slowest = std::min(slowest, -lin.poles(i).real());
+  for (int i = 0; i < lin->size; ++i) {
+    slowest = std::min(slowest, -lin->poles(i).real());
   }
   return slowest > 0.0 ? 9.2 / slowest : std::numeric_limits<double>::quiet_NaN();
 }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -70,6 +71,11 @@ Result<void> validate_servo(const Platform& config, const ServoOptions& options)
 
 /// The largest |pole| of the loop linearised at neutral [1/s] (NaN without a linearisation).
 double fastest_servo_rate(const Platform& config, const ServoParameters& parameters);
+
+/// The loop of `parameters` linearised at the neutral pose (linearize_servo), or nothing when
+/// its controller or its linearisation fails there.
+std::optional<ServoLinearization> linearize_servo_at_neutral(const Platform& config,
+                                                             const ServoParameters& parameters);
 
 /// Success if the run can start, else why not: a hold force at neutral outside the
 /// force limits (the force setting, the hydraulic force limit, supply_pressure x piston_area), or

@@ -21,6 +21,8 @@
 namespace tmbs {
 
 using detail::build_start_system;
+using detail::careful_settings;
+using detail::normal_settings;
 using detail::normalized_point;
 using detail::PathOutcome;
 using detail::polish;
@@ -32,6 +34,51 @@ using detail::Vector6c;
 using detail::Vector7c;
 using detail::Vector8c;
 using detail::Vector8d;
+
+namespace detail {
+
+/// The tracker's settings of the first attempts along the straight segment.
+TrackSettings normal_settings() {
+  TrackSettings normal;
+  // The step follows RK4's local error (3e-3 relative as the first correction, a tenth of the
+  // largest accepted), the corrector may take six contracting iterations and stops when
+  // Newton's quadratic convergence puts the next update below the tolerance: over the
+  // benchmarks' poses and Dietmaier's case this makes 30% fewer evaluations than doubling the
+  // step after each success (most rejections were predictors landing beyond 3e-2) and four
+  // iterations confirmed by a fifth, and the retries lose no path.
+  normal.step_target = 3e-3;
+  normal.max_corrections = 6;
+  normal.estimate_convergence = true;
+  // A rejected step is retried at 0.9 of the length its first correction asks for (0.9 of
+  // its own when the corrector did not contract): Dietmaier's case makes 51.7 evaluations a
+  // path instead of 62.7 (2.9 rejected steps instead of 5.0), the TMBS 31.8 instead of 32.1
+  // (over the 10,000 random poses, retries included), and the retries lose no path there or
+  // over 5,000 random sets of lengths of each. (Halving the step retried a step clipped at
+  // t = 1 unchanged.) The alternating 100/300 lengths of the tests lose two paths to the
+  // retries at some fractions (0.6, 0.75, 0.8, 0.88, 0.92, not 0.65, 0.7, 0.85, 0.9, 0.95,
+  // nor halving): the careful retry, run alone, lands on the same conjugate-less endpoints.
+  normal.retry_fraction = 0.9;
+  // The corrector meets 1e-6 (relative) on the steps before t = 1 and the full 1e-9 on the
+  // last: distinct paths are O(1e-3) apart, so 1e-6 keeps each step on its path, and the next
+  // step's first correction (the step's gauge, 3e-3) hardly sees it. Fewer corrector
+  // iterations; the same modes over the 10,000 random TMBS poses, Dietmaier's 40, and no
+  // path lost over 5,000 random sets of lengths of each geometry.
+  normal.path_tolerance = 1e-6;
+  return normal;
+}
+
+/// The tracker's settings of the retries: steps ten times smaller and a closer predictor.
+TrackSettings careful_settings() {
+  TrackSettings careful;
+  careful.initial_step = 0.002;
+  careful.max_step = 0.01;
+  careful.max_first_correction = 1e-6;
+  careful.successes_to_grow = 3;
+  careful.max_steps = 40000;
+  return careful;
+}
+
+}  // namespace detail
 
 namespace {
 
@@ -81,47 +128,6 @@ bool same_pose(const Geometry& geometry, const Pose& pose, const Eigen::Matrix3d
                const Eigen::Vector3d& p_BoPo_B, double relative, double length_scale) {
   return (rotation_BP(pose.euler) - R_BP).cwiseAbs().maxCoeff() <= relative &&
          (platform_origin_B(geometry, pose) - p_BoPo_B).norm() <= relative * length_scale;
-}
-
-/// The tracker's settings of the first attempts along the straight segment.
-TrackSettings normal_settings() {
-  TrackSettings normal;
-  // The step follows RK4's local error (3e-3 relative as the first correction, a tenth of the
-  // largest accepted), the corrector may take six contracting iterations and stops when
-  // Newton's quadratic convergence puts the next update below the tolerance: over the
-  // benchmarks' poses and Dietmaier's case this makes 30% fewer evaluations than doubling the
-  // step after each success (most rejections were predictors landing beyond 3e-2) and four
-  // iterations confirmed by a fifth, and the retries lose no path.
-  normal.step_target = 3e-3;
-  normal.max_corrections = 6;
-  normal.estimate_convergence = true;
-  // A rejected step is retried at 0.9 of the length its first correction asks for (0.9 of
-  // its own when the corrector did not contract): Dietmaier's case makes 51.7 evaluations a
-  // path instead of 62.7 (2.9 rejected steps instead of 5.0), the TMBS 31.8 instead of 32.1
-  // (over the 10,000 random poses, retries included), and the retries lose no path there or
-  // over 5,000 random sets of lengths of each. (Halving the step retried a step clipped at
-  // t = 1 unchanged.) The alternating 100/300 lengths of the tests lose two paths to the
-  // retries at some fractions (0.6, 0.75, 0.8, 0.88, 0.92, not 0.65, 0.7, 0.85, 0.9, 0.95,
-  // nor halving): the careful retry, run alone, lands on the same conjugate-less endpoints.
-  normal.retry_fraction = 0.9;
-  // The corrector meets 1e-6 (relative) on the steps before t = 1 and the full 1e-9 on the
-  // last: distinct paths are O(1e-3) apart, so 1e-6 keeps each step on its path, and the next
-  // step's first correction (the step's gauge, 3e-3) hardly sees it. Fewer corrector
-  // iterations; the same modes over the 10,000 random TMBS poses, Dietmaier's 40, and no
-  // path lost over 5,000 random sets of lengths of each geometry.
-  normal.path_tolerance = 1e-6;
-  return normal;
-}
-
-/// The tracker's settings of the retries: steps ten times smaller and a closer predictor.
-TrackSettings careful_settings() {
-  TrackSettings careful;
-  careful.initial_step = 0.002;
-  careful.max_step = 0.01;
-  careful.max_first_correction = 1e-6;
-  careful.successes_to_grow = 3;
-  careful.max_steps = 40000;
-  return careful;
 }
 
 /// Tracks every path of the start system to the lengths' parameters `lambda1`, in stages

@@ -15,24 +15,15 @@ namespace {
 /// root), and a tracker that shrank its step by 0.9 there spent 700 evaluations on each
 /// (TMBS-like geometries) instead of 300.
 TrackSettings path_settings() {
-  TrackSettings settings;
-  settings.step_target = 3e-3;
-  settings.max_corrections = 6;
-  settings.estimate_convergence = true;
+  TrackSettings settings = normal_settings();
   settings.retry_fraction = 0.5;
-  settings.path_tolerance = 1e-6;
   settings.min_step = 1e-7;
   return settings;
 }
 
-/// The settings of a path tracked again: steps ten times smaller and a closer predictor.
+/// The settings of a path tracked again: careful_settings, given up below steps of 1e-9.
 TrackSettings careful_path_settings() {
-  TrackSettings careful;
-  careful.initial_step = 0.002;
-  careful.max_step = 0.01;
-  careful.max_first_correction = 1e-6;
-  careful.successes_to_grow = 3;
-  careful.max_steps = 40000;
+  TrackSettings careful = careful_settings();
   careful.min_step = 1e-9;
   return careful;
 }

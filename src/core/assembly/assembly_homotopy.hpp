@@ -202,6 +202,11 @@ struct TrackSettings {
 
 enum class PathOutcome { kReached, kFailed };
 
+/// The tracker's settings along a straight segment of parameters, and of a path tracked again
+/// (smaller steps, a closer predictor); assemblies.cpp says why each value.
+TrackSettings normal_settings();
+TrackSettings careful_settings();
+
 /// Tracks y from t = 0 to t = 1 along H(y, t) = 0: RK4 on the Davidenko equation
 /// dy/dt = -H_y^-1 H_t, a Newton corrector, the step doubled after successes in a row and
 /// shrunk on a failure (TrackSettings::retry_fraction). `homotopy(y, t, H, H_y, H_t)` evaluates the
