@@ -25,6 +25,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Libraries, each with its public headers in include/tmbs/<lib>/ (the core's in its areas,
 # include/tmbs/<area>/) and an ALIAS tmbs::<lib>. Dependencies point down: cli -> app, menu;

@@ -9,5 +9,5 @@ add_library(tmbs_app STATIC ${TMBS_APP_SOURCES})
 add_library(tmbs::app ALIAS tmbs_app)
 target_include_directories(tmbs_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_app PUBLIC tmbs::core tmbs::common tmbs::config tmbs::io tmbs::sim
-                                      fmt::fmt
+                                      fmt::fmt Threads::Threads
                                PRIVATE tmbs_warnings)

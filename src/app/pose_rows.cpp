@@ -60,13 +60,21 @@ PoseRowSolver::PoseRowSolver(const Geometry& geometry, const ForwardKinematicsOp
       initial_w_(initial_w),
       shared_(geometry) {}
 
-PoseRowAnswer PoseRowSolver::solve(const Vector6d& length) {
+PoseRowAnswer PoseRowSolver::solve_row(const Vector6d& length, const Vector6d* length_before) {
   const Vector6d cold_start = initial_w_ ? *initial_w_ : original_initial_guess(length);
   PoseRowAnswer answer;
   const bool after = warm_ && previous_w_;
-  answer.row =
-      solve_pose_row(geometry_, setup_, length, cold_start, after ? &*previous_w_ : nullptr,
-                     options_, solver_, after ? &previous_length_ : nullptr);
+  if (warm_ && !after && length_before != nullptr) {
+    // A chain's first row: solved as a row too far from a previous one (cold; its sign of
+    // det S kept for the branch), the cold start standing in for the previous unknowns, which
+    // only a row that is not solved cold would use (join_chain solves such a row again).
+    answer.row = solve_pose_row(geometry_, setup_, length, cold_start, &cold_start, options_,
+                                solver_, length_before);
+  } else {
+    answer.row =
+        solve_pose_row(geometry_, setup_, length, cold_start, after ? &*previous_w_ : nullptr,
+                       options_, solver_, after ? &previous_length_ : nullptr);
+  }
   if (answer.row.solved) {
     if (certify_ && answer.row.start == SolveStart::kWarm) {
       // A warm row, proven continuous with the last: the certificate shared along the run.

@@ -6,6 +6,7 @@
 /// each solved pose certified by Krawczyk's interval test, and the messages of failed rows.
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include <vector>
@@ -66,9 +67,33 @@ class PoseRowSolver {
                 bool certify);
 
   /// The next row (report Eq 45-76).
-  PoseRowAnswer solve(const Vector6d& length);
+  PoseRowAnswer solve(const Vector6d& length) { return solve_row(length, nullptr); }
+
+  /// The next rows, `lengths` in order, into `answers` (as many): bit for bit what solve()
+  /// gives row by row, the state carried on in the same way. With `threads` > 1 (at most
+  /// kMaxRowThreads) the rows are cut into chains at rows whose lengths are too far from the
+  /// row before's for a warm start (starts_cold_after: solved cold whatever came before), the
+  /// chains solved at once, one thread each, each from no previous row, and joined in order: a
+  /// chain's first row takes its branch from the real row before it, and a chain whose first
+  /// row would not have been solved cold after the rows before it (the row before it had no
+  /// pose and an earlier one is near, or the cold solve found none and the warm one would be
+  /// tried) is solved again after them, on this thread. With --cold every row is a cut. A
+  /// trajectory has no cuts and is solved on this thread.
+  void solve_rows(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers, int threads);
+
+  static constexpr int kMaxRowThreads = 64;
 
  private:
+  /// A row; with `length_before` (a chain's first row, after rows solved elsewhere), solved as
+  /// a row too far from a previous one whose pose is not known here (its branch is set when
+  /// the chain is joined).
+  PoseRowAnswer solve_row(const Vector6d& length, const Vector6d* length_before);
+  /// Takes on the state of `chain`, which solved answers[begin..] from no previous row, where
+  /// its first row is what this solver would have made of it; false (nothing changed) where
+  /// not.
+  bool join_chain(const PoseRowSolver& chain, std::span<const Vector6d> lengths,
+                  std::span<PoseRowAnswer> answers, std::size_t begin);
+
   const Geometry& geometry_;
   PoseRowSetup setup_;
   ForwardKinematicsOptions options_;

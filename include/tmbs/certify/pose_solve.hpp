@@ -134,6 +134,10 @@ struct PoseRow {
   bool converged = false;         // the final step and residual met the tolerance (every mode)
   bool solved = false;            // converged, above the base plane, lengths valid: a pose
   int iterations = 0;  // updates of every solve of the row (warm and cold), also in result
+  // det S's sign (determinant_sign: -1, 0, +1) at the solved unknowns, before their angles were
+  // made canonical, where the branch test took it (a solved row after a previous one, not
+  // kept); 0 on other rows.
+  int determinant_sign = 0;
 };
 
 /// One row of lengths to a pose (report Eq 45-76). With a previous row's w (previous_w not
@@ -162,6 +166,18 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
 PoseRow solve_pose_row(const Geometry& geometry, const Vector6d& length, const Vector6d& cold_w,
                        const Vector6d* previous_w, const ForwardKinematicsOptions& options,
                        LengthsSolver solver);
+
+/// Whether a row of `length` after a solved row of `previous_length` is solved from its cold
+/// start without a warm attempt (solve_pose_row with previous_length): lengths check_lengths
+/// accepts, too far from the previous ones for a warm start to be proven. From the lengths
+/// alone, in a few operations.
+bool starts_cold_after(const PoseRowSetup& setup, const Vector6d& length,
+                       const Vector6d& previous_length);
+
+/// The sign of det S at unknowns w (+1 or -1; 0 where T is singular), as solve_pose_row
+/// compares a row's with the previous row's: det T times the sign of cos EUy, so that both
+/// spellings of a rotation give the same sign.
+int determinant_sign(const Geometry& geometry, const Vector6d& w);
 
 /// Relative residual |F_i| / L_i^2 a converged row may keep: 1e-12 (at 200 in, 4e-8 in^2,
 /// 1e-10 in of length; a converged solve reaches ~1e-15 relative, 100 eps of |L|^2).

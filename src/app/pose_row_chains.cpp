@@ -1,0 +1,123 @@
+// The rows of `tmbs pose` and tmbs.forward solved in chains on several threads
+// (PoseRowSolver::solve_rows): a row too far from the row before for a warm start is solved
+// cold whatever came before it, so the rows from it on do not wait for the rows before.
+
+#include <algorithm>
+#include <array>
+#include <exception>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "tmbs/app/pose_rows.hpp"
+
+namespace tmbs::app {
+namespace {
+
+/// The fewest rows a chain has: shorter ones are not worth a thread.
+constexpr std::size_t kMinChainRows = 16;
+
+}  // namespace
+
+bool PoseRowSolver::join_chain(const PoseRowSolver& chain, std::span<const Vector6d> lengths,
+                               std::span<PoseRowAnswer> answers, std::size_t begin) {
+  PoseRowAnswer& first = answers[begin];
+  if (warm_) {
+    // Solved cold as a row too far from the row before: so it is here only if it has a pose
+    // (else the warm solve would follow) and is too far from this solver's previous row.
+    if (!first.row.solved) {
+      return false;
+    }
+    if (previous_w_) {
+      if (!starts_cold_after(setup_, lengths[begin], previous_length_)) {
+        return false;
+      }
+      // solve_pose_row's branch of a row not proven continuous with the previous one.
+      const int sign = first.row.determinant_sign;
+      first.row.branch = sign != 0 && sign != determinant_sign(geometry_, *previous_w_)
+                             ? Branch::kChanged
+                             : Branch::kUnproven;
+    } else {
+      // No row before it has a pose: a first row, cold, no branch.
+      first.row.branch = Branch::kNone;
+      first.row.determinant_sign = 0;
+    }
+  }
+  previous_w_ = chain.previous_w_;
+  previous_length_ = chain.previous_length_;
+  shared_ = chain.shared_;
+  return true;
+}
+
+void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers,
+                               int threads) {
+  const std::size_t rows = std::min(lengths.size(), answers.size());
+  const auto solve_range = [&](PoseRowSolver& solver, std::size_t begin, std::size_t end) {
+    for (std::size_t r = begin; r < end; ++r) {
+      answers[r] = solver.solve_row(
+          lengths[r], r == begin && begin > 0 && &solver != this ? &lengths[r - 1] : nullptr);
+    }
+  };
+  // The cuts: the first row at or after each thread's share that starts cold after the row
+  // before (any row with --cold).
+  std::array<std::size_t, kMaxRowThreads + 1> cuts{};
+  std::size_t chain_count = 1;
+  const std::size_t thread_count = static_cast<std::size_t>(std::clamp(threads, 1, kMaxRowThreads));
+  for (std::size_t t = 1; t < thread_count && rows >= 2 * kMinChainRows; ++t) {
+    std::size_t cut = std::max(cuts[chain_count - 1] + kMinChainRows, rows * t / thread_count);
+    while (warm_ && cut < rows && !starts_cold_after(setup_, lengths[cut], lengths[cut - 1])) {
+      ++cut;
+    }
+    if (cut + kMinChainRows > rows) {
+      break;
+    }
+    cuts[chain_count++] = cut;
+  }
+  cuts[chain_count] = rows;
+  if (chain_count == 1) {
+    solve_range(*this, 0, rows);
+    return;
+  }
+  // Chains 1.. on threads of their own, each from no previous row; chain 0 here.
+  std::vector<PoseRowSolver> chains(chain_count - 1, *this);
+  std::vector<std::exception_ptr> errors(chain_count);
+  std::vector<std::thread> workers;
+  workers.reserve(chain_count - 1);
+  try {
+    for (std::size_t c = 1; c < chain_count; ++c) {
+      PoseRowSolver& chain = chains[c - 1];
+      chain.previous_w_.reset();
+      chain.shared_.clear();
+      workers.emplace_back([&, c, begin = cuts[c], end = cuts[c + 1]] {
+        try {
+          solve_range(chains[c - 1], begin, end);
+        } catch (...) {
+          errors[c] = std::current_exception();
+        }
+      });
+    }
+  } catch (const std::system_error&) {
+    // No thread for the chains from here on: they are solved here, after the others.
+  }
+  const std::size_t started = workers.size();
+  try {
+    solve_range(*this, 0, cuts[1]);
+  } catch (...) {
+    errors[0] = std::current_exception();
+  }
+  for (std::thread& worker : workers) {
+    worker.join();
+  }
+  for (const std::exception_ptr& error : errors) {
+    if (error) {
+      std::rethrow_exception(error);
+    }
+  }
+  for (std::size_t c = 1; c < chain_count; ++c) {
+    if (c > started || !join_chain(chains[c - 1], lengths, answers, cuts[c])) {
+      solve_range(*this, cuts[c], cuts[c + 1]);
+    }
+  }
+}
+
+}  // namespace tmbs::app
