@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <exception>
+#include <functional>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -50,7 +51,7 @@ bool PoseRowSolver::join_chain(const PoseRowSolver& chain, std::span<const Vecto
 }
 
 void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers,
-                               int threads) {
+                               int threads, const std::function<void()>& alongside) {
   const std::size_t rows = std::min(lengths.size(), answers.size());
   const auto solve_range = [&](PoseRowSolver& solver, std::size_t begin, std::size_t end) {
     for (std::size_t r = begin; r < end; ++r) {
@@ -59,12 +60,18 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
     }
   };
   // The cuts: the first row at or after each thread's share that starts cold after the row
-  // before (any row with --cold).
+  // before (any row with --cold). The thread that also runs `alongside` (the second) takes a
+  // smaller share: writing a block of `tmbs pose` costs about a quarter of solving it.
+  const std::size_t thread_count = static_cast<std::size_t>(std::clamp(threads, 1, kMaxRowThreads));
+  const auto share_begin = [&](std::size_t t) {
+    const double before = static_cast<double>(t) + (alongside && t == 1 ? 0.25 : 0.0);
+    return static_cast<std::size_t>(static_cast<double>(rows) * before /
+                                    static_cast<double>(thread_count));
+  };
   std::array<std::size_t, kMaxRowThreads + 1> cuts{};
   std::size_t chain_count = 1;
-  const std::size_t thread_count = static_cast<std::size_t>(std::clamp(threads, 1, kMaxRowThreads));
   for (std::size_t t = 1; t < thread_count && rows >= 2 * kMinChainRows; ++t) {
-    std::size_t cut = std::max(cuts[chain_count - 1] + kMinChainRows, rows * t / thread_count);
+    std::size_t cut = std::max(cuts[chain_count - 1] + kMinChainRows, share_begin(t));
     while (warm_ && cut < rows && !starts_cold_after(setup_, lengths[cut], lengths[cut - 1])) {
       ++cut;
     }
@@ -74,16 +81,28 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
     cuts[chain_count++] = cut;
   }
   cuts[chain_count] = rows;
-  if (chain_count == 1) {
-    solve_range(*this, 0, rows);
-    return;
-  }
-  // Chains 1.. on threads of their own, each from no previous row; chain 0 here.
+  // Chains 1.. on threads of their own, each from no previous row, `alongside` after chain 1
+  // (on a thread of its own where there is no chain 1); chain 0 here. At most `threads`
+  // threads run at once, each started while the others have work of their own to do.
   std::vector<PoseRowSolver> chains(chain_count - 1, *this);
-  std::vector<std::exception_ptr> errors(chain_count);
+  std::vector<std::exception_ptr> errors(chain_count + 1);  // the chains', then alongside's
+  const auto run_alongside = [&] {
+    try {
+      if (alongside) {
+        alongside();
+      }
+    } catch (...) {
+      errors[chain_count] = std::current_exception();
+    }
+  };
   std::vector<std::thread> workers;
-  workers.reserve(chain_count - 1);
+  workers.reserve(chain_count);
+  bool alongside_started = false;
   try {
+    if (chain_count == 1 && alongside && thread_count > 1) {
+      workers.emplace_back(run_alongside);
+      alongside_started = true;
+    }
     for (std::size_t c = 1; c < chain_count; ++c) {
       PoseRowSolver& chain = chains[c - 1];
       chain.previous_w_.reset();
@@ -94,12 +113,16 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
         } catch (...) {
           errors[c] = std::current_exception();
         }
+        if (c == 1) {
+          run_alongside();
+        }
       });
+      alongside_started = alongside_started || c == 1;
     }
   } catch (const std::system_error&) {
     // No thread for the chains from here on: they are solved here, after the others.
   }
-  const std::size_t started = workers.size();
+  const std::size_t started = chain_count == 1 ? 0 : workers.size();
   try {
     solve_range(*this, 0, cuts[1]);
   } catch (...) {
@@ -107,6 +130,9 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   }
   for (std::thread& worker : workers) {
     worker.join();
+  }
+  if (!alongside_started) {
+    run_alongside();
   }
   for (const std::exception_ptr& error : errors) {
     if (error) {

@@ -1,5 +1,7 @@
 #include "tmbs/cli/row_engine.hpp"
 
+#include "row_engine_parts.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -192,9 +194,9 @@ std::optional<int> finish_table(std::string_view command, std::optional<io::Tabl
 /// The exit status of input that cannot be read on: the rows before it are written first (if
 /// they could not be, that is the failure to report, with no count of rows that never reached
 /// the output), then what is wrong with the input.
-int input_failed(std::string_view command, const std::string& input_name,
-                 const io::BatchInput& input, std::size_t rows,
-                 std::optional<io::TableWriter>& table) {
+int report_input_failure(std::string_view command, const std::string& input_name,
+                         const io::BatchInput& input, std::size_t rows,
+                         std::optional<io::TableWriter>& table) {
   if (const std::optional<int> failed = finish_table(command, table)) {
     return *failed;
   }
@@ -208,12 +210,12 @@ int input_failed(std::string_view command, const std::string& input_name,
 /// Fills the cells of one output row: the passed-through fields, the results by `row` (NaN for
 /// a row that failed upstream, `status`), and the status, "ok" or `message`. Whether the row is
 /// ok, or nothing when the row did not fill its columns.
-std::optional<bool> fill_row(const io::BatchInput& input, io::BatchInput::Status status,
+std::optional<bool> fill_row(std::span<const std::string_view> passthrough,
+                             const std::string& upstream_error, io::BatchInput::Status status,
                              const RowFunction& row, std::span<const Vector6d> values,
                              const std::vector<Column>& result_columns,
                              std::size_t passthrough_count, std::vector<Cell>& cells,
                              std::string& message) {
-  const auto passthrough = input.passthrough();
   for (std::size_t p = 0; p < passthrough_count; ++p) {
     cells[p] = passthrough[p];
   }
@@ -224,7 +226,7 @@ std::optional<bool> fill_row(const io::BatchInput& input, io::BatchInput::Status
     for (std::size_t c = passthrough_count; c + 1 < cells.size(); ++c) {
       cells[c] = std::numeric_limits<double>::quiet_NaN();
     }
-    message = input.error();
+    message = upstream_error;
   } else if (const std::optional<bool> computed =
                  row_results(row, values, result_columns, passthrough_count, cells, message)) {
     ok = *computed;
@@ -272,10 +274,11 @@ int rows_status(std::string_view command, const io::BatchInput& input, const std
 
 }  // namespace
 
-int run_rows(std::string_view command, const CommonOptions& options,
-             std::span<const InputGroup> groups, std::vector<Column> result_columns,
-             const RowFunction& row, const TextBlockFunction& text_block,
-             const RowCountFunction& count) {
+namespace detail {
+
+std::optional<int> open_rows(std::string_view command, const CommonOptions& options,
+                             std::span<const InputGroup> groups, std::vector<Column> result_columns,
+                             const TextBlockFunction& text_block, RowOutput& out) {
   const Result<io::OutputFormat> chosen = choose_format(options.format);
   if (!chosen) {
     return usage_error(command, chosen.message());
@@ -286,70 +289,103 @@ int run_rows(std::string_view command, const CommonOptions& options,
   if (!opened) {
     return usage_error(command, opened.message());
   }
-  const std::unique_ptr<io::BatchInput> input = std::move(*opened);
-
-  std::size_t passthrough_count = 0;
+  out.input = std::move(*opened);
+  out.input_name = options.input;
   std::vector<Column> columns =
-      table_columns(*input, groups, options.degrees, result_columns, passthrough_count);
+      table_columns(*out.input, groups, options.degrees, result_columns, out.passthrough_count);
+  out.result_columns = std::move(result_columns);
   Result<std::vector<std::size_t>> shown =
       choose_columns(command, options.columns, columns, format, options.terminal_columns);
   if (!shown) {
     return usage_error(command, shown.message());
   }
-
-  std::vector<Cell> cells(columns.size());
-  std::vector<Vector6d> values(groups.size());
-  std::string message;
-  std::size_t rows = 0;
-  std::size_t failed_rows = 0;
-  std::size_t first_failed_line = 0;
+  out.column_count = columns.size();
   // A command's own text blocks show every column: --columns makes it a table.
-  const bool blocks = format == io::OutputFormat::kText && text_block && options.columns.empty();
-  const std::vector<Column> block_columns = blocks ? columns : std::vector<Column>();
-  fmt::memory_buffer block;
+  out.blocks = format == io::OutputFormat::kText && text_block && options.columns.empty();
+  out.text_block = text_block;
   // Text blocks are written as they are made: no table writer then (its end would add an
   // empty header line after the last block, unchecked).
-  std::optional<io::TableWriter> table;
-  if (!blocks) {
-    table.emplace(stdout, format, std::move(columns), std::move(*shown));
+  if (out.blocks) {
+    out.block_columns = std::move(columns);
+  } else {
+    out.table.emplace(stdout, format, std::move(columns), std::move(*shown));
   }
+  return std::nullopt;
+}
+
+std::optional<int> emit_row(std::string_view command, RowOutput& out, const RowSource& source,
+                            const RowFunction& row, std::span<const Vector6d> values,
+                            std::vector<Cell>& cells) {
+  const std::optional<bool> ok =
+      fill_row(source.passthrough, source.upstream_error, source.status, row, values,
+               out.result_columns, out.passthrough_count, cells, out.message);
+  if (!ok) {
+    tmbs::io::message("tmbs {}: internal error: a row does not match the columns", command);
+    return kExitUsage;
+  }
+  if (!*ok) {
+    if (out.failed_rows == 0) {
+      out.first_failed_line = source.line;
+    }
+    ++out.failed_rows;
+  }
+  if (const std::optional<int> error_number =
+          write_cells(out.blocks, out.text_block, out.block_columns, out.passthrough_count, cells,
+                      out.block, out.table)) {
+    return usage_error(command,
+                       fmt::format("cannot write the output: {}", std::strerror(*error_number)));
+  }
+  return std::nullopt;
+}
+
+int input_failed(std::string_view command, RowOutput& out) {
+  return report_input_failure(command, out.input_name, *out.input, out.rows, out.table);
+}
+
+int finish_rows(std::string_view command, RowOutput& out) {
+  if (const std::optional<int> failed = finish_table(command, out.table)) {
+    return *failed;
+  }
+  return rows_status(command, *out.input, out.message, out.rows, out.failed_rows,
+                     out.first_failed_line);
+}
+
+}  // namespace detail
+
+int run_rows(std::string_view command, const CommonOptions& options,
+             std::span<const InputGroup> groups, std::vector<Column> result_columns,
+             const RowFunction& row, const TextBlockFunction& text_block,
+             const RowCountFunction& count) {
+  detail::RowOutput out;
+  if (const std::optional<int> failed =
+          detail::open_rows(command, options, groups, std::move(result_columns), text_block, out)) {
+    return *failed;
+  }
+  io::BatchInput& input = *out.input;
+  std::vector<Cell> cells(out.column_count);
+  std::vector<Vector6d> values(groups.size());
   for (;;) {
-    const io::BatchInput::Status status = input->next(values);
+    const io::BatchInput::Status status = input.next(values);
     if (status == io::BatchInput::Status::kEnd) {
       break;
     }
     if (status == io::BatchInput::Status::kError) {
-      return input_failed(command, options.input, *input, rows, table);
+      return detail::input_failed(command, out);
     }
-    ++rows;
+    ++out.rows;
     // A failed row upstream has no values to count its results by: one row.
     const std::size_t repeats = count && status != io::BatchInput::Status::kFailedRow
                                     ? std::max<std::size_t>(count(values), 1)
                                     : 1;
+    const detail::RowSource source{input.passthrough(), input.error(), status, input.line()};
     for (std::size_t repeat = 0; repeat < repeats; ++repeat) {
-      const std::optional<bool> ok =
-          fill_row(*input, status, row, values, result_columns, passthrough_count, cells, message);
-      if (!ok) {
-        tmbs::io::message("tmbs {}: internal error: a row does not match the columns", command);
-        return kExitUsage;
-      }
-      if (!*ok) {
-        if (failed_rows == 0) {
-          first_failed_line = input->line();
-        }
-        ++failed_rows;
-      }
-      if (const std::optional<int> error_number = write_cells(
-              blocks, text_block, block_columns, passthrough_count, cells, block, table)) {
-        return usage_error(
-            command, fmt::format("cannot write the output: {}", std::strerror(*error_number)));
+      if (const std::optional<int> stop =
+              detail::emit_row(command, out, source, row, values, cells)) {
+        return *stop;
       }
     }
   }
-  if (const std::optional<int> failed = finish_table(command, table)) {
-    return *failed;
-  }
-  return rows_status(command, *input, message, rows, failed_rows, first_failed_line);
+  return detail::finish_rows(command, out);
 }
 
 }  // namespace tmbs::cli

@@ -5,6 +5,7 @@
 /// from the previous row's pose only where the Kantorovich test proves it continuous with it),
 /// each solved pose certified by Krawczyk's interval test, and the messages of failed rows.
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -78,8 +79,12 @@ class PoseRowSolver {
   /// row would not have been solved cold after the rows before it (the row before it had no
   /// pose and an earlier one is near, or the cold solve found none and the warm one would be
   /// tried) is solved again after them, on this thread. With --cold every row is a cut. A
-  /// trajectory has no cuts and is solved on this thread.
-  void solve_rows(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers, int threads);
+  /// trajectory has no cuts and is solved on this thread. `alongside` (when given) runs on
+  /// another thread meanwhile (after the second chain, on the thread that solved it, or on a
+  /// thread of its own where there is one chain; with one thread, after the rows): `tmbs
+  /// pose` writes the block before with it. No more than `threads` threads run at once.
+  void solve_rows(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers, int threads,
+                  const std::function<void()>& alongside = {});
 
   static constexpr int kMaxRowThreads = 64;
 

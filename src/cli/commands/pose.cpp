@@ -3,9 +3,14 @@
 // only where it is proven continuous with the previous row's pose), each pose certified by
 // Krawczyk's interval test.
 
+#include <algorithm>
 #include <array>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <span>
+#include <thread>
+#include <vector>
 
 #include "tmbs/app/pose_rows.hpp"
 #include "tmbs/cli/command_support.hpp"
@@ -26,6 +31,7 @@ struct PoseOptions {
   std::string initial_guess;
   bool cold = false;
   std::string solver = "fast";  // "fast" or "faithful"
+  int threads = 0;              // 0: one per core; 1: every row on the main thread
 };
 
 /// --tolerance: one value for every unknown, or six.
@@ -63,6 +69,16 @@ Result<app::ForwardSettings> forward_settings(const PoseOptions& options) {
   }
   settings.solver = options.solver;
   return settings;
+}
+
+/// The threads of --threads: 0 for one per core (one where the machine does not say).
+int row_threads(int requested) {
+  if (requested > 0) {
+    return std::min(requested, app::PoseRowSolver::kMaxRowThreads);
+  }
+  const unsigned cores = std::thread::hardware_concurrency();
+  return std::clamp(static_cast<int>(std::min(cores, 1024U)), 1,
+                    app::PoseRowSolver::kMaxRowThreads);
 }
 
 /// The columns of a row: the lengths, the pose, the solve (iterations, residual, converged,
@@ -115,35 +131,61 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   // nearest it (a trajectory), otherwise the cold start; --cold: always the cold start.
   app::PoseRowSolver rows(geometry, solve->options, solve->solver, !options.cold, initial_w,
                           /*certify=*/true);
-  return run_rows(
-      "pose", options.common, groups, std::move(columns),
-      [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
-        const Vector6d& length = in[0];
-        const app::PoseRowAnswer answer = rows.solve(length);
-        const PoseRow& row = answer.row;
-        const ForwardKinematicsResult& result = row.result;
-        cells.put_vector(length);
-        // No pose for a failed row (nan in CSV, null in JSON): its last iterate is not a
-        // solution and must not be read as one.
-        cells.put_vector(row.solved ? result.pose.to_vector()
-                                    : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
-        cells.put(static_cast<long long>(row.iterations));
-        cells.put(result.residual.cwiseAbs().maxCoeff());
-        cells.put(row.converged);
-        put_certificate(cells, app::report_certificate(answer.certificate));
-        cells.put(std::string_view(describe(row.start)));
-        if (row.branch == Branch::kNone) {
-          cells.put(io::kNoValue);
-        } else {
-          cells.put(std::string_view(describe(row.branch)));
-        }
-        const bool within = put_stroke(cells, *stroke, length, message);
-        if (!row.solved) {
-          message = app::pose_row_failure(row, length);
-          return false;
-        }
-        return within;
-      });
+  const int threads = row_threads(options.threads);
+  // With threads, the rows are solved a block ahead (PoseRowSolver::solve_rows, in chains)
+  // and the cells filled from the block's answers, in order; with one, row by row.
+  std::array<std::vector<app::PoseRowAnswer>, 2> solved;
+  std::span<const app::PoseRowAnswer> filling;
+  const RowsAhead ahead{[&](int slot, std::span<const Vector6d> block_lengths,
+                            const std::function<void()>& alongside) {
+                          std::vector<app::PoseRowAnswer>& answers =
+                              solved[static_cast<std::size_t>(slot)];
+                          answers.resize(block_lengths.size());
+                          rows.solve_rows(block_lengths, answers, threads, alongside);
+                        },
+                        [&](int slot) { filling = solved[static_cast<std::size_t>(slot)]; }};
+  const RowFunction fill = [&](std::span<const Vector6d> in, CellCursor& cells,
+                               std::string& message) {
+    const Vector6d& length = in[0];
+    app::PoseRowAnswer solved_here;
+    const app::PoseRowAnswer* next = &solved_here;
+    if (threads == 1) {
+      solved_here = rows.solve(length);
+    } else if (!filling.empty()) {
+      next = &filling.front();
+      filling = filling.subspan(1);
+    } else {
+      return false;  // no answer for the row: the engine's internal error (no cells)
+    }
+    const app::PoseRowAnswer& answer = *next;
+    const PoseRow& row = answer.row;
+    const ForwardKinematicsResult& result = row.result;
+    cells.put_vector(length);
+    // No pose for a failed row (nan in CSV, null in JSON): its last iterate is not a
+    // solution and must not be read as one.
+    cells.put_vector(row.solved ? result.pose.to_vector()
+                                : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    cells.put(static_cast<long long>(row.iterations));
+    cells.put(result.residual.cwiseAbs().maxCoeff());
+    cells.put(row.converged);
+    put_certificate(cells, app::report_certificate(answer.certificate));
+    cells.put(std::string_view(describe(row.start)));
+    if (row.branch == Branch::kNone) {
+      cells.put(io::kNoValue);
+    } else {
+      cells.put(std::string_view(describe(row.branch)));
+    }
+    const bool within = put_stroke(cells, *stroke, length, message);
+    if (!row.solved) {
+      message = app::pose_row_failure(row, length);
+      return false;
+    }
+    return within;
+  };
+  if (threads == 1) {
+    return run_rows("pose", options.common, groups, std::move(columns), fill);
+  }
+  return run_rows_ahead("pose", options.common, groups, std::move(columns), ahead, fill);
 }
 
 constexpr const char* kPoseExample = R"(
@@ -206,6 +248,11 @@ void add_pose_command(CLI::App& app, CommandContext& context) {
                    "fast (default): the vectorised Newton-Raphson; faithful: the menu's, "
                    "update for update (the same pose to 1e-12)")
       ->check(CLI::IsMember({"fast", "faithful"}));
+  command
+      ->add_option("--threads", options->threads,
+                   "Threads for the rows (default 0: one per core; 1: row after row, on one "
+                   "thread); the output is the same for any number")
+      ->check(CLI::Range(0, app::PoseRowSolver::kMaxRowThreads));
   options->common.terminal_columns = kPoseTerminalColumns;
   add_common_options(command, options->common, context);
   command->footer(kPoseExample);
