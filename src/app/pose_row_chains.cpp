@@ -6,11 +6,12 @@
 #include <array>
 #include <exception>
 #include <functional>
-#include <system_error>
-#include <thread>
+#include <memory>
 #include <vector>
 
 #include "tmbs/app/pose_rows.hpp"
+
+#include "row_workers.hpp"
 
 namespace tmbs::app {
 namespace {
@@ -61,10 +62,11 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   };
   // The cuts: the first row at or after each thread's share that starts cold after the row
   // before (any row with --cold). The thread that also runs `alongside` (the second) takes a
-  // smaller share: writing a block of `tmbs pose` costs about a quarter of solving it.
+  // smaller share: writing a block of `tmbs pose` and reading the next cost about a third of
+  // solving it on scattered rows.
   const std::size_t thread_count = static_cast<std::size_t>(std::clamp(threads, 1, kMaxRowThreads));
   const auto share_begin = [&](std::size_t t) {
-    const double before = static_cast<double>(t) + (alongside && t == 1 ? 0.25 : 0.0);
+    const double before = static_cast<double>(t) + (alongside && t == 1 ? 0.3 : 0.0);
     return static_cast<std::size_t>(static_cast<double>(rows) * before /
                                     static_cast<double>(thread_count));
   };
@@ -81,9 +83,14 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
     cuts[chain_count++] = cut;
   }
   cuts[chain_count] = rows;
-  // Chains 1.. on threads of their own, each from no previous row, `alongside` after chain 1
-  // (on a thread of its own where there is no chain 1); chain 0 here. At most `threads`
-  // threads run at once, each started while the others have work of their own to do.
+  // Chains 1.. on the kept threads (RowWorkers), each from no previous row, `alongside` after
+  // chain 1 (alone where there is no chain 1); chain 0 here. At most `threads` threads run.
+  const std::size_t tasks =
+      chain_count > 1 ? chain_count - 1 : (alongside && thread_count > 1 ? 1 : 0);
+  if (tasks > 0 && !workers_) {
+    workers_ = std::make_shared<RowWorkers>(thread_count - 1);
+  }
+  const std::size_t started = tasks > 0 ? std::min(tasks, workers_->size()) : 0;
   std::vector<PoseRowSolver> chains(chain_count - 1, *this);
   std::vector<std::exception_ptr> errors(chain_count + 1);  // the chains', then alongside's
   const auto run_alongside = [&] {
@@ -95,44 +102,35 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
       errors[chain_count] = std::current_exception();
     }
   };
-  std::vector<std::thread> workers;
-  workers.reserve(chain_count);
-  bool alongside_started = false;
-  try {
-    if (chain_count == 1 && alongside && thread_count > 1) {
-      workers.emplace_back(run_alongside);
-      alongside_started = true;
-    }
-    for (std::size_t c = 1; c < chain_count; ++c) {
-      PoseRowSolver& chain = chains[c - 1];
-      chain.previous_w_.reset();
-      chain.shared_.clear();
-      workers.emplace_back([&, c, begin = cuts[c], end = cuts[c + 1]] {
-        try {
-          solve_range(chains[c - 1], begin, end);
-        } catch (...) {
-          errors[c] = std::current_exception();
-        }
-        if (c == 1) {
-          run_alongside();
-        }
-      });
-      alongside_started = alongside_started || c == 1;
-    }
-  } catch (const std::system_error&) {
-    // No thread for the chains from here on: they are solved here, after the others.
+  for (PoseRowSolver& chain : chains) {
+    chain.previous_w_.reset();
+    chain.shared_.clear();
   }
-  const std::size_t started = chain_count == 1 ? 0 : workers.size();
+  const std::function<void(std::size_t)> task = [&](std::size_t worker) {
+    const std::size_t c = worker + 1;
+    if (c < chain_count) {
+      try {
+        solve_range(chains[c - 1], cuts[c], cuts[c + 1]);
+      } catch (...) {
+        errors[c] = std::current_exception();
+      }
+    }
+    if (worker == 0) {
+      run_alongside();
+    }
+  };
+  if (started > 0) {
+    workers_->start(started, task);
+  }
   try {
     solve_range(*this, 0, cuts[1]);
   } catch (...) {
     errors[0] = std::current_exception();
   }
-  for (std::thread& worker : workers) {
-    worker.join();
-  }
-  if (!alongside_started) {
-    run_alongside();
+  if (started > 0) {
+    workers_->wait();
+  } else {
+    run_alongside();  // no thread: after the rows
   }
   for (const std::exception_ptr& error : errors) {
     if (error) {

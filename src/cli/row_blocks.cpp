@@ -108,29 +108,38 @@ int run_rows_ahead(std::string_view command, const CommonOptions& options,
   std::vector<Vector6d> values(group_count);
   std::vector<Cell> cells(out.column_count);
   std::vector<std::string_view> fields(out.passthrough_count);
-  // Block `slot` is read, then solved while the block before it (the other slot) is written on
-  // another thread; its rows are written with the next block's solve, or after the last.
+  // Each block is solved while, on another thread, the block before it is written and the
+  // next is read into its slot; the last block's rows are written after its solve.
   const std::size_t none = 2;
   std::size_t waiting = none;  // the slot of a solved block not yet written
-  for (std::size_t slot = 0;; slot = 1 - slot) {
-    RowBlock& block = blocks[slot];
-    const Status last = read_block(input, out.passthrough_count, group_count, values, block);
+  std::size_t current = 0;
+  Status last = read_block(input, out.passthrough_count, group_count, values, blocks[current]);
+  for (;;) {
+    RowBlock& block = blocks[current];
+    const std::size_t other = 1 - current;
+    const bool read_next = last == Status::kRow;
     std::optional<int> stop;
-    const std::function<void()> write_waiting = [&, waiting] {
-      ahead.begin(static_cast<int>(waiting));
-      stop = write_block(command, out, blocks[waiting], group_count, row, cells, fields);
+    Status next_last = Status::kEnd;
+    const std::function<void()> alongside = [&] {
+      if (waiting != none) {
+        ahead.begin(static_cast<int>(waiting));
+        stop = write_block(command, out, blocks[waiting], group_count, row, cells, fields);
+      }
+      if (read_next && !stop) {
+        next_last = read_block(input, out.passthrough_count, group_count, values, blocks[other]);
+      }
     };
     if (block.rows > 0) {
-      ahead.solve(static_cast<int>(slot), block.solve_values,
-                  waiting != none ? write_waiting : std::function<void()>());
-    } else if (waiting != none) {
-      write_waiting();
+      ahead.solve(static_cast<int>(current), block.solve_values,
+                  waiting != none || read_next ? alongside : std::function<void()>());
+    } else {
+      alongside();
     }
     if (stop) {
       return *stop;
     }
-    waiting = block.rows > 0 ? slot : none;
-    if (last != Status::kRow) {
+    waiting = block.rows > 0 ? current : none;
+    if (!read_next) {
       if (waiting != none) {
         ahead.begin(static_cast<int>(waiting));
         if (const std::optional<int> failed =
@@ -141,6 +150,8 @@ int run_rows_ahead(std::string_view command, const CommonOptions& options,
       return last == Status::kError ? detail::input_failed(command, out)
                                     : detail::finish_rows(command, out);
     }
+    current = other;
+    last = next_last;
   }
 }
 

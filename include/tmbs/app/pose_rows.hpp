@@ -6,6 +6,7 @@
 /// each solved pose certified by Krawczyk's interval test, and the messages of failed rows.
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -49,6 +50,8 @@ struct PoseRowAnswer {
   PoseRow row;
   Certificate certificate;  // not certified (radius 0) for a row without a pose or not tested
 };
+
+class RowWorkers;
 
 /// Rows of lengths to poses, in order. Keeps the geometry's row setup and the unknowns of the
 /// last solved row, the warm start of the next row (the first row is solved cold; a failed row
@@ -108,7 +111,8 @@ class PoseRowSolver {
   std::optional<Vector6d> initial_w_;
   std::optional<Vector6d> previous_w_;
   Vector6d previous_length_ = Vector6d::Zero();  // the lengths previous_w_ solved [in]
-  SharedCertificate shared_;  // the box shared by the warm rows since the last cold one
+  SharedCertificate shared_;             // the box shared by the warm rows since the last cold one
+  std::shared_ptr<RowWorkers> workers_;  // the threads of solve_rows, kept from call to call
 };
 
 /// A certificate as it is reported: certified only when Krawczyk's test passed and both its
