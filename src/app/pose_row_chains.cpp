@@ -36,9 +36,9 @@ bool PoseRowSolver::join_chain(const PoseRowSolver& chain, std::span<const Vecto
       }
       // solve_pose_row's branch of a row not proven continuous with the previous one.
       const int sign = first.row.determinant_sign;
-      first.row.branch = sign != 0 && sign != determinant_sign(geometry_, *previous_w_)
-                             ? Branch::kChanged
-                             : Branch::kUnproven;
+      const int previous_sign =
+          reuse_.previous_sign ? *reuse_.previous_sign : determinant_sign(geometry_, *previous_w_);
+      first.row.branch = sign != 0 && sign != previous_sign ? Branch::kChanged : Branch::kUnproven;
     } else {
       // No row before it has a pose: a first row, cold, no branch.
       first.row.branch = Branch::kNone;
@@ -48,6 +48,7 @@ bool PoseRowSolver::join_chain(const PoseRowSolver& chain, std::span<const Vecto
   previous_w_ = chain.previous_w_;
   previous_length_ = chain.previous_length_;
   shared_ = chain.shared_;
+  reuse_ = chain.reuse_;
   return true;
 }
 
@@ -105,6 +106,7 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   for (PoseRowSolver& chain : chains) {
     chain.previous_w_.reset();
     chain.shared_.clear();
+    chain.reuse_.previous_sign.reset();
   }
   const std::function<void(std::size_t)> task = [&](std::size_t worker) {
     const std::size_t c = worker + 1;

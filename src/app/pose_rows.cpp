@@ -69,11 +69,11 @@ PoseRowAnswer PoseRowSolver::solve_row(const Vector6d& length, const Vector6d* l
     // det S kept for the branch), the cold start standing in for the previous unknowns, which
     // only a row that is not solved cold would use (join_chain solves such a row again).
     answer.row = solve_pose_row(geometry_, setup_, length, cold_start, &cold_start, options_,
-                                solver_, length_before);
+                                solver_, length_before, &reuse_);
   } else {
     answer.row =
         solve_pose_row(geometry_, setup_, length, cold_start, after ? &*previous_w_ : nullptr,
-                       options_, solver_, after ? &previous_length_ : nullptr);
+                       options_, solver_, after ? &previous_length_ : nullptr, &reuse_);
   }
   if (answer.row.solved) {
     if (certify_ && answer.row.start == SolveStart::kWarm) {
@@ -83,10 +83,16 @@ PoseRowAnswer PoseRowSolver::solve_row(const Vector6d& length, const Vector6d* l
       // A cold or restarted row (also one too far from the last for a warm start): its own
       // certificate, and the run's box is dropped.
       shared_.clear();
-      answer.certificate = certify_solution(geometry_, length, answer.row.result.w);
+      answer.certificate = certify_solution(geometry_, length, answer.row.result.w, &reuse_.here);
     }
     previous_w_ = answer.row.result.w;
     previous_length_ = length;
+    // det S's sign at these unknowns where the branch test factored T at them (not where the
+    // canonical angles differ from the solved ones: the sign at the printed unknowns is then
+    // computed when the next row needs it).
+    reuse_.previous_sign = reuse_.here.at(*previous_w_)
+                               ? std::optional<int>(determinant_sign(reuse_.here))
+                               : std::nullopt;
   }
   return answer;
 }

@@ -111,7 +111,10 @@ class PoseRowSolver {
   std::optional<Vector6d> initial_w_;
   std::optional<Vector6d> previous_w_;
   Vector6d previous_length_ = Vector6d::Zero();  // the lengths previous_w_ solved [in]
-  SharedCertificate shared_;             // the box shared by the warm rows since the last cold one
+  SharedCertificate shared_;  // the box shared by the warm rows since the last cold one
+  // T's factors at the last row's unknowns (for its certificate) and det S's sign at
+  // previous_w_ where known (for the next row's branch).
+  RowFactors reuse_;
   std::shared_ptr<RowWorkers> workers_;  // the threads of solve_rows, kept from call to call
 };
 

@@ -6,6 +6,7 @@
 /// rounding (the product Y T(X) in midpoint-radius form with a bound of its rounding errors),
 /// so that the proof holds for the real numbers and not only in floating point.
 
+#include "tmbs/certify/jacobian_factors.hpp"
 #include "tmbs/model/geometry.hpp"
 #include "tmbs/model/notation.hpp"
 #include "tmbs/model/pose.hpp"
@@ -45,6 +46,10 @@ bool krawczyk_contracts(const Geometry& geometry, const Vector6d& length, const 
 /// angles scale with the platform's joint radius r_P = max |p_PoPi_P| [in]: a half-width of
 /// `radius` in X, Y, VERT and radius / r_P in the angles.
 Certificate certify_solution(const Geometry& geometry, const Vector6d& length, const Vector6d& w);
+/// The same with T = dF/dw at w and its factors where `factors` holds those of w exactly
+/// (JacobianFactors::at): the same certificate, bit for bit, without factoring T again.
+Certificate certify_solution(const Geometry& geometry, const Vector6d& length, const Vector6d& w,
+                             const JacobianFactors* factors);
 
 /// The same for a pose.
 Certificate certify_pose(const Geometry& geometry, const Vector6d& length, const Pose& pose);

@@ -5,6 +5,9 @@
 /// trajectory: then it is the pose continuous with the previous row's, and a warm start
 /// (from the previous row's pose) is accepted only where that is proven (report Eq 45-76).
 
+#include <optional>
+
+#include "tmbs/certify/jacobian_factors.hpp"
 #include "tmbs/kinematics/forward_kinematics.hpp"
 #include "tmbs/model/geometry.hpp"
 #include "tmbs/model/notation.hpp"
@@ -125,6 +128,14 @@ using LengthsSolver = ForwardKinematicsResult (*)(const Geometry& geometry, cons
                                                   const Vector6d& initial_w,
                                                   const ForwardKinematicsOptions& options);
 
+/// What a caller over rows keeps from row to row for solve_pose_row: T's factors at a row's
+/// solved unknowns (where its branch test made them), and det S's sign at the previous row's
+/// unknowns where it is known.
+struct RowFactors {
+  JacobianFactors here;
+  std::optional<int> previous_sign;
+};
+
 /// A row's answer.
 struct PoseRow {
   ForwardKinematicsResult result;  // the solve (w and pose with canonical angles when solved)
@@ -158,10 +169,13 @@ struct PoseRow {
 /// epsilon). `branch`: kKept for a proven warm row; for any other row after a previous one
 /// kChanged where det S has the other sign than at the previous pose, else kUnproven; kNone
 /// for a row without a previous one or without a pose.
+/// `reuse` (a caller over rows, PoseRowSolver): the branch test factors T at the row's solved
+/// unknowns into reuse->here (for the row's certificate) and takes det S's sign at previous_w
+/// from reuse->previous_sign where that is known, instead of factoring T there.
 PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, const Vector6d& length,
                        const Vector6d& cold_w, const Vector6d* previous_w,
                        const ForwardKinematicsOptions& options, LengthsSolver solver,
-                       const Vector6d* previous_length = nullptr);
+                       const Vector6d* previous_length = nullptr, RowFactors* reuse = nullptr);
 /// The same, building the setup (for one row; over many rows, make the setup once).
 PoseRow solve_pose_row(const Geometry& geometry, const Vector6d& length, const Vector6d& cold_w,
                        const Vector6d* previous_w, const ForwardKinematicsOptions& options,

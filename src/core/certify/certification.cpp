@@ -214,10 +214,9 @@ double joint_radius(const Geometry& geometry) {
   return radius > 0.0 && std::isfinite(radius) ? radius : 1.0;
 }
 
-/// Y, the floating-point inverse of T(c); false when T(c) is not invertible in floating point.
-bool approximate_inverse(const Geometry& geometry, const Vector6d& center_w, Matrix6d& Y) {
-  const Matrix6d T = residual_jacobian(geometry, center_w);
-  const Eigen::PartialPivLU<Matrix6d> lu(T);
+/// Y, the floating-point inverse of T(c) from T and its LU factors; false when T(c) is not
+/// invertible in floating point.
+bool inverse_from_factors(const Matrix6d& T, const Eigen::PartialPivLU<Matrix6d>& lu, Matrix6d& Y) {
   Y = detail::inverse_from_lu(lu);
   // The test of the solvers, lu.rcond() >= kMinResidualJacobianRcond, decided by the exact
   // reciprocal condition from Y where that clears twice the threshold (the LU estimate is
@@ -229,6 +228,13 @@ bool approximate_inverse(const Geometry& geometry, const Vector6d& center_w, Mat
     return false;
   }
   return Y.allFinite();
+}
+
+/// The same, T(c) factored here.
+bool approximate_inverse(const Geometry& geometry, const Vector6d& center_w, Matrix6d& Y) {
+  const Matrix6d T = residual_jacobian(geometry, center_w);
+  const Eigen::PartialPivLU<Matrix6d> lu(T);
+  return inverse_from_factors(T, lu, Y);
 }
 
 /// Upper bounds of the rows of (I - Y T(X)) (X - c) with the product Y T(X) in midpoint-radius form
@@ -345,10 +351,19 @@ bool krawczyk_contracts(const Geometry& geometry, const Vector6d& length, const 
 }
 
 Certificate certify_solution(const Geometry& geometry, const Vector6d& length, const Vector6d& w) {
+  return certify_solution(geometry, length, w, nullptr);
+}
+
+Certificate certify_solution(const Geometry& geometry, const Vector6d& length, const Vector6d& w,
+                             const JacobianFactors* factors) {
   Certificate certificate;
   certificate.center_w = w;
   Matrix6d Y;
-  if (!detail::finite_positive(length) || !w.allFinite() || !approximate_inverse(geometry, w, Y)) {
+  if (!detail::finite_positive(length) || !w.allFinite()) {
+    return certificate;
+  }
+  if (factors != nullptr && factors->at(w) ? !inverse_from_factors(factors->T, factors->lu, Y)
+                                           : !approximate_inverse(geometry, w, Y)) {
     return certificate;
   }
   const double scale = joint_radius(geometry);  // [in/rad]

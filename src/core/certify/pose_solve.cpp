@@ -332,7 +332,7 @@ KantorovichRadii kantorovich_radii(const Geometry& geometry, const Vector6d& len
 PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, const Vector6d& length,
                        const Vector6d& cold_w, const Vector6d* previous_w,
                        const ForwardKinematicsOptions& options, LengthsSolver solver,
-                       const Vector6d* previous_length) {
+                       const Vector6d* previous_length, RowFactors* reuse) {
   const LengthRange range = length_range(length);
   PoseRow row;
   if (!lengths_plain(setup, range)) {  // the check's default is kNone: most rows pass as they are
@@ -376,9 +376,18 @@ PoseRow solve_pose_row(const Geometry& geometry, const PoseRowSetup& setup, cons
     // Not proven continuous with the previous pose: across a singularity of S from it (det S
     // of the other sign) it is certainly not the previous row's assembly mode, or the motion
     // crossed a singular pose, where the lengths cannot tell the modes apart.
-    const int sign = determinant_sign(geometry, row.result.w);
+    int sign = 0;
+    if (reuse != nullptr) {
+      reuse->here.factor(geometry, row.result.w);
+      sign = determinant_sign(reuse->here);
+    } else {
+      sign = determinant_sign(geometry, row.result.w);
+    }
     row.determinant_sign = sign;
-    if (sign != 0 && sign != determinant_sign(geometry, *previous_w)) {
+    const int previous_sign = reuse != nullptr && reuse->previous_sign
+                                  ? *reuse->previous_sign
+                                  : determinant_sign(geometry, *previous_w);
+    if (sign != 0 && sign != previous_sign) {
       row.branch = Branch::kChanged;
     }
   }
