@@ -267,6 +267,31 @@ void BM_CertifySolution(benchmark::State& state) {
 }
 BENCHMARK(BM_CertifySolution);
 
+/// The same where T's factors at the solution are at hand (JacobianFactors: the branch test of
+/// a row far from the one before made them, as `tmbs pose` reuses them): what the certificate
+/// adds to such a row.
+void BM_CertifySolutionFactored(benchmark::State& state) {
+  const PoseSet& set = pose_set();
+  std::vector<JacobianFactors> factors(set.poses.size());
+  std::int64_t certified = 0;
+  for (std::size_t n = 0; n < set.poses.size(); ++n) {
+    factors[n].factor(set.geometry, unknowns_from_pose(set.geometry, set.poses[n]));
+    certified +=
+        certify_solution(set.geometry, set.lengths[n], factors[n].w, &factors[n]).certified ? 1 : 0;
+  }
+  std::size_t n = 0;
+  {
+    const AllocationReport allocations(state);
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(
+          certify_solution(set.geometry, set.lengths[n], factors[n].w, &factors[n]).radius);
+      n = n + 1 == set.poses.size() ? 0 : n + 1;
+    }
+  }
+  state.counters["certified"] = static_cast<double>(certified);
+}
+BENCHMARK(BM_CertifySolutionFactored);
+
 /// The 1 kHz trajectory of python/benchmarks/bench_tmbs.py (10,000 rows).
 /// The certificate shared by neighbouring rows (SharedCertificate) along the 1 kHz trajectory
 /// of python/benchmarks/bench_tmbs.py (10,000 rows: angles to 0.2 rad, offsets to 10 in, VERT 8 sin

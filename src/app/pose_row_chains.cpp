@@ -53,7 +53,8 @@ bool PoseRowSolver::join_chain(const PoseRowSolver& chain, std::span<const Vecto
 }
 
 void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers,
-                               int threads, const std::function<void()>& alongside) {
+                               int threads, const std::function<void()>& alongside,
+                               const std::function<void()>& after_own) {
   const std::size_t rows = std::min(lengths.size(), answers.size());
   const auto solve_range = [&](PoseRowSolver& solver, std::size_t begin, std::size_t end) {
     for (std::size_t r = begin; r < end; ++r) {
@@ -63,11 +64,11 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   };
   // The cuts: the first row at or after each thread's share that starts cold after the row
   // before (any row with --cold). The thread that also runs `alongside` (the second) takes a
-  // smaller share: writing a block of `tmbs pose` and reading the next cost about a third of
-  // solving it on scattered rows.
+  // smaller share: on scattered rows `tmbs pose` writes a block in about a third of the time
+  // it takes to solve it, and reads the next (`after_own`, here) in a tenth.
   const std::size_t thread_count = static_cast<std::size_t>(std::clamp(threads, 1, kMaxRowThreads));
   const auto share_begin = [&](std::size_t t) {
-    const double before = static_cast<double>(t) + (alongside && t == 1 ? 0.3 : 0.0);
+    const double before = static_cast<double>(t) + (alongside && t == 1 ? 0.25 : 0.0);
     return static_cast<std::size_t>(static_cast<double>(rows) * before /
                                     static_cast<double>(thread_count));
   };
@@ -93,7 +94,8 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   }
   const std::size_t started = tasks > 0 ? std::min(tasks, workers_->size()) : 0;
   std::vector<PoseRowSolver> chains(chain_count - 1, *this);
-  std::vector<std::exception_ptr> errors(chain_count + 1);  // the chains', then alongside's
+  // The chains', then alongside's and after_own's.
+  std::vector<std::exception_ptr> errors(chain_count + 2);
   const auto run_alongside = [&] {
     try {
       if (alongside) {
@@ -128,6 +130,13 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
     solve_range(*this, 0, cuts[1]);
   } catch (...) {
     errors[0] = std::current_exception();
+  }
+  try {
+    if (after_own) {
+      after_own();
+    }
+  } catch (...) {
+    errors[chain_count + 1] = std::current_exception();
   }
   if (started > 0) {
     workers_->wait();

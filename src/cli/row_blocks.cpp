@@ -104,36 +104,36 @@ int run_rows_ahead(std::string_view command, const CommonOptions& options,
   }
   io::BatchInput& input = *out.input;
   const std::size_t group_count = groups.size();
-  std::array<RowBlock, 2> blocks;
+  std::array<RowBlock, kRowsAheadSlots> blocks;
   std::vector<Vector6d> values(group_count);
   std::vector<Cell> cells(out.column_count);
   std::vector<std::string_view> fields(out.passthrough_count);
-  // Each block is solved while, on another thread, the block before it is written and the
-  // next is read into its slot; the last block's rows are written after its solve.
-  const std::size_t none = 2;
+  // Each block is solved while, on another thread, the block before it is written, and, on
+  // this one after its share of the rows, the next is read into a third slot; the last
+  // block's rows are written after its solve.
+  const std::size_t none = kRowsAheadSlots;
   std::size_t waiting = none;  // the slot of a solved block not yet written
   std::size_t current = 0;
   Status last = read_block(input, out.passthrough_count, group_count, values, blocks[current]);
   for (;;) {
     RowBlock& block = blocks[current];
-    const std::size_t other = 1 - current;
+    const std::size_t next = (current + 1) % kRowsAheadSlots;
     const bool read_next = last == Status::kRow;
     std::optional<int> stop;
     Status next_last = Status::kEnd;
-    const std::function<void()> alongside = [&] {
-      if (waiting != none) {
-        ahead.begin(static_cast<int>(waiting));
-        stop = write_block(command, out, blocks[waiting], group_count, row, cells, fields);
-      }
-      if (read_next && !stop) {
-        next_last = read_block(input, out.passthrough_count, group_count, values, blocks[other]);
-      }
+    const std::function<void()> write_waiting = [&] {
+      ahead.begin(static_cast<int>(waiting));
+      stop = write_block(command, out, blocks[waiting], group_count, row, cells, fields);
     };
+    const std::function<void()> read_ahead = [&] {
+      next_last = read_block(input, out.passthrough_count, group_count, values, blocks[next]);
+    };
+    const std::function<void()> nothing;
     if (block.rows > 0) {
       ahead.solve(static_cast<int>(current), block.solve_values,
-                  waiting != none || read_next ? alongside : std::function<void()>());
-    } else {
-      alongside();
+                  waiting != none ? write_waiting : nothing, read_next ? read_ahead : nothing);
+    } else if (waiting != none) {
+      write_waiting();
     }
     if (stop) {
       return *stop;
@@ -150,7 +150,7 @@ int run_rows_ahead(std::string_view command, const CommonOptions& options,
       return last == Status::kError ? detail::input_failed(command, out)
                                     : detail::finish_rows(command, out);
     }
-    current = other;
+    current = next;
     last = next_last;
   }
 }

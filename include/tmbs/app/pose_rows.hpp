@@ -84,10 +84,12 @@ class PoseRowSolver {
   /// tried) is solved again after them, on this thread. With --cold every row is a cut. A
   /// trajectory has no cuts and is solved on this thread. `alongside` (when given) runs on
   /// another thread meanwhile (after the second chain, on the thread that solved it, or on a
-  /// thread of its own where there is one chain; with one thread, after the rows): `tmbs
-  /// pose` writes the block before with it. No more than `threads` threads run at once.
+  /// thread of its own where there is one chain; with one thread, after the rows), and
+  /// `after_own` on this thread after its own chain: `tmbs pose` writes the block before with
+  /// the one and reads the next with the other. No more than `threads` threads run at once.
   void solve_rows(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers, int threads,
-                  const std::function<void()>& alongside = {});
+                  const std::function<void()>& alongside = {},
+                  const std::function<void()>& after_own = {});
 
   static constexpr int kMaxRowThreads = 64;
 

@@ -135,24 +135,30 @@ int run_rows(std::string_view command, const CommonOptions& options,
              const RowCountFunction& count = nullptr);
 
 /// The work of run_rows_ahead on its rows, done a block of rows ahead of their output:
-/// `solve(slot, values, alongside)` works out the rows of a block that have values (rows that
-/// failed upstream left out), in order, `values` holding each row's groups in turn, keeps the
-/// answers in `slot` (0 or 1) and runs `alongside` (when given: it writes the block before,
-/// from the other slot) on another thread meanwhile, or after the rows; `begin(slot)` is
-/// called before the RowFunction fills a block's rows, in the same order.
+/// `solve(slot, values, alongside, after)` works out the rows of a block that have values
+/// (rows that failed upstream left out), in order, `values` holding each row's groups in
+/// turn, and keeps the answers in `slot` (0 to kRowsAheadSlots - 1); meanwhile it runs
+/// `alongside` on another thread (it writes the block before, from its slot) and `after` on
+/// this one once its own share is done (it reads the next block into a third slot), or both
+/// after the rows; either may be empty. `begin(slot)` is called before the RowFunction fills a
+/// block's rows, in the same order.
 struct RowsAhead {
   std::function<void(int slot, std::span<const Vector6d> values,
-                     const std::function<void()>& alongside)>
+                     const std::function<void()>& alongside, const std::function<void()>& after)>
       solve;
   std::function<void(int slot)> begin;
 };
+
+/// The blocks in flight: one written, one solved, one read.
+inline constexpr std::size_t kRowsAheadSlots = 3;
 
 /// Rows a block of run_rows_ahead holds.
 inline constexpr std::size_t kRowsAheadBlock = 1024;
 
 /// run_rows for a command whose rows are solved in blocks (`ahead`), the block before written
 /// meanwhile: the same output and exit status, byte for byte. A failed write stops the run
-/// after the block being solved.
+/// after the block being solved. Notes the reading writes to standard error (angles that look
+/// like degrees) come a block before the rows' (none for tmbs pose, whose input is lengths).
 int run_rows_ahead(std::string_view command, const CommonOptions& options,
                    std::span<const InputGroup> groups, std::vector<Column> result_columns,
                    const RowsAhead& ahead, const RowFunction& row,

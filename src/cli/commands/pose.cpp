@@ -134,16 +134,16 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   const int threads = row_threads(options.threads);
   // With threads, the rows are solved a block ahead (PoseRowSolver::solve_rows, in chains)
   // and the cells filled from the block's answers, in order; with one, row by row.
-  std::array<std::vector<app::PoseRowAnswer>, 2> solved;
+  std::array<std::vector<app::PoseRowAnswer>, kRowsAheadSlots> solved;
   std::span<const app::PoseRowAnswer> filling;
-  const RowsAhead ahead{[&](int slot, std::span<const Vector6d> block_lengths,
-                            const std::function<void()>& alongside) {
-                          std::vector<app::PoseRowAnswer>& answers =
-                              solved[static_cast<std::size_t>(slot)];
-                          answers.resize(block_lengths.size());
-                          rows.solve_rows(block_lengths, answers, threads, alongside);
-                        },
-                        [&](int slot) { filling = solved[static_cast<std::size_t>(slot)]; }};
+  const RowsAhead ahead{
+      [&](int slot, std::span<const Vector6d> block_lengths, const std::function<void()>& alongside,
+          const std::function<void()>& after) {
+        std::vector<app::PoseRowAnswer>& answers = solved[static_cast<std::size_t>(slot)];
+        answers.resize(block_lengths.size());
+        rows.solve_rows(block_lengths, answers, threads, alongside, after);
+      },
+      [&](int slot) { filling = solved[static_cast<std::size_t>(slot)]; }};
   const RowFunction fill = [&](std::span<const Vector6d> in, CellCursor& cells,
                                std::string& message) {
     const Vector6d& length = in[0];
