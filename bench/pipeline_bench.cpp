@@ -81,11 +81,12 @@ const PipelineFiles& pipeline_files() {
   return files;
 }
 
-void run_pose(benchmark::State& state, const std::filesystem::path& input) {
+/// `tmbs pose` on the rows of `input`, with --threads `threads` (0: one per core).
+void run_pose(benchmark::State& state, const std::filesystem::path& input, int threads = 0) {
   const PipelineFiles& files = pipeline_files();
   time_command(state,
-               fmt::format("'{}' pose --input '{}' --format csv > '{}'", TMBS_EXECUTABLE,
-                           input.string(), files.output_path().string()),
+               fmt::format("'{}' pose --threads {} --input '{}' --format csv > '{}'",
+                           TMBS_EXECUTABLE, threads, input.string(), files.output_path().string()),
                files.output_path(), kRows);
 }
 
@@ -109,6 +110,21 @@ void BM_Pipeline_Pose_Trajectory_200k(benchmark::State& state) {
 void BM_Pipeline_PlainPort_Trajectory_200k(benchmark::State& state) {
   run_plain_port(state, pipeline_files().trajectory_path());
 }
+/// The same rows on one thread (--threads 1): the work a row costs.
+void BM_Pipeline_PoseOneThread_Scattered_200k(benchmark::State& state) {
+  run_pose(state, pipeline_files().scattered_path(), 1);
+}
+void BM_Pipeline_PoseOneThread_Trajectory_200k(benchmark::State& state) {
+  run_pose(state, pipeline_files().trajectory_path(), 1);
+}
+BENCHMARK(BM_Pipeline_PoseOneThread_Scattered_200k)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK(BM_Pipeline_PoseOneThread_Trajectory_200k)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 BENCHMARK(BM_Pipeline_Pose_Scattered_200k)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)

@@ -17,6 +17,9 @@
 // disk fails): when the whole output is longer than the limit the command must exit 2 saying
 // "cannot write the output", and what it wrote must be a prefix of the whole output; when it
 // fits, the run must be the same as the first.
+// With the sixth bit set, pose runs again with --threads 1 (every row after the one before, on
+// one thread), and its output, messages and status must be those of the first run (rows in
+// chains on the machine's cores).
 #include <unistd.h>
 
 #include <cmath>
@@ -147,6 +150,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const Run whole = run_command(args, std::nullopt);
   check_output(whole, format);
+  if ((data[1] & 32U) != 0 && std::string_view(command.name) == "pose") {
+    std::vector<std::string> one_thread = args;
+    one_thread.insert(one_thread.end(), {"--threads", "1"});
+    const Run one = run_command(one_thread, std::nullopt);
+    check(one.status == whole.status && one.out == whole.out && one.err == whole.err);
+  }
   if (!inject_failure) {
     return 0;
   }

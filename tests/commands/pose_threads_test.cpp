@@ -65,7 +65,7 @@ void expect_same_runs(const std::string& arguments, const std::string& input,
                       const std::string& what) {
   const RunResult one = run_tmbs("pose --threads 1 " + arguments, input);
   EXPECT_FALSE(one.out.empty()) << what << one.err;
-  for (const int threads : {0, 2, 3}) {
+  for (const int threads : {0, 2, 3, 64}) {  // 64: a chain of 16 rows a thread
     const RunResult run = run_tmbs(fmt::format("pose --threads {} {}", threads, arguments), input);
     EXPECT_EQ(run.status, one.status) << what << ", threads " << threads;
     EXPECT_TRUE(run.out == one.out)
