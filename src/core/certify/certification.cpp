@@ -76,13 +76,13 @@ IntervalRotation rotation(const Interval (&s)[3], const Interval (&c)[3]) {
            {-sy, cy * sx, cy * cx}}};
 }
 
-/// Row a of a column-major 3x6 matrix (the joints) as lanes, lanes 6 and 7 zero.
+/// Row a of a column-major 3x6 matrix (the joints) as lanes, lanes 6 and 7 those of legs 1 and
+/// 2 again (unused: zeros there would make every outward rounding a subnormal number, which
+/// the processor handles slowly); built in registers (stored lane by lane and loaded whole,
+/// the vector would wait for the stores).
 [[gnu::always_inline]] inline detail::IntervalLaneValues joint_row(const Matrix36d& m, int a) {
-  detail::IntervalLaneValues row = detail::broadcast(0.0);
-  for (int i = 0; i < kN; ++i) {
-    row[i] = m(a, i);
-  }
-  return row;
+  return detail::IntervalLaneValues{m(a, 0), m(a, 1), m(a, 2), m(a, 3),
+                                    m(a, 4), m(a, 5), m(a, 0), m(a, 1)};
 }
 
 /// start + |l_i(c)|^2 enclosed (Eq 46) for the six legs in lanes, the three squares added to
@@ -126,10 +126,8 @@ CenterTerms center_terms(const Geometry& geometry, const Vector6d& length, const
                          const Matrix6d& Y) {
   CenterTerms center = center_angles(center_w);
   const IntervalRotation rot = rotation(center.sin_w, center.cos_w);
-  detail::IntervalLaneValues lanes = detail::broadcast(0.0);
-  for (int i = 0; i < kN; ++i) {
-    lanes[i] = length(i);
-  }
+  const detail::IntervalLaneValues lanes = {length(0), length(1), length(2), length(3),
+                                            length(4), length(5), length(0), length(1)};
   const detail::IntervalLanes F = add_leg_squares(
       geometry, center_w, rot, -detail::square(detail::IntervalLanes::points(lanes)));
   const detail::IntervalLaneValues mid = 0.5 * (F.lo + F.hi);
