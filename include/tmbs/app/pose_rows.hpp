@@ -63,9 +63,10 @@ class PoseRowSolver {
   /// `warm`: start from the previous solved row's pose where proven (else always cold);
   /// `initial_w`: the cold start of every row (default: original_initial_guess of the row);
   /// `certify`: run Krawczyk's test on each solved row (`tmbs pose` always does): a cold or
-  /// restarted row by certify_solution (about 1.6 us), a warm row by the SharedCertificate of
-  /// the rows since the last cold one (about 0.15 us along a 1 kHz trajectory), whose radius is
-  /// that of the largest box around the row's pose inside the shared box.
+  /// restarted row by certify_solution (about 0.8 us with the factors of T its branch test
+  /// made, 1.1 us without), a warm row by the SharedCertificate of the rows since the last
+  /// cold one (about 0.3 us along a 1 kHz trajectory), whose radius is that of the largest box
+  /// around the row's pose inside the shared box.
   PoseRowSolver(const Geometry& geometry, const ForwardKinematicsOptions& options,
                 LengthsSolver solver, bool warm, const std::optional<Vector6d>& initial_w,
                 bool certify);
