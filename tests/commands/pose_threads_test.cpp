@@ -86,6 +86,28 @@ TEST(PoseThreads, EveryFormatAndModeWritesTheOneThreadBytes) {
                    "standard input");
 }
 
+TEST(PoseThreads, BlocksEndingWithTheInputWriteTheOneThreadBytes) {
+  // No rows, a block short of full, exactly one and two full blocks (the last read finds the
+  // end at once), and one row more.
+  const std::string rows = mixed_rows(2049);
+  for (const std::size_t count : {0UL, 1000UL, 1024UL, 2048UL, 2049UL}) {
+    std::size_t end = 0;
+    for (std::size_t line = 0; line <= count; ++line) {
+      end = rows.find('\n', end) + 1;
+    }
+    const std::string path = write_file(fmt::format("blocks_{}.csv", count), rows.substr(0, end));
+    if (count == 0) {
+      const RunResult one = run_tmbs("pose --threads 1 -f csv --input " + path);
+      const RunResult two = run_tmbs("pose --threads 2 -f csv --input " + path);
+      EXPECT_EQ(two.status, one.status);
+      EXPECT_EQ(two.out, one.out);
+      EXPECT_EQ(two.err, one.err);
+      continue;
+    }
+    expect_same_runs("-f csv --input " + path, "", fmt::format("{} rows", count));
+  }
+}
+
 TEST(PoseThreads, TheRowsCountAsOnOneThread) {
   // A run with failed rows says how many and where the first was: the same on every count.
   const std::string path = write_file("mixed_count.csv", mixed_rows(2200));
