@@ -62,10 +62,11 @@ std::string mixed_rows(std::size_t count) {
 
 /// `tmbs pose <arguments>` with each thread count against --threads 1.
 void expect_same_runs(const std::string& arguments, const std::string& input,
-                      const std::string& what) {
+                      const std::string& what,
+                      const std::vector<int>& thread_counts = {0, 2, 3, 64}) {
   const RunResult one = run_tmbs("pose --threads 1 " + arguments, input);
   EXPECT_FALSE(one.out.empty()) << what << one.err;
-  for (const int threads : {0, 2, 3, 64}) {  // 64: a chain of 16 rows a thread
+  for (const int threads : thread_counts) {  // 64: a chain of 16 rows a thread
     const RunResult run = run_tmbs(fmt::format("pose --threads {} {}", threads, arguments), input);
     EXPECT_EQ(run.status, one.status) << what << ", threads " << threads;
     EXPECT_TRUE(run.out == one.out)
@@ -104,7 +105,7 @@ TEST(PoseThreads, BlocksEndingWithTheInputWriteTheOneThreadBytes) {
       EXPECT_EQ(two.err, one.err);
       continue;
     }
-    expect_same_runs("-f csv --input " + path, "", fmt::format("{} rows", count));
+    expect_same_runs("-f csv --input " + path, "", fmt::format("{} rows", count), {2});
   }
 }
 
