@@ -28,14 +28,31 @@ struct RowBlock {
   std::vector<Vector6d> solve_values;
 };
 
-/// Reads up to kRowsAheadBlock rows into `block` (its strings keep their storage from block
-/// to block): kRow when it is full and more may follow, else the status that ended it (kEnd,
-/// kError).
+/// The passed-through text (and messages of rows failed upstream) a block holds before it ends
+/// short of kRowsAheadBlock rows: lines of up to 1 MiB must not make a block of a gigabyte.
+constexpr std::size_t kBlockTextBytes = std::size_t{1} << 22;
+
+/// `text` into `kept`, whose storage is given back where it is far beyond the text's (a long
+/// field in one block must not keep its room in every block after it).
+void keep_text(std::string& kept, std::string_view text) {
+  kept.assign(text.data(), text.size());
+  if (kept.capacity() > 4 * kept.size() + 4096) {
+    kept.shrink_to_fit();
+  }
+}
+
+/// Reads up to kRowsAheadBlock rows, or rows with kBlockTextBytes of text, into `block` (its
+/// strings keep their storage from block to block): kRow when it is full and more may follow,
+/// else the status that ended it (kEnd, kError).
 Status read_block(io::BatchInput& input, std::size_t passthrough_count, std::size_t groups,
                   std::vector<Vector6d>& values, RowBlock& block) {
   block.rows = 0;
   block.solve_values.clear();
+  std::size_t text_bytes = 0;
   while (block.rows < kRowsAheadBlock) {
+    if (text_bytes >= kBlockTextBytes) {
+      return Status::kRow;
+    }
     const Status status = input.next(values);
     if (status == Status::kEnd || status == Status::kError) {
       return status;
@@ -52,15 +69,13 @@ Status read_block(io::BatchInput& input, std::size_t passthrough_count, std::siz
     block.line[r] = input.line();
     const std::span<const std::string_view> fields = input.passthrough();
     for (std::size_t p = 0; p < passthrough_count; ++p) {
-      std::string& field = block.passthrough[r * passthrough_count + p];
-      if (p < fields.size()) {
-        field.assign(fields[p].data(), fields[p].size());
-      } else {
-        field.clear();
-      }
+      const std::string_view field = p < fields.size() ? fields[p] : std::string_view();
+      keep_text(block.passthrough[r * passthrough_count + p], field);
+      text_bytes += field.size();
     }
     if (status == Status::kFailedRow) {
-      block.upstream_error[r] = input.error();
+      keep_text(block.upstream_error[r], input.error());
+      text_bytes += input.error().size();
       continue;
     }
     for (std::size_t g = 0; g < groups; ++g) {

@@ -109,6 +109,22 @@ TEST(PoseThreads, BlocksEndingWithTheInputWriteTheOneThreadBytes) {
   }
 }
 
+TEST(PoseThreads, LongPassedThroughFieldsEndABlockEarly) {
+  // A block holds at most 4 MiB of passed-through text: 1200 rows, every 150th with a note of
+  // 700 KB (a block ends after the sixth), written as on one thread.
+  const std::string rows = mixed_rows(1200);
+  std::string csv = "note," + rows.substr(0, rows.find('\n') + 1);
+  std::size_t start = rows.find('\n') + 1;  // past the header
+  for (std::size_t row = 0; start < rows.size(); ++row) {
+    const std::size_t end = rows.find('\n', start) + 1;
+    csv += (row % 150 == 0 ? std::string(700000, 'n') : std::string("short")) + "," +
+           rows.substr(start, end - start);
+    start = end;
+  }
+  const std::string path = write_file("long_notes.csv", csv);
+  expect_same_runs("-f csv --input " + path, "", "long notes", {2});
+}
+
 TEST(PoseThreads, TheRowsCountAsOnOneThread) {
   // A run with failed rows says how many and where the first was: the same on every count.
   const std::string path = write_file("mixed_count.csv", mixed_rows(2200));
