@@ -1,10 +1,12 @@
 // The kinematics of the tmbs Python module: lengths, forward kinematics, assemblies, wrench,
 // rates, jacobian and hold, each the computation of the tmbs command of the same name.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -186,10 +188,13 @@ struct ForwardColumns {
   std::vector<std::pair<py::ssize_t, std::string>> failures;  // the failed rows and why
 };
 
-/// Every row of lengths_in solved into `c` (app::PoseRowSolver), without the GIL.
+/// Every row of lengths_in solved into `c` (app::PoseRowSolver), without the GIL: a block of
+/// rows at a time through solve_rows on `threads` threads (the same answers, bit for bit, as
+/// row by row).
 void solve_forward_rows(const Rows6& lengths_in, const Geometry& geometry,
                         const app::ForwardSolve& solve, bool warm,
-                        const std::optional<Vector6d>& initial_w, bool certify, ForwardColumns& c) {
+                        const std::optional<Vector6d>& initial_w, bool certify, int threads,
+                        ForwardColumns& c) {
   const py::ssize_t n = lengths_in.rows();
   py::gil_scoped_release release;
   double* pose_data = c.pose.mutable_data();
@@ -200,30 +205,43 @@ void solve_forward_rows(const Rows6& lengths_in, const Geometry& geometry,
   double* unique_data = c.unique_within.mutable_data();
   double* error_data = c.error_bound.mutable_data();
   app::PoseRowSolver rows(geometry, solve.options, solve.solver, warm, initial_w, certify);
-  for (py::ssize_t k = 0; k < n; ++k) {
-    const Vector6d length = lengths_in.row(k);
-    const app::PoseRowAnswer answer = rows.solve(length);
-    const PoseRow& row = answer.row;
-    // No pose for a failed row: its last iterate is not a solution.
-    const Vector6d pose_vector =
-        row.solved ? row.result.pose.to_vector() : Vector6d::Constant(kNaN);
-    for (int j = 0; j < 6; ++j) {
-      pose_data[k * 6 + j] = pose_vector(j);
+  constexpr py::ssize_t kBlock = 1024;
+  std::vector<Vector6d> block_lengths;
+  std::vector<app::PoseRowAnswer> answers;
+  for (py::ssize_t first = 0; first < n; first += kBlock) {
+    const py::ssize_t count = std::min(kBlock, n - first);
+    block_lengths.resize(static_cast<std::size_t>(count));
+    answers.resize(static_cast<std::size_t>(count));
+    for (py::ssize_t r = 0; r < count; ++r) {
+      block_lengths[static_cast<std::size_t>(r)] = lengths_in.row(first + r);
     }
-    iteration_data[k] = row.iterations;
-    residual_data[k] = row.result.residual.cwiseAbs().maxCoeff();
-    converged_data[k] = row.converged;
-    if (certify) {
-      // As `tmbs pose` reports it; NaN where the CSV cell is empty.
-      const app::ReportedCertificate reported = app::report_certificate(answer.certificate);
-      certified_data[k] = reported.certified;
-      unique_data[k] = reported.certified ? reported.unique_within : kNaN;
-      error_data[k] = reported.certified ? reported.error_bound : kNaN;
-    }
-    c.start[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.start);
-    c.branch[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.branch);
-    if (!row.solved) {
-      c.failures.emplace_back(k, app::pose_row_failure(row, length));
+    rows.solve_rows(block_lengths, answers, threads);
+    for (py::ssize_t r = 0; r < count; ++r) {
+      const py::ssize_t k = first + r;
+      const Vector6d& length = block_lengths[static_cast<std::size_t>(r)];
+      const app::PoseRowAnswer& answer = answers[static_cast<std::size_t>(r)];
+      const PoseRow& row = answer.row;
+      // No pose for a failed row: its last iterate is not a solution.
+      const Vector6d pose_vector =
+          row.solved ? row.result.pose.to_vector() : Vector6d::Constant(kNaN);
+      for (int j = 0; j < 6; ++j) {
+        pose_data[k * 6 + j] = pose_vector(j);
+      }
+      iteration_data[k] = row.iterations;
+      residual_data[k] = row.result.residual.cwiseAbs().maxCoeff();
+      converged_data[k] = row.converged;
+      if (certify) {
+        // As `tmbs pose` reports it; NaN where the CSV cell is empty.
+        const app::ReportedCertificate reported = app::report_certificate(answer.certificate);
+        certified_data[k] = reported.certified;
+        unique_data[k] = reported.certified ? reported.unique_within : kNaN;
+        error_data[k] = reported.certified ? reported.error_bound : kNaN;
+      }
+      c.start[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.start);
+      c.branch[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(row.branch);
+      if (!row.solved) {
+        c.failures.emplace_back(k, app::pose_row_failure(row, length));
+      }
     }
   }
 }
@@ -278,8 +296,16 @@ py::dict forward_result(ForwardColumns& c, py::ssize_t n, bool single, bool cert
 py::dict forward(const py::object& lengths_object, const py::object& platform_object, bool warm,
                  const py::object& tolerance, int max_iterations,
                  const py::object& iterations_object, const std::string& solver_name,
-                 const py::object& initial_guess, bool certify, bool degrees) {
+                 const py::object& initial_guess, bool certify, bool degrees, int threads) {
   const Rows6 lengths_in(lengths_object, "forward", "lengths");
+  if (threads < 0 || threads > app::PoseRowSolver::kMaxRowThreads) {
+    throw py::value_error(fmt::format("tmbs.forward: threads must lie in 0..{}, got {}",
+                                      app::PoseRowSolver::kMaxRowThreads, threads));
+  }
+  if (threads == 0) {
+    threads = std::clamp(static_cast<int>(std::min(std::thread::hardware_concurrency(), 1024U)), 1,
+                         app::PoseRowSolver::kMaxRowThreads);
+  }
   const Geometry& geometry = platform_or_default(platform_object).geometry;
   const app::ForwardSolve solve =
       forward_solve_of(tolerance, max_iterations, iterations_object, solver_name);
@@ -287,7 +313,7 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
   const py::ssize_t n = lengths_in.rows();
   const bool single = lengths_in.single();
   ForwardColumns columns(n, single, certify);
-  solve_forward_rows(lengths_in, geometry, solve, warm, initial_w, certify, columns);
+  solve_forward_rows(lengths_in, geometry, solve, warm, initial_w, certify, threads, columns);
   return forward_result(columns, n, single, certify, degrees);
 }
 
@@ -370,7 +396,7 @@ void bind_kinematics(py::module_& module) {
              py::arg("warm") = true, py::arg("tolerance") = 1e-12, py::arg("max_iterations") = 100,
              py::arg("iterations") = py::none(), py::arg("solver") = "fast",
              py::arg("initial_guess") = py::none(), py::arg("certify") = true, py::kw_only(),
-             py::arg("degrees") = false, kForwardDoc);
+             py::arg("degrees") = false, py::arg("threads") = 1, kForwardDoc);
   module.def("assemblies", &assemblies, py::arg("lengths"), py::arg("platform") = py::none(),
              py::kw_only(), py::arg("degrees") = false, kAssembliesDoc);
 }

@@ -273,6 +273,26 @@ def test_forward_without_certification():
             assert value == full_table[key], key
 
 
+def test_forward_threads_give_the_one_thread_answers(random_poses):
+    # Scattered rows (chains cut at rows too far from the row before), walks from them, a
+    # refused row among them, over more than one block of 1024 rows; warm and cold; every
+    # field the same bits on 2, 3 and all cores as on one thread.
+    rng = np.random.default_rng(20261224)
+    walks = np.repeat(random_poses[:25], 60, axis=0) + rng.uniform(-0.01, 0.01, (1500, 6))
+    lengths = tmbs.lengths(np.vstack([random_poses, walks])).L
+    lengths[700, 2] = -1.0
+    for warm in (True, False):
+        one = tmbs.forward(lengths, warm=warm, threads=1)
+        if warm:  # rows after far ones (their branch set where the chains join)
+            assert "unproven" in one.branch and "kept" in one.branch
+        for threads in (0, 2, 3):
+            got = tmbs.forward(lengths, warm=warm, threads=threads)
+            for name in ("pose", "iterations", "residual", "converged", "certified",
+                         "unique_within", "error_bound", "start", "branch", "status"):
+                np.testing.assert_array_equal(getattr(got, name), getattr(one, name),
+                                              err_msg=f"{name}, threads {threads}")
+
+
 def test_forward_argument_errors():
     with pytest.raises(ValueError, match="tolerance"):
         tmbs.forward(np.full(6, 160.0), tolerance=0.0)
@@ -293,6 +313,12 @@ def test_forward_argument_errors():
         tmbs.forward(np.full(6, 160.0), initial_guess=np.zeros((2, 6)))
     with pytest.raises(ValueError, match="tmbs.forward: lengths must have shape"):
         tmbs.forward(np.full(5, 160.0))
+    with pytest.raises(ValueError, match="tmbs.forward: threads must lie in 0..64, got 65"):
+        tmbs.forward(np.full(6, 160.0), threads=65)
+    with pytest.raises(ValueError, match="threads must lie in 0..64, got -1"):
+        tmbs.forward(np.full(6, 160.0), threads=-1)
+    with pytest.raises(TypeError, match="threads must be an integer"):
+        tmbs.forward(np.full(6, 160.0), threads=2.0)
 
 
 def test_platform_from_the_configuration_file():

@@ -196,7 +196,7 @@ def forward(lengths: ArrayLike, platform: Optional[Platform] = None, *,
             warm: bool = True, tolerance: Union[float, ArrayLike] = 1e-12,
             max_iterations: int = 100, iterations: Optional[int] = None, solver: str = "fast",
             initial_guess: Optional[ArrayLike] = None, certify: bool = True,
-            degrees: bool = False) -> Poses:
+            degrees: bool = False, threads: int = 0) -> Poses:
     """Poses from actuator lengths by Newton-Raphson (report Eq 45-76), as `tmbs pose`.
 
     Parameters
@@ -224,12 +224,17 @@ def forward(lengths: ArrayLike, platform: Optional[Platform] = None, *,
         The pose [rad, in] every cold solve starts from (default: zero angles and offsets
         with VERT the mean length).
     certify : bool
-        Run Krawczyk's interval test on every pose (about 1.6 us a cold row, 0.15 us a warm
+        Run Krawczyk's interval test on every pose (about 0.8 us a cold row, 0.3 us a warm
         row of a 1 kHz trajectory); False leaves certified, unique_within and error_bound
         None.
     degrees : bool
         The angles of initial_guess and of the returned pose in degrees (tolerance stays in
         rad).
+    threads : int
+        Threads for the rows, as ``tmbs pose --threads``: 0 (default) one per core, 1 every
+        row after the one before on the calling thread; 0 to 64. Rows too far from the row
+        before for a warm start begin chains solved at once; the answers are the same, bit
+        for bit, for any number.
 
     Returns
     -------
@@ -252,12 +257,16 @@ def forward(lengths: ArrayLike, platform: Optional[Platform] = None, *,
         epsilon = check.real_array(tolerance, name, "tolerance")
     # Real numbers of a row's shape; the core says when it is not one pose or not finite.
     guess = None if initial_guess is None else check.rows6(initial_guess, name, "initial_guess")
+    thread_count = check.integer(threads, name, "threads")
+    if not 0 <= thread_count <= 64:
+        raise ValueError(f"tmbs.{name}: threads must lie in 0..64, got {thread_count}")
     answer = _core.forward(
         given, check.platform(platform, name), check.boolean(warm, name, "warm"), epsilon,
         check.integer(max_iterations, name, "max_iterations"),
         check.optional_integer(iterations, name, "iterations"),
         check.choice(solver, name, "solver", _SOLVERS), guess,
-        check.boolean(certify, name, "certify"), degrees=check.boolean(degrees, name, "degrees"))
+        check.boolean(certify, name, "certify"), degrees=check.boolean(degrees, name, "degrees"),
+        threads=thread_count)
     return Poses._build(_columns=answer, pose=answer["pose"], iterations=answer["iterations"],
                         residual=answer["residual"], converged=answer["converged"],
                         certified=answer.get("certified"),
