@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <limits>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -302,10 +301,7 @@ py::dict forward(const py::object& lengths_object, const py::object& platform_ob
     throw py::value_error(fmt::format("tmbs.forward: threads must lie in 0..{}, got {}",
                                       app::PoseRowSolver::kMaxRowThreads, threads));
   }
-  if (threads == 0) {
-    threads = std::clamp(static_cast<int>(std::min(std::thread::hardware_concurrency(), 1024U)), 1,
-                         app::PoseRowSolver::kMaxRowThreads);
-  }
+  threads = app::row_threads(threads);
   const Geometry& geometry = platform_or_default(platform_object).geometry;
   const app::ForwardSolve solve =
       forward_solve_of(tolerance, max_iterations, iterations_object, solver_name);

@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "tmbs/app/pose_rows.hpp"
@@ -20,6 +21,14 @@ namespace {
 constexpr std::size_t kMinChainRows = 16;
 
 }  // namespace
+
+int row_threads(int requested) {
+  if (requested > 0) {
+    return std::min(requested, PoseRowSolver::kMaxRowThreads);
+  }
+  const unsigned cores = std::thread::hardware_concurrency();
+  return std::clamp(static_cast<int>(std::min(cores, 1024U)), 1, PoseRowSolver::kMaxRowThreads);
+}
 
 bool PoseRowSolver::join_chain(const PoseRowSolver& chain, std::span<const Vector6d> lengths,
                                std::span<PoseRowAnswer> answers, std::size_t begin) {

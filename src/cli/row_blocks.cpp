@@ -156,10 +156,9 @@ int run_rows_ahead(std::string_view command, const CommonOptions& options,
     waiting = block.rows > 0 ? current : none;
     if (!read_next) {
       if (waiting != none) {
-        ahead.begin(static_cast<int>(waiting));
-        if (const std::optional<int> failed =
-                write_block(command, out, blocks[waiting], group_count, row, cells, fields)) {
-          return *failed;
+        write_waiting();  // the last block
+        if (stop) {
+          return *stop;
         }
       }
       return last == Status::kError ? detail::input_failed(command, out)

@@ -121,6 +121,11 @@ class PoseRowSolver {
   std::shared_ptr<RowWorkers> workers_;  // the threads of solve_rows, kept from call to call
 };
 
+/// The threads solve_rows is given for a requested count (`tmbs pose --threads`,
+/// tmbs.forward's threads): 0 for one per core (one where the machine does not say), at most
+/// PoseRowSolver::kMaxRowThreads.
+int row_threads(int requested);
+
 /// A certificate as it is reported: certified only when Krawczyk's test passed and both its
 /// numbers are finite (a certificate whose radius or error bound cannot be computed proves
 /// nothing); otherwise not certified, with no numbers. One rule for `tmbs pose`, `tmbs

@@ -9,7 +9,6 @@
 #include <limits>
 #include <memory>
 #include <span>
-#include <thread>
 #include <vector>
 
 #include "tmbs/app/pose_rows.hpp"
@@ -71,16 +70,6 @@ Result<app::ForwardSettings> forward_settings(const PoseOptions& options) {
   return settings;
 }
 
-/// The threads of --threads: 0 for one per core (one where the machine does not say).
-int row_threads(int requested) {
-  if (requested > 0) {
-    return std::min(requested, app::PoseRowSolver::kMaxRowThreads);
-  }
-  const unsigned cores = std::thread::hardware_concurrency();
-  return std::clamp(static_cast<int>(std::min(cores, 1024U)), 1,
-                    app::PoseRowSolver::kMaxRowThreads);
-}
-
 /// The columns of a row: the lengths, the pose, the solve (iterations, residual, converged,
 /// the certificate, start and branch) and, with a stroke, whether the lengths are within it.
 std::vector<Column> pose_row_columns(const ActuatorLimits& stroke) {
@@ -131,7 +120,7 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   // nearest it (a trajectory), otherwise the cold start; --cold: always the cold start.
   app::PoseRowSolver rows(geometry, solve->options, solve->solver, !options.cold, initial_w,
                           /*certify=*/true);
-  const int threads = row_threads(options.threads);
+  const int threads = app::row_threads(options.threads);
   // With threads, the rows are solved a block ahead (PoseRowSolver::solve_rows, in chains)
   // and the cells filled from the block's answers, in order; with one, row by row.
   std::array<std::vector<app::PoseRowAnswer>, kRowsAheadSlots> solved;
@@ -144,20 +133,9 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
         rows.solve_rows(block_lengths, answers, threads, alongside, after);
       },
       [&](int slot) { filling = solved[static_cast<std::size_t>(slot)]; }};
-  const RowFunction fill = [&](std::span<const Vector6d> in, CellCursor& cells,
-                               std::string& message) {
-    const Vector6d& length = in[0];
-    app::PoseRowAnswer solved_here;
-    const app::PoseRowAnswer* next = &solved_here;
-    if (threads == 1) {
-      solved_here = rows.solve(length);
-    } else if (!filling.empty()) {
-      next = &filling.front();
-      filling = filling.subspan(1);
-    } else {
-      return false;  // no answer for the row: the engine's internal error (no cells)
-    }
-    const app::PoseRowAnswer& answer = *next;
+  // A row's cells from its answer.
+  const auto put_answer = [&](const Vector6d& length, const app::PoseRowAnswer& answer,
+                              CellCursor& cells, std::string& message) {
     const PoseRow& row = answer.row;
     const ForwardKinematicsResult& result = row.result;
     cells.put_vector(length);
@@ -183,9 +161,21 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
     return within;
   };
   if (threads == 1) {
-    return run_rows("pose", options.common, groups, std::move(columns), fill);
+    return run_rows("pose", options.common, groups, std::move(columns),
+                    [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+                      return put_answer(in[0], rows.solve(in[0]), cells, message);
+                    });
   }
-  return run_rows_ahead("pose", options.common, groups, std::move(columns), ahead, fill);
+  return run_rows_ahead(
+      "pose", options.common, groups, std::move(columns), ahead,
+      [&](std::span<const Vector6d> in, CellCursor& cells, std::string& message) {
+        if (filling.empty()) {
+          return false;  // no answer for the row: the engine's internal error (no cells)
+        }
+        const app::PoseRowAnswer& answer = filling.front();
+        filling = filling.subspan(1);
+        return put_answer(in[0], answer, cells, message);
+      });
 }
 
 constexpr const char* kPoseExample = R"(

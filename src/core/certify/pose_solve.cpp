@@ -52,9 +52,9 @@ double joint_radius(const Geometry& geometry) {
 /// det T (T = dF/dw, report Eq 53-76) times the sign of cos EUy (det T = det(dF/d omega) det E,
 /// det E = cos EUy for the Euler-angle rates).
 int determinant_sign(const Geometry& geometry, const Vector6d& w) {
-  const Eigen::PartialPivLU<Matrix6d> lu(residual_jacobian(geometry, w));
-  const double det = lu.determinant() * std::cos(w(1));
-  return det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
+  JacobianFactors factors;
+  factors.factor(geometry, w);
+  return determinant_sign(factors);
 }
 
 namespace {
