@@ -16,6 +16,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/TmbsWarnings.cmake)
+include(cmake/TmbsPrecompiled.cmake)
 
 # The Python module links the static libraries into a shared object.
 if(TMBS_BUILD_PYTHON)

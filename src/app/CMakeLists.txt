@@ -11,3 +11,5 @@ target_include_directories(tmbs_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_app PUBLIC tmbs::core tmbs::common tmbs::config tmbs::io tmbs::sim
                                       fmt::fmt Threads::Threads
                                PRIVATE tmbs_warnings)
+
+tmbs_precompile_headers(tmbs_app <fmt/format.h>)

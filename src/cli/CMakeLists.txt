@@ -12,6 +12,7 @@ target_include_directories(tmbs_cli PUBLIC ${PROJECT_SOURCE_DIR}/include
 target_link_libraries(tmbs_cli PUBLIC tmbs::app tmbs::core tmbs::common tmbs::config tmbs::io
                                       tmbs::sim tmbs::menu CLI11::CLI11 fmt::fmt
                                PRIVATE tmbs_warnings)
+tmbs_precompile_headers(tmbs_cli <fmt/format.h> <CLI/CLI.hpp>)
 add_executable(tmbs main.cpp)
 target_link_libraries(tmbs PRIVATE tmbs::cli tmbs_warnings)
 set_target_properties(tmbs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

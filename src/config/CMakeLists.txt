@@ -8,3 +8,5 @@ add_library(tmbs::config ALIAS tmbs_config)
 target_include_directories(tmbs_config PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_config PUBLIC tmbs::core tmbs::common
                                   PRIVATE tomlplusplus::tomlplusplus fmt::fmt tmbs_warnings)
+
+tmbs_precompile_headers(tmbs_config <fmt/format.h>)

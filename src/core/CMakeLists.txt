@@ -34,3 +34,5 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
                               ${CMAKE_CURRENT_SOURCE_DIR}/assembly/assembly_start_system.cpp
                               PROPERTIES COMPILE_OPTIONS -fcx-fortran-rules)
 endif()
+
+tmbs_precompile_headers(tmbs_core)

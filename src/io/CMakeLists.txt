@@ -6,3 +6,5 @@ add_library(tmbs_io STATIC ${TMBS_IO_SOURCES})
 add_library(tmbs::io ALIAS tmbs_io)
 target_include_directories(tmbs_io PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_io PUBLIC tmbs::core tmbs::common fmt::fmt PRIVATE tmbs_warnings)
+
+tmbs_precompile_headers(tmbs_io <fmt/format.h>)

@@ -6,3 +6,5 @@ add_library(tmbs_menu STATIC ${TMBS_MENU_SOURCES})
 add_library(tmbs::menu ALIAS tmbs_menu)
 target_include_directories(tmbs_menu PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_menu PUBLIC tmbs::core fmt::fmt PRIVATE tmbs::io tmbs_warnings)
+
+tmbs_precompile_headers(tmbs_menu <fmt/format.h>)

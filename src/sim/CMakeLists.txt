@@ -9,3 +9,5 @@ target_include_directories(tmbs_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(tmbs_sim PUBLIC tmbs::core tmbs::common
                                PRIVATE Boost::headers fmt::fmt tmbs_warnings)
 target_compile_features(tmbs_sim PUBLIC cxx_std_20)
+
+tmbs_precompile_headers(tmbs_sim <fmt/format.h>)
