@@ -3,7 +3,6 @@
 
 #include "tmbs/app/pose_rows.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -78,11 +77,8 @@ PoseRowAnswer PoseRowSolver::solve_row(const Vector6d& length, const Vector6d* l
   }
   if (answer.row.solved) {
     if (certify_ && answer.row.start == SolveStart::kWarm) {
-      // A warm row, proven continuous with the last: the certificate shared along the run
-      // (or left for a WarmRowCertificates, which shares its own).
-      if (!leave_warm_) {
-        answer.certificate = shared_.certify(length, answer.row.result.w);
-      }
+      // A warm row, proven continuous with the last: the certificate shared along the run.
+      answer.certificate = shared_.certify(length, answer.row.result.w);
     } else if (certify_) {
       // A cold or restarted row (also one too far from the last for a warm start): its own
       // certificate, and the run's box is dropped.
@@ -99,23 +95,6 @@ PoseRowAnswer PoseRowSolver::solve_row(const Vector6d& length, const Vector6d* l
                                : std::nullopt;
   }
   return answer;
-}
-
-void WarmRowCertificates::certify(std::span<const Vector6d> lengths,
-                                  std::span<PoseRowAnswer> answers) {
-  const std::size_t rows = std::min(lengths.size(), answers.size());
-  for (std::size_t r = 0; r < rows; ++r) {
-    PoseRowAnswer& answer = answers[r];
-    // The calls solve_row makes on its SharedCertificate for a solved row, in the same order.
-    if (!answer.row.solved) {
-      continue;
-    }
-    if (answer.row.start == SolveStart::kWarm) {
-      answer.certificate = shared_.certify(lengths[r], answer.row.result.w);
-    } else {
-      shared_.clear();
-    }
-  }
 }
 
 ReportedCertificate report_certificate(bool certified, double radius, double error_bound) {

@@ -2,8 +2,7 @@
 // against the same rows solved one by one (PoseRowSolver::solve): every answer the same bits,
 // over rows of every kind the cut rule meets (scattered, a random walk with jumps, trajectories,
 // refused and unsolvable rows, rows whose predecessor has no pose, other assembly modes), every
-// number of threads and blocks of every size, with and without warm starts, and with the warm
-// rows' certificates made apart (WarmRowCertificates).
+// number of threads and blocks of every size, with and without warm starts.
 
 #include <gtest/gtest.h>
 
@@ -147,38 +146,26 @@ std::vector<Vector6d> crossing_rows(const Geometry& geometry, std::uint64_t seed
   return lengths_of(geometry, poses);
 }
 
-/// Each row's answer from solve() and from solve_rows over blocks of `block` rows; with
-/// `leave_warm`, the warm rows' certificates left to a WarmRowCertificates, block by block, as
-/// `tmbs pose` does.
+/// Each row's answer from solve() and from solve_rows over blocks of `block` rows.
 void expect_same_answers(const Geometry& geometry, const std::vector<Vector6d>& rows, bool warm,
                          int threads, std::size_t block, const std::string& what,
-                         const std::optional<Vector6d>& initial_w = std::nullopt,
-                         bool leave_warm = false) {
+                         const std::optional<Vector6d>& initial_w = std::nullopt) {
   ForwardKinematicsOptions options;
   options.epsilon = Vector6d::Constant(1e-12);
   app::PoseRowSolver one_by_one(geometry, options, &solve_forward_kinematics_fast, warm, initial_w,
                                 true);
   app::PoseRowSolver chains(geometry, options, &solve_forward_kinematics_fast, warm, initial_w,
                             true);
-  app::WarmRowCertificates later(geometry);
-  if (leave_warm) {
-    chains.leave_warm_certificates();
-  }
   std::vector<app::PoseRowAnswer> answers(rows.size());
   for (std::size_t begin = 0; begin < rows.size(); begin += block) {
     const std::size_t count = std::min(block, rows.size() - begin);
     chains.solve_rows(std::span(rows).subspan(begin, count),
                       std::span(answers).subspan(begin, count), threads);
-    if (leave_warm) {
-      later.certify(std::span(rows).subspan(begin, count),
-                    std::span(answers).subspan(begin, count));
-    }
   }
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const std::string differ = difference(one_by_one.solve(rows[r]), answers[r]);
     ASSERT_TRUE(differ.empty()) << what << ": row " << r << " differs in " << differ << " (threads "
-                                << threads << ", block " << block
-                                << (leave_warm ? ", warm certificates later" : "") << ")";
+                                << threads << ", block " << block << ")";
   }
 }
 
@@ -211,46 +198,8 @@ TEST(PoseRowChains, EveryAnswerIsTheRowByRowAnswer) {
         expect_same_answers(geometry, set.rows, warm, threads, static_cast<std::size_t>(block),
                             set.name + (warm ? "" : " (cold)"), set.initial_w);
       }
-      // The warm rows certified a block later, elsewhere (tmbs pose on several threads).
-      for (const auto& [threads, block] : {std::pair{2, 1024}, std::pair{3, 97}}) {
-        expect_same_answers(geometry, set.rows, warm, threads, static_cast<std::size_t>(block),
-                            set.name + (warm ? "" : " (cold)"), set.initial_w, true);
-      }
     }
   }
-}
-
-TEST(PoseRowChains, WarmRowsLeftForLaterAreCertifiedOnlyThere) {
-  // The comparison above is worth its time only if warm rows are left to WarmRowCertificates:
-  // without its pass they are not certified, with it they are (the rows solved otherwise keep
-  // the certificates they were given).
-  const Geometry geometry = tmbs_geometry();
-  const std::vector<Vector6d> rows = walk_rows(geometry, testing::test_seed(), 0.35);
-  ForwardKinematicsOptions options;
-  app::PoseRowSolver solver(geometry, options, &solve_forward_kinematics_fast, true, std::nullopt,
-                            true);
-  solver.leave_warm_certificates();
-  std::vector<app::PoseRowAnswer> answers(rows.size());
-  solver.solve_rows(rows, answers, 2);
-  int warm = 0;
-  int others_certified = 0;
-  for (const app::PoseRowAnswer& answer : answers) {
-    if (answer.row.start == SolveStart::kWarm) {
-      ++warm;
-      EXPECT_FALSE(answer.certificate.certified);
-    } else if (answer.row.solved) {
-      others_certified += answer.certificate.certified ? 1 : 0;
-    }
-  }
-  EXPECT_GT(warm, 1000);
-  EXPECT_GT(others_certified, 30);
-  app::WarmRowCertificates later(geometry);
-  later.certify(rows, answers);
-  int warm_certified = 0;
-  for (const app::PoseRowAnswer& answer : answers) {
-    warm_certified += answer.row.start == SolveStart::kWarm && answer.certificate.certified;
-  }
-  EXPECT_GT(warm_certified, 1000);
 }
 
 TEST(PoseRowChains, TheRowSetsMeetEveryCaseOfTheJoin) {

@@ -94,12 +94,6 @@ class PoseRowSolver {
 
   static constexpr int kMaxRowThreads = 64;
 
-  /// From now on the warm rows are left not certified, for a WarmRowCertificates given the
-  /// same rows in order to certify (on another thread, while this solver solves the next
-  /// rows); cold and restarted rows are still certified here. Along a trajectory the warm
-  /// rows' certificates are a third of the solving thread's work.
-  void leave_warm_certificates() { leave_warm_ = true; }
-
  private:
   /// A row; with `length_before` (a chain's first row, after rows solved elsewhere), solved as
   /// a row too far from a previous one whose pose is not known here (its branch is set when
@@ -117,7 +111,6 @@ class PoseRowSolver {
   LengthsSolver solver_;
   bool warm_;
   bool certify_;
-  bool leave_warm_ = false;  // warm rows for a WarmRowCertificates (leave_warm_certificates)
   std::optional<Vector6d> initial_w_;
   std::optional<Vector6d> previous_w_;
   Vector6d previous_length_ = Vector6d::Zero();  // the lengths previous_w_ solved [in]
@@ -126,23 +119,6 @@ class PoseRowSolver {
   // previous_w_ where known (for the next row's branch).
   RowFactors reuse_;
   std::shared_ptr<RowWorkers> workers_;  // the threads of solve_rows, kept from call to call
-};
-
-/// The certificates of the warm rows a PoseRowSolver left (leave_warm_certificates): given
-/// the solver's rows in the same order, block after block, each solved warm row certified by
-/// the box shared by the warm rows since the last row solved otherwise, as the solver would
-/// have certified it (the same calls on a SharedCertificate of its own, so the same bits).
-/// Touches nothing of the solver: it may certify one block on one thread while the solver
-/// solves the next on another.
-class WarmRowCertificates {
- public:
-  explicit WarmRowCertificates(const Geometry& geometry) : shared_(geometry) {}
-
-  /// The certificates of the warm rows of `answers`, solved from `lengths` (as many).
-  void certify(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers);
-
- private:
-  SharedCertificate shared_;
 };
 
 /// The threads solve_rows is given for a requested count (`tmbs pose --threads`,

@@ -141,8 +141,7 @@ int run_rows(std::string_view command, const CommonOptions& options,
 /// `alongside` on another thread (it writes the block before, from its slot) and `after` on
 /// this one once its own share is done (it reads the next block into a third slot), or both
 /// after the rows; either may be empty. `begin(slot)` is called before the RowFunction fills a
-/// block's rows, in the same order, on the thread that writes them; the slot's `values` are
-/// kept until then (tmbs pose certifies its warm rows there, alongside the next solve).
+/// block's rows, in the same order.
 struct RowsAhead {
   std::function<void(int slot, std::span<const Vector6d> values,
                      const std::function<void()>& alongside, const std::function<void()>& after)>

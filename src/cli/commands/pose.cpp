@@ -122,29 +122,17 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
                           /*certify=*/true);
   const int threads = app::row_threads(options.threads);
   // With threads, the rows are solved a block ahead (PoseRowSolver::solve_rows, in chains)
-  // and the cells filled from the block's answers, in order; with one, row by row. The warm
-  // rows' certificates are made where the block is written (on the other thread while the
-  // next block is solved): along a trajectory they are a third of the solving.
-  app::WarmRowCertificates warm_certificates(geometry);
-  if (threads > 1) {
-    rows.leave_warm_certificates();
-  }
+  // and the cells filled from the block's answers, in order; with one, row by row.
   std::array<std::vector<app::PoseRowAnswer>, kRowsAheadSlots> solved;
-  std::array<std::span<const Vector6d>, kRowsAheadSlots> solved_lengths;
   std::span<const app::PoseRowAnswer> filling;
   const RowsAhead ahead{
       [&](int slot, std::span<const Vector6d> block_lengths, const std::function<void()>& alongside,
           const std::function<void()>& after) {
         std::vector<app::PoseRowAnswer>& answers = solved[static_cast<std::size_t>(slot)];
         answers.resize(block_lengths.size());
-        solved_lengths[static_cast<std::size_t>(slot)] = block_lengths;
         rows.solve_rows(block_lengths, answers, threads, alongside, after);
       },
-      [&](int slot) {
-        std::vector<app::PoseRowAnswer>& answers = solved[static_cast<std::size_t>(slot)];
-        warm_certificates.certify(solved_lengths[static_cast<std::size_t>(slot)], answers);
-        filling = answers;
-      }};
+      [&](int slot) { filling = solved[static_cast<std::size_t>(slot)]; }};
   // A row's cells from its answer.
   const auto put_answer = [&](const Vector6d& length, const app::PoseRowAnswer& answer,
                               CellCursor& cells, std::string& message) {
