@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <exception>
 #include <functional>
 #include <memory>
@@ -61,20 +62,34 @@ bool PoseRowSolver::join_chain(const PoseRowSolver& chain, std::span<const Vecto
   return true;
 }
 
+// (Out of line: inlined into solve_rows, 200,000 scattered rows took 2-3% more CPU time.)
+[[gnu::noinline]] void PoseRowSolver::solve_range(std::span<const Vector6d> lengths,
+                                                  std::span<PoseRowAnswer> answers,
+                                                  std::size_t begin, std::size_t end,
+                                                  bool after_rows_elsewhere) {
+  for (std::size_t r = begin; r < end; ++r) {
+    answers[r] =
+        solve_row(lengths[r], r == begin && after_rows_elsewhere ? &lengths[r - 1] : nullptr);
+  }
+}
+
 void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers,
                                int threads, const std::function<void()>& alongside,
-                               const std::function<void()>& after_own) {
+                               const std::function<void()>& either) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
   const std::size_t rows = std::min(lengths.size(), answers.size());
   const auto solve_range = [&](PoseRowSolver& solver, std::size_t begin, std::size_t end) {
-    for (std::size_t r = begin; r < end; ++r) {
-      answers[r] = solver.solve_row(
-          lengths[r], r == begin && begin > 0 && &solver != this ? &lengths[r - 1] : nullptr);
-    }
+    solver.solve_range(lengths, answers, begin, end, &solver != this && begin > 0);
   };
   // The cuts: the first row at or after each thread's share that starts cold after the row
   // before (any row with --cold). The thread that also runs `alongside` (the second) takes a
   // smaller share: on scattered rows `tmbs pose` writes a block in about a third of the time
-  // it takes to solve it, and reads the next (`after_own`, here) in a tenth.
+  // it takes to solve it, and reads the next (`either`, here) in a tenth. (Shares balanced by
+  // the measured times instead were slower: the thread that waits for the other sleeps, and
+  // wakes late.)
   const std::size_t thread_count = static_cast<std::size_t>(std::clamp(threads, 1, kMaxRowThreads));
   const auto share_begin = [&](std::size_t t) {
     const double before = static_cast<double>(t) + (alongside && t == 1 ? 0.25 : 0.0);
@@ -102,16 +117,41 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
     workers_ = std::make_shared<RowWorkers>(thread_count - 1);
   }
   const std::size_t started = tasks > 0 ? std::min(tasks, workers_->size()) : 0;
+  // `either` goes after `alongside` where the rows cannot be shared (one chain: a trajectory)
+  // and, by the last call's times, the other thread would still finish first; else after
+  // chain 0, here.
+  const bool either_alongside =
+      either && started > 0 && chain_count == 1 && row_seconds_ > 0.0 &&
+      alongside_seconds_ + either_seconds_ <= row_seconds_ * static_cast<double>(rows);
   std::vector<PoseRowSolver> chains(chain_count - 1, *this);
-  // The chains', then alongside's and after_own's.
+  // The chains', then alongside's and either's.
   std::vector<std::exception_ptr> errors(chain_count + 2);
+  std::array<double, kMaxRowThreads> chain_seconds{};
+  double alongside_seconds = 0.0;
+  double either_seconds = 0.0;
+  const auto run_either = [&] {
+    const Clock::time_point start = Clock::now();
+    try {
+      if (either) {
+        either();
+      }
+    } catch (...) {
+      errors[chain_count + 1] = std::current_exception();
+    }
+    either_seconds = seconds_since(start);
+  };
   const auto run_alongside = [&] {
+    const Clock::time_point start = Clock::now();
     try {
       if (alongside) {
         alongside();
       }
     } catch (...) {
       errors[chain_count] = std::current_exception();
+    }
+    alongside_seconds = seconds_since(start);
+    if (either_alongside) {
+      run_either();
     }
   };
   for (PoseRowSolver& chain : chains) {
@@ -122,11 +162,13 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   const std::function<void(std::size_t)> task = [&](std::size_t worker) {
     const std::size_t c = worker + 1;
     if (c < chain_count) {
+      const Clock::time_point start = Clock::now();
       try {
         solve_range(chains[c - 1], cuts[c], cuts[c + 1]);
       } catch (...) {
         errors[c] = std::current_exception();
       }
+      chain_seconds[c] = seconds_since(start);
     }
     if (worker == 0) {
       run_alongside();
@@ -135,17 +177,15 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   if (started > 0) {
     workers_->start(started, task);
   }
+  const Clock::time_point start = Clock::now();
   try {
     solve_range(*this, 0, cuts[1]);
   } catch (...) {
     errors[0] = std::current_exception();
   }
-  try {
-    if (after_own) {
-      after_own();
-    }
-  } catch (...) {
-    errors[chain_count + 1] = std::current_exception();
+  chain_seconds[0] = seconds_since(start);
+  if (!either_alongside) {
+    run_either();
   }
   if (started > 0) {
     workers_->wait();
@@ -156,6 +196,23 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
     if (error) {
       std::rethrow_exception(error);
     }
+  }
+  // The times for where the next call's `either` runs: a row's solve over the chains run at
+  // once (the rows solved again below are left out), each half the last call's, half this
+  // one's.
+  double solve_seconds = 0.0;
+  for (std::size_t c = 0; c <= started && c < chain_count; ++c) {
+    solve_seconds += chain_seconds[c];
+  }
+  const std::size_t rows_timed = cuts[std::min(started + 1, chain_count)];
+  if (rows_timed > 0 && solve_seconds > 0.0) {
+    const bool timed = row_seconds_ > 0.0;
+    const auto smooth = [timed](double& kept, double now) {
+      kept = timed ? 0.5 * (kept + now) : now;
+    };
+    smooth(alongside_seconds_, alongside_seconds);
+    smooth(either_seconds_, either_seconds);
+    smooth(row_seconds_, solve_seconds / static_cast<double>(rows_timed));
   }
   for (std::size_t c = 1; c < chain_count; ++c) {
     if (c > started || !join_chain(chains[c - 1], lengths, answers, cuts[c])) {

@@ -6,12 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -260,6 +262,96 @@ TEST(PoseRowChains, AChainAfterARowWithoutAPoseNearAnEarlierOneIsSolvedAgain) {
   solver.solve_rows(rows, answers, 2);
   EXPECT_EQ(answers[101].row.start, SolveStart::kWarm);
   EXPECT_EQ(answers[101].row.branch, Branch::kKept);
+}
+
+/// What solve_rows did with its `alongside` and `either` in one call: how often each ran, on
+/// which thread, and in which order.
+struct AsideRuns {
+  int alongside = 0;
+  int either = 0;
+  bool alongside_here = false;
+  bool either_here = false;
+  bool either_after_alongside = false;
+};
+
+/// Solves `rows` in blocks of `block` rows on two threads with an `alongside` that does
+/// nothing and an `either` that sleeps `either_sleep`; each block's runs, and every answer
+/// checked against the row-by-row one.
+std::vector<AsideRuns> solve_with_asides(const std::vector<Vector6d>& rows, std::size_t block,
+                                         std::chrono::microseconds either_sleep) {
+  const Geometry geometry = tmbs_geometry();
+  ForwardKinematicsOptions options;
+  options.epsilon = Vector6d::Constant(1e-12);
+  app::PoseRowSolver one_by_one(geometry, options, &solve_forward_kinematics_fast, true,
+                                std::nullopt, true);
+  app::PoseRowSolver chains(geometry, options, &solve_forward_kinematics_fast, true, std::nullopt,
+                            true);
+  const std::thread::id here = std::this_thread::get_id();
+  std::vector<AsideRuns> runs;
+  std::vector<app::PoseRowAnswer> answers(block);
+  for (std::size_t begin = 0; begin < rows.size(); begin += block) {
+    const std::size_t count = std::min(block, rows.size() - begin);
+    AsideRuns run;
+    chains.solve_rows(
+        std::span(rows).subspan(begin, count), std::span(answers).first(count), 2,
+        [&] {
+          ++run.alongside;
+          run.alongside_here = std::this_thread::get_id() == here;
+        },
+        [&] {
+          ++run.either;
+          run.either_here = std::this_thread::get_id() == here;
+          run.either_after_alongside = run.alongside > 0;
+          std::this_thread::sleep_for(either_sleep);
+        });
+    runs.push_back(run);
+    for (std::size_t r = 0; r < count; ++r) {
+      const std::string differ = difference(one_by_one.solve(rows[begin + r]), answers[r]);
+      EXPECT_TRUE(differ.empty()) << "row " << begin + r << " differs in " << differ;
+    }
+  }
+  return runs;
+}
+
+TEST(PoseRowChains, EitherRunsOnceOnTheThreadThatIsToFinishFirst) {
+  // A trajectory cannot be cut: its rows are solved on the calling thread, so `either` goes
+  // after `alongside` on the other thread when the last blocks' times say that thread is done
+  // first (here `alongside` does nothing and `either` nearly nothing, against 64 rows' solves of
+  // a few microseconds each), and stays on the calling thread when it takes longer than the
+  // rows (20 ms against well under 5 ms, even unoptimised and under a sanitizer). The first
+  // block has no times yet: `either` runs on the calling thread.
+  const Geometry geometry = tmbs_geometry();
+  std::vector<Vector6d> smooth = trajectory_rows(geometry);
+  smooth.resize(320);  // (before its refused row and its jump)
+  const std::vector<AsideRuns> quick = solve_with_asides(smooth, 64, std::chrono::microseconds(0));
+  const std::vector<AsideRuns> slow =
+      solve_with_asides(smooth, 64, std::chrono::microseconds(20000));
+  for (const std::vector<AsideRuns>* runs : {&quick, &slow}) {
+    ASSERT_EQ(runs->size(), 5U);
+    for (const AsideRuns& run : *runs) {
+      EXPECT_EQ(run.alongside, 1);
+      EXPECT_EQ(run.either, 1);
+      EXPECT_FALSE(run.alongside_here);
+    }
+    EXPECT_TRUE(runs->front().either_here);
+  }
+  for (std::size_t b = 1; b < quick.size(); ++b) {
+    EXPECT_FALSE(quick[b].either_here) << "block " << b;
+    EXPECT_TRUE(quick[b].either_after_alongside) << "block " << b;
+  }
+  for (std::size_t b = 1; b < slow.size(); ++b) {
+    EXPECT_TRUE(slow[b].either_here) << "block " << b;
+  }
+  // Scattered rows are cut into chains: `either` stays here, after this thread's chain.
+  const std::vector<Vector6d> scattered = scattered_rows(geometry, testing::test_seed());
+  const std::vector<AsideRuns> cut =
+      solve_with_asides(std::vector<Vector6d>(scattered.begin(), scattered.begin() + 256), 128,
+                        std::chrono::microseconds(0));
+  for (const AsideRuns& run : cut) {
+    EXPECT_EQ(run.either, 1);
+    EXPECT_TRUE(run.either_here);
+    EXPECT_FALSE(run.alongside_here);
+  }
 }
 
 }  // namespace

@@ -86,11 +86,13 @@ class PoseRowSolver {
   /// trajectory has no cuts and is solved on this thread. `alongside` (when given) runs on
   /// another thread meanwhile (after the second chain, on the thread that solved it, or on a
   /// thread of its own where there is one chain; with one thread, after the rows), and
-  /// `after_own` on this thread after its own chain: `tmbs pose` writes the block before with
-  /// the one and reads the next with the other. No more than `threads` threads run at once.
+  /// `either` once, after the chain of the thread the balance gives it: `tmbs pose` writes the
+  /// block before with the one and reads the next with the other. Where `either` runs is
+  /// chosen by the times of the last call's rows, `alongside` and `either`: only the time the
+  /// rows take depends on it, never an answer. No more than `threads` threads run at once.
   void solve_rows(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers, int threads,
                   const std::function<void()>& alongside = {},
-                  const std::function<void()>& after_own = {});
+                  const std::function<void()>& either = {});
 
   static constexpr int kMaxRowThreads = 64;
 
@@ -99,6 +101,10 @@ class PoseRowSolver {
   /// a row too far from a previous one whose pose is not known here (its branch is set when
   /// the chain is joined).
   PoseRowAnswer solve_row(const Vector6d& length, const Vector6d* length_before);
+  /// Rows begin to end of `lengths` into `answers`; with `after_rows_elsewhere`, the first as a
+  /// chain's first row (solve_row's length_before: the row before it).
+  void solve_range(std::span<const Vector6d> lengths, std::span<PoseRowAnswer> answers,
+                   std::size_t begin, std::size_t end, bool after_rows_elsewhere);
   /// Takes on the state of `chain`, which solved answers[begin..] from no previous row, where
   /// its first row is what this solver would have made of it; false (nothing changed) where
   /// not.
@@ -119,6 +125,12 @@ class PoseRowSolver {
   // previous_w_ where known (for the next row's branch).
   RowFactors reuse_;
   std::shared_ptr<RowWorkers> workers_;  // the threads of solve_rows, kept from call to call
+  // The times of solve_rows's last calls [s], for where `either` runs: a row's solve (the mean
+  // over the chains run at once; 0 before any), `alongside` and `either`, each half the last
+  // call's and half the one's before.
+  double row_seconds_ = 0.0;
+  double alongside_seconds_ = 0.0;
+  double either_seconds_ = 0.0;
 };
 
 /// The threads solve_rows is given for a requested count (`tmbs pose --threads`,

@@ -135,16 +135,16 @@ int run_rows(std::string_view command, const CommonOptions& options,
              const RowCountFunction& count = nullptr);
 
 /// The work of run_rows_ahead on its rows, done a block of rows ahead of their output:
-/// `solve(slot, values, alongside, after)` works out the rows of a block that have values
+/// `solve(slot, values, alongside, either)` works out the rows of a block that have values
 /// (rows that failed upstream left out), in order, `values` holding each row's groups in
 /// turn, and keeps the answers in `slot` (0 to kRowsAheadSlots - 1); meanwhile it runs
-/// `alongside` on another thread (it writes the block before, from its slot) and `after` on
-/// this one once its own share is done (it reads the next block into a third slot), or both
-/// after the rows; either may be empty. `begin(slot)` is called before the RowFunction fills a
-/// block's rows, in the same order.
+/// `alongside` on another thread (it writes the block before, from its slot) and `either`
+/// (it reads the next block into a third slot) on whichever thread is to finish first, once
+/// its share of the rows is done, or both after the rows; either may be empty. `begin(slot)`
+/// is called before the RowFunction fills a block's rows, in the same order.
 struct RowsAhead {
   std::function<void(int slot, std::span<const Vector6d> values,
-                     const std::function<void()>& alongside, const std::function<void()>& after)>
+                     const std::function<void()>& alongside, const std::function<void()>& either)>
       solve;
   std::function<void(int slot)> begin;
 };

@@ -127,10 +127,10 @@ int run_pose(const CommandContext& context, const PoseOptions& options) {
   std::span<const app::PoseRowAnswer> filling;
   const RowsAhead ahead{
       [&](int slot, std::span<const Vector6d> block_lengths, const std::function<void()>& alongside,
-          const std::function<void()>& after) {
+          const std::function<void()>& either) {
         std::vector<app::PoseRowAnswer>& answers = solved[static_cast<std::size_t>(slot)];
         answers.resize(block_lengths.size());
-        rows.solve_rows(block_lengths, answers, threads, alongside, after);
+        rows.solve_rows(block_lengths, answers, threads, alongside, either);
       },
       [&](int slot) { filling = solved[static_cast<std::size_t>(slot)]; }};
   // A row's cells from its answer.
