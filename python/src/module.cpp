@@ -10,6 +10,7 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "tmbs/app/length_limits.hpp"
+#include "tmbs/app/pose_rows.hpp"
 #include "tmbs/config/config.hpp"
 
 namespace tmbs::python {
@@ -95,6 +96,7 @@ PYBIND11_MODULE(_core, module) {
       "(import tmbs): it checks the arguments and gives the results as typed objects.";
   module.attr("__version__") = TMBS_VERSION;
   module.attr("LENGTHS_NOT_FINITE") = std::string(tmbs::app::kLengthsNotFinite);
+  module.attr("MAX_ROW_THREADS") = tmbs::app::PoseRowSolver::kMaxRowThreads;
   tmbs::python::bind_platform(module);
   tmbs::python::bind_kinematics(module);
   tmbs::python::bind_statics(module);

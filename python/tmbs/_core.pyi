@@ -9,6 +9,7 @@ import numpy.typing as npt
 
 __version__: str
 LENGTHS_NOT_FINITE: str
+MAX_ROW_THREADS: int
 
 Array = npt.NDArray[Any]
 Pair = Union[Tuple[float, float], str, None]

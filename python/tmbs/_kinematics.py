@@ -258,8 +258,9 @@ def forward(lengths: ArrayLike, platform: Optional[Platform] = None, *,
     # Real numbers of a row's shape; the core says when it is not one pose or not finite.
     guess = None if initial_guess is None else check.rows6(initial_guess, name, "initial_guess")
     thread_count = check.integer(threads, name, "threads")
-    if not 0 <= thread_count <= 64:
-        raise ValueError(f"tmbs.{name}: threads must lie in 0..64, got {thread_count}")
+    if not 0 <= thread_count <= _core.MAX_ROW_THREADS:
+        raise ValueError(f"tmbs.{name}: threads must lie in 0..{_core.MAX_ROW_THREADS}, "
+                         f"got {thread_count}")
     answer = _core.forward(
         given, check.platform(platform, name), check.boolean(warm, name, "warm"), epsilon,
         check.integer(max_iterations, name, "max_iterations"),
