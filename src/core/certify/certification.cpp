@@ -76,14 +76,7 @@ IntervalRotation rotation(const Interval (&s)[3], const Interval (&c)[3]) {
            {-sy, cy * sx, cy * cx}}};
 }
 
-/// Row a of a column-major 3x6 matrix (the joints) as lanes, lanes 6 and 7 those of legs 1 and
-/// 2 again (unused: zeros there would make every outward rounding a subnormal number, which
-/// the processor handles slowly); built in registers (stored lane by lane and loaded whole,
-/// the vector would wait for the stores).
-[[gnu::always_inline]] inline detail::IntervalLaneValues joint_row(const Matrix36d& m, int a) {
-  return detail::IntervalLaneValues{m(a, 0), m(a, 1), m(a, 2), m(a, 3),
-                                    m(a, 4), m(a, 5), m(a, 0), m(a, 1)};
-}
+using detail::joint_row;
 
 /// start + |l_i(c)|^2 enclosed (Eq 46) for the six legs in lanes, the three squares added to
 /// `start` one by one (F(c) = -L_i^2 + |l_i(c)|^2 for Krawczyk's test at c, |l_i(c)|^2 alone

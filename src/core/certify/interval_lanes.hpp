@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "certify/interval.hpp"
+#include "tmbs/model/notation.hpp"
 
 // The lane vectors are passed only to functions that are always inlined, so no call ever uses
 // the ABI that GCC and Clang warn about (Clang reads the GCC pragma too).
@@ -98,6 +99,14 @@ struct IntervalLanes {
 /// A product by the same exact double in every lane (the factor 2).
 [[gnu::always_inline]] inline IntervalLanes operator*(double c, const IntervalLanes& a) {
   return broadcast(c) * a;
+}
+
+/// Row a of a column-major 3x6 matrix (the joints) as lanes, lanes 6 and 7 those of legs 1 and
+/// 2 again (unused: zeros there would make every outward rounding a subnormal number, which
+/// the processor handles slowly); built in registers (stored lane by lane and loaded whole,
+/// the vector would wait for the stores).
+[[gnu::always_inline]] inline IntervalLaneValues joint_row(const Matrix36d& m, int a) {
+  return IntervalLaneValues{m(a, 0), m(a, 1), m(a, 2), m(a, 3), m(a, 4), m(a, 5), m(a, 0), m(a, 1)};
 }
 
 }  // namespace tmbs::detail

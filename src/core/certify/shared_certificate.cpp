@@ -7,7 +7,9 @@
 
 #include "certify/certification_internal.hpp"
 #include "certify/interval.hpp"
+#include "certify/interval_lanes.hpp"
 #include "fast/sin_cos_kernel.hpp"
+#include "fast/vector_clones.hpp"
 #include "tmbs/certify/certification.hpp"
 
 namespace tmbs {
@@ -34,6 +36,7 @@ using detail::finite_positive;
 /// within sum_a (2 |l_a| + dl_a) dl_a + gamma_3 |l|^2. Each bound, a sum of non-negative
 /// terms a few operations deep, is doubled for its own rounding. False beyond the kernel's
 /// range (|angle| > kSinCosReducedLimit) or when a value is not finite.
+TMBS_VECTOR_CLONES
 bool point_squares(const Geometry& geometry, const Vector6d& w, Interval (&squares)[kN]) {
   double s[3];
   double c[3];
@@ -52,28 +55,39 @@ bool point_squares(const Geometry& geometry, const Vector6d& w, Interval (&squar
   const double R[3][3] = {{cz * cy, sy * cz * sx - sz * cx, sz * sx + sy * cz * cx},
                           {cy * sz, cz * cx + sz * sy * sx, sz * sy * cx - cz * sx},
                           {-sy, cy * sx, cy * cx}};
+  // The six legs in the lanes of one vector (interval_lanes.hpp's joint_row), each lane the
+  // operations of a leg in the order written, so the bits of the legs one by one.
+  using detail::broadcast;
+  using detail::joint_row;
+  using detail::lanes_abs;
+  using Lanes = detail::IntervalLaneValues;
+  const Lanes p[3] = {joint_row(geometry.p_PoPi_P, 0), joint_row(geometry.p_PoPi_P, 1),
+                      joint_row(geometry.p_PoPi_P, 2)};
+  const Lanes p_sum = lanes_abs(p[0]) + lanes_abs(p[1]) + lanes_abs(p[2]);
+  Lanes square = broadcast(0.0);
+  Lanes square_error = broadcast(0.0);
+  Lanes square_size = broadcast(0.0);
+  for (int a = 0; a < 3; ++a) {
+    const Lanes r0p = broadcast(R[a][0]) * p[0];
+    const Lanes r1p = broadcast(R[a][1]) * p[1];
+    const Lanes r2p = broadcast(R[a][2]) * p[2];
+    const Lanes q = r0p + r1p + r2p;
+    const Lanes q_error =
+        kRotationError * p_sum + kGamma3 * (lanes_abs(r0p) + lanes_abs(r1p) + lanes_abs(r2p));
+    const double t = w(3 + a);
+    const Lanes b = joint_row(geometry.p_BoBi_B, a);
+    const Lanes l = q + t - b;  // Eq 46
+    const Lanes l_error = 2.0 * (q_error + kGamma2 * (lanes_abs(q) + std::abs(t) + lanes_abs(b)));
+    square += l * l;
+    square_size += l * l;
+    square_error += (2.0 * lanes_abs(l) + l_error) * l_error;
+  }
+  const Lanes r = 2.0 * (square_error + kGamma3 * square_size);
+  const Lanes lo = detail::lanes_round_down(square - r);
+  const Lanes hi = detail::lanes_round_up(square + r);
   bool finite = true;
   for (int i = 0; i < kN; ++i) {
-    const double p[3] = {geometry.p_PoPi_P(0, i), geometry.p_PoPi_P(1, i), geometry.p_PoPi_P(2, i)};
-    const double p_sum = std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]);
-    double square = 0.0;
-    double square_error = 0.0;
-    double square_size = 0.0;
-    for (int a = 0; a < 3; ++a) {
-      const double q = R[a][0] * p[0] + R[a][1] * p[1] + R[a][2] * p[2];
-      const double q_error =
-          kRotationError * p_sum + kGamma3 * (std::abs(R[a][0] * p[0]) + std::abs(R[a][1] * p[1]) +
-                                              std::abs(R[a][2] * p[2]));
-      const double t = w(3 + a);
-      const double b = geometry.p_BoBi_B(a, i);
-      const double l = q + t - b;  // Eq 46
-      const double l_error = 2.0 * (q_error + kGamma2 * (std::abs(q) + std::abs(t) + std::abs(b)));
-      square += l * l;
-      square_size += l * l;
-      square_error += (2.0 * std::abs(l) + l_error) * l_error;
-    }
-    const double r = 2.0 * (square_error + kGamma3 * square_size);
-    squares[i] = {round_down(square - r), round_up(square + r)};
+    squares[i] = {lo[i], hi[i]};
     finite = finite && std::isfinite(squares[i].lo) && std::isfinite(squares[i].hi);
   }
   return finite;
