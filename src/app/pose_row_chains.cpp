@@ -129,27 +129,21 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   std::array<double, kMaxRowThreads> chain_seconds{};
   double alongside_seconds = 0.0;
   double either_seconds = 0.0;
-  const auto run_either = [&] {
+  // A function (when given) run, its exception kept; its time [s].
+  const auto run_timed = [&](const std::function<void()>& work, std::exception_ptr& error) {
     const Clock::time_point start = Clock::now();
     try {
-      if (either) {
-        either();
+      if (work) {
+        work();
       }
     } catch (...) {
-      errors[chain_count + 1] = std::current_exception();
+      error = std::current_exception();
     }
-    either_seconds = seconds_since(start);
+    return seconds_since(start);
   };
+  const auto run_either = [&] { either_seconds = run_timed(either, errors[chain_count + 1]); };
   const auto run_alongside = [&] {
-    const Clock::time_point start = Clock::now();
-    try {
-      if (alongside) {
-        alongside();
-      }
-    } catch (...) {
-      errors[chain_count] = std::current_exception();
-    }
-    alongside_seconds = seconds_since(start);
+    alongside_seconds = run_timed(alongside, errors[chain_count]);
     if (either_alongside) {
       run_either();
     }
