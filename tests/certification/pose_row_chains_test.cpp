@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -291,19 +292,23 @@ std::vector<AsideRuns> solve_with_asides(const std::vector<Vector6d>& rows, std:
   std::vector<app::PoseRowAnswer> answers(block);
   for (std::size_t begin = 0; begin < rows.size(); begin += block) {
     const std::size_t count = std::min(block, rows.size() - begin);
+    // `either` may run on this thread while `alongside` runs on the other: the count that
+    // both read is atomic; each of the other fields has one writer, read after the call.
+    std::atomic<int> alongside_runs = 0;
     AsideRuns run;
     chains.solve_rows(
         std::span(rows).subspan(begin, count), std::span(answers).first(count), 2,
         [&] {
-          ++run.alongside;
           run.alongside_here = std::this_thread::get_id() == here;
+          ++alongside_runs;
         },
         [&] {
           ++run.either;
           run.either_here = std::this_thread::get_id() == here;
-          run.either_after_alongside = run.alongside > 0;
+          run.either_after_alongside = alongside_runs.load() > 0;
           std::this_thread::sleep_for(either_sleep);
         });
+    run.alongside = alongside_runs.load();
     runs.push_back(run);
     for (std::size_t r = 0; r < count; ++r) {
       const std::string differ = difference(one_by_one.solve(rows[begin + r]), answers[r]);
