@@ -126,7 +126,6 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   std::vector<PoseRowSolver> chains(chain_count - 1, *this);
   // The chains', then alongside's and either's.
   std::vector<std::exception_ptr> errors(chain_count + 2);
-  std::array<double, kMaxRowThreads> chain_seconds{};
   double alongside_seconds = 0.0;
   double either_seconds = 0.0;
   // A function (when given) run, its exception kept; its time [s].
@@ -156,13 +155,11 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   const std::function<void(std::size_t)> task = [&](std::size_t worker) {
     const std::size_t c = worker + 1;
     if (c < chain_count) {
-      const Clock::time_point start = Clock::now();
       try {
         solve_range(chains[c - 1], cuts[c], cuts[c + 1]);
       } catch (...) {
         errors[c] = std::current_exception();
       }
-      chain_seconds[c] = seconds_since(start);
     }
     if (worker == 0) {
       run_alongside();
@@ -177,7 +174,7 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
   } catch (...) {
     errors[0] = std::current_exception();
   }
-  chain_seconds[0] = seconds_since(start);
+  const double own_seconds = seconds_since(start);
   if (!either_alongside) {
     run_either();
   }
@@ -191,22 +188,16 @@ void PoseRowSolver::solve_rows(std::span<const Vector6d> lengths, std::span<Pose
       std::rethrow_exception(error);
     }
   }
-  // The times for where the next call's `either` runs: a row's solve over the chains run at
-  // once (the rows solved again below are left out), each half the last call's, half this
-  // one's.
-  double solve_seconds = 0.0;
-  for (std::size_t c = 0; c <= started && c < chain_count; ++c) {
-    solve_seconds += chain_seconds[c];
-  }
-  const std::size_t rows_timed = cuts[std::min(started + 1, chain_count)];
-  if (rows_timed > 0 && solve_seconds > 0.0) {
+  // The times for where the next call's `either` runs: a row's solve (chain 0's rows, here),
+  // each half the last call's, half this one's.
+  if (cuts[1] > 0 && own_seconds > 0.0) {
     const bool timed = row_seconds_ > 0.0;
     const auto smooth = [timed](double& kept, double now) {
       kept = timed ? 0.5 * (kept + now) : now;
     };
     smooth(alongside_seconds_, alongside_seconds);
     smooth(either_seconds_, either_seconds);
-    smooth(row_seconds_, solve_seconds / static_cast<double>(rows_timed));
+    smooth(row_seconds_, own_seconds / static_cast<double>(cuts[1]));
   }
   for (std::size_t c = 1; c < chain_count; ++c) {
     if (c > started || !join_chain(chains[c - 1], lengths, answers, cuts[c])) {

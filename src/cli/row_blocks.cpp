@@ -123,9 +123,9 @@ int run_rows_ahead(std::string_view command, const CommonOptions& options,
   std::vector<Vector6d> values(group_count);
   std::vector<Cell> cells(out.column_count);
   std::vector<std::string_view> fields(out.passthrough_count);
-  // Each block is solved while, on another thread, the block before it is written, and, on
-  // this one after its share of the rows, the next is read into a third slot; the last
-  // block's rows are written after its solve.
+  // Each block is solved while, on another thread, the block before it is written, and the
+  // next is read into a third slot (on whichever thread `ahead.solve` finds is to finish
+  // first); the last block's rows are written after its solve.
   const std::size_t none = kRowsAheadSlots;
   std::size_t waiting = none;  // the slot of a solved block not yet written
   std::size_t current = 0;

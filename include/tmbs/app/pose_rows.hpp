@@ -125,9 +125,9 @@ class PoseRowSolver {
   // previous_w_ where known (for the next row's branch).
   RowFactors reuse_;
   std::shared_ptr<RowWorkers> workers_;  // the threads of solve_rows, kept from call to call
-  // The times of solve_rows's last calls [s], for where `either` runs: a row's solve (the mean
-  // over the chains run at once; 0 before any), `alongside` and `either`, each half the last
-  // call's and half the one's before.
+  // The times of solve_rows's last calls [s], for where `either` runs: a row's solve on this
+  // thread (0 before any), `alongside` and `either`, each half the last call's and half the
+  // one's before.
   double row_seconds_ = 0.0;
   double alongside_seconds_ = 0.0;
   double either_seconds_ = 0.0;
